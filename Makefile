@@ -1,0 +1,120 @@
+# Upright: one entry point. `make demo` and `make test` come first (README).
+#
+# Tiers of `make test` (each also runs alone as make test-<tier>):
+#   lib     cmocka unit tests of lib/, float and fixed point, plus the numpy golden vectors
+#   asan    the same suite built with -fsanitize=address,undefined
+#   cross   arm-none-eabi builds (Cortex-M0+ fixed point, Cortex-M4F both) and the no-float check
+#   lint    cppcheck on lib/ and firmware/
+#   py      Python unit tests (binding, rig simulator)
+# Opt out of a tier with SKIP="tier ...": the summary lists what was skipped.
+
+SHELL := /bin/bash
+.DEFAULT_GOAL := help
+VENV := .venv
+PY := $(VENV)/bin/python
+BUILD := build
+SKIP ?=
+
+CC ?= cc
+WARN := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wdouble-promotion -Wshadow \
+        -Wstrict-prototypes -Wmissing-prototypes -Wcast-qual -Wundef
+LIB_INC := -Ilib/include
+LIB_SRC_CORE := lib/src/upr_common.c lib/src/upr_f32.c lib/src/upr_q.c
+LIB_SRC_ANALYSIS := lib/src/upr_analysis.c
+LIB_SRC := $(LIB_SRC_CORE) $(LIB_SRC_ANALYSIS)
+LIB_HDR := $(wildcard lib/include/upright/*.h)
+
+ARM_CC := arm-none-eabi-gcc
+ARM_SIZE := arm-none-eabi-size
+ARM_COMMON := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wdouble-promotion -Wshadow \
+              -Os -ffunction-sections -fdata-sections -mthumb
+M0_FLAGS := -mcpu=cortex-m0plus -mfloat-abi=soft
+M4_FLAGS := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+
+.PHONY: help setup lib cross test demo clean test-lib test-asan test-cross test-lint test-py bench
+
+help:
+	@echo "make demo    run the paper's slope experiment end to end"
+	@echo "make test    run every test tier (SKIP=\"tier ...\" opts out, listed in the summary)"
+	@echo "make lib     host build of the controller library"
+	@echo "make cross   arm-none-eabi builds, with flash/RAM sizes"
+	@echo "make bench   benchmarks (not tests)"
+
+setup: $(VENV)/.requirements.stamp
+$(VENV)/.requirements.stamp: requirements.lock pyproject.toml tools/setup.sh
+	SKIP="$(SKIP)" tools/setup.sh
+
+# ---------------------------------------------------------------- lib (host)
+LIB_OBJ := $(patsubst lib/src/%.c,$(BUILD)/host/lib/%.o,$(LIB_SRC))
+$(BUILD)/host/lib/%.o: lib/src/%.c $(LIB_HDR)
+	@mkdir -p $(@D)
+	$(CC) $(WARN) -O2 -g -fPIC $(LIB_INC) -c $< -o $@
+$(BUILD)/host/libupright.a: $(LIB_OBJ)
+	ar rcs $@ $^
+$(BUILD)/host/libupright.so: $(LIB_OBJ) lib/python/upr_abi.c $(LIB_HDR)
+	$(CC) $(WARN) -O2 -g -fPIC -shared $(LIB_INC) -o $@ $(LIB_OBJ) lib/python/upr_abi.c -lm
+lib: $(BUILD)/host/libupright.a $(BUILD)/host/libupright.so
+
+# ---------------------------------------------------------------- lib tests
+TEST_SRC := $(wildcard tests/lib/test_*.c)
+TEST_HDR := $(wildcard tests/lib/*.h)
+$(BUILD)/host/test_lib: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/golden/golden.h
+	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g $(LIB_INC) -I$(BUILD)/golden -Itests/lib \
+	  -o $@ $(TEST_SRC) $(LIB_SRC) -lcmocka -lm
+$(BUILD)/asan/test_lib: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/golden/golden.h
+	@mkdir -p $(@D)
+	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g -fsanitize=address,undefined \
+	  -fno-sanitize-recover=all -fno-omit-frame-pointer $(LIB_INC) -I$(BUILD)/golden -Itests/lib \
+	  -o $@ $(TEST_SRC) $(LIB_SRC) -lcmocka -lm
+$(BUILD)/golden/golden.h: tests/lib/gen_golden.py $(VENV)/.requirements.stamp
+	@mkdir -p $(@D)
+	$(PY) tests/lib/gen_golden.py $@
+
+test-lib: $(BUILD)/host/test_lib
+	@echo "== tier lib: cmocka unit tests (float, fixed point, analysis, closed loop)"
+	$(BUILD)/host/test_lib
+test-asan: $(BUILD)/asan/test_lib
+	@echo "== tier asan: lib suite under -fsanitize=address,undefined"
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  $(BUILD)/asan/test_lib
+
+# ---------------------------------------------------------------- cross
+M0_OBJ := $(patsubst lib/src/%.c,$(BUILD)/m0plus/lib/%.o,lib/src/upr_common.c lib/src/upr_q.c)
+M4_OBJ := $(patsubst lib/src/%.c,$(BUILD)/m4/lib/%.o,$(LIB_SRC_CORE))
+$(BUILD)/m0plus/lib/%.o: lib/src/%.c $(LIB_HDR)
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_COMMON) $(M0_FLAGS) $(LIB_INC) -c $< -o $@
+$(BUILD)/m4/lib/%.o: lib/src/%.c $(LIB_HDR)
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_COMMON) $(M4_FLAGS) $(LIB_INC) -c $< -o $@
+$(BUILD)/m0plus/libupright_q.a: $(M0_OBJ)
+	arm-none-eabi-ar rcs $@ $^
+$(BUILD)/m4/libupright.a: $(M4_OBJ)
+	arm-none-eabi-ar rcs $@ $^
+cross-lib: $(BUILD)/m0plus/libupright_q.a $(BUILD)/m4/libupright.a
+	@tools/lib_sizes.sh $(BUILD)
+cross: cross-lib
+
+test-cross: cross-lib
+	@echo "== tier cross: Cortex-M0+ objects contain no float instruction and no float helper"
+	tools/check_nofloat.sh $(M0_OBJ)
+
+# ---------------------------------------------------------------- lint
+test-lint:
+	@echo "== tier lint: cppcheck"
+	cppcheck --quiet --error-exitcode=1 --enable=warning,style,performance,portability \
+	  --std=c99 --inline-suppr --suppress=missingIncludeSystem --suppress=unusedFunction \
+	  -Ilib/include lib/src
+
+# ---------------------------------------------------------------- python
+test-py: $(VENV)/.requirements.stamp lib
+	@echo "== tier py: pytest (binding, rig simulator)"
+	$(PY) -m pytest -q tests/py
+
+# ---------------------------------------------------------------- all
+TIERS := lib asan cross lint py
+test: setup
+	@tools/run_tiers.sh "$(SKIP)" $(TIERS)
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,346 @@
+"""Python binding (ctypes) of the Upright controller library.
+
+It runs the same compiled C as the firmware (build/host/libupright.so, from
+`make lib`), both variants, so the harness can sweep the real controller
+in-process. Structures mirror lib/include/upright/*.h; their sizes are checked
+against the library at load time (upr_abi_size), so a header change the
+binding missed fails at import instead of corrupting memory.
+
+    from upright_lib import Controller, default_def
+    ctl = Controller(variant="fixed", kp=2.5, kd=1.5, kf=0.01)
+    out = ctl.step(theta_rad=0.01, f_toe_n=5.4, f_heel_n=5.5)
+    out.tau_nm, out.flags
+"""
+from __future__ import annotations
+
+import ctypes as C
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+__all__ = [
+    "Controller", "ConfigError", "Output", "FLAGS", "FLAG_NAMES", "ZERO_TORQUE_FLAGS",
+    "default_def", "theta_f", "equilibrium", "char_poly", "gain_check", "GainMargin", "lib_path",
+]
+
+FLAG_NAMES = {
+    1 << 0: "SATURATED", 1 << 1: "INT_FROZEN", 1 << 2: "INT_CLAMPED", 1 << 3: "NONFINITE",
+    1 << 4: "RANGE", 1 << 5: "STALE", 1 << 6: "FALL", 1 << 7: "CONTACT_LOSS", 1 << 8: "TILT",
+    1 << 9: "NOT_INIT",
+}
+FLAGS = {v: k for k, v in FLAG_NAMES.items()}
+ZERO_TORQUE_FLAGS = FLAGS["NONFINITE"] | FLAGS["RANGE"] | FLAGS["STALE"] | FLAGS["FALL"] | FLAGS["NOT_INIT"]
+
+
+def flag_names(flags: int) -> list[str]:
+    return [n for bit, n in FLAG_NAMES.items() if flags & bit]
+
+
+class DefF32(C.Structure):
+    _fields_ = [
+        ("kp", C.c_float), ("kd", C.c_float), ("kf", C.c_float), ("theta_d_rad", C.c_float),
+        ("dt_s", C.c_float), ("rate_cutoff_hz", C.c_float), ("toe_m", C.c_float), ("heel_m", C.c_float),
+        ("foot_com_m", C.c_float), ("foot_mass_kg", C.c_float), ("gravity_mps2", C.c_float),
+        ("compensate_asymmetry", C.c_bool), ("torque_limit_nm", C.c_float), ("theta_limit_rad", C.c_float),
+        ("force_max_n", C.c_float), ("contact_min_n", C.c_float), ("contact_loss_ticks", C.c_uint32),
+        ("max_age_ticks", C.c_uint32),
+    ]
+
+
+class InF32(C.Structure):
+    _fields_ = [("theta_rad", C.c_float), ("f_toe_n", C.c_float), ("f_heel_n", C.c_float), ("age_ticks", C.c_uint32)]
+
+
+class OutF32(C.Structure):
+    _fields_ = [
+        ("tau_nm", C.c_float), ("tau_theta_nm", C.c_float), ("tau_force_nm", C.c_float), ("tau_f_ns", C.c_float),
+        ("error_n", C.c_float), ("theta_dot_radps", C.c_float), ("flags", C.c_uint32),
+    ]
+
+
+class CtlF32(C.Structure):
+    _fields_ = [
+        ("def_", DefF32), ("tau_f_ns", C.c_float), ("tau_f_max_ns", C.c_float), ("theta_prev_rad", C.c_float),
+        ("theta_dot_radps", C.c_float), ("rate_alpha", C.c_float), ("asym_ratio", C.c_float),
+        ("mass_diff_g_n", C.c_float), ("mass_sum_g_n", C.c_float), ("contact_low_ticks", C.c_uint32),
+        ("latched", C.c_uint32), ("primed", C.c_bool), ("ready", C.c_bool),
+    ]
+
+
+class DefQ(C.Structure):
+    _fields_ = [
+        ("kp", C.c_int32), ("kd", C.c_int32), ("kf", C.c_int32), ("theta_d_rad", C.c_int32), ("dt_us", C.c_uint32),
+        ("rate_cutoff_hz", C.c_int32), ("toe_m", C.c_int32), ("heel_m", C.c_int32), ("foot_com_m", C.c_int32),
+        ("foot_mass_kg", C.c_int32), ("gravity_mps2", C.c_int32), ("compensate_asymmetry", C.c_bool),
+        ("torque_limit_nm", C.c_int32), ("theta_limit_rad", C.c_int32), ("force_max_n", C.c_int32),
+        ("contact_min_n", C.c_int32), ("contact_loss_ticks", C.c_uint32), ("max_age_ticks", C.c_uint32),
+    ]
+
+
+class InQ(C.Structure):
+    _fields_ = [("theta_rad", C.c_int32), ("f_toe_n", C.c_int32), ("f_heel_n", C.c_int32), ("age_ticks", C.c_uint32)]
+
+
+class OutQ(C.Structure):
+    _fields_ = [
+        ("tau_nm", C.c_int32), ("tau_theta_nm", C.c_int32), ("tau_force_nm", C.c_int32), ("tau_f_sum", C.c_int32),
+        ("error_n", C.c_int32), ("theta_dot_radps", C.c_int32), ("flags", C.c_uint32),
+    ]
+
+
+class Gain(C.Structure):
+    _fields_ = [("m", C.c_int32), ("shift", C.c_uint8)]
+
+
+class CtlQ(C.Structure):
+    _fields_ = [
+        ("def_", DefQ), ("tau_f_sum", C.c_int32), ("tau_f_max_sum", C.c_int32), ("kf_dt", Gain),
+        ("rate_scale", Gain), ("rate_alpha_q30", C.c_int32), ("asym_ratio_q30", C.c_int32),
+        ("e_bias_n", C.c_int32), ("theta_prev_rad", C.c_int32), ("theta_dot_radps", C.c_int32),
+        ("contact_low_ticks", C.c_uint32), ("latched", C.c_uint32), ("primed", C.c_bool), ("ready", C.c_bool),
+    ]
+
+
+class Robot(C.Structure):
+    _fields_ = [
+        ("body_mass_kg", C.c_float), ("body_com_m", C.c_float), ("body_inertia_kgm2", C.c_float),
+        ("toe_m", C.c_float), ("heel_m", C.c_float), ("gravity_mps2", C.c_float),
+    ]
+
+
+class Margin(C.Structure):
+    _fields_ = [
+        ("m18", C.c_float), ("m19_upper", C.c_float), ("m19_lower", C.c_float), ("m20", C.c_float),
+        ("hurwitz", C.c_float), ("ok", C.c_bool),
+    ]
+
+
+_ABI = [DefF32, InF32, OutF32, CtlF32, DefQ, InQ, OutQ, CtlQ, Robot, Margin]
+
+
+def lib_path() -> Path:
+    env = os.environ.get("UPRIGHT_LIB")
+    if env:
+        return Path(env)
+    return Path(__file__).resolve().parents[3] / "build" / "host" / "libupright.so"
+
+
+def _load() -> C.CDLL:
+    path = lib_path()
+    if not path.exists():
+        raise ImportError(f"{path} not found: build it with `make lib` (or set UPRIGHT_LIB)")
+    lib = C.CDLL(str(path))
+    lib.upr_abi_size.argtypes = [C.c_int]
+    lib.upr_abi_size.restype = C.c_size_t
+    for i, cls in enumerate(_ABI):
+        if lib.upr_abi_size(i) != C.sizeof(cls):
+            raise ImportError(f"{cls.__name__}: binding has {C.sizeof(cls)} bytes, library {lib.upr_abi_size(i)}")
+    sig = {
+        "upr_default_controller_def_f32": ([], DefF32),
+        "upr_default_controller_def_q": ([], DefQ),
+        "upr_controller_init_f32": ([C.POINTER(CtlF32), C.POINTER(DefF32)], C.c_int),
+        "upr_controller_init_q": ([C.POINTER(CtlQ), C.POINTER(DefQ)], C.c_int),
+        "upr_controller_step_f32": ([C.POINTER(CtlF32), C.POINTER(InF32)], OutF32),
+        "upr_controller_step_q": ([C.POINTER(CtlQ), C.POINTER(InQ)], OutQ),
+        "upr_controller_reset_f32": ([C.POINTER(CtlF32)], None),
+        "upr_controller_reset_q": ([C.POINTER(CtlQ)], None),
+        "upr_err_field": ([C.c_int], C.c_char_p),
+        "upr_default_robot": ([], Robot),
+        "upr_theta_f": ([C.c_float, C.c_float], C.c_float),
+        "upr_equilibrium": ([C.c_float, C.c_float, C.c_float, C.c_float, C.POINTER(C.c_float), C.POINTER(C.c_float)], None),
+        "upr_char_poly": ([C.POINTER(Robot), C.c_float, C.c_float, C.c_float, C.c_float,
+                           C.POINTER(C.c_float), C.POINTER(C.c_float), C.POINTER(C.c_float)], None),
+        "upr_gain_check": ([C.POINTER(Robot), C.c_float, C.c_float, C.c_float, C.c_float, C.POINTER(Margin)], C.c_int),
+    }
+    for name, (args, res) in sig.items():
+        fn = getattr(lib, name)
+        fn.argtypes = args
+        fn.restype = res
+    return lib
+
+
+_lib = _load()
+
+# Q formats (upr_q.h)
+Q_ANG, Q_RATE, Q_FORCE, Q_TORQUE, Q16, Q_KF = 28, 23, 10, 16, 16, 24
+
+
+def _q(x: float, frac: int, key: str) -> int:
+    v = round(float(x) * (1 << frac))
+    if not -(2**31) < v < 2**31:
+        raise ConfigError(key, f"{x} does not fit its Q format (2^-{frac} resolution, int32)")
+    return v
+
+
+class ConfigError(ValueError):
+    """A definition field the library refused; .key names it."""
+
+    def __init__(self, key: str, msg: str):
+        super().__init__(f"{key}: {msg}")
+        self.key = key
+
+
+def default_def() -> dict:
+    """The float defaults (the paper's robot and gains) as a dict of SI values."""
+    d = _lib.upr_default_controller_def_f32()
+    return {name: getattr(d, name) for name, _ in DefF32._fields_}
+
+
+@dataclass
+class Output:
+    tau_nm: float
+    tau_theta_nm: float
+    tau_force_nm: float
+    tau_f_ns: float
+    error_n: float
+    theta_dot_radps: float
+    flags: int
+
+    @property
+    def flag_names(self) -> list[str]:
+        return flag_names(self.flags)
+
+
+class Controller:
+    """One controller, either variant, with SI floats in and out.
+
+    variant "float" runs upr_controller_step_f32; "fixed" converts the
+    sample to Q3.28 / Q21.10 (round to nearest, as a port's scaling would)
+    and runs upr_controller_step_q. Keyword arguments override fields of the
+    float default definition (see upr_f32.h); unknown keys raise ConfigError.
+    """
+
+    def __init__(self, variant: str = "fixed", **fields):
+        if variant not in ("float", "fixed"):
+            raise ConfigError("variant", f"must be 'float' or 'fixed', not {variant!r}")
+        self.variant = variant
+        d = default_def()
+        for k, v in fields.items():
+            if k not in d:
+                raise ConfigError(k, "unknown controller field")
+            d[k] = v
+        self.defn = d
+        self.dt_s = float(d["dt_s"])
+        if variant == "float":
+            self._def = DefF32(**d)
+            self._ctl = CtlF32()
+            err = _lib.upr_controller_init_f32(C.byref(self._ctl), C.byref(self._def))
+        else:
+            self._def = DefQ(
+                kp=_q(d["kp"], Q16, "kp"), kd=_q(d["kd"], Q16, "kd"), kf=_q(d["kf"], Q_KF, "kf"),
+                theta_d_rad=_q(d["theta_d_rad"], Q_ANG, "theta_d_rad"),
+                dt_us=int(round(d["dt_s"] * 1e6)) if d["dt_s"] > 0 else 0,
+                rate_cutoff_hz=_q(d["rate_cutoff_hz"], Q16, "rate_cutoff_hz"),
+                toe_m=_q(d["toe_m"], Q16, "toe_m"), heel_m=_q(d["heel_m"], Q16, "heel_m"),
+                foot_com_m=_q(d["foot_com_m"], Q16, "foot_com_m"),
+                foot_mass_kg=_q(d["foot_mass_kg"], Q16, "foot_mass_kg"),
+                gravity_mps2=_q(d["gravity_mps2"], Q16, "gravity_mps2"),
+                compensate_asymmetry=bool(d["compensate_asymmetry"]),
+                torque_limit_nm=_q(d["torque_limit_nm"], Q_TORQUE, "torque_limit_nm"),
+                theta_limit_rad=_q(d["theta_limit_rad"], Q_ANG, "theta_limit_rad"),
+                force_max_n=_q(d["force_max_n"], Q_FORCE, "force_max_n"),
+                contact_min_n=_q(d["contact_min_n"], Q_FORCE, "contact_min_n"),
+                contact_loss_ticks=int(d["contact_loss_ticks"]), max_age_ticks=int(d["max_age_ticks"]),
+            )
+            self._ctl = CtlQ()
+            err = _lib.upr_controller_init_q(C.byref(self._ctl), C.byref(self._def))
+        if err != 0:
+            name = _lib.upr_err_field(err).decode()
+            raise ConfigError(name, f"refused by upr_controller_init_{'f32' if variant == 'float' else 'q'} (error {err})")
+        self._in_f = InF32()
+        self._in_q = InQ()
+        self._dt_q = self._def.dt_us * 1e-6 if variant == "fixed" else self.dt_s
+
+    def reset(self) -> None:
+        if self.variant == "float":
+            _lib.upr_controller_reset_f32(C.byref(self._ctl))
+        else:
+            _lib.upr_controller_reset_q(C.byref(self._ctl))
+
+    def step(self, theta_rad: float, f_toe_n: float, f_heel_n: float, age_ticks: int = 0) -> Output:
+        if self.variant == "float":
+            i = self._in_f
+            i.theta_rad, i.f_toe_n, i.f_heel_n, i.age_ticks = theta_rad, f_toe_n, f_heel_n, age_ticks
+            o = _lib.upr_controller_step_f32(C.byref(self._ctl), C.byref(i))
+            return Output(o.tau_nm, o.tau_theta_nm, o.tau_force_nm, o.tau_f_ns, o.error_n, o.theta_dot_radps, o.flags)
+        i = self._in_q
+        i.theta_rad = _sat32(theta_rad, Q_ANG)
+        i.f_toe_n = _sat32(f_toe_n, Q_FORCE)
+        i.f_heel_n = _sat32(f_heel_n, Q_FORCE)
+        i.age_ticks = age_ticks
+        o = _lib.upr_controller_step_q(C.byref(self._ctl), C.byref(i))
+        return Output(o.tau_nm / 2**Q_TORQUE, o.tau_theta_nm / 2**Q_TORQUE, o.tau_force_nm / 2**Q_TORQUE,
+                      o.tau_f_sum * self._dt_q / 2**Q_FORCE, o.error_n / 2**Q_FORCE,
+                      o.theta_dot_radps / 2**Q_RATE, o.flags)
+
+    def step_raw_q(self, theta_q28: int, f_toe_q10: int, f_heel_q10: int, age_ticks: int = 0) -> OutQ:
+        """Fixed variant only: integer inputs, the raw upr_output_q_t back."""
+        i = self._in_q
+        i.theta_rad, i.f_toe_n, i.f_heel_n, i.age_ticks = theta_q28, f_toe_q10, f_heel_q10, age_ticks
+        return _lib.upr_controller_step_q(C.byref(self._ctl), C.byref(i))
+
+
+def _sat32(x: float, frac: int) -> int:
+    """Round to the Q format; NaN and out-of-int32 values saturate (they then
+    fail the library's range check, as a port's saturating conversion would)."""
+    if x != x:
+        return 2**31 - 1
+    v = x * (1 << frac)
+    if v >= 2**31 - 1:
+        return 2**31 - 1
+    if v <= -(2**31 - 1):
+        return -(2**31 - 1)
+    return int(round(v))
+
+
+def theta_f(alpha: float, beta: float) -> float:
+    """eq. (9)"""
+    return float(_lib.upr_theta_f(alpha, beta))
+
+
+def equilibrium(theta_f_rad: float, theta_d_rad: float, kp: float, kf: float) -> tuple[float, float]:
+    """eq. (25): (theta_bar, tau_f_bar)"""
+    a, b = C.c_float(), C.c_float()
+    _lib.upr_equilibrium(theta_f_rad, theta_d_rad, kp, kf, C.byref(a), C.byref(b))
+    return a.value, b.value
+
+
+def _robot(robot: dict | None) -> Robot:
+    r = _lib.upr_default_robot()
+    for k, v in (robot or {}).items():
+        setattr(r, k, v)
+    return r
+
+
+def char_poly(kp: float, kd: float, kf: float, env: float = 1.0, robot: dict | None = None) -> tuple[float, float, float]:
+    """eq. (28): (p2, p1, p0)"""
+    p2, p1, p0 = C.c_float(), C.c_float(), C.c_float()
+    r = _robot(robot)
+    _lib.upr_char_poly(C.byref(r), kp, kd, kf, env, C.byref(p2), C.byref(p1), C.byref(p0))
+    return p2.value, p1.value, p0.value
+
+
+@dataclass
+class GainMargin:
+    m18: float
+    m19_upper: float
+    m19_lower: float
+    m20: float
+    hurwitz: float
+    ok: bool
+
+
+def gain_check(kp: float, kd: float, kf: float, env_max: float = 1.0, robot: dict | None = None) -> GainMargin:
+    """Margins of (18)-(20) and (29) at env_max >= sqrt(alpha^2 + beta^2)."""
+    m = Margin()
+    r = _robot(robot)
+    _lib.upr_gain_check(C.byref(r), kp, kd, kf, env_max, C.byref(m))
+    return GainMargin(m.m18, m.m19_upper, m.m19_lower, m.m20, m.hurwitz, bool(m.ok))
+
+
+def env_magnitude(fx_n: float, fy_n: float, body_mass_kg: float, g: float = 9.81) -> float:
+    """sqrt(alpha^2 + beta^2) of (7)-(8) for a constant force on the body."""
+    alpha = fx_n / (body_mass_kg * g)
+    beta = 1.0 - fy_n / (body_mass_kg * g)
+    return math.hypot(alpha, beta)

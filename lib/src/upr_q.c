@@ -1,0 +1,431 @@
+/* Upright: PDF control, fixed-point variant. See upr_q.h for the Q formats.
+ * Integer arithmetic only; every narrowing goes through upr_sat_i32 or
+ * upr_rshift_round_sat, which are free of undefined behaviour for any input. */
+#include "upright/upr_q.h"
+
+#define Q_INT32_SAT_MAX ((int64_t)INT32_MAX)
+#define Q_PI_2_QANG ((int32_t)421657428)   /* pi/2 in Q3.28 */
+#define Q_TWO_PI_Q24 ((uint64_t)105414357) /* 2 pi in Q.24 */
+#define Q_FORCE_MAX_LIMIT ((int32_t)1 << 28) /* keeps every integrand inside int32 */
+
+int32_t upr_sat_i32(int64_t x)
+{
+    if (x > Q_INT32_SAT_MAX) {
+        return INT32_MAX;
+    }
+    if (x < -Q_INT32_SAT_MAX) {
+        return -INT32_MAX;
+    }
+    return (int32_t)x;
+}
+
+int32_t upr_rshift_round_sat(int64_t x, unsigned shift)
+{
+    /* Work on the magnitude in unsigned arithmetic: no signed overflow and
+     * no right shift of a negative value. Ties round away from zero. */
+    const bool neg = x < 0;
+    uint64_t u = neg ? (uint64_t)0 - (uint64_t)x : (uint64_t)x;
+    if (shift > 62u) {
+        shift = 62u;
+    }
+    if (shift > 0u) {
+        u = (u >> shift) + ((u >> (shift - 1u)) & 1u);
+    }
+    if (u > (uint64_t)INT32_MAX) {
+        return neg ? -INT32_MAX : INT32_MAX;
+    }
+    return neg ? -(int32_t)u : (int32_t)u;
+}
+
+int32_t upr_mul_shift_sat(int32_t a, int32_t b, unsigned shift)
+{
+    /* |a*b| <= 2^62: the product always fits int64. */
+    return upr_rshift_round_sat((int64_t)a * (int64_t)b, shift);
+}
+
+int32_t upr_add_sat(int32_t a, int32_t b)
+{
+    return upr_sat_i32((int64_t)a + (int64_t)b);
+}
+
+int32_t upr_sub_sat(int32_t a, int32_t b)
+{
+    return upr_sat_i32((int64_t)a - (int64_t)b);
+}
+
+static int32_t abs_i32(int32_t x)
+{
+    /* Callers pass saturated values (>= -INT32_MAX), so negation is defined. */
+    return (x < 0) ? -x : x;
+}
+
+/* round(num * 2^frac / den) by long division, for num, den < 2^62 and den > 0.
+ * Fails (returns false) when the result would exceed max (max <= 2^61). */
+static bool udiv_frac(uint64_t num, uint64_t den, unsigned frac, uint64_t max, uint64_t *out)
+{
+    uint64_t q = num / den;
+    uint64_t r = num % den;
+    unsigned i;
+    if (q > max) {
+        return false;
+    }
+    for (i = 0u; i < frac; i++) {
+        q <<= 1;
+        r <<= 1;
+        if (r >= den) {
+            q |= 1u;
+            r -= den;
+        }
+        if (q > max) {
+            return false;
+        }
+    }
+    if ((r << 1) >= den) {
+        q++;
+    }
+    if (q > max) {
+        return false;
+    }
+    *out = q;
+    return true;
+}
+
+/* Normalised gain num/den = m * 2^-shift with m in [2^30, 2^31). */
+static bool make_gain(uint64_t num, uint64_t den, upr_qgain_t *g)
+{
+    uint64_t q = 0u;
+    unsigned s;
+    g->m = 0;
+    g->shift = 0u;
+    if (num == 0u) {
+        return true;
+    }
+    if (num / den >= ((uint64_t)1 << 31)) {
+        return false;
+    }
+    for (s = 0u; s <= 62u; s++) {
+        if (!udiv_frac(num, den, s, (uint64_t)1 << 40, &q)) {
+            return false;
+        }
+        if (q >= ((uint64_t)1 << 30)) {
+            break;
+        }
+    }
+    if (q >= ((uint64_t)1 << 31)) { /* rounding carried into bit 31 */
+        q >>= 1;
+        s--;
+    }
+    if (s > 62u || q < ((uint64_t)1 << 30)) {
+        return false;
+    }
+    g->m = (int32_t)q;
+    g->shift = (uint8_t)s;
+    return true;
+}
+
+static int32_t gain_apply(upr_qgain_t g, int32_t x)
+{
+    return upr_mul_shift_sat(g.m, x, g.shift);
+}
+
+upr_controller_def_q_t upr_default_controller_def_q(void)
+{
+    /* The f32 defaults rounded to their Q formats (integer literals, so that
+     * no float constant reaches an FPU-less build). */
+    upr_controller_def_q_t d;
+    d.kp = 163840;               /* 2.5  N*m/rad   Q15.16 */
+    d.kd = 98304;                /* 1.5  N*m*s/rad Q15.16 */
+    d.kf = 167772;               /* 0.01 m/s       Q7.24  */
+    d.theta_d_rad = 0;
+    d.dt_us = 1000u;
+    d.rate_cutoff_hz = 1966080;  /* 30 Hz          Q15.16 */
+    d.toe_m = 3932;              /* 0.06 m         Q15.16 */
+    d.heel_m = 3932;             /* 0.06 m         Q15.16 */
+    d.foot_com_m = 0;
+    d.foot_mass_kg = 32113;      /* 0.49 kg        Q15.16 */
+    d.gravity_mps2 = 642908;     /* 9.81 m/s^2     Q15.16 */
+    d.compensate_asymmetry = true;
+    d.torque_limit_nm = 196608;  /* 3.0  N*m       Q15.16 */
+    d.theta_limit_rad = 268435456; /* 1.0 rad      Q3.28  */
+    d.force_max_n = 204800;      /* 200 N          Q21.10 */
+    d.contact_min_n = 205;       /* 0.2 N          Q21.10 */
+    d.contact_loss_ticks = 50u;
+    d.max_age_ticks = 5u;
+    return d;
+}
+
+static upr_err_t validate(const upr_controller_def_q_t *d)
+{
+    if (d->kp < 0) {
+        return UPR_ERR_KP;
+    }
+    if (d->kd < 0) {
+        return UPR_ERR_KD;
+    }
+    if (d->kf < 0) {
+        return UPR_ERR_KF;
+    }
+    if (d->dt_us == 0u || d->dt_us > 100000u) {
+        return UPR_ERR_DT;
+    }
+    /* fc > 0 and fc * dt < 1/2:  fc_q16 * dt_us < 2^15 * 1e6 */
+    if (d->rate_cutoff_hz <= 0 ||
+        (uint64_t)d->rate_cutoff_hz * d->dt_us >= (uint64_t)32768u * 1000000u) {
+        return UPR_ERR_RATE_CUTOFF;
+    }
+    if (d->toe_m <= 0) {
+        return UPR_ERR_TOE;
+    }
+    if (d->heel_m <= 0) {
+        return UPR_ERR_HEEL;
+    }
+    if (d->foot_com_m <= -d->heel_m || d->foot_com_m >= d->toe_m) {
+        return UPR_ERR_FOOT_COM;
+    }
+    if (d->foot_mass_kg < 0) {
+        return UPR_ERR_FOOT_MASS;
+    }
+    if (d->gravity_mps2 <= 0) {
+        return UPR_ERR_GRAVITY;
+    }
+    if (d->torque_limit_nm <= 0) {
+        return UPR_ERR_TORQUE_LIMIT;
+    }
+    if (d->theta_limit_rad <= 0 || d->theta_limit_rad > Q_PI_2_QANG) {
+        return UPR_ERR_THETA_LIMIT;
+    }
+    if (abs_i32(upr_sat_i32(d->theta_d_rad)) >= d->theta_limit_rad) {
+        return UPR_ERR_THETA_D;
+    }
+    if (d->force_max_n <= 0 || d->force_max_n > Q_FORCE_MAX_LIMIT) {
+        return UPR_ERR_FORCE_MAX;
+    }
+    if (d->contact_min_n < 0 || d->contact_min_n >= d->force_max_n) {
+        return UPR_ERR_CONTACT_MIN;
+    }
+    if (d->contact_loss_ticks == 0u) {
+        return UPR_ERR_CONTACT_TICKS;
+    }
+    if (d->max_age_ticks == 0u) {
+        return UPR_ERR_MAX_AGE;
+    }
+    return UPR_OK;
+}
+
+/* Signed ratio a/b in Q1.30 for |a| < b, b > 0. */
+static int32_t ratio_q30(int32_t a, int32_t b)
+{
+    uint64_t q = 0u;
+    const bool neg = a < 0;
+    const uint64_t ua = neg ? (uint64_t)0 - (uint64_t)(int64_t)a : (uint64_t)a;
+    (void)udiv_frac(ua, (uint64_t)b, 30u, (uint64_t)1 << 30, &q); /* |a| < b: cannot fail */
+    return neg ? -(int32_t)q : (int32_t)q;
+}
+
+upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_def_q_t *def)
+{
+    upr_err_t err;
+    uint64_t tmp = 0u;
+    if (ctl == NULL) {
+        return UPR_ERR_NULL;
+    }
+    ctl->ready = false;
+    if (def == NULL) {
+        return UPR_ERR_NULL;
+    }
+    err = validate(def);
+    if (err != UPR_OK) {
+        return err;
+    }
+    ctl->def = *def;
+
+    /* K_f*tau_f [Q15.16] = kf * dt * 2^-10 * sum:
+     * kf_q24 * 2^-24 * dt_us * 1e-6 * 2^-10 * 2^16 = kf_q24 * dt_us / (1e6 * 2^18). */
+    if (!make_gain((uint64_t)def->kf * def->dt_us, (uint64_t)1000000u << 18, &ctl->kf_dt)) {
+        return UPR_ERR_KF;
+    }
+    /* Clamp |sum| <= limit / (kf dt 2^-10) = limit_q16 * 1e6 * 2^18 / (kf_q24 * dt_us). */
+    if (def->kf == 0) {
+        ctl->tau_f_max_sum = 0;
+    } else {
+        /* A tiny kf asks for more than int32 holds: the clamp is then the
+         * integrator's own range, 2^30 LSB (1048 N*s at 1 ms), and
+         * UPR_FLAG_INT_CLAMPED reports when it is reached. */
+        const uint64_t cap = (uint64_t)1 << 30;
+        if (!udiv_frac((uint64_t)def->torque_limit_nm * 1000000u, (uint64_t)def->kf * def->dt_us,
+                       18u, cap, &tmp)) {
+            tmp = cap;
+        }
+        ctl->tau_f_max_sum = (int32_t)tmp;
+    }
+    /* rate [Q8.23] = dtheta [Q3.28] / dt = dtheta * 1e6 / (dt_us * 2^5). */
+    if (!make_gain(1000000u, (uint64_t)def->dt_us << 5, &ctl->rate_scale)) {
+        return UPR_ERR_DT;
+    }
+    /* alpha = x / (1 + x), x = 2 pi fc dt = 2pi_q24 * fc_q16 * dt_us / (2^40 * 1e6). */
+    {
+        const uint64_t a = Q_TWO_PI_Q24 * ((uint64_t)def->rate_cutoff_hz * def->dt_us);
+        const uint64_t b = ((uint64_t)1 << 40) * 1000000u;
+        if (!udiv_frac(a, a + b, 30u, (uint64_t)1 << 30, &tmp)) {
+            return UPR_ERR_RATE_CUTOFF;
+        }
+        if (tmp == 0u) {
+            return UPR_ERR_RATE_CUTOFF;
+        }
+        ctl->rate_alpha_q30 = (int32_t)tmp;
+    }
+    /* Integrand (30), (31) with (6) folded:
+     * e = F_H - F_T - r (F_H + F_T) + 2 l_G m g / (l_T + l_H),  r = (l_T - l_H)/(l_T + l_H). */
+    if (def->compensate_asymmetry) {
+        const int32_t span = upr_add_sat(def->toe_m, def->heel_m);
+        const int32_t weight_q16 = upr_mul_shift_sat(def->foot_mass_kg, def->gravity_mps2, 16u);
+        int32_t bias;
+        if (weight_q16 == INT32_MAX) {
+            return UPR_ERR_FOOT_MASS;
+        }
+        ctl->asym_ratio_q30 = ratio_q30(def->toe_m - def->heel_m, span);
+        /* 2 * (l_G/span)[Q30] * weight[Q16] -> Q10: shift 30 + 6 - 1 */
+        bias = upr_mul_shift_sat(ratio_q30(def->foot_com_m, span), weight_q16, 35u);
+        if (abs_i32(bias) > Q_FORCE_MAX_LIMIT) {
+            return UPR_ERR_RANGE;
+        }
+        ctl->e_bias_n = bias;
+    } else {
+        ctl->asym_ratio_q30 = 0;
+        ctl->e_bias_n = 0;
+    }
+    ctl->ready = true;
+    upr_controller_reset_q(ctl);
+    return UPR_OK;
+}
+
+void upr_controller_reset_q(upr_controller_q_t *ctl)
+{
+    if (ctl == NULL) {
+        return;
+    }
+    ctl->tau_f_sum = 0;
+    ctl->theta_prev_rad = 0;
+    ctl->theta_dot_radps = 0;
+    ctl->contact_low_ticks = 0u;
+    ctl->latched = 0u;
+    ctl->primed = false;
+}
+
+upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_t *in)
+{
+    upr_output_q_t out = {0, 0, 0, 0, 0, 0, 0u};
+    const upr_controller_def_q_t *d;
+    int32_t e;
+    int64_t sum;
+    int32_t tau_force;
+    int64_t tau_unsat;
+
+    if (ctl == NULL || in == NULL || !ctl->ready) {
+        out.flags = UPR_FLAG_NOT_INIT;
+        return out;
+    }
+    d = &ctl->def;
+    out.tau_f_sum = ctl->tau_f_sum;
+    out.theta_dot_radps = ctl->theta_dot_radps;
+
+    /* 1. Input validation. */
+    if (in->theta_rad > Q_PI_2_QANG || in->theta_rad < -Q_PI_2_QANG || in->f_toe_n > d->force_max_n ||
+        in->f_toe_n < -d->force_max_n || in->f_heel_n > d->force_max_n ||
+        in->f_heel_n < -d->force_max_n) {
+        out.flags |= UPR_FLAG_RANGE;
+    }
+    if (in->age_ticks > d->max_age_ticks) {
+        out.flags |= UPR_FLAG_STALE;
+    }
+    if (out.flags != 0u) {
+        ctl->primed = false;
+        out.flags |= ctl->latched;
+        return out;
+    }
+
+    /* 2. Fall and contact-loss detection (inputs are now bounded, so abs is safe). */
+    if (ctl->latched == 0u) {
+        if (abs_i32(in->theta_rad) > d->theta_limit_rad) {
+            ctl->latched = UPR_FLAG_FALL | UPR_FLAG_TILT;
+        } else if (in->f_toe_n < d->contact_min_n || in->f_heel_n < d->contact_min_n) {
+            ctl->contact_low_ticks++;
+            if (ctl->contact_low_ticks >= d->contact_loss_ticks) {
+                ctl->latched = UPR_FLAG_FALL | UPR_FLAG_CONTACT_LOSS;
+            }
+        } else {
+            ctl->contact_low_ticks = 0u;
+        }
+    }
+
+    /* 3. thetadot: filtered backward difference; |dtheta| <= pi < 2^30 LSB. */
+    if (ctl->primed) {
+        const int32_t dtheta = in->theta_rad - ctl->theta_prev_rad;
+        const int32_t raw = gain_apply(ctl->rate_scale, dtheta);
+        const int64_t diff = (int64_t)raw - (int64_t)ctl->theta_dot_radps;
+        const int32_t step = upr_rshift_round_sat((int64_t)ctl->rate_alpha_q30 * diff, 30u);
+        ctl->theta_dot_radps = upr_add_sat(ctl->theta_dot_radps, step);
+    } else {
+        ctl->theta_dot_radps = 0;
+        ctl->primed = true;
+    }
+    ctl->theta_prev_rad = in->theta_rad;
+    out.theta_dot_radps = ctl->theta_dot_radps;
+
+    /* 4. Integrand of (16) or (30); |e| < 2^30 since |F| <= 2^28 and |r| <= 1. */
+    {
+        int64_t acc = (int64_t)in->f_heel_n - (int64_t)in->f_toe_n;
+        if (d->compensate_asymmetry) {
+            const int64_t fsum = (int64_t)in->f_heel_n + (int64_t)in->f_toe_n;
+            acc -= (int64_t)upr_rshift_round_sat((int64_t)ctl->asym_ratio_q30 * fsum, 30u);
+            acc += ctl->e_bias_n;
+        }
+        e = upr_sat_i32(acc);
+    }
+    out.error_n = e;
+
+    if (ctl->latched != 0u) {
+        out.flags |= ctl->latched;
+        return out;
+    }
+
+    /* 5. PD (12), integrator with anti-windup, PDF (17). */
+    {
+        const int64_t p = (int64_t)upr_mul_shift_sat(d->kp, d->theta_d_rad - in->theta_rad, 28u);
+        const int64_t dd = (int64_t)upr_mul_shift_sat(d->kd, ctl->theta_dot_radps, 23u);
+        out.tau_theta_nm = upr_sat_i32(p - dd);
+    }
+    sum = (int64_t)ctl->tau_f_sum + (int64_t)e;
+    if (d->kf == 0) {
+        sum = 0;
+    } else {
+        const int32_t sum32 = upr_sat_i32(sum);
+        tau_unsat = (int64_t)out.tau_theta_nm + (int64_t)gain_apply(ctl->kf_dt, sum32);
+        if ((tau_unsat > d->torque_limit_nm && e > 0) || (tau_unsat < -d->torque_limit_nm && e < 0)) {
+            sum = ctl->tau_f_sum; /* conditional integration */
+            out.flags |= UPR_FLAG_INT_FROZEN;
+        }
+        if (sum >= ctl->tau_f_max_sum) {
+            sum = ctl->tau_f_max_sum;
+            out.flags |= UPR_FLAG_INT_CLAMPED;
+        } else if (sum <= -(int64_t)ctl->tau_f_max_sum) {
+            sum = -(int64_t)ctl->tau_f_max_sum;
+            out.flags |= UPR_FLAG_INT_CLAMPED;
+        }
+    }
+    ctl->tau_f_sum = (int32_t)sum; /* within +-tau_f_max_sum < 2^31 */
+    tau_force = gain_apply(ctl->kf_dt, ctl->tau_f_sum);
+    tau_unsat = (int64_t)out.tau_theta_nm + (int64_t)tau_force;
+    if (tau_unsat > d->torque_limit_nm) {
+        out.tau_nm = d->torque_limit_nm;
+        out.flags |= UPR_FLAG_SATURATED;
+    } else if (tau_unsat < -d->torque_limit_nm) {
+        out.tau_nm = -d->torque_limit_nm;
+        out.flags |= UPR_FLAG_SATURATED;
+    } else {
+        out.tau_nm = (int32_t)tau_unsat;
+    }
+    out.tau_force_nm = tau_force;
+    out.tau_f_sum = ctl->tau_f_sum;
+    return out;
+}

@@ -1,0 +1,242 @@
+/* Fixed-point variant: saturating helpers, the exact integrator, and the
+ * same safety behaviour as the float variant. */
+#include <limits.h>
+
+#include "suites.h"
+
+#define F(x) ((int32_t)((x) * 1024)) /* newtons to Q21.10, exact for the values used */
+
+static upr_input_q_t sample(double theta, int32_t ft, int32_t fh)
+{
+    upr_input_q_t in;
+    in.theta_rad = tq(theta, 28);
+    in.f_toe_n = ft;
+    in.f_heel_n = fh;
+    in.age_ticks = 0u;
+    return in;
+}
+
+static void test_saturating_helpers(void **state)
+{
+    (void)state;
+    assert_int_equal(upr_sat_i32(INT64_MAX), INT32_MAX);
+    assert_int_equal(upr_sat_i32(INT64_MIN), -INT32_MAX);
+    assert_int_equal(upr_sat_i32(-5), -5);
+    assert_int_equal(upr_rshift_round_sat(INT64_MIN, 0), -INT32_MAX);
+    assert_int_equal(upr_rshift_round_sat(INT64_MIN, 62), -2);
+    assert_int_equal(upr_rshift_round_sat(INT64_MAX, 62), 2);
+    assert_int_equal(upr_rshift_round_sat(INT64_MAX, 200), 2); /* shift capped at 62 */
+    assert_int_equal(upr_rshift_round_sat(3, 1), 2);   /* 1.5 -> 2 */
+    assert_int_equal(upr_rshift_round_sat(-3, 1), -2); /* -1.5 -> -2: ties away from zero */
+    assert_int_equal(upr_rshift_round_sat(5, 2), 1);   /* 1.25 -> 1 */
+    assert_int_equal(upr_rshift_round_sat(-5, 2), -1);
+    assert_int_equal(upr_mul_shift_sat(INT32_MIN, INT32_MIN, 0), INT32_MAX);
+    assert_int_equal(upr_mul_shift_sat(INT32_MIN, INT32_MAX, 0), -INT32_MAX);
+    assert_int_equal(upr_mul_shift_sat(1 << 16, 3 << 16, 16), 3 << 16);
+    assert_int_equal(upr_add_sat(INT32_MAX, 1), INT32_MAX);
+    assert_int_equal(upr_add_sat(INT32_MIN, -1), -INT32_MAX);
+    assert_int_equal(upr_sub_sat(INT32_MIN, 1), -INT32_MAX);
+    assert_int_equal(upr_sub_sat(0, INT32_MIN), INT32_MAX);
+}
+
+static void test_init_names_each_bad_field(void **state)
+{
+    upr_controller_q_t c;
+    upr_controller_def_q_t d;
+    (void)state;
+#define CASE(err, stmt)                                                                         \
+    do {                                                                                        \
+        d = upr_default_controller_def_q();                                                     \
+        stmt;                                                                                   \
+        assert_int_equal(upr_controller_init_q(&c, &d), err);                                   \
+        assert_false(c.ready);                                                                  \
+    } while (0)
+    CASE(UPR_ERR_KP, d.kp = -1);
+    CASE(UPR_ERR_KD, d.kd = INT32_MIN);
+    CASE(UPR_ERR_KF, d.kf = -1);
+    CASE(UPR_ERR_THETA_D, d.theta_d_rad = INT32_MIN);
+    CASE(UPR_ERR_DT, d.dt_us = 0u);
+    CASE(UPR_ERR_DT, d.dt_us = 200000u);
+    CASE(UPR_ERR_RATE_CUTOFF, d.rate_cutoff_hz = 0);
+    CASE(UPR_ERR_RATE_CUTOFF, d.rate_cutoff_hz = 500 << 16);
+    CASE(UPR_ERR_TOE, d.toe_m = 0);
+    CASE(UPR_ERR_HEEL, d.heel_m = INT32_MIN);
+    CASE(UPR_ERR_FOOT_COM, d.foot_com_m = d.toe_m);
+    CASE(UPR_ERR_FOOT_MASS, d.foot_mass_kg = -1);
+    CASE(UPR_ERR_FOOT_MASS, d.foot_mass_kg = INT32_MAX); /* its weight does not fit Q15.16 */
+    CASE(UPR_ERR_GRAVITY, d.gravity_mps2 = 0);
+    CASE(UPR_ERR_TORQUE_LIMIT, d.torque_limit_nm = -1);
+    CASE(UPR_ERR_THETA_LIMIT, d.theta_limit_rad = INT32_MAX);
+    CASE(UPR_ERR_FORCE_MAX, d.force_max_n = 0);
+    CASE(UPR_ERR_FORCE_MAX, d.force_max_n = INT32_MAX);
+    CASE(UPR_ERR_CONTACT_MIN, d.contact_min_n = d.force_max_n);
+    CASE(UPR_ERR_CONTACT_TICKS, d.contact_loss_ticks = 0u);
+    CASE(UPR_ERR_MAX_AGE, d.max_age_ticks = 0u);
+#undef CASE
+    assert_int_equal(upr_controller_init_q(NULL, &d), UPR_ERR_NULL);
+    assert_int_equal(upr_controller_init_q(&c, NULL), UPR_ERR_NULL);
+}
+
+static void test_exact_integrator_1e6_ticks(void **state)
+{
+    /* A constant integrand for 10^6 ticks sums to exactly 10^6 times it:
+     * the sum is an integer count of force LSBs, with no rounding per tick. */
+    upr_controller_def_q_t d = upr_default_controller_def_q();
+    upr_controller_q_t c;
+    upr_output_q_t o = {0, 0, 0, 0, 0, 0, 0u};
+    const upr_input_q_t in = sample(0.0, F(1), F(1) + 999); /* e = 999 LSB = 0.9756 N */
+    long k;
+    (void)state;
+    d.kf = tq(0.001, 24);
+    d.torque_limit_nm = tq(100.0, 16);
+    assert_int_equal(upr_controller_init_q(&c, &d), UPR_OK);
+    for (k = 0; k < 1000000L; k++) {
+        o = upr_controller_step_q(&c, &in);
+    }
+    assert_int_equal(o.error_n, 999);
+    assert_int_equal(o.tau_f_sum, 999000000);
+    assert_int_equal(o.flags & (UPR_FLAG_INT_CLAMPED | UPR_FLAG_INT_FROZEN | UPR_FLAG_SATURATED), 0);
+    /* K_f tau_f = 0.001 * 999e6 * 1e-3 / 1024 = 0.975586 N m */
+    assert_near(fq(o.tau_force_nm, 16), 0.001 * 999e6 * 1e-3 / 1024.0, 2.0 / 65536.0);
+
+    /* An asymmetric, compensated foot: e has a rounded bias, still constant per tick. */
+    d.toe_m = tq(0.08, 16);
+    d.heel_m = tq(0.04, 16);
+    d.foot_com_m = tq(0.01, 16);
+    assert_int_equal(upr_controller_init_q(&c, &d), UPR_OK);
+    for (k = 0; k < 1000000L; k++) {
+        o = upr_controller_step_q(&c, &in);
+    }
+    assert_int_equal((int64_t)o.tau_f_sum, (int64_t)o.error_n * 1000000);
+}
+
+static void test_saturation_and_anti_windup(void **state)
+{
+    upr_controller_def_q_t d = upr_default_controller_def_q();
+    upr_controller_q_t c;
+    upr_input_q_t in = sample(-0.9, F(2), F(12)); /* tau_theta +2.25, e +10 N */
+    upr_output_q_t o;
+    int k;
+    (void)state;
+    d.torque_limit_nm = tq(1.0, 16);
+    assert_int_equal(upr_controller_init_q(&c, &d), UPR_OK);
+    for (k = 0; k < 100; k++) {
+        o = upr_controller_step_q(&c, &in);
+        assert_int_equal(o.tau_nm, tq(1.0, 16));
+        assert_true(o.flags & UPR_FLAG_SATURATED);
+        assert_true(o.flags & UPR_FLAG_INT_FROZEN);
+        assert_int_equal(o.tau_f_sum, 0);
+    }
+    assert_near(fq(o.tau_theta_nm, 16), 2.25, 1e-4);
+    in = sample(-0.9, F(12), F(2));
+    o = upr_controller_step_q(&c, &in);
+    assert_false(o.flags & UPR_FLAG_INT_FROZEN);
+    assert_int_equal(o.tau_f_sum, -F(10));
+    in = sample(0.9, F(3), F(3));
+    upr_controller_reset_q(&c);
+    o = upr_controller_step_q(&c, &in);
+    assert_int_equal(o.tau_nm, -tq(1.0, 16));
+}
+
+static void test_integrator_clamp(void **state)
+{
+    upr_controller_def_q_t d = upr_default_controller_def_q();
+    upr_controller_q_t c;
+    const upr_input_q_t in = sample(0.25, F(50), F(150));
+    upr_output_q_t o;
+    int k;
+    (void)state;
+    d.kp = tq(10.0, 16);
+    assert_int_equal(upr_controller_init_q(&c, &d), UPR_OK);
+    for (k = 0; k < 2900; k++) {
+        o = upr_controller_step_q(&c, &in);
+        assert_false(o.flags & (UPR_FLAG_INT_CLAMPED | UPR_FLAG_SATURATED));
+    }
+    for (k = 0; k < 200; k++) {
+        o = upr_controller_step_q(&c, &in);
+    }
+    assert_true(o.flags & UPR_FLAG_INT_CLAMPED);
+    assert_false(o.flags & UPR_FLAG_SATURATED);
+    /* 300 N s = 300 * 1024 / 0.001 LSB (kf rounded to Q7.24 moves it by 1e-6) */
+    assert_near(o.tau_f_sum, 300.0 * 1024 / 0.001, 300.0 * 1024 / 0.001 * 2e-6);
+    assert_near(fq(o.tau_force_nm, 16), 3.0, 2.0 / 65536.0);
+}
+
+static void test_bad_input_and_fall_latch(void **state)
+{
+    upr_controller_q_t c;
+    const upr_controller_def_q_t d = upr_default_controller_def_q();
+    upr_input_q_t in = sample(0.1, F(2), F(4));
+    upr_output_q_t o;
+    int32_t sum;
+    int i;
+    (void)state;
+    assert_int_equal(upr_controller_init_q(&c, &d), UPR_OK);
+    for (i = 0; i < 10; i++) {
+        o = upr_controller_step_q(&c, &in);
+    }
+    sum = o.tau_f_sum;
+    for (i = 0; i < 5; i++) {
+        upr_input_q_t bad = in;
+        switch (i) {
+        case 0: bad.theta_rad = INT32_MIN; break;
+        case 1: bad.theta_rad = tq(1.6, 28); break;
+        case 2: bad.f_toe_n = INT32_MAX; break;
+        case 3: bad.f_heel_n = -F(201); break;
+        default: bad.age_ticks = 100u; break;
+        }
+        o = upr_controller_step_q(&c, &bad);
+        assert_int_equal(o.tau_nm, 0);
+        assert_true(o.flags & (i < 4 ? UPR_FLAG_RANGE : UPR_FLAG_STALE));
+        assert_int_equal(o.tau_f_sum, sum);
+    }
+    in.theta_rad = tq(0.2, 28);
+    o = upr_controller_step_q(&c, &in);
+    assert_int_equal(o.theta_dot_radps, 0);
+    /* tilt */
+    in.theta_rad = tq(1.01, 28);
+    o = upr_controller_step_q(&c, &in);
+    assert_true((o.flags & (UPR_FLAG_FALL | UPR_FLAG_TILT)) == (UPR_FLAG_FALL | UPR_FLAG_TILT));
+    assert_int_equal(o.tau_nm, 0);
+    in.theta_rad = 0;
+    o = upr_controller_step_q(&c, &in);
+    assert_true(o.flags & UPR_FLAG_FALL);
+    upr_controller_reset_q(&c);
+    /* contact loss after exactly contact_loss_ticks */
+    in.f_heel_n = F(0);
+    for (i = 0; i < 49; i++) {
+        o = upr_controller_step_q(&c, &in);
+        assert_false(o.flags & UPR_FLAG_FALL);
+    }
+    o = upr_controller_step_q(&c, &in);
+    assert_true(o.flags & UPR_FLAG_CONTACT_LOSS);
+    assert_int_equal(o.tau_nm, 0);
+    o = upr_controller_step_q(NULL, &in);
+    assert_true(o.flags & UPR_FLAG_NOT_INIT);
+}
+
+static void test_small_kf_uses_integrator_range(void **state)
+{
+    /* kf 1e-4 with a 3 N m limit asks for |tau_f| <= 30000 N s: beyond int32
+     * at 1 ms, so the clamp is the integrator's own 2^30 LSB. */
+    upr_controller_def_q_t d = upr_default_controller_def_q();
+    upr_controller_q_t c;
+    (void)state;
+    d.kf = tq(1e-4, 24);
+    assert_int_equal(upr_controller_init_q(&c, &d), UPR_OK);
+    assert_int_equal(c.tau_f_max_sum, 1 << 30);
+}
+
+int suite_q(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_saturating_helpers),
+        cmocka_unit_test(test_init_names_each_bad_field),
+        cmocka_unit_test(test_exact_integrator_1e6_ticks),
+        cmocka_unit_test(test_saturation_and_anti_windup),
+        cmocka_unit_test(test_integrator_clamp),
+        cmocka_unit_test(test_bad_input_and_fall_latch),
+        cmocka_unit_test(test_small_kf_uses_integrator_range),
+    };
+    return cmocka_run_group_tests_name("q", tests, NULL, NULL);
+}

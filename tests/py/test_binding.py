@@ -1,0 +1,68 @@
+"""The ctypes binding runs the same C as the firmware: both variants, the
+analysis helpers, and clear errors for a bad definition."""
+import math
+
+import pytest
+
+import upright_lib as U
+
+
+def test_defaults_are_paper_gains():
+    d = U.default_def()
+    assert d["kp"] == 2.5 and d["kd"] == 1.5
+    assert d["kf"] == pytest.approx(0.01)
+
+
+@pytest.mark.parametrize("variant", ["float", "fixed"])
+def test_first_step_matches_eq12(variant):
+    c = U.Controller(variant)
+    o = c.step(0.1, 2.0, 3.0)
+    assert o.tau_theta_nm == pytest.approx(-0.25, abs=1e-4)
+    assert o.tau_force_nm == pytest.approx(1e-5, abs=2e-5)
+    assert o.flags == 0
+
+
+@pytest.mark.parametrize("variant", ["float", "fixed"])
+def test_variants_agree_over_a_trajectory(variant):
+    """The binding converts SI to Q formats the way a port would."""
+    f = U.Controller("float", kf=0.02, toe_m=0.08, heel_m=0.04, foot_com_m=0.01)
+    q = U.Controller(variant, kf=0.02, toe_m=0.08, heel_m=0.04, foot_com_m=0.01)
+    worst = 0.0
+    for k in range(5000):
+        th = 0.2 * math.sin(k * 0.003)
+        ft, fh = 5.0 + math.sin(k * 0.01), 5.0 - math.cos(k * 0.007)
+        worst = max(worst, abs(f.step(th, ft, fh).tau_nm - q.step(th, ft, fh).tau_nm))
+    # inputs rounded to Q3.28 / Q21.10 (< 5e-4 N of force error per tick)
+    assert worst < 1e-3
+
+
+def test_bad_definition_names_the_key():
+    with pytest.raises(U.ConfigError) as e:
+        U.Controller("float", kp=-1.0)
+    assert e.value.key == "kp"
+    with pytest.raises(U.ConfigError) as e:
+        U.Controller("fixed", toe_m=0.0)
+    assert e.value.key == "toe_m"
+    with pytest.raises(U.ConfigError) as e:
+        U.Controller("fixed", wobble=1)
+    assert e.value.key == "wobble"
+    with pytest.raises(U.ConfigError):
+        U.Controller("double")
+
+
+@pytest.mark.parametrize("variant", ["float", "fixed"])
+def test_nan_gives_zero_torque(variant):
+    c = U.Controller(variant)
+    o = c.step(float("nan"), 3.0, 3.0)
+    assert o.tau_nm == 0.0
+    assert o.flags & U.ZERO_TORQUE_FLAGS
+
+
+def test_analysis_helpers():
+    assert U.theta_f(-math.sin(0.3), math.cos(0.3)) == pytest.approx(0.3, abs=1e-6)
+    assert U.equilibrium(0.3, 0.0, 2.5, 0.01)[1] == pytest.approx(75.0, rel=1e-5)
+    p2, p1, p0 = U.char_poly(2.5, 1.5, 0.01)
+    assert p2 == pytest.approx(28.679487, rel=1e-5)
+    assert U.gain_check(2.5, 1.5, 0.01).ok
+    assert not U.gain_check(0.0, 0.0, 0.01).ok
+    assert not U.gain_check(2.5, 1.5, 0.01, env_max=1.5).ok
