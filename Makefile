@@ -91,13 +91,28 @@ $(BUILD)/m0plus/libupright_q.a: $(M0_OBJ)
 	arm-none-eabi-ar rcs $@ $^
 $(BUILD)/m4/libupright.a: $(M4_OBJ)
 	arm-none-eabi-ar rcs $@ $^
-cross-lib: $(BUILD)/m0plus/libupright_q.a $(BUILD)/m4/libupright.a
+$(BUILD)/m0plus/example/minimal_q.o: lib/examples/minimal_q.c $(LIB_HDR)
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_COMMON) $(M0_FLAGS) $(LIB_INC) -c $< -o $@
+$(BUILD)/m0plus/negative/uses_float.o: tests/cross/uses_float.c
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_COMMON) $(M0_FLAGS) -c $< -o $@
+$(BUILD)/m0plus/state_sizes.o: tools/state_sizes.c $(LIB_HDR)
+	$(ARM_CC) $(ARM_COMMON) $(M0_FLAGS) $(LIB_INC) -fno-common -c $< -o $@
+$(BUILD)/m4/state_sizes.o: tools/state_sizes.c $(LIB_HDR)
+	$(ARM_CC) $(ARM_COMMON) $(M4_FLAGS) $(LIB_INC) -fno-common -c $< -o $@
+cross-lib: $(BUILD)/m0plus/libupright_q.a $(BUILD)/m4/libupright.a $(BUILD)/m0plus/example/minimal_q.o \
+           $(BUILD)/m0plus/state_sizes.o $(BUILD)/m4/state_sizes.o
 	@tools/lib_sizes.sh $(BUILD)
 cross: cross-lib
 
-test-cross: cross-lib
+test-cross: cross-lib $(BUILD)/m0plus/negative/uses_float.o
 	@echo "== tier cross: Cortex-M0+ objects contain no float instruction and no float helper"
-	tools/check_nofloat.sh $(M0_OBJ)
+	tools/check_nofloat.sh $(M0_OBJ) $(BUILD)/m0plus/example/minimal_q.o
+	@echo "cross: negative control: the check must reject an object that uses float"
+	@if tools/check_nofloat.sh $(BUILD)/m0plus/negative/uses_float.o >/dev/null; then \
+	  echo "check_nofloat accepted a float object: the check is broken"; exit 1; \
+	else echo "cross: negative control rejected, as it must be"; fi
 
 # ---------------------------------------------------------------- lint
 test-lint:
