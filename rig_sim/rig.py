@@ -1,0 +1,278 @@
+"""The simulated test rig: tilting plate, two-link robot, motor, encoder, loadcells.
+
+Box2D (pybox2d) integrates the mechanics; this module adds what Box2D does
+not model: the actuator (lag, limit, gear friction), the encoder's
+quantisation and the four loadcells with their errors. One call to `step`
+advances one control period (default 1 ms) in `substeps` Box2D steps.
+
+Frames and signs (DEVELOPERS.md): the toe points to +x. theta is the body's
+angle from the foot normal, + toward the toe, i.e. clockwise, so
+theta = -(body angle - foot angle) in Box2D's counter-clockwise convention;
+likewise tau + toward the toe is a clockwise torque on the body. The plate
+angle + raises the toe (counter-clockwise).
+
+Geometry notes:
+  - Box2D keeps a 'skin' of b2_polygonRadius (1 cm) around polygons, so a
+    pad of radius r rests r + 1 cm above the plate's drawn surface. The
+    pads are placed so that their contact points lie ankle_height_m below
+    the ankle; with the default 0 the ankle is on the contact line, as in
+    the paper's eq. (4)-(5), where horizontal forces exert no moment.
+  - The body link has no collision shape: the rig's interest ends when the
+    robot falls, and the harness stops the run there.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import Box2D as B
+import numpy as np
+
+from .config import RigConfig
+
+SKIN_M = 0.01  # b2_polygonRadius in pybox2d 2.3
+
+
+@dataclass
+class Sample:
+    """What the sensors report, plus the ground truth beside it."""
+    t_s: float
+    index: int
+    encoder_count: int
+    loadcell_counts: tuple          # cells 1..4 (1, 3 toe; 2, 4 heel), raw ADC counts
+    # ground truth
+    theta_rad: float
+    theta_dot_radps: float
+    f_toe_n: float                  # true normal force at the toe pad
+    f_heel_n: float
+    plate_rad: float
+    toe_contact: bool
+    heel_contact: bool
+    tau_applied_nm: float           # motor torque after lag and limit (before friction)
+
+
+def piecewise(profile: list, t: float) -> float:
+    """Piecewise-linear (t, value) profile, held constant beyond its ends."""
+    if t <= profile[0][0]:
+        return float(profile[0][1])
+    for (t0, a0), (t1, a1) in zip(profile, profile[1:]):
+        if t <= t1:
+            return float(a0 + (a1 - a0) * (t - t0) / (t1 - t0))
+    return float(profile[-1][1])
+
+
+class Calibration:
+    """Nominal loadcell calibration, as a data sheet would give it: force =
+    (count - zero_count) * n_per_count. The cells' real gain and offset
+    errors are not in it, as on a real bench."""
+
+    def __init__(self, full_scale_n: float, adc_bits: int):
+        self.zero_count = 1 << (adc_bits - 1)
+        self.max_count = (1 << adc_bits) - 1
+        self.n_per_count = full_scale_n / self.zero_count
+
+    def to_newton(self, counts) -> np.ndarray:
+        return (np.asarray(counts, dtype=float) - self.zero_count) * self.n_per_count
+
+
+class Rig:
+    def __init__(self, cfg: RigConfig | None = None, theta0_rad: float = 0.0):
+        self.cfg = cfg = (cfg or RigConfig()).validate()
+        r = cfg.robot
+        self.dt = cfg.physics.dt_s
+        self.h = self.dt / cfg.physics.substeps
+        self.rng = np.random.default_rng(cfg.seed)
+        lc = r.loadcell
+        self.calibration = Calibration(lc.full_scale_n, lc.adc_bits)
+        self._gain = [1.0 + float(x) for x in lc.gain_error]
+        self._offset = [float(x) for x in lc.offset_n]
+        self._split = [lc.lateral_split, lc.lateral_split, 1 - lc.lateral_split, 1 - lc.lateral_split]
+        self._noise_block: list = []
+        self._noise_i = 0
+        self.enc_res = 2 * math.pi / r.encoder.counts_per_rev
+
+        self.world = B.b2World(gravity=(0.0, -cfg.environment.gravity_mps2), doSleep=False)
+        plate_angle0 = piecewise(cfg.plate.profile, 0.0)
+        pivot = (cfg.plate.pivot_x_m, 0.0)
+        self.plate = self.world.CreateKinematicBody(position=pivot, angle=plate_angle0)
+        # plate surface along the plate body's local x axis from the pivot
+        self.plate.CreatePolygonFixture(
+            box=(cfg.plate.length_m / 2, 0.01, (cfg.plate.length_m / 2, -0.01), 0.0), friction=r.friction)
+
+        # the ankle: above the plate surface by skin + pad diameter - ... such that the
+        # pad contact line lies ankle_height below it
+        pad_y = -r.ankle_height_m + r.pad_radius_m  # pad centre, relative to the ankle
+        ankle_local = (-cfg.plate.pivot_x_m, r.ankle_height_m + SKIN_M)
+        ankle = self.plate.GetWorldPoint(ankle_local)
+        self.foot = self.world.CreateDynamicBody(position=ankle, angle=plate_angle0)
+        self.toe_fx = self.foot.CreateCircleFixture(radius=r.pad_radius_m, pos=(r.toe_m, pad_y), density=0.0,
+                                                    friction=r.friction, userData="toe")
+        self.heel_fx = self.foot.CreateCircleFixture(radius=r.pad_radius_m, pos=(-r.heel_m, pad_y), density=0.0,
+                                                     friction=r.friction, userData="heel")
+        foot_len = r.toe_m + r.heel_m
+        i_foot_cm = r.foot_mass_kg * foot_len**2 / 12.0
+        c = (r.foot_com_m, r.foot_com_height_m)
+        self.foot.massData = B.b2MassData(mass=r.foot_mass_kg, center=c,
+                                          I=i_foot_cm + r.foot_mass_kg * (c[0] ** 2 + c[1] ** 2))
+        self.body = self.world.CreateDynamicBody(position=ankle, angle=plate_angle0 - theta0_rad)
+        self.body.massData = B.b2MassData(mass=r.body_mass_kg, center=(0.0, r.body_com_m), I=r.body_inertia_kgm2)
+        self.joint = self.world.CreateRevoluteJoint(
+            bodyA=self.foot, bodyB=self.body, anchor=ankle, collideConnected=False,
+            enableMotor=r.motor.coulomb_nm > 0, motorSpeed=0.0, maxMotorTorque=r.motor.coulomb_nm)
+        self.t = 0.0
+        self._seg = 0
+        self._vel_it = cfg.physics.velocity_iterations
+        self._pos_it = cfg.physics.position_iterations
+        self.index = 0
+        self.tau_motor = 0.0
+        self._theta0 = theta0_rad
+        self._f_toe = 0.0
+        self._f_heel = 0.0
+        self._touch = (False, False)
+        self._settle()
+
+    # ------------------------------------------------------------------ physics
+    def _settle(self) -> None:
+        """Let the contacts form with the ankle locked at theta0 (a joint limit
+        of zero width), so that the first sample shows the static forces, not
+        a drop, and the release starts from rest."""
+        self.joint.limitEnabled = True
+        self.joint.limits = (0.0, 0.0)  # joint angles count from the start pose (its reference angle)
+        toe = heel = 0.0
+        for _ in range(100):
+            toe, heel = self._substep_once(0.0)
+        self.joint.limitEnabled = False
+        self._f_toe, self._f_heel = toe / self.h, heel / self.h
+        self._touch = (toe > 0.0, heel > 0.0)
+        self.t = 0.0
+        self._seg = 0
+
+    def _plate_at(self, t: float) -> float:
+        """piecewise() with the current segment cached: time only moves forward."""
+        prof = self.cfg.plate.profile
+        i = self._seg
+        while i + 1 < len(prof) and t > prof[i + 1][0]:
+            i += 1
+        self._seg = i
+        if i + 1 >= len(prof) or t <= prof[0][0]:
+            return piecewise(prof, t)
+        (t0, a0), (t1, a1) = prof[i], prof[i + 1]
+        return a0 + (a1 - a0) * (t - t0) / (t1 - t0)
+
+    def _force_at(self, t: float) -> tuple:
+        e = self.cfg.environment
+        fx, fy = e.fx_n, e.fy_n
+        for p in e.pushes:
+            if p.t_s <= t < p.t_s + p.duration_s:
+                fx += p.fx_n
+                fy += p.fy_n
+        return fx, fy
+
+    def _substep_once(self, tau: float) -> tuple:
+        r = self.cfg.robot
+        t_next = self.t + self.h
+        # plate: angular velocity that lands exactly on the profile at t_next
+        target = self._plate_at(t_next)
+        plate = self.plate
+        plate.angularVelocity = (target - plate.angle) / self.h
+        body, foot = self.body, self.foot
+        w_foot = foot.angularVelocity
+        # motor torque pair: + tau toward the toe is clockwise on the body
+        tau_visc = -r.motor.viscous_nms * (body.angularVelocity - w_foot)  # counter-clockwise on the body
+        body.ApplyTorque(-tau + tau_visc, True)
+        foot.ApplyTorque(tau - tau_visc, True)
+        fx, fy = self._force_at(self.t)
+        if fx or fy:
+            body.ApplyForce((fx, fy), body.worldCenter, True)
+        self.world.Step(self.h, self._vel_it, self._pos_it)
+        self.t = t_next
+        toe = heel = 0.0
+        for ce in foot.contacts:
+            ct = ce.contact
+            if not ct.touching:
+                continue
+            imp = 0.0
+            for p in ct.manifold.points:
+                imp += p.normalImpulse
+            tag = ct.fixtureA.userData or ct.fixtureB.userData
+            if tag == "toe":
+                toe += imp
+            elif tag == "heel":
+                heel += imp
+        return toe, heel
+
+    def step(self, tau_cmd_nm: float) -> None:
+        """Advance one control period with the torque command held (ZOH)."""
+        m = self.cfg.robot.motor
+        if not math.isfinite(tau_cmd_nm):
+            tau_cmd_nm = 0.0  # a driver ignores a non-finite set point
+        toe = heel = 0.0
+        for _ in range(self.cfg.physics.substeps):
+            if m.lag_s > 0:
+                self.tau_motor += (tau_cmd_nm - self.tau_motor) * (1.0 - math.exp(-self.h / m.lag_s))
+            else:
+                self.tau_motor = tau_cmd_nm
+            self.tau_motor = max(-m.torque_limit_nm, min(m.torque_limit_nm, self.tau_motor))
+            a, b = self._substep_once(self.tau_motor)
+            toe += a
+            heel += b
+        self._f_toe = toe / self.dt
+        self._f_heel = heel / self.dt
+        self._touch = (toe > 0.0, heel > 0.0)
+        self.index += 1
+
+    # ------------------------------------------------------------------ sensors
+    @property
+    def theta(self) -> float:
+        return -(self.body.angle - self.foot.angle)
+
+    @property
+    def theta_dot(self) -> float:
+        return -(self.body.angularVelocity - self.foot.angularVelocity)
+
+    def _noise(self) -> list:
+        if self._noise_i >= len(self._noise_block):
+            self._noise_block = (self.rng.normal(0.0, 1.0, (1024, 4)) * self.cfg.robot.loadcell.noise_n).tolist()
+            self._noise_i = 0
+        n = self._noise_block[self._noise_i]
+        self._noise_i += 1
+        return n
+
+    def sample(self) -> Sample:
+        """The sensors now: encoder count, four loadcell counts, and the truth.
+        (Plain floats, not numpy: this runs once per tick and numpy's per-call
+        overhead on 4-element arrays would dominate.)"""
+        theta = self.theta
+        cal = self.calibration
+        noise = self._noise()
+        pad = (self._f_toe, self._f_heel, self._f_toe, self._f_heel)
+        counts = []
+        for i in range(4):
+            f = pad[i] * self._split[i] * self._gain[i] + self._offset[i] + noise[i]
+            c = int(math.floor(f / cal.n_per_count + 0.5)) + cal.zero_count
+            counts.append(0 if c < 0 else cal.max_count if c > cal.max_count else c)
+        return Sample(
+            t_s=self.t, index=self.index, encoder_count=int(math.floor(theta / self.enc_res + 0.5)),
+            loadcell_counts=tuple(counts), theta_rad=theta, theta_dot_radps=self.theta_dot,
+            f_toe_n=self._f_toe, f_heel_n=self._f_heel, plate_rad=self.plate.angle,
+            toe_contact=self._touch[0], heel_contact=self._touch[1], tau_applied_nm=self.tau_motor)
+
+    def decode(self, s: Sample) -> tuple:
+        """Sensor values as a controller sees them through the nominal
+        calibration: (theta_rad, F_T, F_H) with F_T = cell 1 + 3, F_H = cell 2 + 4."""
+        f = self.calibration.to_newton(s.loadcell_counts)
+        return s.encoder_count * self.enc_res, float(f[0] + f[2]), float(f[1] + f[3])
+
+    # ------------------------------------------------------------------ geometry for pictures
+    def pose(self) -> dict:
+        r = self.cfg.robot
+        ankle = self.foot.position
+        return {
+            "plate": [tuple(self.plate.GetWorldPoint((0.0, 0.0))), tuple(self.plate.GetWorldPoint((self.cfg.plate.length_m, 0.0)))],
+            "toe": tuple(self.foot.GetWorldPoint((r.toe_m, -r.ankle_height_m))),
+            "heel": tuple(self.foot.GetWorldPoint((-r.heel_m, -r.ankle_height_m))),
+            "ankle": (ankle[0], ankle[1]),
+            "head": tuple(self.body.GetWorldPoint((0.0, r.body_height_m))),
+            "com": tuple(self.body.GetWorldPoint((0.0, r.body_com_m))),
+            "foot_angle": self.foot.angle,
+        }

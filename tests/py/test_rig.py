@@ -1,0 +1,211 @@
+"""Validation of the Box2D rig against the paper's equations (1)-(9)."""
+import hashlib
+import math
+import struct
+
+import numpy as np
+import pytest
+
+from rig_sim.config import ConfigError, RigConfig, from_dict
+from rig_sim.rig import Rig
+
+G = 9.81
+
+
+def ideal_cfg(**robot) -> RigConfig:
+    """No actuator lag or friction, no sensor errors, level plate."""
+    cfg = RigConfig()
+    cfg.plate.profile = [[0.0, 0.0]]
+    m = cfg.robot.motor
+    m.lag_s = m.coulomb_nm = m.viscous_nms = 0.0
+    lc = cfg.robot.loadcell
+    lc.noise_n = 0.0
+    lc.gain_error = [0.0] * 4
+    lc.offset_n = [0.0] * 4
+    for k, v in robot.items():
+        setattr(cfg.robot, k, v)
+    return cfg
+
+
+def hold(rig: Rig, theta_star: float, t_s: float, ff: float = 0.0, kp: float = 20.0, kd: float = 1.0):
+    """A stiff PD (on the true angle) around theta_star with feed-forward ff;
+    returns the means over the last 0.5 s of theta, tau, F_T, F_H."""
+    n = int(t_s / rig.dt)
+    acc = []
+    for k in range(n):
+        s = rig.sample()
+        tau = ff - kp * (s.theta_rad - theta_star) - kd * s.theta_dot_radps
+        rig.step(tau)
+        if k >= n - int(0.5 / rig.dt):
+            acc.append((s.theta_rad, s.tau_applied_nm, s.f_toe_n, s.f_heel_n))
+    return np.mean(acc, axis=0)
+
+
+@pytest.mark.parametrize("theta_star", [-0.1, 0.0, 0.15])
+@pytest.mark.parametrize("foot", [(0.06, 0.06, 0.0), (0.07, 0.05, 0.01)])
+def test_static_forces_match_eq4_to_6(theta_star, foot):
+    lt, lh, lg = foot
+    cfg = ideal_cfg(toe_m=lt, heel_m=lh, foot_com_m=lg)
+    r = cfg.robot
+    rig = Rig(cfg, theta0_rad=theta_star)
+    mlg = r.body_mass_kg * r.body_com_m * G
+    th, tau, ft, fh = hold(rig, theta_star, 3.0, ff=-mlg * math.sin(theta_star))
+    span = lt + lh
+    m_t = (lh + lg) / span * r.foot_mass_kg  # (6)
+    m_h = (lt - lg) / span * r.foot_mass_kg
+    f_y = r.body_mass_kg * G  # (3), at rest
+    ft_eq = -tau / span + m_t * G + lh / span * f_y  # (4)
+    fh_eq = tau / span + m_h * G + lt / span * f_y  # (5)
+    assert abs(tau) == pytest.approx(abs(mlg * math.sin(th)), abs=1e-4)
+    assert ft == pytest.approx(ft_eq, rel=0.01)
+    assert fh == pytest.approx(fh_eq, rel=0.01)
+
+
+def rk4_eq1(theta0, kp, kd, t_end, dt, r, fx=0.0, fy=0.0):
+    """theta(t) of eq. (1) under tau = -kp theta - kd thetadot, held per tick, by RK4."""
+    M, L, I = r.body_mass_kg, r.body_com_m, r.body_inertia_kgm2
+    th, w = theta0, 0.0
+    out = []
+
+    def acc(th_, tau):
+        return (M * L * G * math.sin(th_) + fx * L * math.cos(th_) - fy * L * math.sin(th_) + tau) / I
+
+    for _ in range(int(round(t_end / dt))):
+        out.append(th)
+        tau = -kp * th - kd * w
+        h = dt / 4
+        for _ in range(4):
+            k1 = (w, acc(th, tau))
+            k2 = (w + h / 2 * k1[1], acc(th + h / 2 * k1[0], tau))
+            k3 = (w + h / 2 * k2[1], acc(th + h / 2 * k2[0], tau))
+            k4 = (w + h * k3[1], acc(th + h * k3[0], tau))
+            th += h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+            w += h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+    return np.array(out)
+
+
+def test_theta_matches_independent_rk4_of_eq1():
+    """Box2D's theta(t) against RK4 of eq. (1), same PD law, same 1 ms hold,
+    over 5 s of a lightly damped swing from 0.1 rad: within 2 mrad (1.2 % of
+    the 0.17 rad swing). What remains (0.75 mrad measured) is Box2D's
+    first-order symplectic Euler against RK4: the same figure a symplectic
+    Euler of eq. (1) alone gives at h = 1 ms; it falls as 1/substeps."""
+    cfg = ideal_cfg()
+    rig = Rig(cfg, theta0_rad=0.1)
+    kp, kd = 2.5, 0.05
+    ref = rk4_eq1(0.1, kp, kd, 5.0, rig.dt, cfg.robot)
+    got = []
+    for _ in range(len(ref)):
+        s = rig.sample()
+        got.append(s.theta_rad)
+        rig.step(-kp * s.theta_rad - kd * s.theta_dot_radps)
+    err = np.max(np.abs(np.array(got) - ref))
+    assert np.ptp(ref) > 0.1  # it really swings
+    assert err < 2e-3, f"max |theta_box2d - theta_rk4| = {err:.4g} rad"
+
+
+@pytest.mark.parametrize("phi", [-0.2, 0.1, 0.3])
+def test_tilted_plate_is_the_environment_of_eq7_to_9(phi):
+    """On a plate tilted by phi the torque to hold the body at theta is
+    -M L g sin(theta - theta_f) with theta_f = phi (eq. 8, 9 with
+    alpha = -sin phi, beta = cos phi): zero at theta = phi."""
+    cfg = ideal_cfg()
+    cfg.plate.profile = [[0.0, phi]]
+    r = cfg.robot
+    mlg = r.body_mass_kg * r.body_com_m * G
+    for theta_star in (phi - 0.1, phi, phi + 0.05):
+        rig = Rig(cfg, theta0_rad=theta_star)
+        th, tau, ft, fh = hold(rig, theta_star, 2.0, ff=-mlg * math.sin(theta_star - phi))
+        assert tau == pytest.approx(-mlg * math.sin(th - phi), abs=2e-3 + 0.005 * abs(tau))
+    rig = Rig(cfg, theta0_rad=phi)
+    th, tau, _, _ = hold(rig, phi, 2.0)
+    assert abs(tau) < 2e-3 and abs(th - phi) < 1e-3
+
+
+@pytest.mark.parametrize("tau,lifted", [(1.2, "toe"), (-1.2, "heel")])
+def test_foot_lifts_when_torque_exceeds_support(tau, lifted):
+    """Support holds |tau| < (l_T + l_H)/2 * (M + m) g ~= 0.65 N m; beyond it
+    the far pad lifts and its contact flag drops."""
+    rig = Rig(ideal_cfg())
+    for _ in range(40):
+        rig.step(tau)
+    s = rig.sample()
+    assert (s.toe_contact, s.heel_contact) == ((False, True) if lifted == "toe" else (True, False))
+    # within support both stay down
+    rig = Rig(ideal_cfg())
+    for _ in range(40):
+        rig.step(0.3 * math.copysign(1, tau))
+    s = rig.sample()
+    assert s.toe_contact and s.heel_contact
+
+
+def test_loadcells_calibrate_back_to_forces():
+    cfg = RigConfig()
+    cfg.plate.profile = [[0.0, 0.0]]
+    rig = Rig(cfg)
+    s = rig.sample()
+    th, ft, fh = rig.decode(s)
+    # nominal calibration: within the cells' gain (0.5 %) and offset (0.035 N) errors plus noise
+    assert ft == pytest.approx(s.f_toe_n, abs=0.006 * s.f_toe_n + 0.035 + 0.05)
+    assert fh == pytest.approx(s.f_heel_n, abs=0.006 * s.f_heel_n + 0.035 + 0.05)
+    assert all(0 <= c < 65536 for c in s.loadcell_counts)
+
+
+def test_loadcell_saturates_at_full_scale():
+    cfg = ideal_cfg()
+    cfg.robot.loadcell.full_scale_n = 2.0  # each cell carries ~2.7 N here
+    rig = Rig(cfg)
+    s = rig.sample()
+    assert s.loadcell_counts == (65535,) * 4
+
+
+def test_encoder_quantises_theta():
+    cfg = ideal_cfg()
+    cfg.robot.encoder.counts_per_rev = 1000
+    rig = Rig(cfg, theta0_rad=0.1234)
+    s = rig.sample()
+    res = 2 * math.pi / 1000
+    assert s.encoder_count == round(0.1234 / res)
+    assert abs(s.encoder_count * res - s.theta_rad) <= res / 2 + 1e-9
+
+
+def trace_hash(seed: int, n: int = 3000) -> str:
+    cfg = RigConfig(seed=seed)
+    cfg.plate.profile = [[0.0, 0.0], [1.0, 0.1]]
+    cfg.environment.fx_n = 0.3
+    rig = Rig(cfg)
+    h = hashlib.sha256()
+    for _ in range(n):
+        s = rig.sample()
+        h.update(struct.pack("<5i4d", s.encoder_count, *s.loadcell_counts, s.theta_rad, s.f_toe_n, s.f_heel_n, s.plate_rad))
+        rig.step(-2.5 * s.theta_rad - 1.5 * s.theta_dot_radps)
+    return h.hexdigest()
+
+
+# Pinned: a change to the model, its defaults or pybox2d shows up here and
+# must be accepted deliberately by updating the pin (Box2D test_determinism).
+PINNED_HASH = "024637357432edf67fdcd5284a552ace888566df857f2b2b886dcece6b7652b2"
+
+
+def test_determinism_trace_hash():
+    a, b = trace_hash(7), trace_hash(7)
+    assert a == b
+    assert trace_hash(8) != a  # the seed reaches the sensor noise
+    assert a == PINNED_HASH
+
+
+@pytest.mark.parametrize("data,key", [
+    ({"robot": {"body_mass_kg": -1.0}}, "robot.body_mass_kg"),
+    ({"robot": {"toe_m": 0.0}}, "robot.toe_m"),
+    ({"robot": {"wobble": 1}}, "robot.wobble"),
+    ({"robot": {"motor": {"lag_s": "fast"}}}, "robot.motor.lag_s"),
+    ({"robot": {"encoder": {"counts_per_rev": 1.5}}}, "robot.encoder.counts_per_rev"),
+    ({"robot": {"loadcell": {"gain_error": [0.1]}}}, "robot.loadcell.gain_error"),
+    ({"robot": {"body_inertia_kgm2": 0.01}}, "robot.body_inertia_kgm2"),
+    ({"plate": {"profile": [[0, 0], [0, 0.1]]}}, "plate.profile[1]"),
+    ({"environment": {"pushes": [{"t_s": 1.0, "duration_s": 0.0}]}}, "environment.pushes[0].duration_s"),
+])
+def test_bad_config_names_the_key(data, key):
+    with pytest.raises(ConfigError) as e:
+        from_dict(data)
+    assert e.value.key == key
