@@ -131,5 +131,8 @@ TIERS := lib asan cross lint py
 test: setup
 	@tools/run_tiers.sh "$(SKIP)" $(TIERS)
 
+bench: $(VENV)/.requirements.stamp lib
+	$(PY) tools/bench_rig.py
+
 clean:
 	rm -rf $(BUILD)

@@ -209,3 +209,24 @@ def test_bad_config_names_the_key(data, key):
     with pytest.raises(ConfigError) as e:
         from_dict(data)
     assert e.value.key == key
+
+
+def test_render_frames_and_gif(tmp_path):
+    from rig_sim import render
+
+    cfg = RigConfig()
+    cfg.plate.profile = [[0.0, 0.0], [0.5, 0.2]]
+    rig = Rig(cfg)
+    rows = {"t_s": [], "theta_rad": [], "plate_rad": [], "f_toe_n": [], "f_heel_n": []}
+    for _ in range(600):
+        s = rig.sample()
+        for k in rows:
+            rows[k].append(getattr(s, k))
+        rig.step(-2.5 * s.theta_rad - 1.5 * s.theta_dot_radps)
+    pngs = render.frames(rows, tmp_path, n=3)
+    assert len(pngs) == 3 and all(p.stat().st_size > 2000 for p in pngs)
+    g = render.gif(rows, tmp_path / "rig.gif", fps=5, speed=1.0)
+    assert g.read_bytes()[:6] in (b"GIF89a", b"GIF87a")
+    # the plate's tilt shows: the last pose's plate end is raised by L sin(0.2)
+    p = render.pose(cfg, rows["theta_rad"][-1], rows["plate_rad"][-1])
+    assert p["plate"][1][1] == pytest.approx(cfg.plate.length_m * math.sin(rows["plate_rad"][-1]), rel=1e-6)
