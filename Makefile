@@ -114,6 +114,46 @@ test-cross: cross-lib $(BUILD)/m0plus/negative/uses_float.o
 	  echo "check_nofloat accepted a float object: the check is broken"; exit 1; \
 	else echo "cross: negative control rejected, as it must be"; fi
 
+# ---------------------------------------------------------------- protocol codecs (generated at build time)
+GEN := $(BUILD)/gen
+$(GEN)/stamp: firmware/proto/upright.dbc firmware/proto/upright.xml tools/gen_proto.py $(VENV)/.requirements.stamp
+	$(PY) tools/gen_proto.py $(GEN)
+gen: $(GEN)/stamp
+
+# ---------------------------------------------------------------- firmware (host port)
+FW_INC := -Ilib/include -Ifirmware/app -Ifirmware/hal -isystem $(GEN)/can -isystem $(GEN)/mavlink
+FW_WARN := -std=c99 -Wall -Wextra -Werror -Wconversion -Wdouble-promotion -Wshadow -Wno-address-of-packed-member
+FW_APP_SRC := firmware/app/upr_app.c firmware/app/upr_e2e.c
+FW_APP_HDR := $(wildcard firmware/app/*.h firmware/hal/*.h)
+$(BUILD)/host/fw/upright_can.o: $(GEN)/stamp
+	@mkdir -p $(@D)
+	$(CC) -std=c99 -O2 -g -fPIC -c $(GEN)/can/upright.c -I$(GEN)/can -o $@
+define fw_host
+$(BUILD)/host/$(1): $(FW_APP_SRC) $(FW_APP_HDR) firmware/ports/host/main.c $(LIB_SRC_CORE) $(LIB_SRC_ANALYSIS) $(LIB_HDR) $(BUILD)/host/fw/upright_can.o
+	$(CC) $(FW_WARN) -O2 -g $(2) $(FW_INC) -o $$@ firmware/ports/host/main.c $(FW_APP_SRC) $(LIB_SRC_CORE) $(LIB_SRC_ANALYSIS) \
+	  $(BUILD)/host/fw/upright_can.o -lm
+endef
+$(eval $(call fw_host,upright_fw_host,))
+$(eval $(call fw_host,upright_fw_host_f32,-DUPR_APP_F32))
+fw-host: $(BUILD)/host/upright_fw_host $(BUILD)/host/upright_fw_host_f32
+
+# ---------------------------------------------------------------- firmware tests
+FW_TEST_SRC := $(wildcard firmware/tests/test_*.c)
+define fw_test
+$(BUILD)/$(1)/test_fw$(3): $(FW_TEST_SRC) $(wildcard firmware/tests/*.h) $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
+	@mkdir -p $$(@D)
+	$(CC) -std=c99 -Wall -Wextra -Werror -Wno-address-of-packed-member -O1 -g $(2) $(FW_INC) -Ifirmware/tests -o $$@ \
+	  $(FW_TEST_SRC) $(FW_APP_SRC) $(LIB_SRC) $(GEN)/can/upright.c -lcmocka -lm
+endef
+$(eval $(call fw_test,host,,))
+$(eval $(call fw_test,host,-DUPR_APP_F32,_f32))
+$(eval $(call fw_test,asan,-fsanitize=address$(COMMA)undefined -fno-sanitize-recover=all -fno-omit-frame-pointer,))
+COMMA := ,
+
+$(BUILD)/host/proto_vectors: firmware/tests/proto_vectors.c $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
+	$(CC) -std=c99 -Wall -Wextra -Werror -Wno-address-of-packed-member -O1 -g $(FW_INC) -o $@ \
+	  firmware/tests/proto_vectors.c firmware/app/upr_e2e.c $(GEN)/can/upright.c -lm
+
 # ---------------------------------------------------------------- lint
 test-lint:
 	@echo "== tier lint: cppcheck"

@@ -1,0 +1,897 @@
+/* Upright firmware: the control task. See upr_app.h. */
+#include "upr_app.h"
+
+#include <string.h>
+
+#include "upr_hal.h"
+#include "upright.h"      /* cantools-generated CAN codec */
+#include "upr_can_meta.h" /* data IDs and scales, generated from the same DBC */
+
+#define TWO_PI_D 6.283185307179586
+#define STATUS_PERIOD_US (UPR_CAN_STATUS_CYCLE_MS * 1000u)
+#define HEARTBEAT_PERIOD_US (UPR_CAN_HEARTBEAT_CYCLE_MS * 1000u)
+#define TELEMETRY_PERIOD_US 100000u
+#define PROTO_VERSION 1u
+
+enum { RX_SENSOR_A = 0, RX_SENSOR_B = 1, RX_COMMAND = 2 };
+enum { TX_TORQUE = 0, TX_STATUS = 1 };
+
+typedef struct {
+    const char *name;
+    float def, min, max;
+    bool integer;
+} param_info_t;
+
+/* Defaults equal the library's upr_default_controller_def_f32() and
+ * upr_default_robot() (a firmware test checks it) and the default rig's
+ * sensors: a 102400 count/rev encoder and 16-bit loadcells of +-20 N. */
+static const param_info_t PARAMS[UPR_P_COUNT] = {
+    {"KP", 2.5f, 0.0f, 1000.0f, false},
+    {"KD", 1.5f, 0.0f, 1000.0f, false},
+    {"KF", 0.01f, 0.0f, 100.0f, false},
+    {"THETA_D", 0.0f, -1.5f, 1.5f, false},
+    {"TAU_LIMIT", 3.0f, 0.001f, 1000.0f, false},
+    {"RATE_FC", 30.0f, 0.1f, 10000.0f, false},
+    {"THETA_LIMIT", 1.0f, 0.01f, 1.5707963f, false},
+    {"CONTACT_MIN", 0.2f, 0.0f, 10000.0f, false},
+    {"CONTACT_TICKS", 50.0f, 1.0f, 100000.0f, true},
+    {"MAX_AGE", 5.0f, 1.0f, 100000.0f, true},
+    {"COMP_ASYM", 1.0f, 0.0f, 1.0f, true},
+    {"TOE_M", 0.06f, 0.001f, 10.0f, false},
+    {"HEEL_M", 0.06f, 0.001f, 10.0f, false},
+    {"FOOT_COM_M", 0.0f, -10.0f, 10.0f, false},
+    {"FOOT_MASS", 0.49f, 0.0f, 1000.0f, false},
+    {"BODY_MASS", 0.62f, 0.001f, 1000.0f, false},
+    {"BODY_COM", 0.275f, 0.001f, 10.0f, false},
+    {"BODY_INERTIA", 0.052f, 1e-6f, 1000.0f, false},
+    {"ENV_MAX", 1.0f, 0.01f, 10.0f, false},
+    {"WDG_MS", 20.0f, 1.0f, 10000.0f, true},
+    {"CLR_THETA", 0.5f, 0.0f, 1.5707963f, false},
+    {"ENC_CPR", 102400.0f, 4.0f, 16777216.0f, true},
+    {"LC_NPC", 0.00061035156f, 1e-9f, 1000.0f, false},
+    {"LC_ZERO", 32768.0f, 0.0f, 65535.0f, true},
+};
+
+/* ------------------------------------------------------------------ small helpers */
+
+static uint32_t elapsed(uint32_t now, uint32_t then)
+{
+    return now - then; /* unsigned: correct across the 2^32 wrap */
+}
+
+static float absf(float x)
+{
+    return x < 0.0f ? -x : x;
+}
+
+static int16_t sat16(int32_t v)
+{
+    if (v > INT16_MAX) {
+        return INT16_MAX;
+    }
+    if (v < INT16_MIN) {
+        return INT16_MIN;
+    }
+    return (int16_t)v;
+}
+
+static int16_t torque_raw(float tau_nm)
+{
+    /* the DBC's TAU scale: UPR_CAN_TORQUE_TAU_PER_UNIT counts per N*m */
+    const float r = tau_nm * (float)UPR_CAN_TORQUE_TAU_PER_UNIT;
+    if (!(r == r)) {
+        return 0;
+    }
+    if (r >= 32767.0f) {
+        return INT16_MAX;
+    }
+    if (r <= -32768.0f) {
+        return INT16_MIN;
+    }
+    return sat16((int32_t)(r < 0.0f ? r - 0.5f : r + 0.5f));
+}
+
+/* Append s to buf (capacity cap incl. NUL), returning the new length. */
+static size_t put_str(char *buf, size_t len, size_t cap, const char *s)
+{
+    while (*s != '\0' && len + 1u < cap) {
+        buf[len++] = *s++;
+    }
+    buf[len] = '\0';
+    return len;
+}
+
+/* Append a float with 4 decimals (no printf: keeps newlib-nano's float
+ * formatting out of the image). */
+static size_t put_float(char *buf, size_t len, size_t cap, float v)
+{
+    char tmp[24];
+    size_t n = 0u, i;
+    uint32_t ip, fp;
+    if (!(v == v)) {
+        return put_str(buf, len, cap, "nan");
+    }
+    if (v < 0.0f) {
+        len = put_str(buf, len, cap, "-");
+        v = -v;
+    }
+    if (v > 4.0e9f) {
+        return put_str(buf, len, cap, "big");
+    }
+    ip = (uint32_t)v;
+    fp = (uint32_t)((v - (float)ip) * 10000.0f + 0.5f);
+    if (fp >= 10000u) {
+        ip++;
+        fp -= 10000u;
+    }
+    do {
+        tmp[n++] = (char)('0' + ip % 10u);
+        ip /= 10u;
+    } while (ip != 0u && n < sizeof tmp);
+    for (i = 0u; i < n && len + 1u < cap; i++) {
+        buf[len++] = tmp[n - 1u - i];
+    }
+    if (len + 1u < cap) {
+        buf[len++] = '.';
+    }
+    for (i = 1000u; i > 0u && len + 1u < cap; i /= 10u) {
+        buf[len++] = (char)('0' + (fp / i) % 10u);
+    }
+    buf[len] = '\0';
+    return len;
+}
+
+const char *upr_state_name(upr_state_t s)
+{
+    switch (s) {
+    case UPR_STATE_BOOT: return "BOOT";
+    case UPR_STATE_IDLE: return "IDLE";
+    case UPR_STATE_ACTIVE: return "ACTIVE";
+    case UPR_STATE_FAULT: return "FAULT";
+    default: return "?";
+    }
+}
+
+/* ------------------------------------------------------------------ parameters */
+
+int upr_app_param_index(const char *name)
+{
+    int i;
+    for (i = 0; i < (int)UPR_P_COUNT; i++) {
+        if (strncmp(name, PARAMS[i].name, 16) == 0) {
+            return i;
+        }
+    }
+    return -1;
+}
+
+bool upr_app_param_get(const upr_app_t *app, unsigned index, const char **name, float *value)
+{
+    if (index >= (unsigned)UPR_P_COUNT) {
+        return false;
+    }
+    *name = PARAMS[index].name;
+    *value = app->param[index];
+    return true;
+}
+
+static upr_controller_def_f32_t def_from(const float *p, uint32_t period_us)
+{
+    upr_controller_def_f32_t d = upr_default_controller_def_f32();
+    d.kp = p[UPR_P_KP];
+    d.kd = p[UPR_P_KD];
+    d.kf = p[UPR_P_KF];
+    d.theta_d_rad = p[UPR_P_THETA_D];
+    d.dt_s = (float)period_us * 1e-6f;
+    d.rate_cutoff_hz = p[UPR_P_RATE_FC];
+    d.toe_m = p[UPR_P_TOE_M];
+    d.heel_m = p[UPR_P_HEEL_M];
+    d.foot_com_m = p[UPR_P_FOOT_COM_M];
+    d.foot_mass_kg = p[UPR_P_FOOT_MASS];
+    d.compensate_asymmetry = p[UPR_P_COMP_ASYM] > 0.5f;
+    d.torque_limit_nm = p[UPR_P_TAU_LIMIT];
+    d.theta_limit_rad = p[UPR_P_THETA_LIMIT];
+    d.contact_min_n = p[UPR_P_CONTACT_MIN];
+    d.contact_loss_ticks = (uint32_t)p[UPR_P_CONTACT_TICKS];
+    d.max_age_ticks = (uint32_t)p[UPR_P_MAX_AGE];
+    return d;
+}
+
+#ifndef UPR_APP_F32
+static int32_t q_of(float x, int frac)
+{
+    const float v = x * (float)(1L << frac);
+    if (v >= 2147483520.0f) {
+        return INT32_MAX;
+    }
+    if (v <= -2147483520.0f) {
+        return -INT32_MAX;
+    }
+    return (int32_t)(v < 0.0f ? v - 0.5f : v + 0.5f);
+}
+
+static upr_controller_def_q_t def_q_from(const upr_controller_def_f32_t *d, uint32_t period_us)
+{
+    upr_controller_def_q_t q;
+    q.kp = q_of(d->kp, UPR_Q16_FRAC);
+    q.kd = q_of(d->kd, UPR_Q16_FRAC);
+    q.kf = q_of(d->kf, UPR_QKF_FRAC);
+    q.theta_d_rad = q_of(d->theta_d_rad, UPR_QANG_FRAC);
+    q.dt_us = period_us;
+    q.rate_cutoff_hz = q_of(d->rate_cutoff_hz, UPR_Q16_FRAC);
+    q.toe_m = q_of(d->toe_m, UPR_Q16_FRAC);
+    q.heel_m = q_of(d->heel_m, UPR_Q16_FRAC);
+    q.foot_com_m = q_of(d->foot_com_m, UPR_Q16_FRAC);
+    q.foot_mass_kg = q_of(d->foot_mass_kg, UPR_Q16_FRAC);
+    q.gravity_mps2 = q_of(d->gravity_mps2, UPR_Q16_FRAC);
+    q.compensate_asymmetry = d->compensate_asymmetry;
+    q.torque_limit_nm = q_of(d->torque_limit_nm, UPR_QTORQUE_FRAC);
+    q.theta_limit_rad = q_of(d->theta_limit_rad, UPR_QANG_FRAC);
+    q.force_max_n = q_of(d->force_max_n, UPR_QFORCE_FRAC);
+    q.contact_min_n = q_of(d->contact_min_n, UPR_QFORCE_FRAC);
+    q.contact_loss_ticks = d->contact_loss_ticks;
+    q.max_age_ticks = d->max_age_ticks;
+    return q;
+}
+#endif
+
+/* Validate a full parameter set; on success (re)initialise the controller
+ * from it. why names the failing field or condition. */
+static bool apply_params(upr_app_t *app, const float *p, char why[51])
+{
+    const upr_controller_def_f32_t d = def_from(p, app->cfg.period_us);
+    upr_robot_t robot = upr_default_robot();
+    upr_gain_margin_t m;
+    upr_err_t err;
+    robot.body_mass_kg = p[UPR_P_BODY_MASS];
+    robot.body_com_m = p[UPR_P_BODY_COM];
+    robot.body_inertia_kgm2 = p[UPR_P_BODY_INERTIA];
+    robot.toe_m = p[UPR_P_TOE_M];
+    robot.heel_m = p[UPR_P_HEEL_M];
+    (void)upr_gain_check(&robot, d.kp, d.kd, d.kf, p[UPR_P_ENV_MAX], &m);
+    if (!m.ok) {
+        size_t n = 0u;
+        const char *cond = !(m.m18 > 0.0f) ? "(18) Kp>MLg" : !(m.m19_upper > 0.0f && m.m19_lower > 0.0f) ? "(19) l/I Kd>Kf>0"
+                          : !(m.m20 > 0.0f) ? "(20)" : "(29) Hurwitz";
+        const float margin = !(m.m18 > 0.0f) ? m.m18 : !(m.m19_upper > 0.0f) ? m.m19_upper : !(m.m19_lower > 0.0f) ? m.m19_lower
+                            : !(m.m20 > 0.0f) ? m.m20 : m.hurwitz;
+        n = put_str(why, n, 51u, "unsafe gains: ");
+        n = put_str(why, n, 51u, cond);
+        n = put_str(why, n, 51u, " margin ");
+        (void)put_float(why, n, 51u, margin);
+        return false;
+    }
+#ifdef UPR_APP_F32
+    {
+        upr_controller_f32_t tmp;
+        err = upr_controller_init_f32(&tmp, &d);
+        if (err == UPR_OK) {
+            app->ctl = tmp;
+        }
+    }
+#else
+    {
+        upr_controller_q_t tmp;
+        const upr_controller_def_q_t dq = def_q_from(&d, app->cfg.period_us);
+        err = upr_controller_init_q(&tmp, &dq);
+        if (err == UPR_OK) {
+            app->ctl = tmp;
+            app->enc_k = (int64_t)(TWO_PI_D * 281474976710656.0 / (double)p[UPR_P_ENC_CPR] + 0.5); /* 2 pi 2^48 / cpr */
+            app->npc_q26 = q_of(p[UPR_P_LC_NPC], 26);
+        }
+    }
+#endif
+    if (err != UPR_OK) {
+        size_t n = put_str(why, 0u, 51u, "refused by the library: ");
+        (void)put_str(why, n, 51u, upr_err_field(err));
+        return false;
+    }
+    (void)why;
+    return true;
+}
+
+bool upr_app_param_set(upr_app_t *app, const char *name, float value, char why[51])
+{
+    float cand[UPR_P_COUNT];
+    const int i = upr_app_param_index(name);
+    why[0] = '\0';
+    if (i < 0) {
+        (void)put_str(why, 0u, 51u, "unknown parameter");
+        return false;
+    }
+    if (app->state == UPR_STATE_ACTIVE) {
+        (void)put_str(why, 0u, 51u, "disarm before changing parameters");
+        return false;
+    }
+    if (!(value >= PARAMS[i].min && value <= PARAMS[i].max)) {
+        size_t n = put_str(why, 0u, 51u, "out of range [");
+        n = put_float(why, n, 51u, PARAMS[i].min);
+        n = put_str(why, n, 51u, ", ");
+        n = put_float(why, n, 51u, PARAMS[i].max);
+        (void)put_str(why, n, 51u, "]");
+        return false;
+    }
+    if (PARAMS[i].integer) {
+        value = (float)(int32_t)(value + 0.5f);
+    }
+    memcpy(cand, app->param, sizeof cand);
+    cand[i] = value;
+    if (!apply_params(app, cand, why)) {
+        return false;
+    }
+    memcpy(app->param, cand, sizeof cand);
+    return true;
+}
+
+/* ------------------------------------------------------------------ output */
+
+static uint16_t telemetry_flags(const upr_app_t *app)
+{
+    uint32_t f = app->out.flags & 0x03FFu;
+    uint32_t total = 0u;
+    unsigned l, c;
+    for (l = 0u; l < (unsigned)UPR_LINK_COUNT; l++) {
+        for (c = 0u; c < (unsigned)UPR_REJ_COUNT; c++) {
+            total += app->rejects[l][c];
+        }
+    }
+    if (app->fault == UPR_FAULT_WATCHDOG) {
+        f |= UPR_APP_FLAG_WATCHDOG;
+    }
+    if (total != app->rejects_at_status) {
+        f |= UPR_APP_FLAG_REJECTS;
+    }
+#ifdef UPR_APP_F32
+    f |= UPR_APP_FLAG_F32;
+#endif
+    return (uint16_t)f;
+}
+
+static void mav_send(upr_app_t *app)
+{
+    uint8_t buf[MAVLINK_MAX_PACKET_LEN];
+    const uint16_t n = mavlink_msg_to_send_buffer(buf, &app->mav_tx);
+    upr_hal_serial_write(buf, n);
+}
+
+static void statustext(upr_app_t *app, uint8_t severity, const char *text)
+{
+    char t[50];
+    size_t i;
+    if (!app->heard[UPR_LINK_MAV]) {
+        return;
+    }
+    memset(t, 0, sizeof t);
+    for (i = 0u; i < sizeof t && text[i] != '\0'; i++) {
+        t[i] = text[i];
+    }
+    app->statustext_id++;
+    (void)mavlink_msg_statustext_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
+                                             severity, t, 0u, 0u);
+    mav_send(app);
+}
+
+static void send_torque(upr_app_t *app)
+{
+    const upr_app_out_t *o = &app->out;
+    if (app->sample.link == UPR_LINK_CAN) {
+        struct upright_torque_t m;
+        uint8_t f[8];
+        (void)upright_torque_init(&m);
+        m.sample_idx = (uint8_t)(app->sample.idx & 0x0Fu);
+        m.tau = torque_raw(o->tau_nm);
+        m.tau_theta = torque_raw(o->tau_theta_nm);
+        m.tau_force = torque_raw(o->tau_force_nm);
+        (void)upright_torque_pack(f, &m, sizeof f);
+        upr_e2e_protect(UPR_CAN_TORQUE_DATA_ID, app->tx_counter[TX_TORQUE], f);
+        app->tx_counter[TX_TORQUE] = (uint8_t)((app->tx_counter[TX_TORQUE] + 1u) % UPR_E2E_COUNTER_MOD);
+        upr_hal_can_send(UPR_CAN_TORQUE_ID, f, 8u);
+    } else {
+        (void)mavlink_msg_upr_torque_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
+                                                 app->sample.idx, o->tau_nm, o->tau_theta_nm, o->tau_force_nm,
+                                                 telemetry_flags(app), (uint8_t)app->state);
+        mav_send(app);
+    }
+    app->replies++;
+}
+
+static void send_status(upr_app_t *app, uint32_t now)
+{
+    uint32_t total = 0u;
+    unsigned l, c;
+    if (app->heard[UPR_LINK_CAN]) {
+        struct upright_status_t m;
+        uint8_t f[8];
+        (void)upright_status_init(&m);
+        m.state = (uint8_t)app->state;
+        m.flags = telemetry_flags(app);
+        m.rej_id = (uint8_t)(app->rejects[UPR_LINK_CAN][UPR_REJ_UNKNOWN] & 0xFFu);
+        m.rej_len = (uint8_t)(app->rejects[UPR_LINK_CAN][UPR_REJ_LENGTH] & 0xFFu);
+        m.rej_crc = (uint8_t)(app->rejects[UPR_LINK_CAN][UPR_REJ_CRC] & 0xFFu);
+        m.rej_seq = (uint8_t)(app->rejects[UPR_LINK_CAN][UPR_REJ_SEQ] & 0xFFu);
+        (void)upright_status_pack(f, &m, sizeof f);
+        upr_e2e_protect(UPR_CAN_STATUS_DATA_ID, app->tx_counter[TX_STATUS], f);
+        app->tx_counter[TX_STATUS] = (uint8_t)((app->tx_counter[TX_STATUS] + 1u) % UPR_E2E_COUNTER_MOD);
+        upr_hal_can_send(UPR_CAN_STATUS_ID, f, 8u);
+    }
+    if (app->heard[UPR_LINK_MAV] && elapsed(now, app->last_telemetry_us) >= TELEMETRY_PERIOD_US) {
+        const uint32_t *r = app->rejects[UPR_LINK_MAV];
+        app->last_telemetry_us = now;
+        (void)mavlink_msg_upr_telemetry_pack_status(
+            app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx, elapsed(now, app->boot_us) / 1000u,
+            app->out.tau_f_ns, app->out.theta_dot_radps, app->samples_ok, r[UPR_REJ_UNKNOWN], r[UPR_REJ_LENGTH],
+            r[UPR_REJ_CRC], r[UPR_REJ_SEQ], telemetry_flags(app), (uint8_t)app->state, (uint8_t)app->fault);
+        mav_send(app);
+    }
+    for (l = 0u; l < (unsigned)UPR_LINK_COUNT; l++) {
+        for (c = 0u; c < (unsigned)UPR_REJ_COUNT; c++) {
+            total += app->rejects[l][c];
+        }
+    }
+    app->rejects_at_status = total;
+}
+
+static void send_heartbeat(upr_app_t *app, uint32_t now)
+{
+    if (app->heard[UPR_LINK_CAN]) {
+        struct upright_heartbeat_t m;
+        uint8_t f[8];
+        (void)upright_heartbeat_init(&m);
+        m.uptime_ms = elapsed(now, app->boot_us) / 1000u;
+        m.state = (uint8_t)app->state;
+        m.fault_cause = (uint8_t)app->fault;
+        m.proto_version = PROTO_VERSION;
+#ifdef UPR_APP_F32
+        m.variant = 1u;
+#endif
+        (void)upright_heartbeat_pack(f, &m, sizeof f);
+        upr_hal_can_send(UPR_CAN_HEARTBEAT_ID, f, 8u);
+    }
+    if (app->heard[UPR_LINK_MAV]) {
+        const uint8_t st = app->state == UPR_STATE_ACTIVE ? MAV_STATE_ACTIVE
+                         : app->state == UPR_STATE_FAULT ? MAV_STATE_CRITICAL : MAV_STATE_STANDBY;
+        (void)mavlink_msg_heartbeat_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
+                                                MAV_TYPE_GENERIC, MAV_AUTOPILOT_INVALID,
+                                                app->state == UPR_STATE_ACTIVE ? MAV_MODE_FLAG_SAFETY_ARMED : 0u,
+                                                (uint32_t)app->state, st);
+        mav_send(app);
+    }
+}
+
+/* ------------------------------------------------------------------ control */
+
+static void set_state(upr_app_t *app, upr_state_t s, upr_fault_t cause)
+{
+    if (app->state == s) {
+        return;
+    }
+    app->state = s;
+    if (s == UPR_STATE_FAULT) {
+        app->fault = cause;
+        upr_hal_motor_torque(0.0f);
+        statustext(app, MAV_SEVERITY_CRITICAL,
+                   cause == UPR_FAULT_WATCHDOG ? "FAULT: watchdog, no valid sample"
+                   : cause == UPR_FAULT_TILT   ? "FAULT: fall, |theta| beyond THETA_LIMIT"
+                                               : "FAULT: foot contact lost");
+    } else if (s != UPR_STATE_ACTIVE) {
+        upr_hal_motor_torque(0.0f);
+    }
+    if (s != UPR_STATE_FAULT) {
+        app->fault = UPR_FAULT_NONE;
+    }
+    app->last_status_us = upr_hal_time_us() - STATUS_PERIOD_US; /* report the change at once */
+}
+
+static void control_step(upr_app_t *app, uint32_t now)
+{
+    upr_app_out_t *o = &app->out;
+    const upr_sample_t *s = &app->sample;
+    const uint32_t age_us = elapsed(now, s->rx_us) + s->age_us;
+    const uint32_t age_ticks = app->cfg.lockstep ? (uint32_t)s->age_us / app->cfg.period_us : age_us / app->cfg.period_us;
+    memset(o, 0, sizeof *o);
+    if (app->state == UPR_STATE_ACTIVE) {
+#ifdef UPR_APP_F32
+        upr_input_f32_t in;
+        upr_output_f32_t r;
+        in.theta_rad = s->theta_rad;
+        in.f_toe_n = s->f_toe_n;
+        in.f_heel_n = s->f_heel_n;
+        in.age_ticks = age_ticks;
+        r = upr_controller_step_f32(&app->ctl, &in);
+        o->tau_nm = r.tau_nm;
+        o->tau_theta_nm = r.tau_theta_nm;
+        o->tau_force_nm = r.tau_force_nm;
+        o->tau_f_ns = r.tau_f_ns;
+        o->theta_dot_radps = r.theta_dot_radps;
+        o->flags = r.flags;
+#else
+        upr_input_q_t in;
+        upr_output_q_t r;
+        int32_t cell[4];
+        unsigned i;
+        const int32_t cpr = (int32_t)app->param[UPR_P_ENC_CPR];
+        const int32_t zero = (int32_t)app->param[UPR_P_LC_ZERO];
+        /* |enc| <= cpr keeps enc * enc_k below 2 pi 2^48 < 2^51 */
+        in.theta_rad = (s->enc > cpr || s->enc < -cpr) ? INT32_MAX
+                                                       : upr_rshift_round_sat((int64_t)s->enc * app->enc_k, 20u);
+        for (i = 0u; i < 4u; i++) {
+            cell[i] = upr_rshift_round_sat((int64_t)((int32_t)s->lc[i] - zero) * app->npc_q26, 16u);
+        }
+        in.f_toe_n = upr_add_sat(cell[0], cell[2]);
+        in.f_heel_n = upr_add_sat(cell[1], cell[3]);
+        in.age_ticks = age_ticks;
+        r = upr_controller_step_q(&app->ctl, &in);
+        o->tau_nm = (float)r.tau_nm / 65536.0f;
+        o->tau_theta_nm = (float)r.tau_theta_nm / 65536.0f;
+        o->tau_force_nm = (float)r.tau_force_nm / 65536.0f;
+        o->tau_f_ns = (float)r.tau_f_sum * ((float)app->cfg.period_us * 1e-6f / 1024.0f);
+        o->theta_dot_radps = (float)r.theta_dot_radps / 8388608.0f;
+        o->flags = r.flags;
+#endif
+        if (o->flags & UPR_FLAG_FALL) {
+            set_state(app, UPR_STATE_FAULT, (o->flags & UPR_FLAG_TILT) ? UPR_FAULT_TILT : UPR_FAULT_CONTACT);
+            o->tau_nm = 0.0f;
+        }
+    }
+    upr_hal_motor_torque(app->state == UPR_STATE_ACTIVE ? o->tau_nm : 0.0f);
+    if (app->state != UPR_STATE_ACTIVE) {
+        o->tau_nm = 0.0f;
+    }
+}
+
+static void decode_sample(upr_app_t *app, upr_sample_t *s)
+{
+    const float npc = app->param[UPR_P_LC_NPC];
+    const float zero = app->param[UPR_P_LC_ZERO];
+    s->theta_rad = (float)s->enc * (float)(TWO_PI_D / (double)app->param[UPR_P_ENC_CPR]);
+    s->f_toe_n = ((float)s->lc[0] - zero + (float)s->lc[2] - zero) * npc;
+    s->f_heel_n = ((float)s->lc[1] - zero + (float)s->lc[3] - zero) * npc;
+}
+
+static void on_sample(upr_app_t *app, const upr_sample_t *s)
+{
+    const uint32_t now = upr_hal_time_us();
+    app->sample = *s;
+    app->sample.valid = true;
+    app->sample.rx_us = now;
+    decode_sample(app, &app->sample);
+    app->samples_ok++;
+    app->last_sample_us = now;
+    app->heard[s->link] = true;
+    if (app->cfg.lockstep) {
+        control_step(app, now);
+        send_torque(app);
+    }
+}
+
+static bool posture_ok(const upr_app_t *app, uint32_t now, char why[51])
+{
+    const upr_sample_t *s = &app->sample;
+    size_t n;
+    if (!s->valid || elapsed(now, app->last_sample_us) > (uint32_t)app->param[UPR_P_WDG_MS] * 1000u) {
+        (void)put_str(why, 0u, 51u, "no fresh sensor sample");
+        return false;
+    }
+    if (absf(s->theta_rad) > app->param[UPR_P_CLR_THETA]) {
+        n = put_str(why, 0u, 51u, "|theta| ");
+        n = put_float(why, n, 51u, absf(s->theta_rad));
+        n = put_str(why, n, 51u, " > CLR_THETA ");
+        (void)put_float(why, n, 51u, app->param[UPR_P_CLR_THETA]);
+        return false;
+    }
+    if (s->f_toe_n < app->param[UPR_P_CONTACT_MIN] || s->f_heel_n < app->param[UPR_P_CONTACT_MIN]) {
+        (void)put_str(why, 0u, 51u, "foot contact: F_T or F_H below CONTACT_MIN");
+        return false;
+    }
+    return true;
+}
+
+static void reset_ctl(upr_app_t *app)
+{
+#ifdef UPR_APP_F32
+    upr_controller_reset_f32(&app->ctl);
+#else
+    upr_controller_reset_q(&app->ctl);
+#endif
+}
+
+void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
+{
+    const uint32_t now = upr_hal_time_us();
+    char why[51];
+    char msg[51];
+    size_t n;
+    (void)link;
+    switch (cmd) {
+    case UPR_CMD_ARM:
+        if (app->state != UPR_STATE_IDLE) {
+            statustext(app, MAV_SEVERITY_WARNING, "ARM refused: not IDLE");
+        } else if (!posture_ok(app, now, why)) {
+            n = put_str(msg, 0u, sizeof msg, "ARM refused: ");
+            (void)put_str(msg, n, sizeof msg, why);
+            statustext(app, MAV_SEVERITY_WARNING, msg);
+        } else {
+            reset_ctl(app);
+            set_state(app, UPR_STATE_ACTIVE, UPR_FAULT_NONE);
+            statustext(app, MAV_SEVERITY_INFO, "ACTIVE");
+        }
+        break;
+    case UPR_CMD_DISARM:
+        if (app->state == UPR_STATE_ACTIVE) {
+            set_state(app, UPR_STATE_IDLE, UPR_FAULT_NONE);
+        }
+        break;
+    case UPR_CMD_CLEAR_FAULT:
+        if (app->state != UPR_STATE_FAULT) {
+            break;
+        }
+        if (!posture_ok(app, now, why)) {
+            n = put_str(msg, 0u, sizeof msg, "CLEAR refused: ");
+            (void)put_str(msg, n, sizeof msg, why);
+            statustext(app, MAV_SEVERITY_WARNING, msg);
+        } else {
+            reset_ctl(app);
+            set_state(app, UPR_STATE_IDLE, UPR_FAULT_NONE);
+        }
+        break;
+    default:
+        break;
+    }
+}
+
+/* ------------------------------------------------------------------ CAN receive */
+
+void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dlc)
+{
+    int rx;
+    uint16_t data_id;
+    uint8_t expect;
+    uint32_t *rej = app->rejects[UPR_LINK_CAN];
+    switch (id) {
+    case UPR_CAN_SENSOR_A_ID: rx = RX_SENSOR_A; data_id = UPR_CAN_SENSOR_A_DATA_ID; expect = UPR_CAN_SENSOR_A_DLC; break;
+    case UPR_CAN_SENSOR_B_ID: rx = RX_SENSOR_B; data_id = UPR_CAN_SENSOR_B_DATA_ID; expect = UPR_CAN_SENSOR_B_DLC; break;
+    case UPR_CAN_COMMAND_ID: rx = RX_COMMAND; data_id = UPR_CAN_COMMAND_DATA_ID; expect = UPR_CAN_COMMAND_DLC; break;
+    default:
+        rej[UPR_REJ_UNKNOWN]++;
+        return;
+    }
+    if (dlc != expect || data == NULL) {
+        rej[UPR_REJ_LENGTH]++;
+        return;
+    }
+    switch (upr_e2e_check(&app->e2e_rx[rx], data_id, data)) {
+    case UPR_E2E_OK: break;
+    case UPR_E2E_BAD_CRC: rej[UPR_REJ_CRC]++; return;
+    default: rej[UPR_REJ_SEQ]++; return;
+    }
+    app->heard[UPR_LINK_CAN] = true;
+    if (rx == RX_SENSOR_A) {
+        struct upright_sensor_a_t a;
+        (void)upright_sensor_a_unpack(&a, data, 8u);
+        app->part.have_a = true;
+        app->part.idx = a.sample_idx;
+        app->part.enc = a.enc_count;
+        app->part.lc1 = a.lc1_count;
+        app->part.lc2 = a.lc2_count;
+    } else if (rx == RX_SENSOR_B) {
+        struct upright_sensor_b_t b;
+        (void)upright_sensor_b_unpack(&b, data, 8u);
+        if (app->part.have_a && app->part.idx == b.sample_idx) {
+            upr_sample_t s;
+            memset(&s, 0, sizeof s);
+            s.idx = b.sample_idx;
+            s.enc = app->part.enc;
+            s.lc[0] = app->part.lc1;
+            s.lc[1] = app->part.lc2;
+            s.lc[2] = b.lc3_count;
+            s.lc[3] = b.lc4_count;
+            s.age_us = b.age_us;
+            s.link = UPR_LINK_CAN;
+            app->part.have_a = false;
+            on_sample(app, &s);
+        }
+        /* a B without its A is dropped: both passed E2E, so nothing is counted */
+    } else {
+        struct upright_command_t c;
+        (void)upright_command_unpack(&c, data, 8u);
+        upr_app_command(app, (upr_cmd_t)c.cmd, UPR_LINK_CAN);
+    }
+}
+
+/* ------------------------------------------------------------------ MAVLink receive */
+
+static void param_value(upr_app_t *app, unsigned i)
+{
+    char id[16];
+    size_t k;
+    memset(id, 0, sizeof id);
+    for (k = 0u; k < sizeof id && PARAMS[i].name[k] != '\0'; k++) {
+        id[k] = PARAMS[i].name[k];
+    }
+    (void)mavlink_msg_param_value_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx, id,
+                                              app->param[i], MAV_PARAM_TYPE_REAL32, (uint16_t)UPR_P_COUNT, (uint16_t)i);
+    mav_send(app);
+}
+
+static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
+{
+    switch (msg->msgid) {
+    case MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE: {
+        mavlink_upr_sensor_sample_t m;
+        upr_sample_t s;
+        unsigned i;
+        mavlink_msg_upr_sensor_sample_decode(msg, &m);
+        memset(&s, 0, sizeof s);
+        s.idx = m.sample_idx;
+        s.enc = m.encoder_count;
+        for (i = 0u; i < 4u; i++) {
+            s.lc[i] = m.loadcell_count[i];
+        }
+        s.age_us = m.age_us;
+        s.link = UPR_LINK_MAV;
+        on_sample(app, &s);
+        break;
+    }
+    case MAVLINK_MSG_ID_UPR_COMMAND: {
+        mavlink_upr_command_t m;
+        mavlink_msg_upr_command_decode(msg, &m);
+        upr_app_command(app, (upr_cmd_t)m.command, UPR_LINK_MAV);
+        break;
+    }
+    case MAVLINK_MSG_ID_PARAM_REQUEST_LIST: {
+        unsigned i;
+        for (i = 0u; i < (unsigned)UPR_P_COUNT; i++) {
+            param_value(app, i);
+        }
+        break;
+    }
+    case MAVLINK_MSG_ID_PARAM_REQUEST_READ: {
+        mavlink_param_request_read_t m;
+        char id[17];
+        int i;
+        mavlink_msg_param_request_read_decode(msg, &m);
+        memcpy(id, m.param_id, 16);
+        id[16] = '\0';
+        i = (m.param_index >= 0) ? (int)m.param_index : upr_app_param_index(id);
+        if (i >= 0 && i < (int)UPR_P_COUNT) {
+            param_value(app, (unsigned)i);
+        } else {
+            statustext(app, MAV_SEVERITY_WARNING, "PARAM_REQUEST_READ: unknown parameter");
+        }
+        break;
+    }
+    case MAVLINK_MSG_ID_PARAM_SET: {
+        mavlink_param_set_t m;
+        char id[17];
+        char why[51];
+        int i;
+        mavlink_msg_param_set_decode(msg, &m);
+        memcpy(id, m.param_id, 16);
+        id[16] = '\0';
+        i = upr_app_param_index(id);
+        if (!upr_app_param_set(app, id, m.param_value, why)) {
+            char t[51];
+            size_t n = put_str(t, 0u, sizeof t, id);
+            n = put_str(t, n, sizeof t, " refused: ");
+            (void)put_str(t, n, sizeof t, why);
+            statustext(app, MAV_SEVERITY_ERROR, t);
+        }
+        if (i >= 0) {
+            param_value(app, (unsigned)i); /* the value in force, old or new */
+        }
+        break;
+    }
+    default:
+        break; /* HEARTBEAT and others: the frame was valid, nothing to do */
+    }
+}
+
+void upr_app_serial_rx(upr_app_t *app, const uint8_t *data, size_t len)
+{
+    size_t k;
+    uint32_t *rej = app->rejects[UPR_LINK_MAV];
+    for (k = 0u; k < len; k++) {
+        mavlink_status_t st;
+        const uint8_t c = data[k];
+        const uint8_t r = mavlink_frame_char_buffer(&app->mav_rx, &app->mav_rx_status, c, &app->mav_msg, &st);
+        if (r == MAVLINK_FRAMING_INCOMPLETE) {
+            continue;
+        }
+        {
+            const mavlink_msg_entry_t *e = mavlink_get_msg_entry(app->mav_msg.msgid);
+            if (e == NULL) {
+                rej[UPR_REJ_UNKNOWN]++;
+            } else if (app->mav_msg.len > e->max_msg_len) {
+                rej[UPR_REJ_LENGTH]++;
+            } else if (r != MAVLINK_FRAMING_OK) {
+                rej[UPR_REJ_CRC]++;
+            } else {
+                const uint8_t seq = app->mav_msg.seq;
+                const bool in_order = !app->mav_seq_synced || seq == (uint8_t)(app->mav_last_seq + 1u);
+                app->mav_last_seq = seq; /* resynchronise: one loss costs one rejection */
+                app->mav_seq_synced = true;
+                if (!in_order) {
+                    rej[UPR_REJ_SEQ]++;
+                } else {
+                    app->heard[UPR_LINK_MAV] = true;
+                    on_mav_message(app, &app->mav_msg);
+                }
+            }
+        }
+        if (r != MAVLINK_FRAMING_OK) {
+            /* as mavlink_parse_char does after a bad frame: restart, keeping a new STX */
+            app->mav_rx_status.msg_received = MAVLINK_FRAMING_INCOMPLETE;
+            app->mav_rx_status.parse_state = MAVLINK_PARSE_STATE_IDLE;
+            if (c == MAVLINK_STX) {
+                app->mav_rx_status.parse_state = MAVLINK_PARSE_STATE_GOT_STX;
+                app->mav_rx.len = 0;
+                mavlink_start_checksum(&app->mav_rx);
+            }
+        }
+    }
+}
+
+/* ------------------------------------------------------------------ init and poll */
+
+upr_app_cfg_t upr_app_default_cfg(void)
+{
+    upr_app_cfg_t c;
+    c.lockstep = true;
+    c.period_us = 1000u;
+    c.mav_sysid = 1u;
+    c.mav_compid = 1u;
+    return c;
+}
+
+void upr_app_init(upr_app_t *app, const upr_app_cfg_t *cfg)
+{
+    char why[51];
+    unsigned i;
+    memset(app, 0, sizeof *app);
+    app->cfg = *cfg;
+    if (app->cfg.period_us == 0u) {
+        app->cfg.period_us = 1000u;
+    }
+    app->state = UPR_STATE_BOOT;
+    for (i = 0u; i < (unsigned)UPR_P_COUNT; i++) {
+        app->param[i] = PARAMS[i].def;
+    }
+    app->boot_us = upr_hal_time_us();
+    app->last_status_us = app->last_hb_us = app->last_tick_us = app->last_telemetry_us = app->boot_us;
+    if (apply_params(app, app->param, why)) {
+        app->state = UPR_STATE_IDLE;
+    } else {
+        app->state = UPR_STATE_FAULT; /* defaults refused: cannot happen unless the table is broken */
+    }
+    upr_hal_motor_torque(0.0f);
+}
+
+void upr_app_poll(upr_app_t *app)
+{
+    const uint32_t now = upr_hal_time_us();
+    const uint32_t wdg_us = (uint32_t)app->param[UPR_P_WDG_MS] * 1000u;
+    if (app->state == UPR_STATE_ACTIVE && elapsed(now, app->last_sample_us) > wdg_us) {
+        set_state(app, UPR_STATE_FAULT, UPR_FAULT_WATCHDOG);
+        memset(&app->out, 0, sizeof app->out);
+    }
+    if (!app->cfg.lockstep && elapsed(now, app->last_tick_us) >= app->cfg.period_us) {
+        app->last_tick_us += app->cfg.period_us;
+        if (elapsed(now, app->last_tick_us) >= app->cfg.period_us) {
+            app->last_tick_us = now; /* fell behind: do not burst to catch up */
+        }
+        if (app->sample.valid) {
+            control_step(app, now);
+            send_torque(app);
+        } else {
+            upr_hal_motor_torque(0.0f);
+        }
+    }
+    if (elapsed(now, app->last_status_us) >= STATUS_PERIOD_US) {
+        app->last_status_us = now;
+        send_status(app, now);
+    }
+    if (elapsed(now, app->last_hb_us) >= HEARTBEAT_PERIOD_US) {
+        app->last_hb_us = now;
+        send_heartbeat(app, now);
+    }
+}

@@ -1,0 +1,319 @@
+/*
+ * Upright firmware, host port: the control task as a Linux process.
+ *
+ *   upright_fw_host --can vcan0            SocketCAN raw socket
+ *   upright_fw_host --serial /dev/pts/7    MAVLink on a tty or pty
+ *   upright_fw_host --serial tcp:127.0.0.1:5760
+ * options: --free-running [--period-us N], --param NAME=VALUE (repeatable),
+ *          --sysid N, --quiet
+ *
+ * It prints one line "upright_fw_host: ready ..." on stderr once the link is
+ * open, and exits 0 on SIGINT/SIGTERM or when the serial peer hangs up.
+ */
+#define _GNU_SOURCE
+#include <errno.h>
+#include <fcntl.h>
+#include <net/if.h>
+#include <netdb.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/ioctl.h>
+#include <sys/socket.h>
+#include <termios.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <linux/can.h>
+#include <linux/can/raw.h>
+
+#include "upr_app.h"
+#include "upr_hal.h"
+
+static int g_can_fd = -1;
+static int g_ser_fd = -1;
+static volatile sig_atomic_t g_stop = 0;
+static unsigned long g_can_tx_drops = 0;
+
+uint32_t upr_hal_time_us(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (uint32_t)((uint64_t)ts.tv_sec * 1000000u + (uint64_t)ts.tv_nsec / 1000u);
+}
+
+void upr_hal_can_send(uint16_t id, const uint8_t *data, uint8_t dlc)
+{
+    struct can_frame f;
+    if (g_can_fd < 0) {
+        return;
+    }
+    memset(&f, 0, sizeof f);
+    f.can_id = id;
+    f.can_dlc = dlc;
+    memcpy(f.data, data, dlc);
+    if (write(g_can_fd, &f, sizeof f) != (ssize_t)sizeof f) {
+        g_can_tx_drops++;
+    }
+}
+
+void upr_hal_serial_write(const uint8_t *data, size_t len)
+{
+    while (g_ser_fd >= 0 && len > 0u) {
+        const ssize_t n = write(g_ser_fd, data, len);
+        if (n < 0) {
+            if (errno == EINTR) {
+                continue;
+            }
+            if (errno == EAGAIN) {
+                struct pollfd p = {g_ser_fd, POLLOUT, 0};
+                (void)poll(&p, 1, 10);
+                continue;
+            }
+            return;
+        }
+        data += n;
+        len -= (size_t)n;
+    }
+}
+
+void upr_hal_motor_torque(float tau_nm)
+{
+    (void)tau_nm; /* no local motor: the rig takes TORQUE from the link */
+}
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    g_stop = 1;
+}
+
+static int open_can(const char *ifname)
+{
+    struct sockaddr_can addr;
+    struct ifreq ifr;
+    const int fd = socket(PF_CAN, SOCK_RAW, CAN_RAW);
+    if (fd < 0) {
+        fprintf(stderr, "upright_fw_host: cannot open a CAN socket: %s%s\n", strerror(errno),
+                errno == EAFNOSUPPORT ? " (this kernel has no CAN support; see README, 'vcan')" : "");
+        return -1;
+    }
+    memset(&ifr, 0, sizeof ifr);
+    snprintf(ifr.ifr_name, sizeof ifr.ifr_name, "%s", ifname);
+    if (ioctl(fd, SIOCGIFINDEX, &ifr) < 0) {
+        fprintf(stderr, "upright_fw_host: CAN interface %s: %s (create it with: ip link add dev %s type vcan && ip link set up %s)\n",
+                ifname, strerror(errno), ifname, ifname);
+        close(fd);
+        return -1;
+    }
+    memset(&addr, 0, sizeof addr);
+    addr.can_family = AF_CAN;
+    addr.can_ifindex = ifr.ifr_ifindex;
+    if (bind(fd, (struct sockaddr *)&addr, sizeof addr) < 0) {
+        fprintf(stderr, "upright_fw_host: bind to %s: %s\n", ifname, strerror(errno));
+        close(fd);
+        return -1;
+    }
+    return fd;
+}
+
+static int open_serial(const char *path)
+{
+    int fd;
+    if (strncmp(path, "tcp:", 4) == 0) {
+        char host[256];
+        const char *colon = strrchr(path + 4, ':');
+        struct addrinfo hints, *res = NULL;
+        int one = 1, rc;
+        if (colon == NULL || (size_t)(colon - (path + 4)) >= sizeof host) {
+            fprintf(stderr, "upright_fw_host: --serial %s: expected tcp:HOST:PORT\n", path);
+            return -1;
+        }
+        memcpy(host, path + 4, (size_t)(colon - (path + 4)));
+        host[colon - (path + 4)] = '\0';
+        memset(&hints, 0, sizeof hints);
+        hints.ai_family = AF_UNSPEC;
+        hints.ai_socktype = SOCK_STREAM;
+        rc = getaddrinfo(host, colon + 1, &hints, &res);
+        if (rc != 0) {
+            fprintf(stderr, "upright_fw_host: %s: %s\n", path, gai_strerror(rc));
+            return -1;
+        }
+        fd = socket(res->ai_family, res->ai_socktype, res->ai_protocol);
+        if (fd < 0 || connect(fd, res->ai_addr, res->ai_addrlen) < 0) {
+            fprintf(stderr, "upright_fw_host: connect %s: %s\n", path, strerror(errno));
+            freeaddrinfo(res);
+            if (fd >= 0) {
+                close(fd);
+            }
+            return -1;
+        }
+        freeaddrinfo(res);
+        (void)setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one); /* a byte per exchange, not 40 ms */
+        return fd;
+    }
+    fd = open(path, O_RDWR | O_NOCTTY | O_NONBLOCK);
+    if (fd < 0) {
+        fprintf(stderr, "upright_fw_host: cannot open serial %s: %s\n", path, strerror(errno));
+        return -1;
+    }
+    if (isatty(fd)) {
+        struct termios t;
+        if (tcgetattr(fd, &t) == 0) {
+            cfmakeraw(&t);
+            cfsetispeed(&t, B921600); /* README: 921600 baud carries 1 kHz both ways */
+            cfsetospeed(&t, B921600);
+            t.c_cc[VMIN] = 0;
+            t.c_cc[VTIME] = 0;
+            (void)tcsetattr(fd, TCSANOW, &t);
+        }
+    }
+    return fd;
+}
+
+static void usage(void)
+{
+    fprintf(stderr,
+            "usage: upright_fw_host (--can IFACE | --serial PATH|tcp:HOST:PORT) [--free-running] [--period-us N]\n"
+            "                       [--param NAME=VALUE ...] [--sysid N] [--quiet]\n");
+}
+
+int main(int argc, char **argv)
+{
+    static upr_app_t app;
+    upr_app_cfg_t cfg = upr_app_default_cfg();
+    const char *can_if = NULL, *serial = NULL;
+    const char *params[64];
+    int nparams = 0, i, quiet = 0;
+    struct sigaction sa;
+
+    for (i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--can") == 0 && i + 1 < argc) {
+            can_if = argv[++i];
+        } else if (strcmp(argv[i], "--serial") == 0 && i + 1 < argc) {
+            serial = argv[++i];
+        } else if (strcmp(argv[i], "--free-running") == 0) {
+            cfg.lockstep = false;
+        } else if (strcmp(argv[i], "--lockstep") == 0) {
+            cfg.lockstep = true;
+        } else if (strcmp(argv[i], "--period-us") == 0 && i + 1 < argc) {
+            cfg.period_us = (uint32_t)strtoul(argv[++i], NULL, 10);
+        } else if (strcmp(argv[i], "--sysid") == 0 && i + 1 < argc) {
+            cfg.mav_sysid = (uint8_t)strtoul(argv[++i], NULL, 10);
+        } else if (strcmp(argv[i], "--param") == 0 && i + 1 < argc && nparams < 64) {
+            params[nparams++] = argv[++i];
+        } else if (strcmp(argv[i], "--quiet") == 0) {
+            quiet = 1;
+        } else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            usage();
+            return 0;
+        } else {
+            fprintf(stderr, "upright_fw_host: unknown or incomplete option '%s'\n", argv[i]);
+            usage();
+            return 2;
+        }
+    }
+    if ((can_if == NULL) == (serial == NULL)) {
+        fprintf(stderr, "upright_fw_host: give exactly one link, --can IFACE or --serial PATH\n");
+        usage();
+        return 2;
+    }
+    if (cfg.period_us == 0u || cfg.period_us > 100000u) {
+        fprintf(stderr, "upright_fw_host: --period-us must be 1..100000\n");
+        return 2;
+    }
+    upr_app_init(&app, &cfg);
+    for (i = 0; i < nparams; i++) {
+        char name[32], why[51];
+        const char *eq = strchr(params[i], '=');
+        char *end = NULL;
+        float v;
+        if (eq == NULL || (size_t)(eq - params[i]) >= sizeof name) {
+            fprintf(stderr, "upright_fw_host: --param %s: expected NAME=VALUE\n", params[i]);
+            return 2;
+        }
+        memcpy(name, params[i], (size_t)(eq - params[i]));
+        name[eq - params[i]] = '\0';
+        v = strtof(eq + 1, &end);
+        if (end == eq + 1 || *end != '\0') {
+            fprintf(stderr, "upright_fw_host: --param %s: value is not a number\n", params[i]);
+            return 2;
+        }
+        if (!upr_app_param_set(&app, name, v, why)) {
+            fprintf(stderr, "upright_fw_host: --param %s refused: %s\n", params[i], why);
+            return 2;
+        }
+    }
+    if (can_if != NULL) {
+        g_can_fd = open_can(can_if);
+        if (g_can_fd < 0) {
+            return 1;
+        }
+    } else {
+        g_ser_fd = open_serial(serial);
+        if (g_ser_fd < 0) {
+            return 1;
+        }
+    }
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    signal(SIGPIPE, SIG_IGN);
+    fprintf(stderr, "upright_fw_host: ready on %s %s (%s, %s variant, period %u us)\n", can_if ? "can" : "serial",
+            can_if ? can_if : serial, cfg.lockstep ? "lockstep" : "free-running",
+#ifdef UPR_APP_F32
+            "float",
+#else
+            "fixed",
+#endif
+            (unsigned)cfg.period_us);
+    fflush(stderr);
+
+    while (!g_stop) {
+        struct pollfd p = {can_if ? g_can_fd : g_ser_fd, POLLIN, 0};
+        struct timespec to = {0, 200000}; /* 0.2 ms: the poll tick for watchdog and free-running */
+        const int rc = ppoll(&p, 1, &to, NULL);
+        if (rc < 0 && errno != EINTR) {
+            fprintf(stderr, "upright_fw_host: poll: %s\n", strerror(errno));
+            break;
+        }
+        if (rc > 0 && (p.revents & POLLIN)) {
+            if (can_if) {
+                struct can_frame f;
+                const ssize_t n = read(g_can_fd, &f, sizeof f);
+                if (n == (ssize_t)sizeof f && !(f.can_id & (CAN_EFF_FLAG | CAN_RTR_FLAG | CAN_ERR_FLAG))) {
+                    upr_app_can_rx(&app, f.can_id & CAN_SFF_MASK, f.data, f.can_dlc);
+                } else if (n == (ssize_t)sizeof f) {
+                    upr_app_can_rx(&app, 0xFFFFFFFFu, f.data, f.can_dlc); /* extended/RTR/error: unknown id */
+                }
+            } else {
+                uint8_t buf[512];
+                const ssize_t n = read(g_ser_fd, buf, sizeof buf);
+                if (n > 0) {
+                    upr_app_serial_rx(&app, buf, (size_t)n);
+                } else if (n == 0 && !isatty(g_ser_fd)) {
+                    break; /* TCP peer closed */
+                }
+            }
+        } else if (rc > 0 && (p.revents & (POLLHUP | POLLERR)) && !can_if) {
+            /* a pty whose master closed: the harness is gone */
+            if (p.revents & POLLHUP) {
+                break;
+            }
+        }
+        upr_app_poll(&app);
+    }
+    if (!quiet) {
+        fprintf(stderr, "upright_fw_host: exit: state %s, %lu samples, %lu replies, rejects can %lu/%lu/%lu/%lu mav %lu/%lu/%lu/%lu\n",
+                upr_state_name(app.state), (unsigned long)app.samples_ok, (unsigned long)app.replies,
+                (unsigned long)app.rejects[0][0], (unsigned long)app.rejects[0][1], (unsigned long)app.rejects[0][2],
+                (unsigned long)app.rejects[0][3], (unsigned long)app.rejects[1][0], (unsigned long)app.rejects[1][1],
+                (unsigned long)app.rejects[1][2], (unsigned long)app.rejects[1][3]);
+    }
+    return 0;
+}

@@ -1,0 +1,121 @@
+<?xml version="1.0"?>
+<!-- Upright MAVLink 2 dialect: the serial link between the rig (or a host)
+     and the controller node. HEARTBEAT comes from minimal.xml; STATUSTEXT and
+     the PARAM_* messages are copied unchanged from common.xml (same ids,
+     fields and so the same CRC_EXTRA: tests/py/test_proto.py checks it), so
+     that any MAVLink tool reads them, without pulling in all of common.xml.
+     Custom messages use ids 52500-52503. SI units, + toward the toe. -->
+<mavlink>
+  <include>minimal.xml</include>
+  <version>3</version>
+  <dialect>0</dialect>
+  <enums>
+    <enum name="MAV_SEVERITY">
+      <entry value="0" name="MAV_SEVERITY_EMERGENCY"/>
+      <entry value="1" name="MAV_SEVERITY_ALERT"/>
+      <entry value="2" name="MAV_SEVERITY_CRITICAL"/>
+      <entry value="3" name="MAV_SEVERITY_ERROR"/>
+      <entry value="4" name="MAV_SEVERITY_WARNING"/>
+      <entry value="5" name="MAV_SEVERITY_NOTICE"/>
+      <entry value="6" name="MAV_SEVERITY_INFO"/>
+      <entry value="7" name="MAV_SEVERITY_DEBUG"/>
+    </enum>
+    <enum name="MAV_PARAM_TYPE">
+      <entry value="1" name="MAV_PARAM_TYPE_UINT8"/>
+      <entry value="2" name="MAV_PARAM_TYPE_INT8"/>
+      <entry value="3" name="MAV_PARAM_TYPE_UINT16"/>
+      <entry value="4" name="MAV_PARAM_TYPE_INT16"/>
+      <entry value="5" name="MAV_PARAM_TYPE_UINT32"/>
+      <entry value="6" name="MAV_PARAM_TYPE_INT32"/>
+      <entry value="7" name="MAV_PARAM_TYPE_UINT64"/>
+      <entry value="8" name="MAV_PARAM_TYPE_INT64"/>
+      <entry value="9" name="MAV_PARAM_TYPE_REAL32"/>
+      <entry value="10" name="MAV_PARAM_TYPE_REAL64"/>
+    </enum>
+    <enum name="UPR_STATE">
+      <entry value="0" name="UPR_STATE_BOOT"/>
+      <entry value="1" name="UPR_STATE_IDLE"><description>Zero torque; waits for ARM.</description></entry>
+      <entry value="2" name="UPR_STATE_ACTIVE"><description>PDF control.</description></entry>
+      <entry value="3" name="UPR_STATE_FAULT"><description>Latched, zero torque, until CLEAR_FAULT with acceptable posture and contact.</description></entry>
+    </enum>
+    <enum name="UPR_CMD">
+      <entry value="1" name="UPR_CMD_ARM"/>
+      <entry value="2" name="UPR_CMD_DISARM"/>
+      <entry value="3" name="UPR_CMD_CLEAR_FAULT"/>
+    </enum>
+  </enums>
+  <messages>
+    <message id="20" name="PARAM_REQUEST_READ">
+      <description>Request to read the onboard parameter with the param_id string id (common.xml).</description>
+      <field type="uint8_t" name="target_system">System ID</field>
+      <field type="uint8_t" name="target_component">Component ID</field>
+      <field type="char[16]" name="param_id">Onboard parameter id</field>
+      <field type="int16_t" name="param_index" invalid="-1">Parameter index. Send -1 to use the param ID field as identifier</field>
+    </message>
+    <message id="21" name="PARAM_REQUEST_LIST">
+      <description>Request all parameters of this component (common.xml).</description>
+      <field type="uint8_t" name="target_system">System ID</field>
+      <field type="uint8_t" name="target_component">Component ID</field>
+    </message>
+    <message id="22" name="PARAM_VALUE">
+      <description>Emit the value of an onboard parameter (common.xml).</description>
+      <field type="char[16]" name="param_id">Onboard parameter id</field>
+      <field type="float" name="param_value">Onboard parameter value</field>
+      <field type="uint8_t" name="param_type" enum="MAV_PARAM_TYPE">Onboard parameter type.</field>
+      <field type="uint16_t" name="param_count">Total number of onboard parameters</field>
+      <field type="uint16_t" name="param_index">Index of this onboard parameter</field>
+    </message>
+    <message id="23" name="PARAM_SET">
+      <description>Set a parameter value; answered by PARAM_VALUE with the value in force (common.xml).</description>
+      <field type="uint8_t" name="target_system">System ID</field>
+      <field type="uint8_t" name="target_component">Component ID</field>
+      <field type="char[16]" name="param_id">Onboard parameter id</field>
+      <field type="float" name="param_value">Onboard parameter value</field>
+      <field type="uint8_t" name="param_type" enum="MAV_PARAM_TYPE">Onboard parameter type.</field>
+    </message>
+    <message id="253" name="STATUSTEXT">
+      <description>Status text message (common.xml).</description>
+      <field type="uint8_t" name="severity" enum="MAV_SEVERITY">Severity of status.</field>
+      <field type="char[50]" name="text">Status text message, without null termination character.</field>
+      <extensions/>
+      <field type="uint16_t" name="id">Unique (opaque) identifier for this statustext message.</field>
+      <field type="uint8_t" name="chunk_seq">This chunk's sequence number; indexing is from zero.</field>
+    </message>
+    <message id="52500" name="UPR_SENSOR_SAMPLE">
+      <description>One sensor sample of the rig: raw encoder and loadcell counts (cells 1, 3 toe; 2, 4 heel).</description>
+      <field type="uint32_t" name="sample_idx">Sample index, +1 per sample</field>
+      <field type="int32_t" name="encoder_count">Ankle encoder count, + toward the toe</field>
+      <field type="uint16_t[4]" name="loadcell_count">Raw ADC counts of loadcells 1..4</field>
+      <field type="uint16_t" name="age_us" units="us">Age of the sample when sent</field>
+    </message>
+    <message id="52501" name="UPR_TORQUE">
+      <description>Torque command of the controller: exactly one per valid sample in lockstep. Parts before saturation.</description>
+      <field type="uint32_t" name="sample_idx">Index of the sample this answers</field>
+      <field type="float" name="tau_nm" units="N.m">Torque command after saturation</field>
+      <field type="float" name="tau_theta_nm" units="N.m">PD part tau_theta (12)</field>
+      <field type="float" name="tau_force_nm" units="N.m">Force part K_f tau_f (17)</field>
+      <field type="uint16_t" name="flags">Library UPR_FLAG_* (bits 0..9) and app flags (bits 12..15)</field>
+      <field type="uint8_t" name="state" enum="UPR_STATE">Controller state</field>
+    </message>
+    <message id="52502" name="UPR_TELEMETRY">
+      <description>Controller status, 10 Hz: integrator, rate estimate and reject counters per cause.</description>
+      <field type="uint32_t" name="uptime_ms" units="ms">Time since boot</field>
+      <field type="float" name="tau_f_ns" units="N.s">Force integrator tau_f</field>
+      <field type="float" name="theta_dot_radps" units="rad/s">Filtered ankle rate</field>
+      <field type="uint32_t" name="samples_ok">Valid samples</field>
+      <field type="uint32_t" name="rej_unknown">Frames rejected: unknown id</field>
+      <field type="uint32_t" name="rej_length">Frames rejected: wrong length</field>
+      <field type="uint32_t" name="rej_crc">Frames rejected: bad CRC</field>
+      <field type="uint32_t" name="rej_seq">Frames rejected: repeated or skipped counter</field>
+      <field type="uint16_t" name="flags">As in UPR_TORQUE</field>
+      <field type="uint8_t" name="state" enum="UPR_STATE">Controller state</field>
+      <field type="uint8_t" name="fault_cause">0 none, 1 watchdog, 2 fall (tilt), 3 contact loss</field>
+    </message>
+    <message id="52503" name="UPR_COMMAND">
+      <description>Command to the controller node.</description>
+      <field type="uint8_t" name="target_system">System ID</field>
+      <field type="uint8_t" name="target_component">Component ID</field>
+      <field type="uint8_t" name="command" enum="UPR_CMD">Command</field>
+    </message>
+  </messages>
+</mavlink>
