@@ -5,7 +5,8 @@
 #   asan    the same suite built with -fsanitize=address,undefined
 #   cross   arm-none-eabi builds (Cortex-M0+ fixed point, Cortex-M4F both) and the no-float check
 #   lint    cppcheck on lib/ and firmware/
-#   py      Python unit tests (binding, rig simulator)
+#   fw      firmware app tests (cmocka, both variants, ASan+UBSan)
+#   py      Python unit tests (binding, rig simulator, protocol golden vectors)
 # Opt out of a tier with SKIP="tier ...": the summary lists what was skipped.
 
 SHELL := /bin/bash
@@ -14,6 +15,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 BUILD := build
 SKIP ?=
+COMMA := ,
 
 CC ?= cc
 WARN := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wdouble-promotion -Wshadow \
@@ -138,7 +140,7 @@ $(eval $(call fw_host,upright_fw_host_f32,-DUPR_APP_F32))
 fw-host: $(BUILD)/host/upright_fw_host $(BUILD)/host/upright_fw_host_f32
 
 # ---------------------------------------------------------------- firmware tests
-FW_TEST_SRC := $(wildcard firmware/tests/test_*.c)
+FW_TEST_SRC := firmware/tests/test_fw.c firmware/tests/test_support_fake_hal.c
 define fw_test
 $(BUILD)/$(1)/test_fw$(3): $(FW_TEST_SRC) $(wildcard firmware/tests/*.h) $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
 	@mkdir -p $$(@D)
@@ -148,8 +150,6 @@ endef
 $(eval $(call fw_test,host,,))
 $(eval $(call fw_test,host,-DUPR_APP_F32,_f32))
 $(eval $(call fw_test,asan,-fsanitize=address$(COMMA)undefined -fno-sanitize-recover=all -fno-omit-frame-pointer,))
-COMMA := ,
-
 $(BUILD)/host/proto_vectors: firmware/tests/proto_vectors.c $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
 	$(CC) -std=c99 -Wall -Wextra -Werror -Wno-address-of-packed-member -O1 -g $(FW_INC) -o $@ \
 	  firmware/tests/proto_vectors.c firmware/app/upr_e2e.c $(GEN)/can/upright.c -lm
@@ -162,12 +162,19 @@ test-lint:
 	  -Ilib/include lib/src
 
 # ---------------------------------------------------------------- python
-test-py: $(VENV)/.requirements.stamp lib
-	@echo "== tier py: pytest (binding, rig simulator)"
-	$(PY) -m pytest -q tests/py
+test-py: $(VENV)/.requirements.stamp lib $(GEN)/stamp $(BUILD)/host/proto_vectors
+	@echo "== tier py: pytest (binding, rig simulator, protocol golden vectors C <-> Python)"
+	$(PY) -m pytest -q -p no:cacheprovider tests/py
+
+# ---------------------------------------------------------------- firmware unit tests
+test-fw: $(BUILD)/host/test_fw $(BUILD)/host/test_fw_f32 $(BUILD)/asan/test_fw fw-host
+	@echo "== tier fw: firmware app tests (fixed, float, and fixed under ASan+UBSan)"
+	$(BUILD)/host/test_fw
+	$(BUILD)/host/test_fw_f32
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 $(BUILD)/asan/test_fw
 
 # ---------------------------------------------------------------- all
-TIERS := lib asan cross lint py
+TIERS := lib asan cross lint fw py
 test: setup
 	@tools/run_tiers.sh "$(SKIP)" $(TIERS)
 

@@ -818,16 +818,9 @@ void upr_app_serial_rx(upr_app_t *app, const uint8_t *data, size_t len)
                 }
             }
         }
-        if (r != MAVLINK_FRAMING_OK) {
-            /* as mavlink_parse_char does after a bad frame: restart, keeping a new STX */
-            app->mav_rx_status.msg_received = MAVLINK_FRAMING_INCOMPLETE;
-            app->mav_rx_status.parse_state = MAVLINK_PARSE_STATE_IDLE;
-            if (c == MAVLINK_STX) {
-                app->mav_rx_status.parse_state = MAVLINK_PARSE_STATE_GOT_STX;
-                app->mav_rx.len = 0;
-                mavlink_start_checksum(&app->mav_rx);
-            }
-        }
+        /* A bad frame leaves the parser IDLE after its last byte. (Unlike
+         * mavlink_parse_char, do not re-read that byte as a new STX: the frame
+         * was complete, and a CRC byte of 0xFD would swallow the next frame.) */
     }
 }
 

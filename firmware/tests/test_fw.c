@@ -1,0 +1,615 @@
+/* Firmware tests (cmocka): codecs, E2E, the state machine, the watchdog,
+ * the fault latch and its clearing rule, refusal of unsafe gains, and the
+ * reject counters. Built twice: fixed-point (default) and -DUPR_APP_F32. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "fake_hal.h"
+#include "upr_app.h"
+#include "upr_can_meta.h"
+#include "upright.h"
+
+static upr_app_t app;
+static uint8_t cnt_a, cnt_b, cnt_c, mav_seq;
+
+#define CPR 102400
+#define PI_D 3.14159265358979323846
+#define ZERO 32768
+#define NPC (20.0 / 32768.0)
+
+static int32_t enc_of(double theta)
+{
+    return (int32_t)lround(theta / (2 * PI_D / CPR));
+}
+
+static uint16_t lc_of(double f_n)
+{
+    return (uint16_t)lround(f_n / NPC + ZERO);
+}
+
+static void setup_app(int lockstep)
+{
+    upr_app_cfg_t cfg = upr_app_default_cfg();
+    cfg.lockstep = lockstep != 0;
+    fake_hal_reset();
+    upr_app_init(&app, &cfg);
+    cnt_a = cnt_b = cnt_c = 0;
+    mav_seq = 0;
+}
+
+static void sensor_frames(uint8_t idx, double theta, double ft, double fh, uint8_t a[8], uint8_t b[8])
+{
+    struct upright_sensor_a_t ma;
+    struct upright_sensor_b_t mb;
+    upright_sensor_a_init(&ma);
+    upright_sensor_b_init(&mb);
+    ma.sample_idx = mb.sample_idx = (uint8_t)(idx & 15u);
+    ma.enc_count = (int16_t)enc_of(theta);
+    ma.lc1_count = lc_of(ft / 2);
+    ma.lc2_count = lc_of(fh / 2);
+    mb.lc3_count = lc_of(ft / 2);
+    mb.lc4_count = lc_of(fh / 2);
+    upright_sensor_a_pack(a, &ma, 8);
+    upright_sensor_b_pack(b, &mb, 8);
+    upr_e2e_protect(UPR_CAN_SENSOR_A_DATA_ID, cnt_a, a);
+    upr_e2e_protect(UPR_CAN_SENSOR_B_DATA_ID, cnt_b, b);
+    cnt_a = (uint8_t)((cnt_a + 1) % 15);
+    cnt_b = (uint8_t)((cnt_b + 1) % 15);
+}
+
+/* One sample over CAN, then 1 ms passes. */
+static void can_sample(uint8_t idx, double theta, double ft, double fh)
+{
+    uint8_t a[8], b[8];
+    sensor_frames(idx, theta, ft, fh, a, b);
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 8);
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, 8);
+    upr_app_poll(&app);
+    g_hal.now_us += 1000u;
+}
+
+static void can_command(uint8_t cmd)
+{
+    struct upright_command_t m;
+    uint8_t f[8];
+    upright_command_init(&m);
+    m.cmd = cmd;
+    upright_command_pack(f, &m, 8);
+    upr_e2e_protect(UPR_CAN_COMMAND_DATA_ID, cnt_c, f);
+    cnt_c = (uint8_t)((cnt_c + 1) % 15);
+    upr_app_can_rx(&app, UPR_CAN_COMMAND_ID, f, 8);
+}
+
+static size_t count_id(uint16_t id)
+{
+    size_t i, n = 0;
+    for (i = 0; i < g_hal.nframes; i++) {
+        n += g_hal.frames[i].id == id;
+    }
+    return n;
+}
+
+static const fake_frame_t *last_id(uint16_t id)
+{
+    size_t i;
+    for (i = g_hal.nframes; i-- > 0;) {
+        if (g_hal.frames[i].id == id) {
+            return &g_hal.frames[i];
+        }
+    }
+    return NULL;
+}
+
+static uint32_t total_rejects(void)
+{
+    uint32_t t = 0;
+    int i;
+    for (i = 0; i < UPR_REJ_COUNT; i++) {
+        t += app.rejects[UPR_LINK_CAN][i];
+    }
+    return t;
+}
+
+/* ------------------------------------------------------------ codecs and E2E */
+
+static void test_crc8_check_value(void **s)
+{
+    (void)s;
+    assert_int_equal(upr_crc8_j1850((const uint8_t *)"123456789", 9), 0x4B); /* CRC-8/SAE-J1850 check */
+}
+
+static void test_can_codec_round_trip(void **s)
+{
+    struct upright_sensor_a_t a, a2;
+    struct upright_torque_t t, t2;
+    uint8_t f[8];
+    upr_e2e_rx_t rx = {0, false};
+    (void)s;
+    upright_sensor_a_init(&a);
+    a.sample_idx = 9;
+    a.enc_count = -12345;
+    a.lc1_count = 40000;
+    a.lc2_count = 65535;
+    assert_int_equal(upright_sensor_a_pack(f, &a, 8), 8);
+    upr_e2e_protect(UPR_CAN_SENSOR_A_DATA_ID, 3, f);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_OK);
+    assert_int_equal(upright_sensor_a_unpack(&a2, f, 8), 0);
+    assert_int_equal(a2.sample_idx, 9);
+    assert_int_equal(a2.enc_count, -12345);
+    assert_int_equal(a2.lc1_count, 40000);
+    assert_int_equal(a2.lc2_count, 65535);
+    assert_int_equal(a2.counter, 3);
+    /* the same bytes under another frame's data ID fail: IDs are not interchangeable */
+    rx.synced = false;
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_B_DATA_ID, f), UPR_E2E_BAD_CRC);
+    upright_torque_init(&t);
+    t.tau = -32768;
+    t.tau_theta = 32767;
+    t.tau_force = 1;
+    upright_torque_pack(f, &t, 8);
+    upright_torque_unpack(&t2, f, 8);
+    assert_int_equal(t2.tau, -32768);
+    assert_int_equal(t2.tau_theta, 32767);
+    assert_int_equal(t2.tau_force, 1);
+}
+
+static void test_param_defaults_equal_library_defaults(void **s)
+{
+    const upr_controller_def_f32_t d = upr_default_controller_def_f32();
+    const upr_robot_t r = upr_default_robot();
+    const char *name;
+    float v;
+    (void)s;
+    setup_app(1);
+#define P(n, want)                                                                              \
+    do {                                                                                        \
+        assert_true(upr_app_param_get(&app, (unsigned)upr_app_param_index(n), &name, &v));       \
+        assert_true(v == (float)(want));                                                        \
+    } while (0)
+    P("KP", d.kp);
+    P("KD", d.kd);
+    P("KF", d.kf);
+    P("TAU_LIMIT", d.torque_limit_nm);
+    P("RATE_FC", d.rate_cutoff_hz);
+    P("THETA_LIMIT", d.theta_limit_rad);
+    P("CONTACT_MIN", d.contact_min_n);
+    P("CONTACT_TICKS", d.contact_loss_ticks);
+    P("MAX_AGE", d.max_age_ticks);
+    P("TOE_M", d.toe_m);
+    P("HEEL_M", d.heel_m);
+    P("FOOT_MASS", d.foot_mass_kg);
+    P("BODY_MASS", r.body_mass_kg);
+    P("BODY_COM", r.body_com_m);
+    P("BODY_INERTIA", r.body_inertia_kgm2);
+#undef P
+}
+
+/* ------------------------------------------------------------ state machine */
+
+static void test_never_hearing_a_sample_stays_idle(void **s)
+{
+    int k;
+    (void)s;
+    setup_app(1);
+    for (k = 0; k < 200; k++) {
+        upr_app_poll(&app);
+        g_hal.now_us += 1000u;
+    }
+    assert_int_equal(app.state, UPR_STATE_IDLE);
+    assert_true(g_hal.motor_nm == 0.0f);
+    can_command(UPR_CMD_ARM); /* nothing heard: ARM is refused */
+    assert_int_equal(app.state, UPR_STATE_IDLE);
+    assert_int_equal(count_id(UPR_CAN_TORQUE_ID), 0);
+}
+
+static void test_lockstep_one_reply_per_sample(void **s)
+{
+    int k;
+    (void)s;
+    setup_app(1);
+    for (k = 0; k < 50; k++) {
+        can_sample((uint8_t)k, 0.05, 5.4, 5.4);
+    }
+    assert_int_equal(count_id(UPR_CAN_TORQUE_ID), 50);
+    {
+        struct upright_torque_t t;
+        upright_torque_unpack(&t, last_id(UPR_CAN_TORQUE_ID)->data, 8);
+        assert_int_equal(t.tau, 0); /* IDLE: zero torque */
+    }
+    can_command(UPR_CMD_ARM);
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    for (k = 0; k < 10; k++) {
+        can_sample((uint8_t)k, 0.05, 5.4, 5.4);
+    }
+    assert_int_equal(count_id(UPR_CAN_TORQUE_ID), 60);
+    {
+        struct upright_torque_t t;
+        upright_torque_unpack(&t, last_id(UPR_CAN_TORQUE_ID)->data, 8);
+        /* tau_theta = -2.5 * 0.05 = -0.125 N m = -1250 counts of 1e-4 */
+        assert_true(t.tau_theta < -1200 && t.tau_theta > -1300);
+        assert_int_equal(t.sample_idx, 9);
+    }
+    assert_true(g_hal.motor_nm < -0.1f);
+}
+
+static void test_watchdog(void **s)
+{
+    int k;
+    (void)s;
+    setup_app(1);
+    can_sample(0, 0.0, 5.4, 5.4);
+    can_command(UPR_CMD_ARM);
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    for (k = 0; k < 19; k++) { /* 19 ms + the 1 ms after the sample: not yet */
+        upr_app_poll(&app);
+        g_hal.now_us += 1000u;
+    }
+    upr_app_poll(&app);
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    g_hal.now_us += 1001u;
+    upr_app_poll(&app);
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(app.fault, UPR_FAULT_WATCHDOG);
+    assert_true(g_hal.motor_nm == 0.0f);
+    /* samples again: the fault stays latched, torque stays zero */
+    for (k = 0; k < 5; k++) {
+        can_sample((uint8_t)k, 0.1, 5.4, 5.4);
+    }
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_true(g_hal.motor_nm == 0.0f);
+}
+
+static void test_rejected_frames_do_not_feed_the_watchdog(void **s)
+{
+    int k;
+    uint8_t a[8], b[8];
+    (void)s;
+    setup_app(1);
+    can_sample(0, 0.0, 5.4, 5.4);
+    can_command(UPR_CMD_ARM);
+    for (k = 0; k < 25; k++) {
+        sensor_frames((uint8_t)k, 0.0, 5.4, 5.4, a, b);
+        a[3] ^= 0x10; /* corrupt: CRC fails */
+        b[0] ^= 0x01;
+        upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 8);
+        upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, 8);
+        upr_app_poll(&app);
+        g_hal.now_us += 1000u;
+    }
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(app.fault, UPR_FAULT_WATCHDOG);
+    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_CRC], 50);
+}
+
+static void test_fault_latch_and_clearing_rule(void **s)
+{
+    int k;
+    (void)s;
+    setup_app(1);
+    can_sample(0, 0.0, 5.4, 5.4);
+    can_command(UPR_CMD_ARM);
+    can_sample(1, 1.1, 5.4, 5.4); /* beyond THETA_LIMIT 1.0: fall */
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(app.fault, UPR_FAULT_TILT);
+    assert_true(g_hal.motor_nm == 0.0f);
+    can_command(UPR_CMD_CLEAR_FAULT); /* posture still bad: refused */
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    can_sample(2, 0.0, 0.05, 10.0); /* upright, but the toe is off the ground */
+    can_command(UPR_CMD_CLEAR_FAULT);
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    can_sample(3, 0.0, 5.4, 5.4);
+    g_hal.now_us += 30000u; /* stale sample: refused */
+    can_command(UPR_CMD_CLEAR_FAULT);
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    can_sample(4, 0.02, 5.4, 5.4);
+    can_command(UPR_CMD_CLEAR_FAULT);
+    assert_int_equal(app.state, UPR_STATE_IDLE); /* cleared to IDLE, not straight to ACTIVE */
+    assert_int_equal(app.fault, UPR_FAULT_NONE);
+    can_command(UPR_CMD_ARM);
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    /* contact loss: 50 ticks with the heel below CONTACT_MIN */
+    for (k = 0; k < 60; k++) {
+        can_sample((uint8_t)k, 0.0, 10.8, 0.0);
+    }
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(app.fault, UPR_FAULT_CONTACT);
+}
+
+/* ------------------------------------------------------------ reject counters */
+
+static void test_reject_every_dlc_but_8(void **s)
+{
+    uint8_t a[8], b[8];
+    int dlc;
+    (void)s;
+    setup_app(1);
+    for (dlc = 0; dlc <= 8; dlc++) {
+        sensor_frames(0, 0.0, 5.4, 5.4, a, b);
+        upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, (uint8_t)dlc);
+        upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, (uint8_t)dlc);
+    }
+    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_LENGTH], 16);
+    assert_int_equal(app.samples_ok, 1);
+    assert_int_equal(total_rejects(), 16);
+}
+
+static void test_reject_unknown_ids(void **s)
+{
+    const uint32_t ids[] = {0x000, 0x07F, 0x102, 0x180, 0x181, 0x7F0, 0x7FF, 0x1FFFFFFF};
+    uint8_t a[8], b[8];
+    size_t i;
+    (void)s;
+    setup_app(1);
+    sensor_frames(0, 0.0, 5.4, 5.4, a, b);
+    for (i = 0; i < sizeof ids / sizeof ids[0]; i++) {
+        upr_app_can_rx(&app, ids[i], a, 8); /* our own TX ids are not RX ids either */
+    }
+    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_UNKNOWN], sizeof ids / sizeof ids[0]);
+    assert_int_equal(app.samples_ok, 0);
+}
+
+static void test_every_single_bit_flip_is_rejected(void **s)
+{
+    uint8_t a[8], b[8], f[8];
+    int bit, which;
+    (void)s;
+    for (which = 0; which < 2; which++) {
+        setup_app(1);
+        for (bit = 0; bit < 64; bit++) {
+            sensor_frames(0, 0.3, 5.4, 5.4, a, b);
+            memcpy(f, which ? b : a, 8);
+            f[bit / 8] ^= (uint8_t)(1u << (bit % 8));
+            upr_app_can_rx(&app, which ? UPR_CAN_SENSOR_B_ID : UPR_CAN_SENSOR_A_ID, f, 8);
+        }
+        /* CRC-8 with polynomial 0x1D detects every single-bit error */
+        assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_CRC], 64);
+        assert_int_equal(total_rejects(), 64);
+        assert_int_equal(app.samples_ok, 0);
+    }
+}
+
+static void test_repeated_and_skipped_counters(void **s)
+{
+    uint8_t a[8], b[8], a2[8], b2[8];
+    (void)s;
+    setup_app(1);
+    sensor_frames(0, 0.0, 5.4, 5.4, a, b);
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 8);
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, 8);
+    assert_int_equal(app.samples_ok, 1);
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 8); /* repeated */
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, 8);
+    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 2);
+    assert_int_equal(app.samples_ok, 1);
+    sensor_frames(1, 0.0, 5.4, 5.4, a, b); /* counter 1: lost */
+    sensor_frames(2, 0.0, 5.4, 5.4, a2, b2); /* counter 2: skipped ahead */
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a2, 8);
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b2, 8);
+    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 4);
+    assert_int_equal(app.samples_ok, 1);
+    sensor_frames(3, 0.0, 5.4, 5.4, a, b); /* resynchronised: in order again */
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 8);
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, 8);
+    assert_int_equal(app.samples_ok, 2);
+    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 4);
+}
+
+static void test_status_reports_rejects(void **s)
+{
+    uint8_t a[8], b[8];
+    struct upright_status_t st;
+    int k;
+    (void)s;
+    setup_app(1);
+    can_sample(0, 0.0, 5.4, 5.4);
+    sensor_frames(1, 0.0, 5.4, 5.4, a, b);
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 7);
+    upr_app_can_rx(&app, 0x555, a, 8);
+    for (k = 0; k < 12; k++) {
+        upr_app_poll(&app);
+        g_hal.now_us += 1000u;
+    }
+    assert_non_null(last_id(UPR_CAN_STATUS_ID));
+    upright_status_unpack(&st, last_id(UPR_CAN_STATUS_ID)->data, 8);
+    assert_int_equal(st.rej_len, 1);
+    assert_int_equal(st.rej_id, 1);
+    assert_int_equal(st.state, UPR_STATE_IDLE);
+}
+
+/* ------------------------------------------------------------ MAVLink */
+
+static void mav_in(const mavlink_message_t *m)
+{
+    uint8_t buf[MAVLINK_MAX_PACKET_LEN];
+    const uint16_t n = mavlink_msg_to_send_buffer(buf, m);
+    upr_app_serial_rx(&app, buf, n);
+}
+
+static void mav_sample(uint32_t idx, double theta, double ft, double fh)
+{
+    mavlink_message_t m;
+    mavlink_status_t st;
+    uint16_t lc[4] = {lc_of(ft / 2), lc_of(fh / 2), lc_of(ft / 2), lc_of(fh / 2)};
+    memset(&st, 0, sizeof st);
+    st.current_tx_seq = mav_seq++;
+    mavlink_msg_upr_sensor_sample_pack_status(255, 0, &st, &m, idx, enc_of(theta), lc, 0);
+    mav_in(&m);
+    upr_app_poll(&app);
+    g_hal.now_us += 1000u;
+}
+
+static void mav_param_set(const char *id, float v)
+{
+    mavlink_message_t m;
+    mavlink_status_t st;
+    char pid[16] = {0};
+    strncpy(pid, id, sizeof pid);
+    memset(&st, 0, sizeof st);
+    st.current_tx_seq = mav_seq++;
+    mavlink_msg_param_set_pack_status(255, 0, &st, &m, 1, 1, pid, v, MAV_PARAM_TYPE_REAL32);
+    mav_in(&m);
+}
+
+/* Parse what the app wrote; count messages of msgid and keep the last. */
+static int mav_out(uint32_t msgid, mavlink_message_t *last)
+{
+    mavlink_message_t buf, msg;
+    mavlink_status_t st, r;
+    size_t i;
+    int n = 0;
+    memset(&st, 0, sizeof st);
+    memset(&buf, 0, sizeof buf);
+    for (i = 0; i < g_hal.nserial; i++) {
+        if (mavlink_frame_char_buffer(&buf, &st, g_hal.serial[i], &msg, &r) == MAVLINK_FRAMING_OK && msg.msgid == msgid) {
+            n++;
+            if (last) {
+                *last = msg;
+            }
+        }
+    }
+    return n;
+}
+
+static void test_mav_sample_gets_one_torque_reply(void **s)
+{
+    int k;
+    mavlink_message_t m;
+    mavlink_upr_torque_t t;
+    (void)s;
+    setup_app(1);
+    for (k = 0; k < 20; k++) {
+        mav_sample((uint32_t)k, 0.04, 5.4, 5.4);
+    }
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_UPR_TORQUE, &m), 20);
+    mavlink_msg_upr_torque_decode(&m, &t);
+    assert_int_equal(t.sample_idx, 19);
+    assert_int_equal(t.state, UPR_STATE_IDLE);
+    assert_true(t.tau_nm == 0.0f);
+}
+
+static void test_mav_unsafe_gain_refused(void **s)
+{
+    mavlink_message_t m;
+    mavlink_param_value_t pv;
+    mavlink_statustext_t txt;
+    (void)s;
+    setup_app(1);
+    mav_sample(0, 0.0, 5.4, 5.4); /* the node has heard the link */
+    mav_param_set("KP", 1.0f); /* violates (18): K_p < M L g = 1.67 */
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, &m), 1);
+    mavlink_msg_statustext_decode(&m, &txt);
+    assert_non_null(strstr(txt.text, "KP refused"));
+    assert_non_null(strstr(txt.text, "(18)"));
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_PARAM_VALUE, &m), 1);
+    mavlink_msg_param_value_decode(&m, &pv);
+    assert_true(pv.param_value == 2.5f); /* the old value is kept and reported */
+    mav_param_set("KF", 5.0f); /* violates (19): K_f > (l/I) K_d = 1.73 */
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, &m), 2);
+    mavlink_msg_statustext_decode(&m, &txt);
+    assert_non_null(strstr(txt.text, "(19)"));
+    mav_param_set("KP", 3.0f); /* safe: accepted */
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, NULL), 2);
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_PARAM_VALUE, &m), 3);
+    mavlink_msg_param_value_decode(&m, &pv);
+    assert_true(pv.param_value == 3.0f);
+    mav_param_set("NOPE", 1.0f);
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, NULL), 3);
+}
+
+static void test_param_set_refused_while_active(void **s)
+{
+    char why[51];
+    (void)s;
+    setup_app(1);
+    can_sample(0, 0.0, 5.4, 5.4);
+    can_command(UPR_CMD_ARM);
+    assert_false(upr_app_param_set(&app, "KP", 3.0f, why));
+    assert_non_null(strstr(why, "disarm"));
+    can_command(UPR_CMD_DISARM);
+    assert_true(upr_app_param_set(&app, "KP", 3.0f, why));
+    assert_false(upr_app_param_set(&app, "TAU_LIMIT", -1.0f, why));
+    assert_non_null(strstr(why, "range"));
+}
+
+static void test_mav_rejects(void **s)
+{
+    mavlink_message_t m;
+    mavlink_status_t st;
+    uint8_t buf[MAVLINK_MAX_PACKET_LEN];
+    uint16_t lc[4] = {1, 2, 3, 4};
+    uint16_t n;
+    (void)s;
+    setup_app(1);
+    mav_sample(0, 0.0, 5.4, 5.4);
+    memset(&st, 0, sizeof st);
+    st.current_tx_seq = mav_seq++;
+    mavlink_msg_upr_sensor_sample_pack_status(255, 0, &st, &m, 1, 0, lc, 0);
+    n = mavlink_msg_to_send_buffer(buf, &m);
+    buf[12] ^= 0x04; /* payload bit: bad CRC */
+    upr_app_serial_rx(&app, buf, n);
+    assert_int_equal(app.rejects[UPR_LINK_MAV][UPR_REJ_CRC], 1);
+    /* an id the dialect does not have */
+    n = mavlink_msg_to_send_buffer(buf, &m);
+    buf[7] = 0x77;
+    upr_app_serial_rx(&app, buf, n);
+    assert_int_equal(app.rejects[UPR_LINK_MAV][UPR_REJ_UNKNOWN], 1);
+    /* sequence: skip ahead by 5 */
+    mav_seq = (uint8_t)(mav_seq + 5);
+    mav_sample(2, 0.0, 5.4, 5.4);
+    assert_int_equal(app.rejects[UPR_LINK_MAV][UPR_REJ_SEQ], 1);
+    mav_sample(3, 0.0, 5.4, 5.4);
+    assert_int_equal(app.samples_ok, 2);
+}
+
+static void test_free_running_sends_each_period(void **s)
+{
+    int k;
+    (void)s;
+    setup_app(0);
+    can_sample(0, 0.0, 5.4, 5.4);
+    can_command(UPR_CMD_ARM);
+    for (k = 0; k < 10; k++) {
+        upr_app_poll(&app);
+        g_hal.now_us += 1000u;
+    }
+    /* 11 ms: about 11 periods, each with a torque frame; the sample ages and
+     * turns stale after MAX_AGE ticks, giving zero torque */
+    assert_true(count_id(UPR_CAN_TORQUE_ID) >= 10);
+    assert_true(app.out.flags & UPR_FLAG_STALE);
+    assert_true(g_hal.motor_nm == 0.0f);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_crc8_check_value),
+        cmocka_unit_test(test_can_codec_round_trip),
+        cmocka_unit_test(test_param_defaults_equal_library_defaults),
+        cmocka_unit_test(test_never_hearing_a_sample_stays_idle),
+        cmocka_unit_test(test_lockstep_one_reply_per_sample),
+        cmocka_unit_test(test_watchdog),
+        cmocka_unit_test(test_rejected_frames_do_not_feed_the_watchdog),
+        cmocka_unit_test(test_fault_latch_and_clearing_rule),
+        cmocka_unit_test(test_reject_every_dlc_but_8),
+        cmocka_unit_test(test_reject_unknown_ids),
+        cmocka_unit_test(test_every_single_bit_flip_is_rejected),
+        cmocka_unit_test(test_repeated_and_skipped_counters),
+        cmocka_unit_test(test_status_reports_rejects),
+        cmocka_unit_test(test_mav_sample_gets_one_torque_reply),
+        cmocka_unit_test(test_mav_unsafe_gain_refused),
+        cmocka_unit_test(test_param_set_refused_while_active),
+        cmocka_unit_test(test_mav_rejects),
+        cmocka_unit_test(test_free_running_sends_each_period),
+    };
+#ifdef UPR_APP_F32
+    return cmocka_run_group_tests_name("firmware (float variant)", tests, NULL, NULL);
+#else
+    return cmocka_run_group_tests_name("firmware (fixed variant)", tests, NULL, NULL);
+#endif
+}

@@ -1,0 +1,132 @@
+"""Cross-language golden vectors: C encodes, Python decodes with cantools and
+pymavlink, and back. Also checks that the schemas agree with each other."""
+import json
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+from crccheck.crc import Crc8SaeJ1850
+
+from hil import proto
+
+ROOT = Path(__file__).resolve().parents[2]
+TOOL = ROOT / "build" / "host" / "proto_vectors"
+
+
+def run(mode: str, stdin: str = "") -> list:
+    out = subprocess.run([str(TOOL), mode], input=stdin, capture_output=True, text=True, check=True).stdout
+    return out.splitlines()
+
+
+def test_crc_is_sae_j1850():
+    assert proto.crc8_j1850(b"123456789") ^ 0xFF == 0x4B
+    assert Crc8SaeJ1850.calc(b"123456789") == 0x4B
+
+
+def test_can_c_encodes_python_decodes():
+    db = proto.dbc()
+    lines = [json.loads(x) for x in run("can-encode")]
+    assert len(lines) == 32
+    for v in lines:
+        data = bytes.fromhex(v["data"])
+        m = db.get_message_by_frame_id(v["id"])
+        got = m.decode(data, decode_choices=False)
+        for k, want in v["fields"].items():
+            assert got[k] == pytest.approx(want, abs=1e-9), (v["name"], k)
+        # CRC by an independent implementation (crccheck) over data ID + bytes 1..7
+        did = proto.data_id(v["name"])
+        assert data[0] == Crc8SaeJ1850.calc(bytes([did & 0xFF, did >> 8]) + data[1:])
+
+
+def test_can_python_encodes_c_decodes():
+    codec = proto.CanCodec()
+    sent, lines = [], []
+    for k in range(10):
+        f = {"SAMPLE_IDX": k % 16, "ENC_COUNT": -32768 + 6553 * k, "LC1_COUNT": 1000 * k, "LC2_COUNT": 65535 - k}
+        fid, data = codec.encode("SENSOR_A", **f)
+        sent.append(f)
+        lines.append(f"{fid:x} {data.hex()}")
+        g = {"SAMPLE_IDX": k % 16, "LC3_COUNT": 7 * k, "LC4_COUNT": 40000, "AGE_US": 100 * k}
+        fid, data = codec.encode("SENSOR_B", **g)
+        sent.append(g)
+        lines.append(f"{fid:x} {data.hex()}")
+        c = {"CMD": 1 + k % 3, "ARG": 123456 * k}
+        fid, data = codec.encode("COMMAND", **c)
+        sent.append(c)
+        lines.append(f"{fid:x} {data.hex()}")
+    out = [json.loads(x) for x in run("can-decode", "\n".join(lines) + "\n")]
+    assert len(out) == len(sent)
+    for want, got in zip(sent, out):
+        assert got["e2e_ok"] == 1
+        for k, v in want.items():
+            assert got["fields"][k] == v
+
+
+def test_mavlink_c_encodes_pymavlink_decodes():
+    mav = proto.mavlink_module()
+    m = mav.MAVLink(None)
+    lines = run("mav-encode")
+    assert len(lines) == 10
+    for meta, hx in zip(lines[::2], lines[1::2]):
+        want = json.loads(meta)
+        msgs = m.parse_buffer(bytes.fromhex(hx))
+        assert msgs and len(msgs) == 1
+        got = msgs[0]
+        assert got.get_type() == want.pop("msg")
+        for k, v in want.items():
+            g = getattr(got, k)
+            if isinstance(g, bytes):
+                g = g.decode()
+            assert g == pytest.approx(v) if isinstance(v, float) else g == v, k
+
+
+def test_mavlink_pymavlink_encodes_c_decodes():
+    mav = proto.mavlink_module()
+    m = mav.MAVLink(None, srcSystem=255, srcComponent=0)
+    buf = b""
+    for msg in (m.upr_sensor_sample_encode(4000000001, -123456, [1, 2, 65535, 32768], 999),
+                m.upr_command_encode(1, 1, proto.CMD_CLEAR_FAULT), m.param_set_encode(1, 1, b"KF", 0.02, 9)):
+        buf += msg.pack(m)
+        m.seq = (m.seq + 1) % 256  # pack() leaves the sequence to send()
+    out = [json.loads(x) for x in run("mav-decode", buf.hex() + "\n")]
+    assert out[0] == {"msg": "UPR_SENSOR_SAMPLE", "seq": 0, "sample_idx": 4000000001, "encoder_count": -123456,
+                      "loadcell_count": [1, 2, 65535, 32768], "age_us": 999}
+    assert out[1] == {"msg": "UPR_COMMAND", "seq": 1, "command": 3}
+    assert out[2]["msg"] == "PARAM_SET" and out[2]["param_id"] == "KF"
+    assert out[2]["param_value"] == pytest.approx(0.02)
+
+
+def test_copied_standard_messages_match_common_xml():
+    """STATUSTEXT and PARAM_* are copies of common.xml's: same id, same CRC_EXTRA."""
+    from pymavlink.dialects.v20 import common
+
+    mav = proto.mavlink_module()
+    for name in ("STATUSTEXT", "PARAM_REQUEST_READ", "PARAM_REQUEST_LIST", "PARAM_VALUE", "PARAM_SET", "HEARTBEAT"):
+        ours = getattr(mav, f"MAVLink_{name.lower()}_message")
+        theirs = getattr(common, f"MAVLink_{name.lower()}_message")
+        assert (ours.id, ours.crc_extra) == (theirs.id, theirs.crc_extra), name
+
+
+def test_dbc_and_dialect_enums_agree():
+    mav = proto.mavlink_module()
+    db = proto.dbc()
+    states = db.get_message_by_name("STATUS").get_signal_by_name("STATE").choices
+    for v, name in states.items():
+        assert getattr(mav, f"UPR_STATE_{name}") == v
+    cmds = db.get_message_by_name("COMMAND").get_signal_by_name("CMD").choices
+    for v, name in cmds.items():
+        assert getattr(mav, f"UPR_CMD_{name}") == v
+
+
+def test_bus_load_with_worst_case_stuffing():
+    # 8-byte base frame: 47 + 64 + floor(97 / 4) = 135 bits
+    assert proto.can_frame_bits_worst(8) == 135
+    # SENSOR_A, SENSOR_B, TORQUE at 1 kHz and STATUS at 100 Hz (heartbeat 1 Hz)
+    load = proto.bus_load(500_000)
+    assert load["bits_per_s"] == pytest.approx(3 * 135 * 1000 + 135 * 100 + 135)
+    assert proto.bus_load(1_000_000)["load"] == pytest.approx(load["load"] / 2)
+    readme = (ROOT / "README.md").read_text()
+    for rate in (500_000, 1_000_000):
+        pct = f"{100 * proto.bus_load(rate)['load']:.1f} %"
+        assert pct in readme, f"README must state the bus load {pct} at {rate} bit/s"
