@@ -52,8 +52,10 @@ $(BUILD)/host/lib/%.o: lib/src/%.c $(LIB_HDR)
 	@mkdir -p $(@D)
 	$(CC) $(WARN) -O2 -g -fPIC $(LIB_INC) -c $< -o $@
 $(BUILD)/host/libupright.a: $(LIB_OBJ)
+	@mkdir -p $(@D)
 	ar rcs $@ $^
 $(BUILD)/host/libupright.so: $(LIB_OBJ) lib/python/upr_abi.c $(LIB_HDR)
+	@mkdir -p $(@D)
 	$(CC) $(WARN) -O2 -g -fPIC -shared $(LIB_INC) -o $@ $(LIB_OBJ) lib/python/upr_abi.c -lm
 lib: $(BUILD)/host/libupright.a $(BUILD)/host/libupright.so
 
@@ -61,6 +63,7 @@ lib: $(BUILD)/host/libupright.a $(BUILD)/host/libupright.so
 TEST_SRC := $(wildcard tests/lib/test_*.c)
 TEST_HDR := $(wildcard tests/lib/*.h)
 $(BUILD)/host/test_lib: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/golden/golden.h
+	@mkdir -p $(@D)
 	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g $(LIB_INC) -I$(BUILD)/golden -Itests/lib \
 	  -o $@ $(TEST_SRC) $(LIB_SRC) -lcmocka -lm
 $(BUILD)/asan/test_lib: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/golden/golden.h
@@ -90,8 +93,10 @@ $(BUILD)/m4/lib/%.o: lib/src/%.c $(LIB_HDR)
 	@mkdir -p $(@D)
 	$(ARM_CC) $(ARM_COMMON) $(M4_FLAGS) $(LIB_INC) -c $< -o $@
 $(BUILD)/m0plus/libupright_q.a: $(M0_OBJ)
+	@mkdir -p $(@D)
 	arm-none-eabi-ar rcs $@ $^
 $(BUILD)/m4/libupright.a: $(M4_OBJ)
+	@mkdir -p $(@D)
 	arm-none-eabi-ar rcs $@ $^
 $(BUILD)/m0plus/example/minimal_q.o: lib/examples/minimal_q.c $(LIB_HDR)
 	@mkdir -p $(@D)
@@ -100,8 +105,10 @@ $(BUILD)/m0plus/negative/uses_float.o: tests/cross/uses_float.c
 	@mkdir -p $(@D)
 	$(ARM_CC) $(ARM_COMMON) $(M0_FLAGS) -c $< -o $@
 $(BUILD)/m0plus/state_sizes.o: tools/state_sizes.c $(LIB_HDR)
+	@mkdir -p $(@D)
 	$(ARM_CC) $(ARM_COMMON) $(M0_FLAGS) $(LIB_INC) -fno-common -c $< -o $@
 $(BUILD)/m4/state_sizes.o: tools/state_sizes.c $(LIB_HDR)
+	@mkdir -p $(@D)
 	$(ARM_CC) $(ARM_COMMON) $(M4_FLAGS) $(LIB_INC) -fno-common -c $< -o $@
 cross-lib: $(BUILD)/m0plus/libupright_q.a $(BUILD)/m4/libupright.a $(BUILD)/m0plus/example/minimal_q.o \
            $(BUILD)/m0plus/state_sizes.o $(BUILD)/m4/state_sizes.o
@@ -132,6 +139,7 @@ $(BUILD)/host/fw/upright_can.o: $(GEN)/stamp
 	$(CC) -std=c99 -O2 -g -fPIC -c $(GEN)/can/upright.c -I$(GEN)/can -o $@
 define fw_host
 $(BUILD)/host/$(1): $(FW_APP_SRC) $(FW_APP_HDR) firmware/ports/host/main.c $(LIB_SRC_CORE) $(LIB_SRC_ANALYSIS) $(LIB_HDR) $(BUILD)/host/fw/upright_can.o
+	@mkdir -p $(@D)
 	$(CC) $(FW_WARN) -O2 -g $(2) $(FW_INC) -o $$@ firmware/ports/host/main.c $(FW_APP_SRC) $(LIB_SRC_CORE) $(LIB_SRC_ANALYSIS) \
 	  $(BUILD)/host/fw/upright_can.o -lm
 endef
@@ -151,6 +159,7 @@ $(eval $(call fw_test,host,,))
 $(eval $(call fw_test,host,-DUPR_APP_F32,_f32))
 $(eval $(call fw_test,asan,-fsanitize=address$(COMMA)undefined -fno-sanitize-recover=all -fno-omit-frame-pointer,))
 $(BUILD)/host/proto_vectors: firmware/tests/proto_vectors.c $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
+	@mkdir -p $(@D)
 	$(CC) -std=c99 -Wall -Wextra -Werror -Wno-address-of-packed-member -O1 -g $(FW_INC) -o $@ \
 	  firmware/tests/proto_vectors.c firmware/app/upr_e2e.c $(GEN)/can/upright.c -lm
 

@@ -1,0 +1,185 @@
+"""Scenario files: one TOML file says everything about a run, in SI units.
+
+Sections and keys (every key has a default; the defaults are the paper's
+experiment: the default robot, gains 2.5 / 1.5 / 0.01 at 1 ms, a 0.3 rad
+slope held 10 s, then level again):
+
+  [robot]        body_mass_kg, body_com_m, body_inertia_kgm2, body_height_m, foot_mass_kg,
+                 toe_m, heel_m, foot_com_m, foot_com_height_m, ankle_height_m, pad_radius_m,
+                 friction, and subsections [robot.motor], [robot.encoder], [robot.loadcell]
+                 (see rig_sim/config.py)
+  [controller]   kp, kd, kf, theta_d_rad, variant ("fixed" | "float"), compensate_asymmetry,
+                 torque_limit_nm, rate_cutoff_hz, theta_limit_rad, contact_min_n, watchdog_ms
+  [environment]  fx_n, fy_n (constant force at the body's CoG: + toward the toe, + up),
+                 gravity_mps2, pushes = [{t_s, duration_s, fx_n, fy_n}, ...]
+  [scenario]     name, description, duration_s, plate = [[t_s, angle_rad], ...] (+ raises
+                 the toe), seed, tolerance_rad (0.05), expect ("stand" | "fall"),
+                 loop ("lockstep" | "realtime"), theta0_rad
+  [dut]          kind: "inproc" | "sil" | "pil" | "external"; binary, image (paths), timeout_s
+  [transport]    kind: "serial" | "socketcan" | any other python-can interface (e.g. "slcan");
+                 device ("pty", a tty path, or "tcp:HOST:PORT") for serial; channel, bitrate
+                 for CAN; log ("auto" | "asc" | "blf" | "none")
+
+An unknown key, a wrong type or an impossible value raises ScenarioError
+naming the dotted key, before anything starts.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from rig_sim.config import ConfigError, EnvironmentConfig, RigConfig, RobotConfig, fill, paper_plate_profile
+
+SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
+
+
+class ScenarioError(ValueError):
+    def __init__(self, key: str, msg: str):
+        super().__init__(f"{key}: {msg}")
+        self.key = key
+
+
+@dataclass
+class ControllerSection:
+    kp: float = 2.5
+    kd: float = 1.5
+    kf: float = 0.01
+    theta_d_rad: float = 0.0
+    variant: str = "fixed"
+    compensate_asymmetry: bool = True
+    torque_limit_nm: float = 3.0
+    rate_cutoff_hz: float = 30.0
+    theta_limit_rad: float = 1.0
+    contact_min_n: float = 0.2
+    watchdog_ms: float = 20.0
+
+
+@dataclass
+class ScenarioSection:
+    name: str = "paper_slope"
+    description: str = "The paper's experiment: level, lifted to a 0.3 rad slope, held, re-levelled (Fig. 5)."
+    duration_s: float = 42.0
+    plate: list = field(default_factory=paper_plate_profile)
+    seed: int = 1
+    tolerance_rad: float = 0.05
+    expect: str = "stand"
+    loop: str = "lockstep"
+    theta0_rad: float = 0.0
+
+
+@dataclass
+class DutSection:
+    kind: str = "inproc"
+    binary: str = ""      # SIL: default build/host/upright_fw_host (fixed) or _f32
+    image: str = ""       # PIL: default build/mps2/upright_fw_mps2-an386.elf
+    timeout_s: float = 5.0  # a DUT silent this long is an error (lockstep)
+
+
+@dataclass
+class TransportSection:
+    kind: str = "serial"
+    device: str = "pty"
+    channel: str = "vcan0"
+    bitrate: int = 1000000
+    log: str = "auto"
+
+
+@dataclass
+class Scenario:
+    robot: RobotConfig = field(default_factory=RobotConfig)
+    controller: ControllerSection = field(default_factory=ControllerSection)
+    environment: EnvironmentConfig = field(default_factory=EnvironmentConfig)
+    scenario: ScenarioSection = field(default_factory=ScenarioSection)
+    dut: DutSection = field(default_factory=DutSection)
+    transport: TransportSection = field(default_factory=TransportSection)
+    source: str = "<defaults>"
+
+    def rig_config(self) -> RigConfig:
+        cfg = RigConfig(robot=self.robot, environment=self.environment, seed=self.scenario.seed)
+        cfg.plate.profile = self.scenario.plate
+        return cfg
+
+    def validate(self) -> "Scenario":
+        try:
+            self.rig_config().validate()
+        except ConfigError as e:
+            key = e.key
+            key = "scenario.plate" + key[len("plate.profile"):] if key.startswith("plate.profile") else key
+            raise ScenarioError(key, str(e).split(": ", 1)[1]) from None
+        c = self.controller
+        for k in ("kp", "kd", "kf", "torque_limit_nm", "rate_cutoff_hz", "theta_limit_rad", "contact_min_n", "watchdog_ms"):
+            v = getattr(c, k)
+            if not math.isfinite(v) or v < 0 or (v == 0 and k not in ("kp", "kd", "kf", "contact_min_n")):
+                raise ScenarioError(f"controller.{k}", f"must be {'>= 0' if k in ('kp', 'kd', 'kf', 'contact_min_n') else '> 0'}, not {v}")
+        if c.variant not in ("fixed", "float"):
+            raise ScenarioError("controller.variant", f"must be 'fixed' or 'float', not {c.variant!r}")
+        if not abs(c.theta_d_rad) < c.theta_limit_rad:
+            raise ScenarioError("controller.theta_d_rad", "must lie within +-theta_limit_rad")
+        s = self.scenario
+        if not s.duration_s > 0:
+            raise ScenarioError("scenario.duration_s", f"must be > 0, not {s.duration_s}")
+        if not s.tolerance_rad > 0:
+            raise ScenarioError("scenario.tolerance_rad", f"must be > 0, not {s.tolerance_rad}")
+        if s.expect not in ("stand", "fall"):
+            raise ScenarioError("scenario.expect", f"must be 'stand' or 'fall', not {s.expect!r}")
+        if s.loop not in ("lockstep", "realtime"):
+            raise ScenarioError("scenario.loop", f"must be 'lockstep' or 'realtime', not {s.loop!r}")
+        if not abs(s.theta0_rad) < c.theta_limit_rad:
+            raise ScenarioError("scenario.theta0_rad", "must lie within +-controller.theta_limit_rad")
+        if self.dut.kind not in ("inproc", "sil", "pil", "external"):
+            raise ScenarioError("dut.kind", f"must be inproc, sil, pil or external, not {self.dut.kind!r}")
+        if not self.dut.timeout_s > 0:
+            raise ScenarioError("dut.timeout_s", "must be > 0")
+        t = self.transport
+        if not t.kind or not isinstance(t.kind, str):
+            raise ScenarioError("transport.kind", "must name a transport")
+        if t.log not in ("auto", "asc", "blf", "none"):
+            raise ScenarioError("transport.log", f"must be auto, asc, blf or none, not {t.log!r}")
+        if self.dut.kind == "pil" and t.kind != "serial":
+            raise ScenarioError("transport.kind", "the PIL image speaks MAVLink on its UART: use 'serial'")
+        if self.dut.kind == "inproc" and s.loop == "realtime":
+            raise ScenarioError("scenario.loop", "an in-process DUT has no link to time: use lockstep")
+        return self
+
+
+def from_dict(data: dict, source: str = "<dict>") -> Scenario:
+    sc = Scenario(source=source)
+    try:
+        fill(sc, {k: v for k, v in data.items()}, "")
+    except ConfigError as e:
+        raise ScenarioError(e.key, str(e).split(": ", 1)[1]) from None
+    return sc.validate()
+
+
+def load(path: str | Path, overrides: dict | None = None) -> Scenario:
+    p = Path(path)
+    if not p.exists():
+        cand = SCENARIO_DIR / f"{path}.toml"
+        if cand.exists():
+            p = cand
+        else:
+            raise ScenarioError("config", f"{path}: no such file (and no shipped scenario of that name)")
+    try:
+        data = tomllib.loads(p.read_text())
+    except tomllib.TOMLDecodeError as e:
+        raise ScenarioError("config", f"{p}: {e}") from None
+    for dotted, v in (overrides or {}).items():
+        d = data
+        *head, last = dotted.split(".")
+        for h in head:
+            d = d.setdefault(h, {})
+        d[last] = v
+    return from_dict(data, source=str(p))
+
+
+def shipped() -> list[Path]:
+    return sorted(SCENARIO_DIR.glob("*.toml"))
+
+
+def to_dict(sc: Scenario) -> dict:
+    d = dataclasses.asdict(sc)
+    d.pop("source", None)
+    return d
