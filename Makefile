@@ -139,7 +139,7 @@ $(BUILD)/host/fw/upright_can.o: $(GEN)/stamp
 	$(CC) -std=c99 -O2 -g -fPIC -c $(GEN)/can/upright.c -I$(GEN)/can -o $@
 define fw_host
 $(BUILD)/host/$(1): $(FW_APP_SRC) $(FW_APP_HDR) firmware/ports/host/main.c $(LIB_SRC_CORE) $(LIB_SRC_ANALYSIS) $(LIB_HDR) $(BUILD)/host/fw/upright_can.o
-	@mkdir -p $(@D)
+	@mkdir -p $$(@D)
 	$(CC) $(FW_WARN) -O2 -g $(2) $(FW_INC) -o $$@ firmware/ports/host/main.c $(FW_APP_SRC) $(LIB_SRC_CORE) $(LIB_SRC_ANALYSIS) \
 	  $(BUILD)/host/fw/upright_can.o -lm
 endef

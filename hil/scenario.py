@@ -9,7 +9,8 @@ slope held 10 s, then level again):
                  friction, and subsections [robot.motor], [robot.encoder], [robot.loadcell]
                  (see rig_sim/config.py)
   [controller]   kp, kd, kf, theta_d_rad, variant ("fixed" | "float"), compensate_asymmetry,
-                 torque_limit_nm, rate_cutoff_hz, theta_limit_rad, contact_min_n, watchdog_ms
+                 torque_limit_nm, rate_cutoff_hz, theta_limit_rad, contact_min_n, watchdog_ms,
+                 gain_check (true: the firmware refuses gains that fail Theorem 1)
   [environment]  fx_n, fy_n (constant force at the body's CoG: + toward the toe, + up),
                  gravity_mps2, pushes = [{t_s, duration_s, fx_n, fy_n}, ...]
   [scenario]     name, description, duration_s, plate = [[t_s, angle_rad], ...] (+ raises
@@ -55,6 +56,7 @@ class ControllerSection:
     theta_limit_rad: float = 1.0
     contact_min_n: float = 0.2
     watchdog_ms: float = 20.0
+    gain_check: bool = True   # false: the firmware does not enforce Theorem 1 (to show what unsafe gains do)
 
 
 @dataclass

@@ -50,6 +50,7 @@ static const param_info_t PARAMS[UPR_P_COUNT] = {
     {"ENC_CPR", 102400.0f, 4.0f, 16777216.0f, true},
     {"LC_NPC", 0.00061035156f, 1e-9f, 1000.0f, false},
     {"LC_ZERO", 32768.0f, 0.0f, 65535.0f, true},
+    {"GAIN_CHECK", 1.0f, 0.0f, 1.0f, true},
 };
 
 /* ------------------------------------------------------------------ small helpers */
@@ -152,6 +153,8 @@ const char *upr_state_name(upr_state_t s)
     }
 }
 
+static void statustext(upr_app_t *app, uint8_t severity, const char *text);
+
 /* ------------------------------------------------------------------ parameters */
 
 int upr_app_param_index(const char *name)
@@ -249,7 +252,7 @@ static bool apply_params(upr_app_t *app, const float *p, char why[51])
     robot.toe_m = p[UPR_P_TOE_M];
     robot.heel_m = p[UPR_P_HEEL_M];
     (void)upr_gain_check(&robot, d.kp, d.kd, d.kf, p[UPR_P_ENV_MAX], &m);
-    if (!m.ok) {
+    if (!m.ok && p[UPR_P_GAIN_CHECK] > 0.5f) {
         size_t n = 0u;
         const char *cond = !(m.m18 > 0.0f) ? "(18) Kp>MLg" : !(m.m19_upper > 0.0f && m.m19_lower > 0.0f) ? "(19) l/I Kd>Kf>0"
                           : !(m.m20 > 0.0f) ? "(20)" : "(29) Hurwitz";
@@ -320,6 +323,10 @@ bool upr_app_param_set(upr_app_t *app, const char *name, float value, char why[5
         return false;
     }
     memcpy(app->param, cand, sizeof cand);
+    if (cand[UPR_P_GAIN_CHECK] < 0.5f) {
+        (void)put_str(why, 0u, 51u, "GAIN_CHECK=0: Theorem 1 not enforced");
+        statustext(app, MAV_SEVERITY_WARNING, why);
+    }
     return true;
 }
 

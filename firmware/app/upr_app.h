@@ -59,7 +59,7 @@ typedef enum {
     UPR_P_KP, UPR_P_KD, UPR_P_KF, UPR_P_THETA_D, UPR_P_TAU_LIMIT, UPR_P_RATE_FC, UPR_P_THETA_LIMIT,
     UPR_P_CONTACT_MIN, UPR_P_CONTACT_TICKS, UPR_P_MAX_AGE, UPR_P_COMP_ASYM, UPR_P_TOE_M, UPR_P_HEEL_M,
     UPR_P_FOOT_COM_M, UPR_P_FOOT_MASS, UPR_P_BODY_MASS, UPR_P_BODY_COM, UPR_P_BODY_INERTIA, UPR_P_ENV_MAX,
-    UPR_P_WDG_MS, UPR_P_CLR_THETA, UPR_P_ENC_CPR, UPR_P_LC_NPC, UPR_P_LC_ZERO,
+    UPR_P_WDG_MS, UPR_P_CLR_THETA, UPR_P_ENC_CPR, UPR_P_LC_NPC, UPR_P_LC_ZERO, UPR_P_GAIN_CHECK,
     UPR_P_COUNT
 } upr_param_t;
 
@@ -137,7 +137,9 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link);
 /** Set a parameter by name. Refused (false) for an unknown name, a value out
  *  of range, gains that fail the library's check of Theorem 1 (18)-(20), any
  *  definition the library refuses, or while ACTIVE; why gets a one-line
- *  reason (<= 50 characters, the STATUSTEXT size). The old value is kept. */
+ *  reason (<= 50 characters, the STATUSTEXT size). The old value is kept.
+ *  GAIN_CHECK = 0 turns the Theorem 1 check off, for demonstrating on a
+ *  bench what unsafe gains do; every later gain change then warns. */
 bool upr_app_param_set(upr_app_t *app, const char *name, float value, char why[51]);
 
 /** Parameter by index: name and value; false past the end. */

@@ -1,0 +1,233 @@
+"""Devices under test, as context managers that leave no process behind.
+
+  InprocDut    the C library through its Python binding, no bus: fastest, for sweeps
+  SilDut       the host firmware process (build/host/upright_fw_host), over a pty or SocketCAN
+  PilDut       the Cortex-M4 image in qemu-system-arm -M mps2-an386, MAVLink on UART0 over TCP
+  ExternalDut  a real MCU already on the bus: nothing to launch
+"""
+from __future__ import annotations
+
+import math
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import time
+from pathlib import Path
+
+import upright_lib
+
+from . import proto
+from .scenario import Scenario
+from .transport import CanTransport, LinkError, MavlinkTransport, Reply, TcpStream, Transport, open_stream
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def firmware_params(sc: Scenario, rig) -> dict:
+    """Parameters the firmware needs for this scenario: gains, limits, the
+    robot it must check Theorem 1 against, and the rig's sensor calibration."""
+    c, r = sc.controller, sc.robot
+    env = upright_lib.env_magnitude(sc.environment.fx_n, sc.environment.fy_n, r.body_mass_kg, sc.environment.gravity_mps2)
+    return {
+        "GAIN_CHECK": 1.0 if c.gain_check else 0.0,
+        "KP": c.kp, "KD": c.kd, "KF": c.kf, "THETA_D": c.theta_d_rad, "TAU_LIMIT": c.torque_limit_nm,
+        "RATE_FC": c.rate_cutoff_hz, "THETA_LIMIT": c.theta_limit_rad, "CONTACT_MIN": c.contact_min_n,
+        "WDG_MS": c.watchdog_ms, "COMP_ASYM": 1.0 if c.compensate_asymmetry else 0.0,
+        "TOE_M": r.toe_m, "HEEL_M": r.heel_m, "FOOT_COM_M": r.foot_com_m, "FOOT_MASS": r.foot_mass_kg,
+        "BODY_MASS": r.body_mass_kg, "BODY_COM": r.body_com_m, "BODY_INERTIA": r.body_inertia_kgm2,
+        "ENV_MAX": max(1.0, math.ceil(env * 1000) / 1000),
+        "ENC_CPR": float(r.encoder.counts_per_rev), "LC_NPC": rig.calibration.n_per_count,
+        "LC_ZERO": float(rig.calibration.zero_count),
+    }
+
+
+class Dut:
+    kind = "dut"
+    link: Transport | None = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def close(self) -> None:
+        if self.link is not None:
+            self.link.close()
+            self.link = None
+
+
+class InprocDut(Dut):
+    kind = "inproc"
+
+    def __init__(self, sc: Scenario, rig):
+        c, r = sc.controller, sc.robot
+        self.rig = rig
+        self.ctl = upright_lib.Controller(
+            c.variant, kp=c.kp, kd=c.kd, kf=c.kf, theta_d_rad=c.theta_d_rad, dt_s=rig.dt,
+            rate_cutoff_hz=c.rate_cutoff_hz, toe_m=r.toe_m, heel_m=r.heel_m, foot_com_m=r.foot_com_m,
+            foot_mass_kg=r.foot_mass_kg, gravity_mps2=sc.environment.gravity_mps2,
+            compensate_asymmetry=c.compensate_asymmetry, torque_limit_nm=c.torque_limit_nm,
+            theta_limit_rad=c.theta_limit_rad, contact_min_n=c.contact_min_n)
+
+    def step(self, idx: int, sample) -> Reply:
+        th, ft, fh = self.rig.decode(sample)
+        o = self.ctl.step(th, ft, fh)
+        return Reply(idx, o.tau_nm, o.tau_theta_nm, o.tau_force_nm, o.flags, 2, 0.0)
+
+
+def _terminate(proc: subprocess.Popen, grace_s: float = 2.0) -> None:
+    if proc.poll() is not None:
+        return
+    try:
+        os.killpg(proc.pid, signal.SIGTERM)
+    except ProcessLookupError:
+        return
+    try:
+        proc.wait(grace_s)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+
+
+def _transport(sc: Scenario, out_dir: Path, device: str | None = None) -> Transport:
+    t = sc.transport
+    if t.kind == "serial":
+        stream = open_stream(device or t.device)
+        log = out_dir / "bus.tlog" if t.log != "none" else None
+        return MavlinkTransport(stream, log)
+    ext = "blf" if t.log == "blf" else "asc"
+    log = out_dir / f"bus.{ext}" if t.log != "none" else None
+    return CanTransport(t.kind, t.channel, t.bitrate, log)
+
+
+class SilDut(Dut):
+    """The host firmware as a child process in its own process group."""
+
+    kind = "sil"
+
+    def __init__(self, sc: Scenario, rig, out_dir: Path):
+        binary = Path(sc.dut.binary) if sc.dut.binary else ROOT / "build" / "host" / (
+            "upright_fw_host" if sc.controller.variant == "fixed" else "upright_fw_host_f32")
+        if not binary.exists():
+            raise LinkError(f"SIL firmware {binary} not found: build it with `make fw-host`")
+        self.log_file = open(out_dir / "dut.log", "w")
+        args = [str(binary)]
+        args.append("--lockstep")  # in real time too the node answers each sample; the harness keeps the clock
+        for k, v in firmware_params(sc, rig).items():
+            args += ["--param", f"{k}={v:.9g}"]
+        if sc.transport.kind == "serial":
+            if sc.transport.device != "pty":
+                raise LinkError("a SIL DUT runs on a pty the harness creates: set transport.device = \"pty\"")
+            self.link = _transport(sc, out_dir)
+            args += ["--serial", self.link.stream.slave_path]
+        elif sc.transport.kind == "socketcan":
+            self.link = _transport(sc, out_dir)
+            args += ["--can", sc.transport.channel]
+        else:
+            raise LinkError(f"a SIL DUT speaks serial or socketcan, not {sc.transport.kind!r}")
+        self.proc = subprocess.Popen(args, stdout=self.log_file, stderr=subprocess.PIPE, text=True,
+                                     start_new_session=True)
+        self._wait_ready(5.0)
+
+    def _wait_ready(self, timeout_s: float) -> None:
+        deadline = time.monotonic() + timeout_s
+        lines = []
+        while time.monotonic() < deadline:
+            line = self.proc.stderr.readline()
+            if line:
+                lines.append(line)
+                self.log_file.write(line)
+                if "ready" in line:
+                    self.log_file.flush()
+                    return
+            elif self.proc.poll() is not None:
+                break
+        err = "".join(lines).strip() or "(no output)"
+        _terminate(self.proc)
+        raise LinkError(f"SIL firmware did not start: {err}")
+
+    def close(self):
+        try:
+            super().close()
+        finally:
+            _terminate(self.proc)
+            rest = self.proc.stderr.read() if self.proc.stderr else ""
+            if rest:
+                self.log_file.write(rest)
+            self.log_file.close()
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class PilDut(Dut):
+    """The mps2-an386 image under qemu-system-arm; UART0 on a local TCP port
+    (server=on, wait=on, nodelay=on: one byte in ~0.2 ms, not 40 ms)."""
+
+    kind = "pil"
+
+    def __init__(self, sc: Scenario, rig, out_dir: Path):
+        image = Path(sc.dut.image) if sc.dut.image else ROOT / "build" / "mps2" / "upright_fw_mps2-an386.elf"
+        if not image.exists():
+            raise LinkError(f"PIL image {image} not found: build it with `make cross`")
+        qemu = shutil.which("qemu-system-arm")
+        if qemu is None:
+            raise LinkError("qemu-system-arm not found (Debian package qemu-system-arm)")
+        port = _free_port()
+        self.log_file = open(out_dir / "dut.log", "w")
+        self.proc = subprocess.Popen(
+            [qemu, "-M", "mps2-an386", "-nographic", "-monitor", "none", "-kernel", str(image),
+             "-serial", f"tcp:127.0.0.1:{port},server=on,wait=on,nodelay=on"],
+            stdout=self.log_file, stderr=subprocess.STDOUT, start_new_session=True)
+        try:
+            stream = TcpStream("127.0.0.1", port, connect_timeout_s=10.0)
+        except LinkError:
+            _terminate(self.proc)
+            raise
+        log = out_dir / "bus.tlog" if sc.transport.log != "none" else None
+        self.link = MavlinkTransport(stream, log)
+        # parameters over MAVLink, refused ones reported by the firmware
+        for k, v in firmware_params(sc, rig).items():
+            ok, got, why = self.link.set_param(k, v, timeout_s=sc.dut.timeout_s)
+            if not ok:
+                self.close()
+                raise LinkError(f"PIL firmware refused {k}={v:.6g} (kept {got:.6g}): {why}")
+
+    def close(self):
+        try:
+            super().close()
+        finally:
+            _terminate(self.proc)
+            self.log_file.close()
+
+
+class ExternalDut(Dut):
+    kind = "external"
+
+    def __init__(self, sc: Scenario, rig, out_dir: Path):
+        self.link = _transport(sc, out_dir)
+        if isinstance(self.link, MavlinkTransport):
+            for k, v in firmware_params(sc, rig).items():
+                ok, got, why = self.link.set_param(k, v, timeout_s=sc.dut.timeout_s)
+                if not ok:
+                    raise LinkError(f"external DUT refused {k}={v:.6g} (kept {got:.6g}): {why}")
+
+
+def make_dut(sc: Scenario, rig, out_dir: Path) -> Dut:
+    kind = sc.dut.kind
+    if kind == "inproc":
+        return InprocDut(sc, rig)
+    if kind == "sil":
+        return SilDut(sc, rig, out_dir)
+    if kind == "pil":
+        return PilDut(sc, rig, out_dir)
+    return ExternalDut(sc, rig, out_dir)
+
+
+__all__ = ["Dut", "InprocDut", "SilDut", "PilDut", "ExternalDut", "make_dut", "firmware_params", "proto"]

@@ -1,0 +1,407 @@
+"""Transports: how samples reach the DUT and torques come back.
+
+A Transport has few methods (python-can's BusABC pattern): send_sample,
+recv_reply, command, set_param, close. Two kinds:
+
+  MavlinkTransport  MAVLink 2 over a byte stream: a pty the harness creates,
+                    a tty (pyserial), or tcp:HOST:PORT (TCP_NODELAY). Logs a .tlog.
+  CanTransport      python-can: SocketCAN (vcan0, can0) or any other interface
+                    (slcan, pcan, ...). Logs .asc or .blf.
+
+Both count frames sent, received, rejected (failed our checks) and lost.
+"""
+from __future__ import annotations
+
+import os
+import pty
+import select
+import socket
+import struct
+import termios
+import time
+import tty
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+from pathlib import Path
+
+from . import proto
+
+
+class LinkError(RuntimeError):
+    """A link that cannot be opened or used; the message says why."""
+
+
+@dataclass
+class Reply:
+    sample_idx: int
+    tau_nm: float
+    tau_theta_nm: float
+    tau_force_nm: float
+    flags: int
+    state: int
+    t_rx: float = 0.0
+
+
+@dataclass
+class Counters:
+    sent: int = 0
+    received: int = 0
+    rejected: int = 0
+    lost: int = 0
+
+
+class Transport(ABC):
+    name = "transport"
+
+    def __init__(self):
+        self.counters = Counters()
+        self.status: dict = {}   # latest DUT status: state, flags, rejects
+        self.texts: list = []    # STATUSTEXTs received
+
+    @abstractmethod
+    def send_sample(self, idx: int, enc: int, lc: tuple, age_us: int = 0) -> None: ...
+
+    @abstractmethod
+    def recv_reply(self, timeout_s: float) -> Reply | None:
+        """The next torque reply, or None after timeout_s."""
+
+    @abstractmethod
+    def command(self, cmd: int) -> None: ...
+
+    def set_param(self, name: str, value: float, timeout_s: float = 2.0) -> tuple:
+        """(accepted, value in force, reason). Links without parameters raise."""
+        raise LinkError(f"{self.name}: this link carries no parameters; pass them to the DUT at launch")
+
+    def close(self) -> None:
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+# ------------------------------------------------------------------ byte streams
+
+class _Stream:
+    def read(self, timeout_s: float) -> bytes: ...
+    def write(self, data: bytes) -> None: ...
+    def close(self) -> None: ...
+
+
+class PtyStream(_Stream):
+    """A pty pair the harness owns: the DUT opens `slave_path`."""
+
+    def __init__(self):
+        self.master, self.slave = pty.openpty()
+        tty.setraw(self.slave)
+        attrs = termios.tcgetattr(self.slave)
+        attrs[3] &= ~termios.ECHO
+        termios.tcsetattr(self.slave, termios.TCSANOW, attrs)
+        self.slave_path = os.ttyname(self.slave)
+        os.set_blocking(self.master, False)
+
+    def read(self, timeout_s):
+        r, _, _ = select.select([self.master], [], [], timeout_s)
+        if not r:
+            return b""
+        try:
+            return os.read(self.master, 65536)
+        except (BlockingIOError, OSError):
+            return b""
+
+    def write(self, data):
+        view = memoryview(data)
+        while view:
+            try:
+                n = os.write(self.master, view)
+                view = view[n:]
+            except BlockingIOError:
+                select.select([], [self.master], [], 0.1)
+
+    def close(self):
+        for fd in (self.master, self.slave):
+            try:
+                os.close(fd)
+            except OSError:
+                pass
+
+
+class TcpStream(_Stream):
+    def __init__(self, host: str, port: int, connect_timeout_s: float = 10.0):
+        deadline = time.monotonic() + connect_timeout_s
+        last = None
+        while time.monotonic() < deadline:
+            try:
+                self.sock = socket.create_connection((host, port), timeout=1.0)
+                break
+            except OSError as e:
+                last = e
+                time.sleep(0.05)
+        else:
+            raise LinkError(f"tcp:{host}:{port}: cannot connect: {last}")
+        self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)  # 0.2 ms, not 40 ms, per exchange
+        self.sock.setblocking(False)
+
+    def read(self, timeout_s):
+        r, _, _ = select.select([self.sock], [], [], timeout_s)
+        if not r:
+            return b""
+        try:
+            data = self.sock.recv(65536)
+        except BlockingIOError:
+            return b""
+        if not data:
+            raise LinkError("tcp peer closed the connection")
+        return data
+
+    def write(self, data):
+        self.sock.setblocking(True)
+        self.sock.sendall(data)
+        self.sock.setblocking(False)
+
+    def close(self):
+        self.sock.close()
+
+
+class SerialStream(_Stream):
+    def __init__(self, device: str, baud: int = 921600):
+        import serial  # pyserial
+
+        try:
+            self.ser = serial.Serial(device, baud, timeout=0)
+        except serial.SerialException as e:
+            raise LinkError(f"serial {device}: {e}") from None
+
+    def read(self, timeout_s):
+        deadline = time.monotonic() + timeout_s
+        while True:
+            data = self.ser.read(65536)
+            if data or time.monotonic() >= deadline:
+                return data
+            time.sleep(0.0002)
+
+    def write(self, data):
+        self.ser.write(data)
+
+    def close(self):
+        self.ser.close()
+
+
+def open_stream(device: str) -> _Stream:
+    if device == "pty":
+        return PtyStream()
+    if device.startswith("tcp:"):
+        host, _, port = device[4:].rpartition(":")
+        if not host or not port.isdigit():
+            raise LinkError(f"{device}: expected tcp:HOST:PORT")
+        return TcpStream(host, int(port))
+    return SerialStream(device)
+
+
+# ------------------------------------------------------------------ MAVLink
+
+class MavlinkTransport(Transport):
+    name = "serial (MAVLink)"
+
+    def __init__(self, stream: _Stream, log_path: Path | None = None, sysid: int = 255):
+        super().__init__()
+        self.stream = stream
+        mod = proto.mavlink_module()
+        self.mod = mod
+        self.mav = mod.MAVLink(None, srcSystem=sysid, srcComponent=0)
+        self.mav.robust_parsing = True
+        self.tlog = open(log_path, "wb") if log_path else None
+        self.replies: list = []
+        self.params: dict = {}
+        self.telemetry: dict = {}
+        self._dut_seq: int | None = None
+
+    def _log(self, raw: bytes) -> None:
+        if self.tlog:
+            self.tlog.write(struct.pack(">Q", int(time.time() * 1e6)) + raw)
+
+    def _send(self, msg) -> None:
+        raw = msg.pack(self.mav)
+        self.mav.seq = (self.mav.seq + 1) % 256
+        self.stream.write(raw)
+        self._log(raw)
+        self.counters.sent += 1
+
+    def _pump(self, timeout_s: float) -> None:
+        data = self.stream.read(timeout_s)
+        if not data:
+            return
+        now = time.monotonic()
+        try:
+            msgs = self.mav.parse_buffer(data) or []
+        except self.mod.MAVError:
+            self.counters.rejected += 1
+            msgs = []
+        for m in msgs:
+            t = m.get_type()
+            if t == "BAD_DATA":
+                self.counters.rejected += 1
+                continue
+            self._log(m.get_msgbuf())
+            seq = m.get_seq()
+            if self._dut_seq is not None and seq != (self._dut_seq + 1) % 256:
+                self.counters.lost += (seq - self._dut_seq - 1) % 256
+            self._dut_seq = seq
+            self.counters.received += 1
+            if t == "UPR_TORQUE":
+                self.replies.append(Reply(m.sample_idx, m.tau_nm, m.tau_theta_nm, m.tau_force_nm, m.flags, m.state, now))
+            elif t == "UPR_TELEMETRY":
+                self.telemetry = m.to_dict()
+                self.status = {"state": m.state, "flags": m.flags, "rejects": {
+                    "unknown": m.rej_unknown, "length": m.rej_length, "crc": m.rej_crc, "seq": m.rej_seq}}
+            elif t == "STATUSTEXT":
+                txt = m.text.decode(errors="replace") if isinstance(m.text, bytes) else m.text
+                self.texts.append(txt.rstrip("\x00"))
+            elif t == "PARAM_VALUE":
+                pid = m.param_id.decode() if isinstance(m.param_id, bytes) else m.param_id
+                self.params[pid.rstrip("\x00")] = m.param_value
+
+    def send_sample(self, idx, enc, lc, age_us=0):
+        self._send(self.mod.MAVLink_upr_sensor_sample_message(idx & 0xFFFFFFFF, int(enc), list(lc), int(age_us)))
+
+    def recv_reply(self, timeout_s):
+        deadline = time.monotonic() + timeout_s
+        while not self.replies:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                return None
+            self._pump(left)
+        return self.replies.pop(0)
+
+    def command(self, cmd):
+        self._send(self.mod.MAVLink_upr_command_message(1, 1, cmd))
+
+    def set_param(self, name, value, timeout_s=2.0):
+        self.params.pop(name, None)
+        n_txt = len(self.texts)
+        self._send(self.mod.MAVLink_param_set_message(1, 1, name.encode(), float(value), 9))
+        deadline = time.monotonic() + timeout_s
+        while name not in self.params:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise LinkError(f"PARAM_SET {name}: no PARAM_VALUE within {timeout_s} s")
+            self._pump(left)
+        got = self.params[name]
+        accepted = abs(got - value) <= 1e-6 * max(1.0, abs(value))
+        reason = " ".join(self.texts[n_txt:]) if not accepted else ""
+        return accepted, got, reason
+
+    def drain(self, t_s: float = 0.05) -> None:
+        end = time.monotonic() + t_s
+        while time.monotonic() < end:
+            self._pump(max(0.0, end - time.monotonic()))
+
+    def close(self):
+        try:
+            self.stream.close()
+        finally:
+            if self.tlog:
+                self.tlog.close()
+
+
+# ------------------------------------------------------------------ CAN
+
+class CanTransport(Transport):
+    name = "CAN"
+
+    def __init__(self, interface: str, channel: str, bitrate: int | None = None, log_path: Path | None = None):
+        super().__init__()
+        import can
+
+        self.can = can
+        kwargs = {}
+        if interface != "socketcan" and bitrate:
+            kwargs["bitrate"] = bitrate
+        try:
+            self.bus = can.Bus(interface=interface, channel=channel, receive_own_messages=False, **kwargs)
+        except Exception as e:  # python-can raises several types by backend
+            raise LinkError(f"CAN {interface}:{channel}: cannot open: {e}") from None
+        self.codec = proto.CanCodec()
+        self.writer = None
+        if log_path is not None:
+            self.writer = can.Logger(str(log_path))
+        self.replies: list = []
+        self.name = f"CAN ({interface}:{channel})"
+
+    def _send(self, name: str, **fields) -> None:
+        fid, data = self.codec.encode(name, **fields)
+        msg = self.can.Message(arbitration_id=fid, data=data, is_extended_id=False)
+        self.bus.send(msg)
+        if self.writer:
+            msg.timestamp = time.time()
+            self.writer.on_message_received(msg)
+        self.counters.sent += 1
+
+    def send_sample(self, idx, enc, lc, age_us=0):
+        i = idx & 0x0F
+        self._send("SENSOR_A", SAMPLE_IDX=i, ENC_COUNT=int(enc), LC1_COUNT=lc[0], LC2_COUNT=lc[1])
+        self._send("SENSOR_B", SAMPLE_IDX=i, LC3_COUNT=lc[2], LC4_COUNT=lc[3], AGE_US=min(65535, int(age_us)))
+
+    def _handle(self, msg) -> None:
+        if self.writer:
+            self.writer.on_message_received(msg)
+        if msg.is_extended_id or msg.is_error_frame:
+            self.counters.rejected += 1
+            return
+        try:
+            name, f, e2e = self.codec.decode(msg.arbitration_id, bytes(msg.data))
+        except KeyError:
+            return  # another node's frame (or our own echo): not for us
+        except Exception:
+            self.counters.rejected += 1
+            return
+        if name in ("SENSOR_A", "SENSOR_B", "COMMAND"):
+            return  # host-to-node frames seen on the bus
+        if e2e == "crc":
+            self.counters.rejected += 1
+            return
+        if e2e == "skipped":
+            self.counters.lost += 1  # the frame is good; one before it went missing
+        elif e2e == "repeated":
+            self.counters.rejected += 1
+            return
+        self.counters.received += 1
+        if name == "TORQUE":
+            self.replies.append(Reply(f["SAMPLE_IDX"], f["TAU"], f["TAU_THETA"], f["TAU_FORCE"],
+                                      self.status.get("flags", 0), self.status.get("state", 0), time.monotonic()))
+        elif name == "STATUS":
+            self.status = {"state": f["STATE"], "flags": f["FLAGS"], "rejects": {
+                "unknown": f["REJ_ID"], "length": f["REJ_LEN"], "crc": f["REJ_CRC"], "seq": f["REJ_SEQ"]}}
+
+    def recv_reply(self, timeout_s):
+        deadline = time.monotonic() + timeout_s
+        while not self.replies:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                return None
+            msg = self.bus.recv(timeout=left)
+            if msg is not None:
+                self._handle(msg)
+        return self.replies.pop(0)
+
+    def drain(self, t_s: float = 0.05) -> None:
+        end = time.monotonic() + t_s
+        while True:
+            left = end - time.monotonic()
+            if left <= 0:
+                return
+            msg = self.bus.recv(timeout=left)
+            if msg is not None:
+                self._handle(msg)
+
+    def command(self, cmd):
+        self._send("COMMAND", CMD=cmd, ARG=0)
+
+    def close(self):
+        try:
+            self.bus.shutdown()
+        finally:
+            if self.writer:
+                self.writer.stop()
