@@ -116,6 +116,8 @@ class Rig:
                                           I=i_foot_cm + r.foot_mass_kg * (c[0] ** 2 + c[1] ** 2))
         self.body = self.world.CreateDynamicBody(position=ankle, angle=plate_angle0 - theta0_rad)
         self.body.massData = B.b2MassData(mass=r.body_mass_kg, center=(0.0, r.body_com_m), I=r.body_inertia_kgm2)
+        for b in (self.plate, self.foot, self.body):
+            b.sleepingAllowed = False  # Box2D would zero slow bodies after 0.5 s at rest
         self.joint = self.world.CreateRevoluteJoint(
             bodyA=self.foot, bodyB=self.body, anchor=ankle, collideConnected=False,
             enableMotor=r.motor.coulomb_nm > 0, motorSpeed=0.0, maxMotorTorque=r.motor.coulomb_nm)

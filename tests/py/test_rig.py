@@ -184,7 +184,7 @@ def trace_hash(seed: int, n: int = 3000) -> str:
 
 # Pinned: a change to the model, its defaults or pybox2d shows up here and
 # must be accepted deliberately by updating the pin (Box2D test_determinism).
-PINNED_HASH = "024637357432edf67fdcd5284a552ace888566df857f2b2b886dcece6b7652b2"
+PINNED_HASH = "7388a4464303118a283db5ceeeb03a5ee2391c873d74f62a332f9714a9261068"
 
 
 def test_determinism_trace_hash():

@@ -1,0 +1,103 @@
+"""upright: run the HIL harness.
+
+  upright run --config FILE.toml --out DIR [--set KEY=VALUE ...]
+  upright scenarios
+  upright report DIR
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import signal
+import sys
+import tomllib
+from pathlib import Path
+
+from . import scenario as scn
+
+
+def _print_summary(s: dict, out: Path) -> None:
+    print(f"scenario   {s['scenario']}  ({s['dut']}, {s['transport'] or 'no link'}, {s['loop']}, {s['variant']})")
+    print(f"result     {'PASSED' if s['passed'] else 'FAILED'}; fell: {s['fell']}"
+          f"{' at %.2f s' % s['fell_at_s'] if s['fell'] else ''}; expected: {s['expect']} -> "
+          f"{'as expected' if s['as_expected'] else 'NOT as expected'}")
+    print(f"ticks      {s['ticks']} ({s['real_time_factor']:.1f}x real time)" if s["real_time_factor"] else "")
+    for p in s["phases"]:
+        th = p["theta_final_rad"]
+        fe = p["force_error_final_n"]
+        print(f"phase      {p['t_start_s']:5.1f}-{p['t_end_s']:5.1f} s  plate {p['plate_rad']:+.3f} rad  "
+              f"theta_final {'-' if th is None else f'{th:+.4f}'} rad  expected {p['theta_expected_rad']:+.4f} rad  "
+              f"force error {'-' if fe is None else f'{fe:+.3f}'} N")
+    f = s["frames"]
+    print(f"frames     sent {f['sent']}  received {f['received']}  rejected {f['rejected']}  lost {f['lost']}")
+    if "realtime" in s:
+        r = s["realtime"]
+        print(f"realtime   deadline misses {r['deadline_misses']}; latency mean {r['latency_us']['mean']:.0f} us, "
+              f"p99 {r['latency_us']['p99']:.0f} us; jitter p99 {r['jitter_us']['p99']:.0f} us")
+    print(f"summary    {out / 'summary.json'}")
+    print(f"figure     {out / 'fig5.png'}")
+
+
+def _parse_set(items: list) -> dict:
+    out = {}
+    for it in items or []:
+        if "=" not in it:
+            raise scn.ScenarioError("--set", f"{it!r}: expected KEY=VALUE")
+        k, v = it.split("=", 1)
+        try:
+            out[k] = tomllib.loads(f"v = {v}")["v"]
+        except tomllib.TOMLDecodeError:
+            out[k] = v
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="upright", description="Upright HIL harness")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("run", help="run a scenario")
+    r.add_argument("--config", required=True, help="scenario TOML file, or the name of a shipped scenario")
+    r.add_argument("--out", required=True, help="output directory")
+    r.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a key, e.g. dut.kind=\"sil\"")
+    r.add_argument("--no-progress", action="store_true")
+    sub.add_parser("scenarios", help="list the shipped scenarios")
+    rep = sub.add_parser("report", help="re-plot a run directory")
+    rep.add_argument("dir")
+    a = ap.parse_args(argv)
+
+    if a.cmd == "scenarios":
+        for p in scn.shipped():
+            s = scn.load(p)
+            print(f"{p.stem:28s} {s.scenario.description}")
+        return 0
+    if a.cmd == "report":
+        from .report import fig5
+
+        d = Path(a.dir)
+        if not (d / "trace.csv").exists():
+            print(f"upright report: {d}/trace.csv not found", file=sys.stderr)
+            return 2
+        print(fig5(d))
+        return 0
+    try:
+        sc = scn.load(a.config, _parse_set(a.set))
+    except scn.ScenarioError as e:
+        print(f"upright: bad scenario: {e}", file=sys.stderr)
+        return 2
+    from .runner import run
+    from .transport import LinkError
+
+    signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+    out = Path(a.out)
+    try:
+        s = run(sc, out, progress=not a.no_progress)
+    except LinkError as e:
+        print(f"upright: {e}", file=sys.stderr)
+        return 1
+    _print_summary(s, out)
+    if s["interrupted"]:
+        return 130
+    return 0 if s["as_expected"] else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,287 @@
+"""The HIL loop: rig_sim makes a sample, the transport carries it, the DUT
+answers with a torque, the rig applies it.
+
+  lockstep   the rig waits for the reply to each sample: deterministic, faster than real time
+  realtime   a 1 kHz wall clock: the torque that has arrived by the next tick is applied;
+             latency, jitter and deadline misses are recorded
+
+A DUT that stops answering raises DutSilent (with the DUT's log tail), never hangs.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import math
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+import upright_lib
+from rig_sim.rig import Rig
+
+from . import proto
+from .dut import InprocDut, make_dut
+from .scenario import Scenario, to_dict
+from .transport import LinkError
+
+FALL_FLAG = upright_lib.FLAGS["FALL"]
+STATE_ACTIVE, STATE_FAULT = 2, 3
+
+
+class DutSilent(LinkError):
+    pass
+
+
+@dataclass
+class Trace:
+    cols: tuple = ("t_s", "theta_rad", "theta_dot_radps", "tau_nm", "tau_theta_nm", "tau_force_nm",
+                   "f_toe_n", "f_heel_n", "plate_rad", "flags", "state", "toe_contact", "heel_contact")
+    rows: list = field(default_factory=list)
+
+    def add(self, *vals) -> None:
+        self.rows.append(vals)
+
+    def array(self, col: str) -> np.ndarray:
+        i = self.cols.index(col)
+        return np.array([r[i] for r in self.rows], dtype=float)
+
+    def write_csv(self, path: Path) -> None:
+        with open(path, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(self.cols)
+            for r in self.rows:
+                w.writerow([f"{v:.6g}" if isinstance(v, float) else int(v) for v in r])
+
+
+def theta_expected(sc: Scenario, plate_rad: float) -> float:
+    """theta_f of eq. (9) for a plate angle and the scenario's constant force,
+    from the library: the body's total force (gravity plus flow, world frame)
+    expressed in the foot's frame gives alpha and beta of (7)-(8)."""
+    m, g = sc.robot.body_mass_kg, sc.environment.gravity_mps2
+    gx, gy = sc.environment.fx_n, sc.environment.fy_n - m * g
+    c, s = math.cos(plate_rad), math.sin(plate_rad)
+    x_f = gx * c + gy * s
+    y_f = -gx * s + gy * c
+    return upright_lib.theta_f(x_f / (m * g), -y_f / (m * g))
+
+
+def phases(profile: list, duration_s: float, min_s: float = 3.0) -> list:
+    """Stretches of constant plate angle lasting at least min_s."""
+    pts = [(float(t), float(a)) for t, a in profile]
+    if pts[0][0] > 0:
+        pts.insert(0, (0.0, pts[0][1]))
+    if pts[-1][0] < duration_s:
+        pts.append((duration_s, pts[-1][1]))
+    out = []
+    for (t0, a0), (t1, a1) in zip(pts, pts[1:]):
+        t1 = min(t1, duration_s)
+        if a0 == a1 and t1 - t0 >= min_s:
+            if out and out[-1]["t_end_s"] == t0 and out[-1]["plate_rad"] == a0:
+                out[-1]["t_end_s"] = t1
+            else:
+                out.append({"t_start_s": t0, "t_end_s": t1, "plate_rad": a0})
+    return out
+
+
+def eq30_integrand(sc: Scenario, f_toe: np.ndarray, f_heel: np.ndarray) -> np.ndarray:
+    r = sc.robot
+    g = sc.environment.gravity_mps2
+    span = r.toe_m + r.heel_m
+    m_t = (r.heel_m + r.foot_com_m) / span * r.foot_mass_kg  # (6)
+    m_h = (r.toe_m - r.foot_com_m) / span * r.foot_mass_kg
+    fbar_y = f_heel + f_toe - (m_t + m_h) * g  # (31)
+    return f_heel - f_toe - (m_h - m_t) * g - (r.toe_m - r.heel_m) / span * fbar_y  # (30)
+
+
+class Progress:
+    def __init__(self, total: int, enabled: bool, label: str):
+        self.total, self.enabled, self.label = total, enabled, label
+        self.t_last = 0.0
+        self.tty = sys.stderr.isatty()
+
+    def update(self, k: int, force: bool = False) -> None:
+        if not self.enabled:
+            return
+        now = time.monotonic()
+        if not force and now - self.t_last < (0.25 if self.tty else 5.0):
+            return
+        self.t_last = now
+        frac = k / self.total if self.total else 1.0
+        bar = "#" * int(30 * frac)
+        line = f"{self.label} [{bar:<30}] {100 * frac:5.1f}% ({k}/{self.total} ticks)"
+        if self.tty:
+            sys.stderr.write("\r" + line + ("\n" if force else ""))
+        else:
+            sys.stderr.write(line + "\n")
+        sys.stderr.flush()
+
+
+def _arm(dut, rig, sc: Scenario, timeout_s: float) -> int:
+    """Send samples until the DUT answers, ARM it, and wait for ACTIVE.
+    Returns the next sample index. The rig is held (zero torque) meanwhile."""
+    link = dut.link
+    idx = 0
+    s = rig.sample()
+    link.send_sample(idx, s.encoder_count, s.loadcell_counts)
+    if link.recv_reply(timeout_s) is None:
+        raise DutSilent(f"the DUT did not answer the first sample within {timeout_s} s")
+    idx += 1
+    link.command(proto.CMD_ARM)
+    for _ in range(20):
+        link.send_sample(idx, s.encoder_count, s.loadcell_counts)
+        r = link.recv_reply(timeout_s)
+        idx += 1
+        if r is None:
+            raise DutSilent(f"the DUT stopped answering while arming (timeout {timeout_s} s)")
+        state = r.state if hasattr(link, "mod") else link.status.get("state", r.state)
+        if state == STATE_ACTIVE:
+            return idx
+    texts = "; ".join(link.texts[-3:]) or "no reason given"
+    raise LinkError(f"the DUT did not become ACTIVE after ARM: {texts}")
+
+
+def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtime_stats: bool = True) -> dict:
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    cfg = sc.rig_config()
+    rig = Rig(cfg, theta0_rad=sc.scenario.theta0_rad)
+    dt = cfg.physics.dt_s
+    n = int(round(sc.scenario.duration_s / dt))
+    trace = Trace()
+    realtime = sc.scenario.loop == "realtime"
+    prog = Progress(n, (sc.scenario.duration_s > 3.0) if progress is None else progress,
+                    f"upright {sc.scenario.name} ({sc.dut.kind}{'' if sc.dut.kind == 'inproc' else ', ' + sc.transport.kind})")
+    fell = False
+    fell_t = None
+    interrupted = False
+    lat, jit, misses = [], [], 0
+    timeout = sc.dut.timeout_s
+    t_wall0 = time.monotonic()
+    counters = {"sent": 0, "received": 0, "rejected": 0, "lost": 0}
+    dut_status: dict = {}
+    texts: list = []
+    with make_dut(sc, rig, out) as dut:
+        inproc = isinstance(dut, InprocDut)
+        idx = 0 if inproc else _arm(dut, rig, sc, timeout)
+        tau = 0.0
+        t_next = time.perf_counter()
+        silent_since = None
+        try:
+            for k in range(n):
+                s = rig.sample()
+                if inproc:
+                    r = dut.step(idx, s)
+                else:
+                    if realtime:
+                        now = time.perf_counter()
+                        while now < t_next:
+                            if t_next - now > 0.0015:
+                                time.sleep(t_next - now - 0.001)
+                            now = time.perf_counter()
+                        jit.append(now - t_next)
+                    t_send = time.monotonic()
+                    dut.link.send_sample(idx, s.encoder_count, s.loadcell_counts)
+                    if realtime:
+                        t_next += dt
+                        r = dut.link.recv_reply(max(0.0, t_next - time.perf_counter() - 0.0001))
+                        if r is None:
+                            misses += 1
+                            silent_since = silent_since or time.monotonic()
+                            if time.monotonic() - silent_since > timeout:
+                                raise DutSilent(f"no reply for {timeout} s in real time (tick {k})")
+                        else:
+                            silent_since = None
+                            lat.append(r.t_rx - t_send)
+                    else:
+                        r = dut.link.recv_reply(timeout)
+                        if r is None:
+                            raise DutSilent(f"the DUT stopped answering at tick {k} (no reply within {timeout} s)")
+                    # drop stale replies to earlier samples (realtime: a late reply)
+                    while r is not None and (r.sample_idx & 0x0F) != (idx & 0x0F) and not realtime:
+                        r = dut.link.recv_reply(timeout)
+                idx += 1
+                if r is not None:
+                    tau = r.tau_nm
+                    parts = (r.tau_theta_nm, r.tau_force_nm, r.flags, r.state)
+                else:
+                    parts = (float("nan"), float("nan"), 0, -1)
+                trace.add(s.t_s, s.theta_rad, s.theta_dot_radps, tau, parts[0], parts[1], s.f_toe_n, s.f_heel_n,
+                          s.plate_rad, parts[2], parts[3], s.toe_contact, s.heel_contact)
+                rig.step(tau)
+                if abs(s.theta_rad) > sc.controller.theta_limit_rad or (r is not None and (
+                        r.flags & FALL_FLAG or r.state == STATE_FAULT)):
+                    fell, fell_t = True, s.t_s
+                    break
+                prog.update(k)
+        except KeyboardInterrupt:
+            interrupted = True
+        prog.update(len(trace.rows), force=True)
+        if dut.link is not None:
+            try:
+                dut.link.drain(0.15)
+            except Exception:
+                pass
+            c = dut.link.counters
+            counters = {"sent": c.sent, "received": c.received, "rejected": c.rejected, "lost": c.lost}
+            dut_status = dut.link.status
+            texts = list(dut.link.texts)
+    wall = time.monotonic() - t_wall0
+
+    t = trace.array("t_s")
+    theta = trace.array("theta_rad")
+    ft, fh = trace.array("f_toe_n"), trace.array("f_heel_n")
+    e30 = eq30_integrand(sc, ft, fh)
+    ph_out = []
+    ok = not fell and not interrupted
+    for ph in phases(sc.scenario.plate, sc.scenario.duration_s):
+        sel = (t >= ph["t_end_s"] - 1.0) & (t < ph["t_end_s"])
+        exp = theta_expected(sc, ph["plate_rad"])
+        if sel.sum() < 0.9 / dt:  # the run ended (fell) before this phase's last second
+            ph_out.append({**ph, "theta_final_rad": None, "theta_expected_rad": exp, "force_error_final_n": None})
+            ok = False
+            continue
+        th_f = float(theta[sel].mean())
+        ph_out.append({**ph, "theta_final_rad": th_f, "theta_expected_rad": exp,
+                       "force_error_final_n": float(e30[sel].mean())})
+        ok = ok and abs(th_f - exp) <= sc.scenario.tolerance_rad
+    summary = {
+        "scenario": sc.scenario.name,
+        "source": sc.source,
+        "passed": bool(ok),
+        "fell": fell,
+        "fell_at_s": fell_t,
+        "expect": sc.scenario.expect,
+        "as_expected": (sc.scenario.expect == "fall") == fell and (fell or ok),
+        "interrupted": interrupted,
+        "ticks": len(trace.rows),
+        "dut": sc.dut.kind,
+        "transport": None if sc.dut.kind == "inproc" else sc.transport.kind,
+        "loop": sc.scenario.loop,
+        "variant": sc.controller.variant,
+        "phases": ph_out,
+        "frames": counters,
+        "dut_status": dut_status,
+        "dut_messages": texts[-10:],
+        "wall_s": wall,
+        "real_time_factor": (len(trace.rows) * dt / wall) if wall > 0 else None,
+    }
+    if realtime and realtime_stats:
+        la = np.array(lat) * 1e6
+        ji = np.array(jit) * 1e6
+        summary["realtime"] = {
+            "deadline_misses": misses,
+            "latency_us": {"mean": float(la.mean()) if la.size else None, "p99": float(np.percentile(la, 99)) if la.size else None,
+                           "max": float(la.max()) if la.size else None},
+            "jitter_us": {"mean": float(ji.mean()) if ji.size else None, "p99": float(np.percentile(ji, 99)) if ji.size else None,
+                          "max": float(ji.max()) if ji.size else None},
+        }
+    trace.write_csv(out / "trace.csv")
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    (out / "scenario.json").write_text(json.dumps(to_dict(sc), indent=2, default=str) + "\n")
+    from .report import fig5
+
+    fig5(out)
+    return summary
