@@ -7,6 +7,7 @@
 #   lint    cppcheck on lib/ and firmware/
 #   fw      firmware app tests (cmocka, both variants, ASan+UBSan)
 #   py      Python unit tests (binding, rig simulator, protocol golden vectors)
+#   hil     every shipped scenario in-process and SIL over a pty; real-time loop; CLI
 # Opt out of a tier with SKIP="tier ...": the summary lists what was skipped.
 
 SHELL := /bin/bash
@@ -182,8 +183,17 @@ test-fw: $(BUILD)/host/test_fw $(BUILD)/host/test_fw_f32 $(BUILD)/asan/test_fw f
 	$(BUILD)/host/test_fw_f32
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 $(BUILD)/asan/test_fw
 
+# ---------------------------------------------------------------- HIL on the host
+HIL_DEPS := $(VENV)/.requirements.stamp lib fw-host $(GEN)/stamp
+test-hil: $(HIL_DEPS)
+	@echo "== tier hil: every shipped scenario, in-process and SIL over a pty (MAVLink); real time on the host"
+	UPRIGHT_HIL=inproc,sil-serial $(PY) -m pytest -q -p no:cacheprovider tests/hil
+
+demo: $(HIL_DEPS)
+	@tools/demo.sh
+
 # ---------------------------------------------------------------- all
-TIERS := lib asan cross lint fw py
+TIERS := lib asan cross lint fw py hil
 test: setup
 	@tools/run_tiers.sh "$(SKIP)" $(TIERS)
 

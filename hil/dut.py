@@ -34,7 +34,11 @@ def firmware_params(sc: Scenario, rig) -> dict:
         "GAIN_CHECK": 1.0 if c.gain_check else 0.0,
         "KP": c.kp, "KD": c.kd, "KF": c.kf, "THETA_D": c.theta_d_rad, "TAU_LIMIT": c.torque_limit_nm,
         "RATE_FC": c.rate_cutoff_hz, "THETA_LIMIT": c.theta_limit_rad, "CONTACT_MIN": c.contact_min_n,
-        "WDG_MS": c.watchdog_ms, "COMP_ASYM": 1.0 if c.compensate_asymmetry else 0.0,
+        # In lockstep the harness sets the pace, and a shared or emulated host can pause it
+        # for longer than 20 ms: the firmware's wall-clock watchdog is then widened to the
+        # harness's own silence timeout. Real-time runs keep the scenario's watchdog.
+        "WDG_MS": c.watchdog_ms if sc.scenario.loop == "realtime" else max(c.watchdog_ms, 1000.0 * sc.dut.timeout_s),
+        "COMP_ASYM": 1.0 if c.compensate_asymmetry else 0.0,
         "TOE_M": r.toe_m, "HEEL_M": r.heel_m, "FOOT_COM_M": r.foot_com_m, "FOOT_MASS": r.foot_mass_kg,
         "BODY_MASS": r.body_mass_kg, "BODY_COM": r.body_com_m, "BODY_INERTIA": r.body_inertia_kgm2,
         "ENV_MAX": max(1.0, math.ceil(env * 1000) / 1000),

@@ -221,6 +221,10 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
         prog.update(len(trace.rows), force=True)
         if dut.link is not None:
             try:
+                dut.link.command(proto.CMD_DISARM)  # end of run: to IDLE, not a watchdog FAULT
+            except Exception:
+                pass
+            try:
                 dut.link.drain(0.15)
             except Exception:
                 pass
@@ -254,7 +258,8 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
         "fell": fell,
         "fell_at_s": fell_t,
         "expect": sc.scenario.expect,
-        "as_expected": (sc.scenario.expect == "fall") == fell and (fell or ok),
+        "as_expected": {"stand": bool(ok), "fall": fell and not interrupted,
+                        "offset": not fell and not interrupted and not ok}[sc.scenario.expect],
         "interrupted": interrupted,
         "ticks": len(trace.rows),
         "dut": sc.dut.kind,

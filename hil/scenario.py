@@ -12,9 +12,11 @@ slope held 10 s, then level again):
                  torque_limit_nm, rate_cutoff_hz, theta_limit_rad, contact_min_n, watchdog_ms,
                  gain_check (true: the firmware refuses gains that fail Theorem 1)
   [environment]  fx_n, fy_n (constant force at the body's CoG: + toward the toe, + up),
-                 gravity_mps2, pushes = [{t_s, duration_s, fx_n, fy_n}, ...]
+                 ramp_s (the force builds up over ramp_s), gravity_mps2,
+                 pushes = [{t_s, duration_s, fx_n, fy_n}, ...]
   [scenario]     name, description, duration_s, plate = [[t_s, angle_rad], ...] (+ raises
-                 the toe), seed, tolerance_rad (0.05), expect ("stand" | "fall"),
+                 the toe), seed, tolerance_rad (0.05), expect ("stand" | "fall" | "offset":
+                 stands, but off theta_f by more than the tolerance),
                  loop ("lockstep" | "realtime"), theta0_rad
   [dut]          kind: "inproc" | "sil" | "pil" | "external"; binary, image (paths), timeout_s
   [transport]    kind: "serial" | "socketcan" | any other python-can interface (e.g. "slcan");
@@ -125,8 +127,8 @@ class Scenario:
             raise ScenarioError("scenario.duration_s", f"must be > 0, not {s.duration_s}")
         if not s.tolerance_rad > 0:
             raise ScenarioError("scenario.tolerance_rad", f"must be > 0, not {s.tolerance_rad}")
-        if s.expect not in ("stand", "fall"):
-            raise ScenarioError("scenario.expect", f"must be 'stand' or 'fall', not {s.expect!r}")
+        if s.expect not in ("stand", "fall", "offset"):
+            raise ScenarioError("scenario.expect", f"must be 'stand', 'fall' or 'offset', not {s.expect!r}")
         if s.loop not in ("lockstep", "realtime"):
             raise ScenarioError("scenario.loop", f"must be 'lockstep' or 'realtime', not {s.loop!r}")
         if not abs(s.theta0_rad) < c.theta_limit_rad:

@@ -86,6 +86,7 @@ class EnvironmentConfig:
     fx_n: float = 0.0                     # constant force at the body's CoG, + toward the toe (world x)
     fy_n: float = 0.0                     # + up (world y)
     gravity_mps2: float = 9.81
+    ramp_s: float = 0.0                   # the constant force builds up linearly over ramp_s (0: there from t = 0)
     pushes: list = field(default_factory=list)  # list of Push
 
 
@@ -168,6 +169,7 @@ class RigConfig:
         _pos("environment.gravity_mps2", e.gravity_mps2)
         _finite("environment.fx_n", e.fx_n)
         _finite("environment.fy_n", e.fy_n)
+        _nonneg("environment.ramp_s", e.ramp_s)
         for i, p in enumerate(e.pushes):
             _nonneg(f"environment.pushes[{i}].t_s", p.t_s)
             _pos(f"environment.pushes[{i}].duration_s", p.duration_s)

@@ -163,7 +163,8 @@ class Rig:
 
     def _force_at(self, t: float) -> tuple:
         e = self.cfg.environment
-        fx, fy = e.fx_n, e.fy_n
+        k = min(1.0, t / e.ramp_s) if e.ramp_s > 0 else 1.0
+        fx, fy = e.fx_n * k, e.fy_n * k
         for p in e.pushes:
             if p.t_s <= t < p.t_s + p.duration_s:
                 fx += p.fx_n

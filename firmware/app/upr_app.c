@@ -45,7 +45,7 @@ static const param_info_t PARAMS[UPR_P_COUNT] = {
     {"BODY_COM", 0.275f, 0.001f, 10.0f, false},
     {"BODY_INERTIA", 0.052f, 1e-6f, 1000.0f, false},
     {"ENV_MAX", 1.0f, 0.01f, 10.0f, false},
-    {"WDG_MS", 20.0f, 1.0f, 10000.0f, true},
+    {"WDG_MS", 20.0f, 1.0f, 60000.0f, true},
     {"CLR_THETA", 0.5f, 0.0f, 1.5707963f, false},
     {"ENC_CPR", 102400.0f, 4.0f, 16777216.0f, true},
     {"LC_NPC", 0.00061035156f, 1e-9f, 1000.0f, false},

@@ -1,0 +1,39 @@
+"""HIL tests: every shipped scenario over every DUT and transport this
+machine can run. UPRIGHT_HIL selects the combinations (comma separated):
+
+  inproc          the C library in-process (no link)
+  sil-serial      the host firmware over a pty (MAVLink)
+  sil-socketcan   the host firmware over SocketCAN vcan0 (needs a kernel with vcan)
+  pil             the mps2-an386 image in qemu-system-arm over its UART
+
+`make test-hil` runs inproc and sil-serial, `make test-vcan` sil-socketcan
+(in a guest kernel when the host has no CAN), `make test-pil` pil.
+"""
+import os
+
+import pytest
+
+ALL = ("inproc", "sil-serial", "sil-socketcan", "pil")
+
+
+def selected() -> list:
+    v = os.environ.get("UPRIGHT_HIL", "inproc,sil-serial")
+    out = [x.strip() for x in v.split(",") if x.strip()]
+    bad = [x for x in out if x not in ALL]
+    if bad:
+        raise pytest.UsageError(f"UPRIGHT_HIL: unknown {bad}; known: {', '.join(ALL)}")
+    return out
+
+
+def overrides(kind: str) -> dict:
+    return {
+        "inproc": {"dut.kind": "inproc"},
+        "sil-serial": {"dut.kind": "sil", "transport.kind": "serial", "transport.device": "pty"},
+        "sil-socketcan": {"dut.kind": "sil", "transport.kind": "socketcan", "transport.channel": "vcan0"},
+        "pil": {"dut.kind": "pil", "transport.kind": "serial", "dut.timeout_s": 20.0},
+    }[kind]
+
+
+def pytest_generate_tests(metafunc):
+    if "link" in metafunc.fixturenames:
+        metafunc.parametrize("link", selected())
