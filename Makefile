@@ -6,8 +6,10 @@
 #   cross   arm-none-eabi builds (Cortex-M0+ fixed point, Cortex-M4F both) and the no-float check
 #   lint    cppcheck on lib/ and firmware/
 #   fw      firmware app tests (cmocka, both variants, ASan+UBSan)
+#   fuzz    libFuzzer on the CAN and MAVLink input paths (FUZZ_SECONDS each), ASan+UBSan
 #   py      Python unit tests (binding, rig simulator, protocol golden vectors)
 #   hil     every shipped scenario in-process and SIL over a pty; real-time loop; CLI
+#   pil     (mps2) every shipped scenario with the Cortex-M4 image in QEMU, lockstep over its UART
 # Opt out of a tier with SKIP="tier ...": the summary lists what was skipped.
 
 SHELL := /bin/bash
@@ -114,7 +116,6 @@ $(BUILD)/m4/state_sizes.o: tools/state_sizes.c $(LIB_HDR)
 cross-lib: $(BUILD)/m0plus/libupright_q.a $(BUILD)/m4/libupright.a $(BUILD)/m0plus/example/minimal_q.o \
            $(BUILD)/m0plus/state_sizes.o $(BUILD)/m4/state_sizes.o
 	@tools/lib_sizes.sh $(BUILD)
-cross: cross-lib
 
 test-cross: cross-lib $(BUILD)/m0plus/negative/uses_float.o
 	@echo "== tier cross: Cortex-M0+ objects contain no float instruction and no float helper"
@@ -148,6 +149,32 @@ $(eval $(call fw_host,upright_fw_host,))
 $(eval $(call fw_host,upright_fw_host_f32,-DUPR_APP_F32))
 fw-host: $(BUILD)/host/upright_fw_host $(BUILD)/host/upright_fw_host_f32
 
+# ---------------------------------------------------------------- firmware images (cross)
+# Firmware images: the app and lib for each board (fixed point by default; FW_VARIANT=f32 for float).
+FW_VARIANT ?= fixed
+FW_VARIANT_FLAGS := $(if $(filter f32,$(FW_VARIANT)),-DUPR_APP_F32,)
+FW_ARM_FLAGS := -std=c99 -Wall -Wextra -Werror -Wconversion -Wdouble-promotion -Wshadow -Wno-address-of-packed-member \
+  -Os -g -ffunction-sections -fdata-sections -mthumb $(M4_FLAGS) $(FW_VARIANT_FLAGS) $(FW_INC)
+FW_ARM_LINK := -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm
+MPS2_SRC := firmware/ports/mps2-an386/startup.c firmware/ports/mps2-an386/main.c
+$(BUILD)/mps2/upright_fw_mps2-an386.elf: $(MPS2_SRC) firmware/ports/mps2-an386/linker.ld $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
+	@mkdir -p $(@D)
+	$(ARM_CC) $(FW_ARM_FLAGS) -c $(GEN)/can/upright.c -w -o $(BUILD)/mps2/upright_can.o
+	$(ARM_CC) $(FW_ARM_FLAGS) -T firmware/ports/mps2-an386/linker.ld -o $@ $(MPS2_SRC) $(FW_APP_SRC) $(LIB_SRC) \
+	  $(BUILD)/mps2/upright_can.o -Wl,-Map=$(BUILD)/mps2/upright_fw_mps2-an386.map $(FW_ARM_LINK)
+STM32_SRC := $(wildcard firmware/ports/stm32f4/*.c)
+$(BUILD)/stm32f4/upright_fw_stm32f4.elf: $(STM32_SRC) $(wildcard firmware/ports/stm32f4/*.h) firmware/ports/stm32f4/linker.ld $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
+	@mkdir -p $(@D)
+	$(ARM_CC) $(FW_ARM_FLAGS) -c $(GEN)/can/upright.c -w -o $(BUILD)/stm32f4/upright_can.o
+	$(ARM_CC) $(FW_ARM_FLAGS) -Ifirmware/ports/stm32f4 -T firmware/ports/stm32f4/linker.ld -o $@ $(STM32_SRC) $(FW_APP_SRC) $(LIB_SRC) \
+	  $(BUILD)/stm32f4/upright_can.o -Wl,-Map=$(BUILD)/stm32f4/upright_fw_stm32f4.map $(FW_ARM_LINK)
+FW_IMAGES := $(BUILD)/mps2/upright_fw_mps2-an386.elf $(if $(STM32_SRC),$(BUILD)/stm32f4/upright_fw_stm32f4.elf,)
+cross-fw: $(FW_IMAGES)
+	@echo "firmware images (flash = text + data, RAM = data + bss incl. the $(if $(FW_VARIANT_FLAGS),float,fixed-point) controller and stack):"
+	@arm-none-eabi-size $(FW_IMAGES) | awk 'NR==1{printf "%-44s %9s %9s\n", "image", "flash_B", "ram_B"; next} {printf "%-44s %9d %9d\n", $$6, $$1+$$2, $$2+$$3}'
+
+cross: cross-lib cross-fw
+
 # ---------------------------------------------------------------- firmware tests
 FW_TEST_SRC := firmware/tests/test_fw.c firmware/tests/test_support_fake_hal.c
 define fw_test
@@ -163,6 +190,29 @@ $(BUILD)/host/proto_vectors: firmware/tests/proto_vectors.c $(FW_APP_SRC) $(FW_A
 	@mkdir -p $(@D)
 	$(CC) -std=c99 -Wall -Wextra -Werror -Wno-address-of-packed-member -O1 -g $(FW_INC) -o $@ \
 	  firmware/tests/proto_vectors.c firmware/app/upr_e2e.c $(GEN)/can/upright.c -lm
+
+# ---------------------------------------------------------------- fuzzing (libFuzzer, ASan + UBSan)
+FUZZ_SECONDS ?= 45
+FUZZ_CC := clang
+FUZZ_FLAGS := -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Wno-address-of-packed-member
+define fuzz_target
+$(BUILD)/fuzz/$(1): firmware/fuzz/$(1).c firmware/fuzz/fuzz_common.h firmware/tests/test_support_fake_hal.c $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
+	@mkdir -p $$(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) $(FW_INC) -Ifirmware/tests -o $$@ firmware/fuzz/$(1).c firmware/tests/test_support_fake_hal.c \
+	  $(FW_APP_SRC) $(LIB_SRC) $(GEN)/can/upright.c -lm
+endef
+$(eval $(call fuzz_target,fuzz_can))
+$(eval $(call fuzz_target,fuzz_mav))
+test-fuzz: $(BUILD)/fuzz/fuzz_can $(BUILD)/fuzz/fuzz_mav
+	@echo "== tier fuzz: libFuzzer, $(FUZZ_SECONDS) s per target under ASan+UBSan, torque finite and within its limit"
+	$(PY) tools/fuzz_seeds.py $(BUILD)/fuzz
+	@for t in fuzz_can fuzz_mav; do \
+	  mkdir -p $(BUILD)/fuzz/corpus_$$t; \
+	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
+	  ASAN_OPTIONS=detect_leaks=1 $(BUILD)/fuzz/$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 -print_final_stats=1 \
+	    -artifact_prefix=$(BUILD)/fuzz/$$t- $(BUILD)/fuzz/corpus_$$t 2>&1 | grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss|==|SUMMARY|torque|reported)" ; \
+	  test $${PIPESTATUS[0]} -eq 0 || exit 1; \
+	done
 
 # ---------------------------------------------------------------- lint
 test-lint:
@@ -185,6 +235,10 @@ test-fw: $(BUILD)/host/test_fw $(BUILD)/host/test_fw_f32 $(BUILD)/asan/test_fw f
 
 # ---------------------------------------------------------------- HIL on the host
 HIL_DEPS := $(VENV)/.requirements.stamp lib fw-host $(GEN)/stamp
+test-pil: $(HIL_DEPS) $(BUILD)/mps2/upright_fw_mps2-an386.elf
+	@echo "== tier mps2: PIL, the mps2-an386 Cortex-M4 image in qemu-system-arm, lockstep over its UART (TCP, nodelay)"
+	UPRIGHT_HIL=pil $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_scenarios.py
+
 test-hil: $(HIL_DEPS)
 	@echo "== tier hil: every shipped scenario, in-process and SIL over a pty (MAVLink); real time on the host"
 	UPRIGHT_HIL=inproc,sil-serial $(PY) -m pytest -q -p no:cacheprovider tests/hil
@@ -193,7 +247,7 @@ demo: $(HIL_DEPS)
 	@tools/demo.sh
 
 # ---------------------------------------------------------------- all
-TIERS := lib asan cross lint fw py hil
+TIERS := lib asan cross lint fw fuzz py hil pil
 test: setup
 	@tools/run_tiers.sh "$(SKIP)" $(TIERS)
 

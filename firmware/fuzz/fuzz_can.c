@@ -1,0 +1,42 @@
+/* libFuzzer target: CAN frames into the app.
+ * Input: records of 12 bytes: id (2, little endian, 11 bits; bit 15 the fix-up
+ * flag; bit 14 of the first record selects free-running instead of lockstep),
+ * dlc (1), dt_us (1, x50), data (8). Flag bit 15 set: the target fixes up
+ * the E2E CRC and counter, so valid frames with arbitrary content are
+ * explored too; clear: raw bytes as they came. */
+#include "fuzz_common.h"
+
+static uint8_t g_cnt[3];
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    size_t off = 0;
+    fuzz_reset(!(size >= 2 && (data[1] & 0x40u))); /* bit 14 of the first id: free-running */
+    memset(g_cnt, 0, sizeof g_cnt);
+    while (off + 12 <= size) {
+        const uint8_t *r = &data[off];
+        const uint16_t raw_id = (uint16_t)(r[0] | (r[1] << 8));
+        uint16_t id = (uint16_t)(raw_id & 0x7FFu);
+        uint8_t dlc = (uint8_t)(r[2] & 0x0Fu);
+        uint8_t f[8];
+        memcpy(f, &r[4], 8);
+        if (raw_id & 0x8000u) {
+            /* map onto the three RX frames and make it pass E2E */
+            static const uint16_t ids[3] = {UPR_CAN_SENSOR_A_ID, UPR_CAN_SENSOR_B_ID, UPR_CAN_COMMAND_ID};
+            static const uint16_t dids[3] = {UPR_CAN_SENSOR_A_DATA_ID, UPR_CAN_SENSOR_B_DATA_ID, UPR_CAN_COMMAND_DATA_ID};
+            const unsigned k = (unsigned)((raw_id & 0x3FFFu) % 3u);
+            id = ids[k];
+            dlc = 8;
+            upr_e2e_protect(dids[k], g_cnt[k], f);
+            g_cnt[k] = (uint8_t)((g_cnt[k] + 1u) % 15u);
+        }
+        upr_app_can_rx(&g_app, id, f, dlc > 8 ? 8 : dlc);
+        g_hal.now_us += 50u * r[3];
+        upr_app_poll(&g_app);
+        check_torque();
+        off += 12;
+    }
+    fuzz_report();
+    return 0;
+}
