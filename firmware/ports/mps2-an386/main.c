@@ -25,6 +25,8 @@ typedef struct {
 #define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
 #define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
 #define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
+#define SCB_ICSR (*(volatile uint32_t *)0xE000ED04u)
+#define ICSR_PENDSTSET (1u << 26)
 
 static volatile uint32_t g_ms;
 static uint32_t g_uart_overruns;
@@ -37,12 +39,22 @@ void SysTick_Handler(void)
 
 uint32_t upr_hal_time_us(void)
 {
-    uint32_t ms, cvr;
-    do { /* read a consistent (ms, counter) pair across a tick */
+    static uint32_t last;
+    uint32_t ms, cvr, pending, t;
+    do { /* a consistent (ms, counter) pair across a tick */
         ms = g_ms;
         cvr = SYST_CVR;
+        pending = SCB_ICSR & ICSR_PENDSTSET;
     } while (ms != g_ms);
-    return ms * 1000u + (SYST_RVR - cvr) / (SYSCLK_HZ / 1000000u);
+    if (pending && cvr > SYST_RVR / 2u) {
+        ms++; /* the counter reloaded but its interrupt has not run yet */
+    }
+    t = ms * 1000u + (SYST_RVR - cvr) / (SYSCLK_HZ / 1000000u);
+    if ((int32_t)(t - last) < 0) {
+        t = last; /* never backwards: the app's timeouts use differences */
+    }
+    last = t;
+    return t;
 }
 
 void upr_hal_can_send(uint16_t id, const uint8_t *data, uint8_t dlc)
