@@ -9,6 +9,7 @@
 #   fuzz    libFuzzer on the CAN and MAVLink input paths (FUZZ_SECONDS each), ASan+UBSan
 #   py      Python unit tests (binding, rig simulator, protocol golden vectors)
 #   hil     every shipped scenario in-process and SIL over a pty; real-time loop; CLI
+#   vcan    every shipped scenario, SIL over SocketCAN vcan0 (a virtme-ng guest kernel if the host has no CAN)
 #   pil     (mps2) every shipped scenario with the Cortex-M4 image in QEMU, lockstep over its UART
 # Opt out of a tier with SKIP="tier ...": the summary lists what was skipped.
 
@@ -239,6 +240,10 @@ test-pil: $(HIL_DEPS) $(BUILD)/mps2/upright_fw_mps2-an386.elf
 	@echo "== tier mps2: PIL, the mps2-an386 Cortex-M4 image in qemu-system-arm, lockstep over its UART (TCP, nodelay)"
 	UPRIGHT_HIL=pil $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_scenarios.py
 
+test-vcan: $(HIL_DEPS)
+	@echo "== tier vcan: every shipped scenario, SIL firmware over SocketCAN vcan0 (in a guest kernel when the host has no CAN)"
+	tools/vcan_tier.sh
+
 test-hil: $(HIL_DEPS)
 	@echo "== tier hil: every shipped scenario, in-process and SIL over a pty (MAVLink); real time on the host"
 	UPRIGHT_HIL=inproc,sil-serial $(PY) -m pytest -q -p no:cacheprovider tests/hil
@@ -247,7 +252,7 @@ demo: $(HIL_DEPS)
 	@tools/demo.sh
 
 # ---------------------------------------------------------------- all
-TIERS := lib asan cross lint fw fuzz py hil pil
+TIERS := lib asan cross lint fw fuzz py hil pil vcan
 test: setup
 	@tools/run_tiers.sh "$(SKIP)" $(TIERS)
 

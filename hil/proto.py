@@ -25,12 +25,23 @@ STATES = {0: "BOOT", 1: "IDLE", 2: "ACTIVE", 3: "FAULT"}
 CMD_ARM, CMD_DISARM, CMD_CLEAR_FAULT = 1, 2, 3
 
 
-def crc8_j1850(data: bytes, crc: int = 0xFF) -> int:
-    """CRC-8/SAE-J1850 update (poly 0x1D); start 0xFF, xor 0xFF at the end."""
-    for b in data:
-        crc ^= b
+def _crc8_table() -> list:
+    t = []
+    for i in range(256):
+        c = i
         for _ in range(8):
-            crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
+            c = ((c << 1) ^ 0x1D) & 0xFF if c & 0x80 else (c << 1) & 0xFF
+        t.append(c)
+    return t
+
+
+_CRC8 = _crc8_table()
+
+
+def crc8_j1850(data: bytes, crc: int = 0xFF) -> int:
+    """CRC-8/SAE-J1850 update (poly 0x1D, table driven); start 0xFF, xor 0xFF at the end."""
+    for b in data:
+        crc = _CRC8[crc ^ b]
     return crc
 
 
@@ -74,6 +85,42 @@ def data_id(msg_name: str) -> int:
     return a["E2EDataID"].value if "E2EDataID" in a else 0
 
 
+class FastLayout:
+    """Bit layout of one DBC message, compiled from cantools' signal
+    definitions into shifts and masks: the same schema, without cantools'
+    per-call validation overhead (20x slower under the emulated guest kernel
+    of the vcan tier). tests/py/test_proto.py checks it against cantools."""
+
+    def __init__(self, msg):
+        self.name, self.frame_id, self.length = msg.name, msg.frame_id, msg.length
+        self.sigs = []
+        for s in msg.signals:
+            if s.byte_order != "little_endian":
+                raise ValueError(f"{msg.name}.{s.name}: FastLayout handles little-endian signals only")
+            self.sigs.append((s.name, s.start, s.length, s.is_signed, s.scale, s.offset,
+                              s.minimum, s.maximum, (1 << s.length) - 1))
+
+    def encode(self, fields: dict) -> bytearray:
+        word = 0
+        for name, start, length, signed, scale, offset, lo, hi, mask in self.sigs:
+            v = fields.get(name, 0)
+            if lo is not None and (v < lo - 1e-9 or v > hi + 1e-9):
+                raise ValueError(f"{self.name}.{name}: {v} outside [{lo}, {hi}]")
+            raw = int(round((v - offset) / scale)) if (scale != 1 or offset) else int(v)
+            word |= (raw & mask) << start
+        return bytearray(word.to_bytes(8, "little")[: self.length])
+
+    def decode(self, data: bytes) -> dict:
+        word = int.from_bytes(bytes(data).ljust(8, b"\0"), "little")
+        out = {}
+        for name, start, length, signed, scale, offset, _lo, _hi, mask in self.sigs:
+            raw = (word >> start) & mask
+            if signed and raw >> (length - 1):
+                raw -= 1 << length
+            out[name] = raw * scale + offset if (scale != 1 or offset) else raw
+        return out
+
+
 class CanCodec:
     """Encode with counters and E2E, decode with checks, all from the DBC."""
 
@@ -81,28 +128,32 @@ class CanCodec:
         self.db = dbc()
         self.tx_counter: dict[str, int] = {}
         self.rx: dict[int, E2ERx] = {}
+        self.by_name = {m.name: FastLayout(m) for m in self.db.messages}
+        self.by_id = {m.frame_id: self.by_name[m.name] for m in self.db.messages}
+        self.data_ids = {m.name: data_id(m.name) for m in self.db.messages}
 
     def encode(self, name: str, **fields) -> tuple[int, bytes]:
-        m = self.db.get_message_by_name(name)
-        did = data_id(name)
-        values = {s.name: 0 for s in m.signals}
-        values.update(fields)
-        data = bytearray(m.encode(values, scaling=True, strict=True))
+        lay = self.by_name[name]
+        did = self.data_ids[name]
+        data = lay.encode(fields)
         if did:
             c = self.tx_counter.get(name, 0)
             e2e_protect(did, c, data)
             self.tx_counter[name] = (c + 1) % COUNTER_MOD
-        return m.frame_id, bytes(data)
+        return lay.frame_id, bytes(data)
 
     def decode(self, frame_id: int, data: bytes) -> tuple[str, dict, str]:
-        """(name, fields, e2e status: 'ok', 'crc', 'repeated', 'skipped', 'none')"""
-        m = self.db.get_message_by_frame_id(frame_id)
-        did = data_id(m.name)
+        """(name, fields, e2e status: 'ok', 'crc', 'repeated', 'skipped', 'none');
+        KeyError for an id the DBC does not have."""
+        lay = self.by_id[frame_id]
+        did = self.data_ids[lay.name]
         status = "none"
         if did:
-            rx = self.rx.setdefault(frame_id, E2ERx(did))
+            rx = self.rx.get(frame_id)
+            if rx is None:
+                rx = self.rx[frame_id] = E2ERx(did)
             status = rx.check(data)
-        return m.name, m.decode(bytes(data), decode_choices=False), status
+        return lay.name, lay.decode(data), status
 
 
 @lru_cache(maxsize=1)

@@ -130,3 +130,28 @@ def test_bus_load_with_worst_case_stuffing():
     for rate in (500_000, 1_000_000):
         pct = f"{100 * proto.bus_load(rate)['load']:.1f} %"
         assert pct in readme, f"README must state the bus load {pct} at {rate} bit/s"
+
+
+def test_fast_layout_matches_cantools():
+    """The harness's compiled bit layouts give cantools' bytes, both ways."""
+    import random
+
+    rnd = random.Random(5)
+    codec = proto.CanCodec()
+    for m in proto.dbc().messages:
+        lay = codec.by_name[m.name]
+        for _ in range(300):
+            vals = {}
+            for sg in m.signals:
+                lo, hi = sg.minimum, sg.maximum
+                raw = rnd.randint(round((lo - sg.offset) / sg.scale), round((hi - sg.offset) / sg.scale))
+                vals[sg.name] = raw * sg.scale + sg.offset if sg.scale != 1 else raw
+            a = bytes(lay.encode(vals))
+            b = m.encode(vals, scaling=True, strict=True)
+            assert a == b, m.name
+            back = lay.decode(a)
+            ref = m.decode(b, decode_choices=False)
+            for k in vals:
+                assert back[k] == pytest.approx(ref[k], abs=1e-9)
+        with pytest.raises(ValueError):
+            lay.encode({m.signals[-1].name: m.signals[-1].maximum + 1e3})
