@@ -217,10 +217,13 @@ test-fuzz: $(BUILD)/fuzz/fuzz_can $(BUILD)/fuzz/fuzz_mav
 
 # ---------------------------------------------------------------- lint
 test-lint:
-	@echo "== tier lint: cppcheck"
+	@echo "== tier lint: cppcheck on lib/ and firmware/"
 	cppcheck --quiet --error-exitcode=1 --enable=warning,style,performance,portability \
 	  --std=c99 --inline-suppr --suppress=missingIncludeSystem --suppress=unusedFunction \
 	  -Ilib/include lib/src
+	cppcheck --quiet --error-exitcode=1 --enable=warning,style,performance,portability \
+	  --std=c99 --inline-suppr --suppress=missingIncludeSystem --suppress=missingInclude --suppress=unusedFunction \
+	  --suppress=unusedStructMember:firmware/ports/* -Ilib/include -Ifirmware/app -Ifirmware/hal firmware/app firmware/ports
 
 # ---------------------------------------------------------------- python
 test-py: $(VENV)/.requirements.stamp lib $(GEN)/stamp $(BUILD)/host/proto_vectors

@@ -364,14 +364,11 @@ static void mav_send(upr_app_t *app)
 static void statustext(upr_app_t *app, uint8_t severity, const char *text)
 {
     char t[50];
-    size_t i;
     if (!app->heard[UPR_LINK_MAV]) {
         return;
     }
-    memset(t, 0, sizeof t);
-    for (i = 0u; i < sizeof t && text[i] != '\0'; i++) {
-        t[i] = text[i];
-    }
+    /* MAVLink's text is NUL-padded, and unterminated when all 50 are used */
+    (void)strncpy(t, text, sizeof t);
     app->statustext_id++;
     (void)mavlink_msg_statustext_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
                                              severity, t, 0u, 0u);
@@ -574,13 +571,12 @@ static void on_sample(upr_app_t *app, const upr_sample_t *s)
 static bool posture_ok(const upr_app_t *app, uint32_t now, char why[51])
 {
     const upr_sample_t *s = &app->sample;
-    size_t n;
     if (!s->valid || elapsed(now, app->last_sample_us) > (uint32_t)app->param[UPR_P_WDG_MS] * 1000u) {
         (void)put_str(why, 0u, 51u, "no fresh sensor sample");
         return false;
     }
     if (absf(s->theta_rad) > app->param[UPR_P_CLR_THETA]) {
-        n = put_str(why, 0u, 51u, "|theta| ");
+        size_t n = put_str(why, 0u, 51u, "|theta| ");
         n = put_float(why, n, 51u, absf(s->theta_rad));
         n = put_str(why, n, 51u, " > CLR_THETA ");
         (void)put_float(why, n, 51u, app->param[UPR_P_CLR_THETA]);
@@ -607,14 +603,13 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
     const uint32_t now = upr_hal_time_us();
     char why[51];
     char msg[51];
-    size_t n;
     (void)link;
     switch (cmd) {
     case UPR_CMD_ARM:
         if (app->state != UPR_STATE_IDLE) {
             statustext(app, MAV_SEVERITY_WARNING, "ARM refused: not IDLE");
         } else if (!posture_ok(app, now, why)) {
-            n = put_str(msg, 0u, sizeof msg, "ARM refused: ");
+            const size_t n = put_str(msg, 0u, sizeof msg, "ARM refused: ");
             (void)put_str(msg, n, sizeof msg, why);
             statustext(app, MAV_SEVERITY_WARNING, msg);
         } else {
@@ -633,7 +628,7 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
             break;
         }
         if (!posture_ok(app, now, why)) {
-            n = put_str(msg, 0u, sizeof msg, "CLEAR refused: ");
+            const size_t n = put_str(msg, 0u, sizeof msg, "CLEAR refused: ");
             (void)put_str(msg, n, sizeof msg, why);
             statustext(app, MAV_SEVERITY_WARNING, msg);
         } else {

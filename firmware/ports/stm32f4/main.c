@@ -152,7 +152,7 @@ static void clock_init(void)
     while (!(RCC_CR & RCC_CR_HSERDY)) {
     }
     /* PLL: M 8, N 336, P 2 (168 MHz), Q 7 (48 MHz), source HSE */
-    RCC_PLLCFGR = 8u | (336u << 6) | (0u << 16) | (1u << 22) | (7u << 24);
+    RCC_PLLCFGR = 8u | (336u << 6) | (1u << 22) | (7u << 24); /* PLLP bits 0 = /2 */
     RCC_CR |= RCC_CR_PLLON;
     while (!(RCC_CR & RCC_CR_PLLRDY)) {
     }
@@ -195,7 +195,7 @@ static void can1_init(void)
     while (!(CAN_MSR & CAN_MSR_INAK)) {
     }
     /* 1 Mbit/s at 42 MHz: BRP 3 -> 14 tq: SYNC 1 + BS1 11 + BS2 2, SJW 1 */
-    CAN_BTR = (0u << 24) | ((2u - 1u) << 20) | ((11u - 1u) << 16) | (3u - 1u);
+    CAN_BTR = ((2u - 1u) << 20) | ((11u - 1u) << 16) | (3u - 1u); /* SJW bits 0 = 1 tq */
     /* filter 0: 32-bit mask mode, mask 0 (accept all), to FIFO0 */
     CAN_FMR |= CAN_FMR_FINIT;
     CAN_FM1R &= ~1u;
