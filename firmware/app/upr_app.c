@@ -142,6 +142,16 @@ static size_t put_float(char *buf, size_t len, size_t cap, float v)
     return len;
 }
 
+/* strnlen, which C99 lacks. */
+static size_t bounded_len(const char *s, size_t max)
+{
+    size_t n = 0u;
+    while (n < max && s[n] != '\0') {
+        n++;
+    }
+    return n;
+}
+
 const char *upr_state_name(upr_state_t s)
 {
     switch (s) {
@@ -368,7 +378,8 @@ static void statustext(upr_app_t *app, uint8_t severity, const char *text)
         return;
     }
     /* MAVLink's text is NUL-padded, and unterminated when all 50 are used */
-    (void)strncpy(t, text, sizeof t);
+    memset(t, 0, sizeof t);
+    memcpy(t, text, bounded_len(text, sizeof t));
     app->statustext_id++;
     (void)mavlink_msg_statustext_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
                                              severity, t, 0u, 0u);
