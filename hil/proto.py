@@ -183,3 +183,23 @@ def bus_load(bitrate: int) -> dict:
         if m.cycle_time:
             bits_per_s += can_frame_bits_worst(m.length) * 1000.0 / m.cycle_time
     return {"bits_per_s": bits_per_s, "load": bits_per_s / bitrate}
+
+
+MAV2_OVERHEAD = 12  # STX, len, incompat, compat, seq, sysid, compid, msgid (3), CRC (2)
+
+
+def mav_frame_bytes(name: str) -> int:
+    """Bytes of one unsigned MAVLink 2 frame of the dialect's message `name`,
+    payload at full length (trailing-zero truncation only makes it shorter)."""
+    cls = getattr(mavlink_module(), f"MAVLink_{name.lower()}_message")
+    return MAV2_OVERHEAD + cls.unpacker.size
+
+
+def serial_load(baud: int) -> dict:
+    """Load of the 1 kHz loop on the serial link, each direction, 8N1 (10
+    bits a byte): host->node one UPR_SENSOR_SAMPLE per ms; node->host one
+    UPR_TORQUE per ms, UPR_TELEMETRY at 10 Hz and HEARTBEAT at 1 Hz."""
+    up = mav_frame_bytes("UPR_SENSOR_SAMPLE") * 1000 * 10
+    down = (mav_frame_bytes("UPR_TORQUE") * 1000 + mav_frame_bytes("UPR_TELEMETRY") * 10
+            + mav_frame_bytes("HEARTBEAT")) * 10
+    return {"to_node_bps": up, "to_host_bps": down, "to_node": up / baud, "to_host": down / baud}

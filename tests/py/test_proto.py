@@ -155,3 +155,15 @@ def test_fast_layout_matches_cantools():
                 assert back[k] == pytest.approx(ref[k], abs=1e-9)
         with pytest.raises(ValueError):
             lay.encode({m.signals[-1].name: m.signals[-1].maximum + 1e3})
+
+
+def test_serial_load_and_baud_rate():
+    """921600 baud carries the 1 kHz loop both ways with room to spare; the README says so."""
+    assert proto.mav_frame_bytes("UPR_SENSOR_SAMPLE") == 30
+    assert proto.mav_frame_bytes("UPR_TORQUE") == 31
+    ld = proto.serial_load(921600)
+    assert ld["to_node"] < 0.5 and ld["to_host"] < 0.5
+    assert proto.serial_load(460800)["to_host"] > 0.6  # half the rate would run at ~70 %
+    readme = (ROOT / "README.md").read_text()
+    for k in ("to_node", "to_host"):
+        assert f"{100 * ld[k]:.1f} %" in readme
