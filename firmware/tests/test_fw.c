@@ -537,6 +537,26 @@ static void test_param_set_refused_while_active(void **s)
     assert_non_null(strstr(why, "range"));
 }
 
+static void test_gain_check_can_be_turned_off_loudly(void **s)
+{
+    mavlink_message_t m;
+    mavlink_statustext_t txt;
+    char why[51];
+    (void)s;
+    setup_app(1);
+    mav_sample(0, 0.0, 5.4, 5.4);
+    assert_false(upr_app_param_set(&app, "KP", 1.0f, why));
+    mav_param_set("GAIN_CHECK", 0.0f);
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, &m), 1);
+    mavlink_msg_statustext_decode(&m, &txt);
+    assert_non_null(strstr(txt.text, "GAIN_CHECK=0"));
+    assert_true(upr_app_param_set(&app, "KP", 1.0f, why)); /* now accepted, with a warning */
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, NULL), 2);
+    /* turning it back on re-checks the gains in force: KP 1.0 fails (18) */
+    assert_false(upr_app_param_set(&app, "GAIN_CHECK", 1.0f, why));
+    assert_non_null(strstr(why, "(18)"));
+}
+
 static void test_mav_rejects(void **s)
 {
     mavlink_message_t m;
@@ -604,6 +624,7 @@ int main(void)
         cmocka_unit_test(test_mav_sample_gets_one_torque_reply),
         cmocka_unit_test(test_mav_unsafe_gain_refused),
         cmocka_unit_test(test_param_set_refused_while_active),
+        cmocka_unit_test(test_gain_check_can_be_turned_off_loudly),
         cmocka_unit_test(test_mav_rejects),
         cmocka_unit_test(test_free_running_sends_each_period),
     };
