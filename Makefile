@@ -148,7 +148,10 @@ $(BUILD)/host/$(1): $(FW_APP_SRC) $(FW_APP_HDR) firmware/ports/host/main.c $(LIB
 endef
 $(eval $(call fw_host,upright_fw_host,))
 $(eval $(call fw_host,upright_fw_host_f32,-DUPR_APP_F32))
-fw-host: $(BUILD)/host/upright_fw_host $(BUILD)/host/upright_fw_host_f32
+$(BUILD)/host/upr_socketcand: hil/bridge/upr_socketcand.c
+	@mkdir -p $(@D)
+	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -g -o $@ $<
+fw-host: $(BUILD)/host/upright_fw_host $(BUILD)/host/upright_fw_host_f32 $(BUILD)/host/upr_socketcand
 
 # ---------------------------------------------------------------- firmware images (cross)
 # Firmware images: the app and lib for each board (fixed point by default; FW_VARIANT=f32 for float).

@@ -104,7 +104,39 @@ def _transport(sc: Scenario, out_dir: Path, device: str | None = None) -> Transp
         return MavlinkTransport(stream, log)
     ext = "blf" if t.log == "blf" else "asc"
     log = out_dir / f"bus.{ext}" if t.log != "none" else None
-    return CanTransport(t.kind, t.channel, t.bitrate, log)
+    link = CanTransport(t.kind, t.channel, t.bitrate, log, socketcand=t.host)
+    link.sync()
+    return link
+
+
+def explain_gains(sc: Scenario) -> str:
+    """Which of Theorem 1's conditions the scenario's gains fail, from the library."""
+    c, r = sc.controller, sc.robot
+    env = upright_lib.env_magnitude(sc.environment.fx_n, sc.environment.fy_n, r.body_mass_kg, sc.environment.gravity_mps2)
+    m = upright_lib.gain_check(c.kp, c.kd, c.kf, max(1.0, env), robot={
+        "body_mass_kg": r.body_mass_kg, "body_com_m": r.body_com_m, "body_inertia_kgm2": r.body_inertia_kgm2,
+        "toe_m": r.toe_m, "heel_m": r.heel_m})
+    bad = [name for name, v in (("(18)", m.m18), ("(19)", min(m.m19_upper, m.m19_lower)), ("(20)", m.m20),
+                                ("(29)", m.hurwitz)) if not v > 0]
+    return ("the library's gain check fails " + ", ".join(bad)) if bad else "the gains pass Theorem 1"
+
+
+def push_params(link: Transport, sc: Scenario, rig) -> None:
+    """Set every parameter over the link with the gain check off, then set
+    GAIN_CHECK to the scenario's value: the node then checks the complete set
+    once, instead of each intermediate combination."""
+    params = firmware_params(sc, rig)
+    gc = params.pop("GAIN_CHECK")
+    ok, got, why = link.set_param("GAIN_CHECK", 0.0, timeout_s=sc.dut.timeout_s)
+    if not ok:
+        raise LinkError(f"the DUT refused GAIN_CHECK=0: {why}")
+    for k, v in params.items():
+        ok, got, why = link.set_param(k, v, timeout_s=sc.dut.timeout_s)
+        if not ok:
+            raise LinkError(f"the DUT refused {k}={v:.6g} (kept {got:.6g}): {why}")
+    ok, got, why = link.set_param("GAIN_CHECK", gc, timeout_s=sc.dut.timeout_s)
+    if not ok:
+        raise LinkError(f"the DUT refused the gains (GAIN_CHECK={gc:g}): {why}; {explain_gains(sc)}")
 
 
 class SilDut(Dut):
@@ -117,10 +149,11 @@ class SilDut(Dut):
             "upright_fw_host" if sc.controller.variant == "fixed" else "upright_fw_host_f32")
         if not binary.exists():
             raise LinkError(f"SIL firmware {binary} not found: build it with `make fw-host`")
+        self.sc = sc
         self.log_file = open(out_dir / "dut.log", "w")
         args = [str(binary)]
         args.append("--lockstep")  # in real time too the node answers each sample; the harness keeps the clock
-        for k, v in firmware_params(sc, rig).items():
+        for k, v in firmware_params(sc, rig).items():  # GAIN_CHECK first: each gain is checked as it is set
             args += ["--param", f"{k}={v:.9g}"]
         if sc.transport.kind == "serial":
             if sc.transport.device != "pty":
@@ -151,6 +184,8 @@ class SilDut(Dut):
                 break
         err = "".join(lines).strip() or "(no output)"
         _terminate(self.proc)
+        if "unsafe gains" in err:
+            err += f" ({explain_gains(self.sc)})"
         raise LinkError(f"SIL firmware did not start: {err}")
 
     def close(self):
@@ -196,12 +231,11 @@ class PilDut(Dut):
             raise
         log = out_dir / "bus.tlog" if sc.transport.log != "none" else None
         self.link = MavlinkTransport(stream, log)
-        # parameters over MAVLink, refused ones reported by the firmware
-        for k, v in firmware_params(sc, rig).items():
-            ok, got, why = self.link.set_param(k, v, timeout_s=sc.dut.timeout_s)
-            if not ok:
-                self.close()
-                raise LinkError(f"PIL firmware refused {k}={v:.6g} (kept {got:.6g}): {why}")
+        try:
+            push_params(self.link, sc, rig)
+        except LinkError:
+            self.close()
+            raise
 
     def close(self):
         try:
@@ -216,11 +250,11 @@ class ExternalDut(Dut):
 
     def __init__(self, sc: Scenario, rig, out_dir: Path):
         self.link = _transport(sc, out_dir)
-        if isinstance(self.link, MavlinkTransport):
-            for k, v in firmware_params(sc, rig).items():
-                ok, got, why = self.link.set_param(k, v, timeout_s=sc.dut.timeout_s)
-                if not ok:
-                    raise LinkError(f"external DUT refused {k}={v:.6g} (kept {got:.6g}): {why}")
+        try:
+            push_params(self.link, sc, rig)
+        except LinkError:
+            self.close()
+            raise
 
 
 def make_dut(sc: Scenario, rig, out_dir: Path) -> Dut:

@@ -22,7 +22,7 @@ GEN_DIR = ROOT / "build" / "gen"
 
 COUNTER_MOD = 15
 STATES = {0: "BOOT", 1: "IDLE", 2: "ACTIVE", 3: "FAULT"}
-CMD_ARM, CMD_DISARM, CMD_CLEAR_FAULT = 1, 2, 3
+CMD_NOP, CMD_ARM, CMD_DISARM, CMD_CLEAR_FAULT = 0, 1, 2, 3
 
 
 def _crc8_table() -> list:

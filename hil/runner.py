@@ -119,26 +119,41 @@ class Progress:
         sys.stderr.flush()
 
 
+def _state(link, r) -> int:
+    # MAVLink replies carry the state; over CAN it comes with STATUS frames
+    return r.state if hasattr(link, "mod") else link.status.get("state", r.state)
+
+
 def _arm(dut, rig, sc: Scenario, timeout_s: float) -> int:
-    """Send samples until the DUT answers, ARM it, and wait for ACTIVE.
-    Returns the next sample index. The rig is held (zero torque) meanwhile."""
+    """Send samples until the DUT answers, clear a FAULT left by an earlier
+    session, ARM it, and wait for ACTIVE. The rig is held meanwhile (it does
+    not step). Returns the next sample index."""
     link = dut.link
-    idx = 0
     s = rig.sample()
-    link.send_sample(idx, s.encoder_count, s.loadcell_counts)
-    if link.recv_reply(timeout_s) is None:
-        raise DutSilent(f"the DUT did not answer the first sample within {timeout_s} s")
-    idx += 1
-    link.command(proto.CMD_ARM)
-    for _ in range(20):
+    idx = 0
+
+    def exchange(t: float = timeout_s) -> object:
+        nonlocal idx
         link.send_sample(idx, s.encoder_count, s.loadcell_counts)
-        r = link.recv_reply(timeout_s)
         idx += 1
-        if r is None:
-            raise DutSilent(f"the DUT stopped answering while arming (timeout {timeout_s} s)")
-        state = r.state if hasattr(link, "mod") else link.status.get("state", r.state)
+        return link.recv_reply(t)
+
+    r = None
+    for k in range(3):  # a node still synchronised to an earlier sender rejects the first frames once
+        r = exchange(min(1.0, timeout_s) if k < 2 else timeout_s)
+        if r is not None:
+            break
+    if r is None:
+        raise DutSilent(f"the DUT did not answer the first samples within {timeout_s} s each")
+    for k in range(40):
+        state = _state(link, r)
         if state == STATE_ACTIVE:
             return idx
+        if k % 5 == 0:
+            link.command(proto.CMD_CLEAR_FAULT if state == STATE_FAULT else proto.CMD_ARM)
+        r = exchange()
+        if r is None:
+            raise DutSilent(f"the DUT stopped answering while arming (timeout {timeout_s} s)")
     texts = "; ".join(link.texts[-3:]) or "no reason given"
     raise LinkError(f"the DUT did not become ACTIVE after ARM: {texts}")
 

@@ -21,7 +21,7 @@ slope held 10 s, then level again):
   [dut]          kind: "inproc" | "sil" | "pil" | "external"; binary, image (paths), timeout_s
   [transport]    kind: "serial" | "socketcan" | any other python-can interface (e.g. "slcan");
                  device ("pty", a tty path, or "tcp:HOST:PORT") for serial; channel, bitrate
-                 for CAN; log ("auto" | "asc" | "blf" | "none")
+                 for CAN; host ("HOST:PORT") for socketcand; log ("auto" | "asc" | "blf" | "none")
 
 An unknown key, a wrong type or an impossible value raises ScenarioError
 naming the dotted key, before anything starts.
@@ -88,6 +88,7 @@ class TransportSection:
     device: str = "pty"
     channel: str = "vcan0"
     bitrate: int = 1000000
+    host: str = "127.0.0.1:29536"  # socketcand: HOST:PORT of the daemon (or of upr_socketcand)
     log: str = "auto"
 
 

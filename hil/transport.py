@@ -311,23 +311,37 @@ class MavlinkTransport(Transport):
 class CanTransport(Transport):
     name = "CAN"
 
-    def __init__(self, interface: str, channel: str, bitrate: int | None = None, log_path: Path | None = None):
+    def __init__(self, interface: str, channel: str, bitrate: int | None = None, log_path: Path | None = None,
+                 socketcand: str | None = None):
         super().__init__()
         import can
 
         self.can = can
         kwargs = {}
-        if interface != "socketcan" and bitrate:
+        if interface == "socketcand":
+            host, _, port = (socketcand or "127.0.0.1:29536").rpartition(":")
+            kwargs.update(host=host or "127.0.0.1", port=int(port), tcp_tune=True)
+        elif interface != "socketcan" and bitrate:
             kwargs["bitrate"] = bitrate
+        old = socket.getdefaulttimeout()
         try:
+            # python-can's socketcand client waits for the daemon's greeting
+            # without a timeout: bound it, so a silent daemon is an error, not a hang
+            socket.setdefaulttimeout(10.0)
             self.bus = can.Bus(interface=interface, channel=channel, receive_own_messages=False, **kwargs)
         except Exception as e:  # python-can raises several types by backend
             raise LinkError(f"CAN {interface}:{channel}: cannot open: {e}") from None
+        finally:
+            socket.setdefaulttimeout(old)
         self.codec = proto.CanCodec()
+        self.interface = interface
         self.writer = None
         if log_path is not None:
             self.writer = can.Logger(str(log_path))
         self.replies: list = []
+        self.param_replies: dict = {}
+        idx = proto.dbc().get_message_by_name("PARAM_SET").get_signal_by_name("INDEX").choices
+        self.param_index = {str(v): int(k) for k, v in idx.items()}
         self.name = f"CAN ({interface}:{channel})"
 
     def _send(self, name: str, **fields) -> None:
@@ -357,7 +371,7 @@ class CanTransport(Transport):
         except Exception:
             self.counters.rejected += 1
             return
-        if name in ("SENSOR_A", "SENSOR_B", "COMMAND"):
+        if name in ("SENSOR_A", "SENSOR_B", "COMMAND", "PARAM_SET"):
             return  # host-to-node frames seen on the bus
         if e2e == "crc":
             self.counters.rejected += 1
@@ -371,6 +385,8 @@ class CanTransport(Transport):
         if name == "TORQUE":
             self.replies.append(Reply(f["SAMPLE_IDX"], f["TAU"], f["TAU_THETA"], f["TAU_FORCE"],
                                       self.status.get("flags", 0), self.status.get("state", 0), time.monotonic()))
+        elif name == "PARAM_VALUE":
+            self.param_replies[f["INDEX"]] = (bool(f["ACCEPTED"]), struct.unpack("<f", struct.pack("<I", f["VALUE_BITS"]))[0])
         elif name == "STATUS":
             self.status = {"state": f["STATE"], "flags": f["FLAGS"], "rejects": {
                 "unknown": f["REJ_ID"], "length": f["REJ_LEN"], "crc": f["REJ_CRC"], "seq": f["REJ_SEQ"]}}
@@ -399,9 +415,51 @@ class CanTransport(Transport):
     def command(self, cmd):
         self._send("COMMAND", CMD=cmd, ARG=0)
 
+    def sync(self) -> None:
+        """Start of a session: a node keeps its E2E receive counters from the
+        last sender, so the first frame of each id from a new sender is
+        rejected once (a counter jump) and resynchronises it. Spend that
+        rejection on frames that do nothing: a NOP command, an invalid
+        PARAM_SET index and a sample pair whose reply is dropped."""
+        for _ in range(2):
+            self._send("COMMAND", CMD=proto.CMD_NOP, ARG=0)
+            self._send("PARAM_SET", INDEX=255, VALUE_BITS=0)
+            # a sample pair with an index the harness never uses first (15): its reply is discarded
+            self._send("SENSOR_A", SAMPLE_IDX=15, ENC_COUNT=0, LC1_COUNT=0, LC2_COUNT=0)
+            self._send("SENSOR_B", SAMPLE_IDX=15, LC3_COUNT=0, LC4_COUNT=0, AGE_US=0)
+        self.drain(0.25)  # socketcand daemons hold frames back briefly after rawmode
+        self.param_replies.clear()
+        self.replies.clear()
+        self.counters = Counters()
+
+    def set_param(self, name, value, timeout_s=2.0):
+        """PARAM_SET by index, resent up to three times (a frame can be lost
+        on a bus, as MAVLink's parameter protocol also assumes)."""
+        index = self.param_index.get(name)
+        if index is None:
+            raise LinkError(f"PARAM_SET {name}: not in the DBC's INDEX value table")
+        bits = struct.unpack("<I", struct.pack("<f", float(value)))[0]
+        for _attempt in range(3):
+            self.param_replies.pop(index, None)
+            self._send("PARAM_SET", INDEX=index, VALUE_BITS=bits)
+            deadline = time.monotonic() + timeout_s / 3
+            while index not in self.param_replies:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    break
+                msg = self.bus.recv(timeout=left)
+                if msg is not None:
+                    self._handle(msg)
+            if index in self.param_replies:
+                accepted, got = self.param_replies.pop(index)
+                return accepted, got, "" if accepted else "refused by the node (CAN carries no reason; see its MAVLink STATUSTEXT)"
+        raise LinkError(f"PARAM_SET {name}: no PARAM_VALUE within {timeout_s} s (3 tries)")
+
     def close(self):
         try:
             self.bus.shutdown()
         finally:
             if self.writer:
                 self.writer.stop()
+            if self.interface == "socketcand":
+                time.sleep(0.3)  # let the daemon see the hang-up before a next session connects

@@ -1,15 +1,22 @@
 #!/usr/bin/env bash
-# The vcan tier: the HIL scenarios over SocketCAN with the project's own SIL
-# firmware and harness. Directly when the host kernel has vcan; otherwise
-# inside a guest kernel (Debian's linux-image-amd64, which has vcan) booted by
-# virtme-ng under qemu-system-x86_64 with software emulation (a nested KVM
-# guest hangs at boot here), sharing this filesystem. Lockstep only: real time
-# means nothing under emulation.
+# The vcan tier: every shipped HIL scenario over SocketCAN vcan0.
+#
+# With vcan on the host: the SIL firmware and the harness (python-can
+# "socketcan") run here. Without it (this kernel has no CAN): Debian's kernel,
+# which has vcan, boots under qemu-system-x86_64 via virtme-ng with software
+# emulation (a nested KVM guest hangs at boot here), sharing this filesystem.
+# Inside it run only C programs, the project's SIL firmware on vcan0 and a
+# socketcand bridge (hil/bridge/upr_socketcand.c) on a virtio-serial port
+# that QEMU serves on a local TCP port; the harness stays on the host and
+# reaches vcan0 through python-can's "socketcand" interface. (The whole
+# Python harness inside the emulated guest ran about 80x slower: a 40 s
+# scenario took 8 minutes.) Lockstep only: real time means nothing under
+# emulation.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 tests=(tests/hil/test_scenarios.py)
 if ip link show vcan0 >/dev/null 2>&1 || { [ "$(id -u)" = 0 ] && modprobe vcan 2>/dev/null && ip link add dev vcan0 type vcan 2>/dev/null && ip link set up vcan0; }; then
-  echo "vcan: host kernel has vcan0: running on the host"
+  echo "vcan: host kernel has vcan0: SIL firmware and harness on the host"
   UPRIGHT_HIL=sil-socketcan .venv/bin/python -m pytest -q -p no:cacheprovider "${tests[@]}"
   exit $?
 fi
@@ -17,18 +24,26 @@ kernel=$(ls -1 /boot/vmlinuz-* 2>/dev/null | sort -V | tail -n 1)
 if [ -z "$kernel" ]; then
   echo "vcan: the host kernel has no CAN and no guest kernel is installed (Debian package linux-image-amd64)"; exit 1
 fi
-echo "vcan: the host kernel has no CAN (AF_CAN unsupported): booting $kernel under virtme-ng (TCG) for the vcan tier"
+port=$(.venv/bin/python -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 out=$(mktemp -d /tmp/upright-vcan.XXXXXX)
+echo "vcan: the host kernel has no CAN: booting $kernel under virtme-ng (TCG); vcan0 in the guest, bridge on 127.0.0.1:$port"
 export PATH="$PWD/.venv/bin:$PATH"
-timeout "${VCAN_TIMEOUT_S:-1800}" vng --run "$kernel" --disable-kvm --cpus 2 --memory 2G --rwdir="$out" \
-  --exec "tools/vcan_guest.sh $out ${tests[*]}" > "$out/console.log" 2>&1
-vng_rc=$?
-sed -n '/vcan_guest:/,$p' "$out/console.log" | grep -v "DeprecationWarning\|frozen importlib\|^$" | tail -n 40
-rc=$(cat "$out/rc" 2>/dev/null || echo missing)
-if [ "$rc" != 0 ]; then
-  echo "vcan: guest tests failed (rc=$rc, vng rc=$vng_rc); console log: $out/console.log"
-  [ "$rc" = missing ] && tail -n 30 "$out/console.log"
-  exit 1
+vng --run "$kernel" --disable-kvm --cpus 2 --memory 1G --rwdir="$out" \
+  --qemu-opts="-device virtio-serial-pci -chardev socket,id=uprcan,host=127.0.0.1,port=$port,server=on,wait=off,nodelay=on -device virtserialport,chardev=uprcan,name=upr.can" \
+  --exec "tools/vcan_guest.sh $out" > "$out/console.log" 2>&1 &
+vng_pid=$!
+cleanup() { touch "$out/stop"; sleep 2; kill "$vng_pid" 2>/dev/null; pkill -P "$vng_pid" 2>/dev/null; wait "$vng_pid" 2>/dev/null; }
+trap cleanup EXIT
+for _ in $(seq 1 600); do
+  [ -e "$out/ready" ] && break
+  kill -0 "$vng_pid" 2>/dev/null || break
+  sleep 0.5
+done
+if [ "$(cat "$out/ready" 2>/dev/null)" != ok ]; then
+  echo "vcan: the guest did not come up"; tail -n 20 "$out/console.log"; cat "$out/guest.log" 2>/dev/null; exit 1
 fi
-rm -rf "$out"
-echo "vcan: guest tests passed"
+grep "vcan_guest" "$out/guest.log"
+UPRIGHT_HIL=ext-socketcand UPRIGHT_SOCKETCAND="127.0.0.1:$port" .venv/bin/python -m pytest -q -p no:cacheprovider "${tests[@]}"
+rc=$?
+echo "vcan: firmware in the guest: $(tail -n 1 "$out/fw.log" 2>/dev/null)"
+exit $rc

@@ -13,8 +13,13 @@
 #define TELEMETRY_PERIOD_US 100000u
 #define PROTO_VERSION 1u
 
-enum { RX_SENSOR_A = 0, RX_SENSOR_B = 1, RX_COMMAND = 2 };
-enum { TX_TORQUE = 0, TX_STATUS = 1 };
+enum { RX_SENSOR_A = 0, RX_SENSOR_B = 1, RX_COMMAND = 2, RX_PARAM_SET = 3 };
+enum { TX_TORQUE = 0, TX_STATUS = 1, TX_PARAM_VALUE = 2 };
+
+/* The parameter table's order is the DBC's PARAM_SET INDEX value table. */
+typedef char param_index_matches_dbc_kp[(UPR_P_KP == UPRIGHT_PARAM_SET_INDEX_KP_CHOICE) ? 1 : -1];
+typedef char param_index_matches_dbc_lc_zero[(UPR_P_LC_ZERO == UPRIGHT_PARAM_SET_INDEX_LC_ZERO_CHOICE) ? 1 : -1];
+typedef char param_index_matches_dbc_last[(UPR_P_GAIN_CHECK == UPRIGHT_PARAM_SET_INDEX_GAIN_CHECK_CHOICE) ? 1 : -1];
 
 typedef struct {
     const char *name;
@@ -654,6 +659,32 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
 
 /* ------------------------------------------------------------------ CAN receive */
 
+/* PARAM_SET over CAN: set by index, answer PARAM_VALUE with the value in
+ * force (IEEE-754 bits) and whether it was accepted. An index past the table
+ * is answered with ACCEPTED 0 and value 0. */
+static void can_param_set(upr_app_t *app, const uint8_t data[8])
+{
+    struct upright_param_set_t in;
+    struct upright_param_value_t out;
+    uint8_t f[8];
+    char why[51];
+    float v;
+    bool ok = false;
+    (void)upright_param_set_unpack(&in, data, 8u);
+    memcpy(&v, &in.value_bits, sizeof v);
+    (void)upright_param_value_init(&out);
+    out.index = in.index;
+    if (in.index < (uint8_t)UPR_P_COUNT) {
+        ok = upr_app_param_set(app, PARAMS[in.index].name, v, why);
+        memcpy(&out.value_bits, &app->param[in.index], sizeof out.value_bits);
+    }
+    out.accepted = ok ? 1u : 0u;
+    (void)upright_param_value_pack(f, &out, sizeof f);
+    upr_e2e_protect(UPR_CAN_PARAM_VALUE_DATA_ID, app->tx_counter[TX_PARAM_VALUE], f);
+    app->tx_counter[TX_PARAM_VALUE] = (uint8_t)((app->tx_counter[TX_PARAM_VALUE] + 1u) % UPR_E2E_COUNTER_MOD);
+    upr_hal_can_send(UPR_CAN_PARAM_VALUE_ID, f, 8u);
+}
+
 void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dlc)
 {
     int rx;
@@ -664,6 +695,7 @@ void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dl
     case UPR_CAN_SENSOR_A_ID: rx = RX_SENSOR_A; data_id = UPR_CAN_SENSOR_A_DATA_ID; expect = UPR_CAN_SENSOR_A_DLC; break;
     case UPR_CAN_SENSOR_B_ID: rx = RX_SENSOR_B; data_id = UPR_CAN_SENSOR_B_DATA_ID; expect = UPR_CAN_SENSOR_B_DLC; break;
     case UPR_CAN_COMMAND_ID: rx = RX_COMMAND; data_id = UPR_CAN_COMMAND_DATA_ID; expect = UPR_CAN_COMMAND_DLC; break;
+    case UPR_CAN_PARAM_SET_ID: rx = RX_PARAM_SET; data_id = UPR_CAN_PARAM_SET_DATA_ID; expect = UPR_CAN_PARAM_SET_DLC; break;
     default:
         rej[UPR_REJ_UNKNOWN]++;
         return;
@@ -704,10 +736,12 @@ void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dl
             on_sample(app, &s);
         }
         /* a B without its A is dropped: both passed E2E, so nothing is counted */
-    } else {
+    } else if (rx == RX_COMMAND) {
         struct upright_command_t c;
         (void)upright_command_unpack(&c, data, 8u);
         upr_app_command(app, (upr_cmd_t)c.cmd, UPR_LINK_CAN);
+    } else {
+        can_param_set(app, data);
     }
 }
 

@@ -100,8 +100,8 @@ typedef struct {
 #endif
     upr_sample_t sample;    /* latest complete, valid sample */
     struct { bool have_a; uint8_t idx; int16_t enc; uint16_t lc1, lc2; } part; /* CAN: SENSOR_A waiting for B */
-    upr_e2e_rx_t e2e_rx[3]; /* SENSOR_A, SENSOR_B, COMMAND */
-    uint8_t tx_counter[2];  /* TORQUE, STATUS */
+    upr_e2e_rx_t e2e_rx[4]; /* SENSOR_A, SENSOR_B, COMMAND, PARAM_SET */
+    uint8_t tx_counter[3];  /* TORQUE, STATUS, PARAM_VALUE */
     uint32_t rejects[UPR_LINK_COUNT][UPR_REJ_COUNT];
     uint32_t rejects_at_status;
     uint32_t samples_ok;

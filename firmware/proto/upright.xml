@@ -39,6 +39,7 @@
       <entry value="3" name="UPR_STATE_FAULT"><description>Latched, zero torque, until CLEAR_FAULT with acceptable posture and contact.</description></entry>
     </enum>
     <enum name="UPR_CMD">
+      <entry value="0" name="UPR_CMD_NOP"><description>No operation (a CAN sender's first frame, to synchronise E2E counters).</description></entry>
       <entry value="1" name="UPR_CMD_ARM"/>
       <entry value="2" name="UPR_CMD_DISARM"/>
       <entry value="3" name="UPR_CMD_CLEAR_FAULT"/>

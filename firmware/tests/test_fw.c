@@ -537,6 +537,41 @@ static void test_param_set_refused_while_active(void **s)
     assert_non_null(strstr(why, "range"));
 }
 
+static void can_param(uint8_t index, float v, struct upright_param_value_t *reply)
+{
+    static uint8_t cnt;
+    struct upright_param_set_t m;
+    uint8_t f[8];
+    upright_param_set_init(&m);
+    m.index = index;
+    memcpy(&m.value_bits, &v, sizeof v);
+    upright_param_set_pack(f, &m, 8);
+    upr_e2e_protect(UPR_CAN_PARAM_SET_DATA_ID, cnt, f);
+    cnt = (uint8_t)((cnt + 1) % 15);
+    upr_app_can_rx(&app, UPR_CAN_PARAM_SET_ID, f, 8);
+    assert_non_null(last_id(UPR_CAN_PARAM_VALUE_ID));
+    upright_param_value_unpack(reply, last_id(UPR_CAN_PARAM_VALUE_ID)->data, 8);
+}
+
+static void test_can_param_set(void **s)
+{
+    struct upright_param_value_t r;
+    float v;
+    (void)s;
+    setup_app(1);
+    can_param(UPRIGHT_PARAM_SET_INDEX_KP_CHOICE, 3.0f, &r);
+    memcpy(&v, &r.value_bits, sizeof v);
+    assert_int_equal(r.accepted, 1);
+    assert_true(v == 3.0f);
+    can_param(UPRIGHT_PARAM_SET_INDEX_KP_CHOICE, 1.0f, &r); /* fails (18): refused, old value kept */
+    memcpy(&v, &r.value_bits, sizeof v);
+    assert_int_equal(r.accepted, 0);
+    assert_true(v == 3.0f);
+    can_param(200, 1.0f, &r);
+    assert_int_equal(r.accepted, 0);
+    assert_int_equal(r.index, 200);
+}
+
 static void test_gain_check_can_be_turned_off_loudly(void **s)
 {
     mavlink_message_t m;
@@ -625,6 +660,7 @@ int main(void)
         cmocka_unit_test(test_mav_unsafe_gain_refused),
         cmocka_unit_test(test_param_set_refused_while_active),
         cmocka_unit_test(test_gain_check_can_be_turned_off_loudly),
+        cmocka_unit_test(test_can_param_set),
         cmocka_unit_test(test_mav_rejects),
         cmocka_unit_test(test_free_running_sends_each_period),
     };

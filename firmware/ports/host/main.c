@@ -118,6 +118,12 @@ static int open_can(const char *ifname)
         close(fd);
         return -1;
     }
+    {
+        int sz = 1 << 20; /* rather queue than drop samples while descheduled */
+        if (setsockopt(fd, SOL_SOCKET, SO_RCVBUFFORCE, &sz, sizeof sz) < 0) {
+            (void)setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &sz, sizeof sz);
+        }
+    }
     return fd;
 }
 
@@ -276,7 +282,9 @@ int main(int argc, char **argv)
 
     while (!g_stop) {
         struct pollfd p = {can_if ? g_can_fd : g_ser_fd, POLLIN, 0};
-        struct timespec to = {0, 200000}; /* 0.2 ms: the poll tick for watchdog and free-running */
+        /* the poll tick for the watchdog, status and free-running periods: 0.2 ms
+         * free-running; 1 ms in lockstep, where samples wake the loop anyway */
+        struct timespec to = {0, cfg.lockstep ? 1000000 : 200000};
         const int rc = ppoll(&p, 1, &to, NULL);
         if (rc < 0 && errno != EINTR) {
             fprintf(stderr, "upright_fw_host: poll: %s\n", strerror(errno));
