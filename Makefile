@@ -157,17 +157,18 @@ fw-host: $(BUILD)/host/upright_fw_host $(BUILD)/host/upright_fw_host_f32 $(BUILD
 # Firmware images: the app and lib for each board (fixed point by default; FW_VARIANT=f32 for float).
 FW_VARIANT ?= fixed
 FW_VARIANT_FLAGS := $(if $(filter f32,$(FW_VARIANT)),-DUPR_APP_F32,)
-FW_ARM_FLAGS := -std=c99 -Wall -Wextra -Werror -Wconversion -Wdouble-promotion -Wshadow -Wno-address-of-packed-member \
-  -Os -g -ffunction-sections -fdata-sections -mthumb $(M4_FLAGS) $(FW_VARIANT_FLAGS) $(FW_INC)
+FW_ARM_FLAGS = -std=c99 -Wall -Wextra -Werror -Wconversion -Wdouble-promotion -Wshadow -Wno-address-of-packed-member \
+  -Os -g -ffunction-sections -fdata-sections -mthumb $(M4_FLAGS) $(FW_VARIANT_FLAGS) $(FW_INC) -Ifirmware/ports/cortex-m
 FW_ARM_LINK := -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections -lm
-MPS2_SRC := firmware/ports/mps2-an386/startup.c firmware/ports/mps2-an386/main.c
-$(BUILD)/mps2/upright_fw_mps2-an386.elf: $(MPS2_SRC) firmware/ports/mps2-an386/linker.ld $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
+CORTEXM_SRC := firmware/ports/cortex-m/cortexm.c
+MPS2_SRC := firmware/ports/mps2-an386/startup.c firmware/ports/mps2-an386/main.c $(CORTEXM_SRC)
+$(BUILD)/mps2/upright_fw_mps2-an386.elf: $(MPS2_SRC) firmware/ports/cortex-m/cortexm.h firmware/ports/mps2-an386/linker.ld $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
 	@mkdir -p $(@D)
 	$(ARM_CC) $(FW_ARM_FLAGS) -c $(GEN)/can/upright.c -w -o $(BUILD)/mps2/upright_can.o
 	$(ARM_CC) $(FW_ARM_FLAGS) -T firmware/ports/mps2-an386/linker.ld -o $@ $(MPS2_SRC) $(FW_APP_SRC) $(LIB_SRC) \
 	  $(BUILD)/mps2/upright_can.o -Wl,-Map=$(BUILD)/mps2/upright_fw_mps2-an386.map $(FW_ARM_LINK)
-STM32_SRC := $(wildcard firmware/ports/stm32f4/*.c)
-$(BUILD)/stm32f4/upright_fw_stm32f4.elf: $(STM32_SRC) $(wildcard firmware/ports/stm32f4/*.h) firmware/ports/stm32f4/linker.ld $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
+STM32_SRC := $(wildcard firmware/ports/stm32f4/*.c) $(CORTEXM_SRC)
+$(BUILD)/stm32f4/upright_fw_stm32f4.elf: $(STM32_SRC) $(wildcard firmware/ports/stm32f4/*.h firmware/ports/cortex-m/*.h) firmware/ports/stm32f4/linker.ld $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
 	@mkdir -p $(@D)
 	$(ARM_CC) $(FW_ARM_FLAGS) -c $(GEN)/can/upright.c -w -o $(BUILD)/stm32f4/upright_can.o
 	$(ARM_CC) $(FW_ARM_FLAGS) -Ifirmware/ports/stm32f4 -T firmware/ports/stm32f4/linker.ld -o $@ $(STM32_SRC) $(FW_APP_SRC) $(LIB_SRC) \

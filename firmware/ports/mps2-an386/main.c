@@ -8,6 +8,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "cortexm.h"
 #include "upr_app.h"
 #include "upr_hal.h"
 
@@ -22,39 +23,11 @@ typedef struct {
 } cmsdk_uart_t;
 
 #define UART0 ((cmsdk_uart_t *)0x40004000u)
-#define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
-#define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
-#define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
-#define SCB_ICSR (*(volatile uint32_t *)0xE000ED04u)
-#define ICSR_PENDSTSET (1u << 26)
-
-static volatile uint32_t g_ms;
 static uint32_t g_uart_overruns;
-
-void SysTick_Handler(void);
-void SysTick_Handler(void)
-{
-    g_ms++;
-}
 
 uint32_t upr_hal_time_us(void)
 {
-    static uint32_t last;
-    uint32_t ms, cvr, pending, t;
-    do { /* a consistent (ms, counter) pair across a tick */
-        ms = g_ms;
-        cvr = SYST_CVR;
-        pending = SCB_ICSR & ICSR_PENDSTSET;
-    } while (ms != g_ms);
-    if (pending && cvr > SYST_RVR / 2u) {
-        ms++; /* the counter reloaded but its interrupt has not run yet */
-    }
-    t = ms * 1000u + (SYST_RVR - cvr) / (SYSCLK_HZ / 1000000u);
-    if ((int32_t)(t - last) < 0) {
-        t = last; /* never backwards: the app's timeouts use differences */
-    }
-    last = t;
-    return t;
+    return cortexm_time_us();
 }
 
 void upr_hal_can_send(uint16_t id, const uint8_t *data, uint8_t dlc)
@@ -85,9 +58,7 @@ int main(void)
     upr_app_cfg_t cfg = upr_app_default_cfg();
     UART0->BAUDDIV = SYSCLK_HZ / 921600u;
     UART0->CTRL = 3u;
-    SYST_RVR = SYSCLK_HZ / 1000u - 1u;
-    SYST_CVR = 0u;
-    SYST_CSR = 7u; /* processor clock, interrupt, enable */
+    cortexm_systick_start(SYSCLK_HZ);
     upr_app_init(&app, &cfg);
     for (;;) {
         uint8_t buf[64];

@@ -14,6 +14,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "cortexm.h"
 #include "stm32f4_regs.h"
 #include "upr_app.h"
 #include "upr_hal.h"
@@ -21,7 +22,6 @@
 #define HCLK_HZ 168000000u
 #define APB1_HZ 42000000u
 
-static volatile uint32_t g_ms;
 static uint32_t g_can_tx_drops, g_can_rx_overruns, g_uart_overruns;
 
 /* Single-producer (ISR) single-consumer (main) rings. */
@@ -38,30 +38,9 @@ typedef struct {
 static volatile can_rx_t g_can_ring[CAN_RING];
 static volatile uint32_t g_can_head, g_can_tail;
 
-void SysTick_Handler(void);
-void SysTick_Handler(void)
-{
-    g_ms++;
-}
-
 uint32_t upr_hal_time_us(void)
 {
-    static uint32_t last;
-    uint32_t ms, cvr, pending, t;
-    do {
-        ms = g_ms;
-        cvr = SYST_CVR;
-        pending = SCB_ICSR & ICSR_PENDSTSET;
-    } while (ms != g_ms);
-    if (pending && cvr > SYST_RVR / 2u) {
-        ms++;
-    }
-    t = ms * 1000u + (SYST_RVR - cvr) / (HCLK_HZ / 1000000u);
-    if ((int32_t)(t - last) < 0) {
-        t = last;
-    }
-    last = t;
-    return t;
+    return cortexm_time_us();
 }
 
 void USART2_IRQHandler(void);
@@ -217,9 +196,7 @@ int main(void)
     static upr_app_t app;
     upr_app_cfg_t cfg = upr_app_default_cfg();
     clock_init();
-    SYST_RVR = HCLK_HZ / 1000u - 1u;
-    SYST_CVR = 0u;
-    SYST_CSR = 7u;
+    cortexm_systick_start(HCLK_HZ);
     usart2_init();
     can1_init();
     upr_app_init(&app, &cfg);
