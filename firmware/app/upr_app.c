@@ -667,7 +667,6 @@ static void can_param_set(upr_app_t *app, const uint8_t data[8])
     struct upright_param_set_t in;
     struct upright_param_value_t out;
     uint8_t f[8];
-    char why[51];
     float v;
     bool ok = false;
     (void)upright_param_set_unpack(&in, data, 8u);
@@ -675,6 +674,7 @@ static void can_param_set(upr_app_t *app, const uint8_t data[8])
     (void)upright_param_value_init(&out);
     out.index = in.index;
     if (in.index < (uint8_t)UPR_P_COUNT) {
+        char why[51]; /* CAN has no room for the reason; MAVLink's STATUSTEXT carries it */
         ok = upr_app_param_set(app, PARAMS[in.index].name, v, why);
         memcpy(&out.value_bits, &app->param[in.index], sizeof out.value_bits);
     }
