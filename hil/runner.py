@@ -173,6 +173,7 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
     fell_t = None
     interrupted = False
     lat, jit, misses = [], [], 0
+    sent_at: dict = {}
     timeout = sc.dut.timeout_s
     t_wall0 = time.monotonic()
     counters = {"sent": 0, "received": 0, "rejected": 0, "lost": 0}
@@ -200,16 +201,28 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
                     t_send = time.monotonic()
                     dut.link.send_sample(idx, s.encoder_count, s.loadcell_counts)
                     if realtime:
+                        # The torque that has arrived by the next tick is applied (a motor
+                        # driver holds the latest command). A reply is matched to its own
+                        # sample for the latency; one that comes after its tick is a miss.
+                        sent_at[idx & 0x0F] = t_send
                         t_next += dt
-                        r = dut.link.recv_reply(max(0.0, t_next - time.perf_counter() - 0.0001))
-                        if r is None:
+                        r = None
+                        while True:
+                            got = dut.link.recv_reply(max(0.0, t_next - time.perf_counter() - 0.0001))
+                            if got is None:
+                                break
+                            lat.append(got.t_rx - sent_at.get(got.sample_idx & 0x0F, got.t_rx))
+                            r = got
+                            if (got.sample_idx & 0x0F) == (idx & 0x0F):
+                                break
+                        if r is None or (r.sample_idx & 0x0F) != (idx & 0x0F):
                             misses += 1
+                        if r is None:
                             silent_since = silent_since or time.monotonic()
                             if time.monotonic() - silent_since > timeout:
                                 raise DutSilent(f"no reply for {timeout} s in real time (tick {k})")
                         else:
                             silent_since = None
-                            lat.append(r.t_rx - t_send)
                     else:
                         r = dut.link.recv_reply(timeout)
                         if r is None:
