@@ -153,6 +153,7 @@ class SilDut(Dut):
         self.log_file = open(out_dir / "dut.log", "w")
         args = [str(binary)]
         args.append("--lockstep")  # in real time too the node answers each sample; the harness keeps the clock
+        args += ["--period-us", str(int(round(rig.dt * 1e6)))]
         for k, v in firmware_params(sc, rig).items():  # GAIN_CHECK first: each gain is checked as it is set
             args += ["--param", f"{k}={v:.9g}"]
         if sc.transport.kind == "serial":

@@ -19,6 +19,8 @@ slope held 10 s, then level again):
                  stands, but off theta_f by more than the tolerance),
                  loop ("lockstep" | "realtime"), theta0_rad
   [dut]          kind: "inproc" | "sil" | "pil" | "external"; binary, image (paths), timeout_s
+  [rig]          plate_length_m, plate_pivot_x_m, dt_s (control period), substeps,
+                 velocity_iterations, position_iterations (Box2D)
   [transport]    kind: "serial" | "socketcan" | any other python-can interface (e.g. "slcan");
                  device ("pty", a tty path, or "tcp:HOST:PORT") for serial; channel, bitrate
                  for CAN; host ("HOST:PORT") for socketcand; log ("auto" | "asc" | "blf" | "none")
@@ -75,6 +77,16 @@ class ScenarioSection:
 
 
 @dataclass
+class RigSection:
+    plate_length_m: float = 0.6
+    plate_pivot_x_m: float = -0.3      # the plate's hinge, from the foot's centre (+ toward the toe)
+    dt_s: float = 0.001                # control period (the firmware's too)
+    substeps: int = 1                  # Box2D steps per control period
+    velocity_iterations: int = 20
+    position_iterations: int = 8
+
+
+@dataclass
 class DutSection:
     kind: str = "inproc"
     binary: str = ""      # SIL: default build/host/upright_fw_host (fixed) or _f32
@@ -100,11 +112,17 @@ class Scenario:
     scenario: ScenarioSection = field(default_factory=ScenarioSection)
     dut: DutSection = field(default_factory=DutSection)
     transport: TransportSection = field(default_factory=TransportSection)
+    rig: RigSection = field(default_factory=RigSection)
     source: str = "<defaults>"
 
     def rig_config(self) -> RigConfig:
         cfg = RigConfig(robot=self.robot, environment=self.environment, seed=self.scenario.seed)
         cfg.plate.profile = self.scenario.plate
+        cfg.plate.length_m = self.rig.plate_length_m
+        cfg.plate.pivot_x_m = self.rig.plate_pivot_x_m
+        ph = cfg.physics
+        ph.dt_s, ph.substeps = self.rig.dt_s, self.rig.substeps
+        ph.velocity_iterations, ph.position_iterations = self.rig.velocity_iterations, self.rig.position_iterations
         return cfg
 
     def validate(self) -> "Scenario":
@@ -113,7 +131,16 @@ class Scenario:
         except ConfigError as e:
             key = e.key
             key = "scenario.plate" + key[len("plate.profile"):] if key.startswith("plate.profile") else key
+            key = {"plate.length_m": "rig.plate_length_m", "physics.dt_s": "rig.dt_s"}.get(key, key)
+            key = "rig." + key.split(".", 1)[1] if key.startswith("physics.") else key
             raise ScenarioError(key, str(e).split(": ", 1)[1]) from None
+        r = self.rig
+        if not -r.plate_length_m < r.plate_pivot_x_m <= -max(self.robot.heel_m, 0.0):
+            raise ScenarioError("rig.plate_pivot_x_m", "the foot must stand on the plate: pivot in (-plate_length_m, -heel_m]")
+        if not -r.plate_pivot_x_m + self.robot.toe_m <= r.plate_length_m:
+            raise ScenarioError("rig.plate_length_m", "the toe must stand on the plate")
+        if abs(r.dt_s * 1e6 - round(r.dt_s * 1e6)) > 1e-6 or not 1e-4 <= r.dt_s <= 0.01:
+            raise ScenarioError("rig.dt_s", "must be a whole number of microseconds in [0.1, 10] ms")
         c = self.controller
         for k in ("kp", "kd", "kf", "torque_limit_nm", "rate_cutoff_hz", "theta_limit_rad", "contact_min_n", "watchdog_ms"):
             v = getattr(c, k)
@@ -143,6 +170,8 @@ class Scenario:
             raise ScenarioError("transport.kind", "must name a transport")
         if t.log not in ("auto", "asc", "blf", "none"):
             raise ScenarioError("transport.log", f"must be auto, asc, blf or none, not {t.log!r}")
+        if self.dut.kind in ("pil", "external") and abs(self.rig.dt_s - 0.001) > 1e-12:
+            raise ScenarioError("rig.dt_s", f"a {self.dut.kind} node runs its own 1 ms period; only inproc and sil take another")
         if self.dut.kind == "pil" and t.kind != "serial":
             raise ScenarioError("transport.kind", "the PIL image speaks MAVLink on its UART: use 'serial'")
         if self.dut.kind == "inproc" and s.loop == "realtime":

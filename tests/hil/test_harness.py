@@ -27,6 +27,9 @@ PY = sys.executable
     ({"dut": {"kind": "fpga"}}, "dut.kind"),
     ({"transport": {"log": "pcap"}}, "transport.log"),
     ({"bogus": {}}, "bogus"),
+    ({"rig": {"substeps": 0}}, "rig.substeps"),
+    ({"rig": {"plate_pivot_x_m": 0.0}}, "rig.plate_pivot_x_m"),
+    ({"rig": {"dt_s": 0.0}}, "rig.dt_s"),
 ])
 def test_bad_scenario_names_the_key(data, key):
     with pytest.raises(scn.ScenarioError) as e:
