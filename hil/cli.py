@@ -52,6 +52,7 @@ def _parse_set(items: list) -> dict:
 
 
 def main(argv=None) -> int:
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `upright scenarios | head` ends quietly
     ap = argparse.ArgumentParser(prog="upright", description="Upright HIL harness")
     sub = ap.add_subparsers(dest="cmd", required=True)
     r = sub.add_parser("run", help="run a scenario")
