@@ -55,6 +55,7 @@ class Transport(ABC):
 
     def __init__(self):
         self.counters = Counters()
+        self.replies: list = []  # torque replies not yet taken
         self.status: dict = {}   # latest DUT status: state, flags, rejects
         self.texts: list = []    # STATUSTEXTs received
 
@@ -62,8 +63,27 @@ class Transport(ABC):
     def send_sample(self, idx: int, enc: int, lc: tuple, age_us: int = 0) -> None: ...
 
     @abstractmethod
+    def _pump(self, timeout_s: float) -> None:
+        """Read what arrives within timeout_s (at least one read) and handle it."""
+
     def recv_reply(self, timeout_s: float) -> Reply | None:
         """The next torque reply, or None after timeout_s."""
+        deadline = time.monotonic() + timeout_s
+        while not self.replies:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                return None
+            self._pump(left)
+        return self.replies.pop(0)
+
+    def drain(self, t_s: float = 0.05) -> None:
+        """Handle whatever arrives for t_s (status, late replies)."""
+        end = time.monotonic() + t_s
+        while True:
+            left = end - time.monotonic()
+            if left <= 0:
+                return
+            self._pump(left)
 
     @abstractmethod
     def command(self, cmd: int) -> None: ...
@@ -213,7 +233,6 @@ class MavlinkTransport(Transport):
         self.mav = mod.MAVLink(None, srcSystem=sysid, srcComponent=0)
         self.mav.robust_parsing = True
         self.tlog = open(log_path, "wb") if log_path else None
-        self.replies: list = []
         self.params: dict = {}
         self.telemetry: dict = {}
         self._dut_seq: int | None = None
@@ -266,15 +285,6 @@ class MavlinkTransport(Transport):
     def send_sample(self, idx, enc, lc, age_us=0):
         self._send(self.mod.MAVLink_upr_sensor_sample_message(idx & 0xFFFFFFFF, int(enc), list(lc), int(age_us)))
 
-    def recv_reply(self, timeout_s):
-        deadline = time.monotonic() + timeout_s
-        while not self.replies:
-            left = deadline - time.monotonic()
-            if left <= 0:
-                return None
-            self._pump(left)
-        return self.replies.pop(0)
-
     def command(self, cmd):
         self._send(self.mod.MAVLink_upr_command_message(1, 1, cmd))
 
@@ -292,11 +302,6 @@ class MavlinkTransport(Transport):
         accepted = abs(got - value) <= 1e-6 * max(1.0, abs(value))
         reason = " ".join(self.texts[n_txt:]) if not accepted else ""
         return accepted, got, reason
-
-    def drain(self, t_s: float = 0.05) -> None:
-        end = time.monotonic() + t_s
-        while time.monotonic() < end:
-            self._pump(max(0.0, end - time.monotonic()))
 
     def close(self):
         try:
@@ -338,7 +343,6 @@ class CanTransport(Transport):
         self.writer = None
         if log_path is not None:
             self.writer = can.Logger(str(log_path))
-        self.replies: list = []
         self.param_replies: dict = {}
         idx = proto.dbc().get_message_by_name("PARAM_SET").get_signal_by_name("INDEX").choices
         self.param_index = {str(v): int(k) for k, v in idx.items()}
@@ -391,26 +395,10 @@ class CanTransport(Transport):
             self.status = {"state": f["STATE"], "flags": f["FLAGS"], "rejects": {
                 "unknown": f["REJ_ID"], "length": f["REJ_LEN"], "crc": f["REJ_CRC"], "seq": f["REJ_SEQ"]}}
 
-    def recv_reply(self, timeout_s):
-        deadline = time.monotonic() + timeout_s
-        while not self.replies:
-            left = deadline - time.monotonic()
-            if left <= 0:
-                return None
-            msg = self.bus.recv(timeout=left)
-            if msg is not None:
-                self._handle(msg)
-        return self.replies.pop(0)
-
-    def drain(self, t_s: float = 0.05) -> None:
-        end = time.monotonic() + t_s
-        while True:
-            left = end - time.monotonic()
-            if left <= 0:
-                return
-            msg = self.bus.recv(timeout=left)
-            if msg is not None:
-                self._handle(msg)
+    def _pump(self, timeout_s):
+        msg = self.bus.recv(timeout=timeout_s)
+        if msg is not None:
+            self._handle(msg)
 
     def command(self, cmd):
         self._send("COMMAND", CMD=cmd, ARG=0)
@@ -447,9 +435,7 @@ class CanTransport(Transport):
                 left = deadline - time.monotonic()
                 if left <= 0:
                     break
-                msg = self.bus.recv(timeout=left)
-                if msg is not None:
-                    self._handle(msg)
+                self._pump(left)
             if index in self.param_replies:
                 accepted, got = self.param_replies.pop(index)
                 return accepted, got, "" if accepted else "refused by the node (CAN carries no reason; see its MAVLink STATUSTEXT)"
