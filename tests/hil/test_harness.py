@@ -77,8 +77,12 @@ def test_cli_scenarios_run_report(tmp_path):
 def test_realtime_over_serial(tmp_path):
     """The real-time loop (1 kHz wall clock) on the host over the serial
     link: it records latency, jitter and deadline misses (reported, not
-    asserted: this machine is shared) and the robot stands."""
-    sc = scn.load("push_recovery", {"dut.kind": "sil", "scenario.loop": "realtime", "scenario.duration_s": 8.0})
+    asserted: this machine is shared) and the robot stands. The firmware's
+    watchdog is widened to 1 s here: on a shared machine the harness can be
+    descheduled for more than 20 ms (87 ms was seen), and the watchdog doing
+    its job then is tested in the fw tier with a fake clock, not here."""
+    sc = scn.load("push_recovery", {"dut.kind": "sil", "scenario.loop": "realtime", "scenario.duration_s": 8.0,
+                                    "controller.watchdog_ms": 1000.0})
     s = runner.run(sc, tmp_path, progress=False)
     rt = s["realtime"]
     assert rt["latency_us"]["mean"] is not None and rt["jitter_us"]["p99"] is not None
