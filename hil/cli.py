@@ -18,8 +18,9 @@ from . import scenario as scn
 
 def _print_summary(s: dict, out: Path) -> None:
     print(f"scenario   {s['scenario']}  ({s['dut']}, {s['transport'] or 'no link'}, {s['loop']}, {s['variant']})")
+    fault = f"; DUT fault ({s['dut_fault']}) at {s['dut_fault_at_s']:.2f} s" if s.get("dut_fault") else ""
     print(f"result     {'PASSED' if s['passed'] else 'FAILED'}; fell: {s['fell']}"
-          f"{' at %.2f s' % s['fell_at_s'] if s['fell'] else ''}; expected: {s['expect']} -> "
+          f"{' at %.2f s' % s['fell_at_s'] if s['fell'] else ''}{fault}; expected: {s['expect']} -> "
           f"{'as expected' if s['as_expected'] else 'NOT as expected'}")
     print(f"ticks      {s['ticks']} ({s['real_time_factor']:.1f}x real time)" if s["real_time_factor"] else "")
     for p in s["phases"]:

@@ -9,6 +9,7 @@ A DUT that stops answering raises DutSilent (with the DUT's log tail), never han
 """
 from __future__ import annotations
 
+import collections
 import csv
 import json
 import math
@@ -28,6 +29,7 @@ from .scenario import Scenario, to_dict
 from .transport import LinkError
 
 FALL_FLAG = upright_lib.FLAGS["FALL"]
+WATCHDOG_FLAG = 1 << 12  # UPR_APP_FLAG_WATCHDOG (firmware/app/upr_app.h)
 STATE_ACTIVE, STATE_FAULT = 2, 3
 
 
@@ -171,9 +173,10 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
                     f"upright {sc.scenario.name} ({sc.dut.kind}{'' if sc.dut.kind == 'inproc' else ', ' + sc.transport.kind})")
     fell = False
     fell_t = None
+    dut_fault = None
     interrupted = False
     lat, jit, misses = [], [], 0
-    sent_at: dict = {}
+    pending: collections.deque = collections.deque()  # (sample index, send time) awaiting a reply
     timeout = sc.dut.timeout_s
     t_wall0 = time.monotonic()
     counters = {"sent": 0, "received": 0, "rejected": 0, "lost": 0}
@@ -204,14 +207,19 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
                         # The torque that has arrived by the next tick is applied (a motor
                         # driver holds the latest command). A reply is matched to its own
                         # sample for the latency; one that comes after its tick is a miss.
-                        sent_at[idx & 0x0F] = t_send
+                        pending.append((idx, t_send))
                         t_next += dt
                         r = None
                         while True:
                             got = dut.link.recv_reply(max(0.0, t_next - time.perf_counter() - 0.0001))
                             if got is None:
                                 break
-                            lat.append(got.t_rx - sent_at.get(got.sample_idx & 0x0F, got.t_rx))
+                            # replies come in order: the oldest outstanding sample with the
+                            # reply's index (4 bits on CAN) is the one it answers
+                            while pending and (pending[0][0] & 0x0F) != (got.sample_idx & 0x0F):
+                                pending.popleft()  # never answered
+                            if pending:
+                                lat.append(got.t_rx - pending.popleft()[1])
                             r = got
                             if (got.sample_idx & 0x0F) == (idx & 0x0F):
                                 break
@@ -239,9 +247,13 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
                 trace.add(s.t_s, s.theta_rad, s.theta_dot_radps, tau, parts[0], parts[1], s.f_toe_n, s.f_heel_n,
                           s.plate_rad, parts[2], parts[3], s.toe_contact, s.heel_contact)
                 rig.step(tau)
-                if abs(s.theta_rad) > sc.controller.theta_limit_rad or (r is not None and (
-                        r.flags & FALL_FLAG or r.state == STATE_FAULT)):
+                if abs(s.theta_rad) > sc.controller.theta_limit_rad or (r is not None and r.flags & FALL_FLAG):
                     fell, fell_t = True, s.t_s
+                    break
+                if r is not None and r.state == STATE_FAULT:
+                    # a FAULT that is not a fall (the watchdog): zero torque from here on
+                    dut_fault = "watchdog" if r.flags & WATCHDOG_FLAG else "fault"
+                    fell_t = s.t_s
                     break
                 prog.update(k)
         except KeyboardInterrupt:
@@ -267,7 +279,7 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
     ft, fh = trace.array("f_toe_n"), trace.array("f_heel_n")
     e30 = eq30_integrand(sc, ft, fh)
     ph_out = []
-    ok = not fell and not interrupted
+    ok = not fell and not interrupted and dut_fault is None
     for ph in phases(sc.scenario.plate, sc.scenario.duration_s):
         sel = (t >= ph["t_end_s"] - 1.0) & (t < ph["t_end_s"])
         exp = theta_expected(sc, ph["plate_rad"])
@@ -284,10 +296,12 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
         "source": sc.source,
         "passed": bool(ok),
         "fell": fell,
-        "fell_at_s": fell_t,
+        "fell_at_s": fell_t if fell else None,
+        "dut_fault": dut_fault,
+        "dut_fault_at_s": fell_t if dut_fault else None,
         "expect": sc.scenario.expect,
         "as_expected": {"stand": bool(ok), "fall": fell and not interrupted,
-                        "offset": not fell and not interrupted and not ok}[sc.scenario.expect],
+                        "offset": not fell and not interrupted and dut_fault is None and not ok}[sc.scenario.expect],
         "interrupted": interrupted,
         "ticks": len(trace.rows),
         "dut": sc.dut.kind,

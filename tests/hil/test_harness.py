@@ -88,7 +88,7 @@ def test_realtime_over_serial(tmp_path):
     assert rt["latency_us"]["mean"] is not None and rt["jitter_us"]["p99"] is not None
     assert rt["latency_us"]["mean"] > 0  # each reply is timed against its own sample (a reply cannot precede it)
     assert isinstance(rt["deadline_misses"], int)
-    assert not s["fell"]
+    assert not s["fell"] and s["dut_fault"] is None
     print(f"realtime: {rt}")
 
 
