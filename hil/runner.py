@@ -233,11 +233,10 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
                             silent_since = None
                     else:
                         r = dut.link.recv_reply(timeout)
+                        while r is not None and (r.sample_idx & 0x0F) != (idx & 0x0F):
+                            r = dut.link.recv_reply(timeout)  # a stale reply to an earlier sample
                         if r is None:
                             raise DutSilent(f"the DUT stopped answering at tick {k} (no reply within {timeout} s)")
-                    # drop stale replies to earlier samples (realtime: a late reply)
-                    while r is not None and (r.sample_idx & 0x0F) != (idx & 0x0F) and not realtime:
-                        r = dut.link.recv_reply(timeout)
                 idx += 1
                 if r is not None:
                     tau = r.tau_nm

@@ -265,17 +265,3 @@ class Rig:
         calibration: (theta_rad, F_T, F_H) with F_T = cell 1 + 3, F_H = cell 2 + 4."""
         f = self.calibration.to_newton(s.loadcell_counts)
         return s.encoder_count * self.enc_res, float(f[0] + f[2]), float(f[1] + f[3])
-
-    # ------------------------------------------------------------------ geometry for pictures
-    def pose(self) -> dict:
-        r = self.cfg.robot
-        ankle = self.foot.position
-        return {
-            "plate": [tuple(self.plate.GetWorldPoint((0.0, 0.0))), tuple(self.plate.GetWorldPoint((self.cfg.plate.length_m, 0.0)))],
-            "toe": tuple(self.foot.GetWorldPoint((r.toe_m, -r.ankle_height_m))),
-            "heel": tuple(self.foot.GetWorldPoint((-r.heel_m, -r.ankle_height_m))),
-            "ankle": (ankle[0], ankle[1]),
-            "head": tuple(self.body.GetWorldPoint((0.0, r.body_height_m))),
-            "com": tuple(self.body.GetWorldPoint((0.0, r.body_com_m))),
-            "foot_angle": self.foot.angle,
-        }

@@ -304,7 +304,11 @@ static bool apply_params(upr_app_t *app, const float *p, char why[51])
         (void)put_str(why, n, 51u, upr_err_field(err));
         return false;
     }
-    (void)why;
+    /* sensor scaling, once here rather than per sample (the double division
+     * would be a soft-float call on an M4) */
+    app->enc_cpr = (int32_t)p[UPR_P_ENC_CPR];
+    app->lc_zero = (int32_t)p[UPR_P_LC_ZERO];
+    app->rad_per_count = (float)(TWO_PI_D / (double)p[UPR_P_ENC_CPR]);
     return true;
 }
 
@@ -347,9 +351,8 @@ bool upr_app_param_set(upr_app_t *app, const char *name, float value, char why[5
 
 /* ------------------------------------------------------------------ output */
 
-static uint16_t telemetry_flags(const upr_app_t *app)
+static uint32_t total_rejects(const upr_app_t *app)
 {
-    uint32_t f = app->out.flags & 0x03FFu;
     uint32_t total = 0u;
     unsigned l, c;
     for (l = 0u; l < (unsigned)UPR_LINK_COUNT; l++) {
@@ -357,10 +360,16 @@ static uint16_t telemetry_flags(const upr_app_t *app)
             total += app->rejects[l][c];
         }
     }
+    return total;
+}
+
+static uint16_t telemetry_flags(const upr_app_t *app)
+{
+    uint32_t f = app->out.flags & 0x03FFu;
     if (app->fault == UPR_FAULT_WATCHDOG) {
         f |= UPR_APP_FLAG_WATCHDOG;
     }
-    if (total != app->rejects_at_status) {
+    if (total_rejects(app) != app->rejects_at_status) {
         f |= UPR_APP_FLAG_REJECTS;
     }
 #ifdef UPR_APP_F32
@@ -417,8 +426,6 @@ static void send_torque(upr_app_t *app)
 
 static void send_status(upr_app_t *app, uint32_t now)
 {
-    uint32_t total = 0u;
-    unsigned l, c;
     if (app->heard[UPR_LINK_CAN]) {
         struct upright_status_t m;
         uint8_t f[8];
@@ -443,12 +450,7 @@ static void send_status(upr_app_t *app, uint32_t now)
             r[UPR_REJ_CRC], r[UPR_REJ_SEQ], telemetry_flags(app), (uint8_t)app->state, (uint8_t)app->fault);
         mav_send(app);
     }
-    for (l = 0u; l < (unsigned)UPR_LINK_COUNT; l++) {
-        for (c = 0u; c < (unsigned)UPR_REJ_COUNT; c++) {
-            total += app->rejects[l][c];
-        }
-    }
-    app->rejects_at_status = total;
+    app->rejects_at_status = total_rejects(app);
 }
 
 static void send_heartbeat(upr_app_t *app, uint32_t now)
@@ -529,8 +531,8 @@ static void control_step(upr_app_t *app, uint32_t now)
         upr_output_q_t r;
         int32_t cell[4];
         unsigned i;
-        const int32_t cpr = (int32_t)app->param[UPR_P_ENC_CPR];
-        const int32_t zero = (int32_t)app->param[UPR_P_LC_ZERO];
+        const int32_t cpr = app->enc_cpr;
+        const int32_t zero = app->lc_zero;
         /* |enc| <= cpr keeps enc * enc_k below 2 pi 2^48 < 2^51 */
         in.theta_rad = (s->enc > cpr || s->enc < -cpr) ? INT32_MAX
                                                        : upr_rshift_round_sat((int64_t)s->enc * app->enc_k, 20u);
@@ -562,10 +564,10 @@ static void control_step(upr_app_t *app, uint32_t now)
 static void decode_sample(upr_app_t *app, upr_sample_t *s)
 {
     const float npc = app->param[UPR_P_LC_NPC];
-    const float zero = app->param[UPR_P_LC_ZERO];
-    s->theta_rad = (float)s->enc * (float)(TWO_PI_D / (double)app->param[UPR_P_ENC_CPR]);
-    s->f_toe_n = ((float)s->lc[0] - zero + (float)s->lc[2] - zero) * npc;
-    s->f_heel_n = ((float)s->lc[1] - zero + (float)s->lc[3] - zero) * npc;
+    const int32_t zero = app->lc_zero;
+    s->theta_rad = (float)s->enc * app->rad_per_count;
+    s->f_toe_n = (float)((int32_t)s->lc[0] - zero + (int32_t)s->lc[2] - zero) * npc;
+    s->f_heel_n = (float)((int32_t)s->lc[1] - zero + (int32_t)s->lc[3] - zero) * npc;
 }
 
 static void on_sample(upr_app_t *app, const upr_sample_t *s)

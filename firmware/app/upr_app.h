@@ -98,6 +98,9 @@ typedef struct {
     int64_t enc_k;          /* theta_q28 = enc * enc_k >> 20 */
     int32_t npc_q26;        /* cell force Q21.10 = (count - zero) * npc_q26 >> 16 */
 #endif
+    int32_t enc_cpr;        /* ENC_CPR, LC_ZERO and 2 pi / ENC_CPR of the parameters in force */
+    int32_t lc_zero;
+    float rad_per_count;
     upr_sample_t sample;    /* latest complete, valid sample */
     struct { bool have_a; uint8_t idx; int16_t enc; uint16_t lc1, lc2; } part; /* CAN: SENSOR_A waiting for B */
     upr_e2e_rx_t e2e_rx[4]; /* SENSOR_A, SENSOR_B, COMMAND, PARAM_SET */

@@ -89,13 +89,7 @@
 #define CAN_FMR_FINIT (1u << 0)
 
 /* Core (ARMv7-M) */
-#define SYST_CSR REG(0xE000E010u)
-#define SYST_RVR REG(0xE000E014u)
-#define SYST_CVR REG(0xE000E018u)
-#define SCB_ICSR REG(0xE000ED04u)
-#define SCB_CPACR REG(0xE000ED88u)
 #define NVIC_ISER(n) REG(0xE000E100u + 4u * (n))
-#define ICSR_PENDSTSET (1u << 26)
 
 #define IRQ_CAN1_RX0 20u
 #define IRQ_USART2 38u
