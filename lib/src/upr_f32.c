@@ -74,7 +74,7 @@ static upr_err_t validate(const upr_controller_def_f32_t *d)
     if (!is_finite_f(d->kd) || d->kd < 0.0f) {
         return UPR_ERR_KD;
     }
-    if (!is_finite_f(d->kf) || d->kf < 0.0f) {
+    if (!is_finite_f(d->kf)) { /* either sign: (11) is K_f < 0; the gain check wants > 0 */
         return UPR_ERR_KF;
     }
     if (!is_finite_f(d->theta_d_rad)) {
@@ -161,7 +161,7 @@ upr_err_t upr_controller_init_f32(upr_controller_f32_t *ctl, const upr_controlle
         const float wc_dt = 2.0f * UPR_PI_F * def->rate_cutoff_hz * def->dt_s;
         ctl->rate_alpha = wc_dt / (1.0f + wc_dt);
     }
-    ctl->tau_f_max_ns = (def->kf > 0.0f) ? def->torque_limit_nm / def->kf : 0.0f;
+    ctl->tau_f_max_ns = (def->kf != 0.0f) ? def->torque_limit_nm / abs_f(def->kf) : 0.0f;
     ctl->ready = true;
     upr_controller_reset_f32(ctl);
     return UPR_OK;
@@ -262,7 +262,7 @@ upr_output_f32_t upr_controller_step_f32(upr_controller_f32_t *ctl, const upr_in
         tau_f = ctl->tau_f_ns; /* conditional integration: hold while pushing into saturation */
         out.flags |= UPR_FLAG_INT_FROZEN;
     }
-    if (d->kf <= 0.0f) {
+    if (d->kf == 0.0f) {
         tau_f = 0.0f; /* no force feedback: nothing to integrate for */
     } else if (abs_f(tau_f) >= ctl->tau_f_max_ns) {
         tau_f = clamp_f(tau_f, ctl->tau_f_max_ns);

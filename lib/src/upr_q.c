@@ -162,8 +162,8 @@ static upr_err_t validate(const upr_controller_def_q_t *d)
     if (d->kd < 0) {
         return UPR_ERR_KD;
     }
-    if (d->kf < 0) {
-        return UPR_ERR_KF;
+    if (d->kf == INT32_MIN) {
+        return UPR_ERR_KF; /* |kf| must be representable */
     }
     if (d->dt_us == 0u || d->dt_us > 100000u) {
         return UPR_ERR_DT;
@@ -226,6 +226,7 @@ upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_de
 {
     upr_err_t err;
     uint64_t tmp = 0u;
+    uint64_t kf_abs;
     if (ctl == NULL) {
         return UPR_ERR_NULL;
     }
@@ -241,8 +242,15 @@ upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_de
 
     /* K_f*tau_f [Q15.16] = kf * dt * 2^-10 * sum:
      * kf_q24 * 2^-24 * dt_us * 1e-6 * 2^-10 * 2^16 = kf_q24 * dt_us / (1e6 * 2^18). */
-    if (!make_gain((uint64_t)def->kf * def->dt_us, (uint64_t)1000000u << 18, &ctl->kf_dt)) {
+    /* K_f may take either sign: (17) with K_f > 0 is what Theorem 1 covers;
+     * the force-only law (11) is K_f = -l K_I < 0. The magnitude is scaled,
+     * the sign goes on the multiplier. */
+    kf_abs = (uint64_t)(def->kf < 0 ? -(int64_t)def->kf : (int64_t)def->kf);
+    if (!make_gain(kf_abs * def->dt_us, (uint64_t)1000000u << 18, &ctl->kf_dt)) {
         return UPR_ERR_KF;
+    }
+    if (def->kf < 0) {
+        ctl->kf_dt.m = -ctl->kf_dt.m;
     }
     /* Clamp |sum| <= limit / (kf dt 2^-10) = limit_q16 * 1e6 * 2^18 / (kf_q24 * dt_us). */
     if (def->kf == 0) {
@@ -252,7 +260,7 @@ upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_de
          * integrator's own range, 2^30 LSB (1048 N*s at 1 ms), and
          * UPR_FLAG_INT_CLAMPED reports when it is reached. */
         const uint64_t cap = (uint64_t)1 << 30;
-        if (!udiv_frac((uint64_t)def->torque_limit_nm * 1000000u, (uint64_t)def->kf * def->dt_us,
+        if (!udiv_frac((uint64_t)def->torque_limit_nm * 1000000u, kf_abs * def->dt_us,
                        18u, cap, &tmp)) {
             tmp = cap;
         }
@@ -401,7 +409,9 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
     } else {
         const int32_t sum32 = upr_sat_i32(sum);
         tau_unsat = (int64_t)out.tau_theta_nm + (int64_t)gain_apply(ctl->kf_dt, sum32);
-        if ((tau_unsat > d->torque_limit_nm && e > 0) || (tau_unsat < -d->torque_limit_nm && e < 0)) {
+        /* the integrand pushes the torque up when K_f e > 0 */
+        const int32_t push = (d->kf > 0) ? e : -e;
+        if ((tau_unsat > d->torque_limit_nm && push > 0) || (tau_unsat < -d->torque_limit_nm && push < 0)) {
             sum = ctl->tau_f_sum; /* conditional integration */
             out.flags |= UPR_FLAG_INT_FROZEN;
         }

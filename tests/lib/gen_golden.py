@@ -31,13 +31,13 @@ def q(x: float, frac: int) -> int:
     return int(round(x * (1 << frac)))
 
 
-def make_def(rng: np.random.Generator) -> dict:
+def make_def(rng: np.random.Generator, negative_kf: bool = False) -> dict:
     toe = rng.uniform(0.03, 0.12)
     heel = rng.uniform(0.03, 0.12)
     d = {
         "kp": q(rng.uniform(1.0, 6.0), 16),
         "kd": q(rng.uniform(0.2, 3.0), 16),
-        "kf": q(rng.uniform(0.001, 0.05), 24),
+        "kf": q(rng.uniform(0.001, 0.05) * (-1.0 if negative_kf else 1.0), 24),  # (11) is K_f < 0
         "theta_d": q(rng.uniform(-0.1, 0.1), 28),
         "dt_us": int(rng.choice([500, 1000, 2000])),
         "cutoff": q(rng.uniform(5.0, 60.0), 16),
@@ -86,8 +86,8 @@ def reference(d: dict, theta: np.ndarray, ft: np.ndarray, fh: np.ndarray) -> np.
 def main(path: str) -> None:
     rng = np.random.default_rng(SEED)
     defs, rows = [], []
-    for _ in range(EPISODES):
-        d = make_def(rng)
+    for i in range(EPISODES):
+        d = make_def(rng, negative_kf=(i % 5 == 4))
         # theta: a smooth random walk within +-0.4 rad on the 2^-20 grid
         vel = np.cumsum(rng.normal(0, 0.02, STEPS))
         theta = np.clip(0.2 * np.sin(np.linspace(0, rng.uniform(1, 6), STEPS)) + 0.01 * vel, -0.4, 0.4)

@@ -145,7 +145,7 @@ static void test_gain_check_theorem1(void **state)
     /* (18) 2.5 - 1.672605 = 0.827395
      * (19) 0.06/0.052*1.5 - 0.01 = 1.7207692
      * (20) (0.09 - 0.00052)*2.5 - 0.09*1.672605 = 0.0731656
-     * (29) p1 p2 - p0 = 15.911442*28.679487 - 5.3609135 = 450.9750 */
+     * (29) p1 p2 - p0 = 15.9114423*28.6794872 - 5.3609135 = 450.97109 */
     const upr_robot_t r = upr_default_robot();
     upr_gain_margin_t m;
     (void)state;
@@ -155,7 +155,7 @@ static void test_gain_check_theorem1(void **state)
     assert_near(m.m19_upper, 1.7207692, 1e-5);
     assert_near(m.m19_lower, 0.01, 1e-9);
     assert_near(m.m20, 0.0731656, 1e-5);
-    assert_near(m.hurwitz, 450.9750, 0.05);
+    assert_near(m.hurwitz, 450.97109, 1e-3); /* float32: p1 p2 to a few 1e-6 relative */
     /* force-only gains (11): K_p = K_d = 0 */
     assert_int_equal(upr_gain_check(&r, 0.0f, 0.0f, 0.01f, 1.0f, &m), UPR_OK);
     assert_false(m.ok);

@@ -25,7 +25,6 @@ static void test_init_names_each_bad_field(void **state)
 {
     upr_controller_f32_t c;
     upr_controller_def_f32_t d;
-    int n = 0;
     (void)state;
 #define CASE(err, stmt)                                                                         \
     do {                                                                                        \
@@ -33,13 +32,13 @@ static void test_init_names_each_bad_field(void **state)
         stmt;                                                                                   \
         assert_int_equal(upr_controller_init_f32(&c, &d), err);                                 \
         assert_false(c.ready);                                                                  \
-        n++;                                                                                    \
     } while (0)
     CASE(UPR_ERR_KP, d.kp = -1.0f);
     CASE(UPR_ERR_KP, d.kp = NAN);
     CASE(UPR_ERR_KD, d.kd = -0.1f);
     CASE(UPR_ERR_KD, d.kd = INFINITY);
-    CASE(UPR_ERR_KF, d.kf = -0.01f);
+    CASE(UPR_ERR_KF, d.kf = NAN);
+    CASE(UPR_ERR_KF, d.kf = -INFINITY);
     CASE(UPR_ERR_THETA_D, d.theta_d_rad = NAN);
     CASE(UPR_ERR_THETA_D, d.theta_d_rad = 1.2f);
     CASE(UPR_ERR_DT, d.dt_s = 0.0f);
@@ -59,7 +58,6 @@ static void test_init_names_each_bad_field(void **state)
     CASE(UPR_ERR_CONTACT_TICKS, d.contact_loss_ticks = 0u);
     CASE(UPR_ERR_MAX_AGE, d.max_age_ticks = 0u);
 #undef CASE
-    assert_true(n >= 23);
     assert_int_equal(upr_controller_init_f32(NULL, &d), UPR_ERR_NULL);
     assert_int_equal(upr_controller_init_f32(&c, NULL), UPR_ERR_NULL);
 }
@@ -153,6 +151,43 @@ static void test_integrator_clamp(void **state)
     assert_false(o.flags & UPR_FLAG_SATURATED);
     assert_near(o.tau_f_ns, 300.0, 1e-3);
     assert_near(o.tau_force_nm, 3.0, 1e-5);
+}
+
+static void test_negative_kf_mirrors_the_force_term(void **state)
+{
+    /* Eq. (11) is (17) with K_f = -l K_I < 0. The force term then has the
+     * opposite sign for the same integral, the clamp is limit / |K_f|, and
+     * the integrator freezes when K_f e pushes into saturation. */
+    upr_controller_def_f32_t dp = upr_default_controller_def_f32();
+    upr_controller_def_f32_t dn = dp;
+    upr_controller_f32_t cp;
+    upr_controller_f32_t cn;
+    const upr_input_f32_t in = sample(0.2f, 3.0f, 5.0f); /* e = +2 N, tau_theta = -0.5 N m */
+    upr_output_f32_t op;
+    upr_output_f32_t on;
+    int k;
+    (void)state;
+    dp.kf = 0.3f;
+    dn.kf = -0.3f;
+    assert_int_equal(upr_controller_init_f32(&cp, &dp), UPR_OK);
+    assert_int_equal(upr_controller_init_f32(&cn, &dn), UPR_OK);
+    for (k = 0; k < 1000; k++) {
+        op = upr_controller_step_f32(&cp, &in);
+        on = upr_controller_step_f32(&cn, &in);
+        assert_true(op.tau_f_ns == on.tau_f_ns);
+        assert_true(on.tau_force_nm == -op.tau_force_nm);
+    }
+    assert_near(on.tau_force_nm, -0.3 * 2.0, 1e-4); /* 1 s of 2 N */
+    /* into saturation (-3 N m) the integrator freezes for K_f < 0, e > 0 ... */
+    for (k = 0; k < 5000; k++) {
+        on = upr_controller_step_f32(&cn, &in);
+    }
+    assert_true(on.flags & UPR_FLAG_INT_FROZEN);
+    assert_near(on.tau_nm, -3.0, 0.3 * 2.0 * 0.001 + 1e-6); /* held within one step of the limit */
+    assert_true(on.tau_f_ns <= 3.0f / 0.3f + 1e-3f);
+    /* ... and unwinds for e < 0 */
+    on = upr_controller_step_f32(&cn, &(upr_input_f32_t){0.2f, 5.0f, 3.0f, 0u});
+    assert_false(on.flags & UPR_FLAG_INT_FROZEN);
 }
 
 static void test_bad_input_zero_torque_state_kept(void **state)
@@ -256,6 +291,7 @@ int suite_f32(void)
         cmocka_unit_test(test_saturation),
         cmocka_unit_test(test_anti_windup_freezes_into_saturation_only),
         cmocka_unit_test(test_integrator_clamp),
+        cmocka_unit_test(test_negative_kf_mirrors_the_force_term),
         cmocka_unit_test(test_bad_input_zero_torque_state_kept),
         cmocka_unit_test(test_fall_latch_tilt),
         cmocka_unit_test(test_fall_latch_contact_loss),

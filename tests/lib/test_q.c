@@ -1,6 +1,7 @@
 /* Fixed-point variant: saturating helpers, the exact integrator, and the
  * same safety behaviour as the float variant. */
 #include <limits.h>
+#include <stdlib.h>
 
 #include "suites.h"
 
@@ -53,7 +54,7 @@ static void test_init_names_each_bad_field(void **state)
     } while (0)
     CASE(UPR_ERR_KP, d.kp = -1);
     CASE(UPR_ERR_KD, d.kd = INT32_MIN);
-    CASE(UPR_ERR_KF, d.kf = -1);
+    CASE(UPR_ERR_KF, d.kf = INT32_MIN); /* |kf| would not be representable */
     CASE(UPR_ERR_THETA_D, d.theta_d_rad = INT32_MIN);
     CASE(UPR_ERR_DT, d.dt_us = 0u);
     CASE(UPR_ERR_DT, d.dt_us = 200000u);
@@ -162,6 +163,45 @@ static void test_integrator_clamp(void **state)
     assert_near(fq(o.tau_force_nm, 16), 3.0, 2.0 / 65536.0);
 }
 
+static void test_negative_kf_mirrors_the_force_term(void **state)
+{
+    /* K_f < 0 (eq. 11): the same integral, the force term negated (the
+     * rounding of the multiply is symmetric to within 1 LSB), the clamp at
+     * limit / |K_f| and anti-windup by the sign of K_f e. */
+    upr_controller_def_q_t dp = upr_default_controller_def_q();
+    upr_controller_def_q_t dn = dp;
+    upr_controller_q_t cp;
+    upr_controller_q_t cn;
+    const upr_input_q_t in = sample(0.2, F(3), F(5)); /* e = +2 N, tau_theta = -0.5 N m */
+    upr_input_q_t back = in;
+    upr_output_q_t op;
+    upr_output_q_t on;
+    int k;
+    (void)state;
+    dp.kf = tq(0.3, 24);
+    dn.kf = -tq(0.3, 24);
+    assert_int_equal(upr_controller_init_q(&cp, &dp), UPR_OK);
+    assert_int_equal(upr_controller_init_q(&cn, &dn), UPR_OK);
+    assert_int_equal(cn.tau_f_max_sum, cp.tau_f_max_sum);
+    for (k = 0; k < 1000; k++) {
+        op = upr_controller_step_q(&cp, &in);
+        on = upr_controller_step_q(&cn, &in);
+        assert_int_equal(op.tau_f_sum, on.tau_f_sum);
+        assert_true(abs(on.tau_force_nm + op.tau_force_nm) <= 1);
+    }
+    assert_near(fq(on.tau_force_nm, 16), -0.6, 1e-4);
+    for (k = 0; k < 5000; k++) {
+        on = upr_controller_step_q(&cn, &in);
+    }
+    assert_true(on.flags & UPR_FLAG_INT_FROZEN);
+    assert_true(abs(on.tau_nm + tq(3.0, 16)) <= tq(0.3 * 2.0 * 0.001, 16) + 1); /* within one step */
+    assert_true(on.tau_f_sum <= cn.tau_f_max_sum);
+    back.f_toe_n = F(5);
+    back.f_heel_n = F(3);
+    on = upr_controller_step_q(&cn, &back);
+    assert_false(on.flags & UPR_FLAG_INT_FROZEN);
+}
+
 static void test_bad_input_and_fall_latch(void **state)
 {
     upr_controller_q_t c;
@@ -235,6 +275,7 @@ int suite_q(void)
         cmocka_unit_test(test_exact_integrator_1e6_ticks),
         cmocka_unit_test(test_saturation_and_anti_windup),
         cmocka_unit_test(test_integrator_clamp),
+        cmocka_unit_test(test_negative_kf_mirrors_the_force_term),
         cmocka_unit_test(test_bad_input_and_fall_latch),
         cmocka_unit_test(test_small_kf_uses_integrator_range),
     };

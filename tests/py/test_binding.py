@@ -14,11 +14,20 @@ def test_defaults_are_paper_gains():
 
 
 @pytest.mark.parametrize("variant", ["float", "fixed"])
-def test_first_step_matches_eq12(variant):
-    c = U.Controller(variant)
-    o = c.step(0.1, 2.0, 3.0)
-    assert o.tau_theta_nm == pytest.approx(-0.25, abs=1e-4)
-    assert o.tau_force_nm == pytest.approx(1e-5, abs=2e-5)
+@pytest.mark.parametrize("kf", [0.5, -0.5])
+def test_steps_match_eq12_16_17(variant, kf):
+    """Ten steps at a constant sample, against (12), (16), (17) by hand:
+    tau_theta = K_p (theta_d - theta) = 2.5 (0 - 0.1) = -0.25 N m (the rate
+    stays 0 at a constant angle); tau_f = sum (F_H - F_T) dt = 10 * 1 N *
+    1 ms = 0.01 N s, so K_f tau_f = +-0.005 N m. The tolerance (2 LSB of
+    Q15.16 for the fixed variant) rejects 0 and the flipped sign."""
+    c = U.Controller(variant, kf=kf)
+    for _ in range(10):
+        o = c.step(0.1, 2.0, 3.0)
+    tol = 2 / 65536 if variant == "fixed" else 1e-6
+    assert o.tau_theta_nm == pytest.approx(-0.25, abs=tol)
+    assert o.tau_force_nm == pytest.approx(kf * 0.01, abs=tol)
+    assert o.tau_nm == pytest.approx(-0.25 + kf * 0.01, abs=2 * tol)
     assert o.flags == 0
 
 

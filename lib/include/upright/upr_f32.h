@@ -37,7 +37,7 @@ extern "C" {
 typedef struct {
     float kp;                   /**< K_p, N*m/rad, >= 0 */
     float kd;                   /**< K_d, N*m*s/rad, >= 0 */
-    float kf;                   /**< K_f, N*m/(N*s) = m/s, >= 0 */
+    float kf;                   /**< K_f, N*m/(N*s) = m/s, either sign (Theorem 1 wants > 0; eq. 11 is < 0) */
     float theta_d_rad;          /**< theta_d, desired ankle angle, rad */
     float dt_s;                 /**< control period, s, (0, 0.1] */
     float rate_cutoff_hz;       /**< cutoff of the thetadot filter, Hz, (0, 1/(2 dt)) */

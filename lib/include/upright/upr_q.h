@@ -79,7 +79,7 @@ typedef int32_t upr_qkf_t;     /* Q7.24  N*m/(N*s) */
 typedef struct {
     upr_q16_t kp;               /**< K_p, N*m/rad, Q15.16, >= 0 */
     upr_q16_t kd;               /**< K_d, N*m*s/rad, Q15.16, >= 0 */
-    upr_qkf_t kf;               /**< K_f, m/s, Q7.24, >= 0 */
+    upr_qkf_t kf;               /**< K_f, m/s, Q7.24, either sign (Theorem 1 wants > 0; eq. 11 is < 0) */
     upr_qang_t theta_d_rad;     /**< theta_d, rad, Q3.28 */
     uint32_t dt_us;             /**< control period, us, 1..100000 */
     upr_q16_t rate_cutoff_hz;   /**< thetadot filter cutoff, Hz, Q15.16, (0, 1/(2 dt)) */
