@@ -5,7 +5,7 @@ experiment: the default robot, gains 2.5 / 1.5 / 0.01 at 1 ms, a 0.3 rad
 slope held 10 s, then level again):
 
   [robot]        body_mass_kg, body_com_m, body_inertia_kgm2, body_height_m, foot_mass_kg,
-                 toe_m, heel_m, foot_com_m, foot_com_height_m, ankle_height_m, pad_radius_m,
+                 toe_m, heel_m, foot_com_m, foot_com_height_m, ankle_height_m,
                  friction, and subsections [robot.motor], [robot.encoder], [robot.loadcell]
                  (see rig_sim/config.py)
   [controller]   kp, kd, kf, theta_d_rad, variant ("fixed" | "float"), compensate_asymmetry,
@@ -19,7 +19,7 @@ slope held 10 s, then level again):
                  stands, but off theta_f by more than the tolerance),
                  loop ("lockstep" | "realtime"), theta0_rad
   [dut]          kind: "inproc" | "sil" | "pil" | "external"; binary, image (paths), timeout_s
-  [rig]          plate_length_m, plate_pivot_x_m, dt_s (control period), substeps,
+  [rig]          plate_length_m, plate_pivot_x_m, plate_blend_s, dt_s (control period), substeps,
                  velocity_iterations, position_iterations (Box2D)
   [transport]    kind: "serial" | "socketcan" | any other python-can interface (e.g. "slcan");
                  device ("pty", a tty path, or "tcp:HOST:PORT") for serial; channel, bitrate
@@ -80,6 +80,7 @@ class ScenarioSection:
 class RigSection:
     plate_length_m: float = 0.6
     plate_pivot_x_m: float = -0.3      # the plate's hinge, from the foot's centre (+ toward the toe)
+    plate_blend_s: float = 0.5         # the profile's corners rounded over this long (no velocity steps)
     dt_s: float = 0.001                # control period (the firmware's too)
     substeps: int = 1                  # Box2D steps per control period
     velocity_iterations: int = 20
@@ -120,6 +121,7 @@ class Scenario:
         cfg.plate.profile = self.scenario.plate
         cfg.plate.length_m = self.rig.plate_length_m
         cfg.plate.pivot_x_m = self.rig.plate_pivot_x_m
+        cfg.plate.blend_s = self.rig.plate_blend_s
         ph = cfg.physics
         ph.dt_s, ph.substeps = self.rig.dt_s, self.rig.substeps
         ph.velocity_iterations, ph.position_iterations = self.rig.velocity_iterations, self.rig.position_iterations
@@ -131,7 +133,8 @@ class Scenario:
         except ConfigError as e:
             key = e.key
             key = "scenario.plate" + key[len("plate.profile"):] if key.startswith("plate.profile") else key
-            key = {"plate.length_m": "rig.plate_length_m", "physics.dt_s": "rig.dt_s"}.get(key, key)
+            key = {"plate.length_m": "rig.plate_length_m", "plate.blend_s": "rig.plate_blend_s",
+                   "physics.dt_s": "rig.dt_s"}.get(key, key)
             key = "rig." + key.split(".", 1)[1] if key.startswith("physics.") else key
             raise ScenarioError(key, str(e).split(": ", 1)[1]) from None
         r = self.rig

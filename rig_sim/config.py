@@ -66,7 +66,6 @@ class RobotConfig:
     foot_com_m: float = 0.0               # ankle to foot centre of mass along the foot, l_G (+ toe)
     foot_com_height_m: float = 0.0        # height of the foot's centre of mass above the ankle
     ankle_height_m: float = 0.0           # ankle above the pads' contact line (the paper's model: 0)
-    pad_radius_m: float = 0.004
     friction: float = 1.5                 # pad-plate Coulomb coefficient (no slip at the slopes used)
     motor: MotorConfig = field(default_factory=MotorConfig)
     encoder: EncoderConfig = field(default_factory=EncoderConfig)
@@ -107,6 +106,7 @@ class PlateConfig:
     profile: list = field(default_factory=paper_plate_profile)  # [[t_s, angle_rad], ...], + raises the toe
     length_m: float = 0.6
     pivot_x_m: float = -0.3               # hinge under the heel end of the plate, foot centred at x = 0
+    blend_s: float = 0.5                  # corners rounded by parabolic blends this long (rig_sim/plate.py); 0: sharp
 
 
 @dataclass
@@ -141,7 +141,6 @@ class RigConfig:
         if not -r.heel_m < r.foot_com_m < r.toe_m:
             raise ConfigError("robot.foot_com_m", f"{r.foot_com_m} must lie between -heel_m and toe_m")
         _nonneg("robot.ankle_height_m", r.ankle_height_m)
-        _pos("robot.pad_radius_m", r.pad_radius_m)
         _pos("robot.friction", r.friction)
         m = r.motor
         _pos("robot.motor.torque_limit_nm", m.torque_limit_nm)
@@ -186,6 +185,11 @@ class RigConfig:
                 raise ConfigError(f"plate.profile[{i}]", "|angle| must be <= 0.6 rad (the pads would slip)")
             last = pt[0]
         _pos("plate.length_m", self.plate.length_m)
+        _nonneg("plate.blend_s", self.plate.blend_s)
+        for i, ((t0, _), (t1, _)) in enumerate(zip(prof, prof[1:])):
+            if t1 - t0 < self.plate.blend_s:
+                raise ConfigError("plate.blend_s", f"{self.plate.blend_s} s is longer than the segment "
+                                  f"{t0:g}..{t1:g} s of the profile (the blends would overlap)")
         ph = self.physics
         _pos("physics.dt_s", ph.dt_s)
         for k in ("substeps", "velocity_iterations", "position_iterations"):

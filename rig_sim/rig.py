@@ -12,11 +12,11 @@ likewise tau + toward the toe is a clockwise torque on the body. The plate
 angle + raises the toe (counter-clockwise).
 
 Geometry notes:
-  - Box2D keeps a 'skin' of b2_polygonRadius (1 cm) around polygons, so a
-    pad of radius r rests r + 1 cm above the plate's drawn surface. The
-    pads are placed so that their contact points lie ankle_height_m below
-    the ankle; with the default 0 the ankle is on the contact line, as in
-    the paper's eq. (4)-(5), where horizontal forces exert no moment.
+  - Box2D keeps a 'skin' of b2_polygonRadius (1 cm) around polygons. The
+    sole is placed so that the contact line (where the skins meet) lies
+    ankle_height_m below the ankle; with the default 0 the ankle is on the
+    contact line, as in the paper's eq. (4)-(5), where horizontal forces
+    exert no moment. Toe and heel are the sole's two corners.
   - The body link has no collision shape: the rig's interest ends when the
     robot falls, and the harness stops the run there.
 """
@@ -29,8 +29,11 @@ import Box2D as B
 import numpy as np
 
 from .config import RigConfig
+from .plate import PlateProfile
 
 SKIN_M = 0.01  # b2_polygonRadius in pybox2d 2.3
+SOLE_M = 0.01  # thickness of the sole polygon (drawn)
+SINK_M = 0.0025  # the sole rests this far into the plate's skin: half of b2_linearSlop
 
 
 @dataclass
@@ -43,22 +46,12 @@ class Sample:
     # ground truth
     theta_rad: float
     theta_dot_radps: float
-    f_toe_n: float                  # true normal force at the toe pad
+    f_toe_n: float                  # true normal force at the toe
     f_heel_n: float
     plate_rad: float
     toe_contact: bool
     heel_contact: bool
     tau_applied_nm: float           # motor torque after lag and limit (before friction)
-
-
-def piecewise(profile: list, t: float) -> float:
-    """Piecewise-linear (t, value) profile, held constant beyond its ends."""
-    if t <= profile[0][0]:
-        return float(profile[0][1])
-    for (t0, a0), (t1, a1) in zip(profile, profile[1:]):
-        if t <= t1:
-            return float(a0 + (a1 - a0) * (t - t0) / (t1 - t0))
-    return float(profile[-1][1])
 
 
 class Calibration:
@@ -92,23 +85,35 @@ class Rig:
         self.enc_res = 2 * math.pi / r.encoder.counts_per_rev
 
         self.world = B.b2World(gravity=(0.0, -cfg.environment.gravity_mps2), doSleep=False)
-        plate_angle0 = piecewise(cfg.plate.profile, 0.0)
+        self.profile = PlateProfile(cfg.plate.profile, cfg.plate.blend_s)
+        plate_angle0 = self.profile.angle(0.0)
         pivot = (cfg.plate.pivot_x_m, 0.0)
         self.plate = self.world.CreateKinematicBody(position=pivot, angle=plate_angle0)
         # plate surface along the plate body's local x axis from the pivot
         self.plate.CreatePolygonFixture(
             box=(cfg.plate.length_m / 2, 0.01, (cfg.plate.length_m / 2, -0.01), 0.0), friction=r.friction)
 
-        # the ankle: above the plate surface by skin + pad diameter - ... such that the
-        # pad contact line lies ankle_height below it
-        pad_y = -r.ankle_height_m + r.pad_radius_m  # pad centre, relative to the ankle
-        ankle_local = (-cfg.plate.pivot_x_m, r.ankle_height_m + SKIN_M)
+        # The sole: one box whose bottom face runs from heel to toe. Box2D then
+        # makes one two-point manifold of the sole and the plate, with its points
+        # at the sole's corners (x = -l_H and +l_T), and solves the two normal
+        # impulses together (its block solver). Two separate pad fixtures were
+        # solved one after the other, and the pair, loaded through the ankle by a
+        # body of 90 times the foot's inertia, occasionally lost both contacts
+        # for a tick in the middle of a smooth ramp (the force glitches).
+        # Where the skins meet exactly, float rounding toggles the manifold on
+        # and off (both contacts were lost for a tick now and then). So the sole
+        # starts SINK_M into the plate's skin, half of Box2D's linear slop, which
+        # its position correction leaves alone: the contact is then always
+        # made. The contact line is the middle of that overlap, and the ankle
+        # sits ankle_height_m above it.
+        contact_y = SKIN_M - SINK_M / 2  # plate frame, above the plate's drawn top
+        ankle_local = (-cfg.plate.pivot_x_m, contact_y + r.ankle_height_m)
         ankle = self.plate.GetWorldPoint(ankle_local)
         self.foot = self.world.CreateDynamicBody(position=ankle, angle=plate_angle0)
-        self.toe_fx = self.foot.CreateCircleFixture(radius=r.pad_radius_m, pos=(r.toe_m, pad_y), density=0.0,
-                                                    friction=r.friction, userData="toe")
-        self.heel_fx = self.foot.CreateCircleFixture(radius=r.pad_radius_m, pos=(-r.heel_m, pad_y), density=0.0,
-                                                     friction=r.friction, userData="heel")
+        y0 = (2 * SKIN_M - SINK_M) - ankle_local[1]  # the sole's drawn bottom, relative to the ankle
+        self.sole_fx = self.foot.CreatePolygonFixture(
+            vertices=[(-r.heel_m, y0), (r.toe_m, y0), (r.toe_m, y0 + SOLE_M), (-r.heel_m, y0 + SOLE_M)],
+            density=0.0, friction=r.friction)
         foot_len = r.toe_m + r.heel_m
         i_foot_cm = r.foot_mass_kg * foot_len**2 / 12.0
         c = (r.foot_com_m, r.foot_com_height_m)
@@ -122,7 +127,6 @@ class Rig:
             bodyA=self.foot, bodyB=self.body, anchor=ankle, collideConnected=False,
             enableMotor=r.motor.coulomb_nm > 0, motorSpeed=0.0, maxMotorTorque=r.motor.coulomb_nm)
         self.t = 0.0
-        self._seg = 0
         self._vel_it = cfg.physics.velocity_iterations
         self._pos_it = cfg.physics.position_iterations
         self.index = 0
@@ -147,19 +151,6 @@ class Rig:
         self._f_toe, self._f_heel = toe / self.h, heel / self.h
         self._touch = (toe > 0.0, heel > 0.0)
         self.t = 0.0
-        self._seg = 0
-
-    def _plate_at(self, t: float) -> float:
-        """piecewise() with the current segment cached: time only moves forward."""
-        prof = self.cfg.plate.profile
-        i = self._seg
-        while i + 1 < len(prof) and t > prof[i + 1][0]:
-            i += 1
-        self._seg = i
-        if i + 1 >= len(prof) or t <= prof[0][0]:
-            return piecewise(prof, t)
-        (t0, a0), (t1, a1) = prof[i], prof[i + 1]
-        return a0 + (a1 - a0) * (t - t0) / (t1 - t0)
 
     def _force_at(self, t: float) -> tuple:
         e = self.cfg.environment
@@ -175,7 +166,7 @@ class Rig:
         r = self.cfg.robot
         t_next = self.t + self.h
         # plate: angular velocity that lands exactly on the profile at t_next
-        target = self._plate_at(t_next)
+        target = self.profile.angle(t_next)
         plate = self.plate
         plate.angularVelocity = (target - plate.angle) / self.h
         body, foot = self.body, self.foot
@@ -189,19 +180,24 @@ class Rig:
             body.ApplyForce((fx, fy), body.worldCenter, True)
         self.world.Step(self.h, self._vel_it, self._pos_it)
         self.t = t_next
+        return self._loads()
+
+    def _loads(self) -> tuple:
+        """Normal impulses of this step at the toe and the heel: the points of
+        the sole's manifold, told apart by where they lie along the foot."""
         toe = heel = 0.0
+        foot = self.foot
         for ce in foot.contacts:
             ct = ce.contact
             if not ct.touching:
                 continue
-            imp = 0.0
-            for p in ct.manifold.points:
-                imp += p.normalImpulse
-            tag = ct.fixtureA.userData or ct.fixtureB.userData
-            if tag == "toe":
-                toe += imp
-            elif tag == "heel":
-                heel += imp
+            pts = ct.worldManifold.points
+            for i, mp in enumerate(ct.manifold.points):
+                x_local = foot.GetLocalPoint(pts[i])[0]
+                if x_local > 0.0:
+                    toe += mp.normalImpulse
+                else:
+                    heel += mp.normalImpulse
         return toe, heel
 
     def step(self, tau_cmd_nm: float) -> None:

@@ -6,7 +6,7 @@ import struct
 import numpy as np
 import pytest
 
-from rig_sim.config import ConfigError, RigConfig, from_dict
+from rig_sim.config import ConfigError, Push, RigConfig, from_dict
 from rig_sim.rig import Rig
 
 G = 9.81
@@ -184,7 +184,7 @@ def trace_hash(seed: int, n: int = 3000) -> str:
 
 # Pinned: a change to the model, its defaults or pybox2d shows up here and
 # must be accepted deliberately by updating the pin (Box2D test_determinism).
-PINNED_HASH = "7388a4464303118a283db5ceeeb03a5ee2391c873d74f62a332f9714a9261068"
+PINNED_HASH = "92fbdcac2fd1c7ac390e7be1d77d380476057e8ccdf383d2d442255b849cef0a"
 
 
 def test_determinism_trace_hash():
@@ -230,3 +230,65 @@ def test_render_frames_and_gif(tmp_path):
     # the plate's tilt shows: the last pose's plate end is raised by L sin(0.2)
     p = render.pose(cfg, rows["theta_rad"][-1], rows["plate_rad"][-1])
     assert p["plate"][1][1] == pytest.approx(cfg.plate.length_m * math.sin(rows["plate_rad"][-1]), rel=1e-6)
+
+
+def _closed_loop(cfg: RigConfig, seconds: float, kf: float = 0.01):
+    """The rig under the library's controller (in-process), with the truth per tick."""
+    import numpy as np
+
+    import upright_lib
+
+    r = cfg.robot
+    rig = Rig(cfg)
+    ctl = upright_lib.Controller("fixed", kf=kf, toe_m=r.toe_m, heel_m=r.heel_m, foot_com_m=r.foot_com_m,
+                                 foot_mass_kg=r.foot_mass_kg)
+    n = int(round(seconds / cfg.physics.dt_s))
+    out = np.zeros((n, 6))
+    for k in range(n):
+        s = rig.sample()
+        o = ctl.step(*rig.decode(s))
+        out[k] = (s.t_s, s.f_toe_n, s.f_heel_n, s.tau_applied_nm, s.toe_contact and s.heel_contact, s.theta_dot_radps)
+        rig.step(o.tau_nm)
+    return out
+
+
+@pytest.mark.parametrize("case", ["asym_slopes", "push"])
+def test_loads_are_continuous_between_ticks(case):
+    """No force jump between ticks beyond what the scenario's physics implies.
+    By (4)-(5) a tick changes F_H - F_T by 2 dtau / (l_T + l_H) plus the
+    change of the body's push f_y, and F_H + F_T by the change of f_y alone,
+    which a smooth motion keeps small: bounds of 0.05 N over the torque term
+    and 0.05 N on the sum. The gear's Coulomb friction is part of the torque
+    on the foot and flips by 2 c where the ankle stops or turns. A push is a
+    force step: its edges are left out.
+    (Before the sole became one polygon resting inside the plate's skin, and
+    before the plate's corners were blended, a 75 s asymmetric run had 15
+    jumps above 2 N: contacts lost for a tick, velocity kicks at corners.)"""
+    cfg = RigConfig()
+    edges: list = []
+    if case == "asym_slopes":
+        r = cfg.robot
+        r.toe_m, r.heel_m, r.foot_com_m = 0.08, 0.04, 0.01
+        cfg.plate.profile = [[0, 0], [5, 0], [20, 0.2], [35, 0.2], [45, -0.15], [60, -0.15], [70, 0]]
+        seconds = 75.0
+    else:
+        cfg.plate.profile = [[0.0, 0.0]]
+        cfg.environment.pushes = [Push(3.0, 0.5, fx_n=1.0), Push(8.0, 0.2, fx_n=-1.5, fy_n=-1.0)]
+        edges = [3.0, 3.5, 8.0, 8.2]
+        seconds = 12.0
+    tr = _closed_loop(cfg, seconds)
+    t, ft, fh, tau, both, rate = tr.T
+    span = cfg.robot.toe_m + cfg.robot.heel_m
+    keep = np.ones(len(t) - 1, dtype=bool)
+    for e in edges:
+        keep &= np.abs(t[1:] - e) > 0.0025
+    d_diff = np.abs(np.diff(fh - ft))[keep]
+    d_sum = np.abs(np.diff(fh + ft))[keep]
+    # the gear's Coulomb friction flips when the ankle stops or turns: 2 c more torque on the foot
+    c = cfg.robot.motor.coulomb_nm
+    turns = (np.sign(rate[1:]) != np.sign(rate[:-1])) | (np.minimum(np.abs(rate[1:]), np.abs(rate[:-1])) < 1e-3)
+    turns = np.convolve(turns, np.ones(5), mode="same") > 0  # Box2D's joint solver spreads the flip over ~2 ticks
+    bound = 2 * (np.abs(np.diff(tau)) + 2 * c * turns)[keep] / span + 0.05
+    assert both.all(), "a contact was lost"
+    assert (d_diff <= bound).all(), f"F_H - F_T jumps {d_diff.max():.3f} N at t = {t[1:][keep][np.argmax(d_diff - bound)]:.3f} s"
+    assert d_sum.max() <= 0.05, f"F_H + F_T jumps {d_sum.max():.3f} N"
