@@ -1,0 +1,310 @@
+"""An independent reference for the reproduction: the paper's model (1)-(6)
+integrated with the PDF law (12), (16)/(30), (17) by scipy's solve_ivp, and
+the eigenvalues of its linearisation (26)-(28).
+
+It is written apart from the Box2D rig (rig_sim) and from the library's
+analysis helpers (upr_analysis.c), so that the three check one another: the
+rig is a rigid-body simulation with contacts, a motor, sensors and a sampled
+controller; this is the paper's continuous model, nothing else.
+
+The model, generalised to a tilted plate (docs/theory.md):
+  lambda = theta - phi is the body's lean from the vertical, + toward the toe
+  I theta'' = I phi'' + M L g sin(lambda) + F_x L cos(lambda) - F_y L sin(lambda) + tau   (1)
+with F_x, F_y in the world frame. The plate is piecewise linear in time, so
+phi'' is a train of impulses: at each corner the body's absolute rate is
+continuous and theta' jumps by the change of phi'. The loads at toe and
+heel follow (4)-(5), with f_y the body's push on the foot along the foot's
+normal (the generalisation of (3)) and the foot's own weight m g cos(phi)
+split by (6). The ankle is on the contact line and fixed in space (the
+plate's pivot motion is neglected).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.optimize import fsolve
+
+
+@dataclass(frozen=True)
+class Plant:
+    """The paper's robot, SI units."""
+    M: float = 0.62            # body mass
+    L: float = 0.275           # ankle to body CoG
+    I: float = 0.052           # body inertia about the ankle
+    m: float = 0.49            # foot mass
+    l_toe: float = 0.06        # l_T
+    l_heel: float = 0.06       # l_H
+    l_g: float = 0.0           # l_G, + toward the toe
+    g: float = 9.81
+    # world-frame constant force on the body's CoG, its linear build-up, and pushes (t, dur, fx, fy)
+    fx: float = 0.0
+    fy: float = 0.0
+    ramp_s: float = 0.0
+    pushes: tuple = ()
+    plate: tuple = ((0.0, 0.0),)  # piecewise-linear (t, phi), + raises the toe
+
+    @property
+    def span(self) -> float:
+        return self.l_toe + self.l_heel
+
+    def masses(self) -> tuple[float, float]:
+        """(6): the foot's mass as carried by toe and heel."""
+        return ((self.l_heel + self.l_g) / self.span * self.m, (self.l_toe - self.l_g) / self.span * self.m)
+
+    def force(self, t: float) -> tuple[float, float]:
+        k = min(1.0, t / self.ramp_s) if self.ramp_s > 0 else 1.0
+        fx, fy = self.fx * k, self.fy * k
+        for (t0, dur, px, py) in self.pushes:
+            if t0 <= t < t0 + dur:
+                fx += px
+                fy += py
+        return fx, fy
+
+    def phi(self, t: float) -> tuple[float, float]:
+        """Plate angle and rate at t (rate of the segment that t lies in)."""
+        p = self.plate
+        if t <= p[0][0] or len(p) == 1:
+            return float(p[0][1]), 0.0
+        for (t0, a0), (t1, a1) in zip(p, p[1:]):
+            if t < t1:
+                w = (a1 - a0) / (t1 - t0)
+                return a0 + w * (t - t0), w
+        return float(p[-1][1]), 0.0
+
+    def theta_f(self, t: float = 1e9, phi: float | None = None) -> float:
+        """(9): the body along the resultant of gravity and the external force,
+        measured from the foot's normal."""
+        fx, fy = self.force(t)
+        ph = self.phi(t)[0] if phi is None else phi
+        # resultant on the body, world frame; its lean from the vertical
+        gx, gy = fx, fy - self.M * self.g
+        lean = math.atan2(gx, -gy)  # + toward the toe
+        return lean + ph  # theta = lambda + phi
+
+    def mlg_env(self, t: float = 1e9) -> float:
+        """M L g sqrt(alpha^2 + beta^2) of (8): the stiffness of the gravity term."""
+        fx, fy = self.force(t)
+        return self.L * math.hypot(fx, self.M * self.g - fy)
+
+
+@dataclass(frozen=True)
+class Law:
+    """The PDF control law, continuous (the rig samples it at 1 ms)."""
+    kp: float = 2.5
+    kd: float = 1.5
+    kf: float = 0.01
+    theta_d: float = 0.0
+    compensate: bool = True       # (30)-(31) instead of (16)
+    torque_limit: float = 3.0
+    # the controller's own idea of the foot (it may differ from the plant's)
+    l_toe: float | None = None
+    l_heel: float | None = None
+    l_g: float | None = None
+    m: float | None = None
+    g: float = 9.81
+
+
+@dataclass
+class Result:
+    t: np.ndarray
+    theta: np.ndarray
+    theta_dot: np.ndarray
+    tau_f: np.ndarray
+    tau: np.ndarray
+    tau_theta: np.ndarray
+    tau_force: np.ndarray
+    f_toe: np.ndarray
+    f_heel: np.ndarray
+    phi: np.ndarray
+    fell_at_s: float | None = None
+    lift_at_s: float | None = None       # first time F_T or F_H < 0 (the model's foot would lift)
+    extra: dict = field(default_factory=dict)
+
+
+def _integrand(law: Law, plant: Plant, f_toe: float, f_heel: float) -> float:
+    if not law.compensate:
+        return f_heel - f_toe  # (16)
+    lt = plant.l_toe if law.l_toe is None else law.l_toe
+    lh = plant.l_heel if law.l_heel is None else law.l_heel
+    lg = plant.l_g if law.l_g is None else law.l_g
+    m = plant.m if law.m is None else law.m
+    span = lt + lh
+    m_t, m_h = (lh + lg) / span * m, (lt - lg) / span * m
+    fbar_y = f_heel + f_toe - (m_t + m_h) * law.g  # (31)
+    return f_heel - f_toe - (m_h - m_t) * law.g - (lt - lh) / span * fbar_y  # (30)
+
+
+def torque(law: Law, theta: float, theta_dot: float, tau_f: float) -> tuple[float, float, float]:
+    tau_theta = -law.kd * theta_dot + law.kp * (law.theta_d - theta)  # (12)
+    tau_force = law.kf * tau_f  # (17)
+    tau = max(-law.torque_limit, min(law.torque_limit, tau_theta + tau_force))
+    return tau, tau_theta, tau_force
+
+
+def accel_and_loads(plant: Plant, t: float, theta: float, theta_dot: float, tau: float,
+                    phi: float, phi_dot: float) -> tuple[float, float, float]:
+    """theta'' from (1) and the loads (4)-(5) at toe and heel."""
+    P = plant
+    lam = theta - phi
+    lam_dot = theta_dot - phi_dot
+    fx, fy = P.force(t)
+    s, c = math.sin(lam), math.cos(lam)
+    lam_dd = (P.M * P.L * P.g * s + fx * P.L * c - fy * P.L * s + tau) / P.I  # (1), phi'' = 0 inside a segment
+    # the body's CoG acceleration (ankle fixed), and the ankle's push on the body
+    ax = P.L * lam_dd * c - P.L * lam_dot**2 * s
+    ay = -P.L * lam_dd * s - P.L * lam_dot**2 * c
+    rx, ry = P.M * ax - fx, P.M * ay + P.M * P.g - fy
+    n = (-math.sin(phi), math.cos(phi))
+    f_y = rx * n[0] + ry * n[1]  # (3): the body's push on the foot, along the foot's normal
+    m_t, m_h = P.masses()
+    wcos = P.g * math.cos(phi)
+    f_toe = -tau / P.span + m_t * wcos + P.l_heel / P.span * f_y  # (4)
+    f_heel = tau / P.span + m_h * wcos + P.l_toe / P.span * f_y   # (5)
+    return lam_dd, f_toe, f_heel
+
+
+def _rhs(plant: Plant, law: Law):
+    def f(t, y):
+        theta, theta_dot, tau_f = y
+        phi, phi_dot = plant.phi(t)
+        tau, _, _ = torque(law, theta, theta_dot, tau_f)
+        th_dd, f_toe, f_heel = accel_and_loads(plant, t, theta, theta_dot, tau, phi, phi_dot)
+        e = 0.0 if law.kf == 0 else _integrand(law, plant, f_toe, f_heel)
+        return [theta_dot, th_dd, e]
+    return f
+
+
+def simulate(plant: Plant, law: Law, t_end: float, theta0: float = 0.0, dt_out: float = 0.01,
+             theta_limit: float = 1.0, rtol: float = 1e-8, atol: float = 1e-10) -> Result:
+    """Integrate from rest at theta0 (tau_f = 0) to t_end, or to |theta| =
+    theta_limit. Segment boundaries (plate corners, push edges, the end of a
+    force ramp) are integrated across exactly."""
+    cuts = {0.0, t_end}
+    cuts.update(t for t, _ in plant.plate if 0 < t < t_end)
+    for (t0, dur, _, _) in plant.pushes:
+        cuts.update(x for x in (t0, t0 + dur) if 0 < x < t_end)
+    if 0 < plant.ramp_s < t_end:
+        cuts.add(plant.ramp_s)
+    cuts = sorted(cuts)
+    f = _rhs(plant, law)
+
+    def fall(t, y):
+        return abs(y[0]) - theta_limit
+    fall.terminal = True  # type: ignore[attr-defined]
+    t_out = np.arange(0.0, t_end + 1e-12, dt_out)
+    y = np.array([theta0, 0.0, 0.0])
+    ts, ys = [], []
+    fell = None
+    for a, b in zip(cuts, cuts[1:]):
+        # the body's absolute rate is continuous where the plate's rate steps
+        w_before = plant.phi(a - 1e-9)[1] if a > 0 else 0.0
+        y[1] += plant.phi(a + 1e-9)[1] - w_before
+        sol = solve_ivp(f, (a, b), y, method="LSODA", rtol=rtol, atol=atol, events=fall,
+                        dense_output=True, max_step=0.05)
+        t_stop = float(sol.t_events[0][0]) if sol.status == 1 else b
+        sel = t_out[(t_out >= a) & (t_out < t_stop)]
+        ts.append(sel)
+        ys.append(sol.sol(sel) if sel.size else np.zeros((3, 0)))
+        if sol.status == 1:
+            fell = t_stop
+            break
+        y = sol.y[:, -1].copy()
+    t = np.concatenate(ts)
+    Y = np.concatenate(ys, axis=1)
+    return _fill(plant, law, t, Y, fell)
+
+
+def _fill(plant: Plant, law: Law, t: np.ndarray, Y: np.ndarray, fell: float | None) -> Result:
+    n = t.size
+    out = {k: np.zeros(n) for k in ("tau", "tau_theta", "tau_force", "f_toe", "f_heel", "phi")}
+    for i in range(n):
+        phi, phi_dot = plant.phi(float(t[i]))
+        tau, tth, tfo = torque(law, Y[0, i], Y[1, i], Y[2, i])
+        _, ft, fh = accel_and_loads(plant, float(t[i]), Y[0, i], Y[1, i], tau, phi, phi_dot)
+        out["tau"][i], out["tau_theta"][i], out["tau_force"][i] = tau, tth, tfo
+        out["f_toe"][i], out["f_heel"][i], out["phi"][i] = ft, fh, phi
+    lift = np.nonzero((out["f_toe"] < 0) | (out["f_heel"] < 0))[0]
+    return Result(t=t, theta=Y[0], theta_dot=Y[1], tau_f=Y[2], fell_at_s=fell,
+                  lift_at_s=float(t[lift[0]]) if lift.size else None, **out)
+
+
+# ---------------------------------------------------------------- linearisation
+def equilibrium(plant: Plant, law: Law, t: float = 1e9) -> np.ndarray:
+    """The rest point of the closed loop at time t (constant plate and force):
+    (25) for (17); theta_0 of (15) with the PD law alone."""
+    f = _rhs(_frozen(plant, t), law)
+    th_f = plant.theta_f(t)
+    if law.kf == 0:
+        sol = fsolve(lambda x: [f(0.0, [x[0], 0.0, 0.0])[1]], [th_f], full_output=True, xtol=1e-13)
+        return np.array([sol[0][0], 0.0, 0.0])
+    guess = [th_f, 0.0, law.kp / law.kf * (th_f - law.theta_d)]
+    sol = fsolve(lambda x: [f(0.0, [x[0], 0.0, x[1]])[1], f(0.0, [x[0], 0.0, x[1]])[2]],
+                 [guess[0], guess[2]], full_output=True, xtol=1e-13)
+    return np.array([sol[0][0], 0.0, sol[0][1]])
+
+
+def _frozen(plant: Plant, t: float) -> Plant:
+    fx, fy = plant.force(t)
+    return replace(plant, fx=fx, fy=fy, ramp_s=0.0, pushes=(), plate=((0.0, plant.phi(t)[0]),))
+
+
+def jacobian(plant: Plant, law: Law, t: float = 1e9, h: float = 1e-7) -> np.ndarray:
+    """The closed loop's Jacobian at its rest point, by central differences of
+    the model above (for K_f = 0 the integrator state is dropped)."""
+    P = _frozen(plant, t)
+    f = _rhs(P, law)
+    x0 = equilibrium(plant, law, t)
+    n = 2 if law.kf == 0 else 3
+    J = np.zeros((n, n))
+    for j in range(n):
+        dx = np.zeros(3)
+        dx[j] = h
+        J[:, j] = (np.array(f(0.0, x0 + dx)) - np.array(f(0.0, x0 - dx)))[:n] / (2 * h)
+    return J
+
+
+def poles(plant: Plant, law: Law, t: float = 1e9) -> np.ndarray:
+    """Eigenvalues of the linearised closed loop, slowest (largest real part) first."""
+    ev = np.linalg.eigvals(jacobian(plant, law, t))
+    return ev[np.argsort(-ev.real)]
+
+
+def poles_eq26(plant: Plant, law: Law, t: float = 1e9) -> np.ndarray:
+    """The same from the matrix (26) as the paper writes it (symmetric foot,
+    level ground in the foot frame): a cross-check of the numerical Jacobian."""
+    k = plant.mlg_env(t)
+    ell = plant.span / 2
+    A = np.array([[0.0, 1.0, 0.0],
+                  [(k - law.kp) / plant.I, -law.kd / plant.I, law.kf / plant.I],
+                  [-law.kp / ell, -law.kd / ell, law.kf / ell]])
+    if law.kf == 0:
+        A = A[:2, :2]
+    ev = np.linalg.eigvals(A)
+    return ev[np.argsort(-ev.real)]
+
+
+def theta0_pd(plant: Plant, law: Law, t: float = 1e9) -> float:
+    """(15): where the PD law alone holds the body (linearised about theta_f)."""
+    k = plant.mlg_env(t)
+    th_f = plant.theta_f(t)
+    return (law.kp * law.theta_d - k * th_f) / (law.kp - k)
+
+
+def open_loop_rate(plant: Plant, t: float = 1e9) -> float:
+    """sqrt(M L g sqrt(alpha^2 + beta^2) / I): how fast an uncontrolled body falls."""
+    return math.sqrt(plant.mlg_env(t) / plant.I)
+
+
+def from_scenario(sc) -> tuple[Plant, Law]:
+    """The Plant and Law of a hil Scenario (the controller's robot is the rig's)."""
+    r, e, c = sc.robot, sc.environment, sc.controller
+    plant = Plant(M=r.body_mass_kg, L=r.body_com_m, I=r.body_inertia_kgm2, m=r.foot_mass_kg, l_toe=r.toe_m,
+                  l_heel=r.heel_m, l_g=r.foot_com_m, g=e.gravity_mps2, fx=e.fx_n, fy=e.fy_n, ramp_s=e.ramp_s,
+                  pushes=tuple((p.t_s, p.duration_s, p.fx_n, p.fy_n) for p in e.pushes),
+                  plate=tuple((float(a), float(b)) for a, b in sc.scenario.plate))
+    law = Law(kp=c.kp, kd=c.kd, kf=c.kf, theta_d=c.theta_d_rad, compensate=c.compensate_asymmetry,
+              torque_limit=c.torque_limit_nm, g=e.gravity_mps2)
+    return plant, law
