@@ -3,6 +3,7 @@
   upright run --config FILE.toml --out DIR [--set KEY=VALUE ...]
   upright scenarios
   upright report DIR
+  upright reproduce [--out DIR] [--quick] [--jobs N] [--defect KIND] [--only ID ...]
 """
 from __future__ import annotations
 
@@ -64,6 +65,13 @@ def main(argv=None) -> int:
     sub.add_parser("scenarios", help="list the shipped scenarios")
     rep = sub.add_parser("report", help="re-plot a run directory")
     rep.add_argument("dir")
+    rp = sub.add_parser("reproduce", help="every claim of the paper on the simulated bench, with its report")
+    rp.add_argument("--out", default="out/reproduction", help="output directory (report.md, figures, results.json)")
+    rp.add_argument("--quick", action="store_true", help="coarser grids and fewer sweep points (what make test runs)")
+    rp.add_argument("--jobs", type=int, default=None, help="worker processes (default: one per core)")
+    rp.add_argument("--defect", default="none", choices=["none", "zero_torque", "flip_kf", "frozen_integrator"],
+                    help="a negative control: run every claim with a broken controller")
+    rp.add_argument("--only", nargs="+", metavar="ID", help="only these claims (their numbers)")
     a = ap.parse_args(argv)
 
     if a.cmd == "scenarios":
@@ -71,6 +79,26 @@ def main(argv=None) -> int:
             s = scn.load(p)
             print(f"{p.stem:28s} {s.scenario.description}")
         return 0
+    if a.cmd == "reproduce":
+        import logging
+
+        from . import reproduce
+
+        logging.basicConfig(level=logging.INFO, format="%(message)s")
+        if a.jobs is not None and a.jobs < 1:
+            print("upright reproduce: --jobs must be >= 1", file=sys.stderr)
+            return 2
+        s = reproduce.run_claims(Path(a.out), quick=a.quick, jobs=a.jobs, defect=a.defect, only=a.only)
+        for c in s["claims"]:
+            print(f"claim {c['id']:>2}  {'passed' if c['passed'] else 'FAILED'}  {c['title']}")
+            for k in c["checks"]:
+                if not k["passed"]:
+                    print(f"          failed: {k['name']}: expected {k['expected']}, measured {k['measured']}")
+        ok, bad = reproduce.verdict(s)
+        for b in bad:
+            print(f"upright reproduce: {b}", file=sys.stderr)
+        print(f"report     {Path(a.out) / 'report.md'}  ({s['wall_s']:.0f} s)")
+        return 0 if ok else 1
     if a.cmd == "report":
         from .report import fig5
 

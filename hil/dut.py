@@ -64,13 +64,24 @@ class Dut:
 
 
 class InprocDut(Dut):
+    """The library in-process. dut.defect turns it into one of the broken
+    controllers that the reproduction's criteria must reject (negative
+    controls): "zero_torque" (tau = 0 always), "flip_kf" (K_f of the other
+    sign), "frozen_integrator" (K_f tau_f held from dut.defect_at_s on)."""
+
     kind = "inproc"
 
     def __init__(self, sc: Scenario, rig):
         c, r = sc.controller, sc.robot
         self.rig = rig
+        self.defect = sc.dut.defect
+        self.defect_at_ticks = int(round(sc.dut.defect_at_s / rig.dt))
+        self.limit = c.torque_limit_nm
+        self.ticks = 0
+        self.frozen: float | None = None
+        kf = -c.kf if self.defect == "flip_kf" else c.kf
         self.ctl = upright_lib.Controller(
-            c.variant, kp=c.kp, kd=c.kd, kf=c.kf, theta_d_rad=c.theta_d_rad, dt_s=rig.dt,
+            c.variant, kp=c.kp, kd=c.kd, kf=kf, theta_d_rad=c.theta_d_rad, dt_s=rig.dt,
             rate_cutoff_hz=c.rate_cutoff_hz, toe_m=r.toe_m, heel_m=r.heel_m, foot_com_m=r.foot_com_m,
             foot_mass_kg=r.foot_mass_kg, gravity_mps2=sc.environment.gravity_mps2,
             compensate_asymmetry=c.compensate_asymmetry, torque_limit_nm=c.torque_limit_nm,
@@ -79,7 +90,17 @@ class InprocDut(Dut):
     def step(self, idx: int, sample) -> Reply:
         th, ft, fh = self.rig.decode(sample)
         o = self.ctl.step(th, ft, fh)
-        return Reply(idx, o.tau_nm, o.tau_theta_nm, o.tau_force_nm, o.flags, 2, 0.0)
+        self.ticks += 1
+        tau, tau_force = o.tau_nm, o.tau_force_nm
+        if self.defect == "zero_torque":
+            tau = 0.0
+        elif self.defect == "frozen_integrator" and self.ticks > self.defect_at_ticks:
+            if self.frozen is None:
+                self.frozen = tau_force
+            tau_force = self.frozen
+            zero = o.flags & upright_lib.ZERO_TORQUE_FLAGS
+            tau = 0.0 if zero else max(-self.limit, min(self.limit, o.tau_theta_nm + tau_force))
+        return Reply(idx, tau, o.tau_theta_nm, tau_force, o.flags, 2, 0.0)
 
 
 def _terminate(proc: subprocess.Popen, grace_s: float = 2.0) -> None:

@@ -10,9 +10,11 @@ controller; this is the paper's continuous model, nothing else.
 The model, generalised to a tilted plate (docs/theory.md):
   lambda = theta - phi is the body's lean from the vertical, + toward the toe
   I theta'' = I phi'' + M L g sin(lambda) + F_x L cos(lambda) - F_y L sin(lambda) + tau   (1)
-with F_x, F_y in the world frame. The plate is piecewise linear in time, so
-phi'' is a train of impulses: at each corner the body's absolute rate is
-continuous and theta' jumps by the change of phi'. The loads at toe and
+with F_x, F_y in the world frame. The plate follows the scenario's schedule
+with blended corners (rig_sim/plate.py: the input both simulations share);
+with sharp corners (blend 0) phi'' is a train of impulses, and at each
+corner the body's absolute rate is continuous while theta' jumps by the
+change of phi'. The loads at toe and
 heel follow (4)-(5), with f_y the body's push on the foot along the foot's
 normal (the generalisation of (3)) and the foot's own weight m g cos(phi)
 split by (6). The ankle is on the contact line and fixed in space (the
@@ -26,6 +28,8 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import fsolve
+
+from rig_sim.plate import PlateProfile
 
 
 @dataclass(frozen=True)
@@ -44,7 +48,8 @@ class Plant:
     fy: float = 0.0
     ramp_s: float = 0.0
     pushes: tuple = ()
-    plate: tuple = ((0.0, 0.0),)  # piecewise-linear (t, phi), + raises the toe
+    plate: tuple = ((0.0, 0.0),)  # schedule (t, phi), + raises the toe
+    plate_blend_s: float = 0.0    # its corners' blends
 
     @property
     def span(self) -> float:
@@ -63,25 +68,22 @@ class Plant:
                 fy += py
         return fx, fy
 
-    def phi(self, t: float) -> tuple[float, float]:
-        """Plate angle and rate at t (rate of the segment that t lies in)."""
-        p = self.plate
-        if t <= p[0][0] or len(p) == 1:
-            return float(p[0][1]), 0.0
-        for (t0, a0), (t1, a1) in zip(p, p[1:]):
-            if t < t1:
-                w = (a1 - a0) / (t1 - t0)
-                return a0 + w * (t - t0), w
-        return float(p[-1][1]), 0.0
+    def phi(self, t: float) -> tuple[float, float, float]:
+        """Plate angle, rate and acceleration at t."""
+        prof = self.__dict__.get("_profile")
+        if prof is None:
+            prof = PlateProfile(list(self.plate), self.plate_blend_s)
+            object.__setattr__(self, "_profile", prof)
+        return prof.at(t)
 
     def theta_f(self, t: float = 1e9, phi: float | None = None) -> float:
         """(9): the body along the resultant of gravity and the external force,
         measured from the foot's normal."""
         fx, fy = self.force(t)
         ph = self.phi(t)[0] if phi is None else phi
-        # resultant on the body, world frame; its lean from the vertical
-        gx, gy = fx, fy - self.M * self.g
-        lean = math.atan2(gx, -gy)  # + toward the toe
+        # the body balances pointing against the resultant of gravity and the
+        # force: from the ankle to the CoG along (-F_x, M g - F_y), world frame
+        lean = math.atan2(-fx, self.M * self.g - fy)  # from the vertical, + toward the toe
         return lean + ph  # theta = lambda + phi
 
     def mlg_env(self, t: float = 1e9) -> float:
@@ -145,14 +147,14 @@ def torque(law: Law, theta: float, theta_dot: float, tau_f: float) -> tuple[floa
 
 
 def accel_and_loads(plant: Plant, t: float, theta: float, theta_dot: float, tau: float,
-                    phi: float, phi_dot: float) -> tuple[float, float, float]:
+                    phi: float, phi_dot: float, phi_dd: float = 0.0) -> tuple[float, float, float]:
     """theta'' from (1) and the loads (4)-(5) at toe and heel."""
     P = plant
     lam = theta - phi
     lam_dot = theta_dot - phi_dot
     fx, fy = P.force(t)
     s, c = math.sin(lam), math.cos(lam)
-    lam_dd = (P.M * P.L * P.g * s + fx * P.L * c - fy * P.L * s + tau) / P.I  # (1), phi'' = 0 inside a segment
+    lam_dd = (P.M * P.L * P.g * s + fx * P.L * c - fy * P.L * s + tau) / P.I  # (1)
     # the body's CoG acceleration (ankle fixed), and the ankle's push on the body
     ax = P.L * lam_dd * c - P.L * lam_dot**2 * s
     ay = -P.L * lam_dd * s - P.L * lam_dot**2 * c
@@ -163,15 +165,15 @@ def accel_and_loads(plant: Plant, t: float, theta: float, theta_dot: float, tau:
     wcos = P.g * math.cos(phi)
     f_toe = -tau / P.span + m_t * wcos + P.l_heel / P.span * f_y  # (4)
     f_heel = tau / P.span + m_h * wcos + P.l_toe / P.span * f_y   # (5)
-    return lam_dd, f_toe, f_heel
+    return lam_dd + phi_dd, f_toe, f_heel
 
 
 def _rhs(plant: Plant, law: Law):
     def f(t, y):
         theta, theta_dot, tau_f = y
-        phi, phi_dot = plant.phi(t)
+        phi, phi_dot, phi_dd = plant.phi(t)
         tau, _, _ = torque(law, theta, theta_dot, tau_f)
-        th_dd, f_toe, f_heel = accel_and_loads(plant, t, theta, theta_dot, tau, phi, phi_dot)
+        th_dd, f_toe, f_heel = accel_and_loads(plant, t, theta, theta_dot, tau, phi, phi_dot, phi_dd)
         e = 0.0 if law.kf == 0 else _integrand(law, plant, f_toe, f_heel)
         return [theta_dot, th_dd, e]
     return f
@@ -183,7 +185,7 @@ def simulate(plant: Plant, law: Law, t_end: float, theta0: float = 0.0, dt_out: 
     theta_limit. Segment boundaries (plate corners, push edges, the end of a
     force ramp) are integrated across exactly."""
     cuts = {0.0, t_end}
-    cuts.update(t for t, _ in plant.plate if 0 < t < t_end)
+    cuts.update(t for t in PlateProfile(list(plant.plate), plant.plate_blend_s).breakpoints() if 0 < t < t_end)
     for (t0, dur, _, _) in plant.pushes:
         cuts.update(x for x in (t0, t0 + dur) if 0 < x < t_end)
     if 0 < plant.ramp_s < t_end:
@@ -221,9 +223,9 @@ def _fill(plant: Plant, law: Law, t: np.ndarray, Y: np.ndarray, fell: float | No
     n = t.size
     out = {k: np.zeros(n) for k in ("tau", "tau_theta", "tau_force", "f_toe", "f_heel", "phi")}
     for i in range(n):
-        phi, phi_dot = plant.phi(float(t[i]))
+        phi, phi_dot, phi_dd = plant.phi(float(t[i]))
         tau, tth, tfo = torque(law, Y[0, i], Y[1, i], Y[2, i])
-        _, ft, fh = accel_and_loads(plant, float(t[i]), Y[0, i], Y[1, i], tau, phi, phi_dot)
+        _, ft, fh = accel_and_loads(plant, float(t[i]), Y[0, i], Y[1, i], tau, phi, phi_dot, phi_dd)
         out["tau"][i], out["tau_theta"][i], out["tau_force"][i] = tau, tth, tfo
         out["f_toe"][i], out["f_heel"][i], out["phi"][i] = ft, fh, phi
     lift = np.nonzero((out["f_toe"] < 0) | (out["f_heel"] < 0))[0]
@@ -248,7 +250,7 @@ def equilibrium(plant: Plant, law: Law, t: float = 1e9) -> np.ndarray:
 
 def _frozen(plant: Plant, t: float) -> Plant:
     fx, fy = plant.force(t)
-    return replace(plant, fx=fx, fy=fy, ramp_s=0.0, pushes=(), plate=((0.0, plant.phi(t)[0]),))
+    return replace(plant, fx=fx, fy=fy, ramp_s=0.0, pushes=(), plate=((0.0, plant.phi(t)[0]),), plate_blend_s=0.0)
 
 
 def jacobian(plant: Plant, law: Law, t: float = 1e9, h: float = 1e-7) -> np.ndarray:
@@ -304,7 +306,7 @@ def from_scenario(sc) -> tuple[Plant, Law]:
     plant = Plant(M=r.body_mass_kg, L=r.body_com_m, I=r.body_inertia_kgm2, m=r.foot_mass_kg, l_toe=r.toe_m,
                   l_heel=r.heel_m, l_g=r.foot_com_m, g=e.gravity_mps2, fx=e.fx_n, fy=e.fy_n, ramp_s=e.ramp_s,
                   pushes=tuple((p.t_s, p.duration_s, p.fx_n, p.fy_n) for p in e.pushes),
-                  plate=tuple((float(a), float(b)) for a, b in sc.scenario.plate))
+                  plate=tuple((float(a), float(b)) for a, b in sc.scenario.plate), plate_blend_s=sc.rig.plate_blend_s)
     law = Law(kp=c.kp, kd=c.kd, kf=c.kf, theta_d=c.theta_d_rad, compensate=c.compensate_asymmetry,
               torque_limit=c.torque_limit_nm, g=e.gravity_mps2)
     return plant, law

@@ -160,7 +160,11 @@ def _arm(dut, rig, sc: Scenario, timeout_s: float) -> int:
     raise LinkError(f"the DUT did not become ACTIVE after ARM: {texts}")
 
 
-def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtime_stats: bool = True) -> dict:
+def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtime_stats: bool = True,
+        figure: bool = True, arrays: dict | None = None) -> dict:
+    """Run one scenario; write summary.json, trace.csv, scenario.json (and
+    fig5.png when figure). When arrays is a dict it receives the trace's
+    columns as numpy arrays, for callers that analyse the run in memory."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     cfg = sc.rig_config()
@@ -325,9 +329,12 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
                           "max": float(ji.max()) if ji.size else None},
         }
     trace.write_csv(out / "trace.csv")
+    if arrays is not None:
+        arrays.update({c: trace.array(c) for c in trace.cols})
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     (out / "scenario.json").write_text(json.dumps(to_dict(sc), indent=2, default=str) + "\n")
-    from .report import fig5
+    if figure:
+        from .report import fig5
 
-    fig5(out)
+        fig5(out)
     return summary

@@ -18,7 +18,8 @@ slope held 10 s, then level again):
                  the toe), seed, tolerance_rad (0.05), expect ("stand" | "fall" | "offset":
                  stands, but off theta_f by more than the tolerance),
                  loop ("lockstep" | "realtime"), theta0_rad
-  [dut]          kind: "inproc" | "sil" | "pil" | "external"; binary, image (paths), timeout_s
+  [dut]          kind: "inproc" | "sil" | "pil" | "external"; binary, image (paths), timeout_s;
+                 defect, defect_at_s (inproc only: a broken controller, for negative controls)
   [rig]          plate_length_m, plate_pivot_x_m, plate_blend_s, dt_s (control period), substeps,
                  velocity_iterations, position_iterations (Box2D)
   [transport]    kind: "serial" | "socketcan" | any other python-can interface (e.g. "slcan");
@@ -39,12 +40,17 @@ from pathlib import Path
 from rig_sim.config import ConfigError, EnvironmentConfig, RigConfig, RobotConfig, fill, paper_plate_profile
 
 SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
+DEFECTS = ("none", "zero_torque", "flip_kf", "frozen_integrator")  # dut.defect: the negative controls
 
 
 class ScenarioError(ValueError):
     def __init__(self, key: str, msg: str):
         super().__init__(f"{key}: {msg}")
         self.key = key
+        self.msg = msg
+
+    def __reduce__(self):  # picklable: it crosses process pools
+        return (self.__class__, (self.key, self.msg))
 
 
 @dataclass
@@ -93,6 +99,8 @@ class DutSection:
     binary: str = ""      # SIL: default build/host/upright_fw_host (fixed) or _f32
     image: str = ""       # PIL: default build/mps2/upright_fw_mps2-an386.elf
     timeout_s: float = 5.0  # a DUT silent this long is an error (lockstep)
+    defect: str = "none"    # inproc only, negative controls: "zero_torque", "flip_kf", "frozen_integrator"
+    defect_at_s: float = 2.0  # frozen_integrator: K_f tau_f is held from this time on
 
 
 @dataclass
@@ -145,10 +153,15 @@ class Scenario:
         if abs(r.dt_s * 1e6 - round(r.dt_s * 1e6)) > 1e-6 or not 1e-4 <= r.dt_s <= 0.01:
             raise ScenarioError("rig.dt_s", "must be a whole number of microseconds in [0.1, 10] ms")
         c = self.controller
-        for k in ("kp", "kd", "kf", "torque_limit_nm", "rate_cutoff_hz", "theta_limit_rad", "contact_min_n", "watchdog_ms"):
+        for k in ("kp", "kd", "torque_limit_nm", "rate_cutoff_hz", "theta_limit_rad", "contact_min_n", "watchdog_ms"):
             v = getattr(c, k)
-            if not math.isfinite(v) or v < 0 or (v == 0 and k not in ("kp", "kd", "kf", "contact_min_n")):
-                raise ScenarioError(f"controller.{k}", f"must be {'>= 0' if k in ('kp', 'kd', 'kf', 'contact_min_n') else '> 0'}, not {v}")
+            if not math.isfinite(v) or v < 0 or (v == 0 and k not in ("kp", "kd", "contact_min_n")):
+                raise ScenarioError(f"controller.{k}", f"must be {'>= 0' if k in ('kp', 'kd', 'contact_min_n') else '> 0'}, not {v}")
+        if not math.isfinite(c.kf):
+            raise ScenarioError("controller.kf", f"must be a finite number, not {c.kf}")
+        if c.kf < 0 and self.dut.kind != "inproc":
+            raise ScenarioError("controller.kf", "a negative K_f (eq. 11) runs in-process only: the firmware's "
+                                "KF parameter starts at 0")
         if c.variant not in ("fixed", "float"):
             raise ScenarioError("controller.variant", f"must be 'fixed' or 'float', not {c.variant!r}")
         if not abs(c.theta_d_rad) < c.theta_limit_rad:
@@ -168,6 +181,12 @@ class Scenario:
             raise ScenarioError("dut.kind", f"must be inproc, sil, pil or external, not {self.dut.kind!r}")
         if not self.dut.timeout_s > 0:
             raise ScenarioError("dut.timeout_s", "must be > 0")
+        if self.dut.defect not in DEFECTS:
+            raise ScenarioError("dut.defect", f"must be one of {', '.join(DEFECTS)}, not {self.dut.defect!r}")
+        if self.dut.defect != "none" and self.dut.kind != "inproc":
+            raise ScenarioError("dut.defect", "a broken controller is built in-process only: set dut.kind = \"inproc\"")
+        if not (math.isfinite(self.dut.defect_at_s) and self.dut.defect_at_s >= 0):
+            raise ScenarioError("dut.defect_at_s", f"must be a finite number >= 0, not {self.dut.defect_at_s}")
         t = self.transport
         if not t.kind or not isinstance(t.kind, str):
             raise ScenarioError("transport.kind", "must name a transport")

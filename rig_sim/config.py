@@ -29,6 +29,10 @@ class ConfigError(ValueError):
     def __init__(self, key: str, msg: str):
         super().__init__(f"{key}: {msg}")
         self.key = key
+        self.msg = msg
+
+    def __reduce__(self):  # picklable: it crosses process pools
+        return (self.__class__, (self.key, self.msg))
 
 
 @dataclass

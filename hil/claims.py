@@ -1,0 +1,790 @@
+"""The paper's claims, each as simulations on the rig and criteria that a
+dead or wrong controller fails.
+
+A claim names the runs it needs (scenario overrides on top of the paper's
+defaults) and, given their traces, returns checks: what the paper says,
+what the independent reference model (hil/reference.py) predicts, what the
+rig measured, and whether it passed. Criteria scale with the predicted
+dynamics: holds last at least five of the slowest time constants, final
+values must lie within the residual that the slowest pole leaves plus the
+bias that the rig's stated imperfections explain (the gear's Coulomb
+friction, the loadcells' gain and offset errors), decay rates must match
+the predicted pole within 25 %, trajectories must follow the reference
+within a stated RMS.
+
+Every claim also says which of the three broken controllers (dut.defect:
+zero_torque, flip_kf, frozen_integrator) must fail it; `make test` runs
+them (tests/hil/test_reproduce.py).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from scipy.optimize import curve_fit
+
+from . import reference as R
+from . import scenario as scn
+
+DEFECTS = ("zero_torque", "flip_kf", "frozen_integrator")
+SETTLE_CONSTANTS = 5.0      # a hold lasts at least this many slowest time constants
+RATE_TOL = 0.25             # decay and growth rates within 25 % of the prediction
+FALL_TOL = 0.25             # fall times within 25 % of the prediction
+
+
+@dataclass
+class RunSpec:
+    key: str
+    overrides: dict
+    under_test: bool = True     # a negative control replaces this run's controller
+    base: str = "paper_slope"
+
+
+@dataclass
+class Check:
+    name: str
+    expected: str
+    measured: str
+    passed: bool
+
+    def __post_init__(self) -> None:
+        self.passed = bool(self.passed)  # numpy's bool is not JSON
+
+
+@dataclass
+class ClaimResult:
+    id: str
+    title: str
+    paper: str
+    scenario: str
+    checks: list = field(default_factory=list)
+    figure: str = ""
+    notes: list = field(default_factory=list)
+
+    @property
+    def passed(self) -> bool:
+        return bool(self.checks) and all(c.passed for c in self.checks)
+
+
+@dataclass
+class RunOut:
+    key: str
+    spec: RunSpec
+    summary: dict
+    a: dict                     # trace columns (numpy), every tick
+
+    @property
+    def t(self) -> np.ndarray:
+        return self.a["t_s"]
+
+    @property
+    def theta(self) -> np.ndarray:
+        return self.a["theta_rad"]
+
+    @property
+    def fell_at(self) -> float | None:
+        s = self.summary
+        return s["fell_at_s"] if s["fell"] else None
+
+
+# ---------------------------------------------------------------- helpers
+def scenario_of(spec: RunSpec, defect: str = "none") -> scn.Scenario:
+    ov = dict(spec.overrides)
+    ov["dut.kind"] = "inproc"
+    if spec.under_test and defect != "none":
+        ov["dut.defect"] = defect
+    return scn.load(spec.base, ov)
+
+
+def window(r: RunOut, t0: float, t1: float) -> np.ndarray:
+    return (r.t >= t0) & (r.t < t1)
+
+
+def mean_in(r: RunOut, col: str, t0: float, t1: float) -> float | None:
+    sel = window(r, t0, t1)
+    if sel.sum() < 10:
+        return None
+    return float(r.a[col][sel].mean())
+
+
+def bias_budget(sc: scn.Scenario, plant: R.Plant, law: R.Law, t: float) -> dict:
+    """What the rig's stated imperfections explain at the rest point of time t:
+    the integrand's bias from the loadcells' gain and offset errors (e_bias,
+    N), the torque it leaves (l e_bias), the gear's Coulomb friction, and the
+    angle that the two shift (through the gravity stiffness M L g')."""
+    lc = sc.robot.loadcell
+    x = R.equilibrium(plant, law, t) if law.kf != 0 else None
+    phi = plant.phi(t)[0]
+    th = x[0] if x is not None else plant.theta_f(t)
+    tau, _, _ = R.torque(law, th, 0.0, x[2] if x is not None else 0.0)
+    _, ft, fh = R.accel_and_loads(R._frozen(plant, t), t, th, 0.0, tau, phi, 0.0)
+    s = lc.lateral_split
+    g, o = lc.gain_error, lc.offset_n
+    ft_m = ft * ((1 + g[0]) * s + (1 + g[2]) * (1 - s)) + o[0] + o[2]
+    fh_m = fh * ((1 + g[1]) * s + (1 + g[3]) * (1 - s)) + o[1] + o[3]
+    e_bias = R._integrand(law, plant, ft_m, fh_m) - R._integrand(law, plant, ft, fh)
+    ell = plant.span / 2
+    coulomb = sc.robot.motor.coulomb_nm
+    k = plant.mlg_env(t)
+    return {"e_bias_n": abs(e_bias), "tau_bias_nm": ell * abs(e_bias), "coulomb_nm": coulomb,
+            "theta_bias_rad": ell * abs(e_bias) / k, "stiffness_nm": k,
+            "encoder_rad": 2 * math.pi / sc.robot.encoder.counts_per_rev}
+
+
+def stiction_band(b: dict, law: R.Law, plant: R.Plant, hold_s: float) -> float:
+    """How far from its rest point the gear's static friction can hold the body
+    for a whole hold. Stuck at delta from it, the loads report the body's
+    gravity moment k delta, and the integrator ramps the motor torque at
+    K_f k delta / l; breaking away takes at most 2 c of change. A stall that
+    outlasts the hold therefore has delta <= 2 c l / (K_f k T); and the PD
+    stiffness alone caps it at c / (K_p - k)."""
+    c, k, ell = b["coulomb_nm"], b["stiffness_nm"], plant.span / 2
+    cap = c / (law.kp - k) if law.kp > k else math.inf
+    ramp = 2 * c * ell / (abs(law.kf) * k * hold_s) if law.kf != 0 else math.inf
+    return min(cap, ramp)
+
+
+def fit_decay(t: np.ndarray, y: np.ndarray, sigma0: float, omega0: float) -> tuple[float | None, float | None]:
+    """Fit y = c + exp(s t) (a cos w t + b sin w t) (w = 0: c + a exp(s t));
+    returns (s, w), or (None, None) when the fit fails."""
+    t = t - t[0]
+    y = np.asarray(y, dtype=float)
+    amp = float(np.max(np.abs(y - y[-1]))) or 1e-6
+    try:
+        if omega0 > 1e-6:
+            def f(tt, c, a, b, s_, w_):
+                return c + np.exp(s_ * tt) * (a * np.cos(w_ * tt) + b * np.sin(w_ * tt))
+            p, _ = curve_fit(f, t, y, p0=[y[-1], y[0] - y[-1], 0.0, sigma0, omega0], maxfev=20000)
+            return float(p[3]), abs(float(p[4]))
+        def g(tt, c, a, s_):
+            return c + a * np.exp(s_ * tt)
+        p, _ = curve_fit(g, t, y, p0=[y[-1], amp * np.sign(y[0] - y[-1] or 1.0), sigma0], maxfev=20000)
+        return float(p[2]), 0.0
+    except (RuntimeError, ValueError):
+        return None, None
+
+
+def growth_rate(t: np.ndarray, theta: np.ndarray, lo: float = 0.05, hi: float = 0.3) -> float | None:
+    """The slope of log|theta| while lo <= |theta| <= hi (a fall's exponential phase)."""
+    a = np.abs(theta)
+    sel = (a >= lo) & (a <= hi)
+    if sel.sum() < 5:
+        return None
+    return float(np.polyfit(t[sel], np.log(a[sel]), 1)[0])
+
+
+def fmt(x, unit: str = "", nd: int = 4) -> str:
+    if x is None:
+        return "-"
+    if isinstance(x, bool):
+        return "yes" if x else "no"
+    return f"{x:.{nd}g}{(' ' + unit) if unit else ''}"
+
+
+def within(name: str, measured, target: float, tol: float, unit: str, what: str = "") -> Check:
+    ok = measured is not None and math.isfinite(measured) and abs(measured - target) <= tol
+    return Check(name, f"{what}{fmt(target, unit)} ± {fmt(tol, unit, 3)}", fmt(measured, unit), bool(ok))
+
+
+def stands(r: RunOut) -> Check:
+    s = r.summary
+    ok = not s["fell"] and s.get("dut_fault") is None and not s["interrupted"]
+    return Check(f"{r.key}: stands", "no fall, no fault", "fell at %.2f s" % s["fell_at_s"] if s["fell"] else
+                 (f"fault {s['dut_fault']}" if s.get("dut_fault") else "stands"), ok)
+
+
+# ---------------------------------------------------------------- the settle criteria (claims 1, 5, 6, 7)
+def settle_checks(r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str, ref: R.Result | None,
+                  tail: bool = True) -> tuple[list, dict]:
+    """theta -> theta_f, tau -> 0, K_f tau_f -> K_p (theta_f - theta_d), F_T - F_H -> 0
+    and the tail's decay rate, over a hold [t0, t1] of constant plate and force."""
+    plant, law = R.from_scenario(sc)
+    tm = 0.5 * (t0 + t1)
+    th_f = plant.theta_f(tm)
+    ev = R.poles(plant, law, tm)
+    sigma = float(ev[0].real)
+    omega = abs(float(ev[0].imag))
+    b = bias_budget(sc, plant, law, tm)
+    checks = []
+    hold_ok = sigma < 0 and (t1 - t0) >= SETTLE_CONSTANTS / -sigma
+    checks.append(Check(f"{label}: hold >= {SETTLE_CONSTANTS:g} slowest time constants",
+                        f">= {fmt(SETTLE_CONSTANTS / -sigma if sigma < 0 else math.inf, 's', 3)}",
+                        fmt(t1 - t0, "s", 3), hold_ok))
+    if r.fell_at is not None and r.fell_at < t1:
+        checks.append(Check(f"{label}: stands through the hold", "no fall", f"fell at {r.fell_at:.2f} s", False))
+        return checks, {"theta_f": th_f, "sigma": sigma}
+    # the residual the slowest pole leaves: the deviation at the start of the hold, decayed
+    start = window(r, t0, t0 + 1.0)
+    a0 = float(np.max(np.abs(r.theta[start] - th_f))) if start.any() else 0.0
+    resid = a0 * math.exp(sigma * (t1 - 0.5 - t0))
+    stick = stiction_band(b, law, plant, t1 - t0)
+    band = resid + b["theta_bias_rad"] + stick + b["encoder_rad"] + 1e-3
+    th_end = mean_in(r, "theta_rad", t1 - 0.5, t1)
+    checks.append(within(f"{label}: theta -> theta_f", th_end, th_f, band, "rad"))
+    # tau -> 0 apart from the gear friction (and the loadcells' bias)
+    tau_band = b["coulomb_nm"] + b["tau_bias_nm"] + sc.controller.kp * resid + 1e-3
+    tau_end = mean_in(r, "tau_nm", t1 - 2.0, t1)
+    checks.append(within(f"{label}: tau -> 0 (gear friction)", tau_end, 0.0, tau_band, "N m"))
+    if law.kf != 0:
+        target = law.kp * (th_f - law.theta_d)  # (25)
+        kf_end = mean_in(r, "tau_force_nm", t1 - 2.0, t1)
+        checks.append(within(f"{label}: K_f tau_f -> K_p (theta_f - theta_d)", kf_end, target,
+                             tau_band + law.kp * band, "N m"))
+    diff = None
+    sel = window(r, t1 - 2.0, t1)
+    if sel.sum() > 10:
+        ft, fh = r.a["f_toe_n"][sel], r.a["f_heel_n"][sel]
+        diff = float((ft - fh).mean())
+    # the loads' difference: what the loadcells read as zero, plus the gravity
+    # moment of a body held off its rest point (stiction, the slow pole's residual)
+    f_band = b["e_bias_n"] + b["stiffness_nm"] * (stick + resid) / (plant.span / 2) + 0.02
+    if law.compensate and (plant.l_toe != plant.l_heel or plant.l_g != 0):
+        # asymmetric foot: the integrand (30) -> 0, not F_T - F_H
+        sel2 = window(r, t1 - 2.0, t1)
+        e = R._integrand(law, plant, r.a["f_toe_n"][sel2], r.a["f_heel_n"][sel2])
+        checks.append(within(f"{label}: integrand (30) -> 0", float(np.mean(e)), 0.0, f_band, "N"))
+    else:
+        checks.append(within(f"{label}: F_T - F_H -> 0", diff, 0.0, f_band, "N"))
+    info = {"theta_f": th_f, "sigma": sigma, "omega": omega, "band": band, "a0": a0}
+    if tail:
+        sel = window(r, t0 + 1.0, t1)
+        s_fit, w_fit = fit_decay(r.t[sel][::10], r.theta[sel][::10], sigma, omega) if sel.sum() > 100 else (None, None)
+        if a0 < 5 * (b["theta_bias_rad"] + b["coulomb_nm"] / b["stiffness_nm"]):
+            checks.append(Check(f"{label}: tail decay rate", f"{fmt(sigma, '1/s', 3)} (needs a deviation above the floor)",
+                                f"deviation {fmt(a0, 'rad', 3)} too small to fit", False))
+        else:
+            checks.append(within(f"{label}: tail decays at the slowest pole's rate", s_fit, sigma,
+                                 RATE_TOL * abs(sigma), "1/s"))
+        info["sigma_fit"] = s_fit
+    if ref is not None:
+        pass
+    return checks, info
+
+
+def rms_check(r: RunOut, ref: R.Result, sc: scn.Scenario, label: str, t_end: float | None = None) -> Check:
+    """The rig follows the reference within the deflection that the gear's
+    Coulomb friction and the loadcells' bias explain through the PD stiffness."""
+    plant, law = R.from_scenario(sc)
+    b = bias_budget(sc, plant, law, 1e9)
+    k_pd = law.kp - plant.mlg_env(1e9)
+    tol = (b["coulomb_nm"] + b["tau_bias_nm"]) / k_pd if k_pd > 0 else math.inf
+    t_end = min(r.t[-1], ref.t[-1]) if t_end is None else t_end
+    sel = ref.t <= t_end
+    th = np.interp(ref.t[sel], r.t, r.theta)
+    rms = float(np.sqrt(np.mean((th - ref.theta[sel]) ** 2)))
+    return Check(f"{label}: RMS of theta against the reference", f"<= {fmt(tol, 'rad', 3)}", fmt(rms, "rad", 3),
+                 rms <= tol)
+
+
+def reference_of(sc: scn.Scenario, **law_changes) -> R.Result:
+    plant, law = R.from_scenario(sc)
+    if law_changes:
+        from dataclasses import replace
+        law = replace(law, **law_changes)
+    return R.simulate(plant, law, sc.scenario.duration_s, theta0=sc.scenario.theta0_rad,
+                      theta_limit=sc.controller.theta_limit_rad)
+
+
+# ---------------------------------------------------------------- figures
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def fig_runs(path: Path, title: str, panels: list) -> str:
+    """panels: [(ylabel, [(t, y, label, style), ...]), ...]"""
+    plt = _plt()
+    fig, ax = plt.subplots(len(panels), 1, figsize=(7.5, 2.4 * len(panels) + 0.6), sharex=True, dpi=100, squeeze=False)
+    for a, (ylabel, lines) in zip(ax[:, 0], panels):
+        for t, y, label, style in lines:
+            a.plot(t, y, label=label, **style)
+        a.set_ylabel(ylabel)
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7, loc="best")
+    ax[-1, 0].set_xlabel("time [s]")
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return path.name
+
+
+K = {"color": "k", "lw": 1.2}
+REF = {"color": "tab:orange", "lw": 1.0, "ls": "--"}
+GREY = {"color": "0.6", "lw": 1.0, "ls": ":"}
+
+
+# ---------------------------------------------------------------- the claims
+class Claim:
+    id = ""
+    title = ""
+    paper = ""
+    must_fail: tuple = ()          # the broken controllers that must fail this claim
+
+    def runs(self, quick: bool) -> list:
+        raise NotImplementedError
+
+    def evaluate(self, res: dict, out: Path, quick: bool) -> ClaimResult:
+        raise NotImplementedError
+
+    def result(self, scenario: str) -> ClaimResult:
+        return ClaimResult(self.id, self.title, self.paper, scenario)
+
+
+SLOPE_PROFILE = [[0.0, 0.0], [2.0, 0.0], [12.0, 0.3], [32.0, 0.3], [42.0, 0.0], [62.0, 0.0]]
+
+
+class Slope(Claim):
+    id = "1"
+    title = "Fig. 4 and 5: the posture adapts to a slope and back"
+    paper = "theta -> theta_f (25); tau -> 0 'apart from gear friction'; F_T - F_H small (Sec. 3)"
+    must_fail = DEFECTS
+
+    def runs(self, quick):
+        return [RunSpec("slope", {"scenario.name": "repro_slope", "scenario.duration_s": 62.0,
+                                  "scenario.plate": SLOPE_PROFILE})]
+
+    def evaluate(self, res, out, quick):
+        r = res["slope"]
+        sc = scenario_of(r.spec)
+        cr = self.result("repro_slope: level, 0.3 rad over 10 s, held 20 s, level over 10 s, held 20 s")
+        ref = reference_of(sc)
+        h = sc.rig.plate_blend_s / 2
+        for (t0, t1, label) in ((12.0 + h, 32.0 - h, "slope 0.3 rad"), (42.0 + h, 62.0, "level again")):
+            checks, info = settle_checks(r, sc, t0, t1, label, ref)
+            cr.checks += checks
+        cr.checks.append(rms_check(r, ref, sc, "whole run"))
+        cr.figure = fig_runs(out / "claim1_slope.png", "Claim 1: the slope (Fig. 5), rig against the reference", [
+            ("θ [rad]", [(r.t, r.theta, "rig θ", K), (ref.t, ref.theta, "reference (1)-(5)", REF),
+                         (r.t, r.a["plate_rad"], "plate", GREY)]),
+            ("torque [N m]", [(r.t, r.a["tau_nm"], "τ", K), (r.t, r.a["tau_theta_nm"], "τ_θ", {"color": "tab:blue", "lw": 0.8}),
+                              (r.t, r.a["tau_force_nm"], "K_f τ_f", {"color": "tab:red", "lw": 0.8}),
+                              (ref.t, ref.tau_force, "K_f τ_f reference", REF)]),
+            ("force [N]", [(r.t, r.a["f_toe_n"], "F_T", {"color": "tab:green", "lw": 0.8}),
+                           (r.t, r.a["f_heel_n"], "F_H", {"color": "tab:purple", "lw": 0.8}),
+                           (ref.t, ref.f_toe - ref.f_heel, "F_T - F_H reference", REF)]),
+        ])
+        return cr
+
+
+class Eq11(Claim):
+    id = "2"
+    title = "Eq. (11) as written: force-only control tumbles"
+    paper = "(11) tau = -l K_I int(F_H - F_T): F_H - F_T -> 0 'while the body tumbles'; (18)-(20) fail"
+    must_fail = ("flip_kf",)
+    K_I = 5.0  # 1/s: tau decays at this rate under (10)-(11)
+
+    def runs(self, quick):
+        ell = 0.06
+        base = {"scenario.name": "eq11", "scenario.duration_s": 3.0, "scenario.plate": [[0.0, 0.0]],
+                "scenario.theta0_rad": 0.02, "scenario.expect": "fall", "controller.kp": 0.0, "controller.kd": 0.0,
+                "controller.kf": -ell * self.K_I, "controller.gain_check": False}
+        return [RunSpec("eq11", base), RunSpec("none", {**base, "dut.defect": "zero_torque"}, under_test=False)]
+
+    def evaluate(self, res, out, quick):
+        r, z = res["eq11"], res["none"]
+        sc = scenario_of(r.spec)
+        plant, law = R.from_scenario(sc)
+        cr = self.result("eq11: level, theta_0 = 0.02 rad, K_p = K_d = 0, K_f = -l K_I (K_I = 5 1/s)")
+        ref = reference_of(sc)
+        b = bias_budget(sc, plant, law, 0.0)
+        # (a) the controller meets its own objective. At release the foot still
+        # carries the leaning body's moment; after one time constant 1/K_I of
+        # (10)-(11), F_H - F_T stays at what the loadcells read as zero (it
+        # cancels the gear friction, which tau = 0 does not).
+        sel = (np.abs(r.theta) < 0.3) & (r.t >= 1.0 / self.K_I)
+        worst = float(np.max(np.abs(r.a["f_heel_n"][sel] - r.a["f_toe_n"][sel]))) if sel.any() else None
+        tol = b["e_bias_n"] + 0.05
+        cr.checks.append(Check(f"F_H - F_T driven to 0 after 1/K_I, while |theta| < 0.3 rad",
+                               f"<= {fmt(tol, 'N', 3)} (loadcell bias + 0.05 N)", fmt(worst, "N", 3),
+                               worst is not None and worst <= tol))
+        lam = R.open_loop_rate(plant)
+        g = growth_rate(r.t, r.theta)
+        cr.checks.append(within("theta diverges at the open-loop rate sqrt(MLg/I)", g, lam, RATE_TOL * lam, "1/s"))
+        tf_ref = ref.fell_at_s
+        cr.checks.append(within("fall time (|theta| = theta_limit) against the reference", r.fell_at,
+                                tf_ref if tf_ref is not None else math.inf, FALL_TOL * (tf_ref or 0), "s"))
+        ok = r.fell_at is not None and z.fell_at is not None and r.fell_at <= 1.05 * z.fell_at
+        cr.checks.append(Check("no better than no control: falls no later than tau = 0 (+5 %)",
+                               f"<= {fmt(None if z.fell_at is None else 1.05 * z.fell_at, 's')}", fmt(r.fell_at, "s"), ok))
+        cr.notes.append(f"tau = 0 on the rig fell at {fmt(z.fell_at, 's')}, (11) at {fmt(r.fell_at, 's')}, the reference "
+                        f"(no friction) at {fmt(tf_ref, 's')}: the gear friction slows the uncontrolled fall a little, and (11) "
+                        "cancels it, since it drives the loads' difference, which the friction is part of, to zero.")
+        cr.figure = fig_runs(out / "claim2_eq11.png", "Claim 2: eq. (11) falls as if uncontrolled", [
+            ("θ [rad]", [(r.t, r.theta, "(11) on the rig", K), (z.t, z.theta, "τ ≡ 0 on the rig", {"color": "tab:blue", "lw": 1, "ls": "-."}),
+                         (ref.t, ref.theta, "(11) reference", REF)]),
+            ("F_H − F_T [N]", [(r.t, r.a["f_heel_n"] - r.a["f_toe_n"], "(11)", K),
+                               (z.t, z.a["f_heel_n"] - z.a["f_toe_n"], "τ ≡ 0", {"color": "tab:blue", "lw": 1, "ls": "-."})]),
+        ])
+        return cr
+
+
+class PdOnly(Claim):
+    id = "3"
+    title = "PD only (K_f = 0): stands at theta_0 of (15), or falls"
+    paper = "(14)-(15): theta -> theta_0 if K_p > MLg sqrt(a^2+b^2); not theta_f"
+    must_fail = ("zero_torque",)
+
+    def runs(self, quick):
+        stiff = {"scenario.name": "pd_stiff", "scenario.duration_s": 16.0,
+                 "scenario.plate": [[0.0, 0.0], [1.0, 0.0], [3.0, 0.05]], "controller.kf": 0.0}
+        soft = {"scenario.name": "pd_soft", "scenario.duration_s": 20.0, "scenario.plate": [[0.0, 0.0]],
+                "scenario.theta0_rad": 0.02, "controller.kf": 0.0, "controller.kp": 1.0, "controller.gain_check": False}
+        return [RunSpec("stiff", stiff), RunSpec("soft", soft)]
+
+    def evaluate(self, res, out, quick):
+        cr = self.result("pd_stiff: K_p = 2.5, 0.05 rad slope; pd_soft: K_p = 1.0 < MLg, level, theta_0 = 0.02 rad")
+        r = res["stiff"]
+        sc = scenario_of(r.spec)
+        plant, law = R.from_scenario(sc)
+        th0 = R.theta0_pd(plant, law, 10.0)
+        th0_exact = R.equilibrium(plant, law, 10.0)[0]
+        ev = R.poles(plant, law, 10.0)
+        t_need = 3.0 + SETTLE_CONSTANTS / -float(ev[0].real)
+        c = sc.robot.motor.coulomb_nm
+        band = abs(th0 - th0_exact) + c / (law.kp - plant.mlg_env(10.0)) + 1e-3
+        cr.checks.append(stands(r))
+        cr.checks.append(Check("stiff: run covers 5 time constants after the slope", f">= {t_need:.1f} s",
+                               f"{sc.scenario.duration_s:.1f} s", sc.scenario.duration_s >= t_need))
+        th_end = mean_in(r, "theta_rad", sc.scenario.duration_s - 0.5, sc.scenario.duration_s)
+        cr.checks.append(within("stiff: theta -> theta_0 of (15)", th_end, th0, band, "rad"))
+        th_f = plant.theta_f(10.0)
+        away = th_end is not None and abs(th_end - th_f) > band
+        cr.checks.append(Check("stiff: not at theta_f", f"|theta - theta_f| > {band:.3g} rad (theta_f = {th_f:.3f})",
+                               fmt(None if th_end is None else abs(th_end - th_f), "rad"), away))
+        s = res["soft"]
+        sc2 = scenario_of(s.spec)
+        p2, l2 = R.from_scenario(sc2)
+        ev2 = R.poles(p2, l2, 0.0)
+        lam = float(ev2[0].real)
+        ref2 = reference_of(sc2)
+        g = growth_rate(s.t, s.theta)
+        cr.checks.append(within("soft: grows at the unstable pole of (14)", g, lam, RATE_TOL * abs(lam), "1/s"))
+        cr.checks.append(within("soft: fall time against the reference", s.fell_at,
+                                ref2.fell_at_s if ref2.fell_at_s else math.inf, FALL_TOL * (ref2.fell_at_s or 0), "s"))
+        ref = reference_of(sc)
+        cr.figure = fig_runs(out / "claim3_pd.png", "Claim 3: PD only", [
+            ("θ [rad], K_p = 2.5", [(r.t, r.theta, "rig", K), (ref.t, ref.theta, "reference", REF),
+                                     (r.t, np.full_like(r.t, th0), "θ_0 (15)", {"color": "tab:green", "lw": 1}),
+                                     (r.t, r.a["plate_rad"], "plate = θ_f", GREY)]),
+            ("θ [rad], K_p = 1.0", [(s.t, s.theta, "rig", K), (ref2.t, ref2.theta, "reference", REF)]),
+        ])
+        return cr
+
+
+class Map(Claim):
+    id = "4"
+    title = "The region of Theorem 1, as a map"
+    paper = "(18)-(20) <=> (29): theta = theta_f is locally asymptotically stable"
+    must_fail = DEFECTS
+    AGREE = 0.98
+
+    def grids(self, quick):
+        n = 7 if quick else 20
+        kp = np.linspace(0.6, 8.0, n)
+        kd = np.linspace(0.1, 3.0, n)
+        # K_f = 0 exactly is PD control, outside Theorem 1 (an integrator pole at 0): the grids miss it
+        kf = np.linspace(-0.25, 2.0, n)
+        kf_b = np.linspace(-0.25, 1.5, n)
+        assert np.abs(kf).min() > 1e-3 and np.abs(kf_b).min() > 1e-3
+        a = [("kp_kf", i, j, {"controller.kp": float(x), "controller.kd": 1.5, "controller.kf": float(y)})
+             for i, x in enumerate(kp) for j, y in enumerate(kf)]
+        b = [("kd_kf", i, j, {"controller.kp": 2.5, "controller.kd": float(x), "controller.kf": float(y)})
+             for i, x in enumerate(kd) for j, y in enumerate(kf_b)]
+        return a + b, (kp, kf, kd, kf_b)
+
+    def duration(self, quick):
+        return 10.0 if quick else 15.0
+
+    def runs(self, quick):
+        pts, _ = self.grids(quick)
+        out = []
+        for g, i, j, ov in pts:
+            out.append(RunSpec(f"{g}_{i}_{j}", {**ov, "scenario.name": f"map_{g}", "scenario.duration_s": self.duration(quick),
+                                               "scenario.plate": [[0.0, 0.0]], "scenario.theta0_rad": 0.05,
+                                               "controller.gain_check": False,
+                                               # Theorem 1's plant has no gear friction; the rig's Coulomb
+                                               # friction damps oscillations just beyond (20) (see the notes)
+                                               "robot.motor.coulomb_nm": 0.0, "robot.motor.viscous_nms": 0.0,
+                                               # nor a filter on the rate: 400 Hz approaches (12)'s ideal derivative
+                                               # (the default 30 Hz moves the boundary (20); see the notes)
+                                               "controller.rate_cutoff_hz": 400.0}))
+        return out
+
+    @staticmethod
+    def outcome(r: RunOut, floor: float) -> tuple[bool, float | None, str]:
+        """(stable, measured rate, why): envelope of |theta| in 0.5 s windows; its
+        log-slope over the second half of the run is the measured rate."""
+        if r.fell_at is not None:
+            g = growth_rate(r.t, r.theta, 0.06, 0.6)
+            return False, g, "fell" if r.summary["fell"] else "fault"
+        t = r.t
+        last = t >= t[-1] - 2.0
+        th = np.abs(r.theta - (r.theta[last].mean() if r.theta[last].size else 0.0))  # about where it rests
+        edges = np.arange(0.0, t[-1] + 1e-9, 0.5)
+        env = np.array([th[(t >= a) & (t < a + 0.5)].max() for a in edges[:-1] if ((t >= a) & (t < a + 0.5)).any()])
+        tc = edges[:len(env)] + 0.25
+        half = tc >= tc[-1] / 2
+        rate = float(np.polyfit(tc[half], np.log(np.maximum(env[half], 1e-6)), 1)[0])
+        # growing: the envelope rises over the second half and stands above the
+        # floor that sensor noise and quantisation leave (a mode can grow from
+        # a small amplitude, so its size alone does not decide)
+        growing = rate > 0.02 and env[-1] > floor
+        return (not growing), rate, "envelope"
+
+    def evaluate(self, res, out, quick):
+        pts, (kp, kf, kd, kf_b) = self.grids(quick)
+        cr = self.result(f"map_*: level, theta_0 = 0.05 rad, {self.duration(quick):g} s per point, "
+                         f"{len(pts) // 2} points per grid")
+        sc0 = scenario_of(RunSpec("x", {}))
+        plant, _ = R.from_scenario(sc0)
+        rows = []
+        for g, i, j, ov in pts:
+            r = res[f"{g}_{i}_{j}"]
+            sc = scenario_of(r.spec)
+            p, law = R.from_scenario(sc)
+            ev = R.poles(p, law, 0.0)
+            pred = float(ev[0].real)
+            floor = bias_budget(sc, p, law, 0.0)["theta_bias_rad"] + 0.002 if law.kf > 0 else 0.002
+            st, rate, why = self.outcome(r, floor)
+            k = p.mlg_env(0.0)
+            ell, I = p.span / 2, p.I
+            c18 = law.kp > k
+            c19 = ell / I * law.kd > law.kf > 0
+            c20 = (law.kd * ell - law.kf * I) * law.kp > law.kd * ell * k
+            theory = c18 and c19 and c20
+            rows.append({"grid": g, "kp": law.kp, "kd": law.kd, "kf": law.kf, "c18": c18, "c19": c19, "c20": c20,
+                         "theory_stable": theory, "pole_re": pred, "stable": st, "rate": rate, "how": why,
+                         "max_tau": float(np.max(np.abs(r.a["tau_nm"]))),
+                         "min_force": float(min(r.a["f_toe_n"].min(), r.a["f_heel_n"].min())),
+                         "hurwitz_agrees": theory == (pred < 0)})
+        agree = [x for x in rows if x["stable"] == x["theory_stable"]]
+        frac = len(agree) / len(rows)
+        cr.checks.append(Check("(18)-(20) and (29) name the same region (numerical poles)", "all points",
+                               f"{sum(x['hurwitz_agrees'] for x in rows)}/{len(rows)}",
+                               all(x["hurwitz_agrees"] for x in rows)))
+        cr.checks.append(Check("simulated outcome agrees with Theorem 1", f">= {self.AGREE:.0%} of points",
+                               f"{frac:.1%} ({len(agree)}/{len(rows)})", frac >= self.AGREE))
+        n_st = sum(x["theory_stable"] for x in rows)
+        cr.checks.append(Check("the grids span both sides of (18), (19) and (20)",
+                               "each condition true and false somewhere",
+                               f"stable by theory at {n_st}/{len(rows)} points",
+                               all(any(x[c] for x in rows) and not all(x[c] for x in rows) for c in ("c18", "c19", "c20"))))
+        for x in rows:
+            if x["stable"] != x["theory_stable"]:
+                cr.notes.append(_explain(x, plant))
+        self.map_rows = rows
+        cr.figure = self._figure(out / "claim4_map.png", rows, plant)
+        import csv
+
+        with open(out / "claim4_map.csv", "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0]))
+            w.writeheader()
+            w.writerows(rows)
+        return cr
+
+    def _figure(self, path, rows, plant):
+        plt = _plt()
+        fig, ax = plt.subplots(1, 2, figsize=(11, 4.6), dpi=100)
+        k = plant.mlg_env(0.0)
+        ell, I = plant.span / 2, plant.I
+        for a, g, xk, xl in ((ax[0], "kp_kf", "kp", "K_p [N m/rad] (K_d = 1.5)"), (ax[1], "kd_kf", "kd", "K_d [N m s/rad] (K_p = 2.5)")):
+            rs = [x for x in rows if x["grid"] == g]
+            xs = np.array([x[xk] for x in rs])
+            ys = np.array([x["kf"] for x in rs])
+            xx = np.linspace(xs.min(), xs.max(), 300)
+            if g == "kp_kf":
+                a.axvline(k, color="tab:blue", lw=1, label="(18) K_p = MLg")
+                a.plot(xx, ell * 1.5 / I * (1 - k / xx), color="tab:red", lw=1, label="(20)")
+                a.axhline(ell * 1.5 / I, color="tab:green", lw=1, ls="--", label="(19) K_f = l K_d / I")
+            else:
+                a.plot(xx, xx * ell * (2.5 - k) / (I * 2.5), color="tab:red", lw=1, label="(20)")
+                a.plot(xx, ell * xx / I, color="tab:green", lw=1, ls="--", label="(19) K_f = l K_d / I")
+            a.axhline(0.0, color="k", lw=0.8, label="(19) K_f = 0")
+            st = np.array([x["stable"] for x in rs])
+            th = np.array([x["theory_stable"] for x in rs])
+            a.scatter(xs[st], ys[st], marker="o", s=14, facecolors="none", edgecolors="tab:green", label="stands (rig)")
+            a.scatter(xs[~st], ys[~st], marker="x", s=14, color="tab:red", label="falls / grows (rig)")
+            bad = st != th
+            if bad.any():
+                a.scatter(xs[bad], ys[bad], marker="s", s=50, facecolors="none", edgecolors="k", label="disagrees")
+            a.set_xlabel(xl)
+            a.set_ylabel("K_f [m/s]")
+            a.set_ylim(ys.min() - 0.05, ys.max() + 0.05)
+            a.grid(alpha=0.3)
+            a.legend(fontsize=6, loc="upper right")
+        fig.suptitle("Claim 4: Theorem 1's region (lines) and the rig's outcomes (marks)", fontsize=10)
+        fig.tight_layout()
+        fig.savefig(path)
+        plt.close(fig)
+        return path.name
+
+
+def _explain(x: dict, plant: R.Plant) -> str:
+    lift = x["min_force"] < 0.25
+    sat = x["max_tau"] >= 2.99
+    why = []
+    if sat:
+        why.append("the torque limit was reached")
+    if lift:
+        why.append(f"a foot load fell to {x['min_force']:.2f} N (the foot lifts)")
+    if abs(x["pole_re"]) < 0.1:
+        why.append(f"the slowest pole's real part is {x['pole_re']:+.3f} 1/s, near the boundary: "
+                   "too slow to show within the run, and where the nonlinearity decides")
+    if not why:
+        why.append("unexplained")
+    return (f"{x['grid']} K_p={x['kp']:.3g} K_d={x['kd']:.3g} K_f={x['kf']:.3g}: theory "
+            f"{'stable' if x['theory_stable'] else 'unstable'}, rig {'stands' if x['stable'] else 'falls/grows'} "
+            f"(measured rate {fmt(x['rate'], '1/s', 3)}, pole {x['pole_re']:+.3f} 1/s): " + "; ".join(why))
+
+
+class Theorem2(Claim):
+    id = "5"
+    title = "Theorem 2: an asymmetric foot on a slope under F_y"
+    paper = "(30)-(31): theta -> theta_f; without them F_H = F_T is not tau = 0, a bias by (4)-(6)"
+    must_fail = DEFECTS
+
+    def runs(self, quick):
+        base = {"scenario.name": "theorem2", "scenario.duration_s": 34.0,
+                "scenario.plate": [[0.0, 0.0], [2.0, 0.0], [12.0, 0.15], [34.0, 0.15]],
+                "robot.toe_m": 0.08, "robot.heel_m": 0.04, "robot.foot_com_m": 0.01,
+                "environment.fy_n": 1.0, "environment.ramp_s": 8.0}
+        return [RunSpec("comp", {**base, "controller.compensate_asymmetry": True}),
+                RunSpec("nocomp", {**base, "controller.compensate_asymmetry": False})]
+
+    def evaluate(self, res, out, quick):
+        cr = self.result("theorem2: toe 0.08 m, heel 0.04 m, l_G 0.01 m, 0.15 rad slope, F_y = +1.0 N (up)")
+        r = res["comp"]
+        sc = scenario_of(r.spec)
+        h = sc.rig.plate_blend_s / 2
+        ref = reference_of(sc)
+        checks, _ = settle_checks(r, sc, 12.0 + h, 34.0, "with (30)-(31)", ref)
+        cr.checks += checks
+        n = res["nocomp"]
+        scn_ = scenario_of(n.spec)
+        plant, law = R.from_scenario(scn_)
+        eq = R.equilibrium(plant, law, 30.0)[0]  # where (16) rests on this foot: the bias of (4)-(6)
+        th_f = plant.theta_f(30.0)
+        b = bias_budget(scn_, plant, law, 30.0)
+        ev = R.poles(plant, law, 30.0)
+        ref_n = reference_of(scn_)
+        a0 = float(np.max(np.abs(n.theta[window(n, 13.0, 14.0)] - eq))) if n.fell_at is None else 1.0
+        band = a0 * math.exp(float(ev[0].real) * 20.0) + b["theta_bias_rad"] + 1e-3
+        th_end = mean_in(n, "theta_rad", 33.5, 34.0)
+        cr.checks.append(stands(n))
+        cr.checks.append(within("without (30)-(31): theta settles at the bias of (4)-(6)", th_end, eq, band, "rad",
+                                f"theta_f {th_f:+.4f} + bias {eq - th_f:+.4f} = "))
+        cr.checks.append(Check("without (30)-(31): the bias is real", f"|bias| > {band:.3g} rad",
+                               fmt(abs(eq - th_f), "rad"), abs(eq - th_f) > band))
+        cr.figure = fig_runs(out / "claim5_theorem2.png", "Claim 5: Theorem 2", [
+            ("θ [rad]", [(r.t, r.theta, "rig, (30)-(31)", K), (ref.t, ref.theta, "reference, (30)-(31)", REF),
+                         (n.t, n.theta, "rig, (16)", {"color": "tab:blue", "lw": 1}),
+                         (ref_n.t, ref_n.theta, "reference, (16)", {"color": "tab:cyan", "lw": 1, "ls": "--"}),
+                         (r.t, r.a["plate_rad"], "plate", GREY)]),
+        ])
+        return cr
+
+
+class Independence(Claim):
+    id = "6"
+    title = "theta_f depends on neither theta_d nor the initial posture"
+    paper = "(25): the rest point is theta_f for any theta_d (and Discussion: any spring rest angle)"
+    must_fail = DEFECTS
+
+    def values(self, quick):
+        return ([-0.2, 0.2] if quick else [-0.2, -0.1, 0.0, 0.1, 0.2]), ([-0.15, 0.15] if quick else [-0.15, -0.05, 0.05, 0.15])
+
+    def runs(self, quick):
+        tds, t0s = self.values(quick)
+        base = {"scenario.name": "independence", "scenario.duration_s": 30.0, "scenario.plate": [[0.0, 0.0]]}
+        out = [RunSpec(f"td_{v:+.2f}", {**base, "controller.theta_d_rad": v, "scenario.theta0_rad": v}) for v in tds]
+        out += [RunSpec(f"t0_{v:+.2f}", {**base, "scenario.theta0_rad": v}) for v in t0s]
+        return out
+
+    def evaluate(self, res, out, quick):
+        tds, t0s = self.values(quick)
+        cr = self.result("independence: level, theta_d (started at theta_d) and theta_0 swept, 30 s each")
+        lines = []
+        for key in [f"td_{v:+.2f}" for v in tds] + [f"t0_{v:+.2f}" for v in t0s]:
+            r = res[key]
+            sc = scenario_of(r.spec)
+            checks, _ = settle_checks(r, sc, 0.0, 30.0, key, None, tail=False)
+            cr.checks += [c for c in checks if "theta -> theta_f" in c.name or "stands" in c.name or "hold" in c.name]
+            lines.append((r.t, r.theta, key, {"lw": 1}))
+        cr.figure = fig_runs(out / "claim6_independence.png", "Claim 6: the rest point is θ_f = 0 whatever θ_d and θ(0)",
+                             [("θ [rad]", lines)])
+        return cr
+
+
+class Flow(Claim):
+    id = "7"
+    title = "The flow field: constant F_x, F_y, both; slow and fast ramps"
+    paper = "(9): the body leans along the resultant force; a slow change is tracked (Sec. 2, stationary posture)"
+    must_fail = DEFECTS
+
+    def runs(self, quick):
+        mg = 0.62 * 9.81
+        base = {"scenario.duration_s": 40.0, "scenario.plate": [[0.0, 0.0]], "environment.ramp_s": 10.0}
+        return [
+            RunSpec("fx", {**base, "scenario.name": "flow_fx", "environment.fx_n": 0.3 * mg}),
+            RunSpec("fy", {**base, "scenario.name": "flow_fy", "environment.fy_n": 0.3 * mg,
+                           "environment.fx_n": 0.1 * mg}),
+            RunSpec("both", {**base, "scenario.name": "flow_both", "environment.fx_n": -0.25 * mg,
+                             "environment.fy_n": 0.2 * mg}),
+            RunSpec("slow", {**base, "scenario.name": "flow_slow", "environment.ramp_s": 30.0,
+                             "environment.fx_n": 0.3 * mg, "scenario.duration_s": 30.0}),
+            RunSpec("fast", {**base, "scenario.name": "flow_fast", "environment.ramp_s": 0.5,
+                             "environment.fx_n": 0.3 * mg, "scenario.duration_s": 10.0}),
+        ]
+
+    def evaluate(self, res, out, quick):
+        cr = self.result("flow_*: level; F_x = 0.3 Mg; F_x = 0.1 Mg with F_y = 0.3 Mg; F_x = -0.25 Mg with "
+                         "F_y = 0.2 Mg (built up over 10 s, held 30 s); 0.3 Mg over 30 s; over 0.5 s")
+        lines = []
+        for key in ("fx", "fy", "both"):
+            r = res[key]
+            sc = scenario_of(r.spec)
+            checks, _ = settle_checks(r, sc, 10.0, 40.0, key, None)
+            cr.checks += checks
+            lines.append((r.t, r.theta, f"{key} (θ_f {R.from_scenario(sc)[0].theta_f():+.3f})", {"lw": 1}))
+        s = res["slow"]
+        sc = scenario_of(s.spec)
+        ref = reference_of(sc)
+        cr.checks.append(stands(s))
+        cr.checks.append(rms_check(s, ref, sc, "slow ramp (30 s), tracked like the reference"))
+        plant, _ = R.from_scenario(sc)
+        thf = np.array([plant.theta_f(t) for t in s.t])
+        lag = float(np.max(np.abs(s.theta - thf)))
+        f = res["fast"]
+        scf = scenario_of(f.spec)
+        pf, _ = R.from_scenario(scf)
+        ref_f = reference_of(scf)
+        thf_f = np.array([pf.theta_f(t) for t in f.t])
+        lag_f = float(np.max(np.abs(f.theta - thf_f)))
+        foot = float(min(f.a["f_toe_n"].min(), f.a["f_heel_n"].min()))
+        cr.notes.append(f"slow ramp: largest |theta - theta_f(t)| {lag:.4f} rad; fast ramp (0.5 s): {lag_f:.4f} rad, "
+                        f"{'fell at %.2f s' % f.fell_at if f.fell_at is not None else 'stood'}, "
+                        f"least foot load {foot:.2f} N (the reference's foot {'lifts at %.2f s' % ref_f.lift_at_s if ref_f.lift_at_s else 'stays loaded'})")
+        ref_lag = float(np.max(np.abs(ref.theta - np.array([plant.theta_f(t) for t in ref.t]))))
+        band = rms_check(s, ref, sc, "").expected
+        cr.checks.append(within("slow ramp: the largest lag behind theta_f(t) as the reference's", lag, ref_lag,
+                                float(band.split()[1]), "rad"))
+        lifted = f.fell_at is not None or foot < sc.controller.contact_min_n
+        ref_lifted = ref_f.lift_at_s is not None or ref_f.fell_at_s is not None
+        cr.checks.append(Check("fast ramp (0.5 s): not tracked, as the reference predicts",
+                               "the foot lifts or the body falls" if ref_lifted else "tracked",
+                               f"{'lifted/fell' if lifted else 'tracked'}; lag {lag_f:.3f} rad", lifted == ref_lifted and lifted))
+        lines.append((s.t, s.theta, "slow ramp", {"lw": 1, "color": "0.3"}))
+        lines.append((s.t, thf, "θ_f(t), slow ramp", GREY))
+        lines.append((f.t, f.theta, "fast ramp", {"lw": 1, "color": "tab:red"}))
+        cr.figure = fig_runs(out / "claim7_flow.png", "Claim 7: the flow field", [("θ [rad]", lines)])
+        return cr
+
+
+CLAIMS = [Slope(), Eq11(), PdOnly(), Map(), Theorem2(), Independence(), Flow()]
