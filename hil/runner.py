@@ -98,6 +98,21 @@ def eq30_integrand(sc: Scenario, f_toe: np.ndarray, f_heel: np.ndarray) -> np.nd
     return f_heel - f_toe - (m_h - m_t) * g - (r.toe_m - r.heel_m) / span * fbar_y  # (30)
 
 
+FALL_TOL = 0.25  # a predicted fall happens within 25 % of the reference model's time
+
+
+def predicted_fall_s(sc: Scenario) -> float | None:
+    """When the paper's model (hil/reference.py) says this scenario falls: a
+    fall criterion checks the time, so that a dead controller, which falls
+    at once, does not pass for one whose oscillation grows (violates_18)."""
+    from . import reference
+
+    plant, law = reference.from_scenario(sc)
+    r = reference.simulate(plant, law, sc.scenario.duration_s, theta0=sc.scenario.theta0_rad,
+                           theta_limit=sc.controller.theta_limit_rad)
+    return r.fell_at_s
+
+
 class Progress:
     def __init__(self, total: int, enabled: bool, label: str):
         self.total, self.enabled, self.label = total, enabled, label
@@ -294,6 +309,9 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
         ph_out.append({**ph, "theta_final_rad": th_f, "theta_expected_rad": exp,
                        "force_error_final_n": float(e30[sel].mean())})
         ok = ok and abs(th_f - exp) <= sc.scenario.tolerance_rad
+    fall_pred = predicted_fall_s(sc) if sc.scenario.expect == "fall" else None
+    fall_ok = (fell and not interrupted and fall_pred is not None
+               and abs(fell_t - fall_pred) <= FALL_TOL * fall_pred)
     summary = {
         "scenario": sc.scenario.name,
         "source": sc.source,
@@ -303,7 +321,8 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
         "dut_fault": dut_fault,
         "dut_fault_at_s": fell_t if dut_fault else None,
         "expect": sc.scenario.expect,
-        "as_expected": {"stand": bool(ok), "fall": fell and not interrupted,
+        "fall_expected_at_s": fall_pred,
+        "as_expected": {"stand": bool(ok), "fall": bool(fall_ok),
                         "offset": not fell and not interrupted and dut_fault is None and not ok}[sc.scenario.expect],
         "interrupted": interrupted,
         "ticks": len(trace.rows),

@@ -159,9 +159,6 @@ class Scenario:
                 raise ScenarioError(f"controller.{k}", f"must be {'>= 0' if k in ('kp', 'kd', 'contact_min_n') else '> 0'}, not {v}")
         if not math.isfinite(c.kf):
             raise ScenarioError("controller.kf", f"must be a finite number, not {c.kf}")
-        if c.kf < 0 and self.dut.kind != "inproc":
-            raise ScenarioError("controller.kf", "a negative K_f (eq. 11) runs in-process only: the firmware's "
-                                "KF parameter starts at 0")
         if c.variant not in ("fixed", "float"):
             raise ScenarioError("controller.variant", f"must be 'fixed' or 'float', not {c.variant!r}")
         if not abs(c.theta_d_rad) < c.theta_limit_rad:

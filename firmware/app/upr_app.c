@@ -33,7 +33,7 @@ typedef struct {
 static const param_info_t PARAMS[UPR_P_COUNT] = {
     {"KP", 2.5f, 0.0f, 1000.0f, false},
     {"KD", 1.5f, 0.0f, 1000.0f, false},
-    {"KF", 0.01f, 0.0f, 100.0f, false},
+    {"KF", 0.01f, -100.0f, 100.0f, false}, /* either sign: (11) is K_f < 0; the gain check wants > 0 */
     {"THETA_D", 0.0f, -1.5f, 1.5f, false},
     {"TAU_LIMIT", 3.0f, 0.001f, 1000.0f, false},
     {"RATE_FC", 30.0f, 0.1f, 10000.0f, false},

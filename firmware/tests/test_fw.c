@@ -513,13 +513,32 @@ static void test_mav_unsafe_gain_refused(void **s)
     assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, &m), 2);
     mavlink_msg_statustext_decode(&m, &txt);
     assert_non_null(strstr(txt.text, "(19)"));
+    mav_param_set("KF", -0.3f); /* eq. (11): K_f < 0 violates (19) */
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, &m), 3);
+    mavlink_msg_statustext_decode(&m, &txt);
+    assert_non_null(strstr(txt.text, "(19)"));
     mav_param_set("KP", 3.0f); /* safe: accepted */
-    assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, NULL), 2);
-    assert_int_equal(mav_out(MAVLINK_MSG_ID_PARAM_VALUE, &m), 3);
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, NULL), 3);
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_PARAM_VALUE, &m), 4);
     mavlink_msg_param_value_decode(&m, &pv);
     assert_true(pv.param_value == 3.0f);
     mav_param_set("NOPE", 1.0f);
-    assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, NULL), 3);
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, NULL), 4);
+}
+
+static void test_negative_kf_runs_with_the_gain_check_off(void **s)
+{
+    /* The force-only law (11) is K_f = -l K_I: within the parameter's range,
+     * refused by Theorem 1 while the gain check is on, run when it is off. */
+    char why[51];
+    (void)s;
+    setup_app(1);
+    assert_false(upr_app_param_set(&app, "KF", -0.3f, why));
+    assert_non_null(strstr(why, "(19)"));
+    assert_true(upr_app_param_set(&app, "GAIN_CHECK", 0.0f, why));
+    assert_true(upr_app_param_set(&app, "KF", -0.3f, why));
+    assert_false(upr_app_param_set(&app, "KF", -101.0f, why));
+    assert_non_null(strstr(why, "range"));
 }
 
 static void test_param_set_refused_while_active(void **s)
@@ -658,6 +677,7 @@ int main(void)
         cmocka_unit_test(test_status_reports_rejects),
         cmocka_unit_test(test_mav_sample_gets_one_torque_reply),
         cmocka_unit_test(test_mav_unsafe_gain_refused),
+        cmocka_unit_test(test_negative_kf_runs_with_the_gain_check_off),
         cmocka_unit_test(test_param_set_refused_while_active),
         cmocka_unit_test(test_gain_check_can_be_turned_off_loudly),
         cmocka_unit_test(test_can_param_set),

@@ -38,7 +38,9 @@ def test_scenario(name, link, tmp_path):
         th = s["phases"][0]["theta_final_rad"]
         assert 0.08 < th < 0.12
     if name in ("force_only", "violates_18"):
-        assert s["fell"]
+        # fell, and when the paper's model says (as_expected checks it within 25 %)
+        assert s["fell"] and s["fall_expected_at_s"] is not None
+        assert abs(s["fell_at_s"] - s["fall_expected_at_s"]) <= 0.25 * s["fall_expected_at_s"]
     assert (tmp_path / "fig5.png").stat().st_size > 10000
     assert (tmp_path / "trace.csv").exists()
     if link.startswith("sil") or link == "pil":
@@ -64,9 +66,42 @@ def test_firmware_refuses_unsafe_gains(name, link, tmp_path):
 
 
 def test_results_agree_across_links(link, tmp_path):
-    """The same scenario gives the same posture in-process and over a link
-    (lockstep: only the link differs)."""
-    ref = runner.run(scn.load("push_recovery", overrides("inproc")), tmp_path / "ref", progress=False)
-    got = runner.run(scn.load("push_recovery", overrides(link)), tmp_path / "got", progress=False)
-    a, b = ref["phases"][0]["theta_final_rad"], got["phases"][0]["theta_final_rad"]
-    assert math.isclose(a, b, abs_tol=2e-3), (a, b)
+    """Whole traces, not one final angle, against the SIL firmware over a pty
+    (lockstep, fixed point). The same firmware build on another link (the
+    Cortex-M4 image over its UART) must give a bit-identical trace: same
+    integer code, same bytes in, lockstep. Over CAN the torque travels at
+    1e-4 N m resolution, and in-process the sample is scaled by the binding
+    rather than by the firmware (SI float, then rounded to the Q formats):
+    those traces may differ, by at most one encoder count of theta anywhere
+    (6.1e-5 rad at 102400 counts/rev), which the rig's stick-slip friction
+    decides."""
+    import numpy as np
+
+    from .conftest import overrides as ov
+
+    ref_o = {**ov("sil-serial"), "scenario.duration_s": 12.0}
+    got_o = {**ov(link), "scenario.duration_s": 12.0}
+    ref, got = {}, {}
+    runner.run(scn.load("push_recovery", ref_o), tmp_path / "ref", progress=False, figure=False, arrays=ref)
+    runner.run(scn.load("push_recovery", got_o), tmp_path / "got", progress=False, figure=False, arrays=got)
+    assert len(ref["t_s"]) == len(got["t_s"]) == 12000
+    if link in ("sil-serial", "pil"):
+        for col in ("theta_rad", "tau_nm", "tau_theta_nm", "tau_force_nm", "f_toe_n", "f_heel_n", "flags"):
+            assert np.array_equal(ref[col], got[col]), (col, float(np.abs(ref[col] - got[col]).max()))
+    else:
+        count = 2 * math.pi / 102400
+        worst = float(np.abs(ref["theta_rad"] - got["theta_rad"]).max())
+        assert worst <= count, worst
+
+
+@pytest.mark.parametrize("name", ["violates_18", "paper_slope", "flow_field", "asym_foot_comp", "asym_foot_nocomp",
+                                  "push_recovery"])
+def test_a_dead_controller_fails_the_shipped_criteria(name, tmp_path):
+    """Negative control: tau = 0 must not pass a shipped scenario (violates_18
+    included: it falls, but at once, not after the predicted growing
+    oscillation). force_only, eq. (11), is the exception the paper makes:
+    (11) is no better than no control. (In-process only: the broken
+    controller is built there; it runs once per tier.)"""
+    sc = scn.load(name, {"dut.kind": "inproc", "dut.defect": "zero_torque"})
+    s = runner.run(sc, tmp_path, progress=False, figure=False)
+    assert not s["as_expected"], s
