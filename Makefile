@@ -37,13 +37,15 @@ ARM_COMMON := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wdouble-pro
 M0_FLAGS := -mcpu=cortex-m0plus -mfloat-abi=soft
 M4_FLAGS := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 
-.PHONY: help setup lib cross test demo clean test-lib test-asan test-cross test-lint test-py bench
+.PHONY: help setup lib cross cross-lib cross-fw gen fw-host test demo reproduce clean bench \
+        test-lib test-asan test-cross test-lint test-fw test-fuzz test-py test-hil test-pil test-vcan
 
 help:
 	@echo "make demo    run the paper's slope experiment end to end"
 	@echo "make test    run every test tier (SKIP=\"tier ...\" opts out, listed in the summary)"
 	@echo "make lib     host build of the controller library"
 	@echo "make cross   arm-none-eabi builds, with flash/RAM sizes"
+	@echo "make reproduce  every claim of the paper on the simulated bench -> docs/reproduction/report.md"
 	@echo "make bench   benchmarks (not tests)"
 
 setup: $(VENV)/.requirements.stamp
@@ -257,6 +259,12 @@ test-hil: $(HIL_DEPS)
 
 demo: $(HIL_DEPS)
 	@tools/demo.sh
+
+# The full reproduction (about 10 minutes on 2 cores); make test runs the quick one
+# and the negative controls (tests/hil/test_reproduce.py).
+REPRO_OUT ?= docs/reproduction
+reproduce: $(VENV)/.requirements.stamp lib
+	$(PY) -m hil reproduce --out $(REPRO_OUT)
 
 # ---------------------------------------------------------------- all
 TIERS := lib asan cross lint fw fuzz py hil pil vcan

@@ -32,6 +32,7 @@ DEFECTS = ("zero_torque", "flip_kf", "frozen_integrator")
 SETTLE_CONSTANTS = 5.0      # a hold lasts at least this many slowest time constants
 RATE_TOL = 0.25             # decay and growth rates within 25 % of the prediction
 FALL_TOL = 0.25             # fall times within 25 % of the prediction
+GROWTH_MIN = 0.02           # 1/s: the map calls a point unstable when its envelope grows faster than this
 
 
 @dataclass
@@ -129,6 +130,7 @@ def bias_budget(sc: scn.Scenario, plant: R.Plant, law: R.Law, t: float) -> dict:
     coulomb = sc.robot.motor.coulomb_nm
     k = plant.mlg_env(t)
     return {"e_bias_n": abs(e_bias), "tau_bias_nm": ell * abs(e_bias), "coulomb_nm": coulomb,
+            "theta_shift_rad": ell * e_bias / k,  # signed: where the integrator leaves the body, from theta_f
             "theta_bias_rad": ell * abs(e_bias) / k, "stiffness_nm": k,
             "encoder_rad": 2 * math.pi / sc.robot.encoder.counts_per_rev}
 
@@ -502,9 +504,15 @@ class Map(Claim):
     def duration(self, quick):
         return 10.0 if quick else 15.0
 
+    BEYOND_20 = {"controller.kp": 5.53, "controller.kd": 1.5, "controller.kf": 1.25}  # (20) fails: pole +0.26 1/s
+
     def runs(self, quick):
         pts, _ = self.grids(quick)
-        out = []
+        side = {**self.BEYOND_20, "scenario.name": "map_side", "scenario.duration_s": 15.0,
+                "scenario.plate": [[0.0, 0.0]], "scenario.theta0_rad": 0.05, "controller.gain_check": False}
+        out = [RunSpec("side_default", side, under_test=False),
+               RunSpec("side_ideal", {**side, "controller.rate_cutoff_hz": 400.0, "robot.motor.coulomb_nm": 0.0,
+                                      "robot.motor.viscous_nms": 0.0}, under_test=False)]
         for g, i, j, ov in pts:
             out.append(RunSpec(f"{g}_{i}_{j}", {**ov, "scenario.name": f"map_{g}", "scenario.duration_s": self.duration(quick),
                                                "scenario.plate": [[0.0, 0.0]], "scenario.theta0_rad": 0.05,
@@ -518,15 +526,15 @@ class Map(Claim):
         return out
 
     @staticmethod
-    def outcome(r: RunOut, floor: float) -> tuple[bool, float | None, str]:
-        """(stable, measured rate, why): envelope of |theta| in 0.5 s windows; its
-        log-slope over the second half of the run is the measured rate."""
+    def outcome(r: RunOut, floor: float, rest: float) -> tuple[bool, float | None, str]:
+        """(stable, measured rate, why): envelope of |theta - rest| in 0.5 s
+        windows (rest: theta_f shifted by the loadcells' bias); its log-slope
+        over the second half of the run is the measured rate."""
         if r.fell_at is not None:
             g = growth_rate(r.t, r.theta, 0.06, 0.6)
             return False, g, "fell" if r.summary["fell"] else "fault"
         t = r.t
-        last = t >= t[-1] - 2.0
-        th = np.abs(r.theta - (r.theta[last].mean() if r.theta[last].size else 0.0))  # about where it rests
+        th = np.abs(r.theta - rest)
         edges = np.arange(0.0, t[-1] + 1e-9, 0.5)
         env = np.array([th[(t >= a) & (t < a + 0.5)].max() for a in edges[:-1] if ((t >= a) & (t < a + 0.5)).any()])
         tc = edges[:len(env)] + 0.25
@@ -535,7 +543,7 @@ class Map(Claim):
         # growing: the envelope rises over the second half and stands above the
         # floor that sensor noise and quantisation leave (a mode can grow from
         # a small amplitude, so its size alone does not decide)
-        growing = rate > 0.02 and env[-1] > floor
+        growing = rate > GROWTH_MIN and env[-1] > floor
         return (not growing), rate, "envelope"
 
     def evaluate(self, res, out, quick):
@@ -551,8 +559,10 @@ class Map(Claim):
             p, law = R.from_scenario(sc)
             ev = R.poles(p, law, 0.0)
             pred = float(ev[0].real)
-            floor = bias_budget(sc, p, law, 0.0)["theta_bias_rad"] + 0.002 if law.kf > 0 else 0.002
-            st, rate, why = self.outcome(r, floor)
+            # the rest point the loadcells' bias leaves (computed with the stabilising sign of K_f)
+            from dataclasses import replace as _replace
+            shift = bias_budget(sc, p, _replace(law, kf=abs(law.kf)), 0.0)["theta_shift_rad"]
+            st, rate, why = self.outcome(r, 0.002, p.theta_f(0.0) + shift)
             k = p.mlg_env(0.0)
             ell, I = p.span / 2, p.I
             c18 = law.kp > k
@@ -563,7 +573,7 @@ class Map(Claim):
                          "theory_stable": theory, "pole_re": pred, "stable": st, "rate": rate, "how": why,
                          "max_tau": float(np.max(np.abs(r.a["tau_nm"]))),
                          "min_force": float(min(r.a["f_toe_n"].min(), r.a["f_heel_n"].min())),
-                         "hurwitz_agrees": theory == (pred < 0)})
+                         "hurwitz_agrees": theory == (pred < 0), "T": self.duration(quick)})
         agree = [x for x in rows if x["stable"] == x["theory_stable"]]
         frac = len(agree) / len(rows)
         cr.checks.append(Check("(18)-(20) and (29) name the same region (numerical poles)", "all points",
@@ -579,6 +589,12 @@ class Map(Claim):
         for x in rows:
             if x["stable"] != x["theory_stable"]:
                 cr.notes.append(_explain(x, plant))
+        sd, si = res["side_default"], res["side_ideal"]
+        cr.notes.append(
+            "The map runs Theorem 1's plant and law: no gear friction and a 400 Hz filter on the rate. Beyond (20) "
+            f"at K_p = 5.53, K_d = 1.5, K_f = 1.25 (pole +0.26 1/s) that rig {'falls at %.1f s' % si.fell_at if si.fell_at else 'stands'}; "
+            f"the default rig (30 Hz rate filter, gear friction) {'falls at %.1f s' % sd.fell_at if sd.fell_at else 'stands'}, "
+            f"its |theta| at the end {abs(sd.theta[-1]):.3f} rad: the filter and the friction move the boundary of (20) outward.")
         self.map_rows = rows
         cr.figure = self._figure(out / "claim4_map.png", rows, plant)
         import csv
@@ -634,9 +650,10 @@ def _explain(x: dict, plant: R.Plant) -> str:
         why.append("the torque limit was reached")
     if lift:
         why.append(f"a foot load fell to {x['min_force']:.2f} N (the foot lifts)")
-    if abs(x["pole_re"]) < 0.1:
-        why.append(f"the slowest pole's real part is {x['pole_re']:+.3f} 1/s, near the boundary: "
-                   "too slow to show within the run, and where the nonlinearity decides")
+    if abs(x["pole_re"]) < 0.05:
+        why.append(f"near the boundary: over the run's {x['T']:g} s the slowest pole ({x['pole_re']:+.3f} 1/s) changes "
+                   f"the envelope by a factor {math.exp(abs(x['pole_re']) * x['T']):.2f} only, below the "
+                   f"{GROWTH_MIN:g} 1/s the classification resolves above sensor noise")
     if not why:
         why.append("unexplained")
     return (f"{x['grid']} K_p={x['kp']:.3g} K_d={x['kd']:.3g} K_f={x['kf']:.3g}: theory "

@@ -1,6 +1,6 @@
 """Rig configuration: every parameter of the simulated test rig, SI units.
 
-Defaults are the paper's robot (Sec. 3) with the mass split DEVELOPERS.md
+Defaults are the paper's robot (Sec. 3) with the mass split docs/theory.md
 suggests, and the paper's experiment (level, lifted to 0.3 rad, held, level
 again). `from_dict` builds a config from plain data (a TOML section), and
 names the key of anything unknown, of the wrong type or impossible.

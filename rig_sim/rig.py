@@ -5,7 +5,7 @@ not model: the actuator (lag, limit, gear friction), the encoder's
 quantisation and the four loadcells with their errors. One call to `step`
 advances one control period (default 1 ms) in `substeps` Box2D steps.
 
-Frames and signs (DEVELOPERS.md): the toe points to +x. theta is the body's
+Frames and signs (docs/theory.md): the toe points to +x. theta is the body's
 angle from the foot normal, + toward the toe, i.e. clockwise, so
 theta = -(body angle - foot angle) in Box2D's counter-clockwise convention;
 likewise tau + toward the toe is a clockwise torque on the body. The plate

@@ -2,7 +2,7 @@
  * Upright: offline analysis helpers (float, uses math.h).
  *
  * For host tools and for firmware parameter checks; not on the control path.
- * Equation numbers refer to ../shared/paper.md.
+ * Equation numbers follow the paper (docs/theory.md restates them).
  */
 #ifndef UPRIGHT_UPR_ANALYSIS_H
 #define UPRIGHT_UPR_ANALYSIS_H
@@ -23,7 +23,7 @@ typedef struct {
     float gravity_mps2;         /**< g, m/s^2 */
 } upr_robot_t;
 
-/** The paper's robot (Sec. 3) with the split DEVELOPERS.md suggests:
+/** The paper's robot (Sec. 3) with the mass split of docs/theory.md:
  *  M 0.62 kg, L 0.275 m, I 0.052 kg*m^2, l_T = l_H = 0.06 m. */
 upr_robot_t upr_default_robot(void);
 

@@ -1,10 +1,10 @@
 /*
- * Upright: PDF posture control (../shared/paper.md), common definitions.
+ * Upright: PDF posture control (docs/theory.md), common definitions.
  *
  * Shared by the float (_f32) and fixed-point (_q) variants: error codes,
  * status flags and the sign conventions.
  *
- * Conventions (DEVELOPERS.md):
+ * Conventions (docs/theory.md):
  *   theta   ankle angle of the body from the foot's normal, + toward the toe, rad
  *   tau     ankle torque on the body, + toward the toe, N*m
  *   F_T,F_H vertical (foot-normal) ground reaction forces at toe and heel, N

@@ -1,0 +1,48 @@
+"""`upright reproduce --quick`: every claim passes with the controller as
+built, and each broken controller fails every claim that lists it
+(negative controls: a criterion is only worth something if a broken
+controller fails it)."""
+import json
+
+import pytest
+
+from hil import claims as C
+from hil import reproduce
+
+
+@pytest.fixture(scope="module")
+def quick(tmp_path_factory):
+    out = tmp_path_factory.mktemp("reproduce")
+    return out, reproduce.run_claims(out, quick=True, progress=False)
+
+
+def test_every_claim_passes(quick):
+    out, s = quick
+    ok, bad = reproduce.verdict(s)
+    failed = [(c["id"], k["name"], k["expected"], k["measured"]) for c in s["claims"] for k in c["checks"] if not k["passed"]]
+    assert ok, (bad, failed)
+    assert {c["id"] for c in s["claims"]} == {c.id for c in C.CLAIMS}
+    report = (out / "report.md").read_text()
+    for c in s["claims"]:
+        assert c["figure"] and (out / c["figure"]).stat().st_size > 10000
+        assert f"![claim {c['id']}]({c['figure']})" in report
+    assert json.loads((out / "results.json").read_text())["claims"]
+
+
+@pytest.mark.parametrize("defect", C.DEFECTS)
+def test_broken_controllers_fail_their_claims(defect, tmp_path):
+    must = [c for c in C.CLAIMS if defect in c.must_fail]
+    assert must, f"no claim would catch {defect}"
+    s = reproduce.run_claims(tmp_path, quick=True, defect=defect, only=[c.id for c in must], progress=False)
+    passed = [c["id"] for c in s["claims"] if c["passed"]]
+    assert not passed, f"{defect} passed claims {passed}: their criteria cannot tell it from the real controller"
+    ok, bad = reproduce.verdict(s)
+    assert ok, bad
+
+
+def test_every_claim_has_a_negative_control():
+    """Each claim says which broken controllers must fail it; a claim that
+    lists none would be a claim without a negative control."""
+    for c in C.CLAIMS:
+        assert c.must_fail, c.id
+        assert set(c.must_fail) <= set(C.DEFECTS)
