@@ -4,6 +4,7 @@
   upright scenarios
   upright report DIR
   upright reproduce [--out DIR] [--quick] [--jobs N] [--defect KIND] [--only ID ...]
+  upright tune --config FILE.toml [--margin M] [--step RAD] [--write OUT.toml] [--no-verify]
 """
 from __future__ import annotations
 
@@ -53,6 +54,46 @@ def _parse_set(items: list) -> dict:
     return out
 
 
+def _tune(a) -> int:
+    import tempfile
+
+    from . import tune
+
+    if not (0.0 <= a.margin < 10.0):
+        print("upright tune: --margin must be in [0, 10)", file=sys.stderr)
+        return 2
+    if not (0.0 < a.step < 0.5):
+        print("upright tune: --step must be in (0, 0.5) rad", file=sys.stderr)
+        return 2
+    try:
+        sc = scn.load(a.config)
+    except scn.ScenarioError as e:
+        print(f"upright: bad scenario: {e}", file=sys.stderr)
+        return 2
+    try:
+        best, own = tune.tune(sc, margin=a.margin, step_rad=a.step)
+    except ValueError as e:
+        print(f"upright tune: {e}", file=sys.stderr)
+        return 1
+    print("\n".join(tune.describe("tuned", best) + tune.describe("given", own)))
+    print(f"speed-up  the slowest pole decays {best.sigma / own.sigma:.1f}x faster than with the given gains")
+    if not a.no_verify:
+        with tempfile.TemporaryDirectory() as d:
+            vt = tune.verify(sc, best, Path(d) / "tuned")
+            vo = tune.verify(sc, own, Path(d) / "given")
+        for name, v in (("tuned", vt), ("given", vo)):
+            ph = "; ".join(f"plate {p['plate_rad']:+.2f}: error {p['final_error_rad']:.4f} rad, within 10 mrad after "
+                           f"{p['within_10mrad_after_s']:.1f} s" for p in v["phases"])
+            print(f"rig       {name}: {'passed' if v['passed'] else 'FAILED'}{', fell' if v['fell'] else ''}; {ph}")
+        if not vt["passed"]:
+            print("upright tune: the tuned gains failed on the rig", file=sys.stderr)
+            return 1
+    if a.write:
+        tune.write_scenario(a.write, sc, a.config, best)
+        print(f"written   {a.write}")
+    return 0
+
+
 def main(argv=None) -> int:
     signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `upright scenarios | head` ends quietly
     ap = argparse.ArgumentParser(prog="upright", description="Upright HIL harness")
@@ -72,6 +113,12 @@ def main(argv=None) -> int:
     rp.add_argument("--defect", default="none", choices=["none", "zero_torque", "flip_kf", "frozen_integrator"],
                     help="a negative control: run every claim with a broken controller")
     rp.add_argument("--only", nargs="+", metavar="ID", help="only these claims (their numbers)")
+    tu = sub.add_parser("tune", help="gains from the margins of Theorem 1, verified on the rig")
+    tu.add_argument("--config", required=True, help="scenario TOML (its robot, limits and experiment), or a shipped name")
+    tu.add_argument("--margin", type=float, default=0.25, help="least relative margin on each of (18), (19), (20)")
+    tu.add_argument("--step", type=float, default=0.05, help="design disturbance: a step off upright, rad")
+    tu.add_argument("--write", metavar="OUT.toml", help="write a scenario file with the tuned gains")
+    tu.add_argument("--no-verify", action="store_true", help="skip the check on the Box2D rig")
     a = ap.parse_args(argv)
 
     if a.cmd == "scenarios":
@@ -99,6 +146,8 @@ def main(argv=None) -> int:
             print(f"upright reproduce: {b}", file=sys.stderr)
         print(f"report     {Path(a.out) / 'report.md'}  ({s['wall_s']:.0f} s)")
         return 0 if ok else 1
+    if a.cmd == "tune":
+        return _tune(a)
     if a.cmd == "report":
         from .report import fig5
 

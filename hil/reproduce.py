@@ -64,6 +64,7 @@ def run_claims(out: Path, quick: bool = False, jobs: int | None = None, defect: 
     for c in selected:
         cr = c.evaluate(results[c.id], out, quick)
         out_claims.append(cr)
+    tuned = _tune_section(out) if not only else None
     wall = time.monotonic() - t0
     summary = {
         "quick": quick, "defect": defect, "jobs": jobs, "runs": len(specs), "wall_s": wall, "sim_wall_s": sim_wall,
@@ -73,10 +74,24 @@ def run_claims(out: Path, quick: bool = False, jobs: int | None = None, defect: 
                     "figure": cr.figure, "notes": cr.notes,
                     "must_fail": list(next(c for c in selected if c.id == cr.id).must_fail),
                     "checks": [vars(k) for k in cr.checks]} for cr in out_claims],
+        "tune": tuned,
     }
     (out / "results.json").write_text(json.dumps(summary, indent=2) + "\n")
     write_report(out, summary)
     return summary
+
+
+def _tune_section(out: Path) -> dict:
+    """`upright tune` on the default robot and the paper's experiment, beside the paper's gains."""
+    from . import scenario as scn
+    from . import tune
+
+    sc = scn.load("paper_slope")
+    best, own = tune.tune(sc)
+    vb = tune.verify(sc, best, out / "runs" / "tune_tuned")
+    vo = tune.verify(sc, own, out / "runs" / "tune_paper")
+    return {"lines": tune.describe("tuned", best) + tune.describe("paper", own),
+            "speedup": best.sigma / own.sigma, "rig_tuned": vb, "rig_paper": vo}
 
 
 def verdict(summary: dict) -> tuple[bool, list]:
@@ -128,6 +143,25 @@ def write_report(out: Path, s: dict) -> Path:
             L.append(f"- {n}")
         if c["notes"]:
             L.append("")
+    t = s.get("tune")
+    if t:
+        L.append("## Gains from `upright tune --config paper_slope`\n")
+        L.append("The tuner maximises the slowest pole's decay rate with a margin of 25 % on each of (18)-(20), "
+                 "every pole within a quarter of the rate filter's bandwidth, and the paper's experiment and a "
+                 "0.05 rad step kept within 80 % of what the foot supports (hil/tune.py).\n")
+        L.append("```")
+        L += t["lines"]
+        L.append("```\n")
+        L.append(f"The slowest pole decays **{t['speedup']:.1f}x faster** than with the paper's gains. On the rig, the "
+                 "paper's experiment (a 10 s lift, held 10 s):\n")
+        L.append("| gains | phase | final abs(theta - theta_f) | within 10 mrad of theta_f after |")
+        L.append("|---|---|---|---|")
+        for name, v in (("tuned", t["rig_tuned"]), ("paper", t["rig_paper"])):
+            for p_ in v["phases"]:
+                after = p_["within_10mrad_after_s"]
+                L.append(f"| {name} | plate {p_['plate_rad']:+.2f} rad | {p_['final_error_rad']:.4f} rad | "
+                         f"{'never, in the phase' if after == float('inf') else f'{after:.1f} s'} |")
+        L.append("")
     p = out / "report.md"
     p.write_text("\n".join(L) + "\n")
     return p

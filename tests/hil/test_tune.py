@@ -1,0 +1,45 @@
+"""`upright tune`: gains from the margins of Theorem 1, checked apart from
+the tuner (the library's gain check, the Box2D rig)."""
+import pytest
+
+import upright_lib
+from hil import cli
+from hil import scenario as scn
+from hil import tune
+
+
+def test_tuned_gains_keep_their_margins_and_beat_the_papers():
+    sc = scn.load("paper_slope")
+    best, own = tune.tune(sc, margin=0.25)
+    m = upright_lib.gain_check(best.kp, best.kd, best.kf)  # the library's check, not the tuner's
+    assert m.ok
+    assert best.kp >= 1.25 * 0.62 * 0.275 * 9.81  # (18) with its margin
+    assert min(best.margins.values()) >= 0.25
+    assert best.sigma < 5 * own.sigma  # at least five times faster than the paper's gains
+    assert best.max_tau_nm <= 0.8 * 0.06 * 1.11 * 9.81 and best.min_load_n >= 0.4
+
+
+def test_verified_on_the_rig(tmp_path):
+    sc = scn.load("paper_slope")
+    best, own = tune.tune(sc)
+    v_best = tune.verify(sc, best, tmp_path / "t")
+    v_own = tune.verify(sc, own, tmp_path / "o")
+    assert v_best["passed"] and not v_best["fell"]
+    # the slope adapts: within 10 mrad of theta_f sooner than with the paper's gains
+    for a, b in zip(v_best["phases"], v_own["phases"]):
+        assert a["within_10mrad_after_s"] < b["within_10mrad_after_s"]
+
+
+def test_impossible_limits_are_an_error():
+    sc = scn.load("paper_slope", {"controller.torque_limit_nm": 0.05, "scenario.duration_s": 6.0})  # below any step
+    with pytest.raises(ValueError, match="no gains"):
+        tune.tune(sc)
+
+
+def test_cli_writes_a_scenario_that_runs(tmp_path, capsys):
+    out = tmp_path / "tuned.toml"
+    assert cli.main(["tune", "--config", "asym_foot_comp", "--no-verify", "--write", str(out)]) == 0
+    sc = scn.load(out)
+    assert sc.robot.toe_m == 0.08 and sc.controller.kp > 2.5
+    assert "speed-up" in capsys.readouterr().out
+    assert cli.main(["tune", "--config", "paper_slope", "--margin", "-1"]) == 2
