@@ -31,7 +31,9 @@ def firmware_params(sc: Scenario, rig) -> dict:
     c, r = sc.controller, sc.robot
     env = upright_lib.env_magnitude(sc.environment.fx_n, sc.environment.fy_n, r.body_mass_kg, sc.environment.gravity_mps2)
     return {
-        "GAIN_CHECK": 1.0 if c.gain_check else 0.0,
+        "GAIN_CHECK": 1.0 if c.gain_check and r.passive.kind == "none" else 0.0,
+        # with a passive ankle the harness checks Theorem 1 for the whole ankle (scenario.py): the node
+        # sees only its own part, which in force_only mode has no PD term
         "KP": c.kp, "KD": c.kd, "KF": c.kf, "THETA_D": c.theta_d_rad, "TAU_LIMIT": c.torque_limit_nm,
         "RATE_FC": c.rate_cutoff_hz, "THETA_LIMIT": c.theta_limit_rad, "CONTACT_MIN": c.contact_min_n,
         # In lockstep the harness sets the pace, and a shared or emulated host can pause it

@@ -307,6 +307,9 @@ def from_scenario(sc) -> tuple[Plant, Law]:
                   l_heel=r.heel_m, l_g=r.foot_com_m, g=e.gravity_mps2, fx=e.fx_n, fy=e.fy_n, ramp_s=e.ramp_s,
                   pushes=tuple((p.t_s, p.duration_s, p.fx_n, p.fy_n) for p in e.pushes),
                   plate=tuple((float(a), float(b)) for a, b in sc.scenario.plate), plate_blend_s=sc.rig.plate_blend_s)
-    law = Law(kp=c.kp, kd=c.kd, kf=c.kf, theta_d=c.theta_d_rad, compensate=c.compensate_asymmetry,
-              torque_limit=c.torque_limit_nm, g=e.gravity_mps2)
+    from .scenario import effective_pd
+
+    kp, kd, th_d = effective_pd(sc)  # a passive ankle (spring, muscles) adds to the PD part
+    law = Law(kp=kp, kd=kd, kf=c.kf, theta_d=th_d, compensate=c.compensate_asymmetry,
+              torque_limit=c.torque_limit_nm if sc.robot.passive.kind == "none" else math.inf, g=e.gravity_mps2)
     return plant, law

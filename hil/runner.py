@@ -40,7 +40,8 @@ class DutSilent(LinkError):
 @dataclass
 class Trace:
     cols: tuple = ("t_s", "theta_rad", "theta_dot_radps", "tau_nm", "tau_theta_nm", "tau_force_nm",
-                   "f_toe_n", "f_heel_n", "plate_rad", "flags", "state", "toe_contact", "heel_contact")
+                   "f_toe_n", "f_heel_n", "plate_rad", "flags", "state", "toe_contact", "heel_contact",
+                   "tau_ankle_nm")  # the torque across the ankle: the motor's (lagged, limited) plus a passive ankle's
     rows: list = field(default_factory=list)
 
     def add(self, *vals) -> None:
@@ -263,7 +264,7 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
                 else:
                     parts = (float("nan"), float("nan"), 0, -1)
                 trace.add(s.t_s, s.theta_rad, s.theta_dot_radps, tau, parts[0], parts[1], s.f_toe_n, s.f_heel_n,
-                          s.plate_rad, parts[2], parts[3], s.toe_contact, s.heel_contact)
+                          s.plate_rad, parts[2], parts[3], s.toe_contact, s.heel_contact, s.tau_applied_nm)
                 rig.step(tau)
                 if abs(s.theta_rad) > sc.controller.theta_limit_rad or (r is not None and r.flags & FALL_FLAG):
                     fell, fell_t = True, s.t_s

@@ -67,6 +67,8 @@ class ControllerSection:
     contact_min_n: float = 0.2
     watchdog_ms: float = 20.0
     gain_check: bool = True   # false: the firmware does not enforce Theorem 1 (to show what unsafe gains do)
+    mode: str = "pdf"         # "force_only": the controller commands K_f tau_f alone (eq. 36); a passive ankle
+                              # (robot.passive) supplies the PD part; kp and kd must be 0
 
 
 @dataclass
@@ -135,6 +137,23 @@ class Scenario:
         ph.velocity_iterations, ph.position_iterations = self.rig.velocity_iterations, self.rig.position_iterations
         return cfg
 
+    def _check_with_passive(self) -> None:
+        """Theorem 1 for the ankle as a whole (controller + passive ankle)."""
+        import upright_lib
+
+        kp, kd, _ = effective_pd(self)
+        r = self.robot
+        env = upright_lib.env_magnitude(self.environment.fx_n, self.environment.fy_n, r.body_mass_kg,
+                                        self.environment.gravity_mps2)
+        m = upright_lib.gain_check(kp, kd, self.controller.kf, max(1.0, env), robot={
+            "body_mass_kg": r.body_mass_kg, "body_com_m": r.body_com_m, "body_inertia_kgm2": r.body_inertia_kgm2,
+            "toe_m": r.toe_m, "heel_m": r.heel_m})
+        if not m.ok:
+            bad = [n for n, v in (("(18)", m.m18), ("(19)", min(m.m19_upper, m.m19_lower)), ("(20)", m.m20)) if not v > 0]
+            raise ScenarioError("robot.passive", f"the ankle as a whole (K_p {kp:.3g}, K_d {kd:.3g}, K_f "
+                                f"{self.controller.kf:.3g}) fails {', '.join(bad)} of Theorem 1 "
+                                "(set controller.gain_check = false to run it anyway)")
+
     def validate(self) -> "Scenario":
         try:
             self.rig_config().validate()
@@ -159,6 +178,16 @@ class Scenario:
                 raise ScenarioError(f"controller.{k}", f"must be {'>= 0' if k in ('kp', 'kd', 'contact_min_n') else '> 0'}, not {v}")
         if not math.isfinite(c.kf):
             raise ScenarioError("controller.kf", f"must be a finite number, not {c.kf}")
+        if c.mode not in ("pdf", "force_only"):
+            raise ScenarioError("controller.mode", f"must be 'pdf' or 'force_only', not {c.mode!r}")
+        if c.mode == "force_only":
+            if self.robot.passive.kind == "none":
+                raise ScenarioError("controller.mode", "force_only needs a passive ankle to stand on: set robot.passive.kind")
+            if c.kp != 0 or c.kd != 0:
+                raise ScenarioError("controller.kp" if c.kp != 0 else "controller.kd",
+                                    "must be 0 in force_only mode (the passive ankle is the PD part)")
+        if c.gain_check and self.robot.passive.kind != "none":
+            self._check_with_passive()
         if c.variant not in ("fixed", "float"):
             raise ScenarioError("controller.variant", f"must be 'fixed' or 'float', not {c.variant!r}")
         if not abs(c.theta_d_rad) < c.theta_limit_rad:
@@ -196,6 +225,16 @@ class Scenario:
         if self.dut.kind == "inproc" and s.loop == "realtime":
             raise ScenarioError("scenario.loop", "an in-process DUT has no link to time: use lockstep")
         return self
+
+
+def effective_pd(sc: "Scenario") -> tuple[float, float, float]:
+    """(K_p, K_d, theta_d) of the ankle as a whole: the controller's PD and a
+    passive spring-damper in parallel add (12)."""
+    c = sc.controller
+    k, b = sc.robot.passive.equivalent()
+    kp, kd = c.kp + k, c.kd + b
+    th_d = (c.kp * c.theta_d_rad + k * sc.robot.passive.rest_rad) / kp if kp > 0 else c.theta_d_rad
+    return kp, kd, th_d
 
 
 def from_dict(data: dict, source: str = "<dict>") -> Scenario:

@@ -46,6 +46,42 @@ class MotorConfig:
 @dataclass
 class EncoderConfig:
     counts_per_rev: int = 102400          # at the ankle: 512 lines x4 quadrature x 50:1 gear
+    fitted: bool = True                   # false: no encoder, the count reads 0 (force-only control, eq. 36)
+
+
+@dataclass
+class PassiveConfig:
+    """A passive ankle beside (or instead of) the motor, for force-only control
+    (the paper's Discussion, eq. 32-36).
+
+    kind "none":    the motor alone.
+    kind "spring":  a spring and damper across the ankle, with the motor in
+                    parallel: tau_p = -stiffness (theta - rest) - damping theta'.
+    kind "muscles": a flexor-extensor pair replaces the motor, the bilinear
+                    model (32)-(34): F = u (1 - k x - b x'), x_f = -x_e =
+                    moment_arm (theta - rest); the command is read as the
+                    pair's differential u_f - u_e = tau_cmd / moment_arm (36),
+                    their sum is the co-activation; activities and forces
+                    cannot go negative (muscles pull). Then (35): the pair is a
+                    spring of moment_arm^2 U k and a damper of moment_arm^2 U b.
+    """
+    kind: str = "none"
+    stiffness_nm_per_rad: float = 2.5
+    damping_nms_per_rad: float = 1.5
+    rest_rad: float = 0.0                 # the spring's (or the muscles' natural length's) angle
+    moment_arm_m: float = 0.03            # l_m
+    k_per_m: float = 46.3                 # k of (32)-(33), per metre of stretch
+    b_per_mps: float = 27.8               # b of (32)-(33), per m/s
+    coactivation_n: float = 60.0          # u_f + u_e, N
+
+    def equivalent(self) -> tuple[float, float]:
+        """(stiffness N m/rad, damping N m s/rad) of the passive ankle."""
+        if self.kind == "spring":
+            return self.stiffness_nm_per_rad, self.damping_nms_per_rad
+        if self.kind == "muscles":
+            l2u = self.moment_arm_m ** 2 * self.coactivation_n
+            return l2u * self.k_per_m, l2u * self.b_per_mps
+        return 0.0, 0.0
 
 
 @dataclass
@@ -73,6 +109,7 @@ class RobotConfig:
     friction: float = 1.5                 # pad-plate Coulomb coefficient (no slip at the slopes used)
     motor: MotorConfig = field(default_factory=MotorConfig)
     encoder: EncoderConfig = field(default_factory=EncoderConfig)
+    passive: PassiveConfig = field(default_factory=PassiveConfig)
     loadcell: LoadcellConfig = field(default_factory=LoadcellConfig)
 
 
@@ -153,6 +190,15 @@ class RigConfig:
         _nonneg("robot.motor.viscous_nms", m.viscous_nms)
         if m.coulomb_nm >= m.torque_limit_nm:
             raise ConfigError("robot.motor.coulomb_nm", "gear friction must be below the torque limit")
+        pa = r.passive
+        if pa.kind not in ("none", "spring", "muscles"):
+            raise ConfigError("robot.passive.kind", f"must be none, spring or muscles, not {pa.kind!r}")
+        for k in ("stiffness_nm_per_rad", "damping_nms_per_rad", "k_per_m", "b_per_mps", "coactivation_n"):
+            _nonneg(f"robot.passive.{k}", getattr(pa, k))
+        _pos("robot.passive.moment_arm_m", pa.moment_arm_m)
+        _finite("robot.passive.rest_rad", pa.rest_rad)
+        if abs(pa.rest_rad) >= 1.0:
+            raise ConfigError("robot.passive.rest_rad", "must lie within +-1 rad")
         if int(r.encoder.counts_per_rev) < 4:
             raise ConfigError("robot.encoder.counts_per_rev", "must be >= 4")
         lc = r.loadcell

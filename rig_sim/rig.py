@@ -51,7 +51,7 @@ class Sample:
     plate_rad: float
     toe_contact: bool
     heel_contact: bool
-    tau_applied_nm: float           # motor torque after lag and limit (before friction)
+    tau_applied_nm: float           # torque across the ankle: motor after lag and limit, plus a passive ankle's (before gear friction)
 
 
 class Calibration:
@@ -131,6 +131,7 @@ class Rig:
         self._pos_it = cfg.physics.position_iterations
         self.index = 0
         self.tau_motor = 0.0
+        self.tau_ankle = 0.0  # what acts across the ankle: motor, or motor + spring, or the muscles
         self._theta0 = theta0_rad
         self._f_toe = 0.0
         self._f_heel = 0.0
@@ -206,19 +207,40 @@ class Rig:
         if not math.isfinite(tau_cmd_nm):
             tau_cmd_nm = 0.0  # a driver ignores a non-finite set point
         toe = heel = 0.0
+        pa = self.cfg.robot.passive
         for _ in range(self.cfg.physics.substeps):
             if m.lag_s > 0:
                 self.tau_motor += (tau_cmd_nm - self.tau_motor) * (1.0 - math.exp(-self.h / m.lag_s))
             else:
                 self.tau_motor = tau_cmd_nm
-            self.tau_motor = max(-m.torque_limit_nm, min(m.torque_limit_nm, self.tau_motor))
-            a, b = self._substep_once(self.tau_motor)
+            if pa.kind == "muscles":
+                tau = self._muscles(self.tau_motor)  # the lag is the pair's activation dynamics
+            else:
+                self.tau_motor = max(-m.torque_limit_nm, min(m.torque_limit_nm, self.tau_motor))
+                tau = self.tau_motor
+                if pa.kind == "spring":
+                    tau += -pa.stiffness_nm_per_rad * (self.theta - pa.rest_rad) - pa.damping_nms_per_rad * self.theta_dot
+            self.tau_ankle = tau
+            a, b = self._substep_once(tau)
             toe += a
             heel += b
         self._f_toe = toe / self.dt
         self._f_heel = heel / self.dt
         self._touch = (toe > 0.0, heel > 0.0)
         self.index += 1
+
+    def _muscles(self, tau_cmd: float) -> float:
+        """(32)-(34): the flexor-extensor pair driven by u_f - u_e = tau_cmd / l_m
+        (36) around the co-activation u_f + u_e; activities and forces >= 0."""
+        pa = self.cfg.robot.passive
+        lm = pa.moment_arm_m
+        d = tau_cmd / lm
+        u_f = max(0.0, 0.5 * (pa.coactivation_n + d))
+        u_e = max(0.0, 0.5 * (pa.coactivation_n - d))
+        x, xd = lm * (self.theta - pa.rest_rad), lm * self.theta_dot
+        f_f = max(0.0, u_f * (1.0 - pa.k_per_m * x - pa.b_per_mps * xd))
+        f_e = max(0.0, u_e * (1.0 + pa.k_per_m * x + pa.b_per_mps * xd))
+        return lm * (f_f - f_e)  # (35)
 
     # ------------------------------------------------------------------ sensors
     @property
@@ -251,10 +273,11 @@ class Rig:
             c = int(math.floor(f / cal.n_per_count + 0.5)) + cal.zero_count
             counts.append(0 if c < 0 else cal.max_count if c > cal.max_count else c)
         return Sample(
-            t_s=self.t, index=self.index, encoder_count=int(math.floor(theta / self.enc_res + 0.5)),
+            t_s=self.t, index=self.index,
+            encoder_count=int(math.floor(theta / self.enc_res + 0.5)) if self.cfg.robot.encoder.fitted else 0,
             loadcell_counts=tuple(counts), theta_rad=theta, theta_dot_radps=self.theta_dot,
             f_toe_n=self._f_toe, f_heel_n=self._f_heel, plate_rad=self.plate.angle,
-            toe_contact=self._touch[0], heel_contact=self._touch[1], tau_applied_nm=self.tau_motor)
+            toe_contact=self._touch[0], heel_contact=self._touch[1], tau_applied_nm=self.tau_ankle)
 
     def decode(self, s: Sample) -> tuple:
         """Sensor values as a controller sees them through the nominal

@@ -30,6 +30,15 @@ PY = sys.executable
     ({"rig": {"substeps": 0}}, "rig.substeps"),
     ({"rig": {"plate_pivot_x_m": 0.0}}, "rig.plate_pivot_x_m"),
     ({"rig": {"dt_s": 0.0}}, "rig.dt_s"),
+    ({"rig": {"plate_blend_s": 5.0}}, "rig.plate_blend_s"),  # longer than the profile's 2 s segment
+    ({"dut": {"defect": "broken"}}, "dut.defect"),
+    ({"dut": {"kind": "sil", "defect": "zero_torque"}}, "dut.defect"),
+    ({"controller": {"mode": "magic"}}, "controller.mode"),
+    ({"controller": {"mode": "force_only"}}, "controller.mode"),  # no passive ankle to stand on
+    ({"controller": {"mode": "force_only", "kd": 0.0}, "robot": {"passive": {"kind": "spring"}}}, "controller.kp"),
+    ({"controller": {"mode": "force_only", "kp": 0.0, "kd": 0.0}, "robot": {"passive": {"kind": "spring",
+      "stiffness_nm_per_rad": 1.0}}}, "robot.passive"),  # the whole ankle fails (18)
+    ({"robot": {"passive": {"kind": "rubber"}}}, "robot.passive.kind"),
 ])
 def test_bad_scenario_names_the_key(data, key):
     with pytest.raises(scn.ScenarioError) as e:

@@ -292,3 +292,34 @@ def test_loads_are_continuous_between_ticks(case):
     assert both.all(), "a contact was lost"
     assert (d_diff <= bound).all(), f"F_H - F_T jumps {d_diff.max():.3f} N at t = {t[1:][keep][np.argmax(d_diff - bound)]:.3f} s"
     assert d_sum.max() <= 0.05, f"F_H + F_T jumps {d_sum.max():.3f} N"
+
+
+@pytest.mark.parametrize("kind", ["spring", "muscles"])
+def test_passive_ankle_is_the_spring_of_35(kind):
+    """A spring-damper, or the bilinear muscle pair (32)-(34) driven by
+    u_f - u_e = tau_cmd / l_m (36), acts across the ankle as
+    tau_cmd - K (theta - rest) - B theta' with (35)'s K = l_m^2 U k,
+    B = l_m^2 U b while both activities stay positive."""
+    cfg = RigConfig()
+    cfg.plate.profile = [[0.0, 0.0]]
+    cfg.robot.motor.lag_s = 0.0
+    p = cfg.robot.passive
+    p.kind, p.rest_rad = kind, 0.1
+    k, b = p.equivalent()
+    assert k == pytest.approx(2.5, rel=1e-3) and b == pytest.approx(1.5, rel=1e-3)
+    rig = Rig(cfg, theta0_rad=0.02)
+    worst = 0.0
+    for i in range(400):
+        cmd = 0.2 * math.sin(i * 0.01)
+        s = rig.sample()  # the state the step starts from, at which the passive torque is taken
+        rig.step(cmd)
+        want = cmd - k * (s.theta_rad - 0.1) - b * s.theta_dot_radps
+        worst = max(worst, abs(rig.sample().tau_applied_nm - want))
+    assert worst < 1e-9, worst
+
+
+def test_no_encoder_reads_zero():
+    cfg = RigConfig()
+    cfg.robot.encoder.fitted = False
+    rig = Rig(cfg, theta0_rad=0.1)
+    assert rig.sample().encoder_count == 0
