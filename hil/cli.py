@@ -22,7 +22,8 @@ def _print_summary(s: dict, out: Path) -> None:
     print(f"scenario   {s['scenario']}  ({s['dut']}, {s['transport'] or 'no link'}, {s['loop']}, {s['variant']})")
     fault = f"; DUT fault ({s['dut_fault']}) at {s['dut_fault_at_s']:.2f} s" if s.get("dut_fault") else ""
     print(f"result     {'PASSED' if s['passed'] else 'FAILED'}; fell: {s['fell']}"
-          f"{' at %.2f s' % s['fell_at_s'] if s['fell'] else ''}{fault}; expected: {s['expect']} -> "
+          f"{' at %.2f s' % s['fell_at_s'] if s['fell'] else ''}{fault}; expected: {s['expect']}"
+          f"{' at %.2f s (the reference model, +-25 %%)' % s['fall_expected_at_s'] if s.get('fall_expected_at_s') else ''} -> "
           f"{'as expected' if s['as_expected'] else 'NOT as expected'}")
     print(f"ticks      {s['ticks']} ({s['real_time_factor']:.1f}x real time)" if s["real_time_factor"] else "")
     for p in s["phases"]:
