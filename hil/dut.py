@@ -29,7 +29,8 @@ def firmware_params(sc: Scenario, rig) -> dict:
     """Parameters the firmware needs for this scenario: gains, limits, the
     robot it must check Theorem 1 against, and the rig's sensor calibration."""
     c, r = sc.controller, sc.robot
-    env = upright_lib.env_magnitude(sc.environment.fx_n, sc.environment.fy_n, r.body_mass_kg, sc.environment.gravity_mps2)
+    md = sc.model()
+    env = upright_lib.env_magnitude(sc.environment.fx_n, sc.environment.fy_n, md["body_mass_kg"], sc.environment.gravity_mps2)
     return {
         "GAIN_CHECK": 1.0 if c.gain_check and r.passive.kind == "none" else 0.0,
         # with a passive ankle the harness checks Theorem 1 for the whole ankle (scenario.py): the node
@@ -41,8 +42,8 @@ def firmware_params(sc: Scenario, rig) -> dict:
         # harness's own silence timeout. Real-time runs keep the scenario's watchdog.
         "WDG_MS": c.watchdog_ms if sc.scenario.loop == "realtime" else max(c.watchdog_ms, 1000.0 * sc.dut.timeout_s),
         "COMP_ASYM": 1.0 if c.compensate_asymmetry else 0.0,
-        "TOE_M": r.toe_m, "HEEL_M": r.heel_m, "FOOT_COM_M": r.foot_com_m, "FOOT_MASS": r.foot_mass_kg,
-        "BODY_MASS": r.body_mass_kg, "BODY_COM": r.body_com_m, "BODY_INERTIA": r.body_inertia_kgm2,
+        "TOE_M": md["toe_m"], "HEEL_M": md["heel_m"], "FOOT_COM_M": md["foot_com_m"], "FOOT_MASS": md["foot_mass_kg"],
+        "BODY_MASS": md["body_mass_kg"], "BODY_COM": md["body_com_m"], "BODY_INERTIA": md["body_inertia_kgm2"],
         "ENV_MAX": max(1.0, math.ceil(env * 1000) / 1000),
         "ENC_CPR": float(r.encoder.counts_per_rev), "LC_NPC": rig.calibration.n_per_count,
         "LC_ZERO": float(rig.calibration.zero_count),
@@ -74,7 +75,7 @@ class InprocDut(Dut):
     kind = "inproc"
 
     def __init__(self, sc: Scenario, rig):
-        c, r = sc.controller, sc.robot
+        c, md = sc.controller, sc.model()
         self.rig = rig
         self.defect = sc.dut.defect
         self.defect_at_ticks = int(round(sc.dut.defect_at_s / rig.dt))
@@ -84,8 +85,8 @@ class InprocDut(Dut):
         kf = -c.kf if self.defect == "flip_kf" else c.kf
         self.ctl = upright_lib.Controller(
             c.variant, kp=c.kp, kd=c.kd, kf=kf, theta_d_rad=c.theta_d_rad, dt_s=rig.dt,
-            rate_cutoff_hz=c.rate_cutoff_hz, toe_m=r.toe_m, heel_m=r.heel_m, foot_com_m=r.foot_com_m,
-            foot_mass_kg=r.foot_mass_kg, gravity_mps2=sc.environment.gravity_mps2,
+            rate_cutoff_hz=c.rate_cutoff_hz, toe_m=md["toe_m"], heel_m=md["heel_m"], foot_com_m=md["foot_com_m"],
+            foot_mass_kg=md["foot_mass_kg"], gravity_mps2=sc.environment.gravity_mps2,
             compensate_asymmetry=c.compensate_asymmetry, torque_limit_nm=c.torque_limit_nm,
             theta_limit_rad=c.theta_limit_rad, contact_min_n=c.contact_min_n)
 

@@ -48,6 +48,8 @@ class Plant:
     fy: float = 0.0
     ramp_s: float = 0.0
     pushes: tuple = ()
+    ankle_h: float = 0.0          # the ankle above the contact line: the push along the sole then has a moment
+    foot_h: float = 0.0           # the foot's centre of mass above the contact line: so has its weight along the sole
     plate: tuple = ((0.0, 0.0),)  # schedule (t, phi), + raises the toe
     plate_blend_s: float = 0.0    # its corners' blends
 
@@ -161,10 +163,14 @@ def accel_and_loads(plant: Plant, t: float, theta: float, theta_dot: float, tau:
     rx, ry = P.M * ax - fx, P.M * ay + P.M * P.g - fy
     n = (-math.sin(phi), math.cos(phi))
     f_y = rx * n[0] + ry * n[1]  # (3): the body's push on the foot, along the foot's normal
+    f_t = -(rx * n[1] - ry * n[0])  # (2): its push along the sole, + toward the toe
     m_t, m_h = P.masses()
     wcos = P.g * math.cos(phi)
-    f_toe = -tau / P.span + m_t * wcos + P.l_heel / P.span * f_y  # (4)
-    f_heel = tau / P.span + m_h * wcos + P.l_toe / P.span * f_y   # (5)
+    # moments of the forces along the sole about the contact line: the body's push at the ankle,
+    # and the foot's own weight along the sole (-m g sin phi) at its centre of mass
+    m_along = P.ankle_h * f_t - P.foot_h * P.m * P.g * math.sin(phi)
+    f_toe = -tau / P.span + m_t * wcos + P.l_heel / P.span * f_y + m_along / P.span  # (4)
+    f_heel = tau / P.span + m_h * wcos + P.l_toe / P.span * f_y - m_along / P.span   # (5)
     return lam_dd + phi_dd, f_toe, f_heel
 
 
@@ -305,11 +311,14 @@ def from_scenario(sc) -> tuple[Plant, Law]:
     r, e, c = sc.robot, sc.environment, sc.controller
     plant = Plant(M=r.body_mass_kg, L=r.body_com_m, I=r.body_inertia_kgm2, m=r.foot_mass_kg, l_toe=r.toe_m,
                   l_heel=r.heel_m, l_g=r.foot_com_m, g=e.gravity_mps2, fx=e.fx_n, fy=e.fy_n, ramp_s=e.ramp_s,
+                  ankle_h=r.ankle_height_m, foot_h=r.ankle_height_m + r.foot_com_height_m,
                   pushes=tuple((p.t_s, p.duration_s, p.fx_n, p.fy_n) for p in e.pushes),
                   plate=tuple((float(a), float(b)) for a, b in sc.scenario.plate), plate_blend_s=sc.rig.plate_blend_s)
     from .scenario import effective_pd
 
     kp, kd, th_d = effective_pd(sc)  # a passive ankle (spring, muscles) adds to the PD part
+    md = sc.model()
     law = Law(kp=kp, kd=kd, kf=c.kf, theta_d=th_d, compensate=c.compensate_asymmetry,
-              torque_limit=c.torque_limit_nm if sc.robot.passive.kind == "none" else math.inf, g=e.gravity_mps2)
+              torque_limit=c.torque_limit_nm if sc.robot.passive.kind == "none" else math.inf, g=e.gravity_mps2,
+              l_toe=md["toe_m"], l_heel=md["heel_m"], l_g=md["foot_com_m"], m=md["foot_mass_kg"])
     return plant, law

@@ -209,10 +209,14 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
         t_next = time.perf_counter()
         silent_since = None
         try:
+            delay = int(round(sc.rig.sensor_delay_s / dt))
+            queue: collections.deque = collections.deque(maxlen=delay + 1)
             for k in range(n):
                 s = rig.sample()
+                queue.append(s)
+                s_tx = queue[0]  # what reaches the controller: the sample of `delay` periods ago
                 if inproc:
-                    r = dut.step(idx, s)
+                    r = dut.step(idx, s_tx)
                 else:
                     if realtime:
                         now = time.perf_counter()
@@ -222,7 +226,7 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
                             now = time.perf_counter()
                         jit.append(now - t_next)
                     t_send = time.monotonic()
-                    dut.link.send_sample(idx, s.encoder_count, s.loadcell_counts)
+                    dut.link.send_sample(idx, s_tx.encoder_count, s_tx.loadcell_counts)
                     if realtime:
                         # The torque that has arrived by the next tick is applied (a motor
                         # driver holds the latest command). A reply is matched to its own

@@ -10,7 +10,10 @@ slope held 10 s, then level again):
                  (see rig_sim/config.py)
   [controller]   kp, kd, kf, theta_d_rad, variant ("fixed" | "float"), compensate_asymmetry,
                  torque_limit_nm, rate_cutoff_hz, theta_limit_rad, contact_min_n, watchdog_ms,
-                 gain_check (true: the firmware refuses gains that fail Theorem 1)
+                 gain_check (true: the firmware refuses gains that fail Theorem 1), mode ("pdf" |
+                 "force_only"), and [controller.model] (the robot as the controller believes it:
+                 body_mass_kg, body_com_m, body_inertia_kgm2, foot_mass_kg, toe_m, heel_m,
+                 foot_com_m; unset: the rig's)
   [environment]  fx_n, fy_n (constant force at the body's CoG: + toward the toe, + up),
                  ramp_s (the force builds up over ramp_s), gravity_mps2,
                  pushes = [{t_s, duration_s, fx_n, fy_n}, ...]
@@ -21,7 +24,8 @@ slope held 10 s, then level again):
   [dut]          kind: "inproc" | "sil" | "pil" | "external"; binary, image (paths), timeout_s;
                  defect, defect_at_s (inproc only: a broken controller, for negative controls)
   [rig]          plate_length_m, plate_pivot_x_m, plate_blend_s, dt_s (control period), substeps,
-                 velocity_iterations, position_iterations (Box2D)
+                 velocity_iterations, position_iterations (Box2D), sensor_delay_s (transport delay
+                 of the samples to the controller, whole periods)
   [transport]    kind: "serial" | "socketcan" | any other python-can interface (e.g. "slcan");
                  device ("pty", a tty path, or "tcp:HOST:PORT") for serial; channel, bitrate
                  for CAN; host ("HOST:PORT") for socketcand; log ("auto" | "asc" | "blf" | "none")
@@ -54,6 +58,19 @@ class ScenarioError(ValueError):
 
 
 @dataclass
+class ModelSection:
+    """What the controller believes about the robot (its compensation (30)
+    and its gain check use it). A value left at -1 is the rig's own."""
+    body_mass_kg: float = -1.0
+    body_com_m: float = -1.0
+    body_inertia_kgm2: float = -1.0
+    foot_mass_kg: float = -1.0
+    toe_m: float = -1.0
+    heel_m: float = -1.0
+    foot_com_m: float = -1.0e9   # a negative l_G is meaningful: unset is -1e9
+
+
+@dataclass
 class ControllerSection:
     kp: float = 2.5
     kd: float = 1.5
@@ -69,6 +86,7 @@ class ControllerSection:
     gain_check: bool = True   # false: the firmware does not enforce Theorem 1 (to show what unsafe gains do)
     mode: str = "pdf"         # "force_only": the controller commands K_f tau_f alone (eq. 36); a passive ankle
                               # (robot.passive) supplies the PD part; kp and kd must be 0
+    model: ModelSection = field(default_factory=ModelSection)  # the controller's robot, if not the rig's
 
 
 @dataclass
@@ -93,6 +111,7 @@ class RigSection:
     substeps: int = 1                  # Box2D steps per control period
     velocity_iterations: int = 20
     position_iterations: int = 8
+    sensor_delay_s: float = 0.0        # the sample reaches the controller this late (whole control periods)
 
 
 @dataclass
@@ -137,6 +156,16 @@ class Scenario:
         ph.velocity_iterations, ph.position_iterations = self.rig.velocity_iterations, self.rig.position_iterations
         return cfg
 
+    def model(self) -> dict:
+        """The robot as the controller knows it: the rig's, with [controller.model] on top."""
+        r, m = self.robot, self.controller.model
+        out = {}
+        for k in ("body_mass_kg", "body_com_m", "body_inertia_kgm2", "foot_mass_kg", "toe_m", "heel_m"):
+            v = getattr(m, k)
+            out[k] = getattr(r, k) if v == -1.0 else v
+        out["foot_com_m"] = r.foot_com_m if m.foot_com_m == -1.0e9 else m.foot_com_m
+        return out
+
     def _check_with_passive(self) -> None:
         """Theorem 1 for the ankle as a whole (controller + passive ankle)."""
         import upright_lib
@@ -169,6 +198,8 @@ class Scenario:
             raise ScenarioError("rig.plate_pivot_x_m", "the foot must stand on the plate: pivot in (-plate_length_m, -heel_m]")
         if not -r.plate_pivot_x_m + self.robot.toe_m <= r.plate_length_m:
             raise ScenarioError("rig.plate_length_m", "the toe must stand on the plate")
+        if not (math.isfinite(r.sensor_delay_s) and 0.0 <= r.sensor_delay_s <= 0.1):
+            raise ScenarioError("rig.sensor_delay_s", f"must be in [0, 0.1] s, not {r.sensor_delay_s}")
         if abs(r.dt_s * 1e6 - round(r.dt_s * 1e6)) > 1e-6 or not 1e-4 <= r.dt_s <= 0.01:
             raise ScenarioError("rig.dt_s", "must be a whole number of microseconds in [0.1, 10] ms")
         c = self.controller
@@ -178,6 +209,13 @@ class Scenario:
                 raise ScenarioError(f"controller.{k}", f"must be {'>= 0' if k in ('kp', 'kd', 'contact_min_n') else '> 0'}, not {v}")
         if not math.isfinite(c.kf):
             raise ScenarioError("controller.kf", f"must be a finite number, not {c.kf}")
+        for k, v in vars(c.model).items():
+            unset = -1.0e9 if k == "foot_com_m" else -1.0
+            if v != unset and (not math.isfinite(v) or (k != "foot_com_m" and v <= 0)):
+                raise ScenarioError(f"controller.model.{k}", f"must be a finite number{' > 0' if k != 'foot_com_m' else ''}, not {v}")
+        mdl = self.model()
+        if not -mdl["heel_m"] < mdl["foot_com_m"] < mdl["toe_m"]:
+            raise ScenarioError("controller.model.foot_com_m", "must lie between -heel_m and toe_m")
         if c.mode not in ("pdf", "force_only"):
             raise ScenarioError("controller.mode", f"must be 'pdf' or 'force_only', not {c.mode!r}")
         if c.mode == "force_only":

@@ -47,6 +47,8 @@ class MotorConfig:
 class EncoderConfig:
     counts_per_rev: int = 102400          # at the ankle: 512 lines x4 quadrature x 50:1 gear
     fitted: bool = True                   # false: no encoder, the count reads 0 (force-only control, eq. 36)
+    noise_rad: float = 0.0                # white noise on the angle before quantisation, standard deviation
+    backlash_rad: float = 0.0             # play between the encoder and the ankle (a hysteresis of this width)
 
 
 @dataclass
@@ -199,6 +201,8 @@ class RigConfig:
         _finite("robot.passive.rest_rad", pa.rest_rad)
         if abs(pa.rest_rad) >= 1.0:
             raise ConfigError("robot.passive.rest_rad", "must lie within +-1 rad")
+        _nonneg("robot.encoder.noise_rad", r.encoder.noise_rad)
+        _nonneg("robot.encoder.backlash_rad", r.encoder.backlash_rad)
         if int(r.encoder.counts_per_rev) < 4:
             raise ConfigError("robot.encoder.counts_per_rev", "must be >= 4")
         lc = r.loadcell

@@ -132,6 +132,8 @@ class Rig:
         self.index = 0
         self.tau_motor = 0.0
         self.tau_ankle = 0.0  # what acts across the ankle: motor, or motor + spring, or the muscles
+        self._enc_angle = theta0_rad
+        self.rng_enc = np.random.default_rng([cfg.seed, 1])  # its own stream: the loadcells' noise is unchanged
         self._theta0 = theta0_rad
         self._f_toe = 0.0
         self._f_heel = 0.0
@@ -265,6 +267,13 @@ class Rig:
         overhead on 4-element arrays would dominate.)"""
         theta = self.theta
         cal = self.calibration
+        enc = self.cfg.robot.encoder
+        if enc.backlash_rad > 0:  # the encoder's side of the play follows the ankle only once the play is taken up
+            h = enc.backlash_rad / 2
+            self._enc_angle = min(max(self._enc_angle, theta - h), theta + h)
+        else:
+            self._enc_angle = theta
+        angle = self._enc_angle + (float(self.rng_enc.normal(0.0, enc.noise_rad)) if enc.noise_rad > 0 else 0.0)
         noise = self._noise()
         pad = (self._f_toe, self._f_heel, self._f_toe, self._f_heel)
         counts = []
@@ -274,7 +283,7 @@ class Rig:
             counts.append(0 if c < 0 else cal.max_count if c > cal.max_count else c)
         return Sample(
             t_s=self.t, index=self.index,
-            encoder_count=int(math.floor(theta / self.enc_res + 0.5)) if self.cfg.robot.encoder.fitted else 0,
+            encoder_count=int(math.floor(angle / self.enc_res + 0.5)) if enc.fitted else 0,
             loadcell_counts=tuple(counts), theta_rad=theta, theta_dot_radps=self.theta_dot,
             f_toe_n=self._f_toe, f_heel_n=self._f_heel, plate_rad=self.plate.angle,
             toe_contact=self._touch[0], heel_contact=self._touch[1], tau_applied_nm=self.tau_ankle)
