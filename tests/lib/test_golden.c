@@ -109,10 +109,79 @@ static void test_golden_vectors(void **state)
            n, worst_q, worst_q * 65536.0, worst_f, worst_fq);
 }
 
+/* The same with the limits on: saturation, conditional integration, the
+ * integrator clamp, and the fall latch (tilt, contact loss). The generator
+ * keeps every freeze decision at least 1e-4 N m from the limit and the
+ * integrand 0.02 N from 0, so that neither variant's rounding can take the
+ * other branch; where the output sits within rounding of the limit the
+ * SATURATED flag is not compared (the clipped torque agrees either way). */
+#define AMBIGUOUS_SAT (1u << 31)
+#define LIMIT_FLAGS (UPR_FLAG_SATURATED | UPR_FLAG_INT_FROZEN | UPR_FLAG_INT_CLAMPED | UPR_FLAG_FALL | \
+                     UPR_FLAG_CONTACT_LOSS | UPR_FLAG_TILT)
+
+static void test_golden_vectors_with_limits(void **state)
+{
+    double worst_q = 0.0, worst_f = 0.0;
+    int ep, k, n_sat = 0, n_frozen = 0, n_fall = 0;
+    (void)state;
+    for (ep = 0; ep < GOLDEN_LIMIT_EPISODES; ep++) {
+        const golden_limit_def_t *g = &golden_limit_defs[ep];
+        upr_controller_def_q_t dq;
+        upr_controller_def_f32_t df;
+        upr_controller_q_t cq;
+        upr_controller_f32_t cf;
+        defs_for(&g->d, &dq, &df);
+        dq.torque_limit_nm = g->torque_limit;
+        dq.theta_limit_rad = g->theta_limit;
+        dq.contact_min_n = g->contact_min;
+        dq.contact_loss_ticks = g->contact_ticks;
+        df.torque_limit_nm = (float)fq(g->torque_limit, 16);
+        df.theta_limit_rad = (float)fq(g->theta_limit, 28);
+        df.contact_min_n = (float)fq(g->contact_min, 10);
+        df.contact_loss_ticks = g->contact_ticks;
+        assert_int_equal(upr_controller_init_q(&cq, &dq), UPR_OK);
+        assert_int_equal(upr_controller_init_f32(&cf, &df), UPR_OK);
+        for (k = 0; k < GOLDEN_STEPS; k++) {
+            const golden_limit_row_t *row = &golden_limit_rows[ep * GOLDEN_STEPS + k];
+            const golden_row_t *r = &row->r;
+            const upr_input_q_t iq = {r->theta_q28, r->ft_q10, r->fh_q10, 0u};
+            const uint32_t mask = LIMIT_FLAGS & ~((row->flags & AMBIGUOUS_SAT) ? UPR_FLAG_SATURATED : 0u);
+            const uint32_t want = row->flags & mask;
+            upr_input_f32_t inf;
+            upr_output_q_t oq;
+            upr_output_f32_t of;
+            inf.theta_rad = (float)fq(r->theta_q28, 28);
+            inf.f_toe_n = (float)fq(r->ft_q10, 10);
+            inf.f_heel_n = (float)fq(r->fh_q10, 10);
+            inf.age_ticks = 0u;
+            oq = upr_controller_step_q(&cq, &iq);
+            of = upr_controller_step_f32(&cf, &inf);
+            assert_int_equal(oq.flags & mask, want);
+            assert_int_equal(of.flags & mask, want);
+            assert_near(fq(oq.tau_nm, 16), r->tau, TAU_TOL_Q);
+            assert_near(fq(oq.tau_theta_nm, 16), r->tau_theta, TAU_TOL_Q);
+            assert_near(fq(oq.tau_force_nm, 16), r->tau_force, TAU_TOL_Q);
+            assert_near(fq(oq.error_n, 10), r->e, E_TOL_Q);
+            assert_near((double)of.tau_nm, r->tau, TAU_TOL_F);
+            assert_near((double)of.tau_force_nm, r->tau_force, TAU_TOL_F);
+            worst_q = fmax(worst_q, fabs(fq(oq.tau_nm, 16) - r->tau));
+            worst_f = fmax(worst_f, fabs((double)of.tau_nm - r->tau));
+            n_sat += (want & UPR_FLAG_SATURATED) != 0u;
+            n_frozen += (want & UPR_FLAG_INT_FROZEN) != 0u;
+            n_fall += (want & UPR_FLAG_FALL) != 0u;
+        }
+    }
+    /* the episodes do reach the limits (else this test would prove nothing) */
+    assert_true(n_sat > 500 && n_frozen > 500 && n_fall > 500);
+    printf("golden with limits: %d samples (%d saturated, %d frozen, %d latched); max |tau| error: fixed %.3g N m, "
+           "f32 %.3g N m\n", GOLDEN_LIMIT_EPISODES * GOLDEN_STEPS, n_sat, n_frozen, n_fall, worst_q, worst_f);
+}
+
 int suite_golden(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_golden_vectors),
+        cmocka_unit_test(test_golden_vectors_with_limits),
     };
     return cmocka_run_group_tests_name("golden", tests, NULL, NULL);
 }
