@@ -140,7 +140,7 @@ def write_report(out: Path, s: dict) -> Path:
         if c["figure"]:
             L.append(f"![claim {c['id']}]({c['figure']})\n")
         for n in c["notes"]:
-            L.append(f"- {n}")
+            L.append(n if n.startswith("|") or not n else f"- {n}")  # a note may be a table's row
         if c["notes"]:
             L.append("")
     t = s.get("tune")
