@@ -158,25 +158,45 @@ def main(argv=None) -> int:
             return 2
         print(fig5(d))
         return 0
+    out = Path(a.out)
     try:
         sc = scn.load(a.config, _parse_set(a.set))
     except scn.ScenarioError as e:
         print(f"upright: bad scenario: {e}", file=sys.stderr)
+        _aborted_record(out, "config", str(e), key=e.key)
         return 2
-    from .runner import run
-    from .transport import LinkError
-
     signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
-    out = Path(a.out)
     try:
+        from .runner import run
+        from .transport import LinkError
+
         s = run(sc, out, progress=not a.no_progress)
+    except KeyboardInterrupt:  # before the run had its record (the runner writes one from then on)
+        _aborted_record(out, "interrupted", "interrupted before the run began")
+        return 130
     except LinkError as e:
         print(f"upright: {e}", file=sys.stderr)
+        print(f"summary    {out / 'summary.json'}")
         return 1
     _print_summary(s, out)
     if s["interrupted"]:
         return 130
     return 0 if s["as_expected"] else 1
+
+
+def _aborted_record(out: Path, reason: str, detail: str, key: str | None = None) -> None:
+    """A run that never started still leaves summary.json saying why (written atomically)."""
+    import json
+    import os
+
+    if (out / "summary.json").exists() and reason == "interrupted":
+        return
+    out.mkdir(parents=True, exist_ok=True)
+    rec = {"outcome": "aborted", "abort_reason": reason, "abort_detail": detail, "key": key, "ticks": 0,
+           "passed": False, "as_expected": False, "interrupted": reason == "interrupted"}
+    tmp = out / ".summary.json.tmp"
+    tmp.write_text(json.dumps(rec, indent=2) + "\n")
+    os.replace(tmp, out / "summary.json")
 
 
 if __name__ == "__main__":

@@ -65,6 +65,20 @@ class Dut:
             self.link.close()
             self.link = None
 
+    def exited(self) -> str | None:
+        """Why the DUT's process is gone (exit status, signal, the log's tail), or None while it runs."""
+        proc = getattr(self, "proc", None)
+        if proc is None or proc.poll() is None:
+            return None
+        rc = proc.returncode
+        how = f"killed by signal {-rc} ({signal.Signals(-rc).name})" if rc < 0 else f"exit status {rc}"
+        tail = ""
+        log = getattr(self, "log_path", None)
+        if log is not None and log.exists():
+            lines = log.read_text(errors="replace").strip().splitlines()[-3:]
+            tail = ("; log: " + " | ".join(lines)) if lines else ""
+        return f"the {self.kind} DUT's process ended ({how}){tail}"
+
 
 class InprocDut(Dut):
     """The library in-process. dut.defect turns it into one of the broken
@@ -174,7 +188,8 @@ class SilDut(Dut):
         if not binary.exists():
             raise LinkError(f"SIL firmware {binary} not found: build it with `make fw-host`")
         self.sc = sc
-        self.log_file = open(out_dir / "dut.log", "w")
+        self.log_path = out_dir / "dut.log"
+        self.log_file = open(self.log_path, "w")
         args = [str(binary)]
         args.append("--lockstep")  # in real time too the node answers each sample; the harness keeps the clock
         args += ["--period-us", str(int(round(rig.dt * 1e6)))]
@@ -190,9 +205,17 @@ class SilDut(Dut):
             args += ["--can", sc.transport.channel]
         else:
             raise LinkError(f"a SIL DUT speaks serial or socketcan, not {sc.transport.kind!r}")
-        self.proc = subprocess.Popen(args, stdout=self.log_file, stderr=subprocess.PIPE, text=True,
-                                     start_new_session=True)
-        self._wait_ready(5.0)
+        try:
+            self.proc = subprocess.Popen(args, stdout=self.log_file, stderr=subprocess.PIPE, text=True,
+                                         start_new_session=True)
+            self._wait_ready(5.0)
+        except BaseException:
+            # a firmware that does not start leaves its link closed and its bus log readable
+            if self.link is not None:
+                self.link.close()
+                self.link = None
+            self.log_file.close()
+            raise
 
     def _wait_ready(self, timeout_s: float) -> None:
         deadline = time.monotonic() + timeout_s
@@ -244,7 +267,8 @@ class PilDut(Dut):
         if qemu is None:
             raise LinkError("qemu-system-arm not found (Debian package qemu-system-arm)")
         port = _free_port()
-        self.log_file = open(out_dir / "dut.log", "w")
+        self.log_path = out_dir / "dut.log"
+        self.log_file = open(self.log_path, "w")
         self.proc = subprocess.Popen(
             [qemu, "-M", "mps2-an386", "-nographic", "-monitor", "none", "-kernel", str(image),
              "-serial", f"tcp:127.0.0.1:{port},server=on,wait=on,nodelay=on"],

@@ -13,6 +13,7 @@ import collections
 import csv
 import json
 import math
+import os
 import sys
 import time
 from dataclasses import dataclass, field
@@ -26,7 +27,7 @@ from rig_sim.rig import Rig
 from . import proto
 from .dut import InprocDut, make_dut
 from .scenario import Scenario, to_dict
-from .transport import LinkError
+from .transport import DutExited, LinkError
 
 FALL_FLAG = upright_lib.FLAGS["FALL"]
 WATCHDOG_FLAG = 1 << 12  # UPR_APP_FLAG_WATCHDOG (firmware/app/upr_app.h)
@@ -176,133 +177,248 @@ def _arm(dut, rig, sc: Scenario, timeout_s: float) -> int:
     raise LinkError(f"the DUT did not become ACTIVE after ARM: {texts}")
 
 
+@dataclass
+class RunState:
+    """What a run has gathered so far: enough to write its record on any exit."""
+    sc: Scenario
+    out: Path
+    dt: float
+    trace: "TraceWriter"
+    fell: bool = False
+    fell_t: float | None = None
+    dut_fault: str | None = None
+    interrupted: bool = False
+    abort_reason: str | None = None      # dut_exited, link_error, silence, interrupted, harness_error
+    abort_detail: str | None = None
+    lat: list = field(default_factory=list)
+    jit: list = field(default_factory=list)
+    misses: int = 0
+    counters: dict = field(default_factory=lambda: {"sent": 0, "received": 0, "rejected": 0, "lost": 0})
+    dut_status: dict = field(default_factory=dict)
+    texts: list = field(default_factory=list)
+    t_wall0: float = field(default_factory=time.monotonic)
+
+
+class TraceWriter(Trace):
+    """The trace, streamed to trace.csv as the run goes and flushed every
+    flush_ticks rows (100 ms of simulated time), so a run that dies keeps
+    it up to its last flushed tick; the rows stay in memory for the summary."""
+
+    def __init__(self, path: Path, flush_ticks: int):
+        super().__init__()
+        self.f = open(path, "w", newline="")
+        self.w = csv.writer(self.f)
+        self.w.writerow(self.cols)
+        self.flush_ticks = max(1, flush_ticks)
+
+    def add(self, *vals) -> None:
+        self.rows.append(vals)
+        self.w.writerow([f"{v:.6g}" if isinstance(v, float) else int(v) for v in vals])
+        if len(self.rows) % self.flush_ticks == 0:
+            self.f.flush()
+
+    def close(self) -> None:
+        if not self.f.closed:
+            self.f.flush()
+            os.fsync(self.f.fileno())
+            self.f.close()
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    """Write a temporary file beside path, then rename: readers see the old
+    file or the new one, never half of one."""
+    tmp = path.with_name(f".{path.name}.tmp")
+    with open(tmp, "w") as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
 def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtime_stats: bool = True,
         figure: bool = True, arrays: dict | None = None) -> dict:
-    """Run one scenario; write summary.json, trace.csv, scenario.json (and
-    fig5.png when figure). When arrays is a dict it receives the trace's
-    columns as numpy arrays, for callers that analyse the run in memory."""
+    """Run one scenario: setup, arm, loop, teardown, report. Writes
+    scenario.json at once, streams trace.csv, and writes summary.json
+    atomically on every exit, with its outcome and, for a run that ended
+    early, abort_reason: dut_exited, link_error, silence, interrupted or
+    harness_error. Ctrl-C returns the summary (interrupted); any other abort
+    writes the record and re-raises. When arrays is a dict it receives the
+    trace's columns as numpy arrays."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
+    _write_atomic(out / "scenario.json", json.dumps(to_dict(sc), indent=2, default=str) + "\n")
     cfg = sc.rig_config()
-    rig = Rig(cfg, theta0_rad=sc.scenario.theta0_rad)
     dt = cfg.physics.dt_s
-    n = int(round(sc.scenario.duration_s / dt))
-    trace = Trace()
-    realtime = sc.scenario.loop == "realtime"
-    prog = Progress(n, (sc.scenario.duration_s > 3.0) if progress is None else progress,
-                    f"upright {sc.scenario.name} ({sc.dut.kind}{'' if sc.dut.kind == 'inproc' else ', ' + sc.transport.kind})")
-    fell = False
-    fell_t = None
-    dut_fault = None
-    interrupted = False
-    lat, jit, misses = [], [], 0
-    pending: collections.deque = collections.deque()  # (sample index, send time) awaiting a reply
-    timeout = sc.dut.timeout_s
-    t_wall0 = time.monotonic()
-    counters = {"sent": 0, "received": 0, "rejected": 0, "lost": 0}
-    dut_status: dict = {}
-    texts: list = []
-    with make_dut(sc, rig, out) as dut:
-        inproc = isinstance(dut, InprocDut)
-        idx = 0 if inproc else _arm(dut, rig, sc, timeout)
-        tau = 0.0
-        t_next = time.perf_counter()
-        silent_since = None
-        try:
-            delay = int(round(sc.rig.sensor_delay_s / dt))
-            queue: collections.deque = collections.deque(maxlen=delay + 1)
-            for k in range(n):
-                s = rig.sample()
-                queue.append(s)
-                s_tx = queue[0]  # what reaches the controller: the sample of `delay` periods ago
-                if inproc:
-                    r = dut.step(idx, s_tx)
-                else:
-                    if realtime:
-                        now = time.perf_counter()
-                        while now < t_next:
-                            if t_next - now > 0.0015:
-                                time.sleep(t_next - now - 0.001)
-                            now = time.perf_counter()
-                        jit.append(now - t_next)
-                    t_send = time.monotonic()
-                    dut.link.send_sample(idx, s_tx.encoder_count, s_tx.loadcell_counts)
-                    if realtime:
-                        # The torque that has arrived by the next tick is applied (a motor
-                        # driver holds the latest command). A reply is matched to its own
-                        # sample for the latency; one that comes after its tick is a miss.
-                        pending.append((idx, t_send))
-                        t_next += dt
-                        r = None
-                        while True:
-                            got = dut.link.recv_reply(max(0.0, t_next - time.perf_counter() - 0.0001))
-                            if got is None:
-                                break
-                            # replies come in order: the oldest outstanding sample with the
-                            # reply's index (4 bits on CAN) is the one it answers
-                            while pending and (pending[0][0] & 0x0F) != (got.sample_idx & 0x0F):
-                                pending.popleft()  # never answered
-                            if pending:
-                                lat.append(got.t_rx - pending.popleft()[1])
-                            r = got
-                            if (got.sample_idx & 0x0F) == (idx & 0x0F):
-                                break
-                        if r is None or (r.sample_idx & 0x0F) != (idx & 0x0F):
-                            misses += 1
-                        if r is None:
-                            silent_since = silent_since or time.monotonic()
-                            if time.monotonic() - silent_since > timeout:
-                                raise DutSilent(f"no reply for {timeout} s in real time (tick {k})")
-                        else:
-                            silent_since = None
-                    else:
-                        r = dut.link.recv_reply(timeout)
-                        while r is not None and (r.sample_idx & 0x0F) != (idx & 0x0F):
-                            r = dut.link.recv_reply(timeout)  # a stale reply to an earlier sample
-                        if r is None:
-                            raise DutSilent(f"the DUT stopped answering at tick {k} (no reply within {timeout} s)")
-                idx += 1
-                if r is not None:
-                    tau = r.tau_nm
-                    parts = (r.tau_theta_nm, r.tau_force_nm, r.flags, r.state)
-                else:
-                    parts = (float("nan"), float("nan"), 0, -1)
-                trace.add(s.t_s, s.theta_rad, s.theta_dot_radps, tau, parts[0], parts[1], s.f_toe_n, s.f_heel_n,
-                          s.plate_rad, parts[2], parts[3], s.toe_contact, s.heel_contact, s.tau_applied_nm)
-                rig.step(tau)
-                if abs(s.theta_rad) > sc.controller.theta_limit_rad or (r is not None and r.flags & FALL_FLAG):
-                    fell, fell_t = True, s.t_s
-                    break
-                if r is not None and r.state == STATE_FAULT:
-                    # a FAULT that is not a fall (the watchdog): zero torque from here on
-                    dut_fault = "watchdog" if r.flags & WATCHDOG_FLAG else "fault"
-                    fell_t = s.t_s
-                    break
-                prog.update(k)
-        except KeyboardInterrupt:
-            interrupted = True
-        prog.update(len(trace.rows), force=True)
-        if dut.link is not None:
+    st = RunState(sc, out, dt, TraceWriter(out / "trace.csv", int(round(0.1 / dt))))
+    error: BaseException | None = None
+    try:
+        rig = Rig(cfg, theta0_rad=sc.scenario.theta0_rad)
+        with make_dut(sc, rig, out) as dut:
             try:
-                dut.link.command(proto.CMD_DISARM)  # end of run: to IDLE, not a watchdog FAULT
-            except Exception:
-                pass
-            try:
-                dut.link.drain(0.15)
-            except Exception:
-                pass
-            c = dut.link.counters
-            counters = {"sent": c.sent, "received": c.received, "rejected": c.rejected, "lost": c.lost}
-            dut_status = dut.link.status
-            texts = list(dut.link.texts)
-    wall = time.monotonic() - t_wall0
+                idx = 0 if isinstance(dut, InprocDut) else _arm(dut, rig, sc, sc.dut.timeout_s)
+                _loop(st, dut, rig, idx, progress)
+            finally:
+                _teardown(st, dut)
+    except KeyboardInterrupt:
+        st.interrupted, st.abort_reason = True, "interrupted"
+    except DutExited as e:
+        st.abort_reason, st.abort_detail, error = "dut_exited", str(e), e
+    except DutSilent as e:
+        st.abort_reason, st.abort_detail, error = "silence", str(e), e
+    except LinkError as e:
+        st.abort_reason, st.abort_detail, error = "link_error", str(e), e
+    except Exception as e:  # the harness itself: keep the record, then let it surface
+        st.abort_reason, st.abort_detail, error = "harness_error", f"{type(e).__name__}: {e}", e
+    finally:
+        st.trace.close()
+        summary = _report(st, realtime_stats)
+        _write_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+    if arrays is not None:
+        arrays.update({c: st.trace.array(c) for c in st.trace.cols})
+    if error is not None:
+        raise error
+    if figure and st.trace.rows:
+        from .report import fig5
 
+        fig5(out)
+    return summary
+
+
+def _recv(dut, timeout_s: float):
+    """A reply within timeout_s; a DUT process that has exited is noticed at
+    once (the link is polled in slices and the process checked between)."""
+    link = dut.link
+    deadline = time.monotonic() + timeout_s
+    while True:
+        left = deadline - time.monotonic()
+        r = link.recv_reply(min(left, 0.05) if left > 0 else 0.0)
+        if r is not None:
+            return r
+        why = dut.exited()
+        if why:
+            raise DutExited(why)
+        if left <= 0:
+            return None
+
+
+def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
+    sc, dt = st.sc, st.dt
+    n = int(round(sc.scenario.duration_s / dt))
+    realtime = sc.scenario.loop == "realtime"
+    inproc = isinstance(dut, InprocDut)
+    timeout = sc.dut.timeout_s
+    prog = Progress(n, (sc.scenario.duration_s > 3.0) if progress is None else progress,
+                    f"upright {sc.scenario.name} ({sc.dut.kind}{'' if inproc else ', ' + sc.transport.kind})")
+    pending: collections.deque = collections.deque()  # (sample index, send time) awaiting a reply
+    tau = 0.0
+    t_next = time.perf_counter()
+    silent_since = None
+    delay = int(round(sc.rig.sensor_delay_s / dt))
+    queue: collections.deque = collections.deque(maxlen=delay + 1)
+    try:
+        for k in range(n):
+            s = rig.sample()
+            queue.append(s)
+            s_tx = queue[0]  # what reaches the controller: the sample of `delay` periods ago
+            if inproc:
+                r = dut.step(idx, s_tx)
+            else:
+                if realtime:
+                    now = time.perf_counter()
+                    while now < t_next:
+                        if t_next - now > 0.0015:
+                            time.sleep(t_next - now - 0.001)
+                        now = time.perf_counter()
+                    st.jit.append(now - t_next)
+                t_send = time.monotonic()
+                dut.link.send_sample(idx, s_tx.encoder_count, s_tx.loadcell_counts)
+                if realtime:
+                    # The torque that has arrived by the next tick is applied (a motor
+                    # driver holds the latest command). A reply is matched to its own
+                    # sample for the latency; one that comes after its tick is a miss.
+                    pending.append((idx, t_send))
+                    t_next += dt
+                    r = None
+                    while True:
+                        got = dut.link.recv_reply(max(0.0, t_next - time.perf_counter() - 0.0001))
+                        if got is None:
+                            break
+                        # replies come in order: the oldest outstanding sample with the
+                        # reply's index (4 bits on CAN) is the one it answers
+                        while pending and (pending[0][0] & 0x0F) != (got.sample_idx & 0x0F):
+                            pending.popleft()  # never answered
+                        if pending:
+                            st.lat.append(got.t_rx - pending.popleft()[1])
+                        r = got
+                        if (got.sample_idx & 0x0F) == (idx & 0x0F):
+                            break
+                    if r is None or (r.sample_idx & 0x0F) != (idx & 0x0F):
+                        st.misses += 1
+                    if r is None:
+                        why = dut.exited()
+                        if why:
+                            raise DutExited(why)
+                        silent_since = silent_since or time.monotonic()
+                        if time.monotonic() - silent_since > timeout:
+                            raise DutSilent(f"no reply for {timeout} s in real time (tick {k})")
+                    else:
+                        silent_since = None
+                else:
+                    r = _recv(dut, timeout)
+                    while r is not None and (r.sample_idx & 0x0F) != (idx & 0x0F):
+                        r = _recv(dut, timeout)  # a stale reply to an earlier sample
+                    if r is None:
+                        raise DutSilent(f"the DUT stopped answering at tick {k} (no reply within {timeout} s)")
+            idx += 1
+            if r is not None:
+                tau = r.tau_nm
+                parts = (r.tau_theta_nm, r.tau_force_nm, r.flags, r.state)
+            else:
+                parts = (float("nan"), float("nan"), 0, -1)
+            st.trace.add(s.t_s, s.theta_rad, s.theta_dot_radps, tau, parts[0], parts[1], s.f_toe_n, s.f_heel_n,
+                         s.plate_rad, parts[2], parts[3], s.toe_contact, s.heel_contact, s.tau_applied_nm)
+            rig.step(tau)
+            if abs(s.theta_rad) > sc.controller.theta_limit_rad or (r is not None and r.flags & FALL_FLAG):
+                st.fell, st.fell_t = True, s.t_s
+                break
+            if r is not None and r.state == STATE_FAULT:
+                # a FAULT that is not a fall (the watchdog): zero torque from here on
+                st.dut_fault = "watchdog" if r.flags & WATCHDOG_FLAG else "fault"
+                st.fell_t = s.t_s
+                break
+            prog.update(k)
+    finally:
+        prog.update(len(st.trace.rows), force=True)
+
+
+def _teardown(st: RunState, dut) -> None:
+    """Disarm (to IDLE, not a watchdog FAULT) and collect the link's counters;
+    a link that is gone already is no error here."""
+    link = dut.link
+    if link is None:
+        return
+    if not dut.exited():
+        try:
+            link.command(proto.CMD_DISARM)
+            link.drain(0.15)
+        except Exception:
+            pass
+    c = link.counters
+    st.counters = {"sent": c.sent, "received": c.received, "rejected": c.rejected, "lost": c.lost}
+    st.dut_status = dict(link.status)
+    st.texts = list(link.texts)
+
+
+def _report(st: RunState, realtime_stats: bool) -> dict:
+    sc, dt, trace = st.sc, st.dt, st.trace
+    wall = time.monotonic() - st.t_wall0
     t = trace.array("t_s")
     theta = trace.array("theta_rad")
     ft, fh = trace.array("f_toe_n"), trace.array("f_heel_n")
     e30 = eq30_integrand(sc, ft, fh)
+    fell, interrupted, aborted = st.fell, st.interrupted, st.abort_reason is not None
     ph_out = []
-    ok = not fell and not interrupted and dut_fault is None
+    ok = not fell and not aborted and st.dut_fault is None
     for ph in phases(sc.scenario.plate, sc.scenario.duration_s):
         sel = (t >= ph["t_end_s"] - 1.0) & (t < ph["t_end_s"])
         exp = theta_expected(sc, ph["plate_rad"])
@@ -314,51 +430,51 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
         ph_out.append({**ph, "theta_final_rad": th_f, "theta_expected_rad": exp,
                        "force_error_final_n": float(e30[sel].mean())})
         ok = ok and abs(th_f - exp) <= sc.scenario.tolerance_rad
-    fall_pred = predicted_fall_s(sc) if sc.scenario.expect == "fall" else None
-    fall_ok = (fell and not interrupted and fall_pred is not None
-               and abs(fell_t - fall_pred) <= FALL_TOL * fall_pred)
+    fall_pred = None
+    if sc.scenario.expect == "fall":
+        try:
+            fall_pred = predicted_fall_s(sc)
+        except Exception:  # the record must land even if the prediction cannot be made
+            fall_pred = None
+    fall_ok = fell and not aborted and fall_pred is not None and abs(st.fell_t - fall_pred) <= FALL_TOL * fall_pred
+    outcome = "aborted" if aborted else "fell" if fell else "dut_fault" if st.dut_fault else "completed"
     summary = {
         "scenario": sc.scenario.name,
         "source": sc.source,
+        "outcome": outcome,
+        "abort_reason": st.abort_reason,
+        "abort_detail": st.abort_detail,
         "passed": bool(ok),
         "fell": fell,
-        "fell_at_s": fell_t if fell else None,
-        "dut_fault": dut_fault,
-        "dut_fault_at_s": fell_t if dut_fault else None,
+        "fell_at_s": st.fell_t if fell else None,
+        "dut_fault": st.dut_fault,
+        "dut_fault_at_s": st.fell_t if st.dut_fault else None,
         "expect": sc.scenario.expect,
         "fall_expected_at_s": fall_pred,
         "as_expected": {"stand": bool(ok), "fall": bool(fall_ok),
-                        "offset": not fell and not interrupted and dut_fault is None and not ok}[sc.scenario.expect],
+                        "offset": not fell and not aborted and st.dut_fault is None and not ok}[sc.scenario.expect],
         "interrupted": interrupted,
         "ticks": len(trace.rows),
+        "last_tick_s": float(t[-1]) if t.size else None,
         "dut": sc.dut.kind,
         "transport": None if sc.dut.kind == "inproc" else sc.transport.kind,
         "loop": sc.scenario.loop,
         "variant": sc.controller.variant,
         "phases": ph_out,
-        "frames": counters,
-        "dut_status": dut_status,
-        "dut_messages": texts[-10:],
+        "frames": st.counters,
+        "dut_status": st.dut_status,
+        "dut_messages": st.texts[-10:],
         "wall_s": wall,
         "real_time_factor": (len(trace.rows) * dt / wall) if wall > 0 else None,
     }
-    if realtime and realtime_stats:
-        la = np.array(lat) * 1e6
-        ji = np.array(jit) * 1e6
+    if sc.scenario.loop == "realtime" and realtime_stats:
+        la = np.array(st.lat) * 1e6
+        ji = np.array(st.jit) * 1e6
         summary["realtime"] = {
-            "deadline_misses": misses,
+            "deadline_misses": st.misses,
             "latency_us": {"mean": float(la.mean()) if la.size else None, "p99": float(np.percentile(la, 99)) if la.size else None,
                            "max": float(la.max()) if la.size else None},
             "jitter_us": {"mean": float(ji.mean()) if ji.size else None, "p99": float(np.percentile(ji, 99)) if ji.size else None,
                           "max": float(ji.max()) if ji.size else None},
         }
-    trace.write_csv(out / "trace.csv")
-    if arrays is not None:
-        arrays.update({c: trace.array(c) for c in trace.cols})
-    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
-    (out / "scenario.json").write_text(json.dumps(to_dict(sc), indent=2, default=str) + "\n")
-    if figure:
-        from .report import fig5
-
-        fig5(out)
     return summary

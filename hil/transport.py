@@ -50,6 +50,10 @@ class Counters:
     lost: int = 0
 
 
+class DutExited(LinkError):
+    """The DUT's process ended (or its emulator did): noticed from the process, not from the silence."""
+
+
 class Transport(ABC):
     name = "transport"
 
@@ -123,7 +127,10 @@ class PtyStream(_Stream):
         os.set_blocking(self.master, False)
 
     def read(self, timeout_s):
-        r, _, _ = select.select([self.master], [], [], timeout_s)
+        try:
+            r, _, _ = select.select([self.master], [], [], timeout_s)
+        except (OSError, ValueError) as e:
+            raise LinkError(f"pty {self.slave_path}: the link is gone ({e})") from None
         if not r:
             return b""
         try:
@@ -139,6 +146,8 @@ class PtyStream(_Stream):
                 view = view[n:]
             except BlockingIOError:
                 select.select([], [self.master], [], 0.1)
+            except OSError as e:
+                raise LinkError(f"pty {self.slave_path}: the link is gone ({e.strerror})") from None
 
     def close(self):
         for fd in (self.master, self.slave):
@@ -177,9 +186,12 @@ class TcpStream(_Stream):
         return data
 
     def write(self, data):
-        self.sock.setblocking(True)
-        self.sock.sendall(data)
-        self.sock.setblocking(False)
+        try:
+            self.sock.setblocking(True)
+            self.sock.sendall(data)
+            self.sock.setblocking(False)
+        except OSError as e:
+            raise LinkError(f"tcp: the link is gone ({e.strerror or e})") from None
 
     def close(self):
         self.sock.close()

@@ -12,6 +12,7 @@ import pytest
 from hil import runner
 from hil import scenario as scn
 from hil.runner import DutSilent
+from hil.transport import DutExited, LinkError
 
 ROOT = Path(__file__).resolve().parents[2]
 PY = sys.executable
@@ -117,12 +118,96 @@ def test_silent_dut_is_an_error_not_a_hang(tmp_path):
     assert time.monotonic() - t0 < 10
 
 
-def test_dut_that_dies_mid_run_is_an_error(tmp_path):
+def _record(out):
+    """The run directory's record: summary, the trace's rows, the bus log's messages (pymavlink)."""
+    import csv
+    import json
+
+    from pymavlink import mavutil
+
+    from hil import proto
+
+    # pymavlink's own tlog reader, with the project's dialect as generated at build time
+    import pymavlink.dialects.v20 as v20
+
+    v20.upright = sys.modules.setdefault("pymavlink.dialects.v20.upright", proto.mavlink_module())
+    os.environ["MAVLINK20"] = "1"
+    summary = json.loads((out / "summary.json").read_text())
+    with open(out / "trace.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    msgs = 0
+    if (out / "bus.tlog").exists():
+        mlog = mavutil.mavlink_connection(str(out / "bus.tlog"), dialect="upright")
+        while mlog.recv_match() is not None:
+            msgs += 1
+    return summary, rows, msgs
+
+
+def test_dut_that_dies_mid_run_leaves_its_record(tmp_path):
+    """SIGKILL the SIL firmware mid-run: the harness notices from the process
+    at once, not after its 5 s silence timeout, and the run directory keeps
+    a summary with the reason, the trace up to the last tick and a readable
+    bus log."""
     fw = ROOT / "build" / "host" / "upright_fw_host"
     binary = _stub(tmp_path, f'exec timeout -s KILL 1.5 {fw} "$@"\n')
-    sc = scn.load("paper_slope", {"dut.kind": "sil", "dut.binary": binary, "dut.timeout_s": 1.0})
-    with pytest.raises(DutSilent, match="stopped answering"):
-        runner.run(sc, tmp_path / "out", progress=False)
+    sc = scn.load("paper_slope", {"dut.kind": "sil", "dut.binary": binary, "dut.timeout_s": 5.0})
+    out = tmp_path / "out"
+    t0 = time.monotonic()
+    with pytest.raises(DutExited, match="signal 9"):
+        runner.run(sc, out, progress=False)
+    assert time.monotonic() - t0 < 4.5  # 1.5 s of life, well inside the 5 s timeout
+    s, rows, msgs = _record(out)
+    assert s["outcome"] == "aborted" and s["abort_reason"] == "dut_exited"
+    assert s["ticks"] > 100 and len(rows) == s["ticks"]
+    assert float(rows[-1]["t_s"]) == pytest.approx(s["last_tick_s"])
+    assert msgs > 2 * s["ticks"]  # a sample and a reply per tick, logged and readable
+
+
+def test_a_cut_link_leaves_its_record(tmp_path, monkeypatch):
+    from hil import transport
+
+    real = transport.MavlinkTransport.send_sample
+    calls = {"n": 0}
+
+    def cut_after_500(self, *a, **k):
+        calls["n"] += 1
+        if calls["n"] == 500:
+            os.close(self.stream.master)  # the cable is pulled
+        return real(self, *a, **k)
+
+    monkeypatch.setattr(transport.MavlinkTransport, "send_sample", cut_after_500)
+    sc = scn.load("push_recovery", {"dut.kind": "sil", "dut.timeout_s": 2.0})
+    out = tmp_path / "out"
+    with pytest.raises(LinkError, match="link is gone"):
+        runner.run(sc, out, progress=False)
+    s, rows, _ = _record(out)
+    assert s["abort_reason"] == "link_error" and "link is gone" in s["abort_detail"]
+    assert len(rows) == s["ticks"] > 400
+
+
+def test_a_harness_that_raises_leaves_its_record(tmp_path, monkeypatch):
+    from rig_sim import rig as rig_mod
+
+    real = rig_mod.Rig.step
+
+    def broken(self, tau):
+        if self.index == 777:
+            raise ZeroDivisionError("a bug in the harness")
+        return real(self, tau)
+
+    monkeypatch.setattr(rig_mod.Rig, "step", broken)
+    out = tmp_path / "out"
+    with pytest.raises(ZeroDivisionError):
+        runner.run(scn.load("push_recovery"), out, progress=False)
+    s, rows, _ = _record(out)
+    assert s["outcome"] == "aborted" and s["abort_reason"] == "harness_error"
+    assert "ZeroDivisionError" in s["abort_detail"] and len(rows) == s["ticks"] == 778
+
+
+def test_summary_is_written_atomically(tmp_path):
+    runner.run(scn.load("push_recovery", {"scenario.duration_s": 1.0}), tmp_path, progress=False, figure=False)
+    assert not list(tmp_path.glob(".*.tmp"))
+    assert (tmp_path / "summary.json").read_text().endswith("}\n")
 
 
 def _fw_processes() -> set:
@@ -130,7 +215,10 @@ def _fw_processes() -> set:
     return set(out.split())
 
 
-def test_ctrl_c_stops_cleanly_and_leaves_no_process(tmp_path):
+@pytest.mark.parametrize("after_s", [0.0, 0.3, 1.0])
+def test_ctrl_c_stops_cleanly_and_leaves_no_process(tmp_path, after_s):
+    """SIGINT while the firmware starts, while it is armed, and mid-run: exit
+    130, no process left, and a summary that says interrupted."""
     before = _fw_processes()
     p = subprocess.Popen([PY, "-m", "hil", "run", "--config", "paper_slope", "--out", str(tmp_path),
                           "--set", 'dut.kind="sil"', "--no-progress"], cwd=ROOT,
@@ -139,11 +227,20 @@ def test_ctrl_c_stops_cleanly_and_leaves_no_process(tmp_path):
     while not (_fw_processes() - before) and time.monotonic() < deadline:
         time.sleep(0.1)
     assert _fw_processes() - before, "the firmware never started"
-    time.sleep(1.0)
+    time.sleep(after_s)
     p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=20)
     assert p.returncode == 130, err
     time.sleep(0.2)
     assert not (_fw_processes() - before), "a firmware process was left behind"
     s = json.loads((tmp_path / "summary.json").read_text())
-    assert s["interrupted"] and s["ticks"] > 0
+    assert s["interrupted"] and s["abort_reason"] == "interrupted" and s["outcome"] == "aborted"
+    if after_s >= 1.0:
+        assert s["ticks"] > 0
+
+
+def test_bad_config_leaves_a_record_naming_the_key(tmp_path):
+    r = cli("run", "--config", "paper_slope", "--out", str(tmp_path), "--set", "robot.body_mass_kg=-1")
+    assert r.returncode == 2
+    s = json.loads((tmp_path / "summary.json").read_text())
+    assert s["abort_reason"] == "config" and s["key"] == "robot.body_mass_kg"
