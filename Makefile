@@ -138,7 +138,7 @@ gen: $(GEN)/stamp
 FW_INC := -Ilib/include -Ifirmware/app -Ifirmware/hal -isystem $(GEN)/can -isystem $(GEN)/mavlink
 FW_WARN := -std=c99 -Wall -Wextra -Werror -Wconversion -Wdouble-promotion -Wshadow -Wno-address-of-packed-member
 FW_APP_SRC := firmware/app/upr_app.c firmware/app/upr_e2e.c
-FW_APP_HDR := $(wildcard firmware/app/*.h firmware/hal/*.h)
+FW_APP_HDR := $(wildcard firmware/app/*.h firmware/app/*.def firmware/hal/*.h)
 $(BUILD)/host/fw/upright_can.o: $(GEN)/stamp
 	@mkdir -p $(@D)
 	$(CC) -std=c99 -O2 -g -fPIC -c $(GEN)/can/upright.c -I$(GEN)/can -o $@

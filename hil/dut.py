@@ -18,7 +18,7 @@ from pathlib import Path
 
 import upright_lib
 
-from . import proto
+from . import params, proto
 from .scenario import Scenario
 from .transport import CanTransport, LinkError, MavlinkTransport, Reply, TcpStream, Transport, open_stream
 
@@ -31,7 +31,7 @@ def firmware_params(sc: Scenario, rig) -> dict:
     c, r = sc.controller, sc.robot
     md = sc.model()
     env = upright_lib.env_magnitude(sc.environment.fx_n, sc.environment.fy_n, md["body_mass_kg"], sc.environment.gravity_mps2)
-    return {
+    out = {
         "GAIN_CHECK": 1.0 if c.gain_check and r.passive.kind == "none" else 0.0,
         # with a passive ankle the harness checks Theorem 1 for the whole ankle (scenario.py): the node
         # sees only its own part, which in force_only mode has no PD term
@@ -48,6 +48,16 @@ def firmware_params(sc: Scenario, rig) -> dict:
         "ENC_CPR": float(r.encoder.counts_per_rev), "LC_NPC": rig.calibration.n_per_count,
         "LC_ZERO": float(rig.calibration.zero_count),
     }
+    # every other parameter at the table's default: a node flashed with other values
+    # then still runs exactly this scenario
+    table = params.table()
+    unknown = set(out) - {p.name for p in table}
+    if unknown:
+        raise LinkError(f"firmware_params: {sorted(unknown)} are not in firmware/app/upr_params.def")
+    # GAIN_CHECK first: set at launch, the gains that follow are then checked against it
+    order = ["GAIN_CHECK"] + [p.name for p in table if p.name != "GAIN_CHECK"]
+    defaults = {p.name: p.default for p in table}
+    return {k: out.get(k, defaults[k]) for k in order}
 
 
 class Dut:

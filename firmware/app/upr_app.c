@@ -16,10 +16,13 @@
 enum { RX_SENSOR_A = 0, RX_SENSOR_B = 1, RX_COMMAND = 2, RX_PARAM_SET = 3 };
 enum { TX_TORQUE = 0, TX_STATUS = 1, TX_PARAM_VALUE = 2 };
 
-/* The parameter table's order is the DBC's PARAM_SET INDEX value table. */
-typedef char param_index_matches_dbc_kp[(UPR_P_KP == UPRIGHT_PARAM_SET_INDEX_KP_CHOICE) ? 1 : -1];
-typedef char param_index_matches_dbc_lc_zero[(UPR_P_LC_ZERO == UPRIGHT_PARAM_SET_INDEX_LC_ZERO_CHOICE) ? 1 : -1];
-typedef char param_index_matches_dbc_last[(UPR_P_GAIN_CHECK == UPRIGHT_PARAM_SET_INDEX_GAIN_CHECK_CHOICE) ? 1 : -1];
+/* Every parameter's index is its entry in the DBC's PARAM_SET and PARAM_VALUE
+ * INDEX value tables: checked at compile time, one assertion per parameter. */
+#define UPR_PARAM(name, def, min, max, kind, unit, theorem1, text)                                 \
+    typedef char param_##name##_matches_dbc_set[(UPR_P_##name == UPRIGHT_PARAM_SET_INDEX_##name##_CHOICE) ? 1 : -1]; \
+    typedef char param_##name##_matches_dbc_value[(UPR_P_##name == UPRIGHT_PARAM_VALUE_INDEX_##name##_CHOICE) ? 1 : -1];
+#include "upr_params.def"
+#undef UPR_PARAM
 
 typedef struct {
     const char *name;
@@ -27,35 +30,13 @@ typedef struct {
     bool integer;
 } param_info_t;
 
-/* Defaults equal the library's upr_default_controller_def_f32() and
- * upr_default_robot() (a firmware test checks it) and the default rig's
- * sensors: a 102400 count/rev encoder and 16-bit loadcells of +-20 N. */
+/* The table itself: firmware/app/upr_params.def (defaults, ranges, kinds). */
+#define UPR_KIND_REAL false
+#define UPR_KIND_INT true
 static const param_info_t PARAMS[UPR_P_COUNT] = {
-    {"KP", 2.5f, 0.0f, 1000.0f, false},
-    {"KD", 1.5f, 0.0f, 1000.0f, false},
-    {"KF", 0.01f, -100.0f, 100.0f, false}, /* either sign: (11) is K_f < 0; the gain check wants > 0 */
-    {"THETA_D", 0.0f, -1.5f, 1.5f, false},
-    {"TAU_LIMIT", 3.0f, 0.001f, 1000.0f, false},
-    {"RATE_FC", 30.0f, 0.1f, 10000.0f, false},
-    {"THETA_LIMIT", 1.0f, 0.01f, 1.5707963f, false},
-    {"CONTACT_MIN", 0.2f, 0.0f, 10000.0f, false},
-    {"CONTACT_TICKS", 50.0f, 1.0f, 100000.0f, true},
-    {"MAX_AGE", 5.0f, 1.0f, 100000.0f, true},
-    {"COMP_ASYM", 1.0f, 0.0f, 1.0f, true},
-    {"TOE_M", 0.06f, 0.001f, 10.0f, false},
-    {"HEEL_M", 0.06f, 0.001f, 10.0f, false},
-    {"FOOT_COM_M", 0.0f, -10.0f, 10.0f, false},
-    {"FOOT_MASS", 0.49f, 0.0f, 1000.0f, false},
-    {"BODY_MASS", 0.62f, 0.001f, 1000.0f, false},
-    {"BODY_COM", 0.275f, 0.001f, 10.0f, false},
-    {"BODY_INERTIA", 0.052f, 1e-6f, 1000.0f, false},
-    {"ENV_MAX", 1.0f, 0.01f, 10.0f, false},
-    {"WDG_MS", 20.0f, 1.0f, 60000.0f, true},
-    {"CLR_THETA", 0.5f, 0.0f, 1.5707963f, false},
-    {"ENC_CPR", 102400.0f, 4.0f, 16777216.0f, true},
-    {"LC_NPC", 0.00061035156f, 1e-9f, 1000.0f, false},
-    {"LC_ZERO", 32768.0f, 0.0f, 65535.0f, true},
-    {"GAIN_CHECK", 1.0f, 0.0f, 1.0f, true},
+#define UPR_PARAM(name, def, min, max, kind, unit, theorem1, text) {#name, def, min, max, UPR_KIND_##kind},
+#include "upr_params.def"
+#undef UPR_PARAM
 };
 
 /* ------------------------------------------------------------------ small helpers */

@@ -54,12 +54,11 @@ typedef enum { UPR_REJ_UNKNOWN = 0, UPR_REJ_LENGTH, UPR_REJ_CRC, UPR_REJ_SEQ, UP
 #define UPR_APP_FLAG_REJECTS (1u << 13)  /* frames were rejected since the last status */
 #define UPR_APP_FLAG_F32 (1u << 15)      /* the float variant runs */
 
-/* Parameters (PARAM_* ids, at most 16 characters). */
+/* Parameters (PARAM_* ids, at most 16 characters): firmware/app/upr_params.def. */
 typedef enum {
-    UPR_P_KP, UPR_P_KD, UPR_P_KF, UPR_P_THETA_D, UPR_P_TAU_LIMIT, UPR_P_RATE_FC, UPR_P_THETA_LIMIT,
-    UPR_P_CONTACT_MIN, UPR_P_CONTACT_TICKS, UPR_P_MAX_AGE, UPR_P_COMP_ASYM, UPR_P_TOE_M, UPR_P_HEEL_M,
-    UPR_P_FOOT_COM_M, UPR_P_FOOT_MASS, UPR_P_BODY_MASS, UPR_P_BODY_COM, UPR_P_BODY_INERTIA, UPR_P_ENV_MAX,
-    UPR_P_WDG_MS, UPR_P_CLR_THETA, UPR_P_ENC_CPR, UPR_P_LC_NPC, UPR_P_LC_ZERO, UPR_P_GAIN_CHECK,
+#define UPR_PARAM(name, def, min, max, kind, unit, theorem1, text) UPR_P_##name,
+#include "upr_params.def"
+#undef UPR_PARAM
     UPR_P_COUNT
 } upr_param_t;
 
