@@ -21,8 +21,6 @@ XML_PATH = ROOT / "firmware" / "proto" / "upright.xml"
 GEN_DIR = ROOT / "build" / "gen"
 
 COUNTER_MOD = 15
-STATES = {0: "BOOT", 1: "IDLE", 2: "ACTIVE", 3: "FAULT"}
-CMD_NOP, CMD_ARM, CMD_DISARM, CMD_CLEAR_FAULT = 0, 1, 2, 3
 
 
 def _crc8_table() -> list:
@@ -203,3 +201,22 @@ def serial_load(baud: int) -> dict:
     down = (mav_frame_bytes("UPR_TORQUE") * 1000 + mav_frame_bytes("UPR_TELEMETRY") * 10
             + mav_frame_bytes("HEARTBEAT")) * 10
     return {"to_node_bps": up, "to_host_bps": down, "to_node": up / baud, "to_host": down / baud}
+
+
+def _dialect_enum(prefix: str) -> dict:
+    """{value: name} of one of the dialect's enums (UPR_STATE_, UPR_CMD_, UPR_APP_FLAG_)."""
+    m = mavlink_module()
+    return {getattr(m, k): k[len(prefix):] for k in dir(m)
+            if k.startswith(prefix) and not k.endswith("_ENUM_END") and isinstance(getattr(m, k), int)}
+
+
+# Protocol constants, defined once: the dialect's enums (firmware/proto/upright.xml),
+# which the C code uses through mavgen's headers too. tests/py/test_proto.py checks the
+# DBC's value tables against them.
+STATES = _dialect_enum("UPR_STATE_")
+_m = mavlink_module()
+STATE_BOOT, STATE_IDLE, STATE_ACTIVE, STATE_FAULT = (_m.UPR_STATE_BOOT, _m.UPR_STATE_IDLE, _m.UPR_STATE_ACTIVE,
+                                                     _m.UPR_STATE_FAULT)
+CMD_NOP, CMD_ARM, CMD_DISARM, CMD_CLEAR_FAULT = _m.UPR_CMD_NOP, _m.UPR_CMD_ARM, _m.UPR_CMD_DISARM, _m.UPR_CMD_CLEAR_FAULT
+APP_FLAG_WATCHDOG, APP_FLAG_REJECTS, APP_FLAG_F32 = (_m.UPR_APP_FLAG_WATCHDOG, _m.UPR_APP_FLAG_REJECTS,
+                                                      _m.UPR_APP_FLAG_F32)

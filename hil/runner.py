@@ -30,8 +30,8 @@ from .scenario import Scenario, to_dict
 from .transport import DutExited, LinkError
 
 FALL_FLAG = upright_lib.FLAGS["FALL"]
-WATCHDOG_FLAG = 1 << 12  # UPR_APP_FLAG_WATCHDOG (firmware/app/upr_app.h)
-STATE_ACTIVE, STATE_FAULT = 2, 3
+WATCHDOG_FLAG = proto.APP_FLAG_WATCHDOG  # from the dialect, as the firmware's
+STATE_ACTIVE, STATE_FAULT = proto.STATE_ACTIVE, proto.STATE_FAULT
 
 
 class DutSilent(LinkError):
@@ -91,13 +91,13 @@ def phases(profile: list, duration_s: float, min_s: float = 3.0) -> list:
 
 
 def eq30_integrand(sc: Scenario, f_toe: np.ndarray, f_heel: np.ndarray) -> np.ndarray:
-    r = sc.robot
-    g = sc.environment.gravity_mps2
-    span = r.toe_m + r.heel_m
-    m_t = (r.heel_m + r.foot_com_m) / span * r.foot_mass_kg  # (6)
-    m_h = (r.toe_m - r.foot_com_m) / span * r.foot_mass_kg
-    fbar_y = f_heel + f_toe - (m_t + m_h) * g  # (31)
-    return f_heel - f_toe - (m_h - m_t) * g - (r.toe_m - r.heel_m) / span * fbar_y  # (30)
+    """The integrand of (30) (or (16)) for these loads, computed by the library
+    itself (upr_controller_error_f32) with the controller's idea of the robot."""
+    md = sc.model()
+    ctl = upright_lib.Controller("float", toe_m=md["toe_m"], heel_m=md["heel_m"], foot_com_m=md["foot_com_m"],
+                                 foot_mass_kg=md["foot_mass_kg"], gravity_mps2=sc.environment.gravity_mps2,
+                                 compensate_asymmetry=sc.controller.compensate_asymmetry)
+    return np.array([ctl.force_error(a, b) for a, b in zip(f_toe.tolist(), f_heel.tolist())], dtype=float)
 
 
 FALL_TOL = 0.25  # a predicted fall happens within 25 % of the reference model's time

@@ -49,10 +49,8 @@ typedef enum { UPR_FAULT_NONE = 0, UPR_FAULT_WATCHDOG = 1, UPR_FAULT_TILT = 2, U
 typedef enum { UPR_LINK_CAN = 0, UPR_LINK_MAV = 1, UPR_LINK_COUNT = 2 } upr_link_t;
 typedef enum { UPR_REJ_UNKNOWN = 0, UPR_REJ_LENGTH, UPR_REJ_CRC, UPR_REJ_SEQ, UPR_REJ_COUNT } upr_reject_t;
 
-/* App flags beside the library's UPR_FLAG_* (bits 0..9) in telemetry. */
-#define UPR_APP_FLAG_WATCHDOG (1u << 12) /* the watchdog tripped (FAULT cause) */
-#define UPR_APP_FLAG_REJECTS (1u << 13)  /* frames were rejected since the last status */
-#define UPR_APP_FLAG_F32 (1u << 15)      /* the float variant runs */
+/* App flags beside the library's UPR_FLAG_* (bits 0..9) in telemetry: the
+ * dialect's UPR_APP_FLAG enum (firmware/proto/upright.xml), UPR_APP_FLAG_*. */
 
 /* Parameters (PARAM_* ids, at most 16 characters): firmware/app/upr_params.def. */
 typedef enum {

@@ -38,6 +38,12 @@
       <entry value="2" name="UPR_STATE_ACTIVE"><description>PDF control.</description></entry>
       <entry value="3" name="UPR_STATE_FAULT"><description>Latched, zero torque, until CLEAR_FAULT with acceptable posture and contact.</description></entry>
     </enum>
+    <enum name="UPR_APP_FLAG" bitmask="true">
+      <description>The firmware's flags beside the library's UPR_FLAG_* (bits 0..9), in UPR_TORQUE and UPR_TELEMETRY flags.</description>
+      <entry value="4096" name="UPR_APP_FLAG_WATCHDOG"><description>The watchdog tripped: no valid sample in time (a FAULT cause).</description></entry>
+      <entry value="8192" name="UPR_APP_FLAG_REJECTS"><description>Frames were rejected since the last status.</description></entry>
+      <entry value="32768" name="UPR_APP_FLAG_F32"><description>The float variant runs.</description></entry>
+    </enum>
     <enum name="UPR_CMD">
       <entry value="0" name="UPR_CMD_NOP"><description>No operation (a CAN sender's first frame, to synchronise E2E counters).</description></entry>
       <entry value="1" name="UPR_CMD_ARM"/>

@@ -1,25 +1,97 @@
-/* Layout facts for the Python binding (lib/python/upright_lib.py): the
- * binding compares its ctypes structures against these at load time, so a
- * header change that the binding missed fails loudly instead of corrupting
- * memory. Only built into the host shared library. */
+/* Layout facts for the Python binding (lib/python/upright_lib): the binding
+ * compares its ctypes structures against these at load time, field by field
+ * (name, offset, size), so a header change that the binding missed fails
+ * loudly instead of corrupting memory. Only built into the host shared
+ * library. */
 #include <stddef.h>
+#include <string.h>
 
 #include "upright/upright.h"
 
-size_t upr_abi_size(int which);
-size_t upr_abi_size(int which)
+typedef struct {
+    const char *type;  /* the C type's name */
+    const char *field; /* "" for the whole structure's size */
+    size_t offset;
+    size_t size;
+} upr_abi_field_t;
+
+#define F(T, f) {#T, #f, offsetof(T, f), sizeof(((T *)0)->f)}
+#define S(T) {#T, "", 0u, sizeof(T)}
+
+static const upr_abi_field_t FIELDS[] = {
+    S(upr_controller_def_f32_t),
+    F(upr_controller_def_f32_t, kp), F(upr_controller_def_f32_t, kd), F(upr_controller_def_f32_t, kf),
+    F(upr_controller_def_f32_t, theta_d_rad), F(upr_controller_def_f32_t, dt_s),
+    F(upr_controller_def_f32_t, rate_cutoff_hz), F(upr_controller_def_f32_t, toe_m),
+    F(upr_controller_def_f32_t, heel_m), F(upr_controller_def_f32_t, foot_com_m),
+    F(upr_controller_def_f32_t, foot_mass_kg), F(upr_controller_def_f32_t, gravity_mps2),
+    F(upr_controller_def_f32_t, compensate_asymmetry), F(upr_controller_def_f32_t, torque_limit_nm),
+    F(upr_controller_def_f32_t, theta_limit_rad), F(upr_controller_def_f32_t, force_max_n),
+    F(upr_controller_def_f32_t, contact_min_n), F(upr_controller_def_f32_t, contact_loss_ticks),
+    F(upr_controller_def_f32_t, max_age_ticks),
+    S(upr_input_f32_t),
+    F(upr_input_f32_t, theta_rad), F(upr_input_f32_t, f_toe_n), F(upr_input_f32_t, f_heel_n),
+    F(upr_input_f32_t, age_ticks),
+    S(upr_output_f32_t),
+    F(upr_output_f32_t, tau_nm), F(upr_output_f32_t, tau_theta_nm), F(upr_output_f32_t, tau_force_nm),
+    F(upr_output_f32_t, tau_f_ns), F(upr_output_f32_t, error_n), F(upr_output_f32_t, theta_dot_radps),
+    F(upr_output_f32_t, flags),
+    S(upr_controller_f32_t),
+    F(upr_controller_f32_t, def), F(upr_controller_f32_t, tau_f_ns), F(upr_controller_f32_t, tau_f_max_ns),
+    F(upr_controller_f32_t, theta_prev_rad), F(upr_controller_f32_t, theta_dot_radps),
+    F(upr_controller_f32_t, rate_alpha), F(upr_controller_f32_t, asym_ratio),
+    F(upr_controller_f32_t, mass_diff_g_n), F(upr_controller_f32_t, mass_sum_g_n),
+    F(upr_controller_f32_t, contact_low_ticks), F(upr_controller_f32_t, latched),
+    F(upr_controller_f32_t, primed), F(upr_controller_f32_t, ready),
+    S(upr_controller_def_q_t),
+    F(upr_controller_def_q_t, kp), F(upr_controller_def_q_t, kd), F(upr_controller_def_q_t, kf),
+    F(upr_controller_def_q_t, theta_d_rad), F(upr_controller_def_q_t, dt_us),
+    F(upr_controller_def_q_t, rate_cutoff_hz), F(upr_controller_def_q_t, toe_m),
+    F(upr_controller_def_q_t, heel_m), F(upr_controller_def_q_t, foot_com_m),
+    F(upr_controller_def_q_t, foot_mass_kg), F(upr_controller_def_q_t, gravity_mps2),
+    F(upr_controller_def_q_t, compensate_asymmetry), F(upr_controller_def_q_t, torque_limit_nm),
+    F(upr_controller_def_q_t, theta_limit_rad), F(upr_controller_def_q_t, force_max_n),
+    F(upr_controller_def_q_t, contact_min_n), F(upr_controller_def_q_t, contact_loss_ticks),
+    F(upr_controller_def_q_t, max_age_ticks),
+    S(upr_input_q_t),
+    F(upr_input_q_t, theta_rad), F(upr_input_q_t, f_toe_n), F(upr_input_q_t, f_heel_n),
+    F(upr_input_q_t, age_ticks),
+    S(upr_output_q_t),
+    F(upr_output_q_t, tau_nm), F(upr_output_q_t, tau_theta_nm), F(upr_output_q_t, tau_force_nm),
+    F(upr_output_q_t, tau_f_sum), F(upr_output_q_t, error_n), F(upr_output_q_t, theta_dot_radps),
+    F(upr_output_q_t, flags),
+    S(upr_qgain_t), F(upr_qgain_t, m), F(upr_qgain_t, shift),
+    S(upr_controller_q_t),
+    F(upr_controller_q_t, def), F(upr_controller_q_t, tau_f_sum), F(upr_controller_q_t, tau_f_max_sum),
+    F(upr_controller_q_t, kf_dt), F(upr_controller_q_t, rate_scale), F(upr_controller_q_t, rate_alpha_q30),
+    F(upr_controller_q_t, asym_ratio_q30), F(upr_controller_q_t, e_bias_n),
+    F(upr_controller_q_t, theta_prev_rad), F(upr_controller_q_t, theta_dot_radps),
+    F(upr_controller_q_t, contact_low_ticks), F(upr_controller_q_t, latched),
+    F(upr_controller_q_t, primed), F(upr_controller_q_t, ready),
+    S(upr_robot_t),
+    F(upr_robot_t, body_mass_kg), F(upr_robot_t, body_com_m), F(upr_robot_t, body_inertia_kgm2),
+    F(upr_robot_t, toe_m), F(upr_robot_t, heel_m), F(upr_robot_t, gravity_mps2),
+    S(upr_gain_margin_t),
+    F(upr_gain_margin_t, m18), F(upr_gain_margin_t, m19_upper), F(upr_gain_margin_t, m19_lower),
+    F(upr_gain_margin_t, m20), F(upr_gain_margin_t, hurwitz), F(upr_gain_margin_t, ok),
+};
+
+size_t upr_abi_count(void);
+size_t upr_abi_count(void)
 {
-    switch (which) {
-    case 0: return sizeof(upr_controller_def_f32_t);
-    case 1: return sizeof(upr_input_f32_t);
-    case 2: return sizeof(upr_output_f32_t);
-    case 3: return sizeof(upr_controller_f32_t);
-    case 4: return sizeof(upr_controller_def_q_t);
-    case 5: return sizeof(upr_input_q_t);
-    case 6: return sizeof(upr_output_q_t);
-    case 7: return sizeof(upr_controller_q_t);
-    case 8: return sizeof(upr_robot_t);
-    case 9: return sizeof(upr_gain_margin_t);
-    default: return 0;
+    return sizeof FIELDS / sizeof FIELDS[0];
+}
+
+/* The i-th entry: its type and field names (field "" is the whole type), offset and size. */
+int upr_abi_field(size_t i, const char **type, const char **field, size_t *offset, size_t *size);
+int upr_abi_field(size_t i, const char **type, const char **field, size_t *offset, size_t *size)
+{
+    if (i >= upr_abi_count()) {
+        return 0;
     }
+    *type = FIELDS[i].type;
+    *field = FIELDS[i].field;
+    *offset = FIELDS[i].offset;
+    *size = FIELDS[i].size;
+    return 1;
 }

@@ -1,4 +1,4 @@
-/* Upright: error names. */
+/* Upright: error and flag names. */
 #include "upright/upr_common.h"
 
 const char *upr_err_field(upr_err_t err)
@@ -13,4 +13,19 @@ const char *upr_err_field(upr_err_t err)
         return "unknown";
     }
     return names[err];
+}
+
+const char *upr_flag_name(uint32_t flag)
+{
+    static const char *const names[] = {
+        "SATURATED", "INT_FROZEN", "INT_CLAMPED", "NONFINITE", "RANGE",
+        "STALE", "FALL", "CONTACT_LOSS", "TILT", "NOT_INIT",
+    };
+    unsigned i;
+    for (i = 0u; i < sizeof names / sizeof names[0]; i++) {
+        if (flag == (1u << i)) {
+            return names[i];
+        }
+    }
+    return NULL;
 }

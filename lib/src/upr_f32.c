@@ -180,6 +180,25 @@ void upr_controller_reset_f32(upr_controller_f32_t *ctl)
     ctl->primed = false;
 }
 
+/* The integrand of (16), or of (30) with (31) when compensating. */
+static float force_error(const upr_controller_f32_t *ctl, float f_toe_n, float f_heel_n)
+{
+    float e = f_heel_n - f_toe_n - ctl->mass_diff_g_n; /* (30) */
+    if (ctl->def.compensate_asymmetry) {
+        const float fbar_y = f_heel_n + f_toe_n - ctl->mass_sum_g_n; /* (31) */
+        e -= ctl->asym_ratio * fbar_y;
+    }
+    return e;
+}
+
+float upr_controller_error_f32(const upr_controller_f32_t *ctl, float f_toe_n, float f_heel_n)
+{
+    if (ctl == NULL || !ctl->ready) {
+        return 0.0f;
+    }
+    return force_error(ctl, f_toe_n, f_heel_n);
+}
+
 upr_output_f32_t upr_controller_step_f32(upr_controller_f32_t *ctl, const upr_input_f32_t *in)
 {
     upr_output_f32_t out = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0u};
@@ -240,13 +259,7 @@ upr_output_f32_t upr_controller_step_f32(upr_controller_f32_t *ctl, const upr_in
     out.theta_dot_radps = ctl->theta_dot_radps;
 
     /* 4. Force error, the integrand of (16) or (30). */
-    {
-        const float fbar_y = in->f_heel_n + in->f_toe_n - ctl->mass_sum_g_n; /* (31) */
-        e = in->f_heel_n - in->f_toe_n - ctl->mass_diff_g_n;                  /* (30) */
-        if (d->compensate_asymmetry) {
-            e -= ctl->asym_ratio * fbar_y;
-        }
-    }
+    e = force_error(ctl, in->f_toe_n, in->f_heel_n);
     out.error_n = e;
 
     if (ctl->latched != 0u) {

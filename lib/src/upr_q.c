@@ -320,6 +320,26 @@ void upr_controller_reset_q(upr_controller_q_t *ctl)
     ctl->primed = false;
 }
 
+/* Integrand of (16) or (30); |e| < 2^30 since |F| <= 2^28 and |r| <= 1. */
+static int32_t force_error(const upr_controller_q_t *ctl, upr_qforce_t f_toe_n, upr_qforce_t f_heel_n)
+{
+    int64_t acc = (int64_t)f_heel_n - (int64_t)f_toe_n;
+    if (ctl->def.compensate_asymmetry) {
+        const int64_t fsum = (int64_t)f_heel_n + (int64_t)f_toe_n;
+        acc -= (int64_t)upr_rshift_round_sat((int64_t)ctl->asym_ratio_q30 * fsum, 30u);
+        acc += ctl->e_bias_n;
+    }
+    return upr_sat_i32(acc);
+}
+
+upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qforce_t f_toe_n, upr_qforce_t f_heel_n)
+{
+    if (ctl == NULL || !ctl->ready) {
+        return 0;
+    }
+    return force_error(ctl, f_toe_n, f_heel_n);
+}
+
 upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_t *in)
 {
     upr_output_q_t out = {0, 0, 0, 0, 0, 0, 0u};
@@ -380,16 +400,8 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
     ctl->theta_prev_rad = in->theta_rad;
     out.theta_dot_radps = ctl->theta_dot_radps;
 
-    /* 4. Integrand of (16) or (30); |e| < 2^30 since |F| <= 2^28 and |r| <= 1. */
-    {
-        int64_t acc = (int64_t)in->f_heel_n - (int64_t)in->f_toe_n;
-        if (d->compensate_asymmetry) {
-            const int64_t fsum = (int64_t)in->f_heel_n + (int64_t)in->f_toe_n;
-            acc -= (int64_t)upr_rshift_round_sat((int64_t)ctl->asym_ratio_q30 * fsum, 30u);
-            acc += ctl->e_bias_n;
-        }
-        e = upr_sat_i32(acc);
-    }
+    /* 4. Integrand of (16) or (30). */
+    e = force_error(ctl, in->f_toe_n, in->f_heel_n);
     out.error_n = e;
 
     if (ctl->latched != 0u) {

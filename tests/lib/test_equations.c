@@ -179,6 +179,24 @@ static void test_gain_check_theorem1(void **state)
     assert_int_equal(upr_gain_check(NULL, 2.5f, 1.5f, 0.01f, 1.0f, &m), UPR_ERR_NULL);
 }
 
+static void test_flag_names(void **state)
+{
+    (void)state;
+    assert_string_equal(upr_flag_name(UPR_FLAG_SATURATED), "SATURATED");
+    assert_string_equal(upr_flag_name(UPR_FLAG_INT_FROZEN), "INT_FROZEN");
+    assert_string_equal(upr_flag_name(UPR_FLAG_INT_CLAMPED), "INT_CLAMPED");
+    assert_string_equal(upr_flag_name(UPR_FLAG_NONFINITE), "NONFINITE");
+    assert_string_equal(upr_flag_name(UPR_FLAG_RANGE), "RANGE");
+    assert_string_equal(upr_flag_name(UPR_FLAG_STALE), "STALE");
+    assert_string_equal(upr_flag_name(UPR_FLAG_FALL), "FALL");
+    assert_string_equal(upr_flag_name(UPR_FLAG_CONTACT_LOSS), "CONTACT_LOSS");
+    assert_string_equal(upr_flag_name(UPR_FLAG_TILT), "TILT");
+    assert_string_equal(upr_flag_name(UPR_FLAG_NOT_INIT), "NOT_INIT");
+    assert_null(upr_flag_name(0u));
+    assert_null(upr_flag_name(UPR_FLAG_FALL | UPR_FLAG_TILT));
+    assert_null(upr_flag_name(UPR_FLAG_NOT_INIT << 1));
+}
+
 static void test_err_field_names(void **state)
 {
     (void)state;
@@ -201,6 +219,7 @@ int suite_equations(void)
         cmocka_unit_test(test_eq28_char_poly),
         cmocka_unit_test(test_gain_check_theorem1),
         cmocka_unit_test(test_err_field_names),
+        cmocka_unit_test(test_flag_names),
     };
     return cmocka_run_group_tests_name("equations", tests, NULL, NULL);
 }

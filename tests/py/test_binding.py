@@ -75,3 +75,34 @@ def test_analysis_helpers():
     assert U.gain_check(2.5, 1.5, 0.01).ok
     assert not U.gain_check(0.0, 0.0, 0.01).ok
     assert not U.gain_check(2.5, 1.5, 0.01, env_max=1.5).ok
+
+
+def test_layout_check_catches_a_wrong_mirror(monkeypatch):
+    """The binding checks every field by name, offset and size against the
+    library's offsetof table: a mirror with two fields swapped must not load."""
+    import ctypes as C
+
+    class Swapped(C.Structure):
+        _fields_ = [("f_toe_n", C.c_float), ("theta_rad", C.c_float), ("f_heel_n", C.c_float),
+                    ("age_ticks", C.c_uint32)]
+
+    monkeypatch.setitem(U._ABI, "upr_input_f32_t", Swapped)
+    with pytest.raises(ImportError, match="upr_input_f32_t.theta_rad"):
+        U._check_abi(U._lib)
+
+
+def test_flag_names_come_from_the_library():
+    assert U.FLAG_NAMES[1 << 6] == "FALL" and U.FLAGS["TILT"] == 1 << 8
+    assert len(U.FLAG_NAMES) == 10
+
+
+@pytest.mark.parametrize("variant", ["float", "fixed"])
+def test_force_error_is_eq30(variant):
+    """e = F_H - F_T - (m_H - m_T) g - r fbar_y, by hand for toe 0.08, heel
+    0.04, l_G 0.01, m 0.49: r = 1/3, so e = (2/3) 6 - (4/3) 5 + 2 (0.01)(0.49)(9.81)/0.12
+    = -1.86552 N for F_T = 5, F_H = 6; and (16), F_H - F_T, without compensation."""
+    c = U.Controller(variant, toe_m=0.08, heel_m=0.04, foot_com_m=0.01, foot_mass_kg=0.49)
+    tol = 2 / 1024 if variant == "fixed" else 1e-5
+    assert c.force_error(5.0, 6.0) == pytest.approx(-1.865517, abs=tol)
+    c = U.Controller(variant, toe_m=0.08, heel_m=0.04, foot_com_m=0.01, compensate_asymmetry=False)
+    assert c.force_error(5.0, 6.0) == pytest.approx(1.0, abs=tol)

@@ -167,3 +167,14 @@ def test_serial_load_and_baud_rate():
     readme = (ROOT / "README.md").read_text()
     for k in ("to_node", "to_host"):
         assert f"{100 * ld[k]:.1f} %" in readme
+
+
+def test_dbc_value_tables_are_the_dialect_enums():
+    """States and commands are defined once, as the dialect's enums (the C code
+    uses them through mavgen's headers); the DBC's value tables must agree."""
+    db = proto.dbc()
+    for msg, sig, prefix in (("STATUS", "STATE", "UPR_STATE_"), ("HEARTBEAT", "STATE", "UPR_STATE_"),
+                             ("COMMAND", "CMD", "UPR_CMD_")):
+        choices = db.get_message_by_name(msg).get_signal_by_name(sig).choices
+        assert {int(k): str(v) for k, v in choices.items()} == proto._dialect_enum(prefix), (msg, sig)
+    assert proto.APP_FLAG_WATCHDOG == 1 << 12 and proto.STATE_FAULT == 3

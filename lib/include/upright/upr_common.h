@@ -75,6 +75,11 @@ enum {
  *  "ok" for UPR_OK, "unknown" for out-of-range codes. Constant time. */
 const char *upr_err_field(upr_err_t err);
 
+/** Name of one UPR_FLAG_* bit ("SATURATED", "FALL", ...), NULL for anything
+ *  else (0, several bits, an unused bit). The names are the enum's, without
+ *  the UPR_FLAG_ prefix. */
+const char *upr_flag_name(uint32_t flag);
+
 #ifdef __cplusplus
 }
 #endif

@@ -110,6 +110,11 @@ upr_output_f32_t upr_controller_step_f32(upr_controller_f32_t *ctl, const upr_in
  *  reset the fall latch waits for. Constant time. */
 void upr_controller_reset_f32(upr_controller_f32_t *ctl);
 
+/** The integrand the controller integrates for these loads: (16), or (30)
+ *  with (31) when compensating; what step reports as error_n. It touches no
+ *  state; 0 for a controller that failed init. For logs and analysis. */
+float upr_controller_error_f32(const upr_controller_f32_t *ctl, float f_toe_n, float f_heel_n);
+
 /** Integrand constants: e = gain_heel*F_H - gain_toe*F_T + bias_n.
  *  Exposed for analysis and tests. Constant time. */
 void upr_force_error_coeffs_f32(const upr_controller_def_f32_t *def, float *gain_heel,

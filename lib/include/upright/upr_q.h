@@ -152,6 +152,9 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
 /** Clear integrator, rate filter and a latched FALL. Constant time. */
 void upr_controller_reset_q(upr_controller_q_t *ctl);
 
+/** The integrand for these loads, Q21.10 (see upr_controller_error_f32). */
+upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qforce_t f_toe_n, upr_qforce_t f_heel_n);
+
 /* Saturating helpers (part of the API: ports use them to scale sensor data).
  * Results saturate to [-INT32_MAX, INT32_MAX]. */
 int32_t upr_sat_i32(int64_t x);

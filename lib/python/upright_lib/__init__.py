@@ -24,13 +24,6 @@ __all__ = [
     "default_def", "theta_f", "equilibrium", "char_poly", "gain_check", "GainMargin", "lib_path",
 ]
 
-FLAG_NAMES = {
-    1 << 0: "SATURATED", 1 << 1: "INT_FROZEN", 1 << 2: "INT_CLAMPED", 1 << 3: "NONFINITE",
-    1 << 4: "RANGE", 1 << 5: "STALE", 1 << 6: "FALL", 1 << 7: "CONTACT_LOSS", 1 << 8: "TILT",
-    1 << 9: "NOT_INIT",
-}
-FLAGS = {v: k for k, v in FLAG_NAMES.items()}
-ZERO_TORQUE_FLAGS = FLAGS["NONFINITE"] | FLAGS["RANGE"] | FLAGS["STALE"] | FLAGS["FALL"] | FLAGS["NOT_INIT"]
 
 
 def flag_names(flags: int) -> list[str]:
@@ -116,7 +109,43 @@ class Margin(C.Structure):
     ]
 
 
-_ABI = [DefF32, InF32, OutF32, CtlF32, DefQ, InQ, OutQ, CtlQ, Robot, Margin]
+# ctypes structure <-> C type; the binding's field "def_" is C's "def" (a Python keyword)
+_ABI = {"upr_controller_def_f32_t": DefF32, "upr_input_f32_t": InF32, "upr_output_f32_t": OutF32,
+        "upr_controller_f32_t": CtlF32, "upr_controller_def_q_t": DefQ, "upr_input_q_t": InQ,
+        "upr_output_q_t": OutQ, "upr_qgain_t": Gain, "upr_controller_q_t": CtlQ, "upr_robot_t": Robot,
+        "upr_gain_margin_t": Margin}
+
+
+def _check_abi(lib: C.CDLL) -> None:
+    """Every field of every mirrored structure, by name, offset and size, against the
+    library's own offsetof/sizeof table (lib/python/upr_abi.c); and no field missing."""
+    lib.upr_abi_count.restype = C.c_size_t
+    lib.upr_abi_field.argtypes = [C.c_size_t, C.POINTER(C.c_char_p), C.POINTER(C.c_char_p),
+                                  C.POINTER(C.c_size_t), C.POINTER(C.c_size_t)]
+    lib.upr_abi_field.restype = C.c_int
+    seen: dict = {name: set() for name in _ABI}
+    for i in range(lib.upr_abi_count()):
+        t, f, off, size = C.c_char_p(), C.c_char_p(), C.c_size_t(), C.c_size_t()
+        lib.upr_abi_field(i, C.byref(t), C.byref(f), C.byref(off), C.byref(size))
+        tname, fname = t.value.decode(), f.value.decode()
+        cls = _ABI.get(tname)
+        if cls is None:
+            raise ImportError(f"the library describes {tname}, which the binding does not mirror")
+        if not fname:
+            if C.sizeof(cls) != size.value:
+                raise ImportError(f"{tname}: binding has {C.sizeof(cls)} bytes, library {size.value}")
+            continue
+        mine = getattr(cls, "def_" if fname == "def" else fname, None)
+        if mine is None:
+            raise ImportError(f"{tname}.{fname}: not in the binding's {cls.__name__}")
+        if (mine.offset, mine.size) != (off.value, size.value):
+            raise ImportError(f"{tname}.{fname}: binding at offset {mine.offset} size {mine.size}, "
+                              f"library at offset {off.value} size {size.value}")
+        seen[tname].add("def_" if fname == "def" else fname)
+    for tname, cls in _ABI.items():
+        missing = {n for n, _ in cls._fields_} - seen[tname]
+        if missing:
+            raise ImportError(f"{tname}: the binding has {sorted(missing)}, which the library does not describe")
 
 
 def lib_path() -> Path:
@@ -131,11 +160,7 @@ def _load() -> C.CDLL:
     if not path.exists():
         raise ImportError(f"{path} not found: build it with `make lib` (or set UPRIGHT_LIB)")
     lib = C.CDLL(str(path))
-    lib.upr_abi_size.argtypes = [C.c_int]
-    lib.upr_abi_size.restype = C.c_size_t
-    for i, cls in enumerate(_ABI):
-        if lib.upr_abi_size(i) != C.sizeof(cls):
-            raise ImportError(f"{cls.__name__}: binding has {C.sizeof(cls)} bytes, library {lib.upr_abi_size(i)}")
+    _check_abi(lib)
     sig = {
         "upr_default_controller_def_f32": ([], DefF32),
         "upr_default_controller_def_q": ([], DefQ),
@@ -145,7 +170,10 @@ def _load() -> C.CDLL:
         "upr_controller_step_q": ([C.POINTER(CtlQ), C.POINTER(InQ)], OutQ),
         "upr_controller_reset_f32": ([C.POINTER(CtlF32)], None),
         "upr_controller_reset_q": ([C.POINTER(CtlQ)], None),
+        "upr_controller_error_f32": ([C.POINTER(CtlF32), C.c_float, C.c_float], C.c_float),
+        "upr_controller_error_q": ([C.POINTER(CtlQ), C.c_int32, C.c_int32], C.c_int32),
         "upr_err_field": ([C.c_int], C.c_char_p),
+        "upr_flag_name": ([C.c_uint32], C.c_char_p),
         "upr_default_robot": ([], Robot),
         "upr_theta_f": ([C.c_float, C.c_float], C.c_float),
         "upr_equilibrium": ([C.c_float, C.c_float, C.c_float, C.c_float, C.POINTER(C.c_float), C.POINTER(C.c_float)], None),
@@ -161,6 +189,11 @@ def _load() -> C.CDLL:
 
 
 _lib = _load()
+
+# the library's flags, named by the library (upr_flag_name)
+FLAG_NAMES = {1 << i: _lib.upr_flag_name(1 << i).decode() for i in range(32) if _lib.upr_flag_name(1 << i)}
+FLAGS = {v: k for k, v in FLAG_NAMES.items()}
+ZERO_TORQUE_FLAGS = FLAGS["NONFINITE"] | FLAGS["RANGE"] | FLAGS["STALE"] | FLAGS["FALL"] | FLAGS["NOT_INIT"]
 
 # Q formats (upr_q.h)
 Q_ANG, Q_RATE, Q_FORCE, Q_TORQUE, Q16, Q_KF = 28, 23, 10, 16, 16, 24
@@ -277,6 +310,13 @@ class Controller:
         return Output(o.tau_nm / 2**Q_TORQUE, o.tau_theta_nm / 2**Q_TORQUE, o.tau_force_nm / 2**Q_TORQUE,
                       o.tau_f_sum * self._dt_q / 2**Q_FORCE, o.error_n / 2**Q_FORCE,
                       o.theta_dot_radps / 2**Q_RATE, o.flags)
+
+    def force_error(self, f_toe_n: float, f_heel_n: float) -> float:
+        """The integrand of (16) or (30) for these loads, as the library computes it."""
+        if self.variant == "float":
+            return float(_lib.upr_controller_error_f32(C.byref(self._ctl), f_toe_n, f_heel_n))
+        e = _lib.upr_controller_error_q(C.byref(self._ctl), _sat32(f_toe_n, Q_FORCE), _sat32(f_heel_n, Q_FORCE))
+        return e / (1 << Q_FORCE)
 
     def step_raw_q(self, theta_q28: int, f_toe_q10: int, f_heel_q10: int, age_ticks: int = 0) -> OutQ:
         """Fixed variant only: integer inputs, the raw upr_output_q_t back."""
