@@ -328,6 +328,31 @@ class MavlinkTransport(Transport):
 class CanTransport(Transport):
     name = "CAN"
 
+    @staticmethod
+    def _open_socketcand(can, channel: str, kwargs: dict, tries: int = 3):
+        """python-can's socketcand bus, whose socket is closed when its handshake
+        fails (python-can leaves it open, and a daemon that serves one client
+        then never frees the port: every later connection timed out). A bridge
+        behind a virtio-serial port can miss a quick reconnect and greet the
+        next client with the last session's frames; the closed socket is the
+        hang-up it needs, so the open is retried, at most `tries` times."""
+        from can.interfaces.socketcand import SocketCanDaemonBus
+
+        last: Exception | None = None
+        for k in range(tries):
+            bus = SocketCanDaemonBus.__new__(SocketCanDaemonBus)
+            try:
+                bus.__init__(channel=channel, **kwargs)
+                return bus
+            except Exception as e:
+                last = e
+                sock = bus.__dict__.get("_SocketCanDaemonBus__socket")
+                if sock is not None:
+                    sock.close()
+                time.sleep(0.5 * (k + 1))
+        assert last is not None
+        raise last
+
     def __init__(self, interface: str, channel: str, bitrate: int | None = None, log_path: Path | None = None,
                  socketcand: str | None = None):
         super().__init__()
@@ -345,7 +370,10 @@ class CanTransport(Transport):
             # python-can's socketcand client waits for the daemon's greeting
             # without a timeout: bound it, so a silent daemon is an error, not a hang
             socket.setdefaulttimeout(10.0)
-            self.bus = can.Bus(interface=interface, channel=channel, receive_own_messages=False, **kwargs)
+            if interface == "socketcand":
+                self.bus = self._open_socketcand(can, channel, kwargs)
+            else:
+                self.bus = can.Bus(interface=interface, channel=channel, receive_own_messages=False, **kwargs)
         except Exception as e:  # python-can raises several types by backend
             raise LinkError(f"CAN {interface}:{channel}: cannot open: {e}") from None
         finally:
