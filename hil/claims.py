@@ -198,7 +198,7 @@ def stands(r: RunOut) -> Check:
 
 
 # ---------------------------------------------------------------- the settle criteria (claims 1, 5, 6, 7)
-def settle_checks(r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str, ref: R.Result | None,
+def settle_checks(r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str,
                   tail: bool = True) -> tuple[list, dict]:
     """theta -> theta_f, tau -> 0, K_f tau_f -> K_p (theta_f - theta_d), F_T - F_H -> 0
     and the tail's decay rate, over a hold [t0, t1] of constant plate and force."""
@@ -260,8 +260,6 @@ def settle_checks(r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str,
             checks.append(within(f"{label}: tail decays at the slowest pole's rate", s_fit, sigma,
                                  RATE_TOL * abs(sigma), "1/s"))
         info["sigma_fit"] = s_fit
-    if ref is not None:
-        pass
     return checks, info
 
 
@@ -359,7 +357,7 @@ class Slope(Claim):
         ref = reference_of(sc)
         h = sc.rig.plate_blend_s / 2
         for (t0, t1, label) in ((12.0 + h, 32.0 - h, "slope 0.3 rad"), (42.0 + h, 62.0, "level again")):
-            checks, info = settle_checks(r, sc, t0, t1, label, ref)
+            checks, info = settle_checks(r, sc, t0, t1, label)
             cr.checks += checks
         cr.checks.append(rms_check(r, ref, sc, "whole run"))
         cr.figure = fig_runs(out / "claim1_slope.png", "Claim 1: the slope (Fig. 5), rig against the reference", [
@@ -681,7 +679,7 @@ class Theorem2(Claim):
         sc = scenario_of(r.spec)
         h = sc.rig.plate_blend_s / 2
         ref = reference_of(sc)
-        checks, _ = settle_checks(r, sc, 12.0 + h, 34.0, "with (30)-(31)", ref)
+        checks, _ = settle_checks(r, sc, 12.0 + h, 34.0, "with (30)-(31)")
         cr.checks += checks
         n = res["nocomp"]
         scn_ = scenario_of(n.spec)
@@ -731,7 +729,7 @@ class Independence(Claim):
         for key in [f"td_{v:+.2f}" for v in tds] + [f"t0_{v:+.2f}" for v in t0s]:
             r = res[key]
             sc = scenario_of(r.spec)
-            checks, _ = settle_checks(r, sc, 0.0, 30.0, key, None, tail=False)
+            checks, _ = settle_checks(r, sc, 0.0, 30.0, key, tail=False)
             cr.checks += [c for c in checks if "theta -> theta_f" in c.name or "stands" in c.name or "hold" in c.name]
             lines.append((r.t, r.theta, key, {"lw": 1}))
         cr.figure = fig_runs(out / "claim6_independence.png", "Claim 6: the rest point is θ_f = 0 whatever θ_d and θ(0)",
@@ -767,7 +765,7 @@ class Flow(Claim):
         for key in ("fx", "fy", "both"):
             r = res[key]
             sc = scenario_of(r.spec)
-            checks, _ = settle_checks(r, sc, 10.0, 40.0, key, None)
+            checks, _ = settle_checks(r, sc, 10.0, 40.0, key)
             cr.checks += checks
             lines.append((r.t, r.theta, f"{key} (θ_f {R.from_scenario(sc)[0].theta_f():+.3f})", {"lw": 1}))
         s = res["slow"]
@@ -924,14 +922,13 @@ class ForceOnly(Claim):
             a = dict(r.a)
             a["tau_nm"] = a["tau_ankle_nm"]
             r2 = RunOut(r.key, r.spec, r.summary, a)
-            checks, _ = settle_checks(r2, sc, 10.0 + h, 32.0, key, None, tail=False)
+            checks, _ = settle_checks(r2, sc, 10.0 + h, 32.0, key, tail=False)
             cr.checks += checks
-            enc = bool(np.all(a["flags"] >= 0))  # trace sanity
             lines.append((r.t, r.theta, key, {"lw": 1}))
-            if key.startswith("spring"):
-                cr.checks.append(Check(f"{key}: the encoder is not fitted", "count 0 throughout",
-                                       "0" if sc.robot.encoder.fitted is False else "fitted",
-                                       sc.robot.encoder.fitted is False and enc))
+            # the command is the force feedback alone: no PD part, whatever the angle (no encoder is fitted)
+            pd = float(np.max(np.abs(a["tau_theta_nm"])))
+            cr.checks.append(Check(f"{key}: the command has no PD part (tau_theta = 0)", "0 N m throughout",
+                                   f"{pd:.3g} N m", pd == 0.0 and sc.robot.encoder.fitted is False))
         lines.append((r.t, r.a["plate_rad"], "plate = θ_f", GREY))
         cr.figure = fig_runs(out / "claim9_force_only.png",
                              "Claim 9: force feedback only; the passive ankle's rest angle does not matter",

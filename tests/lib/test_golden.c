@@ -60,6 +60,16 @@ static void defs_for(const golden_def_t *g, upr_controller_def_q_t *dq, upr_cont
     df->contact_min_n = 0.0f;
 }
 
+static upr_input_f32_t f32_input(const golden_row_t *r)
+{
+    upr_input_f32_t in;
+    in.theta_rad = (float)fq(r->theta_q28, 28);
+    in.f_toe_n = (float)fq(r->ft_q10, 10);
+    in.f_heel_n = (float)fq(r->fh_q10, 10);
+    in.age_ticks = 0u;
+    return in;
+}
+
 static void test_golden_vectors(void **state)
 {
     double worst_q = 0.0, worst_f = 0.0, worst_fq = 0.0;
@@ -76,14 +86,10 @@ static void test_golden_vectors(void **state)
         for (k = 0; k < GOLDEN_STEPS; k++) {
             const golden_row_t *r = &golden_rows[ep * GOLDEN_STEPS + k];
             const upr_input_q_t iq = {r->theta_q28, r->ft_q10, r->fh_q10, 0u};
-            upr_input_f32_t inf;
+            const upr_input_f32_t inf = f32_input(r);
             upr_output_q_t oq;
             upr_output_f32_t of;
             double tq_, tf_;
-            inf.theta_rad = (float)fq(r->theta_q28, 28);
-            inf.f_toe_n = (float)fq(r->ft_q10, 10);
-            inf.f_heel_n = (float)fq(r->fh_q10, 10);
-            inf.age_ticks = 0u;
             oq = upr_controller_step_q(&cq, &iq);
             of = upr_controller_step_f32(&cf, &inf);
             assert_int_equal(oq.flags, 0);
@@ -147,13 +153,9 @@ static void test_golden_vectors_with_limits(void **state)
             const upr_input_q_t iq = {r->theta_q28, r->ft_q10, r->fh_q10, 0u};
             const uint32_t mask = LIMIT_FLAGS & ~((row->flags & AMBIGUOUS_SAT) ? UPR_FLAG_SATURATED : 0u);
             const uint32_t want = row->flags & mask;
-            upr_input_f32_t inf;
+            const upr_input_f32_t inf = f32_input(r);
             upr_output_q_t oq;
             upr_output_f32_t of;
-            inf.theta_rad = (float)fq(r->theta_q28, 28);
-            inf.f_toe_n = (float)fq(r->ft_q10, 10);
-            inf.f_heel_n = (float)fq(r->fh_q10, 10);
-            inf.age_ticks = 0u;
             oq = upr_controller_step_q(&cq, &iq);
             of = upr_controller_step_f32(&cf, &inf);
             assert_int_equal(oq.flags & mask, want);
