@@ -45,6 +45,7 @@ from rig_sim.config import ConfigError, EnvironmentConfig, RigConfig, RobotConfi
 
 SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
 DEFECTS = ("none", "zero_torque", "flip_kf", "frozen_integrator")  # dut.defect: the negative controls
+MAX_DURATION_S = 3600.0  # one run at most an hour of simulated time (a soak is many runs)
 
 
 class ScenarioError(ValueError):
@@ -231,10 +232,16 @@ class Scenario:
         if not abs(c.theta_d_rad) < c.theta_limit_rad:
             raise ScenarioError("controller.theta_d_rad", "must lie within +-theta_limit_rad")
         s = self.scenario
-        if not s.duration_s > 0:
-            raise ScenarioError("scenario.duration_s", f"must be > 0, not {s.duration_s}")
-        if not s.tolerance_rad > 0:
-            raise ScenarioError("scenario.tolerance_rad", f"must be > 0, not {s.tolerance_rad}")
+        if not 0 < s.duration_s <= MAX_DURATION_S:
+            raise ScenarioError("scenario.duration_s", f"must be in (0, {MAX_DURATION_S:g}] s, not {s.duration_s}")
+        if not 0 < s.tolerance_rad <= 0.5:
+            raise ScenarioError("scenario.tolerance_rad", f"must be in (0, 0.5] rad (a wider band accepts any "
+                                f"posture), not {s.tolerance_rad}")
+        for i, p in enumerate(self.environment.pushes):
+            if p.t_s + p.duration_s > MAX_DURATION_S:
+                raise ScenarioError(f"environment.pushes[{i}]", f"ends after {MAX_DURATION_S:g} s")
+        if self.environment.ramp_s > MAX_DURATION_S:
+            raise ScenarioError("environment.ramp_s", f"must be at most {MAX_DURATION_S:g} s")
         if s.expect not in ("stand", "fall", "offset"):
             raise ScenarioError("scenario.expect", f"must be 'stand', 'fall' or 'offset', not {s.expect!r}")
         if s.loop not in ("lockstep", "realtime"):

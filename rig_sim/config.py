@@ -212,8 +212,9 @@ class RigConfig:
         _nonneg("robot.loadcell.noise_n", lc.noise_n)
         for key in ("gain_error", "offset_n"):
             v = getattr(lc, key)
-            if not isinstance(v, list) or len(v) != 4 or not all(isinstance(x, (int, float)) for x in v):
-                raise ConfigError(f"robot.loadcell.{key}", "must be a list of 4 numbers (cells 1..4)")
+            if not isinstance(v, list) or len(v) != 4 or not all(
+                    isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in v):
+                raise ConfigError(f"robot.loadcell.{key}", "must be a list of 4 finite numbers (cells 1..4)")
         if any(abs(x) >= 0.5 for x in lc.gain_error):
             raise ConfigError("robot.loadcell.gain_error", "each gain error must be within +-0.5")
         if not 0.0 <= lc.lateral_split <= 1.0:
@@ -231,8 +232,9 @@ class RigConfig:
             raise ConfigError("plate.profile", "must be a non-empty list of [t_s, angle_rad]")
         last = -math.inf
         for i, pt in enumerate(prof):
-            if not (isinstance(pt, (list, tuple)) and len(pt) == 2 and all(isinstance(x, (int, float)) for x in pt)):
-                raise ConfigError(f"plate.profile[{i}]", "must be [t_s, angle_rad]")
+            if not (isinstance(pt, (list, tuple)) and len(pt) == 2
+                    and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in pt)):
+                raise ConfigError(f"plate.profile[{i}]", "must be [t_s, angle_rad], two finite numbers")
             if pt[0] <= last:
                 raise ConfigError(f"plate.profile[{i}]", "times must increase")
             if abs(pt[1]) > 0.6:
@@ -302,7 +304,13 @@ def fill(obj: Any, data: dict, prefix: str) -> Any:
         elif isinstance(cur, float):
             if isinstance(v, bool) or not isinstance(v, (int, float)):
                 raise ConfigError(key, f"must be a number, not {v!r}")
+            if not math.isfinite(v):  # TOML has inf and nan; no key of ours means them
+                raise ConfigError(key, f"must be a finite number, not {v!r}")
             setattr(obj, k, float(v))
+        elif isinstance(cur, str):
+            if not isinstance(v, str):
+                raise ConfigError(key, f"must be a string, not {v!r}")
+            setattr(obj, k, v)
         elif isinstance(cur, list):
             if not isinstance(v, list):
                 raise ConfigError(key, f"must be a list, not {v!r}")
