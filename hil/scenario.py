@@ -303,11 +303,20 @@ def load(path: str | Path, overrides: dict | None = None) -> Scenario:
         data = tomllib.loads(p.read_text())
     except tomllib.TOMLDecodeError as e:
         raise ScenarioError("config", f"{p}: {e}") from None
+    sec = data.get("scenario")
+    if isinstance(sec, dict) and "name" not in sec:
+        sec["name"] = p.stem  # a file without a name is called after itself, not "paper_slope"
+        if "description" not in sec:
+            sec["description"] = f"{p.name}"
+    elif "scenario" not in data:
+        data["scenario"] = {"name": p.stem, "description": p.name}
     for dotted, v in (overrides or {}).items():
         d = data
         *head, last = dotted.split(".")
         for h in head:
-            d = d.setdefault(h, {})
+            if not isinstance(d.setdefault(h, {}), dict):
+                raise ScenarioError(".".join(head), f"is not a table (while setting {dotted})")
+            d = d[h]
         d[last] = v
     return from_dict(data, source=str(p))
 

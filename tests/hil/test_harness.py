@@ -244,3 +244,11 @@ def test_bad_config_leaves_a_record_naming_the_key(tmp_path):
     assert r.returncode == 2
     s = json.loads((tmp_path / "summary.json").read_text())
     assert s["abort_reason"] == "config" and s["key"] == "robot.body_mass_kg"
+
+
+def test_a_scenario_without_a_name_is_named_after_its_file(tmp_path):
+    p = tmp_path / "my_robot.toml"
+    p.write_text("[robot]\nbody_mass_kg = 0.6\n")
+    assert scn.load(p).scenario.name == "my_robot"
+    p.write_text("[scenario]\nduration_s = 5.0\n")
+    assert scn.load(p).scenario.name == "my_robot"
