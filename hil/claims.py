@@ -125,7 +125,7 @@ def bias_budget(sc: scn.Scenario, plant: R.Plant, law: R.Law, t: float) -> dict:
     g, o = lc.gain_error, lc.offset_n
     ft_m = ft * ((1 + g[0]) * s + (1 + g[2]) * (1 - s)) + o[0] + o[2]
     fh_m = fh * ((1 + g[1]) * s + (1 + g[3]) * (1 - s)) + o[1] + o[3]
-    e_bias = R._integrand(law, plant, ft_m, fh_m) - R._integrand(law, plant, ft, fh)
+    e_bias = R._integrand(law, plant, ft_m, fh_m, th) - R._integrand(law, plant, ft, fh, th)
     ell = plant.span / 2
     coulomb = sc.robot.motor.coulomb_nm
     k = plant.mlg_env(t)
@@ -245,7 +245,7 @@ def settle_checks(r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str,
     if law.compensate and (plant.l_toe != plant.l_heel or plant.l_g != 0):
         # asymmetric foot: the integrand (30) -> 0, not F_T - F_H
         sel2 = window(r, t1 - 2.0, t1)
-        e = R._integrand(law, plant, r.a["f_toe_n"][sel2], r.a["f_heel_n"][sel2])
+        e = R._integrand(law, plant, r.a["f_toe_n"][sel2], r.a["f_heel_n"][sel2], r.theta[sel2])
         checks.append(within(f"{label}: integrand (30) -> 0", float(np.mean(e)), 0.0, f_band, "N"))
     else:
         checks.append(within(f"{label}: F_T - F_H -> 0", diff, 0.0, f_band, "N"))
@@ -956,6 +956,8 @@ class Robustness(Claim):
             ("nominal", {}, "the default rig", True),
             ("ankle 2 cm", {"robot.ankle_height_m": 0.02}, "the ankle 2 cm above the sole", True),
             ("ankle 5 cm", {"robot.ankle_height_m": 0.05}, "the ankle 5 cm above the sole", True),
+            ("ankle 5 cm, compensated", {"robot.ankle_height_m": 0.05, "controller.compensate_ankle": True},
+             "the same, with the library's option for the moments along the sole", True),
             ("body mass +20 %", {"controller.model.body_mass_kg": 1.2 * mg}, "the controller's M 20 % high", True),
             ("body mass -20 %", {"controller.model.body_mass_kg": 0.8 * mg}, "the controller's M 20 % low", True),
             ("L +10 %", {"controller.model.body_com_m": 1.1 * 0.275}, "the controller's L 10 % long", True),
@@ -965,6 +967,8 @@ class Robustness(Claim):
             ("asym foot, m g", asym, "asymmetric foot on a 0.15 rad slope: (30) uses m g, the slope gives m g cos phi", True),
             ("asym, foot mass +20 %", {**asym, "controller.model.foot_mass_kg": 1.2 * 0.49},
              "asymmetric foot, the controller's m 20 % high", True),
+            ("asym, m g cos, compensated", {**asym, "controller.compensate_slope": True},
+             "asymmetric foot on the slope, with the library's option m g cos(theta)", True),
             ("encoder noise", {"robot.encoder.noise_rad": 3e-4}, "0.3 mrad of white noise on the angle", False),
             ("backlash", {"robot.encoder.backlash_rad": 0.01}, "10 mrad of play between encoder and ankle", False),
             ("delay 2 ms", {"rig.sensor_delay_s": 0.002}, "samples reach the controller 2 ms late", False),
@@ -973,8 +977,9 @@ class Robustness(Claim):
              "Coulomb 0.05 N m, viscous 0.02 N m s", False),
         ]
         if quick:
-            keep = ("nominal", "ankle 5 cm", "body mass +20 %", "toe cells +10 %", "backlash", "delay 5 ms",
-                    "gear friction x5", "asym foot, m g", "asym, foot mass +20 %")
+            keep = ("nominal", "ankle 5 cm", "ankle 5 cm, compensated", "body mass +20 %", "toe cells +10 %",
+                    "backlash", "delay 5 ms", "gear friction x5", "asym foot, m g", "asym, foot mass +20 %",
+                    "asym, m g cos, compensated")
             r = [x for x in r if x[0] in keep]
         return r
 
@@ -1029,7 +1034,10 @@ class Robustness(Claim):
                         "transport delay and heavier gear friction are outside the model: the integrator drives "
                         "the loads to balance whatever the angle reads, so they leave no bias in the linear model, "
                         "and what the table shows for them is the rig's own (stick-slip, noise through K_d). "
-                        "Compensations for the ankle's height and m g cos phi are not built yet.")
+                        "The library's options, off by default, compensate the two biases the paper's equations leave: "
+                        "controller.compensate_ankle (ankle_height_m, foot_com_height_m: the moments along the sole, "
+                        "estimated at rest from the measured angle and (31)) and controller.compensate_slope "
+                        "(m g cos(theta) in (30)-(31)); both assume the foot's weight is gravity alone, as on a slope.")
         cr.figure = fig_runs(out / "claim10_robustness.png", "Claim 10: one imperfection at a time, on the 0.3 rad slope",
                              [("θ [rad]", lines)])
         return cr

@@ -47,6 +47,8 @@ def firmware_params(sc: Scenario, rig) -> dict:
         "ENV_MAX": max(1.0, math.ceil(env * 1000) / 1000),
         "ENC_CPR": float(r.encoder.counts_per_rev), "LC_NPC": rig.calibration.n_per_count,
         "LC_ZERO": float(rig.calibration.zero_count),
+        "ANKLE_H": sc.options()["ankle_height_m"], "FOOT_COM_H": sc.options()["foot_com_height_m"],
+        "COMP_SLOPE": 1.0 if sc.options()["compensate_slope"] else 0.0,
     }
     # every other parameter at the table's default: a node flashed with other values
     # then still runs exactly this scenario
@@ -112,7 +114,7 @@ class InprocDut(Dut):
             rate_cutoff_hz=c.rate_cutoff_hz, toe_m=md["toe_m"], heel_m=md["heel_m"], foot_com_m=md["foot_com_m"],
             foot_mass_kg=md["foot_mass_kg"], gravity_mps2=sc.environment.gravity_mps2,
             compensate_asymmetry=c.compensate_asymmetry, torque_limit_nm=c.torque_limit_nm,
-            theta_limit_rad=c.theta_limit_rad, contact_min_n=c.contact_min_n)
+            theta_limit_rad=c.theta_limit_rad, contact_min_n=c.contact_min_n, **sc.options())
 
     def step(self, idx: int, sample) -> Reply:
         th, ft, fh = self.rig.decode(sample)

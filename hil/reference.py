@@ -109,6 +109,10 @@ class Law:
     l_g: float | None = None
     m: float | None = None
     g: float = 9.81
+    # the library's options (off by default): the moments of the forces along the sole, m g cos(theta)
+    ankle_h: float = 0.0
+    foot_h: float = 0.0
+    compensate_slope: bool = False
 
 
 @dataclass
@@ -128,17 +132,27 @@ class Result:
     extra: dict = field(default_factory=dict)
 
 
-def _integrand(law: Law, plant: Plant, f_toe: float, f_heel: float) -> float:
-    if not law.compensate:
-        return f_heel - f_toe  # (16)
+def _integrand(law: Law, plant: Plant, f_toe, f_heel, theta=0.0):
+    """(16), or (30)-(31); with the options, the foot's weight m g cos(theta)
+    and the moments along the sole (written here from docs/theory.md, apart
+    from the library's implementation)."""
     lt = plant.l_toe if law.l_toe is None else law.l_toe
     lh = plant.l_heel if law.l_heel is None else law.l_heel
     lg = plant.l_g if law.l_g is None else law.l_g
     m = plant.m if law.m is None else law.m
     span = lt + lh
-    m_t, m_h = (lh + lg) / span * m, (lt - lg) / span * m
-    fbar_y = f_heel + f_toe - (m_t + m_h) * law.g  # (31)
-    return f_heel - f_toe - (m_h - m_t) * law.g - (lt - lh) / span * fbar_y  # (30)
+    along = law.ankle_h > 0 or law.foot_h > 0
+    th = np.clip(theta, -1.0, 1.0) if (along or law.compensate_slope) else 0.0
+    w = m * law.g * (np.cos(th) if law.compensate_slope else 1.0)
+    if law.compensate:
+        m_t, m_h = (lh + lg) / span * w, (lt - lg) / span * w
+        e = f_heel - f_toe - (m_h - m_t) - (lt - lh) / span * (f_heel + f_toe - (m_t + m_h))  # (30), (31)
+    else:
+        e = f_heel - f_toe  # (16)
+    if along:
+        fbar_y = f_heel + f_toe - w
+        e = e + 2.0 / span * (-law.ankle_h * fbar_y * np.tan(th) - law.foot_h * m * law.g * np.sin(th))
+    return e
 
 
 def torque(law: Law, theta: float, theta_dot: float, tau_f: float) -> tuple[float, float, float]:
@@ -180,7 +194,7 @@ def _rhs(plant: Plant, law: Law):
         phi, phi_dot, phi_dd = plant.phi(t)
         tau, _, _ = torque(law, theta, theta_dot, tau_f)
         th_dd, f_toe, f_heel = accel_and_loads(plant, t, theta, theta_dot, tau, phi, phi_dot, phi_dd)
-        e = 0.0 if law.kf == 0 else _integrand(law, plant, f_toe, f_heel)
+        e = 0.0 if law.kf == 0 else _integrand(law, plant, f_toe, f_heel, theta)
         return [theta_dot, th_dd, e]
     return f
 
@@ -320,5 +334,7 @@ def from_scenario(sc) -> tuple[Plant, Law]:
     md = sc.model()
     law = Law(kp=kp, kd=kd, kf=c.kf, theta_d=th_d, compensate=c.compensate_asymmetry,
               torque_limit=c.torque_limit_nm if sc.robot.passive.kind == "none" else math.inf, g=e.gravity_mps2,
-              l_toe=md["toe_m"], l_heel=md["heel_m"], l_g=md["foot_com_m"], m=md["foot_mass_kg"])
+              l_toe=md["toe_m"], l_heel=md["heel_m"], l_g=md["foot_com_m"], m=md["foot_mass_kg"],
+              ankle_h=sc.options()["ankle_height_m"], foot_h=sc.options()["foot_com_height_m"],
+              compensate_slope=sc.options()["compensate_slope"])
     return plant, law

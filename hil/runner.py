@@ -90,14 +90,16 @@ def phases(profile: list, duration_s: float, min_s: float = 3.0) -> list:
     return out
 
 
-def eq30_integrand(sc: Scenario, f_toe: np.ndarray, f_heel: np.ndarray) -> np.ndarray:
+def eq30_integrand(sc: Scenario, f_toe: np.ndarray, f_heel: np.ndarray, theta: np.ndarray | None = None) -> np.ndarray:
     """The integrand of (30) (or (16)) for these loads, computed by the library
     itself (upr_controller_error_f32) with the controller's idea of the robot."""
     md = sc.model()
     ctl = upright_lib.Controller("float", toe_m=md["toe_m"], heel_m=md["heel_m"], foot_com_m=md["foot_com_m"],
                                  foot_mass_kg=md["foot_mass_kg"], gravity_mps2=sc.environment.gravity_mps2,
-                                 compensate_asymmetry=sc.controller.compensate_asymmetry)
-    return np.array([ctl.force_error(a, b) for a, b in zip(f_toe.tolist(), f_heel.tolist())], dtype=float)
+                                 compensate_asymmetry=sc.controller.compensate_asymmetry, **sc.options())
+    th = np.zeros_like(f_toe) if theta is None else theta
+    return np.array([ctl.force_error(a, b, c) for a, b, c in zip(f_toe.tolist(), f_heel.tolist(), th.tolist())],
+                    dtype=float)
 
 
 FALL_TOL = 0.25  # a predicted fall happens within 25 % of the reference model's time
@@ -415,7 +417,7 @@ def _report(st: RunState, realtime_stats: bool) -> dict:
     t = trace.array("t_s")
     theta = trace.array("theta_rad")
     ft, fh = trace.array("f_toe_n"), trace.array("f_heel_n")
-    e30 = eq30_integrand(sc, ft, fh)
+    e30 = eq30_integrand(sc, ft, fh, theta)
     fell, interrupted, aborted = st.fell, st.interrupted, st.abort_reason is not None
     ph_out = []
     ok = not fell and not aborted and st.dut_fault is None

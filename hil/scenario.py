@@ -69,6 +69,8 @@ class ModelSection:
     toe_m: float = -1.0
     heel_m: float = -1.0
     foot_com_m: float = -1.0e9   # a negative l_G is meaningful: unset is -1e9
+    ankle_height_m: float = -1.0
+    foot_com_height_m: float = -1.0e9
 
 
 @dataclass
@@ -88,6 +90,8 @@ class ControllerSection:
     mode: str = "pdf"         # "force_only": the controller commands K_f tau_f alone (eq. 36); a passive ankle
                               # (robot.passive) supplies the PD part; kp and kd must be 0
     model: ModelSection = field(default_factory=ModelSection)  # the controller's robot, if not the rig's
+    compensate_ankle: bool = False  # option: the moments of the forces along the sole at a raised ankle
+    compensate_slope: bool = False  # option: (30)-(31) with the foot's weight m g cos(theta)
 
 
 @dataclass
@@ -165,7 +169,17 @@ class Scenario:
             v = getattr(m, k)
             out[k] = getattr(r, k) if v == -1.0 else v
         out["foot_com_m"] = r.foot_com_m if m.foot_com_m == -1.0e9 else m.foot_com_m
+        out["ankle_height_m"] = r.ankle_height_m if m.ankle_height_m == -1.0 else m.ankle_height_m
+        out["foot_com_height_m"] = r.foot_com_height_m if m.foot_com_height_m == -1.0e9 else m.foot_com_height_m
         return out
+
+    def options(self) -> dict:
+        """The library's compensation options for this scenario (off unless asked for)."""
+        c, md = self.controller, self.model()
+        on = c.compensate_ankle
+        return {"ankle_height_m": md["ankle_height_m"] if on else 0.0,
+                "foot_com_height_m": (md["ankle_height_m"] + md["foot_com_height_m"]) if on else 0.0,
+                "compensate_slope": bool(c.compensate_slope)}
 
     def _check_with_passive(self) -> None:
         """Theorem 1 for the ankle as a whole (controller + passive ankle)."""
@@ -211,9 +225,11 @@ class Scenario:
         if not math.isfinite(c.kf):
             raise ScenarioError("controller.kf", f"must be a finite number, not {c.kf}")
         for k, v in vars(c.model).items():
-            unset = -1.0e9 if k == "foot_com_m" else -1.0
-            if v != unset and (not math.isfinite(v) or (k != "foot_com_m" and v <= 0)):
-                raise ScenarioError(f"controller.model.{k}", f"must be a finite number{' > 0' if k != 'foot_com_m' else ''}, not {v}")
+            signed = k in ("foot_com_m", "foot_com_height_m")
+            unset = -1.0e9 if signed else -1.0
+            lo_ok = (v >= 0) if k == "ankle_height_m" else (True if signed else v > 0)
+            if v != unset and (not math.isfinite(v) or not lo_ok):
+                raise ScenarioError(f"controller.model.{k}", f"must be a finite number{'' if signed else ' > 0'}, not {v}")
         mdl = self.model()
         if not -mdl["heel_m"] < mdl["foot_com_m"] < mdl["toe_m"]:
             raise ScenarioError("controller.model.foot_com_m", "must lie between -heel_m and toe_m")

@@ -193,6 +193,9 @@ static upr_controller_def_f32_t def_from(const float *p, uint32_t period_us)
     d.contact_min_n = p[UPR_P_CONTACT_MIN];
     d.contact_loss_ticks = (uint32_t)p[UPR_P_CONTACT_TICKS];
     d.max_age_ticks = (uint32_t)p[UPR_P_MAX_AGE];
+    d.ankle_height_m = p[UPR_P_ANKLE_H];
+    d.foot_com_height_m = p[UPR_P_FOOT_COM_H];
+    d.compensate_slope = p[UPR_P_COMP_SLOPE] > 0.5f;
     return d;
 }
 
@@ -230,6 +233,9 @@ static upr_controller_def_q_t def_q_from(const upr_controller_def_f32_t *d, uint
     q.contact_min_n = q_of(d->contact_min_n, UPR_QFORCE_FRAC);
     q.contact_loss_ticks = d->contact_loss_ticks;
     q.max_age_ticks = d->max_age_ticks;
+    q.ankle_height_m = q_of(d->ankle_height_m, UPR_Q16_FRAC);
+    q.foot_com_height_m = q_of(d->foot_com_height_m, UPR_Q16_FRAC);
+    q.compensate_slope = d->compensate_slope;
     return q;
 }
 #endif

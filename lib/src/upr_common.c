@@ -7,7 +7,7 @@ const char *upr_err_field(upr_err_t err)
         "ok", "null", "kp", "kd", "kf", "theta_d_rad", "dt", "rate_cutoff_hz",
         "toe_m", "heel_m", "foot_com_m", "foot_mass_kg", "gravity_mps2",
         "torque_limit_nm", "theta_limit_rad", "force_max_n", "contact_min_n",
-        "contact_loss_ticks", "max_age_ticks", "range",
+        "contact_loss_ticks", "max_age_ticks", "range", "ankle_height_m", "foot_com_height_m",
     };
     if ((unsigned)err >= (unsigned)UPR_ERR_COUNT_) {
         return "unknown";

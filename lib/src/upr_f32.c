@@ -46,6 +46,9 @@ upr_controller_def_f32_t upr_default_controller_def_f32(void)
     d.contact_min_n = 0.2f;
     d.contact_loss_ticks = 50u;
     d.max_age_ticks = 5u;
+    d.ankle_height_m = 0.0f;
+    d.foot_com_height_m = 0.0f;
+    d.compensate_slope = false;
     return d;
 }
 
@@ -125,6 +128,12 @@ static upr_err_t validate(const upr_controller_def_f32_t *d)
     if (d->max_age_ticks == 0u) {
         return UPR_ERR_MAX_AGE;
     }
+    if (!is_finite_f(d->ankle_height_m) || d->ankle_height_m < 0.0f || d->ankle_height_m > 1.0f) {
+        return UPR_ERR_ANKLE_HEIGHT;
+    }
+    if (!is_finite_f(d->foot_com_height_m) || d->foot_com_height_m < 0.0f || d->foot_com_height_m > 1.0f) {
+        return UPR_ERR_FOOT_COM_HEIGHT;
+    }
     return UPR_OK;
 }
 
@@ -180,23 +189,55 @@ void upr_controller_reset_f32(upr_controller_f32_t *ctl)
     ctl->primed = false;
 }
 
-/* The integrand of (16), or of (30) with (31) when compensating. */
-static float force_error(const upr_controller_f32_t *ctl, float f_toe_n, float f_heel_n)
+/* sin and cos of |x| <= 1 rad by their Taylor series to x^7 and x^8 (errors
+ * below 3e-6 and 3e-7): no libm in the library. */
+static void sin_cos_f(float x, float *s, float *c)
 {
-    float e = f_heel_n - f_toe_n - ctl->mass_diff_g_n; /* (30) */
-    if (ctl->def.compensate_asymmetry) {
-        const float fbar_y = f_heel_n + f_toe_n - ctl->mass_sum_g_n; /* (31) */
-        e -= ctl->asym_ratio * fbar_y;
+    const float x2 = x * x;
+    *s = x * (1.0f - x2 / 6.0f * (1.0f - x2 / 20.0f * (1.0f - x2 / 42.0f)));
+    *c = 1.0f - x2 / 2.0f * (1.0f - x2 / 12.0f * (1.0f - x2 / 30.0f * (1.0f - x2 / 56.0f)));
+}
+
+/* The integrand of (16), or of (30) with (31) when compensating; with the
+ * options, the foot's weight m g cos(theta) on a slope, and the moments about
+ * the contact line of the forces along the sole at a raised ankle and foot
+ * centre of mass (docs/theory.md). theta is the ankle angle as measured. */
+static float force_error(const upr_controller_f32_t *ctl, float theta_rad, float f_toe_n, float f_heel_n)
+{
+    const upr_controller_def_f32_t *d = &ctl->def;
+    const bool along = d->ankle_height_m > 0.0f || d->foot_com_height_m > 0.0f;
+    float sn = 0.0f;
+    float cs = 1.0f;
+    float mass_diff = ctl->mass_diff_g_n;
+    float mass_sum = ctl->mass_sum_g_n;
+    float e;
+    if (along || d->compensate_slope) {
+        sin_cos_f(clamp_f(theta_rad, 1.0f), &sn, &cs);
+    }
+    if (d->compensate_slope) {
+        mass_diff *= cs;
+        mass_sum *= cs;
+    }
+    e = f_heel_n - f_toe_n - mass_diff; /* (30) */
+    if (d->compensate_asymmetry) {
+        e -= ctl->asym_ratio * (f_heel_n + f_toe_n - mass_sum); /* (31) */
+    }
+    if (along) {
+        /* at rest the body pushes along its own axis: along the sole, -fbar_y tan(theta) */
+        const float fbar_y = f_heel_n + f_toe_n - (d->compensate_slope ? cs : 1.0f) * d->foot_mass_kg * d->gravity_mps2;
+        const float span = d->toe_m + d->heel_m;
+        e += 2.0f / span * (-d->ankle_height_m * fbar_y * sn / cs -
+                            d->foot_com_height_m * d->foot_mass_kg * d->gravity_mps2 * sn);
     }
     return e;
 }
 
-float upr_controller_error_f32(const upr_controller_f32_t *ctl, float f_toe_n, float f_heel_n)
+float upr_controller_error_f32(const upr_controller_f32_t *ctl, float theta_rad, float f_toe_n, float f_heel_n)
 {
     if (ctl == NULL || !ctl->ready) {
         return 0.0f;
     }
-    return force_error(ctl, f_toe_n, f_heel_n);
+    return force_error(ctl, theta_rad, f_toe_n, f_heel_n);
 }
 
 upr_output_f32_t upr_controller_step_f32(upr_controller_f32_t *ctl, const upr_input_f32_t *in)
@@ -259,7 +300,7 @@ upr_output_f32_t upr_controller_step_f32(upr_controller_f32_t *ctl, const upr_in
     out.theta_dot_radps = ctl->theta_dot_radps;
 
     /* 4. Force error, the integrand of (16) or (30). */
-    e = force_error(ctl, in->f_toe_n, in->f_heel_n);
+    e = force_error(ctl, in->theta_rad, in->f_toe_n, in->f_heel_n);
     out.error_n = e;
 
     if (ctl->latched != 0u) {

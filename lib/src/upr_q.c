@@ -151,6 +151,9 @@ upr_controller_def_q_t upr_default_controller_def_q(void)
     d.contact_min_n = 205;       /* 0.2 N          Q21.10 */
     d.contact_loss_ticks = 50u;
     d.max_age_ticks = 5u;
+    d.ankle_height_m = 0;
+    d.foot_com_height_m = 0;
+    d.compensate_slope = false;
     return d;
 }
 
@@ -208,6 +211,12 @@ static upr_err_t validate(const upr_controller_def_q_t *d)
     }
     if (d->max_age_ticks == 0u) {
         return UPR_ERR_MAX_AGE;
+    }
+    if (d->ankle_height_m < 0 || d->ankle_height_m > (1 << 16)) {
+        return UPR_ERR_ANKLE_HEIGHT;
+    }
+    if (d->foot_com_height_m < 0 || d->foot_com_height_m > (1 << 16)) {
+        return UPR_ERR_FOOT_COM_HEIGHT;
     }
     return UPR_OK;
 }
@@ -302,6 +311,18 @@ upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_de
         ctl->asym_ratio_q30 = 0;
         ctl->e_bias_n = 0;
     }
+    /* The options: m g; 2 h_ankle / span; 2 h_foot m g / span (Q16 products, then Q10). */
+    {
+        const int64_t span = (int64_t)def->toe_m + (int64_t)def->heel_m;
+        const int64_t mg_q16 = ((int64_t)def->foot_mass_kg * def->gravity_mps2) >> 16;
+        const int64_t w = ((int64_t)def->foot_com_height_m * mg_q16 * 2) / span; /* Q16 */
+        ctl->weight_n = upr_rshift_round_sat(mg_q16, 6u);
+        ctl->along_k_q16 = upr_sat_i32(((int64_t)def->ankle_height_m * 2 << 16) / span);
+        ctl->foot_w_n = upr_rshift_round_sat(w, 6u);
+        if (mg_q16 > INT32_MAX || w > INT32_MAX) {
+            return UPR_ERR_RANGE;
+        }
+    }
     ctl->ready = true;
     upr_controller_reset_q(ctl);
     return UPR_OK;
@@ -320,24 +341,61 @@ void upr_controller_reset_q(upr_controller_q_t *ctl)
     ctl->primed = false;
 }
 
-/* Integrand of (16) or (30); |e| < 2^30 since |F| <= 2^28 and |r| <= 1. */
-static int32_t force_error(const upr_controller_q_t *ctl, upr_qforce_t f_toe_n, upr_qforce_t f_heel_n)
+#define Q28_ONE ((int64_t)1 << 28)
+
+/* sin and cos of |x| <= 1 rad in Q3.28, the series of upr_f32.c's sin_cos_f
+ * evaluated in int64 (each step's truncation costs at most 1 LSB). */
+static void sin_cos_q28(int32_t x, int64_t *s, int64_t *c)
 {
+    const int64_t x2 = ((int64_t)x * x) >> 28;
+    int64_t t = Q28_ONE - x2 / 42;
+    t = Q28_ONE - ((x2 * t) >> 28) / 20;
+    t = Q28_ONE - ((x2 * t) >> 28) / 6;
+    *s = x >= 0 ? ((int64_t)x * t) >> 28 : -((-(int64_t)x * t) >> 28); /* no shift of a negative */
+    t = Q28_ONE - x2 / 56;
+    t = Q28_ONE - ((x2 * t) >> 28) / 30;
+    t = Q28_ONE - ((x2 * t) >> 28) / 12;
+    *c = Q28_ONE - ((x2 * t) >> 28) / 2;
+}
+
+/* Integrand of (16) or (30), with the options (see upr_f32.c's force_error);
+ * |e| < 2^30 since |F| <= 2^28 and |r| <= 1, and the options' terms are
+ * bounded by the force range times 2 h / span. */
+static int32_t force_error(const upr_controller_q_t *ctl, upr_qang_t theta, upr_qforce_t f_toe_n, upr_qforce_t f_heel_n)
+{
+    const upr_controller_def_q_t *d = &ctl->def;
+    const bool along = d->ankle_height_m > 0 || d->foot_com_height_m > 0;
+    int64_t sn = 0;
+    int64_t cs = Q28_ONE;
     int64_t acc = (int64_t)f_heel_n - (int64_t)f_toe_n;
-    if (ctl->def.compensate_asymmetry) {
+    if (along || d->compensate_slope) {
+        const int32_t lim = (int32_t)Q28_ONE;
+        sin_cos_q28(theta > lim ? lim : theta < -lim ? -lim : theta, &sn, &cs);
+    }
+    if (d->compensate_asymmetry) {
         const int64_t fsum = (int64_t)f_heel_n + (int64_t)f_toe_n;
         acc -= (int64_t)upr_rshift_round_sat((int64_t)ctl->asym_ratio_q30 * fsum, 30u);
-        acc += ctl->e_bias_n;
+        acc += d->compensate_slope ? (int64_t)upr_rshift_round_sat((int64_t)ctl->e_bias_n * cs, 28u) : ctl->e_bias_n;
+    }
+    if (along) {
+        const int64_t w = d->compensate_slope ? (int64_t)upr_rshift_round_sat((int64_t)ctl->weight_n * cs, 28u)
+                                              : (int64_t)ctl->weight_n;
+        const int64_t fbar_y = (int64_t)f_heel_n + (int64_t)f_toe_n - w;
+        const int64_t tan_q28 = (sn * Q28_ONE) / cs; /* cos(1 rad) > 0.54: no overflow */
+        const int64_t push = (int64_t)upr_rshift_round_sat(fbar_y * tan_q28, 28u); /* Q10 */
+        acc -= (int64_t)upr_rshift_round_sat(push * ctl->along_k_q16, 16u);
+        acc -= (int64_t)upr_rshift_round_sat((int64_t)ctl->foot_w_n * sn, 28u);
     }
     return upr_sat_i32(acc);
 }
 
-upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qforce_t f_toe_n, upr_qforce_t f_heel_n)
+upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qang_t theta_rad, upr_qforce_t f_toe_n,
+                                    upr_qforce_t f_heel_n)
 {
     if (ctl == NULL || !ctl->ready) {
         return 0;
     }
-    return force_error(ctl, f_toe_n, f_heel_n);
+    return force_error(ctl, theta_rad, f_toe_n, f_heel_n);
 }
 
 upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_t *in)
@@ -401,7 +459,7 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
     out.theta_dot_radps = ctl->theta_dot_radps;
 
     /* 4. Integrand of (16) or (30). */
-    e = force_error(ctl, in->f_toe_n, in->f_heel_n);
+    e = force_error(ctl, in->theta_rad, in->f_toe_n, in->f_heel_n);
     out.error_n = e;
 
     if (ctl->latched != 0u) {

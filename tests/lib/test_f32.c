@@ -57,6 +57,9 @@ static void test_init_names_each_bad_field(void **state)
     CASE(UPR_ERR_CONTACT_MIN, d.contact_min_n = 500.0f);
     CASE(UPR_ERR_CONTACT_TICKS, d.contact_loss_ticks = 0u);
     CASE(UPR_ERR_MAX_AGE, d.max_age_ticks = 0u);
+    CASE(UPR_ERR_ANKLE_HEIGHT, d.ankle_height_m = -0.01f);
+    CASE(UPR_ERR_ANKLE_HEIGHT, d.ankle_height_m = NAN);
+    CASE(UPR_ERR_FOOT_COM_HEIGHT, d.foot_com_height_m = 2.0f);
 #undef CASE
     assert_int_equal(upr_controller_init_f32(NULL, &d), UPR_ERR_NULL);
     assert_int_equal(upr_controller_init_f32(&c, NULL), UPR_ERR_NULL);

@@ -69,6 +69,8 @@ static void test_init_names_each_bad_field(void **state)
     CASE(UPR_ERR_TORQUE_LIMIT, d.torque_limit_nm = -1);
     CASE(UPR_ERR_THETA_LIMIT, d.theta_limit_rad = INT32_MAX);
     CASE(UPR_ERR_FORCE_MAX, d.force_max_n = 0);
+    CASE(UPR_ERR_ANKLE_HEIGHT, d.ankle_height_m = -1);
+    CASE(UPR_ERR_FOOT_COM_HEIGHT, d.foot_com_height_m = 2 << 16);
     CASE(UPR_ERR_FORCE_MAX, d.force_max_n = INT32_MAX);
     CASE(UPR_ERR_CONTACT_MIN, d.contact_min_n = d.force_max_n);
     CASE(UPR_ERR_CONTACT_TICKS, d.contact_loss_ticks = 0u);

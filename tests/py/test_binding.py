@@ -106,3 +106,22 @@ def test_force_error_is_eq30(variant):
     assert c.force_error(5.0, 6.0) == pytest.approx(-1.865517, abs=tol)
     c = U.Controller(variant, toe_m=0.08, heel_m=0.04, foot_com_m=0.01, compensate_asymmetry=False)
     assert c.force_error(5.0, 6.0) == pytest.approx(1.0, abs=tol)
+
+
+@pytest.mark.parametrize("variant", ["float", "fixed"])
+def test_force_error_options(variant):
+    """The options, by hand. A raised ankle (h_a = 0.05 m) and foot centre of
+    mass (h_f = 0.05 m): e += (2 / span)(-h_a fbar_y tan(theta) - h_f m g sin(theta));
+    F_T = 5, F_H = 6, theta = 0.3: fbar_y = 11 - 0.49 * 9.81 = 6.1931, so
+    e = 1 + 16.667 (-0.05 * 6.1931 * 0.30934 - 0.05 * 4.8069 * 0.29552) = -1.78024 N.
+    The slope option scales the foot's weight by cos(theta) in (30)-(31):
+    asymmetric foot, e = (2/3) 6 - (4/3) 5 + 0.80115 cos(0.3) = -1.90130 N."""
+    tol = 3 / 1024 if variant == "fixed" else 1e-4
+    c = U.Controller(variant, ankle_height_m=0.05, foot_com_height_m=0.05)
+    assert c.force_error(5.0, 6.0, 0.3) == pytest.approx(-1.78024, abs=tol)
+    assert c.force_error(5.0, 6.0, -0.3) == pytest.approx(3.78024, abs=tol)
+    assert c.force_error(5.0, 6.0, 0.0) == pytest.approx(1.0, abs=tol)
+    c = U.Controller(variant, toe_m=0.08, heel_m=0.04, foot_com_m=0.01, compensate_slope=True)
+    assert c.force_error(5.0, 6.0, 0.3) == pytest.approx(-1.90130, abs=tol)
+    off = U.Controller(variant)  # the options off: (16)-(30) exactly as before, whatever the angle
+    assert off.force_error(5.0, 6.0, 0.3) == off.force_error(5.0, 6.0, 0.0)

@@ -50,6 +50,8 @@ typedef enum {
     UPR_ERR_CONTACT_TICKS,     /**< contact_loss_ticks: 0 */
     UPR_ERR_MAX_AGE,           /**< max_age_ticks: 0 */
     UPR_ERR_RANGE,             /**< a fixed-point field whose derived constant does not fit its Q format */
+    UPR_ERR_ANKLE_HEIGHT,      /**< ankle_height_m: not finite, < 0 or > 1 m */
+    UPR_ERR_FOOT_COM_HEIGHT,   /**< foot_com_height_m: not finite, < 0 or > 1 m */
     UPR_ERR_COUNT_             /**< number of codes; not an error */
 } upr_err_t;
 

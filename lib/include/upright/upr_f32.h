@@ -53,6 +53,10 @@ typedef struct {
     float contact_min_n;        /**< F_T or F_H below this counts as lost contact, N */
     uint32_t contact_loss_ticks;/**< that many consecutive ticks of lost contact latch FALL */
     uint32_t max_age_ticks;     /**< a sample older than this is stale */
+    /* Options beyond the paper, off by default (docs/theory.md, "Compensations"): */
+    float ankle_height_m;       /**< the ankle above the sole's contact line, m, [0, 1]; 0: as (4)-(5) */
+    float foot_com_height_m;    /**< the foot's centre of mass above the contact line, m, [0, 1] */
+    bool compensate_slope;      /**< (30)-(31) with the foot's weight m g cos(theta), for a slope */
 } upr_controller_def_f32_t;
 
 /** One sensor sample. */
@@ -110,10 +114,11 @@ upr_output_f32_t upr_controller_step_f32(upr_controller_f32_t *ctl, const upr_in
  *  reset the fall latch waits for. Constant time. */
 void upr_controller_reset_f32(upr_controller_f32_t *ctl);
 
-/** The integrand the controller integrates for these loads: (16), or (30)
- *  with (31) when compensating; what step reports as error_n. It touches no
- *  state; 0 for a controller that failed init. For logs and analysis. */
-float upr_controller_error_f32(const upr_controller_f32_t *ctl, float f_toe_n, float f_heel_n);
+/** The integrand the controller integrates for this angle and these loads:
+ *  (16), or (30) with (31) when compensating, with the options of the
+ *  definition; what step reports as error_n. It touches no state; 0 for a
+ *  controller that failed init. For logs and analysis. */
+float upr_controller_error_f32(const upr_controller_f32_t *ctl, float theta_rad, float f_toe_n, float f_heel_n);
 
 /** Integrand constants: e = gain_heel*F_H - gain_toe*F_T + bias_n.
  *  Exposed for analysis and tests. Constant time. */

@@ -95,6 +95,10 @@ typedef struct {
     upr_qforce_t contact_min_n; /**< N, Q21.10, [0, force_max) */
     uint32_t contact_loss_ticks;/**< >= 1 */
     uint32_t max_age_ticks;     /**< >= 1 */
+    /* Options beyond the paper, off by default (see upr_controller_def_f32_t): */
+    upr_q16_t ankle_height_m;   /**< the ankle above the sole's contact line, m, Q15.16, [0, 1] */
+    upr_q16_t foot_com_height_m;/**< the foot's centre of mass above the contact line, m, Q15.16, [0, 1] */
+    bool compensate_slope;      /**< (30)-(31) with the foot's weight m g cos(theta) */
 } upr_controller_def_q_t;
 
 typedef struct {
@@ -129,6 +133,9 @@ typedef struct {
     int32_t rate_alpha_q30;     /* filter coefficient, Q1.30 in (0, 2^30] */
     int32_t asym_ratio_q30;     /* (l_T - l_H)/(l_T + l_H), Q1.30 */
     upr_qforce_t e_bias_n;      /* e = (1 - r) F_H - (1 + r) F_T + bias */
+    upr_qforce_t weight_n;      /* m g, Q21.10 (the options) */
+    int32_t along_k_q16;        /* 2 h_ankle / (l_T + l_H), Q15.16 */
+    upr_qforce_t foot_w_n;      /* 2 h_foot m g / (l_T + l_H), Q21.10 */
     upr_qang_t theta_prev_rad;
     upr_qrate_t theta_dot_radps;
     uint32_t contact_low_ticks;
@@ -152,8 +159,9 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
 /** Clear integrator, rate filter and a latched FALL. Constant time. */
 void upr_controller_reset_q(upr_controller_q_t *ctl);
 
-/** The integrand for these loads, Q21.10 (see upr_controller_error_f32). */
-upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qforce_t f_toe_n, upr_qforce_t f_heel_n);
+/** The integrand for this angle and these loads, Q21.10 (see upr_controller_error_f32). */
+upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qang_t theta_rad, upr_qforce_t f_toe_n,
+                                    upr_qforce_t f_heel_n);
 
 /* Saturating helpers (part of the API: ports use them to scale sensor data).
  * Results saturate to [-INT32_MAX, INT32_MAX]. */

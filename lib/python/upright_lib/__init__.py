@@ -37,7 +37,8 @@ class DefF32(C.Structure):
         ("foot_com_m", C.c_float), ("foot_mass_kg", C.c_float), ("gravity_mps2", C.c_float),
         ("compensate_asymmetry", C.c_bool), ("torque_limit_nm", C.c_float), ("theta_limit_rad", C.c_float),
         ("force_max_n", C.c_float), ("contact_min_n", C.c_float), ("contact_loss_ticks", C.c_uint32),
-        ("max_age_ticks", C.c_uint32),
+        ("max_age_ticks", C.c_uint32), ("ankle_height_m", C.c_float), ("foot_com_height_m", C.c_float),
+        ("compensate_slope", C.c_bool),
     ]
 
 
@@ -68,6 +69,7 @@ class DefQ(C.Structure):
         ("foot_mass_kg", C.c_int32), ("gravity_mps2", C.c_int32), ("compensate_asymmetry", C.c_bool),
         ("torque_limit_nm", C.c_int32), ("theta_limit_rad", C.c_int32), ("force_max_n", C.c_int32),
         ("contact_min_n", C.c_int32), ("contact_loss_ticks", C.c_uint32), ("max_age_ticks", C.c_uint32),
+        ("ankle_height_m", C.c_int32), ("foot_com_height_m", C.c_int32), ("compensate_slope", C.c_bool),
     ]
 
 
@@ -90,7 +92,8 @@ class CtlQ(C.Structure):
     _fields_ = [
         ("def_", DefQ), ("tau_f_sum", C.c_int32), ("tau_f_max_sum", C.c_int32), ("kf_dt", Gain),
         ("rate_scale", Gain), ("rate_alpha_q30", C.c_int32), ("asym_ratio_q30", C.c_int32),
-        ("e_bias_n", C.c_int32), ("theta_prev_rad", C.c_int32), ("theta_dot_radps", C.c_int32),
+        ("e_bias_n", C.c_int32), ("weight_n", C.c_int32), ("along_k_q16", C.c_int32), ("foot_w_n", C.c_int32),
+        ("theta_prev_rad", C.c_int32), ("theta_dot_radps", C.c_int32),
         ("contact_low_ticks", C.c_uint32), ("latched", C.c_uint32), ("primed", C.c_bool), ("ready", C.c_bool),
     ]
 
@@ -170,8 +173,8 @@ def _load() -> C.CDLL:
         "upr_controller_step_q": ([C.POINTER(CtlQ), C.POINTER(InQ)], OutQ),
         "upr_controller_reset_f32": ([C.POINTER(CtlF32)], None),
         "upr_controller_reset_q": ([C.POINTER(CtlQ)], None),
-        "upr_controller_error_f32": ([C.POINTER(CtlF32), C.c_float, C.c_float], C.c_float),
-        "upr_controller_error_q": ([C.POINTER(CtlQ), C.c_int32, C.c_int32], C.c_int32),
+        "upr_controller_error_f32": ([C.POINTER(CtlF32), C.c_float, C.c_float, C.c_float], C.c_float),
+        "upr_controller_error_q": ([C.POINTER(CtlQ), C.c_int32, C.c_int32, C.c_int32], C.c_int32),
         "upr_err_field": ([C.c_int], C.c_char_p),
         "upr_flag_name": ([C.c_uint32], C.c_char_p),
         "upr_default_robot": ([], Robot),
@@ -279,6 +282,9 @@ class Controller:
                 force_max_n=_q(d["force_max_n"], Q_FORCE, "force_max_n"),
                 contact_min_n=_q(d["contact_min_n"], Q_FORCE, "contact_min_n"),
                 contact_loss_ticks=int(d["contact_loss_ticks"]), max_age_ticks=int(d["max_age_ticks"]),
+                ankle_height_m=_q(d["ankle_height_m"], Q16, "ankle_height_m"),
+                foot_com_height_m=_q(d["foot_com_height_m"], Q16, "foot_com_height_m"),
+                compensate_slope=bool(d["compensate_slope"]),
             )
             self._ctl = CtlQ()
             err = _lib.upr_controller_init_q(C.byref(self._ctl), C.byref(self._def))
@@ -311,11 +317,13 @@ class Controller:
                       o.tau_f_sum * self._dt_q / 2**Q_FORCE, o.error_n / 2**Q_FORCE,
                       o.theta_dot_radps / 2**Q_RATE, o.flags)
 
-    def force_error(self, f_toe_n: float, f_heel_n: float) -> float:
-        """The integrand of (16) or (30) for these loads, as the library computes it."""
+    def force_error(self, f_toe_n: float, f_heel_n: float, theta_rad: float = 0.0) -> float:
+        """The integrand of (16) or (30) for this angle and these loads, as the
+        library computes it (the angle matters only with the options)."""
         if self.variant == "float":
-            return float(_lib.upr_controller_error_f32(C.byref(self._ctl), f_toe_n, f_heel_n))
-        e = _lib.upr_controller_error_q(C.byref(self._ctl), _sat32(f_toe_n, Q_FORCE), _sat32(f_heel_n, Q_FORCE))
+            return float(_lib.upr_controller_error_f32(C.byref(self._ctl), theta_rad, f_toe_n, f_heel_n))
+        e = _lib.upr_controller_error_q(C.byref(self._ctl), _sat32(theta_rad, Q_ANG), _sat32(f_toe_n, Q_FORCE),
+                                        _sat32(f_heel_n, Q_FORCE))
         return e / (1 << Q_FORCE)
 
     def step_raw_q(self, theta_q28: int, f_toe_q10: int, f_heel_q10: int, age_ticks: int = 0) -> OutQ:
