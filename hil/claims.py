@@ -199,7 +199,7 @@ def stands(r: RunOut) -> Check:
 
 # ---------------------------------------------------------------- the settle criteria (claims 1, 5, 6, 7)
 def settle_checks(r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str,
-                  tail: bool = True) -> tuple[list, dict]:
+                  tail: bool = True, loads: bool = True) -> tuple[list, dict]:
     """theta -> theta_f, tau -> 0, K_f tau_f -> K_p (theta_f - theta_d), F_T - F_H -> 0
     and the tail's decay rate, over a hold [t0, t1] of constant plate and force."""
     plant, law = R.from_scenario(sc)
@@ -225,6 +225,9 @@ def settle_checks(r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str,
     band = resid + b["theta_bias_rad"] + stick + b["encoder_rad"] + 1e-3
     th_end = mean_in(r, "theta_rad", t1 - 0.5, t1)
     checks.append(within(f"{label}: theta -> theta_f", th_end, th_f, band, "rad"))
+    info = {"theta_f": th_f, "sigma": sigma, "omega": omega, "band": band, "a0": a0}
+    if not loads:  # the rest point only (claim 6)
+        return checks, info
     # tau -> 0 apart from the gear friction (and the loadcells' bias)
     tau_band = b["coulomb_nm"] + b["tau_bias_nm"] + sc.controller.kp * resid + 1e-3
     tau_end = mean_in(r, "tau_nm", t1 - 2.0, t1)
@@ -234,22 +237,19 @@ def settle_checks(r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str,
         kf_end = mean_in(r, "tau_force_nm", t1 - 2.0, t1)
         checks.append(within(f"{label}: K_f tau_f -> K_p (theta_f - theta_d)", kf_end, target,
                              tau_band + law.kp * band, "N m"))
-    diff = None
-    sel = window(r, t1 - 2.0, t1)
-    if sel.sum() > 10:
-        ft, fh = r.a["f_toe_n"][sel], r.a["f_heel_n"][sel]
-        diff = float((ft - fh).mean())
     # the loads' difference: what the loadcells read as zero, plus the gravity
     # moment of a body held off its rest point (stiction, the slow pole's residual)
     f_band = b["e_bias_n"] + b["stiffness_nm"] * (stick + resid) / (plant.span / 2) + 0.02
+    sel = window(r, t1 - 2.0, t1)
+    ft, fh = r.a["f_toe_n"][sel], r.a["f_heel_n"][sel]
     if law.compensate and (plant.l_toe != plant.l_heel or plant.l_g != 0):
         # asymmetric foot: the integrand (30) -> 0, not F_T - F_H
-        sel2 = window(r, t1 - 2.0, t1)
-        e = R._integrand(law, plant, r.a["f_toe_n"][sel2], r.a["f_heel_n"][sel2], r.theta[sel2])
-        checks.append(within(f"{label}: integrand (30) -> 0", float(np.mean(e)), 0.0, f_band, "N"))
+        e = R._integrand(law, plant, ft, fh, r.theta[sel]) if sel.sum() > 10 else None
+        checks.append(within(f"{label}: integrand (30) -> 0", None if e is None else float(np.mean(e)), 0.0,
+                             f_band, "N"))
     else:
+        diff = float((ft - fh).mean()) if sel.sum() > 10 else None
         checks.append(within(f"{label}: F_T - F_H -> 0", diff, 0.0, f_band, "N"))
-    info = {"theta_f": th_f, "sigma": sigma, "omega": omega, "band": band, "a0": a0}
     if tail:
         sel = window(r, t0 + 1.0, t1)
         s_fit, w_fit = fit_decay(r.t[sel][::10], r.theta[sel][::10], sigma, omega) if sel.sum() > 100 else (None, None)
@@ -534,7 +534,8 @@ class Map(Claim):
         t = r.t
         th = np.abs(r.theta - rest)
         edges = np.arange(0.0, t[-1] + 1e-9, 0.5)
-        env = np.array([th[(t >= a) & (t < a + 0.5)].max() for a in edges[:-1] if ((t >= a) & (t < a + 0.5)).any()])
+        idx = np.searchsorted(t, edges)  # [edges[i], edges[i+1]) is th[idx[i]:idx[i+1]]
+        env = np.array([th[a:b].max() for a, b in zip(idx[:-1], idx[1:]) if b > a])
         tc = edges[:len(env)] + 0.25
         half = tc >= tc[-1] / 2
         rate = float(np.polyfit(tc[half], np.log(np.maximum(env[half], 1e-6)), 1)[0])
@@ -729,8 +730,8 @@ class Independence(Claim):
         for key in [f"td_{v:+.2f}" for v in tds] + [f"t0_{v:+.2f}" for v in t0s]:
             r = res[key]
             sc = scenario_of(r.spec)
-            checks, _ = settle_checks(r, sc, 0.0, 30.0, key, tail=False)
-            cr.checks += [c for c in checks if "theta -> theta_f" in c.name or "stands" in c.name or "hold" in c.name]
+            checks, _ = settle_checks(r, sc, 0.0, 30.0, key, tail=False, loads=False)
+            cr.checks += checks
             lines.append((r.t, r.theta, key, {"lw": 1}))
         cr.figure = fig_runs(out / "claim6_independence.png", "Claim 6: the rest point is θ_f = 0 whatever θ_d and θ(0)",
                              [("θ [rad]", lines)])

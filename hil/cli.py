@@ -187,16 +187,15 @@ def main(argv=None) -> int:
 def _aborted_record(out: Path, reason: str, detail: str, key: str | None = None) -> None:
     """A run that never started still leaves summary.json saying why (written atomically)."""
     import json
-    import os
+
+    from .runner import write_atomic
 
     if (out / "summary.json").exists() and reason == "interrupted":
         return
     out.mkdir(parents=True, exist_ok=True)
     rec = {"outcome": "aborted", "abort_reason": reason, "abort_detail": detail, "key": key, "ticks": 0,
            "passed": False, "as_expected": False, "interrupted": reason == "interrupted"}
-    tmp = out / ".summary.json.tmp"
-    tmp.write_text(json.dumps(rec, indent=2) + "\n")
-    os.replace(tmp, out / "summary.json")
+    write_atomic(out / "summary.json", json.dumps(rec, indent=2) + "\n")
 
 
 if __name__ == "__main__":

@@ -29,7 +29,7 @@ def firmware_params(sc: Scenario, rig) -> dict:
     """Parameters the firmware needs for this scenario: gains, limits, the
     robot it must check Theorem 1 against, and the rig's sensor calibration."""
     c, r = sc.controller, sc.robot
-    md = sc.model()
+    md, opt = sc.model(), sc.options()
     env = upright_lib.env_magnitude(sc.environment.fx_n, sc.environment.fy_n, md["body_mass_kg"], sc.environment.gravity_mps2)
     out = {
         "GAIN_CHECK": 1.0 if c.gain_check and r.passive.kind == "none" else 0.0,
@@ -47,8 +47,8 @@ def firmware_params(sc: Scenario, rig) -> dict:
         "ENV_MAX": max(1.0, math.ceil(env * 1000) / 1000),
         "ENC_CPR": float(r.encoder.counts_per_rev), "LC_NPC": rig.calibration.n_per_count,
         "LC_ZERO": float(rig.calibration.zero_count),
-        "ANKLE_H": sc.options()["ankle_height_m"], "FOOT_COM_H": sc.options()["foot_com_height_m"],
-        "COMP_SLOPE": 1.0 if sc.options()["compensate_slope"] else 0.0,
+        "ANKLE_H": opt["ankle_height_m"], "FOOT_COM_H": opt["foot_com_height_m"],
+        "COMP_SLOPE": 1.0 if opt["compensate_slope"] else 0.0,
     }
     # every other parameter at the table's default: a node flashed with other values
     # then still runs exactly this scenario

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -70,13 +71,13 @@ class Plant:
                 fy += py
         return fx, fy
 
+    @cached_property
+    def profile(self) -> PlateProfile:
+        return PlateProfile(list(self.plate), self.plate_blend_s)
+
     def phi(self, t: float) -> tuple[float, float, float]:
         """Plate angle, rate and acceleration at t."""
-        prof = self.__dict__.get("_profile")
-        if prof is None:
-            prof = PlateProfile(list(self.plate), self.plate_blend_s)
-            object.__setattr__(self, "_profile", prof)
-        return prof.at(t)
+        return self.profile.at(t)
 
     def theta_f(self, t: float = 1e9, phi: float | None = None) -> float:
         """(9): the body along the resultant of gravity and the external force,
@@ -205,7 +206,7 @@ def simulate(plant: Plant, law: Law, t_end: float, theta0: float = 0.0, dt_out: 
     theta_limit. Segment boundaries (plate corners, push edges, the end of a
     force ramp) are integrated across exactly."""
     cuts = {0.0, t_end}
-    cuts.update(t for t in PlateProfile(list(plant.plate), plant.plate_blend_s).breakpoints() if 0 < t < t_end)
+    cuts.update(t for t in plant.profile.breakpoints() if 0 < t < t_end)
     for (t0, dur, _, _) in plant.pushes:
         cuts.update(x for x in (t0, t0 + dur) if 0 < x < t_end)
     if 0 < plant.ramp_s < t_end:
@@ -331,10 +332,9 @@ def from_scenario(sc) -> tuple[Plant, Law]:
     from .scenario import effective_pd
 
     kp, kd, th_d = effective_pd(sc)  # a passive ankle (spring, muscles) adds to the PD part
-    md = sc.model()
+    md, opt = sc.model(), sc.options()
     law = Law(kp=kp, kd=kd, kf=c.kf, theta_d=th_d, compensate=c.compensate_asymmetry,
               torque_limit=c.torque_limit_nm if sc.robot.passive.kind == "none" else math.inf, g=e.gravity_mps2,
               l_toe=md["toe_m"], l_heel=md["heel_m"], l_g=md["foot_com_m"], m=md["foot_mass_kg"],
-              ankle_h=sc.options()["ankle_height_m"], foot_h=sc.options()["foot_com_height_m"],
-              compensate_slope=sc.options()["compensate_slope"])
+              ankle_h=opt["ankle_height_m"], foot_h=opt["foot_com_height_m"], compensate_slope=opt["compensate_slope"])
     return plant, law

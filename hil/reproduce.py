@@ -58,7 +58,6 @@ def run_claims(out: Path, quick: bool = False, jobs: int | None = None, defect: 
             cid, key = futs[f]
             results[cid][key] = f.result()
             bar.update(1)
-    bar.close()
     sim_wall = time.monotonic() - t0
     out_claims = []
     for c in selected:
@@ -179,6 +178,3 @@ class _progress:
         if self.enabled and (now - self.last > 5.0 or self.done == self.total):
             self.last = now
             log.info("reproduce: %d/%d runs (%.0f s)", self.done, self.total, now - self.t0)
-
-    def close(self) -> None:
-        pass

@@ -48,16 +48,10 @@ class Trace:
     def add(self, *vals) -> None:
         self.rows.append(vals)
 
-    def array(self, col: str) -> np.ndarray:
-        i = self.cols.index(col)
-        return np.array([r[i] for r in self.rows], dtype=float)
-
-    def write_csv(self, path: Path) -> None:
-        with open(path, "w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(self.cols)
-            for r in self.rows:
-                w.writerow([f"{v:.6g}" if isinstance(v, float) else int(v) for v in r])
+    def arrays(self) -> dict:
+        """Every column as a float array, built in one pass over the rows."""
+        a = np.array(self.rows, dtype=float).reshape(len(self.rows), len(self.cols))
+        return {c: a[:, i] for i, c in enumerate(self.cols)}
 
 
 def theta_expected(sc: Scenario, plate_rad: float) -> float:
@@ -226,7 +220,7 @@ class TraceWriter(Trace):
             self.f.close()
 
 
-def _write_atomic(path: Path, text: str) -> None:
+def write_atomic(path: Path, text: str) -> None:
     """Write a temporary file beside path, then rename: readers see the old
     file or the new one, never half of one."""
     tmp = path.with_name(f".{path.name}.tmp")
@@ -248,7 +242,7 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
     trace's columns as numpy arrays."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    _write_atomic(out / "scenario.json", json.dumps(to_dict(sc), indent=2, default=str) + "\n")
+    write_atomic(out / "scenario.json", json.dumps(to_dict(sc), indent=2, default=str) + "\n")
     cfg = sc.rig_config()
     dt = cfg.physics.dt_s
     st = RunState(sc, out, dt, TraceWriter(out / "trace.csv", int(round(0.1 / dt))))
@@ -273,10 +267,11 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
         st.abort_reason, st.abort_detail, error = "harness_error", f"{type(e).__name__}: {e}", e
     finally:
         st.trace.close()
-        summary = _report(st, realtime_stats)
-        _write_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+        cols = st.trace.arrays()
+        summary = _report(st, cols, realtime_stats)
+        write_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
     if arrays is not None:
-        arrays.update({c: st.trace.array(c) for c in st.trace.cols})
+        arrays.update(cols)
     if error is not None:
         raise error
     if figure and st.trace.rows:
@@ -411,12 +406,11 @@ def _teardown(st: RunState, dut) -> None:
     st.texts = list(link.texts)
 
 
-def _report(st: RunState, realtime_stats: bool) -> dict:
+def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
     sc, dt, trace = st.sc, st.dt, st.trace
     wall = time.monotonic() - st.t_wall0
-    t = trace.array("t_s")
-    theta = trace.array("theta_rad")
-    ft, fh = trace.array("f_toe_n"), trace.array("f_heel_n")
+    t, theta = cols["t_s"], cols["theta_rad"]
+    ft, fh = cols["f_toe_n"], cols["f_heel_n"]
     e30 = eq30_integrand(sc, ft, fh, theta)
     fell, interrupted, aborted = st.fell, st.interrupted, st.abort_reason is not None
     ph_out = []

@@ -58,7 +58,6 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
     plant, law0 = R.from_scenario(sc)
     c = sc.controller
     k = max(plant.mlg_env(t) for t in (0.0, 1e9))
-    env = max(1.0, k / (plant.M * plant.L * plant.g))
     ell, I = plant.span / 2, plant.I
     support = ell * (plant.M + plant.m) * plant.g
     tau_cap = min(c.torque_limit_nm, 0.8 * support)
@@ -68,8 +67,7 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
     def evaluate(kp, kd, kf, simulate=True) -> Choice | None:
         m = margins(kp, kd, kf, k, ell, I)
         law = replace(law0, kp=kp, kd=kd, kf=kf)
-        ev = R.poles_eq26(replace(plant, fx=0.0, fy=0.0, ramp_s=0.0, plate=((0.0, 0.0),)), law) if env == 1.0 \
-            else R.poles_eq26(plant, law)
+        ev = R.poles_eq26(plant, law)
         sigma = float(ev[0].real)
         if not simulate:
             return Choice(kp, kd, kf, sigma, ev, m, math.nan, math.nan)
