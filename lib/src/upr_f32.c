@@ -186,7 +186,16 @@ void upr_controller_reset_f32(upr_controller_f32_t *ctl)
     ctl->theta_dot_radps = 0.0f;
     ctl->contact_low_ticks = 0u;
     ctl->latched = 0u;
+    ctl->skipped_ticks = 0u;
     ctl->primed = false;
+}
+
+void upr_controller_skip_f32(upr_controller_f32_t *ctl, uint32_t n)
+{
+    if (ctl == NULL) {
+        return;
+    }
+    ctl->skipped_ticks = (n >= UPR_SKIP_MAX - ctl->skipped_ticks) ? UPR_SKIP_MAX : ctl->skipped_ticks + n;
 }
 
 /* sin and cos of |x| <= 1 rad by their Taylor series to x^7 and x^8 (errors
@@ -290,13 +299,14 @@ upr_output_f32_t upr_controller_step_f32(upr_controller_f32_t *ctl, const upr_in
 
     /* 3. thetadot: low-pass filtered backward difference. */
     if (ctl->primed) {
-        const float raw = (in->theta_rad - ctl->theta_prev_rad) / d->dt_s;
+        const float raw = (in->theta_rad - ctl->theta_prev_rad) / (d->dt_s * (float)(1u + ctl->skipped_ticks));
         ctl->theta_dot_radps += ctl->rate_alpha * (raw - ctl->theta_dot_radps);
     } else {
         ctl->theta_dot_radps = 0.0f;
         ctl->primed = true;
     }
     ctl->theta_prev_rad = in->theta_rad;
+    ctl->skipped_ticks = 0u;
     out.theta_dot_radps = ctl->theta_dot_radps;
 
     /* 4. Force error, the integrand of (16) or (30). */

@@ -338,7 +338,16 @@ void upr_controller_reset_q(upr_controller_q_t *ctl)
     ctl->theta_dot_radps = 0;
     ctl->contact_low_ticks = 0u;
     ctl->latched = 0u;
+    ctl->skipped_ticks = 0u;
     ctl->primed = false;
+}
+
+void upr_controller_skip_q(upr_controller_q_t *ctl, uint32_t n)
+{
+    if (ctl == NULL) {
+        return;
+    }
+    ctl->skipped_ticks = (n >= UPR_SKIP_MAX - ctl->skipped_ticks) ? UPR_SKIP_MAX : ctl->skipped_ticks + n;
 }
 
 #define Q28_ONE ((int64_t)1 << 28)
@@ -447,7 +456,10 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
     /* 3. thetadot: filtered backward difference; |dtheta| <= pi < 2^30 LSB. */
     if (ctl->primed) {
         const int32_t dtheta = in->theta_rad - ctl->theta_prev_rad;
-        const int32_t raw = gain_apply(ctl->rate_scale, dtheta);
+        /* over a gap, the difference spans 1 + skipped periods (an integer
+         * division, rounding toward zero; none in the usual case) */
+        const int32_t raw = ctl->skipped_ticks == 0u ? gain_apply(ctl->rate_scale, dtheta)
+                          : gain_apply(ctl->rate_scale, dtheta) / (int32_t)(1u + ctl->skipped_ticks);
         const int64_t diff = (int64_t)raw - (int64_t)ctl->theta_dot_radps;
         const int32_t step = upr_rshift_round_sat((int64_t)ctl->rate_alpha_q30 * diff, 30u);
         ctl->theta_dot_radps = upr_add_sat(ctl->theta_dot_radps, step);
@@ -456,6 +468,7 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
         ctl->primed = true;
     }
     ctl->theta_prev_rad = in->theta_rad;
+    ctl->skipped_ticks = 0u;
     out.theta_dot_radps = ctl->theta_dot_radps;
 
     /* 4. Integrand of (16) or (30). */

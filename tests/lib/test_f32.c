@@ -286,6 +286,34 @@ static void test_fall_latch_contact_loss(void **state)
     assert_false(o.flags & UPR_FLAG_FALL);
 }
 
+static void test_skip_differentiates_over_the_gap(void **state)
+{
+    /* theta moves 1e-3 rad per period; 9 samples are lost. With skip(9) the
+     * next step's raw rate is the true 1 rad/s; without it, 10 rad/s. */
+    upr_controller_f32_t a = ctl_default(), b = ctl_default();
+    upr_output_f32_t oa, ob;
+    upr_input_f32_t in;
+    int i;
+    (void)state;
+    for (i = 0; i < 200; i++) {
+        in = sample(1e-3f * (float)i, 2.7f, 2.7f);
+        oa = upr_controller_step_f32(&a, &in);
+        ob = upr_controller_step_f32(&b, &in);
+    }
+    assert_float_equal(oa.theta_dot_radps, 1.0f, 1e-3f); /* the filter has settled on 1 rad/s */
+    in = sample(1e-3f * 209.0f, 2.7f, 2.7f);
+    upr_controller_skip_f32(&a, 9u);
+    oa = upr_controller_step_f32(&a, &in);
+    ob = upr_controller_step_f32(&b, &in);
+    assert_float_equal(oa.theta_dot_radps, 1.0f, 1e-3f);
+    assert_true(ob.theta_dot_radps > 2.0f);           /* the kick skip prevents */
+    assert_true(fabsf(oa.tau_nm - ob.tau_nm) > 0.5f);  /* K_d (10 - 1) alpha, up to the torque limit */
+    assert_int_equal(a.skipped_ticks, 0u);             /* used once */
+    upr_controller_skip_f32(&a, 0xFFFFFFFFu);
+    assert_int_equal(a.skipped_ticks, UPR_SKIP_MAX);   /* saturates */
+    upr_controller_skip_f32(NULL, 1u);
+}
+
 int suite_f32(void)
 {
     const struct CMUnitTest tests[] = {
@@ -298,6 +326,7 @@ int suite_f32(void)
         cmocka_unit_test(test_bad_input_zero_torque_state_kept),
         cmocka_unit_test(test_fall_latch_tilt),
         cmocka_unit_test(test_fall_latch_contact_loss),
+        cmocka_unit_test(test_skip_differentiates_over_the_gap),
     };
     return cmocka_run_group_tests_name("f32", tests, NULL, NULL);
 }

@@ -269,6 +269,35 @@ static void test_small_kf_uses_integrator_range(void **state)
     assert_int_equal(c.tau_f_max_sum, 1 << 30);
 }
 
+static void test_skip_differentiates_over_the_gap(void **state)
+{
+    upr_controller_q_t a, b;
+    const upr_controller_def_q_t d = upr_default_controller_def_q();
+    upr_output_q_t oa, ob;
+    upr_input_q_t in;
+    int i;
+    (void)state;
+    assert_int_equal(upr_controller_init_q(&a, &d), UPR_OK);
+    assert_int_equal(upr_controller_init_q(&b, &d), UPR_OK);
+    for (i = 0; i < 200; i++) {
+        in = sample(1e-3 * i, F(2.75), F(2.75));
+        oa = upr_controller_step_q(&a, &in);
+        ob = upr_controller_step_q(&b, &in);
+    }
+    /* Q8.23 rate: 1 rad/s is 2^23 */
+    assert_true(labs((long)oa.theta_dot_radps - (1L << 23)) < (1L << 23) / 500);
+    in = sample(1e-3 * 209, F(2.75), F(2.75));
+    upr_controller_skip_q(&a, 9u);
+    oa = upr_controller_step_q(&a, &in);
+    ob = upr_controller_step_q(&b, &in);
+    assert_true(labs((long)oa.theta_dot_radps - (1L << 23)) < (1L << 23) / 500);
+    assert_true(ob.theta_dot_radps > 2 * (1 << 23));
+    assert_int_equal(a.skipped_ticks, 0u);
+    upr_controller_skip_q(&a, 0xFFFFFFFFu);
+    assert_int_equal(a.skipped_ticks, UPR_SKIP_MAX);
+    upr_controller_skip_q(NULL, 1u);
+}
+
 int suite_q(void)
 {
     const struct CMUnitTest tests[] = {
@@ -280,6 +309,7 @@ int suite_q(void)
         cmocka_unit_test(test_negative_kf_mirrors_the_force_term),
         cmocka_unit_test(test_bad_input_and_fall_latch),
         cmocka_unit_test(test_small_kf_uses_integrator_range),
+        cmocka_unit_test(test_skip_differentiates_over_the_gap),
     };
     return cmocka_run_group_tests_name("q", tests, NULL, NULL);
 }

@@ -70,6 +70,10 @@ enum {
 };
 
 /** Any of these flags means the returned torque is zero. */
+/* Largest gap upr_controller_skip_*() accounts for, periods: beyond it the
+ * sample is long stale, and the watchdog of any sane application has tripped. */
+#define UPR_SKIP_MAX 1000u
+
 #define UPR_FLAGS_ZERO_TORQUE \
     (UPR_FLAG_NONFINITE | UPR_FLAG_RANGE | UPR_FLAG_STALE | UPR_FLAG_FALL | UPR_FLAG_NOT_INIT)
 

@@ -92,6 +92,7 @@ typedef struct {
     float mass_sum_g_n;         /* (m_T + m_H) g, N */
     uint32_t contact_low_ticks;
     uint32_t latched;           /* FALL cause flags, 0 when not latched */
+    uint32_t skipped_ticks;     /* periods without a sample before the next step */
     bool primed;                /* theta_prev is valid */
     bool ready;                 /* init succeeded */
 } upr_controller_f32_t;
@@ -113,6 +114,13 @@ upr_output_f32_t upr_controller_step_f32(upr_controller_f32_t *ctl, const upr_in
 /** Clear the integrator, the rate filter and a latched FALL. The explicit
  *  reset the fall latch waits for. Constant time. */
 void upr_controller_reset_f32(upr_controller_f32_t *ctl);
+
+/** n control periods passed without a sample (frames lost on the way): the
+ *  next step differentiates theta over n + 1 periods instead of one, so that
+ *  a gap does not kick the rate estimate, and with it the D term of (12).
+ *  The integrator of (17) is not extrapolated over the gap. Accumulates
+ *  until the next step (at most UPR_SKIP_MAX). Constant time. */
+void upr_controller_skip_f32(upr_controller_f32_t *ctl, uint32_t n);
 
 /** The integrand the controller integrates for this angle and these loads:
  *  (16), or (30) with (31) when compensating, with the options of the

@@ -140,6 +140,7 @@ typedef struct {
     upr_qrate_t theta_dot_radps;
     uint32_t contact_low_ticks;
     uint32_t latched;
+    uint32_t skipped_ticks;     /* periods without a sample before the next step */
     bool primed;
     bool ready;
 } upr_controller_q_t;
@@ -158,6 +159,13 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
 
 /** Clear integrator, rate filter and a latched FALL. Constant time. */
 void upr_controller_reset_q(upr_controller_q_t *ctl);
+
+/** n control periods passed without a sample (frames lost on the way): the
+ *  next step differentiates theta over n + 1 periods instead of one, so that
+ *  a gap does not kick the rate estimate, and with it the D term of (12).
+ *  The integrator of (17) is not extrapolated over the gap. Accumulates
+ *  until the next step (at most UPR_SKIP_MAX). Constant time. */
+void upr_controller_skip_q(upr_controller_q_t *ctl, uint32_t n);
 
 /** The integrand for this angle and these loads, Q21.10 (see upr_controller_error_f32). */
 upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qang_t theta_rad, upr_qforce_t f_toe_n,

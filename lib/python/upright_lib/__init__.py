@@ -58,7 +58,7 @@ class CtlF32(C.Structure):
         ("def_", DefF32), ("tau_f_ns", C.c_float), ("tau_f_max_ns", C.c_float), ("theta_prev_rad", C.c_float),
         ("theta_dot_radps", C.c_float), ("rate_alpha", C.c_float), ("asym_ratio", C.c_float),
         ("mass_diff_g_n", C.c_float), ("mass_sum_g_n", C.c_float), ("contact_low_ticks", C.c_uint32),
-        ("latched", C.c_uint32), ("primed", C.c_bool), ("ready", C.c_bool),
+        ("latched", C.c_uint32), ("skipped_ticks", C.c_uint32), ("primed", C.c_bool), ("ready", C.c_bool),
     ]
 
 
@@ -94,7 +94,8 @@ class CtlQ(C.Structure):
         ("rate_scale", Gain), ("rate_alpha_q30", C.c_int32), ("asym_ratio_q30", C.c_int32),
         ("e_bias_n", C.c_int32), ("weight_n", C.c_int32), ("along_k_q16", C.c_int32), ("foot_w_n", C.c_int32),
         ("theta_prev_rad", C.c_int32), ("theta_dot_radps", C.c_int32),
-        ("contact_low_ticks", C.c_uint32), ("latched", C.c_uint32), ("primed", C.c_bool), ("ready", C.c_bool),
+        ("contact_low_ticks", C.c_uint32), ("latched", C.c_uint32), ("skipped_ticks", C.c_uint32),
+        ("primed", C.c_bool), ("ready", C.c_bool),
     ]
 
 
