@@ -5,7 +5,7 @@
 #   asan    the same suite built with -fsanitize=address,undefined
 #   cross   arm-none-eabi builds (Cortex-M0+ fixed point, Cortex-M4F both) and the no-float check
 #   lint    cppcheck on lib/ and firmware/
-#   fw      firmware app tests (cmocka, both variants, ASan+UBSan)
+#   fw      firmware app tests (cmocka, both variants, ASan+UBSan), and mutants of each safety check
 #   fuzz    libFuzzer on the CAN and MAVLink input paths (FUZZ_SECONDS each), ASan+UBSan
 #   py      Python unit tests (binding, rig simulator, protocol golden vectors)
 #   hil     every shipped scenario in-process and SIL over a pty; real-time loop; CLI
@@ -137,7 +137,7 @@ gen: $(GEN)/stamp
 # ---------------------------------------------------------------- firmware (host port)
 FW_INC := -Ilib/include -Ifirmware/app -Ifirmware/hal -isystem $(GEN)/can -isystem $(GEN)/mavlink
 FW_WARN := -std=c99 -Wall -Wextra -Werror -Wconversion -Wdouble-promotion -Wshadow -Wno-address-of-packed-member
-FW_APP_SRC := firmware/app/upr_app.c firmware/app/upr_e2e.c
+FW_APP_SRC := firmware/app/upr_app.c firmware/app/upr_e2e.c firmware/app/upr_guard.c
 FW_APP_HDR := $(wildcard firmware/app/*.h firmware/app/*.def firmware/hal/*.h)
 $(BUILD)/host/fw/upright_can.o: $(GEN)/stamp
 	@mkdir -p $(@D)
@@ -242,6 +242,8 @@ test-fw: $(BUILD)/host/test_fw $(BUILD)/host/test_fw_f32 $(BUILD)/asan/test_fw f
 	$(BUILD)/host/test_fw
 	$(BUILD)/host/test_fw_f32
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 $(BUILD)/asan/test_fw
+	@echo "fw: negative controls: each safety check broken in turn must fail its test"
+	$(PY) tools/fw_mutants.py $(GEN)
 
 # ---------------------------------------------------------------- HIL on the host
 HIL_DEPS := $(VENV)/.requirements.stamp lib fw-host $(GEN)/stamp

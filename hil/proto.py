@@ -196,15 +196,18 @@ def mav_frame_bytes(name: str) -> int:
 def serial_load(baud: int) -> dict:
     """Load of the 1 kHz loop on the serial link, each direction, 8N1 (10
     bits a byte): host->node one UPR_SENSOR_SAMPLE per ms; node->host one
-    UPR_TORQUE per ms, UPR_TELEMETRY at 10 Hz and HEARTBEAT at 1 Hz."""
+    UPR_TORQUE per ms, UPR_TELEMETRY and UPR_HEALTH at 10 Hz and HEARTBEAT
+    at 1 Hz. Frames at full length: UPR_TORQUE's tick extension is zero off
+    the simulator's clock, and MAVLink 2 then drops its 4 bytes, so the real
+    link runs a little below this."""
     up = mav_frame_bytes("UPR_SENSOR_SAMPLE") * 1000 * 10
-    down = (mav_frame_bytes("UPR_TORQUE") * 1000 + mav_frame_bytes("UPR_TELEMETRY") * 10
-            + mav_frame_bytes("HEARTBEAT")) * 10
+    down = (mav_frame_bytes("UPR_TORQUE") * 1000 + (mav_frame_bytes("UPR_TELEMETRY")
+            + mav_frame_bytes("UPR_HEALTH")) * 10 + mav_frame_bytes("HEARTBEAT")) * 10
     return {"to_node_bps": up, "to_host_bps": down, "to_node": up / baud, "to_host": down / baud}
 
 
 def _dialect_enum(prefix: str) -> dict:
-    """{value: name} of one of the dialect's enums (UPR_STATE_, UPR_CMD_, UPR_APP_FLAG_)."""
+    """{value: name} of one of the dialect's enums (UPR_STATE_, UPR_CMD_, UPR_APP_FLAG_, UPR_FAULT_)."""
     m = mavlink_module()
     return {getattr(m, k): k[len(prefix):] for k in dir(m)
             if k.startswith(prefix) and not k.endswith("_ENUM_END") and isinstance(getattr(m, k), int)}
@@ -218,5 +221,7 @@ _m = mavlink_module()
 STATE_BOOT, STATE_IDLE, STATE_ACTIVE, STATE_FAULT = (_m.UPR_STATE_BOOT, _m.UPR_STATE_IDLE, _m.UPR_STATE_ACTIVE,
                                                      _m.UPR_STATE_FAULT)
 CMD_NOP, CMD_ARM, CMD_DISARM, CMD_CLEAR_FAULT = _m.UPR_CMD_NOP, _m.UPR_CMD_ARM, _m.UPR_CMD_DISARM, _m.UPR_CMD_CLEAR_FAULT
-APP_FLAG_WATCHDOG, APP_FLAG_REJECTS, APP_FLAG_F32 = (_m.UPR_APP_FLAG_WATCHDOG, _m.UPR_APP_FLAG_REJECTS,
-                                                      _m.UPR_APP_FLAG_F32)
+CMD_PARAM_BEGIN, CMD_PARAM_COMMIT, CMD_PARAM_ABORT = _m.UPR_CMD_PARAM_BEGIN, _m.UPR_CMD_PARAM_COMMIT, _m.UPR_CMD_PARAM_ABORT
+APP_FLAG_WATCHDOG, APP_FLAG_REJECTS, APP_FLAG_STALE, APP_FLAG_F32 = (
+    _m.UPR_APP_FLAG_WATCHDOG, _m.UPR_APP_FLAG_REJECTS, _m.UPR_APP_FLAG_STALE, _m.UPR_APP_FLAG_F32)
+FAULTS = {v: k.lower() for v, k in _dialect_enum("UPR_FAULT_").items()}  # 1: "watchdog", 4: "stale", ...

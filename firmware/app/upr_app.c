@@ -150,6 +150,20 @@ const char *upr_state_name(upr_state_t s)
 }
 
 static void statustext(upr_app_t *app, uint8_t severity, const char *text);
+static void send_all_params(upr_app_t *app, upr_link_t link, bool accepted);
+
+uint32_t upr_app_now_us(const upr_app_t *app)
+{
+    return app->cfg.sim_clock ? app->sim_us : upr_hal_time_us();
+}
+
+/* The motor command: every change goes through here, so that the command in
+ * force is known (sim-clock replies report it). */
+static void motor(upr_app_t *app, float tau_nm)
+{
+    app->motor_nm = tau_nm;
+    upr_hal_motor_torque(tau_nm);
+}
 
 /* ------------------------------------------------------------------ parameters */
 
@@ -296,6 +310,16 @@ static bool apply_params(upr_app_t *app, const float *p, char why[51])
     app->enc_cpr = (int32_t)p[UPR_P_ENC_CPR];
     app->lc_zero = (int32_t)p[UPR_P_LC_ZERO];
     app->rad_per_count = (float)(TWO_PI_D / (double)p[UPR_P_ENC_CPR]);
+    {
+        /* the encoder's largest step per period, and +-pi/2 as its range */
+        const float step = p[UPR_P_ENC_RATE_MAX] * ((float)app->cfg.period_us * 1e-6f) / app->rad_per_count + 1.0f;
+        unsigned k;
+        upr_guard_init(&app->guard, (uint32_t)p[UPR_P_STUCK_N], app->enc_cpr / 4,
+                       step >= 2.0e9f ? INT32_MAX : (int32_t)step);
+        for (k = 0u; k < 4u; k++) {
+            app->e2e_rx[k].max_delta = (uint8_t)p[UPR_P_MAX_DELTA_CTR];
+        }
+    }
     return true;
 }
 
@@ -323,6 +347,10 @@ bool upr_app_param_set(upr_app_t *app, const char *name, float value, char why[5
     if (PARAMS[i].integer) {
         value = (float)(int32_t)(value + 0.5f);
     }
+    if (app->staging) {
+        app->staged[i] = value; /* checked whole at the commit */
+        return true;
+    }
     memcpy(cand, app->param, sizeof cand);
     cand[i] = value;
     if (!apply_params(app, cand, why)) {
@@ -334,6 +362,42 @@ bool upr_app_param_set(upr_app_t *app, const char *name, float value, char why[5
         statustext(app, MAV_SEVERITY_WARNING, why);
     }
     return true;
+}
+
+bool upr_app_params_begin(upr_app_t *app, char why[51])
+{
+    why[0] = '\0';
+    if (app->state == UPR_STATE_ACTIVE) {
+        (void)put_str(why, 0u, 51u, "disarm before changing parameters");
+        return false;
+    }
+    memcpy(app->staged, app->param, sizeof app->staged);
+    app->staging = true;
+    return true;
+}
+
+bool upr_app_params_commit(upr_app_t *app, char why[51])
+{
+    why[0] = '\0';
+    if (!app->staging) {
+        (void)put_str(why, 0u, 51u, "no parameter push open");
+        return false;
+    }
+    app->staging = false;
+    if (!apply_params(app, app->staged, why)) {
+        return false; /* the old set stays in force */
+    }
+    memcpy(app->param, app->staged, sizeof app->param);
+    if (app->param[UPR_P_GAIN_CHECK] < 0.5f) {
+        (void)put_str(why, 0u, 51u, "GAIN_CHECK=0: Theorem 1 not enforced");
+        statustext(app, MAV_SEVERITY_WARNING, why);
+    }
+    return true;
+}
+
+void upr_app_params_abort(upr_app_t *app)
+{
+    app->staging = false;
 }
 
 /* ------------------------------------------------------------------ output */
@@ -358,6 +422,9 @@ static uint16_t telemetry_flags(const upr_app_t *app)
     }
     if (total_rejects(app) != app->rejects_at_status) {
         f |= UPR_APP_FLAG_REJECTS;
+    }
+    if (app->guard.stuck_mask != 0u) {
+        f |= UPR_APP_FLAG_STALE;
     }
 #ifdef UPR_APP_F32
     f |= UPR_APP_FLAG_F32;
@@ -387,10 +454,10 @@ static void statustext(upr_app_t *app, uint8_t severity, const char *text)
     mav_send(app);
 }
 
-static void send_torque(upr_app_t *app)
+static void send_torque(upr_app_t *app, upr_link_t link)
 {
     const upr_app_out_t *o = &app->out;
-    if (app->sample.link == UPR_LINK_CAN) {
+    if (link == UPR_LINK_CAN) {
         struct upright_torque_t m;
         uint8_t f[8];
         (void)upright_torque_init(&m);
@@ -404,11 +471,39 @@ static void send_torque(upr_app_t *app)
         upr_hal_can_send(UPR_CAN_TORQUE_ID, f, 8u);
     } else {
         (void)mavlink_msg_upr_torque_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
-                                                 app->sample.idx, o->tau_nm, o->tau_theta_nm, o->tau_force_nm,
-                                                 telemetry_flags(app), (uint8_t)app->state);
+                                                 app->sample.idx, app->motor_nm, o->tau_theta_nm, o->tau_force_nm,
+                                                 telemetry_flags(app), (uint8_t)app->state,
+                                                 app->cfg.sim_clock ? app->sim_tick : 0u);
         mav_send(app);
     }
     app->replies++;
+}
+
+static void send_health(upr_app_t *app, uint32_t now)
+{
+    uint32_t st[UPR_E2E_STATUS_COUNT];
+    unsigned k, c;
+    uint8_t invalid = 0u;
+    const upr_health_t *h = &app->health;
+    if (!app->heard[UPR_LINK_MAV]) {
+        return;
+    }
+    for (c = 0u; c < (unsigned)UPR_E2E_STATUS_COUNT; c++) {
+        st[c] = 0u;
+        for (k = 0u; k < 4u; k++) {
+            st[c] += app->e2e_rx[k].count[c];
+        }
+    }
+    for (k = 0u; k < 4u; k++) {
+        invalid = (uint8_t)(invalid | (app->e2e_rx[k].invalid ? (1u << k) : 0u));
+    }
+    (void)mavlink_msg_upr_health_pack_status(
+        app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx, elapsed(now, app->boot_us) / 1000u,
+        st[UPR_E2E_OK], st[UPR_E2E_OK_SOME_LOST], st[UPR_E2E_REPEATED], st[UPR_E2E_WRONG_SEQUENCE], st[UPR_E2E_ERROR],
+        h->rej_range, h->rej_glitch, h->stale_events, h->overruns, h->max_gap_us,
+        elapsed(h->last_valid_us, app->boot_us) / 1000u, h->unhandled, h->gaps, app->mav_lost, (uint8_t)app->fault,
+        (uint8_t)app->state, invalid);
+    mav_send(app);
 }
 
 static void send_status(upr_app_t *app, uint32_t now)
@@ -436,6 +531,7 @@ static void send_status(upr_app_t *app, uint32_t now)
             app->out.tau_f_ns, app->out.theta_dot_radps, app->samples_ok, r[UPR_REJ_UNKNOWN], r[UPR_REJ_LENGTH],
             r[UPR_REJ_CRC], r[UPR_REJ_SEQ], telemetry_flags(app), (uint8_t)app->state, (uint8_t)app->fault);
         mav_send(app);
+        send_health(app, now);
     }
     app->rejects_at_status = total_rejects(app);
 }
@@ -474,21 +570,26 @@ static void set_state(upr_app_t *app, upr_state_t s, upr_fault_t cause)
     if (app->state == s) {
         return;
     }
+    const uint32_t now = upr_app_now_us(app);
     app->state = s;
     if (s == UPR_STATE_FAULT) {
         app->fault = cause;
-        upr_hal_motor_torque(0.0f);
+        motor(app, 0.0f);
         statustext(app, MAV_SEVERITY_CRITICAL,
                    cause == UPR_FAULT_WATCHDOG ? "FAULT: watchdog, no valid sample"
                    : cause == UPR_FAULT_TILT   ? "FAULT: fall, |theta| beyond THETA_LIMIT"
-                                               : "FAULT: foot contact lost");
+                   : cause == UPR_FAULT_CONTACT ? "FAULT: foot contact lost"
+                   : cause == UPR_FAULT_STALE   ? "FAULT: stale, a loadcell value stuck"
+                   : cause == UPR_FAULT_E2E     ? "FAULT: E2E, sample channel invalid"
+                                                : "FAULT: control loop overrun");
+        send_health(app, now); /* the cause, before the node may go silent */
     } else if (s != UPR_STATE_ACTIVE) {
-        upr_hal_motor_torque(0.0f);
+        motor(app, 0.0f);
     }
     if (s != UPR_STATE_FAULT) {
         app->fault = UPR_FAULT_NONE;
     }
-    app->last_status_us = upr_hal_time_us() - STATUS_PERIOD_US; /* report the change at once */
+    app->last_status_us = now - STATUS_PERIOD_US; /* report the change at once */
 }
 
 static void control_step(upr_app_t *app, uint32_t now)
@@ -497,6 +598,22 @@ static void control_step(upr_app_t *app, uint32_t now)
     const upr_sample_t *s = &app->sample;
     const uint32_t age_us = elapsed(now, s->rx_us) + s->age_us;
     const uint32_t age_ticks = app->cfg.lockstep ? (uint32_t)s->age_us / app->cfg.period_us : age_us / app->cfg.period_us;
+    if (app->stepped) {
+        /* the dt guard: the library integrates with a fixed period; count the
+         * steps that came late, and fault on a gap the watchdog would */
+        const uint32_t gap = elapsed(now, app->last_step_us);
+        if (gap > app->health.max_gap_us) {
+            app->health.max_gap_us = gap;
+        }
+        if (gap > app->cfg.period_us + app->cfg.period_us / 2u) {
+            app->health.overruns++;
+        }
+        if (app->state == UPR_STATE_ACTIVE && gap > (uint32_t)app->param[UPR_P_WDG_MS] * 1000u) {
+            set_state(app, UPR_STATE_FAULT, UPR_FAULT_LOOP);
+        }
+    }
+    app->stepped = true;
+    app->last_step_us = now;
     memset(o, 0, sizeof *o);
     if (app->state == UPR_STATE_ACTIVE) {
 #ifdef UPR_APP_F32
@@ -542,7 +659,7 @@ static void control_step(upr_app_t *app, uint32_t now)
             o->tau_nm = 0.0f;
         }
     }
-    upr_hal_motor_torque(app->state == UPR_STATE_ACTIVE ? o->tau_nm : 0.0f);
+    motor(app, app->state == UPR_STATE_ACTIVE ? o->tau_nm : 0.0f);
     if (app->state != UPR_STATE_ACTIVE) {
         o->tau_nm = 0.0f;
     }
@@ -557,19 +674,67 @@ static void decode_sample(upr_app_t *app, upr_sample_t *s)
     s->f_heel_n = (float)((int32_t)s->lc[1] - zero + (int32_t)s->lc[3] - zero) * npc;
 }
 
+/* Samples lost before this one (by index: deterministic on any clock; CAN's
+ * index has 4 bits): the controller differentiates over the gap, so that a
+ * burst of lost frames does not kick its D term. */
+static void note_gap(upr_app_t *app, const upr_sample_t *s)
+{
+    uint32_t gap;
+    if (!app->sample.valid || !app->cfg.lockstep) {
+        return;
+    }
+    gap = s->idx - app->sample.idx - 1u;
+    if (s->link == UPR_LINK_CAN) {
+        gap &= 0x0Fu;
+    }
+    if (gap == 0u || gap >= UPR_SKIP_MAX) {
+        return; /* in order, or a repeat */
+    }
+    app->health.gaps++;
+#ifdef UPR_APP_F32
+    upr_controller_skip_f32(&app->ctl, gap);
+#else
+    upr_controller_skip_q(&app->ctl, gap);
+#endif
+}
+
 static void on_sample(upr_app_t *app, const upr_sample_t *s)
 {
-    const uint32_t now = upr_hal_time_us();
+    const uint32_t now = upr_app_now_us(app);
+    const uint32_t periods = app->sample.valid ? elapsed(now, app->last_sample_us) / app->cfg.period_us : 1u;
+    const uint8_t was_stuck = app->guard.stuck_mask;
+    app->heard[s->link] = true;
+    switch (upr_guard_check(&app->guard, s->enc, s->lc, periods)) {
+    case UPR_GUARD_OK:
+        break;
+    case UPR_GUARD_RANGE:
+        app->health.rej_range++;
+        return;
+    case UPR_GUARD_GLITCH:
+        app->health.rej_glitch++;
+        return;
+    default: /* a loadcell stuck: the sample is stale, and feeds nothing */
+        if (was_stuck == 0u) {
+            app->health.stale_events++;
+        }
+        if (app->state == UPR_STATE_ACTIVE) {
+            set_state(app, UPR_STATE_FAULT, UPR_FAULT_STALE);
+        }
+        return;
+    }
+    note_gap(app, s);
     app->sample = *s;
     app->sample.valid = true;
     app->sample.rx_us = now;
     decode_sample(app, &app->sample);
     app->samples_ok++;
     app->last_sample_us = now;
-    app->heard[s->link] = true;
+    app->health.last_valid_us = now;
     if (app->cfg.lockstep) {
         control_step(app, now);
-        send_torque(app);
+        if (!app->cfg.sim_clock) {
+            send_torque(app, s->link); /* in sim-clock mode the tick's reply carries it */
+        }
     }
 }
 
@@ -605,14 +770,15 @@ static void reset_ctl(upr_app_t *app)
 
 void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
 {
-    const uint32_t now = upr_hal_time_us();
+    const uint32_t now = upr_app_now_us(app);
     char why[51];
     char msg[51];
-    (void)link;
     switch (cmd) {
     case UPR_CMD_ARM:
         if (app->state != UPR_STATE_IDLE) {
             statustext(app, MAV_SEVERITY_WARNING, "ARM refused: not IDLE");
+        } else if (app->staging) {
+            statustext(app, MAV_SEVERITY_WARNING, "ARM refused: a parameter push is open");
         } else if (!posture_ok(app, now, why)) {
             const size_t n = put_str(msg, 0u, sizeof msg, "ARM refused: ");
             (void)put_str(msg, n, sizeof msg, why);
@@ -641,6 +807,28 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
             set_state(app, UPR_STATE_IDLE, UPR_FAULT_NONE);
         }
         break;
+    case UPR_CMD_PARAM_BEGIN:
+        if (!upr_app_params_begin(app, why)) {
+            const size_t n = put_str(msg, 0u, sizeof msg, "PARAM_BEGIN refused: ");
+            (void)put_str(msg, n, sizeof msg, why);
+            statustext(app, MAV_SEVERITY_WARNING, msg);
+        }
+        break;
+    case UPR_CMD_PARAM_COMMIT: {
+        const bool ok = upr_app_params_commit(app, why);
+        if (!ok) {
+            const size_t n = put_str(msg, 0u, sizeof msg, "params refused: ");
+            (void)put_str(msg, n, sizeof msg, why);
+            statustext(app, MAV_SEVERITY_ERROR, msg);
+        } else {
+            statustext(app, MAV_SEVERITY_INFO, "params committed");
+        }
+        send_all_params(app, link, ok); /* the values in force, whichever set that is */
+        break;
+    }
+    case UPR_CMD_PARAM_ABORT:
+        upr_app_params_abort(app);
+        break;
     default:
         break;
     }
@@ -651,27 +839,33 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
 /* PARAM_SET over CAN: set by index, answer PARAM_VALUE with the value in
  * force (IEEE-754 bits) and whether it was accepted. An index past the table
  * is answered with ACCEPTED 0 and value 0. */
-static void can_param_set(upr_app_t *app, const uint8_t data[8])
+static void can_param_value(upr_app_t *app, uint8_t index, float value, bool accepted)
 {
-    struct upright_param_set_t in;
     struct upright_param_value_t out;
     uint8_t f[8];
-    float v;
-    bool ok = false;
-    (void)upright_param_set_unpack(&in, data, 8u);
-    memcpy(&v, &in.value_bits, sizeof v);
     (void)upright_param_value_init(&out);
-    out.index = in.index;
-    if (in.index < (uint8_t)UPR_P_COUNT) {
-        char why[51]; /* CAN has no room for the reason; MAVLink's STATUSTEXT carries it */
-        ok = upr_app_param_set(app, PARAMS[in.index].name, v, why);
-        memcpy(&out.value_bits, &app->param[in.index], sizeof out.value_bits);
-    }
-    out.accepted = ok ? 1u : 0u;
+    out.index = index;
+    memcpy(&out.value_bits, &value, sizeof out.value_bits);
+    out.accepted = accepted ? 1u : 0u;
     (void)upright_param_value_pack(f, &out, sizeof f);
     upr_e2e_protect(UPR_CAN_PARAM_VALUE_DATA_ID, app->tx_counter[TX_PARAM_VALUE], f);
     app->tx_counter[TX_PARAM_VALUE] = (uint8_t)((app->tx_counter[TX_PARAM_VALUE] + 1u) % UPR_E2E_COUNTER_MOD);
     upr_hal_can_send(UPR_CAN_PARAM_VALUE_ID, f, 8u);
+}
+
+static void can_param_set(upr_app_t *app, const uint8_t data[8])
+{
+    struct upright_param_set_t in;
+    float v, now_v = 0.0f;
+    bool ok = false;
+    (void)upright_param_set_unpack(&in, data, 8u);
+    memcpy(&v, &in.value_bits, sizeof v);
+    if (in.index < (uint8_t)UPR_P_COUNT) {
+        char why[51]; /* CAN has no room for the reason; MAVLink's STATUSTEXT carries it */
+        ok = upr_app_param_set(app, PARAMS[in.index].name, v, why);
+        now_v = app->staging ? app->staged[in.index] : app->param[in.index];
+    }
+    can_param_value(app, in.index, now_v, ok);
 }
 
 void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dlc)
@@ -693,10 +887,16 @@ void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dl
         rej[UPR_REJ_LENGTH]++;
         return;
     }
-    switch (upr_e2e_check(&app->e2e_rx[rx], data_id, data)) {
-    case UPR_E2E_OK: break;
-    case UPR_E2E_BAD_CRC: rej[UPR_REJ_CRC]++; return;
-    default: rej[UPR_REJ_SEQ]++; return;
+    {
+        upr_e2e_rx_t *e = &app->e2e_rx[rx];
+        const upr_e2e_status_t st = upr_e2e_check(e, data_id, data);
+        if (!upr_e2e_usable(e, st)) {
+            rej[st == UPR_E2E_ERROR ? UPR_REJ_CRC : UPR_REJ_SEQ]++;
+            if (e->invalid && (rx == RX_SENSOR_A || rx == RX_SENSOR_B) && app->state == UPR_STATE_ACTIVE) {
+                set_state(app, UPR_STATE_FAULT, UPR_FAULT_E2E);
+            }
+            return;
+        }
     }
     app->heard[UPR_LINK_CAN] = true;
     if (rx == RX_SENSOR_A) {
@@ -736,7 +936,7 @@ void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dl
 
 /* ------------------------------------------------------------------ MAVLink receive */
 
-static void param_value(upr_app_t *app, unsigned i)
+static void param_value_of(upr_app_t *app, unsigned i, float value)
 {
     char id[16];
     size_t k;
@@ -745,8 +945,26 @@ static void param_value(upr_app_t *app, unsigned i)
         id[k] = PARAMS[i].name[k];
     }
     (void)mavlink_msg_param_value_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx, id,
-                                              app->param[i], MAV_PARAM_TYPE_REAL32, (uint16_t)UPR_P_COUNT, (uint16_t)i);
+                                              value, MAV_PARAM_TYPE_REAL32, (uint16_t)UPR_P_COUNT, (uint16_t)i);
     mav_send(app);
+}
+
+static void param_value(upr_app_t *app, unsigned i)
+{
+    param_value_of(app, i, app->param[i]);
+}
+
+/* After a commit: every value in force, on the link the commit came from. */
+static void send_all_params(upr_app_t *app, upr_link_t link, bool accepted)
+{
+    unsigned i;
+    for (i = 0u; i < (unsigned)UPR_P_COUNT; i++) {
+        if (link == UPR_LINK_CAN) {
+            can_param_value(app, (uint8_t)i, app->param[i], accepted);
+        } else {
+            param_value(app, i);
+        }
+    }
 }
 
 static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
@@ -813,13 +1031,54 @@ static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
             statustext(app, MAV_SEVERITY_ERROR, t);
         }
         if (i >= 0) {
-            param_value(app, (unsigned)i); /* the value in force, old or new */
+            /* the value in force, old or new (staged, during a push) */
+            param_value_of(app, (unsigned)i, app->staging ? app->staged[i] : app->param[i]);
         }
         break;
     }
-    default:
-        break; /* HEARTBEAT and others: the frame was valid, nothing to do */
+    case MAVLINK_MSG_ID_UPR_SIM_TICK: {
+        mavlink_upr_sim_tick_t m;
+        if (!app->cfg.sim_clock) {
+            app->health.unhandled++; /* a robot's clock is its own */
+            break;
+        }
+        mavlink_msg_upr_sim_tick_decode(msg, &m);
+        app->sim_us = (uint32_t)m.time_us;
+        app->sim_tick = m.tick;
+        upr_app_poll(app);
+        send_torque(app, UPR_LINK_MAV); /* the motor command in force at this tick */
+        break;
     }
+    default:
+        app->health.unhandled++; /* HEARTBEAT and others: valid, not for this node; not an error */
+        break;
+    }
+}
+
+/* The last sequence number of the current frame's sender, which becomes this
+ * frame's; fresh: a sender not seen before (it takes the oldest slot when
+ * all are used). */
+static uint8_t mav_peer_last(upr_app_t *app, bool *fresh)
+{
+    const uint8_t sys = app->mav_msg.sysid, comp = app->mav_msg.compid;
+    unsigned i;
+    uint8_t last;
+    for (i = 0u; i < (unsigned)UPR_MAV_PEERS; i++) {
+        if (app->mav_peer[i].used && app->mav_peer[i].sysid == sys && app->mav_peer[i].compid == comp) {
+            break;
+        }
+    }
+    if (i == (unsigned)UPR_MAV_PEERS) {
+        i = app->mav_peer_next;
+        app->mav_peer_next = (uint8_t)((app->mav_peer_next + 1u) % (unsigned)UPR_MAV_PEERS);
+        app->mav_peer[i].used = true;
+        app->mav_peer[i].sysid = sys;
+        app->mav_peer[i].compid = comp;
+        *fresh = true;
+    }
+    last = app->mav_peer[i].last_seq;
+    app->mav_peer[i].last_seq = app->mav_msg.seq;
+    return last;
 }
 
 void upr_app_serial_rx(upr_app_t *app, const uint8_t *data, size_t len)
@@ -842,13 +1101,20 @@ void upr_app_serial_rx(upr_app_t *app, const uint8_t *data, size_t len)
             } else if (r != MAVLINK_FRAMING_OK) {
                 rej[UPR_REJ_CRC]++;
             } else {
+                /* Sequence numbers belong to each sender. The sample stream is strict: a
+                 * sample after a gap or a repeat is rejected (and the sender's sequence
+                 * resynchronised: one loss costs one rejection). For other messages a gap
+                 * is loss to report, not a reason to drop a ground station's PARAM_SET. */
                 const uint8_t seq = app->mav_msg.seq;
-                const bool in_order = !app->mav_seq_synced || seq == (uint8_t)(app->mav_last_seq + 1u);
-                app->mav_last_seq = seq; /* resynchronise: one loss costs one rejection */
-                app->mav_seq_synced = true;
-                if (!in_order) {
+                bool fresh = false;
+                const uint8_t gap = (uint8_t)(seq - (uint8_t)(mav_peer_last(app, &fresh) + 1u));
+                const bool sample = app->mav_msg.msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE;
+                if (!fresh && gap != 0u && sample) {
                     rej[UPR_REJ_SEQ]++;
                 } else {
+                    if (!fresh && gap != 0u && gap < 128u) {
+                        app->mav_lost += gap;
+                    }
                     app->heard[UPR_LINK_MAV] = true;
                     on_mav_message(app, &app->mav_msg);
                 }
@@ -869,6 +1135,7 @@ upr_app_cfg_t upr_app_default_cfg(void)
     c.period_us = 1000u;
     c.mav_sysid = 1u;
     c.mav_compid = 1u;
+    c.sim_clock = false;
     return c;
 }
 
@@ -885,19 +1152,22 @@ void upr_app_init(upr_app_t *app, const upr_app_cfg_t *cfg)
     for (i = 0u; i < (unsigned)UPR_P_COUNT; i++) {
         app->param[i] = PARAMS[i].def;
     }
-    app->boot_us = upr_hal_time_us();
+    for (i = 0u; i < 4u; i++) {
+        upr_e2e_rx_init(&app->e2e_rx[i], (uint8_t)UPR_E2E_MAX_DELTA_DEFAULT);
+    }
+    app->boot_us = upr_app_now_us(app);
     app->last_status_us = app->last_hb_us = app->last_tick_us = app->last_telemetry_us = app->boot_us;
     if (apply_params(app, app->param, why)) {
         app->state = UPR_STATE_IDLE;
     } else {
         app->state = UPR_STATE_FAULT; /* defaults refused: cannot happen unless the table is broken */
     }
-    upr_hal_motor_torque(0.0f);
+    motor(app, 0.0f);
 }
 
 void upr_app_poll(upr_app_t *app)
 {
-    const uint32_t now = upr_hal_time_us();
+    const uint32_t now = upr_app_now_us(app);
     const uint32_t wdg_us = (uint32_t)app->param[UPR_P_WDG_MS] * 1000u;
     if (app->state == UPR_STATE_ACTIVE && elapsed(now, app->last_sample_us) > wdg_us) {
         set_state(app, UPR_STATE_FAULT, UPR_FAULT_WATCHDOG);
@@ -910,9 +1180,9 @@ void upr_app_poll(upr_app_t *app)
         }
         if (app->sample.valid) {
             control_step(app, now);
-            send_torque(app);
+            send_torque(app, app->sample.link);
         } else {
-            upr_hal_motor_torque(0.0f);
+            motor(app, 0.0f);
         }
     }
     if (elapsed(now, app->last_status_us) >= STATUS_PERIOD_US) {

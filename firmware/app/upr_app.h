@@ -7,12 +7,17 @@
  * answers through upr_hal.h only.
  *
  * State machine:  BOOT -> IDLE (zero torque) -> ACTIVE -> FAULT (latched, zero torque)
- *   IDLE   -> ACTIVE  on ARM, if a sample is fresh and posture and contact are acceptable
+ *   IDLE   -> ACTIVE  on ARM, if a sample is fresh and posture and contact are
+ *                     acceptable, and no parameter push is open
  *   ACTIVE -> IDLE    on DISARM
- *   ACTIVE -> FAULT   watchdog (no valid sample for WDG_MS), or the library's FALL latch
+ *   ACTIVE -> FAULT   the watchdog (no valid, in-range sample for WDG_MS), a
+ *                     stuck loadcell (STALE), a sample channel made invalid
+ *                     by its E2E errors, a control-step gap beyond WDG_MS
+ *                     (LOOP), or the library's FALL latch (TILT, CONTACT)
  *   FAULT  -> IDLE    on CLEAR_FAULT, only with a fresh sample, |theta| <= CLR_THETA and
  *                     both F_T and F_H >= CONTACT_MIN
- * A node that never hears a sample stays IDLE with zero torque.
+ * A node that never hears a sample stays IDLE with zero torque. Causes are
+ * the dialect's UPR_FAULT enum.
  *
  * Modes: lockstep, exactly one torque reply per valid sensor sample; or
  * free-running, one control step per period on the latest sample (its age
@@ -20,7 +25,18 @@
  *
  * Frame validation, in this order (openpilot's safety receive path): known
  * id, exact length, good CRC, counter exactly one ahead. Each rejection is
- * counted per cause and link; only an accepted sample feeds the watchdog.
+ * counted per cause and link. Then the sample's plausibility (upr_guard.h):
+ * range, encoder glitch, stuck loadcell. Only a sample that passes all of
+ * it feeds the controller and the watchdog.
+ *
+ * Parameters are pushed as a set (UPR_CMD_PARAM_BEGIN, PARAM_SETs,
+ * UPR_CMD_PARAM_COMMIT): the set is checked whole, so a push that dies half
+ * way leaves the old, checked set in force and the gain check as it was.
+ *
+ * Clock: the port's upr_hal_time_us(), or, in sim-clock mode (a test build
+ * option of the host port, for lockstep runs against a simulator), the time
+ * of the last UPR_SIM_TICK; each tick then gets one UPR_TORQUE reply with
+ * the motor command, and samples get none of their own.
  *
  * Variant: the fixed-point controller by default; -DUPR_APP_F32 selects the
  * float one. Parameters are floats (PARAM_* speak float) and are converted
@@ -35,6 +51,7 @@
 
 #include "upright/upright.h"
 #include "upr_e2e.h"
+#include "upr_guard.h"
 #include "upright/mavlink.h"
 
 #ifdef __cplusplus
@@ -45,7 +62,7 @@ extern "C" {
  * the DBC's value tables carry the same numbers (tests/py/test_proto.py). */
 typedef UPR_STATE upr_state_t;
 typedef UPR_CMD upr_cmd_t;
-typedef enum { UPR_FAULT_NONE = 0, UPR_FAULT_WATCHDOG = 1, UPR_FAULT_TILT = 2, UPR_FAULT_CONTACT = 3 } upr_fault_t;
+typedef UPR_FAULT upr_fault_t;
 typedef enum { UPR_LINK_CAN = 0, UPR_LINK_MAV = 1, UPR_LINK_COUNT = 2 } upr_link_t;
 typedef enum { UPR_REJ_UNKNOWN = 0, UPR_REJ_LENGTH, UPR_REJ_CRC, UPR_REJ_SEQ, UPR_REJ_COUNT } upr_reject_t;
 
@@ -65,7 +82,10 @@ typedef struct {
     uint32_t period_us;     /* control period in free-running mode (the lib's dt too) */
     uint8_t mav_sysid;      /* MAVLink system and component id of this node */
     uint8_t mav_compid;
+    bool sim_clock;         /* time from UPR_SIM_TICK (tests against a simulator only) */
 } upr_app_cfg_t;
+
+#define UPR_MAV_PEERS 4 /* MAVLink senders whose sequence numbers are tracked apart */
 
 typedef struct {
     bool valid;
@@ -82,6 +102,13 @@ typedef struct {
     float tau_nm, tau_theta_nm, tau_force_nm, tau_f_ns, theta_dot_radps;
     uint32_t flags;
 } upr_app_out_t;
+
+/* Health counters beyond the per-link rejects (UPR_HEALTH). */
+typedef struct {
+    uint32_t rej_range, rej_glitch, stale_events, overruns, max_gap_us, unhandled;
+    uint32_t gaps;          /* accepted samples that followed lost ones (lockstep) */
+    uint32_t last_valid_us; /* time of the last valid sample */
+} upr_health_t;
 
 typedef struct {
     upr_app_cfg_t cfg;
@@ -101,6 +128,14 @@ typedef struct {
     upr_sample_t sample;    /* latest complete, valid sample */
     struct { bool have_a; uint8_t idx; int16_t enc; uint16_t lc1, lc2; } part; /* CAN: SENSOR_A waiting for B */
     upr_e2e_rx_t e2e_rx[4]; /* SENSOR_A, SENSOR_B, COMMAND, PARAM_SET */
+    upr_guard_t guard;
+    upr_health_t health;
+    bool staging;           /* a parameter push is open */
+    float staged[UPR_P_COUNT];
+    float motor_nm;         /* the motor command in force */
+    uint32_t sim_us;        /* sim-clock mode: the time of the last UPR_SIM_TICK */
+    bool stepped;           /* a control step has run: last_step_us is meaningful */
+    uint32_t last_step_us;
     uint8_t tx_counter[3];  /* TORQUE, STATUS, PARAM_VALUE */
     uint32_t rejects[UPR_LINK_COUNT][UPR_REJ_COUNT];
     uint32_t rejects_at_status;
@@ -112,8 +147,10 @@ typedef struct {
     /* MAVLink */
     mavlink_message_t mav_rx, mav_msg, mav_tx; /* parser buffer, last frame, transmit buffer */
     mavlink_status_t mav_rx_status, mav_tx_status;
-    bool mav_seq_synced;
-    uint8_t mav_last_seq;
+    struct { bool used; uint8_t sysid, compid, last_seq; } mav_peer[UPR_MAV_PEERS]; /* sequence per sender */
+    uint8_t mav_peer_next;  /* the slot a new sender takes when all are used */
+    uint32_t mav_lost;
+    uint32_t sim_tick;      /* sim-clock mode: the tick of the last UPR_SIM_TICK */
     uint16_t statustext_id;
 } upr_app_t;
 
@@ -134,12 +171,24 @@ void upr_app_poll(upr_app_t *app);
 /** A command from either link (also for ports' local buttons). */
 void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link);
 
+/** Now, on the app's clock (the HAL's, or the simulator's in sim-clock mode). */
+uint32_t upr_app_now_us(const upr_app_t *app);
+
+/** A parameter push: begin (refused while ACTIVE), set by name as often as
+ *  needed (range-checked, staged), then commit: the staged set is checked
+ *  whole and put in force, or refused with the old set kept. abort drops it.
+ *  why gets the reason of a refusal. */
+bool upr_app_params_begin(upr_app_t *app, char why[51]);
+bool upr_app_params_commit(upr_app_t *app, char why[51]);
+void upr_app_params_abort(upr_app_t *app);
+
 /** Set a parameter by name. Refused (false) for an unknown name, a value out
  *  of range, gains that fail the library's check of Theorem 1 (18)-(20), any
  *  definition the library refuses, or while ACTIVE; why gets a one-line
  *  reason (<= 50 characters, the STATUSTEXT size). The old value is kept.
  *  GAIN_CHECK = 0 turns the Theorem 1 check off, for demonstrating on a
- *  bench what unsafe gains do; every later gain change then warns. */
+ *  bench what unsafe gains do; every later gain change then warns. During a
+ *  push the value is only range-checked and staged. */
 bool upr_app_param_set(upr_app_t *app, const char *name, float value, char why[51]);
 
 /** Parameter by index: name and value; false past the end. */

@@ -4,7 +4,7 @@
      the PARAM_* messages are copied unchanged from common.xml (same ids,
      fields and so the same CRC_EXTRA: tests/py/test_proto.py checks it), so
      that any MAVLink tool reads them, without pulling in all of common.xml.
-     Custom messages use ids 52500-52503. SI units, + toward the toe. -->
+     Custom messages use ids 52500-52505. SI units, + toward the toe. -->
 <mavlink>
   <include>minimal.xml</include>
   <version>3</version>
@@ -42,6 +42,7 @@
       <description>The firmware's flags beside the library's UPR_FLAG_* (bits 0..9), in UPR_TORQUE and UPR_TELEMETRY flags.</description>
       <entry value="4096" name="UPR_APP_FLAG_WATCHDOG"><description>The watchdog tripped: no valid sample in time (a FAULT cause).</description></entry>
       <entry value="8192" name="UPR_APP_FLAG_REJECTS"><description>Frames were rejected since the last status.</description></entry>
+      <entry value="16384" name="UPR_APP_FLAG_STALE"><description>A loadcell channel repeated a bit-identical value STUCK_N times (a FAULT cause).</description></entry>
       <entry value="32768" name="UPR_APP_FLAG_F32"><description>The float variant runs.</description></entry>
     </enum>
     <enum name="UPR_CMD">
@@ -49,6 +50,19 @@
       <entry value="1" name="UPR_CMD_ARM"/>
       <entry value="2" name="UPR_CMD_DISARM"/>
       <entry value="3" name="UPR_CMD_CLEAR_FAULT"/>
+      <entry value="4" name="UPR_CMD_PARAM_BEGIN"><description>Open a parameter push: later PARAM_SETs are staged (range-checked only) and answered with the staged value; ARM is refused until the push ends.</description></entry>
+      <entry value="5" name="UPR_CMD_PARAM_COMMIT"><description>Check the staged set as a whole (Theorem 1 when its GAIN_CHECK is 1) and put it in force, or keep the old set; either way every parameter's value in force is sent back.</description></entry>
+      <entry value="6" name="UPR_CMD_PARAM_ABORT"><description>Drop the staged set.</description></entry>
+    </enum>
+    <enum name="UPR_FAULT">
+      <description>Why the node is in FAULT (UPR_TELEMETRY, UPR_HEALTH and the CAN HEARTBEAT's FAULT_CAUSE).</description>
+      <entry value="0" name="UPR_FAULT_NONE"/>
+      <entry value="1" name="UPR_FAULT_WATCHDOG"><description>No valid, in-range sample for WDG_MS.</description></entry>
+      <entry value="2" name="UPR_FAULT_TILT"><description>The library's fall latch: |theta| beyond THETA_LIMIT.</description></entry>
+      <entry value="3" name="UPR_FAULT_CONTACT"><description>The library's fall latch: foot contact lost for CONTACT_TICKS.</description></entry>
+      <entry value="4" name="UPR_FAULT_STALE"><description>A loadcell channel stuck: STUCK_N bit-identical values in a row.</description></entry>
+      <entry value="5" name="UPR_FAULT_E2E"><description>A sample channel's E2E error counter reached its limit.</description></entry>
+      <entry value="6" name="UPR_FAULT_LOOP"><description>The control loop overran: a gap between control steps beyond WDG_MS.</description></entry>
     </enum>
   </enums>
   <messages>
@@ -103,6 +117,8 @@
       <field type="float" name="tau_force_nm" units="N.m">Force part K_f tau_f (17)</field>
       <field type="uint16_t" name="flags">Library UPR_FLAG_* (bits 0..9) and app flags (bits 12..15)</field>
       <field type="uint8_t" name="state" enum="UPR_STATE">Controller state</field>
+      <extensions/>
+      <field type="uint32_t" name="tick">Sim-clock mode: the UPR_SIM_TICK this answers; 0 otherwise</field>
     </message>
     <message id="52502" name="UPR_TELEMETRY">
       <description>Controller status, 10 Hz: integrator, rate estimate and reject counters per cause.</description>
@@ -116,13 +132,39 @@
       <field type="uint32_t" name="rej_seq">Frames rejected: repeated or skipped counter</field>
       <field type="uint16_t" name="flags">As in UPR_TORQUE</field>
       <field type="uint8_t" name="state" enum="UPR_STATE">Controller state</field>
-      <field type="uint8_t" name="fault_cause">0 none, 1 watchdog, 2 fall (tilt), 3 contact loss</field>
+      <field type="uint8_t" name="fault_cause" enum="UPR_FAULT">Why the node is in FAULT</field>
     </message>
     <message id="52503" name="UPR_COMMAND">
       <description>Command to the controller node.</description>
       <field type="uint8_t" name="target_system">System ID</field>
       <field type="uint8_t" name="target_component">Component ID</field>
       <field type="uint8_t" name="command" enum="UPR_CMD">Command</field>
+    </message>
+    <message id="52504" name="UPR_SIM_TICK">
+      <description>The simulator's clock, for lockstep runs: the node's time becomes time_us, its periodic work runs, and it answers with one UPR_TORQUE holding its motor command. Honoured only by a node started in sim-clock mode (a test build option, never on a robot); counted as unhandled otherwise.</description>
+      <field type="uint64_t" name="time_us" units="us">Simulated time since the start of the run</field>
+      <field type="uint32_t" name="tick">Tick number, +1 per tick</field>
+    </message>
+    <message id="52505" name="UPR_HEALTH">
+      <description>The node's health counters, 10 Hz, and at once on every state change (the last thing it says before it goes silent, when it can).</description>
+      <field type="uint32_t" name="uptime_ms" units="ms">Time since boot</field>
+      <field type="uint32_t" name="e2e_ok">CAN frames with E2E status OK</field>
+      <field type="uint32_t" name="e2e_ok_some_lost">E2E status OK_SOME_LOST (accepted, frames lost before)</field>
+      <field type="uint32_t" name="e2e_repeated">E2E status REPEATED (rejected)</field>
+      <field type="uint32_t" name="e2e_wrong_sequence">E2E status WRONG_SEQUENCE (rejected)</field>
+      <field type="uint32_t" name="e2e_error">E2E status ERROR: bad CRC or counter (rejected)</field>
+      <field type="uint32_t" name="rej_range">Samples rejected: a value out of range (encoder beyond +-pi/2, a loadcell at an ADC rail)</field>
+      <field type="uint32_t" name="rej_glitch">Samples rejected: an encoder step beyond ENC_RATE_MAX</field>
+      <field type="uint32_t" name="stale_events">Loadcell channels found stuck (STUCK_N bit-identical values)</field>
+      <field type="uint32_t" name="overruns">Control steps later than 1.5 periods after the previous one</field>
+      <field type="uint32_t" name="max_gap_us" units="us">Longest gap between control steps</field>
+      <field type="uint32_t" name="last_valid_ms" units="ms">Uptime of the last valid sample</field>
+      <field type="uint32_t" name="unhandled">Valid MAVLink frames of messages this node does not handle (not errors)</field>
+      <field type="uint32_t" name="gaps">Accepted samples that followed lost ones (lockstep): the rate is differentiated over the gap</field>
+      <field type="uint32_t" name="mav_lost">MAVLink frames missing from a sender's stream, seen as sequence gaps before frames that are not samples (loss, not rejects)</field>
+      <field type="uint8_t" name="fault_cause" enum="UPR_FAULT">Why the node is in FAULT</field>
+      <field type="uint8_t" name="state" enum="UPR_STATE">Controller state</field>
+      <field type="uint8_t" name="e2e_invalid">Bit i: CAN receive channel i is invalid (0 SENSOR_A, 1 SENSOR_B, 2 COMMAND, 3 PARAM_SET)</field>
     </message>
   </messages>
 </mavlink>

@@ -103,7 +103,8 @@ static void can_decode(void)
     unsigned id;
     while (fgets(line, sizeof line, stdin)) {
         uint8_t f[8];
-        upr_e2e_rx_t rx = {0, false};
+        upr_e2e_rx_t rx;
+    upr_e2e_rx_init(&rx, UPR_E2E_MAX_DELTA_DEFAULT);
         if (sscanf(line, "%x %63s", &id, hx) != 2 || unhex(hx, f, 8) != 8) {
             printf("{\"error\": \"bad line\"}\n");
             continue;

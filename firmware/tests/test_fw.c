@@ -86,6 +86,15 @@ static void can_command(uint8_t cmd)
     upr_app_can_rx(&app, UPR_CAN_COMMAND_ID, f, 8);
 }
 
+/* A lockstep node that has heard one sample over CAN and is ACTIVE. */
+static void setup_armed(void)
+{
+    setup_app(1);
+    can_sample(0, 0.0, 5.4, 5.4);
+    can_command(UPR_CMD_ARM);
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+}
+
 static size_t count_id(uint16_t id)
 {
     size_t i, n = 0;
@@ -129,7 +138,8 @@ static void test_can_codec_round_trip(void **s)
     struct upright_sensor_a_t a, a2;
     struct upright_torque_t t, t2;
     uint8_t f[8];
-    upr_e2e_rx_t rx = {0, false};
+    upr_e2e_rx_t rx;
+    upr_e2e_rx_init(&rx, UPR_E2E_MAX_DELTA_DEFAULT);
     (void)s;
     upright_sensor_a_init(&a);
     a.sample_idx = 9;
@@ -147,7 +157,7 @@ static void test_can_codec_round_trip(void **s)
     assert_int_equal(a2.counter, 3);
     /* the same bytes under another frame's data ID fail: IDs are not interchangeable */
     rx.synced = false;
-    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_B_DATA_ID, f), UPR_E2E_BAD_CRC);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_B_DATA_ID, f), UPR_E2E_ERROR);
     upright_torque_init(&t);
     t.tau = -32768;
     t.tau_theta = 32767;
@@ -242,10 +252,7 @@ static void test_watchdog(void **s)
 {
     int k;
     (void)s;
-    setup_app(1);
-    can_sample(0, 0.0, 5.4, 5.4);
-    can_command(UPR_CMD_ARM);
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    setup_armed();
     for (k = 0; k < 19; k++) { /* 19 ms + the 1 ms after the sample: not yet */
         upr_app_poll(&app);
         g_hal.now_us += 1000u;
@@ -282,9 +289,15 @@ static void test_rejected_frames_do_not_feed_the_watchdog(void **s)
         upr_app_poll(&app);
         g_hal.now_us += 1000u;
     }
+    /* five net E2E errors make each sensor channel invalid: FAULT at the fifth
+     * corrupted pair, before the watchdog's 20 ms */
     assert_int_equal(app.state, UPR_STATE_FAULT);
-    assert_int_equal(app.fault, UPR_FAULT_WATCHDOG);
+    assert_int_equal(app.fault, UPR_FAULT_E2E);
+    assert_true(app.e2e_rx[0].invalid && app.e2e_rx[1].invalid);
     assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_CRC], 50);
+    assert_int_equal(app.e2e_rx[0].count[UPR_E2E_ERROR], 25);
+    assert_true(g_hal.motor_nm == 0.0f);
+    assert_int_equal(app.samples_ok, 1);
 }
 
 static void test_fault_latch_and_clearing_rule(void **s)
@@ -294,7 +307,10 @@ static void test_fault_latch_and_clearing_rule(void **s)
     setup_app(1);
     can_sample(0, 0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
-    can_sample(1, 1.1, 5.4, 5.4); /* beyond THETA_LIMIT 1.0: fall */
+    can_sample(1, 1.1, 5.4, 5.4); /* a jump of 1.1 rad in 1 ms: an encoder glitch, rejected */
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(app.health.rej_glitch, 1);
+    can_sample(2, 1.1, 5.4, 5.4); /* it persists: accepted, beyond THETA_LIMIT 1.0: fall */
     assert_int_equal(app.state, UPR_STATE_FAULT);
     assert_int_equal(app.fault, UPR_FAULT_TILT);
     assert_true(g_hal.motor_nm == 0.0f);
@@ -388,15 +404,24 @@ static void test_repeated_and_skipped_counters(void **s)
     assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 2);
     assert_int_equal(app.samples_ok, 1);
     sensor_frames(1, 0.0, 5.4, 5.4, a, b); /* counter 1: lost */
-    sensor_frames(2, 0.0, 5.4, 5.4, a2, b2); /* counter 2: skipped ahead */
+    sensor_frames(2, 0.0, 5.4, 5.4, a2, b2); /* counter 2: one lost, within MaxDeltaCounter 2 */
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a2, 8);
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b2, 8);
+    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 2);
+    assert_int_equal(app.samples_ok, 2);
+    assert_int_equal(app.e2e_rx[0].count[UPR_E2E_OK_SOME_LOST], 1);
+    sensor_frames(3, 0.0, 5.4, 5.4, a, b); /* counters 3, 4 lost: a jump of 3 */
+    sensor_frames(4, 0.0, 5.4, 5.4, a, b);
+    sensor_frames(5, 0.0, 5.4, 5.4, a2, b2);
     upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a2, 8);
     upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b2, 8);
     assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 4);
-    assert_int_equal(app.samples_ok, 1);
-    sensor_frames(3, 0.0, 5.4, 5.4, a, b); /* resynchronised: in order again */
+    assert_int_equal(app.e2e_rx[0].count[UPR_E2E_WRONG_SEQUENCE], 1);
+    assert_int_equal(app.samples_ok, 2);
+    sensor_frames(6, 0.0, 5.4, 5.4, a, b); /* resynchronised: in order again */
     upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 8);
     upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, 8);
-    assert_int_equal(app.samples_ok, 2);
+    assert_int_equal(app.samples_ok, 3);
     assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 4);
 }
 
@@ -431,7 +456,8 @@ static void mav_in(const mavlink_message_t *m)
     upr_app_serial_rx(&app, buf, n);
 }
 
-static void mav_sample(uint32_t idx, double theta, double ft, double fh)
+/* One sample over MAVLink, nothing else. */
+static void mav_sample_only(uint32_t idx, double theta, double ft, double fh)
 {
     mavlink_message_t m;
     mavlink_status_t st;
@@ -440,6 +466,12 @@ static void mav_sample(uint32_t idx, double theta, double ft, double fh)
     st.current_tx_seq = mav_seq++;
     mavlink_msg_upr_sensor_sample_pack_status(255, 0, &st, &m, idx, enc_of(theta), lc, 0);
     mav_in(&m);
+}
+
+/* One sample over MAVLink, then 1 ms passes. */
+static void mav_sample(uint32_t idx, double theta, double ft, double fh)
+{
+    mav_sample_only(idx, theta, ft, fh);
     upr_app_poll(&app);
     g_hal.now_us += 1000u;
 }
@@ -659,6 +691,330 @@ static void test_free_running_sends_each_period(void **s)
     assert_true(g_hal.motor_nm == 0.0f);
 }
 
+/* ------------------------------------------------------------ E2E state machine, sample guard */
+
+static void e2e_frame(uint8_t counter, uint8_t f[8])
+{
+    memset(f, 0, 8);
+    f[2] = 0x5A;
+    upr_e2e_protect(UPR_CAN_SENSOR_A_DATA_ID, counter, f);
+}
+
+static void test_e2e_profile1_statuses_and_error_counter(void **s)
+{
+    upr_e2e_rx_t rx;
+    uint8_t f[8];
+    int k;
+    (void)s;
+    upr_e2e_rx_init(&rx, 2);
+    e2e_frame(13, f);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_OK); /* synchronises */
+    e2e_frame(14, f);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_OK);
+    e2e_frame(0, f); /* the wrap, 14 -> 0 */
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_OK);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_REPEATED);
+    e2e_frame(2, f); /* one lost: within MaxDeltaCounter */
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_OK_SOME_LOST);
+    e2e_frame(5, f); /* a jump of 3 */
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_WRONG_SEQUENCE);
+    f[0] ^= 0x80u;
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_ERROR);
+    e2e_frame(6, f);
+    f[1] = (uint8_t)((f[1] & 0xF0u) | 15u); /* 15 is never sent */
+    f[0] = upr_e2e_crc(UPR_CAN_SENSOR_A_DATA_ID, f);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_ERROR);
+    assert_int_equal(rx.count[UPR_E2E_OK], 3);
+    assert_int_equal(rx.count[UPR_E2E_REPEATED], 1);
+    assert_int_equal(rx.count[UPR_E2E_OK_SOME_LOST], 1);
+    assert_int_equal(rx.count[UPR_E2E_WRONG_SEQUENCE], 1);
+    assert_int_equal(rx.count[UPR_E2E_ERROR], 2);
+    /* net errors: +1 REPEATED +1 LOST +1 WRONG +2 ERROR = 5, less the OKs after sync
+     * (the two OKs before the first error leave it at 0): invalid now */
+    assert_int_equal(rx.errors, 5);
+    assert_true(rx.invalid);
+    e2e_frame(6, f);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_OK);
+    assert_false(upr_e2e_usable(&rx, UPR_E2E_OK)); /* still invalid until drained */
+    for (k = 7; k < 11; k++) {
+        e2e_frame((uint8_t)k, f);
+        assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_OK);
+    }
+    assert_int_equal(rx.errors, 0);
+    assert_false(rx.invalid);
+    assert_true(upr_e2e_usable(&rx, UPR_E2E_OK));
+    /* one frame in five corrupted: ERROR +1, then OK_SOME_LOST +1, then three
+     * OKs -3: never five net, never invalid */
+    for (k = 0; k < 40; k++) {
+        e2e_frame((uint8_t)((11 + k) % 15), f);
+        if (k % 5 == 0) {
+            f[3] ^= 1u;
+        }
+        (void)upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f);
+        assert_false(rx.invalid);
+    }
+}
+
+static void test_out_of_range_samples_rejected_and_do_not_feed_the_watchdog(void **s)
+{
+    int k;
+    (void)s;
+    setup_armed();
+    for (k = 0; k < 19; k++) {
+        can_sample((uint8_t)(k + 1), 0.0, 5.4, 40.0); /* 20 N per heel cell: the ADC's rail */
+    }
+    assert_int_equal(app.health.rej_range, 19);
+    assert_int_equal(app.samples_ok, 1);
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    can_sample(20, 0.0, 5.4, 40.0);
+    can_sample(21, 0.0, 5.4, 40.0);
+    assert_int_equal(app.state, UPR_STATE_FAULT); /* 20 ms after the last valid sample */
+    assert_int_equal(app.fault, UPR_FAULT_WATCHDOG);
+    assert_true(g_hal.motor_nm == 0.0f);
+    setup_app(1);
+    can_sample(0, 1.6, 5.4, 5.4); /* beyond pi/2 */
+    assert_int_equal(app.health.rej_range, 1);
+    assert_int_equal(app.samples_ok, 0);
+}
+
+static void test_stuck_loadcell_is_stale_after_n(void **s)
+{
+    int k;
+    uint8_t a[8], b[8];
+    (void)s;
+    setup_app(1);
+    /* the cells vary (ADC noise) while the encoder stays: no STALE */
+    for (k = 0; k < 300; k++) {
+        can_sample((uint8_t)k, 0.0, 5.4 + 0.001 * (k % 7), 5.4 - 0.001 * (k % 5));
+        if (k == 0) {
+            can_command(UPR_CMD_ARM);
+        }
+    }
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(app.health.stale_events, 0);
+    /* now cell 4 repeats one value: STALE at exactly the 100th identical sample */
+    for (k = 0; k < 100; k++) {
+        sensor_frames((uint8_t)k, 0.0, 5.4 + 0.001 * (k % 7), 5.4 - 0.001 * (k % 5), a, b);
+        b[4] = 0x40; /* LC4 (bits 32..47) fixed */
+        b[5] = 0x81;
+        b[0] = upr_e2e_crc(UPR_CAN_SENSOR_B_DATA_ID, b);
+        upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 8);
+        upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, 8);
+        upr_app_poll(&app);
+        g_hal.now_us += 1000u;
+        if (k < 99) {
+            assert_int_equal(app.state, UPR_STATE_ACTIVE);
+        }
+    }
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(app.fault, UPR_FAULT_STALE);
+    assert_int_equal(app.health.stale_events, 1);
+    assert_true(g_hal.motor_nm == 0.0f);
+}
+
+static void test_encoder_spike_costs_two_samples_and_no_fault(void **s)
+{
+    (void)s;
+    setup_app(1);
+    can_sample(0, 0.0, 5.4, 5.4);
+    can_command(UPR_CMD_ARM);
+    can_sample(1, 0.001, 5.4, 5.4);
+    can_sample(2, 0.5, 5.4, 5.4); /* a spike of 0.5 rad in 1 ms */
+    can_sample(3, 0.002, 5.4, 5.4); /* and back: rejected too */
+    can_sample(4, 0.003, 5.4, 5.4);
+    assert_int_equal(app.health.rej_glitch, 2);
+    assert_int_equal(app.samples_ok, 3);
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+}
+
+static void test_param_push_is_checked_whole(void **s)
+{
+    char why[51];
+    float kp0;
+    (void)s;
+    setup_app(1);
+    kp0 = app.param[UPR_P_KP];
+    /* a set whose intermediate steps fail Theorem 1 but whose whole passes:
+     * a heavier body needs a larger K_p (18) */
+    assert_true(upr_app_params_begin(&app, why));
+    assert_true(upr_app_param_set(&app, "BODY_MASS", 1.2f, why));
+    assert_true(upr_app_param_set(&app, "KP", 5.0f, why));
+    assert_true(app.param[UPR_P_KP] == kp0); /* staged, not in force */
+    assert_false(upr_app_param_set(&app, "KP", -1.0f, why)); /* the range is still checked */
+    can_sample(0, 0.0, 5.4, 5.4);
+    can_command(UPR_CMD_ARM); /* refused while the push is open */
+    assert_int_equal(app.state, UPR_STATE_IDLE);
+    assert_true(upr_app_params_commit(&app, why));
+    assert_true(app.param[UPR_P_KP] == 5.0f && app.param[UPR_P_BODY_MASS] == 1.2f);
+    /* a push whose whole fails: the old set stays, the gain check stays on */
+    assert_true(upr_app_params_begin(&app, why));
+    assert_true(upr_app_param_set(&app, "KP", 1.0f, why));
+    assert_false(upr_app_params_commit(&app, why));
+    assert_non_null(strstr(why, "(18)"));
+    assert_true(app.param[UPR_P_KP] == 5.0f);
+    assert_true(app.param[UPR_P_GAIN_CHECK] == 1.0f);
+    /* a push that dies half way (GAIN_CHECK=0 staged, never committed) changes nothing */
+    assert_true(upr_app_params_begin(&app, why));
+    assert_true(upr_app_param_set(&app, "GAIN_CHECK", 0.0f, why));
+    assert_true(upr_app_param_set(&app, "KP", 1.0f, why));
+    upr_app_params_abort(&app);
+    assert_true(app.param[UPR_P_GAIN_CHECK] == 1.0f && app.param[UPR_P_KP] == 5.0f);
+    assert_false(upr_app_params_commit(&app, why)); /* nothing open */
+}
+
+static void test_can_param_commit_answers_every_value(void **s)
+{
+    struct upright_param_value_t r;
+    size_t n0;
+    (void)s;
+    setup_app(1);
+    can_command(UPR_CMD_PARAM_BEGIN);
+    can_param(UPRIGHT_PARAM_SET_INDEX_KP_CHOICE, 1.0f, &r); /* unsafe alone: staged, accepted */
+    assert_int_equal(r.accepted, 1);
+    n0 = count_id(UPR_CAN_PARAM_VALUE_ID);
+    can_command(UPR_CMD_PARAM_COMMIT);
+    assert_int_equal(count_id(UPR_CAN_PARAM_VALUE_ID) - n0, UPR_P_COUNT);
+    upright_param_value_unpack(&r, last_id(UPR_CAN_PARAM_VALUE_ID)->data, 8);
+    assert_int_equal(r.accepted, 0); /* refused: (18) */
+    assert_true(app.param[UPR_P_KP] == 2.5f);
+}
+
+static void mav_tick(uint64_t t_us)
+{
+    mavlink_message_t m;
+    mavlink_status_t st;
+    memset(&st, 0, sizeof st);
+    st.current_tx_seq = mav_seq++;
+    mavlink_msg_upr_sim_tick_pack_status(255, 0, &st, &m, t_us, (uint32_t)(t_us / 1000u));
+    mav_in(&m);
+}
+
+static void test_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time(void **s)
+{
+    upr_app_cfg_t cfg = upr_app_default_cfg();
+    mavlink_message_t m;
+    mavlink_upr_torque_t t;
+    mavlink_upr_command_t c;
+    mavlink_status_t st;
+    uint32_t k;
+    (void)s;
+    cfg.sim_clock = true;
+    fake_hal_reset();
+    g_hal.now_us = 123456789u; /* the HAL's clock runs on its own: ignored */
+    upr_app_init(&app, &cfg);
+    mav_seq = 0;
+    for (k = 1; k <= 10; k++) {
+        mav_sample_only(k, 0.01, 5.4, 5.4);
+        mav_tick((uint64_t)k * 1000u);
+        if (k == 2) {
+            memset(&st, 0, sizeof st);
+            st.current_tx_seq = mav_seq++;
+            mavlink_msg_upr_command_pack_status(255, 0, &st, &m, 1, 1, UPR_CMD_ARM);
+            mav_in(&m);
+        }
+    }
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_UPR_TORQUE, &m), 10); /* one per tick, none per sample */
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    /* the stream stops; ticks go on: FAULT at the tick 20 ms after the last valid sample's */
+    for (k = 11; k <= 40; k++) {
+        mav_tick((uint64_t)k * 1000u);
+        mavlink_msg_upr_torque_decode(&m, &t);
+        if (mav_out(MAVLINK_MSG_ID_UPR_TORQUE, &m) > 0) {
+            mavlink_msg_upr_torque_decode(&m, &t);
+        }
+        if (k < 30) {
+            assert_int_equal(t.state, UPR_STATE_ACTIVE);
+        } else {
+            assert_int_equal(t.state, UPR_STATE_FAULT);
+            assert_true(t.tau_nm == 0.0f);
+        }
+    }
+    assert_int_equal(app.fault, UPR_FAULT_WATCHDOG);
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_UPR_HEALTH, NULL) >= 1, 1); /* the snapshot at the fault */
+    (void)c;
+    /* a node without sim-clock mode counts the tick as unhandled and answers nothing */
+    setup_app(1);
+    mav_sample(1, 0.0, 5.4, 5.4);
+    mav_tick(5000u);
+    assert_int_equal(app.health.unhandled, 1);
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_UPR_TORQUE, NULL), 1);
+}
+
+static void test_free_running_counts_overruns(void **s)
+{
+    (void)s;
+    setup_app(0);
+    can_sample(0, 0.0, 5.4, 5.4);
+    upr_app_poll(&app);
+    g_hal.now_us += 1000u;
+    upr_app_poll(&app);
+    g_hal.now_us += 3000u; /* the loop was held 3 ms */
+    upr_app_poll(&app);
+    assert_int_equal(app.health.overruns, 1);
+    assert_true(app.health.max_gap_us >= 3000u);
+}
+
+static void test_mav_sequence_per_sender(void **s)
+{
+    mavlink_message_t m;
+    mavlink_status_t gcs;
+    char pid[16] = "KP";
+    int k;
+    (void)s;
+    setup_app(1);
+    memset(&gcs, 0, sizeof gcs);
+    for (k = 0; k < 10; k++) {
+        mav_sample((uint32_t)k, 0.0, 5.4, 5.4); /* the rig: sysid 255, in order */
+        /* a ground station (sysid 200) interleaved, with a gap of 3 before its PARAM_SET */
+        gcs.current_tx_seq = (uint8_t)(k == 5 ? gcs.current_tx_seq + 3u : gcs.current_tx_seq);
+        mavlink_msg_heartbeat_pack_status(200, 190, &gcs, &m, MAV_TYPE_GCS, MAV_AUTOPILOT_INVALID, 0, 0, 0);
+        mav_in(&m);
+        if (k == 5) {
+            mavlink_msg_param_set_pack_status(200, 190, &gcs, &m, 1, 1, pid, 3.0f, MAV_PARAM_TYPE_REAL32);
+            mav_in(&m);
+        }
+    }
+    assert_int_equal(app.samples_ok, 10); /* the other sender's frames never break the sample stream */
+    assert_int_equal(app.rejects[UPR_LINK_MAV][UPR_REJ_SEQ], 0);
+    assert_true(app.param[UPR_P_KP] == 3.0f); /* a gap before a PARAM_SET is loss, not a reject */
+    assert_int_equal(app.mav_lost, 3);
+    assert_int_equal(app.health.unhandled, 10); /* the HEARTBEATs: valid, not for us, not errors */
+}
+
+static void test_lost_samples_are_a_gap_not_a_rate_kick(void **s)
+{
+    /* theta ramps 1e-4 rad per period; samples 40..48 are lost on the way. */
+    int k;
+    mavlink_message_t m;
+    mavlink_upr_torque_t t;
+    float before = 0.0f;
+    (void)s;
+    setup_app(1);
+    for (k = 0; k < 60; k++) {
+        if (k >= 40 && k < 49) {
+            mav_seq++; /* the frame was sent, and lost */
+            g_hal.now_us += 1000u;
+            continue;
+        }
+        mav_sample((uint32_t)k, 1e-4 * k, 5.4, 5.4);
+        if (k == 0) {
+            can_command(UPR_CMD_ARM);
+        }
+        if (k == 39) {
+            before = app.out.theta_dot_radps;
+        }
+        if (k == 49) {
+            /* the rate over the gap is the true 0.1 rad/s, not ten times it */
+            assert_true(fabsf(app.out.theta_dot_radps - before) < 0.02f);
+        }
+    }
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(app.health.gaps, 1);
+    (void)mav_out(MAVLINK_MSG_ID_UPR_TORQUE, &m);
+    mavlink_msg_upr_torque_decode(&m, &t);
+    assert_int_equal(t.sample_idx, 59);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -683,6 +1039,16 @@ int main(void)
         cmocka_unit_test(test_can_param_set),
         cmocka_unit_test(test_mav_rejects),
         cmocka_unit_test(test_free_running_sends_each_period),
+        cmocka_unit_test(test_e2e_profile1_statuses_and_error_counter),
+        cmocka_unit_test(test_out_of_range_samples_rejected_and_do_not_feed_the_watchdog),
+        cmocka_unit_test(test_stuck_loadcell_is_stale_after_n),
+        cmocka_unit_test(test_encoder_spike_costs_two_samples_and_no_fault),
+        cmocka_unit_test(test_param_push_is_checked_whole),
+        cmocka_unit_test(test_can_param_commit_answers_every_value),
+        cmocka_unit_test(test_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time),
+        cmocka_unit_test(test_free_running_counts_overruns),
+        cmocka_unit_test(test_mav_sequence_per_sender),
+        cmocka_unit_test(test_lost_samples_are_a_gap_not_a_rate_kick),
     };
 #ifdef UPR_APP_F32
     return cmocka_run_group_tests_name("firmware (float variant)", tests, NULL, NULL);

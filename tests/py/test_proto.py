@@ -160,7 +160,7 @@ def test_fast_layout_matches_cantools():
 def test_serial_load_and_baud_rate():
     """921600 baud carries the 1 kHz loop both ways with room to spare; the README says so."""
     assert proto.mav_frame_bytes("UPR_SENSOR_SAMPLE") == 30
-    assert proto.mav_frame_bytes("UPR_TORQUE") == 31
+    assert proto.mav_frame_bytes("UPR_TORQUE") == 35  # 31 on the real link: a zero tick extension is dropped
     ld = proto.serial_load(921600)
     assert ld["to_node"] < 0.5 and ld["to_host"] < 0.5
     assert proto.serial_load(460800)["to_host"] > 0.6  # half the rate would run at ~70 %
@@ -174,7 +174,7 @@ def test_dbc_value_tables_are_the_dialect_enums():
     uses them through mavgen's headers); the DBC's value tables must agree."""
     db = proto.dbc()
     for msg, sig, prefix in (("STATUS", "STATE", "UPR_STATE_"), ("HEARTBEAT", "STATE", "UPR_STATE_"),
-                             ("COMMAND", "CMD", "UPR_CMD_")):
+                             ("COMMAND", "CMD", "UPR_CMD_"), ("HEARTBEAT", "FAULT_CAUSE", "UPR_FAULT_")):
         choices = db.get_message_by_name(msg).get_signal_by_name(sig).choices
         assert {int(k): str(v) for k, v in choices.items()} == proto._dialect_enum(prefix), (msg, sig)
     assert proto.APP_FLAG_WATCHDOG == 1 << 12 and proto.STATE_FAULT == 3

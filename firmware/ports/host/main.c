@@ -5,7 +5,12 @@
  *   upright_fw_host --serial /dev/pts/7    MAVLink on a tty or pty
  *   upright_fw_host --serial tcp:127.0.0.1:5760
  * options: --free-running [--period-us N], --param NAME=VALUE (repeatable),
- *          --sysid N, --quiet
+ *          --sysid N, --quiet, --sim-clock (lockstep against a simulator:
+ *          time comes from its UPR_SIM_TICK messages; for tests only)
+ *
+ * The --param values are checked as one set (a parameter push): the node
+ * starts with all of them or refuses to start. Every number on the command
+ * line is parsed strictly; a bad one is an error that names its option.
  *
  * It prints one line "upright_fw_host: ready ..." on stderr once the link is
  * open, and exits 0 on SIGINT/SIGTERM or when the serial peer hangs up.
@@ -181,11 +186,30 @@ static int open_serial(const char *path)
     return fd;
 }
 
+/* A whole decimal number in [lo, hi], or an error naming the option. */
+static int parse_u32(const char *opt, const char *text, unsigned long lo, unsigned long hi, uint32_t *out)
+{
+    char *end = NULL;
+    unsigned long v;
+    errno = 0;
+    if (text[0] < '0' || text[0] > '9') {
+        fprintf(stderr, "upright_fw_host: %s '%s': expected a whole number %lu..%lu\n", opt, text, lo, hi);
+        return -1;
+    }
+    v = strtoul(text, &end, 10);
+    if (errno != 0 || end == text || *end != '\0' || v < lo || v > hi) {
+        fprintf(stderr, "upright_fw_host: %s '%s': expected a whole number %lu..%lu\n", opt, text, lo, hi);
+        return -1;
+    }
+    *out = (uint32_t)v;
+    return 0;
+}
+
 static void usage(void)
 {
     fprintf(stderr,
             "usage: upright_fw_host (--can IFACE | --serial PATH|tcp:HOST:PORT) [--free-running] [--period-us N]\n"
-            "                       [--param NAME=VALUE ...] [--sysid N] [--quiet]\n");
+            "                       [--param NAME=VALUE ...] [--sysid N] [--quiet] [--sim-clock]\n");
 }
 
 int main(int argc, char **argv)
@@ -207,9 +231,17 @@ int main(int argc, char **argv)
         } else if (strcmp(argv[i], "--lockstep") == 0) {
             cfg.lockstep = true;
         } else if (strcmp(argv[i], "--period-us") == 0 && i + 1 < argc) {
-            cfg.period_us = (uint32_t)strtoul(argv[++i], NULL, 10);
+            if (parse_u32("--period-us", argv[++i], 1ul, 100000ul, &cfg.period_us) != 0) {
+                return 2;
+            }
         } else if (strcmp(argv[i], "--sysid") == 0 && i + 1 < argc) {
-            cfg.mav_sysid = (uint8_t)strtoul(argv[++i], NULL, 10);
+            uint32_t v;
+            if (parse_u32("--sysid", argv[++i], 1ul, 255ul, &v) != 0) {
+                return 2;
+            }
+            cfg.mav_sysid = (uint8_t)v;
+        } else if (strcmp(argv[i], "--sim-clock") == 0) {
+            cfg.sim_clock = true;
         } else if (strcmp(argv[i], "--param") == 0 && i + 1 < argc && nparams < 64) {
             params[nparams++] = argv[++i];
         } else if (strcmp(argv[i], "--quiet") == 0) {
@@ -228,11 +260,15 @@ int main(int argc, char **argv)
         usage();
         return 2;
     }
-    if (cfg.period_us == 0u || cfg.period_us > 100000u) {
-        fprintf(stderr, "upright_fw_host: --period-us must be 1..100000\n");
+    if (cfg.sim_clock && !cfg.lockstep) {
+        fprintf(stderr, "upright_fw_host: --sim-clock needs lockstep (the simulator keeps the time)\n");
         return 2;
     }
     upr_app_init(&app, &cfg);
+    if (nparams > 0) {
+        char why[51];
+        (void)upr_app_params_begin(&app, why); /* IDLE after init: cannot be refused */
+    }
     for (i = 0; i < nparams; i++) {
         char name[32], why[51];
         const char *eq = strchr(params[i], '=');
@@ -254,6 +290,13 @@ int main(int argc, char **argv)
             return 2;
         }
     }
+    if (nparams > 0) {
+        char why[51];
+        if (!upr_app_params_commit(&app, why)) {
+            fprintf(stderr, "upright_fw_host: --param set refused: %s\n", why);
+            return 2;
+        }
+    }
     if (can_if != NULL) {
         g_can_fd = open_can(can_if);
         if (g_can_fd < 0) {
@@ -270,8 +313,8 @@ int main(int argc, char **argv)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     signal(SIGPIPE, SIG_IGN);
-    fprintf(stderr, "upright_fw_host: ready on %s %s (%s, %s variant, period %u us)\n", can_if ? "can" : "serial",
-            can_if ? can_if : serial, cfg.lockstep ? "lockstep" : "free-running",
+    fprintf(stderr, "upright_fw_host: ready on %s %s (%s%s, %s variant, period %u us)\n", can_if ? "can" : "serial",
+            can_if ? can_if : serial, cfg.lockstep ? "lockstep" : "free-running", cfg.sim_clock ? ", sim clock" : "",
 #ifdef UPR_APP_F32
             "float",
 #else

@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""Negative controls for the firmware's safety checks: break one check at a
+time in a copy of the sources, build the firmware tests against it, and
+require that the test written for that check fails. A check whose mutant
+survives is not tested, whatever the test's name says.
+
+usage: tools/fw_mutants.py BUILD_GEN_DIR   (run by `make test-fw`)
+"""
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# (file, text to replace, replacement, the test that must fail, what the mutant breaks)
+MUTANTS = [
+    ("firmware/app/upr_guard.c", "if (g->stuck_n > 0u && g->same[i] >= g->stuck_n)", "if (0)",
+     "test_stuck_loadcell_is_stale_after_n", "no stuck-value detection"),
+    ("firmware/app/upr_guard.c", "if (lc[i] == LC_RAIL_LOW || lc[i] == LC_RAIL_HIGH)", "if (0)",
+     "test_out_of_range_samples_rejected_and_do_not_feed_the_watchdog", "no loadcell range check"),
+    ("firmware/app/upr_guard.c", "const bool glitch = g->have_last", "const bool glitch = 0 && g->have_last",
+     "test_encoder_spike_costs_two_samples_and_no_fault", "no encoder glitch check"),
+    ("firmware/app/upr_e2e.c", "        if (rx->errors > 0u) {", "        if (0) {",
+     "test_e2e_profile1_statuses_and_error_counter", "an error counter that never leaks"),
+    ("firmware/app/upr_e2e.c", "return delta <= rx->max_delta ? UPR_E2E_OK_SOME_LOST : UPR_E2E_WRONG_SEQUENCE;",
+     "return UPR_E2E_OK_SOME_LOST;", "test_repeated_and_skipped_counters", "no MaxDeltaCounter"),
+    ("firmware/app/upr_e2e.c", "            rx->invalid = true;", "            rx->invalid = false;",
+     "test_rejected_frames_do_not_feed_the_watchdog", "a channel never made invalid"),
+    ("firmware/app/upr_app.c", "    if (app->staging) {\n        app->staged[i] = value;",
+     "    if (0) {\n        app->staged[i] = value;", "test_param_push_is_checked_whole", "a push that is not staged"),
+    ("firmware/app/upr_app.c", "    app->samples_ok++;\n    app->last_sample_us = now;",
+     "    app->samples_ok++;\n    app->last_sample_us = now + 100000u;", "test_watchdog", "a watchdog fed from the future"),
+    ("firmware/app/upr_app.c", "        app->sim_us = (uint32_t)m.time_us;", "        app->sim_us = 0u;",
+     "test_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time", "a sim clock that never advances"),
+    ("firmware/app/upr_app.c", "        if (gap > app->cfg.period_us + app->cfg.period_us / 2u) {", "        if (0) {",
+     "test_free_running_counts_overruns", "no overrun counter"),
+    ("firmware/app/upr_app.c", "app->mav_peer[i].used && app->mav_peer[i].sysid == sys && app->mav_peer[i].compid == comp",
+     "app->mav_peer[i].used", "test_mav_sequence_per_sender", "one sequence shared by all senders"),
+    ("firmware/app/upr_app.c", "    if (gap == 0u || gap >= UPR_SKIP_MAX) {", "    if (1) {",
+     "test_lost_samples_are_a_gap_not_a_rate_kick", "a gap differentiated as one period"),
+]
+
+
+def main() -> int:
+    gen = Path(sys.argv[1]).resolve() if len(sys.argv) > 1 else ROOT / "build" / "gen"
+    survived = []
+    with tempfile.TemporaryDirectory(prefix="upr-mutants-") as tmp:
+        for k, (rel, old, new, test, what) in enumerate(MUTANTS):
+            work = Path(tmp) / str(k)
+            for d in ("firmware", "lib"):
+                shutil.copytree(ROOT / d, work / d)
+            src = work / rel
+            text = src.read_text()
+            if text.count(old) != 1:
+                print(f"fw-mutants: {rel}: the text to mutate for '{what}' is not there once: update {__file__}")
+                return 2
+            src.write_text(text.replace(old, new))
+            exe = work / "test_fw"
+            cmd = ["cc", "-std=c99", "-O1", "-w", f"-I{work}/lib/include", f"-I{work}/firmware/app",
+                   f"-I{work}/firmware/hal", "-isystem", f"{gen}/can", "-isystem", f"{gen}/mavlink",
+                   f"-I{work}/firmware/tests", "-o", str(exe), str(work / "firmware/tests/test_fw.c"),
+                   str(work / "firmware/tests/test_support_fake_hal.c"),
+                   *sorted(str(p) for p in (work / "firmware/app").glob("*.c")),
+                   *sorted(str(p) for p in (work / "lib/src").glob("*.c")), f"{gen}/can/upright.c", "-lcmocka", "-lm"]
+            b = subprocess.run(cmd, capture_output=True, text=True)
+            if b.returncode != 0:
+                print(f"fw-mutants: the mutant '{what}' does not build:\n{b.stderr[-2000:]}")
+                return 2
+            r = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)
+            failed = f"[  FAILED  ] {test}" in (r.stdout + r.stderr)
+            print(f"fw-mutants: {what:<40} {'killed by ' + test if failed else 'SURVIVED (' + test + ' passed)'}")
+            if not failed:
+                survived.append(what)
+    if survived:
+        print(f"fw-mutants: {len(survived)} of {len(MUTANTS)} broken checks went unnoticed: {survived}")
+        return 1
+    print(f"fw-mutants: all {len(MUTANTS)} broken checks were caught")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
