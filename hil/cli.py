@@ -166,10 +166,14 @@ def main(argv=None) -> int:
         _aborted_record(out, "config", str(e), key=e.key)
         return 2
     signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+    from .transport import LinkError
+
     try:
         from .runner import run
-        from .transport import LinkError
-
+    except Exception as e:  # a broken build (say, a stale binding) still leaves the run's record
+        _aborted_record(out, "harness_error", f"{type(e).__name__}: {e}")
+        raise
+    try:
         s = run(sc, out, progress=not a.no_progress)
     except KeyboardInterrupt:  # before the run had its record (the runner writes one from then on)
         _aborted_record(out, "interrupted", "interrupted before the run began")

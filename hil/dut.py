@@ -25,9 +25,11 @@ from .transport import CanTransport, LinkError, MavlinkTransport, Reply, TcpStre
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def firmware_params(sc: Scenario, rig) -> dict:
+def firmware_params(sc: Scenario, rig, sim_clock: bool = False) -> dict:
     """Parameters the firmware needs for this scenario: gains, limits, the
-    robot it must check Theorem 1 against, and the rig's sensor calibration."""
+    robot it must check Theorem 1 against, and the rig's sensor calibration.
+    sim_clock: the node keeps the harness's time, so its watchdog keeps the
+    scenario's value even in lockstep."""
     c, r = sc.controller, sc.robot
     md, opt = sc.model(), sc.options()
     env = upright_lib.env_magnitude(sc.environment.fx_n, sc.environment.fy_n, md["body_mass_kg"], sc.environment.gravity_mps2)
@@ -38,9 +40,11 @@ def firmware_params(sc: Scenario, rig) -> dict:
         "KP": c.kp, "KD": c.kd, "KF": c.kf, "THETA_D": c.theta_d_rad, "TAU_LIMIT": c.torque_limit_nm,
         "RATE_FC": c.rate_cutoff_hz, "THETA_LIMIT": c.theta_limit_rad, "CONTACT_MIN": c.contact_min_n,
         # In lockstep the harness sets the pace, and a shared or emulated host can pause it
-        # for longer than 20 ms: the firmware's wall-clock watchdog is then widened to the
-        # harness's own silence timeout. Real-time runs keep the scenario's watchdog.
-        "WDG_MS": c.watchdog_ms if sc.scenario.loop == "realtime" else max(c.watchdog_ms, 1000.0 * sc.dut.timeout_s),
+        # for longer than 20 ms: a node on its own wall clock then gets its watchdog widened
+        # to the harness's silence timeout. A sim-clock node and real-time runs keep the
+        # scenario's watchdog.
+        "WDG_MS": c.watchdog_ms if sc.scenario.loop == "realtime" or sim_clock
+        else max(c.watchdog_ms, 1000.0 * sc.dut.timeout_s),
         "COMP_ASYM": 1.0 if c.compensate_asymmetry else 0.0,
         "TOE_M": md["toe_m"], "HEEL_M": md["heel_m"], "FOOT_COM_M": md["foot_com_m"], "FOOT_MASS": md["foot_mass_kg"],
         "BODY_MASS": md["body_mass_kg"], "BODY_COM": md["body_com_m"], "BODY_INERTIA": md["body_inertia_kgm2"],
@@ -49,7 +53,11 @@ def firmware_params(sc: Scenario, rig) -> dict:
         "LC_ZERO": float(rig.calibration.zero_count),
         "ANKLE_H": opt["ankle_height_m"], "FOOT_COM_H": opt["foot_com_height_m"],
         "COMP_SLOPE": 1.0 if opt["compensate_slope"] else 0.0,
+        # A rig whose loadcell noise is below two ADC counts repeats values honestly:
+        # the stuck-value check would call that STALE, so it is off there.
+        "STUCK_N": 100.0 if r.loadcell.noise_n >= 2 * rig.calibration.n_per_count else 0.0,
     }
+    out.update({k: float(v) for k, v in sc.dut.params.items()})  # [dut] params: the scenario's own word
     # every other parameter at the table's default: a node flashed with other values
     # then still runs exactly this scenario
     table = params.table()
@@ -116,8 +124,10 @@ class InprocDut(Dut):
             compensate_asymmetry=c.compensate_asymmetry, torque_limit_nm=c.torque_limit_nm,
             theta_limit_rad=c.theta_limit_rad, contact_min_n=c.contact_min_n, **sc.options())
 
-    def step(self, idx: int, sample) -> Reply:
-        th, ft, fh = self.rig.decode(sample)
+    def step(self, idx: int, sample, decoded=None) -> Reply:
+        """One control step on this sample; decoded (a fault injector's) may
+        replace the controller's inputs (theta, F_T, F_H)."""
+        th, ft, fh = self.rig.decode(sample) if decoded is None else decoded(self.rig.decode(sample))
         o = self.ctl.step(th, ft, fh)
         self.ticks += 1
         tau, tau_force = o.tau_nm, o.tau_force_nm
@@ -146,12 +156,13 @@ def _terminate(proc: subprocess.Popen, grace_s: float = 2.0) -> None:
         proc.wait()
 
 
-def _transport(sc: Scenario, out_dir: Path, device: str | None = None) -> Transport:
+def _transport(sc: Scenario, out_dir: Path, device: str | None = None,
+               sim_clock_period_us: int | None = None) -> Transport:
     t = sc.transport
     if t.kind == "serial":
         stream = open_stream(device or t.device)
         log = out_dir / "bus.tlog" if t.log != "none" else None
-        return MavlinkTransport(stream, log)
+        return MavlinkTransport(stream, log, sim_clock_period_us=sim_clock_period_us)
     ext = "blf" if t.log == "blf" else "asc"
     log = out_dir / f"bus.{ext}" if t.log != "none" else None
     link = CanTransport(t.kind, t.channel, t.bitrate, log, socketcand=t.host)
@@ -172,21 +183,12 @@ def explain_gains(sc: Scenario) -> str:
 
 
 def push_params(link: Transport, sc: Scenario, rig) -> None:
-    """Set every parameter over the link with the gain check off, then set
-    GAIN_CHECK to the scenario's value: the node then checks the complete set
-    once, instead of each intermediate combination."""
-    params = firmware_params(sc, rig)
-    gc = params.pop("GAIN_CHECK")
-    ok, got, why = link.set_param("GAIN_CHECK", 0.0, timeout_s=sc.dut.timeout_s)
-    if not ok:
-        raise LinkError(f"the DUT refused GAIN_CHECK=0: {why}")
-    for k, v in params.items():
-        ok, got, why = link.set_param(k, v, timeout_s=sc.dut.timeout_s)
-        if not ok:
-            raise LinkError(f"the DUT refused {k}={v:.6g} (kept {got:.6g}): {why}")
-    ok, got, why = link.set_param("GAIN_CHECK", gc, timeout_s=sc.dut.timeout_s)
-    if not ok:
-        raise LinkError(f"the DUT refused the gains (GAIN_CHECK={gc:g}): {why}; {explain_gains(sc)}")
+    """Every parameter as one push (Transport.push_params): the node checks the
+    complete set once, and a push that dies half way changes nothing."""
+    try:
+        link.push_params(firmware_params(sc, rig), timeout_s=sc.dut.timeout_s)
+    except LinkError as e:
+        raise LinkError(f"{e}; {explain_gains(sc)}") from None
 
 
 class SilDut(Dut):
@@ -204,13 +206,19 @@ class SilDut(Dut):
         self.log_file = open(self.log_path, "w")
         args = [str(binary)]
         args.append("--lockstep")  # in real time too the node answers each sample; the harness keeps the clock
-        args += ["--period-us", str(int(round(rig.dt * 1e6)))]
-        for k, v in firmware_params(sc, rig).items():  # GAIN_CHECK first: each gain is checked as it is set
+        period_us = int(round(rig.dt * 1e6))
+        args += ["--period-us", str(period_us)]
+        # lockstep over serial: the node keeps the simulator's time (UPR_SIM_TICK), so its
+        # watchdog and timeouts run on simulated time, deterministically
+        sim_clock = sc.transport.kind == "serial" and sc.scenario.loop == "lockstep"
+        if sim_clock:
+            args.append("--sim-clock")
+        for k, v in firmware_params(sc, rig, sim_clock).items():  # the node checks the set whole
             args += ["--param", f"{k}={v:.9g}"]
         if sc.transport.kind == "serial":
             if sc.transport.device != "pty":
                 raise LinkError("a SIL DUT runs on a pty the harness creates: set transport.device = \"pty\"")
-            self.link = _transport(sc, out_dir)
+            self.link = _transport(sc, out_dir, sim_clock_period_us=period_us if sim_clock else None)
             args += ["--serial", self.link.stream.slave_path]
         elif sc.transport.kind == "socketcan":
             self.link = _transport(sc, out_dir)

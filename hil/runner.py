@@ -24,6 +24,7 @@ import numpy as np
 import upright_lib
 from rig_sim.rig import Rig
 
+from . import faults as fl
 from . import proto
 from .dut import InprocDut, make_dut
 from .scenario import Scenario, to_dict
@@ -150,6 +151,8 @@ def _arm(dut, rig, sc: Scenario, timeout_s: float) -> int:
     def exchange(t: float = timeout_s) -> object:
         nonlocal idx
         link.send_sample(idx, s.encoder_count, s.loadcell_counts)
+        if link.sim_clock:
+            link.send_tick()
         idx += 1
         return link.recv_reply(t)
 
@@ -191,6 +194,9 @@ class RunState:
     misses: int = 0
     counters: dict = field(default_factory=lambda: {"sent": 0, "received": 0, "rejected": 0, "lost": 0})
     dut_status: dict = field(default_factory=dict)
+    dut_health: dict = field(default_factory=dict)
+    fault_causes: list = field(default_factory=list)
+    fault_events: list = field(default_factory=list)
     texts: list = field(default_factory=list)
     t_wall0: float = field(default_factory=time.monotonic)
 
@@ -218,6 +224,15 @@ class TraceWriter(Trace):
             self.f.flush()
             os.fsync(self.f.fileno())
             self.f.close()
+
+
+def _json_value(v):
+    """numpy scalars and arrays as JSON: a summary must always be writable."""
+    if isinstance(v, np.generic):
+        return v.item()
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    return str(v)
 
 
 def write_atomic(path: Path, text: str) -> None:
@@ -269,7 +284,7 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
         st.trace.close()
         cols = st.trace.arrays()
         summary = _report(st, cols, realtime_stats)
-        write_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+        write_atomic(out / "summary.json", json.dumps(summary, indent=2, default=_json_value) + "\n")
     if arrays is not None:
         arrays.update(cols)
     if error is not None:
@@ -279,6 +294,24 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
 
         fig5(out)
     return summary
+
+
+def _recv_tick(dut, timeout_s: float):
+    """The reply to the tick just sent to a sim-clock node. A tick whose frame
+    was lost (a truncated frame before it swallows it) is sent again after
+    50 ms; the node answers a repeated tick idempotently, and a reply to an
+    older tick is skipped by its tick number."""
+    link = dut.link
+    deadline = time.monotonic() + timeout_s
+    while True:
+        left = deadline - time.monotonic()
+        if left <= 0:
+            return None
+        r = _recv(dut, min(0.05, left))
+        if r is None:
+            link.send_tick(again=True)
+        elif r.tick == link.sim_ticks:
+            return r
 
 
 def _recv(dut, timeout_s: float):
@@ -312,14 +345,22 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
     silent_since = None
     delay = int(round(sc.rig.sensor_delay_s / dt))
     queue: collections.deque = collections.deque(maxlen=delay + 1)
+    inj = fl.Injector(sc.faults, dt, sc.scenario.seed, rig) if sc.faults else None
+    if inj is not None and not inproc:
+        dut.link.tx_filter = inj.frames
     try:
         for k in range(n):
+            cmd = inj.begin_tick(k) if inj is not None else None
             s = rig.sample()
             queue.append(s)
             s_tx = queue[0]  # what reaches the controller: the sample of `delay` periods ago
+            if inj is not None:
+                s_tx = inj.sample(s_tx)
             if inproc:
-                r = dut.step(idx, s_tx)
+                r = dut.step(idx, s_tx, inj.decoded if inj is not None else None)
             else:
+                if cmd is not None:
+                    dut.link.command(proto.CMD_CLEAR_FAULT if cmd == "clear" else proto.CMD_ARM)
                 if realtime:
                     now = time.perf_counter()
                     while now < t_next:
@@ -329,6 +370,8 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
                     st.jit.append(now - t_next)
                 t_send = time.monotonic()
                 dut.link.send_sample(idx, s_tx.encoder_count, s_tx.loadcell_counts)
+                if dut.link.sim_clock:
+                    dut.link.send_tick()  # one reply per tick: the motor command in force
                 if realtime:
                     # The torque that has arrived by the next tick is applied (a motor
                     # driver holds the latest command). A reply is matched to its own
@@ -360,6 +403,8 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
                             raise DutSilent(f"no reply for {timeout} s in real time (tick {k})")
                     else:
                         silent_since = None
+                elif dut.link.sim_clock:
+                    r = _recv_tick(dut, timeout)  # one reply per tick, whatever reached the node
                 else:
                     r = _recv(dut, timeout)
                     while r is not None and (r.sample_idx & 0x0F) != (idx & 0x0F):
@@ -375,17 +420,25 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
             st.trace.add(s.t_s, s.theta_rad, s.theta_dot_radps, tau, parts[0], parts[1], s.f_toe_n, s.f_heel_n,
                          s.plate_rad, parts[2], parts[3], s.toe_contact, s.heel_contact, s.tau_applied_nm)
             rig.step(tau)
-            if abs(s.theta_rad) > sc.controller.theta_limit_rad or (r is not None and r.flags & FALL_FLAG):
+            # a fall: the body beyond the limit, or the library's fall latch (in a fault scenario
+            # the latch may answer an injected sensor fault: there only the body's angle counts)
+            if abs(s.theta_rad) > sc.controller.theta_limit_rad or (
+                    inj is None and r is not None and r.flags & FALL_FLAG):
                 st.fell, st.fell_t = True, s.t_s
                 break
-            if r is not None and r.state == STATE_FAULT:
+            if r is not None and r.state == STATE_FAULT and st.dut_fault is None:
                 # a FAULT that is not a fall (the watchdog): zero torque from here on
                 st.dut_fault = "watchdog" if r.flags & WATCHDOG_FLAG else "fault"
                 st.fell_t = s.t_s
-                break
+                if inj is None:
+                    break  # a fault scenario runs on: its expectations judge what follows
             prog.update(k)
     finally:
         prog.update(len(st.trace.rows), force=True)
+        if inj is not None:
+            st.fault_events = inj.events
+            if not inproc and dut.link is not None:
+                dut.link.tx_filter = None
 
 
 def _teardown(st: RunState, dut) -> None:
@@ -397,12 +450,19 @@ def _teardown(st: RunState, dut) -> None:
     if not dut.exited():
         try:
             link.command(proto.CMD_DISARM)
+            if link.sim_clock:
+                # 0.1 s more of simulated time, without samples (IDLE now): the node's
+                # periodic UPR_TELEMETRY and UPR_HEALTH bring its final counters
+                for _ in range(int(round(0.1 / st.dt)) + 1):
+                    link.send_tick()
             link.drain(0.15)
         except Exception:
             pass
     c = link.counters
     st.counters = {"sent": c.sent, "received": c.received, "rejected": c.rejected, "lost": c.lost}
     st.dut_status = dict(link.status)
+    st.dut_health = {k: v for k, v in link.health.items() if k != "mavpackettype"}
+    st.fault_causes = [proto.FAULTS.get(c, str(c)) for c in link.fault_causes]
     st.texts = list(link.texts)
 
 
@@ -433,7 +493,21 @@ def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
         except Exception:  # the record must land even if the prediction cannot be made
             fall_pred = None
     fall_ok = fell and not aborted and fall_pred is not None and abs(st.fell_t - fall_pred) <= FALL_TOL * fall_pred
-    outcome = "aborted" if aborted else "fell" if fell else "dut_fault" if st.dut_fault else "completed"
+    # a fault scenario's FAULTs are what it provokes: its run completes unless it fell or died
+    outcome = ("aborted" if aborted else "fell" if fell else
+               "dut_fault" if st.dut_fault and not sc.faults else "completed")
+    fault_rows = []
+    if sc.faults:
+        counters = dict(st.dut_health)
+        counters.update({f"rej_{k}": v for k, v in st.dut_status.get("rejects", {}).items()})
+        fault_rows = fl.evaluate(sc.faults, cols, dt, counters, st.fault_causes, STATE_FAULT, STATE_ACTIVE) \
+            if len(t) else []
+        faults_ok = bool(fault_rows) and all(r["passed"] for r in fault_rows) and not aborted
+        # a fault scenario that expects to stand must also recover its posture: the phases,
+        # and no fall; one that expects 'fault' is judged by the node's responses alone
+        ok = faults_ok and (sc.scenario.expect == "fault" or (not fell and all(
+            p["theta_final_rad"] is not None and abs(p["theta_final_rad"] - p["theta_expected_rad"])
+            <= sc.scenario.tolerance_rad for p in ph_out)))
     summary = {
         "scenario": sc.scenario.name,
         "source": sc.source,
@@ -447,8 +521,11 @@ def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
         "dut_fault_at_s": st.fell_t if st.dut_fault else None,
         "expect": sc.scenario.expect,
         "fall_expected_at_s": fall_pred,
-        "as_expected": {"stand": bool(ok), "fall": bool(fall_ok),
+        "as_expected": {"stand": bool(ok), "fall": bool(fall_ok), "fault": bool(ok),
                         "offset": not fell and not aborted and st.dut_fault is None and not ok}[sc.scenario.expect],
+        "faults": fault_rows,
+        "fault_causes": st.fault_causes,
+        "fault_events": [list(e) for e in st.fault_events[:200]],
         "interrupted": interrupted,
         "ticks": len(trace.rows),
         "last_tick_s": float(t[-1]) if t.size else None,
@@ -459,6 +536,7 @@ def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
         "phases": ph_out,
         "frames": st.counters,
         "dut_status": st.dut_status,
+        "dut_health": st.dut_health,
         "dut_messages": st.texts[-10:],
         "wall_s": wall,
         "real_time_factor": (len(trace.rows) * dt / wall) if wall > 0 else None,

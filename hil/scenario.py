@@ -19,16 +19,19 @@ slope held 10 s, then level again):
                  pushes = [{t_s, duration_s, fx_n, fy_n}, ...]
   [scenario]     name, description, duration_s, plate = [[t_s, angle_rad], ...] (+ raises
                  the toe), seed, tolerance_rad (0.05), expect ("stand" | "fall" | "offset":
-                 stands, but off theta_f by more than the tolerance),
+                 stands, but off theta_f by more than the tolerance | "fault": judged by the
+                 node's responses to [[faults]] alone),
                  loop ("lockstep" | "realtime"), theta0_rad
   [dut]          kind: "inproc" | "sil" | "pil" | "external"; binary, image (paths), timeout_s;
-                 defect, defect_at_s (inproc only: a broken controller, for negative controls)
+                 defect, defect_at_s (inproc only: a broken controller, for negative controls);
+                 params = {NAME = value} (node parameters over the scenario's, firmware/app/upr_params.def)
   [rig]          plate_length_m, plate_pivot_x_m, plate_blend_s, dt_s (control period), substeps,
                  velocity_iterations, position_iterations (Box2D), sensor_delay_s (transport delay
                  of the samples to the controller, whole periods)
   [transport]    kind: "serial" | "socketcan" | any other python-can interface (e.g. "slcan");
                  device ("pty", a tty path, or "tcp:HOST:PORT") for serial; channel, bitrate
                  for CAN; host ("HOST:PORT") for socketcand; log ("auto" | "asc" | "blf" | "none")
+  [[faults]]     what goes wrong, when, and the response expected: hil/faults.py
 
 An unknown key, a wrong type or an impossible value raises ScenarioError
 naming the dotted key, before anything starts.
@@ -127,6 +130,8 @@ class DutSection:
     timeout_s: float = 5.0  # a DUT silent this long is an error (lockstep)
     defect: str = "none"    # inproc only, negative controls: "zero_torque", "flip_kf", "frozen_integrator"
     defect_at_s: float = 2.0  # frozen_integrator: K_f tau_f is held from this time on
+    params: dict = field(default_factory=dict)  # node parameters over the scenario's (firmware/app/upr_params.def):
+                                                # experiments, and negative controls (WDG_MS = 60000 disables the watchdog)
 
 
 @dataclass
@@ -148,6 +153,7 @@ class Scenario:
     dut: DutSection = field(default_factory=DutSection)
     transport: TransportSection = field(default_factory=TransportSection)
     rig: RigSection = field(default_factory=RigSection)
+    faults: list = field(default_factory=list)  # hil/faults.py: [[faults]], each with its expected response
     source: str = "<defaults>"
 
     def rig_config(self) -> RigConfig:
@@ -258,8 +264,9 @@ class Scenario:
                 raise ScenarioError(f"environment.pushes[{i}]", f"ends after {MAX_DURATION_S:g} s")
         if self.environment.ramp_s > MAX_DURATION_S:
             raise ScenarioError("environment.ramp_s", f"must be at most {MAX_DURATION_S:g} s")
-        if s.expect not in ("stand", "fall", "offset"):
-            raise ScenarioError("scenario.expect", f"must be 'stand', 'fall' or 'offset', not {s.expect!r}")
+        if s.expect not in ("stand", "fall", "offset", "fault"):
+            raise ScenarioError("scenario.expect", f"must be 'stand', 'fall', 'offset' or 'fault' (the node's "
+                                f"responses to [[faults]] are all it is judged by), not {s.expect!r}")
         if s.loop not in ("lockstep", "realtime"):
             raise ScenarioError("scenario.loop", f"must be 'lockstep' or 'realtime', not {s.loop!r}")
         if not abs(s.theta0_rad) < c.theta_limit_rad:
@@ -285,6 +292,25 @@ class Scenario:
             raise ScenarioError("transport.kind", "the PIL image speaks MAVLink on its UART: use 'serial'")
         if self.dut.kind == "inproc" and s.loop == "realtime":
             raise ScenarioError("scenario.loop", "an in-process DUT has no link to time: use lockstep")
+        if not isinstance(self.dut.params, dict):
+            raise ScenarioError("dut.params", "must be a table of NAME = value")
+        if self.dut.params:
+            from . import params as ptable
+
+            table = {p.name: p for p in ptable.table()}
+            for k, v in self.dut.params.items():
+                if k not in table:
+                    raise ScenarioError(f"dut.params.{k}", "not a node parameter (firmware/app/upr_params.def)")
+                if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) \
+                        or not table[k].min <= v <= table[k].max:
+                    raise ScenarioError(f"dut.params.{k}", f"must be a number in [{table[k].min:g}, "
+                                        f"{table[k].max:g}], not {v!r}")
+            if self.dut.kind == "inproc":
+                raise ScenarioError("dut.params", "node parameters need the firmware: dut.kind sil, pil or external")
+        if self.faults and s.expect == "offset":
+            raise ScenarioError("scenario.expect", "a fault scenario expects 'stand' (it recovers) or 'fault'")
+        if s.expect == "fault" and not self.faults:
+            raise ScenarioError("scenario.expect", "'fault' needs a [[faults]] list")
         return self
 
 
@@ -299,12 +325,22 @@ def effective_pd(sc: "Scenario") -> tuple[float, float, float]:
 
 
 def from_dict(data: dict, source: str = "<dict>") -> Scenario:
+    from . import faults as fl
+
     sc = Scenario(source=source)
+    rest = {k: v for k, v in data.items() if k != "faults"}
     try:
-        fill(sc, {k: v for k, v in data.items()}, "")
+        fill(sc, rest, "")
     except ConfigError as e:
         raise ScenarioError(e.key, str(e).split(": ", 1)[1]) from None
-    return sc.validate()
+    sc.validate()
+    if "faults" in data:
+        try:
+            sc.faults = fl.parse(data["faults"], sc.scenario.duration_s, sc.dut.kind, sc.transport.kind)
+        except fl.FaultError as e:
+            raise ScenarioError(e.key, e.msg) from None
+        sc.validate()
+    return sc
 
 
 def load(path: str | Path, overrides: dict | None = None) -> Scenario:

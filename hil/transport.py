@@ -40,6 +40,7 @@ class Reply:
     flags: int
     state: int
     t_rx: float = 0.0
+    tick: int = 0  # a sim-clock node: the UPR_SIM_TICK this answers
 
 
 @dataclass
@@ -57,11 +58,15 @@ class DutExited(LinkError):
 class Transport(ABC):
     name = "transport"
 
+    sim_clock = False  # True: the node keeps the harness's time (send_tick after each tick's frames)
+
     def __init__(self):
         self.counters = Counters()
         self.replies: list = []  # torque replies not yet taken
         self.status: dict = {}   # latest DUT status: state, flags, rejects
         self.texts: list = []    # STATUSTEXTs received
+        self.health: dict = {}   # latest UPR_HEALTH: the node's counters and fault cause
+        self.fault_causes: list = []  # every FAULT cause UPR_HEALTH reported, in order (changes only)
 
     @abstractmethod
     def send_sample(self, idx: int, enc: int, lc: tuple, age_us: int = 0) -> None: ...
@@ -92,9 +97,38 @@ class Transport(ABC):
     @abstractmethod
     def command(self, cmd: int) -> None: ...
 
+    def send_tick(self) -> None:
+        """Advance a sim-clock node by one period; it answers with one reply."""
+        raise LinkError(f"{self.name}: this link has no simulated clock")
+
     def set_param(self, name: str, value: float, timeout_s: float = 2.0) -> tuple:
         """(accepted, value in force, reason). Links without parameters raise."""
         raise LinkError(f"{self.name}: this link carries no parameters; pass them to the DUT at launch")
+
+    def _commit(self, timeout_s: float) -> dict:
+        """Send PARAM_COMMIT and collect {name: value in force} of every parameter."""
+        raise LinkError(f"{self.name}: this link carries no parameters")
+
+    def push_params(self, params: dict, timeout_s: float = 2.0) -> None:
+        """Set a whole parameter set as one push: PARAM_BEGIN, a PARAM_SET each,
+        PARAM_COMMIT. The node checks the set whole, so an intermediate
+        combination never needs to pass, and a push that dies half way leaves
+        the old, checked set in force (and the gain check as it was). Raises
+        LinkError, naming the parameters, when the set in force is not this one."""
+        self.command(proto.CMD_PARAM_BEGIN)
+        for k, v in params.items():
+            ok, got, why = self.set_param(k, v, timeout_s=timeout_s)
+            if not ok:
+                self.command(proto.CMD_PARAM_ABORT)
+                raise LinkError(f"the DUT refused {k}={v:.6g} (kept {got:.6g}): {why}")
+        n_txt = len(self.texts)
+        in_force = self._commit(timeout_s)
+        bad = {k: (v, in_force.get(k)) for k, v in params.items()
+               if k not in in_force or abs(in_force[k] - v) > 1e-6 * max(1.0, abs(v))}
+        if bad:
+            why = " ".join(self.texts[n_txt:]) or "no reason given"
+            raise LinkError(f"the DUT refused the parameter set ({why}); wanted, in force: "
+                            + ", ".join(f"{k} {w:.6g}, {g}" for k, (w, g) in sorted(bad.items())))
 
     def close(self) -> None:
         pass
@@ -237,9 +271,14 @@ def open_stream(device: str) -> _Stream:
 class MavlinkTransport(Transport):
     name = "serial (MAVLink)"
 
-    def __init__(self, stream: _Stream, log_path: Path | None = None, sysid: int = 255):
+    def __init__(self, stream: _Stream, log_path: Path | None = None, sysid: int = 255,
+                 sim_clock_period_us: int | None = None):
         super().__init__()
         self.stream = stream
+        self.sim_clock = sim_clock_period_us is not None
+        self.sim_period_us = sim_clock_period_us or 0
+        self.sim_us = 0
+        self.sim_ticks = 0
         mod = proto.mavlink_module()
         self.mod = mod
         self.mav = mod.MAVLink(None, srcSystem=sysid, srcComponent=0)
@@ -253,12 +292,16 @@ class MavlinkTransport(Transport):
         if self.tlog:
             self.tlog.write(struct.pack(">Q", int(time.time() * 1e6)) + raw)
 
-    def _send(self, msg) -> None:
+    tx_filter = None  # fault injection: callable(raw bytes of a sample) -> the byte strings to write now
+
+    def _send(self, msg, sample: bool = False) -> None:
         raw = msg.pack(self.mav)
         self.mav.seq = (self.mav.seq + 1) % 256
-        self.stream.write(raw)
-        self._log(raw)
-        self.counters.sent += 1
+        out = self.tx_filter(raw) if sample and self.tx_filter is not None else [raw]
+        for b in out:
+            self.stream.write(b)
+            self._log(b)
+            self.counters.sent += 1
 
     def _pump(self, timeout_s: float) -> None:
         data = self.stream.read(timeout_s)
@@ -282,11 +325,16 @@ class MavlinkTransport(Transport):
             self._dut_seq = seq
             self.counters.received += 1
             if t == "UPR_TORQUE":
-                self.replies.append(Reply(m.sample_idx, m.tau_nm, m.tau_theta_nm, m.tau_force_nm, m.flags, m.state, now))
+                self.replies.append(Reply(m.sample_idx, m.tau_nm, m.tau_theta_nm, m.tau_force_nm, m.flags, m.state, now,
+                                          getattr(m, "tick", 0)))
             elif t == "UPR_TELEMETRY":
                 self.telemetry = m.to_dict()
                 self.status = {"state": m.state, "flags": m.flags, "rejects": {
                     "unknown": m.rej_unknown, "length": m.rej_length, "crc": m.rej_crc, "seq": m.rej_seq}}
+            elif t == "UPR_HEALTH":
+                self.health = m.to_dict()
+                if m.fault_cause and (not self.fault_causes or self.fault_causes[-1] != m.fault_cause):
+                    self.fault_causes.append(m.fault_cause)
             elif t == "STATUSTEXT":
                 txt = m.text.decode(errors="replace") if isinstance(m.text, bytes) else m.text
                 self.texts.append(txt.rstrip("\x00"))
@@ -295,10 +343,19 @@ class MavlinkTransport(Transport):
                 self.params[pid.rstrip("\x00")] = m.param_value
 
     def send_sample(self, idx, enc, lc, age_us=0):
-        self._send(self.mod.MAVLink_upr_sensor_sample_message(idx & 0xFFFFFFFF, int(enc), list(lc), int(age_us)))
+        self._send(self.mod.MAVLink_upr_sensor_sample_message(idx & 0xFFFFFFFF, int(enc), list(lc), int(age_us)),
+                   sample=True)
 
     def command(self, cmd):
         self._send(self.mod.MAVLink_upr_command_message(1, 1, cmd))
+
+    def send_tick(self, again: bool = False):
+        """Advance the node's clock by one period (again: repeat the last tick,
+        whose frame was lost; the node answers it once more, idempotently)."""
+        if not again:
+            self.sim_us += self.sim_period_us
+            self.sim_ticks += 1
+        self._send(self.mod.MAVLink_upr_sim_tick_message(self.sim_us, self.sim_ticks))
 
     def set_param(self, name, value, timeout_s=2.0):
         self.params.pop(name, None)
@@ -314,6 +371,21 @@ class MavlinkTransport(Transport):
         accepted = abs(got - value) <= 1e-6 * max(1.0, abs(value))
         reason = " ".join(self.texts[n_txt:]) if not accepted else ""
         return accepted, got, reason
+
+    def _commit(self, timeout_s):
+        from . import params as ptable
+
+        names = {p.name for p in ptable.table()}
+        self.params.clear()
+        self.command(proto.CMD_PARAM_COMMIT)
+        deadline = time.monotonic() + timeout_s
+        while not names <= set(self.params):
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise LinkError(f"PARAM_COMMIT: {len(names - set(self.params))} values in force not reported "
+                                f"within {timeout_s} s")
+            self._pump(left)
+        return dict(self.params)
 
     def close(self):
         try:
@@ -480,6 +552,18 @@ class CanTransport(Transport):
                 accepted, got = self.param_replies.pop(index)
                 return accepted, got, "" if accepted else "refused by the node (CAN carries no reason; see its MAVLink STATUSTEXT)"
         raise LinkError(f"PARAM_SET {name}: no PARAM_VALUE within {timeout_s} s (3 tries)")
+
+    def _commit(self, timeout_s):
+        names = {i: n for n, i in self.param_index.items()}
+        self.param_replies.clear()
+        self.command(proto.CMD_PARAM_COMMIT)
+        deadline = time.monotonic() + timeout_s
+        while not set(names) <= set(self.param_replies):
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise LinkError(f"PARAM_COMMIT: values in force not reported within {timeout_s} s")
+            self._pump(left)
+        return {names[i]: v for i, (_acc, v) in self.param_replies.items() if i in names}
 
     def close(self):
         try:

@@ -1,0 +1,360 @@
+"""Faults in the scenario file: what goes wrong, when, and what the node must do.
+
+A scenario's `[[faults]]` list; each fault has a kind, a window (at_s,
+duration_s), a target and parameters, and an `[faults.expect]` table with
+the response the run asserts:
+
+  kind          what it does                                   target           parameters
+  drop          the frames are not sent                        sample           rate (fraction)
+  duplicate     each frame is sent twice                       sample           rate
+  reorder       each frame swaps with the next one             sample
+  delay         the frames arrive late (whole periods)         sample           delay_s, jitter_s
+  corrupt       bit flip, bad CRC, or a truncated frame        sample           mode, rate
+  stuck         the channel repeats its value at the onset     lc1..lc4, encoder
+  saturate      the cell reads its ADC rail                    lc1..lc4
+  offset        the cell's force drifts by value newtons       lc1..lc4         value (N)
+  gain          the cell's force scales by value               lc1..lc4         value (factor)
+  glitch        the encoder jumps by value radians             encoder          value (rad)
+  out_of_range  the encoder reads beyond +-pi/2                encoder
+  nan           the controller's inputs are NaN (in-process)   theta, toe, heel
+  stall         the harness pauses stall_ms of wall time       -                stall_ms
+
+Frame faults need a link (dut.kind sil, pil or external over serial); nan
+needs the in-process library (the wire carries integer counts); the rest
+work everywhere. In lockstep over serial the node keeps the simulator's
+clock (UPR_SIM_TICK), so its watchdog and its counters run on simulated
+time and every expectation below is exact, not a race.
+
+expect:
+  fault         the FAULT cause the node must report ("watchdog", "stale", "e2e",
+                "tilt", "contact", "loop"), "any", or "none": it must stay out of FAULT
+  within_ms     the FAULT comes at most this long after the last good tick before the onset
+  latched       once in FAULT it stays there (after the fault has ended) until the clear
+  zero_torque   the torque is exactly 0 from the FAULT until the clear
+  clear_at_s    the harness sends CLEAR_FAULT at this time, and ARM 2 periods later
+  clear_refused the node refuses that clear: still FAULT 50 ms after it
+  recover       ACTIVE again within 0.1 s of the clear (and the scenario's stand criterion)
+  max_dtau_nm   no torque step above this between two ACTIVE ticks, from the onset to
+                0.5 s after the fault's end
+  counts        minimum values of the node's counters at the end of the run (UPR_HEALTH
+                fields, and rej_unknown, rej_length, rej_crc, rej_seq of UPR_TELEMETRY)
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import random
+import time
+from dataclasses import dataclass, field
+
+from rig_sim.config import ConfigError, fill
+
+FRAME_KINDS = ("drop", "duplicate", "reorder", "delay", "corrupt")
+SENSOR_KINDS = ("stuck", "saturate", "offset", "gain", "glitch", "out_of_range", "nan")
+KINDS = FRAME_KINDS + SENSOR_KINDS + ("stall",)
+CELLS = ("lc1", "lc2", "lc3", "lc4")
+CAUSES = ("watchdog", "tilt", "contact", "stale", "e2e", "loop")
+CORRUPT_MODES = ("bitflip", "crc", "truncate")
+TARGETS = {
+    "drop": ("sample",), "duplicate": ("sample",), "reorder": ("sample",), "delay": ("sample",),
+    "corrupt": ("sample",), "stuck": CELLS + ("encoder",), "saturate": CELLS, "offset": CELLS, "gain": CELLS,
+    "glitch": ("encoder",), "out_of_range": ("encoder",), "nan": ("theta", "toe", "heel"), "stall": ("-",),
+}
+MAX_FAULTS = 64
+
+
+class FaultError(ValueError):
+    def __init__(self, key: str, msg: str):
+        super().__init__(f"{key}: {msg}")
+        self.key, self.msg = key, msg
+
+
+@dataclass
+class Expect:
+    fault: str = "any"
+    within_ms: float = -1.0       # < 0: not checked
+    latched: bool = True
+    zero_torque: bool = True
+    clear_at_s: float = -1.0      # < 0: no clear
+    clear_refused: bool = False   # the clear must be refused (posture or contact still bad)
+    recover: bool = False
+    max_dtau_nm: float = -1.0     # < 0: not checked
+    counts: dict = field(default_factory=dict)
+
+
+@dataclass
+class Fault:
+    kind: str = ""
+    at_s: float = 0.0
+    duration_s: float = 0.0       # 0: one period
+    target: str = ""              # "" : the kind's first target
+    rate: float = 1.0
+    mode: str = "bitflip"
+    delay_s: float = 0.0
+    jitter_s: float = 0.0
+    value: float = 0.0
+    stall_ms: float = 0.0
+    expect: Expect = field(default_factory=Expect)
+
+    def window(self, dt: float) -> tuple[int, int]:
+        """[first, end) tick of the fault."""
+        k0 = int(round(self.at_s / dt))
+        return k0, k0 + max(1, int(round(self.duration_s / dt)))
+
+
+def parse(items, duration_s: float, dut_kind: str, transport_kind: str, prefix: str = "faults") -> list[Fault]:
+    """The `[[faults]]` list, validated; FaultError names the dotted key."""
+    if not isinstance(items, list) or not all(isinstance(x, dict) for x in items):
+        raise FaultError(prefix, "must be a list of tables ([[faults]])")
+    if len(items) > MAX_FAULTS:
+        raise FaultError(prefix, f"at most {MAX_FAULTS} faults in one scenario, not {len(items)}")
+    out = []
+    for i, d in enumerate(items):
+        key = f"{prefix}[{i}]"
+        f = Fault()
+        try:
+            fill(f, d, key + ".")
+        except ConfigError as e:
+            raise FaultError(e.key, str(e).split(": ", 1)[1]) from None
+        if f.kind not in KINDS:
+            raise FaultError(f"{key}.kind", f"must be one of {', '.join(KINDS)}, not {f.kind!r}")
+        f.target = f.target or TARGETS[f.kind][0]
+        if f.target not in TARGETS[f.kind]:
+            raise FaultError(f"{key}.target", f"a {f.kind} fault targets {', '.join(TARGETS[f.kind])}, not {f.target!r}")
+        if not 0 <= f.at_s < duration_s:
+            raise FaultError(f"{key}.at_s", f"must lie within the run, [0, {duration_s:g}) s, not {f.at_s}")
+        if not 0 <= f.duration_s <= duration_s - f.at_s:
+            raise FaultError(f"{key}.duration_s", f"must be >= 0 and end within the run, not {f.duration_s}")
+        if not 0 < f.rate <= 1:
+            raise FaultError(f"{key}.rate", f"must be in (0, 1], not {f.rate}")
+        if f.mode not in CORRUPT_MODES:
+            raise FaultError(f"{key}.mode", f"must be one of {', '.join(CORRUPT_MODES)}, not {f.mode!r}")
+        if not (0 <= f.delay_s <= 0.1 and 0 <= f.jitter_s <= 0.01):
+            raise FaultError(f"{key}.delay_s", "delay_s must be in [0, 0.1] s and jitter_s in [0, 0.01] s")
+        if not 0 <= f.stall_ms <= 10000:
+            raise FaultError(f"{key}.stall_ms", f"must be in [0, 10000] ms, not {f.stall_ms}")
+        if f.kind == "gain" and not 0 < f.value < 10:
+            raise FaultError(f"{key}.value", f"a gain fault scales by a factor in (0, 10), not {f.value}")
+        if f.kind in ("offset", "glitch") and f.value == 0:
+            raise FaultError(f"{key}.value", f"a {f.kind} fault needs a value ({'N' if f.kind == 'offset' else 'rad'})")
+        e = f.expect
+        if e.fault not in CAUSES + ("any", "none"):
+            raise FaultError(f"{key}.expect.fault", f"must be one of {', '.join(CAUSES + ('any', 'none'))}, not {e.fault!r}")
+        if e.clear_at_s >= 0 and not f.at_s < e.clear_at_s < duration_s:
+            raise FaultError(f"{key}.expect.clear_at_s", f"must come after the onset ({f.at_s:g} s) and within the run")
+        if e.clear_refused and (e.clear_at_s < 0 or e.recover):
+            raise FaultError(f"{key}.expect.clear_refused", "needs expect.clear_at_s, and excludes recover")
+        if e.recover and e.clear_at_s < 0 and e.fault != "none":
+            raise FaultError(f"{key}.expect.recover", "needs expect.clear_at_s: a FAULT is latched until it is cleared")
+        if not isinstance(e.counts, dict) or not all(isinstance(v, int) and not isinstance(v, bool) and v >= 0
+                                                     for v in e.counts.values()):
+            raise FaultError(f"{key}.expect.counts", "must be a table of counter = least value (whole numbers >= 0)")
+        if f.kind in FRAME_KINDS and dut_kind == "inproc":
+            raise FaultError(f"{key}.kind", f"a {f.kind} fault needs frames on a link: dut.kind sil, pil or external")
+        if f.kind in FRAME_KINDS and transport_kind != "serial":
+            raise FaultError(f"{key}.kind", f"frame faults are injected on the serial (MAVLink) link only so far, "
+                                            f"not {transport_kind!r}")
+        if f.kind == "nan" and dut_kind != "inproc":
+            raise FaultError(f"{key}.kind", "the wire carries integer counts: a nan fault needs dut.kind = \"inproc\"")
+        node_only = e.fault not in ("none", "any") or e.clear_at_s >= 0 or e.counts
+        if dut_kind == "inproc" and node_only:
+            raise FaultError(f"{key}.expect", "FAULT states, clears and counters are the firmware's: in-process only "
+                                              "fault = \"none\" and max_dtau_nm can be checked")
+        out.append(f)
+    starts = [f.at_s for f in out]
+    if starts != sorted(starts):
+        raise FaultError(prefix, "faults must be listed in the order they start (at_s ascending)")
+    return out
+
+
+class Injector:
+    """Applies a scenario's faults tick by tick: to the sample (sensor faults),
+    to the sample's bytes on the link (frame faults), and to the harness (stall,
+    and the clear/arm commands of the expectations). Random choices (rate,
+    jitter, which bit) come from the scenario's seed: a run replays exactly."""
+
+    def __init__(self, faults: list[Fault], dt: float, seed: int, rig):
+        self.faults, self.dt, self.rig = faults, dt, rig
+        self.rng = random.Random(seed * 7919 + 17)
+        self.windows = [f.window(dt) for f in faults]
+        self.k = -1
+        self.held: dict = {}            # fault index -> the value held by a stuck fault
+        self.delayed: list = []         # (due tick, raw bytes)
+        self.swap: bytes | None = None  # reorder: the frame waiting for the next one
+        self.events: list = []          # (t_s, kind, what)
+        clears = sorted(f.expect.clear_at_s for f in faults if f.expect.clear_at_s >= 0)
+        self.commands = {}
+        for c in clears:
+            kc = int(round(c / dt))
+            self.commands[kc] = "clear"
+            self.commands[kc + 2] = "arm"
+
+    def active(self, k: int):
+        return [(f, i) for i, (f, (a, b)) in enumerate(zip(self.faults, self.windows)) if a <= k < b]
+
+    # ---------------------------------------------------------------- per tick
+
+    def begin_tick(self, k: int) -> str | None:
+        """Start tick k: a stall happens now; returns "clear", "arm" or None
+        for a command the harness must send before this tick's sample."""
+        self.k = k
+        for f, _ in self.active(k):
+            if f.kind == "stall" and k == f.window(self.dt)[0]:
+                self.events.append((k * self.dt, "stall", f"{f.stall_ms:g} ms"))
+                time.sleep(f.stall_ms / 1000.0)
+        return self.commands.get(k)
+
+    def sample(self, s):
+        """The sample as the faulty sensors report it."""
+        enc, lc = s.encoder_count, list(s.loadcell_counts)
+        cal = self.rig.calibration
+        for f, i in self.active(self.k):
+            if f.kind not in SENSOR_KINDS or f.kind == "nan":
+                continue
+            if f.target == "encoder":
+                if f.kind == "stuck":
+                    enc = self.held.setdefault(i, enc)
+                elif f.kind == "glitch":
+                    enc = enc + int(round(f.value / self.rig.enc_res))
+                elif f.kind == "out_of_range":
+                    enc = int(math.copysign(self.rig.cfg.robot.encoder.counts_per_rev // 4 + 64, enc or 1))
+            else:
+                c = CELLS.index(f.target)
+                if f.kind == "stuck":
+                    lc[c] = self.held.setdefault(i, lc[c])
+                elif f.kind == "saturate":
+                    lc[c] = cal.max_count
+                elif f.kind in ("offset", "gain"):
+                    force = (lc[c] - cal.zero_count) * cal.n_per_count
+                    force = force + f.value if f.kind == "offset" else force * f.value
+                    lc[c] = min(cal.max_count, max(0, int(round(force / cal.n_per_count)) + cal.zero_count))
+        if enc == s.encoder_count and lc == list(s.loadcell_counts):
+            return s
+        return dataclasses.replace(s, encoder_count=enc, loadcell_counts=tuple(lc))
+
+    def decoded(self, values: tuple) -> tuple:
+        """In-process: the controller's inputs (theta, F_T, F_H), NaN where a nan fault says."""
+        th, ft, fh = values
+        for f, _ in self.active(self.k):
+            if f.kind == "nan":
+                th = math.nan if f.target == "theta" else th
+                ft = math.nan if f.target == "toe" else ft
+                fh = math.nan if f.target == "heel" else fh
+        return th, ft, fh
+
+    def frames(self, raw: bytes) -> list[bytes]:
+        """The byte strings to write for this tick's sample frame: the link's tx_filter."""
+        k = self.k
+        out = [b for due, b in self.delayed if due <= k]
+        self.delayed = [(due, b) for due, b in self.delayed if due > k]
+        if self.swap is not None:
+            held, self.swap = self.swap, None
+            out += [raw, held]  # the reorder: this frame overtakes the one held back
+            return out
+        for f, _ in self.active(k):
+            if f.kind not in FRAME_KINDS or self.rng.random() >= f.rate:
+                continue
+            if f.kind == "drop":
+                self.events.append((k * self.dt, "drop", ""))
+                return out
+            if f.kind == "duplicate":
+                return out + [raw, raw]
+            if f.kind == "reorder":
+                self.swap = raw
+                return out
+            if f.kind == "delay":
+                d = f.delay_s + self.rng.uniform(0.0, f.jitter_s)
+                self.delayed.append((k + max(1, int(round(d / self.dt))), raw))
+                return out
+            if f.kind == "corrupt":
+                b = bytearray(raw)
+                if f.mode == "bitflip":
+                    pos = self.rng.randrange(10, len(b) - 2)  # a payload bit: the CRC must catch it
+                    b[pos] ^= 1 << self.rng.randrange(8)
+                elif f.mode == "crc":
+                    b[-1] ^= 0xFF
+                else:  # truncate: the frame ends early; the parser reads into the next one
+                    b = b[: max(1, len(b) // 2)]
+                return out + [bytes(b)]
+        return out + [raw]
+
+
+# -------------------------------------------------------------------- checks
+
+def evaluate(faults: list[Fault], cols: dict, dt: float, counters: dict, causes: list, state_fault: int,
+             state_active: int) -> list[dict]:
+    """Each fault's expectations against the run: a row per fault with what
+    was expected, what was measured, and whether it passed."""
+    import numpy as np
+
+    t, state, tau = cols["t_s"], cols["state"].astype(int), cols["tau_nm"]
+    n = len(t)
+    rows = []
+    for i, f in enumerate(faults):
+        e = f.expect
+        k0, k1 = f.window(dt)
+        checks = []
+        if k0 >= n:
+            rows.append({"fault": i, "kind": f.kind, "at_s": f.at_s, "passed": False,
+                         "checks": [{"check": "reached", "expected": f"tick {k0}", "measured": f"run ended at {n}",
+                                     "passed": False}]})
+            continue
+        kc = int(round(e.clear_at_s / dt)) if e.clear_at_s >= 0 else n
+        # this fault's reach: until the next fault starts, and for "none" at most 0.5 s past its end
+        later = [g.window(dt)[0] for g in faults if g.at_s > f.at_s]
+        reach = min([n] + later)
+        if e.fault == "none":
+            reach = min(reach, k1 + int(round(0.5 / dt)))
+        in_fault = np.nonzero(state[k0:reach] == state_fault)[0]
+        kf = k0 + int(in_fault[0]) if in_fault.size else None
+        if e.fault == "none":
+            checks.append({"check": "no FAULT", "expected": f"none until {t[reach - 1]:.3f} s", "measured":
+                           "never" if kf is None else f"FAULT at {t[kf]:.4f} s", "passed": kf is None})
+        else:
+            checks.append({"check": "FAULT", "expected": e.fault, "measured":
+                           "none" if kf is None else f"at {t[kf]:.4f} s, causes {sorted(set(causes)) or ['?']}",
+                           "passed": bool(kf is not None and (e.fault == "any" or e.fault in causes))})
+            if e.within_ms >= 0:
+                lat = None if kf is None else (t[kf] - t[max(0, k0 - 1)]) * 1000.0
+                checks.append({"check": "latency", "expected": f"<= {e.within_ms:g} ms after the last good tick",
+                               "measured": "no FAULT" if lat is None else f"{lat:.1f} ms",
+                               "passed": bool(lat is not None and lat <= e.within_ms + 1e-6)})
+            if kf is not None and e.latched:
+                seg = state[kf:min(kc, n)]
+                ok = bool(np.all(seg == state_fault))
+                checks.append({"check": "latched", "expected": "FAULT until the clear", "measured":
+                               "held" if ok else f"left FAULT at {t[kf + int(np.argmax(seg != state_fault))]:.4f} s",
+                               "passed": ok})
+            if kf is not None and e.zero_torque:
+                seg = tau[kf:min(kc, n)]
+                worst = float(np.abs(seg).max()) if seg.size else 0.0
+                checks.append({"check": "zero torque", "expected": "exactly 0 in FAULT", "measured": f"max |tau| {worst:.3g}",
+                               "passed": bool(worst == 0.0)})
+        if e.clear_refused:
+            seg = state[kc:min(n, kc + int(round(0.05 / dt)) + 1)] if kc < n else np.array([])
+            ok = bool(seg.size) and bool(np.all(seg == state_fault))
+            checks.append({"check": "clear refused", "expected": "FAULT 50 ms after the clear", "measured":
+                           "still FAULT" if ok else "not FAULT" if seg.size else "the run ended", "passed": ok})
+        if e.recover and kc < n:
+            after = np.nonzero(state[kc:min(n, kc + int(round(0.1 / dt)) + 1)] == state_active)[0]
+            checks.append({"check": "recover", "expected": "ACTIVE within 0.1 s of the clear", "measured":
+                           f"ACTIVE at {t[kc + int(after[0])]:.4f} s" if after.size else "not ACTIVE",
+                           "passed": bool(after.size)})
+        elif e.recover:
+            checks.append({"check": "recover", "expected": "a clear within the run", "measured": "the run ended",
+                           "passed": False})
+        if e.max_dtau_nm >= 0:
+            hi = min(n, k1 + int(round(0.5 / dt)))
+            a = slice(max(1, k0), hi)
+            both = (state[a] == state_active) & (state[max(0, k0 - 1):hi - 1] == state_active)
+            steps = np.abs(np.diff(tau[max(0, k0 - 1):hi]))[both] if hi > k0 else np.array([])
+            worst = float(steps.max()) if steps.size else 0.0
+            checks.append({"check": "torque step", "expected": f"<= {e.max_dtau_nm:g} N m", "measured": f"{worst:.4g} N m",
+                           "passed": bool(worst <= e.max_dtau_nm)})
+        for name, least in sorted(e.counts.items()):
+            got = counters.get(name)
+            checks.append({"check": f"count {name}", "expected": f">= {least}", "measured": "not reported" if got is None
+                           else str(got), "passed": bool(got is not None and got >= least)})
+        rows.append({"fault": i, "kind": f.kind, "target": f.target, "at_s": f.at_s, "duration_s": f.duration_s,
+                     "passed": bool(all(c["passed"] for c in checks)), "checks": checks})
+    return rows

@@ -1,0 +1,110 @@
+"""Faults in the loop: every shipped fault scenario (hil/scenarios/faults/)
+against the SIL firmware over its serial link, in lockstep on the
+simulator's clock, each with the response it states; negative controls (the
+same scenario on a node whose check is switched off by a parameter must
+fail); and the loader's errors for bad [[faults]] tables."""
+from pathlib import Path
+
+import pytest
+
+from hil import runner
+from hil import scenario as scn
+
+from .conftest import selected
+
+FAULT_DIR = scn.SCENARIO_DIR / "faults"
+FAULT_SCENARIOS = sorted(p.stem for p in FAULT_DIR.glob("*.toml"))
+
+# A node with the check that answers the fault switched off (or made blind) by a
+# parameter must fail the scenario: otherwise the scenario does not test the check.
+NEGATIVE = {
+    "stream_stop": {"WDG_MS": 60000},          # no watchdog: never FAULT
+    "bad_values": {"WDG_MS": 60000},            # the rail's samples rejected, but nothing trips
+    "stuck_loadcell": {"STUCK_N": 0},           # no stuck-value check
+    "unloaded_foot": {"CONTACT_TICKS": 100000}, # no contact-loss latch
+    "drop_burst": {"WDG_MS": 4},                # a watchdog shorter than the bursts: FAULT where none is allowed
+    "corrupt_frames": {"WDG_MS": 1},            # the same, for the gaps the rejected frames leave
+    "out_of_order": {"WDG_MS": 1},
+}
+
+needs_sil = pytest.mark.skipif("sil-serial" not in selected(), reason="UPRIGHT_HIL does not select sil-serial")
+
+
+def test_every_fault_scenario_has_a_negative_control():
+    assert set(FAULT_SCENARIOS) == set(NEGATIVE)
+
+
+@needs_sil
+@pytest.mark.parametrize("name", FAULT_SCENARIOS)
+def test_fault_scenario(name, tmp_path):
+    sc = scn.load(FAULT_DIR / f"{name}.toml")
+    s = runner.run(sc, tmp_path, progress=False, figure=False)
+    bad = [(r["kind"], c) for r in s["faults"] for c in r["checks"] if not c["passed"]]
+    assert s["as_expected"] and not bad, (bad, s["phases"], s["outcome"])
+    assert s["outcome"] == "completed" and s["ticks"] == round(sc.scenario.duration_s / sc.rig.dt_s)
+    assert (tmp_path / "bus.tlog").stat().st_size > 0
+
+
+@needs_sil
+@pytest.mark.parametrize("name", FAULT_SCENARIOS)
+def test_fault_scenario_fails_on_a_node_without_the_check(name, tmp_path):
+    sc = scn.load(FAULT_DIR / f"{name}.toml", {"dut.params": NEGATIVE[name]})
+    s = runner.run(sc, tmp_path, progress=False, figure=False)
+    assert not s["as_expected"], s["faults"]
+
+
+@pytest.mark.parametrize("fault, key", [
+    ({"kind": "melt", "at_s": 1.0}, "faults[0].kind"),
+    ({"kind": "stuck", "target": "lc9", "at_s": 1.0}, "faults[0].target"),
+    ({"kind": "drop", "at_s": 99.0}, "faults[0].at_s"),
+    ({"kind": "drop", "at_s": 1.0, "duration_s": -1.0}, "faults[0].duration_s"),
+    ({"kind": "drop", "at_s": 1.0, "rate": 1.5}, "faults[0].rate"),
+    ({"kind": "drop", "at_s": 1.0, "rate": float("nan")}, "faults[0].rate"),
+    ({"kind": "corrupt", "mode": "fire", "at_s": 1.0}, "faults[0].mode"),
+    ({"kind": "gain", "target": "lc1", "value": 0.0, "at_s": 1.0}, "faults[0].value"),
+    ({"kind": "drop", "at_s": 1.0, "expect": {"fault": "bored"}}, "faults[0].expect.fault"),
+    ({"kind": "drop", "at_s": 1.0, "expect": {"clear_at_s": 0.5}}, "faults[0].expect.clear_at_s"),
+    ({"kind": "drop", "at_s": 1.0, "expect": {"recover": True, "fault": "watchdog"}}, "faults[0].expect.recover"),
+    ({"kind": "drop", "at_s": 1.0, "expect": {"counts": {"rej_crc": -1}}}, "faults[0].expect.counts"),
+    ({"kind": "drop", "at_s": 1.0, "typo": 1}, "faults[0].typo"),
+])
+def test_bad_fault_tables_name_the_key(fault, key):
+    with pytest.raises(scn.ScenarioError) as e:
+        scn.from_dict({"dut": {"kind": "sil"}, "faults": [fault]})
+    assert e.value.key == key, str(e.value)
+
+
+def test_fault_placement_and_order_are_checked():
+    with pytest.raises(scn.ScenarioError) as e:  # frames need a link
+        scn.from_dict({"faults": [{"kind": "drop", "at_s": 1.0}]})
+    assert e.value.key == "faults[0].kind"
+    with pytest.raises(scn.ScenarioError) as e:  # the wire carries integer counts
+        scn.from_dict({"dut": {"kind": "sil"}, "faults": [{"kind": "nan", "at_s": 1.0}]})
+    assert e.value.key == "faults[0].kind"
+    with pytest.raises(scn.ScenarioError) as e:
+        scn.from_dict({"dut": {"kind": "sil"}, "faults": [{"kind": "drop", "at_s": 2.0}, {"kind": "drop", "at_s": 1.0}]})
+    assert e.value.key == "faults"
+    with pytest.raises(scn.ScenarioError) as e:  # FAULT states are the firmware's
+        scn.from_dict({"faults": [{"kind": "stuck", "target": "lc1", "at_s": 1.0, "expect": {"fault": "stale"}}]})
+    assert e.value.key == "faults[0].expect"
+    with pytest.raises(scn.ScenarioError) as e:
+        scn.from_dict({"dut": {"kind": "sil", "params": {"NOPE": 1}}})
+    assert e.value.key == "dut.params.NOPE"
+    with pytest.raises(scn.ScenarioError) as e:
+        scn.from_dict({"dut": {"kind": "sil", "params": {"WDG_MS": 0}}})
+    assert e.value.key == "dut.params.WDG_MS"
+
+
+def test_inproc_sensor_fault_runs_and_is_replayable(tmp_path):
+    """A sensor fault in-process (the library alone): a loadcell offset drift,
+    which the force integral of (17) absorbs into a small posture bias; the
+    run is deterministic, so two runs give the same trace."""
+    data = {"scenario": {"duration_s": 3.0, "plate": [[0.0, 0.0]], "seed": 3},
+            "faults": [{"kind": "offset", "target": "lc2", "value": 0.2, "at_s": 1.0, "duration_s": 1.0,
+                        "expect": {"fault": "none", "max_dtau_nm": 0.05}}]}
+    a, b = {}, {}
+    s1 = runner.run(scn.from_dict(data), tmp_path / "a", progress=False, figure=False, arrays=a)
+    runner.run(scn.from_dict(data), tmp_path / "b", progress=False, figure=False, arrays=b)
+    assert s1["faults"][0]["passed"], s1["faults"]
+    assert (a["tau_nm"] == b["tau_nm"]).all()
+    assert Path(tmp_path / "a" / "trace.csv").exists()
