@@ -42,6 +42,9 @@ MUTANTS = [
      "app->mav_peer[i].used", "test_mav_sequence_per_sender", "one sequence shared by all senders"),
     ("firmware/app/upr_app.c", "    if (gap == 0u || gap >= UPR_SKIP_MAX) {", "    if (1) {",
      "test_lost_samples_are_a_gap_not_a_rate_kick", "a gap differentiated as one period"),
+    ("firmware/app/upr_app.c", "    {\n        const uint8_t st = app->state == UPR_STATE_ACTIVE ? MAV_STATE_ACTIVE",
+     "    if (app->heard[UPR_LINK_MAV]) {\n        const uint8_t st = app->state == UPR_STATE_ACTIVE ? MAV_STATE_ACTIVE",
+     "test_heartbeat_from_boot_on_every_link", "HEARTBEAT only once spoken to"),
 ]
 
 

@@ -536,9 +536,12 @@ static void send_status(upr_app_t *app, uint32_t now)
     app->rejects_at_status = total_rejects(app);
 }
 
+/* HEARTBEAT on every link from boot, heard or not (as MAVLink vehicles and
+ * DroneCAN/CANopen nodes announce themselves): a ground station that is not
+ * ours sees the node without speaking first. It commands nothing. */
 static void send_heartbeat(upr_app_t *app, uint32_t now)
 {
-    if (app->heard[UPR_LINK_CAN]) {
+    {
         struct upright_heartbeat_t m;
         uint8_t f[8];
         (void)upright_heartbeat_init(&m);
@@ -552,7 +555,7 @@ static void send_heartbeat(upr_app_t *app, uint32_t now)
         (void)upright_heartbeat_pack(f, &m, sizeof f);
         upr_hal_can_send(UPR_CAN_HEARTBEAT_ID, f, 8u);
     }
-    if (app->heard[UPR_LINK_MAV]) {
+    {
         const uint8_t st = app->state == UPR_STATE_ACTIVE ? MAV_STATE_ACTIVE
                          : app->state == UPR_STATE_FAULT ? MAV_STATE_CRITICAL : MAV_STATE_STANDBY;
         (void)mavlink_msg_heartbeat_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
@@ -1045,6 +1048,13 @@ static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
         mavlink_msg_upr_sim_tick_decode(msg, &m);
         app->sim_us = (uint32_t)m.time_us;
         app->sim_tick = m.tick;
+        if (!app->sim_synced) {
+            /* the first tick after boot is the boot, on the simulator's clock: uptime
+             * counts from it (a reset mid-run shows as uptime going back) */
+            app->sim_synced = true;
+            app->boot_us = app->last_status_us = app->last_hb_us = app->last_tick_us = app->last_telemetry_us =
+                app->sim_us;
+        }
         upr_app_poll(app);
         send_torque(app, UPR_LINK_MAV); /* the motor command in force at this tick */
         break;

@@ -151,6 +151,7 @@ typedef struct {
     uint8_t mav_peer_next;  /* the slot a new sender takes when all are used */
     uint32_t mav_lost;
     uint32_t sim_tick;      /* sim-clock mode: the tick of the last UPR_SIM_TICK */
+    bool sim_synced;        /* sim-clock mode: a tick has set the clock since boot */
     uint16_t statustext_id;
 } upr_app_t;
 

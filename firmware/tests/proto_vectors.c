@@ -149,7 +149,7 @@ static void mav_encode(void)
     char pid[16] = "KP";
     memset(&st, 0, sizeof st);
     printf("{\"msg\": \"UPR_TORQUE\", \"sample_idx\": 123456, \"tau_nm\": -0.75, \"tau_theta_nm\": 0.125, \"tau_force_nm\": -0.875, \"flags\": 4097, \"state\": 2}\n");
-    mavlink_msg_upr_torque_pack_status(1, 1, &st, &m, 123456u, -0.75f, 0.125f, -0.875f, 4097u, 2u);
+    mavlink_msg_upr_torque_pack_status(1, 1, &st, &m, 123456u, -0.75f, 0.125f, -0.875f, 4097u, 2u, 0u);
     emit(&m);
     printf("{\"msg\": \"UPR_TELEMETRY\", \"uptime_ms\": 4000000000, \"tau_f_ns\": 75.5, \"theta_dot_radps\": -0.25, \"samples_ok\": 42000, \"rej_unknown\": 1, \"rej_length\": 2, \"rej_crc\": 3, \"rej_seq\": 4, \"flags\": 64, \"state\": 3, \"fault_cause\": 2}\n");
     mavlink_msg_upr_telemetry_pack_status(1, 1, &st, &m, 4000000000u, 75.5f, -0.25f, 42000u, 1u, 2u, 3u, 4u, 64u, 3u, 2u);

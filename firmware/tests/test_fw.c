@@ -1015,6 +1015,22 @@ static void test_lost_samples_are_a_gap_not_a_rate_kick(void **s)
     assert_int_equal(t.sample_idx, 59);
 }
 
+static void test_heartbeat_from_boot_on_every_link(void **s)
+{
+    int k;
+    (void)s;
+    setup_app(1);
+    for (k = 0; k < 1500; k++) { /* 1.5 s, hearing nothing */
+        upr_app_poll(&app);
+        g_hal.now_us += 1000u;
+    }
+    assert_int_equal(count_id(UPR_CAN_HEARTBEAT_ID), 1);
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_HEARTBEAT, NULL), 1);
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_UPR_TORQUE, NULL), 0); /* and nothing else that commands */
+    assert_int_equal(count_id(UPR_CAN_TORQUE_ID), 0);
+    assert_int_equal(app.state, UPR_STATE_IDLE);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1049,6 +1065,7 @@ int main(void)
         cmocka_unit_test(test_free_running_counts_overruns),
         cmocka_unit_test(test_mav_sequence_per_sender),
         cmocka_unit_test(test_lost_samples_are_a_gap_not_a_rate_kick),
+        cmocka_unit_test(test_heartbeat_from_boot_on_every_link),
     };
 #ifdef UPR_APP_F32
     return cmocka_run_group_tests_name("firmware (float variant)", tests, NULL, NULL);
