@@ -37,7 +37,7 @@ ARM_COMMON := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wdouble-pro
 M0_FLAGS := -mcpu=cortex-m0plus -mfloat-abi=soft
 M4_FLAGS := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 
-.PHONY: help setup lib cross cross-lib cross-fw gen fw-host test demo reproduce clean bench \
+.PHONY: help setup lib cross cross-lib cross-fw gen fw-host test demo reproduce clean bench fuzz soak sweep \
         test-lib test-asan test-cross test-lint test-fw test-fuzz test-py test-hil test-pil test-vcan
 
 help:
@@ -169,6 +169,10 @@ $(BUILD)/mps2/upright_fw_mps2-an386.elf: $(MPS2_SRC) firmware/ports/cortex-m/cor
 	$(ARM_CC) $(FW_ARM_FLAGS) -c $(GEN)/can/upright.c -w -o $(BUILD)/mps2/upright_can.o
 	$(ARM_CC) $(FW_ARM_FLAGS) -T firmware/ports/mps2-an386/linker.ld -o $@ $(MPS2_SRC) $(FW_APP_SRC) $(LIB_SRC) \
 	  $(BUILD)/mps2/upright_can.o -Wl,-Map=$(BUILD)/mps2/upright_fw_mps2-an386.map $(FW_ARM_LINK)
+# The same image on the simulator's clock (UPR_SIM_TICK): a test build, for fault scenarios in PIL.
+$(BUILD)/mps2/upright_fw_mps2-an386_simclock.elf: $(BUILD)/mps2/upright_fw_mps2-an386.elf
+	$(ARM_CC) $(FW_ARM_FLAGS) -DUPR_PORT_SIM_CLOCK -T firmware/ports/mps2-an386/linker.ld -o $@ $(MPS2_SRC) $(FW_APP_SRC) \
+	  $(LIB_SRC) $(BUILD)/mps2/upright_can.o $(FW_ARM_LINK)
 STM32_SRC := $(wildcard firmware/ports/stm32f4/*.c) $(CORTEXM_SRC)
 $(BUILD)/stm32f4/upright_fw_stm32f4.elf: $(STM32_SRC) $(wildcard firmware/ports/stm32f4/*.h firmware/ports/cortex-m/*.h) firmware/ports/stm32f4/linker.ld $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
 	@mkdir -p $(@D)
@@ -210,16 +214,38 @@ $(BUILD)/fuzz/$(1): firmware/fuzz/$(1).c firmware/fuzz/fuzz_common.h firmware/te
 endef
 $(eval $(call fuzz_target,fuzz_can))
 $(eval $(call fuzz_target,fuzz_mav))
-test-fuzz: $(BUILD)/fuzz/fuzz_can $(BUILD)/fuzz/fuzz_mav
+# The same targets with source-based coverage (no sanitizers), to show what the corpus reaches.
+define fuzz_cov_target
+$(BUILD)/fuzzcov/$(1): firmware/fuzz/$(1).c firmware/fuzz/fuzz_common.h firmware/tests/test_support_fake_hal.c $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
+	@mkdir -p $$(@D)
+	$(FUZZ_CC) -std=c99 -g -O0 -fsanitize=fuzzer -fprofile-instr-generate -fcoverage-mapping -Wno-address-of-packed-member \
+	  $(FW_INC) -Ifirmware/tests -o $$@ firmware/fuzz/$(1).c firmware/tests/test_support_fake_hal.c \
+	  $(FW_APP_SRC) $(LIB_SRC) $(GEN)/can/upright.c -lm
+endef
+$(eval $(call fuzz_cov_target,fuzz_can))
+$(eval $(call fuzz_cov_target,fuzz_mav))
+# Executions each target must reach: a target that runs, say, 100 inputs in its
+# time (a slow path, a hang) has not fuzzed anything, whatever its exit status.
+FUZZ_MIN_EXECS ?= $(shell echo $$(( $(FUZZ_SECONDS) * 500 )))
+FUZZ_CORPUS := firmware/fuzz/corpus
+test-fuzz: $(BUILD)/fuzz/fuzz_can $(BUILD)/fuzz/fuzz_mav $(BUILD)/fuzzcov/fuzz_can $(BUILD)/fuzzcov/fuzz_mav
 	@echo "== tier fuzz: libFuzzer, $(FUZZ_SECONDS) s per target under ASan+UBSan, torque finite and within its limit"
-	$(PY) tools/fuzz_seeds.py $(BUILD)/fuzz
 	@for t in fuzz_can fuzz_mav; do \
-	  mkdir -p $(BUILD)/fuzz/corpus_$$t; \
-	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
+	  mkdir -p $(BUILD)/fuzz/corpus_$$t; cp $(FUZZ_CORPUS)/$$t/* $(BUILD)/fuzz/corpus_$$t/; \
+	  echo "fuzz: $$t for $(FUZZ_SECONDS) s, at least $(FUZZ_MIN_EXECS) executions"; \
 	  ASAN_OPTIONS=detect_leaks=1 $(BUILD)/fuzz/$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 -print_final_stats=1 \
-	    -artifact_prefix=$(BUILD)/fuzz/$$t- $(BUILD)/fuzz/corpus_$$t 2>&1 | grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss|==|SUMMARY|torque|reported)" ; \
-	  test $${PIPESTATUS[0]} -eq 0 || exit 1; \
+	    -artifact_prefix=$(BUILD)/fuzz/$$t- $(BUILD)/fuzz/corpus_$$t > $(BUILD)/fuzz/$$t.log 2>&1; rc=$$?; \
+	  grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss|==|SUMMARY|torque|reported)" $(BUILD)/fuzz/$$t.log; \
+	  test $$rc -eq 0 || exit 1; \
+	  n=$$(sed -n 's/^stat::number_of_executed_units: *//p' $(BUILD)/fuzz/$$t.log); \
+	  if [ -z "$$n" ] || [ "$$n" -lt $(FUZZ_MIN_EXECS) ]; then \
+	    echo "fuzz: $$t ran $${n:-no} executions, fewer than $(FUZZ_MIN_EXECS)"; exit 1; fi; \
 	done
+	@echo "fuzz: coverage of the corpus (llvm-cov): the paths the fuzzers must reach"
+	$(PY) tools/fuzz_coverage.py $(BUILD)
+
+# The long run, on demand: make fuzz FUZZ_SECONDS=3600
+fuzz: test-fuzz
 
 # ---------------------------------------------------------------- lint
 test-lint:
@@ -247,9 +273,12 @@ test-fw: $(BUILD)/host/test_fw $(BUILD)/host/test_fw_f32 $(BUILD)/asan/test_fw f
 
 # ---------------------------------------------------------------- HIL on the host
 HIL_DEPS := $(VENV)/.requirements.stamp lib fw-host $(GEN)/stamp
-test-pil: $(HIL_DEPS) $(BUILD)/mps2/upright_fw_mps2-an386.elf
+test-pil: $(HIL_DEPS) $(BUILD)/mps2/upright_fw_mps2-an386.elf $(BUILD)/mps2/upright_fw_mps2-an386_simclock.elf
 	@echo "== tier mps2: PIL, the mps2-an386 Cortex-M4 image in qemu-system-arm, lockstep over its UART (TCP, nodelay)"
 	UPRIGHT_HIL=pil $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_scenarios.py
+	@echo "mps2: the fault scenarios that judge the node's timing, with the sim-clock test image (all: PIL_FAULTS=all)"
+	UPRIGHT_HIL=pil $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_faults.py \
+	  -k "test_fault_scenario and not without$(if $(filter all,$(PIL_FAULTS)),, and (stream_stop or stuck_loadcell or unloaded_foot or bad_values))"
 
 test-vcan: $(HIL_DEPS)
 	@echo "== tier vcan: every shipped scenario, SIL firmware over SocketCAN vcan0 (in a guest kernel when the host has no CAN)"
@@ -272,6 +301,28 @@ reproduce: $(VENV)/.requirements.stamp lib
 TIERS := lib asan cross lint fw fuzz py hil pil vcan
 test: setup
 	@tools/run_tiers.sh "$(SKIP)" $(TIERS)
+
+# Long runs, on demand (make test runs a quick version of each).
+SOAK_S ?= 3600
+SOAK_SEED ?= 1
+soak: $(HIL_DEPS)
+	$(PY) -m hil soak --seconds $(SOAK_S) --seed $(SOAK_SEED) --out out/soak
+
+# Seeded Monte Carlo: the declared robustness envelope (README, "Sweeps and soak"). The
+# controller keeps the nominal robot as its model; the rig's robot varies around it.
+SWEEP_ENVELOPE := --set controller.model.body_mass_kg=0.62 --set controller.model.body_com_m=0.275 \
+  --set controller.model.body_inertia_kgm2=0.052 --set controller.model.foot_mass_kg=0.49 \
+  --vary robot.body_mass_kg=+-10% --vary robot.body_com_m=+-3% --vary robot.body_inertia_kgm2=0.055:0.062 \
+  --vary robot.foot_mass_kg=+-20% --vary robot.loadcell.gain_error=+-0.02 --vary robot.loadcell.noise_n=0.005:0.02 \
+  --vary robot.motor.coulomb_nm=0.005:0.015
+SWEEP_RUNS ?= 1000
+SWEEP_JOBS ?= 2
+SWEEP_SEED ?= 1
+sweep: $(HIL_DEPS)
+	$(PY) -m hil sweep --config paper_slope --runs $(SWEEP_RUNS) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) $(SWEEP_ENVELOPE) \
+	  --out out/sweep
+	$(PY) -m hil sweep --config push_recovery --runs $(SWEEP_RUNS) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) \
+	  --vary robot.loadcell.noise_n=0.005:0.02 --vary robot.encoder.noise_rad=0:0.0002 --out out/sweep_nominal
 
 bench: $(VENV)/.requirements.stamp lib
 	$(PY) tools/bench_rig.py

@@ -1,9 +1,13 @@
 #!/usr/bin/env python3
 """Seed inputs for the fuzz targets: inputs that arm the controller and then
 stream samples, so the fuzzer starts from the ACTIVE paths (where the torque
-invariant matters) instead of having to discover ARM by chance.
+invariant matters) instead of having to discover ARM by chance; one that
+pushes a parameter set over each link; one with a stuck loadcell.
 
-Usage: fuzz_seeds.py OUTDIR   (writes OUTDIR/corpus_fuzz_can/seed_*, OUTDIR/corpus_fuzz_mav/seed_*)
+The seeds live in the repository (firmware/fuzz/corpus/); this script
+writes them there, and a test checks that they are what it writes.
+
+Usage: fuzz_seeds.py [OUTDIR]   (default firmware/fuzz/corpus: OUTDIR/fuzz_can/seed_*, OUTDIR/fuzz_mav/seed_*)
 """
 import math
 import struct
@@ -20,6 +24,12 @@ def lc(f):
     return int(round(f / NPC + ZERO))
 
 
+def noisy(k: int, i: int) -> int:
+    """A cell's count at 2.7 N with a few counts of deterministic ADC noise
+    (a constant value would be a stuck loadcell: STALE after 100 samples)."""
+    return lc(2.7) + ((k * 7 + i * 3) % 5) - 2
+
+
 def can_seed(theta_of_k, n=200) -> bytes:
     db = proto.dbc()
     out = b""
@@ -31,15 +41,25 @@ def can_seed(theta_of_k, n=200) -> bytes:
         data = m.encode(v)
         return struct.pack("<HBB", 0x8000 | sel, 8, 20) + data  # fixup flag: the target sets CRC and counter
 
-    def sample(k, th):
+    def sample(k, th, stuck=False):
         enc = int(round(th / (2 * math.pi / CPR)))
-        return (rec(0, "SENSOR_A", SAMPLE_IDX=k % 16, ENC_COUNT=enc, LC1_COUNT=lc(2.7), LC2_COUNT=lc(2.7))
-                + rec(1, "SENSOR_B", SAMPLE_IDX=k % 16, LC3_COUNT=lc(2.7), LC4_COUNT=lc(2.7), AGE_US=0))
+        c = [lc(2.7)] * 4 if stuck else [noisy(k, i) for i in range(4)]
+        return (rec(0, "SENSOR_A", SAMPLE_IDX=k % 16, ENC_COUNT=enc, LC1_COUNT=c[0], LC2_COUNT=c[1])
+                + rec(1, "SENSOR_B", SAMPLE_IDX=k % 16, LC3_COUNT=c[2], LC4_COUNT=c[3], AGE_US=0))
 
-    out += b"\x01" * 0  # byte 0 of the first record also selects lockstep (odd id low byte)
+    if theta_of_k is None:  # a parameter push: BEGIN, KP and BODY_MASS, COMMIT, then one refused alone
+        idx = {str(v): k for k, v in db.get_message_by_name("PARAM_SET").get_signal_by_name("INDEX").choices.items()}
+        bits = lambda v: struct.unpack("<I", struct.pack("<f", v))[0]  # noqa: E731
+        out += rec(2, "COMMAND", CMD=4, ARG=0)
+        out += rec(3, "PARAM_SET", INDEX=idx["KP"], VALUE_BITS=bits(5.0))
+        out += rec(3, "PARAM_SET", INDEX=idx["BODY_MASS"], VALUE_BITS=bits(1.2))
+        out += rec(2, "COMMAND", CMD=5, ARG=0)
+        out += rec(3, "PARAM_SET", INDEX=idx["KP"], VALUE_BITS=bits(1.0))
+        return out
+    stuck = n < 0
     out += sample(0, 0.0) + rec(2, "COMMAND", CMD=1, ARG=0)
-    for k in range(1, n):
-        out += sample(k, theta_of_k(k))
+    for k in range(1, abs(n)):
+        out += sample(k, theta_of_k(k), stuck)
     return out
 
 
@@ -52,25 +72,51 @@ def mav_seed(theta_of_k, n=200) -> bytes:
         payload = msg.pack(m)[10:-2]
         return bytes([sel, len(payload)]) + payload
 
-    def sample(k, th):
+    def sample(k, th, stuck=False):
         enc = int(round(th / (2 * math.pi / CPR)))
-        return rec(0, mav.MAVLink_upr_sensor_sample_message(k, enc, [lc(2.7)] * 4, 0))
+        c = [lc(2.7)] * 4 if stuck else [noisy(k, i) for i in range(4)]
+        return rec(0, mav.MAVLink_upr_sensor_sample_message(k, enc, c, 0))
 
+    if theta_of_k is None:  # a parameter push over MAVLink, then a read-back and a sim tick
+        out += rec(1, mav.MAVLink_upr_command_message(1, 1, 4))
+        out += rec(2, mav.MAVLink_param_set_message(1, 1, b"KP", 5.0, 9))
+        out += rec(2, mav.MAVLink_param_set_message(1, 1, b"BODY_MASS", 1.2, 9))
+        out += rec(1, mav.MAVLink_upr_command_message(1, 1, 5))
+        out += rec(3, mav.MAVLink_param_request_read_message(1, 1, b"KP", -1))
+        out += rec(8, mav.MAVLink_upr_sim_tick_message(1000, 1))
+        return bytes(out)
+    stuck = n < 0
     out += sample(0, 0.0) + rec(1, mav.MAVLink_upr_command_message(1, 1, 1))
-    for k in range(1, n):
-        out += sample(k, theta_of_k(k))
+    for k in range(1, abs(n)):
+        s = sample(k, theta_of_k(k), stuck)
+        if k % 50 == 25:  # a frame lost before this one: the sample stream's sequence check
+            s = bytes([s[0] | 0x80]) + s[1:]
+        out += s
     return bytes(out)
 
 
-def main(outdir: str) -> int:
-    o = Path(outdir)
+CORPUS = Path(__file__).resolve().parents[1] / "firmware" / "fuzz" / "corpus"
+
+
+def seeds() -> dict:
+    """{(target, seed name): bytes}"""
+    out = {}
     for name, make in (("fuzz_can", can_seed), ("fuzz_mav", mav_seed)):
-        d = o / f"corpus_{name}"
+        out[(name, "seed_swing")] = make(lambda k: 0.3 * math.sin(k / 20))
+        out[(name, "seed_fall")] = make(lambda k: 0.01 * k)
+        out[(name, "seed_stuck")] = make(lambda k: 0.001 * math.sin(k / 20), -150)
+        out[(name, "seed_params")] = make(None)
+    return out
+
+
+def main(outdir: str | None = None) -> int:
+    o = Path(outdir) if outdir else CORPUS
+    for (name, seed), data in seeds().items():
+        d = o / name
         d.mkdir(parents=True, exist_ok=True)
-        (d / "seed_swing").write_bytes(make(lambda k: 0.3 * math.sin(k / 20)))
-        (d / "seed_fall").write_bytes(make(lambda k: 0.01 * k))
+        (d / seed).write_bytes(data)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1]))
+    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else None))

@@ -1,12 +1,14 @@
 /* libFuzzer target: CAN frames into the app.
  * Input: records of 12 bytes: id (2, little endian, 11 bits; bit 15 the fix-up
- * flag; bit 14 of the first record selects free-running instead of lockstep),
+ * flag; bit 14 of the first record selects free-running instead of lockstep,
+ * of a later one without the fix-up flag it skips 1-3 counter values of a
+ * frame: E2E losses),
  * dlc (1), dt_us (1, x50), data (8). Flag bit 15 set: the target fixes up
  * the E2E CRC and counter, so valid frames with arbitrary content are
  * explored too; clear: raw bytes as they came. */
 #include "fuzz_common.h"
 
-static uint8_t g_cnt[3];
+static uint8_t g_cnt[4];
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -22,14 +24,18 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         uint8_t f[8];
         memcpy(f, &r[4], 8);
         if (raw_id & 0x8000u) {
-            /* map onto the three RX frames and make it pass E2E */
-            static const uint16_t ids[3] = {UPR_CAN_SENSOR_A_ID, UPR_CAN_SENSOR_B_ID, UPR_CAN_COMMAND_ID};
-            static const uint16_t dids[3] = {UPR_CAN_SENSOR_A_DATA_ID, UPR_CAN_SENSOR_B_DATA_ID, UPR_CAN_COMMAND_DATA_ID};
-            const unsigned k = (unsigned)((raw_id & 0x3FFFu) % 3u);
+            /* map onto the four RX frames and make it pass E2E */
+            static const uint16_t ids[4] = {UPR_CAN_SENSOR_A_ID, UPR_CAN_SENSOR_B_ID, UPR_CAN_COMMAND_ID,
+                                            UPR_CAN_PARAM_SET_ID};
+            static const uint16_t dids[4] = {UPR_CAN_SENSOR_A_DATA_ID, UPR_CAN_SENSOR_B_DATA_ID,
+                                             UPR_CAN_COMMAND_DATA_ID, UPR_CAN_PARAM_SET_DATA_ID};
+            const unsigned k = (unsigned)((raw_id & 0x3FFFu) % 4u);
             id = ids[k];
             dlc = 8;
             upr_e2e_protect(dids[k], g_cnt[k], f);
             g_cnt[k] = (uint8_t)((g_cnt[k] + 1u) % 15u);
+        } else if (raw_id & 0x4000u && off > 0) {
+            g_cnt[raw_id % 4u] = (uint8_t)((g_cnt[raw_id % 4u] + 1u + (raw_id >> 4) % 3u) % 15u); /* lose frames */
         }
         upr_app_can_rx(&g_app, id, f, dlc > 8 ? 8 : dlc);
         g_hal.now_us += 50u * r[3];

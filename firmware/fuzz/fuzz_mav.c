@@ -1,15 +1,17 @@
 /* libFuzzer target: the MAVLink byte stream into the app.
- * Byte 0 selects the mode: even, the rest is a raw byte stream (chunks of
+ * Byte 0 selects the mode (bit 1: free-running; bit 2: sim clock, in
+ * lockstep): even, the rest is a raw byte stream (chunks of
  * it, with time passing); odd, the rest is a list of (msgid selector,
  * length, payload) records that the target frames correctly (MAVLink 2,
- * good CRC, sequential seq), so valid messages with arbitrary content
- * (PARAM_SET, commands, samples) reach the app. */
+ * good CRC, sequential seq unless the selector's top bit says frames were
+ * lost), so valid messages with arbitrary content (PARAM_SET, commands,
+ * samples) reach the app. */
 #include "fuzz_common.h"
 
 static const uint32_t MSGIDS[] = {
     MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE, MAVLINK_MSG_ID_UPR_COMMAND, MAVLINK_MSG_ID_PARAM_SET,
     MAVLINK_MSG_ID_PARAM_REQUEST_READ, MAVLINK_MSG_ID_PARAM_REQUEST_LIST, MAVLINK_MSG_ID_HEARTBEAT,
-    MAVLINK_MSG_ID_UPR_TORQUE, MAVLINK_MSG_ID_STATUSTEXT,
+    MAVLINK_MSG_ID_UPR_TORQUE, MAVLINK_MSG_ID_STATUSTEXT, MAVLINK_MSG_ID_UPR_SIM_TICK,
 };
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -20,6 +22,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     }
     fuzz_reset((data[0] & 2) == 0);
+    g_app.cfg.sim_clock = (data[0] & 4) != 0 && g_app.cfg.lockstep; /* time from UPR_SIM_TICK */
     if ((data[0] & 1) == 0) {
         while (off < size) {
             const size_t n = (size_t)(1 + data[off] % 64);
@@ -39,10 +42,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         while (off + 2 <= size) {
             mavlink_message_t m;
             uint8_t buf[MAVLINK_MAX_PACKET_LEN];
-            const uint32_t msgid = MSGIDS[data[off] % (sizeof MSGIDS / sizeof MSGIDS[0])];
+            const uint32_t msgid = MSGIDS[(data[off] & 0x7Fu) % (sizeof MSGIDS / sizeof MSGIDS[0])];
             const mavlink_msg_entry_t *e = mavlink_get_msg_entry(msgid);
             size_t len = data[off + 1];
             uint16_t n;
+            if (data[off] & 0x80u) {
+                st.current_tx_seq = (uint8_t)(st.current_tx_seq + 1u + (data[off + 1] & 3u)); /* frames lost */
+            }
             off += 2;
             if (e == NULL) {
                 break;

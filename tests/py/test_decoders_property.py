@@ -1,0 +1,109 @@
+"""The harness's own decoders under arbitrary input (hypothesis): what the
+node or the bus sends may be damaged, and the harness must count it, not
+crash. The MAVLink side: any byte stream, in any chunks, into the
+transport's parser; the CAN side: any id and payload into the DBC codec and
+the transport's frame handler."""
+import struct
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from hil import proto
+from hil.transport import CanTransport, MavlinkTransport
+
+
+class ChunkStream:
+    """A byte stream that hands out the given chunks, one per read."""
+
+    def __init__(self, chunks):
+        self.chunks = list(chunks)
+
+    def read(self, timeout_s):
+        return self.chunks.pop(0) if self.chunks else b""
+
+    def write(self, data):
+        pass
+
+    def close(self):
+        pass
+
+
+def good_frames() -> bytes:
+    mod = proto.mavlink_module()
+    mav = mod.MAVLink(None, srcSystem=1, srcComponent=1)
+    out = b""
+    for msg in (mod.MAVLink_upr_torque_message(1, 0.5, 0.25, 0.25, 0, 2, 7),
+                mod.MAVLink_statustext_message(4, b"hello", 0, 0),
+                mod.MAVLink_param_value_message(b"KP", 2.5, 9, 31, 0)):
+        out += msg.pack(mav)
+        mav.seq += 1
+    return out
+
+
+GOOD = good_frames()
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(st.binary(max_size=300), max_size=8), st.booleans())
+def test_mavlink_parser_survives_any_bytes(chunks, with_good):
+    t = MavlinkTransport(ChunkStream(chunks + ([GOOD] if with_good else [])))
+    for _ in range(len(chunks) + 2):
+        t._pump(0.0)
+    c = t.counters
+    assert c.received >= 0 and c.rejected >= 0 and c.lost >= 0
+    for r in t.replies:
+        assert isinstance(r.tau_nm, float)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.binary(max_size=200))
+def test_good_frames_after_garbage_are_still_read(garbage):
+    """Garbage costs at most the frames it overlaps: a stray start byte makes
+    the parser take the next bytes for a frame of up to 280 bytes (MAVLink 2's
+    largest), so after 280 bytes of good frames the stream is read again."""
+    n = 280 // len(GOOD) + 2
+    t = MavlinkTransport(ChunkStream([garbage] + [GOOD] * n))
+    for _ in range(n + 2):
+        t._pump(0.0)
+    assert "KP" in t.params
+    assert t.counters.received >= 3
+
+
+class FakeMsg:
+    def __init__(self, fid, data, ext=False, err=False):
+        self.arbitration_id, self.data, self.is_extended_id, self.is_error_frame = fid, data, ext, err
+
+
+@settings(max_examples=500, deadline=None)
+@given(st.sampled_from([0x180, 0x181, 0x182, 0x7F0, 0x100, 0x101, 0x080, 0x081, 0x555, 0x7FF]),
+       st.binary(min_size=0, max_size=8), st.booleans(), st.booleans())
+def test_can_handler_counts_what_it_cannot_use(fid, data, ext, err):
+    t = CanTransport.__new__(CanTransport)
+    t.__dict__.update(counters=proto_counters(), replies=[], status={}, texts=[], health={}, fault_causes=[],
+                      writer=None, codec=proto.CanCodec(), param_replies={})
+    before = (t.counters.received, t.counters.rejected)
+    t._handle(FakeMsg(fid, data, ext, err))
+    after = (t.counters.received, t.counters.rejected)
+    assert after[0] + after[1] <= before[0] + before[1] + 1  # one frame counts once at most
+    for name, (acc, v) in t.param_replies.items():
+        assert isinstance(v, float) and acc in (True, False)
+
+
+def proto_counters():
+    from hil.transport import Counters
+
+    return Counters()
+
+
+def test_can_e2e_decode_of_every_single_bit_flip_is_not_ok():
+    """The harness's E2E check (hil/proto.py) catches every single-bit flip of
+    a TORQUE frame, as the node's does."""
+    codec = proto.CanCodec()
+    fid, data = codec.encode("TORQUE", SAMPLE_IDX=3, TAU=0.5, TAU_THETA=0.25, TAU_FORCE=0.25)
+    for bit in range(64):
+        rx = proto.CanCodec()
+        bad = bytearray(data)
+        bad[bit // 8] ^= 1 << (bit % 8)
+        _, _, status = rx.decode(fid, bytes(bad))
+        assert status != "ok", bit
+    assert struct.calcsize("<f") == 4
