@@ -182,11 +182,11 @@ def explain_gains(sc: Scenario) -> str:
     return ("the library's gain check fails " + ", ".join(bad)) if bad else "the gains pass Theorem 1"
 
 
-def push_params(link: Transport, sc: Scenario, rig) -> None:
+def push_params(link: Transport, sc: Scenario, rig, sim_clock: bool = False) -> None:
     """Every parameter as one push (Transport.push_params): the node checks the
     complete set once, and a push that dies half way changes nothing."""
     try:
-        link.push_params(firmware_params(sc, rig), timeout_s=sc.dut.timeout_s)
+        link.push_params(firmware_params(sc, rig, sim_clock), timeout_s=sc.dut.timeout_s)
     except LinkError as e:
         raise LinkError(f"{e}; {explain_gains(sc)}") from None
 
@@ -225,6 +225,7 @@ class SilDut(Dut):
             args += ["--can", sc.transport.channel]
         else:
             raise LinkError(f"a SIL DUT speaks serial or socketcan, not {sc.transport.kind!r}")
+        self.args = args
         try:
             self.proc = subprocess.Popen(args, stdout=self.log_file, stderr=subprocess.PIPE, text=True,
                                          start_new_session=True)
@@ -236,6 +237,25 @@ class SilDut(Dut):
                 self.link = None
             self.log_file.close()
             raise
+
+    def restart(self, hard: bool = True) -> None:
+        """A DUT reset mid-run (a fault kind): the process is killed (SIGKILL:
+        nothing it could do on its way out) and started again with the same
+        command line, on the same link, as a watchdog reset or a power cycle
+        would restart a board. It comes back IDLE, with its parameters."""
+        if hard:
+            try:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            self.proc.wait()
+        else:
+            _terminate(self.proc)
+        rest = self.proc.stderr.read() if self.proc.stderr else ""
+        self.log_file.write(rest + "--- restarted by the harness (a reset fault) ---\n")
+        self.proc = subprocess.Popen(self.args, stdout=self.log_file, stderr=subprocess.PIPE, text=True,
+                                     start_new_session=True)
+        self._wait_ready(5.0)
 
     def _wait_ready(self, timeout_s: float) -> None:
         deadline = time.monotonic() + timeout_s
@@ -280,9 +300,14 @@ class PilDut(Dut):
     kind = "pil"
 
     def __init__(self, sc: Scenario, rig, out_dir: Path):
-        image = Path(sc.dut.image) if sc.dut.image else ROOT / "build" / "mps2" / "upright_fw_mps2-an386.elf"
+        # a fault scenario in lockstep judges the node's timing to the millisecond: it runs the
+        # test image on the simulator's clock; every other run, the production image
+        self.sim_clock = bool(sc.faults) and sc.scenario.loop == "lockstep"
+        name = "upright_fw_mps2-an386_simclock.elf" if self.sim_clock else "upright_fw_mps2-an386.elf"
+        image = Path(sc.dut.image) if sc.dut.image else ROOT / "build" / "mps2" / name
         if not image.exists():
-            raise LinkError(f"PIL image {image} not found: build it with `make cross`")
+            raise LinkError(f"PIL image {image} not found: build it with `make cross` "
+                            f"(the sim-clock test image: make {image.relative_to(ROOT) if image.is_relative_to(ROOT) else image})")
         qemu = shutil.which("qemu-system-arm")
         if qemu is None:
             raise LinkError("qemu-system-arm not found (Debian package qemu-system-arm)")
@@ -299,9 +324,9 @@ class PilDut(Dut):
             _terminate(self.proc)
             raise
         log = out_dir / "bus.tlog" if sc.transport.log != "none" else None
-        self.link = MavlinkTransport(stream, log)
+        self.link = MavlinkTransport(stream, log, sim_clock_period_us=int(round(rig.dt * 1e6)) if self.sim_clock else None)
         try:
-            push_params(self.link, sc, rig)
+            push_params(self.link, sc, rig, sim_clock=self.sim_clock)
         except LinkError:
             self.close()
             raise

@@ -18,6 +18,7 @@ the response the run asserts:
   out_of_range  the encoder reads beyond +-pi/2                encoder
   nan           the controller's inputs are NaN (in-process)   theta, toe, heel
   stall         the harness pauses stall_ms of wall time       -                stall_ms
+  reset         the DUT is killed and started again            -
 
 Frame faults need a link (dut.kind sil, pil or external over serial); nan
 needs the in-process library (the wire carries integer counts); the rest
@@ -27,7 +28,9 @@ time and every expectation below is exact, not a race.
 
 expect:
   fault         the FAULT cause the node must report ("watchdog", "stale", "e2e",
-                "tilt", "contact", "loop"), "any", or "none": it must stay out of FAULT
+                "tilt", "contact", "loop"), "any", "none": it must stay out of FAULT, or
+                "idle": it must be IDLE with zero torque from the onset to the clear (a reset:
+                a node that restarts never resumes on its own)
   within_ms     the FAULT comes at most this long after the last good tick before the onset
   latched       once in FAULT it stays there (after the fault has ended) until the clear
   zero_torque   the torque is exactly 0 from the FAULT until the clear
@@ -51,14 +54,16 @@ from rig_sim.config import ConfigError, fill
 
 FRAME_KINDS = ("drop", "duplicate", "reorder", "delay", "corrupt")
 SENSOR_KINDS = ("stuck", "saturate", "offset", "gain", "glitch", "out_of_range", "nan")
-KINDS = FRAME_KINDS + SENSOR_KINDS + ("stall",)
+KINDS = FRAME_KINDS + SENSOR_KINDS + ("stall", "reset")
 CELLS = ("lc1", "lc2", "lc3", "lc4")
 CAUSES = ("watchdog", "tilt", "contact", "stale", "e2e", "loop")
+OTHER_EXPECT = ("any", "none", "idle")
 CORRUPT_MODES = ("bitflip", "crc", "truncate")
 TARGETS = {
     "drop": ("sample",), "duplicate": ("sample",), "reorder": ("sample",), "delay": ("sample",),
     "corrupt": ("sample",), "stuck": CELLS + ("encoder",), "saturate": CELLS, "offset": CELLS, "gain": CELLS,
     "glitch": ("encoder",), "out_of_range": ("encoder",), "nan": ("theta", "toe", "heel"), "stall": ("-",),
+    "reset": ("-",),
 }
 MAX_FAULTS = 64
 
@@ -138,8 +143,10 @@ def parse(items, duration_s: float, dut_kind: str, transport_kind: str, prefix: 
         if f.kind in ("offset", "glitch") and f.value == 0:
             raise FaultError(f"{key}.value", f"a {f.kind} fault needs a value ({'N' if f.kind == 'offset' else 'rad'})")
         e = f.expect
-        if e.fault not in CAUSES + ("any", "none"):
-            raise FaultError(f"{key}.expect.fault", f"must be one of {', '.join(CAUSES + ('any', 'none'))}, not {e.fault!r}")
+        if e.fault not in CAUSES + OTHER_EXPECT:
+            raise FaultError(f"{key}.expect.fault", f"must be one of {', '.join(CAUSES + OTHER_EXPECT)}, not {e.fault!r}")
+        if f.kind == "reset" and dut_kind != "sil":
+            raise FaultError(f"{key}.kind", "a reset restarts the DUT's process: dut.kind = \"sil\" only so far")
         if e.clear_at_s >= 0 and not f.at_s < e.clear_at_s < duration_s:
             raise FaultError(f"{key}.expect.clear_at_s", f"must come after the onset ({f.at_s:g} s) and within the run")
         if e.clear_refused and (e.clear_at_s < 0 or e.recover):
@@ -173,8 +180,8 @@ class Injector:
     and the clear/arm commands of the expectations). Random choices (rate,
     jitter, which bit) come from the scenario's seed: a run replays exactly."""
 
-    def __init__(self, faults: list[Fault], dt: float, seed: int, rig):
-        self.faults, self.dt, self.rig = faults, dt, rig
+    def __init__(self, faults: list[Fault], dt: float, seed: int, rig, on_reset=None):
+        self.faults, self.dt, self.rig, self.on_reset = faults, dt, rig, on_reset
         self.rng = random.Random(seed * 7919 + 17)
         self.windows = [f.window(dt) for f in faults]
         self.k = -1
@@ -202,6 +209,9 @@ class Injector:
             if f.kind == "stall" and k == f.window(self.dt)[0]:
                 self.events.append((k * self.dt, "stall", f"{f.stall_ms:g} ms"))
                 time.sleep(f.stall_ms / 1000.0)
+            if f.kind == "reset" and k == f.window(self.dt)[0] and self.on_reset is not None:
+                self.events.append((k * self.dt, "reset", "killed and restarted"))
+                self.on_reset()
         return self.commands.get(k)
 
     def sample(self, s):
@@ -282,7 +292,7 @@ class Injector:
 # -------------------------------------------------------------------- checks
 
 def evaluate(faults: list[Fault], cols: dict, dt: float, counters: dict, causes: list, state_fault: int,
-             state_active: int) -> list[dict]:
+             state_active: int, state_idle: int = 1) -> list[dict]:
     """Each fault's expectations against the run: a row per fault with what
     was expected, what was measured, and whether it passed."""
     import numpy as np
@@ -307,7 +317,14 @@ def evaluate(faults: list[Fault], cols: dict, dt: float, counters: dict, causes:
             reach = min(reach, k1 + int(round(0.5 / dt)))
         in_fault = np.nonzero(state[k0:reach] == state_fault)[0]
         kf = k0 + int(in_fault[0]) if in_fault.size else None
-        if e.fault == "none":
+        if e.fault == "idle":
+            seg = slice(k0 + 1, min(kc, n))  # the tick of the reset itself may still answer from before it
+            ok_state = bool(np.all(state[seg] == state_idle)) if kc > k0 + 1 else False
+            ok_tau = bool(np.all(tau[seg] == 0.0)) if kc > k0 + 1 else False
+            checks.append({"check": "IDLE", "expected": "IDLE, torque exactly 0, until the ARM", "measured":
+                           f"states {sorted(set(int(x) for x in state[seg]))}, max |tau| "
+                           f"{float(np.abs(tau[seg]).max()) if kc > k0 + 1 else 0:.3g}", "passed": ok_state and ok_tau})
+        elif e.fault == "none":
             checks.append({"check": "no FAULT", "expected": f"none until {t[reach - 1]:.3f} s", "measured":
                            "never" if kf is None else f"FAULT at {t[kf]:.4f} s", "passed": kf is None})
         else:

@@ -39,19 +39,32 @@ class DutSilent(LinkError):
     pass
 
 
-@dataclass
 class Trace:
-    cols: tuple = ("t_s", "theta_rad", "theta_dot_radps", "tau_nm", "tau_theta_nm", "tau_force_nm",
-                   "f_toe_n", "f_heel_n", "plate_rad", "flags", "state", "toe_contact", "heel_contact",
-                   "tau_ankle_nm")  # the torque across the ankle: the motor's (lagged, limited) plus a passive ankle's
-    rows: list = field(default_factory=list)
+    """The run's columns, kept in numpy blocks of CHUNK rows (14 doubles a
+    tick: an hour's soak at 1 kHz is 400 MB, not the 2 GB of Python tuples)."""
+
+    cols = ("t_s", "theta_rad", "theta_dot_radps", "tau_nm", "tau_theta_nm", "tau_force_nm",
+            "f_toe_n", "f_heel_n", "plate_rad", "flags", "state", "toe_contact", "heel_contact",
+            "tau_ankle_nm")  # the torque across the ankle: the motor's (lagged, limited) plus a passive ankle's
+    CHUNK = 65536
+
+    def __init__(self):
+        self._blocks: list = []
+        self.n = 0
+
+    def __len__(self) -> int:
+        return self.n
 
     def add(self, *vals) -> None:
-        self.rows.append(vals)
+        i = self.n % self.CHUNK
+        if i == 0:
+            self._blocks.append(np.empty((self.CHUNK, len(self.cols))))
+        self._blocks[-1][i] = vals
+        self.n += 1
 
     def arrays(self) -> dict:
-        """Every column as a float array, built in one pass over the rows."""
-        a = np.array(self.rows, dtype=float).reshape(len(self.rows), len(self.cols))
+        """Every column as a float array."""
+        a = np.concatenate(self._blocks)[: self.n] if self._blocks else np.empty((0, len(self.cols)))
         return {c: a[:, i] for i, c in enumerate(self.cols)}
 
 
@@ -196,6 +209,8 @@ class RunState:
     dut_status: dict = field(default_factory=dict)
     dut_health: dict = field(default_factory=dict)
     fault_causes: list = field(default_factory=list)
+    fall_truth: dict | None = None
+    dut_resets: int = 0
     fault_events: list = field(default_factory=list)
     texts: list = field(default_factory=list)
     t_wall0: float = field(default_factory=time.monotonic)
@@ -214,9 +229,9 @@ class TraceWriter(Trace):
         self.flush_ticks = max(1, flush_ticks)
 
     def add(self, *vals) -> None:
-        self.rows.append(vals)
+        super().add(*vals)
         self.w.writerow([f"{v:.6g}" if isinstance(v, float) else int(v) for v in vals])
-        if len(self.rows) % self.flush_ticks == 0:
+        if self.n % self.flush_ticks == 0:
             self.f.flush()
 
     def close(self) -> None:
@@ -289,7 +304,7 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
         arrays.update(cols)
     if error is not None:
         raise error
-    if figure and st.trace.rows:
+    if figure and len(st.trace):
         from .report import fig5
 
         fig5(out)
@@ -345,7 +360,8 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
     silent_since = None
     delay = int(round(sc.rig.sensor_delay_s / dt))
     queue: collections.deque = collections.deque(maxlen=delay + 1)
-    inj = fl.Injector(sc.faults, dt, sc.scenario.seed, rig) if sc.faults else None
+    inj = fl.Injector(sc.faults, dt, sc.scenario.seed, rig, on_reset=getattr(dut, "restart", None)) \
+        if sc.faults else None
     if inj is not None and not inproc:
         dut.link.tx_filter = inj.frames
     try:
@@ -425,6 +441,11 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
             if abs(s.theta_rad) > sc.controller.theta_limit_rad or (
                     inj is None and r is not None and r.flags & FALL_FLAG):
                 st.fell, st.fell_t = True, s.t_s
+                # what the truth was when the fall was called: a latch that trips while the
+                # body is within the limit and both contacts hold is a false detection
+                st.fall_truth = {"by": "truth" if abs(s.theta_rad) > sc.controller.theta_limit_rad else "controller",
+                                 "theta_rad": float(s.theta_rad), "toe_contact": bool(s.toe_contact),
+                                 "heel_contact": bool(s.heel_contact)}
                 break
             if r is not None and r.state == STATE_FAULT and st.dut_fault is None:
                 # a FAULT that is not a fall (the watchdog): zero torque from here on
@@ -434,7 +455,7 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
                     break  # a fault scenario runs on: its expectations judge what follows
             prog.update(k)
     finally:
-        prog.update(len(st.trace.rows), force=True)
+        prog.update(len(st.trace), force=True)
         if inj is not None:
             st.fault_events = inj.events
             if not inproc and dut.link is not None:
@@ -463,6 +484,7 @@ def _teardown(st: RunState, dut) -> None:
     st.dut_status = dict(link.status)
     st.dut_health = {k: v for k, v in link.health.items() if k != "mavpackettype"}
     st.fault_causes = [proto.FAULTS.get(c, str(c)) for c in link.fault_causes]
+    st.dut_resets = link.resets
     st.texts = list(link.texts)
 
 
@@ -500,8 +522,8 @@ def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
     if sc.faults:
         counters = dict(st.dut_health)
         counters.update({f"rej_{k}": v for k, v in st.dut_status.get("rejects", {}).items()})
-        fault_rows = fl.evaluate(sc.faults, cols, dt, counters, st.fault_causes, STATE_FAULT, STATE_ACTIVE) \
-            if len(t) else []
+        fault_rows = fl.evaluate(sc.faults, cols, dt, counters, st.fault_causes, STATE_FAULT, STATE_ACTIVE,
+                                 proto.STATE_IDLE) if len(t) else []
         faults_ok = bool(fault_rows) and all(r["passed"] for r in fault_rows) and not aborted
         # a fault scenario that expects to stand must also recover its posture: the phases,
         # and no fall; one that expects 'fault' is judged by the node's responses alone
@@ -517,6 +539,9 @@ def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
         "passed": bool(ok),
         "fell": fell,
         "fell_at_s": st.fell_t if fell else None,
+        "fall_truth": st.fall_truth,
+        "false_fall": bool(fell and st.fall_truth is not None and st.fall_truth["by"] == "controller"
+                           and st.fall_truth["toe_contact"] and st.fall_truth["heel_contact"]),
         "dut_fault": st.dut_fault,
         "dut_fault_at_s": st.fell_t if st.dut_fault else None,
         "expect": sc.scenario.expect,
@@ -527,7 +552,7 @@ def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
         "fault_causes": st.fault_causes,
         "fault_events": [list(e) for e in st.fault_events[:200]],
         "interrupted": interrupted,
-        "ticks": len(trace.rows),
+        "ticks": len(trace),
         "last_tick_s": float(t[-1]) if t.size else None,
         "dut": sc.dut.kind,
         "transport": None if sc.dut.kind == "inproc" else sc.transport.kind,
@@ -537,9 +562,10 @@ def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
         "frames": st.counters,
         "dut_status": st.dut_status,
         "dut_health": st.dut_health,
+        "dut_resets": st.dut_resets,
         "dut_messages": st.texts[-10:],
         "wall_s": wall,
-        "real_time_factor": (len(trace.rows) * dt / wall) if wall > 0 else None,
+        "real_time_factor": (len(trace) * dt / wall) if wall > 0 else None,
     }
     if sc.scenario.loop == "realtime" and realtime_stats:
         la = np.array(st.lat) * 1e6

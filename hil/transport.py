@@ -67,6 +67,7 @@ class Transport(ABC):
         self.texts: list = []    # STATUSTEXTs received
         self.health: dict = {}   # latest UPR_HEALTH: the node's counters and fault cause
         self.fault_causes: list = []  # every FAULT cause UPR_HEALTH reported, in order (changes only)
+        self.resets = 0               # times the node's uptime went back
 
     @abstractmethod
     def send_sample(self, idx: int, enc: int, lc: tuple, age_us: int = 0) -> None: ...
@@ -332,6 +333,8 @@ class MavlinkTransport(Transport):
                 self.status = {"state": m.state, "flags": m.flags, "rejects": {
                     "unknown": m.rej_unknown, "length": m.rej_length, "crc": m.rej_crc, "seq": m.rej_seq}}
             elif t == "UPR_HEALTH":
+                if self.health and m.uptime_ms < self.health.get("uptime_ms", 0):
+                    self.resets += 1  # the node's uptime went back: it restarted
                 self.health = m.to_dict()
                 if m.fault_cause and (not self.fault_causes or self.fault_causes[-1] != m.fault_cause):
                     self.fault_causes.append(m.fault_cause)

@@ -1,8 +1,9 @@
 """Faults in the loop: every shipped fault scenario (hil/scenarios/faults/)
-against the SIL firmware over its serial link, in lockstep on the
-simulator's clock, each with the response it states; negative controls (the
-same scenario on a node whose check is switched off by a parameter must
-fail); and the loader's errors for bad [[faults]] tables."""
+against the SIL firmware over its serial link and against the Cortex-M4
+image in QEMU (the PIL tier), in lockstep on the simulator's clock, each
+with the response it states; negative controls (the same scenario on a SIL
+node whose check is switched off by a parameter must fail); and the
+loader's errors for bad [[faults]] tables."""
 from pathlib import Path
 
 import pytest
@@ -25,19 +26,26 @@ NEGATIVE = {
     "drop_burst": {"WDG_MS": 4},                # a watchdog shorter than the bursts: FAULT where none is allowed
     "corrupt_frames": {"WDG_MS": 1},            # the same, for the gaps the rejected frames leave
     "out_of_order": {"WDG_MS": 1},
+    # that a node boots IDLE and never resumes on its own is the firmware's rule, and no
+    # parameter switches it off: firmware test test_never_hearing_a_sample_stays_idle
+    "dut_reset": None,
 }
 
 needs_sil = pytest.mark.skipif("sil-serial" not in selected(), reason="UPRIGHT_HIL does not select sil-serial")
+PLACEMENTS = {"sil-serial": {"dut.kind": "sil"}, "pil": {"dut.kind": "pil", "dut.timeout_s": 20.0}}
 
 
 def test_every_fault_scenario_has_a_negative_control():
     assert set(FAULT_SCENARIOS) == set(NEGATIVE)
 
 
-@needs_sil
 @pytest.mark.parametrize("name", FAULT_SCENARIOS)
-def test_fault_scenario(name, tmp_path):
-    sc = scn.load(FAULT_DIR / f"{name}.toml")
+def test_fault_scenario(name, link, tmp_path):
+    if link not in PLACEMENTS:
+        pytest.skip(f"frame and node faults run over serial (SIL, PIL), not {link}")
+    if link == "pil" and name == "dut_reset":
+        pytest.skip("a reset restarts a process: SIL only so far")
+    sc = scn.load(FAULT_DIR / f"{name}.toml", PLACEMENTS[link])
     s = runner.run(sc, tmp_path, progress=False, figure=False)
     bad = [(r["kind"], c) for r in s["faults"] for c in r["checks"] if not c["passed"]]
     assert s["as_expected"] and not bad, (bad, s["phases"], s["outcome"])
@@ -48,6 +56,8 @@ def test_fault_scenario(name, tmp_path):
 @needs_sil
 @pytest.mark.parametrize("name", FAULT_SCENARIOS)
 def test_fault_scenario_fails_on_a_node_without_the_check(name, tmp_path):
+    if NEGATIVE[name] is None:
+        pytest.skip("no parameter switches this check off (see NEGATIVE)")
     sc = scn.load(FAULT_DIR / f"{name}.toml", {"dut.params": NEGATIVE[name]})
     s = runner.run(sc, tmp_path, progress=False, figure=False)
     assert not s["as_expected"], s["faults"]
@@ -108,3 +118,30 @@ def test_inproc_sensor_fault_runs_and_is_replayable(tmp_path):
     assert s1["faults"][0]["passed"], s1["faults"]
     assert (a["tau_nm"] == b["tau_nm"]).all()
     assert Path(tmp_path / "a" / "trace.csv").exists()
+
+
+@needs_sil
+def test_silent_boot_stays_idle_with_zero_torque(tmp_path):
+    """Check 2: a node that never hears a sample stays IDLE with exactly zero
+    torque, through 2 s of ticks and repeated ARMs."""
+    from rig_sim.rig import Rig
+
+    from hil import proto
+    from hil.dut import SilDut
+
+    sc = scn.from_dict({"dut": {"kind": "sil"}, "transport": {"kind": "serial"}, "scenario": {"duration_s": 2.0}})
+    rig = Rig(sc.rig_config())
+    with SilDut(sc, rig, tmp_path) as dut:
+        link = dut.link
+        assert link.sim_clock
+        states, taus = set(), set()
+        for k in range(2000):
+            if k % 100 == 0:
+                link.command(proto.CMD_ARM)
+            link.send_tick()
+            r = runner._recv_tick(dut, 5.0)
+            assert r is not None, k
+            states.add(r.state)
+            taus.add(r.tau_nm)
+        assert states == {proto.STATE_IDLE} and taus == {0.0}
+        assert any("ARM refused" in t for t in link.texts)

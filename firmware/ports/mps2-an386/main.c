@@ -56,6 +56,9 @@ int main(void)
 {
     static upr_app_t app;
     upr_app_cfg_t cfg = upr_app_default_cfg();
+#ifdef UPR_PORT_SIM_CLOCK
+    cfg.sim_clock = true; /* a test image: time from UPR_SIM_TICK (lockstep fault scenarios in PIL) */
+#endif
     UART0->BAUDDIV = SYSCLK_HZ / 921600u;
     UART0->CTRL = 3u;
     cortexm_systick_start(SYSCLK_HZ);
