@@ -55,6 +55,26 @@ def _parse_set(items: list) -> dict:
     return out
 
 
+def _sweep(a) -> int:
+    from . import sweep
+
+    try:
+        if a.jobs < 1:
+            raise sweep.SweepError("--jobs", "must be >= 1")
+        varies = [sweep.parse_vary(v) for v in a.vary]
+        s = sweep.sweep(a.config, varies, a.runs, a.seed, a.out, jobs=a.jobs, executor=a.executor,
+                        scheduler=a.scheduler, fixed=_parse_set(a.set))
+    except (sweep.SweepError, scn.ScenarioError) as e:
+        print(f"upright sweep: {e}", file=sys.stderr)
+        return 2
+    print(f"sweep      {s['passed']}/{s['runs']} passed ({100 * s['pass_rate']:.1f} %), "
+          f"{s['false_falls']} false fall detections, {s['runs_per_minute']:.0f} runs/min")
+    for f in s["failures"][:20]:
+        print(f"failed     run {f['run']} ({f['outcome']}{': ' + f['error'] if f['error'] else ''}); replay: {f['replay']}")
+    print(f"summary    {Path(a.out) / 'summary.json'}")
+    return 0 if s["passed"] == s["runs"] else 1
+
+
 def _tune(a) -> int:
     import tempfile
 
@@ -120,8 +140,39 @@ def main(argv=None) -> int:
     tu.add_argument("--step", type=float, default=0.05, help="design disturbance: a step off upright, rad")
     tu.add_argument("--write", metavar="OUT.toml", help="write a scenario file with the tuned gains")
     tu.add_argument("--no-verify", action="store_true", help="skip the check on the Box2D rig")
+    sw = sub.add_parser("sweep", help="seeded Monte Carlo over robot and bench variation")
+    sw.add_argument("--config", required=True, help="scenario TOML file, or the name of a shipped scenario")
+    sw.add_argument("--vary", action="append", default=[], metavar="KEY=RANGE",
+                    help="a key and its range: +-P%% (relative), +-X (absolute) or LO:HI; repeatable")
+    sw.add_argument("--runs", type=int, default=100)
+    sw.add_argument("--seed", type=int, default=1, help="the sweep's seed: each run's follows from it")
+    sw.add_argument("--jobs", type=int, default=1, help="worker processes (or Dask workers)")
+    sw.add_argument("--executor", default="process", choices=["process", "dask"])
+    sw.add_argument("--scheduler", default=None, metavar="HOST:PORT",
+                    help="a Dask scheduler (default: a LocalCluster on 127.0.0.1)")
+    sw.add_argument("--set", action="append", metavar="KEY=VALUE", help="a key set the same in every run")
+    sw.add_argument("--out", required=True, help="output directory (runs.csv, summary.json, sweep.png)")
+    so = sub.add_parser("soak", help="the SIL firmware for a long time under random faults")
+    so.add_argument("--seconds", type=float, default=3600.0, help="simulated seconds (at most 3600)")
+    so.add_argument("--seed", type=int, default=1)
+    so.add_argument("--out", required=True)
     a = ap.parse_args(argv)
 
+    if a.cmd == "soak":
+        from . import soak
+
+        try:
+            v = soak.soak(a.seconds, a.seed, a.out)
+        except scn.ScenarioError as e:
+            print(f"upright soak: {e}", file=sys.stderr)
+            return 2
+        print(f"soak       {v['seconds']:g} s, {v['faults']} faults ({v['faults_failed']} failed), "
+              f"{v['unexplained_resets']} resets, integrator drift {v['integrator_drift_nm']:.4f} N m, "
+              f"RSS high-water growth {v['hwm_growth_kb_after_1min']} kB: {'passed' if v['passed'] else 'FAILED'}")
+        print(f"record     {Path(a.out) / 'soak.json'}")
+        return 0 if v["passed"] else 1
+    if a.cmd == "sweep":
+        return _sweep(a)
     if a.cmd == "scenarios":
         for p in scn.shipped():
             s = scn.load(p)
