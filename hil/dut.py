@@ -162,7 +162,8 @@ def _transport(sc: Scenario, out_dir: Path, device: str | None = None,
     if t.kind == "serial":
         stream = open_stream(device or t.device)
         log = out_dir / "bus.tlog" if t.log != "none" else None
-        return MavlinkTransport(stream, log, sim_clock_period_us=sim_clock_period_us)
+        key = bytes.fromhex(t.mav_key) if t.mav_key else None
+        return MavlinkTransport(stream, log, sim_clock_period_us=sim_clock_period_us, key=key)
     ext = "blf" if t.log == "blf" else "asc"
     log = out_dir / f"bus.{ext}" if t.log != "none" else None
     link = CanTransport(t.kind, t.channel, t.bitrate, log, socketcand=t.host)
@@ -215,6 +216,8 @@ class SilDut(Dut):
             args.append("--sim-clock")
         for k, v in firmware_params(sc, rig, sim_clock).items():  # the node checks the set whole
             args += ["--param", f"{k}={v:.9g}"]
+        if sc.transport.mav_key:
+            args += ["--mav-key", sc.transport.mav_key]  # provisioning over a trusted path: the command line
         if sc.transport.kind == "serial":
             if sc.transport.device != "pty":
                 raise LinkError("a SIL DUT runs on a pty the harness creates: set transport.device = \"pty\"")

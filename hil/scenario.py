@@ -30,7 +30,8 @@ slope held 10 s, then level again):
                  of the samples to the controller, whole periods)
   [transport]    kind: "serial" | "socketcan" | any other python-can interface (e.g. "slcan");
                  device ("pty", a tty path, or "tcp:HOST:PORT") for serial; channel, bitrate
-                 for CAN; host ("HOST:PORT") for socketcand; log ("auto" | "asc" | "blf" | "none")
+                 for CAN; host ("HOST:PORT") for socketcand; log ("auto" | "asc" | "blf" | "none");
+                 mav_key (MAVLink 2 signing: 64 hex digits; the harness signs, a SIL node is given it)
   [[faults]]     what goes wrong, when, and the response expected: hil/faults.py
 
 An unknown key, a wrong type or an impossible value raises ScenarioError
@@ -142,6 +143,7 @@ class TransportSection:
     bitrate: int = 1000000
     host: str = "127.0.0.1:29536"  # socketcand: HOST:PORT of the daemon (or of upr_socketcand)
     log: str = "auto"
+    mav_key: str = ""  # MAVLink 2 signing: the shared key, 64 hex digits; the harness signs, a SIL node gets it
 
 
 @dataclass
@@ -286,6 +288,8 @@ class Scenario:
             raise ScenarioError("transport.kind", "must name a transport")
         if t.log not in ("auto", "asc", "blf", "none"):
             raise ScenarioError("transport.log", f"must be auto, asc, blf or none, not {t.log!r}")
+        if t.mav_key and not (len(t.mav_key) == 64 and all(c in "0123456789abcdefABCDEF" for c in t.mav_key)):
+            raise ScenarioError("transport.mav_key", "must be 64 hex digits (a 32-byte key), or empty for no signing")
         if self.dut.kind in ("pil", "external") and abs(self.rig.dt_s - 0.001) > 1e-12:
             raise ScenarioError("rig.dt_s", f"a {self.dut.kind} node runs its own 1 ms period; only inproc and sil take another")
         if self.dut.kind == "pil" and t.kind != "serial":

@@ -273,7 +273,7 @@ class MavlinkTransport(Transport):
     name = "serial (MAVLink)"
 
     def __init__(self, stream: _Stream, log_path: Path | None = None, sysid: int = 255,
-                 sim_clock_period_us: int | None = None):
+                 sim_clock_period_us: int | None = None, key: bytes | None = None):
         super().__init__()
         self.stream = stream
         self.sim_clock = sim_clock_period_us is not None
@@ -284,6 +284,10 @@ class MavlinkTransport(Transport):
         self.mod = mod
         self.mav = mod.MAVLink(None, srcSystem=sysid, srcComponent=0)
         self.mav.robust_parsing = True
+        if key is not None:  # MAVLink 2 signing: sign everything, accept only signed frames back
+            self.mav.signing.secret_key = key
+            self.mav.signing.sign_outgoing = True
+            self.mav.signing.timestamp = int((time.time() - 1420070400) * 1e5)  # 10 us since 2015, as the spec
         self.tlog = open(log_path, "wb") if log_path else None
         self.params: dict = {}
         self.telemetry: dict = {}

@@ -45,6 +45,9 @@ MUTANTS = [
     ("firmware/app/upr_app.c", "    {\n        const uint8_t st = app->state == UPR_STATE_ACTIVE ? MAV_STATE_ACTIVE",
      "    if (app->heard[UPR_LINK_MAV]) {\n        const uint8_t st = app->state == UPR_STATE_ACTIVE ? MAV_STATE_ACTIVE",
      "test_heartbeat_from_boot_on_every_link", "HEARTBEAT only once spoken to"),
+    ("firmware/app/upr_app.c", "    (void)status;\n    return msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE",
+     "    (void)status;\n    return 1 || msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE",
+     "test_signing_refuses_unsigned_changes", "signing that accepts anything unsigned"),
 ]
 
 

@@ -501,7 +501,8 @@ static void send_health(upr_app_t *app, uint32_t now)
         app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx, elapsed(now, app->boot_us) / 1000u,
         st[UPR_E2E_OK], st[UPR_E2E_OK_SOME_LOST], st[UPR_E2E_REPEATED], st[UPR_E2E_WRONG_SEQUENCE], st[UPR_E2E_ERROR],
         h->rej_range, h->rej_glitch, h->stale_events, h->overruns, h->max_gap_us,
-        elapsed(h->last_valid_us, app->boot_us) / 1000u, h->unhandled, h->gaps, app->mav_lost, (uint8_t)app->fault,
+        elapsed(h->last_valid_us, app->boot_us) / 1000u, h->unhandled, h->gaps, h->rej_signature, app->mav_lost,
+        (uint8_t)app->fault,
         (uint8_t)app->state, invalid);
     mav_send(app);
 }
@@ -1091,6 +1092,34 @@ static uint8_t mav_peer_last(upr_app_t *app, bool *fresh)
     return last;
 }
 
+/* With signing on, what may still come unsigned: nothing that changes the node. */
+static bool accept_unsigned(const mavlink_status_t *status, uint32_t msgid)
+{
+    (void)status;
+    return msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE || msgid == MAVLINK_MSG_ID_UPR_SIM_TICK ||
+           msgid == MAVLINK_MSG_ID_HEARTBEAT || msgid == MAVLINK_MSG_ID_PARAM_REQUEST_LIST ||
+           msgid == MAVLINK_MSG_ID_PARAM_REQUEST_READ;
+}
+
+void upr_app_set_signing_key(upr_app_t *app, const uint8_t key[32])
+{
+    if (key == NULL) {
+        app->mav_rx_status.signing = NULL;
+        app->mav_rx_status.signing_streams = NULL;
+        app->mav_tx_status.signing = NULL;
+        return;
+    }
+    memset(&app->mav_signing, 0, sizeof app->mav_signing);
+    memset(&app->mav_streams, 0, sizeof app->mav_streams);
+    memcpy(app->mav_signing.secret_key, key, sizeof app->mav_signing.secret_key);
+    app->mav_signing.flags = MAVLINK_SIGNING_FLAG_SIGN_OUTGOING;
+    app->mav_signing.accept_unsigned_callback = accept_unsigned;
+    /* no clock of the wall: the timestamp starts at 0 and follows the newest signed frame heard */
+    app->mav_rx_status.signing = &app->mav_signing;
+    app->mav_rx_status.signing_streams = &app->mav_streams;
+    app->mav_tx_status.signing = &app->mav_signing;
+}
+
 void upr_app_serial_rx(upr_app_t *app, const uint8_t *data, size_t len)
 {
     size_t k;
@@ -1108,6 +1137,8 @@ void upr_app_serial_rx(upr_app_t *app, const uint8_t *data, size_t len)
                 rej[UPR_REJ_UNKNOWN]++;
             } else if (app->mav_msg.len > e->max_msg_len) {
                 rej[UPR_REJ_LENGTH]++;
+            } else if (r == MAVLINK_FRAMING_BAD_SIGNATURE) {
+                app->health.rej_signature++;
             } else if (r != MAVLINK_FRAMING_OK) {
                 rej[UPR_REJ_CRC]++;
             } else {

@@ -107,6 +107,7 @@ typedef struct {
 typedef struct {
     uint32_t rej_range, rej_glitch, stale_events, overruns, max_gap_us, unhandled;
     uint32_t gaps;          /* accepted samples that followed lost ones (lockstep) */
+    uint32_t rej_signature; /* MAVLink frames refused by signing: unsigned where a signature is due, or bad */
     uint32_t last_valid_us; /* time of the last valid sample */
 } upr_health_t;
 
@@ -147,6 +148,8 @@ typedef struct {
     /* MAVLink */
     mavlink_message_t mav_rx, mav_msg, mav_tx; /* parser buffer, last frame, transmit buffer */
     mavlink_status_t mav_rx_status, mav_tx_status;
+    mavlink_signing_t mav_signing;          /* MAVLink 2 signing, when a key is set */
+    mavlink_signing_streams_t mav_streams;
     struct { bool used; uint8_t sysid, compid, last_seq; } mav_peer[UPR_MAV_PEERS]; /* sequence per sender */
     uint8_t mav_peer_next;  /* the slot a new sender takes when all are used */
     uint32_t mav_lost;
@@ -171,6 +174,15 @@ void upr_app_poll(upr_app_t *app);
 
 /** A command from either link (also for ports' local buttons). */
 void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link);
+
+/** MAVLink 2 message signing (as ArduPilot and PX4 offer it), with a 32-byte
+ *  shared key provisioned over a trusted path (the host port's --mav-key, a
+ *  build-time define on a board). From then on the node signs what it sends,
+ *  and refuses, counting them, unsigned or badly signed frames of every
+ *  message that changes it (PARAM_SET, UPR_COMMAND); sensor samples, sim
+ *  ticks, heartbeats and parameter reads may still come unsigned. NULL turns
+ *  signing off. */
+void upr_app_set_signing_key(upr_app_t *app, const uint8_t key[32]);
 
 /** Now, on the app's clock (the HAL's, or the simulator's in sim-clock mode). */
 uint32_t upr_app_now_us(const upr_app_t *app);

@@ -161,6 +161,7 @@
       <field type="uint32_t" name="last_valid_ms" units="ms">Uptime of the last valid sample</field>
       <field type="uint32_t" name="unhandled">Valid MAVLink frames of messages this node does not handle (not errors)</field>
       <field type="uint32_t" name="gaps">Accepted samples that followed lost ones (lockstep): the rate is differentiated over the gap</field>
+      <field type="uint32_t" name="rej_signature">MAVLink frames refused by signing: unsigned where a signature is due, or badly signed</field>
       <field type="uint32_t" name="mav_lost">MAVLink frames missing from a sender's stream, seen as sequence gaps before frames that are not samples (loss, not rejects)</field>
       <field type="uint8_t" name="fault_cause" enum="UPR_FAULT">Why the node is in FAULT</field>
       <field type="uint8_t" name="state" enum="UPR_STATE">Controller state</field>

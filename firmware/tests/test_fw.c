@@ -1031,6 +1031,43 @@ static void test_heartbeat_from_boot_on_every_link(void **s)
     assert_int_equal(app.state, UPR_STATE_IDLE);
 }
 
+static void test_signing_refuses_unsigned_changes(void **s)
+{
+    uint8_t key[32];
+    (void)s;
+    memset(key, 0x4f, sizeof key);
+    setup_app(1);
+    upr_app_set_signing_key(&app, key);
+    mav_sample(0, 0.0, 5.4, 5.4); /* unsigned samples still flow */
+    mav_sample(1, 0.0, 5.4, 5.4);
+    assert_int_equal(app.samples_ok, 2);
+    mav_param_set("KP", 3.0f); /* unsigned: refused and counted */
+    assert_true(app.param[UPR_P_KP] == 2.5f);
+    assert_int_equal(app.health.rej_signature, 1);
+    {
+        mavlink_message_t m;
+        mavlink_status_t st;
+        mavlink_signing_t sg;
+        char pid[16] = "KP";
+        memset(&st, 0, sizeof st);
+        memset(&sg, 0, sizeof sg);
+        memcpy(sg.secret_key, key, sizeof key);
+        sg.flags = MAVLINK_SIGNING_FLAG_SIGN_OUTGOING;
+        sg.timestamp = 1000u;
+        st.signing = &sg;
+        st.current_tx_seq = mav_seq++;
+        mavlink_msg_param_set_pack_status(255, 0, &st, &m, 1, 1, pid, 3.0f, MAV_PARAM_TYPE_REAL32);
+        mav_in(&m); /* signed with the key: accepted */
+        assert_true(app.param[UPR_P_KP] == 3.0f);
+        sg.secret_key[0] ^= 1u; /* another key: refused */
+        st.current_tx_seq = mav_seq++;
+        mavlink_msg_param_set_pack_status(255, 0, &st, &m, 1, 1, pid, 4.0f, MAV_PARAM_TYPE_REAL32);
+        mav_in(&m);
+        assert_true(app.param[UPR_P_KP] == 3.0f);
+        assert_int_equal(app.health.rej_signature, 2);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1066,6 +1103,7 @@ int main(void)
         cmocka_unit_test(test_mav_sequence_per_sender),
         cmocka_unit_test(test_lost_samples_are_a_gap_not_a_rate_kick),
         cmocka_unit_test(test_heartbeat_from_boot_on_every_link),
+        cmocka_unit_test(test_signing_refuses_unsigned_changes),
     };
 #ifdef UPR_APP_F32
     return cmocka_run_group_tests_name("firmware (float variant)", tests, NULL, NULL);

@@ -6,7 +6,8 @@
  *   upright_fw_host --serial tcp:127.0.0.1:5760
  * options: --free-running [--period-us N], --param NAME=VALUE (repeatable),
  *          --sysid N, --quiet, --sim-clock (lockstep against a simulator:
- *          time comes from its UPR_SIM_TICK messages; for tests only)
+ *          time comes from its UPR_SIM_TICK messages; for tests only),
+ *          --mav-key HEX (MAVLink 2 signing with this 32-byte key, 64 hex digits)
  *
  * The --param values are checked as one set (a parameter push): the node
  * starts with all of them or refuses to start. Every number on the command
@@ -205,11 +206,33 @@ static int parse_u32(const char *opt, const char *text, unsigned long lo, unsign
     return 0;
 }
 
+/* A 32-byte key from 64 hex digits, or an error naming the option. */
+static int parse_key(const char *text, uint8_t key[32])
+{
+    size_t i;
+    if (strlen(text) != 64u) {
+        fprintf(stderr, "upright_fw_host: --mav-key: expected 64 hex digits (32 bytes), got %u characters\n",
+                (unsigned)strlen(text));
+        return -1;
+    }
+    for (i = 0; i < 64u; i++) {
+        const char c = text[i];
+        const int v = (c >= '0' && c <= '9') ? c - '0' : (c >= 'a' && c <= 'f') ? c - 'a' + 10
+                    : (c >= 'A' && c <= 'F') ? c - 'A' + 10 : -1;
+        if (v < 0) {
+            fprintf(stderr, "upright_fw_host: --mav-key: '%c' at %u is not a hex digit\n", c, (unsigned)i);
+            return -1;
+        }
+        key[i / 2u] = (uint8_t)((i % 2u) ? (key[i / 2u] | v) : (v << 4));
+    }
+    return 0;
+}
+
 static void usage(void)
 {
     fprintf(stderr,
             "usage: upright_fw_host (--can IFACE | --serial PATH|tcp:HOST:PORT) [--free-running] [--period-us N]\n"
-            "                       [--param NAME=VALUE ...] [--sysid N] [--quiet] [--sim-clock]\n");
+            "                       [--param NAME=VALUE ...] [--sysid N] [--quiet] [--sim-clock] [--mav-key HEX]\n");
 }
 
 int main(int argc, char **argv)
@@ -218,7 +241,8 @@ int main(int argc, char **argv)
     upr_app_cfg_t cfg = upr_app_default_cfg();
     const char *can_if = NULL, *serial = NULL;
     const char *params[64];
-    int nparams = 0, i, quiet = 0;
+    int nparams = 0, i, quiet = 0, have_key = 0;
+    uint8_t key[32];
     struct sigaction sa;
 
     for (i = 1; i < argc; i++) {
@@ -242,6 +266,11 @@ int main(int argc, char **argv)
             cfg.mav_sysid = (uint8_t)v;
         } else if (strcmp(argv[i], "--sim-clock") == 0) {
             cfg.sim_clock = true;
+        } else if (strcmp(argv[i], "--mav-key") == 0 && i + 1 < argc) {
+            if (parse_key(argv[++i], key) != 0) {
+                return 2;
+            }
+            have_key = 1;
         } else if (strcmp(argv[i], "--param") == 0 && i + 1 < argc && nparams < 64) {
             params[nparams++] = argv[++i];
         } else if (strcmp(argv[i], "--quiet") == 0) {
@@ -265,6 +294,9 @@ int main(int argc, char **argv)
         return 2;
     }
     upr_app_init(&app, &cfg);
+    if (have_key) {
+        upr_app_set_signing_key(&app, key);
+    }
     if (nparams > 0) {
         char why[51];
         (void)upr_app_params_begin(&app, why); /* IDLE after init: cannot be refused */
