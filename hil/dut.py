@@ -318,7 +318,11 @@ class PilDut(Dut):
         self.log_path = out_dir / "dut.log"
         self.log_file = open(self.log_path, "w")
         self.proc = subprocess.Popen(
-            [qemu, "-M", "mps2-an386", "-nographic", "-monitor", "none", "-kernel", str(image),
+            # -icount: the guest's clocks (SysTick, the CMSDK watchdog) advance with the instructions it
+            # runs, 1 ns each, never while the host has QEMU descheduled: a loaded host would otherwise
+            # let 10 ms of the watchdog's time pass while the guest ran none, and reset it for nothing
+            [qemu, "-M", "mps2-an386", "-nographic", "-monitor", "none", "-icount", "shift=0,align=off,sleep=off",
+             "-kernel", str(image),
              "-serial", f"tcp:127.0.0.1:{port},server=on,wait=on,nodelay=on"],
             stdout=self.log_file, stderr=subprocess.STDOUT, start_new_session=True)
         try:

@@ -834,6 +834,9 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
         upr_app_params_abort(app);
         break;
     default:
+        if (app->cfg.on_unknown_command != NULL) {
+            app->cfg.on_unknown_command((uint8_t)cmd); /* a test build's hook, say, to hang the loop */
+        }
         break;
     }
 }
@@ -1177,6 +1180,7 @@ upr_app_cfg_t upr_app_default_cfg(void)
     c.mav_sysid = 1u;
     c.mav_compid = 1u;
     c.sim_clock = false;
+    c.on_unknown_command = NULL;
     return c;
 }
 

@@ -83,6 +83,7 @@ typedef struct {
     uint8_t mav_sysid;      /* MAVLink system and component id of this node */
     uint8_t mav_compid;
     bool sim_clock;         /* time from UPR_SIM_TICK (tests against a simulator only) */
+    void (*on_unknown_command)(uint8_t cmd); /* a port's test hook for commands the app does not know; NULL: ignored */
 } upr_app_cfg_t;
 
 #define UPR_MAV_PEERS 4 /* MAVLink senders whose sequence numbers are tracked apart */

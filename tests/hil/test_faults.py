@@ -145,3 +145,47 @@ def test_silent_boot_stays_idle_with_zero_torque(tmp_path):
             taus.add(r.tau_nm)
         assert states == {proto.STATE_IDLE} and taus == {0.0}
         assert any("ARM refused" in t for t in link.texts)
+
+
+@pytest.mark.skipif("pil" not in selected(), reason="UPRIGHT_HIL does not select pil")
+def test_pil_hardware_watchdog_zeroes_torque_when_the_loop_blocks(tmp_path):
+    """Check 13 on the Cortex-M4 image: the loop is blocked (the test image's
+    hang command); the CMSDK watchdog, fed only by the live loop, takes the
+    NMI, zeroes the torque and says how long after the last feed (by the
+    node's own clock: at most 15 ms), then resets the chip, which comes back
+    IDLE."""
+    import re
+    import time
+
+    from rig_sim.rig import Rig
+
+    from hil import proto
+    from hil.dut import PilDut
+
+    sc = scn.from_dict({"dut": {"kind": "pil", "timeout_s": 20.0}, "transport": {"kind": "serial"},
+                        "scenario": {"duration_s": 2.0},
+                        "faults": [{"kind": "stall", "at_s": 1.0, "expect": {"fault": "none"}}]})
+    rig = Rig(sc.rig_config())
+    with PilDut(sc, rig, tmp_path) as dut:  # a fault scenario: the sim-clock test image
+        link = dut.link
+        runner._arm(dut, rig, sc, 20.0)
+        hb0 = len(link.texts)
+        link.command(0xF0)  # UPR_TEST_CMD_HANG
+        deadline = time.monotonic() + 10.0
+        text = None
+        while time.monotonic() < deadline and text is None:
+            link.drain(0.05)
+            text = next((t for t in link.texts[hb0:] if t.startswith("HW WATCHDOG")), None)
+        assert text is not None, link.texts[-5:]
+        us = int(re.search(r"(\d+)$", text).group(1))
+        print(f"hardware watchdog: {text}")
+        assert 0 < us <= 15000, text
+        # the chip resets and comes back: IDLE, announcing itself
+        link.health = {}
+        deadline = time.monotonic() + 10.0
+        state = None
+        while time.monotonic() < deadline and state is None:
+            link.send_tick()
+            r = link.recv_reply(0.2)
+            state = r.state if r is not None else None
+        assert state == proto.STATE_IDLE

@@ -89,3 +89,17 @@ def test_plan_errors_name_the_key():
     with pytest.raises(sweep.SweepError) as e:
         sweep.plan("paper_slope", [sweep.parse_vary("scenario.name=+-1")], 2, 1)
     assert e.value.key == "--vary scenario.name"
+
+
+def test_false_fall_detections_are_counted(tmp_path):
+    """Negative control for the sweep's false-fall count: a contact threshold
+    set near the foot's nominal load (4.5 N of 5.4) makes the library's
+    contact latch trip during the push while both contacts hold: counted as
+    false detections, and failed."""
+    fixed = {"scenario.duration_s": 7.0, "controller.contact_min_n": 4.5}
+    s = sweep.sweep("push_recovery", [sweep.parse_vary("robot.loadcell.noise_n=0.005:0.02")], 2, 3, tmp_path,
+                    jobs=1, progress=False, fixed=fixed)
+    assert s["false_falls"] == 2 and s["pass_rate"] == 0.0
+    ok = sweep.sweep("push_recovery", [sweep.parse_vary("robot.loadcell.noise_n=0.005:0.02")], 2, 3, tmp_path / "ok",
+                     jobs=1, progress=False, fixed={"scenario.duration_s": 7.0})
+    assert ok["false_falls"] == 0 and ok["pass_rate"] == 1.0

@@ -8,12 +8,14 @@
 
 #include "cortexm.h"
 
+void NMI_Handler(void);
+
 extern uint32_t __StackTop;
 
 __attribute__((section(".isr_vector"), used)) static void (*const vectors[16 + 32])(void) = {
     [0] = (void (*)(void))(&__StackTop),
     [1] = Reset_Handler,
-    [2] = Default_Handler,  /* NMI */
+    [2] = NMI_Handler,      /* the CMSDK watchdog's interrupt (main.c) */
     [3] = Default_Handler,  /* HardFault */
     [4] = Default_Handler,  /* MemManage */
     [5] = Default_Handler,  /* BusFault */
