@@ -217,7 +217,9 @@ class SilDut(Dut):
         for k, v in firmware_params(sc, rig, sim_clock).items():  # the node checks the set whole
             args += ["--param", f"{k}={v:.9g}"]
         if sc.transport.mav_key:
-            args += ["--mav-key", sc.transport.mav_key]  # provisioning over a trusted path: the command line
+            args += ["--mav-key", sc.transport.mav_key]
+        if any(f.kind in ("bus_off", "error_passive") for f in sc.faults):
+            args.append("--test-hooks")  # the CAN controller states vcan cannot produce, through the HAL's path  # provisioning over a trusted path: the command line
         if sc.transport.kind == "serial":
             if sc.transport.device != "pty":
                 raise LinkError("a SIL DUT runs on a pty the harness creates: set transport.device = \"pty\"")

@@ -19,6 +19,9 @@ the response the run asserts:
   nan           the controller's inputs are NaN (in-process)   theta, toe, heel
   stall         the harness pauses stall_ms of wall time       -                stall_ms
   reset         the DUT is killed and started again            -
+  bus_off       the CAN controller reports bus-off, then       -                (SIL --test-hooks: the
+                error-active again at the window's end                          HAL path vcan cannot drive)
+  error_passive the same with error-passive                    -
 
 Frame faults need a link (dut.kind sil, pil or external over serial); nan
 needs the in-process library (the wire carries integer counts); the rest
@@ -54,16 +57,17 @@ from rig_sim.config import ConfigError, fill
 
 FRAME_KINDS = ("drop", "duplicate", "reorder", "delay", "corrupt")
 SENSOR_KINDS = ("stuck", "saturate", "offset", "gain", "glitch", "out_of_range", "nan")
-KINDS = FRAME_KINDS + SENSOR_KINDS + ("stall", "reset")
+BUS_KINDS = ("bus_off", "error_passive")
+KINDS = FRAME_KINDS + SENSOR_KINDS + ("stall", "reset") + BUS_KINDS
 CELLS = ("lc1", "lc2", "lc3", "lc4")
-CAUSES = ("watchdog", "tilt", "contact", "stale", "e2e", "loop")
+CAUSES = ("watchdog", "tilt", "contact", "stale", "e2e", "loop", "bus_off")
 OTHER_EXPECT = ("any", "none", "idle")
 CORRUPT_MODES = ("bitflip", "crc", "truncate")
 TARGETS = {
     "drop": ("sample",), "duplicate": ("sample",), "reorder": ("sample",), "delay": ("sample",),
     "corrupt": ("sample",), "stuck": CELLS + ("encoder",), "saturate": CELLS, "offset": CELLS, "gain": CELLS,
     "glitch": ("encoder",), "out_of_range": ("encoder",), "nan": ("theta", "toe", "heel"), "stall": ("-",),
-    "reset": ("-",),
+    "reset": ("-",), "bus_off": ("-",), "error_passive": ("-",),
 }
 MAX_FAULTS = 64
 
@@ -145,6 +149,9 @@ def parse(items, duration_s: float, dut_kind: str, transport_kind: str, prefix: 
         e = f.expect
         if e.fault not in CAUSES + OTHER_EXPECT:
             raise FaultError(f"{key}.expect.fault", f"must be one of {', '.join(CAUSES + OTHER_EXPECT)}, not {e.fault!r}")
+        if f.kind in BUS_KINDS and dut_kind != "sil":
+            raise FaultError(f"{key}.kind", f"{f.kind} is injected through the SIL host port's test hooks: "
+                                            "dut.kind = \"sil\" only")
         if f.kind == "reset" and dut_kind != "sil":
             raise FaultError(f"{key}.kind", "a reset restarts the DUT's process: dut.kind = \"sil\" only so far")
         if e.clear_at_s >= 0 and not f.at_s < e.clear_at_s < duration_s:
@@ -189,21 +196,25 @@ class Injector:
         self.delayed: list = []         # (due tick, raw bytes)
         self.swap: bytes | None = None  # reorder: the frame waiting for the next one
         self.events: list = []          # (t_s, kind, what)
-        clears = sorted(f.expect.clear_at_s for f in faults if f.expect.clear_at_s >= 0)
-        self.commands = {}
-        for c in clears:
-            kc = int(round(c / dt))
-            self.commands[kc] = "clear"
-            self.commands[kc + 2] = "arm"
+        self.commands: dict = {}  # tick -> the commands to send before its sample: "clear", "arm", or a code
+        for f in faults:
+            if f.expect.clear_at_s >= 0:
+                kc = int(round(f.expect.clear_at_s / dt))
+                self.commands.setdefault(kc, []).append("clear")
+                self.commands.setdefault(kc + 2, []).append("arm")
+            if f.kind in BUS_KINDS:
+                a, b = f.window(dt)
+                self.commands.setdefault(a, []).append(0xF1 if f.kind == "bus_off" else 0xF2)
+                self.commands.setdefault(b, []).append(0xF3)
 
     def active(self, k: int):
         return [(f, i) for i, (f, (a, b)) in enumerate(zip(self.faults, self.windows)) if a <= k < b]
 
     # ---------------------------------------------------------------- per tick
 
-    def begin_tick(self, k: int) -> str | None:
-        """Start tick k: a stall happens now; returns "clear", "arm" or None
-        for a command the harness must send before this tick's sample."""
+    def begin_tick(self, k: int) -> list:
+        """Start tick k: a stall or a reset happens now; returns the commands
+        ("clear", "arm", or a test-hook code) to send before this tick's sample."""
         self.k = k
         for f, _ in self.active(k):
             if f.kind == "stall" and k == f.window(self.dt)[0]:
@@ -212,7 +223,7 @@ class Injector:
             if f.kind == "reset" and k == f.window(self.dt)[0] and self.on_reset is not None:
                 self.events.append((k * self.dt, "reset", "killed and restarted"))
                 self.on_reset()
-        return self.commands.get(k)
+        return self.commands.get(k, [])
 
     def sample(self, s):
         """The sample as the faulty sensors report it."""

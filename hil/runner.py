@@ -366,7 +366,7 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
         dut.link.tx_filter = inj.frames
     try:
         for k in range(n):
-            cmd = inj.begin_tick(k) if inj is not None else None
+            cmds = inj.begin_tick(k) if inj is not None else []
             s = rig.sample()
             queue.append(s)
             s_tx = queue[0]  # what reaches the controller: the sample of `delay` periods ago
@@ -375,8 +375,8 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
             if inproc:
                 r = dut.step(idx, s_tx, inj.decoded if inj is not None else None)
             else:
-                if cmd is not None:
-                    dut.link.command(proto.CMD_CLEAR_FAULT if cmd == "clear" else proto.CMD_ARM)
+                for cmd in cmds:
+                    dut.link.command(proto.CMD_CLEAR_FAULT if cmd == "clear" else proto.CMD_ARM if cmd == "arm" else cmd)
                 if realtime:
                     now = time.perf_counter()
                     while now < t_next:

@@ -150,7 +150,25 @@ const char *upr_state_name(upr_state_t s)
 }
 
 static void statustext(upr_app_t *app, uint8_t severity, const char *text);
+static void set_state(upr_app_t *app, upr_state_t s, upr_fault_t cause);
 static void send_all_params(upr_app_t *app, upr_link_t link, bool accepted);
+
+void upr_app_can_bus_state(upr_app_t *app, upr_can_bus_t state)
+{
+    if (state == app->can_bus) {
+        return;
+    }
+    app->can_bus = state;
+    if (state == UPR_CAN_ERROR_PASSIVE) {
+        app->health.can_error_passive++;
+        statustext(app, MAV_SEVERITY_WARNING, "CAN error-passive");
+    } else if (state == UPR_CAN_BUS_OFF) {
+        app->health.can_bus_off++;
+        if (app->state != UPR_STATE_FAULT) {
+            set_state(app, UPR_STATE_FAULT, UPR_FAULT_BUS_OFF); /* safe state from IDLE too: no ARM on a dead bus */
+        }
+    }
+}
 
 uint32_t upr_app_now_us(const upr_app_t *app)
 {
@@ -426,6 +444,9 @@ static uint16_t telemetry_flags(const upr_app_t *app)
     if (app->guard.stuck_mask != 0u) {
         f |= UPR_APP_FLAG_STALE;
     }
+    if (app->can_bus != UPR_CAN_ERROR_ACTIVE) {
+        f |= UPR_APP_FLAG_CAN_PASSIVE;
+    }
 #ifdef UPR_APP_F32
     f |= UPR_APP_FLAG_F32;
 #endif
@@ -501,9 +522,8 @@ static void send_health(upr_app_t *app, uint32_t now)
         app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx, elapsed(now, app->boot_us) / 1000u,
         st[UPR_E2E_OK], st[UPR_E2E_OK_SOME_LOST], st[UPR_E2E_REPEATED], st[UPR_E2E_WRONG_SEQUENCE], st[UPR_E2E_ERROR],
         h->rej_range, h->rej_glitch, h->stale_events, h->overruns, h->max_gap_us,
-        elapsed(h->last_valid_us, app->boot_us) / 1000u, h->unhandled, h->gaps, h->rej_signature, app->mav_lost,
-        (uint8_t)app->fault,
-        (uint8_t)app->state, invalid);
+        elapsed(h->last_valid_us, app->boot_us) / 1000u, h->unhandled, h->gaps, h->can_error_passive, h->can_bus_off,
+        h->rej_signature, app->mav_lost, (uint8_t)app->fault, (uint8_t)app->state, (uint8_t)app->can_bus, invalid);
     mav_send(app);
 }
 
@@ -585,6 +605,7 @@ static void set_state(upr_app_t *app, upr_state_t s, upr_fault_t cause)
                    : cause == UPR_FAULT_CONTACT ? "FAULT: foot contact lost"
                    : cause == UPR_FAULT_STALE   ? "FAULT: stale, a loadcell value stuck"
                    : cause == UPR_FAULT_E2E     ? "FAULT: E2E, sample channel invalid"
+                   : cause == UPR_FAULT_BUS_OFF ? "FAULT: CAN bus-off"
                                                 : "FAULT: control loop overrun");
         send_health(app, now); /* the cause, before the node may go silent */
     } else if (s != UPR_STATE_ACTIVE) {
@@ -802,7 +823,9 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
         if (app->state != UPR_STATE_FAULT) {
             break;
         }
-        if (!posture_ok(app, now, why)) {
+        if (app->can_bus == UPR_CAN_BUS_OFF) {
+            statustext(app, MAV_SEVERITY_WARNING, "CLEAR refused: CAN bus-off");
+        } else if (!posture_ok(app, now, why)) {
             const size_t n = put_str(msg, 0u, sizeof msg, "CLEAR refused: ");
             (void)put_str(msg, n, sizeof msg, why);
             statustext(app, MAV_SEVERITY_WARNING, msg);

@@ -104,11 +104,15 @@ typedef struct {
     uint32_t flags;
 } upr_app_out_t;
 
+/* The CAN controller's error state, as the port reads it (bxCAN ESR, SocketCAN error frames). */
+typedef enum { UPR_CAN_ERROR_ACTIVE = 0, UPR_CAN_ERROR_PASSIVE = 1, UPR_CAN_BUS_OFF = 2 } upr_can_bus_t;
+
 /* Health counters beyond the per-link rejects (UPR_HEALTH). */
 typedef struct {
     uint32_t rej_range, rej_glitch, stale_events, overruns, max_gap_us, unhandled;
     uint32_t gaps;          /* accepted samples that followed lost ones (lockstep) */
     uint32_t rej_signature; /* MAVLink frames refused by signing: unsigned where a signature is due, or bad */
+    uint32_t can_error_passive, can_bus_off; /* entries into each state */
     uint32_t last_valid_us; /* time of the last valid sample */
 } upr_health_t;
 
@@ -137,6 +141,7 @@ typedef struct {
     float motor_nm;         /* the motor command in force */
     uint32_t sim_us;        /* sim-clock mode: the time of the last UPR_SIM_TICK */
     bool stepped;           /* a control step has run: last_step_us is meaningful */
+    upr_can_bus_t can_bus;  /* the CAN controller's state, from the port */
     uint32_t last_step_us;
     uint8_t tx_counter[3];  /* TORQUE, STATUS, PARAM_VALUE */
     uint32_t rejects[UPR_LINK_COUNT][UPR_REJ_COUNT];
@@ -184,6 +189,12 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link);
  *  ticks, heartbeats and parameter reads may still come unsigned. NULL turns
  *  signing off. */
 void upr_app_set_signing_key(upr_app_t *app, const uint8_t key[32]);
+
+/** The port reports its CAN controller's error state. Error-passive is
+ *  counted and flagged (UPR_APP_FLAG_CAN_PASSIVE); bus-off is a FAULT
+ *  (UPR_FAULT_BUS_OFF), whatever the state, and never resumes on its own:
+ *  CLEAR_FAULT is refused until the controller is error-active again. */
+void upr_app_can_bus_state(upr_app_t *app, upr_can_bus_t state);
 
 /** Now, on the app's clock (the HAL's, or the simulator's in sim-clock mode). */
 uint32_t upr_app_now_us(const upr_app_t *app);

@@ -40,6 +40,7 @@
     </enum>
     <enum name="UPR_APP_FLAG" bitmask="true">
       <description>The firmware's flags beside the library's UPR_FLAG_* (bits 0..9), in UPR_TORQUE and UPR_TELEMETRY flags.</description>
+      <entry value="2048" name="UPR_APP_FLAG_CAN_PASSIVE"><description>The CAN controller is error-passive (or bus-off): the bus is failing.</description></entry>
       <entry value="4096" name="UPR_APP_FLAG_WATCHDOG"><description>The watchdog tripped: no valid sample in time (a FAULT cause).</description></entry>
       <entry value="8192" name="UPR_APP_FLAG_REJECTS"><description>Frames were rejected since the last status.</description></entry>
       <entry value="16384" name="UPR_APP_FLAG_STALE"><description>A loadcell channel repeated a bit-identical value STUCK_N times (a FAULT cause).</description></entry>
@@ -63,6 +64,7 @@
       <entry value="4" name="UPR_FAULT_STALE"><description>A loadcell channel stuck: STUCK_N bit-identical values in a row.</description></entry>
       <entry value="5" name="UPR_FAULT_E2E"><description>A sample channel's E2E error counter reached its limit.</description></entry>
       <entry value="6" name="UPR_FAULT_LOOP"><description>The control loop overran: a gap between control steps beyond WDG_MS.</description></entry>
+      <entry value="7" name="UPR_FAULT_BUS_OFF"><description>The CAN controller went bus-off (no automatic resume: CLEAR_FAULT once the bus is error-active again).</description></entry>
     </enum>
   </enums>
   <messages>
@@ -161,10 +163,13 @@
       <field type="uint32_t" name="last_valid_ms" units="ms">Uptime of the last valid sample</field>
       <field type="uint32_t" name="unhandled">Valid MAVLink frames of messages this node does not handle (not errors)</field>
       <field type="uint32_t" name="gaps">Accepted samples that followed lost ones (lockstep): the rate is differentiated over the gap</field>
+      <field type="uint32_t" name="can_error_passive">Times the CAN controller went error-passive</field>
+      <field type="uint32_t" name="can_bus_off">Times the CAN controller went bus-off</field>
       <field type="uint32_t" name="rej_signature">MAVLink frames refused by signing: unsigned where a signature is due, or badly signed</field>
       <field type="uint32_t" name="mav_lost">MAVLink frames missing from a sender's stream, seen as sequence gaps before frames that are not samples (loss, not rejects)</field>
       <field type="uint8_t" name="fault_cause" enum="UPR_FAULT">Why the node is in FAULT</field>
       <field type="uint8_t" name="state" enum="UPR_STATE">Controller state</field>
+      <field type="uint8_t" name="can_state">0 error-active, 1 error-passive, 2 bus-off</field>
       <field type="uint8_t" name="e2e_invalid">Bit i: CAN receive channel i is invalid (0 SENSOR_A, 1 SENSOR_B, 2 COMMAND, 3 PARAM_SET)</field>
     </message>
   </messages>

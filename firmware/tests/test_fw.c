@@ -1068,6 +1068,29 @@ static void test_signing_refuses_unsigned_changes(void **s)
     }
 }
 
+static void test_bus_off_faults_and_never_resumes_on_its_own(void **s)
+{
+    (void)s;
+    setup_armed();
+    upr_app_can_bus_state(&app, UPR_CAN_ERROR_PASSIVE); /* failing, not failed: counted, flagged */
+    can_sample(1, 0.0, 5.4, 5.4);
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(app.health.can_error_passive, 1);
+    upr_app_can_bus_state(&app, UPR_CAN_BUS_OFF);
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(app.fault, UPR_FAULT_BUS_OFF);
+    assert_true(g_hal.motor_nm == 0.0f);
+    mav_sample(2, 0.0, 5.4, 5.4); /* samples on another link: still FAULT, and CLEAR refused while bus-off */
+    upr_app_command(&app, UPR_CMD_CLEAR_FAULT, UPR_LINK_MAV);
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    upr_app_can_bus_state(&app, UPR_CAN_ERROR_ACTIVE); /* the bus is back: nothing resumes by itself */
+    mav_sample(3, 0.0, 5.4, 5.4);
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    upr_app_command(&app, UPR_CMD_CLEAR_FAULT, UPR_LINK_MAV);
+    assert_int_equal(app.state, UPR_STATE_IDLE);
+    assert_int_equal(app.health.can_bus_off, 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1104,6 +1127,7 @@ int main(void)
         cmocka_unit_test(test_lost_samples_are_a_gap_not_a_rate_kick),
         cmocka_unit_test(test_heartbeat_from_boot_on_every_link),
         cmocka_unit_test(test_signing_refuses_unsigned_changes),
+        cmocka_unit_test(test_bus_off_faults_and_never_resumes_on_its_own),
     };
 #ifdef UPR_APP_F32
     return cmocka_run_group_tests_name("firmware (float variant)", tests, NULL, NULL);

@@ -29,6 +29,9 @@ NEGATIVE = {
     # that a node boots IDLE and never resumes on its own is the firmware's rule, and no
     # parameter switches it off: firmware test test_never_hearing_a_sample_stays_idle
     "dut_reset": None,
+    # bus-off is the firmware's rule too, and no parameter switches it off: firmware test
+    # test_bus_off_faults_and_never_resumes_on_its_own and its mutant
+    "can_bus_off": None,
 }
 
 needs_sil = pytest.mark.skipif("sil-serial" not in selected(), reason="UPRIGHT_HIL does not select sil-serial")
@@ -43,8 +46,8 @@ def test_every_fault_scenario_has_a_negative_control():
 def test_fault_scenario(name, link, tmp_path):
     if link not in PLACEMENTS:
         pytest.skip(f"frame and node faults run over serial (SIL, PIL), not {link}")
-    if link == "pil" and name == "dut_reset":
-        pytest.skip("a reset restarts a process: SIL only so far")
+    if link == "pil" and name in ("dut_reset", "can_bus_off"):
+        pytest.skip("a reset restarts a process, and bus states come through the SIL port's test hooks: SIL only")
     sc = scn.load(FAULT_DIR / f"{name}.toml", PLACEMENTS[link])
     s = runner.run(sc, tmp_path, progress=False, figure=False)
     bad = [(r["kind"], c) for r in s["faults"] for c in r["checks"] if not c["passed"]]

@@ -7,7 +7,13 @@
  * options: --free-running [--period-us N], --param NAME=VALUE (repeatable),
  *          --sysid N, --quiet, --sim-clock (lockstep against a simulator:
  *          time comes from its UPR_SIM_TICK messages; for tests only),
- *          --mav-key HEX (MAVLink 2 signing with this 32-byte key, 64 hex digits)
+ *          --mav-key HEX (MAVLink 2 signing with this 32-byte key, 64 hex digits),
+ *          --test-hooks (tests only: UPR_COMMAND 0xF1/0xF2/0xF3 report the CAN
+ *          controller bus-off / error-passive / error-active through the HAL path,
+ *          for the bus states vcan cannot produce)
+ *
+ * On SocketCAN the controller's error frames (bus-off, error-passive,
+ * restarted) are read and reported to the app.
  *
  * The --param values are checked as one set (a parameter push): the node
  * starts with all of them or refuses to start. Every number on the command
@@ -35,6 +41,7 @@
 #include <unistd.h>
 
 #include <linux/can.h>
+#include <linux/can/error.h>
 #include <linux/can/raw.h>
 
 #include "upr_app.h"
@@ -123,6 +130,10 @@ static int open_can(const char *ifname)
         fprintf(stderr, "upright_fw_host: bind to %s: %s\n", ifname, strerror(errno));
         close(fd);
         return -1;
+    }
+    {
+        const can_err_mask_t errs = CAN_ERR_BUSOFF | CAN_ERR_CRTL | CAN_ERR_RESTARTED; /* the controller's state */
+        (void)setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &errs, sizeof errs);
     }
     {
         int sz = 1 << 20; /* rather queue than drop samples while descheduled */
@@ -228,11 +239,44 @@ static int parse_key(const char *text, uint8_t key[32])
     return 0;
 }
 
+/* --test-hooks: CAN controller states vcan cannot produce, as a real port's
+ * error-status register would report them. */
+static upr_app_t *g_app_for_hooks;
+static void test_hooks(uint8_t cmd)
+{
+    if (cmd == 0xF1u) {
+        upr_app_can_bus_state(g_app_for_hooks, UPR_CAN_BUS_OFF);
+    } else if (cmd == 0xF2u) {
+        upr_app_can_bus_state(g_app_for_hooks, UPR_CAN_ERROR_PASSIVE);
+    } else if (cmd == 0xF3u) {
+        upr_app_can_bus_state(g_app_for_hooks, UPR_CAN_ERROR_ACTIVE);
+    }
+}
+
+/* A SocketCAN error frame: the controller's state, or -1 when it says nothing of it. */
+static int can_error_state(const struct can_frame *f)
+{
+    if (f->can_id & CAN_ERR_BUSOFF) {
+        return (int)UPR_CAN_BUS_OFF;
+    }
+    if (f->can_id & CAN_ERR_RESTARTED) {
+        return (int)UPR_CAN_ERROR_ACTIVE;
+    }
+    if ((f->can_id & CAN_ERR_CRTL) && (f->data[1] & (CAN_ERR_CRTL_RX_PASSIVE | CAN_ERR_CRTL_TX_PASSIVE))) {
+        return (int)UPR_CAN_ERROR_PASSIVE;
+    }
+    if ((f->can_id & CAN_ERR_CRTL) && (f->data[1] & CAN_ERR_CRTL_ACTIVE)) {
+        return (int)UPR_CAN_ERROR_ACTIVE;
+    }
+    return -1;
+}
+
 static void usage(void)
 {
     fprintf(stderr,
             "usage: upright_fw_host (--can IFACE | --serial PATH|tcp:HOST:PORT) [--free-running] [--period-us N]\n"
-            "                       [--param NAME=VALUE ...] [--sysid N] [--quiet] [--sim-clock] [--mav-key HEX]\n");
+            "                       [--param NAME=VALUE ...] [--sysid N] [--quiet] [--sim-clock] [--mav-key HEX]\n"
+            "                       [--test-hooks]\n");
 }
 
 int main(int argc, char **argv)
@@ -266,6 +310,9 @@ int main(int argc, char **argv)
             cfg.mav_sysid = (uint8_t)v;
         } else if (strcmp(argv[i], "--sim-clock") == 0) {
             cfg.sim_clock = true;
+        } else if (strcmp(argv[i], "--test-hooks") == 0) {
+            cfg.on_unknown_command = test_hooks;
+            g_app_for_hooks = &app;
         } else if (strcmp(argv[i], "--mav-key") == 0 && i + 1 < argc) {
             if (parse_key(argv[++i], key) != 0) {
                 return 2;
@@ -371,6 +418,11 @@ int main(int argc, char **argv)
                 const ssize_t n = read(g_can_fd, &f, sizeof f);
                 if (n == (ssize_t)sizeof f && !(f.can_id & (CAN_EFF_FLAG | CAN_RTR_FLAG | CAN_ERR_FLAG))) {
                     upr_app_can_rx(&app, f.can_id & CAN_SFF_MASK, f.data, f.can_dlc);
+                } else if (n == (ssize_t)sizeof f && (f.can_id & CAN_ERR_FLAG)) {
+                    const int st = can_error_state(&f);
+                    if (st >= 0) {
+                        upr_app_can_bus_state(&app, (upr_can_bus_t)st);
+                    }
                 } else if (n == (ssize_t)sizeof f) {
                     upr_app_can_rx(&app, 0xFFFFFFFFu, f.data, f.can_dlc); /* extended/RTR/error: unknown id */
                 }
