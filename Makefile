@@ -10,7 +10,8 @@
 #   py      Python unit tests (binding, rig simulator, protocol golden vectors)
 #   hil     every shipped scenario in-process and SIL over a pty; real-time loop; CLI
 #   vcan    every shipped scenario, SIL over SocketCAN vcan0 (a virtme-ng guest kernel if the host has no CAN)
-#   pil     (mps2) every shipped scenario with the Cortex-M4 image in QEMU, lockstep over its UART
+#   pil     (mps2) every shipped scenario with the Cortex-M4 image in QEMU, lockstep over its UART; its
+#           hardware watchdog and fault scenarios; the STM32F4 port on QEMU's netduinoplus2
 # Opt out of a tier with SKIP="tier ...": the summary lists what was skipped.
 
 SHELL := /bin/bash
@@ -179,6 +180,10 @@ $(BUILD)/stm32f4/upright_fw_stm32f4.elf: $(STM32_SRC) $(wildcard firmware/ports/
 	$(ARM_CC) $(FW_ARM_FLAGS) -c $(GEN)/can/upright.c -w -o $(BUILD)/stm32f4/upright_can.o
 	$(ARM_CC) $(FW_ARM_FLAGS) -Ifirmware/ports/stm32f4 -T firmware/ports/stm32f4/linker.ld -o $@ $(STM32_SRC) $(FW_APP_SRC) $(LIB_SRC) \
 	  $(BUILD)/stm32f4/upright_can.o -Wl,-Map=$(BUILD)/stm32f4/upright_fw_stm32f4.map $(FW_ARM_LINK)
+# The same port for QEMU's netduinoplus2 (STM32F405): no RCC, bxCAN or IWDG there (see the port's header).
+$(BUILD)/stm32f4/upright_fw_stm32f4_qemu.elf: $(BUILD)/stm32f4/upright_fw_stm32f4.elf
+	$(ARM_CC) $(FW_ARM_FLAGS) -DUPR_PORT_EMULATED -Ifirmware/ports/stm32f4 -T firmware/ports/stm32f4/linker.ld -o $@ \
+	  $(STM32_SRC) $(FW_APP_SRC) $(LIB_SRC) $(BUILD)/stm32f4/upright_can.o $(FW_ARM_LINK)
 FW_IMAGES := $(BUILD)/mps2/upright_fw_mps2-an386.elf $(if $(STM32_SRC),$(BUILD)/stm32f4/upright_fw_stm32f4.elf,)
 cross-fw: $(FW_IMAGES)
 	@echo "firmware images (flash = text + data, RAM = data + bss incl. the $(if $(FW_VARIANT_FLAGS),float,fixed-point) controller and stack):"
@@ -273,12 +278,16 @@ test-fw: $(BUILD)/host/test_fw $(BUILD)/host/test_fw_f32 $(BUILD)/asan/test_fw f
 
 # ---------------------------------------------------------------- HIL on the host
 HIL_DEPS := $(VENV)/.requirements.stamp lib fw-host $(GEN)/stamp
-test-pil: $(HIL_DEPS) $(BUILD)/mps2/upright_fw_mps2-an386.elf $(BUILD)/mps2/upright_fw_mps2-an386_simclock.elf
+test-pil: $(HIL_DEPS) $(BUILD)/mps2/upright_fw_mps2-an386.elf $(BUILD)/mps2/upright_fw_mps2-an386_simclock.elf \
+          $(BUILD)/stm32f4/upright_fw_stm32f4.elf $(BUILD)/stm32f4/upright_fw_stm32f4_qemu.elf
 	@echo "== tier mps2: PIL, the mps2-an386 Cortex-M4 image in qemu-system-arm, lockstep over its UART (TCP, nodelay)"
 	UPRIGHT_HIL=pil $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_scenarios.py
-	@echo "mps2: the fault scenarios that judge the node's timing, with the sim-clock test image (all: PIL_FAULTS=all)"
+	@echo "mps2: the hardware watchdog, and the fault scenarios that judge the node's timing, with the sim-clock test image (all: PIL_FAULTS=all)"
 	UPRIGHT_HIL=pil $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_faults.py \
-	  -k "test_fault_scenario and not without$(if $(filter all,$(PIL_FAULTS)),, and (stream_stop or stuck_loadcell or unloaded_foot or bad_values))"
+	  -k "hardware_watchdog or (test_fault_scenario and not without$(if $(filter all,$(PIL_FAULTS)),, and (stream_stop or stuck_loadcell or unloaded_foot or bad_values)))"
+	@echo "pil: the STM32F4 port on QEMU's netduinoplus2: a trace bit-identical to SIL's, and the production image's clock fault"
+	UPRIGHT_HIL=pil-stm32 $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_scenarios.py tests/hil/test_faults.py \
+	  -k "agree or missing_clock"
 
 test-vcan: $(HIL_DEPS)
 	@echo "== tier vcan: every shipped scenario, SIL firmware over SocketCAN vcan0 (in a guest kernel when the host has no CAN)"

@@ -298,18 +298,37 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
+# PIL boards under qemu-system-arm: the image, and the -serial arguments that put the
+# node's MAVLink UART on the TCP port (QEMU gives the board's UARTs in order).
+BOARDS = {
+    "mps2-an386": {"image": "mps2/upright_fw_mps2-an386.elf", "sim_image": "mps2/upright_fw_mps2-an386_simclock.elf",
+                   "serial_before": [], "icount": True},
+    # the STM32F4 port built for the emulator (no RCC, bxCAN or IWDG in QEMU's model): USART2 is the second UART
+    "netduinoplus2": {"image": "stm32f4/upright_fw_stm32f4_qemu.elf", "sim_image": None,
+                      "serial_before": ["-serial", "null"],
+                      # no watchdog in this build, and under -icount QEMU 7.2's model of this board delivered
+                      # nothing on USART2: it runs on QEMU's default clock
+                      "icount": False},
+}
+
+
 class PilDut(Dut):
-    """The mps2-an386 image under qemu-system-arm; UART0 on a local TCP port
-    (server=on, wait=on, nodelay=on: one byte in ~0.2 ms, not 40 ms)."""
+    """A firmware image under qemu-system-arm (dut.board: mps2-an386, the
+    Cortex-M4 MPS2 board, or netduinoplus2, the STM32F405); the node's UART on
+    a local TCP port (server=on, wait=on, nodelay=on: one byte in ~0.2 ms, not 40 ms)."""
 
     kind = "pil"
 
     def __init__(self, sc: Scenario, rig, out_dir: Path):
+        board = BOARDS[sc.dut.board]
         # a fault scenario in lockstep judges the node's timing to the millisecond: it runs the
         # test image on the simulator's clock; every other run, the production image
         self.sim_clock = bool(sc.faults) and sc.scenario.loop == "lockstep"
-        name = "upright_fw_mps2-an386_simclock.elf" if self.sim_clock else "upright_fw_mps2-an386.elf"
-        image = Path(sc.dut.image) if sc.dut.image else ROOT / "build" / "mps2" / name
+        if self.sim_clock and board["sim_image"] is None:
+            raise LinkError(f"fault scenarios in PIL need a sim-clock image, which {sc.dut.board} has not: "
+                            "use dut.board = \"mps2-an386\"")
+        name = board["sim_image"] if self.sim_clock else board["image"]
+        image = Path(sc.dut.image) if sc.dut.image else ROOT / "build" / name
         if not image.exists():
             raise LinkError(f"PIL image {image} not found: build it with `make cross` "
                             f"(the sim-clock test image: make {image.relative_to(ROOT) if image.is_relative_to(ROOT) else image})")
@@ -323,8 +342,9 @@ class PilDut(Dut):
             # -icount: the guest's clocks (SysTick, the CMSDK watchdog) advance with the instructions it
             # runs, 1 ns each, never while the host has QEMU descheduled: a loaded host would otherwise
             # let 10 ms of the watchdog's time pass while the guest ran none, and reset it for nothing
-            [qemu, "-M", "mps2-an386", "-nographic", "-monitor", "none", "-icount", "shift=0,align=off,sleep=off",
-             "-kernel", str(image),
+            [qemu, "-M", sc.dut.board, "-nographic", "-monitor", "none",
+             *(["-icount", "shift=0,align=off,sleep=off"] if board["icount"] else []),
+             "-kernel", str(image), *board["serial_before"],
              "-serial", f"tcp:127.0.0.1:{port},server=on,wait=on,nodelay=on"],
             stdout=self.log_file, stderr=subprocess.STDOUT, start_new_session=True)
         try:

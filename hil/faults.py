@@ -69,7 +69,7 @@ TARGETS = {
     "glitch": ("encoder",), "out_of_range": ("encoder",), "nan": ("theta", "toe", "heel"), "stall": ("-",),
     "reset": ("-",), "bus_off": ("-",), "error_passive": ("-",),
 }
-MAX_FAULTS = 64
+MAX_FAULTS = 10000  # an hour's soak has about 900
 
 
 class FaultError(ValueError):

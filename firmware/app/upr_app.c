@@ -153,6 +153,14 @@ static void statustext(upr_app_t *app, uint8_t severity, const char *text);
 static void set_state(upr_app_t *app, upr_state_t s, upr_fault_t cause);
 static void send_all_params(upr_app_t *app, upr_link_t link, bool accepted);
 
+void upr_app_port_fault(upr_app_t *app, const char *why)
+{
+    app->port_fault = (why != NULL) ? why : "port fault";
+    app->state = UPR_STATE_IDLE; /* so that set_state reports the change */
+    set_state(app, UPR_STATE_FAULT, UPR_FAULT_PORT);
+    statustext(app, MAV_SEVERITY_CRITICAL, app->port_fault);
+}
+
 void upr_app_can_bus_state(upr_app_t *app, upr_can_bus_t state)
 {
     if (state == app->can_bus) {
@@ -606,6 +614,7 @@ static void set_state(upr_app_t *app, upr_state_t s, upr_fault_t cause)
                    : cause == UPR_FAULT_STALE   ? "FAULT: stale, a loadcell value stuck"
                    : cause == UPR_FAULT_E2E     ? "FAULT: E2E, sample channel invalid"
                    : cause == UPR_FAULT_BUS_OFF ? "FAULT: CAN bus-off"
+                   : cause == UPR_FAULT_PORT    ? "FAULT: the board's own check failed"
                                                 : "FAULT: control loop overrun");
         send_health(app, now); /* the cause, before the node may go silent */
     } else if (s != UPR_STATE_ACTIVE) {
@@ -823,7 +832,11 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
         if (app->state != UPR_STATE_FAULT) {
             break;
         }
-        if (app->can_bus == UPR_CAN_BUS_OFF) {
+        if (app->port_fault != NULL) {
+            const size_t n = put_str(msg, 0u, sizeof msg, "CLEAR refused: ");
+            (void)put_str(msg, n, sizeof msg, app->port_fault);
+            statustext(app, MAV_SEVERITY_WARNING, msg);
+        } else if (app->can_bus == UPR_CAN_BUS_OFF) {
             statustext(app, MAV_SEVERITY_WARNING, "CLEAR refused: CAN bus-off");
         } else if (!posture_ok(app, now, why)) {
             const size_t n = put_str(msg, 0u, sizeof msg, "CLEAR refused: ");

@@ -142,6 +142,7 @@ typedef struct {
     uint32_t sim_us;        /* sim-clock mode: the time of the last UPR_SIM_TICK */
     bool stepped;           /* a control step has run: last_step_us is meaningful */
     upr_can_bus_t can_bus;  /* the CAN controller's state, from the port */
+    const char *port_fault; /* the port's failed check, or NULL */
     uint32_t last_step_us;
     uint8_t tx_counter[3];  /* TORQUE, STATUS, PARAM_VALUE */
     uint32_t rejects[UPR_LINK_COUNT][UPR_REJ_COUNT];
@@ -195,6 +196,10 @@ void upr_app_set_signing_key(upr_app_t *app, const uint8_t key[32]);
  *  (UPR_FAULT_BUS_OFF), whatever the state, and never resumes on its own:
  *  CLEAR_FAULT is refused until the controller is error-active again. */
 void upr_app_can_bus_state(upr_app_t *app, upr_can_bus_t state);
+
+/** The port's own check failed (why: a short reason, kept): FAULT with
+ *  UPR_FAULT_PORT, zero torque, for good: CLEAR_FAULT is refused. */
+void upr_app_port_fault(upr_app_t *app, const char *why);
 
 /** Now, on the app's clock (the HAL's, or the simulator's in sim-clock mode). */
 uint32_t upr_app_now_us(const upr_app_t *app);

@@ -64,6 +64,7 @@
       <entry value="4" name="UPR_FAULT_STALE"><description>A loadcell channel stuck: STUCK_N bit-identical values in a row.</description></entry>
       <entry value="5" name="UPR_FAULT_E2E"><description>A sample channel's E2E error counter reached its limit.</description></entry>
       <entry value="6" name="UPR_FAULT_LOOP"><description>The control loop overran: a gap between control steps beyond WDG_MS.</description></entry>
+      <entry value="8" name="UPR_FAULT_PORT"><description>The board's own check failed (a clock that never came up, a peripheral that never answered): permanent, CLEAR_FAULT is refused.</description></entry>
       <entry value="7" name="UPR_FAULT_BUS_OFF"><description>The CAN controller went bus-off (no automatic resume: CLEAR_FAULT once the bus is error-active again).</description></entry>
     </enum>
   </enums>

@@ -1091,6 +1091,21 @@ static void test_bus_off_faults_and_never_resumes_on_its_own(void **s)
     assert_int_equal(app.health.can_bus_off, 1);
 }
 
+static void test_port_fault_is_permanent(void **s)
+{
+    (void)s;
+    setup_armed();
+    upr_app_port_fault(&app, "clock: HSE not ready");
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(app.fault, UPR_FAULT_PORT);
+    assert_true(g_hal.motor_nm == 0.0f);
+    can_sample(1, 0.0, 5.4, 5.4);
+    can_command(UPR_CMD_CLEAR_FAULT);
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    can_command(UPR_CMD_ARM);
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1128,6 +1143,7 @@ int main(void)
         cmocka_unit_test(test_heartbeat_from_boot_on_every_link),
         cmocka_unit_test(test_signing_refuses_unsigned_changes),
         cmocka_unit_test(test_bus_off_faults_and_never_resumes_on_its_own),
+        cmocka_unit_test(test_port_fault_is_permanent),
     };
 #ifdef UPR_APP_F32
     return cmocka_run_group_tests_name("firmware (float variant)", tests, NULL, NULL);

@@ -5,6 +5,7 @@ machine can run. UPRIGHT_HIL selects the combinations (comma separated):
   sil-serial      the host firmware over a pty (MAVLink)
   sil-socketcan   the host firmware over SocketCAN vcan0 (needs a kernel with vcan)
   pil             the mps2-an386 image in qemu-system-arm over its UART
+  pil-stm32       the STM32F4 port's image on QEMU's netduinoplus2 (STM32F405), MAVLink on USART2
   ext-socketcand  an external node on SocketCAN, reached through python-can's socketcand
                   interface at $UPRIGHT_SOCKETCAND (HOST:PORT): the vcan tier's guest kernel
 
@@ -15,7 +16,7 @@ import os
 
 import pytest
 
-ALL = ("inproc", "sil-serial", "sil-socketcan", "pil", "ext-socketcand")
+ALL = ("inproc", "sil-serial", "sil-socketcan", "pil", "pil-stm32", "ext-socketcand")
 
 
 def selected() -> list:
@@ -33,6 +34,7 @@ def overrides(kind: str) -> dict:
         "sil-serial": {"dut.kind": "sil", "transport.kind": "serial", "transport.device": "pty"},
         "sil-socketcan": {"dut.kind": "sil", "transport.kind": "socketcan", "transport.channel": "vcan0"},
         "pil": {"dut.kind": "pil", "transport.kind": "serial", "dut.timeout_s": 20.0},
+        "pil-stm32": {"dut.kind": "pil", "dut.board": "netduinoplus2", "transport.kind": "serial", "dut.timeout_s": 20.0},
         "ext-socketcand": {"dut.kind": "external", "transport.kind": "socketcand", "transport.channel": "vcan0",
                            "transport.host": os.environ.get("UPRIGHT_SOCKETCAND", "127.0.0.1:29536"),
                            "dut.timeout_s": 20.0},

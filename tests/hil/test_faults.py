@@ -192,3 +192,44 @@ def test_pil_hardware_watchdog_zeroes_torque_when_the_loop_blocks(tmp_path):
             r = link.recv_reply(0.2)
             state = r.state if r is not None else None
         assert state == proto.STATE_IDLE
+
+
+@pytest.mark.skipif("pil-stm32" not in selected(), reason="UPRIGHT_HIL does not select pil-stm32")
+def test_stm32_production_image_faults_on_a_missing_clock_instead_of_hanging(tmp_path):
+    """The STM32F4 production image on QEMU's netduinoplus2, whose RCC is not
+    modelled: the crystal never reports ready. The bounded wait makes that a
+    permanent port fault (zero torque, CLEAR refused, the reason said), and
+    the node still answers on its USART instead of hanging in the wait."""
+    import shutil
+    import subprocess
+    import time
+
+    from hil import proto
+    from hil.dut import ROOT, _free_port, _terminate
+    from hil.transport import MavlinkTransport, TcpStream
+
+    image = ROOT / "build" / "stm32f4" / "upright_fw_stm32f4.elf"
+    port = _free_port()
+    qemu = subprocess.Popen([shutil.which("qemu-system-arm"), "-M", "netduinoplus2", "-nographic", "-monitor", "none",
+                             "-kernel", str(image), "-serial", "null",
+                             "-serial", f"tcp:127.0.0.1:{port},server=on,wait=on,nodelay=on"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        link = MavlinkTransport(TcpStream("127.0.0.1", port))
+        hb = None
+        deadline = time.monotonic() + 15.0
+        while hb is None and time.monotonic() < deadline:
+            data = link.stream.read(0.2)
+            for m in (link.mav.parse_buffer(data) or []) if data else []:
+                if m.get_type() == "HEARTBEAT":
+                    hb = m
+        assert hb is not None, "no HEARTBEAT: the image hung"
+        assert hb.custom_mode == proto.STATE_FAULT
+        link.command(proto.CMD_CLEAR_FAULT)
+        deadline = time.monotonic() + 10.0
+        while time.monotonic() < deadline and not any("CLEAR refused" in t for t in link.texts):
+            link.drain(0.1)
+        assert any("CLEAR refused: port: HSE crystal never ready" in t for t in link.texts), link.texts
+        link.close()
+    finally:
+        _terminate(qemu)

@@ -8,8 +8,20 @@
  *   USART2  PA2 TX / PA3 RX, 921600 baud 8N1 (OVER8, BRR 5 + 6/8: 0.9 % low),
  *           RX interrupt into a ring, TX polled
  *   SysTick 1 kHz time base
+ *   IWDG    the independent watchdog, LSI 32 kHz / 4, reloaded 80 counts: a
+ *           loop that stops for 10 ms resets the chip (the motor output goes
+ *           to its reset state, off); fed only by the main loop
  * Both links are live; the app answers on the link a sample came from.
- * Built by `make cross`; it is not run here (no board on this machine).
+ *
+ * Every wait on the hardware is bounded: a clock that never comes up, or a
+ * CAN controller that never answers, is a port fault (FAULT, zero torque,
+ * for good, with the reason in a STATUSTEXT), never a hang.
+ *
+ * UPR_PORT_EMULATED builds the image for QEMU's netduinoplus2 (STM32F405),
+ * which models the core, SysTick, NVIC and the USARTs but not RCC, bxCAN or
+ * the IWDG: that build does not touch them (QEMU clocks the core at 168 MHz
+ * whatever RCC says) and speaks MAVLink on USART2 only. What the emulation
+ * cannot show: the clock tree, CAN, the IWDG, real baud-rate error.
  */
 #include <stddef.h>
 #include <stdint.h>
@@ -23,6 +35,30 @@
 #define APB1_HZ 42000000u
 
 static uint32_t g_can_tx_drops, g_can_rx_overruns, g_uart_overruns;
+
+#ifdef UPR_PORT_EMULATED
+#define EMULATED 1 /* QEMU netduinoplus2: RCC, bxCAN and the IWDG are not modelled */
+#else
+#define EMULATED 0
+#endif
+
+#define WAIT_LOOPS 2000000u /* some 50 ms at 168 MHz, far beyond any datasheet start-up time */
+
+/* Wait until (reg & mask) == want, at most WAIT_LOOPS reads. */
+static int wait_for(volatile uint32_t *reg, uint32_t mask, uint32_t want)
+{
+    uint32_t n;
+    for (n = 0u; n < WAIT_LOOPS; n++) {
+        if ((*reg & mask) == want) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+#define IWDG_KR REG(0x40003000u)
+#define IWDG_PR REG(0x40003004u)
+#define IWDG_RLR REG(0x40003008u)
 
 /* Single-producer (ISR) single-consumer (main) rings. */
 #define UART_RING 1024u
@@ -125,20 +161,39 @@ void upr_hal_motor_torque(float tau_nm)
     (void)tau_nm; /* the motor driver of your robot goes here (PWM or a driver's CAN frame) */
 }
 
-static void clock_init(void)
+/* NULL when the clock tree is up; otherwise what did not come up. */
+static const char *clock_init(void)
 {
     RCC_CR |= RCC_CR_HSEON;
-    while (!(RCC_CR & RCC_CR_HSERDY)) {
+    if (!wait_for(&RCC_CR, RCC_CR_HSERDY, RCC_CR_HSERDY)) {
+        return "port: HSE crystal never ready";
     }
     /* PLL: M 8, N 336, P 2 (168 MHz), Q 7 (48 MHz), source HSE */
     RCC_PLLCFGR = 8u | (336u << 6) | (1u << 22) | (7u << 24); /* PLLP bits 0 = /2 */
     RCC_CR |= RCC_CR_PLLON;
-    while (!(RCC_CR & RCC_CR_PLLRDY)) {
+    if (!wait_for(&RCC_CR, RCC_CR_PLLRDY, RCC_CR_PLLRDY)) {
+        return "port: PLL never locked";
     }
     FLASH_ACR = 5u | (1u << 8) | (1u << 9) | (1u << 10); /* 5 wait states, prefetch, I and D cache */
     RCC_CFGR = (5u << 10) | (4u << 13) | 2u;             /* APB1 /4, APB2 /2, SYSCLK = PLL */
-    while (((RCC_CFGR >> 2) & 3u) != 2u) {
+    if (!wait_for(&RCC_CFGR, 3u << 2, 2u << 2)) {
+        return "port: SYSCLK never switched to the PLL";
     }
+    return NULL;
+}
+
+static void iwdg_start(void)
+{
+    IWDG_KR = 0xCCCCu; /* start: from here on it cannot be stopped */
+    IWDG_KR = 0x5555u; /* unlock PR and RLR */
+    IWDG_PR = 0u;      /* LSI / 4: 8 kHz */
+    IWDG_RLR = 80u;    /* 10 ms */
+    IWDG_KR = 0xAAAAu;
+}
+
+static void iwdg_feed(void)
+{
+    IWDG_KR = 0xAAAAu;
 }
 
 static void gpio_af(uint32_t base, unsigned pin, unsigned af)
@@ -164,14 +219,16 @@ static void usart2_init(void)
     NVIC_ISER(IRQ_USART2 / 32u) = 1u << (IRQ_USART2 % 32u);
 }
 
-static void can1_init(void)
+/* NULL when the controller is running; otherwise what it did not do. */
+static const char *can1_init(void)
 {
     RCC_AHB1ENR |= RCC_AHB1ENR_GPIOB;
     RCC_APB1ENR |= RCC_APB1ENR_CAN1;
     gpio_af(GPIOB_BASE, 8u, 9u);
     gpio_af(GPIOB_BASE, 9u, 9u);
     CAN_MCR = CAN_MCR_INRQ | CAN_MCR_ABOM | CAN_MCR_TXFP; /* init mode, auto bus-off recovery, FIFO tx order */
-    while (!(CAN_MSR & CAN_MSR_INAK)) {
+    if (!wait_for(&CAN_MSR, CAN_MSR_INAK, CAN_MSR_INAK)) {
+        return "port: bxCAN never entered init mode";
     }
     /* 1 Mbit/s at 42 MHz: BRP 3 -> 14 tq: SYNC 1 + BS1 11 + BS2 2, SJW 1 */
     CAN_BTR = ((2u - 1u) << 20) | ((11u - 1u) << 16) | (3u - 1u); /* SJW bits 0 = 1 tq */
@@ -187,20 +244,41 @@ static void can1_init(void)
     CAN_IER = CAN_IER_FMPIE0;
     NVIC_ISER(IRQ_CAN1_RX0 / 32u) = 1u << (IRQ_CAN1_RX0 % 32u);
     CAN_MCR &= ~CAN_MCR_INRQ;
-    while (CAN_MSR & CAN_MSR_INAK) {
+    if (!wait_for(&CAN_MSR, CAN_MSR_INAK, 0u)) {
+        return "port: bxCAN never left init mode (bus not idle?)";
     }
+    return NULL;
+}
+
+/* The controller's error state from ESR: BOFF bit 2, EPVF bit 1. */
+static upr_can_bus_t can1_state(void)
+{
+    const uint32_t esr = CAN_ESR;
+    return (esr & 4u) ? UPR_CAN_BUS_OFF : (esr & 2u) ? UPR_CAN_ERROR_PASSIVE : UPR_CAN_ERROR_ACTIVE;
 }
 
 int main(void)
 {
     static upr_app_t app;
     upr_app_cfg_t cfg = upr_app_default_cfg();
-    clock_init();
+    const char *fault = EMULATED ? NULL : clock_init();
     cortexm_systick_start(HCLK_HZ);
     usart2_init();
-    can1_init();
+    if (!EMULATED && fault == NULL) {
+        fault = can1_init();
+    }
     upr_app_init(&app, &cfg);
+    if (fault != NULL) {
+        upr_app_port_fault(&app, fault); /* zero torque for good; the links still answer and say why */
+    }
+    if (!EMULATED) {
+        iwdg_start();
+    }
     for (;;) {
+        if (!EMULATED) {
+            iwdg_feed(); /* fed only by the live loop */
+            upr_app_can_bus_state(&app, can1_state());
+        }
         while (g_uart_tail != g_uart_head) {
             uint8_t buf[64];
             size_t n = 0;
