@@ -48,9 +48,11 @@ MUTANTS = [
     ("firmware/app/upr_app.c", "    (void)status;\n    return msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE",
      "    (void)status;\n    return 1 || msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE",
      "test_signing_refuses_unsigned_changes", "signing that accepts anything unsigned"),
-    ("firmware/app/upr_app.c", "        if (app->can_bus == UPR_CAN_BUS_OFF) {\n            statustext(app, MAV_SEVERITY_WARNING, \"CLEAR refused: CAN bus-off\");",
-     "        if (0) {\n            statustext(app, MAV_SEVERITY_WARNING, \"CLEAR refused: CAN bus-off\");",
+    ("firmware/app/upr_app.c", "        } else if (app->can_bus == UPR_CAN_BUS_OFF) {\n            statustext(app, MAV_SEVERITY_WARNING, \"CLEAR refused: CAN bus-off\");",
+     "        } else if (0) {\n            statustext(app, MAV_SEVERITY_WARNING, \"CLEAR refused: CAN bus-off\");",
      "test_bus_off_faults_and_never_resumes_on_its_own", "a clear accepted on a bus-off bus"),
+    ("firmware/app/upr_app.c", "        if (app->port_fault != NULL) {", "        if (0) {",
+     "test_port_fault_is_permanent", "a port fault that a clear lifts"),
 ]
 
 
