@@ -82,10 +82,10 @@ void NMI_Handler(void)
 {
     static mavlink_message_t msg;
     static mavlink_status_t st;
-    static uint8_t buf[MAVLINK_MAX_PACKET_LEN];
     static bool said;
     upr_hal_motor_torque(0.0f);
     if (!said) {
+        static uint8_t buf[MAVLINK_MAX_PACKET_LEN];
         char text[50] = "HW WATCHDOG: torque 0, us after feed ";
         uint32_t us = cortexm_time_us() - g_last_feed_us;
         size_t n = 37u;

@@ -45,7 +45,7 @@ static uint32_t g_can_tx_drops, g_can_rx_overruns, g_uart_overruns;
 #define WAIT_LOOPS 2000000u /* some 50 ms at 168 MHz, far beyond any datasheet start-up time */
 
 /* Wait until (reg & mask) == want, at most WAIT_LOOPS reads. */
-static int wait_for(volatile uint32_t *reg, uint32_t mask, uint32_t want)
+static int wait_for(const volatile uint32_t *reg, uint32_t mask, uint32_t want)
 {
     uint32_t n;
     for (n = 0u; n < WAIT_LOOPS; n++) {
@@ -268,6 +268,7 @@ int main(void)
         fault = can1_init();
     }
     upr_app_init(&app, &cfg);
+    /* cppcheck-suppress knownConditionTrueFalse ; always NULL only in the emulator build */
     if (fault != NULL) {
         upr_app_port_fault(&app, fault); /* zero torque for good; the links still answer and say why */
     }
