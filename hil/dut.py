@@ -355,6 +355,7 @@ class PilDut(Dut):
         log = out_dir / "bus.tlog" if sc.transport.log != "none" else None
         self.link = MavlinkTransport(stream, log, sim_clock_period_us=int(round(rig.dt * 1e6)) if self.sim_clock else None)
         try:
+            self.link.wait_heartbeat(sc.dut.timeout_s)  # the node announces itself at boot: its UART is up
             push_params(self.link, sc, rig, sim_clock=self.sim_clock)
         except LinkError:
             self.close()

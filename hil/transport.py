@@ -291,6 +291,7 @@ class MavlinkTransport(Transport):
         self.tlog = open(log_path, "wb") if log_path else None
         self.params: dict = {}
         self.telemetry: dict = {}
+        self.heartbeats = 0
         self._dut_seq: int | None = None
 
     def _log(self, raw: bytes) -> None:
@@ -336,6 +337,8 @@ class MavlinkTransport(Transport):
                 self.telemetry = m.to_dict()
                 self.status = {"state": m.state, "flags": m.flags, "rejects": {
                     "unknown": m.rej_unknown, "length": m.rej_length, "crc": m.rej_crc, "seq": m.rej_seq}}
+            elif t == "HEARTBEAT":
+                self.heartbeats += 1
             elif t == "UPR_HEALTH":
                 if self.health and m.uptime_ms < self.health.get("uptime_ms", 0):
                     self.resets += 1  # the node's uptime went back: it restarted
@@ -355,6 +358,17 @@ class MavlinkTransport(Transport):
 
     def command(self, cmd):
         self._send(self.mod.MAVLink_upr_command_message(1, 1, cmd))
+
+    def wait_heartbeat(self, timeout_s: float) -> None:
+        """Wait for the node's first HEARTBEAT: a board's UART may drop what
+        arrives before its firmware has enabled it (QEMU's STM32 USART does),
+        so nothing is sent until the node has announced itself."""
+        deadline = time.monotonic() + timeout_s
+        while not self.heartbeats:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise LinkError(f"no HEARTBEAT from the node within {timeout_s} s of connecting")
+            self._pump(left)
 
     def send_tick(self, again: bool = False):
         """Advance the node's clock by one period (again: repeat the last tick,

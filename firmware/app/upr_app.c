@@ -1237,7 +1237,8 @@ void upr_app_init(upr_app_t *app, const upr_app_cfg_t *cfg)
         upr_e2e_rx_init(&app->e2e_rx[i], (uint8_t)UPR_E2E_MAX_DELTA_DEFAULT);
     }
     app->boot_us = upr_app_now_us(app);
-    app->last_status_us = app->last_hb_us = app->last_tick_us = app->last_telemetry_us = app->boot_us;
+    app->last_status_us = app->last_tick_us = app->last_telemetry_us = app->boot_us;
+    app->last_hb_us = app->boot_us - HEARTBEAT_PERIOD_US; /* the first HEARTBEAT at the first poll: "here I am" */
     if (apply_params(app, app->param, why)) {
         app->state = UPR_STATE_IDLE;
     } else {

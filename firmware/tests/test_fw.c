@@ -1020,12 +1020,12 @@ static void test_heartbeat_from_boot_on_every_link(void **s)
     int k;
     (void)s;
     setup_app(1);
-    for (k = 0; k < 1500; k++) { /* 1.5 s, hearing nothing */
+    for (k = 0; k < 1500; k++) { /* 1.5 s, hearing nothing: one at boot, one a second later */
         upr_app_poll(&app);
         g_hal.now_us += 1000u;
     }
-    assert_int_equal(count_id(UPR_CAN_HEARTBEAT_ID), 1);
-    assert_int_equal(mav_out(MAVLINK_MSG_ID_HEARTBEAT, NULL), 1);
+    assert_int_equal(count_id(UPR_CAN_HEARTBEAT_ID), 2);
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_HEARTBEAT, NULL), 2);
     assert_int_equal(mav_out(MAVLINK_MSG_ID_UPR_TORQUE, NULL), 0); /* and nothing else that commands */
     assert_int_equal(count_id(UPR_CAN_TORQUE_ID), 0);
     assert_int_equal(app.state, UPR_STATE_IDLE);
