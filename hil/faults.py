@@ -191,24 +191,28 @@ class Injector:
         self.faults, self.dt, self.rig, self.on_reset = faults, dt, rig, on_reset
         self.rng = random.Random(seed * 7919 + 17)
         self.windows = [f.window(dt) for f in faults]
+        self._now: list = []  # (fault, index) active at tick self.k
+        self._next = 0        # the first fault not started yet
         self.k = -1
         self.held: dict = {}            # fault index -> the value held by a stuck fault
         self.delayed: list = []         # (due tick, raw bytes)
         self.swap: bytes | None = None  # reorder: the frame waiting for the next one
         self.events: list = []          # (t_s, kind, what)
         self.commands: dict = {}  # tick -> the commands to send before its sample: "clear", "arm", or a code
-        for f in faults:
+        for i, f in enumerate(faults):
             if f.expect.clear_at_s >= 0:
                 kc = int(round(f.expect.clear_at_s / dt))
                 self.commands.setdefault(kc, []).append("clear")
                 self.commands.setdefault(kc + 2, []).append("arm")
             if f.kind in BUS_KINDS:
-                a, b = f.window(dt)
+                a, b = self.windows[i]
                 self.commands.setdefault(a, []).append(0xF1 if f.kind == "bus_off" else 0xF2)
                 self.commands.setdefault(b, []).append(0xF3)
 
     def active(self, k: int):
-        return [(f, i) for i, (f, (a, b)) in enumerate(zip(self.faults, self.windows)) if a <= k < b]
+        """The faults whose window holds tick k, the tick begin_tick started."""
+        assert k == self.k, "active() answers for the current tick only"
+        return self._now
 
     # ---------------------------------------------------------------- per tick
 
@@ -216,11 +220,19 @@ class Injector:
         """Start tick k: a stall or a reset happens now; returns the commands
         ("clear", "arm", or a test-hook code) to send before this tick's sample."""
         self.k = k
-        for f, _ in self.active(k):
-            if f.kind == "stall" and k == f.window(self.dt)[0]:
+        # the faults are listed by their start: keep the ones still running, add the ones
+        # starting now (once per tick, not a scan of every fault: a soak has hundreds)
+        self._now = [(f, i) for f, i in self._now if k < self.windows[i][1]]
+        while self._next < len(self.faults) and self.windows[self._next][0] <= k:
+            i = self._next
+            if k < self.windows[i][1]:
+                self._now.append((self.faults[i], i))
+            self._next += 1
+        for f, i in self._now:
+            if f.kind == "stall" and k == self.windows[i][0]:
                 self.events.append((k * self.dt, "stall", f"{f.stall_ms:g} ms"))
                 time.sleep(f.stall_ms / 1000.0)
-            if f.kind == "reset" and k == f.window(self.dt)[0] and self.on_reset is not None:
+            if f.kind == "reset" and k == self.windows[i][0] and self.on_reset is not None:
                 self.events.append((k * self.dt, "reset", "killed and restarted"))
                 self.on_reset()
         return self.commands.get(k, [])
