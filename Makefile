@@ -8,6 +8,7 @@
 #   fw      firmware app tests (cmocka, both variants, ASan+UBSan), and mutants of each safety check
 #   fuzz    libFuzzer on the CAN and MAVLink input paths (FUZZ_SECONDS each), ASan+UBSan
 #   py      Python unit tests (binding, rig simulator, protocol golden vectors)
+#   bench   make bench --quick runs and writes valid JSON (benchmarks report; nothing is asserted)
 #   hil     every shipped scenario in-process and SIL over a pty; real-time loop; CLI
 #   vcan    every shipped scenario, SIL over SocketCAN vcan0 (a virtme-ng guest kernel if the host has no CAN)
 #   pil     (mps2) every shipped scenario with the Cortex-M4 image in QEMU, lockstep over its UART; its
@@ -38,8 +39,8 @@ ARM_COMMON := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wdouble-pro
 M0_FLAGS := -mcpu=cortex-m0plus -mfloat-abi=soft
 M4_FLAGS := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 
-.PHONY: help setup lib cross cross-lib cross-fw gen fw-host test demo reproduce clean bench fuzz soak sweep \
-        test-lib test-asan test-cross test-lint test-fw test-fuzz test-py test-hil test-pil test-vcan
+.PHONY: help setup lib cross cross-lib cross-fw gen fw-host test demo reproduce clean bench bench-mcu bench-check fuzz soak sweep \
+        test-lib test-asan test-cross test-lint test-fw test-fuzz test-py test-bench test-hil test-pil test-vcan
 
 help:
 	@echo "make demo    run the paper's slope experiment end to end"
@@ -47,7 +48,7 @@ help:
 	@echo "make lib     host build of the controller library"
 	@echo "make cross   arm-none-eabi builds, with flash/RAM sizes"
 	@echo "make reproduce  every claim of the paper on the simulated bench -> docs/reproduction/report.md"
-	@echo "make bench   benchmarks (not tests)"
+	@echo "make bench   benchmarks (not tests) -> bench/results.json; make bench-check compares with it"
 
 setup: $(VENV)/.requirements.stamp
 $(VENV)/.requirements.stamp: requirements.lock pyproject.toml tools/setup.sh
@@ -307,7 +308,7 @@ reproduce: $(VENV)/.requirements.stamp lib
 	$(PY) -m hil reproduce --out $(REPRO_OUT)
 
 # ---------------------------------------------------------------- all
-TIERS := lib asan cross lint fw fuzz py hil pil vcan
+TIERS := lib asan cross lint fw fuzz py bench hil pil vcan
 test: setup
 	@tools/run_tiers.sh "$(SKIP)" $(TIERS)
 
@@ -337,8 +338,43 @@ sweep: $(HIL_DEPS)
 	  --out out/sweep_nominal || rc=1; \
 	exit $$rc
 
-bench: $(VENV)/.requirements.stamp lib
-	$(PY) tools/bench_rig.py
+# ---------------------------------------------------------------- benchmarks (they report, they assert nothing)
+# The step benchmark's bare-metal programs: the library compiled exactly as make cross ships it
+# (plus GCC's call graph with frame sizes, for the static stack bound), and a harness around it.
+BENCH_MCU := $(BUILD)/bench_mcu
+BENCH_MCU_SRC := $(wildcard bench/mcu/*.c)
+BENCH_MCU_HDR := $(wildcard bench/mcu/*.h)
+BENCH_LIB := upr_common upr_f32 upr_q
+define bench_mcu_core
+$(BENCH_MCU)/$(1)/lib/%.o: lib/src/%.c $(LIB_HDR)
+	@mkdir -p $$(@D)
+	$(ARM_CC) $(ARM_COMMON) $(2) $(LIB_INC) -fstack-usage -fcallgraph-info=su -c $$< -o $$@
+$(BENCH_MCU)/bench_$(1).elf: $(BENCH_MCU_SRC) $(BENCH_MCU_HDR) bench/mcu/linker.ld $(patsubst %,$(BENCH_MCU)/$(1)/lib/%.o,$(BENCH_LIB))
+	$(ARM_CC) -std=c99 -Wall -Wextra -Werror -Wconversion -Wdouble-promotion -Wshadow -Os -g -ffunction-sections \
+	  -fdata-sections -mthumb $(2) $(LIB_INC) -Ibench/mcu -nostartfiles --specs=nano.specs --specs=nosys.specs \
+	  -Wl,--gc-sections -T bench/mcu/linker.ld -o $$@ $(BENCH_MCU_SRC) $(patsubst %,$(BENCH_MCU)/$(1)/lib/%.o,$(BENCH_LIB)) -lm
+endef
+$(eval $(call bench_mcu_core,m4,$(M4_FLAGS)))
+$(eval $(call bench_mcu_core,m0,$(M0_FLAGS)))
+bench-mcu: $(BENCH_MCU)/bench_m4.elf $(BENCH_MCU)/bench_m0.elf
+
+BENCH_ARGS ?=
+BENCH_OUT ?= bench/results.json
+bench: $(VENV)/.requirements.stamp lib bench-mcu
+	$(PY) tools/bench.py --out $(BENCH_OUT) $(BENCH_ARGS)
+
+# Before a merge: a new run against the committed figures, within each figure's noise band.
+bench-check: $(VENV)/.requirements.stamp lib bench-mcu
+	$(PY) tools/bench.py --out $(BUILD)/bench/results.json --check bench/results.json
+
+# make test's check of the benchmarks: the quick run works and writes valid JSON (no figure is judged).
+test-bench: $(VENV)/.requirements.stamp lib bench-mcu
+	@echo "== tier bench: make bench --quick runs and writes valid JSON (figures are reported, never asserted)"
+	$(PY) tools/bench.py --quick --out $(BUILD)/bench/quick.json
+	$(PY) -c "import json,sys; d=json.load(open('$(BUILD)/bench/quick.json')); \
+	  miss=[k for k in ('schema','date','machine','mcu','rig') if k not in d]; \
+	  err=[k for k,v in d.items() if isinstance(v,dict) and 'error' in v]; \
+	  sys.exit('bench: results lack %s, failed %s' % (miss, err) if miss or err else 0)"
 
 clean:
 	rm -rf $(BUILD)
