@@ -348,7 +348,7 @@ BENCH_LIB := upr_common upr_f32 upr_q
 define bench_mcu_core
 $(BENCH_MCU)/$(1)/lib/%.o: lib/src/%.c $(LIB_HDR)
 	@mkdir -p $$(@D)
-	$(ARM_CC) $(ARM_COMMON) $(2) $(LIB_INC) -fstack-usage -fcallgraph-info=su -c $$< -o $$@
+	$(ARM_CC) $(ARM_COMMON) $(2) $(LIB_INC) -g -fstack-usage -fcallgraph-info=su -c $$< -o $$@
 $(BENCH_MCU)/bench_$(1).elf: $(BENCH_MCU_SRC) $(BENCH_MCU_HDR) bench/mcu/linker.ld $(patsubst %,$(BENCH_MCU)/$(1)/lib/%.o,$(BENCH_LIB))
 	$(ARM_CC) -std=c99 -Wall -Wextra -Werror -Wconversion -Wdouble-promotion -Wshadow -Os -g -ffunction-sections \
 	  -fdata-sections -mthumb $(2) $(LIB_INC) -Ibench/mcu -nostartfiles --specs=nano.specs --specs=nosys.specs \

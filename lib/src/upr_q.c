@@ -53,6 +53,72 @@ int32_t upr_sub_sat(int32_t a, int32_t b)
     return upr_sat_i32((int64_t)a - (int64_t)b);
 }
 
+/* ------------------------------------------------------------------------
+ * The step's own arithmetic: inline, for the paths a control tick takes.
+ * Each gives the same result as the public helper it stands for, on the
+ * arguments the step passes; the public helpers above stay the reference
+ * and take any input. */
+#if defined(__GNUC__)
+#define Q_INLINE static inline __attribute__((always_inline))
+#else
+#define Q_INLINE static inline
+#endif
+
+/* a * b as int64. One SMULL on ARMv7-M. ARMv6-M has no long multiply and
+ * GCC would call its 64 x 64 helper (__aeabi_lmul); four 16 x 16 products
+ * of the magnitudes cost about half of that. */
+Q_INLINE int64_t mul_i64(int32_t a, int32_t b)
+{
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+    const uint32_t ua = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
+    const uint32_t ub = b < 0 ? 0u - (uint32_t)b : (uint32_t)b;
+    const uint32_t al = ua & 0xFFFFu;
+    const uint32_t ah = ua >> 16;
+    const uint32_t bl = ub & 0xFFFFu;
+    const uint32_t bh = ub >> 16;
+    uint64_t u = ((uint64_t)(ah * bh) << 32) + (uint64_t)(al * bl); /* ah, bh <= 2^15 */
+    u += (uint64_t)(ah * bl) << 16;
+    u += (uint64_t)(al * bh) << 16;
+    return ((a < 0) != (b < 0)) ? -(int64_t)u : (int64_t)u; /* u <= 2^62 */
+#else
+    return (int64_t)a * (int64_t)b;
+#endif
+}
+
+/* floor(x 2^-s) for 0 <= s < 63, never shifting a negative value (~x >= 0
+ * when x < 0); GCC folds it to one arithmetic shift. */
+Q_INLINE int64_t asr_i64(int64_t x, unsigned s)
+{
+    return x < 0 ? ~(~x >> s) : x >> s;
+}
+
+/* upr_sat_i32: one unsigned comparison decides whether x fits. */
+Q_INLINE int32_t sat32(int64_t x)
+{
+    if ((uint64_t)x + (uint64_t)INT32_MAX <= (uint64_t)2 * (uint64_t)INT32_MAX) {
+        return (int32_t)x;
+    }
+    return x < 0 ? -INT32_MAX : INT32_MAX;
+}
+
+/* upr_rshift_round_sat(x, s) for |x| <= 2^62 and 1 <= s <= 62, which every
+ * caller below guarantees (a product of two int32, or such a product plus
+ * a value below 2^33). Ties away from zero: floor((x + h) 2^-s) for x >= 0
+ * and floor((x - 1 + h) 2^-s) for x < 0, h = 2^(s-1); and for any integer
+ * y, floor((y + h) 2^-s) = floor((floor(y 2^-(s-1)) + 1) / 2), which needs
+ * no 64-bit constant h when s is only known at run time. */
+Q_INLINE int32_t rshift_round(int64_t x, unsigned s)
+{
+    const int64_t q = asr_i64(x - (x < 0 ? 1 : 0), s - 1u) + 1;
+    return sat32(asr_i64(q, 1u));
+}
+
+/* upr_mul_shift_sat(a, b, s) for 1 <= s <= 62. */
+Q_INLINE int32_t mul_round(int32_t a, int32_t b, unsigned s)
+{
+    return rshift_round(mul_i64(a, b), s);
+}
+
 static int32_t abs_i32(int32_t x)
 {
     /* Callers pass saturated values (>= -INT32_MAX), so negation is defined. */
@@ -123,9 +189,10 @@ static bool make_gain(uint64_t num, uint64_t den, upr_qgain_t *g)
     return true;
 }
 
-static int32_t gain_apply(upr_qgain_t g, int32_t x)
+/* value * x for a folded gain: make_gain leaves shift in 0..62. */
+Q_INLINE int32_t gain_apply(upr_qgain_t g, int32_t x)
 {
-    return upr_mul_shift_sat(g.m, x, g.shift);
+    return g.shift == 0u ? sat32(mul_i64(g.m, x)) : mul_round(g.m, x, g.shift);
 }
 
 upr_controller_def_q_t upr_default_controller_def_q(void)
@@ -369,8 +436,9 @@ static void sin_cos_q28(int32_t x, int64_t *s, int64_t *c)
 
 /* Integrand of (16) or (30), with the options (see upr_f32.c's force_error);
  * |e| < 2^30 since |F| <= 2^28 and |r| <= 1, and the options' terms are
- * bounded by the force range times 2 h / span. */
-static int32_t force_error(const upr_controller_q_t *ctl, upr_qang_t theta, upr_qforce_t f_toe_n, upr_qforce_t f_heel_n)
+ * bounded by the force range times 2 h / span. In int64 throughout, for
+ * any int32 input (upr_controller_error_q passes them unchecked). */
+static int32_t force_error_full(const upr_controller_q_t *ctl, upr_qang_t theta, upr_qforce_t f_toe_n, upr_qforce_t f_heel_n)
 {
     const upr_controller_def_q_t *d = &ctl->def;
     const bool along = d->ankle_height_m > 0 || d->foot_com_height_m > 0;
@@ -382,7 +450,7 @@ static int32_t force_error(const upr_controller_q_t *ctl, upr_qang_t theta, upr_
         sin_cos_q28(theta > lim ? lim : theta < -lim ? -lim : theta, &sn, &cs);
     }
     if (d->compensate_asymmetry) {
-        const int64_t fsum = (int64_t)f_heel_n + (int64_t)f_toe_n;
+        const int64_t fsum = (int64_t)f_heel_n + (int64_t)f_toe_n; /* any int32 inputs: |fsum| <= 2^32 */
         acc -= (int64_t)upr_rshift_round_sat((int64_t)ctl->asym_ratio_q30 * fsum, 30u);
         acc += d->compensate_slope ? (int64_t)upr_rshift_round_sat((int64_t)ctl->e_bias_n * cs, 28u) : ctl->e_bias_n;
     }
@@ -395,7 +463,26 @@ static int32_t force_error(const upr_controller_q_t *ctl, upr_qang_t theta, upr_
         acc -= (int64_t)upr_rshift_round_sat(push * ctl->along_k_q16, 16u);
         acc -= (int64_t)upr_rshift_round_sat((int64_t)ctl->foot_w_n * sn, 28u);
     }
-    return upr_sat_i32(acc);
+    return sat32(acc);
+}
+
+/* The step's integrand: force_error_full's result, for inputs the step has
+ * validated (|F| <= force_max <= 2^28). Without the options (a slope, heights)
+ * every term fits int32: |F_H - F_T| <= 2^29, |r (F_H + F_T)| <= 2^29 and
+ * |bias| <= 2^28, so the sum stays below 2^31 and needs no saturation. */
+Q_INLINE int32_t force_error(const upr_controller_q_t *ctl, upr_qang_t theta, upr_qforce_t f_toe_n,
+                             upr_qforce_t f_heel_n)
+{
+    const upr_controller_def_q_t *d = &ctl->def;
+    int32_t e;
+    if (d->compensate_slope || d->ankle_height_m > 0 || d->foot_com_height_m > 0) {
+        return force_error_full(ctl, theta, f_toe_n, f_heel_n);
+    }
+    e = f_heel_n - f_toe_n;
+    if (d->compensate_asymmetry) {
+        e = e - mul_round(ctl->asym_ratio_q30, f_heel_n + f_toe_n, 30u) + ctl->e_bias_n;
+    }
+    return e;
 }
 
 upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qang_t theta_rad, upr_qforce_t f_toe_n,
@@ -404,7 +491,7 @@ upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qang_t th
     if (ctl == NULL || !ctl->ready) {
         return 0;
     }
-    return force_error(ctl, theta_rad, f_toe_n, f_heel_n);
+    return force_error_full(ctl, theta_rad, f_toe_n, f_heel_n);
 }
 
 upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_t *in)
@@ -461,8 +548,12 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
         const int32_t raw = ctl->skipped_ticks == 0u ? gain_apply(ctl->rate_scale, dtheta)
                           : gain_apply(ctl->rate_scale, dtheta) / (int32_t)(1u + ctl->skipped_ticks);
         const int64_t diff = (int64_t)raw - (int64_t)ctl->theta_dot_radps;
-        const int32_t step = upr_rshift_round_sat((int64_t)ctl->rate_alpha_q30 * diff, 30u);
-        ctl->theta_dot_radps = upr_add_sat(ctl->theta_dot_radps, step);
+        /* |diff| < 2^32 and alpha <= 2^30; a difference inside int32 (any
+         * usual one) takes the 32 x 32 product */
+        const int32_t step = (diff >= -INT32_MAX && diff <= INT32_MAX)
+                                 ? mul_round(ctl->rate_alpha_q30, (int32_t)diff, 30u)
+                                 : rshift_round((int64_t)ctl->rate_alpha_q30 * diff, 30u);
+        ctl->theta_dot_radps = sat32((int64_t)ctl->theta_dot_radps + step);
     } else {
         ctl->theta_dot_radps = 0;
         ctl->primed = true;
@@ -482,32 +573,39 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
 
     /* 5. PD (12), integrator with anti-windup, PDF (17). */
     {
-        const int64_t p = (int64_t)upr_mul_shift_sat(d->kp, d->theta_d_rad - in->theta_rad, 28u);
-        const int64_t dd = (int64_t)upr_mul_shift_sat(d->kd, ctl->theta_dot_radps, 23u);
-        out.tau_theta_nm = upr_sat_i32(p - dd);
+        const int64_t p = (int64_t)mul_round(d->kp, d->theta_d_rad - in->theta_rad, 28u);
+        const int64_t dd = (int64_t)mul_round(d->kd, ctl->theta_dot_radps, 23u);
+        out.tau_theta_nm = sat32(p - dd);
     }
     sum = (int64_t)ctl->tau_f_sum + (int64_t)e;
     if (d->kf == 0) {
-        sum = 0;
+        ctl->tau_f_sum = 0;
+        tau_force = 0;
     } else {
-        const int32_t sum32 = upr_sat_i32(sum);
-        tau_unsat = (int64_t)out.tau_theta_nm + (int64_t)gain_apply(ctl->kf_dt, sum32);
+        const int32_t sum32 = sat32(sum);
+        const int32_t tau_force_new = gain_apply(ctl->kf_dt, sum32);
+        bool held = false;
+        tau_unsat = (int64_t)out.tau_theta_nm + (int64_t)tau_force_new;
         /* the integrand pushes the torque up when K_f e > 0 */
         const int32_t push = (d->kf > 0) ? e : -e;
         if ((tau_unsat > d->torque_limit_nm && push > 0) || (tau_unsat < -d->torque_limit_nm && push < 0)) {
             sum = ctl->tau_f_sum; /* conditional integration */
             out.flags |= UPR_FLAG_INT_FROZEN;
+            held = true;
         }
         if (sum >= ctl->tau_f_max_sum) {
             sum = ctl->tau_f_max_sum;
             out.flags |= UPR_FLAG_INT_CLAMPED;
+            held = true;
         } else if (sum <= -(int64_t)ctl->tau_f_max_sum) {
             sum = -(int64_t)ctl->tau_f_max_sum;
             out.flags |= UPR_FLAG_INT_CLAMPED;
+            held = true;
         }
+        ctl->tau_f_sum = (int32_t)sum; /* within +-tau_f_max_sum < 2^31 */
+        /* a sum that was neither held nor clamped is sum32 (|sum| < 2^30) */
+        tau_force = held ? gain_apply(ctl->kf_dt, ctl->tau_f_sum) : tau_force_new;
     }
-    ctl->tau_f_sum = (int32_t)sum; /* within +-tau_f_max_sum < 2^31 */
-    tau_force = gain_apply(ctl->kf_dt, ctl->tau_f_sum);
     tau_unsat = (int64_t)out.tau_theta_nm + (int64_t)tau_force;
     if (tau_unsat > d->torque_limit_nm) {
         out.tau_nm = d->torque_limit_nm;
