@@ -12,7 +12,8 @@
 #   hil     every shipped scenario in-process and SIL over a pty; real-time loop; CLI
 #   vcan    every shipped scenario, SIL over SocketCAN vcan0 (a virtme-ng guest kernel if the host has no CAN)
 #   pil     (mps2) every shipped scenario with the Cortex-M4 image in QEMU, lockstep over its UART; its
-#           hardware watchdog and fault scenarios; the STM32F4 port on QEMU's netduinoplus2
+#           hardware watchdog and fault scenarios; the STM32F4 port on QEMU's netduinoplus2; the Cortex-M0
+#           (micro:bit) port on QEMU's microbit
 # Opt out of a tier with SKIP="tier ...": the summary lists what was skipped.
 
 SHELL := /bin/bash
@@ -185,7 +186,20 @@ $(BUILD)/stm32f4/upright_fw_stm32f4.elf: $(STM32_SRC) $(wildcard firmware/ports/
 $(BUILD)/stm32f4/upright_fw_stm32f4_qemu.elf: $(BUILD)/stm32f4/upright_fw_stm32f4.elf
 	$(ARM_CC) $(FW_ARM_FLAGS) -DUPR_PORT_EMULATED -Ifirmware/ports/stm32f4 -T firmware/ports/stm32f4/linker.ld -o $@ \
 	  $(STM32_SRC) $(FW_APP_SRC) $(LIB_SRC) $(BUILD)/stm32f4/upright_can.o $(FW_ARM_LINK)
-FW_IMAGES := $(BUILD)/mps2/upright_fw_mps2-an386.elf $(if $(STM32_SRC),$(BUILD)/stm32f4/upright_fw_stm32f4.elf,)
+# The micro:bit (nRF51822, Cortex-M0): the fixed-point firmware on ARMv6-M, built for the M0+ like the library.
+FW_M0_FLAGS = $(subst $(M4_FLAGS),$(M0_FLAGS),$(FW_ARM_FLAGS))
+MICROBIT_SRC := firmware/ports/microbit/startup.c firmware/ports/microbit/main.c $(CORTEXM_SRC)
+$(BUILD)/microbit/upright_fw_microbit.elf: $(MICROBIT_SRC) firmware/ports/cortex-m/cortexm.h firmware/ports/microbit/linker.ld $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
+	@mkdir -p $(@D)
+	@if [ -n "$(FW_VARIANT_FLAGS)" ]; then echo "microbit: the Cortex-M0 port is fixed point only (no FPU)"; exit 1; fi
+	$(ARM_CC) $(FW_M0_FLAGS) -c $(GEN)/can/upright.c -w -o $(BUILD)/microbit/upright_can.o
+	$(ARM_CC) $(FW_M0_FLAGS) -T firmware/ports/microbit/linker.ld -o $@ $(MICROBIT_SRC) $(FW_APP_SRC) $(LIB_SRC) \
+	  $(BUILD)/microbit/upright_can.o -Wl,-Map=$(BUILD)/microbit/upright_fw_microbit.map $(FW_ARM_LINK)
+$(BUILD)/microbit/upright_fw_microbit_simclock.elf: $(BUILD)/microbit/upright_fw_microbit.elf
+	$(ARM_CC) $(FW_M0_FLAGS) -DUPR_PORT_SIM_CLOCK -T firmware/ports/microbit/linker.ld -o $@ $(MICROBIT_SRC) $(FW_APP_SRC) \
+	  $(LIB_SRC) $(BUILD)/microbit/upright_can.o $(FW_ARM_LINK)
+FW_IMAGES := $(BUILD)/mps2/upright_fw_mps2-an386.elf $(if $(STM32_SRC),$(BUILD)/stm32f4/upright_fw_stm32f4.elf,) \
+  $(if $(FW_VARIANT_FLAGS),,$(BUILD)/microbit/upright_fw_microbit.elf)
 cross-fw: $(FW_IMAGES)
 	@echo "firmware images (flash = text + data, RAM = data + bss incl. the $(if $(FW_VARIANT_FLAGS),float,fixed-point) controller and stack):"
 	@arm-none-eabi-size $(FW_IMAGES) | awk 'NR==1{printf "%-44s %9s %9s\n", "image", "flash_B", "ram_B"; next} {printf "%-44s %9d %9d\n", $$6, $$1+$$2, $$2+$$3}'
@@ -280,7 +294,8 @@ test-fw: $(BUILD)/host/test_fw $(BUILD)/host/test_fw_f32 $(BUILD)/asan/test_fw f
 # ---------------------------------------------------------------- HIL on the host
 HIL_DEPS := $(VENV)/.requirements.stamp lib fw-host $(GEN)/stamp
 test-pil: $(HIL_DEPS) $(BUILD)/mps2/upright_fw_mps2-an386.elf $(BUILD)/mps2/upright_fw_mps2-an386_simclock.elf \
-          $(BUILD)/stm32f4/upright_fw_stm32f4.elf $(BUILD)/stm32f4/upright_fw_stm32f4_qemu.elf
+          $(BUILD)/stm32f4/upright_fw_stm32f4.elf $(BUILD)/stm32f4/upright_fw_stm32f4_qemu.elf \
+          $(BUILD)/microbit/upright_fw_microbit.elf $(BUILD)/microbit/upright_fw_microbit_simclock.elf
 	@echo "== tier mps2: PIL, the mps2-an386 Cortex-M4 image in qemu-system-arm, lockstep over its UART (TCP, nodelay)"
 	UPRIGHT_HIL=pil $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_scenarios.py
 	@echo "mps2: the hardware watchdog, and the fault scenarios that judge the node's timing, with the sim-clock test image (all: PIL_FAULTS=all)"
@@ -289,6 +304,9 @@ test-pil: $(HIL_DEPS) $(BUILD)/mps2/upright_fw_mps2-an386.elf $(BUILD)/mps2/upri
 	@echo "pil: the STM32F4 port on QEMU's netduinoplus2: a trace bit-identical to SIL's, and the production image's clock fault"
 	UPRIGHT_HIL=pil-stm32 $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_scenarios.py tests/hil/test_faults.py \
 	  -k "agree or missing_clock"
+	@echo "pil: the micro:bit port (nRF51822, Cortex-M0, fixed point) on QEMU's microbit: paper_slope, a trace bit-identical to SIL's, two fault scenarios"
+	UPRIGHT_HIL=pil-microbit $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_scenarios.py tests/hil/test_faults.py \
+	  -k "(test_scenario and paper_slope) or agree or (test_fault_scenario and not without and (stream_stop or bad_values))"
 
 test-vcan: $(HIL_DEPS)
 	@echo "== tier vcan: every shipped scenario, SIL firmware over SocketCAN vcan0 (in a guest kernel when the host has no CAN)"

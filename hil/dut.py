@@ -309,12 +309,16 @@ BOARDS = {
                       # no watchdog in this build, and under -icount QEMU 7.2's model of this board delivered
                       # nothing on USART2: it runs on QEMU's default clock
                       "icount": False},
+    # the micro:bit (nRF51822, Cortex-M0): the fixed-point firmware on ARMv6-M; its one UART
+    "microbit": {"image": "microbit/upright_fw_microbit.elf", "sim_image": "microbit/upright_fw_microbit_simclock.elf",
+                 "serial_before": [], "icount": True},
 }
 
 
 class PilDut(Dut):
     """A firmware image under qemu-system-arm (dut.board: mps2-an386, the
-    Cortex-M4 MPS2 board, or netduinoplus2, the STM32F405); the node's UART on
+    Cortex-M4 MPS2 board, netduinoplus2, the STM32F405, or microbit, the
+    nRF51822's Cortex-M0); the node's UART on
     a local TCP port (server=on, wait=on, nodelay=on: one byte in ~0.2 ms, not 40 ms)."""
 
     kind = "pil"
@@ -326,7 +330,7 @@ class PilDut(Dut):
         self.sim_clock = bool(sc.faults) and sc.scenario.loop == "lockstep"
         if self.sim_clock and board["sim_image"] is None:
             raise LinkError(f"fault scenarios in PIL need a sim-clock image, which {sc.dut.board} has not: "
-                            "use dut.board = \"mps2-an386\"")
+                            "use dut.board = \"mps2-an386\" or \"microbit\"")
         name = board["sim_image"] if self.sim_clock else board["image"]
         image = Path(sc.dut.image) if sc.dut.image else ROOT / "build" / name
         if not image.exists():

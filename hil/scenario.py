@@ -128,7 +128,7 @@ class DutSection:
     kind: str = "inproc"
     binary: str = ""      # SIL: default build/host/upright_fw_host (fixed) or _f32
     image: str = ""       # PIL: default the board's image (build/mps2/..., build/stm32f4/..._qemu.elf)
-    board: str = "mps2-an386"  # PIL: the QEMU machine, "mps2-an386" or "netduinoplus2" (the STM32F4 port)
+    board: str = "mps2-an386"  # PIL: the QEMU machine, "mps2-an386", "netduinoplus2" (the STM32F4 port) or "microbit" (Cortex-M0)
     timeout_s: float = 5.0  # a DUT silent this long is an error (lockstep)
     defect: str = "none"    # inproc only, negative controls: "zero_torque", "flip_kf", "frozen_integrator"
     defect_at_s: float = 2.0  # frozen_integrator: K_f tau_f is held from this time on
@@ -293,8 +293,8 @@ class Scenario:
             raise ScenarioError("transport.mav_key", "must be 64 hex digits (a 32-byte key), or empty for no signing")
         if self.dut.kind in ("pil", "external") and abs(self.rig.dt_s - 0.001) > 1e-12:
             raise ScenarioError("rig.dt_s", f"a {self.dut.kind} node runs its own 1 ms period; only inproc and sil take another")
-        if self.dut.board not in ("mps2-an386", "netduinoplus2"):
-            raise ScenarioError("dut.board", f"must be 'mps2-an386' or 'netduinoplus2', not {self.dut.board!r}")
+        if self.dut.board not in ("mps2-an386", "netduinoplus2", "microbit"):
+            raise ScenarioError("dut.board", f"must be 'mps2-an386', 'netduinoplus2' or 'microbit', not {self.dut.board!r}")
         if self.dut.kind == "pil" and t.kind != "serial":
             raise ScenarioError("transport.kind", "the PIL image speaks MAVLink on its UART: use 'serial'")
         if self.dut.kind == "inproc" and s.loop == "realtime":

@@ -6,6 +6,7 @@ machine can run. UPRIGHT_HIL selects the combinations (comma separated):
   sil-socketcan   the host firmware over SocketCAN vcan0 (needs a kernel with vcan)
   pil             the mps2-an386 image in qemu-system-arm over its UART
   pil-stm32       the STM32F4 port's image on QEMU's netduinoplus2 (STM32F405), MAVLink on USART2
+  pil-microbit    the micro:bit port's image (nRF51822, Cortex-M0, fixed point) on QEMU's microbit, over its UART
   ext-socketcand  an external node on SocketCAN, reached through python-can's socketcand
                   interface at $UPRIGHT_SOCKETCAND (HOST:PORT): the vcan tier's guest kernel
 
@@ -16,7 +17,7 @@ import os
 
 import pytest
 
-ALL = ("inproc", "sil-serial", "sil-socketcan", "pil", "pil-stm32", "ext-socketcand")
+ALL = ("inproc", "sil-serial", "sil-socketcan", "pil", "pil-stm32", "pil-microbit", "ext-socketcand")
 
 
 def selected() -> list:
@@ -35,6 +36,7 @@ def overrides(kind: str) -> dict:
         "sil-socketcan": {"dut.kind": "sil", "transport.kind": "socketcan", "transport.channel": "vcan0"},
         "pil": {"dut.kind": "pil", "transport.kind": "serial", "dut.timeout_s": 20.0},
         "pil-stm32": {"dut.kind": "pil", "dut.board": "netduinoplus2", "transport.kind": "serial", "dut.timeout_s": 20.0},
+        "pil-microbit": {"dut.kind": "pil", "dut.board": "microbit", "transport.kind": "serial", "dut.timeout_s": 20.0},
         "ext-socketcand": {"dut.kind": "external", "transport.kind": "socketcand", "transport.channel": "vcan0",
                            "transport.host": os.environ.get("UPRIGHT_SOCKETCAND", "127.0.0.1:29536"),
                            "dut.timeout_s": 20.0},

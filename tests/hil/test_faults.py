@@ -35,7 +35,8 @@ NEGATIVE = {
 }
 
 needs_sil = pytest.mark.skipif("sil-serial" not in selected(), reason="UPRIGHT_HIL does not select sil-serial")
-PLACEMENTS = {"sil-serial": {"dut.kind": "sil"}, "pil": {"dut.kind": "pil", "dut.timeout_s": 20.0}}
+PLACEMENTS = {"sil-serial": {"dut.kind": "sil"}, "pil": {"dut.kind": "pil", "dut.timeout_s": 20.0},
+              "pil-microbit": {"dut.kind": "pil", "dut.board": "microbit", "dut.timeout_s": 20.0}}
 
 
 def test_every_fault_scenario_has_a_negative_control():
@@ -46,7 +47,7 @@ def test_every_fault_scenario_has_a_negative_control():
 def test_fault_scenario(name, link, tmp_path):
     if link not in PLACEMENTS:
         pytest.skip(f"frame and node faults run over serial (SIL, PIL), not {link}")
-    if link == "pil" and name in ("dut_reset", "can_bus_off"):
+    if link in ("pil", "pil-microbit") and name in ("dut_reset", "can_bus_off"):
         pytest.skip("a reset restarts a process, and bus states come through the SIL port's test hooks: SIL only")
     sc = scn.load(FAULT_DIR / f"{name}.toml", PLACEMENTS[link])
     s = runner.run(sc, tmp_path, progress=False, figure=False)

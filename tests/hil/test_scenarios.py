@@ -85,7 +85,7 @@ def test_results_agree_across_links(link, tmp_path):
     runner.run(scn.load("push_recovery", ref_o), tmp_path / "ref", progress=False, figure=False, arrays=ref)
     runner.run(scn.load("push_recovery", got_o), tmp_path / "got", progress=False, figure=False, arrays=got)
     assert len(ref["t_s"]) == len(got["t_s"]) == 12000
-    if link in ("sil-serial", "pil", "pil-stm32"):
+    if link in ("sil-serial", "pil", "pil-stm32", "pil-microbit"):
         for col in ("theta_rad", "tau_nm", "tau_theta_nm", "tau_force_nm", "f_toe_n", "f_heel_n", "flags"):
             assert np.array_equal(ref[col], got[col]), (col, float(np.abs(ref[col] - got[col]).max()))
     else:

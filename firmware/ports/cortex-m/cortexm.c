@@ -1,4 +1,4 @@
-/* Shared by the Cortex-M4F ports: reset and the SysTick time base. */
+/* Shared by the Cortex-M ports (M4F and M0): reset and the SysTick time base. */
 #include "cortexm.h"
 
 #define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
@@ -9,36 +9,45 @@
 
 int main(void);
 
+void cortexm_reset_c(void);
+extern uint32_t __etext[], __data_start__[], __data_end__[], __bss_start__[], __bss_end__[];
+
 __attribute__((naked, noreturn)) void Reset_Handler(void)
 {
+#if defined(__ARM_FP)
     /* The FPU must be enabled (CPACR CP10/CP11 full access) before the first
      * float instruction, or the core locks up: done in assembly so that no
-     * compiled code runs before it. Then .data is copied from its load
-     * address and .bss zeroed (symbols from each port's linker.ld). */
+     * compiled code runs before it. */
     __asm volatile(
         "ldr r0, =0xE000ED88\n"
         "ldr r1, [r0]\n"
         "orr r1, r1, #(0xF << 20)\n"
         "str r1, [r0]\n"
         "dsb\n"
-        "isb\n"
-        "ldr r0, =__etext\n"
-        "ldr r1, =__data_start__\n"
-        "ldr r2, =__data_end__\n"
-        "1: cmp r1, r2\n"
-        "ittt lt\n"
-        "ldrlt r3, [r0], #4\n"
-        "strlt r3, [r1], #4\n"
-        "blt 1b\n"
-        "ldr r1, =__bss_start__\n"
-        "ldr r2, =__bss_end__\n"
-        "movs r3, #0\n"
-        "2: cmp r1, r2\n"
-        "itt lt\n"
-        "strlt r3, [r1], #4\n"
-        "blt 2b\n"
-        "bl main\n"
-        "3: b 3b\n");
+        "isb\n");
+#endif
+    __asm volatile("b cortexm_reset_c\n");
+}
+
+/* .data copied from its load address, .bss zeroed (symbols from each port's
+ * linker.ld), then main. Plain C, for ARMv6-M (Thumb-1) as for ARMv7E-M;
+ * integer copies only, so no float register is touched before the FPU is on. */
+__attribute__((noreturn)) void cortexm_reset_c(void)
+{
+    /* sizes from the symbols' addresses: the linker's symbols are distinct
+     * objects to C, so their pointers are not compared */
+    const uint32_t n_data = (uint32_t)(((uintptr_t)__data_end__ - (uintptr_t)__data_start__) / 4u);
+    const uint32_t n_bss = (uint32_t)(((uintptr_t)__bss_end__ - (uintptr_t)__bss_start__) / 4u);
+    uint32_t i;
+    for (i = 0u; i < n_data; i++) {
+        __data_start__[i] = __etext[i];
+    }
+    for (i = 0u; i < n_bss; i++) {
+        __bss_start__[i] = 0u;
+    }
+    (void)main();
+    for (;;) {
+    }
 }
 
 void Default_Handler(void)

@@ -1,4 +1,5 @@
-/* Shared by the Cortex-M4F ports: reset (FPU first) and a SysTick time base. */
+/* Shared by the Cortex-M ports (M4F and M0): reset (the FPU first, where there
+ * is one) and a SysTick time base. */
 #ifndef UPR_CORTEXM_H
 #define UPR_CORTEXM_H
 #include <stdint.h>
