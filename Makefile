@@ -362,19 +362,33 @@ sweep: $(HIL_DEPS)
 BENCH_MCU := $(BUILD)/bench_mcu
 BENCH_MCU_SRC := $(wildcard bench/mcu/*.c)
 BENCH_MCU_HDR := $(wildcard bench/mcu/*.h)
-BENCH_LIB := upr_common upr_f32 upr_q
+BENCH_LIB := upr_common upr_f32 upr_q upr_analysis
+BENCH_FW := upr_app upr_e2e upr_guard
 define bench_mcu_core
 $(BENCH_MCU)/$(1)/lib/%.o: lib/src/%.c $(LIB_HDR)
 	@mkdir -p $$(@D)
 	$(ARM_CC) $(ARM_COMMON) $(2) $(LIB_INC) -g -fstack-usage -fcallgraph-info=su -c $$< -o $$@
-$(BENCH_MCU)/bench_$(1).elf: $(BENCH_MCU_SRC) $(BENCH_MCU_HDR) bench/mcu/linker.ld $(patsubst %,$(BENCH_MCU)/$(1)/lib/%.o,$(BENCH_LIB))
+$(BENCH_MCU)/bench_$(1).elf: bench/mcu/bench_step.c bench/mcu/pid_baseline.c bench/mcu/startup.c $(BENCH_MCU_HDR) bench/mcu/linker.ld $(patsubst %,$(BENCH_MCU)/$(1)/lib/%.o,$(BENCH_LIB))
 	$(ARM_CC) -std=c99 -Wall -Wextra -Werror -Wconversion -Wdouble-promotion -Wshadow -Os -g -ffunction-sections \
 	  -fdata-sections -mthumb $(2) $(LIB_INC) -Ibench/mcu -nostartfiles --specs=nano.specs --specs=nosys.specs \
-	  -Wl,--gc-sections -T bench/mcu/linker.ld -o $$@ $(BENCH_MCU_SRC) $(patsubst %,$(BENCH_MCU)/$(1)/lib/%.o,$(BENCH_LIB)) -lm
+	  -Wl,--gc-sections -T bench/mcu/linker.ld -o $$@ bench/mcu/bench_step.c bench/mcu/pid_baseline.c bench/mcu/startup.c \
+	  $(patsubst %,$(BENCH_MCU)/$(1)/lib/%.o,$(BENCH_LIB)) -lm
+# the firmware tick: the app compiled as the board images compile it
+$(BENCH_MCU)/$(1)/fw/%.o: firmware/app/%.c $(FW_APP_HDR) $(LIB_HDR) $(GEN)/stamp
+	@mkdir -p $$(@D)
+	$(ARM_CC) $(3) -fstack-usage -fcallgraph-info=su -c $$< -o $$@
+$(BENCH_MCU)/$(1)/fw/upright_can.o: $(GEN)/stamp
+	@mkdir -p $$(@D)
+	$(ARM_CC) $(3) -w -fstack-usage -fcallgraph-info=su -c $(GEN)/can/upright.c -o $$@
+$(BENCH_MCU)/tick_$(1).elf: bench/mcu/bench_tick.c bench/mcu/startup.c $(BENCH_MCU_HDR) bench/mcu/linker.ld \
+  $(patsubst %,$(BENCH_MCU)/$(1)/lib/%.o,$(BENCH_LIB)) $(patsubst %,$(BENCH_MCU)/$(1)/fw/%.o,$(BENCH_FW) upright_can)
+	$(ARM_CC) $(3) -Ibench/mcu -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections \
+	  -T bench/mcu/linker.ld -o $$@ bench/mcu/bench_tick.c bench/mcu/startup.c \
+	  $(patsubst %,$(BENCH_MCU)/$(1)/fw/%.o,$(BENCH_FW) upright_can) $(patsubst %,$(BENCH_MCU)/$(1)/lib/%.o,$(BENCH_LIB)) -lm
 endef
-$(eval $(call bench_mcu_core,m4,$(M4_FLAGS)))
-$(eval $(call bench_mcu_core,m0,$(M0_FLAGS)))
-bench-mcu: $(BENCH_MCU)/bench_m4.elf $(BENCH_MCU)/bench_m0.elf
+$(eval $(call bench_mcu_core,m4,$(M4_FLAGS),$(FW_ARM_FLAGS)))
+$(eval $(call bench_mcu_core,m0,$(M0_FLAGS),$(FW_M0_FLAGS)))
+bench-mcu: $(BENCH_MCU)/bench_m4.elf $(BENCH_MCU)/bench_m0.elf $(BENCH_MCU)/tick_m4.elf $(BENCH_MCU)/tick_m0.elf
 
 BENCH_ARGS ?=
 BENCH_OUT ?= bench/results.json

@@ -8,7 +8,8 @@ disagree).
 
 Sections:
   mcu   instructions and stack per control step on the Cortex-M4 and the
-        Cortex-M0 by emulation (tools/bench_mcu.py), beside a plain PID step
+        Cortex-M0 by emulation (tools/bench_mcu.py), beside a plain PID step,
+        and per firmware tick (CAN and MAVLink)
   rig   the physics alone, real-time factor (tools/bench_rig.py)
 
 Writes bench/results.json (or --out) and prints a table. --quick runs the
@@ -41,6 +42,8 @@ SCHEMA = 1
 GOALS = {
     "mcu.m4.q.nominal": 150,
     "mcu.m0.q.nominal": 300,
+    "mcu.m4.tick.can": 1500,
+    "mcu.m4.tick.mavlink": 1500,
     "rig.realtime_factor": 100.0,
 }
 # Noise bands for --check: instruction counts come from emulation and are
@@ -131,6 +134,14 @@ def table(res: dict[str, object]) -> str:
                     f"{worst['instructions']} ({worst_name}) | {stack} | {base} "
                     f"({'pid_q31' if variant == 'q' else 'pid_f32'}) | {nom / base:.1f} | "
                     f"{'≤ ' + str(goal) if goal else '-'} |")
+        lines.append("")
+        lines.append("| core | firmware tick (decode, E2E, guard, step, encode) | instructions | stack (B) | goal |")
+        lines.append("|---|---|---|---|---|")
+        for core, r in mcu.items():
+            for link, p in r["paths"].get("tick", {}).items():
+                goal = GOALS.get(f"mcu.{core}.tick.{link}")
+                lines.append(f"| {r['core']} | {link}, fixed point, lockstep | {p['instructions']} | "
+                             f"{p['stack_bytes']} | {'≤ ' + str(goal) if goal else '-'} |")
     rig = res.get("rig")
     if isinstance(rig, dict):
         lines.append("")

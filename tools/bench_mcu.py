@@ -38,7 +38,8 @@ CORES = {
     "m4": {"machine": "mps2-an386", "core": "Cortex-M4F (ARMv7E-M)", "clock_hz": 25_000_000},
     "m0": {"machine": "microbit", "core": "Cortex-M0 (ARMv6-M; code built for the M0+)", "clock_hz": 16_000_000},
 }
-HARNESS = re.compile(r"^(bench_|main$|Reset_Handler$)")
+# left out of every count: the harness, and the tick program's stub HAL
+HARNESS = re.compile(r"^(bench_|main$|Reset_Handler$|upr_hal_)")
 TRACE = re.compile(r"\[[0-9a-f]+/([0-9a-f]+)/")
 PATH_LINE = re.compile(
     r"^upr-bench path (\S+) (\S+) flags=([0-9a-f]+) want=([0-9a-f]+) stack=(\d+)( MISMATCH)?$")
@@ -96,7 +97,7 @@ def count_windows(log: Path, sm: SymbolMap) -> tuple[list[Counter[str]], int]:
     """Per marker window, the instructions by symbol (harness left out), and
     the loop window's count of every instruction."""
     begin, end = sm.addr["bench_mark_begin"], sm.addr["bench_mark_end"]
-    lbegin, lend = sm.addr["bench_loop_begin"], sm.addr["bench_loop_end"]
+    lbegin, lend = sm.addr.get("bench_loop_begin", -1), sm.addr.get("bench_loop_end", -1)
     windows: list[Counter[str]] = []
     cur: Counter[str] | None = None
     loop_n = -1
@@ -173,9 +174,11 @@ def static_stack(ci_files: list[Path], roots: list[str]) -> dict[str, dict[str, 
     return result
 
 
-def run_core(key: str) -> dict[str, object]:
+def run_program(key: str, program: str, stack_roots: list[str], ci_dirs: list[Path]) -> dict[str, object]:
+    """One bare-metal program on one core: counts per marker window, and the
+    SysTick cross-check when the program has a loop window."""
     spec = CORES[key]
-    elf = BUILD / f"bench_{key}.elf"
+    elf = BUILD / f"{program}_{key}.elf"
     if not elf.exists():
         raise BenchError(f"{elf} is missing: run `make bench-mcu` first")
     sm = SymbolMap(symbols(elf))
@@ -193,32 +196,44 @@ def run_core(key: str) -> dict[str, object]:
             paths.append((m.group(1), m.group(2), int(m.group(3), 16), int(m.group(5))))
     if len(paths) != len(windows):
         raise BenchError(f"{key}: {len(paths)} paths reported but {len(windows)} marker windows in the log")
-    # the second method, on its own run: SysTick under -icount shift=0
-    out2 = qemu(spec["machine"], elf, ["-icount", "shift=0,align=off,sleep=off"])
-    lm = next((LOOP_LINE.match(ln) for ln in out2.splitlines() if LOOP_LINE.match(ln)), None)
-    if lm is None:
-        raise BenchError(f"{key}: no loop line in the icount run")
-    ticks = int(lm.group(4))
-    ns_per_tick = 1e9 / float(spec["clock_hz"])
-    by_systick = ticks * ns_per_tick
-    if abs(by_systick - loop_insns) > ns_per_tick + 2:
-        raise BenchError(f"{key}: the two counting methods disagree: {loop_insns} instructions in the log, "
-                         f"{by_systick:.0f} by SysTick ({ticks} ticks)")
     res: dict[str, object] = {"machine": spec["machine"], "core": spec["core"], "paths": {}}
     for (variant, name, flags, stack), win in zip(paths, windows):
-        total = sum(win.values())
+        if name.endswith("_warmup"):
+            continue
         res["paths"].setdefault(variant, {})[name] = {  # type: ignore[union-attr]
-            "instructions": total, "stack_bytes": stack, "flags": flags,
-            "by_symbol": dict(win.most_common(6)),
+            "instructions": sum(win.values()), "stack_bytes": stack, "flags": flags,
+            "by_symbol": dict(win.most_common(8)),
         }
-    cis = sorted((BUILD / key / "lib").glob("*.ci"))
-    if cis:
-        res["static_stack"] = static_stack(cis, ["upr_controller_step_q", "upr_controller_step_f32"])
-    res["cross_check"] = {
-        "what": f"{int(lm.group(3))} nominal fixed-point steps, loop included",
-        "log_instructions": loop_insns, "systick_ticks": ticks,
-        "systick_instructions": round(by_systick), "resolution_instructions": ns_per_tick,
-    }
+    cis = sorted(ci for d in ci_dirs for ci in d.glob("*.ci"))
+    if cis and stack_roots:
+        res["static_stack"] = static_stack(cis, stack_roots)
+    if loop_insns >= 0:
+        # the second method, on its own run: SysTick under -icount shift=0
+        out2 = qemu(spec["machine"], elf, ["-icount", "shift=0,align=off,sleep=off"])
+        lm = next((LOOP_LINE.match(ln) for ln in out2.splitlines() if LOOP_LINE.match(ln)), None)
+        if lm is None:
+            raise BenchError(f"{key}: no loop line in the icount run")
+        ticks = int(lm.group(4))
+        ns_per_tick = 1e9 / float(spec["clock_hz"])
+        by_systick = ticks * ns_per_tick
+        if abs(by_systick - loop_insns) > ns_per_tick + 2:
+            raise BenchError(f"{key}: the two counting methods disagree: {loop_insns} instructions in the log, "
+                             f"{by_systick:.0f} by SysTick ({ticks} ticks)")
+        res["cross_check"] = {
+            "what": f"{int(lm.group(3))} nominal fixed-point steps, loop included",
+            "log_instructions": loop_insns, "systick_ticks": ticks,
+            "systick_instructions": round(by_systick), "resolution_instructions": ns_per_tick,
+        }
+    return res
+
+
+def run_core(key: str) -> dict[str, object]:
+    """The step program, and the firmware tick program, on one core."""
+    res = run_program(key, "bench", ["upr_controller_step_q", "upr_controller_step_f32"], [BUILD / key / "lib"])
+    tick = run_program(key, "tick", ["upr_app_can_rx", "upr_app_serial_rx", "upr_app_poll"],
+                       [BUILD / key / "lib", BUILD / key / "fw"])
+    res["paths"].update(tick["paths"])  # type: ignore[union-attr]
+    res["tick_static_stack"] = tick.get("static_stack", {})
     return res
 
 
@@ -240,9 +255,10 @@ def main() -> int:
         for variant, paths in r["paths"].items():
             cells = ", ".join(f"{n} {p['instructions']} ({p['stack_bytes']} B)" for n, p in paths.items())
             print(f"  {variant:8s} {cells}")
-        for root, st in r.get("static_stack", {}).items():
+        for root, st in {**r.get("static_stack", {}), **r.get("tick_static_stack", {})}.items():
+            unknown = st["unknown_callees"]
             print(f"  static stack bound of {root}: {st['bytes']} B via {' > '.join(st['chain'])}"
-                  + (f" (+ unknown: {', '.join(st['unknown_callees'])})" if st["unknown_callees"] else ""))
+                  + (f" (+ {len(unknown)} callees without a frame size: libgcc, libc, indirect)" if unknown else ""))
         cc = r["cross_check"]
         print(f"  cross-check: {cc['log_instructions']} instructions in the log, "
               f"{cc['systick_instructions']} by SysTick/icount (resolution {cc['resolution_instructions']:.1f})")

@@ -24,6 +24,8 @@ MUTANTS = [
      "test_out_of_range_samples_rejected_and_do_not_feed_the_watchdog", "no loadcell range check"),
     ("firmware/app/upr_guard.c", "const bool glitch = g->have_last", "const bool glitch = 0 && g->have_last",
      "test_encoder_spike_costs_two_samples_and_no_fault", "no encoder glitch check"),
+    ("firmware/app/upr_e2e.c", "    0x00u, 0x1Du, 0x3Au,", "    0x00u, 0x1Cu, 0x3Au,",
+     "test_crc8_table_matches_the_polynomial", "a CRC table with one wrong entry"),
     ("firmware/app/upr_e2e.c", "        if (rx->errors > 0u) {", "        if (0) {",
      "test_e2e_profile1_statuses_and_error_counter", "an error counter that never leaks"),
     ("firmware/app/upr_e2e.c", "return delta <= rx->max_delta ? UPR_E2E_OK_SOME_LOST : UPR_E2E_WRONG_SEQUENCE;",

@@ -127,6 +127,24 @@ static uint32_t total_rejects(void)
 
 /* ------------------------------------------------------------ codecs and E2E */
 
+/* The table-driven CRC against the bitwise definition, for every CRC state
+ * and every byte. */
+static void test_crc8_table_matches_the_polynomial(void **s)
+{
+    unsigned crc, byte, b;
+    (void)s;
+    for (crc = 0u; crc < 256u; crc++) {
+        for (byte = 0u; byte < 256u; byte++) {
+            const uint8_t data = (uint8_t)byte;
+            uint8_t want = (uint8_t)(crc ^ byte);
+            for (b = 0u; b < 8u; b++) {
+                want = (uint8_t)((want & 0x80u) ? (uint8_t)((want << 1) ^ 0x1Du) : (uint8_t)(want << 1));
+            }
+            assert_int_equal(upr_crc8_j1850_update((uint8_t)crc, &data, 1u), want);
+        }
+    }
+}
+
 static void test_crc8_check_value(void **s)
 {
     (void)s;
@@ -1110,6 +1128,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_crc8_check_value),
+        cmocka_unit_test(test_crc8_table_matches_the_polynomial),
         cmocka_unit_test(test_can_codec_round_trip),
         cmocka_unit_test(test_param_defaults_equal_library_defaults),
         cmocka_unit_test(test_never_hearing_a_sample_stays_idle),
