@@ -214,6 +214,7 @@ class RunState:
     fault_events: list = field(default_factory=list)
     texts: list = field(default_factory=list)
     t_wall0: float = field(default_factory=time.monotonic)
+    loop_wall_s: float | None = None  # the tick loop alone, without setup, arming and teardown
 
 
 class TraceWriter(Trace):
@@ -282,7 +283,11 @@ def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtim
         with make_dut(sc, rig, out) as dut:
             try:
                 idx = 0 if isinstance(dut, InprocDut) else _arm(dut, rig, sc, sc.dut.timeout_s)
-                _loop(st, dut, rig, idx, progress)
+                t_loop = time.monotonic()
+                try:
+                    _loop(st, dut, rig, idx, progress)
+                finally:
+                    st.loop_wall_s = time.monotonic() - t_loop
             finally:
                 _teardown(st, dut)
     except KeyboardInterrupt:
@@ -488,6 +493,9 @@ def _teardown(st: RunState, dut) -> None:
     st.texts = list(link.texts)
 
 
+LATENCY_EDGES_US = [0.0, 25.0, 50.0, 100.0, 200.0, 400.0, 700.0, 1000.0, 2000.0, 5000.0, 10000.0, 1e9]
+
+
 def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
     sc, dt, trace = st.sc, st.dt, st.trace
     wall = time.monotonic() - st.t_wall0
@@ -566,14 +574,23 @@ def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
         "dut_messages": st.texts[-10:],
         "wall_s": wall,
         "real_time_factor": (len(trace) * dt / wall) if wall > 0 else None,
+        # the tick loop alone: what one more scenario second costs, without the DUT's start
+        "loop_real_time_factor": (len(trace) * dt / st.loop_wall_s) if st.loop_wall_s else None,
     }
     if sc.scenario.loop == "realtime" and realtime_stats:
         la = np.array(st.lat) * 1e6
         ji = np.array(st.jit) * 1e6
         summary["realtime"] = {
             "deadline_misses": st.misses,
-            "latency_us": {"mean": float(la.mean()) if la.size else None, "p99": float(np.percentile(la, 99)) if la.size else None,
+            "deadline_misses_per_10k": 1e4 * st.misses / len(trace) if len(trace) else None,
+            "latency_us": {"mean": float(la.mean()) if la.size else None,
+                           "p50": float(np.percentile(la, 50)) if la.size else None,
+                           "p99": float(np.percentile(la, 99)) if la.size else None,
                            "max": float(la.max()) if la.size else None},
+            # sample sent to its reply received, on log-spaced bins (the last bin is open)
+            "latency_hist_us": {"edges": LATENCY_EDGES_US,
+                                "counts": np.histogram(np.clip(la, 0, LATENCY_EDGES_US[-1]),
+                                                       bins=LATENCY_EDGES_US)[0].tolist() if la.size else []},
             "jitter_us": {"mean": float(ji.mean()) if ji.size else None, "p99": float(np.percentile(ji, 99)) if ji.size else None,
                           "max": float(ji.max()) if ji.size else None},
         }

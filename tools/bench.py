@@ -11,6 +11,12 @@ Sections:
         Cortex-M0 by emulation (tools/bench_mcu.py), beside a plain PID step,
         and per firmware tick (CAN and MAVLink)
   rig   the physics alone, real-time factor (tools/bench_rig.py)
+  loops the whole lockstep loop's real-time factor in-process, SIL over a
+        pty, PIL on the mps2 (M4) and the micro:bit (M0)
+  realtime  the 1 kHz wall-clock loop over the pty: latency percentiles,
+        deadline misses, histogram; default scheduler and SCHED_FIFO+mlockall
+  sweep upright sweep's runs per minute on 1 and 2 workers and on Dask
+  profile  cProfile of the in-process and SIL loops -> bench/profile_*.txt
 
 Writes bench/results.json (or --out) and prints a table. --quick runs the
 short version (make test checks that it runs and writes valid JSON).
@@ -94,7 +100,170 @@ def section_rig(quick: bool) -> dict[str, object]:
             "what": "Box2D rig with a Python PD torque, 1 ms step, 1 sub-step; baseline: real time"}
 
 
-SECTIONS = {"mcu": section_mcu, "rig": section_rig}
+# Placements of the loop benchmark, as the HIL tests name them.
+PLACEMENTS = {
+    "inproc": {"dut.kind": "inproc"},
+    "sil-serial": {"dut.kind": "sil", "transport.kind": "serial", "transport.device": "pty"},
+    "pil-mps2": {"dut.kind": "pil", "transport.kind": "serial", "dut.timeout_s": 20.0},
+    "pil-microbit": {"dut.kind": "pil", "dut.board": "microbit", "transport.kind": "serial", "dut.timeout_s": 20.0},
+}
+LOOP_SCENARIO = "push_recovery"
+
+
+def _run(overrides: dict) -> dict:
+    import tempfile
+
+    from hil import runner
+    from hil import scenario as scn
+
+    sc = scn.load(LOOP_SCENARIO, overrides)
+    with tempfile.TemporaryDirectory(prefix="upr-bench-") as d:
+        return runner.run(sc, d, progress=False, figure=False)
+
+
+def section_loops(quick: bool) -> dict[str, object]:
+    """Lockstep real-time factor of the whole loop in each placement (rig,
+    codec, link, firmware and back), timed over the tick loop alone, and what
+    one more scenario second costs in wall time; the whole run's factor (with
+    the DUT's start and the parameter push) beside it. The baseline is real
+    time (factor 1)."""
+    dur = 1.0 if quick else 10.0
+    out: dict[str, object] = {"scenario": LOOP_SCENARIO, "sim_seconds": dur,
+                              "goals": {"inproc": 50.0, "sil-serial": 20.0, "pil-mps2": 2.0, "pil-microbit": 2.0}}
+    for name, o in PLACEMENTS.items():
+        s = _run({**o, "scenario.duration_s": dur})
+        rtf = float(s["loop_real_time_factor"])
+        out[name] = {"realtime_factor": rtf, "wall_s_per_scenario_s": 1.0 / rtf, "ticks": s["ticks"],
+                     "whole_run_realtime_factor": float(s["real_time_factor"]), "outcome": s["outcome"]}
+    return out
+
+
+def _rt_policy(fifo: bool) -> str:
+    """SCHED_FIFO and mlockall for this process and the DUT it starts (the
+    policy is inherited), or back to SCHED_OTHER. Returns what was applied."""
+    import ctypes
+
+    libc = ctypes.CDLL(None, use_errno=True)
+    mcl_current, mcl_future = 1, 2
+    if fifo:
+        try:
+            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(50))
+        except (PermissionError, OSError) as e:
+            return f"not permitted: {e}"
+        if libc.mlockall(mcl_current | mcl_future) != 0:
+            return f"SCHED_FIFO 50; mlockall refused (errno {ctypes.get_errno()})"
+        return "SCHED_FIFO 50 + mlockall"
+    os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
+    libc.munlockall()
+    return "SCHED_OTHER"
+
+
+def section_realtime(quick: bool) -> dict[str, object]:
+    """The 1 kHz wall-clock loop over the pty (SIL firmware, MAVLink): latency
+    from a sample sent to its torque received, p50/p99/max, deadline misses
+    per 10,000 ticks, and the latency histogram; with the default scheduler
+    and with SCHED_FIFO + mlockall, side by side in one run."""
+    dur = 2.0 if quick else 10.0
+    out: dict[str, object] = {"link": "sil-serial (pty, MAVLink)", "sim_seconds": dur}
+    for label, fifo in (("default", False), ("fifo_mlockall", True)):
+        applied = _rt_policy(fifo)
+        try:
+            if fifo and applied.startswith("not permitted"):
+                out[label] = {"policy": applied}
+                continue
+            s = _run({**PLACEMENTS["sil-serial"], "scenario.loop": "realtime", "scenario.duration_s": dur})
+        finally:
+            _rt_policy(False)
+        rt = s["realtime"]
+        out[label] = {"policy": applied, "latency_us": rt["latency_us"], "jitter_us": rt["jitter_us"],
+                      "deadline_misses_per_10k": rt["deadline_misses_per_10k"],
+                      "latency_hist_us": rt["latency_hist_us"], "ticks": s["ticks"]}
+    out["figure"] = _latency_figure(out, ROOT / ("build/bench" if quick else "bench") / "realtime_latency.png")
+    return out
+
+
+def _latency_figure(rt: dict, path: Path) -> str:
+    """Both latency histograms on one figure, bins as the runner counts them."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    for k, (label, r) in enumerate((lb, r) for lb, r in rt.items() if isinstance(r, dict) and "latency_hist_us" in r):
+        h = r["latency_hist_us"]
+        names = [f"<{e:g}" if e < 1e8 else "more" for e in h["edges"][1:]]
+        xs = [i + (k - 0.5) * 0.4 for i in range(len(names))]
+        ax.bar(xs, h["counts"], width=0.4, label=f"{label}: {r['policy']}")
+        ax.set_xticks(range(len(names)), names, rotation=45, fontsize=8)
+    ax.set_yscale("log")
+    ax.set_xlabel("sample sent -> torque received, us")
+    ax.set_ylabel("ticks")
+    ax.set_title(f"1 kHz loop over the pty, {rt['sim_seconds']:g} s per policy")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return str(path.relative_to(ROOT))
+
+
+def section_sweep(quick: bool) -> dict[str, object]:
+    """upright sweep's throughput: runs per minute with 1 and 2 local worker
+    processes (the scaling efficiency is their ratio over 2) and on a Dask
+    LocalCluster (127.0.0.1) with 2 workers, the same points each time."""
+    import tempfile
+
+    from hil import sweep
+
+    runs = 2 if quick else 12
+    fixed = {"scenario.duration_s": 3.0, "scenario.plate": [[0.0, 0.0]], "scenario.theta0_rad": 0.02}
+    varies = [sweep.parse_vary("robot.body_mass_kg=+-10%"), sweep.parse_vary("robot.loadcell.noise_n=0.005:0.02")]
+    out: dict[str, object] = {"config": "paper_slope (3 s, level)", "runs": runs, "cpus": os.cpu_count()}
+    for label, jobs, executor in (("process_1", 1, "process"), ("process_2", 2, "process"), ("dask_2", 2, "dask")):
+        with tempfile.TemporaryDirectory(prefix="upr-bench-sweep-") as d:
+            s = sweep.sweep("paper_slope", varies, runs, 7, d, jobs=jobs, executor=executor, progress=False,
+                            figure=False, fixed=fixed)
+        out[label] = {"runs_per_minute": s["runs_per_minute"], "wall_s": s["wall_s"], "passed": s["passed"]}
+    r1 = out["process_1"]["runs_per_minute"]  # type: ignore[index]
+    r2 = out["process_2"]["runs_per_minute"]  # type: ignore[index]
+    out["scaling_efficiency_2"] = r2 / (2.0 * r1) if r1 else None
+    return out
+
+
+def section_profile(quick: bool) -> dict[str, object]:
+    """Where the harness's time goes (cProfile) in the in-process and the SIL
+    lockstep loops: the top functions by their own time, written to
+    bench/profile_<placement>.txt beside the results (the speed work starts
+    from these). The quick run profiles but writes under build/."""
+    import cProfile
+    import io
+    import pstats
+
+    dur = 1.0 if quick else 5.0
+    dest = ROOT / ("build/bench" if quick else "bench")
+    dest.mkdir(parents=True, exist_ok=True)
+    out: dict[str, object] = {"sim_seconds": dur}
+    for name in ("inproc", "sil-serial"):
+        _run({**PLACEMENTS[name], "scenario.duration_s": 0.1})  # imports and first calls, outside the profile
+        prof = cProfile.Profile()
+        prof.enable()
+        s = _run({**PLACEMENTS[name], "scenario.duration_s": dur})
+        prof.disable()
+        buf = io.StringIO()
+        st = pstats.Stats(prof, stream=buf).strip_dirs().sort_stats("tottime")
+        st.print_stats(25)
+        path = dest / f"profile_{name}.txt"
+        path.write_text(f"# cProfile of {LOOP_SCENARIO}, {dur} s lockstep, {name}: top 25 by own time\n"
+                        + buf.getvalue())
+        top = sorted(((v[2], f"{k[0]}:{k[2]}") for k, v in st.stats.items()), reverse=True)[:5]  # type: ignore[attr-defined]
+        out[name] = {"file": str(path.relative_to(ROOT)), "loop_realtime_factor_profiled": s["loop_real_time_factor"],
+                     "top_own_time_s": {f: round(t, 4) for t, f in top}}
+    return out
+
+
+SECTIONS = {"mcu": section_mcu, "rig": section_rig, "loops": section_loops, "realtime": section_realtime,
+            "sweep": section_sweep, "profile": section_profile}
 
 
 def figures(res: dict[str, object]) -> dict[str, tuple[float, float]]:
@@ -110,6 +279,17 @@ def figures(res: dict[str, object]) -> dict[str, tuple[float, float]]:
     rig = res.get("rig")
     if isinstance(rig, dict):
         flat["rig.realtime_factor"] = (float(rig["realtime_factor"]), BAND_TIMING)
+    loops = res.get("loops")
+    if isinstance(loops, dict):
+        for name in PLACEMENTS:
+            if isinstance(loops.get(name), dict):
+                flat[f"loops.{name}.realtime_factor"] = (float(loops[name]["realtime_factor"]), BAND_TIMING)
+    sw = res.get("sweep")
+    if isinstance(sw, dict):
+        for label in ("process_1", "process_2", "dask_2"):
+            if isinstance(sw.get(label), dict):
+                flat[f"sweep.{label}.runs_per_minute"] = (float(sw[label]["runs_per_minute"]),
+                                                                          BAND_TIMING)
     return flat
 
 
@@ -143,9 +323,40 @@ def table(res: dict[str, object]) -> str:
                 lines.append(f"| {r['core']} | {link}, fixed point, lockstep | {p['instructions']} | "
                              f"{p['stack_bytes']} | {'≤ ' + str(goal) if goal else '-'} |")
     rig = res.get("rig")
-    if isinstance(rig, dict):
+    loops = res.get("loops")
+    if isinstance(rig, dict) or isinstance(loops, dict):
         lines.append("")
-        lines.append(f"physics alone: {rig['realtime_factor']:.1f}x real time (goal ≥ {GOALS['rig.realtime_factor']:.0f}x)")
+        lines.append("| loop (lockstep) | real-time factor | wall s per scenario s | goal |")
+        lines.append("|---|---|---|---|")
+        if isinstance(rig, dict):
+            lines.append(f"| physics alone (Box2D rig, Python PD) | {rig['realtime_factor']:.1f}x | "
+                         f"{1 / rig['realtime_factor']:.4f} | ≥ {GOALS['rig.realtime_factor']:.0f}x |")
+        if isinstance(loops, dict):
+            for name in PLACEMENTS:
+                p = loops.get(name)
+                if isinstance(p, dict) and "realtime_factor" in p:
+                    lines.append(f"| {name} | {p['realtime_factor']:.2f}x | {p['wall_s_per_scenario_s']:.3f} | "
+                                 f"≥ {loops['goals'][name]:.0f}x |")
+    rt = res.get("realtime")
+    if isinstance(rt, dict):
+        lines.append("")
+        lines.append("| 1 kHz real time over the pty | policy | latency p50 / p99 / max (us) | misses per 10k ticks |")
+        lines.append("|---|---|---|---|")
+        for label in ("default", "fifo_mlockall"):
+            r = rt.get(label)
+            if isinstance(r, dict) and "latency_us" in r:
+                la = r["latency_us"]
+                lines.append(f"| {label} | {r['policy']} | {la['p50']:.0f} / {la['p99']:.0f} / {la['max']:.0f} | "
+                             f"{r['deadline_misses_per_10k']:.1f} |")
+            elif isinstance(r, dict):
+                lines.append(f"| {label} | {r['policy']} | - | - |")
+    sw = res.get("sweep")
+    if isinstance(sw, dict) and "process_1" in sw:
+        lines.append("")
+        lines.append(f"sweep ({sw['runs']} runs of {sw['config']}): "
+                     f"{sw['process_1']['runs_per_minute']:.1f} runs/min on 1 worker, "
+                     f"{sw['process_2']['runs_per_minute']:.1f} on 2 (scaling efficiency "
+                     f"{sw['scaling_efficiency_2']:.2f}), {sw['dask_2']['runs_per_minute']:.1f} on a Dask LocalCluster of 2")
     return "\n".join(lines)
 
 
@@ -159,8 +370,8 @@ def check(new: dict[str, object], old_path: Path) -> int:
             bad += 1
             continue
         now = b[name][0]
-        # larger is better only for real-time factors; everything else is a cost
-        higher_better = name.endswith("realtime_factor")
+        # larger is better for real-time factors and throughput; everything else is a cost
+        higher_better = name.endswith(("realtime_factor", "runs_per_minute"))
         worse = (now < was * (1 - band)) if higher_better else (now > was * (1 + band))
         if worse:
             print(f"bench-check: {name}: {now:g} against {was:g} (band {band:.0%}): REGRESSION")
