@@ -66,10 +66,14 @@ int32_t upr_sub_sat(int32_t a, int32_t b)
 
 /* a * b as int64. One SMULL on ARMv7-M. ARMv6-M has no long multiply and
  * GCC would call its 64 x 64 helper (__aeabi_lmul); four 16 x 16 products
- * of the magnitudes cost about half of that. */
-Q_INLINE int64_t mul_i64(int32_t a, int32_t b)
-{
+ * of the magnitudes cost about half of that. Out of line there: inlined at
+ * every product it cost 2.4 kB of flash for about 30 instructions a step. */
 #if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static int64_t mul_i64(int32_t a, int32_t b)
+{
     const uint32_t ua = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
     const uint32_t ub = b < 0 ? 0u - (uint32_t)b : (uint32_t)b;
     const uint32_t al = ua & 0xFFFFu;
@@ -80,10 +84,13 @@ Q_INLINE int64_t mul_i64(int32_t a, int32_t b)
     u += (uint64_t)(ah * bl) << 16;
     u += (uint64_t)(al * bh) << 16;
     return ((a < 0) != (b < 0)) ? -(int64_t)u : (int64_t)u; /* u <= 2^62 */
-#else
-    return (int64_t)a * (int64_t)b;
-#endif
 }
+#else
+Q_INLINE int64_t mul_i64(int32_t a, int32_t b)
+{
+    return (int64_t)a * (int64_t)b;
+}
+#endif
 
 /* floor(x 2^-s) for 0 <= s < 63, never shifting a negative value (~x >= 0
  * when x < 0); GCC folds it to one arithmetic shift. */
