@@ -3,7 +3,8 @@
 # Tiers of `make test` (each also runs alone as make test-<tier>):
 #   lib     cmocka unit tests of lib/, float and fixed point, plus the numpy golden vectors
 #   asan    the same suite built with -fsanitize=address,undefined
-#   cross   arm-none-eabi builds (Cortex-M0+ fixed point, Cortex-M4F both) and the no-float check
+#   cross   arm-none-eabi builds (Cortex-M0+ fixed point, Cortex-M4F both) and the no-float check;
+#           a CMake consumer project built against lib/ every way (tests/consumer)
 #   lint    cppcheck on lib/ and firmware/
 #   fw      firmware app tests (cmocka, both variants, ASan+UBSan), and mutants of each safety check
 #   fuzz    libFuzzer on the CAN and MAVLink input paths (FUZZ_SECONDS each), ASan+UBSan
@@ -40,7 +41,7 @@ ARM_COMMON := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wdouble-pro
 M0_FLAGS := -mcpu=cortex-m0plus -mfloat-abi=soft
 M4_FLAGS := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 
-.PHONY: help setup lib cross cross-lib cross-fw gen fw-host test demo reproduce clean bench bench-mcu bench-check fuzz soak sweep \
+.PHONY: help setup lib cross cross-lib cross-fw gen fw-host test demo reproduce clean bench bench-mcu bench-check install fuzz soak sweep \
         test-lib test-asan test-cross test-lint test-fw test-fuzz test-py test-bench test-hil test-pil test-vcan
 
 help:
@@ -130,6 +131,8 @@ test-cross: cross-lib $(BUILD)/m0plus/negative/uses_float.o
 	@if tools/check_nofloat.sh $(BUILD)/m0plus/negative/uses_float.o >/dev/null; then \
 	  echo "check_nofloat accepted a float object: the check is broken"; exit 1; \
 	else echo "cross: negative control rejected, as it must be"; fi
+	@echo "cross: a CMake consumer project (tests/consumer): add_subdirectory, FetchContent, make install + find_package and pkg-config, the M4 and the M0+"
+	tests/consumer/check.sh $(BUILD)
 
 # ---------------------------------------------------------------- protocol codecs (generated at build time)
 GEN := $(BUILD)/gen
@@ -205,6 +208,14 @@ cross-fw: $(FW_IMAGES)
 	@arm-none-eabi-size $(FW_IMAGES) | awk 'NR==1{printf "%-44s %9s %9s\n", "image", "flash_B", "ram_B"; next} {printf "%-44s %9d %9d\n", $$6, $$1+$$2, $$2+$$3}'
 
 cross: cross-lib cross-fw
+
+# The library for host users: headers, the static library, CMake package files and a
+# pkg-config file, built by lib/CMakeLists.txt (the way firmware projects take it in).
+PREFIX ?= /usr/local
+install:
+	cmake -S lib -B $(BUILD)/cmake-install -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=$(PREFIX)
+	cmake --build $(BUILD)/cmake-install
+	cmake --install $(BUILD)/cmake-install
 
 # ---------------------------------------------------------------- firmware tests
 FW_TEST_SRC := firmware/tests/test_fw.c firmware/tests/test_support_fake_hal.c
