@@ -5,7 +5,7 @@
 #   asan    the same suite built with -fsanitize=address,undefined
 #   cross   arm-none-eabi builds (Cortex-M0+ fixed point, Cortex-M4F both) and the no-float check;
 #           a CMake consumer project built against lib/ every way (tests/consumer)
-#   lint    cppcheck on lib/ and firmware/
+#   lint    ruff (lint and format check) on the Python; cppcheck on lib/ and firmware/
 #   fw      firmware app tests (cmocka, both variants, ASan+UBSan), and mutants of each safety check
 #   fuzz    libFuzzer on the CAN and MAVLink input paths (FUZZ_SECONDS each), ASan+UBSan
 #   py      Python unit tests (binding, rig simulator, protocol golden vectors)
@@ -41,7 +41,7 @@ ARM_COMMON := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wdouble-pro
 M0_FLAGS := -mcpu=cortex-m0plus -mfloat-abi=soft
 M4_FLAGS := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 
-.PHONY: help setup lib cross cross-lib cross-fw gen fw-host test demo reproduce clean bench bench-mcu bench-check install fuzz soak sweep \
+.PHONY: help setup lib cross cross-lib cross-fw gen fw-host test demo reproduce clean bench bench-mcu bench-check install format fuzz soak sweep \
         test-lib test-asan test-cross test-lint test-fw test-fuzz test-py test-bench test-hil test-pil test-vcan
 
 help:
@@ -279,14 +279,22 @@ test-fuzz: $(BUILD)/fuzz/fuzz_can $(BUILD)/fuzz/fuzz_mav $(BUILD)/fuzzcov/fuzz_c
 fuzz: test-fuzz
 
 # ---------------------------------------------------------------- lint
-test-lint:
-	@echo "== tier lint: cppcheck on lib/ and firmware/"
+PY_SRC := hil rig_sim tools tests lib/python
+test-lint: $(VENV)/.requirements.stamp
+	@echo "== tier lint: ruff (lint and format check) on the Python, cppcheck on lib/ and firmware/"
+	$(VENV)/bin/ruff check $(PY_SRC)
+	$(VENV)/bin/ruff format --check $(PY_SRC)
 	cppcheck --quiet --error-exitcode=1 --enable=warning,style,performance,portability \
 	  --std=c99 --inline-suppr --suppress=missingIncludeSystem --suppress=unusedFunction \
 	  -Ilib/include lib/src
 	cppcheck --quiet --error-exitcode=1 --enable=warning,style,performance,portability \
 	  --std=c99 --inline-suppr --suppress=missingIncludeSystem --suppress=missingInclude --suppress=unusedFunction \
 	  --suppress=unusedStructMember:firmware/ports/* -Ilib/include -Ifirmware/app -Ifirmware/hal firmware/app firmware/ports
+
+# Rewrite the code in place to the project's format (the lint tier checks it).
+format: $(VENV)/.requirements.stamp
+	$(VENV)/bin/ruff format $(PY_SRC)
+	$(VENV)/bin/ruff check --fix $(PY_SRC)
 
 # ---------------------------------------------------------------- python
 test-py: $(VENV)/.requirements.stamp lib $(GEN)/stamp $(BUILD)/host/proto_vectors
@@ -403,15 +411,16 @@ bench-mcu: $(BENCH_MCU)/bench_m4.elf $(BENCH_MCU)/bench_m0.elf $(BENCH_MCU)/tick
 
 BENCH_ARGS ?=
 BENCH_OUT ?= bench/results.json
-bench: $(VENV)/.requirements.stamp lib bench-mcu
+BENCH_DEPS := $(HIL_DEPS) bench-mcu $(BUILD)/mps2/upright_fw_mps2-an386.elf $(BUILD)/microbit/upright_fw_microbit.elf
+bench: $(BENCH_DEPS)
 	$(PY) tools/bench.py --out $(BENCH_OUT) $(BENCH_ARGS)
 
 # Before a merge: a new run against the committed figures, within each figure's noise band.
-bench-check: $(VENV)/.requirements.stamp lib bench-mcu
+bench-check: $(BENCH_DEPS)
 	$(PY) tools/bench.py --out $(BUILD)/bench/results.json --check bench/results.json
 
 # make test's check of the benchmarks: the quick run works and writes valid JSON (no figure is judged).
-test-bench: $(VENV)/.requirements.stamp lib bench-mcu
+test-bench: $(BENCH_DEPS)
 	@echo "== tier bench: make bench --quick runs and writes valid JSON (figures are reported, never asserted)"
 	$(PY) tools/bench.py --quick --out $(BUILD)/bench/quick.json
 	$(PY) -c "import json,sys; d=json.load(open('$(BUILD)/bench/quick.json')); \

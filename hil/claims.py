@@ -16,10 +16,12 @@ Every claim also says which of the three broken controllers (dut.defect:
 zero_torque, flip_kf, frozen_integrator) must fail it; `make test` runs
 them (tests/hil/test_reproduce.py).
 """
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from itertools import pairwise
 from pathlib import Path
 
 import numpy as np
@@ -29,17 +31,17 @@ from . import reference as R
 from . import scenario as scn
 
 DEFECTS = ("zero_torque", "flip_kf", "frozen_integrator")
-SETTLE_CONSTANTS = 5.0      # a hold lasts at least this many slowest time constants
-RATE_TOL = 0.25             # decay and growth rates within 25 % of the prediction
-FALL_TOL = 0.25             # fall times within 25 % of the prediction
-GROWTH_MIN = 0.02           # 1/s: the map calls a point unstable when its envelope grows faster than this
+SETTLE_CONSTANTS = 5.0  # a hold lasts at least this many slowest time constants
+RATE_TOL = 0.25  # decay and growth rates within 25 % of the prediction
+FALL_TOL = 0.25  # fall times within 25 % of the prediction
+GROWTH_MIN = 0.02  # 1/s: the map calls a point unstable when its envelope grows faster than this
 
 
 @dataclass
 class RunSpec:
     key: str
     overrides: dict
-    under_test: bool = True     # a negative control replaces this run's controller
+    under_test: bool = True  # a negative control replaces this run's controller
     base: str = "paper_slope"
 
 
@@ -74,7 +76,7 @@ class RunOut:
     key: str
     spec: RunSpec
     summary: dict
-    a: dict                     # trace columns (numpy), every tick
+    a: dict  # trace columns (numpy), every tick
 
     @property
     def t(self) -> np.ndarray:
@@ -129,10 +131,15 @@ def bias_budget(sc: scn.Scenario, plant: R.Plant, law: R.Law, t: float) -> dict:
     ell = plant.span / 2
     coulomb = sc.robot.motor.coulomb_nm
     k = plant.mlg_env(t)
-    return {"e_bias_n": abs(e_bias), "tau_bias_nm": ell * abs(e_bias), "coulomb_nm": coulomb,
-            "theta_shift_rad": ell * e_bias / k,  # signed: where the integrator leaves the body, from theta_f
-            "theta_bias_rad": ell * abs(e_bias) / k, "stiffness_nm": k,
-            "encoder_rad": 2 * math.pi / sc.robot.encoder.counts_per_rev}
+    return {
+        "e_bias_n": abs(e_bias),
+        "tau_bias_nm": ell * abs(e_bias),
+        "coulomb_nm": coulomb,
+        "theta_shift_rad": ell * e_bias / k,  # signed: where the integrator leaves the body, from theta_f
+        "theta_bias_rad": ell * abs(e_bias) / k,
+        "stiffness_nm": k,
+        "encoder_rad": 2 * math.pi / sc.robot.encoder.counts_per_rev,
+    }
 
 
 def stiction_band(b: dict, law: R.Law, plant: R.Plant, hold_s: float) -> float:
@@ -156,12 +163,16 @@ def fit_decay(t: np.ndarray, y: np.ndarray, sigma0: float, omega0: float) -> tup
     amp = float(np.max(np.abs(y - y[-1]))) or 1e-6
     try:
         if omega0 > 1e-6:
+
             def f(tt, c, a, b, s_, w_):
                 return c + np.exp(s_ * tt) * (a * np.cos(w_ * tt) + b * np.sin(w_ * tt))
+
             p, _ = curve_fit(f, t, y, p0=[y[-1], y[0] - y[-1], 0.0, sigma0, omega0], maxfev=20000)
             return float(p[3]), abs(float(p[4]))
+
         def g(tt, c, a, s_):
             return c + a * np.exp(s_ * tt)
+
         p, _ = curve_fit(g, t, y, p0=[y[-1], amp * np.sign(y[0] - y[-1] or 1.0), sigma0], maxfev=20000)
         return float(p[2]), 0.0
     except (RuntimeError, ValueError):
@@ -193,13 +204,20 @@ def within(name: str, measured, target: float, tol: float, unit: str, what: str 
 def stands(r: RunOut) -> Check:
     s = r.summary
     ok = not s["fell"] and s.get("dut_fault") is None and not s["interrupted"]
-    return Check(f"{r.key}: stands", "no fall, no fault", "fell at %.2f s" % s["fell_at_s"] if s["fell"] else
-                 (f"fault {s['dut_fault']}" if s.get("dut_fault") else "stands"), ok)
+    return Check(
+        f"{r.key}: stands",
+        "no fall, no fault",
+        "fell at %.2f s" % s["fell_at_s"]
+        if s["fell"]
+        else (f"fault {s['dut_fault']}" if s.get("dut_fault") else "stands"),
+        ok,
+    )
 
 
 # ---------------------------------------------------------------- the settle criteria (claims 1, 5, 6, 7)
-def settle_checks(r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str,
-                  tail: bool = True, loads: bool = True) -> tuple[list, dict]:
+def settle_checks(
+    r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str, tail: bool = True, loads: bool = True
+) -> tuple[list, dict]:
     """theta -> theta_f, tau -> 0, K_f tau_f -> K_p (theta_f - theta_d), F_T - F_H -> 0
     and the tail's decay rate, over a hold [t0, t1] of constant plate and force."""
     plant, law = R.from_scenario(sc)
@@ -211,9 +229,14 @@ def settle_checks(r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str,
     b = bias_budget(sc, plant, law, tm)
     checks = []
     hold_ok = sigma < 0 and (t1 - t0) >= SETTLE_CONSTANTS / -sigma
-    checks.append(Check(f"{label}: hold >= {SETTLE_CONSTANTS:g} slowest time constants",
-                        f">= {fmt(SETTLE_CONSTANTS / -sigma if sigma < 0 else math.inf, 's', 3)}",
-                        fmt(t1 - t0, "s", 3), hold_ok))
+    checks.append(
+        Check(
+            f"{label}: hold >= {SETTLE_CONSTANTS:g} slowest time constants",
+            f">= {fmt(SETTLE_CONSTANTS / -sigma if sigma < 0 else math.inf, 's', 3)}",
+            fmt(t1 - t0, "s", 3),
+            hold_ok,
+        )
+    )
     if r.fell_at is not None and r.fell_at < t1:
         checks.append(Check(f"{label}: stands through the hold", "no fall", f"fell at {r.fell_at:.2f} s", False))
         return checks, {"theta_f": th_f, "sigma": sigma}
@@ -235,8 +258,9 @@ def settle_checks(r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str,
     if law.kf != 0:
         target = law.kp * (th_f - law.theta_d)  # (25)
         kf_end = mean_in(r, "tau_force_nm", t1 - 2.0, t1)
-        checks.append(within(f"{label}: K_f tau_f -> K_p (theta_f - theta_d)", kf_end, target,
-                             tau_band + law.kp * band, "N m"))
+        checks.append(
+            within(f"{label}: K_f tau_f -> K_p (theta_f - theta_d)", kf_end, target, tau_band + law.kp * band, "N m")
+        )
     # the loads' difference: what the loadcells read as zero, plus the gravity
     # moment of a body held off its rest point (stiction, the slow pole's residual)
     f_band = b["e_bias_n"] + b["stiffness_nm"] * (stick + resid) / (plant.span / 2) + 0.02
@@ -245,8 +269,9 @@ def settle_checks(r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str,
     if law.compensate and (plant.l_toe != plant.l_heel or plant.l_g != 0):
         # asymmetric foot: the integrand (30) -> 0, not F_T - F_H
         e = R._integrand(law, plant, ft, fh, r.theta[sel]) if sel.sum() > 10 else None
-        checks.append(within(f"{label}: integrand (30) -> 0", None if e is None else float(np.mean(e)), 0.0,
-                             f_band, "N"))
+        checks.append(
+            within(f"{label}: integrand (30) -> 0", None if e is None else float(np.mean(e)), 0.0, f_band, "N")
+        )
     else:
         diff = float((ft - fh).mean()) if sel.sum() > 10 else None
         checks.append(within(f"{label}: F_T - F_H -> 0", diff, 0.0, f_band, "N"))
@@ -254,11 +279,18 @@ def settle_checks(r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str,
         sel = window(r, t0 + 1.0, t1)
         s_fit, w_fit = fit_decay(r.t[sel][::10], r.theta[sel][::10], sigma, omega) if sel.sum() > 100 else (None, None)
         if a0 < 5 * (b["theta_bias_rad"] + b["coulomb_nm"] / b["stiffness_nm"]):
-            checks.append(Check(f"{label}: tail decay rate", f"{fmt(sigma, '1/s', 3)} (needs a deviation above the floor)",
-                                f"deviation {fmt(a0, 'rad', 3)} too small to fit", False))
+            checks.append(
+                Check(
+                    f"{label}: tail decay rate",
+                    f"{fmt(sigma, '1/s', 3)} (needs a deviation above the floor)",
+                    f"deviation {fmt(a0, 'rad', 3)} too small to fit",
+                    False,
+                )
+            )
         else:
-            checks.append(within(f"{label}: tail decays at the slowest pole's rate", s_fit, sigma,
-                                 RATE_TOL * abs(sigma), "1/s"))
+            checks.append(
+                within(f"{label}: tail decays at the slowest pole's rate", s_fit, sigma, RATE_TOL * abs(sigma), "1/s")
+            )
         info["sigma_fit"] = s_fit
     return checks, info
 
@@ -274,17 +306,20 @@ def rms_check(r: RunOut, ref: R.Result, sc: scn.Scenario, label: str, t_end: flo
     sel = ref.t <= t_end
     th = np.interp(ref.t[sel], r.t, r.theta)
     rms = float(np.sqrt(np.mean((th - ref.theta[sel]) ** 2)))
-    return Check(f"{label}: RMS of theta against the reference", f"<= {fmt(tol, 'rad', 3)}", fmt(rms, "rad", 3),
-                 rms <= tol)
+    return Check(
+        f"{label}: RMS of theta against the reference", f"<= {fmt(tol, 'rad', 3)}", fmt(rms, "rad", 3), rms <= tol
+    )
 
 
 def reference_of(sc: scn.Scenario, **law_changes) -> R.Result:
     plant, law = R.from_scenario(sc)
     if law_changes:
         from dataclasses import replace
+
         law = replace(law, **law_changes)
-    return R.simulate(plant, law, sc.scenario.duration_s, theta0=sc.scenario.theta0_rad,
-                      theta_limit=sc.controller.theta_limit_rad)
+    return R.simulate(
+        plant, law, sc.scenario.duration_s, theta0=sc.scenario.theta0_rad, theta_limit=sc.controller.theta_limit_rad
+    )
 
 
 # ---------------------------------------------------------------- figures
@@ -301,7 +336,7 @@ def fig_runs(path: Path, title: str, panels: list) -> str:
     """panels: [(ylabel, [(t, y, label, style), ...]), ...]"""
     plt = _plt()
     fig, ax = plt.subplots(len(panels), 1, figsize=(7.5, 2.4 * len(panels) + 0.6), sharex=True, dpi=100, squeeze=False)
-    for a, (ylabel, lines) in zip(ax[:, 0], panels):
+    for a, (ylabel, lines) in zip(ax[:, 0], panels, strict=True):
         for t, y, label, style in lines:
             a.plot(t, y, label=label, **style)
         a.set_ylabel(ylabel)
@@ -325,7 +360,7 @@ class Claim:
     id = ""
     title = ""
     paper = ""
-    must_fail: tuple = ()          # the broken controllers that must fail this claim
+    must_fail: tuple = ()  # the broken controllers that must fail this claim
 
     def runs(self, quick: bool) -> list:
         raise NotImplementedError
@@ -347,8 +382,11 @@ class Slope(Claim):
     must_fail = DEFECTS
 
     def runs(self, quick):
-        return [RunSpec("slope", {"scenario.name": "repro_slope", "scenario.duration_s": 62.0,
-                                  "scenario.plate": SLOPE_PROFILE})]
+        return [
+            RunSpec(
+                "slope", {"scenario.name": "repro_slope", "scenario.duration_s": 62.0, "scenario.plate": SLOPE_PROFILE}
+            )
+        ]
 
     def evaluate(self, res, out, quick):
         r = res["slope"]
@@ -356,20 +394,41 @@ class Slope(Claim):
         cr = self.result("repro_slope: level, 0.3 rad over 10 s, held 20 s, level over 10 s, held 20 s")
         ref = reference_of(sc)
         h = sc.rig.plate_blend_s / 2
-        for (t0, t1, label) in ((12.0 + h, 32.0 - h, "slope 0.3 rad"), (42.0 + h, 62.0, "level again")):
+        for t0, t1, label in ((12.0 + h, 32.0 - h, "slope 0.3 rad"), (42.0 + h, 62.0, "level again")):
             checks, info = settle_checks(r, sc, t0, t1, label)
             cr.checks += checks
         cr.checks.append(rms_check(r, ref, sc, "whole run"))
-        cr.figure = fig_runs(out / "claim1_slope.png", "Claim 1: the slope (Fig. 5), rig against the reference", [
-            ("θ [rad]", [(r.t, r.theta, "rig θ", K), (ref.t, ref.theta, "reference (1)-(5)", REF),
-                         (r.t, r.a["plate_rad"], "plate", GREY)]),
-            ("torque [N m]", [(r.t, r.a["tau_nm"], "τ", K), (r.t, r.a["tau_theta_nm"], "τ_θ", {"color": "tab:blue", "lw": 0.8}),
-                              (r.t, r.a["tau_force_nm"], "K_f τ_f", {"color": "tab:red", "lw": 0.8}),
-                              (ref.t, ref.tau_force, "K_f τ_f reference", REF)]),
-            ("force [N]", [(r.t, r.a["f_toe_n"], "F_T", {"color": "tab:green", "lw": 0.8}),
-                           (r.t, r.a["f_heel_n"], "F_H", {"color": "tab:purple", "lw": 0.8}),
-                           (ref.t, ref.f_toe - ref.f_heel, "F_T - F_H reference", REF)]),
-        ])
+        cr.figure = fig_runs(
+            out / "claim1_slope.png",
+            "Claim 1: the slope (Fig. 5), rig against the reference",
+            [
+                (
+                    "θ [rad]",
+                    [
+                        (r.t, r.theta, "rig θ", K),
+                        (ref.t, ref.theta, "reference (1)-(5)", REF),
+                        (r.t, r.a["plate_rad"], "plate", GREY),
+                    ],
+                ),
+                (
+                    "torque [N m]",
+                    [
+                        (r.t, r.a["tau_nm"], "τ", K),
+                        (r.t, r.a["tau_theta_nm"], "τ_θ", {"color": "tab:blue", "lw": 0.8}),
+                        (r.t, r.a["tau_force_nm"], "K_f τ_f", {"color": "tab:red", "lw": 0.8}),
+                        (ref.t, ref.tau_force, "K_f τ_f reference", REF),
+                    ],
+                ),
+                (
+                    "force [N]",
+                    [
+                        (r.t, r.a["f_toe_n"], "F_T", {"color": "tab:green", "lw": 0.8}),
+                        (r.t, r.a["f_heel_n"], "F_H", {"color": "tab:purple", "lw": 0.8}),
+                        (ref.t, ref.f_toe - ref.f_heel, "F_T - F_H reference", REF),
+                    ],
+                ),
+            ],
+        )
         return cr
 
 
@@ -382,9 +441,17 @@ class Eq11(Claim):
 
     def runs(self, quick):
         ell = 0.06
-        base = {"scenario.name": "eq11", "scenario.duration_s": 3.0, "scenario.plate": [[0.0, 0.0]],
-                "scenario.theta0_rad": 0.02, "scenario.expect": "fall", "controller.kp": 0.0, "controller.kd": 0.0,
-                "controller.kf": -ell * self.K_I, "controller.gain_check": False}
+        base = {
+            "scenario.name": "eq11",
+            "scenario.duration_s": 3.0,
+            "scenario.plate": [[0.0, 0.0]],
+            "scenario.theta0_rad": 0.02,
+            "scenario.expect": "fall",
+            "controller.kp": 0.0,
+            "controller.kd": 0.0,
+            "controller.kf": -ell * self.K_I,
+            "controller.gain_check": False,
+        }
         return [RunSpec("eq11", base), RunSpec("none", {**base, "dut.defect": "zero_torque"}, under_test=False)]
 
     def evaluate(self, res, out, quick):
@@ -401,27 +468,62 @@ class Eq11(Claim):
         sel = (np.abs(r.theta) < 0.3) & (r.t >= 1.0 / self.K_I)
         worst = float(np.max(np.abs(r.a["f_heel_n"][sel] - r.a["f_toe_n"][sel]))) if sel.any() else None
         tol = b["e_bias_n"] + 0.05
-        cr.checks.append(Check(f"F_H - F_T driven to 0 after 1/K_I, while |theta| < 0.3 rad",
-                               f"<= {fmt(tol, 'N', 3)} (loadcell bias + 0.05 N)", fmt(worst, "N", 3),
-                               worst is not None and worst <= tol))
+        cr.checks.append(
+            Check(
+                "F_H - F_T driven to 0 after 1/K_I, while |theta| < 0.3 rad",
+                f"<= {fmt(tol, 'N', 3)} (loadcell bias + 0.05 N)",
+                fmt(worst, "N", 3),
+                worst is not None and worst <= tol,
+            )
+        )
         lam = R.open_loop_rate(plant)
         g = growth_rate(r.t, r.theta)
         cr.checks.append(within("theta diverges at the open-loop rate sqrt(MLg/I)", g, lam, RATE_TOL * lam, "1/s"))
         tf_ref = ref.fell_at_s
-        cr.checks.append(within("fall time (|theta| = theta_limit) against the reference", r.fell_at,
-                                tf_ref if tf_ref is not None else math.inf, FALL_TOL * (tf_ref or 0), "s"))
+        cr.checks.append(
+            within(
+                "fall time (|theta| = theta_limit) against the reference",
+                r.fell_at,
+                tf_ref if tf_ref is not None else math.inf,
+                FALL_TOL * (tf_ref or 0),
+                "s",
+            )
+        )
         ok = r.fell_at is not None and z.fell_at is not None and r.fell_at <= 1.05 * z.fell_at
-        cr.checks.append(Check("no better than no control: falls no later than tau = 0 (+5 %)",
-                               f"<= {fmt(None if z.fell_at is None else 1.05 * z.fell_at, 's')}", fmt(r.fell_at, "s"), ok))
-        cr.notes.append(f"tau = 0 on the rig fell at {fmt(z.fell_at, 's')}, (11) at {fmt(r.fell_at, 's')}, the reference "
-                        f"(no friction) at {fmt(tf_ref, 's')}: the gear friction slows the uncontrolled fall a little, and (11) "
-                        "cancels it, since it drives the loads' difference, which the friction is part of, to zero.")
-        cr.figure = fig_runs(out / "claim2_eq11.png", "Claim 2: eq. (11) falls as if uncontrolled", [
-            ("θ [rad]", [(r.t, r.theta, "(11) on the rig", K), (z.t, z.theta, "τ ≡ 0 on the rig", {"color": "tab:blue", "lw": 1, "ls": "-."}),
-                         (ref.t, ref.theta, "(11) reference", REF)]),
-            ("F_H − F_T [N]", [(r.t, r.a["f_heel_n"] - r.a["f_toe_n"], "(11)", K),
-                               (z.t, z.a["f_heel_n"] - z.a["f_toe_n"], "τ ≡ 0", {"color": "tab:blue", "lw": 1, "ls": "-."})]),
-        ])
+        cr.checks.append(
+            Check(
+                "no better than no control: falls no later than tau = 0 (+5 %)",
+                f"<= {fmt(None if z.fell_at is None else 1.05 * z.fell_at, 's')}",
+                fmt(r.fell_at, "s"),
+                ok,
+            )
+        )
+        cr.notes.append(
+            f"tau = 0 on the rig fell at {fmt(z.fell_at, 's')}, (11) at {fmt(r.fell_at, 's')}, the reference "
+            f"(no friction) at {fmt(tf_ref, 's')}: the gear friction slows the uncontrolled fall a little, and (11) "
+            "cancels it, since it drives the loads' difference, which the friction is part of, to zero."
+        )
+        cr.figure = fig_runs(
+            out / "claim2_eq11.png",
+            "Claim 2: eq. (11) falls as if uncontrolled",
+            [
+                (
+                    "θ [rad]",
+                    [
+                        (r.t, r.theta, "(11) on the rig", K),
+                        (z.t, z.theta, "τ ≡ 0 on the rig", {"color": "tab:blue", "lw": 1, "ls": "-."}),
+                        (ref.t, ref.theta, "(11) reference", REF),
+                    ],
+                ),
+                (
+                    "F_H − F_T [N]",
+                    [
+                        (r.t, r.a["f_heel_n"] - r.a["f_toe_n"], "(11)", K),
+                        (z.t, z.a["f_heel_n"] - z.a["f_toe_n"], "τ ≡ 0", {"color": "tab:blue", "lw": 1, "ls": "-."}),
+                    ],
+                ),
+            ],
+        )
         return cr
 
 
@@ -432,10 +534,21 @@ class PdOnly(Claim):
     must_fail = ("zero_torque",)
 
     def runs(self, quick):
-        stiff = {"scenario.name": "pd_stiff", "scenario.duration_s": 16.0,
-                 "scenario.plate": [[0.0, 0.0], [1.0, 0.0], [3.0, 0.05]], "controller.kf": 0.0}
-        soft = {"scenario.name": "pd_soft", "scenario.duration_s": 20.0, "scenario.plate": [[0.0, 0.0]],
-                "scenario.theta0_rad": 0.02, "controller.kf": 0.0, "controller.kp": 1.0, "controller.gain_check": False}
+        stiff = {
+            "scenario.name": "pd_stiff",
+            "scenario.duration_s": 16.0,
+            "scenario.plate": [[0.0, 0.0], [1.0, 0.0], [3.0, 0.05]],
+            "controller.kf": 0.0,
+        }
+        soft = {
+            "scenario.name": "pd_soft",
+            "scenario.duration_s": 20.0,
+            "scenario.plate": [[0.0, 0.0]],
+            "scenario.theta0_rad": 0.02,
+            "controller.kf": 0.0,
+            "controller.kp": 1.0,
+            "controller.gain_check": False,
+        }
         return [RunSpec("stiff", stiff), RunSpec("soft", soft)]
 
     def evaluate(self, res, out, quick):
@@ -450,14 +563,26 @@ class PdOnly(Claim):
         c = sc.robot.motor.coulomb_nm
         band = abs(th0 - th0_exact) + c / (law.kp - plant.mlg_env(10.0)) + 1e-3
         cr.checks.append(stands(r))
-        cr.checks.append(Check("stiff: run covers 5 time constants after the slope", f">= {t_need:.1f} s",
-                               f"{sc.scenario.duration_s:.1f} s", sc.scenario.duration_s >= t_need))
+        cr.checks.append(
+            Check(
+                "stiff: run covers 5 time constants after the slope",
+                f">= {t_need:.1f} s",
+                f"{sc.scenario.duration_s:.1f} s",
+                sc.scenario.duration_s >= t_need,
+            )
+        )
         th_end = mean_in(r, "theta_rad", sc.scenario.duration_s - 0.5, sc.scenario.duration_s)
         cr.checks.append(within("stiff: theta -> theta_0 of (15)", th_end, th0, band, "rad"))
         th_f = plant.theta_f(10.0)
         away = th_end is not None and abs(th_end - th_f) > band
-        cr.checks.append(Check("stiff: not at theta_f", f"|theta - theta_f| > {band:.3g} rad (theta_f = {th_f:.3f})",
-                               fmt(None if th_end is None else abs(th_end - th_f), "rad"), away))
+        cr.checks.append(
+            Check(
+                "stiff: not at theta_f",
+                f"|theta - theta_f| > {band:.3g} rad (theta_f = {th_f:.3f})",
+                fmt(None if th_end is None else abs(th_end - th_f), "rad"),
+                away,
+            )
+        )
         s = res["soft"]
         sc2 = scenario_of(s.spec)
         p2, l2 = R.from_scenario(sc2)
@@ -466,15 +591,32 @@ class PdOnly(Claim):
         ref2 = reference_of(sc2)
         g = growth_rate(s.t, s.theta)
         cr.checks.append(within("soft: grows at the unstable pole of (14)", g, lam, RATE_TOL * abs(lam), "1/s"))
-        cr.checks.append(within("soft: fall time against the reference", s.fell_at,
-                                ref2.fell_at_s if ref2.fell_at_s else math.inf, FALL_TOL * (ref2.fell_at_s or 0), "s"))
+        cr.checks.append(
+            within(
+                "soft: fall time against the reference",
+                s.fell_at,
+                ref2.fell_at_s if ref2.fell_at_s else math.inf,
+                FALL_TOL * (ref2.fell_at_s or 0),
+                "s",
+            )
+        )
         ref = reference_of(sc)
-        cr.figure = fig_runs(out / "claim3_pd.png", "Claim 3: PD only", [
-            ("θ [rad], K_p = 2.5", [(r.t, r.theta, "rig", K), (ref.t, ref.theta, "reference", REF),
-                                     (r.t, np.full_like(r.t, th0), "θ_0 (15)", {"color": "tab:green", "lw": 1}),
-                                     (r.t, r.a["plate_rad"], "plate = θ_f", GREY)]),
-            ("θ [rad], K_p = 1.0", [(s.t, s.theta, "rig", K), (ref2.t, ref2.theta, "reference", REF)]),
-        ])
+        cr.figure = fig_runs(
+            out / "claim3_pd.png",
+            "Claim 3: PD only",
+            [
+                (
+                    "θ [rad], K_p = 2.5",
+                    [
+                        (r.t, r.theta, "rig", K),
+                        (ref.t, ref.theta, "reference", REF),
+                        (r.t, np.full_like(r.t, th0), "θ_0 (15)", {"color": "tab:green", "lw": 1}),
+                        (r.t, r.a["plate_rad"], "plate = θ_f", GREY),
+                    ],
+                ),
+                ("θ [rad], K_p = 1.0", [(s.t, s.theta, "rig", K), (ref2.t, ref2.theta, "reference", REF)]),
+            ],
+        )
         return cr
 
 
@@ -493,10 +635,16 @@ class Map(Claim):
         kf = np.linspace(-0.25, 2.0, n)
         kf_b = np.linspace(-0.25, 1.5, n)
         assert np.abs(kf).min() > 1e-3 and np.abs(kf_b).min() > 1e-3
-        a = [("kp_kf", i, j, {"controller.kp": float(x), "controller.kd": 1.5, "controller.kf": float(y)})
-             for i, x in enumerate(kp) for j, y in enumerate(kf)]
-        b = [("kd_kf", i, j, {"controller.kp": 2.5, "controller.kd": float(x), "controller.kf": float(y)})
-             for i, x in enumerate(kd) for j, y in enumerate(kf_b)]
+        a = [
+            ("kp_kf", i, j, {"controller.kp": float(x), "controller.kd": 1.5, "controller.kf": float(y)})
+            for i, x in enumerate(kp)
+            for j, y in enumerate(kf)
+        ]
+        b = [
+            ("kd_kf", i, j, {"controller.kp": 2.5, "controller.kd": float(x), "controller.kf": float(y)})
+            for i, x in enumerate(kd)
+            for j, y in enumerate(kf_b)
+        ]
         return a + b, (kp, kf, kd, kf_b)
 
     def duration(self, quick):
@@ -506,21 +654,48 @@ class Map(Claim):
 
     def runs(self, quick):
         pts, _ = self.grids(quick)
-        side = {**self.BEYOND_20, "scenario.name": "map_side", "scenario.duration_s": 15.0,
-                "scenario.plate": [[0.0, 0.0]], "scenario.theta0_rad": 0.05, "controller.gain_check": False}
-        out = [RunSpec("side_default", side, under_test=False),
-               RunSpec("side_ideal", {**side, "controller.rate_cutoff_hz": 400.0, "robot.motor.coulomb_nm": 0.0,
-                                      "robot.motor.viscous_nms": 0.0}, under_test=False)]
+        side = {
+            **self.BEYOND_20,
+            "scenario.name": "map_side",
+            "scenario.duration_s": 15.0,
+            "scenario.plate": [[0.0, 0.0]],
+            "scenario.theta0_rad": 0.05,
+            "controller.gain_check": False,
+        }
+        out = [
+            RunSpec("side_default", side, under_test=False),
+            RunSpec(
+                "side_ideal",
+                {
+                    **side,
+                    "controller.rate_cutoff_hz": 400.0,
+                    "robot.motor.coulomb_nm": 0.0,
+                    "robot.motor.viscous_nms": 0.0,
+                },
+                under_test=False,
+            ),
+        ]
         for g, i, j, ov in pts:
-            out.append(RunSpec(f"{g}_{i}_{j}", {**ov, "scenario.name": f"map_{g}", "scenario.duration_s": self.duration(quick),
-                                               "scenario.plate": [[0.0, 0.0]], "scenario.theta0_rad": 0.05,
-                                               "controller.gain_check": False,
-                                               # Theorem 1's plant has no gear friction; the rig's Coulomb
-                                               # friction damps oscillations just beyond (20) (see the notes)
-                                               "robot.motor.coulomb_nm": 0.0, "robot.motor.viscous_nms": 0.0,
-                                               # nor a filter on the rate: 400 Hz approaches (12)'s ideal derivative
-                                               # (the default 30 Hz moves the boundary (20); see the notes)
-                                               "controller.rate_cutoff_hz": 400.0}))
+            out.append(
+                RunSpec(
+                    f"{g}_{i}_{j}",
+                    {
+                        **ov,
+                        "scenario.name": f"map_{g}",
+                        "scenario.duration_s": self.duration(quick),
+                        "scenario.plate": [[0.0, 0.0]],
+                        "scenario.theta0_rad": 0.05,
+                        "controller.gain_check": False,
+                        # Theorem 1's plant has no gear friction; the rig's Coulomb
+                        # friction damps oscillations just beyond (20) (see the notes)
+                        "robot.motor.coulomb_nm": 0.0,
+                        "robot.motor.viscous_nms": 0.0,
+                        # nor a filter on the rate: 400 Hz approaches (12)'s ideal derivative
+                        # (the default 30 Hz moves the boundary (20); see the notes)
+                        "controller.rate_cutoff_hz": 400.0,
+                    },
+                )
+            )
         return out
 
     @staticmethod
@@ -535,8 +710,8 @@ class Map(Claim):
         th = np.abs(r.theta - rest)
         edges = np.arange(0.0, t[-1] + 1e-9, 0.5)
         idx = np.searchsorted(t, edges)  # [edges[i], edges[i+1]) is th[idx[i]:idx[i+1]]
-        env = np.array([th[a:b].max() for a, b in zip(idx[:-1], idx[1:]) if b > a])
-        tc = edges[:len(env)] + 0.25
+        env = np.array([th[a:b].max() for a, b in pairwise(idx) if b > a])
+        tc = edges[: len(env)] + 0.25
         half = tc >= tc[-1] / 2
         rate = float(np.polyfit(tc[half], np.log(np.maximum(env[half], 1e-6)), 1)[0])
         # growing: the envelope rises over the second half and stands above the
@@ -547,12 +722,13 @@ class Map(Claim):
 
     def evaluate(self, res, out, quick):
         pts, (kp, kf, kd, kf_b) = self.grids(quick)
-        cr = self.result(f"map_*: level, theta_0 = 0.05 rad, {self.duration(quick):g} s per point, "
-                         f"{len(pts) // 2} points per grid")
+        cr = self.result(
+            f"map_*: level, theta_0 = 0.05 rad, {self.duration(quick):g} s per point, {len(pts) // 2} points per grid"
+        )
         sc0 = scenario_of(RunSpec("x", {}))
         plant, _ = R.from_scenario(sc0)
         rows = []
-        for g, i, j, ov in pts:
+        for g, i, j, _ov in pts:
             r = res[f"{g}_{i}_{j}"]
             sc = scenario_of(r.spec)
             p, law = R.from_scenario(sc)
@@ -560,6 +736,7 @@ class Map(Claim):
             pred = float(ev[0].real)
             # the rest point the loadcells' bias leaves (computed with the stabilising sign of K_f)
             from dataclasses import replace as _replace
+
             shift = bias_budget(sc, p, _replace(law, kf=abs(law.kf)), 0.0)["theta_shift_rad"]
             st, rate, why = self.outcome(r, 0.002, p.theta_f(0.0) + shift)
             k = p.mlg_env(0.0)
@@ -568,23 +745,53 @@ class Map(Claim):
             c19 = ell / I * law.kd > law.kf > 0
             c20 = (law.kd * ell - law.kf * I) * law.kp > law.kd * ell * k
             theory = c18 and c19 and c20
-            rows.append({"grid": g, "kp": law.kp, "kd": law.kd, "kf": law.kf, "c18": c18, "c19": c19, "c20": c20,
-                         "theory_stable": theory, "pole_re": pred, "stable": st, "rate": rate, "how": why,
-                         "max_tau": float(np.max(np.abs(r.a["tau_nm"]))),
-                         "min_force": float(min(r.a["f_toe_n"].min(), r.a["f_heel_n"].min())),
-                         "hurwitz_agrees": theory == (pred < 0), "T": self.duration(quick)})
+            rows.append(
+                {
+                    "grid": g,
+                    "kp": law.kp,
+                    "kd": law.kd,
+                    "kf": law.kf,
+                    "c18": c18,
+                    "c19": c19,
+                    "c20": c20,
+                    "theory_stable": theory,
+                    "pole_re": pred,
+                    "stable": st,
+                    "rate": rate,
+                    "how": why,
+                    "max_tau": float(np.max(np.abs(r.a["tau_nm"]))),
+                    "min_force": float(min(r.a["f_toe_n"].min(), r.a["f_heel_n"].min())),
+                    "hurwitz_agrees": theory == (pred < 0),
+                    "T": self.duration(quick),
+                }
+            )
         agree = [x for x in rows if x["stable"] == x["theory_stable"]]
         frac = len(agree) / len(rows)
-        cr.checks.append(Check("(18)-(20) and (29) name the same region (numerical poles)", "all points",
-                               f"{sum(x['hurwitz_agrees'] for x in rows)}/{len(rows)}",
-                               all(x["hurwitz_agrees"] for x in rows)))
-        cr.checks.append(Check("simulated outcome agrees with Theorem 1", f">= {self.AGREE:.0%} of points",
-                               f"{frac:.1%} ({len(agree)}/{len(rows)})", frac >= self.AGREE))
+        cr.checks.append(
+            Check(
+                "(18)-(20) and (29) name the same region (numerical poles)",
+                "all points",
+                f"{sum(x['hurwitz_agrees'] for x in rows)}/{len(rows)}",
+                all(x["hurwitz_agrees"] for x in rows),
+            )
+        )
+        cr.checks.append(
+            Check(
+                "simulated outcome agrees with Theorem 1",
+                f">= {self.AGREE:.0%} of points",
+                f"{frac:.1%} ({len(agree)}/{len(rows)})",
+                frac >= self.AGREE,
+            )
+        )
         n_st = sum(x["theory_stable"] for x in rows)
-        cr.checks.append(Check("the grids span both sides of (18), (19) and (20)",
-                               "each condition true and false somewhere",
-                               f"stable by theory at {n_st}/{len(rows)} points",
-                               all(any(x[c] for x in rows) and not all(x[c] for x in rows) for c in ("c18", "c19", "c20"))))
+        cr.checks.append(
+            Check(
+                "the grids span both sides of (18), (19) and (20)",
+                "each condition true and false somewhere",
+                f"stable by theory at {n_st}/{len(rows)} points",
+                all(any(x[c] for x in rows) and not all(x[c] for x in rows) for c in ("c18", "c19", "c20")),
+            )
+        )
         for x in rows:
             if x["stable"] != x["theory_stable"]:
                 cr.notes.append(_explain(x, plant))
@@ -593,7 +800,8 @@ class Map(Claim):
             "The map runs Theorem 1's plant and law: no gear friction and a 400 Hz filter on the rate. Beyond (20) "
             f"at K_p = 5.53, K_d = 1.5, K_f = 1.25 (pole +0.26 1/s) that rig {'falls at %.1f s' % si.fell_at if si.fell_at else 'stands'}; "
             f"the default rig (30 Hz rate filter, gear friction) {'falls at %.1f s' % sd.fell_at if sd.fell_at else 'stands'}, "
-            f"its |theta| at the end {abs(sd.theta[-1]):.3f} rad: the filter and the friction move the boundary of (20) outward.")
+            f"its |theta| at the end {abs(sd.theta[-1]):.3f} rad: the filter and the friction move the boundary of (20) outward."
+        )
         self.map_rows = rows
         cr.figure = self._figure(out / "claim4_map.png", rows, plant)
         import csv
@@ -609,7 +817,10 @@ class Map(Claim):
         fig, ax = plt.subplots(1, 2, figsize=(11, 4.6), dpi=100)
         k = plant.mlg_env(0.0)
         ell, I = plant.span / 2, plant.I
-        for a, g, xk, xl in ((ax[0], "kp_kf", "kp", "K_p [N m/rad] (K_d = 1.5)"), (ax[1], "kd_kf", "kd", "K_d [N m s/rad] (K_p = 2.5)")):
+        for a, g, xk, xl in (
+            (ax[0], "kp_kf", "kp", "K_p [N m/rad] (K_d = 1.5)"),
+            (ax[1], "kd_kf", "kd", "K_d [N m s/rad] (K_p = 2.5)"),
+        ):
             rs = [x for x in rows if x["grid"] == g]
             xs = np.array([x[xk] for x in rs])
             ys = np.array([x["kf"] for x in rs])
@@ -650,14 +861,18 @@ def _explain(x: dict, plant: R.Plant) -> str:
     if lift:
         why.append(f"a foot load fell to {x['min_force']:.2f} N (the foot lifts)")
     if abs(x["pole_re"]) < 0.05:
-        why.append(f"near the boundary: over the run's {x['T']:g} s the slowest pole ({x['pole_re']:+.3f} 1/s) changes "
-                   f"the envelope by a factor {math.exp(abs(x['pole_re']) * x['T']):.2f} only, below the "
-                   f"{GROWTH_MIN:g} 1/s the classification resolves above sensor noise")
+        why.append(
+            f"near the boundary: over the run's {x['T']:g} s the slowest pole ({x['pole_re']:+.3f} 1/s) changes "
+            f"the envelope by a factor {math.exp(abs(x['pole_re']) * x['T']):.2f} only, below the "
+            f"{GROWTH_MIN:g} 1/s the classification resolves above sensor noise"
+        )
     if not why:
         why.append("unexplained")
-    return (f"{x['grid']} K_p={x['kp']:.3g} K_d={x['kd']:.3g} K_f={x['kf']:.3g}: theory "
-            f"{'stable' if x['theory_stable'] else 'unstable'}, rig {'stands' if x['stable'] else 'falls/grows'} "
-            f"(measured rate {fmt(x['rate'], '1/s', 3)}, pole {x['pole_re']:+.3f} 1/s): " + "; ".join(why))
+    return (
+        f"{x['grid']} K_p={x['kp']:.3g} K_d={x['kd']:.3g} K_f={x['kf']:.3g}: theory "
+        f"{'stable' if x['theory_stable'] else 'unstable'}, rig {'stands' if x['stable'] else 'falls/grows'} "
+        f"(measured rate {fmt(x['rate'], '1/s', 3)}, pole {x['pole_re']:+.3f} 1/s): " + "; ".join(why)
+    )
 
 
 class Theorem2(Claim):
@@ -667,12 +882,20 @@ class Theorem2(Claim):
     must_fail = DEFECTS
 
     def runs(self, quick):
-        base = {"scenario.name": "theorem2", "scenario.duration_s": 34.0,
-                "scenario.plate": [[0.0, 0.0], [2.0, 0.0], [12.0, 0.15], [34.0, 0.15]],
-                "robot.toe_m": 0.08, "robot.heel_m": 0.04, "robot.foot_com_m": 0.01,
-                "environment.fy_n": 1.0, "environment.ramp_s": 8.0}
-        return [RunSpec("comp", {**base, "controller.compensate_asymmetry": True}),
-                RunSpec("nocomp", {**base, "controller.compensate_asymmetry": False})]
+        base = {
+            "scenario.name": "theorem2",
+            "scenario.duration_s": 34.0,
+            "scenario.plate": [[0.0, 0.0], [2.0, 0.0], [12.0, 0.15], [34.0, 0.15]],
+            "robot.toe_m": 0.08,
+            "robot.heel_m": 0.04,
+            "robot.foot_com_m": 0.01,
+            "environment.fy_n": 1.0,
+            "environment.ramp_s": 8.0,
+        }
+        return [
+            RunSpec("comp", {**base, "controller.compensate_asymmetry": True}),
+            RunSpec("nocomp", {**base, "controller.compensate_asymmetry": False}),
+        ]
 
     def evaluate(self, res, out, quick):
         cr = self.result("theorem2: toe 0.08 m, heel 0.04 m, l_G 0.01 m, 0.15 rad slope, F_y = +1.0 N (up)")
@@ -694,16 +917,40 @@ class Theorem2(Claim):
         band = a0 * math.exp(float(ev[0].real) * 20.0) + b["theta_bias_rad"] + 1e-3
         th_end = mean_in(n, "theta_rad", 33.5, 34.0)
         cr.checks.append(stands(n))
-        cr.checks.append(within("without (30)-(31): theta settles at the bias of (4)-(6)", th_end, eq, band, "rad",
-                                f"theta_f {th_f:+.4f} + bias {eq - th_f:+.4f} = "))
-        cr.checks.append(Check("without (30)-(31): the bias is real", f"|bias| > {band:.3g} rad",
-                               fmt(abs(eq - th_f), "rad"), abs(eq - th_f) > band))
-        cr.figure = fig_runs(out / "claim5_theorem2.png", "Claim 5: Theorem 2", [
-            ("θ [rad]", [(r.t, r.theta, "rig, (30)-(31)", K), (ref.t, ref.theta, "reference, (30)-(31)", REF),
-                         (n.t, n.theta, "rig, (16)", {"color": "tab:blue", "lw": 1}),
-                         (ref_n.t, ref_n.theta, "reference, (16)", {"color": "tab:cyan", "lw": 1, "ls": "--"}),
-                         (r.t, r.a["plate_rad"], "plate", GREY)]),
-        ])
+        cr.checks.append(
+            within(
+                "without (30)-(31): theta settles at the bias of (4)-(6)",
+                th_end,
+                eq,
+                band,
+                "rad",
+                f"theta_f {th_f:+.4f} + bias {eq - th_f:+.4f} = ",
+            )
+        )
+        cr.checks.append(
+            Check(
+                "without (30)-(31): the bias is real",
+                f"|bias| > {band:.3g} rad",
+                fmt(abs(eq - th_f), "rad"),
+                abs(eq - th_f) > band,
+            )
+        )
+        cr.figure = fig_runs(
+            out / "claim5_theorem2.png",
+            "Claim 5: Theorem 2",
+            [
+                (
+                    "θ [rad]",
+                    [
+                        (r.t, r.theta, "rig, (30)-(31)", K),
+                        (ref.t, ref.theta, "reference, (30)-(31)", REF),
+                        (n.t, n.theta, "rig, (16)", {"color": "tab:blue", "lw": 1}),
+                        (ref_n.t, ref_n.theta, "reference, (16)", {"color": "tab:cyan", "lw": 1, "ls": "--"}),
+                        (r.t, r.a["plate_rad"], "plate", GREY),
+                    ],
+                ),
+            ],
+        )
         return cr
 
 
@@ -714,7 +961,9 @@ class Independence(Claim):
     must_fail = DEFECTS
 
     def values(self, quick):
-        return ([-0.2, 0.2] if quick else [-0.2, -0.1, 0.0, 0.1, 0.2]), ([-0.15, 0.15] if quick else [-0.15, -0.05, 0.05, 0.15])
+        return ([-0.2, 0.2] if quick else [-0.2, -0.1, 0.0, 0.1, 0.2]), (
+            [-0.15, 0.15] if quick else [-0.15, -0.05, 0.05, 0.15]
+        )
 
     def runs(self, quick):
         tds, t0s = self.values(quick)
@@ -733,8 +982,11 @@ class Independence(Claim):
             checks, _ = settle_checks(r, sc, 0.0, 30.0, key, tail=False, loads=False)
             cr.checks += checks
             lines.append((r.t, r.theta, key, {"lw": 1}))
-        cr.figure = fig_runs(out / "claim6_independence.png", "Claim 6: the rest point is θ_f = 0 whatever θ_d and θ(0)",
-                             [("θ [rad]", lines)])
+        cr.figure = fig_runs(
+            out / "claim6_independence.png",
+            "Claim 6: the rest point is θ_f = 0 whatever θ_d and θ(0)",
+            [("θ [rad]", lines)],
+        )
         return cr
 
 
@@ -749,19 +1001,40 @@ class Flow(Claim):
         base = {"scenario.duration_s": 40.0, "scenario.plate": [[0.0, 0.0]], "environment.ramp_s": 10.0}
         return [
             RunSpec("fx", {**base, "scenario.name": "flow_fx", "environment.fx_n": 0.3 * mg}),
-            RunSpec("fy", {**base, "scenario.name": "flow_fy", "environment.fy_n": 0.3 * mg,
-                           "environment.fx_n": 0.1 * mg}),
-            RunSpec("both", {**base, "scenario.name": "flow_both", "environment.fx_n": -0.25 * mg,
-                             "environment.fy_n": 0.2 * mg}),
-            RunSpec("slow", {**base, "scenario.name": "flow_slow", "environment.ramp_s": 30.0,
-                             "environment.fx_n": 0.3 * mg, "scenario.duration_s": 30.0}),
-            RunSpec("fast", {**base, "scenario.name": "flow_fast", "environment.ramp_s": 0.5,
-                             "environment.fx_n": 0.3 * mg, "scenario.duration_s": 10.0}),
+            RunSpec(
+                "fy", {**base, "scenario.name": "flow_fy", "environment.fy_n": 0.3 * mg, "environment.fx_n": 0.1 * mg}
+            ),
+            RunSpec(
+                "both",
+                {**base, "scenario.name": "flow_both", "environment.fx_n": -0.25 * mg, "environment.fy_n": 0.2 * mg},
+            ),
+            RunSpec(
+                "slow",
+                {
+                    **base,
+                    "scenario.name": "flow_slow",
+                    "environment.ramp_s": 30.0,
+                    "environment.fx_n": 0.3 * mg,
+                    "scenario.duration_s": 30.0,
+                },
+            ),
+            RunSpec(
+                "fast",
+                {
+                    **base,
+                    "scenario.name": "flow_fast",
+                    "environment.ramp_s": 0.5,
+                    "environment.fx_n": 0.3 * mg,
+                    "scenario.duration_s": 10.0,
+                },
+            ),
         ]
 
     def evaluate(self, res, out, quick):
-        cr = self.result("flow_*: level; F_x = 0.3 Mg; F_x = 0.1 Mg with F_y = 0.3 Mg; F_x = -0.25 Mg with "
-                         "F_y = 0.2 Mg (built up over 10 s, held 30 s); 0.3 Mg over 30 s; over 0.5 s")
+        cr = self.result(
+            "flow_*: level; F_x = 0.3 Mg; F_x = 0.1 Mg with F_y = 0.3 Mg; F_x = -0.25 Mg with "
+            "F_y = 0.2 Mg (built up over 10 s, held 30 s); 0.3 Mg over 30 s; over 0.5 s"
+        )
         lines = []
         for key in ("fx", "fy", "both"):
             r = res[key]
@@ -784,18 +1057,32 @@ class Flow(Claim):
         thf_f = np.array([pf.theta_f(t) for t in f.t])
         lag_f = float(np.max(np.abs(f.theta - thf_f)))
         foot = float(min(f.a["f_toe_n"].min(), f.a["f_heel_n"].min()))
-        cr.notes.append(f"slow ramp: largest |theta - theta_f(t)| {lag:.4f} rad; fast ramp (0.5 s): {lag_f:.4f} rad, "
-                        f"{'fell at %.2f s' % f.fell_at if f.fell_at is not None else 'stood'}, "
-                        f"least foot load {foot:.2f} N (the reference's foot {'lifts at %.2f s' % ref_f.lift_at_s if ref_f.lift_at_s else 'stays loaded'})")
+        cr.notes.append(
+            f"slow ramp: largest |theta - theta_f(t)| {lag:.4f} rad; fast ramp (0.5 s): {lag_f:.4f} rad, "
+            f"{'fell at %.2f s' % f.fell_at if f.fell_at is not None else 'stood'}, "
+            f"least foot load {foot:.2f} N (the reference's foot {'lifts at %.2f s' % ref_f.lift_at_s if ref_f.lift_at_s else 'stays loaded'})"
+        )
         ref_lag = float(np.max(np.abs(ref.theta - np.array([plant.theta_f(t) for t in ref.t]))))
         band = rms_check(s, ref, sc, "").expected
-        cr.checks.append(within("slow ramp: the largest lag behind theta_f(t) as the reference's", lag, ref_lag,
-                                float(band.split()[1]), "rad"))
+        cr.checks.append(
+            within(
+                "slow ramp: the largest lag behind theta_f(t) as the reference's",
+                lag,
+                ref_lag,
+                float(band.split()[1]),
+                "rad",
+            )
+        )
         lifted = f.fell_at is not None or foot < sc.controller.contact_min_n
         ref_lifted = ref_f.lift_at_s is not None or ref_f.fell_at_s is not None
-        cr.checks.append(Check("fast ramp (0.5 s): not tracked, as the reference predicts",
-                               "the foot lifts or the body falls" if ref_lifted else "tracked",
-                               f"{'lifted/fell' if lifted else 'tracked'}; lag {lag_f:.3f} rad", lifted == ref_lifted and lifted))
+        cr.checks.append(
+            Check(
+                "fast ramp (0.5 s): not tracked, as the reference predicts",
+                "the foot lifts or the body falls" if ref_lifted else "tracked",
+                f"{'lifted/fell' if lifted else 'tracked'}; lag {lag_f:.3f} rad",
+                lifted == ref_lifted and lifted,
+            )
+        )
         lines.append((s.t, s.theta, "slow ramp", {"lw": 1, "color": "0.3"}))
         lines.append((s.t, thf, "θ_f(t), slow ramp", GREY))
         lines.append((f.t, f.theta, "fast ramp", {"lw": 1, "color": "tab:red"}))
@@ -817,22 +1104,36 @@ class Impulse(Claim):
 
     def runs(self, quick):
         amps, durs = self.grid(quick)
-        return [RunSpec(f"push_{d:g}_{a:g}", {
-            "scenario.name": "impulse", "scenario.duration_s": 10.0, "scenario.plate": [[0.0, 0.0]],
-            "environment.pushes": [{"t_s": self.T_PUSH, "duration_s": float(d), "fx_n": float(a), "fy_n": 0.0}]})
-            for d in durs for a in amps]
+        return [
+            RunSpec(
+                f"push_{d:g}_{a:g}",
+                {
+                    "scenario.name": "impulse",
+                    "scenario.duration_s": 10.0,
+                    "scenario.plate": [[0.0, 0.0]],
+                    "environment.pushes": [{"t_s": self.T_PUSH, "duration_s": float(d), "fx_n": float(a), "fy_n": 0.0}],
+                },
+            )
+            for d in durs
+            for a in amps
+        ]
 
     @staticmethod
     def recovered_rig(r: RunOut, contact_min: float) -> bool:
         a = r.a
-        down = (a["toe_contact"] > 0).all() and (a["heel_contact"] > 0).all() and \
-            min(a["f_toe_n"][1:].min(), a["f_heel_n"][1:].min()) >= contact_min
+        down = (
+            (a["toe_contact"] > 0).all()
+            and (a["heel_contact"] > 0).all()
+            and min(a["f_toe_n"][1:].min(), a["f_heel_n"][1:].min()) >= contact_min
+        )
         return bool(r.fell_at is None and down)
 
     def evaluate(self, res, out, quick):
         amps, durs = self.grid(quick)
-        cr = self.result(f"impulse: level, a push of F_x toward the toe at {self.T_PUSH:g} s, "
-                         f"{len(amps)} amplitudes x {len(durs)} durations")
+        cr = self.result(
+            f"impulse: level, a push of F_x toward the toe at {self.T_PUSH:g} s, "
+            f"{len(amps)} amplitudes x {len(durs)} durations"
+        )
         sc = scenario_of(RunSpec("x", {}))
         plant, law = R.from_scenario(sc)
         k0 = plant.M * plant.L * plant.g
@@ -848,27 +1149,45 @@ class Impulse(Claim):
                 rig_ok.append(self.recovered_rig(r, rs.controller.contact_min_n))
                 p, lw = R.from_scenario(rs)
                 ref = R.simulate(p, lw, rs.scenario.duration_s, theta_limit=rs.controller.theta_limit_rad)
-                ref_ok.append(ref.fell_at_s is None and ref.lift_at_s is None
-                              and float(min(ref.f_toe.min(), ref.f_heel.min())) >= rs.controller.contact_min_n)
-            big_rig = max([a for a, ok in zip(amps, rig_ok) if ok], default=0.0)
-            big_ref = max([a for a, ok in zip(amps, ref_ok) if ok], default=0.0)
+                ref_ok.append(
+                    ref.fell_at_s is None
+                    and ref.lift_at_s is None
+                    and float(min(ref.f_toe.min(), ref.f_heel.min())) >= rs.controller.contact_min_n
+                )
+            big_rig = max([a for a, ok in zip(amps, rig_ok, strict=True) if ok], default=0.0)
+            big_ref = max([a for a, ok in zip(amps, ref_ok, strict=True) if ok], default=0.0)
             table.append((d, big_rig, big_ref))
             if big_ref > 0:  # the recovery itself, from the largest push the reference survives
                 r = res[f"push_{d:g}_{big_ref:g}"]
                 rs = scenario_of(r.spec)
                 cr.checks.append(rms_check(r, reference_of(rs), rs, f"{d:g} s, {big_ref:g} N push: the recovery"))
-            cr.checks.append(within(f"{d:g} s push: the largest recovered from (the foot stays down, no fall)", float(big_rig),
-                                    float(big_ref), step + 1e-9, "N", "reference "))
+            cr.checks.append(
+                within(
+                    f"{d:g} s push: the largest recovered from (the foot stays down, no fall)",
+                    float(big_rig),
+                    float(big_ref),
+                    step + 1e-9,
+                    "N",
+                    "reference ",
+                )
+            )
         long_rig = table[-1][1]
         binds = "the foot" if tip < est_18 else "(18)"
-        cr.checks.append(Check("a long push is bounded by the foot tipping, not by (18)",
-                               f"<= static tip limit {tip:.2f} N + one step (estimate from (18): {est_18:.2f} N)",
-                               f"{long_rig:g} N", long_rig <= tip + step and binds == "the foot"))
-        cr.notes.append(f"(18) with alpha = F_x/(M g) admits |F_x| < M g sqrt((K_p/(M L g))^2 - 1) = {est_18:.2f} N; the foot "
-                        f"tips when the ankle torque exceeds l (M + m) g = {plant.span / 2 * (plant.M + plant.m) * plant.g:.3f} N m, "
-                        f"that is F_x > {tip:.2f} N held. The foot binds first: " +
-                        "; ".join(f"{d:g} s: rig {br:g} N, reference {bf:g} N" for d, br, bf in table) +
-                        ". A short push is an impulse: the body has time to move only a little, so more force is tolerated.")
+        cr.checks.append(
+            Check(
+                "a long push is bounded by the foot tipping, not by (18)",
+                f"<= static tip limit {tip:.2f} N + one step (estimate from (18): {est_18:.2f} N)",
+                f"{long_rig:g} N",
+                long_rig <= tip + step and binds == "the foot",
+            )
+        )
+        cr.notes.append(
+            f"(18) with alpha = F_x/(M g) admits |F_x| < M g sqrt((K_p/(M L g))^2 - 1) = {est_18:.2f} N; the foot "
+            f"tips when the ankle torque exceeds l (M + m) g = {plant.span / 2 * (plant.M + plant.m) * plant.g:.3f} N m, "
+            f"that is F_x > {tip:.2f} N held. The foot binds first: "
+            + "; ".join(f"{d:g} s: rig {br:g} N, reference {bf:g} N" for d, br, bf in table)
+            + ". A short push is an impulse: the body has time to move only a little, so more force is tolerated."
+        )
         plt = _plt()
         fig, ax = plt.subplots(figsize=(7, 4), dpi=100)
         ax.plot([d for d, _, _ in table], [b for _, b, _ in table], "ko-", label="rig: largest recovered")
@@ -899,21 +1218,42 @@ class ForceOnly(Claim):
         return [-0.15, 0.15] if quick else [-0.15, 0.0, 0.15]
 
     def runs(self, quick):
-        base = {"scenario.name": "force_only_passive", "scenario.duration_s": 32.0,
-                "scenario.plate": [[0.0, 0.0], [2.0, 0.0], [10.0, 0.2], [32.0, 0.2]],
-                "controller.mode": "force_only", "controller.kp": 0.0, "controller.kd": 0.0, "controller.kf": self.KF,
-                "robot.encoder.fitted": False}
+        base = {
+            "scenario.name": "force_only_passive",
+            "scenario.duration_s": 32.0,
+            "scenario.plate": [[0.0, 0.0], [2.0, 0.0], [10.0, 0.2], [32.0, 0.2]],
+            "controller.mode": "force_only",
+            "controller.kp": 0.0,
+            "controller.kd": 0.0,
+            "controller.kf": self.KF,
+            "robot.encoder.fitted": False,
+        }
         # released upright: the spring's pull K |rest| stays within what the foot supports
-        out = [RunSpec(f"spring_{r:+.2f}", {**base, "robot.passive.kind": "spring", "robot.passive.rest_rad": r})
-               for r in self.rests(quick)]
-        out.append(RunSpec("muscles_+0.10", {**base, "robot.passive.kind": "muscles", "robot.passive.rest_rad": 0.1,
-                                             "robot.motor.coulomb_nm": 0.0, "robot.motor.viscous_nms": 0.0}))
+        out = [
+            RunSpec(f"spring_{r:+.2f}", {**base, "robot.passive.kind": "spring", "robot.passive.rest_rad": r})
+            for r in self.rests(quick)
+        ]
+        out.append(
+            RunSpec(
+                "muscles_+0.10",
+                {
+                    **base,
+                    "robot.passive.kind": "muscles",
+                    "robot.passive.rest_rad": 0.1,
+                    "robot.motor.coulomb_nm": 0.0,
+                    "robot.motor.viscous_nms": 0.0,
+                },
+            )
+        )
         return out
 
     def evaluate(self, res, out, quick):
-        cr = self.result(f"force_only_passive: no encoder, K_f = {self.KF:g}, 0.2 rad slope; a spring of 2.5 N m/rad "
-                         "and 1.5 N m s/rad at rest angles " + ", ".join(f"{r:+.1f}" for r in self.rests(quick)) +
-                         " rad; the bilinear muscle pair (35) of the same stiffness at +0.1 rad (no gear, so no gear friction)")
+        cr = self.result(
+            f"force_only_passive: no encoder, K_f = {self.KF:g}, 0.2 rad slope; a spring of 2.5 N m/rad "
+            "and 1.5 N m s/rad at rest angles "
+            + ", ".join(f"{r:+.1f}" for r in self.rests(quick))
+            + " rad; the bilinear muscle pair (35) of the same stiffness at +0.1 rad (no gear, so no gear friction)"
+        )
         lines = []
         h = 0.25
         for key in [f"spring_{r:+.2f}" for r in self.rests(quick)] + ["muscles_+0.10"]:
@@ -928,12 +1268,20 @@ class ForceOnly(Claim):
             lines.append((r.t, r.theta, key, {"lw": 1}))
             # the command is the force feedback alone: no PD part, whatever the angle (no encoder is fitted)
             pd = float(np.max(np.abs(a["tau_theta_nm"])))
-            cr.checks.append(Check(f"{key}: the command has no PD part (tau_theta = 0)", "0 N m throughout",
-                                   f"{pd:.3g} N m", pd == 0.0 and sc.robot.encoder.fitted is False))
+            cr.checks.append(
+                Check(
+                    f"{key}: the command has no PD part (tau_theta = 0)",
+                    "0 N m throughout",
+                    f"{pd:.3g} N m",
+                    pd == 0.0 and sc.robot.encoder.fitted is False,
+                )
+            )
         lines.append((r.t, r.a["plate_rad"], "plate = θ_f", GREY))
-        cr.figure = fig_runs(out / "claim9_force_only.png",
-                             "Claim 9: force feedback only; the passive ankle's rest angle does not matter",
-                             [("θ [rad]", lines)])
+        cr.figure = fig_runs(
+            out / "claim9_force_only.png",
+            "Claim 9: force feedback only; the passive ankle's rest angle does not matter",
+            [("θ [rad]", lines)],
+        )
         return cr
 
 
@@ -957,30 +1305,71 @@ class Robustness(Claim):
             ("nominal", {}, "the default rig", True),
             ("ankle 2 cm", {"robot.ankle_height_m": 0.02}, "the ankle 2 cm above the sole", True),
             ("ankle 5 cm", {"robot.ankle_height_m": 0.05}, "the ankle 5 cm above the sole", True),
-            ("ankle 5 cm, compensated", {"robot.ankle_height_m": 0.05, "controller.compensate_ankle": True},
-             "the same, with the library's option for the moments along the sole", True),
+            (
+                "ankle 5 cm, compensated",
+                {"robot.ankle_height_m": 0.05, "controller.compensate_ankle": True},
+                "the same, with the library's option for the moments along the sole",
+                True,
+            ),
             ("body mass +20 %", {"controller.model.body_mass_kg": 1.2 * mg}, "the controller's M 20 % high", True),
             ("body mass -20 %", {"controller.model.body_mass_kg": 0.8 * mg}, "the controller's M 20 % low", True),
             ("L +10 %", {"controller.model.body_com_m": 1.1 * 0.275}, "the controller's L 10 % long", True),
             ("L -10 %", {"controller.model.body_com_m": 0.9 * 0.275}, "the controller's L 10 % short", True),
-            ("toe cells +10 %", {"robot.loadcell.gain_error": [0.1, -0.003, 0.1, -0.005]}, "loadcells 1, 3 read 10 % high", True),
-            ("heel cells -10 %", {"robot.loadcell.gain_error": [0.004, -0.1, 0.002, -0.1]}, "loadcells 2, 4 read 10 % low", True),
-            ("asym foot, m g", asym, "asymmetric foot on a 0.15 rad slope: (30) uses m g, the slope gives m g cos phi", True),
-            ("asym, foot mass +20 %", {**asym, "controller.model.foot_mass_kg": 1.2 * 0.49},
-             "asymmetric foot, the controller's m 20 % high", True),
-            ("asym, m g cos, compensated", {**asym, "controller.compensate_slope": True},
-             "asymmetric foot on the slope, with the library's option m g cos(theta)", True),
+            (
+                "toe cells +10 %",
+                {"robot.loadcell.gain_error": [0.1, -0.003, 0.1, -0.005]},
+                "loadcells 1, 3 read 10 % high",
+                True,
+            ),
+            (
+                "heel cells -10 %",
+                {"robot.loadcell.gain_error": [0.004, -0.1, 0.002, -0.1]},
+                "loadcells 2, 4 read 10 % low",
+                True,
+            ),
+            (
+                "asym foot, m g",
+                asym,
+                "asymmetric foot on a 0.15 rad slope: (30) uses m g, the slope gives m g cos phi",
+                True,
+            ),
+            (
+                "asym, foot mass +20 %",
+                {**asym, "controller.model.foot_mass_kg": 1.2 * 0.49},
+                "asymmetric foot, the controller's m 20 % high",
+                True,
+            ),
+            (
+                "asym, m g cos, compensated",
+                {**asym, "controller.compensate_slope": True},
+                "asymmetric foot on the slope, with the library's option m g cos(theta)",
+                True,
+            ),
             ("encoder noise", {"robot.encoder.noise_rad": 3e-4}, "0.3 mrad of white noise on the angle", False),
             ("backlash", {"robot.encoder.backlash_rad": 0.01}, "10 mrad of play between encoder and ankle", False),
             ("delay 2 ms", {"rig.sensor_delay_s": 0.002}, "samples reach the controller 2 ms late", False),
             ("delay 5 ms", {"rig.sensor_delay_s": 0.005}, "samples reach the controller 5 ms late", False),
-            ("gear friction x5", {"robot.motor.coulomb_nm": 0.05, "robot.motor.viscous_nms": 0.02},
-             "Coulomb 0.05 N m, viscous 0.02 N m s", False),
+            (
+                "gear friction x5",
+                {"robot.motor.coulomb_nm": 0.05, "robot.motor.viscous_nms": 0.02},
+                "Coulomb 0.05 N m, viscous 0.02 N m s",
+                False,
+            ),
         ]
         if quick:
-            keep = ("nominal", "ankle 5 cm", "ankle 5 cm, compensated", "body mass +20 %", "toe cells +10 %",
-                    "backlash", "delay 5 ms", "gear friction x5", "asym foot, m g", "asym, foot mass +20 %",
-                    "asym, m g cos, compensated")
+            keep = (
+                "nominal",
+                "ankle 5 cm",
+                "ankle 5 cm, compensated",
+                "body mass +20 %",
+                "toe cells +10 %",
+                "backlash",
+                "delay 5 ms",
+                "gear friction x5",
+                "asym foot, m g",
+                "asym, foot mass +20 %",
+                "asym, m g cos, compensated",
+            )
             r = [x for x in r if x[0] in keep]
         return r
 
@@ -989,12 +1378,14 @@ class Robustness(Claim):
         return [RunSpec(key.replace(" ", "_"), {**base, **ov}) for key, ov, _, _ in self.rows(quick)]
 
     def evaluate(self, res, out, quick):
-        cr = self.result("robustness: the 0.3 rad slope (0.15 rad for the asymmetric foot), lifted over 10 s, "
-                         "held 22 s, one imperfection at a time")
+        cr = self.result(
+            "robustness: the 0.3 rad slope (0.15 rad for the asymmetric foot), lifted over 10 s, "
+            "held 22 s, one imperfection at a time"
+        )
         h = 0.25
         t0, t1 = 12.0 + h, 34.0
         table, lines = [], []
-        for key, ov, what, predicted in self.rows(quick):
+        for key, _ov, what, predicted in self.rows(quick):
             r = res[key.replace(" ", "_")]
             sc = scenario_of(r.spec)
             plant, law = R.from_scenario(sc)
@@ -1006,43 +1397,70 @@ class Robustness(Claim):
             start = window(r, t0, t0 + 1.0)
             a0 = float(np.max(np.abs(r.theta[start] - pred))) if start.any() else 1.0
             resid = a0 * math.exp(float(ev[0].real) * (t1 - 0.5 - t0))
-            band = resid + stiction_band(b, law, plant, t1 - t0) + b["encoder_rad"] + \
-                sc.robot.encoder.backlash_rad / 2 + 1e-3
+            band = (
+                resid
+                + stiction_band(b, law, plant, t1 - t0)
+                + b["encoder_rad"]
+                + sc.robot.encoder.backlash_rad / 2
+                + 1e-3
+            )
             cr.checks.append(stands(r))
             th_end = mean_in(r, "theta_rad", t1 - 0.5, t1)
             if predicted:
                 cr.checks.append(within(f"{key}: theta rests where the model predicts", th_end, pred, band, "rad"))
             else:
-                cr.checks.append(within(f"{key}: theta within the scenario tolerance of theta_f", th_end, th_f,
-                                        sc.scenario.tolerance_rad, "rad"))
-            table.append((key, what, pred - th_f if predicted else None, b["theta_shift_rad"],
-                          None if th_end is None else th_end - th_f))
+                cr.checks.append(
+                    within(
+                        f"{key}: theta within the scenario tolerance of theta_f",
+                        th_end,
+                        th_f,
+                        sc.scenario.tolerance_rad,
+                        "rad",
+                    )
+                )
+            table.append(
+                (
+                    key,
+                    what,
+                    pred - th_f if predicted else None,
+                    b["theta_shift_rad"],
+                    None if th_end is None else th_end - th_f,
+                )
+            )
             lines.append((r.t, r.theta, key, {"lw": 0.8}))
-        cr.notes.append("| imperfection | what | predicted bias from theta_f | of which the loadcells' | measured bias |")
+        cr.notes.append(
+            "| imperfection | what | predicted bias from theta_f | of which the loadcells' | measured bias |"
+        )
         cr.notes.append("|---|---|---|---|---|")
         for key, what, pb, sh, mb in table:
-            cr.notes.append(f"| {key} | {what} | {'outside the model' if pb is None else f'{pb * 1e3:+.1f} mrad'} | "
-                            f"{sh * 1e3:+.1f} mrad | {'-' if mb is None else f'{mb * 1e3:+.1f} mrad'} |")
+            cr.notes.append(
+                f"| {key} | {what} | {'outside the model' if pb is None else f'{pb * 1e3:+.1f} mrad'} | "
+                f"{sh * 1e3:+.1f} mrad | {'-' if mb is None else f'{mb * 1e3:+.1f} mrad'} |"
+            )
         cr.notes.append("")
-        cr.notes.append("The predicted rest point is the reference model's, with the imperfection in it (the ankle's "
-                        "height in (4)-(5), which moves the moments of the body's push and of the foot's weight along the "
-                        "sole, the controller's own robot in (30), the foot's weight m g cos phi on the "
-                        "slope), shifted by what the loadcells' gain and offset errors leave; the band adds the slow "
-                        "pole's residual, the gear's stiction, the encoder's count and half the backlash. The ankle's "
-                        "height h moves the rest point by about (h/L)(1 + m/M) sin phi (the body's push and the foot's own "
-                        "weight along the sole); (30)'s m g leaves a bias only on an "
-                        "asymmetric foot; the controller's M and L enter only its gain check. Encoder noise, backlash, "
-                        "transport delay and heavier gear friction are outside the model: the integrator drives "
-                        "the loads to balance whatever the angle reads, so they leave no bias in the linear model, "
-                        "and what the table shows for them is the rig's own (stick-slip, noise through K_d). "
-                        "The library's options, off by default, compensate the two biases the paper's equations leave: "
-                        "controller.compensate_ankle (ankle_height_m, foot_com_height_m: the moments along the sole, "
-                        "estimated at rest from the measured angle and (31)) and controller.compensate_slope "
-                        "(m g cos(theta) in (30)-(31)); both assume the foot's weight is gravity alone, as on a slope.")
-        cr.figure = fig_runs(out / "claim10_robustness.png", "Claim 10: one imperfection at a time, on the 0.3 rad slope",
-                             [("θ [rad]", lines)])
+        cr.notes.append(
+            "The predicted rest point is the reference model's, with the imperfection in it (the ankle's "
+            "height in (4)-(5), which moves the moments of the body's push and of the foot's weight along the "
+            "sole, the controller's own robot in (30), the foot's weight m g cos phi on the "
+            "slope), shifted by what the loadcells' gain and offset errors leave; the band adds the slow "
+            "pole's residual, the gear's stiction, the encoder's count and half the backlash. The ankle's "
+            "height h moves the rest point by about (h/L)(1 + m/M) sin phi (the body's push and the foot's own "
+            "weight along the sole); (30)'s m g leaves a bias only on an "
+            "asymmetric foot; the controller's M and L enter only its gain check. Encoder noise, backlash, "
+            "transport delay and heavier gear friction are outside the model: the integrator drives "
+            "the loads to balance whatever the angle reads, so they leave no bias in the linear model, "
+            "and what the table shows for them is the rig's own (stick-slip, noise through K_d). "
+            "The library's options, off by default, compensate the two biases the paper's equations leave: "
+            "controller.compensate_ankle (ankle_height_m, foot_com_height_m: the moments along the sole, "
+            "estimated at rest from the measured angle and (31)) and controller.compensate_slope "
+            "(m g cos(theta) in (30)-(31)); both assume the foot's weight is gravity alone, as on a slope."
+        )
+        cr.figure = fig_runs(
+            out / "claim10_robustness.png",
+            "Claim 10: one imperfection at a time, on the 0.3 rad slope",
+            [("θ [rad]", lines)],
+        )
         return cr
 
 
-CLAIMS = [Slope(), Eq11(), PdOnly(), Map(), Theorem2(), Independence(), Flow(), Impulse(), ForceOnly(),
-          Robustness()]
+CLAIMS = [Slope(), Eq11(), PdOnly(), Map(), Theorem2(), Independence(), Flow(), Impulse(), ForceOnly(), Robustness()]

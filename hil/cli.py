@@ -1,11 +1,12 @@
 """upright: run the HIL harness.
 
-  upright run --config FILE.toml --out DIR [--set KEY=VALUE ...]
-  upright scenarios
-  upright report DIR
-  upright reproduce [--out DIR] [--quick] [--jobs N] [--defect KIND] [--only ID ...]
-  upright tune --config FILE.toml [--margin M] [--step RAD] [--write OUT.toml] [--no-verify]
+upright run --config FILE.toml --out DIR [--set KEY=VALUE ...]
+upright scenarios
+upright report DIR
+upright reproduce [--out DIR] [--quick] [--jobs N] [--defect KIND] [--only ID ...]
+upright tune --config FILE.toml [--margin M] [--step RAD] [--write OUT.toml] [--no-verify]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -21,23 +22,29 @@ from . import scenario as scn
 def _print_summary(s: dict, out: Path) -> None:
     print(f"scenario   {s['scenario']}  ({s['dut']}, {s['transport'] or 'no link'}, {s['loop']}, {s['variant']})")
     fault = f"; DUT fault ({s['dut_fault']}) at {s['dut_fault_at_s']:.2f} s" if s.get("dut_fault") else ""
-    print(f"result     {'PASSED' if s['passed'] else 'FAILED'}; fell: {s['fell']}"
-          f"{' at %.2f s' % s['fell_at_s'] if s['fell'] else ''}{fault}; expected: {s['expect']}"
-          f"{' at %.2f s (the reference model, +-25 %%)' % s['fall_expected_at_s'] if s.get('fall_expected_at_s') else ''} -> "
-          f"{'as expected' if s['as_expected'] else 'NOT as expected'}")
+    print(
+        f"result     {'PASSED' if s['passed'] else 'FAILED'}; fell: {s['fell']}"
+        f"{' at %.2f s' % s['fell_at_s'] if s['fell'] else ''}{fault}; expected: {s['expect']}"
+        f"{' at %.2f s (the reference model, +-25 %%)' % s['fall_expected_at_s'] if s.get('fall_expected_at_s') else ''} -> "
+        f"{'as expected' if s['as_expected'] else 'NOT as expected'}"
+    )
     print(f"ticks      {s['ticks']} ({s['real_time_factor']:.1f}x real time)" if s["real_time_factor"] else "")
     for p in s["phases"]:
         th = p["theta_final_rad"]
         fe = p["force_error_final_n"]
-        print(f"phase      {p['t_start_s']:5.1f}-{p['t_end_s']:5.1f} s  plate {p['plate_rad']:+.3f} rad  "
-              f"theta_final {'-' if th is None else f'{th:+.4f}'} rad  expected {p['theta_expected_rad']:+.4f} rad  "
-              f"force error {'-' if fe is None else f'{fe:+.3f}'} N")
+        print(
+            f"phase      {p['t_start_s']:5.1f}-{p['t_end_s']:5.1f} s  plate {p['plate_rad']:+.3f} rad  "
+            f"theta_final {'-' if th is None else f'{th:+.4f}'} rad  expected {p['theta_expected_rad']:+.4f} rad  "
+            f"force error {'-' if fe is None else f'{fe:+.3f}'} N"
+        )
     f = s["frames"]
     print(f"frames     sent {f['sent']}  received {f['received']}  rejected {f['rejected']}  lost {f['lost']}")
     if "realtime" in s:
         r = s["realtime"]
-        print(f"realtime   deadline misses {r['deadline_misses']}; latency mean {r['latency_us']['mean']:.0f} us, "
-              f"p99 {r['latency_us']['p99']:.0f} us; jitter p99 {r['jitter_us']['p99']:.0f} us")
+        print(
+            f"realtime   deadline misses {r['deadline_misses']}; latency mean {r['latency_us']['mean']:.0f} us, "
+            f"p99 {r['latency_us']['p99']:.0f} us; jitter p99 {r['jitter_us']['p99']:.0f} us"
+        )
     print(f"summary    {out / 'summary.json'}")
     print(f"figure     {out / 'fig5.png'}")
 
@@ -62,15 +69,28 @@ def _sweep(a) -> int:
         if a.jobs < 1:
             raise sweep.SweepError("--jobs", "must be >= 1")
         varies = [sweep.parse_vary(v) for v in a.vary]
-        s = sweep.sweep(a.config, varies, a.runs, a.seed, a.out, jobs=a.jobs, executor=a.executor,
-                        scheduler=a.scheduler, fixed=_parse_set(a.set))
+        s = sweep.sweep(
+            a.config,
+            varies,
+            a.runs,
+            a.seed,
+            a.out,
+            jobs=a.jobs,
+            executor=a.executor,
+            scheduler=a.scheduler,
+            fixed=_parse_set(a.set),
+        )
     except (sweep.SweepError, scn.ScenarioError) as e:
         print(f"upright sweep: {e}", file=sys.stderr)
         return 2
-    print(f"sweep      {s['passed']}/{s['runs']} passed ({100 * s['pass_rate']:.1f} %), "
-          f"{s['false_falls']} false fall detections, {s['runs_per_minute']:.0f} runs/min")
+    print(
+        f"sweep      {s['passed']}/{s['runs']} passed ({100 * s['pass_rate']:.1f} %), "
+        f"{s['false_falls']} false fall detections, {s['runs_per_minute']:.0f} runs/min"
+    )
     for f in s["failures"][:20]:
-        print(f"failed     run {f['run']} ({f['outcome']}{': ' + f['error'] if f['error'] else ''}); replay: {f['replay']}")
+        print(
+            f"failed     run {f['run']} ({f['outcome']}{': ' + f['error'] if f['error'] else ''}); replay: {f['replay']}"
+        )
     print(f"summary    {Path(a.out) / 'summary.json'}")
     return 0 if s["passed"] == s["runs"] else 1
 
@@ -103,8 +123,11 @@ def _tune(a) -> int:
             vt = tune.verify(sc, best, Path(d) / "tuned")
             vo = tune.verify(sc, own, Path(d) / "given")
         for name, v in (("tuned", vt), ("given", vo)):
-            ph = "; ".join(f"plate {p['plate_rad']:+.2f}: error {p['final_error_rad']:.4f} rad, within 10 mrad after "
-                           f"{p['within_10mrad_after_s']:.1f} s" for p in v["phases"])
+            ph = "; ".join(
+                f"plate {p['plate_rad']:+.2f}: error {p['final_error_rad']:.4f} rad, within 10 mrad after "
+                f"{p['within_10mrad_after_s']:.1f} s"
+                for p in v["phases"]
+            )
             print(f"rig       {name}: {'passed' if v['passed'] else 'FAILED'}{', fell' if v['fell'] else ''}; {ph}")
         if not vt["passed"]:
             print("upright tune: the tuned gains failed on the rig", file=sys.stderr)
@@ -122,7 +145,7 @@ def main(argv=None) -> int:
     r = sub.add_parser("run", help="run a scenario")
     r.add_argument("--config", required=True, help="scenario TOML file, or the name of a shipped scenario")
     r.add_argument("--out", required=True, help="output directory")
-    r.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a key, e.g. dut.kind=\"sil\"")
+    r.add_argument("--set", action="append", metavar="KEY=VALUE", help='override a key, e.g. dut.kind="sil"')
     r.add_argument("--no-progress", action="store_true")
     sub.add_parser("scenarios", help="list the shipped scenarios")
     rep = sub.add_parser("report", help="re-plot a run directory")
@@ -131,25 +154,37 @@ def main(argv=None) -> int:
     rp.add_argument("--out", default="out/reproduction", help="output directory (report.md, figures, results.json)")
     rp.add_argument("--quick", action="store_true", help="coarser grids and fewer sweep points (what make test runs)")
     rp.add_argument("--jobs", type=int, default=None, help="worker processes (default: one per core)")
-    rp.add_argument("--defect", default="none", choices=["none", "zero_torque", "flip_kf", "frozen_integrator"],
-                    help="a negative control: run every claim with a broken controller")
+    rp.add_argument(
+        "--defect",
+        default="none",
+        choices=["none", "zero_torque", "flip_kf", "frozen_integrator"],
+        help="a negative control: run every claim with a broken controller",
+    )
     rp.add_argument("--only", nargs="+", metavar="ID", help="only these claims (their numbers)")
     tu = sub.add_parser("tune", help="gains from the margins of Theorem 1, verified on the rig")
-    tu.add_argument("--config", required=True, help="scenario TOML (its robot, limits and experiment), or a shipped name")
+    tu.add_argument(
+        "--config", required=True, help="scenario TOML (its robot, limits and experiment), or a shipped name"
+    )
     tu.add_argument("--margin", type=float, default=0.25, help="least relative margin on each of (18), (19), (20)")
     tu.add_argument("--step", type=float, default=0.05, help="design disturbance: a step off upright, rad")
     tu.add_argument("--write", metavar="OUT.toml", help="write a scenario file with the tuned gains")
     tu.add_argument("--no-verify", action="store_true", help="skip the check on the Box2D rig")
     sw = sub.add_parser("sweep", help="seeded Monte Carlo over robot and bench variation")
     sw.add_argument("--config", required=True, help="scenario TOML file, or the name of a shipped scenario")
-    sw.add_argument("--vary", action="append", default=[], metavar="KEY=RANGE",
-                    help="a key and its range: +-P%% (relative), +-X (absolute) or LO:HI; repeatable")
+    sw.add_argument(
+        "--vary",
+        action="append",
+        default=[],
+        metavar="KEY=RANGE",
+        help="a key and its range: +-P%% (relative), +-X (absolute) or LO:HI; repeatable",
+    )
     sw.add_argument("--runs", type=int, default=100)
     sw.add_argument("--seed", type=int, default=1, help="the sweep's seed: each run's follows from it")
     sw.add_argument("--jobs", type=int, default=1, help="worker processes (or Dask workers)")
     sw.add_argument("--executor", default="process", choices=["process", "dask"])
-    sw.add_argument("--scheduler", default=None, metavar="HOST:PORT",
-                    help="a Dask scheduler (default: a LocalCluster on 127.0.0.1)")
+    sw.add_argument(
+        "--scheduler", default=None, metavar="HOST:PORT", help="a Dask scheduler (default: a LocalCluster on 127.0.0.1)"
+    )
     sw.add_argument("--set", action="append", metavar="KEY=VALUE", help="a key set the same in every run")
     sw.add_argument("--out", required=True, help="output directory (runs.csv, summary.json, sweep.png)")
     so = sub.add_parser("soak", help="the SIL firmware for a long time under random faults")
@@ -166,9 +201,11 @@ def main(argv=None) -> int:
         except scn.ScenarioError as e:
             print(f"upright soak: {e}", file=sys.stderr)
             return 2
-        print(f"soak       {v['seconds']:g} s, {v['faults']} faults ({v['faults_failed']} failed), "
-              f"{v['unexplained_resets']} resets, integrator drift {v['integrator_drift_nm']:.4f} N m, "
-              f"RSS high-water growth {v['hwm_growth_kb_after_1min']} kB: {'passed' if v['passed'] else 'FAILED'}")
+        print(
+            f"soak       {v['seconds']:g} s, {v['faults']} faults ({v['faults_failed']} failed), "
+            f"{v['unexplained_resets']} resets, integrator drift {v['integrator_drift_nm']:.4f} N m, "
+            f"RSS high-water growth {v['hwm_growth_kb_after_1min']} kB: {'passed' if v['passed'] else 'FAILED'}"
+        )
         print(f"record     {Path(a.out) / 'soak.json'}")
         return 0 if v["passed"] else 1
     if a.cmd == "sweep":
@@ -241,15 +278,22 @@ def main(argv=None) -> int:
 
 def _aborted_record(out: Path, reason: str, detail: str, key: str | None = None) -> None:
     """A run that never started still leaves summary.json saying why (written atomically)."""
-    import json
 
     from .runner import write_atomic
 
     if (out / "summary.json").exists() and reason == "interrupted":
         return
     out.mkdir(parents=True, exist_ok=True)
-    rec = {"outcome": "aborted", "abort_reason": reason, "abort_detail": detail, "key": key, "ticks": 0,
-           "passed": False, "as_expected": False, "interrupted": reason == "interrupted"}
+    rec = {
+        "outcome": "aborted",
+        "abort_reason": reason,
+        "abort_detail": detail,
+        "key": key,
+        "ticks": 0,
+        "passed": False,
+        "as_expected": False,
+        "interrupted": reason == "interrupted",
+    }
     write_atomic(out / "summary.json", json.dumps(rec, indent=2) + "\n")
 
 

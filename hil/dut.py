@@ -1,10 +1,11 @@
 """Devices under test, as context managers that leave no process behind.
 
-  InprocDut    the C library through its Python binding, no bus: fastest, for sweeps
-  SilDut       the host firmware process (build/host/upright_fw_host), over a pty or SocketCAN
-  PilDut       the Cortex-M4 image in qemu-system-arm -M mps2-an386, MAVLink on UART0 over TCP
-  ExternalDut  a real MCU already on the bus: nothing to launch
+InprocDut    the C library through its Python binding, no bus: fastest, for sweeps
+SilDut       the host firmware process (build/host/upright_fw_host), over a pty or SocketCAN
+PilDut       the Cortex-M4 image in qemu-system-arm -M mps2-an386, MAVLink on UART0 over TCP
+ExternalDut  a real MCU already on the bus: nothing to launch
 """
+
 from __future__ import annotations
 
 import math
@@ -32,26 +33,42 @@ def firmware_params(sc: Scenario, rig, sim_clock: bool = False) -> dict:
     scenario's value even in lockstep."""
     c, r = sc.controller, sc.robot
     md, opt = sc.model(), sc.options()
-    env = upright_lib.env_magnitude(sc.environment.fx_n, sc.environment.fy_n, md["body_mass_kg"], sc.environment.gravity_mps2)
+    env = upright_lib.env_magnitude(
+        sc.environment.fx_n, sc.environment.fy_n, md["body_mass_kg"], sc.environment.gravity_mps2
+    )
     out = {
         "GAIN_CHECK": 1.0 if c.gain_check and r.passive.kind == "none" else 0.0,
         # with a passive ankle the harness checks Theorem 1 for the whole ankle (scenario.py): the node
         # sees only its own part, which in force_only mode has no PD term
-        "KP": c.kp, "KD": c.kd, "KF": c.kf, "THETA_D": c.theta_d_rad, "TAU_LIMIT": c.torque_limit_nm,
-        "RATE_FC": c.rate_cutoff_hz, "THETA_LIMIT": c.theta_limit_rad, "CONTACT_MIN": c.contact_min_n,
+        "KP": c.kp,
+        "KD": c.kd,
+        "KF": c.kf,
+        "THETA_D": c.theta_d_rad,
+        "TAU_LIMIT": c.torque_limit_nm,
+        "RATE_FC": c.rate_cutoff_hz,
+        "THETA_LIMIT": c.theta_limit_rad,
+        "CONTACT_MIN": c.contact_min_n,
         # In lockstep the harness sets the pace, and a shared or emulated host can pause it
         # for longer than 20 ms: a node on its own wall clock then gets its watchdog widened
         # to the harness's silence timeout. A sim-clock node and real-time runs keep the
         # scenario's watchdog.
-        "WDG_MS": c.watchdog_ms if sc.scenario.loop == "realtime" or sim_clock
+        "WDG_MS": c.watchdog_ms
+        if sc.scenario.loop == "realtime" or sim_clock
         else max(c.watchdog_ms, 1000.0 * sc.dut.timeout_s),
         "COMP_ASYM": 1.0 if c.compensate_asymmetry else 0.0,
-        "TOE_M": md["toe_m"], "HEEL_M": md["heel_m"], "FOOT_COM_M": md["foot_com_m"], "FOOT_MASS": md["foot_mass_kg"],
-        "BODY_MASS": md["body_mass_kg"], "BODY_COM": md["body_com_m"], "BODY_INERTIA": md["body_inertia_kgm2"],
+        "TOE_M": md["toe_m"],
+        "HEEL_M": md["heel_m"],
+        "FOOT_COM_M": md["foot_com_m"],
+        "FOOT_MASS": md["foot_mass_kg"],
+        "BODY_MASS": md["body_mass_kg"],
+        "BODY_COM": md["body_com_m"],
+        "BODY_INERTIA": md["body_inertia_kgm2"],
         "ENV_MAX": max(1.0, math.ceil(env * 1000) / 1000),
-        "ENC_CPR": float(r.encoder.counts_per_rev), "LC_NPC": rig.calibration.n_per_count,
+        "ENC_CPR": float(r.encoder.counts_per_rev),
+        "LC_NPC": rig.calibration.n_per_count,
         "LC_ZERO": float(rig.calibration.zero_count),
-        "ANKLE_H": opt["ankle_height_m"], "FOOT_COM_H": opt["foot_com_height_m"],
+        "ANKLE_H": opt["ankle_height_m"],
+        "FOOT_COM_H": opt["foot_com_height_m"],
         "COMP_SLOPE": 1.0 if opt["compensate_slope"] else 0.0,
         # A rig whose loadcell noise is below two ADC counts repeats values honestly:
         # the stuck-value check would call that STALE, so it is off there.
@@ -118,11 +135,24 @@ class InprocDut(Dut):
         self.frozen: float | None = None
         kf = -c.kf if self.defect == "flip_kf" else c.kf
         self.ctl = upright_lib.Controller(
-            c.variant, kp=c.kp, kd=c.kd, kf=kf, theta_d_rad=c.theta_d_rad, dt_s=rig.dt,
-            rate_cutoff_hz=c.rate_cutoff_hz, toe_m=md["toe_m"], heel_m=md["heel_m"], foot_com_m=md["foot_com_m"],
-            foot_mass_kg=md["foot_mass_kg"], gravity_mps2=sc.environment.gravity_mps2,
-            compensate_asymmetry=c.compensate_asymmetry, torque_limit_nm=c.torque_limit_nm,
-            theta_limit_rad=c.theta_limit_rad, contact_min_n=c.contact_min_n, **sc.options())
+            c.variant,
+            kp=c.kp,
+            kd=c.kd,
+            kf=kf,
+            theta_d_rad=c.theta_d_rad,
+            dt_s=rig.dt,
+            rate_cutoff_hz=c.rate_cutoff_hz,
+            toe_m=md["toe_m"],
+            heel_m=md["heel_m"],
+            foot_com_m=md["foot_com_m"],
+            foot_mass_kg=md["foot_mass_kg"],
+            gravity_mps2=sc.environment.gravity_mps2,
+            compensate_asymmetry=c.compensate_asymmetry,
+            torque_limit_nm=c.torque_limit_nm,
+            theta_limit_rad=c.theta_limit_rad,
+            contact_min_n=c.contact_min_n,
+            **sc.options(),
+        )
 
     def step(self, idx: int, sample, decoded=None) -> Reply:
         """One control step on this sample; decoded (a fault injector's) may
@@ -156,8 +186,9 @@ def _terminate(proc: subprocess.Popen, grace_s: float = 2.0) -> None:
         proc.wait()
 
 
-def _transport(sc: Scenario, out_dir: Path, device: str | None = None,
-               sim_clock_period_us: int | None = None) -> Transport:
+def _transport(
+    sc: Scenario, out_dir: Path, device: str | None = None, sim_clock_period_us: int | None = None
+) -> Transport:
     t = sc.transport
     if t.kind == "serial":
         stream = open_stream(device or t.device)
@@ -174,12 +205,27 @@ def _transport(sc: Scenario, out_dir: Path, device: str | None = None,
 def explain_gains(sc: Scenario) -> str:
     """Which of Theorem 1's conditions the scenario's gains fail, from the library."""
     c, r = sc.controller, sc.robot
-    env = upright_lib.env_magnitude(sc.environment.fx_n, sc.environment.fy_n, r.body_mass_kg, sc.environment.gravity_mps2)
-    m = upright_lib.gain_check(c.kp, c.kd, c.kf, max(1.0, env), robot={
-        "body_mass_kg": r.body_mass_kg, "body_com_m": r.body_com_m, "body_inertia_kgm2": r.body_inertia_kgm2,
-        "toe_m": r.toe_m, "heel_m": r.heel_m})
-    bad = [name for name, v in (("(18)", m.m18), ("(19)", min(m.m19_upper, m.m19_lower)), ("(20)", m.m20),
-                                ("(29)", m.hurwitz)) if not v > 0]
+    env = upright_lib.env_magnitude(
+        sc.environment.fx_n, sc.environment.fy_n, r.body_mass_kg, sc.environment.gravity_mps2
+    )
+    m = upright_lib.gain_check(
+        c.kp,
+        c.kd,
+        c.kf,
+        max(1.0, env),
+        robot={
+            "body_mass_kg": r.body_mass_kg,
+            "body_com_m": r.body_com_m,
+            "body_inertia_kgm2": r.body_inertia_kgm2,
+            "toe_m": r.toe_m,
+            "heel_m": r.heel_m,
+        },
+    )
+    bad = [
+        name
+        for name, v in (("(18)", m.m18), ("(19)", min(m.m19_upper, m.m19_lower)), ("(20)", m.m20), ("(29)", m.hurwitz))
+        if not v > 0
+    ]
     return ("the library's gain check fails " + ", ".join(bad)) if bad else "the gains pass Theorem 1"
 
 
@@ -198,8 +244,14 @@ class SilDut(Dut):
     kind = "sil"
 
     def __init__(self, sc: Scenario, rig, out_dir: Path):
-        binary = Path(sc.dut.binary) if sc.dut.binary else ROOT / "build" / "host" / (
-            "upright_fw_host" if sc.controller.variant == "fixed" else "upright_fw_host_f32")
+        binary = (
+            Path(sc.dut.binary)
+            if sc.dut.binary
+            else ROOT
+            / "build"
+            / "host"
+            / ("upright_fw_host" if sc.controller.variant == "fixed" else "upright_fw_host_f32")
+        )
         if not binary.exists():
             raise LinkError(f"SIL firmware {binary} not found: build it with `make fw-host`")
         self.sc = sc
@@ -219,10 +271,12 @@ class SilDut(Dut):
         if sc.transport.mav_key:
             args += ["--mav-key", sc.transport.mav_key]
         if any(f.kind in ("bus_off", "error_passive") for f in sc.faults):
-            args.append("--test-hooks")  # the CAN controller states vcan cannot produce, through the HAL's path  # provisioning over a trusted path: the command line
+            args.append(
+                "--test-hooks"
+            )  # the CAN controller states vcan cannot produce, through the HAL's path  # provisioning over a trusted path: the command line
         if sc.transport.kind == "serial":
             if sc.transport.device != "pty":
-                raise LinkError("a SIL DUT runs on a pty the harness creates: set transport.device = \"pty\"")
+                raise LinkError('a SIL DUT runs on a pty the harness creates: set transport.device = "pty"')
             self.link = _transport(sc, out_dir, sim_clock_period_us=period_us if sim_clock else None)
             args += ["--serial", self.link.stream.slave_path]
         elif sc.transport.kind == "socketcan":
@@ -232,8 +286,9 @@ class SilDut(Dut):
             raise LinkError(f"a SIL DUT speaks serial or socketcan, not {sc.transport.kind!r}")
         self.args = args
         try:
-            self.proc = subprocess.Popen(args, stdout=self.log_file, stderr=subprocess.PIPE, text=True,
-                                         start_new_session=True)
+            self.proc = subprocess.Popen(
+                args, stdout=self.log_file, stderr=subprocess.PIPE, text=True, start_new_session=True
+            )
             self._wait_ready(5.0)
         except BaseException:
             # a firmware that does not start leaves its link closed and its bus log readable
@@ -258,8 +313,9 @@ class SilDut(Dut):
             _terminate(self.proc)
         rest = self.proc.stderr.read() if self.proc.stderr else ""
         self.log_file.write(rest + "--- restarted by the harness (a reset fault) ---\n")
-        self.proc = subprocess.Popen(self.args, stdout=self.log_file, stderr=subprocess.PIPE, text=True,
-                                     start_new_session=True)
+        self.proc = subprocess.Popen(
+            self.args, stdout=self.log_file, stderr=subprocess.PIPE, text=True, start_new_session=True
+        )
         self._wait_ready(5.0)
 
     def _wait_ready(self, timeout_s: float) -> None:
@@ -301,17 +357,28 @@ def _free_port() -> int:
 # PIL boards under qemu-system-arm: the image, and the -serial arguments that put the
 # node's MAVLink UART on the TCP port (QEMU gives the board's UARTs in order).
 BOARDS = {
-    "mps2-an386": {"image": "mps2/upright_fw_mps2-an386.elf", "sim_image": "mps2/upright_fw_mps2-an386_simclock.elf",
-                   "serial_before": [], "icount": True},
+    "mps2-an386": {
+        "image": "mps2/upright_fw_mps2-an386.elf",
+        "sim_image": "mps2/upright_fw_mps2-an386_simclock.elf",
+        "serial_before": [],
+        "icount": True,
+    },
     # the STM32F4 port built for the emulator (no RCC, bxCAN or IWDG in QEMU's model): USART2 is the second UART
-    "netduinoplus2": {"image": "stm32f4/upright_fw_stm32f4_qemu.elf", "sim_image": None,
-                      "serial_before": ["-serial", "null"],
-                      # no watchdog in this build, and under -icount QEMU 7.2's model of this board delivered
-                      # nothing on USART2: it runs on QEMU's default clock
-                      "icount": False},
+    "netduinoplus2": {
+        "image": "stm32f4/upright_fw_stm32f4_qemu.elf",
+        "sim_image": None,
+        "serial_before": ["-serial", "null"],
+        # no watchdog in this build, and under -icount QEMU 7.2's model of this board delivered
+        # nothing on USART2: it runs on QEMU's default clock
+        "icount": False,
+    },
     # the micro:bit (nRF51822, Cortex-M0): the fixed-point firmware on ARMv6-M; its one UART
-    "microbit": {"image": "microbit/upright_fw_microbit.elf", "sim_image": "microbit/upright_fw_microbit_simclock.elf",
-                 "serial_before": [], "icount": True},
+    "microbit": {
+        "image": "microbit/upright_fw_microbit.elf",
+        "sim_image": "microbit/upright_fw_microbit_simclock.elf",
+        "serial_before": [],
+        "icount": True,
+    },
 }
 
 
@@ -329,13 +396,17 @@ class PilDut(Dut):
         # test image on the simulator's clock; every other run, the production image
         self.sim_clock = bool(sc.faults) and sc.scenario.loop == "lockstep"
         if self.sim_clock and board["sim_image"] is None:
-            raise LinkError(f"fault scenarios in PIL need a sim-clock image, which {sc.dut.board} has not: "
-                            "use dut.board = \"mps2-an386\" or \"microbit\"")
+            raise LinkError(
+                f"fault scenarios in PIL need a sim-clock image, which {sc.dut.board} has not: "
+                'use dut.board = "mps2-an386" or "microbit"'
+            )
         name = board["sim_image"] if self.sim_clock else board["image"]
         image = Path(sc.dut.image) if sc.dut.image else ROOT / "build" / name
         if not image.exists():
-            raise LinkError(f"PIL image {image} not found: build it with `make cross` "
-                            f"(the sim-clock test image: make {image.relative_to(ROOT) if image.is_relative_to(ROOT) else image})")
+            raise LinkError(
+                f"PIL image {image} not found: build it with `make cross` "
+                f"(the sim-clock test image: make {image.relative_to(ROOT) if image.is_relative_to(ROOT) else image})"
+            )
         qemu = shutil.which("qemu-system-arm")
         if qemu is None:
             raise LinkError("qemu-system-arm not found (Debian package qemu-system-arm)")
@@ -346,18 +417,33 @@ class PilDut(Dut):
             # -icount: the guest's clocks (SysTick, the CMSDK watchdog) advance with the instructions it
             # runs, 1 ns each, never while the host has QEMU descheduled: a loaded host would otherwise
             # let 10 ms of the watchdog's time pass while the guest ran none, and reset it for nothing
-            [qemu, "-M", sc.dut.board, "-nographic", "-monitor", "none",
-             *(["-icount", "shift=0,align=off,sleep=off"] if board["icount"] else []),
-             "-kernel", str(image), *board["serial_before"],
-             "-serial", f"tcp:127.0.0.1:{port},server=on,wait=on,nodelay=on"],
-            stdout=self.log_file, stderr=subprocess.STDOUT, start_new_session=True)
+            [
+                qemu,
+                "-M",
+                sc.dut.board,
+                "-nographic",
+                "-monitor",
+                "none",
+                *(["-icount", "shift=0,align=off,sleep=off"] if board["icount"] else []),
+                "-kernel",
+                str(image),
+                *board["serial_before"],
+                "-serial",
+                f"tcp:127.0.0.1:{port},server=on,wait=on,nodelay=on",
+            ],
+            stdout=self.log_file,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+        )
         try:
             stream = TcpStream("127.0.0.1", port, connect_timeout_s=10.0)
         except LinkError:
             _terminate(self.proc)
             raise
         log = out_dir / "bus.tlog" if sc.transport.log != "none" else None
-        self.link = MavlinkTransport(stream, log, sim_clock_period_us=int(round(rig.dt * 1e6)) if self.sim_clock else None)
+        self.link = MavlinkTransport(
+            stream, log, sim_clock_period_us=int(round(rig.dt * 1e6)) if self.sim_clock else None
+        )
         try:
             self.link.wait_heartbeat(sc.dut.timeout_s)  # the node announces itself at boot: its UART is up
             push_params(self.link, sc, rig, sim_clock=self.sim_clock)

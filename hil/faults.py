@@ -45,6 +45,7 @@ expect:
   counts        minimum values of the node's counters at the end of the run (UPR_HEALTH
                 fields, and rej_unknown, rej_length, rej_crc, rej_seq of UPR_TELEMETRY)
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -64,10 +65,22 @@ CAUSES = ("watchdog", "tilt", "contact", "stale", "e2e", "loop", "bus_off")
 OTHER_EXPECT = ("any", "none", "idle")
 CORRUPT_MODES = ("bitflip", "crc", "truncate")
 TARGETS = {
-    "drop": ("sample",), "duplicate": ("sample",), "reorder": ("sample",), "delay": ("sample",),
-    "corrupt": ("sample",), "stuck": CELLS + ("encoder",), "saturate": CELLS, "offset": CELLS, "gain": CELLS,
-    "glitch": ("encoder",), "out_of_range": ("encoder",), "nan": ("theta", "toe", "heel"), "stall": ("-",),
-    "reset": ("-",), "bus_off": ("-",), "error_passive": ("-",),
+    "drop": ("sample",),
+    "duplicate": ("sample",),
+    "reorder": ("sample",),
+    "delay": ("sample",),
+    "corrupt": ("sample",),
+    "stuck": CELLS + ("encoder",),
+    "saturate": CELLS,
+    "offset": CELLS,
+    "gain": CELLS,
+    "glitch": ("encoder",),
+    "out_of_range": ("encoder",),
+    "nan": ("theta", "toe", "heel"),
+    "stall": ("-",),
+    "reset": ("-",),
+    "bus_off": ("-",),
+    "error_passive": ("-",),
 }
 MAX_FAULTS = 10000  # an hour's soak has about 900
 
@@ -81,13 +94,13 @@ class FaultError(ValueError):
 @dataclass
 class Expect:
     fault: str = "any"
-    within_ms: float = -1.0       # < 0: not checked
+    within_ms: float = -1.0  # < 0: not checked
     latched: bool = True
     zero_torque: bool = True
-    clear_at_s: float = -1.0      # < 0: no clear
-    clear_refused: bool = False   # the clear must be refused (posture or contact still bad)
+    clear_at_s: float = -1.0  # < 0: no clear
+    clear_refused: bool = False  # the clear must be refused (posture or contact still bad)
     recover: bool = False
-    max_dtau_nm: float = -1.0     # < 0: not checked
+    max_dtau_nm: float = -1.0  # < 0: not checked
     counts: dict = field(default_factory=dict)
 
 
@@ -95,8 +108,8 @@ class Expect:
 class Fault:
     kind: str = ""
     at_s: float = 0.0
-    duration_s: float = 0.0       # 0: one period
-    target: str = ""              # "" : the kind's first target
+    duration_s: float = 0.0  # 0: one period
+    target: str = ""  # "" : the kind's first target
     rate: float = 1.0
     mode: str = "bitflip"
     delay_s: float = 0.0
@@ -129,7 +142,9 @@ def parse(items, duration_s: float, dut_kind: str, transport_kind: str, prefix: 
             raise FaultError(f"{key}.kind", f"must be one of {', '.join(KINDS)}, not {f.kind!r}")
         f.target = f.target or TARGETS[f.kind][0]
         if f.target not in TARGETS[f.kind]:
-            raise FaultError(f"{key}.target", f"a {f.kind} fault targets {', '.join(TARGETS[f.kind])}, not {f.target!r}")
+            raise FaultError(
+                f"{key}.target", f"a {f.kind} fault targets {', '.join(TARGETS[f.kind])}, not {f.target!r}"
+            )
         if not 0 <= f.at_s < duration_s:
             raise FaultError(f"{key}.at_s", f"must lie within the run, [0, {duration_s:g}) s, not {f.at_s}")
         if not 0 <= f.duration_s <= duration_s - f.at_s:
@@ -148,32 +163,41 @@ def parse(items, duration_s: float, dut_kind: str, transport_kind: str, prefix: 
             raise FaultError(f"{key}.value", f"a {f.kind} fault needs a value ({'N' if f.kind == 'offset' else 'rad'})")
         e = f.expect
         if e.fault not in CAUSES + OTHER_EXPECT:
-            raise FaultError(f"{key}.expect.fault", f"must be one of {', '.join(CAUSES + OTHER_EXPECT)}, not {e.fault!r}")
+            raise FaultError(
+                f"{key}.expect.fault", f"must be one of {', '.join(CAUSES + OTHER_EXPECT)}, not {e.fault!r}"
+            )
         if f.kind in BUS_KINDS and dut_kind != "sil":
-            raise FaultError(f"{key}.kind", f"{f.kind} is injected through the SIL host port's test hooks: "
-                                            "dut.kind = \"sil\" only")
+            raise FaultError(
+                f"{key}.kind", f'{f.kind} is injected through the SIL host port\'s test hooks: dut.kind = "sil" only'
+            )
         if f.kind == "reset" and dut_kind != "sil":
-            raise FaultError(f"{key}.kind", "a reset restarts the DUT's process: dut.kind = \"sil\" only so far")
+            raise FaultError(f"{key}.kind", 'a reset restarts the DUT\'s process: dut.kind = "sil" only so far')
         if e.clear_at_s >= 0 and not f.at_s < e.clear_at_s < duration_s:
             raise FaultError(f"{key}.expect.clear_at_s", f"must come after the onset ({f.at_s:g} s) and within the run")
         if e.clear_refused and (e.clear_at_s < 0 or e.recover):
             raise FaultError(f"{key}.expect.clear_refused", "needs expect.clear_at_s, and excludes recover")
         if e.recover and e.clear_at_s < 0 and e.fault != "none":
             raise FaultError(f"{key}.expect.recover", "needs expect.clear_at_s: a FAULT is latched until it is cleared")
-        if not isinstance(e.counts, dict) or not all(isinstance(v, int) and not isinstance(v, bool) and v >= 0
-                                                     for v in e.counts.values()):
+        if not isinstance(e.counts, dict) or not all(
+            isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in e.counts.values()
+        ):
             raise FaultError(f"{key}.expect.counts", "must be a table of counter = least value (whole numbers >= 0)")
         if f.kind in FRAME_KINDS and dut_kind == "inproc":
             raise FaultError(f"{key}.kind", f"a {f.kind} fault needs frames on a link: dut.kind sil, pil or external")
         if f.kind in FRAME_KINDS and transport_kind != "serial":
-            raise FaultError(f"{key}.kind", f"frame faults are injected on the serial (MAVLink) link only so far, "
-                                            f"not {transport_kind!r}")
+            raise FaultError(
+                f"{key}.kind",
+                f"frame faults are injected on the serial (MAVLink) link only so far, not {transport_kind!r}",
+            )
         if f.kind == "nan" and dut_kind != "inproc":
-            raise FaultError(f"{key}.kind", "the wire carries integer counts: a nan fault needs dut.kind = \"inproc\"")
+            raise FaultError(f"{key}.kind", 'the wire carries integer counts: a nan fault needs dut.kind = "inproc"')
         node_only = e.fault not in ("none", "any") or e.clear_at_s >= 0 or e.counts
         if dut_kind == "inproc" and node_only:
-            raise FaultError(f"{key}.expect", "FAULT states, clears and counters are the firmware's: in-process only "
-                                              "fault = \"none\" and max_dtau_nm can be checked")
+            raise FaultError(
+                f"{key}.expect",
+                "FAULT states, clears and counters are the firmware's: in-process only "
+                'fault = "none" and max_dtau_nm can be checked',
+            )
         out.append(f)
     starts = [f.at_s for f in out]
     if starts != sorted(starts):
@@ -192,12 +216,12 @@ class Injector:
         self.rng = random.Random(seed * 7919 + 17)
         self.windows = [f.window(dt) for f in faults]
         self._now: list = []  # (fault, index) active at tick self.k
-        self._next = 0        # the first fault not started yet
+        self._next = 0  # the first fault not started yet
         self.k = -1
-        self.held: dict = {}            # fault index -> the value held by a stuck fault
-        self.delayed: list = []         # (due tick, raw bytes)
+        self.held: dict = {}  # fault index -> the value held by a stuck fault
+        self.delayed: list = []  # (due tick, raw bytes)
         self.swap: bytes | None = None  # reorder: the frame waiting for the next one
-        self.events: list = []          # (t_s, kind, what)
+        self.events: list = []  # (t_s, kind, what)
         self.commands: dict = {}  # tick -> the commands to send before its sample: "clear", "arm", or a code
         for i, f in enumerate(faults):
             if f.expect.clear_at_s >= 0:
@@ -314,8 +338,17 @@ class Injector:
 
 # -------------------------------------------------------------------- checks
 
-def evaluate(faults: list[Fault], cols: dict, dt: float, counters: dict, causes: list, state_fault: int,
-             state_active: int, state_idle: int = 1) -> list[dict]:
+
+def evaluate(
+    faults: list[Fault],
+    cols: dict,
+    dt: float,
+    counters: dict,
+    causes: list,
+    state_fault: int,
+    state_active: int,
+    state_idle: int = 1,
+) -> list[dict]:
     """Each fault's expectations against the run: a row per fault with what
     was expected, what was measured, and whether it passed."""
     import numpy as np
@@ -328,9 +361,17 @@ def evaluate(faults: list[Fault], cols: dict, dt: float, counters: dict, causes:
         k0, k1 = f.window(dt)
         checks = []
         if k0 >= n:
-            rows.append({"fault": i, "kind": f.kind, "at_s": f.at_s, "passed": False,
-                         "checks": [{"check": "reached", "expected": f"tick {k0}", "measured": f"run ended at {n}",
-                                     "passed": False}]})
+            rows.append(
+                {
+                    "fault": i,
+                    "kind": f.kind,
+                    "at_s": f.at_s,
+                    "passed": False,
+                    "checks": [
+                        {"check": "reached", "expected": f"tick {k0}", "measured": f"run ended at {n}", "passed": False}
+                    ],
+                }
+            )
             continue
         kc = int(round(e.clear_at_s / dt)) if e.clear_at_s >= 0 else n
         # this fault's reach: until the next fault starts, and for "none" at most 0.5 s past its end
@@ -344,57 +385,125 @@ def evaluate(faults: list[Fault], cols: dict, dt: float, counters: dict, causes:
             seg = slice(k0 + 1, min(kc, n))  # the tick of the reset itself may still answer from before it
             ok_state = bool(np.all(state[seg] == state_idle)) if kc > k0 + 1 else False
             ok_tau = bool(np.all(tau[seg] == 0.0)) if kc > k0 + 1 else False
-            checks.append({"check": "IDLE", "expected": "IDLE, torque exactly 0, until the ARM", "measured":
-                           f"states {sorted(set(int(x) for x in state[seg]))}, max |tau| "
-                           f"{float(np.abs(tau[seg]).max()) if kc > k0 + 1 else 0:.3g}", "passed": ok_state and ok_tau})
+            checks.append(
+                {
+                    "check": "IDLE",
+                    "expected": "IDLE, torque exactly 0, until the ARM",
+                    "measured": f"states {sorted(set(int(x) for x in state[seg]))}, max |tau| "
+                    f"{float(np.abs(tau[seg]).max()) if kc > k0 + 1 else 0:.3g}",
+                    "passed": ok_state and ok_tau,
+                }
+            )
         elif e.fault == "none":
-            checks.append({"check": "no FAULT", "expected": f"none until {t[reach - 1]:.3f} s", "measured":
-                           "never" if kf is None else f"FAULT at {t[kf]:.4f} s", "passed": kf is None})
+            checks.append(
+                {
+                    "check": "no FAULT",
+                    "expected": f"none until {t[reach - 1]:.3f} s",
+                    "measured": "never" if kf is None else f"FAULT at {t[kf]:.4f} s",
+                    "passed": kf is None,
+                }
+            )
         else:
-            checks.append({"check": "FAULT", "expected": e.fault, "measured":
-                           "none" if kf is None else f"at {t[kf]:.4f} s, causes {sorted(set(causes)) or ['?']}",
-                           "passed": bool(kf is not None and (e.fault == "any" or e.fault in causes))})
+            checks.append(
+                {
+                    "check": "FAULT",
+                    "expected": e.fault,
+                    "measured": "none" if kf is None else f"at {t[kf]:.4f} s, causes {sorted(set(causes)) or ['?']}",
+                    "passed": bool(kf is not None and (e.fault == "any" or e.fault in causes)),
+                }
+            )
             if e.within_ms >= 0:
                 lat = None if kf is None else (t[kf] - t[max(0, k0 - 1)]) * 1000.0
-                checks.append({"check": "latency", "expected": f"<= {e.within_ms:g} ms after the last good tick",
-                               "measured": "no FAULT" if lat is None else f"{lat:.1f} ms",
-                               "passed": bool(lat is not None and lat <= e.within_ms + 1e-6)})
+                checks.append(
+                    {
+                        "check": "latency",
+                        "expected": f"<= {e.within_ms:g} ms after the last good tick",
+                        "measured": "no FAULT" if lat is None else f"{lat:.1f} ms",
+                        "passed": bool(lat is not None and lat <= e.within_ms + 1e-6),
+                    }
+                )
             if kf is not None and e.latched:
-                seg = state[kf:min(kc, n)]
+                seg = state[kf : min(kc, n)]
                 ok = bool(np.all(seg == state_fault))
-                checks.append({"check": "latched", "expected": "FAULT until the clear", "measured":
-                               "held" if ok else f"left FAULT at {t[kf + int(np.argmax(seg != state_fault))]:.4f} s",
-                               "passed": ok})
+                checks.append(
+                    {
+                        "check": "latched",
+                        "expected": "FAULT until the clear",
+                        "measured": "held"
+                        if ok
+                        else f"left FAULT at {t[kf + int(np.argmax(seg != state_fault))]:.4f} s",
+                        "passed": ok,
+                    }
+                )
             if kf is not None and e.zero_torque:
-                seg = tau[kf:min(kc, n)]
+                seg = tau[kf : min(kc, n)]
                 worst = float(np.abs(seg).max()) if seg.size else 0.0
-                checks.append({"check": "zero torque", "expected": "exactly 0 in FAULT", "measured": f"max |tau| {worst:.3g}",
-                               "passed": bool(worst == 0.0)})
+                checks.append(
+                    {
+                        "check": "zero torque",
+                        "expected": "exactly 0 in FAULT",
+                        "measured": f"max |tau| {worst:.3g}",
+                        "passed": bool(worst == 0.0),
+                    }
+                )
         if e.clear_refused:
-            seg = state[kc:min(n, kc + int(round(0.05 / dt)) + 1)] if kc < n else np.array([])
+            seg = state[kc : min(n, kc + int(round(0.05 / dt)) + 1)] if kc < n else np.array([])
             ok = bool(seg.size) and bool(np.all(seg == state_fault))
-            checks.append({"check": "clear refused", "expected": "FAULT 50 ms after the clear", "measured":
-                           "still FAULT" if ok else "not FAULT" if seg.size else "the run ended", "passed": ok})
+            checks.append(
+                {
+                    "check": "clear refused",
+                    "expected": "FAULT 50 ms after the clear",
+                    "measured": "still FAULT" if ok else "not FAULT" if seg.size else "the run ended",
+                    "passed": ok,
+                }
+            )
         if e.recover and kc < n:
-            after = np.nonzero(state[kc:min(n, kc + int(round(0.1 / dt)) + 1)] == state_active)[0]
-            checks.append({"check": "recover", "expected": "ACTIVE within 0.1 s of the clear", "measured":
-                           f"ACTIVE at {t[kc + int(after[0])]:.4f} s" if after.size else "not ACTIVE",
-                           "passed": bool(after.size)})
+            after = np.nonzero(state[kc : min(n, kc + int(round(0.1 / dt)) + 1)] == state_active)[0]
+            checks.append(
+                {
+                    "check": "recover",
+                    "expected": "ACTIVE within 0.1 s of the clear",
+                    "measured": f"ACTIVE at {t[kc + int(after[0])]:.4f} s" if after.size else "not ACTIVE",
+                    "passed": bool(after.size),
+                }
+            )
         elif e.recover:
-            checks.append({"check": "recover", "expected": "a clear within the run", "measured": "the run ended",
-                           "passed": False})
+            checks.append(
+                {"check": "recover", "expected": "a clear within the run", "measured": "the run ended", "passed": False}
+            )
         if e.max_dtau_nm >= 0:
             hi = min(n, k1 + int(round(0.5 / dt)))
             a = slice(max(1, k0), hi)
-            both = (state[a] == state_active) & (state[max(0, k0 - 1):hi - 1] == state_active)
-            steps = np.abs(np.diff(tau[max(0, k0 - 1):hi]))[both] if hi > k0 else np.array([])
+            both = (state[a] == state_active) & (state[max(0, k0 - 1) : hi - 1] == state_active)
+            steps = np.abs(np.diff(tau[max(0, k0 - 1) : hi]))[both] if hi > k0 else np.array([])
             worst = float(steps.max()) if steps.size else 0.0
-            checks.append({"check": "torque step", "expected": f"<= {e.max_dtau_nm:g} N m", "measured": f"{worst:.4g} N m",
-                           "passed": bool(worst <= e.max_dtau_nm)})
+            checks.append(
+                {
+                    "check": "torque step",
+                    "expected": f"<= {e.max_dtau_nm:g} N m",
+                    "measured": f"{worst:.4g} N m",
+                    "passed": bool(worst <= e.max_dtau_nm),
+                }
+            )
         for name, least in sorted(e.counts.items()):
             got = counters.get(name)
-            checks.append({"check": f"count {name}", "expected": f">= {least}", "measured": "not reported" if got is None
-                           else str(got), "passed": bool(got is not None and got >= least)})
-        rows.append({"fault": i, "kind": f.kind, "target": f.target, "at_s": f.at_s, "duration_s": f.duration_s,
-                     "passed": bool(all(c["passed"] for c in checks)), "checks": checks})
+            checks.append(
+                {
+                    "check": f"count {name}",
+                    "expected": f">= {least}",
+                    "measured": "not reported" if got is None else str(got),
+                    "passed": bool(got is not None and got >= least),
+                }
+            )
+        rows.append(
+            {
+                "fault": i,
+                "kind": f.kind,
+                "target": f.target,
+                "at_s": f.at_s,
+                "duration_s": f.duration_s,
+                "passed": bool(all(c["passed"] for c in checks)),
+                "checks": checks,
+            }
+        )
     return rows

@@ -1,6 +1,7 @@
 """The firmware's parameter table, read from its one source,
 firmware/app/upr_params.def (the X-macro list the C code includes): name,
 index, default, range, kind, unit and whether Theorem 1's check uses it."""
+
 from __future__ import annotations
 
 import re
@@ -9,8 +10,10 @@ from functools import lru_cache
 from pathlib import Path
 
 DEF_FILE = Path(__file__).resolve().parents[1] / "firmware" / "app" / "upr_params.def"
-_LINE = re.compile(r'^UPR_PARAM\(\s*(\w+)\s*,\s*([-+0-9.eE]+)f\s*,\s*([-+0-9.eE]+)f\s*,\s*([-+0-9.eE]+)f\s*,'
-                   r'\s*(REAL|INT)\s*,\s*"([^"]*)"\s*,\s*(GAINS|ROBOT|NONE)\s*,\s*"([^"]*)"\s*\)\s*$')
+_LINE = re.compile(
+    r"^UPR_PARAM\(\s*(\w+)\s*,\s*([-+0-9.eE]+)f\s*,\s*([-+0-9.eE]+)f\s*,\s*([-+0-9.eE]+)f\s*,"
+    r'\s*(REAL|INT)\s*,\s*"([^"]*)"\s*,\s*(GAINS|ROBOT|NONE)\s*,\s*"([^"]*)"\s*\)\s*$'
+)
 
 
 @dataclass(frozen=True)
@@ -22,7 +25,7 @@ class Param:
     max: float
     integer: bool
     unit: str
-    theorem1: str       # GAINS, ROBOT or NONE
+    theorem1: str  # GAINS, ROBOT or NONE
     text: str
 
 

@@ -5,6 +5,7 @@ CAN: firmware/proto/upright.dbc through cantools, plus E2E profile 1
 firmware/proto/upright.xml through pymavlink's mavgen (generated at build
 time into build/gen/py/upright_mav.py; generated here on first use if missing).
 """
+
 from __future__ import annotations
 
 import importlib.util
@@ -95,12 +96,13 @@ class FastLayout:
         for s in msg.signals:
             if s.byte_order != "little_endian":
                 raise ValueError(f"{msg.name}.{s.name}: FastLayout handles little-endian signals only")
-            self.sigs.append((s.name, s.start, s.length, s.is_signed, s.scale, s.offset,
-                              s.minimum, s.maximum, (1 << s.length) - 1))
+            self.sigs.append(
+                (s.name, s.start, s.length, s.is_signed, s.scale, s.offset, s.minimum, s.maximum, (1 << s.length) - 1)
+            )
 
     def encode(self, fields: dict) -> bytearray:
         word = 0
-        for name, start, length, signed, scale, offset, lo, hi, mask in self.sigs:
+        for name, start, _length, _signed, scale, offset, lo, hi, mask in self.sigs:
             v = fields.get(name, 0)
             if lo is not None and (v < lo - 1e-9 or v > hi + 1e-9):
                 raise ValueError(f"{self.name}.{name}: {v} outside [{lo}, {hi}]")
@@ -201,16 +203,22 @@ def serial_load(baud: int) -> dict:
     the simulator's clock, and MAVLink 2 then drops its 4 bytes, so the real
     link runs a little below this."""
     up = mav_frame_bytes("UPR_SENSOR_SAMPLE") * 1000 * 10
-    down = (mav_frame_bytes("UPR_TORQUE") * 1000 + (mav_frame_bytes("UPR_TELEMETRY")
-            + mav_frame_bytes("UPR_HEALTH")) * 10 + mav_frame_bytes("HEARTBEAT")) * 10
+    down = (
+        mav_frame_bytes("UPR_TORQUE") * 1000
+        + (mav_frame_bytes("UPR_TELEMETRY") + mav_frame_bytes("UPR_HEALTH")) * 10
+        + mav_frame_bytes("HEARTBEAT")
+    ) * 10
     return {"to_node_bps": up, "to_host_bps": down, "to_node": up / baud, "to_host": down / baud}
 
 
 def _dialect_enum(prefix: str) -> dict:
     """{value: name} of one of the dialect's enums (UPR_STATE_, UPR_CMD_, UPR_APP_FLAG_, UPR_FAULT_)."""
     m = mavlink_module()
-    return {getattr(m, k): k[len(prefix):] for k in dir(m)
-            if k.startswith(prefix) and not k.endswith("_ENUM_END") and isinstance(getattr(m, k), int)}
+    return {
+        getattr(m, k): k[len(prefix) :]
+        for k in dir(m)
+        if k.startswith(prefix) and not k.endswith("_ENUM_END") and isinstance(getattr(m, k), int)
+    }
 
 
 # Protocol constants, defined once: the dialect's enums (firmware/proto/upright.xml),
@@ -218,12 +226,29 @@ def _dialect_enum(prefix: str) -> dict:
 # DBC's value tables against them.
 STATES = _dialect_enum("UPR_STATE_")
 _m = mavlink_module()
-STATE_BOOT, STATE_IDLE, STATE_ACTIVE, STATE_FAULT = (_m.UPR_STATE_BOOT, _m.UPR_STATE_IDLE, _m.UPR_STATE_ACTIVE,
-                                                     _m.UPR_STATE_FAULT)
-CMD_NOP, CMD_ARM, CMD_DISARM, CMD_CLEAR_FAULT = _m.UPR_CMD_NOP, _m.UPR_CMD_ARM, _m.UPR_CMD_DISARM, _m.UPR_CMD_CLEAR_FAULT
-CMD_PARAM_BEGIN, CMD_PARAM_COMMIT, CMD_PARAM_ABORT = _m.UPR_CMD_PARAM_BEGIN, _m.UPR_CMD_PARAM_COMMIT, _m.UPR_CMD_PARAM_ABORT
+STATE_BOOT, STATE_IDLE, STATE_ACTIVE, STATE_FAULT = (
+    _m.UPR_STATE_BOOT,
+    _m.UPR_STATE_IDLE,
+    _m.UPR_STATE_ACTIVE,
+    _m.UPR_STATE_FAULT,
+)
+CMD_NOP, CMD_ARM, CMD_DISARM, CMD_CLEAR_FAULT = (
+    _m.UPR_CMD_NOP,
+    _m.UPR_CMD_ARM,
+    _m.UPR_CMD_DISARM,
+    _m.UPR_CMD_CLEAR_FAULT,
+)
+CMD_PARAM_BEGIN, CMD_PARAM_COMMIT, CMD_PARAM_ABORT = (
+    _m.UPR_CMD_PARAM_BEGIN,
+    _m.UPR_CMD_PARAM_COMMIT,
+    _m.UPR_CMD_PARAM_ABORT,
+)
 APP_FLAG_WATCHDOG, APP_FLAG_REJECTS, APP_FLAG_STALE, APP_FLAG_F32, APP_FLAG_CAN_PASSIVE = (
-    _m.UPR_APP_FLAG_WATCHDOG, _m.UPR_APP_FLAG_REJECTS, _m.UPR_APP_FLAG_STALE, _m.UPR_APP_FLAG_F32,
-    _m.UPR_APP_FLAG_CAN_PASSIVE)
+    _m.UPR_APP_FLAG_WATCHDOG,
+    _m.UPR_APP_FLAG_REJECTS,
+    _m.UPR_APP_FLAG_STALE,
+    _m.UPR_APP_FLAG_F32,
+    _m.UPR_APP_FLAG_CAN_PASSIVE,
+)
 TEST_CMD_BUS_OFF, TEST_CMD_ERROR_PASSIVE, TEST_CMD_ERROR_ACTIVE = 0xF1, 0xF2, 0xF3  # host port --test-hooks only
 FAULTS = {v: k.lower() for v, k in _dialect_enum("UPR_FAULT_").items()}  # 1: "watchdog", 4: "stale", ...

@@ -20,11 +20,13 @@ normal (the generalisation of (3)) and the foot's own weight m g cos(phi)
 split by (6). The ankle is on the contact line and fixed in space (the
 plate's pivot motion is neglected).
 """
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
 from functools import cached_property
+from itertools import pairwise
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -36,23 +38,24 @@ from rig_sim.plate import PlateProfile
 @dataclass(frozen=True)
 class Plant:
     """The paper's robot, SI units."""
-    M: float = 0.62            # body mass
-    L: float = 0.275           # ankle to body CoG
-    I: float = 0.052           # body inertia about the ankle
-    m: float = 0.49            # foot mass
-    l_toe: float = 0.06        # l_T
-    l_heel: float = 0.06       # l_H
-    l_g: float = 0.0           # l_G, + toward the toe
+
+    M: float = 0.62  # body mass
+    L: float = 0.275  # ankle to body CoG
+    I: float = 0.052  # body inertia about the ankle
+    m: float = 0.49  # foot mass
+    l_toe: float = 0.06  # l_T
+    l_heel: float = 0.06  # l_H
+    l_g: float = 0.0  # l_G, + toward the toe
     g: float = 9.81
     # world-frame constant force on the body's CoG, its linear build-up, and pushes (t, dur, fx, fy)
     fx: float = 0.0
     fy: float = 0.0
     ramp_s: float = 0.0
     pushes: tuple = ()
-    ankle_h: float = 0.0          # the ankle above the contact line: the push along the sole then has a moment
-    foot_h: float = 0.0           # the foot's centre of mass above the contact line: so has its weight along the sole
+    ankle_h: float = 0.0  # the ankle above the contact line: the push along the sole then has a moment
+    foot_h: float = 0.0  # the foot's centre of mass above the contact line: so has its weight along the sole
     plate: tuple = ((0.0, 0.0),)  # schedule (t, phi), + raises the toe
-    plate_blend_s: float = 0.0    # its corners' blends
+    plate_blend_s: float = 0.0  # its corners' blends
 
     @property
     def span(self) -> float:
@@ -65,7 +68,7 @@ class Plant:
     def force(self, t: float) -> tuple[float, float]:
         k = min(1.0, t / self.ramp_s) if self.ramp_s > 0 else 1.0
         fx, fy = self.fx * k, self.fy * k
-        for (t0, dur, px, py) in self.pushes:
+        for t0, dur, px, py in self.pushes:
             if t0 <= t < t0 + dur:
                 fx += px
                 fy += py
@@ -98,11 +101,12 @@ class Plant:
 @dataclass(frozen=True)
 class Law:
     """The PDF control law, continuous (the rig samples it at 1 ms)."""
+
     kp: float = 2.5
     kd: float = 1.5
     kf: float = 0.01
     theta_d: float = 0.0
-    compensate: bool = True       # (30)-(31) instead of (16)
+    compensate: bool = True  # (30)-(31) instead of (16)
     torque_limit: float = 3.0
     # the controller's own idea of the foot (it may differ from the plant's)
     l_toe: float | None = None
@@ -129,7 +133,7 @@ class Result:
     f_heel: np.ndarray
     phi: np.ndarray
     fell_at_s: float | None = None
-    lift_at_s: float | None = None       # first time F_T or F_H < 0 (the model's foot would lift)
+    lift_at_s: float | None = None  # first time F_T or F_H < 0 (the model's foot would lift)
     extra: dict = field(default_factory=dict)
 
 
@@ -163,8 +167,9 @@ def torque(law: Law, theta: float, theta_dot: float, tau_f: float) -> tuple[floa
     return tau, tau_theta, tau_force
 
 
-def accel_and_loads(plant: Plant, t: float, theta: float, theta_dot: float, tau: float,
-                    phi: float, phi_dot: float, phi_dd: float = 0.0) -> tuple[float, float, float]:
+def accel_and_loads(
+    plant: Plant, t: float, theta: float, theta_dot: float, tau: float, phi: float, phi_dot: float, phi_dd: float = 0.0
+) -> tuple[float, float, float]:
     """theta'' from (1) and the loads (4)-(5) at toe and heel."""
     P = plant
     lam = theta - phi
@@ -185,7 +190,7 @@ def accel_and_loads(plant: Plant, t: float, theta: float, theta_dot: float, tau:
     # and the foot's own weight along the sole (-m g sin phi) at its centre of mass
     m_along = P.ankle_h * f_t - P.foot_h * P.m * P.g * math.sin(phi)
     f_toe = -tau / P.span + m_t * wcos + P.l_heel / P.span * f_y + m_along / P.span  # (4)
-    f_heel = tau / P.span + m_h * wcos + P.l_toe / P.span * f_y - m_along / P.span   # (5)
+    f_heel = tau / P.span + m_h * wcos + P.l_toe / P.span * f_y - m_along / P.span  # (5)
     return lam_dd + phi_dd, f_toe, f_heel
 
 
@@ -197,17 +202,26 @@ def _rhs(plant: Plant, law: Law):
         th_dd, f_toe, f_heel = accel_and_loads(plant, t, theta, theta_dot, tau, phi, phi_dot, phi_dd)
         e = 0.0 if law.kf == 0 else _integrand(law, plant, f_toe, f_heel, theta)
         return [theta_dot, th_dd, e]
+
     return f
 
 
-def simulate(plant: Plant, law: Law, t_end: float, theta0: float = 0.0, dt_out: float = 0.01,
-             theta_limit: float = 1.0, rtol: float = 1e-8, atol: float = 1e-10) -> Result:
+def simulate(
+    plant: Plant,
+    law: Law,
+    t_end: float,
+    theta0: float = 0.0,
+    dt_out: float = 0.01,
+    theta_limit: float = 1.0,
+    rtol: float = 1e-8,
+    atol: float = 1e-10,
+) -> Result:
     """Integrate from rest at theta0 (tau_f = 0) to t_end, or to |theta| =
     theta_limit. Segment boundaries (plate corners, push edges, the end of a
     force ramp) are integrated across exactly."""
     cuts = {0.0, t_end}
     cuts.update(t for t in plant.profile.breakpoints() if 0 < t < t_end)
-    for (t0, dur, _, _) in plant.pushes:
+    for t0, dur, _, _ in plant.pushes:
         cuts.update(x for x in (t0, t0 + dur) if 0 < x < t_end)
     if 0 < plant.ramp_s < t_end:
         cuts.add(plant.ramp_s)
@@ -216,17 +230,19 @@ def simulate(plant: Plant, law: Law, t_end: float, theta0: float = 0.0, dt_out: 
 
     def fall(t, y):
         return abs(y[0]) - theta_limit
+
     fall.terminal = True  # type: ignore[attr-defined]
     t_out = np.arange(0.0, t_end + 1e-12, dt_out)
     y = np.array([theta0, 0.0, 0.0])
     ts, ys = [], []
     fell = None
-    for a, b in zip(cuts, cuts[1:]):
+    for a, b in pairwise(cuts):
         # the body's absolute rate is continuous where the plate's rate steps
         w_before = plant.phi(a - 1e-9)[1] if a > 0 else 0.0
         y[1] += plant.phi(a + 1e-9)[1] - w_before
-        sol = solve_ivp(f, (a, b), y, method="LSODA", rtol=rtol, atol=atol, events=fall,
-                        dense_output=True, max_step=0.05)
+        sol = solve_ivp(
+            f, (a, b), y, method="LSODA", rtol=rtol, atol=atol, events=fall, dense_output=True, max_step=0.05
+        )
         t_stop = float(sol.t_events[0][0]) if sol.status == 1 else b
         sel = t_out[(t_out >= a) & (t_out < t_stop)]
         ts.append(sel)
@@ -250,8 +266,15 @@ def _fill(plant: Plant, law: Law, t: np.ndarray, Y: np.ndarray, fell: float | No
         out["tau"][i], out["tau_theta"][i], out["tau_force"][i] = tau, tth, tfo
         out["f_toe"][i], out["f_heel"][i], out["phi"][i] = ft, fh, phi
     lift = np.nonzero((out["f_toe"] < 0) | (out["f_heel"] < 0))[0]
-    return Result(t=t, theta=Y[0], theta_dot=Y[1], tau_f=Y[2], fell_at_s=fell,
-                  lift_at_s=float(t[lift[0]]) if lift.size else None, **out)
+    return Result(
+        t=t,
+        theta=Y[0],
+        theta_dot=Y[1],
+        tau_f=Y[2],
+        fell_at_s=fell,
+        lift_at_s=float(t[lift[0]]) if lift.size else None,
+        **out,
+    )
 
 
 # ---------------------------------------------------------------- linearisation
@@ -264,8 +287,12 @@ def equilibrium(plant: Plant, law: Law, t: float = 1e9) -> np.ndarray:
         sol = fsolve(lambda x: [f(0.0, [x[0], 0.0, 0.0])[1]], [th_f], full_output=True, xtol=1e-13)
         return np.array([sol[0][0], 0.0, 0.0])
     guess = [th_f, 0.0, law.kp / law.kf * (th_f - law.theta_d)]
-    sol = fsolve(lambda x: [f(0.0, [x[0], 0.0, x[1]])[1], f(0.0, [x[0], 0.0, x[1]])[2]],
-                 [guess[0], guess[2]], full_output=True, xtol=1e-13)
+    sol = fsolve(
+        lambda x: [f(0.0, [x[0], 0.0, x[1]])[1], f(0.0, [x[0], 0.0, x[1]])[2]],
+        [guess[0], guess[2]],
+        full_output=True,
+        xtol=1e-13,
+    )
     return np.array([sol[0][0], 0.0, sol[0][1]])
 
 
@@ -300,9 +327,13 @@ def poles_eq26(plant: Plant, law: Law, t: float = 1e9) -> np.ndarray:
     level ground in the foot frame): a cross-check of the numerical Jacobian."""
     k = plant.mlg_env(t)
     ell = plant.span / 2
-    A = np.array([[0.0, 1.0, 0.0],
-                  [(k - law.kp) / plant.I, -law.kd / plant.I, law.kf / plant.I],
-                  [-law.kp / ell, -law.kd / ell, law.kf / ell]])
+    A = np.array(
+        [
+            [0.0, 1.0, 0.0],
+            [(k - law.kp) / plant.I, -law.kd / plant.I, law.kf / plant.I],
+            [-law.kp / ell, -law.kd / ell, law.kf / ell],
+        ]
+    )
     if law.kf == 0:
         A = A[:2, :2]
     ev = np.linalg.eigvals(A)
@@ -324,17 +355,42 @@ def open_loop_rate(plant: Plant, t: float = 1e9) -> float:
 def from_scenario(sc) -> tuple[Plant, Law]:
     """The Plant and Law of a hil Scenario (the controller's robot is the rig's)."""
     r, e, c = sc.robot, sc.environment, sc.controller
-    plant = Plant(M=r.body_mass_kg, L=r.body_com_m, I=r.body_inertia_kgm2, m=r.foot_mass_kg, l_toe=r.toe_m,
-                  l_heel=r.heel_m, l_g=r.foot_com_m, g=e.gravity_mps2, fx=e.fx_n, fy=e.fy_n, ramp_s=e.ramp_s,
-                  ankle_h=r.ankle_height_m, foot_h=r.ankle_height_m + r.foot_com_height_m,
-                  pushes=tuple((p.t_s, p.duration_s, p.fx_n, p.fy_n) for p in e.pushes),
-                  plate=tuple((float(a), float(b)) for a, b in sc.scenario.plate), plate_blend_s=sc.rig.plate_blend_s)
+    plant = Plant(
+        M=r.body_mass_kg,
+        L=r.body_com_m,
+        I=r.body_inertia_kgm2,
+        m=r.foot_mass_kg,
+        l_toe=r.toe_m,
+        l_heel=r.heel_m,
+        l_g=r.foot_com_m,
+        g=e.gravity_mps2,
+        fx=e.fx_n,
+        fy=e.fy_n,
+        ramp_s=e.ramp_s,
+        ankle_h=r.ankle_height_m,
+        foot_h=r.ankle_height_m + r.foot_com_height_m,
+        pushes=tuple((p.t_s, p.duration_s, p.fx_n, p.fy_n) for p in e.pushes),
+        plate=tuple((float(a), float(b)) for a, b in sc.scenario.plate),
+        plate_blend_s=sc.rig.plate_blend_s,
+    )
     from .scenario import effective_pd
 
     kp, kd, th_d = effective_pd(sc)  # a passive ankle (spring, muscles) adds to the PD part
     md, opt = sc.model(), sc.options()
-    law = Law(kp=kp, kd=kd, kf=c.kf, theta_d=th_d, compensate=c.compensate_asymmetry,
-              torque_limit=c.torque_limit_nm if sc.robot.passive.kind == "none" else math.inf, g=e.gravity_mps2,
-              l_toe=md["toe_m"], l_heel=md["heel_m"], l_g=md["foot_com_m"], m=md["foot_mass_kg"],
-              ankle_h=opt["ankle_height_m"], foot_h=opt["foot_com_height_m"], compensate_slope=opt["compensate_slope"])
+    law = Law(
+        kp=kp,
+        kd=kd,
+        kf=c.kf,
+        theta_d=th_d,
+        compensate=c.compensate_asymmetry,
+        torque_limit=c.torque_limit_nm if sc.robot.passive.kind == "none" else math.inf,
+        g=e.gravity_mps2,
+        l_toe=md["toe_m"],
+        l_heel=md["heel_m"],
+        l_g=md["foot_com_m"],
+        m=md["foot_mass_kg"],
+        ankle_h=opt["ankle_height_m"],
+        foot_h=opt["foot_com_height_m"],
+        compensate_slope=opt["compensate_slope"],
+    )
     return plant, law

@@ -1,6 +1,7 @@
 """Reports in the form of the paper's figures: fig5.png with the three panels
 of Fig. 5 (theta; tau, tau_theta and K_f tau_f; F_T and F_H), re-plottable
 from a run directory with `upright report DIR`."""
+
 from __future__ import annotations
 
 import csv

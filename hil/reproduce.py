@@ -11,6 +11,7 @@ frozen_integrator): a negative control, which must fail the claims that
 list it (hil/claims.py). The exit status is 0 when every claim passes
 (without --defect) or when every claim that must fail does (with it).
 """
+
 from __future__ import annotations
 
 import datetime as _dt
@@ -37,8 +38,14 @@ def _execute(spec: C.RunSpec, run_dir: str, defect: str) -> C.RunOut:
     return C.RunOut(spec.key, spec, summary, arrays)
 
 
-def run_claims(out: Path, quick: bool = False, jobs: int | None = None, defect: str = "none",
-               only: list | None = None, progress: bool = True) -> dict:
+def run_claims(
+    out: Path,
+    quick: bool = False,
+    jobs: int | None = None,
+    defect: str = "none",
+    only: list | None = None,
+    progress: bool = True,
+) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     run_dir = out / "runs"
     if run_dir.exists():
@@ -66,13 +73,28 @@ def run_claims(out: Path, quick: bool = False, jobs: int | None = None, defect: 
     tuned = _tune_section(out) if not only else None
     wall = time.monotonic() - t0
     summary = {
-        "quick": quick, "defect": defect, "jobs": jobs, "runs": len(specs), "wall_s": wall, "sim_wall_s": sim_wall,
+        "quick": quick,
+        "defect": defect,
+        "jobs": jobs,
+        "runs": len(specs),
+        "wall_s": wall,
+        "sim_wall_s": sim_wall,
         "date": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
         "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
-        "claims": [{"id": cr.id, "title": cr.title, "paper": cr.paper, "scenario": cr.scenario, "passed": cr.passed,
-                    "figure": cr.figure, "notes": cr.notes,
-                    "must_fail": list(next(c for c in selected if c.id == cr.id).must_fail),
-                    "checks": [vars(k) for k in cr.checks]} for cr in out_claims],
+        "claims": [
+            {
+                "id": cr.id,
+                "title": cr.title,
+                "paper": cr.paper,
+                "scenario": cr.scenario,
+                "passed": cr.passed,
+                "figure": cr.figure,
+                "notes": cr.notes,
+                "must_fail": list(next(c for c in selected if c.id == cr.id).must_fail),
+                "checks": [vars(k) for k in cr.checks],
+            }
+            for cr in out_claims
+        ],
         "tune": tuned,
     }
     (out / "results.json").write_text(json.dumps(summary, indent=2) + "\n")
@@ -89,8 +111,12 @@ def _tune_section(out: Path) -> dict:
     best, own = tune.tune(sc)
     vb = tune.verify(sc, best, out / "runs" / "tune_tuned")
     vo = tune.verify(sc, own, out / "runs" / "tune_paper")
-    return {"lines": tune.describe("tuned", best) + tune.describe("paper", own),
-            "speedup": best.sigma / own.sigma, "rig_tuned": vb, "rig_paper": vo}
+    return {
+        "lines": tune.describe("tuned", best) + tune.describe("paper", own),
+        "speedup": best.sigma / own.sigma,
+        "rig_tuned": vb,
+        "rig_paper": vo,
+    }
 
 
 def verdict(summary: dict) -> tuple[bool, list]:
@@ -110,17 +136,23 @@ def write_report(out: Path, s: dict) -> Path:
     L = []
     title = "Reproduction of the paper's claims"
     L.append(f"# {title}\n")
-    L.append("What each claim of \"Upright Posture Stabilization by Ground Reaction Force Control\" "
-             "becomes on the simulated bench: the scenario, the criterion, what the paper's model "
-             "predicts (`hil/reference.py`, scipy's solve_ivp of (1)-(6) and the poles of (26)-(28)) "
-             "and what the Box2D rig measured with the C library in the loop.\n")
+    L.append(
+        'What each claim of "Upright Posture Stabilization by Ground Reaction Force Control" '
+        "becomes on the simulated bench: the scenario, the criterion, what the paper's model "
+        "predicts (`hil/reference.py`, scipy's solve_ivp of (1)-(6) and the poles of (26)-(28)) "
+        "and what the Box2D rig measured with the C library in the loop.\n"
+    )
     mode = "quick (coarse grids)" if s["quick"] else "full"
-    L.append(f"- Run: `upright reproduce{' --quick' if s['quick'] else ''}"
-             f"{' --defect ' + s['defect'] if s['defect'] != 'none' else ''}`, {mode}, {s['runs']} simulations on "
-             f"{s['jobs']} workers in {s['wall_s']:.0f} s ({s['date']}; {s['machine']}).")
+    L.append(
+        f"- Run: `upright reproduce{' --quick' if s['quick'] else ''}"
+        f"{' --defect ' + s['defect'] if s['defect'] != 'none' else ''}`, {mode}, {s['runs']} simulations on "
+        f"{s['jobs']} workers in {s['wall_s']:.0f} s ({s['date']}; {s['machine']})."
+    )
     if s["defect"] != "none":
-        L.append(f"- **Negative control: the controller under test is broken ({s['defect']}).** "
-                 "Claims that list it must fail.")
+        L.append(
+            f"- **Negative control: the controller under test is broken ({s['defect']}).** "
+            "Claims that list it must fail."
+        )
     n_ok = sum(c["passed"] for c in s["claims"])
     L.append(f"- Claims passed: **{n_ok} of {len(s['claims'])}**.\n")
     L.append("| claim | the paper | scenario | criterion | expected | measured | pass |")
@@ -128,14 +160,17 @@ def write_report(out: Path, s: dict) -> Path:
     for c in s["claims"]:
         for i, k in enumerate(c["checks"]):
             head = (f"{c['id']}. {c['title']}", c["paper"], c["scenario"]) if i == 0 else ("", "", "")
-            L.append(f"| {head[0]} | {head[1]} | {head[2]} | {k['name']} | {k['expected']} | {k['measured']} | "
-                     f"{'yes' if k['passed'] else '**no**'} |")
+            L.append(
+                f"| {head[0]} | {head[1]} | {head[2]} | {k['name']} | {k['expected']} | {k['measured']} | "
+                f"{'yes' if k['passed'] else '**no**'} |"
+            )
     L.append("")
     for c in s["claims"]:
         L.append(f"## Claim {c['id']}: {c['title']} — {'passed' if c['passed'] else 'FAILED'}\n")
         L.append(f"The paper: {c['paper']}.\n")
-        L.append(f"Scenario: {c['scenario']}. Broken controllers that must fail it: "
-                 f"{', '.join(c['must_fail']) or 'none'}.\n")
+        L.append(
+            f"Scenario: {c['scenario']}. Broken controllers that must fail it: {', '.join(c['must_fail']) or 'none'}.\n"
+        )
         if c["figure"]:
             L.append(f"![claim {c['id']}]({c['figure']})\n")
         for n in c["notes"]:
@@ -145,21 +180,27 @@ def write_report(out: Path, s: dict) -> Path:
     t = s.get("tune")
     if t:
         L.append("## Gains from `upright tune --config paper_slope`\n")
-        L.append("The tuner maximises the slowest pole's decay rate with a margin of 25 % on each of (18)-(20), "
-                 "every pole within a quarter of the rate filter's bandwidth, and the paper's experiment and a "
-                 "0.05 rad step kept within 80 % of what the foot supports (hil/tune.py).\n")
+        L.append(
+            "The tuner maximises the slowest pole's decay rate with a margin of 25 % on each of (18)-(20), "
+            "every pole within a quarter of the rate filter's bandwidth, and the paper's experiment and a "
+            "0.05 rad step kept within 80 % of what the foot supports (hil/tune.py).\n"
+        )
         L.append("```")
         L += t["lines"]
         L.append("```\n")
-        L.append(f"The slowest pole decays **{t['speedup']:.1f}x faster** than with the paper's gains. On the rig, the "
-                 "paper's experiment (a 10 s lift, held 10 s):\n")
+        L.append(
+            f"The slowest pole decays **{t['speedup']:.1f}x faster** than with the paper's gains. On the rig, the "
+            "paper's experiment (a 10 s lift, held 10 s):\n"
+        )
         L.append("| gains | phase | final abs(theta - theta_f) | within 10 mrad of theta_f after |")
         L.append("|---|---|---|---|")
         for name, v in (("tuned", t["rig_tuned"]), ("paper", t["rig_paper"])):
             for p_ in v["phases"]:
                 after = p_["within_10mrad_after_s"]
-                L.append(f"| {name} | plate {p_['plate_rad']:+.2f} rad | {p_['final_error_rad']:.4f} rad | "
-                         f"{'never, in the phase' if after == float('inf') else f'{after:.1f} s'} |")
+                L.append(
+                    f"| {name} | plate {p_['plate_rad']:+.2f} rad | {p_['final_error_rad']:.4f} rad | "
+                    f"{'never, in the phase' if after == float('inf') else f'{after:.1f} s'} |"
+                )
         L.append("")
     p = out / "report.md"
     p.write_text("\n".join(L) + "\n")

@@ -7,6 +7,7 @@ answers with a torque, the rig applies it.
 
 A DUT that stops answering raises DutSilent (with the DUT's log tail), never hangs.
 """
+
 from __future__ import annotations
 
 import collections
@@ -17,6 +18,7 @@ import os
 import sys
 import time
 from dataclasses import dataclass, field
+from itertools import pairwise
 from pathlib import Path
 
 import numpy as np
@@ -43,9 +45,22 @@ class Trace:
     """The run's columns, kept in numpy blocks of CHUNK rows (14 doubles a
     tick: an hour's soak at 1 kHz is 400 MB, not the 2 GB of Python tuples)."""
 
-    cols = ("t_s", "theta_rad", "theta_dot_radps", "tau_nm", "tau_theta_nm", "tau_force_nm",
-            "f_toe_n", "f_heel_n", "plate_rad", "flags", "state", "toe_contact", "heel_contact",
-            "tau_ankle_nm")  # the torque across the ankle: the motor's (lagged, limited) plus a passive ankle's
+    cols = (
+        "t_s",
+        "theta_rad",
+        "theta_dot_radps",
+        "tau_nm",
+        "tau_theta_nm",
+        "tau_force_nm",
+        "f_toe_n",
+        "f_heel_n",
+        "plate_rad",
+        "flags",
+        "state",
+        "toe_contact",
+        "heel_contact",
+        "tau_ankle_nm",
+    )  # the torque across the ankle: the motor's (lagged, limited) plus a passive ankle's
     CHUNK = 65536
 
     def __init__(self):
@@ -88,7 +103,7 @@ def phases(profile: list, duration_s: float, min_s: float = 3.0) -> list:
     if pts[-1][0] < duration_s:
         pts.append((duration_s, pts[-1][1]))
     out = []
-    for (t0, a0), (t1, a1) in zip(pts, pts[1:]):
+    for (t0, a0), (t1, a1) in pairwise(pts):
         t1 = min(t1, duration_s)
         if a0 == a1 and t1 - t0 >= min_s:
             if out and out[-1]["t_end_s"] == t0 and out[-1]["plate_rad"] == a0:
@@ -102,12 +117,21 @@ def eq30_integrand(sc: Scenario, f_toe: np.ndarray, f_heel: np.ndarray, theta: n
     """The integrand of (30) (or (16)) for these loads, computed by the library
     itself (upr_controller_error_f32) with the controller's idea of the robot."""
     md = sc.model()
-    ctl = upright_lib.Controller("float", toe_m=md["toe_m"], heel_m=md["heel_m"], foot_com_m=md["foot_com_m"],
-                                 foot_mass_kg=md["foot_mass_kg"], gravity_mps2=sc.environment.gravity_mps2,
-                                 compensate_asymmetry=sc.controller.compensate_asymmetry, **sc.options())
+    ctl = upright_lib.Controller(
+        "float",
+        toe_m=md["toe_m"],
+        heel_m=md["heel_m"],
+        foot_com_m=md["foot_com_m"],
+        foot_mass_kg=md["foot_mass_kg"],
+        gravity_mps2=sc.environment.gravity_mps2,
+        compensate_asymmetry=sc.controller.compensate_asymmetry,
+        **sc.options(),
+    )
     th = np.zeros_like(f_toe) if theta is None else theta
-    return np.array([ctl.force_error(a, b, c) for a, b, c in zip(f_toe.tolist(), f_heel.tolist(), th.tolist())],
-                    dtype=float)
+    return np.array(
+        [ctl.force_error(a, b, c) for a, b, c in zip(f_toe.tolist(), f_heel.tolist(), th.tolist(), strict=True)],
+        dtype=float,
+    )
 
 
 FALL_TOL = 0.25  # a predicted fall happens within 25 % of the reference model's time
@@ -120,8 +144,9 @@ def predicted_fall_s(sc: Scenario) -> float | None:
     from . import reference
 
     plant, law = reference.from_scenario(sc)
-    r = reference.simulate(plant, law, sc.scenario.duration_s, theta0=sc.scenario.theta0_rad,
-                           theta_limit=sc.controller.theta_limit_rad)
+    r = reference.simulate(
+        plant, law, sc.scenario.duration_s, theta0=sc.scenario.theta0_rad, theta_limit=sc.controller.theta_limit_rad
+    )
     return r.fell_at_s
 
 
@@ -192,6 +217,7 @@ def _arm(dut, rig, sc: Scenario, timeout_s: float) -> int:
 @dataclass
 class RunState:
     """What a run has gathered so far: enough to write its record on any exit."""
+
     sc: Scenario
     out: Path
     dt: float
@@ -200,7 +226,7 @@ class RunState:
     fell_t: float | None = None
     dut_fault: str | None = None
     interrupted: bool = False
-    abort_reason: str | None = None      # dut_exited, link_error, silence, interrupted, harness_error
+    abort_reason: str | None = None  # dut_exited, link_error, silence, interrupted, harness_error
     abort_detail: str | None = None
     lat: list = field(default_factory=list)
     jit: list = field(default_factory=list)
@@ -262,8 +288,14 @@ def write_atomic(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
-def run(sc: Scenario, out_dir: str | Path, progress: bool | None = None, realtime_stats: bool = True,
-        figure: bool = True, arrays: dict | None = None) -> dict:
+def run(
+    sc: Scenario,
+    out_dir: str | Path,
+    progress: bool | None = None,
+    realtime_stats: bool = True,
+    figure: bool = True,
+    arrays: dict | None = None,
+) -> dict:
     """Run one scenario: setup, arm, loop, teardown, report. Writes
     scenario.json at once, streams trace.csv, and writes summary.json
     atomically on every exit, with its outcome and, for a run that ended
@@ -357,16 +389,20 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
     realtime = sc.scenario.loop == "realtime"
     inproc = isinstance(dut, InprocDut)
     timeout = sc.dut.timeout_s
-    prog = Progress(n, (sc.scenario.duration_s > 3.0) if progress is None else progress,
-                    f"upright {sc.scenario.name} ({sc.dut.kind}{'' if inproc else ', ' + sc.transport.kind})")
+    prog = Progress(
+        n,
+        (sc.scenario.duration_s > 3.0) if progress is None else progress,
+        f"upright {sc.scenario.name} ({sc.dut.kind}{'' if inproc else ', ' + sc.transport.kind})",
+    )
     pending: collections.deque = collections.deque()  # (sample index, send time) awaiting a reply
     tau = 0.0
     t_next = time.perf_counter()
     silent_since = None
     delay = int(round(sc.rig.sensor_delay_s / dt))
     queue: collections.deque = collections.deque(maxlen=delay + 1)
-    inj = fl.Injector(sc.faults, dt, sc.scenario.seed, rig, on_reset=getattr(dut, "restart", None)) \
-        if sc.faults else None
+    inj = (
+        fl.Injector(sc.faults, dt, sc.scenario.seed, rig, on_reset=getattr(dut, "restart", None)) if sc.faults else None
+    )
     if inj is not None and not inproc:
         dut.link.tx_filter = inj.frames
     try:
@@ -381,7 +417,9 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
                 r = dut.step(idx, s_tx, inj.decoded if inj is not None else None)
             else:
                 for cmd in cmds:
-                    dut.link.command(proto.CMD_CLEAR_FAULT if cmd == "clear" else proto.CMD_ARM if cmd == "arm" else cmd)
+                    dut.link.command(
+                        proto.CMD_CLEAR_FAULT if cmd == "clear" else proto.CMD_ARM if cmd == "arm" else cmd
+                    )
                 if realtime:
                     now = time.perf_counter()
                     while now < t_next:
@@ -438,19 +476,37 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
                 parts = (r.tau_theta_nm, r.tau_force_nm, r.flags, r.state)
             else:
                 parts = (float("nan"), float("nan"), 0, -1)
-            st.trace.add(s.t_s, s.theta_rad, s.theta_dot_radps, tau, parts[0], parts[1], s.f_toe_n, s.f_heel_n,
-                         s.plate_rad, parts[2], parts[3], s.toe_contact, s.heel_contact, s.tau_applied_nm)
+            st.trace.add(
+                s.t_s,
+                s.theta_rad,
+                s.theta_dot_radps,
+                tau,
+                parts[0],
+                parts[1],
+                s.f_toe_n,
+                s.f_heel_n,
+                s.plate_rad,
+                parts[2],
+                parts[3],
+                s.toe_contact,
+                s.heel_contact,
+                s.tau_applied_nm,
+            )
             rig.step(tau)
             # a fall: the body beyond the limit, or the library's fall latch (in a fault scenario
             # the latch may answer an injected sensor fault: there only the body's angle counts)
             if abs(s.theta_rad) > sc.controller.theta_limit_rad or (
-                    inj is None and r is not None and r.flags & FALL_FLAG):
+                inj is None and r is not None and r.flags & FALL_FLAG
+            ):
                 st.fell, st.fell_t = True, s.t_s
                 # what the truth was when the fall was called: a latch that trips while the
                 # body is within the limit and both contacts hold is a false detection
-                st.fall_truth = {"by": "truth" if abs(s.theta_rad) > sc.controller.theta_limit_rad else "controller",
-                                 "theta_rad": float(s.theta_rad), "toe_contact": bool(s.toe_contact),
-                                 "heel_contact": bool(s.heel_contact)}
+                st.fall_truth = {
+                    "by": "truth" if abs(s.theta_rad) > sc.controller.theta_limit_rad else "controller",
+                    "theta_rad": float(s.theta_rad),
+                    "toe_contact": bool(s.toe_contact),
+                    "heel_contact": bool(s.heel_contact),
+                }
                 break
             if r is not None and r.state == STATE_FAULT and st.dut_fault is None:
                 # a FAULT that is not a fall (the watchdog): zero torque from here on
@@ -513,8 +569,9 @@ def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
             ok = False
             continue
         th_f = float(theta[sel].mean())
-        ph_out.append({**ph, "theta_final_rad": th_f, "theta_expected_rad": exp,
-                       "force_error_final_n": float(e30[sel].mean())})
+        ph_out.append(
+            {**ph, "theta_final_rad": th_f, "theta_expected_rad": exp, "force_error_final_n": float(e30[sel].mean())}
+        )
         ok = ok and abs(th_f - exp) <= sc.scenario.tolerance_rad
     fall_pred = None
     if sc.scenario.expect == "fall":
@@ -524,20 +581,32 @@ def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
             fall_pred = None
     fall_ok = fell and not aborted and fall_pred is not None and abs(st.fell_t - fall_pred) <= FALL_TOL * fall_pred
     # a fault scenario's FAULTs are what it provokes: its run completes unless it fell or died
-    outcome = ("aborted" if aborted else "fell" if fell else
-               "dut_fault" if st.dut_fault and not sc.faults else "completed")
+    outcome = (
+        "aborted" if aborted else "fell" if fell else "dut_fault" if st.dut_fault and not sc.faults else "completed"
+    )
     fault_rows = []
     if sc.faults:
         counters = dict(st.dut_health)
         counters.update({f"rej_{k}": v for k, v in st.dut_status.get("rejects", {}).items()})
-        fault_rows = fl.evaluate(sc.faults, cols, dt, counters, st.fault_causes, STATE_FAULT, STATE_ACTIVE,
-                                 proto.STATE_IDLE) if len(t) else []
+        fault_rows = (
+            fl.evaluate(sc.faults, cols, dt, counters, st.fault_causes, STATE_FAULT, STATE_ACTIVE, proto.STATE_IDLE)
+            if len(t)
+            else []
+        )
         faults_ok = bool(fault_rows) and all(r["passed"] for r in fault_rows) and not aborted
         # a fault scenario that expects to stand must also recover its posture: the phases,
         # and no fall; one that expects 'fault' is judged by the node's responses alone
-        ok = faults_ok and (sc.scenario.expect == "fault" or (not fell and all(
-            p["theta_final_rad"] is not None and abs(p["theta_final_rad"] - p["theta_expected_rad"])
-            <= sc.scenario.tolerance_rad for p in ph_out)))
+        ok = faults_ok and (
+            sc.scenario.expect == "fault"
+            or (
+                not fell
+                and all(
+                    p["theta_final_rad"] is not None
+                    and abs(p["theta_final_rad"] - p["theta_expected_rad"]) <= sc.scenario.tolerance_rad
+                    for p in ph_out
+                )
+            )
+        )
     summary = {
         "scenario": sc.scenario.name,
         "source": sc.source,
@@ -548,14 +617,23 @@ def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
         "fell": fell,
         "fell_at_s": st.fell_t if fell else None,
         "fall_truth": st.fall_truth,
-        "false_fall": bool(fell and st.fall_truth is not None and st.fall_truth["by"] == "controller"
-                           and st.fall_truth["toe_contact"] and st.fall_truth["heel_contact"]),
+        "false_fall": bool(
+            fell
+            and st.fall_truth is not None
+            and st.fall_truth["by"] == "controller"
+            and st.fall_truth["toe_contact"]
+            and st.fall_truth["heel_contact"]
+        ),
         "dut_fault": st.dut_fault,
         "dut_fault_at_s": st.fell_t if st.dut_fault else None,
         "expect": sc.scenario.expect,
         "fall_expected_at_s": fall_pred,
-        "as_expected": {"stand": bool(ok), "fall": bool(fall_ok), "fault": bool(ok),
-                        "offset": not fell and not aborted and st.dut_fault is None and not ok}[sc.scenario.expect],
+        "as_expected": {
+            "stand": bool(ok),
+            "fall": bool(fall_ok),
+            "fault": bool(ok),
+            "offset": not fell and not aborted and st.dut_fault is None and not ok,
+        }[sc.scenario.expect],
         "faults": fault_rows,
         "fault_causes": st.fault_causes,
         "fault_events": [list(e) for e in st.fault_events[:200]],
@@ -583,15 +661,23 @@ def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
         summary["realtime"] = {
             "deadline_misses": st.misses,
             "deadline_misses_per_10k": 1e4 * st.misses / len(trace) if len(trace) else None,
-            "latency_us": {"mean": float(la.mean()) if la.size else None,
-                           "p50": float(np.percentile(la, 50)) if la.size else None,
-                           "p99": float(np.percentile(la, 99)) if la.size else None,
-                           "max": float(la.max()) if la.size else None},
+            "latency_us": {
+                "mean": float(la.mean()) if la.size else None,
+                "p50": float(np.percentile(la, 50)) if la.size else None,
+                "p99": float(np.percentile(la, 99)) if la.size else None,
+                "max": float(la.max()) if la.size else None,
+            },
             # sample sent to its reply received, on log-spaced bins (the last bin is open)
-            "latency_hist_us": {"edges": LATENCY_EDGES_US,
-                                "counts": np.histogram(np.clip(la, 0, LATENCY_EDGES_US[-1]),
-                                                       bins=LATENCY_EDGES_US)[0].tolist() if la.size else []},
-            "jitter_us": {"mean": float(ji.mean()) if ji.size else None, "p99": float(np.percentile(ji, 99)) if ji.size else None,
-                          "max": float(ji.max()) if ji.size else None},
+            "latency_hist_us": {
+                "edges": LATENCY_EDGES_US,
+                "counts": np.histogram(np.clip(la, 0, LATENCY_EDGES_US[-1]), bins=LATENCY_EDGES_US)[0].tolist()
+                if la.size
+                else [],
+            },
+            "jitter_us": {
+                "mean": float(ji.mean()) if ji.size else None,
+                "p99": float(np.percentile(ji, 99)) if ji.size else None,
+                "max": float(ji.max()) if ji.size else None,
+            },
         }
     return summary

@@ -37,6 +37,7 @@ slope held 10 s, then level again):
 An unknown key, a wrong type or an impossible value raises ScenarioError
 naming the dotted key, before anything starts.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -66,13 +67,14 @@ class ScenarioError(ValueError):
 class ModelSection:
     """What the controller believes about the robot (its compensation (30)
     and its gain check use it). A value left at -1 is the rig's own."""
+
     body_mass_kg: float = -1.0
     body_com_m: float = -1.0
     body_inertia_kgm2: float = -1.0
     foot_mass_kg: float = -1.0
     toe_m: float = -1.0
     heel_m: float = -1.0
-    foot_com_m: float = -1.0e9   # a negative l_G is meaningful: unset is -1e9
+    foot_com_m: float = -1.0e9  # a negative l_G is meaningful: unset is -1e9
     ankle_height_m: float = -1.0
     foot_com_height_m: float = -1.0e9
 
@@ -90,9 +92,9 @@ class ControllerSection:
     theta_limit_rad: float = 1.0
     contact_min_n: float = 0.2
     watchdog_ms: float = 20.0
-    gain_check: bool = True   # false: the firmware does not enforce Theorem 1 (to show what unsafe gains do)
-    mode: str = "pdf"         # "force_only": the controller commands K_f tau_f alone (eq. 36); a passive ankle
-                              # (robot.passive) supplies the PD part; kp and kd must be 0
+    gain_check: bool = True  # false: the firmware does not enforce Theorem 1 (to show what unsafe gains do)
+    mode: str = "pdf"  # "force_only": the controller commands K_f tau_f alone (eq. 36); a passive ankle
+    # (robot.passive) supplies the PD part; kp and kd must be 0
     model: ModelSection = field(default_factory=ModelSection)  # the controller's robot, if not the rig's
     compensate_ankle: bool = False  # option: the moments of the forces along the sole at a raised ankle
     compensate_slope: bool = False  # option: (30)-(31) with the foot's weight m g cos(theta)
@@ -114,26 +116,26 @@ class ScenarioSection:
 @dataclass
 class RigSection:
     plate_length_m: float = 0.6
-    plate_pivot_x_m: float = -0.3      # the plate's hinge, from the foot's centre (+ toward the toe)
-    plate_blend_s: float = 0.5         # the profile's corners rounded over this long (no velocity steps)
-    dt_s: float = 0.001                # control period (the firmware's too)
-    substeps: int = 1                  # Box2D steps per control period
+    plate_pivot_x_m: float = -0.3  # the plate's hinge, from the foot's centre (+ toward the toe)
+    plate_blend_s: float = 0.5  # the profile's corners rounded over this long (no velocity steps)
+    dt_s: float = 0.001  # control period (the firmware's too)
+    substeps: int = 1  # Box2D steps per control period
     velocity_iterations: int = 20
     position_iterations: int = 8
-    sensor_delay_s: float = 0.0        # the sample reaches the controller this late (whole control periods)
+    sensor_delay_s: float = 0.0  # the sample reaches the controller this late (whole control periods)
 
 
 @dataclass
 class DutSection:
     kind: str = "inproc"
-    binary: str = ""      # SIL: default build/host/upright_fw_host (fixed) or _f32
-    image: str = ""       # PIL: default the board's image (build/mps2/..., build/stm32f4/..._qemu.elf)
+    binary: str = ""  # SIL: default build/host/upright_fw_host (fixed) or _f32
+    image: str = ""  # PIL: default the board's image (build/mps2/..., build/stm32f4/..._qemu.elf)
     board: str = "mps2-an386"  # PIL: the QEMU machine, "mps2-an386", "netduinoplus2" (the STM32F4 port) or "microbit" (Cortex-M0)
     timeout_s: float = 5.0  # a DUT silent this long is an error (lockstep)
-    defect: str = "none"    # inproc only, negative controls: "zero_torque", "flip_kf", "frozen_integrator"
+    defect: str = "none"  # inproc only, negative controls: "zero_torque", "flip_kf", "frozen_integrator"
     defect_at_s: float = 2.0  # frozen_integrator: K_f tau_f is held from this time on
     params: dict = field(default_factory=dict)  # node parameters over the scenario's (firmware/app/upr_params.def):
-                                                # experiments, and negative controls (WDG_MS = 60000 disables the watchdog)
+    # experiments, and negative controls (WDG_MS = 60000 disables the watchdog)
 
 
 @dataclass
@@ -186,9 +188,11 @@ class Scenario:
         """The library's compensation options for this scenario (off unless asked for)."""
         c, md = self.controller, self.model()
         on = c.compensate_ankle
-        return {"ankle_height_m": md["ankle_height_m"] if on else 0.0,
-                "foot_com_height_m": (md["ankle_height_m"] + md["foot_com_height_m"]) if on else 0.0,
-                "compensate_slope": bool(c.compensate_slope)}
+        return {
+            "ankle_height_m": md["ankle_height_m"] if on else 0.0,
+            "foot_com_height_m": (md["ankle_height_m"] + md["foot_com_height_m"]) if on else 0.0,
+            "compensate_slope": bool(c.compensate_slope),
+        }
 
     def _check_with_passive(self) -> None:
         """Theorem 1 for the ankle as a whole (controller + passive ankle)."""
@@ -196,30 +200,51 @@ class Scenario:
 
         kp, kd, _ = effective_pd(self)
         r = self.robot
-        env = upright_lib.env_magnitude(self.environment.fx_n, self.environment.fy_n, r.body_mass_kg,
-                                        self.environment.gravity_mps2)
-        m = upright_lib.gain_check(kp, kd, self.controller.kf, max(1.0, env), robot={
-            "body_mass_kg": r.body_mass_kg, "body_com_m": r.body_com_m, "body_inertia_kgm2": r.body_inertia_kgm2,
-            "toe_m": r.toe_m, "heel_m": r.heel_m})
+        env = upright_lib.env_magnitude(
+            self.environment.fx_n, self.environment.fy_n, r.body_mass_kg, self.environment.gravity_mps2
+        )
+        m = upright_lib.gain_check(
+            kp,
+            kd,
+            self.controller.kf,
+            max(1.0, env),
+            robot={
+                "body_mass_kg": r.body_mass_kg,
+                "body_com_m": r.body_com_m,
+                "body_inertia_kgm2": r.body_inertia_kgm2,
+                "toe_m": r.toe_m,
+                "heel_m": r.heel_m,
+            },
+        )
         if not m.ok:
-            bad = [n for n, v in (("(18)", m.m18), ("(19)", min(m.m19_upper, m.m19_lower)), ("(20)", m.m20)) if not v > 0]
-            raise ScenarioError("robot.passive", f"the ankle as a whole (K_p {kp:.3g}, K_d {kd:.3g}, K_f "
-                                f"{self.controller.kf:.3g}) fails {', '.join(bad)} of Theorem 1 "
-                                "(set controller.gain_check = false to run it anyway)")
+            bad = [
+                n for n, v in (("(18)", m.m18), ("(19)", min(m.m19_upper, m.m19_lower)), ("(20)", m.m20)) if not v > 0
+            ]
+            raise ScenarioError(
+                "robot.passive",
+                f"the ankle as a whole (K_p {kp:.3g}, K_d {kd:.3g}, K_f "
+                f"{self.controller.kf:.3g}) fails {', '.join(bad)} of Theorem 1 "
+                "(set controller.gain_check = false to run it anyway)",
+            )
 
     def validate(self) -> "Scenario":
         try:
             self.rig_config().validate()
         except ConfigError as e:
             key = e.key
-            key = "scenario.plate" + key[len("plate.profile"):] if key.startswith("plate.profile") else key
-            key = {"plate.length_m": "rig.plate_length_m", "plate.blend_s": "rig.plate_blend_s",
-                   "physics.dt_s": "rig.dt_s"}.get(key, key)
+            key = "scenario.plate" + key[len("plate.profile") :] if key.startswith("plate.profile") else key
+            key = {
+                "plate.length_m": "rig.plate_length_m",
+                "plate.blend_s": "rig.plate_blend_s",
+                "physics.dt_s": "rig.dt_s",
+            }.get(key, key)
             key = "rig." + key.split(".", 1)[1] if key.startswith("physics.") else key
             raise ScenarioError(key, str(e).split(": ", 1)[1]) from None
         r = self.rig
         if not -r.plate_length_m < r.plate_pivot_x_m <= -max(self.robot.heel_m, 0.0):
-            raise ScenarioError("rig.plate_pivot_x_m", "the foot must stand on the plate: pivot in (-plate_length_m, -heel_m]")
+            raise ScenarioError(
+                "rig.plate_pivot_x_m", "the foot must stand on the plate: pivot in (-plate_length_m, -heel_m]"
+            )
         if not -r.plate_pivot_x_m + self.robot.toe_m <= r.plate_length_m:
             raise ScenarioError("rig.plate_length_m", "the toe must stand on the plate")
         if not (math.isfinite(r.sensor_delay_s) and 0.0 <= r.sensor_delay_s <= 0.1):
@@ -230,7 +255,9 @@ class Scenario:
         for k in ("kp", "kd", "torque_limit_nm", "rate_cutoff_hz", "theta_limit_rad", "contact_min_n", "watchdog_ms"):
             v = getattr(c, k)
             if not math.isfinite(v) or v < 0 or (v == 0 and k not in ("kp", "kd", "contact_min_n")):
-                raise ScenarioError(f"controller.{k}", f"must be {'>= 0' if k in ('kp', 'kd', 'contact_min_n') else '> 0'}, not {v}")
+                raise ScenarioError(
+                    f"controller.{k}", f"must be {'>= 0' if k in ('kp', 'kd', 'contact_min_n') else '> 0'}, not {v}"
+                )
         if not math.isfinite(c.kf):
             raise ScenarioError("controller.kf", f"must be a finite number, not {c.kf}")
         for k, v in vars(c.model).items():
@@ -238,7 +265,9 @@ class Scenario:
             unset = -1.0e9 if signed else -1.0
             lo_ok = (v >= 0) if k == "ankle_height_m" else (True if signed else v > 0)
             if v != unset and (not math.isfinite(v) or not lo_ok):
-                raise ScenarioError(f"controller.model.{k}", f"must be a finite number{'' if signed else ' > 0'}, not {v}")
+                raise ScenarioError(
+                    f"controller.model.{k}", f"must be a finite number{'' if signed else ' > 0'}, not {v}"
+                )
         mdl = self.model()
         if not -mdl["heel_m"] < mdl["foot_com_m"] < mdl["toe_m"]:
             raise ScenarioError("controller.model.foot_com_m", "must lie between -heel_m and toe_m")
@@ -246,10 +275,14 @@ class Scenario:
             raise ScenarioError("controller.mode", f"must be 'pdf' or 'force_only', not {c.mode!r}")
         if c.mode == "force_only":
             if self.robot.passive.kind == "none":
-                raise ScenarioError("controller.mode", "force_only needs a passive ankle to stand on: set robot.passive.kind")
+                raise ScenarioError(
+                    "controller.mode", "force_only needs a passive ankle to stand on: set robot.passive.kind"
+                )
             if c.kp != 0 or c.kd != 0:
-                raise ScenarioError("controller.kp" if c.kp != 0 else "controller.kd",
-                                    "must be 0 in force_only mode (the passive ankle is the PD part)")
+                raise ScenarioError(
+                    "controller.kp" if c.kp != 0 else "controller.kd",
+                    "must be 0 in force_only mode (the passive ankle is the PD part)",
+                )
         if c.gain_check and self.robot.passive.kind != "none":
             self._check_with_passive()
         if c.variant not in ("fixed", "float"):
@@ -260,16 +293,21 @@ class Scenario:
         if not 0 < s.duration_s <= MAX_DURATION_S:
             raise ScenarioError("scenario.duration_s", f"must be in (0, {MAX_DURATION_S:g}] s, not {s.duration_s}")
         if not 0 < s.tolerance_rad <= 0.5:
-            raise ScenarioError("scenario.tolerance_rad", f"must be in (0, 0.5] rad (a wider band accepts any "
-                                f"posture), not {s.tolerance_rad}")
+            raise ScenarioError(
+                "scenario.tolerance_rad",
+                f"must be in (0, 0.5] rad (a wider band accepts any posture), not {s.tolerance_rad}",
+            )
         for i, p in enumerate(self.environment.pushes):
             if p.t_s + p.duration_s > MAX_DURATION_S:
                 raise ScenarioError(f"environment.pushes[{i}]", f"ends after {MAX_DURATION_S:g} s")
         if self.environment.ramp_s > MAX_DURATION_S:
             raise ScenarioError("environment.ramp_s", f"must be at most {MAX_DURATION_S:g} s")
         if s.expect not in ("stand", "fall", "offset", "fault"):
-            raise ScenarioError("scenario.expect", f"must be 'stand', 'fall', 'offset' or 'fault' (the node's "
-                                f"responses to [[faults]] are all it is judged by), not {s.expect!r}")
+            raise ScenarioError(
+                "scenario.expect",
+                f"must be 'stand', 'fall', 'offset' or 'fault' (the node's "
+                f"responses to [[faults]] are all it is judged by), not {s.expect!r}",
+            )
         if s.loop not in ("lockstep", "realtime"):
             raise ScenarioError("scenario.loop", f"must be 'lockstep' or 'realtime', not {s.loop!r}")
         if not abs(s.theta0_rad) < c.theta_limit_rad:
@@ -281,7 +319,7 @@ class Scenario:
         if self.dut.defect not in DEFECTS:
             raise ScenarioError("dut.defect", f"must be one of {', '.join(DEFECTS)}, not {self.dut.defect!r}")
         if self.dut.defect != "none" and self.dut.kind != "inproc":
-            raise ScenarioError("dut.defect", "a broken controller is built in-process only: set dut.kind = \"inproc\"")
+            raise ScenarioError("dut.defect", 'a broken controller is built in-process only: set dut.kind = "inproc"')
         if not (math.isfinite(self.dut.defect_at_s) and self.dut.defect_at_s >= 0):
             raise ScenarioError("dut.defect_at_s", f"must be a finite number >= 0, not {self.dut.defect_at_s}")
         t = self.transport
@@ -292,9 +330,13 @@ class Scenario:
         if t.mav_key and not (len(t.mav_key) == 64 and all(c in "0123456789abcdefABCDEF" for c in t.mav_key)):
             raise ScenarioError("transport.mav_key", "must be 64 hex digits (a 32-byte key), or empty for no signing")
         if self.dut.kind in ("pil", "external") and abs(self.rig.dt_s - 0.001) > 1e-12:
-            raise ScenarioError("rig.dt_s", f"a {self.dut.kind} node runs its own 1 ms period; only inproc and sil take another")
+            raise ScenarioError(
+                "rig.dt_s", f"a {self.dut.kind} node runs its own 1 ms period; only inproc and sil take another"
+            )
         if self.dut.board not in ("mps2-an386", "netduinoplus2", "microbit"):
-            raise ScenarioError("dut.board", f"must be 'mps2-an386', 'netduinoplus2' or 'microbit', not {self.dut.board!r}")
+            raise ScenarioError(
+                "dut.board", f"must be 'mps2-an386', 'netduinoplus2' or 'microbit', not {self.dut.board!r}"
+            )
         if self.dut.kind == "pil" and t.kind != "serial":
             raise ScenarioError("transport.kind", "the PIL image speaks MAVLink on its UART: use 'serial'")
         if self.dut.kind == "inproc" and s.loop == "realtime":
@@ -308,10 +350,15 @@ class Scenario:
             for k, v in self.dut.params.items():
                 if k not in table:
                     raise ScenarioError(f"dut.params.{k}", "not a node parameter (firmware/app/upr_params.def)")
-                if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) \
-                        or not table[k].min <= v <= table[k].max:
-                    raise ScenarioError(f"dut.params.{k}", f"must be a number in [{table[k].min:g}, "
-                                        f"{table[k].max:g}], not {v!r}")
+                if (
+                    isinstance(v, bool)
+                    or not isinstance(v, (int, float))
+                    or not math.isfinite(v)
+                    or not table[k].min <= v <= table[k].max
+                ):
+                    raise ScenarioError(
+                        f"dut.params.{k}", f"must be a number in [{table[k].min:g}, {table[k].max:g}], not {v!r}"
+                    )
             if self.dut.kind == "inproc":
                 raise ScenarioError("dut.params", "node parameters need the firmware: dut.kind sil, pil or external")
         if self.faults and s.expect == "offset":

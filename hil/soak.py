@@ -22,6 +22,7 @@ the end:
 DIR gets the run's record (summary.json, trace.csv, bus.tlog, fig5.png) and
 soak.json with the figures and the verdict.
 """
+
 from __future__ import annotations
 
 import json
@@ -30,8 +31,8 @@ import threading
 import time
 from pathlib import Path
 
-DRIFT_NM = 0.02        # K_f tau_f at rest may wander this much between quiet stretches
-RSS_GROWTH_KB = 2048   # the node's resident set may grow this much after its first minute
+DRIFT_NM = 0.02  # K_f tau_f at rest may wander this much between quiet stretches
+RSS_GROWTH_KB = 2048  # the node's resident set may grow this much after its first minute
 
 
 def schedule(seconds: float, seed: int) -> list[dict]:
@@ -39,17 +40,37 @@ def schedule(seconds: float, seed: int) -> list[dict]:
     rng = random.Random(seed)
     out, t = [], 2.0
     while t < seconds - 3.0:
-        kind = rng.choice(["drop_short", "drop_long", "corrupt", "duplicate", "reorder", "delay", "glitch",
-                           "range_short", "stuck", "saturate"])
+        kind = rng.choice(
+            [
+                "drop_short",
+                "drop_long",
+                "corrupt",
+                "duplicate",
+                "reorder",
+                "delay",
+                "glitch",
+                "range_short",
+                "stuck",
+                "saturate",
+            ]
+        )
         none = {"fault": "none", "max_dtau_nm": 0.05}
         if kind == "drop_short":
             f = {"kind": "drop", "duration_s": rng.randint(1, 19) / 1000, "expect": none}
         elif kind == "drop_long":
-            f = {"kind": "drop", "duration_s": rng.uniform(0.03, 0.2),
-                 "expect": {"fault": "watchdog", "within_ms": 20, "clear_at_s": 0.25, "recover": True}}
+            f = {
+                "kind": "drop",
+                "duration_s": rng.uniform(0.03, 0.2),
+                "expect": {"fault": "watchdog", "within_ms": 20, "clear_at_s": 0.25, "recover": True},
+            }
         elif kind == "corrupt":
-            f = {"kind": "corrupt", "mode": rng.choice(["bitflip", "crc", "truncate"]), "rate": 0.05,
-                 "duration_s": rng.uniform(0.1, 0.5), "expect": none}
+            f = {
+                "kind": "corrupt",
+                "mode": rng.choice(["bitflip", "crc", "truncate"]),
+                "rate": 0.05,
+                "duration_s": rng.uniform(0.1, 0.5),
+                "expect": none,
+            }
         elif kind == "duplicate":
             f = {"kind": "duplicate", "duration_s": rng.uniform(0.01, 0.2), "expect": none}
         elif kind == "reorder":
@@ -59,14 +80,21 @@ def schedule(seconds: float, seed: int) -> list[dict]:
         elif kind == "glitch":
             f = {"kind": "glitch", "target": "encoder", "value": rng.choice([-0.3, 0.3]), "expect": none}
         elif kind == "range_short":
-            f = {"kind": "out_of_range", "target": "encoder", "duration_s": rng.randint(1, 10) / 1000,
-                 "expect": none}
+            f = {"kind": "out_of_range", "target": "encoder", "duration_s": rng.randint(1, 10) / 1000, "expect": none}
         elif kind == "stuck":
-            f = {"kind": "stuck", "target": rng.choice(["lc1", "lc2", "lc3", "lc4"]), "duration_s": 0.15,
-                 "expect": {"fault": "stale", "within_ms": 100, "clear_at_s": 0.2, "recover": True}}
+            f = {
+                "kind": "stuck",
+                "target": rng.choice(["lc1", "lc2", "lc3", "lc4"]),
+                "duration_s": 0.15,
+                "expect": {"fault": "stale", "within_ms": 100, "clear_at_s": 0.2, "recover": True},
+            }
         else:
-            f = {"kind": "saturate", "target": rng.choice(["lc1", "lc2", "lc3", "lc4"]), "duration_s": 0.04,
-                 "expect": {"fault": "watchdog", "within_ms": 20, "clear_at_s": 0.1, "recover": True}}
+            f = {
+                "kind": "saturate",
+                "target": rng.choice(["lc1", "lc2", "lc3", "lc4"]),
+                "duration_s": 0.04,
+                "expect": {"fault": "watchdog", "within_ms": 20, "clear_at_s": 0.1, "recover": True},
+            }
         f["at_s"] = round(t, 3)
         e = f["expect"]
         if "clear_at_s" in e:
@@ -78,8 +106,14 @@ def schedule(seconds: float, seed: int) -> list[dict]:
 
 def scenario_dict(seconds: float, seed: int) -> dict:
     return {
-        "scenario": {"name": "soak", "description": f"soak: {seconds:g} s under random faults (seed {seed})",
-                     "duration_s": float(seconds), "plate": [[0.0, 0.0]], "seed": seed, "expect": "stand"},
+        "scenario": {
+            "name": "soak",
+            "description": f"soak: {seconds:g} s under random faults (seed {seed})",
+            "duration_s": float(seconds),
+            "plate": [[0.0, 0.0]],
+            "seed": seed,
+            "expect": "stand",
+        },
         "dut": {"kind": "sil"},
         "transport": {"kind": "serial"},
         "faults": schedule(seconds, seed),
@@ -114,8 +148,11 @@ class RssSampler(threading.Thread):
                 st = Path(f"/proc/{pid}/status").read_text()
             except OSError:
                 continue
-            kv = {ln.split(":")[0]: ln.split(":")[1].split()[0] for ln in st.splitlines()
-                  if ln.startswith(("VmRSS", "VmHWM"))}
+            kv = {
+                ln.split(":")[0]: ln.split(":")[1].split()[0]
+                for ln in st.splitlines()
+                if ln.startswith(("VmRSS", "VmHWM"))
+            }
             self.samples.append((time.monotonic() - t0, int(kv.get("VmRSS", 0)), int(kv.get("VmHWM", 0))))
 
 
@@ -140,7 +177,7 @@ def soak(seconds: float, seed: int, out: str | Path) -> dict:
     t, tf, state = cols["t_s"], cols["tau_force_nm"], cols["state"]
     ends = [f.at_s for f in sc.faults[1:]] + [sc.scenario.duration_s]
     quiet, when = [], []
-    for f, nxt in zip(sc.faults, ends):
+    for f, nxt in zip(sc.faults, ends, strict=True):
         a = max(f.at_s + f.duration_s, f.expect.clear_at_s) + 1.5
         sel = (t >= nxt - 0.5) & (t < nxt) & (state == 2)
         if nxt - a > 0.5 and sel.any():
@@ -155,18 +192,41 @@ def soak(seconds: float, seed: int, out: str | Path) -> dict:
     growth = (hwm_end - hwm_after_1min) if hwm_end is not None and hwm_after_1min is not None else None
     failed = [r for r in s["faults"] if not r["passed"]]
     verdict = {
-        "seconds": seconds, "seed": seed, "faults": len(sc.faults), "faults_failed": len(failed),
-        "failed": [{"fault": r["fault"], "kind": r["kind"], "at_s": r["at_s"],
-                    "checks": [c for c in r["checks"] if not c["passed"]]} for r in failed[:20]],
-        "by_kind": _by_kind(sc.faults), "outcome": s["outcome"], "fell": s["fell"],
-        "unexplained_resets": resets, "uptime_ms_end": uptimes.get("uptime_ms"),
-        "integrator_drift_nm": drift, "integrator_scatter_nm": scatter, "quiet_stretches": len(quiet),
-        "rss_kb_max": max((r for _w, r, _h in rss.samples), default=None), "hwm_kb_end": hwm_end,
-        "hwm_growth_kb_after_1min": growth, "wall_s": s["wall_s"], "real_time_factor": s["real_time_factor"],
+        "seconds": seconds,
+        "seed": seed,
+        "faults": len(sc.faults),
+        "faults_failed": len(failed),
+        "failed": [
+            {
+                "fault": r["fault"],
+                "kind": r["kind"],
+                "at_s": r["at_s"],
+                "checks": [c for c in r["checks"] if not c["passed"]],
+            }
+            for r in failed[:20]
+        ],
+        "by_kind": _by_kind(sc.faults),
+        "outcome": s["outcome"],
+        "fell": s["fell"],
+        "unexplained_resets": resets,
+        "uptime_ms_end": uptimes.get("uptime_ms"),
+        "integrator_drift_nm": drift,
+        "integrator_scatter_nm": scatter,
+        "quiet_stretches": len(quiet),
+        "rss_kb_max": max((r for _w, r, _h in rss.samples), default=None),
+        "hwm_kb_end": hwm_end,
+        "hwm_growth_kb_after_1min": growth,
+        "wall_s": s["wall_s"],
+        "real_time_factor": s["real_time_factor"],
         "counters": {k: v for k, v in s.get("dut_health", {}).items() if isinstance(v, int)},
     }
-    verdict["passed"] = bool(not failed and s["outcome"] == "completed" and resets == 0 and drift <= DRIFT_NM
-                             and (growth is None or growth <= RSS_GROWTH_KB))
+    verdict["passed"] = bool(
+        not failed
+        and s["outcome"] == "completed"
+        and resets == 0
+        and drift <= DRIFT_NM
+        and (growth is None or growth <= RSS_GROWTH_KB)
+    )
     (out / "soak.json").write_text(json.dumps(verdict, indent=2) + "\n")
     return verdict
 

@@ -19,6 +19,7 @@ nothing but the task list is scheduled here.
 Ranges: `KEY=+-P%` (relative to the scenario's value), `KEY=+-X` (absolute),
 `KEY=LO:HI`. A list key (say robot.loadcell.gain_error) varies each element.
 """
+
 from __future__ import annotations
 
 import csv
@@ -46,7 +47,7 @@ class SweepError(ValueError):
 @dataclass(frozen=True)
 class Vary:
     key: str
-    kind: str      # "rel", "abs", "range"
+    kind: str  # "rel", "abs", "range"
     a: float
     b: float = 0.0
 
@@ -114,8 +115,11 @@ def plan(config: str, varies: list[Vary], runs: int, seed: int, fixed: dict | No
     nominal = {v.key: _get(base, v.key) for v in varies}
     for v in varies:
         n = nominal[v.key]
-        ok = isinstance(n, (int, float)) and not isinstance(n, bool) or (
-            isinstance(n, list) and all(isinstance(x, (int, float)) for x in n))
+        ok = (
+            isinstance(n, (int, float))
+            and not isinstance(n, bool)
+            or (isinstance(n, list) and all(isinstance(x, (int, float)) for x in n))
+        )
         if not ok:
             raise SweepError(f"--vary {v.key}", f"is not a number or a list of numbers ({n!r})")
     out = []
@@ -162,14 +166,28 @@ def one_run(config: str, p: dict) -> dict:
         sc = scn.load(config, p["set"])
         with tempfile.TemporaryDirectory(prefix="upr-sweep-") as d:
             s = runner.run(sc, d, progress=False, figure=False, realtime_stats=False)
-        errs = [abs(ph["theta_final_rad"] - ph["theta_expected_rad"]) for ph in s["phases"]
-                if ph["theta_final_rad"] is not None]
-        row.update(passed=bool(s["as_expected"]), outcome=s["outcome"], fell=bool(s["fell"]),
-                   false_fall=bool(s.get("false_fall")), worst_theta_err_rad=max(errs) if errs else None,
-                   error="")
+        errs = [
+            abs(ph["theta_final_rad"] - ph["theta_expected_rad"])
+            for ph in s["phases"]
+            if ph["theta_final_rad"] is not None
+        ]
+        row.update(
+            passed=bool(s["as_expected"]),
+            outcome=s["outcome"],
+            fell=bool(s["fell"]),
+            false_fall=bool(s.get("false_fall")),
+            worst_theta_err_rad=max(errs) if errs else None,
+            error="",
+        )
     except Exception as e:  # a run that cannot run is a failure of the sweep's point, with its reason
-        row.update(passed=False, outcome="error", fell=False, false_fall=False, worst_theta_err_rad=None,
-                   error=f"{type(e).__name__}: {e}")
+        row.update(
+            passed=False,
+            outcome="error",
+            fell=False,
+            false_fall=False,
+            worst_theta_err_rad=None,
+            error=f"{type(e).__name__}: {e}",
+        )
     row["wall_s"] = time.monotonic() - t0
     return row
 
@@ -182,8 +200,9 @@ def _execute(config: str, points: list, jobs: int, executor: str, scheduler: str
         if scheduler:
             client = Client(scheduler, timeout=30)
         else:
-            cluster = LocalCluster(host="127.0.0.1", n_workers=jobs, threads_per_worker=1, processes=True,
-                                   dashboard_address=None)
+            cluster = LocalCluster(
+                host="127.0.0.1", n_workers=jobs, threads_per_worker=1, processes=True, dashboard_address=None
+            )
             client = Client(cluster)
         try:
             futs = client.map(one_run, [config] * len(points), points, pure=False)
@@ -213,9 +232,19 @@ def _tick(progress: bool, k: int, n: int) -> None:
         print(f"sweep: {k}/{n} runs", flush=True)
 
 
-def sweep(config: str, varies: list[Vary], runs: int, seed: int, out: str | Path, jobs: int = 1,
-          executor: str = "process", scheduler: str | None = None, progress: bool = True,
-          figure: bool = True, fixed: dict | None = None) -> dict:
+def sweep(
+    config: str,
+    varies: list[Vary],
+    runs: int,
+    seed: int,
+    out: str | Path,
+    jobs: int = 1,
+    executor: str = "process",
+    scheduler: str | None = None,
+    progress: bool = True,
+    figure: bool = True,
+    fixed: dict | None = None,
+) -> dict:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     points = plan(config, varies, runs, seed, fixed)
@@ -234,19 +263,34 @@ def sweep(config: str, varies: list[Vary], runs: int, seed: int, out: str | Path
     rows.sort(key=lambda r: r["run"])
     by_run = {p["run"]: p for p in points}
     failed = [r for r in rows if not r["passed"]]
-    worst = sorted((r for r in rows if r["worst_theta_err_rad"] is not None),
-                   key=lambda r: -r["worst_theta_err_rad"])[:10]
+    worst = sorted((r for r in rows if r["worst_theta_err_rad"] is not None), key=lambda r: -r["worst_theta_err_rad"])[
+        :10
+    ]
     summary = {
-        "config": config, "runs": len(rows), "seed": seed, "vary": {v.key: v.text() for v in varies},
-        "executor": executor, "jobs": jobs,
-        "passed": len(rows) - len(failed), "pass_rate": (len(rows) - len(failed)) / len(rows) if rows else None,
+        "config": config,
+        "runs": len(rows),
+        "seed": seed,
+        "vary": {v.key: v.text() for v in varies},
+        "executor": executor,
+        "jobs": jobs,
+        "passed": len(rows) - len(failed),
+        "pass_rate": (len(rows) - len(failed)) / len(rows) if rows else None,
         "false_falls": sum(1 for r in rows if r["false_fall"]),
         "errors": sum(1 for r in rows if r["outcome"] == "error"),
-        "wall_s": wall, "runs_per_minute": 60 * len(rows) / wall if wall > 0 else None,
-        "worst": [{"run": r["run"], "worst_theta_err_rad": r["worst_theta_err_rad"], "passed": r["passed"]}
-                  for r in worst],
-        "failures": [{"run": r["run"], "outcome": r["outcome"], "error": r["error"],
-                      "replay": replay_command(config, by_run[r["run"]], f"replay_{r['run']}")} for r in failed[:100]],
+        "wall_s": wall,
+        "runs_per_minute": 60 * len(rows) / wall if wall > 0 else None,
+        "worst": [
+            {"run": r["run"], "worst_theta_err_rad": r["worst_theta_err_rad"], "passed": r["passed"]} for r in worst
+        ],
+        "failures": [
+            {
+                "run": r["run"],
+                "outcome": r["outcome"],
+                "error": r["error"],
+                "replay": replay_command(config, by_run[r["run"]], f"replay_{r['run']}"),
+            }
+            for r in failed[:100]
+        ],
     }
     from .runner import write_atomic
 
@@ -263,13 +307,25 @@ def _plot(rows: list, keys: list, path: Path) -> None:
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, len(keys), figsize=(4 * len(keys), 3.2), squeeze=False)
-    for ax, k in zip(axes[0], keys):
+    for ax, k in zip(axes[0], keys, strict=True):
         xs = [r[k] if not isinstance(r[k], list) else sum(r[k]) / len(r[k]) for r in rows]
         ys = [r["worst_theta_err_rad"] if r["worst_theta_err_rad"] is not None else float("nan") for r in rows]
         ok = [r["passed"] for r in rows]
-        ax.scatter([x for x, o in zip(xs, ok) if o], [y for y, o in zip(ys, ok) if o], s=8, c="tab:green", label="pass")
-        ax.scatter([x for x, o in zip(xs, ok) if not o], [y for y, o in zip(ys, ok) if not o], s=14, c="tab:red",
-                   marker="x", label="fail")
+        ax.scatter(
+            [x for x, o in zip(xs, ok, strict=True) if o],
+            [y for y, o in zip(ys, ok, strict=True) if o],
+            s=8,
+            c="tab:green",
+            label="pass",
+        )
+        ax.scatter(
+            [x for x, o in zip(xs, ok, strict=True) if not o],
+            [y for y, o in zip(ys, ok, strict=True) if not o],
+            s=14,
+            c="tab:red",
+            marker="x",
+            label="fail",
+        )
         ax.set_xlabel(k + (" (mean)" if isinstance(rows[0][k], list) else ""))
         ax.set_ylabel("worst |theta_final - theta_f| (rad)")
         ax.grid(True, alpha=0.3)

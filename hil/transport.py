@@ -10,6 +10,7 @@ recv_reply, command, set_param, close. Two kinds:
 
 Both count frames sent, received, rejected (failed our checks) and lost.
 """
+
 from __future__ import annotations
 
 import os
@@ -63,11 +64,11 @@ class Transport(ABC):
     def __init__(self):
         self.counters = Counters()
         self.replies: list = []  # torque replies not yet taken
-        self.status: dict = {}   # latest DUT status: state, flags, rejects
-        self.texts: list = []    # STATUSTEXTs received
-        self.health: dict = {}   # latest UPR_HEALTH: the node's counters and fault cause
+        self.status: dict = {}  # latest DUT status: state, flags, rejects
+        self.texts: list = []  # STATUSTEXTs received
+        self.health: dict = {}  # latest UPR_HEALTH: the node's counters and fault cause
         self.fault_causes: list = []  # every FAULT cause UPR_HEALTH reported, in order (changes only)
-        self.resets = 0               # times the node's uptime went back
+        self.resets = 0  # times the node's uptime went back
 
     @abstractmethod
     def send_sample(self, idx: int, enc: int, lc: tuple, age_us: int = 0) -> None: ...
@@ -124,14 +125,19 @@ class Transport(ABC):
                 raise LinkError(f"the DUT refused {k}={v:.6g} (kept {got:.6g}): {why}")
         n_txt = len(self.texts)
         in_force = self._commit(timeout_s)
-        bad = {k: (v, in_force.get(k)) for k, v in params.items()
-               if k not in in_force or abs(in_force[k] - v) > 1e-6 * max(1.0, abs(v))}
+        bad = {
+            k: (v, in_force.get(k))
+            for k, v in params.items()
+            if k not in in_force or abs(in_force[k] - v) > 1e-6 * max(1.0, abs(v))
+        }
         if bad:
             why = " ".join(self.texts[n_txt:]) or "no reason given"
-            raise LinkError(f"the DUT refused the parameter set ({why}); wanted, in force: "
-                            + ", ".join(f"{k} {w:.6g}, {g}" for k, (w, g) in sorted(bad.items())))
+            raise LinkError(
+                f"the DUT refused the parameter set ({why}); wanted, in force: "
+                + ", ".join(f"{k} {w:.6g}, {g}" for k, (w, g) in sorted(bad.items()))
+            )
 
-    def close(self) -> None:
+    def close(self) -> None:  # noqa: B027 - a default: a transport without resources has nothing to close
         pass
 
     def __enter__(self):
@@ -142,6 +148,7 @@ class Transport(ABC):
 
 
 # ------------------------------------------------------------------ byte streams
+
 
 class _Stream:
     def read(self, timeout_s: float) -> bytes: ...
@@ -269,11 +276,18 @@ def open_stream(device: str) -> _Stream:
 
 # ------------------------------------------------------------------ MAVLink
 
+
 class MavlinkTransport(Transport):
     name = "serial (MAVLink)"
 
-    def __init__(self, stream: _Stream, log_path: Path | None = None, sysid: int = 255,
-                 sim_clock_period_us: int | None = None, key: bytes | None = None):
+    def __init__(
+        self,
+        stream: _Stream,
+        log_path: Path | None = None,
+        sysid: int = 255,
+        sim_clock_period_us: int | None = None,
+        key: bytes | None = None,
+    ):
         super().__init__()
         self.stream = stream
         self.sim_clock = sim_clock_period_us is not None
@@ -331,12 +345,25 @@ class MavlinkTransport(Transport):
             self._dut_seq = seq
             self.counters.received += 1
             if t == "UPR_TORQUE":
-                self.replies.append(Reply(m.sample_idx, m.tau_nm, m.tau_theta_nm, m.tau_force_nm, m.flags, m.state, now,
-                                          getattr(m, "tick", 0)))
+                self.replies.append(
+                    Reply(
+                        m.sample_idx,
+                        m.tau_nm,
+                        m.tau_theta_nm,
+                        m.tau_force_nm,
+                        m.flags,
+                        m.state,
+                        now,
+                        getattr(m, "tick", 0),
+                    )
+                )
             elif t == "UPR_TELEMETRY":
                 self.telemetry = m.to_dict()
-                self.status = {"state": m.state, "flags": m.flags, "rejects": {
-                    "unknown": m.rej_unknown, "length": m.rej_length, "crc": m.rej_crc, "seq": m.rej_seq}}
+                self.status = {
+                    "state": m.state,
+                    "flags": m.flags,
+                    "rejects": {"unknown": m.rej_unknown, "length": m.rej_length, "crc": m.rej_crc, "seq": m.rej_seq},
+                }
             elif t == "HEARTBEAT":
                 self.heartbeats += 1
             elif t == "UPR_HEALTH":
@@ -353,8 +380,9 @@ class MavlinkTransport(Transport):
                 self.params[pid.rstrip("\x00")] = m.param_value
 
     def send_sample(self, idx, enc, lc, age_us=0):
-        self._send(self.mod.MAVLink_upr_sensor_sample_message(idx & 0xFFFFFFFF, int(enc), list(lc), int(age_us)),
-                   sample=True)
+        self._send(
+            self.mod.MAVLink_upr_sensor_sample_message(idx & 0xFFFFFFFF, int(enc), list(lc), int(age_us)), sample=True
+        )
 
     def command(self, cmd):
         self._send(self.mod.MAVLink_upr_command_message(1, 1, cmd))
@@ -403,8 +431,9 @@ class MavlinkTransport(Transport):
         while not names <= set(self.params):
             left = deadline - time.monotonic()
             if left <= 0:
-                raise LinkError(f"PARAM_COMMIT: {len(names - set(self.params))} values in force not reported "
-                                f"within {timeout_s} s")
+                raise LinkError(
+                    f"PARAM_COMMIT: {len(names - set(self.params))} values in force not reported within {timeout_s} s"
+                )
             self._pump(left)
         return dict(self.params)
 
@@ -417,6 +446,7 @@ class MavlinkTransport(Transport):
 
 
 # ------------------------------------------------------------------ CAN
+
 
 class CanTransport(Transport):
     name = "CAN"
@@ -446,8 +476,14 @@ class CanTransport(Transport):
         assert last is not None
         raise last
 
-    def __init__(self, interface: str, channel: str, bitrate: int | None = None, log_path: Path | None = None,
-                 socketcand: str | None = None):
+    def __init__(
+        self,
+        interface: str,
+        channel: str,
+        bitrate: int | None = None,
+        log_path: Path | None = None,
+        socketcand: str | None = None,
+    ):
         super().__init__()
         import can
 
@@ -520,13 +556,28 @@ class CanTransport(Transport):
             return
         self.counters.received += 1
         if name == "TORQUE":
-            self.replies.append(Reply(f["SAMPLE_IDX"], f["TAU"], f["TAU_THETA"], f["TAU_FORCE"],
-                                      self.status.get("flags", 0), self.status.get("state", 0), time.monotonic()))
+            self.replies.append(
+                Reply(
+                    f["SAMPLE_IDX"],
+                    f["TAU"],
+                    f["TAU_THETA"],
+                    f["TAU_FORCE"],
+                    self.status.get("flags", 0),
+                    self.status.get("state", 0),
+                    time.monotonic(),
+                )
+            )
         elif name == "PARAM_VALUE":
-            self.param_replies[f["INDEX"]] = (bool(f["ACCEPTED"]), struct.unpack("<f", struct.pack("<I", f["VALUE_BITS"]))[0])
+            self.param_replies[f["INDEX"]] = (
+                bool(f["ACCEPTED"]),
+                struct.unpack("<f", struct.pack("<I", f["VALUE_BITS"]))[0],
+            )
         elif name == "STATUS":
-            self.status = {"state": f["STATE"], "flags": f["FLAGS"], "rejects": {
-                "unknown": f["REJ_ID"], "length": f["REJ_LEN"], "crc": f["REJ_CRC"], "seq": f["REJ_SEQ"]}}
+            self.status = {
+                "state": f["STATE"],
+                "flags": f["FLAGS"],
+                "rejects": {"unknown": f["REJ_ID"], "length": f["REJ_LEN"], "crc": f["REJ_CRC"], "seq": f["REJ_SEQ"]},
+            }
 
     def _pump(self, timeout_s):
         msg = self.bus.recv(timeout=timeout_s)
@@ -571,7 +622,11 @@ class CanTransport(Transport):
                 self._pump(left)
             if index in self.param_replies:
                 accepted, got = self.param_replies.pop(index)
-                return accepted, got, "" if accepted else "refused by the node (CAN carries no reason; see its MAVLink STATUSTEXT)"
+                return (
+                    accepted,
+                    got,
+                    "" if accepted else "refused by the node (CAN carries no reason; see its MAVLink STATUSTEXT)",
+                )
         raise LinkError(f"PARAM_SET {name}: no PARAM_VALUE within {timeout_s} s (3 tries)")
 
     def _commit(self, timeout_s):

@@ -18,6 +18,7 @@ rate, refined around the best point; the experiment is simulated only for
 candidates that could beat the best so far. The choice is then verified on
 the Box2D rig in-process, beside the scenario's own gains.
 """
+
 from __future__ import annotations
 
 import itertools
@@ -29,7 +30,6 @@ import numpy as np
 from . import reference as R
 from . import scenario as scn
 
-
 MAX_SIMULATED = 200  # candidates simulated per search, fastest first: the bound on a tune's time
 
 
@@ -38,9 +38,9 @@ class Choice:
     kp: float
     kd: float
     kf: float
-    sigma: float                 # slowest pole's real part, 1/s
+    sigma: float  # slowest pole's real part, 1/s
     poles: np.ndarray
-    margins: dict                # relative margins of (18), (19), (20)
+    margins: dict  # relative margins of (18), (19), (20)
     max_tau_nm: float
     min_load_n: float
 
@@ -48,9 +48,11 @@ class Choice:
 def margins(kp: float, kd: float, kf: float, k: float, ell: float, I: float) -> dict:
     """Relative margins: (18) K_p / k - 1; (19) 1 - K_f I / (l K_d) (and K_f > 0);
     (20) (K_d l - K_f I) K_p / (K_d l k) - 1."""
-    return {"(18)": kp / k - 1.0,
-            "(19)": (1.0 - kf * I / (ell * kd)) if kf > 0 and kd > 0 else -1.0,
-            "(20)": ((kd * ell - kf * I) * kp / (kd * ell * k) - 1.0) if kd > 0 else -1.0}
+    return {
+        "(18)": kp / k - 1.0,
+        "(19)": (1.0 - kf * I / (ell * kd)) if kf > 0 and kd > 0 else -1.0,
+        "(20)": ((kd * ell - kf * I) * kp / (kd * ell * k) - 1.0) if kd > 0 else -1.0,
+    }
 
 
 def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int = 14) -> tuple[Choice, Choice]:
@@ -73,8 +75,10 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
             return Choice(kp, kd, kf, sigma, ev, m, math.nan, math.nan)
         tau, load = 0.0, math.inf
         # the scenario's experiment, and a step of step_rad off upright on level ground
-        for p, t_end, th0 in ((plant, sc.scenario.duration_s, sc.scenario.theta0_rad),
-                              (replace(plant, fx=0.0, fy=0.0, ramp_s=0.0, pushes=(), plate=((0.0, 0.0),)), 3.0, step_rad)):
+        for p, t_end, th0 in (
+            (plant, sc.scenario.duration_s, sc.scenario.theta0_rad),
+            (replace(plant, fx=0.0, fy=0.0, ramp_s=0.0, pushes=(), plate=((0.0, 0.0),)), 3.0, step_rad),
+        ):
             r = R.simulate(p, law, t_end, theta0=th0, dt_out=0.002, theta_limit=c.theta_limit_rad)
             if r.fell_at_s is not None:
                 return Choice(kp, kd, kf, sigma, ev, m, math.inf, -math.inf)
@@ -107,12 +111,18 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
     if best is not None:
         for _ in range(2):  # refine: a finer grid around the best
             f = 1.6
-            best = search(np.geomspace(best.kp / f, best.kp * f, 9), np.geomspace(best.kd / f, best.kd * f, 9),
-                          np.geomspace(best.kf / f, best.kf * f, 9), best)
+            best = search(
+                np.geomspace(best.kp / f, best.kp * f, 9),
+                np.geomspace(best.kd / f, best.kd * f, 9),
+                np.geomspace(best.kf / f, best.kf * f, 9),
+                best,
+            )
     own = evaluate(c.kp, c.kd, c.kf)
     if best is None:
-        raise ValueError(f"no gains satisfy the margins, the bandwidth and the experiment's torque and load limits "
-                         f"(among the {MAX_SIMULATED} fastest candidates that pass the margins)")
+        raise ValueError(
+            f"no gains satisfy the margins, the bandwidth and the experiment's torque and load limits "
+            f"(among the {MAX_SIMULATED} fastest candidates that pass the margins)"
+        )
     return best, own
 
 
@@ -123,11 +133,13 @@ def settling_s(sigma: float) -> float:
 
 def describe(name: str, ch: Choice) -> list:
     poles = ", ".join(f"{p.real:+.3f}{p.imag:+.3f}j" if abs(p.imag) > 1e-9 else f"{p.real:+.3f}" for p in ch.poles)
-    return [f"{name:8s} K_p {ch.kp:.4g} N m/rad, K_d {ch.kd:.4g} N m s/rad, K_f {ch.kf:.4g} m/s",
-            f"         margins (18) {ch.margins['(18)']:+.2f}, (19) {ch.margins['(19)']:+.2f}, (20) {ch.margins['(20)']:+.2f}",
-            f"         poles {poles} 1/s; slowest time constant {-1 / ch.sigma:.2f} s, settles (5 of them) in "
-            f"{settling_s(ch.sigma):.1f} s",
-            f"         the experiment and the step: peak |tau| {ch.max_tau_nm:.3f} N m, least foot load {ch.min_load_n:.2f} N"]
+    return [
+        f"{name:8s} K_p {ch.kp:.4g} N m/rad, K_d {ch.kd:.4g} N m s/rad, K_f {ch.kf:.4g} m/s",
+        f"         margins (18) {ch.margins['(18)']:+.2f}, (19) {ch.margins['(19)']:+.2f}, (20) {ch.margins['(20)']:+.2f}",
+        f"         poles {poles} 1/s; slowest time constant {-1 / ch.sigma:.2f} s, settles (5 of them) in "
+        f"{settling_s(ch.sigma):.1f} s",
+        f"         the experiment and the step: peak |tau| {ch.max_tau_nm:.3f} N m, least foot load {ch.min_load_n:.2f} N",
+    ]
 
 
 def _toml_value(v) -> str:
@@ -174,8 +186,10 @@ def verify(sc: scn.Scenario, ch: Choice, out_dir) -> dict:
 
     from . import runner
 
-    sc2 = scn.load(sc.source if sc.source != "<defaults>" else "paper_slope",
-                   {"controller.kp": ch.kp, "controller.kd": ch.kd, "controller.kf": ch.kf, "dut.kind": "inproc"})
+    sc2 = scn.load(
+        sc.source if sc.source != "<defaults>" else "paper_slope",
+        {"controller.kp": ch.kp, "controller.kd": ch.kd, "controller.kf": ch.kf, "dut.kind": "inproc"},
+    )
     arrays: dict = {}
     s = runner.run(sc2, Path(out_dir), progress=False, figure=False, arrays=arrays)
     t, th = arrays["t_s"], arrays["theta_rad"]
@@ -187,6 +201,11 @@ def verify(sc: scn.Scenario, ch: Choice, out_dir) -> dict:
         settle = (t[sel][outside[-1]] - ph["t_start_s"]) if outside.size else 0.0
         if outside.size and outside[-1] == err.size - 1:
             settle = math.inf
-        out.append({"plate_rad": ph["plate_rad"], "final_error_rad": float(err[-500:].mean()) if err.size else None,
-                    "within_10mrad_after_s": float(settle)})
+        out.append(
+            {
+                "plate_rad": ph["plate_rad"],
+                "final_error_rad": float(err[-500:].mean()) if err.size else None,
+                "within_10mrad_after_s": float(settle),
+            }
+        )
     return {"passed": s["passed"], "fell": s["fell"], "phases": out}

@@ -15,11 +15,13 @@ The mass split, and why:
     weighs 1.11 kg as the paper says. The ankle sits at the middle of the
     0.12 m foot: l_T = l_H = 0.06 m, l_G = 0.
 """
+
 from __future__ import annotations
 
 import dataclasses
 import math
 from dataclasses import dataclass, field
+from itertools import pairwise
 from typing import Any
 
 
@@ -37,18 +39,18 @@ class ConfigError(ValueError):
 
 @dataclass
 class MotorConfig:
-    torque_limit_nm: float = 3.0          # the driver's saturation
-    lag_s: float = 0.002                  # first-order current/torque lag; 0 = ideal
-    coulomb_nm: float = 0.01              # gear friction, Coulomb part (stiction at rest)
-    viscous_nms: float = 0.005            # gear friction, viscous part, N m s/rad
+    torque_limit_nm: float = 3.0  # the driver's saturation
+    lag_s: float = 0.002  # first-order current/torque lag; 0 = ideal
+    coulomb_nm: float = 0.01  # gear friction, Coulomb part (stiction at rest)
+    viscous_nms: float = 0.005  # gear friction, viscous part, N m s/rad
 
 
 @dataclass
 class EncoderConfig:
-    counts_per_rev: int = 102400          # at the ankle: 512 lines x4 quadrature x 50:1 gear
-    fitted: bool = True                   # false: no encoder, the count reads 0 (force-only control, eq. 36)
-    noise_rad: float = 0.0                # white noise on the angle before quantisation, standard deviation
-    backlash_rad: float = 0.0             # play between the encoder and the ankle (a hysteresis of this width)
+    counts_per_rev: int = 102400  # at the ankle: 512 lines x4 quadrature x 50:1 gear
+    fitted: bool = True  # false: no encoder, the count reads 0 (force-only control, eq. 36)
+    noise_rad: float = 0.0  # white noise on the angle before quantisation, standard deviation
+    backlash_rad: float = 0.0  # play between the encoder and the ankle (a hysteresis of this width)
 
 
 @dataclass
@@ -67,48 +69,49 @@ class PassiveConfig:
                     cannot go negative (muscles pull). Then (35): the pair is a
                     spring of moment_arm^2 U k and a damper of moment_arm^2 U b.
     """
+
     kind: str = "none"
     stiffness_nm_per_rad: float = 2.5
     damping_nms_per_rad: float = 1.5
-    rest_rad: float = 0.0                 # the spring's (or the muscles' natural length's) angle
-    moment_arm_m: float = 0.03            # l_m
-    k_per_m: float = 46.3                 # k of (32)-(33), per metre of stretch
-    b_per_mps: float = 27.8               # b of (32)-(33), per m/s
-    coactivation_n: float = 60.0          # u_f + u_e, N
+    rest_rad: float = 0.0  # the spring's (or the muscles' natural length's) angle
+    moment_arm_m: float = 0.03  # l_m
+    k_per_m: float = 46.3  # k of (32)-(33), per metre of stretch
+    b_per_mps: float = 27.8  # b of (32)-(33), per m/s
+    coactivation_n: float = 60.0  # u_f + u_e, N
 
     def equivalent(self) -> tuple[float, float]:
         """(stiffness N m/rad, damping N m s/rad) of the passive ankle."""
         if self.kind == "spring":
             return self.stiffness_nm_per_rad, self.damping_nms_per_rad
         if self.kind == "muscles":
-            l2u = self.moment_arm_m ** 2 * self.coactivation_n
+            l2u = self.moment_arm_m**2 * self.coactivation_n
             return l2u * self.k_per_m, l2u * self.b_per_mps
         return 0.0, 0.0
 
 
 @dataclass
 class LoadcellConfig:
-    full_scale_n: float = 20.0            # each cell saturates at +-full scale
-    adc_bits: int = 16                    # counts 0 .. 2^bits - 1, zero force at mid-scale
-    noise_n: float = 0.01                 # white noise, standard deviation per cell per sample
+    full_scale_n: float = 20.0  # each cell saturates at +-full scale
+    adc_bits: int = 16  # counts 0 .. 2^bits - 1, zero force at mid-scale
+    noise_n: float = 0.01  # white noise, standard deviation per cell per sample
     gain_error: list = field(default_factory=lambda: [0.004, -0.003, 0.002, -0.005])  # cells 1..4
-    offset_n: list = field(default_factory=lambda: [0.02, -0.015, 0.01, -0.02])       # cells 1..4
-    lateral_split: float = 0.5            # share of a pad's force on cell 1 (toe) and 2 (heel)
+    offset_n: list = field(default_factory=lambda: [0.02, -0.015, 0.01, -0.02])  # cells 1..4
+    lateral_split: float = 0.5  # share of a pad's force on cell 1 (toe) and 2 (heel)
 
 
 @dataclass
 class RobotConfig:
     body_mass_kg: float = 0.62
-    body_com_m: float = 0.275             # ankle to body centre of gravity, L
-    body_inertia_kgm2: float = 0.052      # about the ankle, I
-    body_height_m: float = 0.55           # for pictures only
+    body_com_m: float = 0.275  # ankle to body centre of gravity, L
+    body_inertia_kgm2: float = 0.052  # about the ankle, I
+    body_height_m: float = 0.55  # for pictures only
     foot_mass_kg: float = 0.49
-    toe_m: float = 0.06                   # ankle to toe pad, l_T
-    heel_m: float = 0.06                  # ankle to heel pad, l_H
-    foot_com_m: float = 0.0               # ankle to foot centre of mass along the foot, l_G (+ toe)
-    foot_com_height_m: float = 0.0        # height of the foot's centre of mass above the ankle
-    ankle_height_m: float = 0.0           # ankle above the pads' contact line (the paper's model: 0)
-    friction: float = 1.5                 # pad-plate Coulomb coefficient (no slip at the slopes used)
+    toe_m: float = 0.06  # ankle to toe pad, l_T
+    heel_m: float = 0.06  # ankle to heel pad, l_H
+    foot_com_m: float = 0.0  # ankle to foot centre of mass along the foot, l_G (+ toe)
+    foot_com_height_m: float = 0.0  # height of the foot's centre of mass above the ankle
+    ankle_height_m: float = 0.0  # ankle above the pads' contact line (the paper's model: 0)
+    friction: float = 1.5  # pad-plate Coulomb coefficient (no slip at the slopes used)
     motor: MotorConfig = field(default_factory=MotorConfig)
     encoder: EncoderConfig = field(default_factory=EncoderConfig)
     passive: PassiveConfig = field(default_factory=PassiveConfig)
@@ -125,10 +128,10 @@ class Push:
 
 @dataclass
 class EnvironmentConfig:
-    fx_n: float = 0.0                     # constant force at the body's CoG, + toward the toe (world x)
-    fy_n: float = 0.0                     # + up (world y)
+    fx_n: float = 0.0  # constant force at the body's CoG, + toward the toe (world x)
+    fy_n: float = 0.0  # + up (world y)
     gravity_mps2: float = 9.81
-    ramp_s: float = 0.0                   # the constant force builds up linearly over ramp_s (0: there from t = 0)
+    ramp_s: float = 0.0  # the constant force builds up linearly over ramp_s (0: there from t = 0)
     pushes: list = field(default_factory=list)  # list of Push
 
 
@@ -148,14 +151,14 @@ def paper_plate_profile() -> list:
 class PlateConfig:
     profile: list = field(default_factory=paper_plate_profile)  # [[t_s, angle_rad], ...], + raises the toe
     length_m: float = 0.6
-    pivot_x_m: float = -0.3               # hinge under the heel end of the plate, foot centred at x = 0
-    blend_s: float = 0.5                  # corners rounded by parabolic blends this long (rig_sim/plate.py); 0: sharp
+    pivot_x_m: float = -0.3  # hinge under the heel end of the plate, foot centred at x = 0
+    blend_s: float = 0.5  # corners rounded by parabolic blends this long (rig_sim/plate.py); 0: sharp
 
 
 @dataclass
 class PhysicsConfig:
-    dt_s: float = 0.001                   # control step
-    substeps: int = 1                     # Box2D steps per control step (1 ms is already fine for Box2D)
+    dt_s: float = 0.001  # control step
+    substeps: int = 1  # Box2D steps per control step (1 ms is already fine for Box2D)
     velocity_iterations: int = 20
     position_iterations: int = 8
 
@@ -174,9 +177,11 @@ class RigConfig:
         _pos("robot.body_com_m", r.body_com_m)
         _pos("robot.body_inertia_kgm2", r.body_inertia_kgm2)
         if r.body_inertia_kgm2 <= r.body_mass_kg * r.body_com_m**2:
-            raise ConfigError("robot.body_inertia_kgm2",
-                              f"{r.body_inertia_kgm2} must exceed M L^2 = {r.body_mass_kg * r.body_com_m**2:.4g} "
-                              "(inertia about the ankle includes the parallel-axis term)")
+            raise ConfigError(
+                "robot.body_inertia_kgm2",
+                f"{r.body_inertia_kgm2} must exceed M L^2 = {r.body_mass_kg * r.body_com_m**2:.4g} "
+                "(inertia about the ankle includes the parallel-axis term)",
+            )
         _pos("robot.body_height_m", r.body_height_m)
         _pos("robot.foot_mass_kg", r.foot_mass_kg)
         _pos("robot.toe_m", r.toe_m)
@@ -212,8 +217,11 @@ class RigConfig:
         _nonneg("robot.loadcell.noise_n", lc.noise_n)
         for key in ("gain_error", "offset_n"):
             v = getattr(lc, key)
-            if not isinstance(v, list) or len(v) != 4 or not all(
-                    isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in v):
+            if (
+                not isinstance(v, list)
+                or len(v) != 4
+                or not all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in v)
+            ):
                 raise ConfigError(f"robot.loadcell.{key}", "must be a list of 4 finite numbers (cells 1..4)")
         if any(abs(x) >= 0.5 for x in lc.gain_error):
             raise ConfigError("robot.loadcell.gain_error", "each gain error must be within +-0.5")
@@ -232,8 +240,11 @@ class RigConfig:
             raise ConfigError("plate.profile", "must be a non-empty list of [t_s, angle_rad]")
         last = -math.inf
         for i, pt in enumerate(prof):
-            if not (isinstance(pt, (list, tuple)) and len(pt) == 2
-                    and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in pt)):
+            if not (
+                isinstance(pt, (list, tuple))
+                and len(pt) == 2
+                and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in pt)
+            ):
                 raise ConfigError(f"plate.profile[{i}]", "must be [t_s, angle_rad], two finite numbers")
             if pt[0] <= last:
                 raise ConfigError(f"plate.profile[{i}]", "times must increase")
@@ -242,10 +253,13 @@ class RigConfig:
             last = pt[0]
         _pos("plate.length_m", self.plate.length_m)
         _nonneg("plate.blend_s", self.plate.blend_s)
-        for i, ((t0, _), (t1, _)) in enumerate(zip(prof, prof[1:])):
+        for (t0, _), (t1, _) in pairwise(prof):
             if t1 - t0 < self.plate.blend_s:
-                raise ConfigError("plate.blend_s", f"{self.plate.blend_s} s is longer than the segment "
-                                  f"{t0:g}..{t1:g} s of the profile (the blends would overlap)")
+                raise ConfigError(
+                    "plate.blend_s",
+                    f"{self.plate.blend_s} s is longer than the segment "
+                    f"{t0:g}..{t1:g} s of the profile (the blends would overlap)",
+                )
         ph = self.physics
         _pos("physics.dt_s", ph.dt_s)
         for k in ("substeps", "velocity_iterations", "position_iterations"):

@@ -17,9 +17,11 @@ b is at most the shortest segment.
 This is the input that the Box2D rig and the reference model share; each
 integrates its own dynamics under it.
 """
+
 from __future__ import annotations
 
 import math
+from itertools import pairwise
 
 
 class PlateProfile:
@@ -29,14 +31,14 @@ class PlateProfile:
             raise ValueError("a plate profile needs at least one point")
         if not math.isfinite(blend_s) or blend_s < 0:
             raise ValueError(f"blend_s must be a finite number >= 0, not {blend_s}")
-        for (t0, _), (t1, _) in zip(pts, pts[1:]):
+        for (t0, _), (t1, _) in pairwise(pts):
             if not t1 > t0:
                 raise ValueError("profile times must increase")
             if t1 - t0 < blend_s:
                 raise ValueError(f"the segment {t0:g}..{t1:g} s is shorter than blend_s = {blend_s:g} s")
         self.points = pts
         self.blend_s = float(blend_s)
-        rates = [(a1 - a0) / (t1 - t0) for (t0, a0), (t1, a1) in zip(pts, pts[1:])]
+        rates = [(a1 - a0) / (t1 - t0) for (t0, a0), (t1, a1) in pairwise(pts)]
         # corners: (t_i, a_i, w_in, w_out)
         self.corners = [(t, a, ([0.0] + rates)[i], (rates + [0.0])[i]) for i, (t, a) in enumerate(pts)]
         self._i = 0  # cursor: the corner at or before the last t asked for

@@ -7,6 +7,7 @@ The trace needs columns t_s, theta_rad, plate_rad, f_toe_n, f_heel_n (the
 harness's trace.csv has them). Poses are rebuilt from the geometry in the
 rig config (default robot unless --config names a scenario file's robot).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -53,8 +54,15 @@ def pose(cfg: RigConfig, theta: float, plate: float) -> dict:
     body_angle = plate - theta  # world angle, counter-clockwise
     head = (ankle[0] - math.sin(body_angle) * r.body_height_m, ankle[1] + math.cos(body_angle) * r.body_height_m)
     com = (ankle[0] - math.sin(body_angle) * r.body_com_m, ankle[1] + math.cos(body_angle) * r.body_com_m)
-    return {"plate": [on_plate(0.0), on_plate(cfg.plate.length_m)], "ankle": ankle, "toe": toe, "heel": heel,
-            "head": head, "com": com, "normal": (-s, c)}
+    return {
+        "plate": [on_plate(0.0), on_plate(cfg.plate.length_m)],
+        "ankle": ankle,
+        "toe": toe,
+        "heel": heel,
+        "head": head,
+        "com": com,
+        "normal": (-s, c),
+    }
 
 
 def draw(ax, cfg: RigConfig, theta: float, plate: float, f_toe: float, f_heel: float, t: float) -> None:
@@ -73,8 +81,9 @@ def draw(ax, cfg: RigConfig, theta: float, plate: float, f_toe: float, f_heel: f
     nx, ny = p["normal"]
     for pt, f, col, name in ((p["toe"], f_toe, "tab:green", "F_T"), (p["heel"], f_heel, "tab:purple", "F_H")):
         ln = ARROW_M_PER_N * f
-        ax.annotate("", xy=pt, xytext=(pt[0] - nx * ln, pt[1] - ny * ln),
-                    arrowprops={"arrowstyle": "->", "color": col, "lw": 2})
+        ax.annotate(
+            "", xy=pt, xytext=(pt[0] - nx * ln, pt[1] - ny * ln), arrowprops={"arrowstyle": "->", "color": col, "lw": 2}
+        )
         ax.text(pt[0] + 0.01, pt[1] - ny * ln - 0.02, f"{name} {f:.2f} N", color=col, fontsize=8)
     ax.set_title(f"t = {t:5.1f} s   plate {plate:+.3f} rad   theta {theta:+.3f} rad", fontsize=9)
 
@@ -88,7 +97,15 @@ def frames(trace: dict, out_dir: str | Path, n: int = 6, cfg: RigConfig | None =
     m = len(trace["t_s"])
     for i in range(n):
         k = min(m - 1, round(i * (m - 1) / max(1, n - 1)))
-        draw(ax, cfg, trace["theta_rad"][k], trace["plate_rad"][k], trace["f_toe_n"][k], trace["f_heel_n"][k], trace["t_s"][k])
+        draw(
+            ax,
+            cfg,
+            trace["theta_rad"][k],
+            trace["plate_rad"][k],
+            trace["f_toe_n"][k],
+            trace["f_heel_n"][k],
+            trace["t_s"][k],
+        )
         p = out / f"rig_{i:02d}.png"
         fig.savefig(p)
         paths.append(p)

@@ -20,6 +20,7 @@ Geometry notes:
   - The body link has no collision shape: the rig's interest ends when the
     robot falls, and the harness stops the run there.
 """
+
 from __future__ import annotations
 
 import math
@@ -39,19 +40,22 @@ SINK_M = 0.0025  # the sole rests this far into the plate's skin: half of b2_lin
 @dataclass
 class Sample:
     """What the sensors report, plus the ground truth beside it."""
+
     t_s: float
     index: int
     encoder_count: int
-    loadcell_counts: tuple          # cells 1..4 (1, 3 toe; 2, 4 heel), raw ADC counts
+    loadcell_counts: tuple  # cells 1..4 (1, 3 toe; 2, 4 heel), raw ADC counts
     # ground truth
     theta_rad: float
     theta_dot_radps: float
-    f_toe_n: float                  # true normal force at the toe
+    f_toe_n: float  # true normal force at the toe
     f_heel_n: float
     plate_rad: float
     toe_contact: bool
     heel_contact: bool
-    tau_applied_nm: float           # torque across the ankle: motor after lag and limit, plus a passive ankle's (before gear friction)
+    tau_applied_nm: (
+        float  # torque across the ankle: motor after lag and limit, plus a passive ankle's (before gear friction)
+    )
 
 
 class Calibration:
@@ -91,7 +95,8 @@ class Rig:
         self.plate = self.world.CreateKinematicBody(position=pivot, angle=plate_angle0)
         # plate surface along the plate body's local x axis from the pivot
         self.plate.CreatePolygonFixture(
-            box=(cfg.plate.length_m / 2, 0.01, (cfg.plate.length_m / 2, -0.01), 0.0), friction=r.friction)
+            box=(cfg.plate.length_m / 2, 0.01, (cfg.plate.length_m / 2, -0.01), 0.0), friction=r.friction
+        )
 
         # The sole: one box whose bottom face runs from heel to toe. Box2D then
         # makes one two-point manifold of the sole and the plate, with its points
@@ -113,19 +118,28 @@ class Rig:
         y0 = (2 * SKIN_M - SINK_M) - ankle_local[1]  # the sole's drawn bottom, relative to the ankle
         self.sole_fx = self.foot.CreatePolygonFixture(
             vertices=[(-r.heel_m, y0), (r.toe_m, y0), (r.toe_m, y0 + SOLE_M), (-r.heel_m, y0 + SOLE_M)],
-            density=0.0, friction=r.friction)
+            density=0.0,
+            friction=r.friction,
+        )
         foot_len = r.toe_m + r.heel_m
         i_foot_cm = r.foot_mass_kg * foot_len**2 / 12.0
         c = (r.foot_com_m, r.foot_com_height_m)
-        self.foot.massData = B.b2MassData(mass=r.foot_mass_kg, center=c,
-                                          I=i_foot_cm + r.foot_mass_kg * (c[0] ** 2 + c[1] ** 2))
+        self.foot.massData = B.b2MassData(
+            mass=r.foot_mass_kg, center=c, I=i_foot_cm + r.foot_mass_kg * (c[0] ** 2 + c[1] ** 2)
+        )
         self.body = self.world.CreateDynamicBody(position=ankle, angle=plate_angle0 - theta0_rad)
         self.body.massData = B.b2MassData(mass=r.body_mass_kg, center=(0.0, r.body_com_m), I=r.body_inertia_kgm2)
         for b in (self.plate, self.foot, self.body):
             b.sleepingAllowed = False  # Box2D would zero slow bodies after 0.5 s at rest
         self.joint = self.world.CreateRevoluteJoint(
-            bodyA=self.foot, bodyB=self.body, anchor=ankle, collideConnected=False,
-            enableMotor=r.motor.coulomb_nm > 0, motorSpeed=0.0, maxMotorTorque=r.motor.coulomb_nm)
+            bodyA=self.foot,
+            bodyB=self.body,
+            anchor=ankle,
+            collideConnected=False,
+            enableMotor=r.motor.coulomb_nm > 0,
+            motorSpeed=0.0,
+            maxMotorTorque=r.motor.coulomb_nm,
+        )
         self.t = 0.0
         self._vel_it = cfg.physics.velocity_iterations
         self._pos_it = cfg.physics.position_iterations
@@ -221,7 +235,9 @@ class Rig:
                 self.tau_motor = max(-m.torque_limit_nm, min(m.torque_limit_nm, self.tau_motor))
                 tau = self.tau_motor
                 if pa.kind == "spring":
-                    tau += -pa.stiffness_nm_per_rad * (self.theta - pa.rest_rad) - pa.damping_nms_per_rad * self.theta_dot
+                    tau += (
+                        -pa.stiffness_nm_per_rad * (self.theta - pa.rest_rad) - pa.damping_nms_per_rad * self.theta_dot
+                    )
             self.tau_ankle = tau
             a, b = self._substep_once(tau)
             toe += a
@@ -282,11 +298,19 @@ class Rig:
             c = int(math.floor(f / cal.n_per_count + 0.5)) + cal.zero_count
             counts.append(0 if c < 0 else cal.max_count if c > cal.max_count else c)
         return Sample(
-            t_s=self.t, index=self.index,
+            t_s=self.t,
+            index=self.index,
             encoder_count=int(math.floor(angle / self.enc_res + 0.5)) if enc.fitted else 0,
-            loadcell_counts=tuple(counts), theta_rad=theta, theta_dot_radps=self.theta_dot,
-            f_toe_n=self._f_toe, f_heel_n=self._f_heel, plate_rad=self.plate.angle,
-            toe_contact=self._touch[0], heel_contact=self._touch[1], tau_applied_nm=self.tau_ankle)
+            loadcell_counts=tuple(counts),
+            theta_rad=theta,
+            theta_dot_radps=self.theta_dot,
+            f_toe_n=self._f_toe,
+            f_heel_n=self._f_heel,
+            plate_rad=self.plate.angle,
+            toe_contact=self._touch[0],
+            heel_contact=self._touch[1],
+            tau_applied_nm=self.tau_ankle,
+        )
 
     def decode(self, s: Sample) -> tuple:
         """Sensor values as a controller sees them through the nominal

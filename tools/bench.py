@@ -24,6 +24,7 @@ short version (make test checks that it runs and writes valid JSON).
 figure's noise band and exits 1 on a regression: for developers before a
 merge, never part of make test.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -76,7 +77,9 @@ def machine_info() -> dict[str, object]:
     except OSError:
         pass
     return {
-        "cpu": cpu, "cores": os.cpu_count(), "system": f"{platform.system()} {platform.release()}",
+        "cpu": cpu,
+        "cores": os.cpu_count(),
+        "system": f"{platform.system()} {platform.release()}",
         "python": platform.python_version(),
         "qemu": tool_version(["qemu-system-arm", "--version"]),
         "arm_gcc": tool_version(["arm-none-eabi-gcc", "--version"]),
@@ -96,8 +99,12 @@ def section_rig(quick: bool) -> dict[str, object]:
 
     seconds = 2.0 if quick else 10.0
     runs = [bench_rig.once(1, seconds) for _ in range(1 if quick else 3)]
-    return {"realtime_factor": statistics.median(runs), "runs": runs, "sim_seconds_per_run": seconds,
-            "what": "Box2D rig with a Python PD torque, 1 ms step, 1 sub-step; baseline: real time"}
+    return {
+        "realtime_factor": statistics.median(runs),
+        "runs": runs,
+        "sim_seconds_per_run": seconds,
+        "what": "Box2D rig with a Python PD torque, 1 ms step, 1 sub-step; baseline: real time",
+    }
 
 
 # Placements of the loop benchmark, as the HIL tests name them.
@@ -128,13 +135,21 @@ def section_loops(quick: bool) -> dict[str, object]:
     the DUT's start and the parameter push) beside it. The baseline is real
     time (factor 1)."""
     dur = 1.0 if quick else 10.0
-    out: dict[str, object] = {"scenario": LOOP_SCENARIO, "sim_seconds": dur,
-                              "goals": {"inproc": 50.0, "sil-serial": 20.0, "pil-mps2": 2.0, "pil-microbit": 2.0}}
+    out: dict[str, object] = {
+        "scenario": LOOP_SCENARIO,
+        "sim_seconds": dur,
+        "goals": {"inproc": 50.0, "sil-serial": 20.0, "pil-mps2": 2.0, "pil-microbit": 2.0},
+    }
     for name, o in PLACEMENTS.items():
         s = _run({**o, "scenario.duration_s": dur})
         rtf = float(s["loop_real_time_factor"])
-        out[name] = {"realtime_factor": rtf, "wall_s_per_scenario_s": 1.0 / rtf, "ticks": s["ticks"],
-                     "whole_run_realtime_factor": float(s["real_time_factor"]), "outcome": s["outcome"]}
+        out[name] = {
+            "realtime_factor": rtf,
+            "wall_s_per_scenario_s": 1.0 / rtf,
+            "ticks": s["ticks"],
+            "whole_run_realtime_factor": float(s["real_time_factor"]),
+            "outcome": s["outcome"],
+        }
     return out
 
 
@@ -175,9 +190,14 @@ def section_realtime(quick: bool) -> dict[str, object]:
         finally:
             _rt_policy(False)
         rt = s["realtime"]
-        out[label] = {"policy": applied, "latency_us": rt["latency_us"], "jitter_us": rt["jitter_us"],
-                      "deadline_misses_per_10k": rt["deadline_misses_per_10k"],
-                      "latency_hist_us": rt["latency_hist_us"], "ticks": s["ticks"]}
+        out[label] = {
+            "policy": applied,
+            "latency_us": rt["latency_us"],
+            "jitter_us": rt["jitter_us"],
+            "deadline_misses_per_10k": rt["deadline_misses_per_10k"],
+            "latency_hist_us": rt["latency_hist_us"],
+            "ticks": s["ticks"],
+        }
     out["figure"] = _latency_figure(out, ROOT / ("build/bench" if quick else "bench") / "realtime_latency.png")
     return out
 
@@ -222,8 +242,18 @@ def section_sweep(quick: bool) -> dict[str, object]:
     out: dict[str, object] = {"config": "paper_slope (3 s, level)", "runs": runs, "cpus": os.cpu_count()}
     for label, jobs, executor in (("process_1", 1, "process"), ("process_2", 2, "process"), ("dask_2", 2, "dask")):
         with tempfile.TemporaryDirectory(prefix="upr-bench-sweep-") as d:
-            s = sweep.sweep("paper_slope", varies, runs, 7, d, jobs=jobs, executor=executor, progress=False,
-                            figure=False, fixed=fixed)
+            s = sweep.sweep(
+                "paper_slope",
+                varies,
+                runs,
+                7,
+                d,
+                jobs=jobs,
+                executor=executor,
+                progress=False,
+                figure=False,
+                fixed=fixed,
+            )
         out[label] = {"runs_per_minute": s["runs_per_minute"], "wall_s": s["wall_s"], "passed": s["passed"]}
     r1 = out["process_1"]["runs_per_minute"]  # type: ignore[index]
     r2 = out["process_2"]["runs_per_minute"]  # type: ignore[index]
@@ -254,16 +284,26 @@ def section_profile(quick: bool) -> dict[str, object]:
         st = pstats.Stats(prof, stream=buf).strip_dirs().sort_stats("tottime")
         st.print_stats(25)
         path = dest / f"profile_{name}.txt"
-        path.write_text(f"# cProfile of {LOOP_SCENARIO}, {dur} s lockstep, {name}: top 25 by own time\n"
-                        + buf.getvalue())
+        path.write_text(
+            f"# cProfile of {LOOP_SCENARIO}, {dur} s lockstep, {name}: top 25 by own time\n" + buf.getvalue()
+        )
         top = sorted(((v[2], f"{k[0]}:{k[2]}") for k, v in st.stats.items()), reverse=True)[:5]  # type: ignore[attr-defined]
-        out[name] = {"file": str(path.relative_to(ROOT)), "loop_realtime_factor_profiled": s["loop_real_time_factor"],
-                     "top_own_time_s": {f: round(t, 4) for t, f in top}}
+        out[name] = {
+            "file": str(path.relative_to(ROOT)),
+            "loop_realtime_factor_profiled": s["loop_real_time_factor"],
+            "top_own_time_s": {f: round(t, 4) for t, f in top},
+        }
     return out
 
 
-SECTIONS = {"mcu": section_mcu, "rig": section_rig, "loops": section_loops, "realtime": section_realtime,
-            "sweep": section_sweep, "profile": section_profile}
+SECTIONS = {
+    "mcu": section_mcu,
+    "rig": section_rig,
+    "loops": section_loops,
+    "realtime": section_realtime,
+    "sweep": section_sweep,
+    "profile": section_profile,
+}
 
 
 def figures(res: dict[str, object]) -> dict[str, tuple[float, float]]:
@@ -288,8 +328,7 @@ def figures(res: dict[str, object]) -> dict[str, tuple[float, float]]:
     if isinstance(sw, dict):
         for label in ("process_1", "process_2", "dask_2"):
             if isinstance(sw.get(label), dict):
-                flat[f"sweep.{label}.runs_per_minute"] = (float(sw[label]["runs_per_minute"]),
-                                                                          BAND_TIMING)
+                flat[f"sweep.{label}.runs_per_minute"] = (float(sw[label]["runs_per_minute"]), BAND_TIMING)
     return flat
 
 
@@ -313,15 +352,18 @@ def table(res: dict[str, object]) -> str:
                     f"| {r['core']} | {'fixed' if variant == 'q' else 'float'} | {nom} | "
                     f"{worst['instructions']} ({worst_name}) | {stack} | {base} "
                     f"({'pid_q31' if variant == 'q' else 'pid_f32'}) | {nom / base:.1f} | "
-                    f"{'≤ ' + str(goal) if goal else '-'} |")
+                    f"{'≤ ' + str(goal) if goal else '-'} |"
+                )
         lines.append("")
         lines.append("| core | firmware tick (decode, E2E, guard, step, encode) | instructions | stack (B) | goal |")
         lines.append("|---|---|---|---|---|")
         for core, r in mcu.items():
             for link, p in r["paths"].get("tick", {}).items():
                 goal = GOALS.get(f"mcu.{core}.tick.{link}")
-                lines.append(f"| {r['core']} | {link}, fixed point, lockstep | {p['instructions']} | "
-                             f"{p['stack_bytes']} | {'≤ ' + str(goal) if goal else '-'} |")
+                lines.append(
+                    f"| {r['core']} | {link}, fixed point, lockstep | {p['instructions']} | "
+                    f"{p['stack_bytes']} | {'≤ ' + str(goal) if goal else '-'} |"
+                )
     rig = res.get("rig")
     loops = res.get("loops")
     if isinstance(rig, dict) or isinstance(loops, dict):
@@ -329,14 +371,18 @@ def table(res: dict[str, object]) -> str:
         lines.append("| loop (lockstep) | real-time factor | wall s per scenario s | goal |")
         lines.append("|---|---|---|---|")
         if isinstance(rig, dict):
-            lines.append(f"| physics alone (Box2D rig, Python PD) | {rig['realtime_factor']:.1f}x | "
-                         f"{1 / rig['realtime_factor']:.4f} | ≥ {GOALS['rig.realtime_factor']:.0f}x |")
+            lines.append(
+                f"| physics alone (Box2D rig, Python PD) | {rig['realtime_factor']:.1f}x | "
+                f"{1 / rig['realtime_factor']:.4f} | ≥ {GOALS['rig.realtime_factor']:.0f}x |"
+            )
         if isinstance(loops, dict):
             for name in PLACEMENTS:
                 p = loops.get(name)
                 if isinstance(p, dict) and "realtime_factor" in p:
-                    lines.append(f"| {name} | {p['realtime_factor']:.2f}x | {p['wall_s_per_scenario_s']:.3f} | "
-                                 f"≥ {loops['goals'][name]:.0f}x |")
+                    lines.append(
+                        f"| {name} | {p['realtime_factor']:.2f}x | {p['wall_s_per_scenario_s']:.3f} | "
+                        f"≥ {loops['goals'][name]:.0f}x |"
+                    )
     rt = res.get("realtime")
     if isinstance(rt, dict):
         lines.append("")
@@ -346,17 +392,21 @@ def table(res: dict[str, object]) -> str:
             r = rt.get(label)
             if isinstance(r, dict) and "latency_us" in r:
                 la = r["latency_us"]
-                lines.append(f"| {label} | {r['policy']} | {la['p50']:.0f} / {la['p99']:.0f} / {la['max']:.0f} | "
-                             f"{r['deadline_misses_per_10k']:.1f} |")
+                lines.append(
+                    f"| {label} | {r['policy']} | {la['p50']:.0f} / {la['p99']:.0f} / {la['max']:.0f} | "
+                    f"{r['deadline_misses_per_10k']:.1f} |"
+                )
             elif isinstance(r, dict):
                 lines.append(f"| {label} | {r['policy']} | - | - |")
     sw = res.get("sweep")
     if isinstance(sw, dict) and "process_1" in sw:
         lines.append("")
-        lines.append(f"sweep ({sw['runs']} runs of {sw['config']}): "
-                     f"{sw['process_1']['runs_per_minute']:.1f} runs/min on 1 worker, "
-                     f"{sw['process_2']['runs_per_minute']:.1f} on 2 (scaling efficiency "
-                     f"{sw['scaling_efficiency_2']:.2f}), {sw['dask_2']['runs_per_minute']:.1f} on a Dask LocalCluster of 2")
+        lines.append(
+            f"sweep ({sw['runs']} runs of {sw['config']}): "
+            f"{sw['process_1']['runs_per_minute']:.1f} runs/min on 1 worker, "
+            f"{sw['process_2']['runs_per_minute']:.1f} on 2 (scaling efficiency "
+            f"{sw['scaling_efficiency_2']:.2f}), {sw['dask_2']['runs_per_minute']:.1f} on a Dask LocalCluster of 2"
+        )
     return "\n".join(lines)
 
 
@@ -395,17 +445,20 @@ def main() -> int:
         print(f"bench: unknown section(s) {', '.join(unknown)}; known: {', '.join(SECTIONS)}", file=sys.stderr)
         return 2
     res: dict[str, object] = {
-        "schema": SCHEMA, "date": dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%d"),
-        "quick": args.quick, "machine": machine_info(), "goals": GOALS,
+        "schema": SCHEMA,
+        "date": dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%d"),
+        "quick": args.quick,
+        "machine": machine_info(),
+        "goals": GOALS,
     }
     failed = []
     for name in wanted:
         t0 = time.monotonic()
         try:
             res[name] = SECTIONS[name](args.quick)
-        except (bench_mcu.BenchError, OSError, subprocess.CalledProcessError) as e:
-            print(f"bench: section {name} failed: {e}", file=sys.stderr)
-            res[name] = {"error": str(e)}
+        except Exception as e:  # a section that cannot measure is recorded as such, and the run fails
+            print(f"bench: section {name} failed: {type(e).__name__}: {e}", file=sys.stderr)
+            res[name] = {"error": f"{type(e).__name__}: {e}"}
             failed.append(name)
         print(f"bench: {name} in {time.monotonic() - t0:.1f} s", file=sys.stderr)
     print(table(res))

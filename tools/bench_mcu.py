@@ -19,6 +19,7 @@ by `make bench-mcu`) on QEMU's mps2-an386 (Cortex-M4F) and microbit
 
 Prints a table and, with --json, writes the figures as JSON.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -41,8 +42,7 @@ CORES = {
 # left out of every count: the harness, and the tick program's stub HAL
 HARNESS = re.compile(r"^(bench_|main$|Reset_Handler$|upr_hal_)")
 TRACE = re.compile(r"\[[0-9a-f]+/([0-9a-f]+)/")
-PATH_LINE = re.compile(
-    r"^upr-bench path (\S+) (\S+) flags=([0-9a-f]+) want=([0-9a-f]+) stack=(\d+)( MISMATCH)?$")
+PATH_LINE = re.compile(r"^upr-bench path (\S+) (\S+) flags=([0-9a-f]+) want=([0-9a-f]+) stack=(\d+)( MISMATCH)?$")
 LOOP_LINE = re.compile(r"^upr-bench loop (\S+) (\S+) n=(\d+) ticks=(\d+)$")
 TIMEOUT_S = 120
 
@@ -52,8 +52,9 @@ class BenchError(RuntimeError):
 
 
 def symbols(elf: Path) -> list[tuple[int, int, str]]:
-    out = subprocess.run(["arm-none-eabi-nm", "-S", "--defined-only", str(elf)],
-                         capture_output=True, text=True, check=True).stdout
+    out = subprocess.run(
+        ["arm-none-eabi-nm", "-S", "--defined-only", str(elf)], capture_output=True, text=True, check=True
+    ).stdout
     syms = []
     for line in out.splitlines():
         p = line.split()
@@ -81,8 +82,21 @@ class SymbolMap:
 
 
 def qemu(machine: str, elf: Path, extra: list[str]) -> str:
-    cmd = ["qemu-system-arm", "-M", machine, "-nographic", "-monitor", "none", "-serial", "none",
-           "-semihosting-config", "enable=on,target=native", "-kernel", str(elf), *extra]
+    cmd = [
+        "qemu-system-arm",
+        "-M",
+        machine,
+        "-nographic",
+        "-monitor",
+        "none",
+        "-serial",
+        "none",
+        "-semihosting-config",
+        "enable=on,target=native",
+        "-kernel",
+        str(elf),
+        *extra,
+    ]
     try:
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S)
     except subprocess.TimeoutExpired as e:
@@ -144,32 +158,32 @@ def static_stack(ci_files: list[Path], roots: list[str]) -> dict[str, dict[str, 
     def short(n: str) -> str:
         return n.rsplit(":", 1)[-1]
 
+    def worst(
+        n: str, seen: frozenset[str], memo: dict[str, tuple[int, list[str]]], unknown: set[str]
+    ) -> tuple[int, list[str]]:
+        if n in memo:
+            return memo[n]
+        if n in seen:
+            raise BenchError(f"recursion through {short(n)}: no static bound")
+        best: tuple[int, list[str]] = (0, [])
+        for t in edges.get(n, ()):
+            if t not in frame:
+                unknown.add(short(t))
+                continue
+            d, chain = worst(t, seen | {n}, memo, unknown)
+            if d > best[0]:
+                best = (d, chain)
+        r = (frame.get(n, 0) + best[0], [short(n), *best[1]])
+        memo[n] = r
+        return r
+
     result: dict[str, dict[str, object]] = {}
     for root in roots:
         unknown: set[str] = set()
-        memo: dict[str, tuple[int, list[str]]] = {}
-
-        def worst(n: str, seen: frozenset[str]) -> tuple[int, list[str]]:
-            if n in memo:
-                return memo[n]
-            if n in seen:
-                raise BenchError(f"recursion through {short(n)}: no static bound")
-            best: tuple[int, list[str]] = (0, [])
-            for t in edges.get(n, ()):
-                if t not in frame:
-                    unknown.add(short(t))
-                    continue
-                d, chain = worst(t, seen | {n})
-                if d > best[0]:
-                    best = (d, chain)
-            r = (frame.get(n, 0) + best[0], [short(n), *best[1]])
-            memo[n] = r
-            return r
-
         key = next((k for k in frame if short(k) == root), None)
         if key is None:
             raise BenchError(f"no call graph node for {root}")
-        depth, chain = worst(key, frozenset())
+        depth, chain = worst(key, frozenset(), {}, unknown)
         result[root] = {"bytes": depth, "chain": chain, "unknown_callees": sorted(unknown)}
     return result
 
@@ -191,17 +205,21 @@ def run_program(key: str, program: str, stack_roots: list[str], ci_dirs: list[Pa
         m = PATH_LINE.match(line)
         if m:
             if m.group(6):
-                raise BenchError(f"{key}: path {m.group(1)}/{m.group(2)} returned flags {m.group(3)}, "
-                                 f"not {m.group(4)}: it is not the path it names")
+                raise BenchError(
+                    f"{key}: path {m.group(1)}/{m.group(2)} returned flags {m.group(3)}, "
+                    f"not {m.group(4)}: it is not the path it names"
+                )
             paths.append((m.group(1), m.group(2), int(m.group(3), 16), int(m.group(5))))
     if len(paths) != len(windows):
         raise BenchError(f"{key}: {len(paths)} paths reported but {len(windows)} marker windows in the log")
     res: dict[str, object] = {"machine": spec["machine"], "core": spec["core"], "paths": {}}
-    for (variant, name, flags, stack), win in zip(paths, windows):
+    for (variant, name, flags, stack), win in zip(paths, windows, strict=True):
         if name.endswith("_warmup"):
             continue
         res["paths"].setdefault(variant, {})[name] = {  # type: ignore[union-attr]
-            "instructions": sum(win.values()), "stack_bytes": stack, "flags": flags,
+            "instructions": sum(win.values()),
+            "stack_bytes": stack,
+            "flags": flags,
             "by_symbol": dict(win.most_common(8)),
         }
     cis = sorted(ci for d in ci_dirs for ci in d.glob("*.ci"))
@@ -217,12 +235,16 @@ def run_program(key: str, program: str, stack_roots: list[str], ci_dirs: list[Pa
         ns_per_tick = 1e9 / float(spec["clock_hz"])
         by_systick = ticks * ns_per_tick
         if abs(by_systick - loop_insns) > ns_per_tick + 2:
-            raise BenchError(f"{key}: the two counting methods disagree: {loop_insns} instructions in the log, "
-                             f"{by_systick:.0f} by SysTick ({ticks} ticks)")
+            raise BenchError(
+                f"{key}: the two counting methods disagree: {loop_insns} instructions in the log, "
+                f"{by_systick:.0f} by SysTick ({ticks} ticks)"
+            )
         res["cross_check"] = {
             "what": f"{int(lm.group(3))} nominal fixed-point steps, loop included",
-            "log_instructions": loop_insns, "systick_ticks": ticks,
-            "systick_instructions": round(by_systick), "resolution_instructions": ns_per_tick,
+            "log_instructions": loop_insns,
+            "systick_ticks": ticks,
+            "systick_instructions": round(by_systick),
+            "resolution_instructions": ns_per_tick,
         }
     return res
 
@@ -230,8 +252,9 @@ def run_program(key: str, program: str, stack_roots: list[str], ci_dirs: list[Pa
 def run_core(key: str) -> dict[str, object]:
     """The step program, and the firmware tick program, on one core."""
     res = run_program(key, "bench", ["upr_controller_step_q", "upr_controller_step_f32"], [BUILD / key / "lib"])
-    tick = run_program(key, "tick", ["upr_app_can_rx", "upr_app_serial_rx", "upr_app_poll"],
-                       [BUILD / key / "lib", BUILD / key / "fw"])
+    tick = run_program(
+        key, "tick", ["upr_app_can_rx", "upr_app_serial_rx", "upr_app_poll"], [BUILD / key / "lib", BUILD / key / "fw"]
+    )
     res["paths"].update(tick["paths"])  # type: ignore[union-attr]
     res["tick_static_stack"] = tick.get("static_stack", {})
     return res
@@ -249,7 +272,7 @@ def main() -> int:
     except BenchError as e:
         print(f"bench-mcu: {e}", file=sys.stderr)
         return 1
-    for key, r in results.items():
+    for r in results.values():
         assert isinstance(r, dict)
         print(f"instructions per call, {r['core']} on QEMU {r['machine']} (stack bytes measured):")
         for variant, paths in r["paths"].items():
@@ -257,11 +280,15 @@ def main() -> int:
             print(f"  {variant:8s} {cells}")
         for root, st in {**r.get("static_stack", {}), **r.get("tick_static_stack", {})}.items():
             unknown = st["unknown_callees"]
-            print(f"  static stack bound of {root}: {st['bytes']} B via {' > '.join(st['chain'])}"
-                  + (f" (+ {len(unknown)} callees without a frame size: libgcc, libc, indirect)" if unknown else ""))
+            print(
+                f"  static stack bound of {root}: {st['bytes']} B via {' > '.join(st['chain'])}"
+                + (f" (+ {len(unknown)} callees without a frame size: libgcc, libc, indirect)" if unknown else "")
+            )
         cc = r["cross_check"]
-        print(f"  cross-check: {cc['log_instructions']} instructions in the log, "
-              f"{cc['systick_instructions']} by SysTick/icount (resolution {cc['resolution_instructions']:.1f})")
+        print(
+            f"  cross-check: {cc['log_instructions']} instructions in the log, "
+            f"{cc['systick_instructions']} by SysTick/icount (resolution {cc['resolution_instructions']:.1f})"
+        )
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(results, indent=1) + "\n")

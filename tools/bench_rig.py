@@ -2,6 +2,7 @@
 """Benchmark (not a test): physics steps per second of the rig alone, with a
 PD torque computed in Python, on the default config (1 ms, 1 sub-step).
 Prints the real-time factor; the target is >= 50x."""
+
 import statistics
 import sys
 import time
@@ -25,8 +26,10 @@ def once(substeps: int, seconds: float = 10.0) -> float:
 def main() -> int:
     for sub in (1, 2, 4):
         runs = [once(sub) for _ in range(3)]
-        print(f"rig bench: substeps={sub}: {statistics.median(runs):6.1f}x real time "
-              f"({statistics.median(runs) * 1000 * sub:,.0f} Box2D steps/s; runs {', '.join(f'{r:.1f}' for r in runs)})")
+        print(
+            f"rig bench: substeps={sub}: {statistics.median(runs):6.1f}x real time "
+            f"({statistics.median(runs) * 1000 * sub:,.0f} Box2D steps/s; runs {', '.join(f'{r:.1f}' for r in runs)})"
+        )
     return 0
 
 

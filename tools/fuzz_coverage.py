@@ -8,6 +8,7 @@ or one of the reject causes has not tested it, however long it ran.
 usage: tools/fuzz_coverage.py BUILD_DIR   (after make test-fuzz: BUILD_DIR/fuzz/corpus_*)
 Writes BUILD_DIR/fuzzcov/report.txt (llvm-cov report of firmware/app).
 """
+
 from __future__ import annotations
 
 import os
@@ -39,8 +40,11 @@ REQUIRED = [
     ("firmware/app/upr_app.c", "set_state(app, UPR_STATE_FAULT, UPR_FAULT_WATCHDOG);", "the watchdog"),
     ("firmware/app/upr_app.c", "app->health.unhandled++; /* HEARTBEAT", "valid, unhandled MAVLink"),
     ("firmware/app/upr_e2e.c", "return UPR_E2E_REPEATED;", "E2E REPEATED"),
-    ("firmware/app/upr_e2e.c", "return delta <= rx->max_delta ? UPR_E2E_OK_SOME_LOST : UPR_E2E_WRONG_SEQUENCE;",
-     "E2E OK_SOME_LOST / WRONG_SEQUENCE"),
+    (
+        "firmware/app/upr_e2e.c",
+        "return delta <= rx->max_delta ? UPR_E2E_OK_SOME_LOST : UPR_E2E_WRONG_SEQUENCE;",
+        "E2E OK_SOME_LOST / WRONG_SEQUENCE",
+    ),
     ("firmware/app/upr_e2e.c", "rx->invalid = true;", "an E2E channel made invalid"),
 ]
 
@@ -63,8 +67,7 @@ def main() -> int:
             corpus = ROOT / "firmware" / "fuzz" / "corpus" / t
         raw = cov / f"{t}.profraw"
         env = dict(os.environ, LLVM_PROFILE_FILE=str(raw))
-        r = subprocess.run([str(cov / t), "-runs=0", str(corpus)], env=env, capture_output=True, text=True,
-                           timeout=600)
+        r = subprocess.run([str(cov / t), "-runs=0", str(corpus)], env=env, capture_output=True, text=True, timeout=600)
         if r.returncode != 0:
             print(r.stderr[-2000:])
             return 1
@@ -73,13 +76,30 @@ def main() -> int:
     subprocess.run([tool("llvm-profdata"), "merge", "-sparse", "-o", str(data), *profiles], check=True)
     objs = [str(cov / "fuzz_can"), "-object", str(cov / "fuzz_mav")]
     srcs = sorted(str(p) for p in (ROOT / "firmware" / "app").glob("*.c"))
-    report = subprocess.run([tool("llvm-cov"), "report", "-instr-profile", str(data), *objs, *srcs],
-                            capture_output=True, text=True, check=True)
+    report = subprocess.run(
+        [tool("llvm-cov"), "report", "-instr-profile", str(data), *objs, *srcs],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     (cov / "report.txt").write_text(report.stdout)
     counts: dict = {}  # resolved path -> {line: executions}
     for src in srcs:
-        show = subprocess.run([tool("llvm-cov"), "show", "-instr-profile", str(data), *objs, src,
-                               "-show-line-counts", "-use-color=false"], capture_output=True, text=True, check=True)
+        show = subprocess.run(
+            [
+                tool("llvm-cov"),
+                "show",
+                "-instr-profile",
+                str(data),
+                *objs,
+                src,
+                "-show-line-counts",
+                "-use-color=false",
+            ],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
         per = counts.setdefault(str(Path(src).resolve()), {})
         for row in show.stdout.splitlines():
             parts = row.split("|", 2)

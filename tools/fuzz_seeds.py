@@ -9,6 +9,7 @@ writes them there, and a test checks that they are what it writes.
 
 Usage: fuzz_seeds.py [OUTDIR]   (default firmware/fuzz/corpus: OUTDIR/fuzz_can/seed_*, OUTDIR/fuzz_mav/seed_*)
 """
+
 import math
 import struct
 import sys
@@ -44,8 +45,9 @@ def can_seed(theta_of_k, n=200) -> bytes:
     def sample(k, th, stuck=False):
         enc = int(round(th / (2 * math.pi / CPR)))
         c = [lc(2.7)] * 4 if stuck else [noisy(k, i) for i in range(4)]
-        return (rec(0, "SENSOR_A", SAMPLE_IDX=k % 16, ENC_COUNT=enc, LC1_COUNT=c[0], LC2_COUNT=c[1])
-                + rec(1, "SENSOR_B", SAMPLE_IDX=k % 16, LC3_COUNT=c[2], LC4_COUNT=c[3], AGE_US=0))
+        return rec(0, "SENSOR_A", SAMPLE_IDX=k % 16, ENC_COUNT=enc, LC1_COUNT=c[0], LC2_COUNT=c[1]) + rec(
+            1, "SENSOR_B", SAMPLE_IDX=k % 16, LC3_COUNT=c[2], LC4_COUNT=c[3], AGE_US=0
+        )
 
     if theta_of_k is None:  # a parameter push: BEGIN, KP and BODY_MASS, COMMIT, then one refused alone
         idx = {str(v): k for k, v in db.get_message_by_name("PARAM_SET").get_signal_by_name("INDEX").choices.items()}

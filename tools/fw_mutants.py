@@ -6,6 +6,7 @@ survives is not tested, whatever the test's name says.
 
 usage: tools/fw_mutants.py BUILD_GEN_DIR   (run by `make test-fw`)
 """
+
 from __future__ import annotations
 
 import shutil
@@ -18,43 +19,125 @@ ROOT = Path(__file__).resolve().parents[1]
 
 # (file, text to replace, replacement, the test that must fail, what the mutant breaks)
 MUTANTS = [
-    ("firmware/app/upr_guard.c", "if (g->stuck_n > 0u && g->same[i] >= g->stuck_n)", "if (0)",
-     "test_stuck_loadcell_is_stale_after_n", "no stuck-value detection"),
-    ("firmware/app/upr_guard.c", "if (lc[i] == LC_RAIL_LOW || lc[i] == LC_RAIL_HIGH)", "if (0)",
-     "test_out_of_range_samples_rejected_and_do_not_feed_the_watchdog", "no loadcell range check"),
-    ("firmware/app/upr_guard.c", "const bool glitch = g->have_last", "const bool glitch = 0 && g->have_last",
-     "test_encoder_spike_costs_two_samples_and_no_fault", "no encoder glitch check"),
-    ("firmware/app/upr_e2e.c", "    0x00u, 0x1Du, 0x3Au,", "    0x00u, 0x1Cu, 0x3Au,",
-     "test_crc8_table_matches_the_polynomial", "a CRC table with one wrong entry"),
-    ("firmware/app/upr_e2e.c", "        if (rx->errors > 0u) {", "        if (0) {",
-     "test_e2e_profile1_statuses_and_error_counter", "an error counter that never leaks"),
-    ("firmware/app/upr_e2e.c", "return delta <= rx->max_delta ? UPR_E2E_OK_SOME_LOST : UPR_E2E_WRONG_SEQUENCE;",
-     "return UPR_E2E_OK_SOME_LOST;", "test_repeated_and_skipped_counters", "no MaxDeltaCounter"),
-    ("firmware/app/upr_e2e.c", "            rx->invalid = true;", "            rx->invalid = false;",
-     "test_rejected_frames_do_not_feed_the_watchdog", "a channel never made invalid"),
-    ("firmware/app/upr_app.c", "    if (app->staging) {\n        app->staged[i] = value;",
-     "    if (0) {\n        app->staged[i] = value;", "test_param_push_is_checked_whole", "a push that is not staged"),
-    ("firmware/app/upr_app.c", "    app->samples_ok++;\n    app->last_sample_us = now;",
-     "    app->samples_ok++;\n    app->last_sample_us = now + 100000u;", "test_watchdog", "a watchdog fed from the future"),
-    ("firmware/app/upr_app.c", "        app->sim_us = (uint32_t)m.time_us;", "        app->sim_us = 0u;",
-     "test_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time", "a sim clock that never advances"),
-    ("firmware/app/upr_app.c", "        if (gap > app->cfg.period_us + app->cfg.period_us / 2u) {", "        if (0) {",
-     "test_free_running_counts_overruns", "no overrun counter"),
-    ("firmware/app/upr_app.c", "app->mav_peer[i].used && app->mav_peer[i].sysid == sys && app->mav_peer[i].compid == comp",
-     "app->mav_peer[i].used", "test_mav_sequence_per_sender", "one sequence shared by all senders"),
-    ("firmware/app/upr_app.c", "    if (gap == 0u || gap >= UPR_SKIP_MAX) {", "    if (1) {",
-     "test_lost_samples_are_a_gap_not_a_rate_kick", "a gap differentiated as one period"),
-    ("firmware/app/upr_app.c", "    {\n        const uint8_t st = app->state == UPR_STATE_ACTIVE ? MAV_STATE_ACTIVE",
-     "    if (app->heard[UPR_LINK_MAV]) {\n        const uint8_t st = app->state == UPR_STATE_ACTIVE ? MAV_STATE_ACTIVE",
-     "test_heartbeat_from_boot_on_every_link", "HEARTBEAT only once spoken to"),
-    ("firmware/app/upr_app.c", "    (void)status;\n    return msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE",
-     "    (void)status;\n    return 1 || msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE",
-     "test_signing_refuses_unsigned_changes", "signing that accepts anything unsigned"),
-    ("firmware/app/upr_app.c", "        } else if (app->can_bus == UPR_CAN_BUS_OFF) {\n            statustext(app, MAV_SEVERITY_WARNING, \"CLEAR refused: CAN bus-off\");",
-     "        } else if (0) {\n            statustext(app, MAV_SEVERITY_WARNING, \"CLEAR refused: CAN bus-off\");",
-     "test_bus_off_faults_and_never_resumes_on_its_own", "a clear accepted on a bus-off bus"),
-    ("firmware/app/upr_app.c", "        if (app->port_fault != NULL) {", "        if (0) {",
-     "test_port_fault_is_permanent", "a port fault that a clear lifts"),
+    (
+        "firmware/app/upr_guard.c",
+        "if (g->stuck_n > 0u && g->same[i] >= g->stuck_n)",
+        "if (0)",
+        "test_stuck_loadcell_is_stale_after_n",
+        "no stuck-value detection",
+    ),
+    (
+        "firmware/app/upr_guard.c",
+        "if (lc[i] == LC_RAIL_LOW || lc[i] == LC_RAIL_HIGH)",
+        "if (0)",
+        "test_out_of_range_samples_rejected_and_do_not_feed_the_watchdog",
+        "no loadcell range check",
+    ),
+    (
+        "firmware/app/upr_guard.c",
+        "const bool glitch = g->have_last",
+        "const bool glitch = 0 && g->have_last",
+        "test_encoder_spike_costs_two_samples_and_no_fault",
+        "no encoder glitch check",
+    ),
+    (
+        "firmware/app/upr_e2e.c",
+        "    0x00u, 0x1Du, 0x3Au,",
+        "    0x00u, 0x1Cu, 0x3Au,",
+        "test_crc8_table_matches_the_polynomial",
+        "a CRC table with one wrong entry",
+    ),
+    (
+        "firmware/app/upr_e2e.c",
+        "        if (rx->errors > 0u) {",
+        "        if (0) {",
+        "test_e2e_profile1_statuses_and_error_counter",
+        "an error counter that never leaks",
+    ),
+    (
+        "firmware/app/upr_e2e.c",
+        "return delta <= rx->max_delta ? UPR_E2E_OK_SOME_LOST : UPR_E2E_WRONG_SEQUENCE;",
+        "return UPR_E2E_OK_SOME_LOST;",
+        "test_repeated_and_skipped_counters",
+        "no MaxDeltaCounter",
+    ),
+    (
+        "firmware/app/upr_e2e.c",
+        "            rx->invalid = true;",
+        "            rx->invalid = false;",
+        "test_rejected_frames_do_not_feed_the_watchdog",
+        "a channel never made invalid",
+    ),
+    (
+        "firmware/app/upr_app.c",
+        "    if (app->staging) {\n        app->staged[i] = value;",
+        "    if (0) {\n        app->staged[i] = value;",
+        "test_param_push_is_checked_whole",
+        "a push that is not staged",
+    ),
+    (
+        "firmware/app/upr_app.c",
+        "    app->samples_ok++;\n    app->last_sample_us = now;",
+        "    app->samples_ok++;\n    app->last_sample_us = now + 100000u;",
+        "test_watchdog",
+        "a watchdog fed from the future",
+    ),
+    (
+        "firmware/app/upr_app.c",
+        "        app->sim_us = (uint32_t)m.time_us;",
+        "        app->sim_us = 0u;",
+        "test_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time",
+        "a sim clock that never advances",
+    ),
+    (
+        "firmware/app/upr_app.c",
+        "        if (gap > app->cfg.period_us + app->cfg.period_us / 2u) {",
+        "        if (0) {",
+        "test_free_running_counts_overruns",
+        "no overrun counter",
+    ),
+    (
+        "firmware/app/upr_app.c",
+        "app->mav_peer[i].used && app->mav_peer[i].sysid == sys && app->mav_peer[i].compid == comp",
+        "app->mav_peer[i].used",
+        "test_mav_sequence_per_sender",
+        "one sequence shared by all senders",
+    ),
+    (
+        "firmware/app/upr_app.c",
+        "    if (gap == 0u || gap >= UPR_SKIP_MAX) {",
+        "    if (1) {",
+        "test_lost_samples_are_a_gap_not_a_rate_kick",
+        "a gap differentiated as one period",
+    ),
+    (
+        "firmware/app/upr_app.c",
+        "    {\n        const uint8_t st = app->state == UPR_STATE_ACTIVE ? MAV_STATE_ACTIVE",
+        "    if (app->heard[UPR_LINK_MAV]) {\n        const uint8_t st = app->state == UPR_STATE_ACTIVE ? MAV_STATE_ACTIVE",
+        "test_heartbeat_from_boot_on_every_link",
+        "HEARTBEAT only once spoken to",
+    ),
+    (
+        "firmware/app/upr_app.c",
+        "    (void)status;\n    return msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE",
+        "    (void)status;\n    return 1 || msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE",
+        "test_signing_refuses_unsigned_changes",
+        "signing that accepts anything unsigned",
+    ),
+    (
+        "firmware/app/upr_app.c",
+        '        } else if (app->can_bus == UPR_CAN_BUS_OFF) {\n            statustext(app, MAV_SEVERITY_WARNING, "CLEAR refused: CAN bus-off");',
+        '        } else if (0) {\n            statustext(app, MAV_SEVERITY_WARNING, "CLEAR refused: CAN bus-off");',
+        "test_bus_off_faults_and_never_resumes_on_its_own",
+        "a clear accepted on a bus-off bus",
+    ),
+    (
+        "firmware/app/upr_app.c",
+        "        if (app->port_fault != NULL) {",
+        "        if (0) {",
+        "test_port_fault_is_permanent",
+        "a port fault that a clear lifts",
+    ),
 ]
 
 
@@ -73,12 +156,29 @@ def main() -> int:
                 return 2
             src.write_text(text.replace(old, new))
             exe = work / "test_fw"
-            cmd = ["cc", "-std=c99", "-O1", "-w", f"-I{work}/lib/include", f"-I{work}/firmware/app",
-                   f"-I{work}/firmware/hal", "-isystem", f"{gen}/can", "-isystem", f"{gen}/mavlink",
-                   f"-I{work}/firmware/tests", "-o", str(exe), str(work / "firmware/tests/test_fw.c"),
-                   str(work / "firmware/tests/test_support_fake_hal.c"),
-                   *sorted(str(p) for p in (work / "firmware/app").glob("*.c")),
-                   *sorted(str(p) for p in (work / "lib/src").glob("*.c")), f"{gen}/can/upright.c", "-lcmocka", "-lm"]
+            cmd = [
+                "cc",
+                "-std=c99",
+                "-O1",
+                "-w",
+                f"-I{work}/lib/include",
+                f"-I{work}/firmware/app",
+                f"-I{work}/firmware/hal",
+                "-isystem",
+                f"{gen}/can",
+                "-isystem",
+                f"{gen}/mavlink",
+                f"-I{work}/firmware/tests",
+                "-o",
+                str(exe),
+                str(work / "firmware/tests/test_fw.c"),
+                str(work / "firmware/tests/test_support_fake_hal.c"),
+                *sorted(str(p) for p in (work / "firmware/app").glob("*.c")),
+                *sorted(str(p) for p in (work / "lib/src").glob("*.c")),
+                f"{gen}/can/upright.c",
+                "-lcmocka",
+                "-lm",
+            ]
             b = subprocess.run(cmd, capture_output=True, text=True)
             if b.returncode != 0:
                 print(f"fw-mutants: the mutant '{what}' does not build:\n{b.stderr[-2000:]}")

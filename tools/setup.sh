@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 DEB_PKGS=(
-  build-essential gcc-arm-none-eabi libnewlib-arm-none-eabi libcmocka-dev cppcheck
+  build-essential gcc-arm-none-eabi libnewlib-arm-none-eabi libcmocka-dev cppcheck cmake pkg-config
   clang libclang-rt-14-dev llvm qemu-system-arm qemu-system-x86 linux-image-amd64 kmod busybox-static
   python3-venv
 )

@@ -13,6 +13,7 @@ machine can run. UPRIGHT_HIL selects the combinations (comma separated):
 `make test-hil` runs inproc and sil-serial, `make test-vcan` sil-socketcan
 (in a guest kernel when the host has no CAN), `make test-pil` pil.
 """
+
 import os
 
 import pytest
@@ -35,11 +36,20 @@ def overrides(kind: str) -> dict:
         "sil-serial": {"dut.kind": "sil", "transport.kind": "serial", "transport.device": "pty"},
         "sil-socketcan": {"dut.kind": "sil", "transport.kind": "socketcan", "transport.channel": "vcan0"},
         "pil": {"dut.kind": "pil", "transport.kind": "serial", "dut.timeout_s": 20.0},
-        "pil-stm32": {"dut.kind": "pil", "dut.board": "netduinoplus2", "transport.kind": "serial", "dut.timeout_s": 20.0},
+        "pil-stm32": {
+            "dut.kind": "pil",
+            "dut.board": "netduinoplus2",
+            "transport.kind": "serial",
+            "dut.timeout_s": 20.0,
+        },
         "pil-microbit": {"dut.kind": "pil", "dut.board": "microbit", "transport.kind": "serial", "dut.timeout_s": 20.0},
-        "ext-socketcand": {"dut.kind": "external", "transport.kind": "socketcand", "transport.channel": "vcan0",
-                           "transport.host": os.environ.get("UPRIGHT_SOCKETCAND", "127.0.0.1:29536"),
-                           "dut.timeout_s": 20.0},
+        "ext-socketcand": {
+            "dut.kind": "external",
+            "transport.kind": "socketcand",
+            "transport.channel": "vcan0",
+            "transport.host": os.environ.get("UPRIGHT_SOCKETCAND", "127.0.0.1:29536"),
+            "dut.timeout_s": 20.0,
+        },
     }[kind]
 
 

@@ -2,6 +2,7 @@
 comes in, the loader either returns a scenario it has validated or raises
 ScenarioError naming a dotted key that exists; never another exception, and
 never a scenario with a non-finite number in it."""
+
 import dataclasses
 import math
 
@@ -10,8 +11,10 @@ from hypothesis import strategies as st
 
 from hil import scenario as scn
 
-SECTIONS = {name: scn.Scenario.__dataclass_fields__[name].default_factory()
-            for name in ("robot", "controller", "environment", "scenario", "dut", "rig", "transport")}
+SECTIONS = {
+    name: scn.Scenario.__dataclass_fields__[name].default_factory()
+    for name in ("robot", "controller", "environment", "scenario", "dut", "rig", "transport")
+}
 
 
 def _leaves(obj, prefix=""):
@@ -26,8 +29,13 @@ def _leaves(obj, prefix=""):
 KEYS = [f"{sec}.{k}" for sec, obj in SECTIONS.items() for k, _ in _leaves(obj)]
 nasty = st.sampled_from([math.inf, -math.inf, math.nan, 0.0, -1.0, -1e-9, 1e300, 1e-300, 3601.0])
 values = st.one_of(
-    nasty, nasty, st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**12, 10**12), st.booleans(),
-    st.text(max_size=8), st.lists(st.floats(allow_nan=True, allow_infinity=True), max_size=5),
+    nasty,
+    nasty,
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.integers(-(10**12), 10**12),
+    st.booleans(),
+    st.text(max_size=8),
+    st.lists(st.floats(allow_nan=True, allow_infinity=True), max_size=5),
     st.lists(st.lists(st.floats(allow_nan=True, allow_infinity=True, width=32), min_size=2, max_size=2), max_size=4),
 )
 # mostly real keys, sometimes a typo

@@ -1,5 +1,6 @@
 """Clients this project did not write: pymavlink's mavutil as a ground
 station hears the SIL node's HEARTBEAT without speaking first."""
+
 import socket
 import subprocess
 import time
@@ -23,8 +24,12 @@ def test_ground_station_hears_heartbeat_within_1_5_s():
 
     port = free_port()
     gcs = mavutil.mavlink_connection(f"tcpin:127.0.0.1:{port}", source_system=200)
-    proc = subprocess.Popen([str(FW), "--serial", f"tcp:127.0.0.1:{port}", "--free-running", "--quiet"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        [str(FW), "--serial", f"tcp:127.0.0.1:{port}", "--free-running", "--quiet"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     try:
         t0 = time.monotonic()
         hb = gcs.wait_heartbeat(timeout=3.0)

@@ -4,6 +4,7 @@ image in QEMU (the PIL tier), in lockstep on the simulator's clock, each
 with the response it states; negative controls (the same scenario on a SIL
 node whose check is switched off by a parameter must fail); and the
 loader's errors for bad [[faults]] tables."""
+
 from pathlib import Path
 
 import pytest
@@ -19,12 +20,12 @@ FAULT_SCENARIOS = sorted(p.stem for p in FAULT_DIR.glob("*.toml"))
 # A node with the check that answers the fault switched off (or made blind) by a
 # parameter must fail the scenario: otherwise the scenario does not test the check.
 NEGATIVE = {
-    "stream_stop": {"WDG_MS": 60000},          # no watchdog: never FAULT
-    "bad_values": {"WDG_MS": 60000},            # the rail's samples rejected, but nothing trips
-    "stuck_loadcell": {"STUCK_N": 0},           # no stuck-value check
-    "unloaded_foot": {"CONTACT_TICKS": 100000}, # no contact-loss latch
-    "drop_burst": {"WDG_MS": 4},                # a watchdog shorter than the bursts: FAULT where none is allowed
-    "corrupt_frames": {"WDG_MS": 1},            # the same, for the gaps the rejected frames leave
+    "stream_stop": {"WDG_MS": 60000},  # no watchdog: never FAULT
+    "bad_values": {"WDG_MS": 60000},  # the rail's samples rejected, but nothing trips
+    "stuck_loadcell": {"STUCK_N": 0},  # no stuck-value check
+    "unloaded_foot": {"CONTACT_TICKS": 100000},  # no contact-loss latch
+    "drop_burst": {"WDG_MS": 4},  # a watchdog shorter than the bursts: FAULT where none is allowed
+    "corrupt_frames": {"WDG_MS": 1},  # the same, for the gaps the rejected frames leave
     "out_of_order": {"WDG_MS": 1},
     # that a node boots IDLE and never resumes on its own is the firmware's rule, and no
     # parameter switches it off: firmware test test_never_hearing_a_sample_stays_idle
@@ -35,8 +36,11 @@ NEGATIVE = {
 }
 
 needs_sil = pytest.mark.skipif("sil-serial" not in selected(), reason="UPRIGHT_HIL does not select sil-serial")
-PLACEMENTS = {"sil-serial": {"dut.kind": "sil"}, "pil": {"dut.kind": "pil", "dut.timeout_s": 20.0},
-              "pil-microbit": {"dut.kind": "pil", "dut.board": "microbit", "dut.timeout_s": 20.0}}
+PLACEMENTS = {
+    "sil-serial": {"dut.kind": "sil"},
+    "pil": {"dut.kind": "pil", "dut.timeout_s": 20.0},
+    "pil-microbit": {"dut.kind": "pil", "dut.board": "microbit", "dut.timeout_s": 20.0},
+}
 
 
 def test_every_fault_scenario_has_a_negative_control():
@@ -67,21 +71,24 @@ def test_fault_scenario_fails_on_a_node_without_the_check(name, tmp_path):
     assert not s["as_expected"], s["faults"]
 
 
-@pytest.mark.parametrize("fault, key", [
-    ({"kind": "melt", "at_s": 1.0}, "faults[0].kind"),
-    ({"kind": "stuck", "target": "lc9", "at_s": 1.0}, "faults[0].target"),
-    ({"kind": "drop", "at_s": 99.0}, "faults[0].at_s"),
-    ({"kind": "drop", "at_s": 1.0, "duration_s": -1.0}, "faults[0].duration_s"),
-    ({"kind": "drop", "at_s": 1.0, "rate": 1.5}, "faults[0].rate"),
-    ({"kind": "drop", "at_s": 1.0, "rate": float("nan")}, "faults[0].rate"),
-    ({"kind": "corrupt", "mode": "fire", "at_s": 1.0}, "faults[0].mode"),
-    ({"kind": "gain", "target": "lc1", "value": 0.0, "at_s": 1.0}, "faults[0].value"),
-    ({"kind": "drop", "at_s": 1.0, "expect": {"fault": "bored"}}, "faults[0].expect.fault"),
-    ({"kind": "drop", "at_s": 1.0, "expect": {"clear_at_s": 0.5}}, "faults[0].expect.clear_at_s"),
-    ({"kind": "drop", "at_s": 1.0, "expect": {"recover": True, "fault": "watchdog"}}, "faults[0].expect.recover"),
-    ({"kind": "drop", "at_s": 1.0, "expect": {"counts": {"rej_crc": -1}}}, "faults[0].expect.counts"),
-    ({"kind": "drop", "at_s": 1.0, "typo": 1}, "faults[0].typo"),
-])
+@pytest.mark.parametrize(
+    "fault, key",
+    [
+        ({"kind": "melt", "at_s": 1.0}, "faults[0].kind"),
+        ({"kind": "stuck", "target": "lc9", "at_s": 1.0}, "faults[0].target"),
+        ({"kind": "drop", "at_s": 99.0}, "faults[0].at_s"),
+        ({"kind": "drop", "at_s": 1.0, "duration_s": -1.0}, "faults[0].duration_s"),
+        ({"kind": "drop", "at_s": 1.0, "rate": 1.5}, "faults[0].rate"),
+        ({"kind": "drop", "at_s": 1.0, "rate": float("nan")}, "faults[0].rate"),
+        ({"kind": "corrupt", "mode": "fire", "at_s": 1.0}, "faults[0].mode"),
+        ({"kind": "gain", "target": "lc1", "value": 0.0, "at_s": 1.0}, "faults[0].value"),
+        ({"kind": "drop", "at_s": 1.0, "expect": {"fault": "bored"}}, "faults[0].expect.fault"),
+        ({"kind": "drop", "at_s": 1.0, "expect": {"clear_at_s": 0.5}}, "faults[0].expect.clear_at_s"),
+        ({"kind": "drop", "at_s": 1.0, "expect": {"recover": True, "fault": "watchdog"}}, "faults[0].expect.recover"),
+        ({"kind": "drop", "at_s": 1.0, "expect": {"counts": {"rej_crc": -1}}}, "faults[0].expect.counts"),
+        ({"kind": "drop", "at_s": 1.0, "typo": 1}, "faults[0].typo"),
+    ],
+)
 def test_bad_fault_tables_name_the_key(fault, key):
     with pytest.raises(scn.ScenarioError) as e:
         scn.from_dict({"dut": {"kind": "sil"}, "faults": [fault]})
@@ -96,7 +103,9 @@ def test_fault_placement_and_order_are_checked():
         scn.from_dict({"dut": {"kind": "sil"}, "faults": [{"kind": "nan", "at_s": 1.0}]})
     assert e.value.key == "faults[0].kind"
     with pytest.raises(scn.ScenarioError) as e:
-        scn.from_dict({"dut": {"kind": "sil"}, "faults": [{"kind": "drop", "at_s": 2.0}, {"kind": "drop", "at_s": 1.0}]})
+        scn.from_dict(
+            {"dut": {"kind": "sil"}, "faults": [{"kind": "drop", "at_s": 2.0}, {"kind": "drop", "at_s": 1.0}]}
+        )
     assert e.value.key == "faults"
     with pytest.raises(scn.ScenarioError) as e:  # FAULT states are the firmware's
         scn.from_dict({"faults": [{"kind": "stuck", "target": "lc1", "at_s": 1.0, "expect": {"fault": "stale"}}]})
@@ -113,9 +122,19 @@ def test_inproc_sensor_fault_runs_and_is_replayable(tmp_path):
     """A sensor fault in-process (the library alone): a loadcell offset drift,
     which the force integral of (17) absorbs into a small posture bias; the
     run is deterministic, so two runs give the same trace."""
-    data = {"scenario": {"duration_s": 3.0, "plate": [[0.0, 0.0]], "seed": 3},
-            "faults": [{"kind": "offset", "target": "lc2", "value": 0.2, "at_s": 1.0, "duration_s": 1.0,
-                        "expect": {"fault": "none", "max_dtau_nm": 0.05}}]}
+    data = {
+        "scenario": {"duration_s": 3.0, "plate": [[0.0, 0.0]], "seed": 3},
+        "faults": [
+            {
+                "kind": "offset",
+                "target": "lc2",
+                "value": 0.2,
+                "at_s": 1.0,
+                "duration_s": 1.0,
+                "expect": {"fault": "none", "max_dtau_nm": 0.05},
+            }
+        ],
+    }
     a, b = {}, {}
     s1 = runner.run(scn.from_dict(data), tmp_path / "a", progress=False, figure=False, arrays=a)
     runner.run(scn.from_dict(data), tmp_path / "b", progress=False, figure=False, arrays=b)
@@ -128,10 +147,9 @@ def test_inproc_sensor_fault_runs_and_is_replayable(tmp_path):
 def test_silent_boot_stays_idle_with_zero_torque(tmp_path):
     """Check 2: a node that never hears a sample stays IDLE with exactly zero
     torque, through 2 s of ticks and repeated ARMs."""
-    from rig_sim.rig import Rig
-
     from hil import proto
     from hil.dut import SilDut
+    from rig_sim.rig import Rig
 
     sc = scn.from_dict({"dut": {"kind": "sil"}, "transport": {"kind": "serial"}, "scenario": {"duration_s": 2.0}})
     rig = Rig(sc.rig_config())
@@ -161,14 +179,18 @@ def test_pil_hardware_watchdog_zeroes_torque_when_the_loop_blocks(tmp_path):
     import re
     import time
 
-    from rig_sim.rig import Rig
-
     from hil import proto
     from hil.dut import PilDut
+    from rig_sim.rig import Rig
 
-    sc = scn.from_dict({"dut": {"kind": "pil", "timeout_s": 20.0}, "transport": {"kind": "serial"},
-                        "scenario": {"duration_s": 2.0},
-                        "faults": [{"kind": "stall", "at_s": 1.0, "expect": {"fault": "none"}}]})
+    sc = scn.from_dict(
+        {
+            "dut": {"kind": "pil", "timeout_s": 20.0},
+            "transport": {"kind": "serial"},
+            "scenario": {"duration_s": 2.0},
+            "faults": [{"kind": "stall", "at_s": 1.0, "expect": {"fault": "none"}}],
+        }
+    )
     rig = Rig(sc.rig_config())
     with PilDut(sc, rig, tmp_path) as dut:  # a fault scenario: the sim-clock test image
         link = dut.link
@@ -211,10 +233,25 @@ def test_stm32_production_image_faults_on_a_missing_clock_instead_of_hanging(tmp
 
     image = ROOT / "build" / "stm32f4" / "upright_fw_stm32f4.elf"
     port = _free_port()
-    qemu = subprocess.Popen([shutil.which("qemu-system-arm"), "-M", "netduinoplus2", "-nographic", "-monitor", "none",
-                             "-kernel", str(image), "-serial", "null",
-                             "-serial", f"tcp:127.0.0.1:{port},server=on,wait=on,nodelay=on"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    qemu = subprocess.Popen(
+        [
+            shutil.which("qemu-system-arm"),
+            "-M",
+            "netduinoplus2",
+            "-nographic",
+            "-monitor",
+            "none",
+            "-kernel",
+            str(image),
+            "-serial",
+            "null",
+            "-serial",
+            f"tcp:127.0.0.1:{port},server=on,wait=on,nodelay=on",
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
     try:
         link = MavlinkTransport(TcpStream("127.0.0.1", port))
         hb = None

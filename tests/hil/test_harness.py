@@ -1,4 +1,5 @@
 """The harness itself: scenario errors, the CLI, real time, silent DUTs, Ctrl-C."""
+
 import json
 import os
 import signal
@@ -18,29 +19,37 @@ ROOT = Path(__file__).resolve().parents[2]
 PY = sys.executable
 
 
-@pytest.mark.parametrize("data,key", [
-    ({"robot": {"body_mass_kg": -0.5}}, "robot.body_mass_kg"),
-    ({"robot": {"toe_m": 0.0}}, "robot.toe_m"),
-    ({"controller": {"kp": "high"}}, "controller.kp"),
-    ({"controller": {"variant": "double"}}, "controller.variant"),
-    ({"scenario": {"plate": [[0, 0], [1, 2.0]]}}, "scenario.plate[1]"),
-    ({"scenario": {"duraton_s": 3}}, "scenario.duraton_s"),
-    ({"dut": {"kind": "fpga"}}, "dut.kind"),
-    ({"transport": {"log": "pcap"}}, "transport.log"),
-    ({"bogus": {}}, "bogus"),
-    ({"rig": {"substeps": 0}}, "rig.substeps"),
-    ({"rig": {"plate_pivot_x_m": 0.0}}, "rig.plate_pivot_x_m"),
-    ({"rig": {"dt_s": 0.0}}, "rig.dt_s"),
-    ({"rig": {"plate_blend_s": 5.0}}, "rig.plate_blend_s"),  # longer than the profile's 2 s segment
-    ({"dut": {"defect": "broken"}}, "dut.defect"),
-    ({"dut": {"kind": "sil", "defect": "zero_torque"}}, "dut.defect"),
-    ({"controller": {"mode": "magic"}}, "controller.mode"),
-    ({"controller": {"mode": "force_only"}}, "controller.mode"),  # no passive ankle to stand on
-    ({"controller": {"mode": "force_only", "kd": 0.0}, "robot": {"passive": {"kind": "spring"}}}, "controller.kp"),
-    ({"controller": {"mode": "force_only", "kp": 0.0, "kd": 0.0}, "robot": {"passive": {"kind": "spring",
-      "stiffness_nm_per_rad": 1.0}}}, "robot.passive"),  # the whole ankle fails (18)
-    ({"robot": {"passive": {"kind": "rubber"}}}, "robot.passive.kind"),
-])
+@pytest.mark.parametrize(
+    "data,key",
+    [
+        ({"robot": {"body_mass_kg": -0.5}}, "robot.body_mass_kg"),
+        ({"robot": {"toe_m": 0.0}}, "robot.toe_m"),
+        ({"controller": {"kp": "high"}}, "controller.kp"),
+        ({"controller": {"variant": "double"}}, "controller.variant"),
+        ({"scenario": {"plate": [[0, 0], [1, 2.0]]}}, "scenario.plate[1]"),
+        ({"scenario": {"duraton_s": 3}}, "scenario.duraton_s"),
+        ({"dut": {"kind": "fpga"}}, "dut.kind"),
+        ({"transport": {"log": "pcap"}}, "transport.log"),
+        ({"bogus": {}}, "bogus"),
+        ({"rig": {"substeps": 0}}, "rig.substeps"),
+        ({"rig": {"plate_pivot_x_m": 0.0}}, "rig.plate_pivot_x_m"),
+        ({"rig": {"dt_s": 0.0}}, "rig.dt_s"),
+        ({"rig": {"plate_blend_s": 5.0}}, "rig.plate_blend_s"),  # longer than the profile's 2 s segment
+        ({"dut": {"defect": "broken"}}, "dut.defect"),
+        ({"dut": {"kind": "sil", "defect": "zero_torque"}}, "dut.defect"),
+        ({"controller": {"mode": "magic"}}, "controller.mode"),
+        ({"controller": {"mode": "force_only"}}, "controller.mode"),  # no passive ankle to stand on
+        ({"controller": {"mode": "force_only", "kd": 0.0}, "robot": {"passive": {"kind": "spring"}}}, "controller.kp"),
+        (
+            {
+                "controller": {"mode": "force_only", "kp": 0.0, "kd": 0.0},
+                "robot": {"passive": {"kind": "spring", "stiffness_nm_per_rad": 1.0}},
+            },
+            "robot.passive",
+        ),  # the whole ankle fails (18)
+        ({"robot": {"passive": {"kind": "rubber"}}}, "robot.passive.kind"),
+    ],
+)
 def test_bad_scenario_names_the_key(data, key):
     with pytest.raises(scn.ScenarioError) as e:
         scn.from_dict(data)
@@ -70,7 +79,9 @@ def cli(*args, **kw):
 def test_cli_scenarios_run_report(tmp_path):
     r = cli("scenarios")
     assert r.returncode == 0 and "paper_slope" in r.stdout and "flow_field" in r.stdout
-    r = cli("run", "--config", "push_recovery", "--out", str(tmp_path), "--set", "scenario.duration_s=6.0", "--no-progress")
+    r = cli(
+        "run", "--config", "push_recovery", "--out", str(tmp_path), "--set", "scenario.duration_s=6.0", "--no-progress"
+    )
     assert r.returncode == 0, r.stderr
     assert "fig5.png" in r.stdout
     s = json.loads((tmp_path / "summary.json").read_text())
@@ -91,8 +102,10 @@ def test_realtime_over_serial(tmp_path):
     watchdog is widened to 1 s here: on a shared machine the harness can be
     descheduled for more than 20 ms (87 ms was seen), and the watchdog doing
     its job then is tested in the fw tier with a fake clock, not here."""
-    sc = scn.load("push_recovery", {"dut.kind": "sil", "scenario.loop": "realtime", "scenario.duration_s": 8.0,
-                                    "controller.watchdog_ms": 1000.0})
+    sc = scn.load(
+        "push_recovery",
+        {"dut.kind": "sil", "scenario.loop": "realtime", "scenario.duration_s": 8.0, "controller.watchdog_ms": 1000.0},
+    )
     s = runner.run(sc, tmp_path, progress=False)
     rt = s["realtime"]
     assert rt["latency_us"]["mean"] is not None and rt["jitter_us"]["p99"] is not None
@@ -123,12 +136,11 @@ def _record(out):
     import csv
     import json
 
+    # pymavlink's own tlog reader, with the project's dialect as generated at build time
+    import pymavlink.dialects.v20 as v20
     from pymavlink import mavutil
 
     from hil import proto
-
-    # pymavlink's own tlog reader, with the project's dialect as generated at build time
-    import pymavlink.dialects.v20 as v20
 
     v20.upright = sys.modules.setdefault("pymavlink.dialects.v20.upright", proto.mavlink_module())
     os.environ["MAVLINK20"] = "1"
@@ -220,9 +232,25 @@ def test_ctrl_c_stops_cleanly_and_leaves_no_process(tmp_path, after_s):
     """SIGINT while the firmware starts, while it is armed, and mid-run: exit
     130, no process left, and a summary that says interrupted."""
     before = _fw_processes()
-    p = subprocess.Popen([PY, "-m", "hil", "run", "--config", "paper_slope", "--out", str(tmp_path),
-                          "--set", 'dut.kind="sil"', "--no-progress"], cwd=ROOT,
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    p = subprocess.Popen(
+        [
+            PY,
+            "-m",
+            "hil",
+            "run",
+            "--config",
+            "paper_slope",
+            "--out",
+            str(tmp_path),
+            "--set",
+            'dut.kind="sil"',
+            "--no-progress",
+        ],
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     deadline = time.monotonic() + 20
     while not (_fw_processes() - before) and time.monotonic() < deadline:
         time.sleep(0.1)

@@ -2,6 +2,7 @@
 built, and each broken controller fails every claim that lists it
 (negative controls: a criterion is only worth something if a broken
 controller fails it)."""
+
 import json
 
 import pytest
@@ -19,7 +20,9 @@ def quick(tmp_path_factory):
 def test_every_claim_passes(quick):
     out, s = quick
     ok, bad = reproduce.verdict(s)
-    failed = [(c["id"], k["name"], k["expected"], k["measured"]) for c in s["claims"] for k in c["checks"] if not k["passed"]]
+    failed = [
+        (c["id"], k["name"], k["expected"], k["measured"]) for c in s["claims"] for k in c["checks"] if not k["passed"]
+    ]
     assert ok, (bad, failed)
     assert {c["id"] for c in s["claims"]} == {c.id for c in C.CLAIMS}
     report = (out / "report.md").read_text()

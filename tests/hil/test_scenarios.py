@@ -1,4 +1,5 @@
 """Every shipped scenario, each with its pass criterion, over each selected DUT/link."""
+
 import math
 
 import pytest
@@ -94,8 +95,9 @@ def test_results_agree_across_links(link, tmp_path):
         assert worst <= count, worst
 
 
-@pytest.mark.parametrize("name", ["violates_18", "paper_slope", "flow_field", "asym_foot_comp", "asym_foot_nocomp",
-                                  "push_recovery"])
+@pytest.mark.parametrize(
+    "name", ["violates_18", "paper_slope", "flow_field", "asym_foot_comp", "asym_foot_nocomp", "push_recovery"]
+)
 def test_a_dead_controller_fails_the_shipped_criteria(name, tmp_path):
     """Negative control: tau = 0 must not pass a shipped scenario (violates_18
     included: it falls, but at once, not after the predicted growing

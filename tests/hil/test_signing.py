@@ -2,6 +2,7 @@
 unsigned and badly signed PARAM_SET and COMMAND frames (and counts them),
 while unsigned sensor samples still flow; the harness signs when given the
 key, and a run then goes as it would unsigned."""
+
 import pytest
 
 from hil import proto, runner
@@ -27,8 +28,13 @@ def test_a_signed_run_goes_as_an_unsigned_one(tmp_path):
     o = {"dut.kind": "sil", "scenario.duration_s": 3.0, "scenario.plate": [[0.0, 0.0]], "scenario.theta0_rad": 0.02}
     a, b = {}, {}
     runner.run(scn.load("paper_slope", o), tmp_path / "plain", progress=False, figure=False, arrays=a)
-    s = runner.run(scn.load("paper_slope", {**o, "transport.mav_key": KEY}), tmp_path / "signed", progress=False,
-                   figure=False, arrays=b)
+    s = runner.run(
+        scn.load("paper_slope", {**o, "transport.mav_key": KEY}),
+        tmp_path / "signed",
+        progress=False,
+        figure=False,
+        arrays=b,
+    )
     assert s["as_expected"] and s["dut_health"]["rej_signature"] == 0
     assert (a["tau_nm"] == b["tau_nm"]).all()
 

@@ -1,5 +1,6 @@
 """The soak's quick version (make soak runs the long one): 30 simulated
 seconds of the SIL firmware under a seeded random fault schedule."""
+
 import json
 
 import pytest

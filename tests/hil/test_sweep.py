@@ -1,5 +1,6 @@
 """upright sweep: seeded, replayable, the same on every executor, and its
 criterion fails a broken controller."""
+
 import json
 
 import pytest
@@ -7,8 +8,11 @@ import pytest
 from hil import cli, sweep
 
 SHORT = {"scenario.duration_s": 3.0, "scenario.plate": [[0.0, 0.0]], "scenario.theta0_rad": 0.02}
-VARY = [sweep.parse_vary("robot.body_mass_kg=+-10%"), sweep.parse_vary("robot.loadcell.gain_error=+-0.02"),
-        sweep.parse_vary("robot.loadcell.noise_n=0.005:0.02")]
+VARY = [
+    sweep.parse_vary("robot.body_mass_kg=+-10%"),
+    sweep.parse_vary("robot.loadcell.gain_error=+-0.02"),
+    sweep.parse_vary("robot.loadcell.noise_n=0.005:0.02"),
+]
 
 
 def rows(out):
@@ -59,17 +63,23 @@ def test_dask_local_cluster_gives_the_same_rows(tmp_path):
 def test_a_dead_controller_fails_the_sweep(tmp_path):
     """Negative control: the sweep's pass rate with tau = 0 is 0, and every
     failure comes with the command that replays it."""
-    s = sweep.sweep("paper_slope", VARY, 3, 5, tmp_path, jobs=1, progress=False,
-                    fixed={**SHORT, "dut.defect": "zero_torque"})
+    s = sweep.sweep(
+        "paper_slope", VARY, 3, 5, tmp_path, jobs=1, progress=False, fixed={**SHORT, "dut.defect": "zero_torque"}
+    )
     assert s["pass_rate"] == 0.0 and len(s["failures"]) == 3
     assert all("dut.defect=zero_torque" in f["replay"] for f in s["failures"])
 
 
-@pytest.mark.parametrize("text, key", [
-    ("robot.body_mass_kg", "--vary"), ("robot.body_mass_kg=+-x%", "--vary robot.body_mass_kg"),
-    ("robot.body_mass_kg=+-200%", "--vary robot.body_mass_kg"), ("robot.body_mass_kg=3:1", "--vary robot.body_mass_kg"),
-    ("robot.body_mass_kg=+-inf", "--vary robot.body_mass_kg"),
-])
+@pytest.mark.parametrize(
+    "text, key",
+    [
+        ("robot.body_mass_kg", "--vary"),
+        ("robot.body_mass_kg=+-x%", "--vary robot.body_mass_kg"),
+        ("robot.body_mass_kg=+-200%", "--vary robot.body_mass_kg"),
+        ("robot.body_mass_kg=3:1", "--vary robot.body_mass_kg"),
+        ("robot.body_mass_kg=+-inf", "--vary robot.body_mass_kg"),
+    ],
+)
 def test_bad_ranges_name_the_key(text, key):
     with pytest.raises(sweep.SweepError) as e:
         sweep.parse_vary(text)
@@ -97,9 +107,25 @@ def test_false_fall_detections_are_counted(tmp_path):
     contact latch trip during the push while both contacts hold: counted as
     false detections, and failed."""
     fixed = {"scenario.duration_s": 7.0, "controller.contact_min_n": 4.5}
-    s = sweep.sweep("push_recovery", [sweep.parse_vary("robot.loadcell.noise_n=0.005:0.02")], 2, 3, tmp_path,
-                    jobs=1, progress=False, fixed=fixed)
+    s = sweep.sweep(
+        "push_recovery",
+        [sweep.parse_vary("robot.loadcell.noise_n=0.005:0.02")],
+        2,
+        3,
+        tmp_path,
+        jobs=1,
+        progress=False,
+        fixed=fixed,
+    )
     assert s["false_falls"] == 2 and s["pass_rate"] == 0.0
-    ok = sweep.sweep("push_recovery", [sweep.parse_vary("robot.loadcell.noise_n=0.005:0.02")], 2, 3, tmp_path / "ok",
-                     jobs=1, progress=False, fixed={"scenario.duration_s": 7.0})
+    ok = sweep.sweep(
+        "push_recovery",
+        [sweep.parse_vary("robot.loadcell.noise_n=0.005:0.02")],
+        2,
+        3,
+        tmp_path / "ok",
+        jobs=1,
+        progress=False,
+        fixed={"scenario.duration_s": 7.0},
+    )
     assert ok["false_falls"] == 0 and ok["pass_rate"] == 1.0

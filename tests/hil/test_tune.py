@@ -1,11 +1,11 @@
 """`upright tune`: gains from the margins of Theorem 1, checked apart from
 the tuner (the library's gain check, the Box2D rig)."""
+
 import pytest
 
 import upright_lib
-from hil import cli
+from hil import cli, tune
 from hil import scenario as scn
-from hil import tune
 
 
 def test_tuned_gains_keep_their_margins_and_beat_the_papers():
@@ -26,7 +26,7 @@ def test_verified_on_the_rig(tmp_path):
     v_own = tune.verify(sc, own, tmp_path / "o")
     assert v_best["passed"] and not v_best["fell"]
     # the slope adapts: within 10 mrad of theta_f sooner than with the paper's gains
-    for a, b in zip(v_best["phases"], v_own["phases"]):
+    for a, b in zip(v_best["phases"], v_own["phases"], strict=True):
         assert a["within_10mrad_after_s"] < b["within_10mrad_after_s"]
 
 

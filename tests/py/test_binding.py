@@ -1,5 +1,6 @@
 """The ctypes binding runs the same C as the firmware: both variants, the
 analysis helpers, and clear errors for a bad definition."""
+
 import math
 
 import pytest
@@ -83,8 +84,12 @@ def test_layout_check_catches_a_wrong_mirror(monkeypatch):
     import ctypes as C
 
     class Swapped(C.Structure):
-        _fields_ = [("f_toe_n", C.c_float), ("theta_rad", C.c_float), ("f_heel_n", C.c_float),
-                    ("age_ticks", C.c_uint32)]
+        _fields_ = [
+            ("f_toe_n", C.c_float),
+            ("theta_rad", C.c_float),
+            ("f_heel_n", C.c_float),
+            ("age_ticks", C.c_uint32),
+        ]
 
     monkeypatch.setitem(U._ABI, "upr_input_f32_t", Swapped)
     with pytest.raises(ImportError, match="upr_input_f32_t.theta_rad"):

@@ -3,6 +3,7 @@ node or the bus sends may be damaged, and the harness must count it, not
 crash. The MAVLink side: any byte stream, in any chunks, into the
 transport's parser; the CAN side: any id and payload into the DBC codec and
 the transport's frame handler."""
+
 import struct
 
 from hypothesis import HealthCheck, given, settings
@@ -32,9 +33,11 @@ def good_frames() -> bytes:
     mod = proto.mavlink_module()
     mav = mod.MAVLink(None, srcSystem=1, srcComponent=1)
     out = b""
-    for msg in (mod.MAVLink_upr_torque_message(1, 0.5, 0.25, 0.25, 0, 2, 7),
-                mod.MAVLink_statustext_message(4, b"hello", 0, 0),
-                mod.MAVLink_param_value_message(b"KP", 2.5, 9, 31, 0)):
+    for msg in (
+        mod.MAVLink_upr_torque_message(1, 0.5, 0.25, 0.25, 0, 2, 7),
+        mod.MAVLink_statustext_message(4, b"hello", 0, 0),
+        mod.MAVLink_param_value_message(b"KP", 2.5, 9, 31, 0),
+    ):
         out += msg.pack(mav)
         mav.seq += 1
     return out
@@ -75,17 +78,30 @@ class FakeMsg:
 
 
 @settings(max_examples=500, deadline=None)
-@given(st.sampled_from([0x180, 0x181, 0x182, 0x7F0, 0x100, 0x101, 0x080, 0x081, 0x555, 0x7FF]),
-       st.binary(min_size=0, max_size=8), st.booleans(), st.booleans())
+@given(
+    st.sampled_from([0x180, 0x181, 0x182, 0x7F0, 0x100, 0x101, 0x080, 0x081, 0x555, 0x7FF]),
+    st.binary(min_size=0, max_size=8),
+    st.booleans(),
+    st.booleans(),
+)
 def test_can_handler_counts_what_it_cannot_use(fid, data, ext, err):
     t = CanTransport.__new__(CanTransport)
-    t.__dict__.update(counters=proto_counters(), replies=[], status={}, texts=[], health={}, fault_causes=[],
-                      writer=None, codec=proto.CanCodec(), param_replies={})
+    t.__dict__.update(
+        counters=proto_counters(),
+        replies=[],
+        status={},
+        texts=[],
+        health={},
+        fault_causes=[],
+        writer=None,
+        codec=proto.CanCodec(),
+        param_replies={},
+    )
     before = (t.counters.received, t.counters.rejected)
     t._handle(FakeMsg(fid, data, ext, err))
     after = (t.counters.received, t.counters.rejected)
     assert after[0] + after[1] <= before[0] + before[1] + 1  # one frame counts once at most
-    for name, (acc, v) in t.param_replies.items():
+    for acc, v in t.param_replies.values():
         assert isinstance(v, float) and acc in (True, False)
 
 

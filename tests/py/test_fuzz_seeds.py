@@ -1,5 +1,6 @@
 """The fuzz seed corpus in the repository is what tools/fuzz_seeds.py writes
 (regenerate with `python tools/fuzz_seeds.py` after a protocol change)."""
+
 import importlib.util
 from pathlib import Path
 

@@ -2,12 +2,13 @@
 includes it (and checks every index against the DBC at compile time), and
 here Python's reading of it must agree with the DBC's value tables, the
 harness's parameter list and the library's defaults."""
+
 import pytest
 
 import upright_lib
 from hil import params, proto
-from hil.dut import firmware_params
 from hil import scenario as scn
+from hil.dut import firmware_params
 from rig_sim.rig import Rig
 
 
@@ -27,11 +28,22 @@ def test_the_harness_sets_exactly_the_table():
 
 def test_defaults_and_ranges_agree_with_the_library():
     d = upright_lib.default_def()
-    for name, key in (("KP", "kp"), ("KD", "kd"), ("KF", "kf"), ("THETA_D", "theta_d_rad"),
-                      ("TAU_LIMIT", "torque_limit_nm"), ("RATE_FC", "rate_cutoff_hz"), ("THETA_LIMIT", "theta_limit_rad"),
-                      ("CONTACT_MIN", "contact_min_n"), ("CONTACT_TICKS", "contact_loss_ticks"),
-                      ("MAX_AGE", "max_age_ticks"), ("TOE_M", "toe_m"), ("HEEL_M", "heel_m"),
-                      ("FOOT_COM_M", "foot_com_m"), ("FOOT_MASS", "foot_mass_kg")):
+    for name, key in (
+        ("KP", "kp"),
+        ("KD", "kd"),
+        ("KF", "kf"),
+        ("THETA_D", "theta_d_rad"),
+        ("TAU_LIMIT", "torque_limit_nm"),
+        ("RATE_FC", "rate_cutoff_hz"),
+        ("THETA_LIMIT", "theta_limit_rad"),
+        ("CONTACT_MIN", "contact_min_n"),
+        ("CONTACT_TICKS", "contact_loss_ticks"),
+        ("MAX_AGE", "max_age_ticks"),
+        ("TOE_M", "toe_m"),
+        ("HEEL_M", "heel_m"),
+        ("FOOT_COM_M", "foot_com_m"),
+        ("FOOT_MASS", "foot_mass_kg"),
+    ):
         p = params.by_name(name)
         assert p.default == pytest.approx(d[key], rel=1e-6), name
         assert p.min <= p.default <= p.max, name

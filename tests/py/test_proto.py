@@ -1,7 +1,7 @@
 """Cross-language golden vectors: C encodes, Python decodes with cantools and
 pymavlink, and back. Also checks that the schemas agree with each other."""
+
 import json
-import re
 import subprocess
 from pathlib import Path
 
@@ -57,7 +57,7 @@ def test_can_python_encodes_c_decodes():
         lines.append(f"{fid:x} {data.hex()}")
     out = [json.loads(x) for x in run("can-decode", "\n".join(lines) + "\n")]
     assert len(out) == len(sent)
-    for want, got in zip(sent, out):
+    for want, got in zip(sent, out, strict=True):
         assert got["e2e_ok"] == 1
         for k, v in want.items():
             assert got["fields"][k] == v
@@ -68,7 +68,7 @@ def test_mavlink_c_encodes_pymavlink_decodes():
     m = mav.MAVLink(None)
     lines = run("mav-encode")
     assert len(lines) == 10
-    for meta, hx in zip(lines[::2], lines[1::2]):
+    for meta, hx in zip(lines[::2], lines[1::2], strict=True):
         want = json.loads(meta)
         msgs = m.parse_buffer(bytes.fromhex(hx))
         assert msgs and len(msgs) == 1
@@ -85,13 +85,22 @@ def test_mavlink_pymavlink_encodes_c_decodes():
     mav = proto.mavlink_module()
     m = mav.MAVLink(None, srcSystem=255, srcComponent=0)
     buf = b""
-    for msg in (m.upr_sensor_sample_encode(4000000001, -123456, [1, 2, 65535, 32768], 999),
-                m.upr_command_encode(1, 1, proto.CMD_CLEAR_FAULT), m.param_set_encode(1, 1, b"KF", 0.02, 9)):
+    for msg in (
+        m.upr_sensor_sample_encode(4000000001, -123456, [1, 2, 65535, 32768], 999),
+        m.upr_command_encode(1, 1, proto.CMD_CLEAR_FAULT),
+        m.param_set_encode(1, 1, b"KF", 0.02, 9),
+    ):
         buf += msg.pack(m)
         m.seq = (m.seq + 1) % 256  # pack() leaves the sequence to send()
     out = [json.loads(x) for x in run("mav-decode", buf.hex() + "\n")]
-    assert out[0] == {"msg": "UPR_SENSOR_SAMPLE", "seq": 0, "sample_idx": 4000000001, "encoder_count": -123456,
-                      "loadcell_count": [1, 2, 65535, 32768], "age_us": 999}
+    assert out[0] == {
+        "msg": "UPR_SENSOR_SAMPLE",
+        "seq": 0,
+        "sample_idx": 4000000001,
+        "encoder_count": -123456,
+        "loadcell_count": [1, 2, 65535, 32768],
+        "age_us": 999,
+    }
     assert out[1] == {"msg": "UPR_COMMAND", "seq": 1, "command": 3}
     assert out[2]["msg"] == "PARAM_SET" and out[2]["param_id"] == "KF"
     assert out[2]["param_value"] == pytest.approx(0.02)
@@ -173,8 +182,12 @@ def test_dbc_value_tables_are_the_dialect_enums():
     """States and commands are defined once, as the dialect's enums (the C code
     uses them through mavgen's headers); the DBC's value tables must agree."""
     db = proto.dbc()
-    for msg, sig, prefix in (("STATUS", "STATE", "UPR_STATE_"), ("HEARTBEAT", "STATE", "UPR_STATE_"),
-                             ("COMMAND", "CMD", "UPR_CMD_"), ("HEARTBEAT", "FAULT_CAUSE", "UPR_FAULT_")):
+    for msg, sig, prefix in (
+        ("STATUS", "STATE", "UPR_STATE_"),
+        ("HEARTBEAT", "STATE", "UPR_STATE_"),
+        ("COMMAND", "CMD", "UPR_CMD_"),
+        ("HEARTBEAT", "FAULT_CAUSE", "UPR_FAULT_"),
+    ):
         choices = db.get_message_by_name(msg).get_signal_by_name(sig).choices
         assert {int(k): str(v) for k, v in choices.items()} == proto._dialect_enum(prefix), (msg, sig)
     assert proto.APP_FLAG_WATCHDOG == 1 << 12 and proto.STATE_FAULT == 3

@@ -1,4 +1,5 @@
 """Validation of the Box2D rig against the paper's equations (1)-(9)."""
+
 import hashlib
 import math
 import struct
@@ -177,7 +178,9 @@ def trace_hash(seed: int, n: int = 3000) -> str:
     h = hashlib.sha256()
     for _ in range(n):
         s = rig.sample()
-        h.update(struct.pack("<5i4d", s.encoder_count, *s.loadcell_counts, s.theta_rad, s.f_toe_n, s.f_heel_n, s.plate_rad))
+        h.update(
+            struct.pack("<5i4d", s.encoder_count, *s.loadcell_counts, s.theta_rad, s.f_toe_n, s.f_heel_n, s.plate_rad)
+        )
         rig.step(-2.5 * s.theta_rad - 1.5 * s.theta_dot_radps)
     return h.hexdigest()
 
@@ -194,17 +197,20 @@ def test_determinism_trace_hash():
     assert a == PINNED_HASH
 
 
-@pytest.mark.parametrize("data,key", [
-    ({"robot": {"body_mass_kg": -1.0}}, "robot.body_mass_kg"),
-    ({"robot": {"toe_m": 0.0}}, "robot.toe_m"),
-    ({"robot": {"wobble": 1}}, "robot.wobble"),
-    ({"robot": {"motor": {"lag_s": "fast"}}}, "robot.motor.lag_s"),
-    ({"robot": {"encoder": {"counts_per_rev": 1.5}}}, "robot.encoder.counts_per_rev"),
-    ({"robot": {"loadcell": {"gain_error": [0.1]}}}, "robot.loadcell.gain_error"),
-    ({"robot": {"body_inertia_kgm2": 0.01}}, "robot.body_inertia_kgm2"),
-    ({"plate": {"profile": [[0, 0], [0, 0.1]]}}, "plate.profile[1]"),
-    ({"environment": {"pushes": [{"t_s": 1.0, "duration_s": 0.0}]}}, "environment.pushes[0].duration_s"),
-])
+@pytest.mark.parametrize(
+    "data,key",
+    [
+        ({"robot": {"body_mass_kg": -1.0}}, "robot.body_mass_kg"),
+        ({"robot": {"toe_m": 0.0}}, "robot.toe_m"),
+        ({"robot": {"wobble": 1}}, "robot.wobble"),
+        ({"robot": {"motor": {"lag_s": "fast"}}}, "robot.motor.lag_s"),
+        ({"robot": {"encoder": {"counts_per_rev": 1.5}}}, "robot.encoder.counts_per_rev"),
+        ({"robot": {"loadcell": {"gain_error": [0.1]}}}, "robot.loadcell.gain_error"),
+        ({"robot": {"body_inertia_kgm2": 0.01}}, "robot.body_inertia_kgm2"),
+        ({"plate": {"profile": [[0, 0], [0, 0.1]]}}, "plate.profile[1]"),
+        ({"environment": {"pushes": [{"t_s": 1.0, "duration_s": 0.0}]}}, "environment.pushes[0].duration_s"),
+    ],
+)
 def test_bad_config_names_the_key(data, key):
     with pytest.raises(ConfigError) as e:
         from_dict(data)
@@ -240,8 +246,9 @@ def _closed_loop(cfg: RigConfig, seconds: float, kf: float = 0.01):
 
     r = cfg.robot
     rig = Rig(cfg)
-    ctl = upright_lib.Controller("fixed", kf=kf, toe_m=r.toe_m, heel_m=r.heel_m, foot_com_m=r.foot_com_m,
-                                 foot_mass_kg=r.foot_mass_kg)
+    ctl = upright_lib.Controller(
+        "fixed", kf=kf, toe_m=r.toe_m, heel_m=r.heel_m, foot_com_m=r.foot_com_m, foot_mass_kg=r.foot_mass_kg
+    )
     n = int(round(seconds / cfg.physics.dt_s))
     out = np.zeros((n, 6))
     for k in range(n):
@@ -290,7 +297,9 @@ def test_loads_are_continuous_between_ticks(case):
     turns = np.convolve(turns, np.ones(5), mode="same") > 0  # Box2D's joint solver spreads the flip over ~2 ticks
     bound = 2 * (np.abs(np.diff(tau)) + 2 * c * turns)[keep] / span + 0.05
     assert both.all(), "a contact was lost"
-    assert (d_diff <= bound).all(), f"F_H - F_T jumps {d_diff.max():.3f} N at t = {t[1:][keep][np.argmax(d_diff - bound)]:.3f} s"
+    assert (d_diff <= bound).all(), (
+        f"F_H - F_T jumps {d_diff.max():.3f} N at t = {t[1:][keep][np.argmax(d_diff - bound)]:.3f} s"
+    )
     assert d_sum.max() <= 0.05, f"F_H + F_T jumps {d_sum.max():.3f} N"
 
 

@@ -1,7 +1,8 @@
 """The structure stays one-way and the project stands alone:
-  - the library includes nothing but the C standard headers and its own;
-  - rig_sim imports nothing from hil (the rig knows no harness);
-  - no file points outside the repository."""
+- the library includes nothing but the C standard headers and its own;
+- rig_sim imports nothing from hil (the rig knows no harness);
+- no file points outside the repository."""
+
 import ast
 import re
 import subprocess
@@ -24,8 +25,13 @@ def test_rig_sim_imports_nothing_from_hil():
     for f in (ROOT / "rig_sim").glob("*.py"):
         tree = ast.parse(f.read_text())
         for node in ast.walk(tree):
-            names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
-                [node.module or ""] if isinstance(node, ast.ImportFrom) else []
+            names = (
+                [a.name for a in node.names]
+                if isinstance(node, ast.Import)
+                else [node.module or ""]
+                if isinstance(node, ast.ImportFrom)
+                else []
+            )
             for n in names:
                 assert not n.split(".")[0] == "hil", f"{f.name} imports {n}"
 

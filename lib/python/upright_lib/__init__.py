@@ -11,6 +11,7 @@ binding missed fails at import instead of corrupting memory.
     out = ctl.step(theta_rad=0.01, f_toe_n=5.4, f_heel_n=5.5)
     out.tau_nm, out.flags
 """
+
 from __future__ import annotations
 
 import ctypes as C
@@ -20,10 +21,20 @@ from dataclasses import dataclass
 from pathlib import Path
 
 __all__ = [
-    "Controller", "ConfigError", "Output", "FLAGS", "FLAG_NAMES", "ZERO_TORQUE_FLAGS",
-    "default_def", "theta_f", "equilibrium", "char_poly", "gain_check", "GainMargin", "lib_path",
+    "Controller",
+    "ConfigError",
+    "Output",
+    "FLAGS",
+    "FLAG_NAMES",
+    "ZERO_TORQUE_FLAGS",
+    "default_def",
+    "theta_f",
+    "equilibrium",
+    "char_poly",
+    "gain_check",
+    "GainMargin",
+    "lib_path",
 ]
-
 
 
 def flag_names(flags: int) -> list[str]:
@@ -32,12 +43,26 @@ def flag_names(flags: int) -> list[str]:
 
 class DefF32(C.Structure):
     _fields_ = [
-        ("kp", C.c_float), ("kd", C.c_float), ("kf", C.c_float), ("theta_d_rad", C.c_float),
-        ("dt_s", C.c_float), ("rate_cutoff_hz", C.c_float), ("toe_m", C.c_float), ("heel_m", C.c_float),
-        ("foot_com_m", C.c_float), ("foot_mass_kg", C.c_float), ("gravity_mps2", C.c_float),
-        ("compensate_asymmetry", C.c_bool), ("torque_limit_nm", C.c_float), ("theta_limit_rad", C.c_float),
-        ("force_max_n", C.c_float), ("contact_min_n", C.c_float), ("contact_loss_ticks", C.c_uint32),
-        ("max_age_ticks", C.c_uint32), ("ankle_height_m", C.c_float), ("foot_com_height_m", C.c_float),
+        ("kp", C.c_float),
+        ("kd", C.c_float),
+        ("kf", C.c_float),
+        ("theta_d_rad", C.c_float),
+        ("dt_s", C.c_float),
+        ("rate_cutoff_hz", C.c_float),
+        ("toe_m", C.c_float),
+        ("heel_m", C.c_float),
+        ("foot_com_m", C.c_float),
+        ("foot_mass_kg", C.c_float),
+        ("gravity_mps2", C.c_float),
+        ("compensate_asymmetry", C.c_bool),
+        ("torque_limit_nm", C.c_float),
+        ("theta_limit_rad", C.c_float),
+        ("force_max_n", C.c_float),
+        ("contact_min_n", C.c_float),
+        ("contact_loss_ticks", C.c_uint32),
+        ("max_age_ticks", C.c_uint32),
+        ("ankle_height_m", C.c_float),
+        ("foot_com_height_m", C.c_float),
         ("compensate_slope", C.c_bool),
     ]
 
@@ -48,28 +73,58 @@ class InF32(C.Structure):
 
 class OutF32(C.Structure):
     _fields_ = [
-        ("tau_nm", C.c_float), ("tau_theta_nm", C.c_float), ("tau_force_nm", C.c_float), ("tau_f_ns", C.c_float),
-        ("error_n", C.c_float), ("theta_dot_radps", C.c_float), ("flags", C.c_uint32),
+        ("tau_nm", C.c_float),
+        ("tau_theta_nm", C.c_float),
+        ("tau_force_nm", C.c_float),
+        ("tau_f_ns", C.c_float),
+        ("error_n", C.c_float),
+        ("theta_dot_radps", C.c_float),
+        ("flags", C.c_uint32),
     ]
 
 
 class CtlF32(C.Structure):
     _fields_ = [
-        ("def_", DefF32), ("tau_f_ns", C.c_float), ("tau_f_max_ns", C.c_float), ("theta_prev_rad", C.c_float),
-        ("theta_dot_radps", C.c_float), ("rate_alpha", C.c_float), ("asym_ratio", C.c_float),
-        ("mass_diff_g_n", C.c_float), ("mass_sum_g_n", C.c_float), ("contact_low_ticks", C.c_uint32),
-        ("latched", C.c_uint32), ("skipped_ticks", C.c_uint32), ("primed", C.c_bool), ("ready", C.c_bool),
+        ("def_", DefF32),
+        ("tau_f_ns", C.c_float),
+        ("tau_f_max_ns", C.c_float),
+        ("theta_prev_rad", C.c_float),
+        ("theta_dot_radps", C.c_float),
+        ("rate_alpha", C.c_float),
+        ("asym_ratio", C.c_float),
+        ("mass_diff_g_n", C.c_float),
+        ("mass_sum_g_n", C.c_float),
+        ("contact_low_ticks", C.c_uint32),
+        ("latched", C.c_uint32),
+        ("skipped_ticks", C.c_uint32),
+        ("primed", C.c_bool),
+        ("ready", C.c_bool),
     ]
 
 
 class DefQ(C.Structure):
     _fields_ = [
-        ("kp", C.c_int32), ("kd", C.c_int32), ("kf", C.c_int32), ("theta_d_rad", C.c_int32), ("dt_us", C.c_uint32),
-        ("rate_cutoff_hz", C.c_int32), ("toe_m", C.c_int32), ("heel_m", C.c_int32), ("foot_com_m", C.c_int32),
-        ("foot_mass_kg", C.c_int32), ("gravity_mps2", C.c_int32), ("compensate_asymmetry", C.c_bool),
-        ("torque_limit_nm", C.c_int32), ("theta_limit_rad", C.c_int32), ("force_max_n", C.c_int32),
-        ("contact_min_n", C.c_int32), ("contact_loss_ticks", C.c_uint32), ("max_age_ticks", C.c_uint32),
-        ("ankle_height_m", C.c_int32), ("foot_com_height_m", C.c_int32), ("compensate_slope", C.c_bool),
+        ("kp", C.c_int32),
+        ("kd", C.c_int32),
+        ("kf", C.c_int32),
+        ("theta_d_rad", C.c_int32),
+        ("dt_us", C.c_uint32),
+        ("rate_cutoff_hz", C.c_int32),
+        ("toe_m", C.c_int32),
+        ("heel_m", C.c_int32),
+        ("foot_com_m", C.c_int32),
+        ("foot_mass_kg", C.c_int32),
+        ("gravity_mps2", C.c_int32),
+        ("compensate_asymmetry", C.c_bool),
+        ("torque_limit_nm", C.c_int32),
+        ("theta_limit_rad", C.c_int32),
+        ("force_max_n", C.c_int32),
+        ("contact_min_n", C.c_int32),
+        ("contact_loss_ticks", C.c_uint32),
+        ("max_age_ticks", C.c_uint32),
+        ("ankle_height_m", C.c_int32),
+        ("foot_com_height_m", C.c_int32),
+        ("compensate_slope", C.c_bool),
     ]
 
 
@@ -79,8 +134,13 @@ class InQ(C.Structure):
 
 class OutQ(C.Structure):
     _fields_ = [
-        ("tau_nm", C.c_int32), ("tau_theta_nm", C.c_int32), ("tau_force_nm", C.c_int32), ("tau_f_sum", C.c_int32),
-        ("error_n", C.c_int32), ("theta_dot_radps", C.c_int32), ("flags", C.c_uint32),
+        ("tau_nm", C.c_int32),
+        ("tau_theta_nm", C.c_int32),
+        ("tau_force_nm", C.c_int32),
+        ("tau_f_sum", C.c_int32),
+        ("error_n", C.c_int32),
+        ("theta_dot_radps", C.c_int32),
+        ("flags", C.c_uint32),
     ]
 
 
@@ -90,42 +150,76 @@ class Gain(C.Structure):
 
 class CtlQ(C.Structure):
     _fields_ = [
-        ("def_", DefQ), ("tau_f_sum", C.c_int32), ("tau_f_max_sum", C.c_int32), ("kf_dt", Gain),
-        ("rate_scale", Gain), ("rate_alpha_q30", C.c_int32), ("asym_ratio_q30", C.c_int32),
-        ("e_bias_n", C.c_int32), ("weight_n", C.c_int32), ("along_k_q16", C.c_int32), ("foot_w_n", C.c_int32),
-        ("theta_prev_rad", C.c_int32), ("theta_dot_radps", C.c_int32),
-        ("contact_low_ticks", C.c_uint32), ("latched", C.c_uint32), ("skipped_ticks", C.c_uint32),
-        ("primed", C.c_bool), ("ready", C.c_bool),
+        ("def_", DefQ),
+        ("tau_f_sum", C.c_int32),
+        ("tau_f_max_sum", C.c_int32),
+        ("kf_dt", Gain),
+        ("rate_scale", Gain),
+        ("rate_alpha_q30", C.c_int32),
+        ("asym_ratio_q30", C.c_int32),
+        ("e_bias_n", C.c_int32),
+        ("weight_n", C.c_int32),
+        ("along_k_q16", C.c_int32),
+        ("foot_w_n", C.c_int32),
+        ("theta_prev_rad", C.c_int32),
+        ("theta_dot_radps", C.c_int32),
+        ("contact_low_ticks", C.c_uint32),
+        ("latched", C.c_uint32),
+        ("skipped_ticks", C.c_uint32),
+        ("primed", C.c_bool),
+        ("ready", C.c_bool),
     ]
 
 
 class Robot(C.Structure):
     _fields_ = [
-        ("body_mass_kg", C.c_float), ("body_com_m", C.c_float), ("body_inertia_kgm2", C.c_float),
-        ("toe_m", C.c_float), ("heel_m", C.c_float), ("gravity_mps2", C.c_float),
+        ("body_mass_kg", C.c_float),
+        ("body_com_m", C.c_float),
+        ("body_inertia_kgm2", C.c_float),
+        ("toe_m", C.c_float),
+        ("heel_m", C.c_float),
+        ("gravity_mps2", C.c_float),
     ]
 
 
 class Margin(C.Structure):
     _fields_ = [
-        ("m18", C.c_float), ("m19_upper", C.c_float), ("m19_lower", C.c_float), ("m20", C.c_float),
-        ("hurwitz", C.c_float), ("ok", C.c_bool),
+        ("m18", C.c_float),
+        ("m19_upper", C.c_float),
+        ("m19_lower", C.c_float),
+        ("m20", C.c_float),
+        ("hurwitz", C.c_float),
+        ("ok", C.c_bool),
     ]
 
 
 # ctypes structure <-> C type; the binding's field "def_" is C's "def" (a Python keyword)
-_ABI = {"upr_controller_def_f32_t": DefF32, "upr_input_f32_t": InF32, "upr_output_f32_t": OutF32,
-        "upr_controller_f32_t": CtlF32, "upr_controller_def_q_t": DefQ, "upr_input_q_t": InQ,
-        "upr_output_q_t": OutQ, "upr_qgain_t": Gain, "upr_controller_q_t": CtlQ, "upr_robot_t": Robot,
-        "upr_gain_margin_t": Margin}
+_ABI = {
+    "upr_controller_def_f32_t": DefF32,
+    "upr_input_f32_t": InF32,
+    "upr_output_f32_t": OutF32,
+    "upr_controller_f32_t": CtlF32,
+    "upr_controller_def_q_t": DefQ,
+    "upr_input_q_t": InQ,
+    "upr_output_q_t": OutQ,
+    "upr_qgain_t": Gain,
+    "upr_controller_q_t": CtlQ,
+    "upr_robot_t": Robot,
+    "upr_gain_margin_t": Margin,
+}
 
 
 def _check_abi(lib: C.CDLL) -> None:
     """Every field of every mirrored structure, by name, offset and size, against the
     library's own offsetof/sizeof table (lib/python/upr_abi.c); and no field missing."""
     lib.upr_abi_count.restype = C.c_size_t
-    lib.upr_abi_field.argtypes = [C.c_size_t, C.POINTER(C.c_char_p), C.POINTER(C.c_char_p),
-                                  C.POINTER(C.c_size_t), C.POINTER(C.c_size_t)]
+    lib.upr_abi_field.argtypes = [
+        C.c_size_t,
+        C.POINTER(C.c_char_p),
+        C.POINTER(C.c_char_p),
+        C.POINTER(C.c_size_t),
+        C.POINTER(C.c_size_t),
+    ]
     lib.upr_abi_field.restype = C.c_int
     seen: dict = {name: set() for name in _ABI}
     for i in range(lib.upr_abi_count()):
@@ -143,8 +237,10 @@ def _check_abi(lib: C.CDLL) -> None:
         if mine is None:
             raise ImportError(f"{tname}.{fname}: not in the binding's {cls.__name__}")
         if (mine.offset, mine.size) != (off.value, size.value):
-            raise ImportError(f"{tname}.{fname}: binding at offset {mine.offset} size {mine.size}, "
-                              f"library at offset {off.value} size {size.value}")
+            raise ImportError(
+                f"{tname}.{fname}: binding at offset {mine.offset} size {mine.size}, "
+                f"library at offset {off.value} size {size.value}"
+            )
         seen[tname].add("def_" if fname == "def" else fname)
     for tname, cls in _ABI.items():
         missing = {n for n, _ in cls._fields_} - seen[tname]
@@ -180,9 +276,23 @@ def _load() -> C.CDLL:
         "upr_flag_name": ([C.c_uint32], C.c_char_p),
         "upr_default_robot": ([], Robot),
         "upr_theta_f": ([C.c_float, C.c_float], C.c_float),
-        "upr_equilibrium": ([C.c_float, C.c_float, C.c_float, C.c_float, C.POINTER(C.c_float), C.POINTER(C.c_float)], None),
-        "upr_char_poly": ([C.POINTER(Robot), C.c_float, C.c_float, C.c_float, C.c_float,
-                           C.POINTER(C.c_float), C.POINTER(C.c_float), C.POINTER(C.c_float)], None),
+        "upr_equilibrium": (
+            [C.c_float, C.c_float, C.c_float, C.c_float, C.POINTER(C.c_float), C.POINTER(C.c_float)],
+            None,
+        ),
+        "upr_char_poly": (
+            [
+                C.POINTER(Robot),
+                C.c_float,
+                C.c_float,
+                C.c_float,
+                C.c_float,
+                C.POINTER(C.c_float),
+                C.POINTER(C.c_float),
+                C.POINTER(C.c_float),
+            ],
+            None,
+        ),
         "upr_gain_check": ([C.POINTER(Robot), C.c_float, C.c_float, C.c_float, C.c_float, C.POINTER(Margin)], C.c_int),
     }
     for name, (args, res) in sig.items():
@@ -269,11 +379,14 @@ class Controller:
             err = _lib.upr_controller_init_f32(C.byref(self._ctl), C.byref(self._def))
         else:
             self._def = DefQ(
-                kp=_q(d["kp"], Q16, "kp"), kd=_q(d["kd"], Q16, "kd"), kf=_q(d["kf"], Q_KF, "kf"),
+                kp=_q(d["kp"], Q16, "kp"),
+                kd=_q(d["kd"], Q16, "kd"),
+                kf=_q(d["kf"], Q_KF, "kf"),
                 theta_d_rad=_q(d["theta_d_rad"], Q_ANG, "theta_d_rad"),
                 dt_us=int(round(d["dt_s"] * 1e6)) if d["dt_s"] > 0 else 0,
                 rate_cutoff_hz=_q(d["rate_cutoff_hz"], Q16, "rate_cutoff_hz"),
-                toe_m=_q(d["toe_m"], Q16, "toe_m"), heel_m=_q(d["heel_m"], Q16, "heel_m"),
+                toe_m=_q(d["toe_m"], Q16, "toe_m"),
+                heel_m=_q(d["heel_m"], Q16, "heel_m"),
                 foot_com_m=_q(d["foot_com_m"], Q16, "foot_com_m"),
                 foot_mass_kg=_q(d["foot_mass_kg"], Q16, "foot_mass_kg"),
                 gravity_mps2=_q(d["gravity_mps2"], Q16, "gravity_mps2"),
@@ -282,7 +395,8 @@ class Controller:
                 theta_limit_rad=_q(d["theta_limit_rad"], Q_ANG, "theta_limit_rad"),
                 force_max_n=_q(d["force_max_n"], Q_FORCE, "force_max_n"),
                 contact_min_n=_q(d["contact_min_n"], Q_FORCE, "contact_min_n"),
-                contact_loss_ticks=int(d["contact_loss_ticks"]), max_age_ticks=int(d["max_age_ticks"]),
+                contact_loss_ticks=int(d["contact_loss_ticks"]),
+                max_age_ticks=int(d["max_age_ticks"]),
                 ankle_height_m=_q(d["ankle_height_m"], Q16, "ankle_height_m"),
                 foot_com_height_m=_q(d["foot_com_height_m"], Q16, "foot_com_height_m"),
                 compensate_slope=bool(d["compensate_slope"]),
@@ -291,7 +405,9 @@ class Controller:
             err = _lib.upr_controller_init_q(C.byref(self._ctl), C.byref(self._def))
         if err != 0:
             name = _lib.upr_err_field(err).decode()
-            raise ConfigError(name, f"refused by upr_controller_init_{'f32' if variant == 'float' else 'q'} (error {err})")
+            raise ConfigError(
+                name, f"refused by upr_controller_init_{'f32' if variant == 'float' else 'q'} (error {err})"
+            )
         self._in_f = InF32()
         self._in_q = InQ()
         self._dt_q = self._def.dt_us * 1e-6 if variant == "fixed" else self.dt_s
@@ -314,17 +430,24 @@ class Controller:
         i.f_heel_n = _sat32(f_heel_n, Q_FORCE)
         i.age_ticks = age_ticks
         o = _lib.upr_controller_step_q(C.byref(self._ctl), C.byref(i))
-        return Output(o.tau_nm / 2**Q_TORQUE, o.tau_theta_nm / 2**Q_TORQUE, o.tau_force_nm / 2**Q_TORQUE,
-                      o.tau_f_sum * self._dt_q / 2**Q_FORCE, o.error_n / 2**Q_FORCE,
-                      o.theta_dot_radps / 2**Q_RATE, o.flags)
+        return Output(
+            o.tau_nm / 2**Q_TORQUE,
+            o.tau_theta_nm / 2**Q_TORQUE,
+            o.tau_force_nm / 2**Q_TORQUE,
+            o.tau_f_sum * self._dt_q / 2**Q_FORCE,
+            o.error_n / 2**Q_FORCE,
+            o.theta_dot_radps / 2**Q_RATE,
+            o.flags,
+        )
 
     def force_error(self, f_toe_n: float, f_heel_n: float, theta_rad: float = 0.0) -> float:
         """The integrand of (16) or (30) for this angle and these loads, as the
         library computes it (the angle matters only with the options)."""
         if self.variant == "float":
             return float(_lib.upr_controller_error_f32(C.byref(self._ctl), theta_rad, f_toe_n, f_heel_n))
-        e = _lib.upr_controller_error_q(C.byref(self._ctl), _sat32(theta_rad, Q_ANG), _sat32(f_toe_n, Q_FORCE),
-                                        _sat32(f_heel_n, Q_FORCE))
+        e = _lib.upr_controller_error_q(
+            C.byref(self._ctl), _sat32(theta_rad, Q_ANG), _sat32(f_toe_n, Q_FORCE), _sat32(f_heel_n, Q_FORCE)
+        )
         return e / (1 << Q_FORCE)
 
     def step_raw_q(self, theta_q28: int, f_toe_q10: int, f_heel_q10: int, age_ticks: int = 0) -> OutQ:
@@ -366,7 +489,9 @@ def _robot(robot: dict | None) -> Robot:
     return r
 
 
-def char_poly(kp: float, kd: float, kf: float, env: float = 1.0, robot: dict | None = None) -> tuple[float, float, float]:
+def char_poly(
+    kp: float, kd: float, kf: float, env: float = 1.0, robot: dict | None = None
+) -> tuple[float, float, float]:
     """eq. (28): (p2, p1, p0)"""
     p2, p1, p0 = C.c_float(), C.c_float(), C.c_float()
     r = _robot(robot)
