@@ -5,7 +5,7 @@
 #   asan    the same suite built with -fsanitize=address,undefined
 #   cross   arm-none-eabi builds (Cortex-M0+ fixed point, Cortex-M4F both) and the no-float check;
 #           a CMake consumer project built against lib/ every way (tests/consumer)
-#   lint    ruff (lint and format check) on the Python; cppcheck on lib/ and firmware/
+#   lint    ruff and clang-format (format checks), clang-tidy and cppcheck on lib/ and firmware/
 #   fw      firmware app tests (cmocka, both variants, ASan+UBSan), and mutants of each safety check
 #   fuzz    libFuzzer on the CAN and MAVLink input paths (FUZZ_SECONDS each), ASan+UBSan
 #   py      Python unit tests (binding, rig simulator, protocol golden vectors)
@@ -280,10 +280,30 @@ fuzz: test-fuzz
 
 # ---------------------------------------------------------------- lint
 PY_SRC := hil rig_sim tools tests lib/python
-test-lint: $(VENV)/.requirements.stamp
-	@echo "== tier lint: ruff (lint and format check) on the Python, cppcheck on lib/ and firmware/"
+C_FORMAT_SRC := $(wildcard lib/src/*.c lib/include/upright/*.h lib/python/*.c lib/examples/*.c firmware/app/*.c \
+  firmware/app/*.h firmware/hal/*.h firmware/ports/*/*.c firmware/ports/*/*.h firmware/tests/*.c firmware/tests/*.h \
+  firmware/fuzz/*.c firmware/fuzz/*.h bench/mcu/*.c bench/mcu/*.h tests/lib/*.c tests/lib/*.h tests/cross/*.c \
+  tests/consumer/*.c tools/*.c hil/bridge/*.c)
+TIDY_HOST_SRC := $(wildcard lib/src/*.c firmware/app/*.c)
+TIDY_MCU_SRC := $(wildcard firmware/ports/cortex-m/*.c firmware/ports/mps2-an386/*.c firmware/ports/stm32f4/*.c \
+  firmware/ports/microbit/*.c)
+TIDY_INC := -Ilib/include -Ifirmware/app -Ifirmware/hal -isystem $(GEN)/can -isystem $(GEN)/mavlink
+TIDY_MCU := --target=arm-none-eabi -mcpu=cortex-m4 -mthumb -isystem /usr/lib/arm-none-eabi/include \
+  -Ifirmware/ports/cortex-m -Ifirmware/ports/stm32f4
+test-lint: $(VENV)/.requirements.stamp $(GEN)/stamp
+	@echo "== tier lint: ruff and clang-format (format checks), clang-tidy and cppcheck on lib/ and firmware/"
 	$(VENV)/bin/ruff check $(PY_SRC)
 	$(VENV)/bin/ruff format --check $(PY_SRC)
+	clang-format --dry-run --Werror $(C_FORMAT_SRC)
+	@for f in $(TIDY_HOST_SRC); do clang-tidy --quiet $$f -- -std=c99 $(TIDY_INC) 2>/dev/null || exit 1; done
+	@for f in $(TIDY_MCU_SRC); do clang-tidy --quiet $$f -- -std=c99 $(TIDY_MCU) $(TIDY_INC) 2>/dev/null || exit 1; done
+	@echo "lint: clang-tidy clean on $(words $(TIDY_HOST_SRC) $(TIDY_MCU_SRC)) files (.clang-tidy)"
+	@echo "lint: negative controls: a misformatted file with a missing brace must fail clang-format and clang-tidy"
+	@if clang-format --dry-run --Werror tests/lint/negative.c 2>/dev/null; then echo "clang-format accepted it"; exit 1; fi
+	@if clang-tidy --quiet tests/lint/negative.c -- -std=c99 >/dev/null 2>&1; then echo "clang-tidy accepted it"; exit 1; fi
+	@if printf 'import os\n' | $(VENV)/bin/ruff check --stdin-filename negative.py - >/dev/null 2>&1; then \
+	  echo "ruff accepted an unused import"; exit 1; fi
+	@echo "lint: negative controls rejected, as they must be"
 	cppcheck --quiet --error-exitcode=1 --enable=warning,style,performance,portability \
 	  --std=c99 --inline-suppr --suppress=missingIncludeSystem --suppress=unusedFunction \
 	  -Ilib/include lib/src
@@ -295,6 +315,7 @@ test-lint: $(VENV)/.requirements.stamp
 format: $(VENV)/.requirements.stamp
 	$(VENV)/bin/ruff format $(PY_SRC)
 	$(VENV)/bin/ruff check --fix $(PY_SRC)
+	clang-format -i $(C_FORMAT_SRC)
 
 # ---------------------------------------------------------------- python
 test-py: $(VENV)/.requirements.stamp lib $(GEN)/stamp $(BUILD)/host/proto_vectors

@@ -112,8 +112,8 @@ MUTANTS = [
     ),
     (
         "firmware/app/upr_app.c",
-        "    {\n        const uint8_t st = app->state == UPR_STATE_ACTIVE ? MAV_STATE_ACTIVE",
-        "    if (app->heard[UPR_LINK_MAV]) {\n        const uint8_t st = app->state == UPR_STATE_ACTIVE ? MAV_STATE_ACTIVE",
+        "    {\n        const uint8_t st = app->state == UPR_STATE_ACTIVE  ? MAV_STATE_ACTIVE",
+        "    if (app->heard[UPR_LINK_MAV]) {\n        const uint8_t st = app->state == UPR_STATE_ACTIVE  ? MAV_STATE_ACTIVE",
         "test_heartbeat_from_boot_on_every_link",
         "HEARTBEAT only once spoken to",
     ),

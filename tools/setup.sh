@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 DEB_PKGS=(
   build-essential gcc-arm-none-eabi libnewlib-arm-none-eabi libcmocka-dev cppcheck cmake pkg-config
-  clang libclang-rt-14-dev llvm qemu-system-arm qemu-system-x86 linux-image-amd64 kmod busybox-static
+  clang clang-format clang-tidy libclang-rt-14-dev llvm qemu-system-arm qemu-system-x86 linux-image-amd64 kmod busybox-static
   python3-venv
 )
 # Tiers that are opted out need less; see the Makefile's SKIP variable.

@@ -32,10 +32,22 @@ __attribute__((noinline)) void bench_mark_begin(void);
 __attribute__((noinline)) void bench_mark_end(void);
 __attribute__((noinline)) void bench_loop_begin(void);
 __attribute__((noinline)) void bench_loop_end(void);
-void bench_mark_begin(void) { __asm volatile("" ::: "memory"); }
-void bench_mark_end(void) { __asm volatile("" ::: "memory"); }
-void bench_loop_begin(void) { __asm volatile("" ::: "memory"); }
-void bench_loop_end(void) { __asm volatile("" ::: "memory"); }
+void bench_mark_begin(void)
+{
+    __asm volatile("" ::: "memory");
+}
+void bench_mark_end(void)
+{
+    __asm volatile("" ::: "memory");
+}
+void bench_loop_begin(void)
+{
+    __asm volatile("" ::: "memory");
+}
+void bench_loop_end(void)
+{
+    __asm volatile("" ::: "memory");
+}
 
 static int bench_failures;
 
@@ -46,15 +58,15 @@ static int bench_failures;
  * Done inline in the caller, which must not move its stack pointer between
  * BENCH_PAINT and BENCH_DEPTH (GCC keeps it fixed after the prologue). */
 #define BENCH_PAINT_WORDS 512u
-#define BENCH_PAINT_WORD 0xA5A5A5A5u
-#define BENCH_SP(sp) __asm volatile("mov %0, sp" : "=r"(sp))
-#define BENCH_PAINT(sp)                                                                                 \
-    do {                                                                                                \
-        volatile uint32_t *w_ = (volatile uint32_t *)(sp);                                             \
-        uint32_t k_;                                                                                    \
-        for (k_ = 1u; k_ <= BENCH_PAINT_WORDS; k_++) {                                                  \
-            w_[-(int32_t)k_] = BENCH_PAINT_WORD;                                                        \
-        }                                                                                               \
+#define BENCH_PAINT_WORD  0xA5A5A5A5u
+#define BENCH_SP(sp)      __asm volatile("mov %0, sp" : "=r"(sp))
+#define BENCH_PAINT(sp)                                    \
+    do {                                                   \
+        volatile uint32_t *w_ = (volatile uint32_t *)(sp); \
+        uint32_t k_;                                       \
+        for (k_ = 1u; k_ <= BENCH_PAINT_WORDS; k_++) {     \
+            w_[-(int32_t)k_] = BENCH_PAINT_WORD;           \
+        }                                                  \
     } while (0)
 static uint32_t bench_depth(uintptr_t sp)
 {
@@ -110,7 +122,10 @@ typedef struct {
     void (*edit)(upr_controller_def_f32_t *d);
 } bench_path_f32_t;
 
-static void bench_f32_eq16(upr_controller_def_f32_t *d) { d->compensate_asymmetry = false; }
+static void bench_f32_eq16(upr_controller_def_f32_t *d)
+{
+    d->compensate_asymmetry = false;
+}
 static void bench_f32_asym(upr_controller_def_f32_t *d)
 {
     d->toe_m = 0.08f;
@@ -124,17 +139,20 @@ static void bench_f32_options(upr_controller_def_f32_t *d)
     d->ankle_height_m = 0.03f;
     d->foot_com_height_m = 0.01f;
 }
-static void bench_f32_sat(upr_controller_def_f32_t *d) { d->torque_limit_nm = 0.5f; }
+static void bench_f32_sat(upr_controller_def_f32_t *d)
+{
+    d->torque_limit_nm = 0.5f;
+}
 
 static const bench_path_f32_t bench_paths_f32[] = {
-    {"nominal", 0.01f, 0.01f, 5.4f, 5.5f, 0u, NULL},
-    {"eq16", 0.01f, 0.01f, 5.4f, 5.5f, 0u, bench_f32_eq16},
-    {"eq30_asym", 0.01f, 0.01f, 5.4f, 5.5f, 0u, bench_f32_asym},
-    {"slope_options", 0.01f, 0.01f, 5.4f, 5.5f, 0u, bench_f32_options},
-    {"saturated", -0.3f, -0.3f, 3.0f, 8.0f, UPR_FLAG_SATURATED | UPR_FLAG_INT_FROZEN, bench_f32_sat},
-    {"fall_latch", 0.01f, 1.2f, 5.4f, 5.5f, UPR_FLAG_FALL | UPR_FLAG_TILT, NULL},
-    {"latched", 1.2f, 0.01f, 5.4f, 5.5f, UPR_FLAG_FALL | UPR_FLAG_TILT, NULL},
-    {"reject_range", 0.01f, 2.0f, 5.4f, 5.5f, UPR_FLAG_RANGE, NULL},
+    { "nominal", 0.01f, 0.01f, 5.4f, 5.5f, 0u, NULL },
+    { "eq16", 0.01f, 0.01f, 5.4f, 5.5f, 0u, bench_f32_eq16 },
+    { "eq30_asym", 0.01f, 0.01f, 5.4f, 5.5f, 0u, bench_f32_asym },
+    { "slope_options", 0.01f, 0.01f, 5.4f, 5.5f, 0u, bench_f32_options },
+    { "saturated", -0.3f, -0.3f, 3.0f, 8.0f, UPR_FLAG_SATURATED | UPR_FLAG_INT_FROZEN, bench_f32_sat },
+    { "fall_latch", 0.01f, 1.2f, 5.4f, 5.5f, UPR_FLAG_FALL | UPR_FLAG_TILT, NULL },
+    { "latched", 1.2f, 0.01f, 5.4f, 5.5f, UPR_FLAG_FALL | UPR_FLAG_TILT, NULL },
+    { "reject_range", 0.01f, 2.0f, 5.4f, 5.5f, UPR_FLAG_RANGE, NULL },
 };
 
 static void bench_run_f32(void)
@@ -144,7 +162,7 @@ static void bench_run_f32(void)
         const bench_path_f32_t *bp = &bench_paths_f32[p];
         upr_controller_def_f32_t def = upr_default_controller_def_f32();
         upr_controller_f32_t ctl;
-        upr_input_f32_t in = {bp->warm_theta, bp->f_toe, bp->f_heel, 0u};
+        upr_input_f32_t in = { bp->warm_theta, bp->f_toe, bp->f_heel, 0u };
         upr_output_f32_t out;
         uintptr_t sp;
         int i;
@@ -177,7 +195,10 @@ typedef struct {
     void (*edit)(upr_controller_def_q_t *d);
 } bench_path_q_t;
 
-static void bench_q_eq16(upr_controller_def_q_t *d) { d->compensate_asymmetry = false; }
+static void bench_q_eq16(upr_controller_def_q_t *d)
+{
+    d->compensate_asymmetry = false;
+}
 static void bench_q_asym(upr_controller_def_q_t *d)
 {
     d->toe_m = UPR_Q16(0.08);
@@ -191,19 +212,22 @@ static void bench_q_options(upr_controller_def_q_t *d)
     d->ankle_height_m = UPR_Q16(0.03);
     d->foot_com_height_m = UPR_Q16(0.01);
 }
-static void bench_q_sat(upr_controller_def_q_t *d) { d->torque_limit_nm = UPR_QTORQUE(0.5); }
+static void bench_q_sat(upr_controller_def_q_t *d)
+{
+    d->torque_limit_nm = UPR_QTORQUE(0.5);
+}
 
 #define QN(x) UPR_QFORCE(x)
 static const bench_path_q_t bench_paths_q[] = {
-    {"nominal", UPR_QANG(0.01), UPR_QANG(0.01), QN(5.4), QN(5.5), 0u, NULL},
-    {"eq16", UPR_QANG(0.01), UPR_QANG(0.01), QN(5.4), QN(5.5), 0u, bench_q_eq16},
-    {"eq30_asym", UPR_QANG(0.01), UPR_QANG(0.01), QN(5.4), QN(5.5), 0u, bench_q_asym},
-    {"slope_options", UPR_QANG(0.01), UPR_QANG(0.01), QN(5.4), QN(5.5), 0u, bench_q_options},
-    {"saturated", UPR_QANG(-0.3), UPR_QANG(-0.3), QN(3.0), QN(8.0), UPR_FLAG_SATURATED | UPR_FLAG_INT_FROZEN,
-     bench_q_sat},
-    {"fall_latch", UPR_QANG(0.01), UPR_QANG(1.2), QN(5.4), QN(5.5), UPR_FLAG_FALL | UPR_FLAG_TILT, NULL},
-    {"latched", UPR_QANG(1.2), UPR_QANG(0.01), QN(5.4), QN(5.5), UPR_FLAG_FALL | UPR_FLAG_TILT, NULL},
-    {"reject_range", UPR_QANG(0.01), UPR_QANG(2.0), QN(5.4), QN(5.5), UPR_FLAG_RANGE, NULL},
+    { "nominal", UPR_QANG(0.01), UPR_QANG(0.01), QN(5.4), QN(5.5), 0u, NULL },
+    { "eq16", UPR_QANG(0.01), UPR_QANG(0.01), QN(5.4), QN(5.5), 0u, bench_q_eq16 },
+    { "eq30_asym", UPR_QANG(0.01), UPR_QANG(0.01), QN(5.4), QN(5.5), 0u, bench_q_asym },
+    { "slope_options", UPR_QANG(0.01), UPR_QANG(0.01), QN(5.4), QN(5.5), 0u, bench_q_options },
+    { "saturated", UPR_QANG(-0.3), UPR_QANG(-0.3), QN(3.0), QN(8.0), UPR_FLAG_SATURATED | UPR_FLAG_INT_FROZEN,
+      bench_q_sat },
+    { "fall_latch", UPR_QANG(0.01), UPR_QANG(1.2), QN(5.4), QN(5.5), UPR_FLAG_FALL | UPR_FLAG_TILT, NULL },
+    { "latched", UPR_QANG(1.2), UPR_QANG(0.01), QN(5.4), QN(5.5), UPR_FLAG_FALL | UPR_FLAG_TILT, NULL },
+    { "reject_range", UPR_QANG(0.01), UPR_QANG(2.0), QN(5.4), QN(5.5), UPR_FLAG_RANGE, NULL },
 };
 
 static void bench_run_q(void)
@@ -213,7 +237,7 @@ static void bench_run_q(void)
         const bench_path_q_t *bp = &bench_paths_q[p];
         upr_controller_def_q_t def = upr_default_controller_def_q();
         upr_controller_q_t ctl;
-        upr_input_q_t in = {bp->warm_theta, bp->f_toe, bp->f_heel, 0u};
+        upr_input_q_t in = { bp->warm_theta, bp->f_toe, bp->f_heel, 0u };
         upr_output_q_t out;
         uintptr_t sp;
         int i;
@@ -245,7 +269,7 @@ static void bench_loop_q(void)
 {
     upr_controller_def_q_t def = upr_default_controller_def_q();
     upr_controller_q_t ctl;
-    const upr_input_q_t in = {UPR_QANG(0.01), QN(5.4), QN(5.5), 0u};
+    const upr_input_q_t in = { UPR_QANG(0.01), QN(5.4), QN(5.5), 0u };
     uint32_t t0, t1;
     int i;
     (void)upr_controller_init_q(&ctl, &def);
@@ -272,9 +296,10 @@ static void bench_run_pid(void)
 {
     /* Kp 2.5, Ki 0.01, Kd 1.5 at 1 ms as the incremental form's A0..A2
      * (float), and a Q1.31 PID with coefficients below one. */
-    pid_f32_t pf = {2.5f + 0.01f * 0.001f + 1.5f / 0.001f, -(2.5f + 2.0f * 1.5f / 0.001f), 1.5f / 0.001f,
-                    0.0f, 0.0f, 0.0f};
-    pid_q31_t pq = {0x40000000, -0x20000000, 0x10000000, 0, 0, 0};
+    pid_f32_t pf = {
+        2.5f + 0.01f * 0.001f + 1.5f / 0.001f, -(2.5f + 2.0f * 1.5f / 0.001f), 1.5f / 0.001f, 0.0f, 0.0f, 0.0f
+    };
+    pid_q31_t pq = { 0x40000000, -0x20000000, 0x10000000, 0, 0, 0 };
     volatile float vf = 0.01f;
     volatile int32_t vq = 0x01000000;
     uintptr_t sp;

@@ -19,18 +19,27 @@
 #include "upright.h"
 
 #define BENCH_TICKS 8
-#define CPR 102400
-#define ZERO 32768
+#define CPR         102400
+#define ZERO        32768
 
 __attribute__((noinline)) void bench_mark_begin(void);
 __attribute__((noinline)) void bench_mark_end(void);
-void bench_mark_begin(void) { __asm volatile("" ::: "memory"); }
-void bench_mark_end(void) { __asm volatile("" ::: "memory"); }
+void bench_mark_begin(void)
+{
+    __asm volatile("" ::: "memory");
+}
+void bench_mark_end(void)
+{
+    __asm volatile("" ::: "memory");
+}
 
 static uint32_t g_now_us = 1000000u;
 static uint32_t g_tx_bytes, g_tx_frames;
 
-uint32_t upr_hal_time_us(void) { return g_now_us; }
+uint32_t upr_hal_time_us(void)
+{
+    return g_now_us;
+}
 void upr_hal_can_send(uint16_t id, const uint8_t *data, uint8_t dlc)
 {
     (void)id;
@@ -43,21 +52,24 @@ void upr_hal_serial_write(const uint8_t *data, size_t len)
     (void)data;
     g_tx_bytes += (uint32_t)len;
 }
-void upr_hal_motor_torque(float tau_nm) { (void)tau_nm; }
+void upr_hal_motor_torque(float tau_nm)
+{
+    (void)tau_nm;
+}
 
 static upr_app_t bench_app;
 static uint8_t bench_cnt_a, bench_cnt_b, bench_cnt_c, bench_seq;
 
 #define BENCH_PAINT_WORDS 1024u
-#define BENCH_PAINT_WORD 0xA5A5A5A5u
-#define BENCH_SP(sp) __asm volatile("mov %0, sp" : "=r"(sp))
-#define BENCH_PAINT(sp)                                                                                 \
-    do {                                                                                                \
-        volatile uint32_t *w_ = (volatile uint32_t *)(sp);                                             \
-        uint32_t k_;                                                                                    \
-        for (k_ = 1u; k_ <= BENCH_PAINT_WORDS; k_++) {                                                  \
-            w_[-(int32_t)k_] = BENCH_PAINT_WORD;                                                        \
-        }                                                                                               \
+#define BENCH_PAINT_WORD  0xA5A5A5A5u
+#define BENCH_SP(sp)      __asm volatile("mov %0, sp" : "=r"(sp))
+#define BENCH_PAINT(sp)                                    \
+    do {                                                   \
+        volatile uint32_t *w_ = (volatile uint32_t *)(sp); \
+        uint32_t k_;                                       \
+        for (k_ = 1u; k_ <= BENCH_PAINT_WORDS; k_++) {     \
+            w_[-(int32_t)k_] = BENCH_PAINT_WORD;           \
+        }                                                  \
     } while (0)
 static uint32_t bench_depth(uintptr_t sp)
 {
@@ -85,8 +97,14 @@ static void bench_put_u32(uint32_t v)
 
 /* the nominal sample: theta 0.01 rad, F_T 5.4 N, F_H 5.5 N, half on each cell
  * (20 N over 32768 counts per cell) */
-static uint16_t bench_lc(int32_t milli_n) { return (uint16_t)(ZERO + milli_n * 32768 / 20000); }
-static int32_t bench_enc(void) { return 163; /* 0.01 rad at 102400 counts/rev */ }
+static uint16_t bench_lc(int32_t milli_n)
+{
+    return (uint16_t)(ZERO + milli_n * 32768 / 20000);
+}
+static int32_t bench_enc(void)
+{
+    return 163; /* 0.01 rad at 102400 counts/rev */
+}
 
 static void bench_can_frames(uint8_t idx, uint8_t a[8], uint8_t b[8])
 {
@@ -124,7 +142,7 @@ static uint16_t bench_mav_frame(uint32_t idx, uint8_t *buf)
 {
     mavlink_message_t m;
     mavlink_status_t st;
-    const uint16_t lc[4] = {bench_lc(2700), bench_lc(2750), bench_lc(2700), bench_lc(2750)};
+    const uint16_t lc[4] = { bench_lc(2700), bench_lc(2750), bench_lc(2700), bench_lc(2750) };
     memset(&st, 0, sizeof st);
     st.current_tx_seq = bench_seq++;
     (void)mavlink_msg_upr_sensor_sample_pack_status(255, 0, &st, &m, idx, bench_enc(), lc, 0);

@@ -16,8 +16,8 @@ extern uint32_t __etext[], __data_start__[], __data_end__[], __bss_start__[], __
 __attribute__((section(".isr_vector"), used)) static void (*const vectors[16])(void) = {
     [0] = (void (*)(void))(&__StackTop),
     [1] = Reset_Handler,
-    [2] = bench_fault,  /* NMI */
-    [3] = bench_fault,  /* HardFault */
+    [2] = bench_fault, /* NMI */
+    [3] = bench_fault, /* HardFault */
     [4] = bench_fault,
     [5] = bench_fault,
     [6] = bench_fault,

@@ -7,18 +7,18 @@
 #include "upright.h"      /* cantools-generated CAN codec */
 #include "upr_can_meta.h" /* data IDs and scales, generated from the same DBC */
 
-#define TWO_PI_D 6.283185307179586
-#define STATUS_PERIOD_US (UPR_CAN_STATUS_CYCLE_MS * 1000u)
+#define TWO_PI_D            6.283185307179586
+#define STATUS_PERIOD_US    (UPR_CAN_STATUS_CYCLE_MS * 1000u)
 #define HEARTBEAT_PERIOD_US (UPR_CAN_HEARTBEAT_CYCLE_MS * 1000u)
 #define TELEMETRY_PERIOD_US 100000u
-#define PROTO_VERSION 1u
+#define PROTO_VERSION       1u
 
 enum { RX_SENSOR_A = 0, RX_SENSOR_B = 1, RX_COMMAND = 2, RX_PARAM_SET = 3 };
 enum { TX_TORQUE = 0, TX_STATUS = 1, TX_PARAM_VALUE = 2 };
 
 /* Every parameter's index is its entry in the DBC's PARAM_SET and PARAM_VALUE
  * INDEX value tables: checked at compile time, one assertion per parameter. */
-#define UPR_PARAM(name, def, min, max, kind, unit, theorem1, text)                                 \
+#define UPR_PARAM(name, def, min, max, kind, unit, theorem1, text)                                                   \
     typedef char param_##name##_matches_dbc_set[(UPR_P_##name == UPRIGHT_PARAM_SET_INDEX_##name##_CHOICE) ? 1 : -1]; \
     typedef char param_##name##_matches_dbc_value[(UPR_P_##name == UPRIGHT_PARAM_VALUE_INDEX_##name##_CHOICE) ? 1 : -1];
 #include "upr_params.def"
@@ -32,9 +32,9 @@ typedef struct {
 
 /* The table itself: firmware/app/upr_params.def (defaults, ranges, kinds). */
 #define UPR_KIND_REAL false
-#define UPR_KIND_INT true
+#define UPR_KIND_INT  true
 static const param_info_t PARAMS[UPR_P_COUNT] = {
-#define UPR_PARAM(name, def, min, max, kind, unit, theorem1, text) {#name, def, min, max, UPR_KIND_##kind},
+#define UPR_PARAM(name, def, min, max, kind, unit, theorem1, text) { #name, def, min, max, UPR_KIND_##kind },
 #include "upr_params.def"
 #undef UPR_PARAM
 };
@@ -296,10 +296,15 @@ static bool apply_params(upr_app_t *app, const float *p, char why[51])
     (void)upr_gain_check(&robot, d.kp, d.kd, d.kf, p[UPR_P_ENV_MAX], &m);
     if (!m.ok && p[UPR_P_GAIN_CHECK] > 0.5f) {
         size_t n = 0u;
-        const char *cond = !(m.m18 > 0.0f) ? "(18) Kp>MLg" : !(m.m19_upper > 0.0f && m.m19_lower > 0.0f) ? "(19) l/I Kd>Kf>0"
-                          : !(m.m20 > 0.0f) ? "(20)" : "(29) Hurwitz";
-        const float margin = !(m.m18 > 0.0f) ? m.m18 : !(m.m19_upper > 0.0f) ? m.m19_upper : !(m.m19_lower > 0.0f) ? m.m19_lower
-                            : !(m.m20 > 0.0f) ? m.m20 : m.hurwitz;
+        const char *cond = !(m.m18 > 0.0f)                               ? "(18) Kp>MLg"
+                           : !(m.m19_upper > 0.0f && m.m19_lower > 0.0f) ? "(19) l/I Kd>Kf>0"
+                           : !(m.m20 > 0.0f)                             ? "(20)"
+                                                                         : "(29) Hurwitz";
+        const float margin = !(m.m18 > 0.0f)         ? m.m18
+                             : !(m.m19_upper > 0.0f) ? m.m19_upper
+                             : !(m.m19_lower > 0.0f) ? m.m19_lower
+                             : !(m.m20 > 0.0f)       ? m.m20
+                                                     : m.hurwitz;
         n = put_str(why, n, 51u, "unsafe gains: ");
         n = put_str(why, n, 51u, cond);
         n = put_str(why, n, 51u, " margin ");
@@ -499,9 +504,9 @@ static void send_torque(upr_app_t *app, upr_link_t link)
         app->tx_counter[TX_TORQUE] = (uint8_t)((app->tx_counter[TX_TORQUE] + 1u) % UPR_E2E_COUNTER_MOD);
         upr_hal_can_send(UPR_CAN_TORQUE_ID, f, 8u);
     } else {
-        (void)mavlink_msg_upr_torque_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
-                                                 app->sample.idx, app->motor_nm, o->tau_theta_nm, o->tau_force_nm,
-                                                 telemetry_flags(app), (uint8_t)app->state,
+        (void)mavlink_msg_upr_torque_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status,
+                                                 &app->mav_tx, app->sample.idx, app->motor_nm, o->tau_theta_nm,
+                                                 o->tau_force_nm, telemetry_flags(app), (uint8_t)app->state,
                                                  app->cfg.sim_clock ? app->sim_tick : 0u);
         mav_send(app);
     }
@@ -555,10 +560,11 @@ static void send_status(upr_app_t *app, uint32_t now)
     if (app->heard[UPR_LINK_MAV] && elapsed(now, app->last_telemetry_us) >= TELEMETRY_PERIOD_US) {
         const uint32_t *r = app->rejects[UPR_LINK_MAV];
         app->last_telemetry_us = now;
-        (void)mavlink_msg_upr_telemetry_pack_status(
-            app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx, elapsed(now, app->boot_us) / 1000u,
-            app->out.tau_f_ns, app->out.theta_dot_radps, app->samples_ok, r[UPR_REJ_UNKNOWN], r[UPR_REJ_LENGTH],
-            r[UPR_REJ_CRC], r[UPR_REJ_SEQ], telemetry_flags(app), (uint8_t)app->state, (uint8_t)app->fault);
+        (void)mavlink_msg_upr_telemetry_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status,
+                                                    &app->mav_tx, elapsed(now, app->boot_us) / 1000u, app->out.tau_f_ns,
+                                                    app->out.theta_dot_radps, app->samples_ok, r[UPR_REJ_UNKNOWN],
+                                                    r[UPR_REJ_LENGTH], r[UPR_REJ_CRC], r[UPR_REJ_SEQ],
+                                                    telemetry_flags(app), (uint8_t)app->state, (uint8_t)app->fault);
         mav_send(app);
         send_health(app, now);
     }
@@ -585,10 +591,11 @@ static void send_heartbeat(upr_app_t *app, uint32_t now)
         upr_hal_can_send(UPR_CAN_HEARTBEAT_ID, f, 8u);
     }
     {
-        const uint8_t st = app->state == UPR_STATE_ACTIVE ? MAV_STATE_ACTIVE
-                         : app->state == UPR_STATE_FAULT ? MAV_STATE_CRITICAL : MAV_STATE_STANDBY;
-        (void)mavlink_msg_heartbeat_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
-                                                MAV_TYPE_GENERIC, MAV_AUTOPILOT_INVALID,
+        const uint8_t st = app->state == UPR_STATE_ACTIVE  ? MAV_STATE_ACTIVE
+                           : app->state == UPR_STATE_FAULT ? MAV_STATE_CRITICAL
+                                                           : MAV_STATE_STANDBY;
+        (void)mavlink_msg_heartbeat_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status,
+                                                &app->mav_tx, MAV_TYPE_GENERIC, MAV_AUTOPILOT_INVALID,
                                                 app->state == UPR_STATE_ACTIVE ? MAV_MODE_FLAG_SAFETY_ARMED : 0u,
                                                 (uint32_t)app->state, st);
         mav_send(app);
@@ -608,8 +615,8 @@ static void set_state(upr_app_t *app, upr_state_t s, upr_fault_t cause)
         app->fault = cause;
         motor(app, 0.0f);
         statustext(app, MAV_SEVERITY_CRITICAL,
-                   cause == UPR_FAULT_WATCHDOG ? "FAULT: watchdog, no valid sample"
-                   : cause == UPR_FAULT_TILT   ? "FAULT: fall, |theta| beyond THETA_LIMIT"
+                   cause == UPR_FAULT_WATCHDOG  ? "FAULT: watchdog, no valid sample"
+                   : cause == UPR_FAULT_TILT    ? "FAULT: fall, |theta| beyond THETA_LIMIT"
                    : cause == UPR_FAULT_CONTACT ? "FAULT: foot contact lost"
                    : cause == UPR_FAULT_STALE   ? "FAULT: stale, a loadcell value stuck"
                    : cause == UPR_FAULT_E2E     ? "FAULT: E2E, sample channel invalid"
@@ -631,7 +638,8 @@ static void control_step(upr_app_t *app, uint32_t now)
     upr_app_out_t *o = &app->out;
     const upr_sample_t *s = &app->sample;
     const uint32_t age_us = elapsed(now, s->rx_us) + s->age_us;
-    const uint32_t age_ticks = app->cfg.lockstep ? (uint32_t)s->age_us / app->cfg.period_us : age_us / app->cfg.period_us;
+    const uint32_t age_ticks =
+        app->cfg.lockstep ? (uint32_t)s->age_us / app->cfg.period_us : age_us / app->cfg.period_us;
     if (app->stepped) {
         /* the dt guard: the library integrates with a fixed period; count the
          * steps that came late, and fault on a gap the watchdog would */
@@ -672,8 +680,8 @@ static void control_step(upr_app_t *app, uint32_t now)
         const int32_t cpr = app->enc_cpr;
         const int32_t zero = app->lc_zero;
         /* |enc| <= cpr keeps enc * enc_k below 2 pi 2^48 < 2^51 */
-        in.theta_rad = (s->enc > cpr || s->enc < -cpr) ? INT32_MAX
-                                                       : upr_rshift_round_sat((int64_t)s->enc * app->enc_k, 20u);
+        in.theta_rad =
+            (s->enc > cpr || s->enc < -cpr) ? INT32_MAX : upr_rshift_round_sat((int64_t)s->enc * app->enc_k, 20u);
         for (i = 0u; i < 4u; i++) {
             cell[i] = upr_rshift_round_sat((int64_t)((int32_t)s->lc[i] - zero) * app->npc_q26, 16u);
         }
@@ -739,14 +747,9 @@ static void on_sample(upr_app_t *app, const upr_sample_t *s)
     const uint8_t was_stuck = app->guard.stuck_mask;
     app->heard[s->link] = true;
     switch (upr_guard_check(&app->guard, s->enc, s->lc, periods)) {
-    case UPR_GUARD_OK:
-        break;
-    case UPR_GUARD_RANGE:
-        app->health.rej_range++;
-        return;
-    case UPR_GUARD_GLITCH:
-        app->health.rej_glitch++;
-        return;
+    case UPR_GUARD_OK: break;
+    case UPR_GUARD_RANGE: app->health.rej_range++; return;
+    case UPR_GUARD_GLITCH: app->health.rej_glitch++; return;
     default: /* a loadcell stuck: the sample is stale, and feeds nothing */
         if (was_stuck == 0u) {
             app->health.stale_events++;
@@ -866,9 +869,7 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
         send_all_params(app, link, ok); /* the values in force, whichever set that is */
         break;
     }
-    case UPR_CMD_PARAM_ABORT:
-        upr_app_params_abort(app);
-        break;
+    case UPR_CMD_PARAM_ABORT: upr_app_params_abort(app); break;
     default:
         if (app->cfg.on_unknown_command != NULL) {
             app->cfg.on_unknown_command((uint8_t)cmd); /* a test build's hook, say, to hang the loop */
@@ -918,13 +919,27 @@ void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dl
     uint8_t expect;
     uint32_t *rej = app->rejects[UPR_LINK_CAN];
     switch (id) {
-    case UPR_CAN_SENSOR_A_ID: rx = RX_SENSOR_A; data_id = UPR_CAN_SENSOR_A_DATA_ID; expect = UPR_CAN_SENSOR_A_DLC; break;
-    case UPR_CAN_SENSOR_B_ID: rx = RX_SENSOR_B; data_id = UPR_CAN_SENSOR_B_DATA_ID; expect = UPR_CAN_SENSOR_B_DLC; break;
-    case UPR_CAN_COMMAND_ID: rx = RX_COMMAND; data_id = UPR_CAN_COMMAND_DATA_ID; expect = UPR_CAN_COMMAND_DLC; break;
-    case UPR_CAN_PARAM_SET_ID: rx = RX_PARAM_SET; data_id = UPR_CAN_PARAM_SET_DATA_ID; expect = UPR_CAN_PARAM_SET_DLC; break;
-    default:
-        rej[UPR_REJ_UNKNOWN]++;
-        return;
+    case UPR_CAN_SENSOR_A_ID:
+        rx = RX_SENSOR_A;
+        data_id = UPR_CAN_SENSOR_A_DATA_ID;
+        expect = UPR_CAN_SENSOR_A_DLC;
+        break;
+    case UPR_CAN_SENSOR_B_ID:
+        rx = RX_SENSOR_B;
+        data_id = UPR_CAN_SENSOR_B_DATA_ID;
+        expect = UPR_CAN_SENSOR_B_DLC;
+        break;
+    case UPR_CAN_COMMAND_ID:
+        rx = RX_COMMAND;
+        data_id = UPR_CAN_COMMAND_DATA_ID;
+        expect = UPR_CAN_COMMAND_DLC;
+        break;
+    case UPR_CAN_PARAM_SET_ID:
+        rx = RX_PARAM_SET;
+        data_id = UPR_CAN_PARAM_SET_DATA_ID;
+        expect = UPR_CAN_PARAM_SET_DLC;
+        break;
+    default: rej[UPR_REJ_UNKNOWN]++; return;
     }
     if (dlc != expect || data == NULL) {
         rej[UPR_REJ_LENGTH]++;
@@ -987,8 +1002,9 @@ static void param_value_of(upr_app_t *app, unsigned i, float value)
     for (k = 0u; k < sizeof id && PARAMS[i].name[k] != '\0'; k++) {
         id[k] = PARAMS[i].name[k];
     }
-    (void)mavlink_msg_param_value_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx, id,
-                                              value, MAV_PARAM_TYPE_REAL32, (uint16_t)UPR_P_COUNT, (uint16_t)i);
+    (void)mavlink_msg_param_value_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status,
+                                              &app->mav_tx, id, value, MAV_PARAM_TYPE_REAL32, (uint16_t)UPR_P_COUNT,
+                                              (uint16_t)i);
     mav_send(app);
 }
 

@@ -78,11 +78,11 @@ typedef enum {
 } upr_param_t;
 
 typedef struct {
-    bool lockstep;          /* true: one reply per sample; false: free-running */
-    uint32_t period_us;     /* control period in free-running mode (the lib's dt too) */
-    uint8_t mav_sysid;      /* MAVLink system and component id of this node */
+    bool lockstep;      /* true: one reply per sample; false: free-running */
+    uint32_t period_us; /* control period in free-running mode (the lib's dt too) */
+    uint8_t mav_sysid;  /* MAVLink system and component id of this node */
     uint8_t mav_compid;
-    bool sim_clock;         /* time from UPR_SIM_TICK (tests against a simulator only) */
+    bool sim_clock;                          /* time from UPR_SIM_TICK (tests against a simulator only) */
     void (*on_unknown_command)(uint8_t cmd); /* a port's test hook for commands the app does not know; NULL: ignored */
 } upr_app_cfg_t;
 
@@ -113,7 +113,7 @@ typedef struct {
     uint32_t gaps;          /* accepted samples that followed lost ones (lockstep) */
     uint32_t rej_signature; /* MAVLink frames refused by signing: unsigned where a signature is due, or bad */
     uint32_t can_error_passive, can_bus_off; /* entries into each state */
-    uint32_t last_valid_us; /* time of the last valid sample */
+    uint32_t last_valid_us;                  /* time of the last valid sample */
 } upr_health_t;
 
 typedef struct {
@@ -125,18 +125,23 @@ typedef struct {
     upr_controller_f32_t ctl;
 #else
     upr_controller_q_t ctl;
-    int64_t enc_k;          /* theta_q28 = enc * enc_k >> 20 */
-    int32_t npc_q26;        /* cell force Q21.10 = (count - zero) * npc_q26 >> 16 */
+    int64_t enc_k;   /* theta_q28 = enc * enc_k >> 20 */
+    int32_t npc_q26; /* cell force Q21.10 = (count - zero) * npc_q26 >> 16 */
 #endif
-    int32_t enc_cpr;        /* ENC_CPR, LC_ZERO and 2 pi / ENC_CPR of the parameters in force */
+    int32_t enc_cpr; /* ENC_CPR, LC_ZERO and 2 pi / ENC_CPR of the parameters in force */
     int32_t lc_zero;
     float rad_per_count;
-    upr_sample_t sample;    /* latest complete, valid sample */
-    struct { bool have_a; uint8_t idx; int16_t enc; uint16_t lc1, lc2; } part; /* CAN: SENSOR_A waiting for B */
+    upr_sample_t sample; /* latest complete, valid sample */
+    struct {
+        bool have_a;
+        uint8_t idx;
+        int16_t enc;
+        uint16_t lc1, lc2;
+    } part;                 /* CAN: SENSOR_A waiting for B */
     upr_e2e_rx_t e2e_rx[4]; /* SENSOR_A, SENSOR_B, COMMAND, PARAM_SET */
     upr_guard_t guard;
     upr_health_t health;
-    bool staging;           /* a parameter push is open */
+    bool staging; /* a parameter push is open */
     float staged[UPR_P_COUNT];
     float motor_nm;         /* the motor command in force */
     uint32_t sim_us;        /* sim-clock mode: the time of the last UPR_SIM_TICK */
@@ -144,7 +149,7 @@ typedef struct {
     upr_can_bus_t can_bus;  /* the CAN controller's state, from the port */
     const char *port_fault; /* the port's failed check, or NULL */
     uint32_t last_step_us;
-    uint8_t tx_counter[3];  /* TORQUE, STATUS, PARAM_VALUE */
+    uint8_t tx_counter[3]; /* TORQUE, STATUS, PARAM_VALUE */
     uint32_t rejects[UPR_LINK_COUNT][UPR_REJ_COUNT];
     uint32_t rejects_at_status;
     uint32_t samples_ok;
@@ -155,13 +160,16 @@ typedef struct {
     /* MAVLink */
     mavlink_message_t mav_rx, mav_msg, mav_tx; /* parser buffer, last frame, transmit buffer */
     mavlink_status_t mav_rx_status, mav_tx_status;
-    mavlink_signing_t mav_signing;          /* MAVLink 2 signing, when a key is set */
+    mavlink_signing_t mav_signing; /* MAVLink 2 signing, when a key is set */
     mavlink_signing_streams_t mav_streams;
-    struct { bool used; uint8_t sysid, compid, last_seq; } mav_peer[UPR_MAV_PEERS]; /* sequence per sender */
-    uint8_t mav_peer_next;  /* the slot a new sender takes when all are used */
+    struct {
+        bool used;
+        uint8_t sysid, compid, last_seq;
+    } mav_peer[UPR_MAV_PEERS]; /* sequence per sender */
+    uint8_t mav_peer_next;     /* the slot a new sender takes when all are used */
     uint32_t mav_lost;
-    uint32_t sim_tick;      /* sim-clock mode: the tick of the last UPR_SIM_TICK */
-    bool sim_synced;        /* sim-clock mode: a tick has set the clock since boot */
+    uint32_t sim_tick; /* sim-clock mode: the tick of the last UPR_SIM_TICK */
+    bool sim_synced;   /* sim-clock mode: a tick has set the clock since boot */
     uint16_t statustext_id;
 } upr_app_t;
 

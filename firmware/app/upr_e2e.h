@@ -24,8 +24,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define UPR_E2E_COUNTER_MOD 15u
-#define UPR_E2E_ERROR_LIMIT 5u     /* net errors that make a channel invalid */
+#define UPR_E2E_COUNTER_MOD       15u
+#define UPR_E2E_ERROR_LIMIT       5u /* net errors that make a channel invalid */
 #define UPR_E2E_MAX_DELTA_DEFAULT 2u
 
 /** CRC-8/SAE-J1850 of data, continuing from crc (start with 0xFF, xor the
@@ -49,11 +49,11 @@ typedef enum {
 } upr_e2e_status_t;
 
 typedef struct {
-    uint8_t last;        /* last accepted counter */
-    bool synced;         /* a frame has been accepted */
-    bool invalid;        /* UPR_E2E_ERROR_LIMIT net errors, not yet drained */
-    uint8_t max_delta;   /* largest accepted counter step, 1..14 */
-    uint8_t errors;      /* the leaky error counter, 0..UPR_E2E_ERROR_LIMIT */
+    uint8_t last;      /* last accepted counter */
+    bool synced;       /* a frame has been accepted */
+    bool invalid;      /* UPR_E2E_ERROR_LIMIT net errors, not yet drained */
+    uint8_t max_delta; /* largest accepted counter step, 1..14 */
+    uint8_t errors;    /* the leaky error counter, 0..UPR_E2E_ERROR_LIMIT */
     uint32_t count[UPR_E2E_STATUS_COUNT];
 } upr_e2e_rx_t;
 

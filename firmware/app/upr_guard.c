@@ -1,7 +1,7 @@
 /* Plausibility checks of raw sensor samples; see upr_guard.h. */
 #include "upr_guard.h"
 
-#define LC_RAIL_LOW 0u
+#define LC_RAIL_LOW  0u
 #define LC_RAIL_HIGH 65535u
 
 void upr_guard_init(upr_guard_t *g, uint32_t stuck_n, int32_t enc_limit, int32_t enc_step_max)

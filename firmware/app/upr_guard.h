@@ -25,14 +25,14 @@
 typedef enum { UPR_GUARD_OK = 0, UPR_GUARD_RANGE, UPR_GUARD_GLITCH, UPR_GUARD_STUCK } upr_guard_result_t;
 
 typedef struct {
-    uint32_t stuck_n;       /* 0: no stuck check */
-    int32_t enc_limit;      /* largest |count| accepted */
-    int32_t enc_step_max;   /* largest |step| per period, counts */
+    uint32_t stuck_n;     /* 0: no stuck check */
+    int32_t enc_limit;    /* largest |count| accepted */
+    int32_t enc_step_max; /* largest |step| per period, counts */
     bool have_last;
     int32_t last_enc;
     uint16_t last_lc[4];
-    uint32_t same[4];       /* repeats of last_lc[i] so far (1: seen once) */
-    uint8_t stuck_mask;     /* bit i: channel i is stuck now */
+    uint32_t same[4];   /* repeats of last_lc[i] so far (1: seen once) */
+    uint8_t stuck_mask; /* bit i: channel i is stuck now */
 } upr_guard_t;
 
 void upr_guard_init(upr_guard_t *g, uint32_t stuck_n, int32_t enc_limit, int32_t enc_step_max);

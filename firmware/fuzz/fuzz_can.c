@@ -25,10 +25,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         memcpy(f, &r[4], 8);
         if (raw_id & 0x8000u) {
             /* map onto the four RX frames and make it pass E2E */
-            static const uint16_t ids[4] = {UPR_CAN_SENSOR_A_ID, UPR_CAN_SENSOR_B_ID, UPR_CAN_COMMAND_ID,
-                                            UPR_CAN_PARAM_SET_ID};
-            static const uint16_t dids[4] = {UPR_CAN_SENSOR_A_DATA_ID, UPR_CAN_SENSOR_B_DATA_ID,
-                                             UPR_CAN_COMMAND_DATA_ID, UPR_CAN_PARAM_SET_DATA_ID};
+            static const uint16_t ids[4] = { UPR_CAN_SENSOR_A_ID, UPR_CAN_SENSOR_B_ID, UPR_CAN_COMMAND_ID,
+                                             UPR_CAN_PARAM_SET_ID };
+            static const uint16_t dids[4] = { UPR_CAN_SENSOR_A_DATA_ID, UPR_CAN_SENSOR_B_DATA_ID,
+                                              UPR_CAN_COMMAND_DATA_ID, UPR_CAN_PARAM_SET_DATA_ID };
             const unsigned k = (unsigned)((raw_id & 0x3FFFu) % 4u);
             id = ids[k];
             dlc = 8;

@@ -43,7 +43,8 @@ static void can_encode(void)
         upr_e2e_protect(UPR_CAN_SENSOR_A_DATA_ID, cnt, f);
         printf("{\"name\": \"SENSOR_A\", \"id\": %u, \"data\": \"", UPR_CAN_SENSOR_A_ID);
         hex(f, 8);
-        printf("\", \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"ENC_COUNT\": %d, \"LC1_COUNT\": %u, \"LC2_COUNT\": %u}}\n",
+        printf("\", \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"ENC_COUNT\": %d, \"LC1_COUNT\": %u, "
+               "\"LC2_COUNT\": %u}}\n",
                cnt, a.sample_idx, a.enc_count, a.lc1_count, a.lc2_count);
         upright_sensor_b_init(&b);
         b.sample_idx = (uint8_t)(k & 15);
@@ -54,7 +55,8 @@ static void can_encode(void)
         upr_e2e_protect(UPR_CAN_SENSOR_B_DATA_ID, cnt, f);
         printf("{\"name\": \"SENSOR_B\", \"id\": %u, \"data\": \"", UPR_CAN_SENSOR_B_ID);
         hex(f, 8);
-        printf("\", \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"LC3_COUNT\": %u, \"LC4_COUNT\": %u, \"AGE_US\": %u}}\n",
+        printf("\", \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"LC3_COUNT\": %u, \"LC4_COUNT\": %u, "
+               "\"AGE_US\": %u}}\n",
                cnt, b.sample_idx, b.lc3_count, b.lc4_count, b.age_us);
         upright_torque_init(&t);
         t.sample_idx = (uint8_t)(k & 15);
@@ -65,7 +67,8 @@ static void can_encode(void)
         upr_e2e_protect(UPR_CAN_TORQUE_DATA_ID, cnt, f);
         printf("{\"name\": \"TORQUE\", \"id\": %u, \"data\": \"", UPR_CAN_TORQUE_ID);
         hex(f, 8);
-        printf("\", \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"TAU\": %.4f, \"TAU_THETA\": %.4f, \"TAU_FORCE\": %.4f}}\n",
+        printf("\", \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"TAU\": %.4f, \"TAU_THETA\": %.4f, "
+               "\"TAU_FORCE\": %.4f}}\n",
                cnt, t.sample_idx, t.tau * 1e-4, t.tau_theta * 1e-4, t.tau_force * 1e-4);
         upright_status_init(&st);
         st.state = (uint8_t)(k % 4);
@@ -78,7 +81,8 @@ static void can_encode(void)
         upr_e2e_protect(UPR_CAN_STATUS_DATA_ID, cnt, f);
         printf("{\"name\": \"STATUS\", \"id\": %u, \"data\": \"", UPR_CAN_STATUS_ID);
         hex(f, 8);
-        printf("\", \"fields\": {\"COUNTER\": %u, \"STATE\": %u, \"FLAGS\": %u, \"REJ_ID\": %u, \"REJ_LEN\": %u, \"REJ_CRC\": %u, \"REJ_SEQ\": %u}}\n",
+        printf("\", \"fields\": {\"COUNTER\": %u, \"STATE\": %u, \"FLAGS\": %u, \"REJ_ID\": %u, \"REJ_LEN\": %u, "
+               "\"REJ_CRC\": %u, \"REJ_SEQ\": %u}}\n",
                cnt, st.state, st.flags, st.rej_id, st.rej_len, st.rej_crc, st.rej_seq);
     }
 }
@@ -104,7 +108,7 @@ static void can_decode(void)
     while (fgets(line, sizeof line, stdin)) {
         uint8_t f[8];
         upr_e2e_rx_t rx;
-    upr_e2e_rx_init(&rx, UPR_E2E_MAX_DELTA_DEFAULT);
+        upr_e2e_rx_init(&rx, UPR_E2E_MAX_DELTA_DEFAULT);
         if (sscanf(line, "%x %63s", &id, hx) != 2 || unhex(hx, f, 8) != 8) {
             printf("{\"error\": \"bad line\"}\n");
             continue;
@@ -113,20 +117,22 @@ static void can_decode(void)
             struct upright_sensor_a_t a;
             const int ok = upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f) == UPR_E2E_OK;
             upright_sensor_a_unpack(&a, f, 8);
-            printf("{\"id\": %u, \"e2e_ok\": %d, \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"ENC_COUNT\": %d, \"LC1_COUNT\": %u, \"LC2_COUNT\": %u}}\n",
+            printf("{\"id\": %u, \"e2e_ok\": %d, \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"ENC_COUNT\": %d, "
+                   "\"LC1_COUNT\": %u, \"LC2_COUNT\": %u}}\n",
                    id, ok, a.counter, a.sample_idx, a.enc_count, a.lc1_count, a.lc2_count);
         } else if (id == UPR_CAN_SENSOR_B_ID) {
             struct upright_sensor_b_t b;
             const int ok = upr_e2e_check(&rx, UPR_CAN_SENSOR_B_DATA_ID, f) == UPR_E2E_OK;
             upright_sensor_b_unpack(&b, f, 8);
-            printf("{\"id\": %u, \"e2e_ok\": %d, \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"LC3_COUNT\": %u, \"LC4_COUNT\": %u, \"AGE_US\": %u}}\n",
+            printf("{\"id\": %u, \"e2e_ok\": %d, \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"LC3_COUNT\": %u, "
+                   "\"LC4_COUNT\": %u, \"AGE_US\": %u}}\n",
                    id, ok, b.counter, b.sample_idx, b.lc3_count, b.lc4_count, b.age_us);
         } else if (id == UPR_CAN_COMMAND_ID) {
             struct upright_command_t c;
             const int ok = upr_e2e_check(&rx, UPR_CAN_COMMAND_DATA_ID, f) == UPR_E2E_OK;
             upright_command_unpack(&c, f, 8);
-            printf("{\"id\": %u, \"e2e_ok\": %d, \"fields\": {\"COUNTER\": %u, \"CMD\": %u, \"ARG\": %u}}\n", id, ok, c.counter,
-                   c.cmd, (unsigned)c.arg);
+            printf("{\"id\": %u, \"e2e_ok\": %d, \"fields\": {\"COUNTER\": %u, \"CMD\": %u, \"ARG\": %u}}\n", id, ok,
+                   c.counter, c.cmd, (unsigned)c.arg);
         } else {
             printf("{\"id\": %u, \"error\": \"not a host-to-node frame\"}\n", id);
         }
@@ -148,19 +154,25 @@ static void mav_encode(void)
     char text[50] = "KP refused: unsafe gains: (18) Kp>MLg margin -0.6";
     char pid[16] = "KP";
     memset(&st, 0, sizeof st);
-    printf("{\"msg\": \"UPR_TORQUE\", \"sample_idx\": 123456, \"tau_nm\": -0.75, \"tau_theta_nm\": 0.125, \"tau_force_nm\": -0.875, \"flags\": 4097, \"state\": 2}\n");
+    printf("{\"msg\": \"UPR_TORQUE\", \"sample_idx\": 123456, \"tau_nm\": -0.75, \"tau_theta_nm\": 0.125, "
+           "\"tau_force_nm\": -0.875, \"flags\": 4097, \"state\": 2}\n");
     mavlink_msg_upr_torque_pack_status(1, 1, &st, &m, 123456u, -0.75f, 0.125f, -0.875f, 4097u, 2u, 0u);
     emit(&m);
-    printf("{\"msg\": \"UPR_TELEMETRY\", \"uptime_ms\": 4000000000, \"tau_f_ns\": 75.5, \"theta_dot_radps\": -0.25, \"samples_ok\": 42000, \"rej_unknown\": 1, \"rej_length\": 2, \"rej_crc\": 3, \"rej_seq\": 4, \"flags\": 64, \"state\": 3, \"fault_cause\": 2}\n");
-    mavlink_msg_upr_telemetry_pack_status(1, 1, &st, &m, 4000000000u, 75.5f, -0.25f, 42000u, 1u, 2u, 3u, 4u, 64u, 3u, 2u);
+    printf("{\"msg\": \"UPR_TELEMETRY\", \"uptime_ms\": 4000000000, \"tau_f_ns\": 75.5, \"theta_dot_radps\": -0.25, "
+           "\"samples_ok\": 42000, \"rej_unknown\": 1, \"rej_length\": 2, \"rej_crc\": 3, \"rej_seq\": 4, \"flags\": "
+           "64, \"state\": 3, \"fault_cause\": 2}\n");
+    mavlink_msg_upr_telemetry_pack_status(1, 1, &st, &m, 4000000000u, 75.5f, -0.25f, 42000u, 1u, 2u, 3u, 4u, 64u, 3u,
+                                          2u);
     emit(&m);
     printf("{\"msg\": \"STATUSTEXT\", \"severity\": 3, \"text\": \"%.50s\"}\n", text);
     mavlink_msg_statustext_pack_status(1, 1, &st, &m, 3u, text, 0u, 0u);
     emit(&m);
-    printf("{\"msg\": \"PARAM_VALUE\", \"param_id\": \"KP\", \"param_value\": 2.5, \"param_type\": 9, \"param_count\": 24, \"param_index\": 0}\n");
+    printf("{\"msg\": \"PARAM_VALUE\", \"param_id\": \"KP\", \"param_value\": 2.5, \"param_type\": 9, \"param_count\": "
+           "24, \"param_index\": 0}\n");
     mavlink_msg_param_value_pack_status(1, 1, &st, &m, pid, 2.5f, 9u, 24u, 0u);
     emit(&m);
-    printf("{\"msg\": \"HEARTBEAT\", \"type\": 0, \"autopilot\": 8, \"base_mode\": 128, \"custom_mode\": 2, \"system_status\": 4}\n");
+    printf("{\"msg\": \"HEARTBEAT\", \"type\": 0, \"autopilot\": 8, \"base_mode\": 128, \"custom_mode\": 2, "
+           "\"system_status\": 4}\n");
     mavlink_msg_heartbeat_pack_status(1, 1, &st, &m, 0u, 8u, 128u, 2u, 4u);
     emit(&m);
 }
@@ -188,7 +200,8 @@ static void mav_decode(void)
             if (msg.msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE) {
                 mavlink_upr_sensor_sample_t s;
                 mavlink_msg_upr_sensor_sample_decode(&msg, &s);
-                printf("{\"msg\": \"UPR_SENSOR_SAMPLE\", \"seq\": %u, \"sample_idx\": %u, \"encoder_count\": %d, \"loadcell_count\": [%u, %u, %u, %u], \"age_us\": %u}\n",
+                printf("{\"msg\": \"UPR_SENSOR_SAMPLE\", \"seq\": %u, \"sample_idx\": %u, \"encoder_count\": %d, "
+                       "\"loadcell_count\": [%u, %u, %u, %u], \"age_us\": %u}\n",
                        msg.seq, (unsigned)s.sample_idx, (int)s.encoder_count, s.loadcell_count[0], s.loadcell_count[1],
                        s.loadcell_count[2], s.loadcell_count[3], s.age_us);
             } else if (msg.msgid == MAVLINK_MSG_ID_UPR_COMMAND) {
@@ -201,8 +214,8 @@ static void mav_decode(void)
                 mavlink_msg_param_set_decode(&msg, &p);
                 memcpy(id, p.param_id, 16);
                 id[16] = '\0';
-                printf("{\"msg\": \"PARAM_SET\", \"seq\": %u, \"param_id\": \"%s\", \"param_value\": %.9g}\n", msg.seq, id,
-                       (double)p.param_value);
+                printf("{\"msg\": \"PARAM_SET\", \"seq\": %u, \"param_id\": \"%s\", \"param_value\": %.9g}\n", msg.seq,
+                       id, (double)p.param_value);
             } else {
                 printf("{\"msg\": \"other\", \"msgid\": %u}\n", (unsigned)msg.msgid);
             }

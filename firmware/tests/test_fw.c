@@ -18,10 +18,10 @@
 static upr_app_t app;
 static uint8_t cnt_a, cnt_b, cnt_c, mav_seq;
 
-#define CPR 102400
+#define CPR  102400
 #define PI_D 3.14159265358979323846
 #define ZERO 32768
-#define NPC (20.0 / 32768.0)
+#define NPC  (20.0 / 32768.0)
 
 static int32_t enc_of(double theta)
 {
@@ -195,10 +195,10 @@ static void test_param_defaults_equal_library_defaults(void **s)
     float v;
     (void)s;
     setup_app(1);
-#define P(n, want)                                                                              \
-    do {                                                                                        \
-        assert_true(upr_app_param_get(&app, (unsigned)upr_app_param_index(n), &name, &v));       \
-        assert_true(v == (float)(want));                                                        \
+#define P(n, want)                                                                         \
+    do {                                                                                   \
+        assert_true(upr_app_param_get(&app, (unsigned)upr_app_param_index(n), &name, &v)); \
+        assert_true(v == (float)(want));                                                   \
     } while (0)
     P("KP", d.kp);
     P("KD", d.kd);
@@ -375,7 +375,7 @@ static void test_reject_every_dlc_but_8(void **s)
 
 static void test_reject_unknown_ids(void **s)
 {
-    const uint32_t ids[] = {0x000, 0x07F, 0x102, 0x180, 0x181, 0x7F0, 0x7FF, 0x1FFFFFFF};
+    const uint32_t ids[] = { 0x000, 0x07F, 0x102, 0x180, 0x181, 0x7F0, 0x7FF, 0x1FFFFFFF };
     uint8_t a[8], b[8];
     size_t i;
     (void)s;
@@ -421,7 +421,7 @@ static void test_repeated_and_skipped_counters(void **s)
     upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, 8);
     assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 2);
     assert_int_equal(app.samples_ok, 1);
-    sensor_frames(1, 0.0, 5.4, 5.4, a, b); /* counter 1: lost */
+    sensor_frames(1, 0.0, 5.4, 5.4, a, b);   /* counter 1: lost */
     sensor_frames(2, 0.0, 5.4, 5.4, a2, b2); /* counter 2: one lost, within MaxDeltaCounter 2 */
     upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a2, 8);
     upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b2, 8);
@@ -479,7 +479,7 @@ static void mav_sample_only(uint32_t idx, double theta, double ft, double fh)
 {
     mavlink_message_t m;
     mavlink_status_t st;
-    uint16_t lc[4] = {lc_of(ft / 2), lc_of(fh / 2), lc_of(ft / 2), lc_of(fh / 2)};
+    uint16_t lc[4] = { lc_of(ft / 2), lc_of(fh / 2), lc_of(ft / 2), lc_of(fh / 2) };
     memset(&st, 0, sizeof st);
     st.current_tx_seq = mav_seq++;
     mavlink_msg_upr_sensor_sample_pack_status(255, 0, &st, &m, idx, enc_of(theta), lc, 0);
@@ -498,7 +498,7 @@ static void mav_param_set(const char *id, float v)
 {
     mavlink_message_t m;
     mavlink_status_t st;
-    char pid[16] = {0};
+    char pid[16] = { 0 };
     strncpy(pid, id, sizeof pid);
     memset(&st, 0, sizeof st);
     st.current_tx_seq = mav_seq++;
@@ -516,7 +516,8 @@ static int mav_out(uint32_t msgid, mavlink_message_t *last)
     memset(&st, 0, sizeof st);
     memset(&buf, 0, sizeof buf);
     for (i = 0; i < g_hal.nserial; i++) {
-        if (mavlink_frame_char_buffer(&buf, &st, g_hal.serial[i], &msg, &r) == MAVLINK_FRAMING_OK && msg.msgid == msgid) {
+        if (mavlink_frame_char_buffer(&buf, &st, g_hal.serial[i], &msg, &r) == MAVLINK_FRAMING_OK &&
+            msg.msgid == msgid) {
             n++;
             if (last) {
                 *last = msg;
@@ -551,7 +552,7 @@ static void test_mav_unsafe_gain_refused(void **s)
     (void)s;
     setup_app(1);
     mav_sample(0, 0.0, 5.4, 5.4); /* the node has heard the link */
-    mav_param_set("KP", 1.0f); /* violates (18): K_p < M L g = 1.67 */
+    mav_param_set("KP", 1.0f);    /* violates (18): K_p < M L g = 1.67 */
     assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, &m), 1);
     mavlink_msg_statustext_decode(&m, &txt);
     assert_non_null(strstr(txt.text, "KP refused"));
@@ -559,7 +560,7 @@ static void test_mav_unsafe_gain_refused(void **s)
     assert_int_equal(mav_out(MAVLINK_MSG_ID_PARAM_VALUE, &m), 1);
     mavlink_msg_param_value_decode(&m, &pv);
     assert_true(pv.param_value == 2.5f); /* the old value is kept and reported */
-    mav_param_set("KF", 5.0f); /* violates (19): K_f > (l/I) K_d = 1.73 */
+    mav_param_set("KF", 5.0f);           /* violates (19): K_f > (l/I) K_d = 1.73 */
     assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, &m), 2);
     mavlink_msg_statustext_decode(&m, &txt);
     assert_non_null(strstr(txt.text, "(19)"));
@@ -666,7 +667,7 @@ static void test_mav_rejects(void **s)
     mavlink_message_t m;
     mavlink_status_t st;
     uint8_t buf[MAVLINK_MAX_PACKET_LEN];
-    uint16_t lc[4] = {1, 2, 3, 4};
+    uint16_t lc[4] = { 1, 2, 3, 4 };
     uint16_t n;
     (void)s;
     setup_app(1);
@@ -837,7 +838,7 @@ static void test_encoder_spike_costs_two_samples_and_no_fault(void **s)
     can_sample(0, 0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
     can_sample(1, 0.001, 5.4, 5.4);
-    can_sample(2, 0.5, 5.4, 5.4); /* a spike of 0.5 rad in 1 ms */
+    can_sample(2, 0.5, 5.4, 5.4);   /* a spike of 0.5 rad in 1 ms */
     can_sample(3, 0.002, 5.4, 5.4); /* and back: rejected too */
     can_sample(4, 0.003, 5.4, 5.4);
     assert_int_equal(app.health.rej_glitch, 2);
@@ -857,7 +858,7 @@ static void test_param_push_is_checked_whole(void **s)
     assert_true(upr_app_params_begin(&app, why));
     assert_true(upr_app_param_set(&app, "BODY_MASS", 1.2f, why));
     assert_true(upr_app_param_set(&app, "KP", 5.0f, why));
-    assert_true(app.param[UPR_P_KP] == kp0); /* staged, not in force */
+    assert_true(app.param[UPR_P_KP] == kp0);                 /* staged, not in force */
     assert_false(upr_app_param_set(&app, "KP", -1.0f, why)); /* the range is still checked */
     can_sample(0, 0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM); /* refused while the push is open */

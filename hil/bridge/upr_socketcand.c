@@ -34,7 +34,11 @@
 #include <linux/can/raw.h>
 
 static volatile sig_atomic_t g_stop;
-static void on_signal(int s) { (void)s; g_stop = 1; }
+static void on_signal(int s)
+{
+    (void)s;
+    g_stop = 1;
+}
 
 static int open_can(const char *ifname)
 {
@@ -74,8 +78,13 @@ static int write_all(int fd, const char *s, size_t n)
     while (n > 0) {
         const ssize_t w = write(fd, s, n);
         if (w < 0) {
-            if (errno == EINTR) continue;
-            if (errno == EAGAIN) { struct pollfd p = {fd, POLLOUT, 0}; (void)poll(&p, 1, 50); continue; }
+            if (errno == EINTR)
+                continue;
+            if (errno == EAGAIN) {
+                struct pollfd p = { fd, POLLOUT, 0 };
+                (void)poll(&p, 1, 50);
+                continue;
+            }
             return -1;
         }
         s += w;
@@ -86,7 +95,7 @@ static int write_all(int fd, const char *s, size_t n)
 
 typedef struct {
     int fd;
-    int raw;          /* rawmode entered */
+    int raw; /* rawmode entered */
     struct timespec raw_since;
     char buf[4096];
     size_t len;
@@ -114,8 +123,10 @@ static int command(session_t *s, int can_fd, const char *cmd)
         int i;
         memset(&f, 0, sizeof f);
         dlc = strtoul(end, &end, 16);
-        if (dlc > 8) return 0;
-        for (i = 0; i < (int)dlc; i++) f.data[i] = (unsigned char)strtoul(end, &end, 16);
+        if (dlc > 8)
+            return 0;
+        for (i = 0; i < (int)dlc; i++)
+            f.data[i] = (unsigned char)strtoul(end, &end, 16);
         f.can_id = (canid_t)id | (ext ? CAN_EFF_FLAG : 0u);
         f.can_dlc = (unsigned char)dlc;
         if (write(can_fd, &f, sizeof f) != (ssize_t)sizeof f) {
@@ -130,7 +141,8 @@ static int session_rx(session_t *s, int can_fd)
 {
     const ssize_t n = read(s->fd, s->buf + s->len, sizeof s->buf - 1 - s->len);
     size_t start = 0, i;
-    if (n <= 0) return (n < 0 && (errno == EAGAIN || errno == EINTR)) ? 0 : -1;
+    if (n <= 0)
+        return (n < 0 && (errno == EAGAIN || errno == EINTR)) ? 0 : -1;
     s->len += (size_t)n;
     s->buf[s->len] = '\0';
     for (i = 0; i < s->len; i++) {
@@ -139,18 +151,27 @@ static int session_rx(session_t *s, int can_fd)
             if (lt != NULL) {
                 char cmd[512];
                 size_t m = (size_t)(s->buf + i - (lt + 1));
-                if (m >= sizeof cmd) m = sizeof cmd - 1;
+                if (m >= sizeof cmd)
+                    m = sizeof cmd - 1;
                 memcpy(cmd, lt + 1, m);
                 cmd[m] = '\0';
-                while (m > 0 && cmd[m - 1] == ' ') cmd[--m] = '\0';
-                { char *c = cmd; while (*c == ' ') c++; if (command(s, can_fd, c) < 0) return -1; }
+                while (m > 0 && cmd[m - 1] == ' ')
+                    cmd[--m] = '\0';
+                {
+                    char *c = cmd;
+                    while (*c == ' ')
+                        c++;
+                    if (command(s, can_fd, c) < 0)
+                        return -1;
+                }
             }
             start = i + 1;
         }
     }
     memmove(s->buf, s->buf + start, s->len - start);
     s->len -= start;
-    if (s->len > 2048) s->len = 0; /* garbage without '>' */
+    if (s->len > 2048)
+        s->len = 0; /* garbage without '>' */
     return 0;
 }
 
@@ -160,20 +181,26 @@ static int can_to_client(session_t *s, int can_fd)
     struct timeval tv;
     char line[128];
     int n, i;
-    if (read(can_fd, &f, sizeof f) != (ssize_t)sizeof f) return 0;
-    if (!s->raw || s->fd < 0) return 0;
+    if (read(can_fd, &f, sizeof f) != (ssize_t)sizeof f)
+        return 0;
+    if (!s->raw || s->fd < 0)
+        return 0;
     {
         /* Hold frames back for 100 ms after "< ok >" to rawmode: python-can's
          * client reads that answer with one recv() and takes anything glued
          * to it as a protocol error. */
         struct timespec now;
         clock_gettime(CLOCK_MONOTONIC, &now);
-        if ((now.tv_sec - s->raw_since.tv_sec) * 1000L + (now.tv_nsec - s->raw_since.tv_nsec) / 1000000L < 100L) return 0;
+        if ((now.tv_sec - s->raw_since.tv_sec) * 1000L + (now.tv_nsec - s->raw_since.tv_nsec) / 1000000L < 100L)
+            return 0;
     }
     gettimeofday(&tv, NULL);
-    n = (f.can_id & CAN_EFF_FLAG) ? snprintf(line, sizeof line, "< frame %08X %ld.%06ld ", f.can_id & CAN_EFF_MASK, (long)tv.tv_sec, (long)tv.tv_usec)
-                                  : snprintf(line, sizeof line, "< frame %03X %ld.%06ld ", f.can_id & CAN_SFF_MASK, (long)tv.tv_sec, (long)tv.tv_usec);
-    for (i = 0; i < f.can_dlc && i < 8; i++) n += snprintf(line + n, sizeof line - (size_t)n, "%02X", f.data[i]);
+    n = (f.can_id & CAN_EFF_FLAG) ? snprintf(line, sizeof line, "< frame %08X %ld.%06ld ", f.can_id & CAN_EFF_MASK,
+                                             (long)tv.tv_sec, (long)tv.tv_usec)
+                                  : snprintf(line, sizeof line, "< frame %03X %ld.%06ld ", f.can_id & CAN_SFF_MASK,
+                                             (long)tv.tv_sec, (long)tv.tv_usec);
+    for (i = 0; i < f.can_dlc && i < 8; i++)
+        n += snprintf(line + n, sizeof line - (size_t)n, "%02X", f.data[i]);
     n += snprintf(line + n, sizeof line - (size_t)n, " >");
     return write_all(s->fd, line, (size_t)n);
 }
@@ -184,10 +211,16 @@ int main(int argc, char **argv)
     int tcp = 0, i, can_fd, lfd = -1;
     session_t s;
     for (i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--can") && i + 1 < argc) ifname = argv[++i];
-        else if (!strcmp(argv[i], "--tcp") && i + 1 < argc) tcp = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--port") && i + 1 < argc) port = argv[++i];
-        else { fprintf(stderr, "usage: upr_socketcand --can IFACE (--tcp PORT | --port DEVICE)\n"); return 2; }
+        if (!strcmp(argv[i], "--can") && i + 1 < argc)
+            ifname = argv[++i];
+        else if (!strcmp(argv[i], "--tcp") && i + 1 < argc)
+            tcp = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--port") && i + 1 < argc)
+            port = argv[++i];
+        else {
+            fprintf(stderr, "usage: upr_socketcand --can IFACE (--tcp PORT | --port DEVICE)\n");
+            return 2;
+        }
     }
     if (ifname == NULL || (tcp == 0) == (port == NULL)) {
         fprintf(stderr, "usage: upr_socketcand --can IFACE (--tcp PORT | --port DEVICE)\n");
@@ -197,7 +230,8 @@ int main(int argc, char **argv)
     signal(SIGTERM, on_signal);
     signal(SIGPIPE, SIG_IGN);
     can_fd = open_can(ifname);
-    if (can_fd < 0) return 1;
+    if (can_fd < 0)
+        return 1;
     if (tcp) {
         struct sockaddr_in a;
         int one = 1;
@@ -226,14 +260,19 @@ int main(int argc, char **argv)
         }
         s.fd = pfd;
         while (!g_stop) {
-            struct pollfd p[2] = {{pfd, POLLIN, 0}, {can_fd, POLLIN, 0}};
-            if (poll(p, 2, connected ? 100 : 20) < 0) continue;
+            struct pollfd p[2] = { { pfd, POLLIN, 0 }, { can_fd, POLLIN, 0 } };
+            if (poll(p, 2, connected ? 100 : 20) < 0)
+                continue;
             if (p[0].revents & POLLHUP) {
-                if (connected) fprintf(stderr, "upr_socketcand: host disconnected\n");
+                if (connected)
+                    fprintf(stderr, "upr_socketcand: host disconnected\n");
                 connected = 0;
                 s.raw = 0;
                 s.len = 0;
-                if (p[1].revents & POLLIN) { struct can_frame f; (void)read(can_fd, &f, sizeof f); }
+                if (p[1].revents & POLLIN) {
+                    struct can_frame f;
+                    (void)read(can_fd, &f, sizeof f);
+                }
                 usleep(10000);
                 continue;
             }
@@ -242,31 +281,57 @@ int main(int argc, char **argv)
                 s.raw = 0;
                 s.len = 0;
                 fprintf(stderr, "upr_socketcand: host connected\n");
-                if (write_all(pfd, "< hi >", 6) < 0) { connected = 0; continue; }
+                if (write_all(pfd, "< hi >", 6) < 0) {
+                    connected = 0;
+                    continue;
+                }
             }
-            if (p[1].revents & POLLIN) (void)can_to_client(&s, can_fd);
-            if (p[0].revents & POLLIN) (void)session_rx(&s, can_fd);
+            if (p[1].revents & POLLIN)
+                (void)can_to_client(&s, can_fd);
+            if (p[0].revents & POLLIN)
+                (void)session_rx(&s, can_fd);
         }
         return 0;
     }
     while (!g_stop) {
         if (s.fd < 0) {
             s.fd = accept(lfd, NULL, NULL);
-            if (s.fd < 0) continue;
-            { int one = 1; setsockopt(s.fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one); }
+            if (s.fd < 0)
+                continue;
+            {
+                int one = 1;
+                setsockopt(s.fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+            }
             s.raw = 0;
             s.len = 0;
-            if (write_all(s.fd, "< hi >", 6) < 0) { close(s.fd); s.fd = -1; continue; }
+            if (write_all(s.fd, "< hi >", 6) < 0) {
+                close(s.fd);
+                s.fd = -1;
+                continue;
+            }
         }
         {
-            struct pollfd p[2] = {{s.fd, POLLIN, 0}, {can_fd, POLLIN, 0}};
-            if (poll(p, 2, 100) < 0) continue;
+            struct pollfd p[2] = { { s.fd, POLLIN, 0 }, { can_fd, POLLIN, 0 } };
+            if (poll(p, 2, 100) < 0)
+                continue;
             if (p[1].revents & POLLIN) {
-                if (can_to_client(&s, can_fd) < 0) { close(s.fd); s.fd = -1; continue; }
+                if (can_to_client(&s, can_fd) < 0) {
+                    close(s.fd);
+                    s.fd = -1;
+                    continue;
+                }
             }
-            if (p[0].revents & (POLLHUP | POLLERR)) { close(s.fd); s.fd = -1; continue; }
+            if (p[0].revents & (POLLHUP | POLLERR)) {
+                close(s.fd);
+                s.fd = -1;
+                continue;
+            }
             if (p[0].revents & POLLIN) {
-                if (session_rx(&s, can_fd) < 0) { close(s.fd); s.fd = -1; continue; }
+                if (session_rx(&s, can_fd) < 0) {
+                    close(s.fd);
+                    s.fd = -1;
+                    continue;
+                }
             }
         }
     }

@@ -15,7 +15,7 @@ int32_t example_tick(int32_t enc_q28, int32_t toe_q10, int32_t heel_q10)
         ready = (upr_controller_init_q(&ctl, &def) == UPR_OK);
     }
     {
-        const upr_input_q_t in = {enc_q28, toe_q10, heel_q10, 0u};
+        const upr_input_q_t in = { enc_q28, toe_q10, heel_q10, 0u };
         const upr_output_q_t out = upr_controller_step_q(&ctl, &in);
         return out.tau_nm; /* Q15.16 N*m; zero whenever out.flags & UPR_FLAGS_ZERO_TORQUE */
     }

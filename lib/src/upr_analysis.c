@@ -23,8 +23,8 @@ float upr_theta_f(float alpha, float beta)
     return atan2f(-alpha, beta); /* (9) */
 }
 
-void upr_equilibrium(float theta_f_rad, float theta_d_rad, float kp, float kf,
-                     float *theta_bar_rad, float *tau_f_bar_ns)
+void upr_equilibrium(float theta_f_rad, float theta_d_rad, float kp, float kf, float *theta_bar_rad,
+                     float *tau_f_bar_ns)
 {
     if (theta_bar_rad != NULL) {
         *theta_bar_rad = theta_f_rad;
@@ -34,8 +34,7 @@ void upr_equilibrium(float theta_f_rad, float theta_d_rad, float kp, float kf,
     }
 }
 
-void upr_char_poly(const upr_robot_t *robot, float kp, float kd, float kf, float env,
-                   float *p2, float *p1, float *p0)
+void upr_char_poly(const upr_robot_t *robot, float kp, float kd, float kf, float env, float *p2, float *p1, float *p0)
 {
     const float ell = 0.5f * (robot->toe_m + robot->heel_m);
     const float inertia = robot->body_inertia_kgm2;
@@ -64,14 +63,13 @@ upr_err_t upr_gain_check(const upr_robot_t *robot, float kp, float kd, float kf,
     }
     ell = 0.5f * (robot->toe_m + robot->heel_m); /* Theorem 2 */
     mlg = robot->body_mass_kg * robot->body_com_m * robot->gravity_mps2 * env_max;
-    margin->m18 = kp - mlg;                                          /* (18) */
-    margin->m19_upper = ell / robot->body_inertia_kgm2 * kd - kf;    /* (19) */
-    margin->m19_lower = kf;                                          /* (19) */
+    margin->m18 = kp - mlg;                                                         /* (18) */
+    margin->m19_upper = ell / robot->body_inertia_kgm2 * kd - kf;                   /* (19) */
+    margin->m19_lower = kf;                                                         /* (19) */
     margin->m20 = (kd * ell - kf * robot->body_inertia_kgm2) * kp - kd * ell * mlg; /* (20) */
     upr_char_poly(robot, kp, kd, kf, env_max, &p2, &p1, &p0);
-    margin->hurwitz = p1 * p2 - p0;                                  /* (29) */
-    margin->ok = positive_finite(mlg) && positive_finite(margin->m18) &&
-                 positive_finite(margin->m19_upper) && positive_finite(margin->m19_lower) &&
-                 positive_finite(margin->m20) && positive_finite(margin->hurwitz);
+    margin->hurwitz = p1 * p2 - p0; /* (29) */
+    margin->ok = positive_finite(mlg) && positive_finite(margin->m18) && positive_finite(margin->m19_upper) &&
+                 positive_finite(margin->m19_lower) && positive_finite(margin->m20) && positive_finite(margin->hurwitz);
     return UPR_OK;
 }

@@ -52,8 +52,7 @@ upr_controller_def_f32_t upr_default_controller_def_f32(void)
     return d;
 }
 
-void upr_force_error_coeffs_f32(const upr_controller_def_f32_t *def, float *gain_heel,
-                                float *gain_toe, float *bias_n)
+void upr_force_error_coeffs_f32(const upr_controller_def_f32_t *def, float *gain_heel, float *gain_toe, float *bias_n)
 {
     float r = 0.0f;
     float bias = 0.0f;
@@ -86,8 +85,7 @@ static upr_err_t validate(const upr_controller_def_f32_t *d)
     if (!is_finite_f(d->dt_s) || d->dt_s <= 0.0f || d->dt_s > 0.1f) {
         return UPR_ERR_DT;
     }
-    if (!is_finite_f(d->rate_cutoff_hz) || d->rate_cutoff_hz <= 0.0f ||
-        d->rate_cutoff_hz * 2.0f * d->dt_s >= 1.0f) {
+    if (!is_finite_f(d->rate_cutoff_hz) || d->rate_cutoff_hz <= 0.0f || d->rate_cutoff_hz * 2.0f * d->dt_s >= 1.0f) {
         return UPR_ERR_RATE_CUTOFF;
     }
     if (!is_finite_f(d->toe_m) || d->toe_m <= 0.0f) {
@@ -108,8 +106,7 @@ static upr_err_t validate(const upr_controller_def_f32_t *d)
     if (!is_finite_f(d->torque_limit_nm) || d->torque_limit_nm <= 0.0f) {
         return UPR_ERR_TORQUE_LIMIT;
     }
-    if (!is_finite_f(d->theta_limit_rad) || d->theta_limit_rad <= 0.0f ||
-        d->theta_limit_rad > 0.5f * UPR_PI_F) {
+    if (!is_finite_f(d->theta_limit_rad) || d->theta_limit_rad <= 0.0f || d->theta_limit_rad > 0.5f * UPR_PI_F) {
         return UPR_ERR_THETA_LIMIT;
     }
     if (abs_f(d->theta_d_rad) >= d->theta_limit_rad) {
@@ -118,8 +115,7 @@ static upr_err_t validate(const upr_controller_def_f32_t *d)
     if (!is_finite_f(d->force_max_n) || d->force_max_n <= 0.0f) {
         return UPR_ERR_FORCE_MAX;
     }
-    if (!is_finite_f(d->contact_min_n) || d->contact_min_n < 0.0f ||
-        d->contact_min_n >= d->force_max_n) {
+    if (!is_finite_f(d->contact_min_n) || d->contact_min_n < 0.0f || d->contact_min_n >= d->force_max_n) {
         return UPR_ERR_CONTACT_MIN;
     }
     if (d->contact_loss_ticks == 0u) {
@@ -235,8 +231,8 @@ static float force_error(const upr_controller_f32_t *ctl, float theta_rad, float
         /* at rest the body pushes along its own axis: along the sole, -fbar_y tan(theta) */
         const float fbar_y = f_heel_n + f_toe_n - (d->compensate_slope ? cs : 1.0f) * d->foot_mass_kg * d->gravity_mps2;
         const float span = d->toe_m + d->heel_m;
-        e += 2.0f / span * (-d->ankle_height_m * fbar_y * sn / cs -
-                            d->foot_com_height_m * d->foot_mass_kg * d->gravity_mps2 * sn);
+        e += 2.0f / span *
+             (-d->ankle_height_m * fbar_y * sn / cs - d->foot_com_height_m * d->foot_mass_kg * d->gravity_mps2 * sn);
     }
     return e;
 }
@@ -251,7 +247,7 @@ float upr_controller_error_f32(const upr_controller_f32_t *ctl, float theta_rad,
 
 upr_output_f32_t upr_controller_step_f32(upr_controller_f32_t *ctl, const upr_input_f32_t *in)
 {
-    upr_output_f32_t out = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0u};
+    upr_output_f32_t out = { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0u };
     const upr_controller_def_f32_t *d;
     float e;
     float tau_f;

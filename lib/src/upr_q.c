@@ -3,10 +3,10 @@
  * upr_rshift_round_sat, which are free of undefined behaviour for any input. */
 #include "upright/upr_q.h"
 
-#define Q_INT32_SAT_MAX ((int64_t)INT32_MAX)
-#define Q_PI_2_QANG ((int32_t)421657428)   /* pi/2 in Q3.28 */
-#define Q_TWO_PI_Q24 ((uint64_t)105414357) /* 2 pi in Q.24 */
-#define Q_FORCE_MAX_LIMIT ((int32_t)1 << 28) /* keeps every integrand inside int32 */
+#define Q_INT32_SAT_MAX   ((int64_t)INT32_MAX)
+#define Q_PI_2_QANG       ((int32_t)421657428)  /* pi/2 in Q3.28 */
+#define Q_TWO_PI_Q24      ((uint64_t)105414357) /* 2 pi in Q.24 */
+#define Q_FORCE_MAX_LIMIT ((int32_t)1 << 28)    /* keeps every integrand inside int32 */
 
 int32_t upr_sat_i32(int64_t x)
 {
@@ -59,9 +59,11 @@ int32_t upr_sub_sat(int32_t a, int32_t b)
  * arguments the step passes; the public helpers above stay the reference
  * and take any input. */
 #if defined(__GNUC__)
-#define Q_INLINE static inline __attribute__((always_inline))
+#define Q_INLINE   static inline __attribute__((always_inline))
+#define Q_NOINLINE static __attribute__((noinline))
 #else
-#define Q_INLINE static inline
+#define Q_INLINE   static inline
+#define Q_NOINLINE static
 #endif
 
 /* a * b as int64. One SMULL on ARMv7-M. ARMv6-M has no long multiply and
@@ -69,10 +71,7 @@ int32_t upr_sub_sat(int32_t a, int32_t b)
  * of the magnitudes cost about half of that. Out of line there: inlined at
  * every product it cost 2.4 kB of flash for about 30 instructions a step. */
 #if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
-#if defined(__GNUC__)
-__attribute__((noinline))
-#endif
-static int64_t mul_i64(int32_t a, int32_t b)
+Q_NOINLINE int64_t mul_i64(int32_t a, int32_t b)
 {
     const uint32_t ua = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
     const uint32_t ub = b < 0 ? 0u - (uint32_t)b : (uint32_t)b;
@@ -207,22 +206,22 @@ upr_controller_def_q_t upr_default_controller_def_q(void)
     /* The f32 defaults rounded to their Q formats (integer literals, so that
      * no float constant reaches an FPU-less build). */
     upr_controller_def_q_t d;
-    d.kp = 163840;               /* 2.5  N*m/rad   Q15.16 */
-    d.kd = 98304;                /* 1.5  N*m*s/rad Q15.16 */
-    d.kf = 167772;               /* 0.01 m/s       Q7.24  */
+    d.kp = 163840; /* 2.5  N*m/rad   Q15.16 */
+    d.kd = 98304;  /* 1.5  N*m*s/rad Q15.16 */
+    d.kf = 167772; /* 0.01 m/s       Q7.24  */
     d.theta_d_rad = 0;
     d.dt_us = 1000u;
-    d.rate_cutoff_hz = 1966080;  /* 30 Hz          Q15.16 */
-    d.toe_m = 3932;              /* 0.06 m         Q15.16 */
-    d.heel_m = 3932;             /* 0.06 m         Q15.16 */
+    d.rate_cutoff_hz = 1966080; /* 30 Hz          Q15.16 */
+    d.toe_m = 3932;             /* 0.06 m         Q15.16 */
+    d.heel_m = 3932;            /* 0.06 m         Q15.16 */
     d.foot_com_m = 0;
-    d.foot_mass_kg = 32113;      /* 0.49 kg        Q15.16 */
-    d.gravity_mps2 = 642908;     /* 9.81 m/s^2     Q15.16 */
+    d.foot_mass_kg = 32113;  /* 0.49 kg        Q15.16 */
+    d.gravity_mps2 = 642908; /* 9.81 m/s^2     Q15.16 */
     d.compensate_asymmetry = true;
-    d.torque_limit_nm = 196608;  /* 3.0  N*m       Q15.16 */
+    d.torque_limit_nm = 196608;    /* 3.0  N*m       Q15.16 */
     d.theta_limit_rad = 268435456; /* 1.0 rad      Q3.28  */
-    d.force_max_n = 204800;      /* 200 N          Q21.10 */
-    d.contact_min_n = 205;       /* 0.2 N          Q21.10 */
+    d.force_max_n = 204800;        /* 200 N          Q21.10 */
+    d.contact_min_n = 205;         /* 0.2 N          Q21.10 */
     d.contact_loss_ticks = 50u;
     d.max_age_ticks = 5u;
     d.ankle_height_m = 0;
@@ -246,8 +245,7 @@ static upr_err_t validate(const upr_controller_def_q_t *d)
         return UPR_ERR_DT;
     }
     /* fc > 0 and fc * dt < 1/2:  fc_q16 * dt_us < 2^15 * 1e6 */
-    if (d->rate_cutoff_hz <= 0 ||
-        (uint64_t)d->rate_cutoff_hz * d->dt_us >= (uint64_t)32768u * 1000000u) {
+    if (d->rate_cutoff_hz <= 0 || (uint64_t)d->rate_cutoff_hz * d->dt_us >= (uint64_t)32768u * 1000000u) {
         return UPR_ERR_RATE_CUTOFF;
     }
     if (d->toe_m <= 0) {
@@ -343,8 +341,7 @@ upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_de
          * integrator's own range, 2^30 LSB (1048 N*s at 1 ms), and
          * UPR_FLAG_INT_CLAMPED reports when it is reached. */
         const uint64_t cap = (uint64_t)1 << 30;
-        if (!udiv_frac((uint64_t)def->torque_limit_nm * 1000000u, kf_abs * def->dt_us,
-                       18u, cap, &tmp)) {
+        if (!udiv_frac((uint64_t)def->torque_limit_nm * 1000000u, kf_abs * def->dt_us, 18u, cap, &tmp)) {
             tmp = cap;
         }
         ctl->tau_f_max_sum = (int32_t)tmp;
@@ -445,7 +442,8 @@ static void sin_cos_q28(int32_t x, int64_t *s, int64_t *c)
  * |e| < 2^30 since |F| <= 2^28 and |r| <= 1, and the options' terms are
  * bounded by the force range times 2 h / span. In int64 throughout, for
  * any int32 input (upr_controller_error_q passes them unchecked). */
-static int32_t force_error_full(const upr_controller_q_t *ctl, upr_qang_t theta, upr_qforce_t f_toe_n, upr_qforce_t f_heel_n)
+static int32_t force_error_full(const upr_controller_q_t *ctl, upr_qang_t theta, upr_qforce_t f_toe_n,
+                                upr_qforce_t f_heel_n)
 {
     const upr_controller_def_q_t *d = &ctl->def;
     const bool along = d->ankle_height_m > 0 || d->foot_com_height_m > 0;
@@ -465,7 +463,7 @@ static int32_t force_error_full(const upr_controller_q_t *ctl, upr_qang_t theta,
         const int64_t w = d->compensate_slope ? (int64_t)upr_rshift_round_sat((int64_t)ctl->weight_n * cs, 28u)
                                               : (int64_t)ctl->weight_n;
         const int64_t fbar_y = (int64_t)f_heel_n + (int64_t)f_toe_n - w;
-        const int64_t tan_q28 = (sn * Q28_ONE) / cs; /* cos(1 rad) > 0.54: no overflow */
+        const int64_t tan_q28 = (sn * Q28_ONE) / cs;                               /* cos(1 rad) > 0.54: no overflow */
         const int64_t push = (int64_t)upr_rshift_round_sat(fbar_y * tan_q28, 28u); /* Q10 */
         acc -= (int64_t)upr_rshift_round_sat(push * ctl->along_k_q16, 16u);
         acc -= (int64_t)upr_rshift_round_sat((int64_t)ctl->foot_w_n * sn, 28u);
@@ -503,7 +501,7 @@ upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qang_t th
 
 upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_t *in)
 {
-    upr_output_q_t out = {0, 0, 0, 0, 0, 0, 0u};
+    upr_output_q_t out = { 0, 0, 0, 0, 0, 0, 0u };
     const upr_controller_def_q_t *d;
     int32_t e;
     int64_t sum;
@@ -520,8 +518,7 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
 
     /* 1. Input validation. */
     if (in->theta_rad > Q_PI_2_QANG || in->theta_rad < -Q_PI_2_QANG || in->f_toe_n > d->force_max_n ||
-        in->f_toe_n < -d->force_max_n || in->f_heel_n > d->force_max_n ||
-        in->f_heel_n < -d->force_max_n) {
+        in->f_toe_n < -d->force_max_n || in->f_heel_n > d->force_max_n || in->f_heel_n < -d->force_max_n) {
         out.flags |= UPR_FLAG_RANGE;
     }
     if (in->age_ticks > d->max_age_ticks) {
@@ -552,8 +549,9 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
         const int32_t dtheta = in->theta_rad - ctl->theta_prev_rad;
         /* over a gap, the difference spans 1 + skipped periods (an integer
          * division, rounding toward zero; none in the usual case) */
-        const int32_t raw = ctl->skipped_ticks == 0u ? gain_apply(ctl->rate_scale, dtheta)
-                          : gain_apply(ctl->rate_scale, dtheta) / (int32_t)(1u + ctl->skipped_ticks);
+        const int32_t raw = ctl->skipped_ticks == 0u
+                                ? gain_apply(ctl->rate_scale, dtheta)
+                                : gain_apply(ctl->rate_scale, dtheta) / (int32_t)(1u + ctl->skipped_ticks);
         const int64_t diff = (int64_t)raw - (int64_t)ctl->theta_dot_radps;
         /* |diff| < 2^32 and alpha <= 2^30; a difference inside int32 (any
          * usual one) takes the 32 x 32 product */

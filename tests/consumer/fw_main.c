@@ -15,7 +15,7 @@ int main(void)
         return 1;
     }
     for (;;) {
-        const upr_input_q_t in = {UPR_QANG(0.01), UPR_QFORCE(5.4), UPR_QFORCE(5.5), 0u};
+        const upr_input_q_t in = { UPR_QANG(0.01), UPR_QFORCE(5.4), UPR_QFORCE(5.5), 0u };
         g_tau = upr_controller_step_q(&ctl, &in).tau_nm;
     }
 }

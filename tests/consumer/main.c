@@ -11,10 +11,10 @@ int main(void)
     upr_controller_def_q_t dq = upr_default_controller_def_q();
     upr_controller_f32_t cf;
     upr_controller_q_t cq;
-    const upr_input_f32_t inf = {-0.05f, 5.0f, 5.8f, 0u};
-    const upr_input_q_t inq = {UPR_QANG(-0.05), UPR_QFORCE(5.0), UPR_QFORCE(5.8), 0u};
-    upr_output_f32_t of = {0};
-    upr_output_q_t oq = {0};
+    const upr_input_f32_t inf = { -0.05f, 5.0f, 5.8f, 0u };
+    const upr_input_q_t inq = { UPR_QANG(-0.05), UPR_QFORCE(5.0), UPR_QFORCE(5.8), 0u };
+    upr_output_f32_t of = { 0 };
+    upr_output_q_t oq = { 0 };
     float tq, diff;
     int i;
     if (upr_controller_init_f32(&cf, &df) != UPR_OK || upr_controller_init_q(&cq, &dq) != UPR_OK) {

@@ -21,11 +21,11 @@ double fq(int32_t x, int frac);
 /* A Q definition equal to a float definition, field by field. */
 upr_controller_def_q_t def_q_from_f32(const upr_controller_def_f32_t *d);
 
-#define assert_near(a, b, tol)                                                                  \
-    do {                                                                                        \
-        const double a_ = (double)(a), b_ = (double)(b), t_ = (double)(tol);                    \
-        if (!(a_ - b_ <= t_ && b_ - a_ <= t_)) {                                                \
-            fail_msg("%s = %.9g, %s = %.9g, differ by more than %.3g", #a, a_, #b, b_, t_);      \
-        }                                                                                       \
+#define assert_near(a, b, tol)                                                              \
+    do {                                                                                    \
+        const double a_ = (double)(a), b_ = (double)(b), t_ = (double)(tol);                \
+        if (!(a_ - b_ <= t_ && b_ - a_ <= t_)) {                                            \
+            fail_msg("%s = %.9g, %s = %.9g, differ by more than %.3g", #a, a_, #b, b_, t_); \
+        }                                                                                   \
     } while (0)
 #endif

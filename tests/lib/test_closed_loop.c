@@ -26,7 +26,7 @@ typedef struct {
 static double env_r(const plant_t *p, double *theta_f)
 {
     const double alpha = p->scale * p->fx / (p->M * p->g), beta = 1.0 - p->scale * p->fy / (p->M * p->g); /* (7), (8) */
-    *theta_f = atan2(-alpha, beta);                                                  /* (9) */
+    *theta_f = atan2(-alpha, beta);                                                                       /* (9) */
     return sqrt(alpha * alpha + beta * beta);
 }
 
@@ -37,7 +37,8 @@ static double accel(const plant_t *p, double th, double tau)
         const double r = env_r(p, &thf);
         return (p->M * p->L * p->g * r * (th - thf) + tau) / p->I;
     }
-    return (p->M * p->L * p->g * sin(th) + p->scale * (p->fx * p->L * cos(th) - p->fy * p->L * sin(th)) + tau) / p->I; /* (1) */
+    return (p->M * p->L * p->g * sin(th) + p->scale * (p->fx * p->L * cos(th) - p->fy * p->L * sin(th)) + tau) /
+           p->I; /* (1) */
 }
 
 static void forces(const plant_t *p, double th, double thd, double tau, double *ft, double *fh)
@@ -52,7 +53,8 @@ static void forces(const plant_t *p, double th, double thd, double tau, double *
     }
     {
         const double thdd = accel(p, th, tau);
-        const double f_y = -p->M * p->L * thdd * sin(th) - p->M * p->L * thd * thd * cos(th) + p->M * p->g - p->scale * p->fy; /* (3) */
+        const double f_y = -p->M * p->L * thdd * sin(th) - p->M * p->L * thd * thd * cos(th) + p->M * p->g -
+                           p->scale * p->fy;                 /* (3) */
         *ft = -tau / span + m_t * p->g + p->lh / span * f_y; /* (4) */
         *fh = tau / span + m_h * p->g + p->lt / span * f_y;  /* (5) */
     }
@@ -72,12 +74,12 @@ static void ctl_init(ctl_t *c, const upr_controller_def_f32_t *d, int fixed)
 static double ctl_step(ctl_t *c, double th, double ft, double fh, uint32_t *flags)
 {
     if (c->fixed) {
-        const upr_input_q_t in = {tq(th, 28), tq(ft, 10), tq(fh, 10), 0u};
+        const upr_input_q_t in = { tq(th, 28), tq(ft, 10), tq(fh, 10), 0u };
         const upr_output_q_t o = upr_controller_step_q(&c->q, &in);
         *flags = o.flags;
         return fq(o.tau_nm, 16);
     } else {
-        const upr_input_f32_t in = {(float)th, (float)ft, (float)fh, 0u};
+        const upr_input_f32_t in = { (float)th, (float)ft, (float)fh, 0u };
         const upr_output_f32_t o = upr_controller_step_f32(&c->f, &in);
         *flags = o.flags;
         return (double)o.tau_nm;
@@ -86,8 +88,8 @@ static double ctl_step(ctl_t *c, double th, double ft, double fh, uint32_t *flag
 
 /* Run for t_end seconds from theta0; return the final theta (and the mean
  * over the last second in *mean), or NAN-free divergence reported by *fell. */
-static double run(plant_t *p, const upr_controller_def_f32_t *d, int fixed, double theta0,
-                  double t_end, double *mean_last_s, int *fell, double *trace, int trace_every)
+static double run(plant_t *p, const upr_controller_def_f32_t *d, int fixed, double theta0, double t_end,
+                  double *mean_last_s, int *fell, double *trace, int trace_every)
 {
     ctl_t c;
     double th = theta0, thd = 0.0, tau = 0.0, sum = 0.0;
@@ -105,7 +107,8 @@ static double run(plant_t *p, const upr_controller_def_f32_t *d, int fixed, doub
         tau = ctl_step(&c, th, ft, fh, &flags);
         if (flags & UPR_FLAG_FALL) {
             if (getenv("UPR_TEST_VERBOSE") != NULL) {
-                printf("fell at t=%.3f s: theta %.4f, F_T %.3f, F_H %.3f, flags 0x%x\n", (double)k * dt, th, ft, fh, (unsigned)flags);
+                printf("fell at t=%.3f s: theta %.4f, F_T %.3f, F_H %.3f, flags 0x%x\n", (double)k * dt, th, ft, fh,
+                       (unsigned)flags);
             }
             *fell = 1;
             break;
@@ -132,7 +135,7 @@ static double run(plant_t *p, const upr_controller_def_f32_t *d, int fixed, doub
 
 static plant_t paper_plant(void)
 {
-    plant_t p = {0.62, 0.275, 0.052, 0.06, 0.06, 0.0, 0.49, 9.81, 0.0, 0.0, 0.0, 1.0, 0};
+    plant_t p = { 0.62, 0.275, 0.052, 0.06, 0.06, 0.0, 0.49, 9.81, 0.0, 0.0, 0.0, 1.0, 0 };
     return p;
 }
 
@@ -157,9 +160,12 @@ static void test_converges_to_theta_f(void **state)
         for (i = 0; i < 3; i++) {
             plant_t p = paper_plant();
             double thf, mean;
-            if (i == 0) slope(&p, 0.3);
-            if (i == 1) slope(&p, -0.2);
-            if (i == 2) p.fx = 0.3 * p.M * p.g; /* a flow toward the toe, alpha 0.3 */
+            if (i == 0)
+                slope(&p, 0.3);
+            if (i == 1)
+                slope(&p, -0.2);
+            if (i == 2)
+                p.fx = 0.3 * p.M * p.g; /* a flow toward the toe, alpha 0.3 */
             p.ramp_s = 10.0;
             run(&p, &d, fixed, 0.0, 60.0, &mean, &fell, NULL, 1);
             (void)env_r(&p, &thf);
@@ -232,15 +238,17 @@ static void test_asymmetric_foot_bias(void **state)
 }
 
 /* The continuous linear system (26) from (theta0, 0, 0), by RK4. */
-static void linear26(const plant_t *p, const upr_controller_def_f32_t *d, double theta0, double t_end,
-                     double *trace, int trace_every)
+static void linear26(const plant_t *p, const upr_controller_def_f32_t *d, double theta0, double t_end, double *trace,
+                     int trace_every)
 {
     double thf;
     const double r = env_r(p, &thf), mlg = p->M * p->L * p->g * r, ell = 0.5 * (p->lt + p->lh);
     const double kp = d->kp, kd = d->kd, kf = d->kf, thd_ = d->theta_d_rad;
-    const double A[3][3] = {{0, 1, 0}, {(mlg - kp) / p->I, -kd / p->I, kf / p->I}, {-kp / ell, -kd / ell, kf / ell}};
+    const double A[3][3] = { { 0, 1, 0 },
+                             { (mlg - kp) / p->I, -kd / p->I, kf / p->I },
+                             { -kp / ell, -kd / ell, kf / ell } };
     /* deviation from the equilibrium (25) */
-    double x[3] = {theta0 - thf, 0.0, -kp / kf * (thf - thd_)};
+    double x[3] = { theta0 - thf, 0.0, -kp / kf * (thf - thd_) };
     const double h = (double)d->dt_s;
     const long n = (long)(t_end / h + 0.5);
     long k;
@@ -249,14 +257,18 @@ static void linear26(const plant_t *p, const upr_controller_def_f32_t *d, double
         double ks[4][3], tmp[3];
         for (st = 0; st < 4; st++) {
             const double c = (st == 0) ? 0.0 : (st == 3 ? 1.0 : 0.5);
-            for (i = 0; i < 3; i++) tmp[i] = x[i] + (st ? c * h * ks[st - 1][i] : 0.0);
+            for (i = 0; i < 3; i++)
+                tmp[i] = x[i] + (st ? c * h * ks[st - 1][i] : 0.0);
             for (i = 0; i < 3; i++) {
                 ks[st][i] = 0.0;
-                for (j = 0; j < 3; j++) ks[st][i] += A[i][j] * tmp[j];
+                for (j = 0; j < 3; j++)
+                    ks[st][i] += A[i][j] * tmp[j];
             }
         }
-        for (i = 0; i < 3; i++) x[i] += h / 6.0 * (ks[0][i] + 2 * ks[1][i] + 2 * ks[2][i] + ks[3][i]);
-        if (k % trace_every == 0) trace[k / trace_every] = x[0] + thf;
+        for (i = 0; i < 3; i++)
+            x[i] += h / 6.0 * (ks[0][i] + 2 * ks[1][i] + 2 * ks[2][i] + ks[3][i]);
+        if (k % trace_every == 0)
+            trace[k / trace_every] = x[0] + thf;
     }
 }
 

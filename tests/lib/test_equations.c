@@ -52,8 +52,8 @@ static void test_eq30_asymmetric_by_hand(void **state)
     upr_controller_def_f32_t d = upr_default_controller_def_f32();
     upr_controller_f32_t c;
     upr_controller_q_t cq;
-    upr_input_f32_t in = {0.0f, 3.0f, 5.0f, 0u};
-    upr_input_q_t inq = {0, 3 * 1024, 5 * 1024, 0u};
+    upr_input_f32_t in = { 0.0f, 3.0f, 5.0f, 0u };
+    upr_input_q_t inq = { 0, 3 * 1024, 5 * 1024, 0u };
     float gh, gt, b;
     (void)state;
     d.toe_m = 0.08f;
@@ -84,7 +84,7 @@ static void test_eq12_eq17_first_step(void **state)
      * F_H - F_T = 1 N: tau_f = 1 * 0.001 = 0.001 N s, K_f tau_f = 1e-5          (16), (17) */
     upr_controller_def_f32_t d = upr_default_controller_def_f32();
     upr_controller_f32_t c;
-    upr_input_f32_t in = {0.1f, 2.0f, 3.0f, 0u};
+    upr_input_f32_t in = { 0.1f, 2.0f, 3.0f, 0u };
     upr_output_f32_t o;
     (void)state;
     assert_int_equal(upr_controller_init_f32(&c, &d), UPR_OK);

@@ -26,12 +26,12 @@ static void test_init_names_each_bad_field(void **state)
     upr_controller_f32_t c;
     upr_controller_def_f32_t d;
     (void)state;
-#define CASE(err, stmt)                                                                         \
-    do {                                                                                        \
-        d = upr_default_controller_def_f32();                                                   \
-        stmt;                                                                                   \
-        assert_int_equal(upr_controller_init_f32(&c, &d), err);                                 \
-        assert_false(c.ready);                                                                  \
+#define CASE(err, stmt)                                         \
+    do {                                                        \
+        d = upr_default_controller_def_f32();                   \
+        stmt;                                                   \
+        assert_int_equal(upr_controller_init_f32(&c, &d), err); \
+        assert_false(c.ready);                                  \
     } while (0)
     CASE(UPR_ERR_KP, d.kp = -1.0f);
     CASE(UPR_ERR_KP, d.kp = NAN);
@@ -189,7 +189,7 @@ static void test_negative_kf_mirrors_the_force_term(void **state)
     assert_near(on.tau_nm, -3.0, 0.3 * 2.0 * 0.001 + 1e-6); /* held within one step of the limit */
     assert_true(on.tau_f_ns <= 3.0f / 0.3f + 1e-3f);
     /* ... and unwinds for e < 0 */
-    on = upr_controller_step_f32(&cn, &(upr_input_f32_t){0.2f, 5.0f, 3.0f, 0u});
+    on = upr_controller_step_f32(&cn, &(upr_input_f32_t){ 0.2f, 5.0f, 3.0f, 0u });
     assert_false(on.flags & UPR_FLAG_INT_FROZEN);
 }
 
@@ -220,7 +220,7 @@ static void test_bad_input_zero_torque_state_kept(void **state)
         assert_true(o.tau_nm == 0.0f);
         assert_true(o.flags & UPR_FLAGS_ZERO_TORQUE);
         assert_true(o.flags & (i < 3 ? UPR_FLAG_NONFINITE : i < 5 ? UPR_FLAG_RANGE : UPR_FLAG_STALE));
-        assert_near(o.tau_f_ns, tau_f, 0); /* integrator untouched */
+        assert_near(o.tau_f_ns, tau_f, 0);     /* integrator untouched */
         assert_false(o.flags & UPR_FLAG_FALL); /* a bad sample is not a fall */
     }
     /* The next good sample re-primes the rate filter instead of
@@ -307,10 +307,10 @@ static void test_skip_differentiates_over_the_gap(void **state)
     ob = upr_controller_step_f32(&b, &in);
     assert_float_equal(oa.theta_dot_radps, 1.0f, 1e-3f);
     assert_true(ob.theta_dot_radps > 2.0f);           /* the kick skip prevents */
-    assert_true(fabsf(oa.tau_nm - ob.tau_nm) > 0.5f);  /* K_d (10 - 1) alpha, up to the torque limit */
-    assert_int_equal(a.skipped_ticks, 0u);             /* used once */
+    assert_true(fabsf(oa.tau_nm - ob.tau_nm) > 0.5f); /* K_d (10 - 1) alpha, up to the torque limit */
+    assert_int_equal(a.skipped_ticks, 0u);            /* used once */
     upr_controller_skip_f32(&a, 0xFFFFFFFFu);
-    assert_int_equal(a.skipped_ticks, UPR_SKIP_MAX);   /* saturates */
+    assert_int_equal(a.skipped_ticks, UPR_SKIP_MAX); /* saturates */
     upr_controller_skip_f32(NULL, 1u);
 }
 

@@ -19,10 +19,10 @@
 #include "suites.h"
 #include "golden.h"
 
-#define TAU_TOL_Q (4.0 / 65536.0)
-#define E_TOL_Q (1.0 / 1024.0)
+#define TAU_TOL_Q  (4.0 / 65536.0)
+#define E_TOL_Q    (1.0 / 1024.0)
 #define RATE_TOL_Q (64.0 / 8388608.0)
-#define TAU_TOL_F 2e-5
+#define TAU_TOL_F  2e-5
 
 static void defs_for(const golden_def_t *g, upr_controller_def_q_t *dq, upr_controller_def_f32_t *df)
 {
@@ -85,7 +85,7 @@ static void test_golden_vectors(void **state)
         assert_int_equal(upr_controller_init_f32(&cf, &df), UPR_OK);
         for (k = 0; k < GOLDEN_STEPS; k++) {
             const golden_row_t *r = &golden_rows[ep * GOLDEN_STEPS + k];
-            const upr_input_q_t iq = {r->theta_q28, r->ft_q10, r->fh_q10, 0u};
+            const upr_input_q_t iq = { r->theta_q28, r->ft_q10, r->fh_q10, 0u };
             const upr_input_f32_t inf = f32_input(r);
             upr_output_q_t oq;
             upr_output_f32_t of;
@@ -111,8 +111,8 @@ static void test_golden_vectors(void **state)
         }
     }
     assert_true(n >= 10000);
-    printf("golden: %d samples; max |tau| error: fixed %.3g N m (%.2f LSB), f32 %.3g N m, f32-fixed %.3g N m\n",
-           n, worst_q, worst_q * 65536.0, worst_f, worst_fq);
+    printf("golden: %d samples; max |tau| error: fixed %.3g N m (%.2f LSB), f32 %.3g N m, f32-fixed %.3g N m\n", n,
+           worst_q, worst_q * 65536.0, worst_f, worst_fq);
 }
 
 /* The same with the limits on: saturation, conditional integration, the
@@ -122,8 +122,9 @@ static void test_golden_vectors(void **state)
  * other branch; where the output sits within rounding of the limit the
  * SATURATED flag is not compared (the clipped torque agrees either way). */
 #define AMBIGUOUS_SAT (1u << 31)
-#define LIMIT_FLAGS (UPR_FLAG_SATURATED | UPR_FLAG_INT_FROZEN | UPR_FLAG_INT_CLAMPED | UPR_FLAG_FALL | \
-                     UPR_FLAG_CONTACT_LOSS | UPR_FLAG_TILT)
+#define LIMIT_FLAGS                                                                                            \
+    (UPR_FLAG_SATURATED | UPR_FLAG_INT_FROZEN | UPR_FLAG_INT_CLAMPED | UPR_FLAG_FALL | UPR_FLAG_CONTACT_LOSS | \
+     UPR_FLAG_TILT)
 
 static void test_golden_vectors_with_limits(void **state)
 {
@@ -150,7 +151,7 @@ static void test_golden_vectors_with_limits(void **state)
         for (k = 0; k < GOLDEN_STEPS; k++) {
             const golden_limit_row_t *row = &golden_limit_rows[ep * GOLDEN_STEPS + k];
             const golden_row_t *r = &row->r;
-            const upr_input_q_t iq = {r->theta_q28, r->ft_q10, r->fh_q10, 0u};
+            const upr_input_q_t iq = { r->theta_q28, r->ft_q10, r->fh_q10, 0u };
             const uint32_t mask = LIMIT_FLAGS & ~((row->flags & AMBIGUOUS_SAT) ? UPR_FLAG_SATURATED : 0u);
             const uint32_t want = row->flags & mask;
             const upr_input_f32_t inf = f32_input(r);
@@ -176,7 +177,8 @@ static void test_golden_vectors_with_limits(void **state)
     /* the episodes do reach the limits (else this test would prove nothing) */
     assert_true(n_sat > 500 && n_frozen > 500 && n_fall > 500);
     printf("golden with limits: %d samples (%d saturated, %d frozen, %d latched); max |tau| error: fixed %.3g N m, "
-           "f32 %.3g N m\n", GOLDEN_LIMIT_EPISODES * GOLDEN_STEPS, n_sat, n_frozen, n_fall, worst_q, worst_f);
+           "f32 %.3g N m\n",
+           GOLDEN_LIMIT_EPISODES * GOLDEN_STEPS, n_sat, n_frozen, n_fall, worst_q, worst_f);
 }
 
 int suite_golden(void)

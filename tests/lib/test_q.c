@@ -5,7 +5,7 @@
 
 #include "suites.h"
 
-#define F(x) ((int32_t)((x) * 1024)) /* newtons to Q21.10, exact for the values used */
+#define F(x) ((int32_t)((x)*1024)) /* newtons to Q21.10, exact for the values used */
 
 static upr_input_q_t sample(double theta, int32_t ft, int32_t fh)
 {
@@ -27,9 +27,9 @@ static void test_saturating_helpers(void **state)
     assert_int_equal(upr_rshift_round_sat(INT64_MIN, 62), -2);
     assert_int_equal(upr_rshift_round_sat(INT64_MAX, 62), 2);
     assert_int_equal(upr_rshift_round_sat(INT64_MAX, 200), 2); /* shift capped at 62 */
-    assert_int_equal(upr_rshift_round_sat(3, 1), 2);   /* 1.5 -> 2 */
-    assert_int_equal(upr_rshift_round_sat(-3, 1), -2); /* -1.5 -> -2: ties away from zero */
-    assert_int_equal(upr_rshift_round_sat(5, 2), 1);   /* 1.25 -> 1 */
+    assert_int_equal(upr_rshift_round_sat(3, 1), 2);           /* 1.5 -> 2 */
+    assert_int_equal(upr_rshift_round_sat(-3, 1), -2);         /* -1.5 -> -2: ties away from zero */
+    assert_int_equal(upr_rshift_round_sat(5, 2), 1);           /* 1.25 -> 1 */
     assert_int_equal(upr_rshift_round_sat(-5, 2), -1);
     assert_int_equal(upr_mul_shift_sat(INT32_MIN, INT32_MIN, 0), INT32_MAX);
     assert_int_equal(upr_mul_shift_sat(INT32_MIN, INT32_MAX, 0), -INT32_MAX);
@@ -45,12 +45,12 @@ static void test_init_names_each_bad_field(void **state)
     upr_controller_q_t c;
     upr_controller_def_q_t d;
     (void)state;
-#define CASE(err, stmt)                                                                         \
-    do {                                                                                        \
-        d = upr_default_controller_def_q();                                                     \
-        stmt;                                                                                   \
-        assert_int_equal(upr_controller_init_q(&c, &d), err);                                   \
-        assert_false(c.ready);                                                                  \
+#define CASE(err, stmt)                                       \
+    do {                                                      \
+        d = upr_default_controller_def_q();                   \
+        stmt;                                                 \
+        assert_int_equal(upr_controller_init_q(&c, &d), err); \
+        assert_false(c.ready);                                \
     } while (0)
     CASE(UPR_ERR_KP, d.kp = -1);
     CASE(UPR_ERR_KD, d.kd = INT32_MIN);
@@ -86,7 +86,7 @@ static void test_exact_integrator_1e6_ticks(void **state)
      * the sum is an integer count of force LSBs, with no rounding per tick. */
     upr_controller_def_q_t d = upr_default_controller_def_q();
     upr_controller_q_t c;
-    upr_output_q_t o = {0, 0, 0, 0, 0, 0, 0u};
+    upr_output_q_t o = { 0, 0, 0, 0, 0, 0, 0u };
     const upr_input_q_t in = sample(0.0, F(1), F(1) + 999); /* e = 999 LSB = 0.9756 N */
     long k;
     (void)state;

@@ -1,16 +1,19 @@
 /* Shared by the Cortex-M ports (M4F and M0): reset and the SysTick time base. */
 #include "cortexm.h"
 
-#define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
-#define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
-#define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
-#define SCB_ICSR (*(volatile uint32_t *)0xE000ED04u)
+#define SYST_CSR       (*(volatile uint32_t *)0xE000E010u)
+#define SYST_RVR       (*(volatile uint32_t *)0xE000E014u)
+#define SYST_CVR       (*(volatile uint32_t *)0xE000E018u)
+#define SCB_ICSR       (*(volatile uint32_t *)0xE000ED04u)
 #define ICSR_PENDSTSET (1u << 26)
 
 int main(void);
 
 void cortexm_reset_c(void);
+/* the linker script's symbols, named by the toolchain's convention */
+/* NOLINTBEGIN(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp) */
 extern uint32_t __etext[], __data_start__[], __data_end__[], __bss_start__[], __bss_end__[];
+/* NOLINTEND(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp) */
 
 __attribute__((naked, noreturn)) void Reset_Handler(void)
 {
@@ -18,13 +21,12 @@ __attribute__((naked, noreturn)) void Reset_Handler(void)
     /* The FPU must be enabled (CPACR CP10/CP11 full access) before the first
      * float instruction, or the core locks up: done in assembly so that no
      * compiled code runs before it. */
-    __asm volatile(
-        "ldr r0, =0xE000ED88\n"
-        "ldr r1, [r0]\n"
-        "orr r1, r1, #(0xF << 20)\n"
-        "str r1, [r0]\n"
-        "dsb\n"
-        "isb\n");
+    __asm volatile("ldr r0, =0xE000ED88\n"
+                   "ldr r1, [r0]\n"
+                   "orr r1, r1, #(0xF << 20)\n"
+                   "str r1, [r0]\n"
+                   "dsb\n"
+                   "isb\n");
 #endif
     __asm volatile("b cortexm_reset_c\n");
 }

@@ -83,7 +83,7 @@ void upr_hal_serial_write(const uint8_t *data, size_t len)
                 continue;
             }
             if (errno == EAGAIN) {
-                struct pollfd p = {g_ser_fd, POLLOUT, 0};
+                struct pollfd p = { g_ser_fd, POLLOUT, 0 };
                 (void)poll(&p, 1, 10);
                 continue;
             }
@@ -118,7 +118,9 @@ static int open_can(const char *ifname)
     memset(&ifr, 0, sizeof ifr);
     snprintf(ifr.ifr_name, sizeof ifr.ifr_name, "%s", ifname);
     if (ioctl(fd, SIOCGIFINDEX, &ifr) < 0) {
-        fprintf(stderr, "upright_fw_host: CAN interface %s: %s (create it with: ip link add dev %s type vcan && ip link set up %s)\n",
+        fprintf(stderr,
+                "upright_fw_host: CAN interface %s: %s (create it with: ip link add dev %s type vcan && ip link set up "
+                "%s)\n",
                 ifname, strerror(errno), ifname, ifname);
         close(fd);
         return -1;
@@ -228,8 +230,10 @@ static int parse_key(const char *text, uint8_t key[32])
     }
     for (i = 0; i < 64u; i++) {
         const char c = text[i];
-        const int v = (c >= '0' && c <= '9') ? c - '0' : (c >= 'a' && c <= 'f') ? c - 'a' + 10
-                    : (c >= 'A' && c <= 'F') ? c - 'A' + 10 : -1;
+        const int v = (c >= '0' && c <= '9')   ? c - '0'
+                      : (c >= 'a' && c <= 'f') ? c - 'a' + 10
+                      : (c >= 'A' && c <= 'F') ? c - 'A' + 10
+                                               : -1;
         if (v < 0) {
             fprintf(stderr, "upright_fw_host: --mav-key: '%c' at %u is not a hex digit\n", c, (unsigned)i);
             return -1;
@@ -403,10 +407,10 @@ int main(int argc, char **argv)
     fflush(stderr);
 
     while (!g_stop) {
-        struct pollfd p = {can_if ? g_can_fd : g_ser_fd, POLLIN, 0};
+        struct pollfd p = { can_if ? g_can_fd : g_ser_fd, POLLIN, 0 };
         /* the poll tick for the watchdog, status and free-running periods: 0.2 ms
          * free-running; 1 ms in lockstep, where samples wake the loop anyway */
-        struct timespec to = {0, cfg.lockstep ? 1000000 : 200000};
+        struct timespec to = { 0, cfg.lockstep ? 1000000 : 200000 };
         const int rc = ppoll(&p, 1, &to, NULL);
         if (rc < 0 && errno != EINTR) {
             fprintf(stderr, "upright_fw_host: poll: %s\n", strerror(errno));
@@ -444,7 +448,9 @@ int main(int argc, char **argv)
         upr_app_poll(&app);
     }
     if (!quiet) {
-        fprintf(stderr, "upright_fw_host: exit: state %s, %lu samples, %lu replies, rejects can %lu/%lu/%lu/%lu mav %lu/%lu/%lu/%lu\n",
+        fprintf(stderr,
+                "upright_fw_host: exit: state %s, %lu samples, %lu replies, rejects can %lu/%lu/%lu/%lu mav "
+                "%lu/%lu/%lu/%lu\n",
                 upr_state_name(app.state), (unsigned long)app.samples_ok, (unsigned long)app.replies,
                 (unsigned long)app.rejects[0][0], (unsigned long)app.rejects[0][1], (unsigned long)app.rejects[0][2],
                 (unsigned long)app.rejects[0][3], (unsigned long)app.rejects[1][0], (unsigned long)app.rejects[1][1],

@@ -23,20 +23,20 @@
 #define SYSCLK_HZ 16000000u
 
 /* nRF51 UART registers (nRF51 Series Reference Manual, "UART"). */
-#define UART_BASE 0x40002000u
-#define UART_REG(off) (*(volatile uint32_t *)(UART_BASE + (off)))
+#define UART_BASE          0x40002000u
+#define UART_REG(off)      (*(volatile uint32_t *)(UART_BASE + (off)))
 #define UART_TASKS_STARTRX UART_REG(0x000u)
 #define UART_TASKS_STARTTX UART_REG(0x008u)
 #define UART_EVENTS_RXDRDY UART_REG(0x108u)
 #define UART_EVENTS_TXDRDY UART_REG(0x11Cu)
-#define UART_EVENTS_ERROR UART_REG(0x124u)
-#define UART_ERRORSRC UART_REG(0x480u)
-#define UART_ENABLE UART_REG(0x500u)
-#define UART_RXD UART_REG(0x518u)
-#define UART_TXD UART_REG(0x51Cu)
-#define UART_BAUDRATE UART_REG(0x524u)
-#define UART_ENABLE_ON 4u
-#define UART_BAUD_1M 0x10000000u
+#define UART_EVENTS_ERROR  UART_REG(0x124u)
+#define UART_ERRORSRC      UART_REG(0x480u)
+#define UART_ENABLE        UART_REG(0x500u)
+#define UART_RXD           UART_REG(0x518u)
+#define UART_TXD           UART_REG(0x51Cu)
+#define UART_BAUDRATE      UART_REG(0x524u)
+#define UART_ENABLE_ON     4u
+#define UART_BAUD_1M       0x10000000u
 
 static uint32_t g_uart_errors;
 

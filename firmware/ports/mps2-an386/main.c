@@ -23,8 +23,8 @@
 
 typedef struct {
     volatile uint32_t DATA;
-    volatile uint32_t STATE;   /* bit0 TX full, bit1 RX full, bit2/3 overrun */
-    volatile uint32_t CTRL;    /* bit0 TX enable, bit1 RX enable */
+    volatile uint32_t STATE; /* bit0 TX full, bit1 RX full, bit2/3 overrun */
+    volatile uint32_t CTRL;  /* bit0 TX enable, bit1 RX enable */
     volatile uint32_t INTSTATUS;
     volatile uint32_t BAUDDIV;
 } cmsdk_uart_t;
@@ -35,16 +35,16 @@ static uint32_t g_uart_overruns;
 typedef struct {
     volatile uint32_t LOAD;
     volatile uint32_t VALUE;
-    volatile uint32_t CTRL;    /* bit0 INTEN, bit1 RESEN */
-    volatile uint32_t INTCLR;  /* any write: clear the interrupt and reload */
+    volatile uint32_t CTRL;   /* bit0 INTEN, bit1 RESEN */
+    volatile uint32_t INTCLR; /* any write: clear the interrupt and reload */
     volatile uint32_t RIS;
     volatile uint32_t MIS;
 } cmsdk_wdog_t;
 
-#define WDOG ((cmsdk_wdog_t *)0x40008000u)
-#define WDOG_LOCK (*(volatile uint32_t *)0x40008C00u)
-#define WDOG_UNLOCK_KEY 0x1ACCE551u
-#define WDOG_MS 10u
+#define WDOG              ((cmsdk_wdog_t *)0x40008000u)
+#define WDOG_LOCK         (*(volatile uint32_t *)0x40008C00u)
+#define WDOG_UNLOCK_KEY   0x1ACCE551u
+#define WDOG_MS           10u
 #define UPR_TEST_CMD_HANG 0xF0u
 
 static volatile uint32_t g_last_feed_us;

@@ -10,7 +10,7 @@
 
 void NMI_Handler(void);
 
-extern uint32_t __StackTop;
+extern uint32_t __StackTop; /* NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): the linker's */
 
 __attribute__((section(".isr_vector"), used)) static void (*const vectors[16 + 32])(void) = {
     [0] = (void (*)(void))(&__StackTop),

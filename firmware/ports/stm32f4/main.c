@@ -56,8 +56,8 @@ static int wait_for(const volatile uint32_t *reg, uint32_t mask, uint32_t want)
     return 0;
 }
 
-#define IWDG_KR REG(0x40003000u)
-#define IWDG_PR REG(0x40003004u)
+#define IWDG_KR  REG(0x40003000u)
+#define IWDG_PR  REG(0x40003004u)
 #define IWDG_RLR REG(0x40003008u)
 
 /* Single-producer (ISR) single-consumer (main) rings. */

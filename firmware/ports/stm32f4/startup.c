@@ -3,7 +3,7 @@
 
 #include "cortexm.h"
 
-extern uint32_t __StackTop;
+extern uint32_t __StackTop; /* NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): the linker's */
 void CAN1_RX0_IRQHandler(void);
 void USART2_IRQHandler(void);
 

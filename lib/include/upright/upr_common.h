@@ -31,42 +31,42 @@ extern "C" {
  *  wrong; upr_err_field() gives that name as a string. */
 typedef enum {
     UPR_OK = 0,
-    UPR_ERR_NULL,              /**< a pointer argument is NULL */
-    UPR_ERR_KP,                /**< kp: not finite or < 0 */
-    UPR_ERR_KD,                /**< kd: not finite or < 0 */
-    UPR_ERR_KF,                /**< kf: not finite or < 0 */
-    UPR_ERR_THETA_D,           /**< theta_d: not finite or |theta_d| >= theta_limit */
-    UPR_ERR_DT,                /**< dt: not finite, <= 0, or > 0.1 s */
-    UPR_ERR_RATE_CUTOFF,       /**< rate_cutoff_hz: not finite, <= 0 or >= Nyquist */
-    UPR_ERR_TOE,               /**< toe_m: not finite or <= 0 */
-    UPR_ERR_HEEL,              /**< heel_m: not finite or <= 0 */
-    UPR_ERR_FOOT_COM,          /**< foot_com_m: not finite or outside (-heel, toe) */
-    UPR_ERR_FOOT_MASS,         /**< foot_mass_kg: not finite or < 0 */
-    UPR_ERR_GRAVITY,           /**< gravity_mps2: not finite or <= 0 */
-    UPR_ERR_TORQUE_LIMIT,      /**< torque_limit_nm: not finite or <= 0 */
-    UPR_ERR_THETA_LIMIT,       /**< theta_limit_rad: not finite, <= 0 or > pi/2 */
-    UPR_ERR_FORCE_MAX,         /**< force_max_n: not finite or <= 0 */
-    UPR_ERR_CONTACT_MIN,       /**< contact_min_n: not finite, < 0 or >= force_max_n */
-    UPR_ERR_CONTACT_TICKS,     /**< contact_loss_ticks: 0 */
-    UPR_ERR_MAX_AGE,           /**< max_age_ticks: 0 */
-    UPR_ERR_RANGE,             /**< a fixed-point field whose derived constant does not fit its Q format */
-    UPR_ERR_ANKLE_HEIGHT,      /**< ankle_height_m: not finite, < 0 or > 1 m */
-    UPR_ERR_FOOT_COM_HEIGHT,   /**< foot_com_height_m: not finite, < 0 or > 1 m */
-    UPR_ERR_COUNT_             /**< number of codes; not an error */
+    UPR_ERR_NULL,            /**< a pointer argument is NULL */
+    UPR_ERR_KP,              /**< kp: not finite or < 0 */
+    UPR_ERR_KD,              /**< kd: not finite or < 0 */
+    UPR_ERR_KF,              /**< kf: not finite or < 0 */
+    UPR_ERR_THETA_D,         /**< theta_d: not finite or |theta_d| >= theta_limit */
+    UPR_ERR_DT,              /**< dt: not finite, <= 0, or > 0.1 s */
+    UPR_ERR_RATE_CUTOFF,     /**< rate_cutoff_hz: not finite, <= 0 or >= Nyquist */
+    UPR_ERR_TOE,             /**< toe_m: not finite or <= 0 */
+    UPR_ERR_HEEL,            /**< heel_m: not finite or <= 0 */
+    UPR_ERR_FOOT_COM,        /**< foot_com_m: not finite or outside (-heel, toe) */
+    UPR_ERR_FOOT_MASS,       /**< foot_mass_kg: not finite or < 0 */
+    UPR_ERR_GRAVITY,         /**< gravity_mps2: not finite or <= 0 */
+    UPR_ERR_TORQUE_LIMIT,    /**< torque_limit_nm: not finite or <= 0 */
+    UPR_ERR_THETA_LIMIT,     /**< theta_limit_rad: not finite, <= 0 or > pi/2 */
+    UPR_ERR_FORCE_MAX,       /**< force_max_n: not finite or <= 0 */
+    UPR_ERR_CONTACT_MIN,     /**< contact_min_n: not finite, < 0 or >= force_max_n */
+    UPR_ERR_CONTACT_TICKS,   /**< contact_loss_ticks: 0 */
+    UPR_ERR_MAX_AGE,         /**< max_age_ticks: 0 */
+    UPR_ERR_RANGE,           /**< a fixed-point field whose derived constant does not fit its Q format */
+    UPR_ERR_ANKLE_HEIGHT,    /**< ankle_height_m: not finite, < 0 or > 1 m */
+    UPR_ERR_FOOT_COM_HEIGHT, /**< foot_com_height_m: not finite, < 0 or > 1 m */
+    UPR_ERR_COUNT_           /**< number of codes; not an error */
 } upr_err_t;
 
 /** Status flags returned by every step (bitwise OR). */
 enum {
-    UPR_FLAG_SATURATED    = 1u << 0, /**< |tau| was clipped to torque_limit */
-    UPR_FLAG_INT_FROZEN   = 1u << 1, /**< integrator held this tick (anti-windup) */
-    UPR_FLAG_INT_CLAMPED  = 1u << 2, /**< integrator at its clamp |K_f tau_f| <= limit */
-    UPR_FLAG_NONFINITE    = 1u << 3, /**< an input was NaN or infinite (f32 only) */
-    UPR_FLAG_RANGE        = 1u << 4, /**< an input was outside its physical range */
-    UPR_FLAG_STALE        = 1u << 5, /**< the sample was older than max_age_ticks */
-    UPR_FLAG_FALL         = 1u << 6, /**< latched: fall or contact loss; zero torque until reset */
+    UPR_FLAG_SATURATED = 1u << 0,    /**< |tau| was clipped to torque_limit */
+    UPR_FLAG_INT_FROZEN = 1u << 1,   /**< integrator held this tick (anti-windup) */
+    UPR_FLAG_INT_CLAMPED = 1u << 2,  /**< integrator at its clamp |K_f tau_f| <= limit */
+    UPR_FLAG_NONFINITE = 1u << 3,    /**< an input was NaN or infinite (f32 only) */
+    UPR_FLAG_RANGE = 1u << 4,        /**< an input was outside its physical range */
+    UPR_FLAG_STALE = 1u << 5,        /**< the sample was older than max_age_ticks */
+    UPR_FLAG_FALL = 1u << 6,         /**< latched: fall or contact loss; zero torque until reset */
     UPR_FLAG_CONTACT_LOSS = 1u << 7, /**< cause of FALL: toe or heel force below contact_min */
-    UPR_FLAG_TILT         = 1u << 8, /**< cause of FALL: |theta| beyond theta_limit */
-    UPR_FLAG_NOT_INIT     = 1u << 9  /**< step called on a controller that failed init */
+    UPR_FLAG_TILT = 1u << 8,         /**< cause of FALL: |theta| beyond theta_limit */
+    UPR_FLAG_NOT_INIT = 1u << 9      /**< step called on a controller that failed init */
 };
 
 /** Any of these flags means the returned torque is zero. */
@@ -74,8 +74,7 @@ enum {
  * sample is long stale, and the watchdog of any sane application has tripped. */
 #define UPR_SKIP_MAX 1000u
 
-#define UPR_FLAGS_ZERO_TORQUE \
-    (UPR_FLAG_NONFINITE | UPR_FLAG_RANGE | UPR_FLAG_STALE | UPR_FLAG_FALL | UPR_FLAG_NOT_INIT)
+#define UPR_FLAGS_ZERO_TORQUE (UPR_FLAG_NONFINITE | UPR_FLAG_RANGE | UPR_FLAG_STALE | UPR_FLAG_FALL | UPR_FLAG_NOT_INIT)
 
 /** Name of the definition field an error code refers to ("kp", "dt", ...),
  *  "ok" for UPR_OK, "unknown" for out-of-range codes. Constant time. */

@@ -59,63 +59,63 @@ typedef int32_t upr_qtorque_t; /* Q15.16 N*m */
 typedef int32_t upr_q16_t;     /* Q15.16 */
 typedef int32_t upr_qkf_t;     /* Q7.24  N*m/(N*s) */
 
-#define UPR_QANG_FRAC 28
-#define UPR_QRATE_FRAC 23
-#define UPR_QFORCE_FRAC 10
+#define UPR_QANG_FRAC    28
+#define UPR_QRATE_FRAC   23
+#define UPR_QFORCE_FRAC  10
 #define UPR_QTORQUE_FRAC 16
-#define UPR_Q16_FRAC 16
-#define UPR_QKF_FRAC 24
+#define UPR_Q16_FRAC     16
+#define UPR_QKF_FRAC     24
 
 /* Constant conversion helpers: compile-time constants only (see above). */
 #define UPR_QCONST_(x, frac) ((int32_t)((x) * (double)(1L << (frac)) + ((x) >= 0 ? 0.5 : -0.5)))
-#define UPR_QANG(x) UPR_QCONST_(x, UPR_QANG_FRAC)
-#define UPR_QRATE(x) UPR_QCONST_(x, UPR_QRATE_FRAC)
-#define UPR_QFORCE(x) UPR_QCONST_(x, UPR_QFORCE_FRAC)
-#define UPR_QTORQUE(x) UPR_QCONST_(x, UPR_QTORQUE_FRAC)
-#define UPR_Q16(x) UPR_QCONST_(x, UPR_Q16_FRAC)
-#define UPR_QKF(x) UPR_QCONST_(x, UPR_QKF_FRAC)
+#define UPR_QANG(x)          UPR_QCONST_(x, UPR_QANG_FRAC)
+#define UPR_QRATE(x)         UPR_QCONST_(x, UPR_QRATE_FRAC)
+#define UPR_QFORCE(x)        UPR_QCONST_(x, UPR_QFORCE_FRAC)
+#define UPR_QTORQUE(x)       UPR_QCONST_(x, UPR_QTORQUE_FRAC)
+#define UPR_Q16(x)           UPR_QCONST_(x, UPR_Q16_FRAC)
+#define UPR_QKF(x)           UPR_QCONST_(x, UPR_QKF_FRAC)
 
 /** Controller definition: the fields of upr_controller_def_f32_t in Q formats. */
 typedef struct {
-    upr_q16_t kp;               /**< K_p, N*m/rad, Q15.16, >= 0 */
-    upr_q16_t kd;               /**< K_d, N*m*s/rad, Q15.16, >= 0 */
-    upr_qkf_t kf;               /**< K_f, m/s, Q7.24, either sign (Theorem 1 wants > 0; eq. 11 is < 0) */
-    upr_qang_t theta_d_rad;     /**< theta_d, rad, Q3.28 */
-    uint32_t dt_us;             /**< control period, us, 1..100000 */
-    upr_q16_t rate_cutoff_hz;   /**< thetadot filter cutoff, Hz, Q15.16, (0, 1/(2 dt)) */
-    upr_q16_t toe_m;            /**< l_T, m, Q15.16, > 0 */
-    upr_q16_t heel_m;           /**< l_H, m, Q15.16, > 0 */
-    upr_q16_t foot_com_m;       /**< l_G, m, + toward the toe, Q15.16 */
-    upr_q16_t foot_mass_kg;     /**< m, kg, Q15.16, >= 0 */
-    upr_q16_t gravity_mps2;     /**< g, m/s^2, Q15.16, > 0 */
-    bool compensate_asymmetry;  /**< use (30)-(31) instead of (16) */
+    upr_q16_t kp;                  /**< K_p, N*m/rad, Q15.16, >= 0 */
+    upr_q16_t kd;                  /**< K_d, N*m*s/rad, Q15.16, >= 0 */
+    upr_qkf_t kf;                  /**< K_f, m/s, Q7.24, either sign (Theorem 1 wants > 0; eq. 11 is < 0) */
+    upr_qang_t theta_d_rad;        /**< theta_d, rad, Q3.28 */
+    uint32_t dt_us;                /**< control period, us, 1..100000 */
+    upr_q16_t rate_cutoff_hz;      /**< thetadot filter cutoff, Hz, Q15.16, (0, 1/(2 dt)) */
+    upr_q16_t toe_m;               /**< l_T, m, Q15.16, > 0 */
+    upr_q16_t heel_m;              /**< l_H, m, Q15.16, > 0 */
+    upr_q16_t foot_com_m;          /**< l_G, m, + toward the toe, Q15.16 */
+    upr_q16_t foot_mass_kg;        /**< m, kg, Q15.16, >= 0 */
+    upr_q16_t gravity_mps2;        /**< g, m/s^2, Q15.16, > 0 */
+    bool compensate_asymmetry;     /**< use (30)-(31) instead of (16) */
     upr_qtorque_t torque_limit_nm; /**< N*m, Q15.16, > 0 */
-    upr_qang_t theta_limit_rad; /**< rad, Q3.28, (0, pi/2] */
-    upr_qforce_t force_max_n;   /**< N, Q21.10, > 0 */
-    upr_qforce_t contact_min_n; /**< N, Q21.10, [0, force_max) */
-    uint32_t contact_loss_ticks;/**< >= 1 */
-    uint32_t max_age_ticks;     /**< >= 1 */
+    upr_qang_t theta_limit_rad;    /**< rad, Q3.28, (0, pi/2] */
+    upr_qforce_t force_max_n;      /**< N, Q21.10, > 0 */
+    upr_qforce_t contact_min_n;    /**< N, Q21.10, [0, force_max) */
+    uint32_t contact_loss_ticks;   /**< >= 1 */
+    uint32_t max_age_ticks;        /**< >= 1 */
     /* Options beyond the paper, off by default (see upr_controller_def_f32_t): */
-    upr_q16_t ankle_height_m;   /**< the ankle above the sole's contact line, m, Q15.16, [0, 1] */
-    upr_q16_t foot_com_height_m;/**< the foot's centre of mass above the contact line, m, Q15.16, [0, 1] */
-    bool compensate_slope;      /**< (30)-(31) with the foot's weight m g cos(theta) */
+    upr_q16_t ankle_height_m;    /**< the ankle above the sole's contact line, m, Q15.16, [0, 1] */
+    upr_q16_t foot_com_height_m; /**< the foot's centre of mass above the contact line, m, Q15.16, [0, 1] */
+    bool compensate_slope;       /**< (30)-(31) with the foot's weight m g cos(theta) */
 } upr_controller_def_q_t;
 
 typedef struct {
-    upr_qang_t theta_rad;       /**< ankle angle, Q3.28 */
-    upr_qforce_t f_toe_n;       /**< F_T, Q21.10 */
-    upr_qforce_t f_heel_n;      /**< F_H, Q21.10 */
-    uint32_t age_ticks;         /**< ticks since the sample was taken */
+    upr_qang_t theta_rad;  /**< ankle angle, Q3.28 */
+    upr_qforce_t f_toe_n;  /**< F_T, Q21.10 */
+    upr_qforce_t f_heel_n; /**< F_H, Q21.10 */
+    uint32_t age_ticks;    /**< ticks since the sample was taken */
 } upr_input_q_t;
 
 typedef struct {
-    upr_qtorque_t tau_nm;       /**< command after saturation, Q15.16 */
-    upr_qtorque_t tau_theta_nm; /**< tau_theta (12), Q15.16, saturated to int32 */
-    upr_qtorque_t tau_force_nm; /**< K_f tau_f, Q15.16 */
-    int32_t tau_f_sum;          /**< the integrator: sum of e in force LSB ticks; tau_f = sum*dt/1024 N*s */
-    upr_qforce_t error_n;       /**< the integrand e this tick, Q21.10 */
-    upr_qrate_t theta_dot_radps;/**< filtered thetadot, Q8.23 */
-    uint32_t flags;             /**< UPR_FLAG_* */
+    upr_qtorque_t tau_nm;        /**< command after saturation, Q15.16 */
+    upr_qtorque_t tau_theta_nm;  /**< tau_theta (12), Q15.16, saturated to int32 */
+    upr_qtorque_t tau_force_nm;  /**< K_f tau_f, Q15.16 */
+    int32_t tau_f_sum;           /**< the integrator: sum of e in force LSB ticks; tau_f = sum*dt/1024 N*s */
+    upr_qforce_t error_n;        /**< the integrand e this tick, Q21.10 */
+    upr_qrate_t theta_dot_radps; /**< filtered thetadot, Q8.23 */
+    uint32_t flags;              /**< UPR_FLAG_* */
 } upr_output_q_t;
 
 /** Folded gain: value = m * 2^-shift, m in [2^30, 2^31) unless the value is 0. */
@@ -126,21 +126,21 @@ typedef struct {
 
 typedef struct {
     upr_controller_def_q_t def;
-    int32_t tau_f_sum;          /* integrator, force LSB * ticks */
-    int32_t tau_f_max_sum;      /* clamp on |sum| */
-    upr_qgain_t kf_dt;          /* K_f dt 2^-10 in torque LSB per sum LSB */
-    upr_qgain_t rate_scale;     /* 1/dt, Q8.23 rate LSB per Q3.28 angle LSB */
-    int32_t rate_alpha_q30;     /* filter coefficient, Q1.30 in (0, 2^30] */
-    int32_t asym_ratio_q30;     /* (l_T - l_H)/(l_T + l_H), Q1.30 */
-    upr_qforce_t e_bias_n;      /* e = (1 - r) F_H - (1 + r) F_T + bias */
-    upr_qforce_t weight_n;      /* m g, Q21.10 (the options) */
-    int32_t along_k_q16;        /* 2 h_ankle / (l_T + l_H), Q15.16 */
-    upr_qforce_t foot_w_n;      /* 2 h_foot m g / (l_T + l_H), Q21.10 */
+    int32_t tau_f_sum;      /* integrator, force LSB * ticks */
+    int32_t tau_f_max_sum;  /* clamp on |sum| */
+    upr_qgain_t kf_dt;      /* K_f dt 2^-10 in torque LSB per sum LSB */
+    upr_qgain_t rate_scale; /* 1/dt, Q8.23 rate LSB per Q3.28 angle LSB */
+    int32_t rate_alpha_q30; /* filter coefficient, Q1.30 in (0, 2^30] */
+    int32_t asym_ratio_q30; /* (l_T - l_H)/(l_T + l_H), Q1.30 */
+    upr_qforce_t e_bias_n;  /* e = (1 - r) F_H - (1 + r) F_T + bias */
+    upr_qforce_t weight_n;  /* m g, Q21.10 (the options) */
+    int32_t along_k_q16;    /* 2 h_ankle / (l_T + l_H), Q15.16 */
+    upr_qforce_t foot_w_n;  /* 2 h_foot m g / (l_T + l_H), Q21.10 */
     upr_qang_t theta_prev_rad;
     upr_qrate_t theta_dot_radps;
     uint32_t contact_low_ticks;
     uint32_t latched;
-    uint32_t skipped_ticks;     /* periods without a sample before the next step */
+    uint32_t skipped_ticks; /* periods without a sample before the next step */
     bool primed;
     bool ready;
 } upr_controller_q_t;
