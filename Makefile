@@ -143,7 +143,7 @@ gen: $(GEN)/stamp
 # ---------------------------------------------------------------- firmware (host port)
 FW_INC := -Ilib/include -Ifirmware/app -Ifirmware/hal -isystem $(GEN)/can -isystem $(GEN)/mavlink
 FW_WARN := -std=c99 -Wall -Wextra -Werror -Wconversion -Wdouble-promotion -Wshadow -Wno-address-of-packed-member
-FW_APP_SRC := firmware/app/upr_app.c firmware/app/upr_e2e.c firmware/app/upr_guard.c
+FW_APP_SRC := $(wildcard firmware/app/*.c)
 FW_APP_HDR := $(wildcard firmware/app/*.h firmware/app/*.def firmware/hal/*.h)
 $(BUILD)/host/fw/upright_can.o: $(GEN)/stamp
 	@mkdir -p $(@D)
@@ -403,7 +403,7 @@ BENCH_MCU := $(BUILD)/bench_mcu
 BENCH_MCU_SRC := $(wildcard bench/mcu/*.c)
 BENCH_MCU_HDR := $(wildcard bench/mcu/*.h)
 BENCH_LIB := upr_common upr_f32 upr_q upr_analysis
-BENCH_FW := upr_app upr_e2e upr_guard
+BENCH_FW := $(patsubst firmware/app/%.c,%,$(FW_APP_SRC))
 define bench_mcu_core
 $(BENCH_MCU)/$(1)/lib/%.o: lib/src/%.c $(LIB_HDR)
 	@mkdir -p $$(@D)

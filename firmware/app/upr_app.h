@@ -39,8 +39,15 @@
  * the motor command, and samples get none of their own.
  *
  * Variant: the fixed-point controller by default; -DUPR_APP_F32 selects the
- * float one. Parameters are floats (PARAM_* speak float) and are converted
- * to the variant's formats when applied.
+ * float one (upr_variant.h, the one place that knows). Parameters are floats
+ * (PARAM_* speak float) and are converted to the variant's formats when
+ * applied.
+ *
+ * Units (firmware/app): upr_state.c the state machine and the control task,
+ * upr_params.c the parameter table and pushes, upr_link_can.c and
+ * upr_link_mav.c the two links, upr_variant.c the adapter to the library's
+ * variant, upr_fmt.c text without printf, upr_e2e.c and upr_guard.c the
+ * receive checks; upr_app_internal.h is what they share.
  */
 #ifndef UPR_APP_H
 #define UPR_APP_H
@@ -52,6 +59,7 @@
 #include "upright/upright.h"
 #include "upr_e2e.h"
 #include "upr_guard.h"
+#include "upr_variant.h"
 #include "upright/mavlink.h"
 
 #ifdef __cplusplus
@@ -121,14 +129,8 @@ typedef struct {
     upr_state_t state;
     upr_fault_t fault;
     float param[UPR_P_COUNT];
-#ifdef UPR_APP_F32
-    upr_controller_f32_t ctl;
-#else
-    upr_controller_q_t ctl;
-    int64_t enc_k;   /* theta_q28 = enc * enc_k >> 20 */
-    int32_t npc_q26; /* cell force Q21.10 = (count - zero) * npc_q26 >> 16 */
-#endif
-    int32_t enc_cpr; /* ENC_CPR, LC_ZERO and 2 pi / ENC_CPR of the parameters in force */
+    upr_variant_t var; /* the controller, of the variant upr_variant.h selects */
+    int32_t enc_cpr;   /* ENC_CPR, LC_ZERO and 2 pi / ENC_CPR of the parameters in force */
     int32_t lc_zero;
     float rad_per_count;
     upr_sample_t sample; /* latest complete, valid sample */

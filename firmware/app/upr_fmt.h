@@ -1,0 +1,17 @@
+/* Upright firmware: text without printf (keeps newlib-nano's float
+ * formatting out of the images). Internal to the app. */
+#ifndef UPR_FMT_H
+#define UPR_FMT_H
+
+#include <stddef.h>
+
+/** Append s to buf (capacity cap incl. the NUL), returning the new length. */
+size_t upr_fmt_str(char *buf, size_t len, size_t cap, const char *s);
+
+/** Append v with 4 decimals ("nan", "big" beyond 4e9), returning the new length. */
+size_t upr_fmt_float(char *buf, size_t len, size_t cap, float v);
+
+/** strnlen, which C99 lacks. */
+size_t upr_fmt_strnlen(const char *s, size_t max);
+
+#endif

@@ -1,0 +1,194 @@
+/* Upright firmware: the CAN link (firmware/proto/upright.dbc through the
+ * cantools codec, E2E profile 1 on every real-time frame); see upr_app.h. */
+#include "upr_app_internal.h"
+
+#include <string.h>
+
+static int16_t sat16(int32_t v)
+{
+    if (v > INT16_MAX) {
+        return INT16_MAX;
+    }
+    if (v < INT16_MIN) {
+        return INT16_MIN;
+    }
+    return (int16_t)v;
+}
+
+static int16_t torque_raw(float tau_nm)
+{
+    /* the DBC's TAU scale: UPR_CAN_TORQUE_TAU_PER_UNIT counts per N*m */
+    const float r = tau_nm * (float)UPR_CAN_TORQUE_TAU_PER_UNIT;
+    if (!(r == r)) {
+        return 0;
+    }
+    if (r >= 32767.0f) {
+        return INT16_MAX;
+    }
+    if (r <= -32768.0f) {
+        return INT16_MIN;
+    }
+    return sat16((int32_t)(r < 0.0f ? r - 0.5f : r + 0.5f));
+}
+
+void upr_link_can_torque(upr_app_t *app)
+{
+    const upr_app_out_t *o = &app->out;
+    struct upright_torque_t m;
+    uint8_t f[8];
+    (void)upright_torque_init(&m);
+    m.sample_idx = (uint8_t)(app->sample.idx & 0x0Fu);
+    m.tau = torque_raw(o->tau_nm);
+    m.tau_theta = torque_raw(o->tau_theta_nm);
+    m.tau_force = torque_raw(o->tau_force_nm);
+    (void)upright_torque_pack(f, &m, sizeof f);
+    upr_e2e_protect(UPR_CAN_TORQUE_DATA_ID, app->tx_counter[TX_TORQUE], f);
+    app->tx_counter[TX_TORQUE] = (uint8_t)((app->tx_counter[TX_TORQUE] + 1u) % UPR_E2E_COUNTER_MOD);
+    upr_hal_can_send(UPR_CAN_TORQUE_ID, f, 8u);
+}
+
+void upr_link_can_status(upr_app_t *app)
+{
+    struct upright_status_t m;
+    uint8_t f[8];
+    (void)upright_status_init(&m);
+    m.state = (uint8_t)app->state;
+    m.flags = upr_app_telemetry_flags(app);
+    m.rej_id = (uint8_t)(app->rejects[UPR_LINK_CAN][UPR_REJ_UNKNOWN] & 0xFFu);
+    m.rej_len = (uint8_t)(app->rejects[UPR_LINK_CAN][UPR_REJ_LENGTH] & 0xFFu);
+    m.rej_crc = (uint8_t)(app->rejects[UPR_LINK_CAN][UPR_REJ_CRC] & 0xFFu);
+    m.rej_seq = (uint8_t)(app->rejects[UPR_LINK_CAN][UPR_REJ_SEQ] & 0xFFu);
+    (void)upright_status_pack(f, &m, sizeof f);
+    upr_e2e_protect(UPR_CAN_STATUS_DATA_ID, app->tx_counter[TX_STATUS], f);
+    app->tx_counter[TX_STATUS] = (uint8_t)((app->tx_counter[TX_STATUS] + 1u) % UPR_E2E_COUNTER_MOD);
+    upr_hal_can_send(UPR_CAN_STATUS_ID, f, 8u);
+}
+
+void upr_link_can_heartbeat(upr_app_t *app, uint32_t now)
+{
+    struct upright_heartbeat_t m;
+    uint8_t f[8];
+    (void)upright_heartbeat_init(&m);
+    m.uptime_ms = upr_elapsed(now, app->boot_us) / 1000u;
+    m.state = (uint8_t)app->state;
+    m.fault_cause = (uint8_t)app->fault;
+    m.proto_version = PROTO_VERSION;
+    m.variant = UPR_VARIANT_F32 ? 1u : 0u;
+    (void)upright_heartbeat_pack(f, &m, sizeof f);
+    upr_hal_can_send(UPR_CAN_HEARTBEAT_ID, f, 8u);
+}
+
+/* PARAM_SET over CAN: set by index, answer PARAM_VALUE with the value in
+ * force (IEEE-754 bits) and whether it was accepted. An index past the table
+ * is answered with ACCEPTED 0 and value 0. */
+void upr_link_can_param_value(upr_app_t *app, uint8_t index, float value, bool accepted)
+{
+    struct upright_param_value_t out;
+    uint8_t f[8];
+    (void)upright_param_value_init(&out);
+    out.index = index;
+    memcpy(&out.value_bits, &value, sizeof out.value_bits);
+    out.accepted = accepted ? 1u : 0u;
+    (void)upright_param_value_pack(f, &out, sizeof f);
+    upr_e2e_protect(UPR_CAN_PARAM_VALUE_DATA_ID, app->tx_counter[TX_PARAM_VALUE], f);
+    app->tx_counter[TX_PARAM_VALUE] = (uint8_t)((app->tx_counter[TX_PARAM_VALUE] + 1u) % UPR_E2E_COUNTER_MOD);
+    upr_hal_can_send(UPR_CAN_PARAM_VALUE_ID, f, 8u);
+}
+
+static void can_param_set(upr_app_t *app, const uint8_t data[8])
+{
+    struct upright_param_set_t in;
+    float v, now_v = 0.0f;
+    bool ok = false;
+    (void)upright_param_set_unpack(&in, data, 8u);
+    memcpy(&v, &in.value_bits, sizeof v);
+    if (in.index < (uint8_t)UPR_P_COUNT) {
+        char why[UPR_WHY_LEN]; /* CAN has no room for the reason; MAVLink's STATUSTEXT carries it */
+        ok = upr_app_param_set(app, upr_param_name(in.index), v, why);
+        now_v = app->staging ? app->staged[in.index] : app->param[in.index];
+    }
+    upr_link_can_param_value(app, in.index, now_v, ok);
+}
+
+/* Longer than the rest, on purpose: the id switch, then the checks in the
+ * order the README states them (length, E2E), then the dispatch, read top
+ * to bottom in one place. */
+void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dlc)
+{
+    int rx;
+    uint16_t data_id;
+    uint8_t expect;
+    uint32_t *rej = app->rejects[UPR_LINK_CAN];
+    switch (id) {
+    case UPR_CAN_SENSOR_A_ID:
+        rx = RX_SENSOR_A;
+        data_id = UPR_CAN_SENSOR_A_DATA_ID;
+        expect = UPR_CAN_SENSOR_A_DLC;
+        break;
+    case UPR_CAN_SENSOR_B_ID:
+        rx = RX_SENSOR_B;
+        data_id = UPR_CAN_SENSOR_B_DATA_ID;
+        expect = UPR_CAN_SENSOR_B_DLC;
+        break;
+    case UPR_CAN_COMMAND_ID:
+        rx = RX_COMMAND;
+        data_id = UPR_CAN_COMMAND_DATA_ID;
+        expect = UPR_CAN_COMMAND_DLC;
+        break;
+    case UPR_CAN_PARAM_SET_ID:
+        rx = RX_PARAM_SET;
+        data_id = UPR_CAN_PARAM_SET_DATA_ID;
+        expect = UPR_CAN_PARAM_SET_DLC;
+        break;
+    default: rej[UPR_REJ_UNKNOWN]++; return;
+    }
+    if (dlc != expect || data == NULL) {
+        rej[UPR_REJ_LENGTH]++;
+        return;
+    }
+    {
+        upr_e2e_rx_t *e = &app->e2e_rx[rx];
+        const upr_e2e_status_t st = upr_e2e_check(e, data_id, data);
+        if (!upr_e2e_usable(e, st)) {
+            rej[st == UPR_E2E_ERROR ? UPR_REJ_CRC : UPR_REJ_SEQ]++;
+            if (e->invalid && (rx == RX_SENSOR_A || rx == RX_SENSOR_B) && app->state == UPR_STATE_ACTIVE) {
+                upr_app_set_state(app, UPR_STATE_FAULT, UPR_FAULT_E2E);
+            }
+            return;
+        }
+    }
+    app->heard[UPR_LINK_CAN] = true;
+    if (rx == RX_SENSOR_A) {
+        struct upright_sensor_a_t a;
+        (void)upright_sensor_a_unpack(&a, data, 8u);
+        app->part.have_a = true;
+        app->part.idx = a.sample_idx;
+        app->part.enc = a.enc_count;
+        app->part.lc1 = a.lc1_count;
+        app->part.lc2 = a.lc2_count;
+    } else if (rx == RX_SENSOR_B) {
+        struct upright_sensor_b_t b;
+        (void)upright_sensor_b_unpack(&b, data, 8u);
+        if (app->part.have_a && app->part.idx == b.sample_idx) {
+            upr_sample_t s;
+            memset(&s, 0, sizeof s);
+            s.idx = b.sample_idx;
+            s.enc = app->part.enc;
+            s.lc[0] = app->part.lc1;
+            s.lc[1] = app->part.lc2;
+            s.lc[2] = b.lc3_count;
+            s.lc[3] = b.lc4_count;
+            s.age_us = b.age_us;
+            s.link = UPR_LINK_CAN;
+            app->part.have_a = false;
+            upr_app_on_sample(app, &s);
+        }
+        /* a B without its A is dropped: both passed E2E, so nothing is counted */
+    } else if (rx == RX_COMMAND) {
+        struct upright_command_t c;
+        (void)upright_command_unpack(&c, data, 8u);
+        upr_app_command(app, (upr_cmd_t)c.cmd, UPR_LINK_CAN);
+    } else {
+        can_param_set(app, data);
+    }
+}

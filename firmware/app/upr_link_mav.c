@@ -1,0 +1,310 @@
+/* Upright firmware: the MAVLink link (firmware/proto/upright.xml through
+ * mavgen's C headers; per-sender sequences, signing); see upr_app.h. */
+#include "upr_app_internal.h"
+
+#include <string.h>
+
+static void mav_send(upr_app_t *app)
+{
+    uint8_t buf[MAVLINK_MAX_PACKET_LEN];
+    const uint16_t n = mavlink_msg_to_send_buffer(buf, &app->mav_tx);
+    upr_hal_serial_write(buf, n);
+}
+
+void upr_link_mav_statustext(upr_app_t *app, uint8_t severity, const char *text)
+{
+    char t[50];
+    if (!app->heard[UPR_LINK_MAV]) {
+        return;
+    }
+    /* MAVLink's text is NUL-padded, and unterminated when all 50 are used */
+    memset(t, 0, sizeof t);
+    memcpy(t, text, upr_fmt_strnlen(text, sizeof t));
+    app->statustext_id++;
+    (void)mavlink_msg_statustext_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
+                                             severity, t, 0u, 0u);
+    mav_send(app);
+}
+
+void upr_link_mav_torque(upr_app_t *app)
+{
+    const upr_app_out_t *o = &app->out;
+    (void)mavlink_msg_upr_torque_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
+                                             app->sample.idx, app->motor_nm, o->tau_theta_nm, o->tau_force_nm,
+                                             upr_app_telemetry_flags(app), (uint8_t)app->state,
+                                             app->cfg.sim_clock ? app->sim_tick : 0u);
+    mav_send(app);
+}
+
+void upr_link_mav_health(upr_app_t *app, uint32_t now)
+{
+    uint32_t st[UPR_E2E_STATUS_COUNT];
+    unsigned k, c;
+    uint8_t invalid = 0u;
+    const upr_health_t *h = &app->health;
+    if (!app->heard[UPR_LINK_MAV]) {
+        return;
+    }
+    for (c = 0u; c < (unsigned)UPR_E2E_STATUS_COUNT; c++) {
+        st[c] = 0u;
+        for (k = 0u; k < 4u; k++) {
+            st[c] += app->e2e_rx[k].count[c];
+        }
+    }
+    for (k = 0u; k < 4u; k++) {
+        invalid = (uint8_t)(invalid | (app->e2e_rx[k].invalid ? (1u << k) : 0u));
+    }
+    (void)mavlink_msg_upr_health_pack_status(
+        app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
+        upr_elapsed(now, app->boot_us) / 1000u, st[UPR_E2E_OK], st[UPR_E2E_OK_SOME_LOST], st[UPR_E2E_REPEATED],
+        st[UPR_E2E_WRONG_SEQUENCE], st[UPR_E2E_ERROR], h->rej_range, h->rej_glitch, h->stale_events, h->overruns,
+        h->max_gap_us, upr_elapsed(h->last_valid_us, app->boot_us) / 1000u, h->unhandled, h->gaps, h->can_error_passive,
+        h->can_bus_off, h->rej_signature, app->mav_lost, (uint8_t)app->fault, (uint8_t)app->state,
+        (uint8_t)app->can_bus, invalid);
+    mav_send(app);
+}
+
+void upr_link_mav_telemetry(upr_app_t *app, uint32_t now)
+{
+    if (app->heard[UPR_LINK_MAV] && upr_elapsed(now, app->last_telemetry_us) >= TELEMETRY_PERIOD_US) {
+        const uint32_t *r = app->rejects[UPR_LINK_MAV];
+        app->last_telemetry_us = now;
+        (void)mavlink_msg_upr_telemetry_pack_status(
+            app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
+            upr_elapsed(now, app->boot_us) / 1000u, app->out.tau_f_ns, app->out.theta_dot_radps, app->samples_ok,
+            r[UPR_REJ_UNKNOWN], r[UPR_REJ_LENGTH], r[UPR_REJ_CRC], r[UPR_REJ_SEQ], upr_app_telemetry_flags(app),
+            (uint8_t)app->state, (uint8_t)app->fault);
+        mav_send(app);
+        upr_link_mav_health(app, now);
+    }
+}
+
+void upr_link_mav_heartbeat(upr_app_t *app)
+{
+    const uint8_t st = app->state == UPR_STATE_ACTIVE  ? MAV_STATE_ACTIVE
+                       : app->state == UPR_STATE_FAULT ? MAV_STATE_CRITICAL
+                                                       : MAV_STATE_STANDBY;
+    (void)mavlink_msg_heartbeat_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
+                                            MAV_TYPE_GENERIC, MAV_AUTOPILOT_INVALID,
+                                            app->state == UPR_STATE_ACTIVE ? MAV_MODE_FLAG_SAFETY_ARMED : 0u,
+                                            (uint32_t)app->state, st);
+    mav_send(app);
+}
+
+void upr_link_mav_param_value(upr_app_t *app, unsigned i, float value)
+{
+    char id[16];
+    size_t k;
+    const char *name = upr_param_name(i);
+    memset(id, 0, sizeof id);
+    for (k = 0u; k < sizeof id && name[k] != '\0'; k++) {
+        id[k] = name[k];
+    }
+    (void)mavlink_msg_param_value_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status,
+                                              &app->mav_tx, id, value, MAV_PARAM_TYPE_REAL32, (uint16_t)UPR_P_COUNT,
+                                              (uint16_t)i);
+    mav_send(app);
+}
+
+static void param_value(upr_app_t *app, unsigned i)
+{
+    upr_link_mav_param_value(app, i, app->param[i]);
+}
+
+/* One case per message the node handles; long because the dispatch stays
+ * in one switch, each case short. */
+static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
+{
+    switch (msg->msgid) {
+    case MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE: {
+        mavlink_upr_sensor_sample_t m;
+        upr_sample_t s;
+        unsigned i;
+        mavlink_msg_upr_sensor_sample_decode(msg, &m);
+        memset(&s, 0, sizeof s);
+        s.idx = m.sample_idx;
+        s.enc = m.encoder_count;
+        for (i = 0u; i < 4u; i++) {
+            s.lc[i] = m.loadcell_count[i];
+        }
+        s.age_us = m.age_us;
+        s.link = UPR_LINK_MAV;
+        upr_app_on_sample(app, &s);
+        break;
+    }
+    case MAVLINK_MSG_ID_UPR_COMMAND: {
+        mavlink_upr_command_t m;
+        mavlink_msg_upr_command_decode(msg, &m);
+        upr_app_command(app, (upr_cmd_t)m.command, UPR_LINK_MAV);
+        break;
+    }
+    case MAVLINK_MSG_ID_PARAM_REQUEST_LIST: {
+        unsigned i;
+        for (i = 0u; i < (unsigned)UPR_P_COUNT; i++) {
+            param_value(app, i);
+        }
+        break;
+    }
+    case MAVLINK_MSG_ID_PARAM_REQUEST_READ: {
+        mavlink_param_request_read_t m;
+        char id[17];
+        int i;
+        mavlink_msg_param_request_read_decode(msg, &m);
+        memcpy(id, m.param_id, 16);
+        id[16] = '\0';
+        i = (m.param_index >= 0) ? (int)m.param_index : upr_app_param_index(id);
+        if (i >= 0 && i < (int)UPR_P_COUNT) {
+            param_value(app, (unsigned)i);
+        } else {
+            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, "PARAM_REQUEST_READ: unknown parameter");
+        }
+        break;
+    }
+    case MAVLINK_MSG_ID_PARAM_SET: {
+        mavlink_param_set_t m;
+        char id[17];
+        char why[UPR_WHY_LEN];
+        int i;
+        mavlink_msg_param_set_decode(msg, &m);
+        memcpy(id, m.param_id, 16);
+        id[16] = '\0';
+        i = upr_app_param_index(id);
+        if (!upr_app_param_set(app, id, m.param_value, why)) {
+            char t[51];
+            size_t n = upr_fmt_str(t, 0u, sizeof t, id);
+            n = upr_fmt_str(t, n, sizeof t, " refused: ");
+            (void)upr_fmt_str(t, n, sizeof t, why);
+            upr_link_mav_statustext(app, MAV_SEVERITY_ERROR, t);
+        }
+        if (i >= 0) {
+            /* the value in force, old or new (staged, during a push) */
+            upr_link_mav_param_value(app, (unsigned)i, app->staging ? app->staged[i] : app->param[i]);
+        }
+        break;
+    }
+    case MAVLINK_MSG_ID_UPR_SIM_TICK: {
+        mavlink_upr_sim_tick_t m;
+        if (!app->cfg.sim_clock) {
+            app->health.unhandled++; /* a robot's clock is its own */
+            break;
+        }
+        mavlink_msg_upr_sim_tick_decode(msg, &m);
+        app->sim_us = (uint32_t)m.time_us;
+        app->sim_tick = m.tick;
+        if (!app->sim_synced) {
+            /* the first tick after boot is the boot, on the simulator's clock: uptime
+             * counts from it (a reset mid-run shows as uptime going back) */
+            app->sim_synced = true;
+            app->boot_us = app->last_status_us = app->last_hb_us = app->last_tick_us = app->last_telemetry_us =
+                app->sim_us;
+        }
+        upr_app_poll(app);
+        upr_app_send_torque(app, UPR_LINK_MAV); /* the motor command in force at this tick */
+        break;
+    }
+    default:
+        app->health.unhandled++; /* HEARTBEAT and others: valid, not for this node; not an error */
+        break;
+    }
+}
+
+/* The last sequence number of the current frame's sender, which becomes this
+ * frame's; fresh: a sender not seen before (it takes the oldest slot when
+ * all are used). */
+static uint8_t mav_peer_last(upr_app_t *app, bool *fresh)
+{
+    const uint8_t sys = app->mav_msg.sysid, comp = app->mav_msg.compid;
+    unsigned i;
+    uint8_t last;
+    for (i = 0u; i < (unsigned)UPR_MAV_PEERS; i++) {
+        if (app->mav_peer[i].used && app->mav_peer[i].sysid == sys && app->mav_peer[i].compid == comp) {
+            break;
+        }
+    }
+    if (i == (unsigned)UPR_MAV_PEERS) {
+        i = app->mav_peer_next;
+        app->mav_peer_next = (uint8_t)((app->mav_peer_next + 1u) % (unsigned)UPR_MAV_PEERS);
+        app->mav_peer[i].used = true;
+        app->mav_peer[i].sysid = sys;
+        app->mav_peer[i].compid = comp;
+        *fresh = true;
+    }
+    last = app->mav_peer[i].last_seq;
+    app->mav_peer[i].last_seq = app->mav_msg.seq;
+    return last;
+}
+
+/* With signing on, what may still come unsigned: nothing that changes the node. */
+static bool accept_unsigned(const mavlink_status_t *status, uint32_t msgid)
+{
+    (void)status;
+    return msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE || msgid == MAVLINK_MSG_ID_UPR_SIM_TICK ||
+           msgid == MAVLINK_MSG_ID_HEARTBEAT || msgid == MAVLINK_MSG_ID_PARAM_REQUEST_LIST ||
+           msgid == MAVLINK_MSG_ID_PARAM_REQUEST_READ;
+}
+
+void upr_app_set_signing_key(upr_app_t *app, const uint8_t key[32])
+{
+    if (key == NULL) {
+        app->mav_rx_status.signing = NULL;
+        app->mav_rx_status.signing_streams = NULL;
+        app->mav_tx_status.signing = NULL;
+        return;
+    }
+    memset(&app->mav_signing, 0, sizeof app->mav_signing);
+    memset(&app->mav_streams, 0, sizeof app->mav_streams);
+    memcpy(app->mav_signing.secret_key, key, sizeof app->mav_signing.secret_key);
+    app->mav_signing.flags = MAVLINK_SIGNING_FLAG_SIGN_OUTGOING;
+    app->mav_signing.accept_unsigned_callback = accept_unsigned;
+    /* no clock of the wall: the timestamp starts at 0 and follows the newest signed frame heard */
+    app->mav_rx_status.signing = &app->mav_signing;
+    app->mav_rx_status.signing_streams = &app->mav_streams;
+    app->mav_tx_status.signing = &app->mav_signing;
+}
+
+void upr_app_serial_rx(upr_app_t *app, const uint8_t *data, size_t len)
+{
+    size_t k;
+    uint32_t *rej = app->rejects[UPR_LINK_MAV];
+    for (k = 0u; k < len; k++) {
+        mavlink_status_t st;
+        const uint8_t c = data[k];
+        const uint8_t r = mavlink_frame_char_buffer(&app->mav_rx, &app->mav_rx_status, c, &app->mav_msg, &st);
+        if (r == MAVLINK_FRAMING_INCOMPLETE) {
+            continue;
+        }
+        {
+            const mavlink_msg_entry_t *e = mavlink_get_msg_entry(app->mav_msg.msgid);
+            if (e == NULL) {
+                rej[UPR_REJ_UNKNOWN]++;
+            } else if (app->mav_msg.len > e->max_msg_len) {
+                rej[UPR_REJ_LENGTH]++;
+            } else if (r == MAVLINK_FRAMING_BAD_SIGNATURE) {
+                app->health.rej_signature++;
+            } else if (r != MAVLINK_FRAMING_OK) {
+                rej[UPR_REJ_CRC]++;
+            } else {
+                /* Sequence numbers belong to each sender. The sample stream is strict: a
+                 * sample after a gap or a repeat is rejected (and the sender's sequence
+                 * resynchronised: one loss costs one rejection). For other messages a gap
+                 * is loss to report, not a reason to drop a ground station's PARAM_SET. */
+                const uint8_t seq = app->mav_msg.seq;
+                bool fresh = false;
+                const uint8_t gap = (uint8_t)(seq - (uint8_t)(mav_peer_last(app, &fresh) + 1u));
+                const bool sample = app->mav_msg.msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE;
+                if (!fresh && gap != 0u && sample) {
+                    rej[UPR_REJ_SEQ]++;
+                } else {
+                    if (!fresh && gap != 0u && gap < 128u) {
+                        app->mav_lost += gap;
+                    }
+                    app->heard[UPR_LINK_MAV] = true;
+                    on_mav_message(app, &app->mav_msg);
+                }
+            }
+        }
+        /* A bad frame leaves the parser IDLE after its last byte. (Unlike
+         * mavlink_parse_char, do not re-read that byte as a new STX: the frame
+         * was complete, and a CRC byte of 0xFD would swallow the next frame.) */
+    }
+}

@@ -1,0 +1,430 @@
+/* Upright firmware: the state machine and the control task; see upr_app.h. */
+#include "upr_app_internal.h"
+
+#include <string.h>
+
+static float absf(float x)
+{
+    return x < 0.0f ? -x : x;
+}
+
+const char *upr_state_name(upr_state_t s)
+{
+    switch (s) {
+    case UPR_STATE_BOOT: return "BOOT";
+    case UPR_STATE_IDLE: return "IDLE";
+    case UPR_STATE_ACTIVE: return "ACTIVE";
+    case UPR_STATE_FAULT: return "FAULT";
+    default: return "?";
+    }
+}
+
+uint32_t upr_app_now_us(const upr_app_t *app)
+{
+    return app->cfg.sim_clock ? app->sim_us : upr_hal_time_us();
+}
+
+/* The motor command: every change goes through here, so that the command in
+ * force is known (sim-clock replies report it). */
+void upr_app_motor(upr_app_t *app, float tau_nm)
+{
+    app->motor_nm = tau_nm;
+    upr_hal_motor_torque(tau_nm);
+}
+
+void upr_app_port_fault(upr_app_t *app, const char *why)
+{
+    app->port_fault = (why != NULL) ? why : "port fault";
+    app->state = UPR_STATE_IDLE; /* so that set_state reports the change */
+    upr_app_set_state(app, UPR_STATE_FAULT, UPR_FAULT_PORT);
+    upr_link_mav_statustext(app, MAV_SEVERITY_CRITICAL, app->port_fault);
+}
+
+void upr_app_can_bus_state(upr_app_t *app, upr_can_bus_t state)
+{
+    if (state == app->can_bus) {
+        return;
+    }
+    app->can_bus = state;
+    if (state == UPR_CAN_ERROR_PASSIVE) {
+        app->health.can_error_passive++;
+        upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, "CAN error-passive");
+    } else if (state == UPR_CAN_BUS_OFF) {
+        app->health.can_bus_off++;
+        if (app->state != UPR_STATE_FAULT) {
+            upr_app_set_state(app, UPR_STATE_FAULT,
+                              UPR_FAULT_BUS_OFF); /* safe state from IDLE too: no ARM on a dead bus */
+        }
+    }
+}
+
+uint32_t upr_app_total_rejects(const upr_app_t *app)
+{
+    uint32_t total = 0u;
+    unsigned l, c;
+    for (l = 0u; l < (unsigned)UPR_LINK_COUNT; l++) {
+        for (c = 0u; c < (unsigned)UPR_REJ_COUNT; c++) {
+            total += app->rejects[l][c];
+        }
+    }
+    return total;
+}
+
+uint16_t upr_app_telemetry_flags(const upr_app_t *app)
+{
+    uint32_t f = app->out.flags & 0x03FFu;
+    if (app->fault == UPR_FAULT_WATCHDOG) {
+        f |= UPR_APP_FLAG_WATCHDOG;
+    }
+    if (upr_app_total_rejects(app) != app->rejects_at_status) {
+        f |= UPR_APP_FLAG_REJECTS;
+    }
+    if (app->guard.stuck_mask != 0u) {
+        f |= UPR_APP_FLAG_STALE;
+    }
+    if (app->can_bus != UPR_CAN_ERROR_ACTIVE) {
+        f |= UPR_APP_FLAG_CAN_PASSIVE;
+    }
+    if (UPR_VARIANT_F32) {
+        f |= UPR_APP_FLAG_F32;
+    }
+    return (uint16_t)f;
+}
+
+void upr_app_send_torque(upr_app_t *app, upr_link_t link)
+{
+    if (link == UPR_LINK_CAN) {
+        upr_link_can_torque(app);
+    } else {
+        upr_link_mav_torque(app);
+    }
+    app->replies++;
+}
+
+static void send_status(upr_app_t *app, uint32_t now)
+{
+    if (app->heard[UPR_LINK_CAN]) {
+        upr_link_can_status(app);
+    }
+    upr_link_mav_telemetry(app, now);
+    app->rejects_at_status = upr_app_total_rejects(app);
+}
+
+/* HEARTBEAT on every link from boot, heard or not (as MAVLink vehicles and
+ * DroneCAN/CANopen nodes announce themselves): a ground station that is not
+ * ours sees the node without speaking first. It commands nothing. */
+static void send_heartbeat(upr_app_t *app, uint32_t now)
+{
+    upr_link_can_heartbeat(app, now);
+    upr_link_mav_heartbeat(app);
+}
+
+void upr_app_set_state(upr_app_t *app, upr_state_t s, upr_fault_t cause)
+{
+    if (app->state == s) {
+        return;
+    }
+    const uint32_t now = upr_app_now_us(app);
+    app->state = s;
+    if (s == UPR_STATE_FAULT) {
+        app->fault = cause;
+        upr_app_motor(app, 0.0f);
+        upr_link_mav_statustext(app, MAV_SEVERITY_CRITICAL,
+                                cause == UPR_FAULT_WATCHDOG  ? "FAULT: watchdog, no valid sample"
+                                : cause == UPR_FAULT_TILT    ? "FAULT: fall, |theta| beyond THETA_LIMIT"
+                                : cause == UPR_FAULT_CONTACT ? "FAULT: foot contact lost"
+                                : cause == UPR_FAULT_STALE   ? "FAULT: stale, a loadcell value stuck"
+                                : cause == UPR_FAULT_E2E     ? "FAULT: E2E, sample channel invalid"
+                                : cause == UPR_FAULT_BUS_OFF ? "FAULT: CAN bus-off"
+                                : cause == UPR_FAULT_PORT    ? "FAULT: the board's own check failed"
+                                                             : "FAULT: control loop overrun");
+        upr_link_mav_health(app, now); /* the cause, before the node may go silent */
+    } else if (s != UPR_STATE_ACTIVE) {
+        upr_app_motor(app, 0.0f);
+    }
+    if (s != UPR_STATE_FAULT) {
+        app->fault = UPR_FAULT_NONE;
+    }
+    app->last_status_us = now - STATUS_PERIOD_US; /* report the change at once */
+}
+
+static void control_step(upr_app_t *app, uint32_t now)
+{
+    upr_app_out_t *o = &app->out;
+    const upr_sample_t *s = &app->sample;
+    const uint32_t age_us = upr_elapsed(now, s->rx_us) + s->age_us;
+    const uint32_t age_ticks =
+        app->cfg.lockstep ? (uint32_t)s->age_us / app->cfg.period_us : age_us / app->cfg.period_us;
+    if (app->stepped) {
+        /* the dt guard: the library integrates with a fixed period; count the
+         * steps that came late, and fault on a gap the watchdog would */
+        const uint32_t gap = upr_elapsed(now, app->last_step_us);
+        if (gap > app->health.max_gap_us) {
+            app->health.max_gap_us = gap;
+        }
+        if (gap > app->cfg.period_us + app->cfg.period_us / 2u) {
+            app->health.overruns++;
+        }
+        if (app->state == UPR_STATE_ACTIVE && gap > (uint32_t)app->param[UPR_P_WDG_MS] * 1000u) {
+            upr_app_set_state(app, UPR_STATE_FAULT, UPR_FAULT_LOOP);
+        }
+    }
+    app->stepped = true;
+    app->last_step_us = now;
+    memset(o, 0, sizeof *o);
+    if (app->state == UPR_STATE_ACTIVE) {
+        {
+            const upr_variant_scale_t sc = { app->enc_cpr, app->lc_zero, app->cfg.period_us };
+            upr_variant_step(&app->var, s, &sc, age_ticks, o);
+        }
+        if (o->flags & UPR_FLAG_FALL) {
+            upr_app_set_state(app, UPR_STATE_FAULT, (o->flags & UPR_FLAG_TILT) ? UPR_FAULT_TILT : UPR_FAULT_CONTACT);
+            o->tau_nm = 0.0f;
+        }
+    }
+    upr_app_motor(app, app->state == UPR_STATE_ACTIVE ? o->tau_nm : 0.0f);
+    if (app->state != UPR_STATE_ACTIVE) {
+        o->tau_nm = 0.0f;
+    }
+}
+
+static void decode_sample(upr_app_t *app, upr_sample_t *s)
+{
+    const float npc = app->param[UPR_P_LC_NPC];
+    const int32_t zero = app->lc_zero;
+    s->theta_rad = (float)s->enc * app->rad_per_count;
+    s->f_toe_n = (float)((int32_t)s->lc[0] - zero + (int32_t)s->lc[2] - zero) * npc;
+    s->f_heel_n = (float)((int32_t)s->lc[1] - zero + (int32_t)s->lc[3] - zero) * npc;
+}
+
+/* Samples lost before this one (by index: deterministic on any clock; CAN's
+ * index has 4 bits): the controller differentiates over the gap, so that a
+ * burst of lost frames does not kick its D term. */
+static void note_gap(upr_app_t *app, const upr_sample_t *s)
+{
+    uint32_t gap;
+    if (!app->sample.valid || !app->cfg.lockstep) {
+        return;
+    }
+    gap = s->idx - app->sample.idx - 1u;
+    if (s->link == UPR_LINK_CAN) {
+        gap &= 0x0Fu;
+    }
+    if (gap == 0u || gap >= UPR_SKIP_MAX) {
+        return; /* in order, or a repeat */
+    }
+    app->health.gaps++;
+    upr_variant_skip(&app->var, gap);
+}
+
+void upr_app_on_sample(upr_app_t *app, const upr_sample_t *s)
+{
+    const uint32_t now = upr_app_now_us(app);
+    const uint32_t periods = app->sample.valid ? upr_elapsed(now, app->last_sample_us) / app->cfg.period_us : 1u;
+    const uint8_t was_stuck = app->guard.stuck_mask;
+    app->heard[s->link] = true;
+    switch (upr_guard_check(&app->guard, s->enc, s->lc, periods)) {
+    case UPR_GUARD_OK: break;
+    case UPR_GUARD_RANGE: app->health.rej_range++; return;
+    case UPR_GUARD_GLITCH: app->health.rej_glitch++; return;
+    default: /* a loadcell stuck: the sample is stale, and feeds nothing */
+        if (was_stuck == 0u) {
+            app->health.stale_events++;
+        }
+        if (app->state == UPR_STATE_ACTIVE) {
+            upr_app_set_state(app, UPR_STATE_FAULT, UPR_FAULT_STALE);
+        }
+        return;
+    }
+    note_gap(app, s);
+    app->sample = *s;
+    app->sample.valid = true;
+    app->sample.rx_us = now;
+    decode_sample(app, &app->sample);
+    app->samples_ok++;
+    app->last_sample_us = now;
+    app->health.last_valid_us = now;
+    if (app->cfg.lockstep) {
+        control_step(app, now);
+        if (!app->cfg.sim_clock) {
+            upr_app_send_torque(app, s->link); /* in sim-clock mode the tick's reply carries it */
+        }
+    }
+}
+
+static bool posture_ok(const upr_app_t *app, uint32_t now, char why[UPR_WHY_LEN])
+{
+    const upr_sample_t *s = &app->sample;
+    if (!s->valid || upr_elapsed(now, app->last_sample_us) > (uint32_t)app->param[UPR_P_WDG_MS] * 1000u) {
+        (void)upr_fmt_str(why, 0u, UPR_WHY_LEN, "no fresh sensor sample");
+        return false;
+    }
+    if (absf(s->theta_rad) > app->param[UPR_P_CLR_THETA]) {
+        size_t n = upr_fmt_str(why, 0u, UPR_WHY_LEN, "|theta| ");
+        n = upr_fmt_float(why, n, UPR_WHY_LEN, absf(s->theta_rad));
+        n = upr_fmt_str(why, n, UPR_WHY_LEN, " > CLR_THETA ");
+        (void)upr_fmt_float(why, n, UPR_WHY_LEN, app->param[UPR_P_CLR_THETA]);
+        return false;
+    }
+    if (s->f_toe_n < app->param[UPR_P_CONTACT_MIN] || s->f_heel_n < app->param[UPR_P_CONTACT_MIN]) {
+        (void)upr_fmt_str(why, 0u, UPR_WHY_LEN, "foot contact: F_T or F_H below CONTACT_MIN");
+        return false;
+    }
+    return true;
+}
+
+/* One case per command, each with its refusal rules in place: long
+ * because the rules read together. */
+void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
+{
+    const uint32_t now = upr_app_now_us(app);
+    char why[UPR_WHY_LEN];
+    char msg[51];
+    switch (cmd) {
+    case UPR_CMD_ARM:
+        if (app->state != UPR_STATE_IDLE) {
+            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, "ARM refused: not IDLE");
+        } else if (app->staging) {
+            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, "ARM refused: a parameter push is open");
+        } else if (!posture_ok(app, now, why)) {
+            const size_t n = upr_fmt_str(msg, 0u, sizeof msg, "ARM refused: ");
+            (void)upr_fmt_str(msg, n, sizeof msg, why);
+            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, msg);
+        } else {
+            upr_variant_reset(&app->var);
+            upr_app_set_state(app, UPR_STATE_ACTIVE, UPR_FAULT_NONE);
+            upr_link_mav_statustext(app, MAV_SEVERITY_INFO, "ACTIVE");
+        }
+        break;
+    case UPR_CMD_DISARM:
+        if (app->state == UPR_STATE_ACTIVE) {
+            upr_app_set_state(app, UPR_STATE_IDLE, UPR_FAULT_NONE);
+        }
+        break;
+    case UPR_CMD_CLEAR_FAULT:
+        if (app->state != UPR_STATE_FAULT) {
+            break;
+        }
+        if (app->port_fault != NULL) {
+            const size_t n = upr_fmt_str(msg, 0u, sizeof msg, "CLEAR refused: ");
+            (void)upr_fmt_str(msg, n, sizeof msg, app->port_fault);
+            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, msg);
+        } else if (app->can_bus == UPR_CAN_BUS_OFF) {
+            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, "CLEAR refused: CAN bus-off");
+        } else if (!posture_ok(app, now, why)) {
+            const size_t n = upr_fmt_str(msg, 0u, sizeof msg, "CLEAR refused: ");
+            (void)upr_fmt_str(msg, n, sizeof msg, why);
+            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, msg);
+        } else {
+            upr_variant_reset(&app->var);
+            upr_app_set_state(app, UPR_STATE_IDLE, UPR_FAULT_NONE);
+        }
+        break;
+    case UPR_CMD_PARAM_BEGIN:
+        if (!upr_app_params_begin(app, why)) {
+            const size_t n = upr_fmt_str(msg, 0u, sizeof msg, "PARAM_BEGIN refused: ");
+            (void)upr_fmt_str(msg, n, sizeof msg, why);
+            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, msg);
+        }
+        break;
+    case UPR_CMD_PARAM_COMMIT: {
+        const bool ok = upr_app_params_commit(app, why);
+        if (!ok) {
+            const size_t n = upr_fmt_str(msg, 0u, sizeof msg, "params refused: ");
+            (void)upr_fmt_str(msg, n, sizeof msg, why);
+            upr_link_mav_statustext(app, MAV_SEVERITY_ERROR, msg);
+        } else {
+            upr_link_mav_statustext(app, MAV_SEVERITY_INFO, "params committed");
+        }
+        upr_app_send_all_params(app, link, ok); /* the values in force, whichever set that is */
+        break;
+    }
+    case UPR_CMD_PARAM_ABORT: upr_app_params_abort(app); break;
+    default:
+        if (app->cfg.on_unknown_command != NULL) {
+            app->cfg.on_unknown_command((uint8_t)cmd); /* a test build's hook, say, to hang the loop */
+        }
+        break;
+    }
+}
+
+void upr_app_send_all_params(upr_app_t *app, upr_link_t link, bool accepted)
+{
+    unsigned i;
+    for (i = 0u; i < (unsigned)UPR_P_COUNT; i++) {
+        if (link == UPR_LINK_CAN) {
+            upr_link_can_param_value(app, (uint8_t)i, app->param[i], accepted);
+        } else {
+            upr_link_mav_param_value(app, i, app->param[i]);
+        }
+    }
+}
+
+upr_app_cfg_t upr_app_default_cfg(void)
+{
+    upr_app_cfg_t c;
+    c.lockstep = true;
+    c.period_us = 1000u;
+    c.mav_sysid = 1u;
+    c.mav_compid = 1u;
+    c.sim_clock = false;
+    c.on_unknown_command = NULL;
+    return c;
+}
+
+void upr_app_init(upr_app_t *app, const upr_app_cfg_t *cfg)
+{
+    char why[UPR_WHY_LEN];
+    unsigned i;
+    memset(app, 0, sizeof *app);
+    app->cfg = *cfg;
+    if (app->cfg.period_us == 0u) {
+        app->cfg.period_us = 1000u;
+    }
+    app->state = UPR_STATE_BOOT;
+    for (i = 0u; i < (unsigned)UPR_P_COUNT; i++) {
+        app->param[i] = upr_param_default(i);
+    }
+    for (i = 0u; i < 4u; i++) {
+        upr_e2e_rx_init(&app->e2e_rx[i], (uint8_t)UPR_E2E_MAX_DELTA_DEFAULT);
+    }
+    app->boot_us = upr_app_now_us(app);
+    app->last_status_us = app->last_tick_us = app->last_telemetry_us = app->boot_us;
+    app->last_hb_us = app->boot_us - HEARTBEAT_PERIOD_US; /* the first HEARTBEAT at the first poll: "here I am" */
+    if (upr_params_apply(app, app->param, why)) {
+        app->state = UPR_STATE_IDLE;
+    } else {
+        app->state = UPR_STATE_FAULT; /* defaults refused: cannot happen unless the table is broken */
+    }
+    upr_app_motor(app, 0.0f);
+}
+
+void upr_app_poll(upr_app_t *app)
+{
+    const uint32_t now = upr_app_now_us(app);
+    const uint32_t wdg_us = (uint32_t)app->param[UPR_P_WDG_MS] * 1000u;
+    if (app->state == UPR_STATE_ACTIVE && upr_elapsed(now, app->last_sample_us) > wdg_us) {
+        upr_app_set_state(app, UPR_STATE_FAULT, UPR_FAULT_WATCHDOG);
+        memset(&app->out, 0, sizeof app->out);
+    }
+    if (!app->cfg.lockstep && upr_elapsed(now, app->last_tick_us) >= app->cfg.period_us) {
+        app->last_tick_us += app->cfg.period_us;
+        if (upr_elapsed(now, app->last_tick_us) >= app->cfg.period_us) {
+            app->last_tick_us = now; /* fell behind: do not burst to catch up */
+        }
+        if (app->sample.valid) {
+            control_step(app, now);
+            upr_app_send_torque(app, app->sample.link);
+        } else {
+            upr_app_motor(app, 0.0f);
+        }
+    }
+    if (upr_elapsed(now, app->last_status_us) >= STATUS_PERIOD_US) {
+        app->last_status_us = now;
+        send_status(app, now);
+    }
+    if (upr_elapsed(now, app->last_hb_us) >= HEARTBEAT_PERIOD_US) {
+        app->last_hb_us = now;
+        send_heartbeat(app, now);
+    }
+}
