@@ -15,10 +15,14 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 tests=(tests/hil/test_scenarios.py)
+# VCAN_K="expr": only the tests pytest -k selects (a developer's shortcut; make test runs all)
+[ -n "${VCAN_K:-}" ] && tests+=(-k "$VCAN_K")
 if ip link show vcan0 >/dev/null 2>&1 || { [ "$(id -u)" = 0 ] && modprobe vcan 2>/dev/null && ip link add dev vcan0 type vcan 2>/dev/null && ip link set up vcan0; }; then
   echo "vcan: host kernel has vcan0: SIL firmware and harness on the host"
   UPRIGHT_HIL=sil-socketcan .venv/bin/python -m pytest -q -p no:cacheprovider "${tests[@]}"
-  exit $?
+  rc=$?
+  [ -f build/vcan/bus_load.json ] && echo "vcan: bus load measured from the log: $(tr -d '\n' < build/vcan/bus_load.json)"
+  exit $rc
 fi
 kernel=$(ls -1 /boot/vmlinuz-* 2>/dev/null | sort -V | tail -n 1)
 if [ -z "$kernel" ]; then
@@ -46,4 +50,5 @@ grep "vcan_guest" "$out/guest.log"
 UPRIGHT_HIL=ext-socketcand UPRIGHT_SOCKETCAND="127.0.0.1:$port" .venv/bin/python -m pytest -q -p no:cacheprovider "${tests[@]}"
 rc=$?
 echo "vcan: firmware in the guest: $(tail -n 1 "$out/fw.log" 2>/dev/null)"
+[ -f build/vcan/bus_load.json ] && echo "vcan: bus load measured from the log: $(tr -d '\n' < build/vcan/bus_load.json)"
 exit $rc

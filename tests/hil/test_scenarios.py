@@ -107,3 +107,47 @@ def test_a_dead_controller_fails_the_shipped_criteria(name, tmp_path):
     sc = scn.load(name, {"dut.kind": "inproc", "dut.defect": "zero_torque"})
     s = runner.run(sc, tmp_path, progress=False, figure=False)
     assert not s["as_expected"], s
+
+
+CAN_LINKS = ("sil-socketcan", "ext-socketcand")
+
+
+def test_bus_load_measured_from_the_log(link, tmp_path):
+    """The bus load of the 1 kHz loop, counted from the run's own CAN log
+    (python-can's LogReader, every frame's exact bits with its stuffing;
+    hil/busload.py), not only bounded from the DBC: every tick's frames must
+    be in the log, and the measured load below the DBC's worst-case bound.
+    The figure goes to build/vcan/bus_load.json (the vcan tier prints it)."""
+    import json
+    from pathlib import Path
+
+    from hil import busload, proto
+
+    if link not in CAN_LINKS:
+        pytest.skip(f"a CAN bus log: {', '.join(CAN_LINKS)}, not {link}")
+    sc = scn.load("push_recovery", {**overrides(link), "scenario.duration_s": 2.0, "transport.log": "asc"})
+    s = runner.run(sc, tmp_path, progress=False, figure=False)
+    assert s["outcome"] == "completed", s.get("abort_reason")
+    db = proto.dbc()
+    sensor_a = db.get_message_by_name("SENSOR_A").frame_id
+    # the loop's steady load: the periodic frames; the parameter push and the
+    # commands of the setup are on demand (and the arming sends a few samples)
+    on_demand = tuple(m.frame_id for m in db.messages if not m.cycle_time)
+    m = busload.measure(tmp_path / "bus.asc", tick_id=sensor_a, skip_ids=on_demand)
+    assert s["ticks"] == 2000 and s["ticks"] <= m.ticks <= s["ticks"] + 20, (m.ticks, s["ticks"])
+    per_tick = {db.get_message_by_frame_id(i).name: round(n / m.ticks, 3) for i, n in m.by_id.items()}
+    assert per_tick["SENSOR_B"] == 1.0 and per_tick["TORQUE"] == pytest.approx(1.0, abs=0.01), per_tick
+    bound = proto.bus_load(1_000_000)["load"]
+    assert m.load(1_000_000) <= bound + 1e-9, (m.load(1_000_000), bound)
+    rec = {
+        "link": link,
+        "ticks": m.ticks,
+        "frames_per_tick": per_tick,
+        "bits_per_tick": m.per_tick(),
+        "load_1mbit": m.load(1_000_000),
+        "load_500kbit": m.load(500_000),
+        "worst_case_bound_1mbit": bound,
+    }
+    out = Path(__file__).resolve().parents[2] / "build" / "vcan"
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "bus_load.json").write_text(json.dumps(rec, indent=1) + "\n")
