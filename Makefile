@@ -8,7 +8,8 @@
 #   lint    ruff and clang-format (format checks), clang-tidy and cppcheck on lib/ and firmware/
 #   fw      firmware app tests (cmocka, both variants, ASan+UBSan), and mutants of each safety check
 #   fuzz    libFuzzer on the CAN and MAVLink input paths (FUZZ_SECONDS each), ASan+UBSan
-#   py      Python unit tests (binding, rig simulator, protocol golden vectors)
+#   py      Python unit tests (binding, rig simulator, protocol golden vectors); the wheel installed
+#           into a fresh venv and run outside the checkout
 #   bench   make bench --quick runs and writes valid JSON (benchmarks report; nothing is asserted)
 #   hil     every shipped scenario in-process and SIL over a pty; real-time loop; CLI
 #   vcan    every shipped scenario, SIL over SocketCAN vcan0 (a virtme-ng guest kernel if the host has no CAN)
@@ -321,6 +322,8 @@ format: $(VENV)/.requirements.stamp
 test-py: $(VENV)/.requirements.stamp lib $(GEN)/stamp $(BUILD)/host/proto_vectors
 	@echo "== tier py: pytest (binding, rig simulator, protocol golden vectors C <-> Python)"
 	$(PY) -m pytest -q -p no:cacheprovider tests/py
+	@echo "py: the package as a user installs it: the wheel, a fresh venv, upright run outside the checkout"
+	tests/package/check.sh $(BUILD)
 
 # ---------------------------------------------------------------- firmware unit tests
 test-fw: $(BUILD)/host/test_fw $(BUILD)/host/test_fw_f32 $(BUILD)/asan/test_fw fw-host

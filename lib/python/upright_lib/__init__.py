@@ -249,16 +249,23 @@ def _check_abi(lib: C.CDLL) -> None:
 
 
 def lib_path() -> Path:
+    """UPRIGHT_LIB if set; in a checkout, the library `make lib` builds (kept
+    current by make); else the one built into the installed package."""
     env = os.environ.get("UPRIGHT_LIB")
     if env:
         return Path(env)
-    return Path(__file__).resolve().parents[3] / "build" / "host" / "libupright.so"
+    here = Path(__file__).resolve().parent
+    checkout = here.parents[2] / "build" / "host" / "libupright.so"
+    if checkout.exists() and (here.parents[2] / "lib" / "CMakeLists.txt").exists():
+        return checkout
+    packaged = sorted(here.glob("_libupright*.so"))
+    return packaged[0] if packaged else checkout
 
 
 def _load() -> C.CDLL:
     path = lib_path()
     if not path.exists():
-        raise ImportError(f"{path} not found: build it with `make lib` (or set UPRIGHT_LIB)")
+        raise ImportError(f"{path} not found: build it with `make lib`, install the package, or set UPRIGHT_LIB")
     lib = C.CDLL(str(path))
     _check_abi(lib)
     sig = {

@@ -1,0 +1,50 @@
+"""The Python package's build steps that pyproject.toml cannot state:
+
+- the C library, compiled into the package as upright_lib/_libupright*.so (a
+  shared library that the ctypes binding loads; a setuptools extension only
+  so that pip builds it: it has no Python module init);
+- the wire schemas and the parameter table copied into hil/_schema, and the
+  dialect's pymavlink module generated there (tools/gen_proto.py), so that an
+  installed package runs outside the checkout.
+"""
+
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from setuptools import Extension, setup
+from setuptools.command.build_py import build_py
+
+ROOT = Path(__file__).resolve().parent
+SCHEMA = ("firmware/proto/upright.dbc", "firmware/proto/upright.xml", "firmware/app/upr_params.def")
+
+
+class BuildPyWithSchema(build_py):
+    def run(self):
+        super().run()
+        dst = Path(self.build_lib) / "hil" / "_schema"
+        dst.mkdir(parents=True, exist_ok=True)
+        for rel in SCHEMA:
+            shutil.copy(ROOT / rel, dst / Path(rel).name)
+        with tempfile.TemporaryDirectory() as gen:
+            subprocess.run([sys.executable, str(ROOT / "tools" / "gen_proto.py"), gen], check=True)
+            shutil.copy(Path(gen) / "py" / "upright_mav.py", dst / "upright_mav.py")
+
+
+lib = Extension(
+    "upright_lib._libupright",
+    sources=[
+        "lib/src/upr_common.c",
+        "lib/src/upr_f32.c",
+        "lib/src/upr_q.c",
+        "lib/src/upr_analysis.c",
+        "lib/python/upr_abi.c",
+    ],
+    include_dirs=["lib/include"],
+    extra_compile_args=["-std=c99", "-O2"],
+    libraries=["m"],
+)
+
+setup(ext_modules=[lib], cmdclass={"build_py": BuildPyWithSchema})
