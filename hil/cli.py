@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import signal
 import sys
 import tomllib
@@ -141,6 +142,12 @@ def _tune(a) -> int:
 def main(argv=None) -> int:
     signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `upright scenarios | head` ends quietly
     ap = argparse.ArgumentParser(prog="upright", description="Upright HIL harness")
+    ap.add_argument(
+        "--log-level",
+        default="info",
+        choices=["debug", "info", "warning", "error"],
+        help="what the harness logs on stderr (results go to stdout)",
+    )
     sub = ap.add_subparsers(dest="cmd", required=True)
     r = sub.add_parser("run", help="run a scenario")
     r.add_argument("--config", required=True, help="scenario TOML file, or the name of a shipped scenario")
@@ -192,6 +199,10 @@ def main(argv=None) -> int:
     so.add_argument("--seed", type=int, default=1)
     so.add_argument("--out", required=True)
     a = ap.parse_args(argv)
+    logging.basicConfig(
+        level=getattr(logging, a.log_level.upper()),
+        format="%(message)s" if a.log_level != "debug" else "%(levelname)s %(name)s: %(message)s",
+    )
 
     if a.cmd == "soak":
         from . import soak
@@ -216,11 +227,8 @@ def main(argv=None) -> int:
             print(f"{p.stem:28s} {s.scenario.description}")
         return 0
     if a.cmd == "reproduce":
-        import logging
-
         from . import reproduce
 
-        logging.basicConfig(level=logging.INFO, format="%(message)s")
         if a.jobs is not None and a.jobs < 1:
             print("upright reproduce: --jobs must be >= 1", file=sys.stderr)
             return 2

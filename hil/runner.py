@@ -151,26 +151,31 @@ def predicted_fall_s(sc: Scenario) -> float | None:
 
 
 class Progress:
+    """The run's progress on stderr (tqdm): redrawn 4 times a second on a
+    terminal, a line every 5 s in a log, nothing when disabled."""
+
     def __init__(self, total: int, enabled: bool, label: str):
-        self.total, self.enabled, self.label = total, enabled, label
-        self.t_last = 0.0
-        self.tty = sys.stderr.isatty()
+        from tqdm import tqdm
+
+        tty = sys.stderr.isatty()
+        self.bar = tqdm(
+            total=total,
+            desc=label,
+            unit="tick",
+            disable=not enabled,
+            file=sys.stderr,
+            mininterval=0.25 if tty else 5.0,
+            dynamic_ncols=tty,
+            leave=True,
+        )
+        self.k = 0
 
     def update(self, k: int, force: bool = False) -> None:
-        if not self.enabled:
-            return
-        now = time.monotonic()
-        if not force and now - self.t_last < (0.25 if self.tty else 5.0):
-            return
-        self.t_last = now
-        frac = k / self.total if self.total else 1.0
-        bar = "#" * int(30 * frac)
-        line = f"{self.label} [{bar:<30}] {100 * frac:5.1f}% ({k}/{self.total} ticks)"
-        if self.tty:
-            sys.stderr.write("\r" + line + ("\n" if force else ""))
-        else:
-            sys.stderr.write(line + "\n")
-        sys.stderr.flush()
+        if k > self.k:
+            self.bar.update(k - self.k)
+            self.k = k
+        if force:
+            self.bar.close()
 
 
 def _state(link, r) -> int:

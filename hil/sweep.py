@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import csv
 import json
+import logging
 import math
 import random
 import re
@@ -36,6 +37,9 @@ from pathlib import Path
 
 MAX_RUNS = 100000
 MAX_VARY = 32
+
+
+log = logging.getLogger("upright.sweep")
 
 
 class SweepError(ValueError):
@@ -229,7 +233,7 @@ def _execute(config: str, points: list, jobs: int, executor: str, scheduler: str
 
 def _tick(progress: bool, k: int, n: int) -> None:
     if progress and (k == n or k % max(1, n // 20) == 0):
-        print(f"sweep: {k}/{n} runs", flush=True)
+        log.info("sweep: %d/%d runs", k, n)
 
 
 def sweep(
