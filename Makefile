@@ -284,7 +284,7 @@ PY_SRC := hil rig_sim tools tests lib/python
 C_FORMAT_SRC := $(wildcard lib/src/*.c lib/include/upright/*.h lib/python/*.c lib/examples/*.c firmware/app/*.c \
   firmware/app/*.h firmware/hal/*.h firmware/ports/*/*.c firmware/ports/*/*.h firmware/tests/*.c firmware/tests/*.h \
   firmware/fuzz/*.c firmware/fuzz/*.h bench/mcu/*.c bench/mcu/*.h tests/lib/*.c tests/lib/*.h tests/cross/*.c \
-  tests/consumer/*.c tools/*.c hil/bridge/*.c)
+  tests/consumer/*.c tools/*.c hil/bridge/*.c bench/host/*.c)
 TIDY_HOST_SRC := $(wildcard lib/src/*.c firmware/app/*.c)
 TIDY_MCU_SRC := $(wildcard firmware/ports/cortex-m/*.c firmware/ports/mps2-an386/*.c firmware/ports/stm32f4/*.c \
   firmware/ports/microbit/*.c)
@@ -435,7 +435,11 @@ bench-mcu: $(BENCH_MCU)/bench_m4.elf $(BENCH_MCU)/bench_m0.elf $(BENCH_MCU)/tick
 
 BENCH_ARGS ?=
 BENCH_OUT ?= bench/results.json
-BENCH_DEPS := $(HIL_DEPS) bench-mcu $(BUILD)/mps2/upright_fw_mps2-an386.elf $(BUILD)/microbit/upright_fw_microbit.elf
+$(BUILD)/bench/pty_echo: bench/host/pty_echo.c
+	@mkdir -p $(@D)
+	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -o $@ $<
+BENCH_DEPS := $(HIL_DEPS) bench-mcu $(BUILD)/mps2/upright_fw_mps2-an386.elf $(BUILD)/microbit/upright_fw_microbit.elf \
+  $(BUILD)/bench/pty_echo
 bench: $(BENCH_DEPS)
 	$(PY) tools/bench.py --out $(BENCH_OUT) $(BENCH_ARGS)
 

@@ -128,6 +128,44 @@ def _run(overrides: dict) -> dict:
         return runner.run(sc, d, progress=False, figure=False)
 
 
+def pty_round_trip(n: int) -> dict[str, float]:
+    """The pty's own cost: a 40-byte message to a C process that writes every
+    byte back (bench/host/pty_echo.c), n times; what a lockstep loop over a
+    pty could reach if nothing else took time is 1 ms over this."""
+    import select
+    import tty
+
+    echo = ROOT / "build" / "bench" / "pty_echo"
+    master, slave = os.openpty()
+    tty.setraw(master)
+    proc = subprocess.Popen([str(echo), os.ttyname(slave)])
+    try:
+        time.sleep(0.2)  # the echo opens the slave
+        msg = bytes(range(40))
+        rtts = []
+        for _ in range(n):
+            t0 = time.perf_counter()
+            os.write(master, msg)
+            got = b""
+            while len(got) < len(msg):
+                if not select.select([master], [], [], 2.0)[0]:
+                    raise RuntimeError("pty echo: no answer in 2 s")
+                got += os.read(master, 256)
+            rtts.append(time.perf_counter() - t0)
+    finally:
+        proc.terminate()
+        proc.wait(5)
+        os.close(master)
+        os.close(slave)
+    rtts.sort()
+    return {
+        "p50_us": 1e6 * rtts[len(rtts) // 2],
+        "p99_us": 1e6 * rtts[int(0.99 * len(rtts))],
+        "mean_us": 1e6 * statistics.mean(rtts),
+        "bound_realtime_factor": 1e-3 / statistics.mean(rtts),
+    }
+
+
 def section_loops(quick: bool) -> dict[str, object]:
     """Lockstep real-time factor of the whole loop in each placement (rig,
     codec, link, firmware and back), timed over the tick loop alone, and what
@@ -140,6 +178,7 @@ def section_loops(quick: bool) -> dict[str, object]:
         "sim_seconds": dur,
         "goals": {"inproc": 50.0, "sil-serial": 20.0, "pil-mps2": 2.0, "pil-microbit": 2.0},
     }
+    out["pty_round_trip"] = pty_round_trip(500 if quick else 5000)
     for name, o in PLACEMENTS.items():
         s = _run({**o, "scenario.duration_s": dur})
         rtf = float(s["loop_real_time_factor"])
@@ -383,6 +422,14 @@ def table(res: dict[str, object]) -> str:
                         f"| {name} | {p['realtime_factor']:.2f}x | {p['wall_s_per_scenario_s']:.3f} | "
                         f"≥ {loops['goals'][name]:.0f}x |"
                     )
+    if isinstance(loops, dict) and isinstance(loops.get("pty_round_trip"), dict):
+        pr = loops["pty_round_trip"]
+        lines.append("")
+        lines.append(
+            f"the pty alone (a C echo, 40 bytes): round trip p50 {pr['p50_us']:.0f} us, "
+            f"p99 {pr['p99_us']:.0f} us: it bounds a lockstep loop over a pty at "
+            f"{pr['bound_realtime_factor']:.0f}x"
+        )
     rt = res.get("realtime")
     if isinstance(rt, dict):
         lines.append("")
