@@ -295,15 +295,18 @@ test-lint: $(VENV)/.requirements.stamp $(GEN)/stamp
 	@echo "== tier lint: ruff and clang-format (format checks), clang-tidy and cppcheck on lib/ and firmware/"
 	$(VENV)/bin/ruff check $(PY_SRC)
 	$(VENV)/bin/ruff format --check $(PY_SRC)
+	$(VENV)/bin/mypy rig_sim
 	clang-format --dry-run --Werror $(C_FORMAT_SRC)
 	@for f in $(TIDY_HOST_SRC); do clang-tidy --quiet $$f -- -std=c99 $(TIDY_INC) 2>/dev/null || exit 1; done
 	@for f in $(TIDY_MCU_SRC); do clang-tidy --quiet $$f -- -std=c99 $(TIDY_MCU) $(TIDY_INC) 2>/dev/null || exit 1; done
 	@echo "lint: clang-tidy clean on $(words $(TIDY_HOST_SRC) $(TIDY_MCU_SRC)) files (.clang-tidy)"
-	@echo "lint: negative controls: a misformatted file with a missing brace must fail clang-format and clang-tidy"
+	@echo "lint: negative controls: a misformatted file with a missing brace must fail clang-format and clang-tidy, an unused import ruff, an untyped function mypy"
 	@if clang-format --dry-run --Werror tests/lint/negative.c 2>/dev/null; then echo "clang-format accepted it"; exit 1; fi
 	@if clang-tidy --quiet tests/lint/negative.c -- -std=c99 >/dev/null 2>&1; then echo "clang-tidy accepted it"; exit 1; fi
 	@if printf 'import os\n' | $(VENV)/bin/ruff check --stdin-filename negative.py - >/dev/null 2>&1; then \
 	  echo "ruff accepted an unused import"; exit 1; fi
+	@if printf 'def f(x):\n    return x\n' > $(BUILD)/lint_negative.py && $(VENV)/bin/mypy --strict $(BUILD)/lint_negative.py \
+	  >/dev/null 2>&1; then echo "mypy accepted an untyped function"; exit 1; fi
 	@echo "lint: negative controls rejected, as they must be"
 	cppcheck --quiet --error-exitcode=1 --enable=warning,style,performance,portability \
 	  --std=c99 --inline-suppr --suppress=missingIncludeSystem --suppress=unusedFunction \

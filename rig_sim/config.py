@@ -33,7 +33,7 @@ class ConfigError(ValueError):
         self.key = key
         self.msg = msg
 
-    def __reduce__(self):  # picklable: it crosses process pools
+    def __reduce__(self) -> tuple[type, tuple[str, str]]:  # picklable: it crosses process pools
         return (self.__class__, (self.key, self.msg))
 
 
@@ -94,8 +94,8 @@ class LoadcellConfig:
     full_scale_n: float = 20.0  # each cell saturates at +-full scale
     adc_bits: int = 16  # counts 0 .. 2^bits - 1, zero force at mid-scale
     noise_n: float = 0.01  # white noise, standard deviation per cell per sample
-    gain_error: list = field(default_factory=lambda: [0.004, -0.003, 0.002, -0.005])  # cells 1..4
-    offset_n: list = field(default_factory=lambda: [0.02, -0.015, 0.01, -0.02])  # cells 1..4
+    gain_error: list[float] = field(default_factory=lambda: [0.004, -0.003, 0.002, -0.005])  # cells 1..4
+    offset_n: list[float] = field(default_factory=lambda: [0.02, -0.015, 0.01, -0.02])  # cells 1..4
     lateral_split: float = 0.5  # share of a pad's force on cell 1 (toe) and 2 (heel)
 
 
@@ -132,10 +132,10 @@ class EnvironmentConfig:
     fy_n: float = 0.0  # + up (world y)
     gravity_mps2: float = 9.81
     ramp_s: float = 0.0  # the constant force builds up linearly over ramp_s (0: there from t = 0)
-    pushes: list = field(default_factory=list)  # list of Push
+    pushes: list[Push] = field(default_factory=list)
 
 
-def paper_plate_profile() -> list:
+def paper_plate_profile() -> list[list[float]]:
     """Level 2 s, lifted to 0.3 rad over 10 s, held 10 s, re-levelled over 10 s, level 10 s.
 
     The lift is slow on purpose: with the paper's gains the force integrator
@@ -149,7 +149,7 @@ def paper_plate_profile() -> list:
 
 @dataclass
 class PlateConfig:
-    profile: list = field(default_factory=paper_plate_profile)  # [[t_s, angle_rad], ...], + raises the toe
+    profile: list[list[float]] = field(default_factory=paper_plate_profile)  # [[t_s, angle_rad], ...], + raises the toe
     length_m: float = 0.6
     pivot_x_m: float = -0.3  # hinge under the heel end of the plate, foot centred at x = 0
     blend_s: float = 0.5  # corners rounded by parabolic blends this long (rig_sim/plate.py); 0: sharp
@@ -285,7 +285,7 @@ def _nonneg(key: str, v: Any) -> None:
         raise ConfigError(key, f"must be >= 0, not {v!r}")
 
 
-def fill(obj: Any, data: dict, prefix: str) -> Any:
+def fill(obj: Any, data: dict[str, Any], prefix: str) -> Any:
     """Set dataclass fields of obj from data, recursively; unknown keys and
     wrong types raise ConfigError naming the dotted key."""
     if not isinstance(data, dict):
@@ -334,5 +334,6 @@ def fill(obj: Any, data: dict, prefix: str) -> Any:
     return obj
 
 
-def from_dict(data: dict) -> RigConfig:
-    return fill(RigConfig(), data, "").validate()
+def from_dict(data: dict[str, Any]) -> RigConfig:
+    cfg: RigConfig = fill(RigConfig(), data, "")
+    return cfg.validate()

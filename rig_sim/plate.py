@@ -25,7 +25,7 @@ from itertools import pairwise
 
 
 class PlateProfile:
-    def __init__(self, points: list, blend_s: float = 0.0):
+    def __init__(self, points: list[list[float]] | list[tuple[float, float]], blend_s: float = 0.0):
         pts = [(float(t), float(a)) for t, a in points]
         if not pts:
             raise ValueError("a plate profile needs at least one point")
@@ -73,7 +73,7 @@ class PlateProfile:
     def breakpoints(self) -> list[float]:
         """Times where the acceleration steps (window edges; the corners when b = 0)."""
         h = self.blend_s / 2
-        out = set()
+        out: set[float] = set()
         for t, *_ in self.corners:
             out.update((t - h, t + h) if h > 0 else (t,))
         return sorted(out)

@@ -14,6 +14,7 @@ import argparse
 import csv
 import math
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -26,7 +27,10 @@ from .config import RigConfig  # noqa: E402
 ARROW_M_PER_N = 0.02  # arrow length per newton
 
 
-def load_trace(path: str | Path) -> dict:
+Trace = dict[str, list[float]]
+
+
+def load_trace(path: str | Path) -> Trace:
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
     if not rows:
@@ -38,13 +42,13 @@ def load_trace(path: str | Path) -> dict:
     return {k: [float(r[k]) for r in rows] for k in need}
 
 
-def pose(cfg: RigConfig, theta: float, plate: float) -> dict:
+def pose(cfg: RigConfig, theta: float, plate: float) -> dict[str, Any]:
     """World geometry with the plate hinged at pivot_x and the foot flat on it."""
     r = cfg.robot
     px = cfg.plate.pivot_x_m
     c, s = math.cos(plate), math.sin(plate)
 
-    def on_plate(x: float, y: float = 0.0):  # plate-local (from the pivot) to world
+    def on_plate(x: float, y: float = 0.0) -> tuple[float, float]:  # plate-local (from the pivot) to world
         return (px + c * x - s * y, s * x + c * y)
 
     ax = -px
@@ -65,7 +69,7 @@ def pose(cfg: RigConfig, theta: float, plate: float) -> dict:
     }
 
 
-def draw(ax, cfg: RigConfig, theta: float, plate: float, f_toe: float, f_heel: float, t: float) -> None:
+def draw(ax: Any, cfg: RigConfig, theta: float, plate: float, f_toe: float, f_heel: float, t: float) -> None:
     p = pose(cfg, theta, plate)
     ax.clear()
     ax.set_aspect("equal")
@@ -88,7 +92,7 @@ def draw(ax, cfg: RigConfig, theta: float, plate: float, f_toe: float, f_heel: f
     ax.set_title(f"t = {t:5.1f} s   plate {plate:+.3f} rad   theta {theta:+.3f} rad", fontsize=9)
 
 
-def frames(trace: dict, out_dir: str | Path, n: int = 6, cfg: RigConfig | None = None) -> list:
+def frames(trace: Trace, out_dir: str | Path, n: int = 6, cfg: RigConfig | None = None) -> list[Path]:
     cfg = cfg or RigConfig()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -113,7 +117,7 @@ def frames(trace: dict, out_dir: str | Path, n: int = 6, cfg: RigConfig | None =
     return paths
 
 
-def gif(trace: dict, path: str | Path, fps: int = 10, speed: float = 4.0, cfg: RigConfig | None = None) -> Path:
+def gif(trace: Trace, path: str | Path, fps: int = 10, speed: float = 4.0, cfg: RigConfig | None = None) -> Path:
     """An animated GIF at `speed` times real time."""
     cfg = cfg or RigConfig()
     t = trace["t_s"]
@@ -122,7 +126,7 @@ def gif(trace: dict, path: str | Path, fps: int = 10, speed: float = 4.0, cfg: R
     idx = list(range(0, len(t), stride))
     fig, ax = plt.subplots(figsize=(4, 4), dpi=80)
 
-    def upd(j):
+    def upd(j: int) -> None:
         k = idx[j]
         draw(ax, cfg, trace["theta_rad"][k], trace["plate_rad"][k], trace["f_toe_n"][k], trace["f_heel_n"][k], t[k])
 
@@ -132,7 +136,7 @@ def gif(trace: dict, path: str | Path, fps: int = 10, speed: float = 4.0, cfg: R
     return Path(path)
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m rig_sim.render", description=__doc__.splitlines()[0])
     ap.add_argument("trace")
     ap.add_argument("out_dir")

@@ -44,7 +44,7 @@ class Sample:
     t_s: float
     index: int
     encoder_count: int
-    loadcell_counts: tuple  # cells 1..4 (1, 3 toe; 2, 4 heel), raw ADC counts
+    loadcell_counts: tuple[int, int, int, int]  # cells 1..4 (1, 3 toe; 2, 4 heel), raw ADC counts
     # ground truth
     theta_rad: float
     theta_dot_radps: float
@@ -68,7 +68,7 @@ class Calibration:
         self.max_count = (1 << adc_bits) - 1
         self.n_per_count = full_scale_n / self.zero_count
 
-    def to_newton(self, counts) -> np.ndarray:
+    def to_newton(self, counts: tuple[int, ...] | list[int] | np.ndarray) -> np.ndarray:
         return (np.asarray(counts, dtype=float) - self.zero_count) * self.n_per_count
 
 
@@ -84,7 +84,7 @@ class Rig:
         self._gain = [1.0 + float(x) for x in lc.gain_error]
         self._offset = [float(x) for x in lc.offset_n]
         self._split = [lc.lateral_split, lc.lateral_split, 1 - lc.lateral_split, 1 - lc.lateral_split]
-        self._noise_block: list = []
+        self._noise_block: list[list[float]] = []
         self._noise_i = 0
         self.enc_res = 2 * math.pi / r.encoder.counts_per_rev
 
@@ -169,7 +169,7 @@ class Rig:
         self._touch = (toe > 0.0, heel > 0.0)
         self.t = 0.0
 
-    def _force_at(self, t: float) -> tuple:
+    def _force_at(self, t: float) -> tuple[float, float]:
         e = self.cfg.environment
         k = min(1.0, t / e.ramp_s) if e.ramp_s > 0 else 1.0
         fx, fy = e.fx_n * k, e.fy_n * k
@@ -179,7 +179,7 @@ class Rig:
                 fy += p.fy_n
         return fx, fy
 
-    def _substep_once(self, tau: float) -> tuple:
+    def _substep_once(self, tau: float) -> tuple[float, float]:
         r = self.cfg.robot
         t_next = self.t + self.h
         # plate: angular velocity that lands exactly on the profile at t_next
@@ -199,7 +199,7 @@ class Rig:
         self.t = t_next
         return self._loads()
 
-    def _loads(self) -> tuple:
+    def _loads(self) -> tuple[float, float]:
         """Normal impulses of this step at the toe and the heel: the points of
         the sole's manifold, told apart by where they lie along the foot."""
         toe = heel = 0.0
@@ -263,17 +263,17 @@ class Rig:
     # ------------------------------------------------------------------ sensors
     @property
     def theta(self) -> float:
-        return -(self.body.angle - self.foot.angle)
+        return -float(self.body.angle - self.foot.angle)
 
     @property
     def theta_dot(self) -> float:
-        return -(self.body.angularVelocity - self.foot.angularVelocity)
+        return -float(self.body.angularVelocity - self.foot.angularVelocity)
 
-    def _noise(self) -> list:
+    def _noise(self) -> list[float]:
         if self._noise_i >= len(self._noise_block):
             self._noise_block = (self.rng.normal(0.0, 1.0, (1024, 4)) * self.cfg.robot.loadcell.noise_n).tolist()
             self._noise_i = 0
-        n = self._noise_block[self._noise_i]
+        n: list[float] = self._noise_block[self._noise_i]
         self._noise_i += 1
         return n
 
@@ -301,7 +301,7 @@ class Rig:
             t_s=self.t,
             index=self.index,
             encoder_count=int(math.floor(angle / self.enc_res + 0.5)) if enc.fitted else 0,
-            loadcell_counts=tuple(counts),
+            loadcell_counts=(counts[0], counts[1], counts[2], counts[3]),
             theta_rad=theta,
             theta_dot_radps=self.theta_dot,
             f_toe_n=self._f_toe,
@@ -312,7 +312,7 @@ class Rig:
             tau_applied_nm=self.tau_ankle,
         )
 
-    def decode(self, s: Sample) -> tuple:
+    def decode(self, s: Sample) -> tuple[float, float, float]:
         """Sensor values as a controller sees them through the nominal
         calibration: (theta_rad, F_T, F_H) with F_T = cell 1 + 3, F_H = cell 2 + 4."""
         f = self.calibration.to_newton(s.loadcell_counts)
