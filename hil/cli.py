@@ -262,7 +262,7 @@ def main(argv=None) -> int:
         _aborted_record(out, "config", str(e), key=e.key)
         return 2
     signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
-    from .transport import LinkError
+    from .transports import LinkError
 
     try:
         from .runner import run

@@ -21,7 +21,7 @@ import upright_lib
 
 from . import params, proto
 from .scenario import Scenario
-from .transport import CanTransport, LinkError, MavlinkTransport, Reply, TcpStream, Transport, open_stream
+from .transports import CanTransport, LinkError, MavlinkTransport, Reply, TcpStream, Transport, open_stream
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -30,7 +30,7 @@ from . import faults as fl
 from . import proto
 from .dut import InprocDut, make_dut
 from .scenario import Scenario, to_dict
-from .transport import DutExited, LinkError
+from .transports import DutExited, LinkError
 
 FALL_FLAG = upright_lib.FLAGS["FALL"]
 WATCHDOG_FLAG = proto.APP_FLAG_WATCHDOG  # from the dialect, as the firmware's

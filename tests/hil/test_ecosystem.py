@@ -55,7 +55,7 @@ def test_can_logs_open_in_python_can_and_cantools(ext, tmp_path):
     import can
 
     from hil import proto
-    from hil.transport import CanTransport
+    from hil.transports import CanTransport
 
     log = tmp_path / f"bus.{ext}"
     t = CanTransport("virtual", "upr-eco", 1_000_000, log)

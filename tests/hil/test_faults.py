@@ -229,7 +229,7 @@ def test_stm32_production_image_faults_on_a_missing_clock_instead_of_hanging(tmp
 
     from hil import proto
     from hil.dut import ROOT, _free_port, _terminate
-    from hil.transport import MavlinkTransport, TcpStream
+    from hil.transports import MavlinkTransport, TcpStream
 
     image = ROOT / "build" / "stm32f4" / "upright_fw_stm32f4.elf"
     port = _free_port()

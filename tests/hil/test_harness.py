@@ -13,7 +13,7 @@ import pytest
 from hil import runner
 from hil import scenario as scn
 from hil.runner import DutSilent
-from hil.transport import DutExited, LinkError
+from hil.transports import DutExited, LinkError
 
 ROOT = Path(__file__).resolve().parents[2]
 PY = sys.executable
@@ -176,7 +176,7 @@ def test_dut_that_dies_mid_run_leaves_its_record(tmp_path):
 
 
 def test_a_cut_link_leaves_its_record(tmp_path, monkeypatch):
-    from hil import transport
+    from hil import transports as transport
 
     real = transport.MavlinkTransport.send_sample
     calls = {"n": 0}

@@ -6,7 +6,7 @@ import pytest
 
 from hil import runner
 from hil import scenario as scn
-from hil.transport import LinkError
+from hil.transports import LinkError
 
 from .conftest import overrides
 

@@ -8,7 +8,7 @@ import pytest
 from hil import proto, runner
 from hil import scenario as scn
 from hil.dut import SilDut
-from hil.transport import LinkError
+from hil.transports import LinkError
 
 from .conftest import selected
 

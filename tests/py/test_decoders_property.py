@@ -10,7 +10,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hil import proto
-from hil.transport import CanTransport, MavlinkTransport
+from hil.transports import CanTransport, MavlinkTransport
 
 
 class ChunkStream:
@@ -106,7 +106,7 @@ def test_can_handler_counts_what_it_cannot_use(fid, data, ext, err):
 
 
 def proto_counters():
-    from hil.transport import Counters
+    from hil.transports import Counters
 
     return Counters()
 

@@ -1,0 +1,28 @@
+"""Transports: how samples reach the DUT and torques come back, one module
+per link. Both kinds count frames sent, received, rejected (failed our
+checks) and lost.
+
+  base      the Transport interface, Reply, Counters, LinkError, DutExited
+  streams   byte streams: PtyStream, TcpStream, SerialStream, open_stream
+  mavlink   MavlinkTransport, MAVLink 2 over a stream; logs a .tlog
+  canbus    CanTransport, python-can with the DBC's codec and E2E; logs .asc or .blf
+"""
+
+from .base import Counters, DutExited, LinkError, Reply, Transport
+from .canbus import CanTransport
+from .mavlink import MavlinkTransport
+from .streams import PtyStream, SerialStream, TcpStream, open_stream
+
+__all__ = [
+    "CanTransport",
+    "Counters",
+    "DutExited",
+    "LinkError",
+    "MavlinkTransport",
+    "PtyStream",
+    "Reply",
+    "SerialStream",
+    "TcpStream",
+    "Transport",
+    "open_stream",
+]

@@ -1,0 +1,133 @@
+"""What every transport shares: the Transport interface (python-can's BusABC
+pattern: send_sample, recv_reply, command, set_param, close), the reply,
+the frame counters and the link errors."""
+
+from __future__ import annotations
+
+import time
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+
+from .. import proto
+
+
+class LinkError(RuntimeError):
+    """A link that cannot be opened or used; the message says why."""
+
+
+@dataclass
+class Reply:
+    sample_idx: int
+    tau_nm: float
+    tau_theta_nm: float
+    tau_force_nm: float
+    flags: int
+    state: int
+    t_rx: float = 0.0
+    tick: int = 0  # a sim-clock node: the UPR_SIM_TICK this answers
+
+
+@dataclass
+class Counters:
+    sent: int = 0
+    received: int = 0
+    rejected: int = 0
+    lost: int = 0
+
+
+class DutExited(LinkError):
+    """The DUT's process ended (or its emulator did): noticed from the process, not from the silence."""
+
+
+class Transport(ABC):
+    name = "transport"
+
+    sim_clock = False  # True: the node keeps the harness's time (send_tick after each tick's frames)
+
+    def __init__(self):
+        self.counters = Counters()
+        self.replies: list = []  # torque replies not yet taken
+        self.status: dict = {}  # latest DUT status: state, flags, rejects
+        self.texts: list = []  # STATUSTEXTs received
+        self.health: dict = {}  # latest UPR_HEALTH: the node's counters and fault cause
+        self.fault_causes: list = []  # every FAULT cause UPR_HEALTH reported, in order (changes only)
+        self.resets = 0  # times the node's uptime went back
+
+    @abstractmethod
+    def send_sample(self, idx: int, enc: int, lc: tuple, age_us: int = 0) -> None: ...
+
+    @abstractmethod
+    def _pump(self, timeout_s: float) -> None:
+        """Read what arrives within timeout_s (at least one read) and handle it."""
+
+    def recv_reply(self, timeout_s: float) -> Reply | None:
+        """The next torque reply, or None after timeout_s."""
+        deadline = time.monotonic() + timeout_s
+        while not self.replies:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                return None
+            self._pump(left)
+        return self.replies.pop(0)
+
+    def drain(self, t_s: float = 0.05) -> None:
+        """Handle whatever arrives for t_s (status, late replies)."""
+        end = time.monotonic() + t_s
+        while True:
+            left = end - time.monotonic()
+            if left <= 0:
+                return
+            self._pump(left)
+
+    @abstractmethod
+    def command(self, cmd: int) -> None: ...
+
+    def send_tick(self) -> None:
+        """Advance a sim-clock node by one period; it answers with one reply."""
+        raise LinkError(f"{self.name}: this link has no simulated clock")
+
+    def set_param(self, name: str, value: float, timeout_s: float = 2.0) -> tuple:
+        """(accepted, value in force, reason). Links without parameters raise."""
+        raise LinkError(f"{self.name}: this link carries no parameters; pass them to the DUT at launch")
+
+    def _commit(self, timeout_s: float) -> dict:
+        """Send PARAM_COMMIT and collect {name: value in force} of every parameter."""
+        raise LinkError(f"{self.name}: this link carries no parameters")
+
+    def push_params(self, params: dict, timeout_s: float = 2.0) -> None:
+        """Set a whole parameter set as one push: PARAM_BEGIN, a PARAM_SET each,
+        PARAM_COMMIT. The node checks the set whole, so an intermediate
+        combination never needs to pass, and a push that dies half way leaves
+        the old, checked set in force (and the gain check as it was). Raises
+        LinkError, naming the parameters, when the set in force is not this one."""
+        self.command(proto.CMD_PARAM_BEGIN)
+        for k, v in params.items():
+            ok, got, why = self.set_param(k, v, timeout_s=timeout_s)
+            if not ok:
+                self.command(proto.CMD_PARAM_ABORT)
+                raise LinkError(f"the DUT refused {k}={v:.6g} (kept {got:.6g}): {why}")
+        n_txt = len(self.texts)
+        in_force = self._commit(timeout_s)
+        bad = {
+            k: (v, in_force.get(k))
+            for k, v in params.items()
+            if k not in in_force or abs(in_force[k] - v) > 1e-6 * max(1.0, abs(v))
+        }
+        if bad:
+            why = " ".join(self.texts[n_txt:]) or "no reason given"
+            raise LinkError(
+                f"the DUT refused the parameter set ({why}); wanted, in force: "
+                + ", ".join(f"{k} {w:.6g}, {g}" for k, (w, g) in sorted(bad.items()))
+            )
+
+    def close(self) -> None:  # noqa: B027 - a default: a transport without resources has nothing to close
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+# ------------------------------------------------------------------ byte streams

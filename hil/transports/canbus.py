@@ -1,0 +1,216 @@
+"""CAN through python-can: SocketCAN (vcan0, can0), socketcand, or any other
+interface (slcan, pcan, virtual, ...), the DBC's codec and E2E; logs .asc
+or .blf."""
+
+from __future__ import annotations
+
+import socket
+import struct
+import time
+from pathlib import Path
+
+from .. import proto
+from .base import Counters, LinkError, Reply, Transport
+
+
+class CanTransport(Transport):
+    name = "CAN"
+
+    @staticmethod
+    def _open_socketcand(can, channel: str, kwargs: dict, tries: int = 3):
+        """python-can's socketcand bus, whose socket is closed when its handshake
+        fails (python-can leaves it open, and a daemon that serves one client
+        then never frees the port: every later connection timed out). A bridge
+        behind a virtio-serial port can miss a quick reconnect and greet the
+        next client with the last session's frames; the closed socket is the
+        hang-up it needs, so the open is retried, at most `tries` times."""
+        from can.interfaces.socketcand import SocketCanDaemonBus
+
+        last: Exception | None = None
+        for k in range(tries):
+            bus = SocketCanDaemonBus.__new__(SocketCanDaemonBus)
+            try:
+                bus.__init__(channel=channel, **kwargs)
+                return bus
+            except Exception as e:
+                last = e
+                sock = bus.__dict__.get("_SocketCanDaemonBus__socket")
+                if sock is not None:
+                    sock.close()
+                time.sleep(0.5 * (k + 1))
+        assert last is not None
+        raise last
+
+    def __init__(
+        self,
+        interface: str,
+        channel: str,
+        bitrate: int | None = None,
+        log_path: Path | None = None,
+        socketcand: str | None = None,
+    ):
+        super().__init__()
+        import can
+
+        self.can = can
+        kwargs = {}
+        if interface == "socketcand":
+            host, _, port = (socketcand or "127.0.0.1:29536").rpartition(":")
+            kwargs.update(host=host or "127.0.0.1", port=int(port), tcp_tune=True)
+        elif interface != "socketcan" and bitrate:
+            kwargs["bitrate"] = bitrate
+        old = socket.getdefaulttimeout()
+        try:
+            # python-can's socketcand client waits for the daemon's greeting
+            # without a timeout: bound it, so a silent daemon is an error, not a hang
+            socket.setdefaulttimeout(10.0)
+            if interface == "socketcand":
+                self.bus = self._open_socketcand(can, channel, kwargs)
+            else:
+                self.bus = can.Bus(interface=interface, channel=channel, receive_own_messages=False, **kwargs)
+        except Exception as e:  # python-can raises several types by backend
+            raise LinkError(f"CAN {interface}:{channel}: cannot open: {e}") from None
+        finally:
+            socket.setdefaulttimeout(old)
+        self.codec = proto.CanCodec()
+        self.interface = interface
+        self.writer = None
+        if log_path is not None:
+            self.writer = can.Logger(str(log_path))
+        self.param_replies: dict = {}
+        idx = proto.dbc().get_message_by_name("PARAM_SET").get_signal_by_name("INDEX").choices
+        self.param_index = {str(v): int(k) for k, v in idx.items()}
+        self.name = f"CAN ({interface}:{channel})"
+
+    def _send(self, name: str, **fields) -> None:
+        fid, data = self.codec.encode(name, **fields)
+        msg = self.can.Message(arbitration_id=fid, data=data, is_extended_id=False)
+        self.bus.send(msg)
+        if self.writer:
+            msg.timestamp = time.time()
+            self.writer.on_message_received(msg)
+        self.counters.sent += 1
+
+    def send_sample(self, idx, enc, lc, age_us=0):
+        i = idx & 0x0F
+        self._send("SENSOR_A", SAMPLE_IDX=i, ENC_COUNT=int(enc), LC1_COUNT=lc[0], LC2_COUNT=lc[1])
+        self._send("SENSOR_B", SAMPLE_IDX=i, LC3_COUNT=lc[2], LC4_COUNT=lc[3], AGE_US=min(65535, int(age_us)))
+
+    def _handle(self, msg) -> None:
+        if self.writer:
+            self.writer.on_message_received(msg)
+        if msg.is_extended_id or msg.is_error_frame:
+            self.counters.rejected += 1
+            return
+        try:
+            name, f, e2e = self.codec.decode(msg.arbitration_id, bytes(msg.data))
+        except KeyError:
+            return  # another node's frame (or our own echo): not for us
+        except Exception:
+            self.counters.rejected += 1
+            return
+        if name in ("SENSOR_A", "SENSOR_B", "COMMAND", "PARAM_SET"):
+            return  # host-to-node frames seen on the bus
+        if e2e == "crc":
+            self.counters.rejected += 1
+            return
+        if e2e == "skipped":
+            self.counters.lost += 1  # the frame is good; one before it went missing
+        elif e2e == "repeated":
+            self.counters.rejected += 1
+            return
+        self.counters.received += 1
+        if name == "TORQUE":
+            self.replies.append(
+                Reply(
+                    f["SAMPLE_IDX"],
+                    f["TAU"],
+                    f["TAU_THETA"],
+                    f["TAU_FORCE"],
+                    self.status.get("flags", 0),
+                    self.status.get("state", 0),
+                    time.monotonic(),
+                )
+            )
+        elif name == "PARAM_VALUE":
+            self.param_replies[f["INDEX"]] = (
+                bool(f["ACCEPTED"]),
+                struct.unpack("<f", struct.pack("<I", f["VALUE_BITS"]))[0],
+            )
+        elif name == "STATUS":
+            self.status = {
+                "state": f["STATE"],
+                "flags": f["FLAGS"],
+                "rejects": {"unknown": f["REJ_ID"], "length": f["REJ_LEN"], "crc": f["REJ_CRC"], "seq": f["REJ_SEQ"]},
+            }
+
+    def _pump(self, timeout_s):
+        msg = self.bus.recv(timeout=timeout_s)
+        if msg is not None:
+            self._handle(msg)
+
+    def command(self, cmd):
+        self._send("COMMAND", CMD=cmd, ARG=0)
+
+    def sync(self) -> None:
+        """Start of a session: a node keeps its E2E receive counters from the
+        last sender, so the first frame of each id from a new sender is
+        rejected once (a counter jump) and resynchronises it. Spend that
+        rejection on frames that do nothing: a NOP command, an invalid
+        PARAM_SET index and a sample pair whose reply is dropped."""
+        for _ in range(2):
+            self._send("COMMAND", CMD=proto.CMD_NOP, ARG=0)
+            self._send("PARAM_SET", INDEX=255, VALUE_BITS=0)
+            # a sample pair with an index the harness never uses first (15): its reply is discarded
+            self._send("SENSOR_A", SAMPLE_IDX=15, ENC_COUNT=0, LC1_COUNT=0, LC2_COUNT=0)
+            self._send("SENSOR_B", SAMPLE_IDX=15, LC3_COUNT=0, LC4_COUNT=0, AGE_US=0)
+        self.drain(0.25)  # socketcand daemons hold frames back briefly after rawmode
+        self.param_replies.clear()
+        self.replies.clear()
+        self.counters = Counters()
+
+    def set_param(self, name, value, timeout_s=2.0):
+        """PARAM_SET by index, resent up to three times (a frame can be lost
+        on a bus, as MAVLink's parameter protocol also assumes)."""
+        index = self.param_index.get(name)
+        if index is None:
+            raise LinkError(f"PARAM_SET {name}: not in the DBC's INDEX value table")
+        bits = struct.unpack("<I", struct.pack("<f", float(value)))[0]
+        for _attempt in range(3):
+            self.param_replies.pop(index, None)
+            self._send("PARAM_SET", INDEX=index, VALUE_BITS=bits)
+            deadline = time.monotonic() + timeout_s / 3
+            while index not in self.param_replies:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    break
+                self._pump(left)
+            if index in self.param_replies:
+                accepted, got = self.param_replies.pop(index)
+                return (
+                    accepted,
+                    got,
+                    "" if accepted else "refused by the node (CAN carries no reason; see its MAVLink STATUSTEXT)",
+                )
+        raise LinkError(f"PARAM_SET {name}: no PARAM_VALUE within {timeout_s} s (3 tries)")
+
+    def _commit(self, timeout_s):
+        names = {i: n for n, i in self.param_index.items()}
+        self.param_replies.clear()
+        self.command(proto.CMD_PARAM_COMMIT)
+        deadline = time.monotonic() + timeout_s
+        while not set(names) <= set(self.param_replies):
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise LinkError(f"PARAM_COMMIT: values in force not reported within {timeout_s} s")
+            self._pump(left)
+        return {names[i]: v for i, (_acc, v) in self.param_replies.items() if i in names}
+
+    def close(self):
+        try:
+            self.bus.shutdown()
+        finally:
+            if self.writer:
+                self.writer.stop()
+            if self.interface == "socketcand":
+                time.sleep(0.3)  # let the daemon see the hang-up before a next session connects

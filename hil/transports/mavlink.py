@@ -1,0 +1,183 @@
+"""MAVLink 2 over a byte stream (hil/transports/streams.py), with the
+project's dialect; logs a .tlog."""
+
+from __future__ import annotations
+
+import struct
+import time
+from pathlib import Path
+
+from .. import proto
+from .base import LinkError, Reply, Transport
+from .streams import _Stream
+
+
+class MavlinkTransport(Transport):
+    name = "serial (MAVLink)"
+
+    def __init__(
+        self,
+        stream: _Stream,
+        log_path: Path | None = None,
+        sysid: int = 255,
+        sim_clock_period_us: int | None = None,
+        key: bytes | None = None,
+    ):
+        super().__init__()
+        self.stream = stream
+        self.sim_clock = sim_clock_period_us is not None
+        self.sim_period_us = sim_clock_period_us or 0
+        self.sim_us = 0
+        self.sim_ticks = 0
+        mod = proto.mavlink_module()
+        self.mod = mod
+        self.mav = mod.MAVLink(None, srcSystem=sysid, srcComponent=0)
+        self.mav.robust_parsing = True
+        if key is not None:  # MAVLink 2 signing: sign everything, accept only signed frames back
+            self.mav.signing.secret_key = key
+            self.mav.signing.sign_outgoing = True
+            self.mav.signing.timestamp = int((time.time() - 1420070400) * 1e5)  # 10 us since 2015, as the spec
+        self.tlog = open(log_path, "wb") if log_path else None
+        self.params: dict = {}
+        self.telemetry: dict = {}
+        self.heartbeats = 0
+        self._dut_seq: int | None = None
+
+    def _log(self, raw: bytes) -> None:
+        if self.tlog:
+            self.tlog.write(struct.pack(">Q", int(time.time() * 1e6)) + raw)
+
+    tx_filter = None  # fault injection: callable(raw bytes of a sample) -> the byte strings to write now
+
+    def _send(self, msg, sample: bool = False) -> None:
+        raw = msg.pack(self.mav)
+        self.mav.seq = (self.mav.seq + 1) % 256
+        out = self.tx_filter(raw) if sample and self.tx_filter is not None else [raw]
+        for b in out:
+            self.stream.write(b)
+            self._log(b)
+            self.counters.sent += 1
+
+    def _pump(self, timeout_s: float) -> None:
+        data = self.stream.read(timeout_s)
+        if not data:
+            return
+        now = time.monotonic()
+        try:
+            msgs = self.mav.parse_buffer(data) or []
+        except self.mod.MAVError:
+            self.counters.rejected += 1
+            msgs = []
+        for m in msgs:
+            t = m.get_type()
+            if t == "BAD_DATA":
+                self.counters.rejected += 1
+                continue
+            self._log(m.get_msgbuf())
+            seq = m.get_seq()
+            if self._dut_seq is not None and seq != (self._dut_seq + 1) % 256:
+                self.counters.lost += (seq - self._dut_seq - 1) % 256
+            self._dut_seq = seq
+            self.counters.received += 1
+            if t == "UPR_TORQUE":
+                self.replies.append(
+                    Reply(
+                        m.sample_idx,
+                        m.tau_nm,
+                        m.tau_theta_nm,
+                        m.tau_force_nm,
+                        m.flags,
+                        m.state,
+                        now,
+                        getattr(m, "tick", 0),
+                    )
+                )
+            elif t == "UPR_TELEMETRY":
+                self.telemetry = m.to_dict()
+                self.status = {
+                    "state": m.state,
+                    "flags": m.flags,
+                    "rejects": {"unknown": m.rej_unknown, "length": m.rej_length, "crc": m.rej_crc, "seq": m.rej_seq},
+                }
+            elif t == "HEARTBEAT":
+                self.heartbeats += 1
+            elif t == "UPR_HEALTH":
+                if self.health and m.uptime_ms < self.health.get("uptime_ms", 0):
+                    self.resets += 1  # the node's uptime went back: it restarted
+                self.health = m.to_dict()
+                if m.fault_cause and (not self.fault_causes or self.fault_causes[-1] != m.fault_cause):
+                    self.fault_causes.append(m.fault_cause)
+            elif t == "STATUSTEXT":
+                txt = m.text.decode(errors="replace") if isinstance(m.text, bytes) else m.text
+                self.texts.append(txt.rstrip("\x00"))
+            elif t == "PARAM_VALUE":
+                pid = m.param_id.decode() if isinstance(m.param_id, bytes) else m.param_id
+                self.params[pid.rstrip("\x00")] = m.param_value
+
+    def send_sample(self, idx, enc, lc, age_us=0):
+        self._send(
+            self.mod.MAVLink_upr_sensor_sample_message(idx & 0xFFFFFFFF, int(enc), list(lc), int(age_us)), sample=True
+        )
+
+    def command(self, cmd):
+        self._send(self.mod.MAVLink_upr_command_message(1, 1, cmd))
+
+    def wait_heartbeat(self, timeout_s: float) -> None:
+        """Wait for the node's first HEARTBEAT: a board's UART may drop what
+        arrives before its firmware has enabled it (QEMU's STM32 USART does),
+        so nothing is sent until the node has announced itself."""
+        deadline = time.monotonic() + timeout_s
+        while not self.heartbeats:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise LinkError(f"no HEARTBEAT from the node within {timeout_s} s of connecting")
+            self._pump(left)
+
+    def send_tick(self, again: bool = False):
+        """Advance the node's clock by one period (again: repeat the last tick,
+        whose frame was lost; the node answers it once more, idempotently)."""
+        if not again:
+            self.sim_us += self.sim_period_us
+            self.sim_ticks += 1
+        self._send(self.mod.MAVLink_upr_sim_tick_message(self.sim_us, self.sim_ticks))
+
+    def set_param(self, name, value, timeout_s=2.0):
+        self.params.pop(name, None)
+        n_txt = len(self.texts)
+        self._send(self.mod.MAVLink_param_set_message(1, 1, name.encode(), float(value), 9))
+        deadline = time.monotonic() + timeout_s
+        while name not in self.params:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise LinkError(f"PARAM_SET {name}: no PARAM_VALUE within {timeout_s} s")
+            self._pump(left)
+        got = self.params[name]
+        accepted = abs(got - value) <= 1e-6 * max(1.0, abs(value))
+        reason = " ".join(self.texts[n_txt:]) if not accepted else ""
+        return accepted, got, reason
+
+    def _commit(self, timeout_s):
+        from . import params as ptable
+
+        names = {p.name for p in ptable.table()}
+        self.params.clear()
+        self.command(proto.CMD_PARAM_COMMIT)
+        deadline = time.monotonic() + timeout_s
+        while not names <= set(self.params):
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise LinkError(
+                    f"PARAM_COMMIT: {len(names - set(self.params))} values in force not reported within {timeout_s} s"
+                )
+            self._pump(left)
+        return dict(self.params)
+
+    def close(self):
+        try:
+            self.stream.close()
+        finally:
+            if self.tlog:
+                self.tlog.close()
+
+
+# ------------------------------------------------------------------ CAN

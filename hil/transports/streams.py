@@ -1,0 +1,141 @@
+"""Byte streams for the MAVLink transport: a pty the harness creates, a tty
+(pyserial), or tcp:HOST:PORT (TCP_NODELAY)."""
+
+from __future__ import annotations
+
+import os
+import pty
+import select
+import socket
+import termios
+import time
+import tty
+
+from .base import LinkError
+
+
+class _Stream:
+    def read(self, timeout_s: float) -> bytes: ...
+    def write(self, data: bytes) -> None: ...
+    def close(self) -> None: ...
+
+
+class PtyStream(_Stream):
+    """A pty pair the harness owns: the DUT opens `slave_path`."""
+
+    def __init__(self):
+        self.master, self.slave = pty.openpty()
+        tty.setraw(self.slave)
+        attrs = termios.tcgetattr(self.slave)
+        attrs[3] &= ~termios.ECHO
+        termios.tcsetattr(self.slave, termios.TCSANOW, attrs)
+        self.slave_path = os.ttyname(self.slave)
+        os.set_blocking(self.master, False)
+
+    def read(self, timeout_s):
+        try:
+            r, _, _ = select.select([self.master], [], [], timeout_s)
+        except (OSError, ValueError) as e:
+            raise LinkError(f"pty {self.slave_path}: the link is gone ({e})") from None
+        if not r:
+            return b""
+        try:
+            return os.read(self.master, 65536)
+        except (BlockingIOError, OSError):
+            return b""
+
+    def write(self, data):
+        view = memoryview(data)
+        while view:
+            try:
+                n = os.write(self.master, view)
+                view = view[n:]
+            except BlockingIOError:
+                select.select([], [self.master], [], 0.1)
+            except OSError as e:
+                raise LinkError(f"pty {self.slave_path}: the link is gone ({e.strerror})") from None
+
+    def close(self):
+        for fd in (self.master, self.slave):
+            try:
+                os.close(fd)
+            except OSError:
+                pass
+
+
+class TcpStream(_Stream):
+    def __init__(self, host: str, port: int, connect_timeout_s: float = 10.0):
+        deadline = time.monotonic() + connect_timeout_s
+        last = None
+        while time.monotonic() < deadline:
+            try:
+                self.sock = socket.create_connection((host, port), timeout=1.0)
+                break
+            except OSError as e:
+                last = e
+                time.sleep(0.05)
+        else:
+            raise LinkError(f"tcp:{host}:{port}: cannot connect: {last}")
+        self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)  # 0.2 ms, not 40 ms, per exchange
+        self.sock.setblocking(False)
+
+    def read(self, timeout_s):
+        r, _, _ = select.select([self.sock], [], [], timeout_s)
+        if not r:
+            return b""
+        try:
+            data = self.sock.recv(65536)
+        except BlockingIOError:
+            return b""
+        if not data:
+            raise LinkError("tcp peer closed the connection")
+        return data
+
+    def write(self, data):
+        try:
+            self.sock.setblocking(True)
+            self.sock.sendall(data)
+            self.sock.setblocking(False)
+        except OSError as e:
+            raise LinkError(f"tcp: the link is gone ({e.strerror or e})") from None
+
+    def close(self):
+        self.sock.close()
+
+
+class SerialStream(_Stream):
+    def __init__(self, device: str, baud: int = 921600):
+        import serial  # pyserial
+
+        try:
+            self.ser = serial.Serial(device, baud, timeout=0)
+        except serial.SerialException as e:
+            raise LinkError(f"serial {device}: {e}") from None
+
+    def read(self, timeout_s):
+        deadline = time.monotonic() + timeout_s
+        while True:
+            data = self.ser.read(65536)
+            if data or time.monotonic() >= deadline:
+                return data
+            time.sleep(0.0002)
+
+    def write(self, data):
+        self.ser.write(data)
+
+    def close(self):
+        self.ser.close()
+
+
+def open_stream(device: str) -> _Stream:
+    if device == "pty":
+        return PtyStream()
+    if device.startswith("tcp:"):
+        host, _, port = device[4:].rpartition(":")
+        if not host or not port.isdigit():
+            raise LinkError(f"{device}: expected tcp:HOST:PORT")
+        return TcpStream(host, int(port))
+    return SerialStream(device)
+
+
+# ------------------------------------------------------------------ MAVLink
