@@ -157,7 +157,7 @@ class MavlinkTransport(Transport):
         return accepted, got, reason
 
     def _commit(self, timeout_s):
-        from . import params as ptable
+        from .. import params as ptable
 
         names = {p.name for p in ptable.table()}
         self.params.clear()
