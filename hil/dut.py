@@ -437,7 +437,7 @@ class PilDut(Dut):
         )
         try:
             stream = TcpStream("127.0.0.1", port, connect_timeout_s=10.0)
-        except LinkError:
+        except BaseException:  # any failure: no emulator is left running behind it
             _terminate(self.proc)
             raise
         log = out_dir / "bus.tlog" if sc.transport.log != "none" else None
@@ -447,7 +447,7 @@ class PilDut(Dut):
         try:
             self.link.wait_heartbeat(sc.dut.timeout_s)  # the node announces itself at boot: its UART is up
             push_params(self.link, sc, rig, sim_clock=self.sim_clock)
-        except LinkError:
+        except BaseException:  # a refused parameter, an interrupt, a bug: close QEMU and the link, then surface it
             self.close()
             raise
 
@@ -466,7 +466,7 @@ class ExternalDut(Dut):
         self.link = _transport(sc, out_dir)
         try:
             push_params(self.link, sc, rig)
-        except LinkError:
+        except BaseException:
             self.close()
             raise
 

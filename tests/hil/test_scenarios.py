@@ -151,3 +151,26 @@ def test_bus_load_measured_from_the_log(link, tmp_path):
     out = Path(__file__).resolve().parents[2] / "build" / "vcan"
     out.mkdir(parents=True, exist_ok=True)
     (out / "bus_load.json").write_text(json.dumps(rec, indent=1) + "\n")
+
+
+def test_a_pil_setup_that_fails_leaves_no_emulator(link, tmp_path, monkeypatch):
+    """Any failure while the board is set up (here a harness bug raised
+    during the parameter push) closes the link and stops QEMU: no
+    emulator keeps running behind a run that died."""
+    import psutil
+
+    from hil import dut as dut_mod
+
+    if not link.startswith("pil"):
+        pytest.skip(f"a QEMU board: pil placements, not {link}")
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("injected: the harness failed during the push")
+
+    monkeypatch.setattr(dut_mod, "push_params", broken)
+    sc = scn.load("push_recovery", {**overrides(link), "scenario.duration_s": 1.0})
+    with pytest.raises(RuntimeError, match="injected"):
+        runner.run(sc, tmp_path, progress=False, figure=False)
+    left = [p for p in psutil.Process().children(recursive=True) if "qemu" in p.name()]
+    assert not left, left
+    assert (tmp_path / "summary.json").exists()
