@@ -15,8 +15,8 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "bench_common.h"
 #include "pid_baseline.h"
-#include "semihost.h"
 #include "upright/upright.h"
 
 #define BENCH_WARMUP 5
@@ -28,8 +28,6 @@
 
 /* The markers: empty, never inlined, so that the execution log shows their
  * addresses around each measured call. */
-__attribute__((noinline)) void bench_mark_begin(void);
-__attribute__((noinline)) void bench_mark_end(void);
 __attribute__((noinline)) void bench_loop_begin(void);
 __attribute__((noinline)) void bench_loop_end(void);
 void bench_mark_begin(void)
@@ -50,49 +48,6 @@ void bench_loop_end(void)
 }
 
 static int bench_failures;
-
-/* Stack use of a measured call, found by painting: the words below the
- * caller's stack pointer are filled with a pattern before the call (no
- * interrupt is enabled, so nothing else writes there), and the lowest word
- * changed afterwards marks the call's deepest point, libgcc helpers and all.
- * Done inline in the caller, which must not move its stack pointer between
- * BENCH_PAINT and BENCH_DEPTH (GCC keeps it fixed after the prologue). */
-#define BENCH_PAINT_WORDS 512u
-#define BENCH_PAINT_WORD  0xA5A5A5A5u
-#define BENCH_SP(sp)      __asm volatile("mov %0, sp" : "=r"(sp))
-#define BENCH_PAINT(sp)                                    \
-    do {                                                   \
-        volatile uint32_t *w_ = (volatile uint32_t *)(sp); \
-        uint32_t k_;                                       \
-        for (k_ = 1u; k_ <= BENCH_PAINT_WORDS; k_++) {     \
-            w_[-(int32_t)k_] = BENCH_PAINT_WORD;           \
-        }                                                  \
-    } while (0)
-static uint32_t bench_depth(uintptr_t sp)
-{
-    /* the deepest changed word, counted from the caller's stack pointer */
-    const volatile uint32_t *w = (const volatile uint32_t *)sp;
-    uint32_t k;
-    for (k = BENCH_PAINT_WORDS; k >= 1u; k--) {
-        if (w[-(int32_t)k] != BENCH_PAINT_WORD) {
-            return 4u * k;
-        }
-    }
-    return 0u;
-}
-
-static void bench_put_u32(uint32_t v, unsigned base)
-{
-    char buf[12];
-    unsigned i = sizeof buf - 1u;
-    buf[i] = '\0';
-    do {
-        const uint32_t d = v % base;
-        buf[--i] = (char)(d < 10u ? '0' + d : 'a' + (d - 10u));
-        v /= base;
-    } while (v != 0u && i > 0u);
-    semihost_puts(&buf[i]);
-}
 
 /* "upr-bench path <variant> <name> flags=<hex> want=<hex> stack=<bytes>" */
 static void bench_report(const char *variant, const char *name, uint32_t flags, uint32_t want, uint32_t stack)

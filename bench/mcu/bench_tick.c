@@ -12,7 +12,7 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "semihost.h"
+#include "bench_common.h"
 #include "upr_app.h"
 #include "upr_can_meta.h"
 #include "upr_hal.h"
@@ -22,8 +22,6 @@
 #define CPR         102400
 #define ZERO        32768
 
-__attribute__((noinline)) void bench_mark_begin(void);
-__attribute__((noinline)) void bench_mark_end(void);
 void bench_mark_begin(void)
 {
     __asm volatile("" ::: "memory");
@@ -59,41 +57,6 @@ void upr_hal_motor_torque(float tau_nm)
 
 static upr_app_t bench_app;
 static uint8_t bench_cnt_a, bench_cnt_b, bench_cnt_c, bench_seq;
-
-#define BENCH_PAINT_WORDS 1024u
-#define BENCH_PAINT_WORD  0xA5A5A5A5u
-#define BENCH_SP(sp)      __asm volatile("mov %0, sp" : "=r"(sp))
-#define BENCH_PAINT(sp)                                    \
-    do {                                                   \
-        volatile uint32_t *w_ = (volatile uint32_t *)(sp); \
-        uint32_t k_;                                       \
-        for (k_ = 1u; k_ <= BENCH_PAINT_WORDS; k_++) {     \
-            w_[-(int32_t)k_] = BENCH_PAINT_WORD;           \
-        }                                                  \
-    } while (0)
-static uint32_t bench_depth(uintptr_t sp)
-{
-    const volatile uint32_t *w = (const volatile uint32_t *)sp;
-    uint32_t k;
-    for (k = BENCH_PAINT_WORDS; k >= 1u; k--) {
-        if (w[-(int32_t)k] != BENCH_PAINT_WORD) {
-            return 4u * k;
-        }
-    }
-    return 0u;
-}
-
-static void bench_put_u32(uint32_t v)
-{
-    char buf[12];
-    unsigned i = sizeof buf - 1u;
-    buf[i] = '\0';
-    do {
-        buf[--i] = (char)('0' + v % 10u);
-        v /= 10u;
-    } while (v != 0u && i > 0u);
-    semihost_puts(&buf[i]);
-}
 
 /* the nominal sample: theta 0.01 rad, F_T 5.4 N, F_H 5.5 N, half on each cell
  * (20 N over 32768 counts per cell) */
@@ -154,7 +117,7 @@ static void bench_report(const char *name, uint32_t ok, uint32_t stack)
     semihost_puts("upr-bench path tick ");
     semihost_puts(name);
     semihost_puts(ok ? " flags=0 want=0 stack=" : " flags=1 want=0 stack=");
-    bench_put_u32(stack);
+    bench_put_u32(stack, 10u);
     semihost_puts(ok ? "\n" : " MISMATCH\n");
 }
 
