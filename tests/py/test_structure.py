@@ -53,3 +53,18 @@ def test_no_file_points_outside_the_repository():
             if pat in text:
                 bad.append(f"{name}: {pat}")
     assert not bad, bad
+
+
+def test_every_python_package_is_in_the_distribution():
+    """pyproject.toml lists the packages the wheel carries by name: a new
+    subpackage left out installs a harness that cannot import itself
+    (tests/package/check.sh found hil.transports missing once)."""
+    import tomllib
+
+    listed = set(tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
+    found = {
+        ".".join(p.parent.relative_to(ROOT).parts)
+        for top in ("hil", "rig_sim")
+        for p in (ROOT / top).rglob("__init__.py")
+    }
+    assert found <= listed, sorted(found - listed)
