@@ -3,61 +3,14 @@
  * upr_rshift_round_sat, which are free of undefined behaviour for any input. */
 #include "upright/upr_q.h"
 
-#define Q_INT32_SAT_MAX   ((int64_t)INT32_MAX)
 #define Q_PI_2_QANG       ((int32_t)421657428)  /* pi/2 in Q3.28 */
 #define Q_TWO_PI_Q24      ((uint64_t)105414357) /* 2 pi in Q.24 */
 #define Q_FORCE_MAX_LIMIT ((int32_t)1 << 28)    /* keeps every integrand inside int32 */
 
-int32_t upr_sat_i32(int64_t x)
-{
-    if (x > Q_INT32_SAT_MAX) {
-        return INT32_MAX;
-    }
-    if (x < -Q_INT32_SAT_MAX) {
-        return -INT32_MAX;
-    }
-    return (int32_t)x;
-}
-
-int32_t upr_rshift_round_sat(int64_t x, unsigned shift)
-{
-    /* Work on the magnitude in unsigned arithmetic: no signed overflow and
-     * no right shift of a negative value. Ties round away from zero. */
-    const bool neg = x < 0;
-    uint64_t u = neg ? (uint64_t)0 - (uint64_t)x : (uint64_t)x;
-    if (shift > 62u) {
-        shift = 62u;
-    }
-    if (shift > 0u) {
-        u = (u >> shift) + ((u >> (shift - 1u)) & 1u);
-    }
-    if (u > (uint64_t)INT32_MAX) {
-        return neg ? -INT32_MAX : INT32_MAX;
-    }
-    return neg ? -(int32_t)u : (int32_t)u;
-}
-
-int32_t upr_mul_shift_sat(int32_t a, int32_t b, unsigned shift)
-{
-    /* |a*b| <= 2^62: the product always fits int64. */
-    return upr_rshift_round_sat((int64_t)a * (int64_t)b, shift);
-}
-
-int32_t upr_add_sat(int32_t a, int32_t b)
-{
-    return upr_sat_i32((int64_t)a + (int64_t)b);
-}
-
-int32_t upr_sub_sat(int32_t a, int32_t b)
-{
-    return upr_sat_i32((int64_t)a - (int64_t)b);
-}
-
 /* ------------------------------------------------------------------------
  * The step's own arithmetic: inline, for the paths a control tick takes.
  * Each gives the same result as the public helper it stands for, on the
- * arguments the step passes; the public helpers above stay the reference
- * and take any input. */
+ * arguments the step passes; the public helpers below take any input. */
 #if defined(__GNUC__)
 #define Q_INLINE   static inline __attribute__((always_inline))
 #define Q_NOINLINE static __attribute__((noinline))
@@ -98,7 +51,8 @@ Q_INLINE int64_t asr_i64(int64_t x, unsigned s)
     return x < 0 ? ~(~x >> s) : x >> s;
 }
 
-/* upr_sat_i32: one unsigned comparison decides whether x fits. */
+/* Saturation to [-INT32_MAX, INT32_MAX], for any x (upr_sat_i32 is this):
+ * one unsigned comparison decides whether x fits. */
 Q_INLINE int32_t sat32(int64_t x)
 {
     if ((uint64_t)x + (uint64_t)INT32_MAX <= (uint64_t)2 * (uint64_t)INT32_MAX) {
@@ -123,6 +77,45 @@ Q_INLINE int32_t rshift_round(int64_t x, unsigned s)
 Q_INLINE int32_t mul_round(int32_t a, int32_t b, unsigned s)
 {
     return rshift_round(mul_i64(a, b), s);
+}
+
+int32_t upr_sat_i32(int64_t x)
+{
+    return sat32(x);
+}
+
+int32_t upr_rshift_round_sat(int64_t x, unsigned shift)
+{
+    /* Work on the magnitude in unsigned arithmetic: no signed overflow and
+     * no right shift of a negative value. Ties round away from zero. */
+    const bool neg = x < 0;
+    uint64_t u = neg ? (uint64_t)0 - (uint64_t)x : (uint64_t)x;
+    if (shift > 62u) {
+        shift = 62u;
+    }
+    if (shift > 0u) {
+        u = (u >> shift) + ((u >> (shift - 1u)) & 1u);
+    }
+    if (u > (uint64_t)INT32_MAX) {
+        return neg ? -INT32_MAX : INT32_MAX;
+    }
+    return neg ? -(int32_t)u : (int32_t)u;
+}
+
+int32_t upr_mul_shift_sat(int32_t a, int32_t b, unsigned shift)
+{
+    /* |a*b| <= 2^62: the product always fits int64. */
+    return upr_rshift_round_sat((int64_t)a * (int64_t)b, shift);
+}
+
+int32_t upr_add_sat(int32_t a, int32_t b)
+{
+    return sat32((int64_t)a + (int64_t)b);
+}
+
+int32_t upr_sub_sat(int32_t a, int32_t b)
+{
+    return sat32((int64_t)a - (int64_t)b);
 }
 
 static int32_t abs_i32(int32_t x)
