@@ -138,6 +138,13 @@ MUTANTS = [
         "test_port_fault_is_permanent",
         "a port fault that a clear lifts",
     ),
+    (
+        "firmware/app/upr_variant.c",
+        "    q.torque_limit_nm = q_bound_of(d->torque_limit_nm, UPR_QTORQUE_FRAC);",
+        "    q.torque_limit_nm = q_of(d->torque_limit_nm, UPR_QTORQUE_FRAC);",
+        "test_saturated_torque_never_exceeds_the_configured_limit",
+        "the torque limit rounded to nearest",
+    ),
 ]
 
 

@@ -63,6 +63,22 @@ static int32_t q_of(float x, int frac)
     return (int32_t)(v < 0.0f ? v - 0.5f : v + 0.5f);
 }
 
+/* A bound the output must never pass (the torque limit): rounded toward zero,
+ * so that the fixed-point limit never exceeds the one configured. Rounded to
+ * nearest, a TAU_LIMIT of 0.50001 N m became 0.5000153 in Q15.16, and the
+ * node commanded 0.500015 N m (found by the CAN fuzz target). */
+static int32_t q_bound_of(float x, int frac)
+{
+    const float v = x * (float)(1L << frac);
+    if (v >= 2147483520.0f) {
+        return INT32_MAX;
+    }
+    if (v <= -2147483520.0f) {
+        return -INT32_MAX;
+    }
+    return (int32_t)v; /* C's conversion truncates toward zero */
+}
+
 static upr_controller_def_q_t def_q_from(const upr_controller_def_f32_t *d, uint32_t period_us)
 {
     upr_controller_def_q_t q;
@@ -78,7 +94,7 @@ static upr_controller_def_q_t def_q_from(const upr_controller_def_f32_t *d, uint
     q.foot_mass_kg = q_of(d->foot_mass_kg, UPR_Q16_FRAC);
     q.gravity_mps2 = q_of(d->gravity_mps2, UPR_Q16_FRAC);
     q.compensate_asymmetry = d->compensate_asymmetry;
-    q.torque_limit_nm = q_of(d->torque_limit_nm, UPR_QTORQUE_FRAC);
+    q.torque_limit_nm = q_bound_of(d->torque_limit_nm, UPR_QTORQUE_FRAC);
     q.theta_limit_rad = q_of(d->theta_limit_rad, UPR_QANG_FRAC);
     q.force_max_n = q_of(d->force_max_n, UPR_QFORCE_FRAC);
     q.contact_min_n = q_of(d->contact_min_n, UPR_QFORCE_FRAC);

@@ -607,6 +607,31 @@ static void test_param_set_refused_while_active(void **s)
     assert_non_null(strstr(why, "range"));
 }
 
+/* Saturated, the command is the limit as configured, never above it: the
+ * fixed-point limit is rounded toward zero (0.50001 N m is 32768.66 in
+ * Q15.16; rounded to nearest it became 32769, 0.5000153 N m). The CAN fuzz
+ * target found that. */
+static void test_saturated_torque_never_exceeds_the_configured_limit(void **s)
+{
+    const float lim = 0.50001f;
+    char why[51];
+    int k;
+    (void)s;
+    setup_app(1);
+    assert_true(upr_app_param_set(&app, "TAU_LIMIT", lim, why));
+    can_sample(0, 0.0, 5.4, 5.4);
+    can_command(UPR_CMD_ARM);
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    g_hal.motor_max_abs = 0.0f;
+    for (k = 1; k < 30; k++) {
+        can_sample((uint8_t)k, 0.25, 5.4, 5.4); /* tau_theta = -0.625 N m: saturated */
+        assert_true(app.out.tau_nm >= -lim && app.out.tau_nm <= lim);
+    }
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_true(g_hal.motor_max_abs > 0.49f);  /* it did saturate */
+    assert_true(g_hal.motor_max_abs <= lim); /* and no further */
+}
+
 static void can_param(uint8_t index, float v, struct upright_param_value_t *reply)
 {
     static uint8_t cnt;
@@ -1146,6 +1171,7 @@ int main(void)
         cmocka_unit_test(test_mav_unsafe_gain_refused),
         cmocka_unit_test(test_negative_kf_runs_with_the_gain_check_off),
         cmocka_unit_test(test_param_set_refused_while_active),
+        cmocka_unit_test(test_saturated_torque_never_exceeds_the_configured_limit),
         cmocka_unit_test(test_gain_check_can_be_turned_off_loudly),
         cmocka_unit_test(test_can_param_set),
         cmocka_unit_test(test_mav_rejects),
