@@ -295,7 +295,7 @@ test-lint: $(VENV)/.requirements.stamp $(GEN)/stamp
 	@echo "== tier lint: ruff and clang-format (format checks), clang-tidy and cppcheck on lib/ and firmware/"
 	$(VENV)/bin/ruff check $(PY_SRC)
 	$(VENV)/bin/ruff format --check $(PY_SRC)
-	$(VENV)/bin/mypy rig_sim
+	$(VENV)/bin/mypy hil rig_sim lib/python/upright_lib
 	clang-format --dry-run --Werror $(C_FORMAT_SRC)
 	@for f in $(TIDY_HOST_SRC); do clang-tidy --quiet $$f -- -std=c99 $(TIDY_INC) 2>/dev/null || exit 1; done
 	@for f in $(TIDY_MCU_SRC); do clang-tidy --quiet $$f -- -std=c99 $(TIDY_MCU) $(TIDY_INC) 2>/dev/null || exit 1; done

@@ -79,8 +79,8 @@ class BusLoad:
     frames: int = 0
     bits: int = 0
     ticks: int = 0
-    by_id: Counter = field(default_factory=Counter)  # frame id -> frames
-    bits_by_id: Counter = field(default_factory=Counter)
+    by_id: Counter[int] = field(default_factory=Counter)  # frame id -> frames
+    bits_by_id: Counter[int] = field(default_factory=Counter)
     worst_bits: int = 0
 
     def per_tick(self) -> float:

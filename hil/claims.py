@@ -23,6 +23,7 @@ import math
 from dataclasses import dataclass, field
 from itertools import pairwise
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from scipy.optimize import curve_fit
@@ -40,7 +41,7 @@ GROWTH_MIN = 0.02  # 1/s: the map calls a point unstable when its envelope grows
 @dataclass
 class RunSpec:
     key: str
-    overrides: dict
+    overrides: dict[str, Any]
     under_test: bool = True  # a negative control replaces this run's controller
     base: str = "paper_slope"
 
@@ -62,9 +63,9 @@ class ClaimResult:
     title: str
     paper: str
     scenario: str
-    checks: list = field(default_factory=list)
+    checks: list[Any] = field(default_factory=list)
     figure: str = ""
-    notes: list = field(default_factory=list)
+    notes: list[Any] = field(default_factory=list)
 
     @property
     def passed(self) -> bool:
@@ -75,16 +76,16 @@ class ClaimResult:
 class RunOut:
     key: str
     spec: RunSpec
-    summary: dict
-    a: dict  # trace columns (numpy), every tick
+    summary: dict[str, Any]
+    a: dict[str, Any]  # trace columns (numpy), every tick
 
     @property
     def t(self) -> np.ndarray:
-        return self.a["t_s"]
+        return np.asarray(self.a["t_s"])
 
     @property
     def theta(self) -> np.ndarray:
-        return self.a["theta_rad"]
+        return np.asarray(self.a["theta_rad"])
 
     @property
     def fell_at(self) -> float | None:
@@ -96,6 +97,9 @@ class RunOut:
 def scenario_of(spec: RunSpec, defect: str = "none") -> scn.Scenario:
     ov = dict(spec.overrides)
     ov["dut.kind"] = "inproc"
+    # the fast path: the reproduction runs hundreds of simulations, and the codecs it would
+    # exercise are the default placement's and every link tier's job (make bench: loops)
+    ov.setdefault("dut.link", "direct")
     if spec.under_test and defect != "none":
         ov["dut.defect"] = defect
     return scn.load(spec.base, ov)
@@ -112,7 +116,7 @@ def mean_in(r: RunOut, col: str, t0: float, t1: float) -> float | None:
     return float(r.a[col][sel].mean())
 
 
-def bias_budget(sc: scn.Scenario, plant: R.Plant, law: R.Law, t: float) -> dict:
+def bias_budget(sc: scn.Scenario, plant: R.Plant, law: R.Law, t: float) -> dict[str, Any]:
     """What the rig's stated imperfections explain at the rest point of time t:
     the integrand's bias from the loadcells' gain and offset errors (e_bias,
     N), the torque it leaves (l e_bias), the gear's Coulomb friction, and the
@@ -142,7 +146,7 @@ def bias_budget(sc: scn.Scenario, plant: R.Plant, law: R.Law, t: float) -> dict:
     }
 
 
-def stiction_band(b: dict, law: R.Law, plant: R.Plant, hold_s: float) -> float:
+def stiction_band(b: dict[str, Any], law: R.Law, plant: R.Plant, hold_s: float) -> float:
     """How far from its rest point the gear's static friction can hold the body
     for a whole hold. Stuck at delta from it, the loads report the body's
     gravity moment k delta, and the integrator ramps the motor torque at
@@ -164,13 +168,13 @@ def fit_decay(t: np.ndarray, y: np.ndarray, sigma0: float, omega0: float) -> tup
     try:
         if omega0 > 1e-6:
 
-            def f(tt, c, a, b, s_, w_):
+            def f(tt: np.ndarray, c: float, a: float, b: float, s_: float, w_: float) -> np.ndarray:
                 return c + np.exp(s_ * tt) * (a * np.cos(w_ * tt) + b * np.sin(w_ * tt))
 
             p, _ = curve_fit(f, t, y, p0=[y[-1], y[0] - y[-1], 0.0, sigma0, omega0], maxfev=20000)
             return float(p[3]), abs(float(p[4]))
 
-        def g(tt, c, a, s_):
+        def g(tt: np.ndarray, c: float, a: float, s_: float) -> np.ndarray:
             return c + a * np.exp(s_ * tt)
 
         p, _ = curve_fit(g, t, y, p0=[y[-1], amp * np.sign(y[0] - y[-1] or 1.0), sigma0], maxfev=20000)
@@ -188,7 +192,7 @@ def growth_rate(t: np.ndarray, theta: np.ndarray, lo: float = 0.05, hi: float = 
     return float(np.polyfit(t[sel], np.log(a[sel]), 1)[0])
 
 
-def fmt(x, unit: str = "", nd: int = 4) -> str:
+def fmt(x: float | bool | None, unit: str = "", nd: int = 4) -> str:
     if x is None:
         return "-"
     if isinstance(x, bool):
@@ -196,7 +200,7 @@ def fmt(x, unit: str = "", nd: int = 4) -> str:
     return f"{x:.{nd}g}{(' ' + unit) if unit else ''}"
 
 
-def within(name: str, measured, target: float, tol: float, unit: str, what: str = "") -> Check:
+def within(name: str, measured: float | None, target: float, tol: float, unit: str, what: str = "") -> Check:
     ok = measured is not None and math.isfinite(measured) and abs(measured - target) <= tol
     return Check(name, f"{what}{fmt(target, unit)} ± {fmt(tol, unit, 3)}", fmt(measured, unit), bool(ok))
 
@@ -217,7 +221,7 @@ def stands(r: RunOut) -> Check:
 # ---------------------------------------------------------------- the settle criteria (claims 1, 5, 6, 7)
 def settle_checks(
     r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str, tail: bool = True, loads: bool = True
-) -> tuple[list, dict]:
+) -> tuple[list[Any], dict[str, Any]]:
     """theta -> theta_f, tau -> 0, K_f tau_f -> K_p (theta_f - theta_d), F_T - F_H -> 0
     and the tail's decay rate, over a hold [t0, t1] of constant plate and force."""
     plant, law = R.from_scenario(sc)
@@ -311,7 +315,7 @@ def rms_check(r: RunOut, ref: R.Result, sc: scn.Scenario, label: str, t_end: flo
     )
 
 
-def reference_of(sc: scn.Scenario, **law_changes) -> R.Result:
+def reference_of(sc: scn.Scenario, **law_changes: Any) -> R.Result:
     plant, law = R.from_scenario(sc)
     if law_changes:
         from dataclasses import replace
@@ -323,7 +327,7 @@ def reference_of(sc: scn.Scenario, **law_changes) -> R.Result:
 
 
 # ---------------------------------------------------------------- figures
-def _plt():
+def _plt() -> Any:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -332,7 +336,7 @@ def _plt():
     return plt
 
 
-def fig_runs(path: Path, title: str, panels: list) -> str:
+def fig_runs(path: Path, title: str, panels: list[Any]) -> str:
     """panels: [(ylabel, [(t, y, label, style), ...]), ...]"""
     plt = _plt()
     fig, ax = plt.subplots(len(panels), 1, figsize=(7.5, 2.4 * len(panels) + 0.6), sharex=True, dpi=100, squeeze=False)
@@ -350,6 +354,8 @@ def fig_runs(path: Path, title: str, panels: list) -> str:
     return path.name
 
 
+# a line of a figure: (t, y, label, matplotlib style)
+Line = tuple[np.ndarray, np.ndarray, str, dict[str, Any]]
 K = {"color": "k", "lw": 1.2}
 REF = {"color": "tab:orange", "lw": 1.0, "ls": "--"}
 GREY = {"color": "0.6", "lw": 1.0, "ls": ":"}
@@ -360,12 +366,12 @@ class Claim:
     id = ""
     title = ""
     paper = ""
-    must_fail: tuple = ()  # the broken controllers that must fail this claim
+    must_fail: tuple[Any, ...] = ()  # the broken controllers that must fail this claim
 
-    def runs(self, quick: bool) -> list:
+    def runs(self, quick: bool) -> list[RunSpec]:
         raise NotImplementedError
 
-    def evaluate(self, res: dict, out: Path, quick: bool) -> ClaimResult:
+    def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         raise NotImplementedError
 
     def result(self, scenario: str) -> ClaimResult:
@@ -381,14 +387,14 @@ class Slope(Claim):
     paper = "theta -> theta_f (25); tau -> 0 'apart from gear friction'; F_T - F_H small (Sec. 3)"
     must_fail = DEFECTS
 
-    def runs(self, quick):
+    def runs(self, quick: bool) -> list[RunSpec]:
         return [
             RunSpec(
                 "slope", {"scenario.name": "repro_slope", "scenario.duration_s": 62.0, "scenario.plate": SLOPE_PROFILE}
             )
         ]
 
-    def evaluate(self, res, out, quick):
+    def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         r = res["slope"]
         sc = scenario_of(r.spec)
         cr = self.result("repro_slope: level, 0.3 rad over 10 s, held 20 s, level over 10 s, held 20 s")
@@ -439,7 +445,7 @@ class Eq11(Claim):
     must_fail = ("flip_kf",)
     K_I = 5.0  # 1/s: tau decays at this rate under (10)-(11)
 
-    def runs(self, quick):
+    def runs(self, quick: bool) -> list[RunSpec]:
         ell = 0.06
         base = {
             "scenario.name": "eq11",
@@ -454,7 +460,7 @@ class Eq11(Claim):
         }
         return [RunSpec("eq11", base), RunSpec("none", {**base, "dut.defect": "zero_torque"}, under_test=False)]
 
-    def evaluate(self, res, out, quick):
+    def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         r, z = res["eq11"], res["none"]
         sc = scenario_of(r.spec)
         plant, law = R.from_scenario(sc)
@@ -533,7 +539,7 @@ class PdOnly(Claim):
     paper = "(14)-(15): theta -> theta_0 if K_p > MLg sqrt(a^2+b^2); not theta_f"
     must_fail = ("zero_torque",)
 
-    def runs(self, quick):
+    def runs(self, quick: bool) -> list[RunSpec]:
         stiff = {
             "scenario.name": "pd_stiff",
             "scenario.duration_s": 16.0,
@@ -551,7 +557,7 @@ class PdOnly(Claim):
         }
         return [RunSpec("stiff", stiff), RunSpec("soft", soft)]
 
-    def evaluate(self, res, out, quick):
+    def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         cr = self.result("pd_stiff: K_p = 2.5, 0.05 rad slope; pd_soft: K_p = 1.0 < MLg, level, theta_0 = 0.02 rad")
         r = res["stiff"]
         sc = scenario_of(r.spec)
@@ -627,7 +633,9 @@ class Map(Claim):
     must_fail = DEFECTS
     AGREE = 0.98
 
-    def grids(self, quick):
+    def grids(
+        self, quick: bool
+    ) -> tuple[list[tuple[str, int, int, dict[str, float]]], tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
         n = 7 if quick else 20
         kp = np.linspace(0.6, 8.0, n)
         kd = np.linspace(0.1, 3.0, n)
@@ -647,12 +655,12 @@ class Map(Claim):
         ]
         return a + b, (kp, kf, kd, kf_b)
 
-    def duration(self, quick):
+    def duration(self, quick: bool) -> float:
         return 10.0 if quick else 15.0
 
     BEYOND_20 = {"controller.kp": 5.53, "controller.kd": 1.5, "controller.kf": 1.25}  # (20) fails: pole +0.26 1/s
 
-    def runs(self, quick):
+    def runs(self, quick: bool) -> list[RunSpec]:
         pts, _ = self.grids(quick)
         side = {
             **self.BEYOND_20,
@@ -720,14 +728,14 @@ class Map(Claim):
         growing = rate > GROWTH_MIN and env[-1] > floor
         return (not growing), rate, "envelope"
 
-    def evaluate(self, res, out, quick):
+    def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         pts, (kp, kf, kd, kf_b) = self.grids(quick)
         cr = self.result(
             f"map_*: level, theta_0 = 0.05 rad, {self.duration(quick):g} s per point, {len(pts) // 2} points per grid"
         )
         sc0 = scenario_of(RunSpec("x", {}))
         plant, _ = R.from_scenario(sc0)
-        rows = []
+        rows: list[dict[str, Any]] = []
         for g, i, j, _ov in pts:
             r = res[f"{g}_{i}_{j}"]
             sc = scenario_of(r.spec)
@@ -812,7 +820,7 @@ class Map(Claim):
             w.writerows(rows)
         return cr
 
-    def _figure(self, path, rows, plant):
+    def _figure(self, path: Path, rows: list[dict[str, Any]], plant: R.Plant) -> str:
         plt = _plt()
         fig, ax = plt.subplots(1, 2, figsize=(11, 4.6), dpi=100)
         k = plant.mlg_env(0.0)
@@ -852,7 +860,7 @@ class Map(Claim):
         return path.name
 
 
-def _explain(x: dict, plant: R.Plant) -> str:
+def _explain(x: dict[str, Any], plant: R.Plant) -> str:
     lift = x["min_force"] < 0.25
     sat = x["max_tau"] >= 2.99
     why = []
@@ -881,7 +889,7 @@ class Theorem2(Claim):
     paper = "(30)-(31): theta -> theta_f; without them F_H = F_T is not tau = 0, a bias by (4)-(6)"
     must_fail = DEFECTS
 
-    def runs(self, quick):
+    def runs(self, quick: bool) -> list[RunSpec]:
         base = {
             "scenario.name": "theorem2",
             "scenario.duration_s": 34.0,
@@ -897,7 +905,7 @@ class Theorem2(Claim):
             RunSpec("nocomp", {**base, "controller.compensate_asymmetry": False}),
         ]
 
-    def evaluate(self, res, out, quick):
+    def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         cr = self.result("theorem2: toe 0.08 m, heel 0.04 m, l_G 0.01 m, 0.15 rad slope, F_y = +1.0 N (up)")
         r = res["comp"]
         sc = scenario_of(r.spec)
@@ -960,22 +968,22 @@ class Independence(Claim):
     paper = "(25): the rest point is theta_f for any theta_d (and Discussion: any spring rest angle)"
     must_fail = DEFECTS
 
-    def values(self, quick):
+    def values(self, quick: bool) -> tuple[list[float], list[float]]:
         return ([-0.2, 0.2] if quick else [-0.2, -0.1, 0.0, 0.1, 0.2]), (
             [-0.15, 0.15] if quick else [-0.15, -0.05, 0.05, 0.15]
         )
 
-    def runs(self, quick):
+    def runs(self, quick: bool) -> list[RunSpec]:
         tds, t0s = self.values(quick)
         base = {"scenario.name": "independence", "scenario.duration_s": 30.0, "scenario.plate": [[0.0, 0.0]]}
         out = [RunSpec(f"td_{v:+.2f}", {**base, "controller.theta_d_rad": v, "scenario.theta0_rad": v}) for v in tds]
         out += [RunSpec(f"t0_{v:+.2f}", {**base, "scenario.theta0_rad": v}) for v in t0s]
         return out
 
-    def evaluate(self, res, out, quick):
+    def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         tds, t0s = self.values(quick)
         cr = self.result("independence: level, theta_d (started at theta_d) and theta_0 swept, 30 s each")
-        lines = []
+        lines: list[Line] = []
         for key in [f"td_{v:+.2f}" for v in tds] + [f"t0_{v:+.2f}" for v in t0s]:
             r = res[key]
             sc = scenario_of(r.spec)
@@ -996,7 +1004,7 @@ class Flow(Claim):
     paper = "(9): the body leans along the resultant force; a slow change is tracked (Sec. 2, stationary posture)"
     must_fail = DEFECTS
 
-    def runs(self, quick):
+    def runs(self, quick: bool) -> list[RunSpec]:
         mg = 0.62 * 9.81
         base = {"scenario.duration_s": 40.0, "scenario.plate": [[0.0, 0.0]], "environment.ramp_s": 10.0}
         return [
@@ -1030,12 +1038,12 @@ class Flow(Claim):
             ),
         ]
 
-    def evaluate(self, res, out, quick):
+    def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         cr = self.result(
             "flow_*: level; F_x = 0.3 Mg; F_x = 0.1 Mg with F_y = 0.3 Mg; F_x = -0.25 Mg with "
             "F_y = 0.2 Mg (built up over 10 s, held 30 s); 0.3 Mg over 30 s; over 0.5 s"
         )
-        lines = []
+        lines: list[Line] = []
         for key in ("fx", "fy", "both"):
             r = res[key]
             sc = scenario_of(r.spec)
@@ -1097,12 +1105,12 @@ class Impulse(Claim):
     must_fail = DEFECTS
     T_PUSH = 3.0
 
-    def grid(self, quick):
+    def grid(self, quick: bool) -> tuple[np.ndarray, list[float]]:
         amps = np.arange(1.0, 8.01, 1.0) if quick else np.arange(0.5, 8.01, 0.5)
         durs = [0.1, 1.0] if quick else [0.05, 0.2, 0.5, 1.0]
         return amps, durs
 
-    def runs(self, quick):
+    def runs(self, quick: bool) -> list[RunSpec]:
         amps, durs = self.grid(quick)
         return [
             RunSpec(
@@ -1128,7 +1136,7 @@ class Impulse(Claim):
         )
         return bool(r.fell_at is None and down)
 
-    def evaluate(self, res, out, quick):
+    def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         amps, durs = self.grid(quick)
         cr = self.result(
             f"impulse: level, a push of F_x toward the toe at {self.T_PUSH:g} s, "
@@ -1214,10 +1222,10 @@ class ForceOnly(Claim):
     must_fail = DEFECTS
     KF = 0.03
 
-    def rests(self, quick):
+    def rests(self, quick: bool) -> list[float]:
         return [-0.15, 0.15] if quick else [-0.15, 0.0, 0.15]
 
-    def runs(self, quick):
+    def runs(self, quick: bool) -> list[RunSpec]:
         base = {
             "scenario.name": "force_only_passive",
             "scenario.duration_s": 32.0,
@@ -1247,14 +1255,14 @@ class ForceOnly(Claim):
         )
         return out
 
-    def evaluate(self, res, out, quick):
+    def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         cr = self.result(
             f"force_only_passive: no encoder, K_f = {self.KF:g}, 0.2 rad slope; a spring of 2.5 N m/rad "
             "and 1.5 N m s/rad at rest angles "
             + ", ".join(f"{r:+.1f}" for r in self.rests(quick))
             + " rad; the bilinear muscle pair (35) of the same stiffness at +0.1 rad (no gear, so no gear friction)"
         )
-        lines = []
+        lines: list[Line] = []
         h = 0.25
         for key in [f"spring_{r:+.2f}" for r in self.rests(quick)] + ["muscles_+0.10"]:
             r = res[key]
@@ -1295,13 +1303,13 @@ class Robustness(Claim):
 
     SLOPE_ASYM = [[0.0, 0.0], [2.0, 0.0], [12.0, 0.15], [34.0, 0.15]]  # the short heel tips on 0.3 rad
 
-    def rows(self, quick):
+    def rows(self, quick: bool) -> list[tuple[str, dict[str, Any], str, bool]]:
         """(key, overrides, what, predicted): predicted rows carry the model's rest point as a criterion;
         the others (noise, play, delay, friction) are outside the model: they must stand within the
         scenario tolerance, and their bias is measured and reported."""
         mg = 0.62
         asym = {**self.ASYM, "scenario.plate": self.SLOPE_ASYM}
-        r = [
+        r: list[tuple[str, dict[str, Any], str, bool]] = [
             ("nominal", {}, "the default rig", True),
             ("ankle 2 cm", {"robot.ankle_height_m": 0.02}, "the ankle 2 cm above the sole", True),
             ("ankle 5 cm", {"robot.ankle_height_m": 0.05}, "the ankle 5 cm above the sole", True),
@@ -1373,11 +1381,11 @@ class Robustness(Claim):
             r = [x for x in r if x[0] in keep]
         return r
 
-    def runs(self, quick):
+    def runs(self, quick: bool) -> list[RunSpec]:
         base = {"scenario.name": "robustness", "scenario.duration_s": 34.0, "scenario.plate": self.SLOPE}
         return [RunSpec(key.replace(" ", "_"), {**base, **ov}) for key, ov, _, _ in self.rows(quick)]
 
-    def evaluate(self, res, out, quick):
+    def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         cr = self.result(
             "robustness: the 0.3 rad slope (0.15 rad for the asymmetric foot), lifted over 10 s, "
             "held 22 s, one imperfection at a time"

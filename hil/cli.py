@@ -16,11 +16,12 @@ import signal
 import sys
 import tomllib
 from pathlib import Path
+from typing import Any
 
 from . import scenario as scn
 
 
-def _print_summary(s: dict, out: Path) -> None:
+def _print_summary(s: dict[str, Any], out: Path) -> None:
     print(f"scenario   {s['scenario']}  ({s['dut']}, {s['transport'] or 'no link'}, {s['loop']}, {s['variant']})")
     fault = f"; DUT fault ({s['dut_fault']}) at {s['dut_fault_at_s']:.2f} s" if s.get("dut_fault") else ""
     print(
@@ -50,7 +51,7 @@ def _print_summary(s: dict, out: Path) -> None:
     print(f"figure     {out / 'fig5.png'}")
 
 
-def _parse_set(items: list) -> dict:
+def _parse_set(items: list[Any]) -> dict[str, Any]:
     out = {}
     for it in items or []:
         if "=" not in it:
@@ -63,7 +64,7 @@ def _parse_set(items: list) -> dict:
     return out
 
 
-def _sweep(a) -> int:
+def _sweep(a: argparse.Namespace) -> int:
     from . import sweep
 
     try:
@@ -96,7 +97,7 @@ def _sweep(a) -> int:
     return 0 if s["passed"] == s["runs"] else 1
 
 
-def _tune(a) -> int:
+def _tune(a: argparse.Namespace) -> int:
     import tempfile
 
     from . import tune
@@ -139,7 +140,7 @@ def _tune(a) -> int:
     return 0
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `upright scenarios | head` ends quietly
     ap = argparse.ArgumentParser(prog="upright", description="Upright HIL harness")
     ap.add_argument(
@@ -232,16 +233,16 @@ def main(argv=None) -> int:
         if a.jobs is not None and a.jobs < 1:
             print("upright reproduce: --jobs must be >= 1", file=sys.stderr)
             return 2
-        s = reproduce.run_claims(Path(a.out), quick=a.quick, jobs=a.jobs, defect=a.defect, only=a.only)
-        for c in s["claims"]:
+        rs = reproduce.run_claims(Path(a.out), quick=a.quick, jobs=a.jobs, defect=a.defect, only=a.only)
+        for c in rs["claims"]:
             print(f"claim {c['id']:>2}  {'passed' if c['passed'] else 'FAILED'}  {c['title']}")
             for k in c["checks"]:
                 if not k["passed"]:
                     print(f"          failed: {k['name']}: expected {k['expected']}, measured {k['measured']}")
-        ok, bad = reproduce.verdict(s)
+        ok, bad = reproduce.verdict(rs)
         for b in bad:
             print(f"upright reproduce: {b}", file=sys.stderr)
-        print(f"report     {Path(a.out) / 'report.md'}  ({s['wall_s']:.0f} s)")
+        print(f"report     {Path(a.out) / 'report.md'}  ({rs['wall_s']:.0f} s)")
         return 0 if ok else 1
     if a.cmd == "tune":
         return _tune(a)
@@ -270,7 +271,7 @@ def main(argv=None) -> int:
         _aborted_record(out, "harness_error", f"{type(e).__name__}: {e}")
         raise
     try:
-        s = run(sc, out, progress=not a.no_progress)
+        summary = run(sc, out, progress=not a.no_progress)
     except KeyboardInterrupt:  # before the run had its record (the runner writes one from then on)
         _aborted_record(out, "interrupted", "interrupted before the run began")
         return 130
@@ -278,10 +279,10 @@ def main(argv=None) -> int:
         print(f"upright: {e}", file=sys.stderr)
         print(f"summary    {out / 'summary.json'}")
         return 1
-    _print_summary(s, out)
-    if s["interrupted"]:
+    _print_summary(summary, out)
+    if summary["interrupted"]:
         return 130
-    return 0 if s["as_expected"] else 1
+    return 0 if summary["as_expected"] else 1
 
 
 def _aborted_record(out: Path, reason: str, detail: str, key: str | None = None) -> None:

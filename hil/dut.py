@@ -1,6 +1,7 @@
 """Devices under test, as context managers that leave no process behind.
 
-InprocDut    the C library through its Python binding, no bus: fastest, for sweeps
+InprocDut    the C library through its Python binding, in this process, behind an in-memory
+             MAVLink link or called directly (hil/inproc.py)
 SilDut       the host firmware process (build/host/upright_fw_host), over a pty or SocketCAN
 PilDut       the Cortex-M4 image in qemu-system-arm -M mps2-an386, MAVLink on UART0 over TCP
 ExternalDut  a real MCU already on the bus: nothing to launch
@@ -16,17 +17,19 @@ import socket
 import subprocess
 import time
 from pathlib import Path
+from typing import Any, TypedDict
 
 import upright_lib
+from rig_sim.rig import Rig
 
 from . import params, proto
 from .scenario import Scenario
-from .transports import CanTransport, LinkError, MavlinkTransport, Reply, TcpStream, Transport, open_stream
+from .transports import CanTransport, LinkError, MavlinkTransport, PtyStream, TcpStream, Transport, open_stream
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def firmware_params(sc: Scenario, rig, sim_clock: bool = False) -> dict:
+def firmware_params(sc: Scenario, rig: Rig, sim_clock: bool = False) -> dict[str, Any]:
     """Parameters the firmware needs for this scenario: gains, limits, the
     robot it must check Theorem 1 against, and the rig's sensor calibration.
     sim_clock: the node keeps the harness's time, so its watchdog keeps the
@@ -91,10 +94,10 @@ class Dut:
     kind = "dut"
     link: Transport | None = None
 
-    def __enter__(self):
+    def __enter__(self) -> Dut:
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
     def close(self) -> None:
@@ -117,62 +120,7 @@ class Dut:
         return f"the {self.kind} DUT's process ended ({how}){tail}"
 
 
-class InprocDut(Dut):
-    """The library in-process. dut.defect turns it into one of the broken
-    controllers that the reproduction's criteria must reject (negative
-    controls): "zero_torque" (tau = 0 always), "flip_kf" (K_f of the other
-    sign), "frozen_integrator" (K_f tau_f held from dut.defect_at_s on)."""
-
-    kind = "inproc"
-
-    def __init__(self, sc: Scenario, rig):
-        c, md = sc.controller, sc.model()
-        self.rig = rig
-        self.defect = sc.dut.defect
-        self.defect_at_ticks = int(round(sc.dut.defect_at_s / rig.dt))
-        self.limit = c.torque_limit_nm
-        self.ticks = 0
-        self.frozen: float | None = None
-        kf = -c.kf if self.defect == "flip_kf" else c.kf
-        self.ctl = upright_lib.Controller(
-            c.variant,
-            kp=c.kp,
-            kd=c.kd,
-            kf=kf,
-            theta_d_rad=c.theta_d_rad,
-            dt_s=rig.dt,
-            rate_cutoff_hz=c.rate_cutoff_hz,
-            toe_m=md["toe_m"],
-            heel_m=md["heel_m"],
-            foot_com_m=md["foot_com_m"],
-            foot_mass_kg=md["foot_mass_kg"],
-            gravity_mps2=sc.environment.gravity_mps2,
-            compensate_asymmetry=c.compensate_asymmetry,
-            torque_limit_nm=c.torque_limit_nm,
-            theta_limit_rad=c.theta_limit_rad,
-            contact_min_n=c.contact_min_n,
-            **sc.options(),
-        )
-
-    def step(self, idx: int, sample, decoded=None) -> Reply:
-        """One control step on this sample; decoded (a fault injector's) may
-        replace the controller's inputs (theta, F_T, F_H)."""
-        th, ft, fh = self.rig.decode(sample) if decoded is None else decoded(self.rig.decode(sample))
-        o = self.ctl.step(th, ft, fh)
-        self.ticks += 1
-        tau, tau_force = o.tau_nm, o.tau_force_nm
-        if self.defect == "zero_torque":
-            tau = 0.0
-        elif self.defect == "frozen_integrator" and self.ticks > self.defect_at_ticks:
-            if self.frozen is None:
-                self.frozen = tau_force
-            tau_force = self.frozen
-            zero = o.flags & upright_lib.ZERO_TORQUE_FLAGS
-            tau = 0.0 if zero else max(-self.limit, min(self.limit, o.tau_theta_nm + tau_force))
-        return Reply(idx, tau, o.tau_theta_nm, tau_force, o.flags, 2, 0.0)
-
-
-def _terminate(proc: subprocess.Popen, grace_s: float = 2.0) -> None:
+def _terminate(proc: subprocess.Popen[Any], grace_s: float = 2.0) -> None:
     if proc.poll() is not None:
         return
     try:
@@ -229,7 +177,7 @@ def explain_gains(sc: Scenario) -> str:
     return ("the library's gain check fails " + ", ".join(bad)) if bad else "the gains pass Theorem 1"
 
 
-def push_params(link: Transport, sc: Scenario, rig, sim_clock: bool = False) -> None:
+def push_params(link: Transport, sc: Scenario, rig: Rig, sim_clock: bool = False) -> None:
     """Every parameter as one push (Transport.push_params): the node checks the
     complete set once, and a push that dies half way changes nothing."""
     try:
@@ -243,7 +191,7 @@ class SilDut(Dut):
 
     kind = "sil"
 
-    def __init__(self, sc: Scenario, rig, out_dir: Path):
+    def __init__(self, sc: Scenario, rig: Rig, out_dir: Path) -> None:
         binary = (
             Path(sc.dut.binary)
             if sc.dut.binary
@@ -277,8 +225,12 @@ class SilDut(Dut):
         if sc.transport.kind == "serial":
             if sc.transport.device != "pty":
                 raise LinkError('a SIL DUT runs on a pty the harness creates: set transport.device = "pty"')
-            self.link = _transport(sc, out_dir, sim_clock_period_us=period_us if sim_clock else None)
-            args += ["--serial", self.link.stream.slave_path]
+            link = _transport(sc, out_dir, sim_clock_period_us=period_us if sim_clock else None)
+            self.link = link
+            stream = link.stream if isinstance(link, MavlinkTransport) else None
+            if not isinstance(stream, PtyStream):
+                raise LinkError("a SIL DUT over serial needs the harness's pty")
+            args += ["--serial", stream.slave_path]
         elif sc.transport.kind == "socketcan":
             self.link = _transport(sc, out_dir)
             args += ["--can", sc.transport.channel]
@@ -320,7 +272,8 @@ class SilDut(Dut):
 
     def _wait_ready(self, timeout_s: float) -> None:
         deadline = time.monotonic() + timeout_s
-        lines = []
+        lines: list[str] = []
+        assert self.proc.stderr is not None  # Popen(stderr=PIPE)
         while time.monotonic() < deadline:
             line = self.proc.stderr.readline()
             if line:
@@ -337,7 +290,7 @@ class SilDut(Dut):
             err += f" ({explain_gains(self.sc)})"
         raise LinkError(f"SIL firmware did not start: {err}")
 
-    def close(self):
+    def close(self) -> None:
         try:
             super().close()
         finally:
@@ -351,12 +304,19 @@ class SilDut(Dut):
 def _free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+        return int(s.getsockname()[1])
 
 
 # PIL boards under qemu-system-arm: the image, and the -serial arguments that put the
 # node's MAVLink UART on the TCP port (QEMU gives the board's UARTs in order).
-BOARDS = {
+class Board(TypedDict):
+    image: str
+    sim_image: str | None
+    serial_before: list[str]
+    icount: bool
+
+
+BOARDS: dict[str, Board] = {
     "mps2-an386": {
         "image": "mps2/upright_fw_mps2-an386.elf",
         "sim_image": "mps2/upright_fw_mps2-an386_simclock.elf",
@@ -390,17 +350,17 @@ class PilDut(Dut):
 
     kind = "pil"
 
-    def __init__(self, sc: Scenario, rig, out_dir: Path):
+    def __init__(self, sc: Scenario, rig: Rig, out_dir: Path) -> None:
         board = BOARDS[sc.dut.board]
         # a fault scenario in lockstep judges the node's timing to the millisecond: it runs the
         # test image on the simulator's clock; every other run, the production image
         self.sim_clock = bool(sc.faults) and sc.scenario.loop == "lockstep"
-        if self.sim_clock and board["sim_image"] is None:
+        name = board["sim_image"] if self.sim_clock else board["image"]
+        if name is None:
             raise LinkError(
                 f"fault scenarios in PIL need a sim-clock image, which {sc.dut.board} has not: "
                 'use dut.board = "mps2-an386" or "microbit"'
             )
-        name = board["sim_image"] if self.sim_clock else board["image"]
         image = Path(sc.dut.image) if sc.dut.image else ROOT / "build" / name
         if not image.exists():
             raise LinkError(
@@ -451,7 +411,7 @@ class PilDut(Dut):
             self.close()
             raise
 
-    def close(self):
+    def close(self) -> None:
         try:
             super().close()
         finally:
@@ -462,7 +422,7 @@ class PilDut(Dut):
 class ExternalDut(Dut):
     kind = "external"
 
-    def __init__(self, sc: Scenario, rig, out_dir: Path):
+    def __init__(self, sc: Scenario, rig: Rig, out_dir: Path) -> None:
         self.link = _transport(sc, out_dir)
         try:
             push_params(self.link, sc, rig)
@@ -471,10 +431,12 @@ class ExternalDut(Dut):
             raise
 
 
-def make_dut(sc: Scenario, rig, out_dir: Path) -> Dut:
+def make_dut(sc: Scenario, rig: Rig, out_dir: Path) -> Dut:
     kind = sc.dut.kind
     if kind == "inproc":
-        return InprocDut(sc, rig)
+        from .inproc import InprocDut  # it builds on Dut
+
+        return InprocDut(sc, rig, out_dir)
     if kind == "sil":
         return SilDut(sc, rig, out_dir)
     if kind == "pil":
@@ -482,4 +444,4 @@ def make_dut(sc: Scenario, rig, out_dir: Path) -> Dut:
     return ExternalDut(sc, rig, out_dir)
 
 
-__all__ = ["Dut", "InprocDut", "SilDut", "PilDut", "ExternalDut", "make_dut", "firmware_params", "proto"]
+__all__ = ["Dut", "SilDut", "PilDut", "ExternalDut", "make_dut", "firmware_params", "proto"]

@@ -53,8 +53,10 @@ import math
 import random
 import time
 from dataclasses import dataclass, field
+from typing import Any, Callable
 
 from rig_sim.config import ConfigError, fill
+from rig_sim.rig import Rig, Sample
 
 FRAME_KINDS = ("drop", "duplicate", "reorder", "delay", "corrupt")
 SENSOR_KINDS = ("stuck", "saturate", "offset", "gain", "glitch", "out_of_range", "nan")
@@ -101,7 +103,7 @@ class Expect:
     clear_refused: bool = False  # the clear must be refused (posture or contact still bad)
     recover: bool = False
     max_dtau_nm: float = -1.0  # < 0: not checked
-    counts: dict = field(default_factory=dict)
+    counts: dict[str, Any] = field(default_factory=dict)
 
 
 @dataclass
@@ -124,13 +126,13 @@ class Fault:
         return k0, k0 + max(1, int(round(self.duration_s / dt)))
 
 
-def parse(items, duration_s: float, dut_kind: str, transport_kind: str, prefix: str = "faults") -> list[Fault]:
+def parse(items: object, duration_s: float, dut_kind: str, transport_kind: str, prefix: str = "faults") -> list[Fault]:
     """The `[[faults]]` list, validated; FaultError names the dotted key."""
     if not isinstance(items, list) or not all(isinstance(x, dict) for x in items):
         raise FaultError(prefix, "must be a list of tables ([[faults]])")
     if len(items) > MAX_FAULTS:
         raise FaultError(prefix, f"at most {MAX_FAULTS} faults in one scenario, not {len(items)}")
-    out = []
+    out: list[Fault] = []
     for i, d in enumerate(items):
         key = f"{prefix}[{i}]"
         f = Fault()
@@ -161,10 +163,10 @@ def parse(items, duration_s: float, dut_kind: str, transport_kind: str, prefix: 
             raise FaultError(f"{key}.value", f"a gain fault scales by a factor in (0, 10), not {f.value}")
         if f.kind in ("offset", "glitch") and f.value == 0:
             raise FaultError(f"{key}.value", f"a {f.kind} fault needs a value ({'N' if f.kind == 'offset' else 'rad'})")
-        e = f.expect
-        if e.fault not in CAUSES + OTHER_EXPECT:
+        ex = f.expect
+        if ex.fault not in CAUSES + OTHER_EXPECT:
             raise FaultError(
-                f"{key}.expect.fault", f"must be one of {', '.join(CAUSES + OTHER_EXPECT)}, not {e.fault!r}"
+                f"{key}.expect.fault", f"must be one of {', '.join(CAUSES + OTHER_EXPECT)}, not {ex.fault!r}"
             )
         if f.kind in BUS_KINDS and dut_kind != "sil":
             raise FaultError(
@@ -172,14 +174,14 @@ def parse(items, duration_s: float, dut_kind: str, transport_kind: str, prefix: 
             )
         if f.kind == "reset" and dut_kind != "sil":
             raise FaultError(f"{key}.kind", 'a reset restarts the DUT\'s process: dut.kind = "sil" only so far')
-        if e.clear_at_s >= 0 and not f.at_s < e.clear_at_s < duration_s:
+        if ex.clear_at_s >= 0 and not f.at_s < ex.clear_at_s < duration_s:
             raise FaultError(f"{key}.expect.clear_at_s", f"must come after the onset ({f.at_s:g} s) and within the run")
-        if e.clear_refused and (e.clear_at_s < 0 or e.recover):
+        if ex.clear_refused and (ex.clear_at_s < 0 or ex.recover):
             raise FaultError(f"{key}.expect.clear_refused", "needs expect.clear_at_s, and excludes recover")
-        if e.recover and e.clear_at_s < 0 and e.fault != "none":
+        if ex.recover and ex.clear_at_s < 0 and ex.fault != "none":
             raise FaultError(f"{key}.expect.recover", "needs expect.clear_at_s: a FAULT is latched until it is cleared")
-        if not isinstance(e.counts, dict) or not all(
-            isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in e.counts.values()
+        if not isinstance(ex.counts, dict) or not all(
+            isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in ex.counts.values()
         ):
             raise FaultError(f"{key}.expect.counts", "must be a table of counter = least value (whole numbers >= 0)")
         if f.kind in FRAME_KINDS and dut_kind == "inproc":
@@ -191,7 +193,7 @@ def parse(items, duration_s: float, dut_kind: str, transport_kind: str, prefix: 
             )
         if f.kind == "nan" and dut_kind != "inproc":
             raise FaultError(f"{key}.kind", 'the wire carries integer counts: a nan fault needs dut.kind = "inproc"')
-        node_only = e.fault not in ("none", "any") or e.clear_at_s >= 0 or e.counts
+        node_only = ex.fault not in ("none", "any") or ex.clear_at_s >= 0 or ex.counts
         if dut_kind == "inproc" and node_only:
             raise FaultError(
                 f"{key}.expect",
@@ -211,18 +213,22 @@ class Injector:
     and the clear/arm commands of the expectations). Random choices (rate,
     jitter, which bit) come from the scenario's seed: a run replays exactly."""
 
-    def __init__(self, faults: list[Fault], dt: float, seed: int, rig, on_reset=None):
+    def __init__(
+        self, faults: list[Fault], dt: float, seed: int, rig: Rig, on_reset: Callable[[], None] | None = None
+    ) -> None:
         self.faults, self.dt, self.rig, self.on_reset = faults, dt, rig, on_reset
         self.rng = random.Random(seed * 7919 + 17)
         self.windows = [f.window(dt) for f in faults]
-        self._now: list = []  # (fault, index) active at tick self.k
+        self._now: list[tuple[Fault, int]] = []  # (fault, index) active at tick self.k
         self._next = 0  # the first fault not started yet
         self.k = -1
-        self.held: dict = {}  # fault index -> the value held by a stuck fault
-        self.delayed: list = []  # (due tick, raw bytes)
+        self.held: dict[int, int] = {}  # fault index -> the value held by a stuck fault
+        self.delayed: list[tuple[int, bytes]] = []  # (due tick, raw bytes)
         self.swap: bytes | None = None  # reorder: the frame waiting for the next one
-        self.events: list = []  # (t_s, kind, what)
-        self.commands: dict = {}  # tick -> the commands to send before its sample: "clear", "arm", or a code
+        self.events: list[tuple[float, str, str]] = []  # (t_s, kind, what)
+        self.commands: dict[
+            int, list[str | int]
+        ] = {}  # tick -> the commands to send before its sample: "clear", "arm", or a code
         for i, f in enumerate(faults):
             if f.expect.clear_at_s >= 0:
                 kc = int(round(f.expect.clear_at_s / dt))
@@ -233,14 +239,14 @@ class Injector:
                 self.commands.setdefault(a, []).append(0xF1 if f.kind == "bus_off" else 0xF2)
                 self.commands.setdefault(b, []).append(0xF3)
 
-    def active(self, k: int):
+    def active(self, k: int) -> list[tuple[Fault, int]]:
         """The faults whose window holds tick k, the tick begin_tick started."""
         assert k == self.k, "active() answers for the current tick only"
         return self._now
 
     # ---------------------------------------------------------------- per tick
 
-    def begin_tick(self, k: int) -> list:
+    def begin_tick(self, k: int) -> list[str | int]:
         """Start tick k: a stall or a reset happens now; returns the commands
         ("clear", "arm", or a test-hook code) to send before this tick's sample."""
         self.k = k
@@ -261,7 +267,7 @@ class Injector:
                 self.on_reset()
         return self.commands.get(k, [])
 
-    def sample(self, s):
+    def sample(self, s: Sample) -> Sample:
         """The sample as the faulty sensors report it."""
         enc, lc = s.encoder_count, list(s.loadcell_counts)
         cal = self.rig.calibration
@@ -287,9 +293,9 @@ class Injector:
                     lc[c] = min(cal.max_count, max(0, int(round(force / cal.n_per_count)) + cal.zero_count))
         if enc == s.encoder_count and lc == list(s.loadcell_counts):
             return s
-        return dataclasses.replace(s, encoder_count=enc, loadcell_counts=tuple(lc))
+        return dataclasses.replace(s, encoder_count=enc, loadcell_counts=(lc[0], lc[1], lc[2], lc[3]))
 
-    def decoded(self, values: tuple) -> tuple:
+    def decoded(self, values: tuple[float, float, float]) -> tuple[float, float, float]:
         """In-process: the controller's inputs (theta, F_T, F_H), NaN where a nan fault says."""
         th, ft, fh = values
         for f, _ in self.active(self.k):
@@ -341,14 +347,14 @@ class Injector:
 
 def evaluate(
     faults: list[Fault],
-    cols: dict,
+    cols: dict[str, Any],
     dt: float,
-    counters: dict,
-    causes: list,
+    counters: dict[str, Any],
+    causes: list[Any],
     state_fault: int,
     state_active: int,
     state_idle: int = 1,
-) -> list[dict]:
+) -> list[dict[str, Any]]:
     """Each fault's expectations against the run: a row per fault with what
     was expected, what was measured, and whether it passed."""
     import numpy as np
@@ -382,15 +388,15 @@ def evaluate(
         in_fault = np.nonzero(state[k0:reach] == state_fault)[0]
         kf = k0 + int(in_fault[0]) if in_fault.size else None
         if e.fault == "idle":
-            seg = slice(k0 + 1, min(kc, n))  # the tick of the reset itself may still answer from before it
-            ok_state = bool(np.all(state[seg] == state_idle)) if kc > k0 + 1 else False
-            ok_tau = bool(np.all(tau[seg] == 0.0)) if kc > k0 + 1 else False
+            after_reset = slice(k0 + 1, min(kc, n))  # the tick of the reset itself may still answer from before it
+            ok_state = bool(np.all(state[after_reset] == state_idle)) if kc > k0 + 1 else False
+            ok_tau = bool(np.all(tau[after_reset] == 0.0)) if kc > k0 + 1 else False
             checks.append(
                 {
                     "check": "IDLE",
                     "expected": "IDLE, torque exactly 0, until the ARM",
-                    "measured": f"states {sorted(set(int(x) for x in state[seg]))}, max |tau| "
-                    f"{float(np.abs(tau[seg]).max()) if kc > k0 + 1 else 0:.3g}",
+                    "measured": f"states {sorted(set(int(x) for x in state[after_reset]))}, max |tau| "
+                    f"{float(np.abs(tau[after_reset]).max()) if kc > k0 + 1 else 0:.3g}",
                     "passed": ok_state and ok_tau,
                 }
             )

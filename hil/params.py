@@ -33,10 +33,10 @@ class Param:
 
 
 @lru_cache(maxsize=1)
-def table(path: str | None = None) -> tuple:
+def table(path: str | None = None) -> tuple[Param, ...]:
     """Every parameter, in index order. A line that starts UPR_PARAM but does
     not parse is an error naming the line, not a silently shorter table."""
-    out = []
+    out: list[Param] = []
     for n, line in enumerate(Path(path or DEF_FILE).read_text().splitlines(), 1):
         if not line.startswith("UPR_PARAM("):
             continue
@@ -48,7 +48,7 @@ def table(path: str | None = None) -> tuple:
     return tuple(out)
 
 
-def names() -> list:
+def names() -> list[str]:
     return [p.name for p in table()]
 
 

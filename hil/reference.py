@@ -24,15 +24,20 @@ plate's pivot motion is neglected).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 from itertools import pairwise
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import fsolve
 
 from rig_sim.plate import PlateProfile
+
+if TYPE_CHECKING:
+    from .scenario import Scenario
 
 
 @dataclass(frozen=True)
@@ -51,10 +56,10 @@ class Plant:
     fx: float = 0.0
     fy: float = 0.0
     ramp_s: float = 0.0
-    pushes: tuple = ()
+    pushes: tuple[Any, ...] = ()
     ankle_h: float = 0.0  # the ankle above the contact line: the push along the sole then has a moment
     foot_h: float = 0.0  # the foot's centre of mass above the contact line: so has its weight along the sole
-    plate: tuple = ((0.0, 0.0),)  # schedule (t, phi), + raises the toe
+    plate: tuple[Any, ...] = ((0.0, 0.0),)  # schedule (t, phi), + raises the toe
     plate_blend_s: float = 0.0  # its corners' blends
 
     @property
@@ -134,11 +139,11 @@ class Result:
     phi: np.ndarray
     fell_at_s: float | None = None
     lift_at_s: float | None = None  # first time F_T or F_H < 0 (the model's foot would lift)
-    extra: dict = field(default_factory=dict)
+    extra: dict[str, Any] = field(default_factory=dict)
 
 
-def _integrand(law: Law, plant: Plant, f_toe, f_heel, theta=0.0):
-    """(16), or (30)-(31); with the options, the foot's weight m g cos(theta)
+def _integrand(law: Law, plant: Plant, f_toe: Any, f_heel: Any, theta: Any = 0.0) -> Any:
+    """(16), or (30)-(31), for scalars or arrays alike; with the options, the foot's weight m g cos(theta)
     and the moments along the sole (written here from docs/theory.md, apart
     from the library's implementation)."""
     lt = plant.l_toe if law.l_toe is None else law.l_toe
@@ -194,8 +199,8 @@ def accel_and_loads(
     return lam_dd + phi_dd, f_toe, f_heel
 
 
-def _rhs(plant: Plant, law: Law):
-    def f(t, y):
+def _rhs(plant: Plant, law: Law) -> Callable[[float, Any], list[float]]:
+    def f(t: float, y: Any) -> list[float]:
         theta, theta_dot, tau_f = y
         phi, phi_dot, phi_dd = plant.phi(t)
         tau, _, _ = torque(law, theta, theta_dot, tau_f)
@@ -219,22 +224,23 @@ def simulate(
     """Integrate from rest at theta0 (tau_f = 0) to t_end, or to |theta| =
     theta_limit. Segment boundaries (plate corners, push edges, the end of a
     force ramp) are integrated across exactly."""
-    cuts = {0.0, t_end}
-    cuts.update(t for t in plant.profile.breakpoints() if 0 < t < t_end)
+    cut_set = {0.0, t_end}
+    cut_set.update(t for t in plant.profile.breakpoints() if 0 < t < t_end)
     for t0, dur, _, _ in plant.pushes:
-        cuts.update(x for x in (t0, t0 + dur) if 0 < x < t_end)
+        cut_set.update(x for x in (t0, t0 + dur) if 0 < x < t_end)
     if 0 < plant.ramp_s < t_end:
-        cuts.add(plant.ramp_s)
-    cuts = sorted(cuts)
+        cut_set.add(plant.ramp_s)
+    cuts = sorted(cut_set)
     f = _rhs(plant, law)
 
-    def fall(t, y):
-        return abs(y[0]) - theta_limit
+    def fall(t: float, y: np.ndarray) -> float:
+        return float(abs(y[0])) - theta_limit
 
     fall.terminal = True  # type: ignore[attr-defined]
     t_out = np.arange(0.0, t_end + 1e-12, dt_out)
     y = np.array([theta0, 0.0, 0.0])
-    ts, ys = [], []
+    ts: list[np.ndarray] = []
+    ys: list[np.ndarray] = []
     fell = None
     for a, b in pairwise(cuts):
         # the body's absolute rate is continuous where the plate's rate steps
@@ -243,10 +249,12 @@ def simulate(
         sol = solve_ivp(
             f, (a, b), y, method="LSODA", rtol=rtol, atol=atol, events=fall, dense_output=True, max_step=0.05
         )
-        t_stop = float(sol.t_events[0][0]) if sol.status == 1 else b
+        events, dense = sol.t_events, sol.sol
+        assert events is not None and dense is not None  # asked for: events=, dense_output=True
+        t_stop = float(events[0][0]) if sol.status == 1 else b
         sel = t_out[(t_out >= a) & (t_out < t_stop)]
         ts.append(sel)
-        ys.append(sol.sol(sel) if sel.size else np.zeros((3, 0)))
+        ys.append(dense(sel) if sel.size else np.zeros((3, 0)))
         if sol.status == 1:
             fell = t_stop
             break
@@ -273,7 +281,12 @@ def _fill(plant: Plant, law: Law, t: np.ndarray, Y: np.ndarray, fell: float | No
         tau_f=Y[2],
         fell_at_s=fell,
         lift_at_s=float(t[lift[0]]) if lift.size else None,
-        **out,
+        tau=out["tau"],
+        tau_theta=out["tau_theta"],
+        tau_force=out["tau_force"],
+        f_toe=out["f_toe"],
+        f_heel=out["f_heel"],
+        phi=out["phi"],
     )
 
 
@@ -284,16 +297,20 @@ def equilibrium(plant: Plant, law: Law, t: float = 1e9) -> np.ndarray:
     f = _rhs(_frozen(plant, t), law)
     th_f = plant.theta_f(t)
     if law.kf == 0:
-        sol = fsolve(lambda x: [f(0.0, [x[0], 0.0, 0.0])[1]], [th_f], full_output=True, xtol=1e-13)
-        return np.array([sol[0][0], 0.0, 0.0])
+
+        def pd_only(x: np.ndarray) -> list[float]:
+            return [f(0.0, [float(x[0]), 0.0, 0.0])[1]]
+
+        x = fsolve(pd_only, [th_f], xtol=1e-13)
+        return np.array([x[0], 0.0, 0.0])
     guess = [th_f, 0.0, law.kp / law.kf * (th_f - law.theta_d)]
-    sol = fsolve(
-        lambda x: [f(0.0, [x[0], 0.0, x[1]])[1], f(0.0, [x[0], 0.0, x[1]])[2]],
-        [guess[0], guess[2]],
-        full_output=True,
-        xtol=1e-13,
-    )
-    return np.array([sol[0][0], 0.0, sol[0][1]])
+
+    def pdf(x: np.ndarray) -> list[float]:
+        r = f(0.0, [float(x[0]), 0.0, float(x[1])])
+        return [r[1], r[2]]
+
+    x = fsolve(pdf, [guess[0], guess[2]], xtol=1e-13)
+    return np.array([x[0], 0.0, x[1]])
 
 
 def _frozen(plant: Plant, t: float) -> Plant:
@@ -352,7 +369,7 @@ def open_loop_rate(plant: Plant, t: float = 1e9) -> float:
     return math.sqrt(plant.mlg_env(t) / plant.I)
 
 
-def from_scenario(sc) -> tuple[Plant, Law]:
+def from_scenario(sc: Scenario) -> tuple[Plant, Law]:
     """The Plant and Law of a hil Scenario (the controller's robot is the rig's)."""
     r, e, c = sc.robot, sc.environment, sc.controller
     plant = Plant(

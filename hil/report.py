@@ -7,6 +7,7 @@ from __future__ import annotations
 import csv
 import json
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -15,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
-def load(out_dir: Path) -> dict:
+def load(out_dir: Path) -> dict[str, Any]:
     with open(Path(out_dir) / "trace.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     if not rows:

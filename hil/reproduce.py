@@ -23,6 +23,7 @@ import shutil
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
+from typing import Any
 
 from . import claims as C
 from . import runner
@@ -32,7 +33,7 @@ log = logging.getLogger("upright.reproduce")
 
 def _execute(spec: C.RunSpec, run_dir: str, defect: str) -> C.RunOut:
     sc = C.scenario_of(spec, defect)
-    arrays: dict = {}
+    arrays: dict[str, Any] = {}
     d = Path(run_dir) / spec.key
     summary = runner.run(sc, d, progress=False, figure=False, arrays=arrays)
     return C.RunOut(spec.key, spec, summary, arrays)
@@ -43,9 +44,9 @@ def run_claims(
     quick: bool = False,
     jobs: int | None = None,
     defect: str = "none",
-    only: list | None = None,
+    only: list[Any] | None = None,
     progress: bool = True,
-) -> dict:
+) -> dict[str, Any]:
     out.mkdir(parents=True, exist_ok=True)
     run_dir = out / "runs"
     if run_dir.exists():
@@ -57,7 +58,7 @@ def run_claims(
         for s in c.runs(quick):
             specs.append((c.id, s))
     t0 = time.monotonic()
-    results: dict = {c.id: {} for c in selected}
+    results: dict[str, Any] = {c.id: {} for c in selected}
     bar = _progress(len(specs), progress)
     with ProcessPoolExecutor(max_workers=jobs) as ex:
         futs = {ex.submit(_execute, s, str(run_dir / f"claim{cid}"), defect): (cid, s.key) for cid, s in specs}
@@ -102,7 +103,7 @@ def run_claims(
     return summary
 
 
-def _tune_section(out: Path) -> dict:
+def _tune_section(out: Path) -> dict[str, Any]:
     """`upright tune` on the default robot and the paper's experiment, beside the paper's gains."""
     from . import scenario as scn
     from . import tune
@@ -119,7 +120,7 @@ def _tune_section(out: Path) -> dict:
     }
 
 
-def verdict(summary: dict) -> tuple[bool, list]:
+def verdict(summary: dict[str, Any]) -> tuple[bool, list[Any]]:
     """(ok, problems): without a defect every claim passes; with one, every
     claim that lists it fails."""
     bad = []
@@ -132,7 +133,7 @@ def verdict(summary: dict) -> tuple[bool, list]:
     return not bad, bad
 
 
-def write_report(out: Path, s: dict) -> Path:
+def write_report(out: Path, s: dict[str, Any]) -> Path:
     L = []
     title = "Reproduction of the paper's claims"
     L.append(f"# {title}\n")

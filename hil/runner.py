@@ -20,6 +20,7 @@ import time
 from dataclasses import dataclass, field
 from itertools import pairwise
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -28,9 +29,10 @@ from rig_sim.rig import Rig
 
 from . import faults as fl
 from . import proto
-from .dut import InprocDut, make_dut
+from .dut import Dut, make_dut
+from .inproc import InprocDut
 from .scenario import Scenario, to_dict
-from .transports import DutExited, LinkError
+from .transports import DutExited, LinkError, MavlinkTransport, Reply, Transport
 
 FALL_FLAG = upright_lib.FLAGS["FALL"]
 WATCHDOG_FLAG = proto.APP_FLAG_WATCHDOG  # from the dialect, as the firmware's
@@ -63,21 +65,21 @@ class Trace:
     )  # the torque across the ankle: the motor's (lagged, limited) plus a passive ankle's
     CHUNK = 65536
 
-    def __init__(self):
-        self._blocks: list = []
+    def __init__(self) -> None:
+        self._blocks: list[np.ndarray] = []
         self.n = 0
 
     def __len__(self) -> int:
         return self.n
 
-    def add(self, *vals) -> None:
+    def add(self, *vals: float) -> None:
         i = self.n % self.CHUNK
         if i == 0:
             self._blocks.append(np.empty((self.CHUNK, len(self.cols))))
         self._blocks[-1][i] = vals
         self.n += 1
 
-    def arrays(self) -> dict:
+    def arrays(self) -> dict[str, np.ndarray]:
         """Every column as a float array."""
         a = np.concatenate(self._blocks)[: self.n] if self._blocks else np.empty((0, len(self.cols)))
         return {c: a[:, i] for i, c in enumerate(self.cols)}
@@ -95,14 +97,14 @@ def theta_expected(sc: Scenario, plate_rad: float) -> float:
     return upright_lib.theta_f(x_f / (m * g), -y_f / (m * g))
 
 
-def phases(profile: list, duration_s: float, min_s: float = 3.0) -> list:
+def phases(profile: list[Any], duration_s: float, min_s: float = 3.0) -> list[dict[str, float]]:
     """Stretches of constant plate angle lasting at least min_s."""
     pts = [(float(t), float(a)) for t, a in profile]
     if pts[0][0] > 0:
         pts.insert(0, (0.0, pts[0][1]))
     if pts[-1][0] < duration_s:
         pts.append((duration_s, pts[-1][1]))
-    out = []
+    out: list[dict[str, float]] = []
     for (t0, a0), (t1, a1) in pairwise(pts):
         t1 = min(t1, duration_s)
         if a0 == a1 and t1 - t0 >= min_s:
@@ -178,20 +180,21 @@ class Progress:
             self.bar.close()
 
 
-def _state(link, r) -> int:
+def _state(link: Transport, r: Reply) -> int:
     # MAVLink replies carry the state; over CAN it comes with STATUS frames
-    return r.state if hasattr(link, "mod") else link.status.get("state", r.state)
+    return r.state if isinstance(link, MavlinkTransport) else int(link.status.get("state", r.state))
 
 
-def _arm(dut, rig, sc: Scenario, timeout_s: float) -> int:
+def _arm(dut: Dut, rig: Rig, sc: Scenario, timeout_s: float) -> int:
     """Send samples until the DUT answers, clear a FAULT left by an earlier
     session, ARM it, and wait for ACTIVE. The rig is held meanwhile (it does
     not step). Returns the next sample index."""
     link = dut.link
+    assert link is not None  # a node's DUT has its link from the start
     s = rig.sample()
     idx = 0
 
-    def exchange(t: float = timeout_s) -> object:
+    def exchange(t: float = timeout_s) -> Reply | None:
         nonlocal idx
         link.send_sample(idx, s.encoder_count, s.loadcell_counts)
         if link.sim_clock:
@@ -233,17 +236,17 @@ class RunState:
     interrupted: bool = False
     abort_reason: str | None = None  # dut_exited, link_error, silence, interrupted, harness_error
     abort_detail: str | None = None
-    lat: list = field(default_factory=list)
-    jit: list = field(default_factory=list)
+    lat: list[Any] = field(default_factory=list)
+    jit: list[Any] = field(default_factory=list)
     misses: int = 0
-    counters: dict = field(default_factory=lambda: {"sent": 0, "received": 0, "rejected": 0, "lost": 0})
-    dut_status: dict = field(default_factory=dict)
-    dut_health: dict = field(default_factory=dict)
-    fault_causes: list = field(default_factory=list)
-    fall_truth: dict | None = None
+    counters: dict[str, Any] = field(default_factory=lambda: {"sent": 0, "received": 0, "rejected": 0, "lost": 0})
+    dut_status: dict[str, Any] = field(default_factory=dict)
+    dut_health: dict[str, Any] = field(default_factory=dict)
+    fault_causes: list[Any] = field(default_factory=list)
+    fall_truth: dict[str, Any] | None = None
     dut_resets: int = 0
-    fault_events: list = field(default_factory=list)
-    texts: list = field(default_factory=list)
+    fault_events: list[Any] = field(default_factory=list)
+    texts: list[Any] = field(default_factory=list)
     t_wall0: float = field(default_factory=time.monotonic)
     loop_wall_s: float | None = None  # the tick loop alone, without setup, arming and teardown
 
@@ -253,14 +256,14 @@ class TraceWriter(Trace):
     flush_ticks rows (100 ms of simulated time), so a run that dies keeps
     it up to its last flushed tick; the rows stay in memory for the summary."""
 
-    def __init__(self, path: Path, flush_ticks: int):
+    def __init__(self, path: Path, flush_ticks: int) -> None:
         super().__init__()
         self.f = open(path, "w", newline="")
         self.w = csv.writer(self.f)
         self.w.writerow(self.cols)
         self.flush_ticks = max(1, flush_ticks)
 
-    def add(self, *vals) -> None:
+    def add(self, *vals: float) -> None:
         super().add(*vals)
         self.w.writerow([f"{v:.6g}" if isinstance(v, float) else int(v) for v in vals])
         if self.n % self.flush_ticks == 0:
@@ -273,7 +276,7 @@ class TraceWriter(Trace):
             self.f.close()
 
 
-def _json_value(v):
+def _json_value(v: object) -> object:
     """numpy scalars and arrays as JSON: a summary must always be writable."""
     if isinstance(v, np.generic):
         return v.item()
@@ -299,8 +302,8 @@ def run(
     progress: bool | None = None,
     realtime_stats: bool = True,
     figure: bool = True,
-    arrays: dict | None = None,
-) -> dict:
+    arrays: dict[str, Any] | None = None,
+) -> dict[str, Any]:
     """Run one scenario: setup, arm, loop, teardown, report. Writes
     scenario.json at once, streams trace.csv, and writes summary.json
     atomically on every exit, with its outcome and, for a run that ended
@@ -353,12 +356,13 @@ def run(
     return summary
 
 
-def _recv_tick(dut, timeout_s: float):
+def _recv_tick(dut: Dut, timeout_s: float) -> Reply | None:
     """The reply to the tick just sent to a sim-clock node. A tick whose frame
     was lost (a truncated frame before it swallows it) is sent again after
     50 ms; the node answers a repeated tick idempotently, and a reply to an
     older tick is skipped by its tick number."""
     link = dut.link
+    assert isinstance(link, MavlinkTransport)  # the sim clock is MAVLink's UPR_SIM_TICK
     deadline = time.monotonic() + timeout_s
     while True:
         left = deadline - time.monotonic()
@@ -371,10 +375,11 @@ def _recv_tick(dut, timeout_s: float):
             return r
 
 
-def _recv(dut, timeout_s: float):
+def _recv(dut: Dut, timeout_s: float) -> Reply | None:
     """A reply within timeout_s; a DUT process that has exited is noticed at
     once (the link is polled in slices and the process checked between)."""
     link = dut.link
+    assert link is not None
     deadline = time.monotonic() + timeout_s
     while True:
         left = deadline - time.monotonic()
@@ -388,28 +393,42 @@ def _recv(dut, timeout_s: float):
             return None
 
 
-def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
+def _command_code(cmd: str | int) -> int:
+    """An injector's command: "clear", "arm", or a test-hook code."""
+    if cmd == "clear":
+        return int(proto.CMD_CLEAR_FAULT)
+    if cmd == "arm":
+        return int(proto.CMD_ARM)
+    if isinstance(cmd, int):
+        return cmd
+    raise ValueError(f"not a command: {cmd!r}")
+
+
+def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> None:
     sc, dt = st.sc, st.dt
     n = int(round(sc.scenario.duration_s / dt))
     realtime = sc.scenario.loop == "realtime"
     inproc = isinstance(dut, InprocDut)
+    link = dut.link  # None: an in-process DUT with dut.link = "direct" (the library called, no frames)
     timeout = sc.dut.timeout_s
     prog = Progress(
         n,
         (sc.scenario.duration_s > 3.0) if progress is None else progress,
-        f"upright {sc.scenario.name} ({sc.dut.kind}{'' if inproc else ', ' + sc.transport.kind})",
+        f"upright {sc.scenario.name} ({sc.dut.kind}, {sc.dut.link if inproc else sc.transport.kind})",
     )
-    pending: collections.deque = collections.deque()  # (sample index, send time) awaiting a reply
+    pending: collections.deque[Any] = collections.deque()  # (sample index, send time) awaiting a reply
     tau = 0.0
     t_next = time.perf_counter()
     silent_since = None
     delay = int(round(sc.rig.sensor_delay_s / dt))
-    queue: collections.deque = collections.deque(maxlen=delay + 1)
+    queue: collections.deque[Any] = collections.deque(maxlen=delay + 1)
     inj = (
         fl.Injector(sc.faults, dt, sc.scenario.seed, rig, on_reset=getattr(dut, "restart", None)) if sc.faults else None
     )
-    if inj is not None and not inproc:
-        dut.link.tx_filter = inj.frames
+    if inj is not None and isinstance(dut, InprocDut):
+        dut.set_input_filter(inj.decoded)
+    if inj is not None and link is not None and not inproc:
+        link.tx_filter = inj.frames
     try:
         for k in range(n):
             cmds = inj.begin_tick(k) if inj is not None else []
@@ -418,13 +437,12 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
             s_tx = queue[0]  # what reaches the controller: the sample of `delay` periods ago
             if inj is not None:
                 s_tx = inj.sample(s_tx)
-            if inproc:
-                r = dut.step(idx, s_tx, inj.decoded if inj is not None else None)
+            if link is None:
+                assert isinstance(dut, InprocDut)
+                r = dut.step(idx, s_tx)
             else:
                 for cmd in cmds:
-                    dut.link.command(
-                        proto.CMD_CLEAR_FAULT if cmd == "clear" else proto.CMD_ARM if cmd == "arm" else cmd
-                    )
+                    link.command(_command_code(cmd))
                 if realtime:
                     now = time.perf_counter()
                     while now < t_next:
@@ -433,9 +451,9 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
                         now = time.perf_counter()
                     st.jit.append(now - t_next)
                 t_send = time.monotonic()
-                dut.link.send_sample(idx, s_tx.encoder_count, s_tx.loadcell_counts)
-                if dut.link.sim_clock:
-                    dut.link.send_tick()  # one reply per tick: the motor command in force
+                link.send_sample(idx, s_tx.encoder_count, s_tx.loadcell_counts)
+                if link.sim_clock:
+                    link.send_tick()  # one reply per tick: the motor command in force
                 if realtime:
                     # The torque that has arrived by the next tick is applied (a motor
                     # driver holds the latest command). A reply is matched to its own
@@ -444,7 +462,7 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
                     t_next += dt
                     r = None
                     while True:
-                        got = dut.link.recv_reply(max(0.0, t_next - time.perf_counter() - 0.0001))
+                        got = link.recv_reply(max(0.0, t_next - time.perf_counter() - 0.0001))
                         if got is None:
                             break
                         # replies come in order: the oldest outstanding sample with the
@@ -467,7 +485,7 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
                             raise DutSilent(f"no reply for {timeout} s in real time (tick {k})")
                     else:
                         silent_since = None
-                elif dut.link.sim_clock:
+                elif link.sim_clock:
                     r = _recv_tick(dut, timeout)  # one reply per tick, whatever reached the node
                 else:
                     r = _recv(dut, timeout)
@@ -528,7 +546,7 @@ def _loop(st: RunState, dut, rig, idx: int, progress: bool | None) -> None:
                 dut.link.tx_filter = None
 
 
-def _teardown(st: RunState, dut) -> None:
+def _teardown(st: RunState, dut: Dut) -> None:
     """Disarm (to IDLE, not a watchdog FAULT) and collect the link's counters;
     a link that is gone already is no error here."""
     link = dut.link
@@ -557,14 +575,14 @@ def _teardown(st: RunState, dut) -> None:
 LATENCY_EDGES_US = [0.0, 25.0, 50.0, 100.0, 200.0, 400.0, 700.0, 1000.0, 2000.0, 5000.0, 10000.0, 1e9]
 
 
-def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
+def _report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[str, Any]:
     sc, dt, trace = st.sc, st.dt, st.trace
     wall = time.monotonic() - st.t_wall0
     t, theta = cols["t_s"], cols["theta_rad"]
     ft, fh = cols["f_toe_n"], cols["f_heel_n"]
     e30 = eq30_integrand(sc, ft, fh, theta)
     fell, interrupted, aborted = st.fell, st.interrupted, st.abort_reason is not None
-    ph_out = []
+    ph_out: list[dict[str, Any]] = []
     ok = not fell and not aborted and st.dut_fault is None
     for ph in phases(sc.scenario.plate, sc.scenario.duration_s):
         sel = (t >= ph["t_end_s"] - 1.0) & (t < ph["t_end_s"])
@@ -584,7 +602,13 @@ def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
             fall_pred = predicted_fall_s(sc)
         except Exception:  # the record must land even if the prediction cannot be made
             fall_pred = None
-    fall_ok = fell and not aborted and fall_pred is not None and abs(st.fell_t - fall_pred) <= FALL_TOL * fall_pred
+    fall_ok = (
+        fell
+        and not aborted
+        and fall_pred is not None
+        and st.fell_t is not None
+        and abs(st.fell_t - fall_pred) <= FALL_TOL * fall_pred
+    )
     # a fault scenario's FAULTs are what it provokes: its run completes unless it fell or died
     outcome = (
         "aborted" if aborted else "fell" if fell else "dut_fault" if st.dut_fault and not sc.faults else "completed"
@@ -646,7 +670,10 @@ def _report(st: RunState, cols: dict, realtime_stats: bool) -> dict:
         "ticks": len(trace),
         "last_tick_s": float(t[-1]) if t.size else None,
         "dut": sc.dut.kind,
-        "transport": None if sc.dut.kind == "inproc" else sc.transport.kind,
+        # in-process: "mavlink" (frames on the in-memory link) or None (dut.link = "direct")
+        "transport": (None if sc.dut.link == "direct" else "mavlink-inproc")
+        if sc.dut.kind == "inproc"
+        else sc.transport.kind,
         "loop": sc.scenario.loop,
         "variant": sc.controller.variant,
         "phases": ph_out,

@@ -24,6 +24,7 @@ slope held 10 s, then level again):
                  loop ("lockstep" | "realtime"), theta0_rad
   [dut]          kind: "inproc" | "sil" | "pil" | "external"; binary, image (paths), timeout_s;
                  defect, defect_at_s (inproc only: a broken controller, for negative controls);
+                 link (inproc only: "mavlink", frames through the codec in memory, or "direct");
                  params = {NAME = value} (node parameters over the scenario's, firmware/app/upr_params.def)
   [rig]          plate_length_m, plate_pivot_x_m, plate_blend_s, dt_s (control period), substeps,
                  velocity_iterations, position_iterations (Box2D), sensor_delay_s (transport delay
@@ -45,6 +46,7 @@ import math
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from rig_sim.config import ConfigError, EnvironmentConfig, RigConfig, RobotConfig, fill, paper_plate_profile
 
@@ -59,7 +61,7 @@ class ScenarioError(ValueError):
         self.key = key
         self.msg = msg
 
-    def __reduce__(self):  # picklable: it crosses process pools
+    def __reduce__(self) -> tuple[type[ScenarioError], tuple[str, str]]:  # picklable: it crosses process pools
         return (self.__class__, (self.key, self.msg))
 
 
@@ -105,7 +107,7 @@ class ScenarioSection:
     name: str = "paper_slope"
     description: str = "The paper's experiment: level, lifted to a 0.3 rad slope, held, re-levelled (Fig. 5)."
     duration_s: float = 42.0
-    plate: list = field(default_factory=paper_plate_profile)
+    plate: list[Any] = field(default_factory=paper_plate_profile)
     seed: int = 1
     tolerance_rad: float = 0.05
     expect: str = "stand"
@@ -134,7 +136,10 @@ class DutSection:
     timeout_s: float = 5.0  # a DUT silent this long is an error (lockstep)
     defect: str = "none"  # inproc only, negative controls: "zero_torque", "flip_kf", "frozen_integrator"
     defect_at_s: float = 2.0  # frozen_integrator: K_f tau_f is held from this time on
-    params: dict = field(default_factory=dict)  # node parameters over the scenario's (firmware/app/upr_params.def):
+    link: str = "mavlink"  # inproc only: "mavlink" (frames through the dialect's codec, in memory) or "direct" (calls)
+    params: dict[str, Any] = field(
+        default_factory=dict
+    )  # node parameters over the scenario's (firmware/app/upr_params.def):
     # experiments, and negative controls (WDG_MS = 60000 disables the watchdog)
 
 
@@ -158,7 +163,7 @@ class Scenario:
     dut: DutSection = field(default_factory=DutSection)
     transport: TransportSection = field(default_factory=TransportSection)
     rig: RigSection = field(default_factory=RigSection)
-    faults: list = field(default_factory=list)  # hil/faults.py: [[faults]], each with its expected response
+    faults: list[Any] = field(default_factory=list)  # hil/faults.py: [[faults]], each with its expected response
     source: str = "<defaults>"
 
     def rig_config(self) -> RigConfig:
@@ -172,7 +177,7 @@ class Scenario:
         ph.velocity_iterations, ph.position_iterations = self.rig.velocity_iterations, self.rig.position_iterations
         return cfg
 
-    def model(self) -> dict:
+    def model(self) -> dict[str, Any]:
         """The robot as the controller knows it: the rig's, with [controller.model] on top."""
         r, m = self.robot, self.controller.model
         out = {}
@@ -184,7 +189,7 @@ class Scenario:
         out["foot_com_height_m"] = r.foot_com_height_m if m.foot_com_height_m == -1.0e9 else m.foot_com_height_m
         return out
 
-    def options(self) -> dict:
+    def options(self) -> dict[str, Any]:
         """The library's compensation options for this scenario (off unless asked for)."""
         c, md = self.controller, self.model()
         on = c.compensate_ankle
@@ -320,6 +325,12 @@ class Scenario:
             raise ScenarioError("dut.defect", f"must be one of {', '.join(DEFECTS)}, not {self.dut.defect!r}")
         if self.dut.defect != "none" and self.dut.kind != "inproc":
             raise ScenarioError("dut.defect", 'a broken controller is built in-process only: set dut.kind = "inproc"')
+        if self.dut.link not in ("mavlink", "direct"):
+            raise ScenarioError("dut.link", f"must be 'mavlink' or 'direct', not {self.dut.link!r}")
+        if self.dut.link != "mavlink" and self.dut.kind != "inproc":
+            raise ScenarioError(
+                "dut.link", "only an in-process DUT is called directly; a node's link is transport.kind"
+            )
         if not (math.isfinite(self.dut.defect_at_s) and self.dut.defect_at_s >= 0):
             raise ScenarioError("dut.defect_at_s", f"must be a finite number >= 0, not {self.dut.defect_at_s}")
         t = self.transport
@@ -378,7 +389,7 @@ def effective_pd(sc: "Scenario") -> tuple[float, float, float]:
     return kp, kd, th_d
 
 
-def from_dict(data: dict, source: str = "<dict>") -> Scenario:
+def from_dict(data: dict[str, Any], source: str = "<dict>") -> Scenario:
     from . import faults as fl
 
     sc = Scenario(source=source)
@@ -397,7 +408,7 @@ def from_dict(data: dict, source: str = "<dict>") -> Scenario:
     return sc
 
 
-def load(path: str | Path, overrides: dict | None = None) -> Scenario:
+def load(path: str | Path, overrides: dict[str, Any] | None = None) -> Scenario:
     p = Path(path)
     if not p.exists():
         cand = SCENARIO_DIR / f"{path}.toml"
@@ -431,7 +442,7 @@ def shipped() -> list[Path]:
     return sorted(SCENARIO_DIR.glob("*.toml"))
 
 
-def to_dict(sc: Scenario) -> dict:
+def to_dict(sc: Scenario) -> dict[str, Any]:
     d = dataclasses.asdict(sc)
     d.pop("source", None)
     return d

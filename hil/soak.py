@@ -30,15 +30,20 @@ import random
 import threading
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from .faults import Fault
 
 DRIFT_NM = 0.02  # K_f tau_f at rest may wander this much between quiet stretches
 RSS_GROWTH_KB = 2048  # the node's resident set may grow this much after its first minute
 
 
-def schedule(seconds: float, seed: int) -> list[dict]:
+def schedule(seconds: float, seed: int) -> list[dict[str, Any]]:
     """The fault list: random kinds at random times, each with its expectation."""
     rng = random.Random(seed)
-    out, t = [], 2.0
+    out: list[dict[str, Any]] = []
+    t = 2.0
     while t < seconds - 3.0:
         kind = rng.choice(
             [
@@ -55,6 +60,7 @@ def schedule(seconds: float, seed: int) -> list[dict]:
             ]
         )
         none = {"fault": "none", "max_dtau_nm": 0.05}
+        f: dict[str, Any]
         if kind == "drop_short":
             f = {"kind": "drop", "duration_s": rng.randint(1, 19) / 1000, "expect": none}
         elif kind == "drop_long":
@@ -96,7 +102,8 @@ def schedule(seconds: float, seed: int) -> list[dict]:
                 "expect": {"fault": "watchdog", "within_ms": 20, "clear_at_s": 0.1, "recover": True},
             }
         f["at_s"] = round(t, 3)
-        e = f["expect"]
+        e = dict(f["expect"])  # its own copy: `none` is shared by the kinds that expect nothing
+        f["expect"] = e
         if "clear_at_s" in e:
             e["clear_at_s"] = round(t + e["clear_at_s"] + (f.get("duration_s", 0.0)), 3)
         out.append(f)
@@ -104,7 +111,7 @@ def schedule(seconds: float, seed: int) -> list[dict]:
     return out
 
 
-def scenario_dict(seconds: float, seed: int) -> dict:
+def scenario_dict(seconds: float, seed: int) -> dict[str, Any]:
     return {
         "scenario": {
             "name": "soak",
@@ -123,9 +130,10 @@ def scenario_dict(seconds: float, seed: int) -> dict:
 class RssSampler(threading.Thread):
     """The firmware process's VmRSS and VmHWM (kB), once a second of wall time."""
 
-    def __init__(self, period_s: float = 1.0):
+    def __init__(self, period_s: float = 1.0) -> None:
         super().__init__(daemon=True)
-        self.period_s, self.samples, self.stop_evt = period_s, [], threading.Event()
+        self.period_s, self.stop_evt = period_s, threading.Event()
+        self.samples: list[tuple[float, int, int]] = []
 
     def _pid(self) -> int | None:
         import psutil
@@ -156,7 +164,7 @@ class RssSampler(threading.Thread):
             self.samples.append((time.monotonic() - t0, int(kv.get("VmRSS", 0)), int(kv.get("VmHWM", 0))))
 
 
-def soak(seconds: float, seed: int, out: str | Path) -> dict:
+def soak(seconds: float, seed: int, out: str | Path) -> dict[str, Any]:
     import numpy as np
 
     from . import runner
@@ -167,7 +175,7 @@ def soak(seconds: float, seed: int, out: str | Path) -> dict:
     sc = scn.from_dict(scenario_dict(seconds, seed), source=f"soak(seed={seed})")
     rss = RssSampler()
     rss.start()
-    cols: dict = {}
+    cols: dict[str, Any] = {}
     try:
         s = runner.run(sc, out, progress=seconds > 60, figure=True, arrays=cols)
     finally:
@@ -231,8 +239,8 @@ def soak(seconds: float, seed: int, out: str | Path) -> dict:
     return verdict
 
 
-def _by_kind(faults) -> dict:
-    out: dict = {}
+def _by_kind(faults: list[Fault]) -> dict[str, int]:
+    out: dict[str, int] = {}
     for f in faults:
         out[f.kind] = out.get(f.kind, 0) + 1
     return out

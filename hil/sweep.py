@@ -31,9 +31,11 @@ import re
 import shlex
 import tempfile
 import time
+from collections.abc import Iterator
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 MAX_RUNS = 100000
 MAX_VARY = 32
@@ -55,7 +57,7 @@ class Vary:
     a: float
     b: float = 0.0
 
-    def draw(self, nominal, rng: random.Random):
+    def draw(self, nominal: Any, rng: random.Random) -> Any:
         if isinstance(nominal, list):
             return [self.draw(x, rng) for x in nominal]
         if self.kind == "range":
@@ -90,8 +92,8 @@ def parse_vary(text: str) -> Vary:
     raise SweepError(f"--vary {key}", f"{rng!r}: expected +-P%, +-X or LO:HI")
 
 
-def _get(data: dict, dotted: str):
-    d = data
+def _get(data: dict[str, Any], dotted: str) -> Any:
+    d: Any = data
     for part in dotted.split("."):
         if not isinstance(d, dict) or part not in d:
             raise SweepError(f"--vary {dotted}", "no such key in the scenario")
@@ -104,7 +106,9 @@ def run_seed(seed: int, i: int) -> int:
     return random.Random(seed * 1_000_003 + i).randrange(1, 2**31 - 1)
 
 
-def plan(config: str, varies: list[Vary], runs: int, seed: int, fixed: dict | None = None) -> list[dict]:
+def plan(
+    config: str, varies: list[Vary], runs: int, seed: int, fixed: dict[str, Any] | None = None
+) -> list[dict[str, Any]]:
     """The runs: [{"run": i, "seed": s, "set": {dotted key: value}}], all
     validated by loading them, before anything runs. fixed: keys set the
     same in every run (--set)."""
@@ -126,7 +130,7 @@ def plan(config: str, varies: list[Vary], runs: int, seed: int, fixed: dict | No
         )
         if not ok:
             raise SweepError(f"--vary {v.key}", f"is not a number or a list of numbers ({n!r})")
-    out = []
+    out: list[dict[str, Any]] = []
     for i in range(runs):
         s = run_seed(seed, i)
         rng = random.Random(s)
@@ -147,18 +151,18 @@ def plan(config: str, varies: list[Vary], runs: int, seed: int, fixed: dict | No
     return out
 
 
-def replay_command(config: str, p: dict, out: str = "replay") -> str:
+def replay_command(config: str, p: dict[str, Any], out: str = "replay") -> str:
     sets = " ".join(f"--set {shlex.quote(f'{k}={_lit(v)}')}" for k, v in p["set"].items())
     return f"upright run --config {shlex.quote(config)} --out {out} {sets}"
 
 
-def _lit(v) -> str:
+def _lit(v: object) -> str:
     if isinstance(v, list):
         return "[" + ", ".join(_lit(x) for x in v) + "]"
     return repr(v) if isinstance(v, float) else str(v)
 
 
-def one_run(config: str, p: dict) -> dict:
+def one_run(config: str, p: dict[str, Any]) -> dict[str, Any]:
     """Run one point of the sweep (in a worker): its row of the table."""
     from . import runner
     from . import scenario as scn
@@ -196,7 +200,9 @@ def one_run(config: str, p: dict) -> dict:
     return row
 
 
-def _execute(config: str, points: list, jobs: int, executor: str, scheduler: str | None, progress: bool):
+def _execute(
+    config: str, points: list[dict[str, Any]], jobs: int, executor: str, scheduler: str | None, progress: bool
+) -> Iterator[dict[str, Any]]:
     if executor == "dask":
         from dask.distributed import Client, LocalCluster, as_completed
 
@@ -247,8 +253,8 @@ def sweep(
     scheduler: str | None = None,
     progress: bool = True,
     figure: bool = True,
-    fixed: dict | None = None,
-) -> dict:
+    fixed: dict[str, Any] | None = None,
+) -> dict[str, Any]:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     points = plan(config, varies, runs, seed, fixed)
@@ -304,7 +310,7 @@ def sweep(
     return summary
 
 
-def _plot(rows: list, keys: list, path: Path) -> None:
+def _plot(rows: list[Any], keys: list[Any], path: Path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")

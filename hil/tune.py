@@ -24,6 +24,8 @@ from __future__ import annotations
 import itertools
 import math
 from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -40,12 +42,12 @@ class Choice:
     kf: float
     sigma: float  # slowest pole's real part, 1/s
     poles: np.ndarray
-    margins: dict  # relative margins of (18), (19), (20)
+    margins: dict[str, Any]  # relative margins of (18), (19), (20)
     max_tau_nm: float
     min_load_n: float
 
 
-def margins(kp: float, kd: float, kf: float, k: float, ell: float, I: float) -> dict:
+def margins(kp: float, kd: float, kf: float, k: float, ell: float, I: float) -> dict[str, Any]:
     """Relative margins: (18) K_p / k - 1; (19) 1 - K_f I / (l K_d) (and K_f > 0);
     (20) (K_d l - K_f I) K_p / (K_d l k) - 1."""
     return {
@@ -66,7 +68,7 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
     load_min = 2.0 * c.contact_min_n
     w_max = 2 * math.pi * c.rate_cutoff_hz / 4.0
 
-    def evaluate(kp, kd, kf, simulate=True) -> Choice | None:
+    def evaluate(kp: float, kd: float, kf: float, simulate: bool = True) -> Choice:
         m = margins(kp, kd, kf, k, ell, I)
         law = replace(law0, kp=kp, kd=kd, kf=kf)
         ev = R.poles_eq26(plant, law)
@@ -92,7 +94,7 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
     def feasible(ch: Choice) -> bool:
         return feasible_cheap(ch) and ch.max_tau_nm <= tau_cap and ch.min_load_n >= load_min
 
-    def search(kps, kds, kfs, best: Choice | None) -> Choice | None:
+    def search(kps: np.ndarray, kds: np.ndarray, kfs: np.ndarray, best: Choice | None) -> Choice | None:
         cands = []
         for kp, kd, kf in itertools.product(kps, kds, kfs):
             ch = evaluate(kp, kd, kf, simulate=False)
@@ -111,11 +113,15 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
     if best is not None:
         for _ in range(2):  # refine: a finer grid around the best
             f = 1.6
-            best = search(
-                np.geomspace(best.kp / f, best.kp * f, 9),
-                np.geomspace(best.kd / f, best.kd * f, 9),
-                np.geomspace(best.kf / f, best.kf * f, 9),
-                best,
+            b = best
+            best = (
+                search(
+                    np.geomspace(b.kp / f, b.kp * f, 9),
+                    np.geomspace(b.kd / f, b.kd * f, 9),
+                    np.geomspace(b.kf / f, b.kf * f, 9),
+                    b,
+                )
+                or b  # search returns the best it was given when nothing beats it
             )
     own = evaluate(c.kp, c.kd, c.kf)
     if best is None:
@@ -131,7 +137,7 @@ def settling_s(sigma: float) -> float:
     return 5.0 / -sigma if sigma < 0 else math.inf
 
 
-def describe(name: str, ch: Choice) -> list:
+def describe(name: str, ch: Choice) -> list[Any]:
     poles = ", ".join(f"{p.real:+.3f}{p.imag:+.3f}j" if abs(p.imag) > 1e-9 else f"{p.real:+.3f}" for p in ch.poles)
     return [
         f"{name:8s} K_p {ch.kp:.4g} N m/rad, K_d {ch.kd:.4g} N m s/rad, K_f {ch.kf:.4g} m/s",
@@ -142,7 +148,7 @@ def describe(name: str, ch: Choice) -> list:
     ]
 
 
-def _toml_value(v) -> str:
+def _toml_value(v: object) -> str:
     if isinstance(v, bool):
         return "true" if v else "false"
     if isinstance(v, (int, float)):
@@ -156,7 +162,7 @@ def _toml_value(v) -> str:
     raise TypeError(f"cannot write {type(v).__name__} to TOML")
 
 
-def _toml(d: dict, prefix: str = "") -> str:
+def _toml(d: dict[str, Any], prefix: str = "") -> str:
     flat = [(k, v) for k, v in d.items() if not isinstance(v, dict)]
     out = "".join(f"{k} = {_toml_value(v)}\n" for k, v in flat)
     for k, v in d.items():
@@ -165,10 +171,9 @@ def _toml(d: dict, prefix: str = "") -> str:
     return out
 
 
-def write_scenario(path, sc: scn.Scenario, src: str, ch: Choice) -> None:
+def write_scenario(path: str | Path, sc: scn.Scenario, src: str, ch: Choice) -> None:
     """The source scenario file with the tuned gains in its [controller]."""
     import tomllib
-    from pathlib import Path
 
     data = tomllib.loads(Path(sc.source).read_text()) if sc.source not in ("<defaults>", "<dict>") else {}
     data.setdefault("controller", {}).update({k: round(float(getattr(ch, k)), 6) for k in ("kp", "kd", "kf")})
@@ -178,11 +183,10 @@ def write_scenario(path, sc: scn.Scenario, src: str, ch: Choice) -> None:
     scn.load(path)  # what we wrote must load
 
 
-def verify(sc: scn.Scenario, ch: Choice, out_dir) -> dict:
+def verify(sc: scn.Scenario, ch: Choice, out_dir: str | Path) -> dict[str, Any]:
     """Run the scenario on the Box2D rig in-process with these gains; per
     phase of constant plate, the final |theta - theta_f| and how long after
     the phase began theta stayed within 0.01 rad of theta_f for good."""
-    from pathlib import Path
 
     from . import runner
 
@@ -190,7 +194,7 @@ def verify(sc: scn.Scenario, ch: Choice, out_dir) -> dict:
         sc.source if sc.source != "<defaults>" else "paper_slope",
         {"controller.kp": ch.kp, "controller.kd": ch.kd, "controller.kf": ch.kf, "dut.kind": "inproc"},
     )
-    arrays: dict = {}
+    arrays: dict[str, Any] = {}
     s = runner.run(sc2, Path(out_dir), progress=False, figure=False, arrays=arrays)
     t, th = arrays["t_s"], arrays["theta_rad"]
     out = []

@@ -315,5 +315,9 @@ class Rig:
     def decode(self, s: Sample) -> tuple[float, float, float]:
         """Sensor values as a controller sees them through the nominal
         calibration: (theta_rad, F_T, F_H) with F_T = cell 1 + 3, F_H = cell 2 + 4."""
-        f = self.calibration.to_newton(s.loadcell_counts)
-        return s.encoder_count * self.enc_res, float(f[0] + f[2]), float(f[1] + f[3])
+        return self.decode_counts(s.encoder_count, s.loadcell_counts)
+
+    def decode_counts(self, encoder_count: int, loadcell_counts: tuple[int, ...]) -> tuple[float, float, float]:
+        """decode() for raw counts as they arrive over a link."""
+        f = self.calibration.to_newton(loadcell_counts)
+        return encoder_count * self.enc_res, float(f[0] + f[2]), float(f[1] + f[3])

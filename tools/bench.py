@@ -109,7 +109,8 @@ def section_rig(quick: bool) -> dict[str, object]:
 
 # Placements of the loop benchmark, as the HIL tests name them.
 PLACEMENTS = {
-    "inproc": {"dut.kind": "inproc"},
+    "inproc": {"dut.kind": "inproc"},  # the default: frames through the MAVLink codec, in memory
+    "inproc-direct": {"dut.kind": "inproc", "dut.link": "direct"},  # the fast path: the library called
     "sil-serial": {"dut.kind": "sil", "transport.kind": "serial", "transport.device": "pty"},
     "pil-mps2": {"dut.kind": "pil", "transport.kind": "serial", "dut.timeout_s": 20.0},
     "pil-microbit": {"dut.kind": "pil", "dut.board": "microbit", "transport.kind": "serial", "dut.timeout_s": 20.0},
@@ -176,7 +177,7 @@ def section_loops(quick: bool) -> dict[str, object]:
     out: dict[str, object] = {
         "scenario": LOOP_SCENARIO,
         "sim_seconds": dur,
-        "goals": {"inproc": 50.0, "sil-serial": 20.0, "pil-mps2": 2.0, "pil-microbit": 2.0},
+        "goals": {"inproc": 50.0, "inproc-direct": 50.0, "sil-serial": 20.0, "pil-mps2": 2.0, "pil-microbit": 2.0},
     }
     out["pty_round_trip"] = pty_round_trip(500 if quick else 5000)
     for name, o in PLACEMENTS.items():
@@ -189,6 +190,10 @@ def section_loops(quick: bool) -> dict[str, object]:
             "whole_run_realtime_factor": float(s["real_time_factor"]),
             "outcome": s["outcome"],
         }
+    # what the codec costs in-process, measured side by side: the reason the fast path exists
+    inproc, direct = out["inproc"], out["inproc-direct"]
+    assert isinstance(inproc, dict) and isinstance(direct, dict)
+    out["codec_cost_ratio"] = direct["realtime_factor"] / inproc["realtime_factor"]
     return out
 
 
@@ -429,6 +434,11 @@ def table(res: dict[str, object]) -> str:
             f"the pty alone (a C echo, 40 bytes): round trip p50 {pr['p50_us']:.0f} us, "
             f"p99 {pr['p99_us']:.0f} us: it bounds a lockstep loop over a pty at "
             f"{pr['bound_realtime_factor']:.0f}x"
+        )
+    if isinstance(loops, dict) and isinstance(loops.get("codec_cost_ratio"), float):
+        lines.append(
+            f"in-process, the MAVLink codec on the in-memory link costs {loops['codec_cost_ratio']:.2f}x "
+            "(inproc-direct over inproc, side by side)"
         )
     rt = res.get("realtime")
     if isinstance(rt, dict):

@@ -4,12 +4,14 @@ checks) and lost.
 
   base      the Transport interface, Reply, Counters, LinkError, DutExited
   streams   byte streams: PtyStream, TcpStream, SerialStream, open_stream
+  loopback  LoopbackStream: an in-memory stream to a peer in this process (the in-process DUT)
   mavlink   MavlinkTransport, MAVLink 2 over a stream; logs a .tlog
   canbus    CanTransport, python-can with the DBC's codec and E2E; logs .asc or .blf
 """
 
 from .base import Counters, DutExited, LinkError, Reply, Transport
 from .canbus import CanTransport
+from .loopback import LoopbackStream
 from .mavlink import MavlinkTransport
 from .streams import PtyStream, SerialStream, TcpStream, open_stream
 
@@ -18,6 +20,7 @@ __all__ = [
     "Counters",
     "DutExited",
     "LinkError",
+    "LoopbackStream",
     "MavlinkTransport",
     "PtyStream",
     "Reply",

@@ -6,7 +6,9 @@ from __future__ import annotations
 
 import time
 from abc import ABC, abstractmethod
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 from .. import proto
 
@@ -43,18 +45,21 @@ class Transport(ABC):
     name = "transport"
 
     sim_clock = False  # True: the node keeps the harness's time (send_tick after each tick's frames)
+    synchronous = False  # True: the node answers within the send (in-process): nothing to wait for
+    # fault injection: callable(raw bytes of a sample) -> the byte strings to write now (MAVLink honours it)
+    tx_filter: Callable[[bytes], list[bytes]] | None = None
 
-    def __init__(self):
+    def __init__(self) -> None:
         self.counters = Counters()
-        self.replies: list = []  # torque replies not yet taken
-        self.status: dict = {}  # latest DUT status: state, flags, rejects
-        self.texts: list = []  # STATUSTEXTs received
-        self.health: dict = {}  # latest UPR_HEALTH: the node's counters and fault cause
-        self.fault_causes: list = []  # every FAULT cause UPR_HEALTH reported, in order (changes only)
+        self.replies: list[Reply] = []  # torque replies not yet taken
+        self.status: dict[str, Any] = {}  # latest DUT status: state, flags, rejects
+        self.texts: list[str] = []  # STATUSTEXTs received
+        self.health: dict[str, Any] = {}  # latest UPR_HEALTH: the node's counters and fault cause
+        self.fault_causes: list[int] = []  # every FAULT cause UPR_HEALTH reported, in order (changes only)
         self.resets = 0  # times the node's uptime went back
 
     @abstractmethod
-    def send_sample(self, idx: int, enc: int, lc: tuple, age_us: int = 0) -> None: ...
+    def send_sample(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int = 0) -> None: ...
 
     @abstractmethod
     def _pump(self, timeout_s: float) -> None:
@@ -62,6 +67,10 @@ class Transport(ABC):
 
     def recv_reply(self, timeout_s: float) -> Reply | None:
         """The next torque reply, or None after timeout_s."""
+        if self.synchronous:
+            if not self.replies:
+                self._pump(0.0)
+            return self.replies.pop(0) if self.replies else None
         deadline = time.monotonic() + timeout_s
         while not self.replies:
             left = deadline - time.monotonic()
@@ -72,6 +81,9 @@ class Transport(ABC):
 
     def drain(self, t_s: float = 0.05) -> None:
         """Handle whatever arrives for t_s (status, late replies)."""
+        if self.synchronous:
+            self._pump(0.0)
+            return
         end = time.monotonic() + t_s
         while True:
             left = end - time.monotonic()
@@ -86,15 +98,15 @@ class Transport(ABC):
         """Advance a sim-clock node by one period; it answers with one reply."""
         raise LinkError(f"{self.name}: this link has no simulated clock")
 
-    def set_param(self, name: str, value: float, timeout_s: float = 2.0) -> tuple:
+    def set_param(self, name: str, value: float, timeout_s: float = 2.0) -> tuple[bool, float, str]:
         """(accepted, value in force, reason). Links without parameters raise."""
         raise LinkError(f"{self.name}: this link carries no parameters; pass them to the DUT at launch")
 
-    def _commit(self, timeout_s: float) -> dict:
+    def _commit(self, timeout_s: float) -> dict[str, float]:
         """Send PARAM_COMMIT and collect {name: value in force} of every parameter."""
         raise LinkError(f"{self.name}: this link carries no parameters")
 
-    def push_params(self, params: dict, timeout_s: float = 2.0) -> None:
+    def push_params(self, params: dict[str, Any], timeout_s: float = 2.0) -> None:
         """Set a whole parameter set as one push: PARAM_BEGIN, a PARAM_SET each,
         PARAM_COMMIT. The node checks the set whole, so an intermediate
         combination never needs to pass, and a push that dies half way leaves
@@ -123,10 +135,10 @@ class Transport(ABC):
     def close(self) -> None:  # noqa: B027 - a default: a transport without resources has nothing to close
         pass
 
-    def __enter__(self):
+    def __enter__(self) -> Transport:
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
 

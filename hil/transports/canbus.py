@@ -8,16 +8,20 @@ import socket
 import struct
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from .. import proto
 from .base import Counters, LinkError, Reply, Transport
+
+if TYPE_CHECKING:
+    import can
 
 
 class CanTransport(Transport):
     name = "CAN"
 
     @staticmethod
-    def _open_socketcand(can, channel: str, kwargs: dict, tries: int = 3):
+    def _open_socketcand(channel: str, kwargs: dict[str, Any], tries: int = 3) -> can.BusABC:
         """python-can's socketcand bus, whose socket is closed when its handshake
         fails (python-can leaves it open, and a daemon that serves one client
         then never frees the port: every later connection timed out). A bridge
@@ -30,7 +34,7 @@ class CanTransport(Transport):
         for k in range(tries):
             bus = SocketCanDaemonBus.__new__(SocketCanDaemonBus)
             try:
-                bus.__init__(channel=channel, **kwargs)
+                SocketCanDaemonBus.__init__(bus, channel=channel, **kwargs)  # type: ignore[no-untyped-call]
                 return bus
             except Exception as e:
                 last = e
@@ -48,12 +52,12 @@ class CanTransport(Transport):
         bitrate: int | None = None,
         log_path: Path | None = None,
         socketcand: str | None = None,
-    ):
+    ) -> None:
         super().__init__()
         import can
 
         self.can = can
-        kwargs = {}
+        kwargs: dict[str, Any] = {}
         if interface == "socketcand":
             host, _, port = (socketcand or "127.0.0.1:29536").rpartition(":")
             kwargs.update(host=host or "127.0.0.1", port=int(port), tcp_tune=True)
@@ -65,7 +69,7 @@ class CanTransport(Transport):
             # without a timeout: bound it, so a silent daemon is an error, not a hang
             socket.setdefaulttimeout(10.0)
             if interface == "socketcand":
-                self.bus = self._open_socketcand(can, channel, kwargs)
+                self.bus = self._open_socketcand(channel, kwargs)
             else:
                 self.bus = can.Bus(interface=interface, channel=channel, receive_own_messages=False, **kwargs)
         except Exception as e:  # python-can raises several types by backend
@@ -74,15 +78,15 @@ class CanTransport(Transport):
             socket.setdefaulttimeout(old)
         self.codec = proto.CanCodec()
         self.interface = interface
-        self.writer = None
+        self.writer: can.Listener | None = None
         if log_path is not None:
             self.writer = can.Logger(str(log_path))
-        self.param_replies: dict = {}
-        idx = proto.dbc().get_message_by_name("PARAM_SET").get_signal_by_name("INDEX").choices
+        self.param_replies: dict[int, tuple[bool, float]] = {}
+        idx: dict[int, Any] = proto.dbc().get_message_by_name("PARAM_SET").get_signal_by_name("INDEX").choices or {}
         self.param_index = {str(v): int(k) for k, v in idx.items()}
         self.name = f"CAN ({interface}:{channel})"
 
-    def _send(self, name: str, **fields) -> None:
+    def _send(self, name: str, **fields: int) -> None:
         fid, data = self.codec.encode(name, **fields)
         msg = self.can.Message(arbitration_id=fid, data=data, is_extended_id=False)
         self.bus.send(msg)
@@ -91,12 +95,12 @@ class CanTransport(Transport):
             self.writer.on_message_received(msg)
         self.counters.sent += 1
 
-    def send_sample(self, idx, enc, lc, age_us=0):
+    def send_sample(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int = 0) -> None:
         i = idx & 0x0F
         self._send("SENSOR_A", SAMPLE_IDX=i, ENC_COUNT=int(enc), LC1_COUNT=lc[0], LC2_COUNT=lc[1])
         self._send("SENSOR_B", SAMPLE_IDX=i, LC3_COUNT=lc[2], LC4_COUNT=lc[3], AGE_US=min(65535, int(age_us)))
 
-    def _handle(self, msg) -> None:
+    def _handle(self, msg: can.Message) -> None:
         if self.writer:
             self.writer.on_message_received(msg)
         if msg.is_extended_id or msg.is_error_frame:
@@ -144,12 +148,12 @@ class CanTransport(Transport):
                 "rejects": {"unknown": f["REJ_ID"], "length": f["REJ_LEN"], "crc": f["REJ_CRC"], "seq": f["REJ_SEQ"]},
             }
 
-    def _pump(self, timeout_s):
+    def _pump(self, timeout_s: float) -> None:
         msg = self.bus.recv(timeout=timeout_s)
         if msg is not None:
             self._handle(msg)
 
-    def command(self, cmd):
+    def command(self, cmd: int) -> None:
         self._send("COMMAND", CMD=cmd, ARG=0)
 
     def sync(self) -> None:
@@ -169,7 +173,7 @@ class CanTransport(Transport):
         self.replies.clear()
         self.counters = Counters()
 
-    def set_param(self, name, value, timeout_s=2.0):
+    def set_param(self, name: str, value: float, timeout_s: float = 2.0) -> tuple[bool, float, str]:
         """PARAM_SET by index, resent up to three times (a frame can be lost
         on a bus, as MAVLink's parameter protocol also assumes)."""
         index = self.param_index.get(name)
@@ -194,7 +198,7 @@ class CanTransport(Transport):
                 )
         raise LinkError(f"PARAM_SET {name}: no PARAM_VALUE within {timeout_s} s (3 tries)")
 
-    def _commit(self, timeout_s):
+    def _commit(self, timeout_s: float) -> dict[str, float]:
         names = {i: n for n, i in self.param_index.items()}
         self.param_replies.clear()
         self.command(proto.CMD_PARAM_COMMIT)
@@ -206,7 +210,7 @@ class CanTransport(Transport):
             self._pump(left)
         return {names[i]: v for i, (_acc, v) in self.param_replies.items() if i in names}
 
-    def close(self):
+    def close(self) -> None:
         try:
             self.bus.shutdown()
         finally:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import struct
 import time
 from pathlib import Path
+from typing import Any
 
 from .. import proto
 from .base import LinkError, Reply, Transport
@@ -22,9 +23,10 @@ class MavlinkTransport(Transport):
         sysid: int = 255,
         sim_clock_period_us: int | None = None,
         key: bytes | None = None,
-    ):
+    ) -> None:
         super().__init__()
         self.stream = stream
+        self.synchronous = bool(getattr(stream, "synchronous", False))  # any object with read/write/close will do
         self.sim_clock = sim_clock_period_us is not None
         self.sim_period_us = sim_clock_period_us or 0
         self.sim_us = 0
@@ -38,8 +40,8 @@ class MavlinkTransport(Transport):
             self.mav.signing.sign_outgoing = True
             self.mav.signing.timestamp = int((time.time() - 1420070400) * 1e5)  # 10 us since 2015, as the spec
         self.tlog = open(log_path, "wb") if log_path else None
-        self.params: dict = {}
-        self.telemetry: dict = {}
+        self.params: dict[str, float] = {}
+        self.telemetry: dict[str, Any] = {}
         self.heartbeats = 0
         self._dut_seq: int | None = None
 
@@ -47,10 +49,8 @@ class MavlinkTransport(Transport):
         if self.tlog:
             self.tlog.write(struct.pack(">Q", int(time.time() * 1e6)) + raw)
 
-    tx_filter = None  # fault injection: callable(raw bytes of a sample) -> the byte strings to write now
-
-    def _send(self, msg, sample: bool = False) -> None:
-        raw = msg.pack(self.mav)
+    def _send(self, msg: Any, sample: bool = False) -> None:
+        raw: bytes = msg.pack(self.mav)
         self.mav.seq = (self.mav.seq + 1) % 256
         out = self.tx_filter(raw) if sample and self.tx_filter is not None else [raw]
         for b in out:
@@ -114,12 +114,12 @@ class MavlinkTransport(Transport):
                 pid = m.param_id.decode() if isinstance(m.param_id, bytes) else m.param_id
                 self.params[pid.rstrip("\x00")] = m.param_value
 
-    def send_sample(self, idx, enc, lc, age_us=0):
+    def send_sample(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int = 0) -> None:
         self._send(
             self.mod.MAVLink_upr_sensor_sample_message(idx & 0xFFFFFFFF, int(enc), list(lc), int(age_us)), sample=True
         )
 
-    def command(self, cmd):
+    def command(self, cmd: int) -> None:
         self._send(self.mod.MAVLink_upr_command_message(1, 1, cmd))
 
     def wait_heartbeat(self, timeout_s: float) -> None:
@@ -133,7 +133,7 @@ class MavlinkTransport(Transport):
                 raise LinkError(f"no HEARTBEAT from the node within {timeout_s} s of connecting")
             self._pump(left)
 
-    def send_tick(self, again: bool = False):
+    def send_tick(self, again: bool = False) -> None:
         """Advance the node's clock by one period (again: repeat the last tick,
         whose frame was lost; the node answers it once more, idempotently)."""
         if not again:
@@ -141,7 +141,7 @@ class MavlinkTransport(Transport):
             self.sim_ticks += 1
         self._send(self.mod.MAVLink_upr_sim_tick_message(self.sim_us, self.sim_ticks))
 
-    def set_param(self, name, value, timeout_s=2.0):
+    def set_param(self, name: str, value: float, timeout_s: float = 2.0) -> tuple[bool, float, str]:
         self.params.pop(name, None)
         n_txt = len(self.texts)
         self._send(self.mod.MAVLink_param_set_message(1, 1, name.encode(), float(value), 9))
@@ -151,12 +151,12 @@ class MavlinkTransport(Transport):
             if left <= 0:
                 raise LinkError(f"PARAM_SET {name}: no PARAM_VALUE within {timeout_s} s")
             self._pump(left)
-        got = self.params[name]
+        got = float(self.params[name])
         accepted = abs(got - value) <= 1e-6 * max(1.0, abs(value))
         reason = " ".join(self.texts[n_txt:]) if not accepted else ""
         return accepted, got, reason
 
-    def _commit(self, timeout_s):
+    def _commit(self, timeout_s: float) -> dict[str, float]:
         from .. import params as ptable
 
         names = {p.name for p in ptable.table()}
@@ -172,7 +172,7 @@ class MavlinkTransport(Transport):
             self._pump(left)
         return dict(self.params)
 
-    def close(self):
+    def close(self) -> None:
         try:
             self.stream.close()
         finally:

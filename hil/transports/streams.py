@@ -10,20 +10,29 @@ import socket
 import termios
 import time
 import tty
+from abc import ABC, abstractmethod
 
 from .base import LinkError
 
 
-class _Stream:
-    def read(self, timeout_s: float) -> bytes: ...
+class _Stream(ABC):
+    synchronous = False  # True: a peer in this process answers within write(); reads never wait
+
+    @abstractmethod
+    def read(self, timeout_s: float) -> bytes:
+        """What arrives within timeout_s; b"" when nothing does."""
+
+    @abstractmethod
     def write(self, data: bytes) -> None: ...
+
+    @abstractmethod
     def close(self) -> None: ...
 
 
 class PtyStream(_Stream):
     """A pty pair the harness owns: the DUT opens `slave_path`."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         self.master, self.slave = pty.openpty()
         tty.setraw(self.slave)
         attrs = termios.tcgetattr(self.slave)
@@ -32,7 +41,7 @@ class PtyStream(_Stream):
         self.slave_path = os.ttyname(self.slave)
         os.set_blocking(self.master, False)
 
-    def read(self, timeout_s):
+    def read(self, timeout_s: float) -> bytes:
         try:
             r, _, _ = select.select([self.master], [], [], timeout_s)
         except (OSError, ValueError) as e:
@@ -44,7 +53,7 @@ class PtyStream(_Stream):
         except (BlockingIOError, OSError):
             return b""
 
-    def write(self, data):
+    def write(self, data: bytes) -> None:
         view = memoryview(data)
         while view:
             try:
@@ -55,7 +64,7 @@ class PtyStream(_Stream):
             except OSError as e:
                 raise LinkError(f"pty {self.slave_path}: the link is gone ({e.strerror})") from None
 
-    def close(self):
+    def close(self) -> None:
         for fd in (self.master, self.slave):
             try:
                 os.close(fd)
@@ -64,9 +73,9 @@ class PtyStream(_Stream):
 
 
 class TcpStream(_Stream):
-    def __init__(self, host: str, port: int, connect_timeout_s: float = 10.0):
+    def __init__(self, host: str, port: int, connect_timeout_s: float = 10.0) -> None:
         deadline = time.monotonic() + connect_timeout_s
-        last = None
+        last: OSError | None = None
         while time.monotonic() < deadline:
             try:
                 self.sock = socket.create_connection((host, port), timeout=1.0)
@@ -79,7 +88,7 @@ class TcpStream(_Stream):
         self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)  # 0.2 ms, not 40 ms, per exchange
         self.sock.setblocking(False)
 
-    def read(self, timeout_s):
+    def read(self, timeout_s: float) -> bytes:
         r, _, _ = select.select([self.sock], [], [], timeout_s)
         if not r:
             return b""
@@ -91,7 +100,7 @@ class TcpStream(_Stream):
             raise LinkError("tcp peer closed the connection")
         return data
 
-    def write(self, data):
+    def write(self, data: bytes) -> None:
         try:
             self.sock.setblocking(True)
             self.sock.sendall(data)
@@ -99,12 +108,12 @@ class TcpStream(_Stream):
         except OSError as e:
             raise LinkError(f"tcp: the link is gone ({e.strerror or e})") from None
 
-    def close(self):
+    def close(self) -> None:
         self.sock.close()
 
 
 class SerialStream(_Stream):
-    def __init__(self, device: str, baud: int = 921600):
+    def __init__(self, device: str, baud: int = 921600) -> None:
         import serial  # pyserial
 
         try:
@@ -112,18 +121,18 @@ class SerialStream(_Stream):
         except serial.SerialException as e:
             raise LinkError(f"serial {device}: {e}") from None
 
-    def read(self, timeout_s):
+    def read(self, timeout_s: float) -> bytes:
         deadline = time.monotonic() + timeout_s
         while True:
             data = self.ser.read(65536)
             if data or time.monotonic() >= deadline:
-                return data
+                return bytes(data)
             time.sleep(0.0002)
 
-    def write(self, data):
+    def write(self, data: bytes) -> None:
         self.ser.write(data)
 
-    def close(self):
+    def close(self) -> None:
         self.ser.close()
 
 

@@ -1,6 +1,7 @@
 """The harness itself: scenario errors, the CLI, real time, silent DUTs, Ctrl-C."""
 
 import json
+import math
 import os
 import signal
 import subprocess
@@ -280,3 +281,73 @@ def test_a_scenario_without_a_name_is_named_after_its_file(tmp_path):
     assert scn.load(p).scenario.name == "my_robot"
     p.write_text("[scenario]\nduration_s = 5.0\n")
     assert scn.load(p).scenario.name == "my_robot"
+
+
+def _through_the_codec(out) -> list[str]:
+    """What is missing for a run to have gone through the MAVLink codec: every
+    tick's sample and torque in the bus log, parsed by pymavlink, and the
+    torque the rig applied equal to the logged one (float32 on the wire)."""
+    import numpy as np
+    import pymavlink.dialects.v20 as v20
+    from pymavlink import mavutil
+
+    from hil import proto
+
+    v20.upright = sys.modules.setdefault("pymavlink.dialects.v20.upright", proto.mavlink_module())
+    os.environ["MAVLINK20"] = "1"
+    summary, rows, _ = _record(out)
+    problems = []
+    ticks = summary["ticks"]
+    if summary["frames"]["received"] < ticks or summary["frames"]["sent"] < ticks:
+        problems.append(f"frames {summary['frames']} for {ticks} ticks")
+    if not (out / "bus.tlog").exists():
+        return problems + ["no bus.tlog"]
+    mlog = mavutil.mavlink_connection(str(out / "bus.tlog"), dialect="upright")
+    samples, taus = 0, []
+    while (m := mlog.recv_match(type=["UPR_SENSOR_SAMPLE", "UPR_TORQUE"])) is not None:
+        if m.get_type() == "UPR_SENSOR_SAMPLE":
+            samples += 1
+        else:
+            taus.append(m.tau_nm)
+    if samples != ticks or len(taus) != ticks:
+        problems.append(f"{samples} samples and {len(taus)} torques logged for {ticks} ticks")
+    else:
+        applied = np.array([float(r["tau_nm"]) for r in rows])
+        logged = np.array(taus, dtype=np.float32).astype(float)
+        worst = float(np.max(np.abs(applied - logged) / np.maximum(np.abs(logged), 1e-3)))
+        if worst > 1e-5:  # trace.csv keeps 6 significant digits
+            problems.append(f"the applied torque is not the logged one (relative {worst:.2g})")
+    return problems
+
+
+def test_inproc_default_placement_goes_through_the_codec(tmp_path):
+    """The default placement (in-process) reaches the library as a firmware
+    node is reached: every sample packed as UPR_SENSOR_SAMPLE and every torque
+    parsed from a UPR_TORQUE, on an in-memory MAVLink link, logged to a
+    bus.tlog that pymavlink reads. The fast path (dut.link = "direct")
+    sends no frame, and the same check must fail on it (negative control);
+    the two end within an encoder count of each other (the torque crosses the
+    wire as float32)."""
+    import numpy as np
+
+    sc = scn.load("push_recovery", {"scenario.duration_s": 2.0})
+    assert sc.dut.kind == "inproc" and sc.dut.link == "mavlink"  # the defaults
+    a, b = {}, {}
+    runner.run(sc, tmp_path / "codec", progress=False, figure=False, arrays=a)
+    assert _through_the_codec(tmp_path / "codec") == []
+    runner.run(
+        scn.load("push_recovery", {"scenario.duration_s": 2.0, "dut.link": "direct"}),
+        tmp_path / "direct",
+        progress=False,
+        figure=False,
+        arrays=b,
+    )
+    assert _through_the_codec(tmp_path / "direct") != []
+    assert np.max(np.abs(a["theta_rad"] - b["theta_rad"])) <= 2 * math.pi / 102400
+
+
+def test_inproc_link_is_checked_by_the_scenario(tmp_path):
+    with pytest.raises(scn.ScenarioError, match="dut.link"):
+        scn.load("push_recovery", {"dut.link": "can"})
+    with pytest.raises(scn.ScenarioError, match="dut.link"):
+        scn.load("push_recovery", {"dut.kind": "sil", "dut.link": "direct"})

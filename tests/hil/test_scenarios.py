@@ -23,10 +23,9 @@ def test_scenario(name, link, tmp_path):
     sc = scn.load(name, overrides(link))
     s = runner.run(sc, tmp_path, progress=False)
     assert s["as_expected"], s
-    if link != "inproc":
-        f = s["frames"]
-        assert f["sent"] > 0 and f["received"] >= s["ticks"]  # a reply per sample, plus status
-        assert f["rejected"] == 0 and f["lost"] == 0
+    f = s["frames"]  # in-process too: the default placement's frames cross an in-memory MAVLink link
+    assert f["sent"] > 0 and f["received"] >= s["ticks"]  # a reply per sample, plus status
+    assert f["rejected"] == 0 and f["lost"] == 0
     for p in s["phases"]:
         if sc.scenario.expect == "stand":
             assert abs(p["theta_final_rad"] - p["theta_expected_rad"]) <= sc.scenario.tolerance_rad
@@ -44,7 +43,7 @@ def test_scenario(name, link, tmp_path):
         assert abs(s["fell_at_s"] - s["fall_expected_at_s"]) <= 0.25 * s["fall_expected_at_s"]
     assert (tmp_path / "fig5.png").stat().st_size > 10000
     assert (tmp_path / "trace.csv").exists()
-    if link.startswith("sil") or link == "pil":
+    if link.startswith("sil") or link in ("pil", "inproc"):
         logs = list(tmp_path.glob("bus.*"))
         assert logs and logs[0].stat().st_size > 0
 

@@ -19,6 +19,7 @@ import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 __all__ = [
     "Controller",
@@ -221,11 +222,11 @@ def _check_abi(lib: C.CDLL) -> None:
         C.POINTER(C.c_size_t),
     ]
     lib.upr_abi_field.restype = C.c_int
-    seen: dict = {name: set() for name in _ABI}
+    seen: dict[str, set[str]] = {name: set() for name in _ABI}
     for i in range(lib.upr_abi_count()):
         t, f, off, size = C.c_char_p(), C.c_char_p(), C.c_size_t(), C.c_size_t()
         lib.upr_abi_field(i, C.byref(t), C.byref(f), C.byref(off), C.byref(size))
-        tname, fname = t.value.decode(), f.value.decode()
+        tname, fname = (t.value or b"").decode(), (f.value or b"").decode()
         cls = _ABI.get(tname)
         if cls is None:
             raise ImportError(f"the library describes {tname}, which the binding does not mirror")
@@ -243,7 +244,7 @@ def _check_abi(lib: C.CDLL) -> None:
             )
         seen[tname].add("def_" if fname == "def" else fname)
     for tname, cls in _ABI.items():
-        missing = {n for n, _ in cls._fields_} - seen[tname]
+        missing = {f[0] for f in cls._fields_} - seen[tname]
         if missing:
             raise ImportError(f"{tname}: the binding has {sorted(missing)}, which the library does not describe")
 
@@ -327,6 +328,15 @@ def _q(x: float, frac: int, key: str) -> int:
     return v
 
 
+def _q_bound(x: float, frac: int, key: str) -> int:
+    """A bound the output must never pass (the torque limit), toward zero, as
+    the firmware scales it (firmware/app/upr_variant.c)."""
+    v = math.trunc(float(x) * (1 << frac))
+    if not -(2**31) < v < 2**31:
+        raise ConfigError(key, f"{x} does not fit its Q format (2^-{frac} resolution, int32)")
+    return v
+
+
 class ConfigError(ValueError):
     """A definition field the library refused; .key names it."""
 
@@ -335,14 +345,14 @@ class ConfigError(ValueError):
         self.key = key
         self.msg = msg
 
-    def __reduce__(self):  # picklable: it crosses process pools
+    def __reduce__(self) -> tuple[type[ConfigError], tuple[str, str]]:  # picklable: it crosses process pools
         return (self.__class__, (self.key, self.msg))
 
 
-def default_def() -> dict:
+def default_def() -> dict[str, Any]:
     """The float defaults (the paper's robot and gains) as a dict of SI values."""
     d = _lib.upr_default_controller_def_f32()
-    return {name: getattr(d, name) for name, _ in DefF32._fields_}
+    return {f[0]: getattr(d, f[0]) for f in DefF32._fields_}
 
 
 @dataclass
@@ -369,7 +379,7 @@ class Controller:
     float default definition (see upr_f32.h); unknown keys raise ConfigError.
     """
 
-    def __init__(self, variant: str = "fixed", **fields):
+    def __init__(self, variant: str = "fixed", **fields: Any) -> None:
         if variant not in ("float", "fixed"):
             raise ConfigError("variant", f"must be 'float' or 'fixed', not {variant!r}")
         self.variant = variant
@@ -380,6 +390,8 @@ class Controller:
             d[k] = v
         self.defn = d
         self.dt_s = float(d["dt_s"])
+        self._def: DefF32 | DefQ
+        self._ctl: CtlF32 | CtlQ
         if variant == "float":
             self._def = DefF32(**d)
             self._ctl = CtlF32()
@@ -398,7 +410,7 @@ class Controller:
                 foot_mass_kg=_q(d["foot_mass_kg"], Q16, "foot_mass_kg"),
                 gravity_mps2=_q(d["gravity_mps2"], Q16, "gravity_mps2"),
                 compensate_asymmetry=bool(d["compensate_asymmetry"]),
-                torque_limit_nm=_q(d["torque_limit_nm"], Q_TORQUE, "torque_limit_nm"),
+                torque_limit_nm=_q_bound(d["torque_limit_nm"], Q_TORQUE, "torque_limit_nm"),
                 theta_limit_rad=_q(d["theta_limit_rad"], Q_ANG, "theta_limit_rad"),
                 force_max_n=_q(d["force_max_n"], Q_FORCE, "force_max_n"),
                 contact_min_n=_q(d["contact_min_n"], Q_FORCE, "contact_min_n"),
@@ -417,7 +429,7 @@ class Controller:
             )
         self._in_f = InF32()
         self._in_q = InQ()
-        self._dt_q = self._def.dt_us * 1e-6 if variant == "fixed" else self.dt_s
+        self._dt_q = self._def.dt_us * 1e-6 if isinstance(self._def, DefQ) else self.dt_s
 
     def reset(self) -> None:
         if self.variant == "float":
@@ -431,12 +443,12 @@ class Controller:
             i.theta_rad, i.f_toe_n, i.f_heel_n, i.age_ticks = theta_rad, f_toe_n, f_heel_n, age_ticks
             o = _lib.upr_controller_step_f32(C.byref(self._ctl), C.byref(i))
             return Output(o.tau_nm, o.tau_theta_nm, o.tau_force_nm, o.tau_f_ns, o.error_n, o.theta_dot_radps, o.flags)
-        i = self._in_q
-        i.theta_rad = _sat32(theta_rad, Q_ANG)
-        i.f_toe_n = _sat32(f_toe_n, Q_FORCE)
-        i.f_heel_n = _sat32(f_heel_n, Q_FORCE)
-        i.age_ticks = age_ticks
-        o = _lib.upr_controller_step_q(C.byref(self._ctl), C.byref(i))
+        iq = self._in_q
+        iq.theta_rad = _sat32(theta_rad, Q_ANG)
+        iq.f_toe_n = _sat32(f_toe_n, Q_FORCE)
+        iq.f_heel_n = _sat32(f_heel_n, Q_FORCE)
+        iq.age_ticks = age_ticks
+        o = _lib.upr_controller_step_q(C.byref(self._ctl), C.byref(iq))
         return Output(
             o.tau_nm / 2**Q_TORQUE,
             o.tau_theta_nm / 2**Q_TORQUE,
@@ -455,13 +467,14 @@ class Controller:
         e = _lib.upr_controller_error_q(
             C.byref(self._ctl), _sat32(theta_rad, Q_ANG), _sat32(f_toe_n, Q_FORCE), _sat32(f_heel_n, Q_FORCE)
         )
-        return e / (1 << Q_FORCE)
+        return float(e) / (1 << Q_FORCE)
 
     def step_raw_q(self, theta_q28: int, f_toe_q10: int, f_heel_q10: int, age_ticks: int = 0) -> OutQ:
         """Fixed variant only: integer inputs, the raw upr_output_q_t back."""
         i = self._in_q
         i.theta_rad, i.f_toe_n, i.f_heel_n, i.age_ticks = theta_q28, f_toe_q10, f_heel_q10, age_ticks
-        return _lib.upr_controller_step_q(C.byref(self._ctl), C.byref(i))
+        out: OutQ = _lib.upr_controller_step_q(C.byref(self._ctl), C.byref(i))
+        return out
 
 
 def _sat32(x: float, frac: int) -> int:
@@ -489,15 +502,15 @@ def equilibrium(theta_f_rad: float, theta_d_rad: float, kp: float, kf: float) ->
     return a.value, b.value
 
 
-def _robot(robot: dict | None) -> Robot:
-    r = _lib.upr_default_robot()
+def _robot(robot: dict[str, Any] | None) -> Robot:
+    r: Robot = _lib.upr_default_robot()
     for k, v in (robot or {}).items():
         setattr(r, k, v)
     return r
 
 
 def char_poly(
-    kp: float, kd: float, kf: float, env: float = 1.0, robot: dict | None = None
+    kp: float, kd: float, kf: float, env: float = 1.0, robot: dict[str, Any] | None = None
 ) -> tuple[float, float, float]:
     """eq. (28): (p2, p1, p0)"""
     p2, p1, p0 = C.c_float(), C.c_float(), C.c_float()
@@ -516,7 +529,9 @@ class GainMargin:
     ok: bool
 
 
-def gain_check(kp: float, kd: float, kf: float, env_max: float = 1.0, robot: dict | None = None) -> GainMargin:
+def gain_check(
+    kp: float, kd: float, kf: float, env_max: float = 1.0, robot: dict[str, Any] | None = None
+) -> GainMargin:
     """Margins of (18)-(20) and (29) at env_max >= sqrt(alpha^2 + beta^2)."""
     m = Margin()
     r = _robot(robot)

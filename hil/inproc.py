@@ -1,0 +1,158 @@
+"""The in-process DUT: the C library through its Python binding, behind a link.
+
+By default (dut.link = "mavlink") the harness reaches it as it reaches a
+firmware node: its MavlinkTransport packs each sample as UPR_SENSOR_SAMPLE,
+raw counts, onto an in-memory stream (hil/transports/loopback.py); the node
+here parses the bytes with the dialect's codec, scales the counts with the
+rig's nominal calibration, steps the controller and answers with a
+UPR_TORQUE packed the same way, which the transport parses, counts and logs
+(bus.tlog). So the default placement exercises the codecs of the serial link
+on every tick, and its torque crosses the wire as float32, as it does to a
+motor driver.
+
+dut.link = "direct" is the fast path: the same controller called with the
+sample, no frames. The reproduction (hundreds of simulations) uses it; `make
+bench` reports the two side by side (loops: inproc and inproc-direct).
+
+The bare library has no state machine: it is ACTIVE from its first sample, and
+commands (ARM, CLEAR_FAULT, ...) are counted and otherwise ignored.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import upright_lib
+from rig_sim.rig import Rig, Sample
+
+from . import proto
+from .dut import Dut
+from .scenario import Scenario
+from .transports import LoopbackStream, MavlinkTransport, Reply
+
+Decoded = Callable[[tuple[float, float, float]], tuple[float, float, float]]
+LINKS = ("mavlink", "direct")
+
+
+class InprocController:
+    """The library's controller as the scenario defines it. dut.defect turns it
+    into one of the broken controllers that the criteria must reject (negative
+    controls): "zero_torque" (tau = 0 always), "flip_kf" (K_f of the other
+    sign), "frozen_integrator" (K_f tau_f held from dut.defect_at_s on)."""
+
+    def __init__(self, sc: Scenario, dt_s: float) -> None:
+        c, md = sc.controller, sc.model()
+        self.defect = sc.dut.defect
+        self.defect_at_ticks = int(round(sc.dut.defect_at_s / dt_s))
+        self.limit = c.torque_limit_nm
+        self.ticks = 0
+        self.frozen: float | None = None
+        kf = -c.kf if self.defect == "flip_kf" else c.kf
+        self.ctl = upright_lib.Controller(
+            c.variant,
+            kp=c.kp,
+            kd=c.kd,
+            kf=kf,
+            theta_d_rad=c.theta_d_rad,
+            dt_s=dt_s,
+            rate_cutoff_hz=c.rate_cutoff_hz,
+            toe_m=md["toe_m"],
+            heel_m=md["heel_m"],
+            foot_com_m=md["foot_com_m"],
+            foot_mass_kg=md["foot_mass_kg"],
+            gravity_mps2=sc.environment.gravity_mps2,
+            compensate_asymmetry=c.compensate_asymmetry,
+            torque_limit_nm=c.torque_limit_nm,
+            theta_limit_rad=c.theta_limit_rad,
+            contact_min_n=c.contact_min_n,
+            **sc.options(),
+        )
+
+    def step(self, theta_rad: float, f_toe_n: float, f_heel_n: float) -> tuple[float, float, float, int]:
+        """(tau, tau_theta, K_f tau_f, flags) for one sample."""
+        o = self.ctl.step(theta_rad, f_toe_n, f_heel_n)
+        self.ticks += 1
+        tau, tau_force = o.tau_nm, o.tau_force_nm
+        if self.defect == "zero_torque":
+            tau = 0.0
+        elif self.defect == "frozen_integrator" and self.ticks > self.defect_at_ticks:
+            if self.frozen is None:
+                self.frozen = tau_force
+            tau_force = self.frozen
+            zero = o.flags & upright_lib.ZERO_TORQUE_FLAGS
+            tau = 0.0 if zero else max(-self.limit, min(self.limit, o.tau_theta_nm + tau_force))
+        return tau, o.tau_theta_nm, tau_force, o.flags
+
+
+class InprocNode:
+    """The node's end of the in-memory MAVLink link: bytes in, bytes out."""
+
+    def __init__(self, ctl: InprocController, rig: Rig) -> None:
+        self.ctl, self.rig = ctl, rig
+        self.mod = proto.mavlink_module()
+        self.mav = self.mod.MAVLink(None, srcSystem=1, srcComponent=1)
+        self.mav.robust_parsing = True
+        self.input_filter: Decoded | None = None  # fault injection: the controller's inputs (a nan fault)
+        self.samples = 0
+        self.commands = 0
+        self.rejected = 0  # bytes that did not parse as a frame of the dialect (BAD_DATA)
+        self.ignored = 0  # valid frames of messages this node does not handle
+
+    def __call__(self, data: bytes) -> bytes:
+        out = bytearray()
+        for m in self.mav.parse_buffer(data) or []:
+            t = m.get_type()
+            if t == "UPR_SENSOR_SAMPLE":
+                out += self._sample(m)
+            elif t == "UPR_COMMAND":
+                self.commands += 1
+            elif t == "BAD_DATA":
+                self.rejected += 1
+            else:
+                self.ignored += 1
+        return bytes(out)
+
+    def _sample(self, m: Any) -> bytes:
+        self.samples += 1
+        x = self.rig.decode_counts(m.encoder_count, tuple(m.loadcell_count))
+        if self.input_filter is not None:
+            x = self.input_filter(x)
+        tau, tau_theta, tau_force, flags = self.ctl.step(*x)
+        msg = self.mod.MAVLink_upr_torque_message(m.sample_idx, tau, tau_theta, tau_force, flags, proto.STATE_ACTIVE)
+        raw: bytes = msg.pack(self.mav)
+        self.mav.seq = (self.mav.seq + 1) % 256
+        return raw
+
+
+class InprocDut(Dut):
+    """The library in-process: behind the in-memory MAVLink link
+    (dut.link = "mavlink", the default) or called directly ("direct")."""
+
+    kind = "inproc"
+
+    def __init__(self, sc: Scenario, rig: Rig, out_dir: Path | None = None) -> None:
+        self.rig = rig
+        self.controller = InprocController(sc, rig.dt)
+        self.node: InprocNode | None = None
+        if sc.dut.link == "mavlink":
+            self.node = InprocNode(self.controller, rig)
+            log = out_dir / "bus.tlog" if out_dir is not None and sc.transport.log != "none" else None
+            self.link = MavlinkTransport(LoopbackStream(self.node), log)
+
+    def set_input_filter(self, decoded: Decoded | None) -> None:
+        """A fault injector's hook on the controller's inputs (theta, F_T, F_H)."""
+        self._decoded = decoded
+        if self.node is not None:
+            self.node.input_filter = decoded
+
+    _decoded: Decoded | None = None
+
+    def step(self, idx: int, sample: Sample) -> Reply:
+        """The direct path: one control step on this sample, no frames."""
+        x = self.rig.decode(sample)
+        if self._decoded is not None:
+            x = self._decoded(x)
+        tau, tau_theta, tau_force, flags = self.controller.step(*x)
+        return Reply(idx, tau, tau_theta, tau_force, flags, proto.STATE_ACTIVE)

@@ -1,0 +1,40 @@
+"""An in-memory byte stream to a peer in the same process: the in-process
+DUT's link (hil/inproc.py). The harness's MavlinkTransport runs over it
+unchanged, so an in-process run packs and parses every frame with the
+dialect's codec, counts and logs them, as it does over a pty or a UART."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from .base import LinkError
+from .streams import _Stream
+
+
+class LoopbackStream(_Stream):
+    """What the harness writes goes to `peer(data)`, which returns the peer's
+    answer bytes at once; read() hands them back. Synchronous: every answer
+    is there when write() returns, so a read that finds nothing has nothing
+    to wait for (the transport then does not wait)."""
+
+    synchronous = True
+
+    def __init__(self, peer: Callable[[bytes], bytes]) -> None:
+        self.peer = peer
+        self._rx = bytearray()
+        self.closed = False
+
+    def read(self, timeout_s: float) -> bytes:
+        if self.closed:
+            raise LinkError("loopback: the link is closed")
+        data = bytes(self._rx)
+        self._rx.clear()
+        return data
+
+    def write(self, data: bytes) -> None:
+        if self.closed:
+            raise LinkError("loopback: the link is closed")
+        self._rx += self.peer(bytes(data))
+
+    def close(self) -> None:
+        self.closed = True
