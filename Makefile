@@ -54,7 +54,7 @@ help:
 	@echo "make bench   benchmarks (not tests) -> bench/results.json; make bench-check compares with it"
 
 setup: $(VENV)/.requirements.stamp
-$(VENV)/.requirements.stamp: requirements.lock pyproject.toml tools/setup.sh
+$(VENV)/.requirements.stamp: requirements.lock requirements-nodeps.lock pyproject.toml tools/setup.sh
 	SKIP="$(SKIP)" tools/setup.sh
 
 # ---------------------------------------------------------------- lib (host)

@@ -145,6 +145,13 @@ MUTANTS = [
         "test_saturated_torque_never_exceeds_the_configured_limit",
         "the torque limit rounded to nearest",
     ),
+    (
+        "firmware/app/upr_link_mav.c",
+        "MAV_TYPE_GENERIC, MAV_AUTOPILOT_GENERIC,",
+        "MAV_TYPE_GENERIC, MAV_AUTOPILOT_INVALID,",
+        "test_heartbeat_from_boot_on_every_link",
+        "a heartbeat no ground station targets",
+    ),
 ]
 
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Install what `make test` and `make demo` need, and nothing by hand:
 #   - Debian packages, only when missing and only as root (otherwise name them and fail);
-#   - Python packages into .venv from the pinned requirements.lock, then the project itself.
+#   - Python packages into .venv from the pinned requirements.lock (and requirements-nodeps.lock
+#     without their dependencies), then the project itself.
 # Idempotent: a second run with everything present does no network I/O.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -38,10 +39,13 @@ if [ ! -x .venv/bin/python ]; then
   echo "setup: creating .venv"
   "$PY" -m venv .venv
 fi
-if [ ! -f "$stamp" ] || ! cmp -s requirements.lock "$stamp"; then
+want=$(cat requirements.lock requirements-nodeps.lock)
+if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
   echo "setup: installing pinned Python packages into .venv"
   .venv/bin/python -m pip install -q --disable-pip-version-check -r requirements.lock
+  # packages whose declared dependencies are heavier than what the project uses of them
+  .venv/bin/python -m pip install -q --disable-pip-version-check --no-deps -r requirements-nodeps.lock
   .venv/bin/python -m pip install -q --disable-pip-version-check --no-deps --no-build-isolation -e .
-  cp requirements.lock "$stamp"
+  printf '%s' "$want" > "$stamp"
 fi
 echo "setup: ok"

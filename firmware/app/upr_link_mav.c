@@ -79,13 +79,17 @@ void upr_link_mav_telemetry(upr_app_t *app, uint32_t now)
     }
 }
 
+/* MAV_AUTOPILOT_GENERIC: the node is the device's controller, the component a
+ * ground station targets for its parameters. MAVProxy and QGroundControl take a
+ * MAV_AUTOPILOT_INVALID heartbeat for a peripheral (a camera, a gimbal) and
+ * never make it their target, so a plain `param show` found nothing. */
 void upr_link_mav_heartbeat(upr_app_t *app)
 {
     const uint8_t st = app->state == UPR_STATE_ACTIVE  ? MAV_STATE_ACTIVE
                        : app->state == UPR_STATE_FAULT ? MAV_STATE_CRITICAL
                                                        : MAV_STATE_STANDBY;
     (void)mavlink_msg_heartbeat_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
-                                            MAV_TYPE_GENERIC, MAV_AUTOPILOT_INVALID,
+                                            MAV_TYPE_GENERIC, MAV_AUTOPILOT_GENERIC,
                                             app->state == UPR_STATE_ACTIVE ? MAV_MODE_FLAG_SAFETY_ARMED : 0u,
                                             (uint32_t)app->state, st);
     mav_send(app);

@@ -1069,7 +1069,12 @@ static void test_heartbeat_from_boot_on_every_link(void **s)
         g_hal.now_us += 1000u;
     }
     assert_int_equal(count_id(UPR_CAN_HEARTBEAT_ID), 2);
-    assert_int_equal(mav_out(MAVLINK_MSG_ID_HEARTBEAT, NULL), 2);
+    {
+        mavlink_message_t m;
+        assert_int_equal(mav_out(MAVLINK_MSG_ID_HEARTBEAT, &m), 2);
+        /* the device's controller, which a ground station targets (MAVProxy ignores INVALID) */
+        assert_int_equal(mavlink_msg_heartbeat_get_autopilot(&m), MAV_AUTOPILOT_GENERIC);
+    }
     assert_int_equal(mav_out(MAVLINK_MSG_ID_UPR_TORQUE, NULL), 0); /* and nothing else that commands */
     assert_int_equal(count_id(UPR_CAN_TORQUE_ID), 0);
     assert_int_equal(app.state, UPR_STATE_IDLE);

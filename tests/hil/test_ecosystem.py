@@ -189,3 +189,91 @@ def test_ground_station_parameter_protocol():
         proc.terminate()
         proc.wait(5)
         gcs.close()
+
+
+MAVPROXY = Path(sys.executable).parent / "mavproxy.py"
+
+
+@pytest.mark.skipif(not FW.exists(), reason="build the SIL firmware with make fw-host")
+def test_mavproxy_param_module(tmp_path):
+    """MAVProxy's console and its param module, as an operator would use them
+    (commands on its stdin): it detects the node from its HEARTBEAT, fetches
+    the whole list (MAVProxy first tries MAVLink FTP, which the node does not
+    offer, then falls back to PARAM_REQUEST_LIST; the node's HEARTBEAT says
+    MAV_AUTOPILOT_GENERIC, so MAVProxy makes it its target), shows a value, sets a safe
+    K_d, and an unsafe K_p is refused with the node's reason while the value
+    in force stays."""
+    import queue
+    import re
+    import threading
+
+    from hil import params
+
+    port = free_port()
+    mp = subprocess.Popen(
+        [sys.executable, "-u", str(MAVPROXY), f"--master=tcpin:127.0.0.1:{port}", "--source-system=201"],
+        cwd=tmp_path,
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        bufsize=1,
+    )
+    lines: queue.Queue[str] = queue.Queue()
+    seen: list[str] = []
+    threading.Thread(target=lambda: [lines.put(x) for x in mp.stdout], daemon=True).start()
+
+    def expect(pattern: str, timeout_s: float) -> re.Match:
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            try:
+                line = lines.get(timeout=0.2)
+            except queue.Empty:
+                continue
+            seen.append(line.rstrip())
+            m = re.search(pattern, line)
+            if m:
+                return m
+        raise AssertionError(f"MAVProxy never printed /{pattern}/ in {timeout_s} s; it printed:\n" + "\n".join(seen))
+
+    def send(cmd: str) -> None:
+        mp.stdin.write(cmd + "\n")
+        mp.stdin.flush()
+
+    def shown(name: str) -> float:
+        send(f"param show {name}")
+        return float(expect(rf"\b{name}\s+(-?[0-9.]+)", 5.0).group(1))
+
+    fw = None
+    try:
+        expect(r"Waiting for heartbeat", 30.0)
+        fw = subprocess.Popen(
+            [str(FW), "--serial", f"tcp:127.0.0.1:{port}", "--free-running", "--quiet"],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
+        expect(r"Detected vehicle 1:1", 10.0)
+        n = int(expect(r"Received (\d+) parameters", 60.0).group(1))
+        assert n == len(params.table())
+        kp, kd = shown("KP"), shown("KD")
+        assert kd != pytest.approx(1.6)
+        send("param set KD 1.6")
+        for _ in range(20):
+            if shown("KD") == pytest.approx(1.6):
+                break
+        else:
+            raise AssertionError("K_d = 1.6 never came back from the node")
+        send("param set KP 0.1")  # below M g L: fails (18)
+        expect(r"KP refused", 5.0)
+        assert shown("KP") == pytest.approx(kp)
+    finally:
+        # MAVProxy 1.8.75's `exit` fails on a vehicle whose mode it cannot name ("Mode(0x00000000)")
+        mp.terminate()
+        try:
+            mp.wait(timeout=10.0)
+        except subprocess.TimeoutExpired:
+            mp.kill()
+            mp.wait()
+        if fw is not None:
+            fw.terminate()
+            fw.wait(5)
