@@ -285,7 +285,7 @@ C_FORMAT_SRC := $(wildcard lib/src/*.c lib/include/upright/*.h lib/python/*.c li
   firmware/app/*.h firmware/hal/*.h firmware/ports/*/*.c firmware/ports/*/*.h firmware/tests/*.c firmware/tests/*.h \
   firmware/fuzz/*.c firmware/fuzz/*.h bench/mcu/*.c bench/mcu/*.h tests/lib/*.c tests/lib/*.h tests/cross/*.c \
   tests/consumer/*.c tools/*.c hil/bridge/*.c bench/host/*.c)
-TIDY_HOST_SRC := $(wildcard lib/src/*.c firmware/app/*.c)
+TIDY_HOST_SRC := $(wildcard lib/src/*.c firmware/app/*.c firmware/ports/host/*.c hil/bridge/*.c)
 TIDY_MCU_SRC := $(wildcard firmware/ports/cortex-m/*.c firmware/ports/mps2-an386/*.c firmware/ports/stm32f4/*.c \
   firmware/ports/microbit/*.c)
 TIDY_INC := -Ilib/include -Ifirmware/app -Ifirmware/hal -isystem $(GEN)/can -isystem $(GEN)/mavlink

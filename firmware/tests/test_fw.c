@@ -628,8 +628,8 @@ static void test_saturated_torque_never_exceeds_the_configured_limit(void **s)
         assert_true(app.out.tau_nm >= -lim && app.out.tau_nm <= lim);
     }
     assert_int_equal(app.state, UPR_STATE_ACTIVE);
-    assert_true(g_hal.motor_max_abs > 0.49f);  /* it did saturate */
-    assert_true(g_hal.motor_max_abs <= lim); /* and no further */
+    assert_true(g_hal.motor_max_abs > 0.49f); /* it did saturate */
+    assert_true(g_hal.motor_max_abs <= lim);  /* and no further */
 }
 
 static void can_param(uint8_t index, float v, struct upright_param_value_t *reply)

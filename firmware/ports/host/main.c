@@ -22,7 +22,7 @@
  * It prints one line "upright_fw_host: ready ..." on stderr once the link is
  * open, and exits 0 on SIGINT/SIGTERM or when the serial peer hangs up.
  */
-#define _GNU_SOURCE
+#define _GNU_SOURCE /* NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): glibc feature macro */
 #include <errno.h>
 #include <fcntl.h>
 #include <net/if.h>
@@ -111,17 +111,18 @@ static int open_can(const char *ifname)
     struct ifreq ifr;
     const int fd = socket(PF_CAN, SOCK_RAW, CAN_RAW);
     if (fd < 0) {
-        fprintf(stderr, "upright_fw_host: cannot open a CAN socket: %s%s\n", strerror(errno),
-                errno == EAFNOSUPPORT ? " (this kernel has no CAN support; see README, 'vcan')" : "");
+        (void)fprintf(stderr, "upright_fw_host: cannot open a CAN socket: %s%s\n", strerror(errno),
+                      errno == EAFNOSUPPORT ? " (this kernel has no CAN support; see README, 'vcan')" : "");
         return -1;
     }
     memset(&ifr, 0, sizeof ifr);
-    snprintf(ifr.ifr_name, sizeof ifr.ifr_name, "%s", ifname);
+    (void)snprintf(ifr.ifr_name, sizeof ifr.ifr_name, "%s", ifname);
     if (ioctl(fd, SIOCGIFINDEX, &ifr) < 0) {
-        fprintf(stderr,
-                "upright_fw_host: CAN interface %s: %s (create it with: ip link add dev %s type vcan && ip link set up "
-                "%s)\n",
-                ifname, strerror(errno), ifname, ifname);
+        (void)fprintf(
+            stderr,
+            "upright_fw_host: CAN interface %s: %s (create it with: ip link add dev %s type vcan && ip link set up "
+            "%s)\n",
+            ifname, strerror(errno), ifname, ifname);
         close(fd);
         return -1;
     }
@@ -129,7 +130,7 @@ static int open_can(const char *ifname)
     addr.can_family = AF_CAN;
     addr.can_ifindex = ifr.ifr_ifindex;
     if (bind(fd, (struct sockaddr *)&addr, sizeof addr) < 0) {
-        fprintf(stderr, "upright_fw_host: bind to %s: %s\n", ifname, strerror(errno));
+        (void)fprintf(stderr, "upright_fw_host: bind to %s: %s\n", ifname, strerror(errno));
         close(fd);
         return -1;
     }
@@ -155,7 +156,7 @@ static int open_serial(const char *path)
         struct addrinfo hints, *res = NULL;
         int one = 1, rc;
         if (colon == NULL || (size_t)(colon - (path + 4)) >= sizeof host) {
-            fprintf(stderr, "upright_fw_host: --serial %s: expected tcp:HOST:PORT\n", path);
+            (void)fprintf(stderr, "upright_fw_host: --serial %s: expected tcp:HOST:PORT\n", path);
             return -1;
         }
         memcpy(host, path + 4, (size_t)(colon - (path + 4)));
@@ -165,12 +166,12 @@ static int open_serial(const char *path)
         hints.ai_socktype = SOCK_STREAM;
         rc = getaddrinfo(host, colon + 1, &hints, &res);
         if (rc != 0) {
-            fprintf(stderr, "upright_fw_host: %s: %s\n", path, gai_strerror(rc));
+            (void)fprintf(stderr, "upright_fw_host: %s: %s\n", path, gai_strerror(rc));
             return -1;
         }
         fd = socket(res->ai_family, res->ai_socktype, res->ai_protocol);
         if (fd < 0 || connect(fd, res->ai_addr, res->ai_addrlen) < 0) {
-            fprintf(stderr, "upright_fw_host: connect %s: %s\n", path, strerror(errno));
+            (void)fprintf(stderr, "upright_fw_host: connect %s: %s\n", path, strerror(errno));
             freeaddrinfo(res);
             if (fd >= 0) {
                 close(fd);
@@ -183,7 +184,7 @@ static int open_serial(const char *path)
     }
     fd = open(path, O_RDWR | O_NOCTTY | O_NONBLOCK);
     if (fd < 0) {
-        fprintf(stderr, "upright_fw_host: cannot open serial %s: %s\n", path, strerror(errno));
+        (void)fprintf(stderr, "upright_fw_host: cannot open serial %s: %s\n", path, strerror(errno));
         return -1;
     }
     if (isatty(fd)) {
@@ -207,12 +208,12 @@ static int parse_u32(const char *opt, const char *text, unsigned long lo, unsign
     unsigned long v;
     errno = 0;
     if (text[0] < '0' || text[0] > '9') {
-        fprintf(stderr, "upright_fw_host: %s '%s': expected a whole number %lu..%lu\n", opt, text, lo, hi);
+        (void)fprintf(stderr, "upright_fw_host: %s '%s': expected a whole number %lu..%lu\n", opt, text, lo, hi);
         return -1;
     }
     v = strtoul(text, &end, 10);
     if (errno != 0 || end == text || *end != '\0' || v < lo || v > hi) {
-        fprintf(stderr, "upright_fw_host: %s '%s': expected a whole number %lu..%lu\n", opt, text, lo, hi);
+        (void)fprintf(stderr, "upright_fw_host: %s '%s': expected a whole number %lu..%lu\n", opt, text, lo, hi);
         return -1;
     }
     *out = (uint32_t)v;
@@ -224,8 +225,8 @@ static int parse_key(const char *text, uint8_t key[32])
 {
     size_t i;
     if (strlen(text) != 64u) {
-        fprintf(stderr, "upright_fw_host: --mav-key: expected 64 hex digits (32 bytes), got %u characters\n",
-                (unsigned)strlen(text));
+        (void)fprintf(stderr, "upright_fw_host: --mav-key: expected 64 hex digits (32 bytes), got %u characters\n",
+                      (unsigned)strlen(text));
         return -1;
     }
     for (i = 0; i < 64u; i++) {
@@ -235,7 +236,7 @@ static int parse_key(const char *text, uint8_t key[32])
                       : (c >= 'A' && c <= 'F') ? c - 'A' + 10
                                                : -1;
         if (v < 0) {
-            fprintf(stderr, "upright_fw_host: --mav-key: '%c' at %u is not a hex digit\n", c, (unsigned)i);
+            (void)fprintf(stderr, "upright_fw_host: --mav-key: '%c' at %u is not a hex digit\n", c, (unsigned)i);
             return -1;
         }
         key[i / 2u] = (uint8_t)((i % 2u) ? (key[i / 2u] | v) : (v << 4));
@@ -277,10 +278,10 @@ static int can_error_state(const struct can_frame *f)
 
 static void usage(void)
 {
-    fprintf(stderr,
-            "usage: upright_fw_host (--can IFACE | --serial PATH|tcp:HOST:PORT) [--free-running] [--period-us N]\n"
-            "                       [--param NAME=VALUE ...] [--sysid N] [--quiet] [--sim-clock] [--mav-key HEX]\n"
-            "                       [--test-hooks]\n");
+    (void)fprintf(
+        stderr, "usage: upright_fw_host (--can IFACE | --serial PATH|tcp:HOST:PORT) [--free-running] [--period-us N]\n"
+                "                       [--param NAME=VALUE ...] [--sysid N] [--quiet] [--sim-clock] [--mav-key HEX]\n"
+                "                       [--test-hooks]\n");
 }
 
 int main(int argc, char **argv)
@@ -330,18 +331,18 @@ int main(int argc, char **argv)
             usage();
             return 0;
         } else {
-            fprintf(stderr, "upright_fw_host: unknown or incomplete option '%s'\n", argv[i]);
+            (void)fprintf(stderr, "upright_fw_host: unknown or incomplete option '%s'\n", argv[i]);
             usage();
             return 2;
         }
     }
     if ((can_if == NULL) == (serial == NULL)) {
-        fprintf(stderr, "upright_fw_host: give exactly one link, --can IFACE or --serial PATH\n");
+        (void)fprintf(stderr, "upright_fw_host: give exactly one link, --can IFACE or --serial PATH\n");
         usage();
         return 2;
     }
     if (cfg.sim_clock && !cfg.lockstep) {
-        fprintf(stderr, "upright_fw_host: --sim-clock needs lockstep (the simulator keeps the time)\n");
+        (void)fprintf(stderr, "upright_fw_host: --sim-clock needs lockstep (the simulator keeps the time)\n");
         return 2;
     }
     upr_app_init(&app, &cfg);
@@ -358,25 +359,25 @@ int main(int argc, char **argv)
         char *end = NULL;
         float v;
         if (eq == NULL || (size_t)(eq - params[i]) >= sizeof name) {
-            fprintf(stderr, "upright_fw_host: --param %s: expected NAME=VALUE\n", params[i]);
+            (void)fprintf(stderr, "upright_fw_host: --param %s: expected NAME=VALUE\n", params[i]);
             return 2;
         }
         memcpy(name, params[i], (size_t)(eq - params[i]));
         name[eq - params[i]] = '\0';
         v = strtof(eq + 1, &end);
         if (end == eq + 1 || *end != '\0') {
-            fprintf(stderr, "upright_fw_host: --param %s: value is not a number\n", params[i]);
+            (void)fprintf(stderr, "upright_fw_host: --param %s: value is not a number\n", params[i]);
             return 2;
         }
         if (!upr_app_param_set(&app, name, v, why)) {
-            fprintf(stderr, "upright_fw_host: --param %s refused: %s\n", params[i], why);
+            (void)fprintf(stderr, "upright_fw_host: --param %s refused: %s\n", params[i], why);
             return 2;
         }
     }
     if (nparams > 0) {
         char why[51];
         if (!upr_app_params_commit(&app, why)) {
-            fprintf(stderr, "upright_fw_host: --param set refused: %s\n", why);
+            (void)fprintf(stderr, "upright_fw_host: --param set refused: %s\n", why);
             return 2;
         }
     }
@@ -395,16 +396,17 @@ int main(int argc, char **argv)
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
-    signal(SIGPIPE, SIG_IGN);
-    fprintf(stderr, "upright_fw_host: ready on %s %s (%s%s, %s variant, period %u us)\n", can_if ? "can" : "serial",
-            can_if ? can_if : serial, cfg.lockstep ? "lockstep" : "free-running", cfg.sim_clock ? ", sim clock" : "",
+    (void)signal(SIGPIPE, SIG_IGN);
+    (void)fprintf(stderr, "upright_fw_host: ready on %s %s (%s%s, %s variant, period %u us)\n",
+                  can_if ? "can" : "serial", can_if ? can_if : serial, cfg.lockstep ? "lockstep" : "free-running",
+                  cfg.sim_clock ? ", sim clock" : "",
 #ifdef UPR_APP_F32
-            "float",
+                  "float",
 #else
-            "fixed",
+                  "fixed",
 #endif
-            (unsigned)cfg.period_us);
-    fflush(stderr);
+                  (unsigned)cfg.period_us);
+    (void)fflush(stderr);
 
     while (!g_stop) {
         struct pollfd p = { can_if ? g_can_fd : g_ser_fd, POLLIN, 0 };
@@ -413,7 +415,7 @@ int main(int argc, char **argv)
         struct timespec to = { 0, cfg.lockstep ? 1000000 : 200000 };
         const int rc = ppoll(&p, 1, &to, NULL);
         if (rc < 0 && errno != EINTR) {
-            fprintf(stderr, "upright_fw_host: poll: %s\n", strerror(errno));
+            (void)fprintf(stderr, "upright_fw_host: poll: %s\n", strerror(errno));
             break;
         }
         if (rc > 0 && (p.revents & POLLIN)) {
@@ -448,13 +450,14 @@ int main(int argc, char **argv)
         upr_app_poll(&app);
     }
     if (!quiet) {
-        fprintf(stderr,
-                "upright_fw_host: exit: state %s, %lu samples, %lu replies, rejects can %lu/%lu/%lu/%lu mav "
-                "%lu/%lu/%lu/%lu\n",
-                upr_state_name(app.state), (unsigned long)app.samples_ok, (unsigned long)app.replies,
-                (unsigned long)app.rejects[0][0], (unsigned long)app.rejects[0][1], (unsigned long)app.rejects[0][2],
-                (unsigned long)app.rejects[0][3], (unsigned long)app.rejects[1][0], (unsigned long)app.rejects[1][1],
-                (unsigned long)app.rejects[1][2], (unsigned long)app.rejects[1][3]);
+        (void)fprintf(stderr,
+                      "upright_fw_host: exit: state %s, %lu samples, %lu replies, rejects can %lu/%lu/%lu/%lu mav "
+                      "%lu/%lu/%lu/%lu\n",
+                      upr_state_name(app.state), (unsigned long)app.samples_ok, (unsigned long)app.replies,
+                      (unsigned long)app.rejects[0][0], (unsigned long)app.rejects[0][1],
+                      (unsigned long)app.rejects[0][2], (unsigned long)app.rejects[0][3],
+                      (unsigned long)app.rejects[1][0], (unsigned long)app.rejects[1][1],
+                      (unsigned long)app.rejects[1][2], (unsigned long)app.rejects[1][3]);
     }
     return 0;
 }
