@@ -152,6 +152,13 @@ MUTANTS = [
         "test_heartbeat_from_boot_on_every_link",
         "a heartbeat no ground station targets",
     ),
+    (
+        "firmware/app/upr_state.c",
+        "    if (s != UPR_STATE_ACTIVE) {\n        /* the reported command",
+        "    if (0) {\n        /* the reported command",
+        "test_saturated_torque_never_exceeds_the_configured_limit",
+        "a stale torque reported after DISARM",
+    ),
 ]
 
 

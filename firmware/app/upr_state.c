@@ -126,6 +126,12 @@ void upr_app_set_state(upr_app_t *app, upr_state_t s, upr_fault_t cause)
     }
     const uint32_t now = upr_app_now_us(app);
     app->state = s;
+    if (s != UPR_STATE_ACTIVE) {
+        /* the reported command is the motor's: zero outside ACTIVE, not the last
+         * step's (a DISARM left it, and a TAU_LIMIT lowered while IDLE then saw a
+         * reported torque beyond it: found by both fuzz targets) */
+        app->out.tau_nm = 0.0f;
+    }
     if (s == UPR_STATE_FAULT) {
         app->fault = cause;
         upr_app_motor(app, 0.0f);

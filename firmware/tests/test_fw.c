@@ -630,6 +630,10 @@ static void test_saturated_torque_never_exceeds_the_configured_limit(void **s)
     assert_int_equal(app.state, UPR_STATE_ACTIVE);
     assert_true(g_hal.motor_max_abs > 0.49f); /* it did saturate */
     assert_true(g_hal.motor_max_abs <= lim);  /* and no further */
+    /* disarmed, the reported command is the motor's zero, not the last step's */
+    can_command(UPR_CMD_DISARM);
+    assert_int_equal(app.state, UPR_STATE_IDLE);
+    assert_true(app.out.tau_nm == 0.0f);
 }
 
 static void can_param(uint8_t index, float v, struct upright_param_value_t *reply)
