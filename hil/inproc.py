@@ -44,6 +44,7 @@ class InprocController:
 
     def __init__(self, sc: Scenario, dt_s: float) -> None:
         c, md = sc.controller, sc.model()
+        self.period_us = int(round(dt_s * 1e6))
         self.defect = sc.dut.defect
         self.defect_at_ticks = int(round(sc.dut.defect_at_s / dt_s))
         self.limit = c.torque_limit_nm
@@ -70,9 +71,11 @@ class InprocController:
             **sc.options(),
         )
 
-    def step(self, theta_rad: float, f_toe_n: float, f_heel_n: float) -> tuple[float, float, float, int]:
-        """(tau, tau_theta, K_f tau_f, flags) for one sample."""
-        o = self.ctl.step(theta_rad, f_toe_n, f_heel_n)
+    def step(
+        self, theta_rad: float, f_toe_n: float, f_heel_n: float, age_ticks: int = 0
+    ) -> tuple[float, float, float, int]:
+        """(tau, tau_theta, K_f tau_f, flags) for one sample, age_ticks periods old."""
+        o = self.ctl.step(theta_rad, f_toe_n, f_heel_n, age_ticks)
         self.ticks += 1
         tau, tau_force = o.tau_nm, o.tau_force_nm
         if self.defect == "zero_torque":
@@ -119,7 +122,7 @@ class InprocNode:
         x = self.rig.decode_counts(m.encoder_count, tuple(m.loadcell_count))
         if self.input_filter is not None:
             x = self.input_filter(x)
-        tau, tau_theta, tau_force, flags = self.ctl.step(*x)
+        tau, tau_theta, tau_force, flags = self.ctl.step(*x, m.age_us // self.ctl.period_us)
         msg = self.mod.MAVLink_upr_torque_message(m.sample_idx, tau, tau_theta, tau_force, flags, proto.STATE_ACTIVE)
         raw: bytes = msg.pack(self.mav)
         self.mav.seq = (self.mav.seq + 1) % 256
@@ -149,10 +152,10 @@ class InprocDut(Dut):
 
     _decoded: Decoded | None = None
 
-    def step(self, idx: int, sample: Sample) -> Reply:
+    def step(self, idx: int, sample: Sample, age_us: int = 0) -> Reply:
         """The direct path: one control step on this sample, no frames."""
         x = self.rig.decode(sample)
         if self._decoded is not None:
             x = self._decoded(x)
-        tau, tau_theta, tau_force, flags = self.controller.step(*x)
+        tau, tau_theta, tau_force, flags = self.controller.step(*x, age_us // self.controller.period_us)
         return Reply(idx, tau, tau_theta, tau_force, flags, proto.STATE_ACTIVE)

@@ -435,11 +435,14 @@ def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> 
             s = rig.sample()
             queue.append(s)
             s_tx = queue[0]  # what reaches the controller: the sample of `delay` periods ago
+            # its age, as the sensor stamps it (its latency before the frame goes out): the
+            # node rejects a sample stale by its age (MAX_AGE), the library zeroes its torque
+            age_us = int(round((len(queue) - 1) * dt * 1e6))
             if inj is not None:
                 s_tx = inj.sample(s_tx)
             if link is None:
                 assert isinstance(dut, InprocDut)
-                r = dut.step(idx, s_tx)
+                r = dut.step(idx, s_tx, age_us)
             else:
                 for cmd in cmds:
                     link.command(_command_code(cmd))
@@ -451,7 +454,7 @@ def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> 
                         now = time.perf_counter()
                     st.jit.append(now - t_next)
                 t_send = time.monotonic()
-                link.send_sample(idx, s_tx.encoder_count, s_tx.loadcell_counts)
+                link.send_sample(idx, s_tx.encoder_count, s_tx.loadcell_counts, age_us)
                 if link.sim_clock:
                     link.send_tick()  # one reply per tick: the motor command in force
                 if realtime:

@@ -38,6 +38,7 @@ REQUIRED = [
     ("firmware/app/upr_link_mav.c", "rej[UPR_REJ_SEQ]++;", "reject: MAVLink sample sequence"),
     ("firmware/app/upr_state.c", "app->health.rej_range++;", "reject: sample out of range"),
     ("firmware/app/upr_state.c", "app->health.rej_glitch++;", "reject: encoder glitch"),
+    ("firmware/app/upr_state.c", "app->health.rej_age++;", "reject: sample stale by its age"),
     ("firmware/app/upr_state.c", "app->health.stale_events++;", "a stuck loadcell: STALE"),
     ("firmware/app/upr_state.c", "set_state(app, UPR_STATE_FAULT, UPR_FAULT_WATCHDOG);", "the watchdog"),
     ("firmware/app/upr_link_mav.c", "app->health.unhandled++; /* HEARTBEAT", "valid, unhandled MAVLink"),

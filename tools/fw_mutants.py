@@ -159,6 +159,13 @@ MUTANTS = [
         "test_saturated_torque_never_exceeds_the_configured_limit",
         "a stale torque reported after DISARM",
     ),
+    (
+        "firmware/app/upr_state.c",
+        "    if (s->age_us >= ((uint32_t)app->param[UPR_P_MAX_AGE] + 1u) * app->cfg.period_us) {",
+        "    if (0) {",
+        "test_samples_stale_by_age_are_rejected_and_do_not_feed_the_watchdog",
+        "samples stale by age feed the watchdog",
+    ),
 ]
 
 

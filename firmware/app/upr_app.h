@@ -120,6 +120,7 @@ typedef struct {
     uint32_t rej_range, rej_glitch, stale_events, overruns, max_gap_us, unhandled;
     uint32_t gaps;          /* accepted samples that followed lost ones (lockstep) */
     uint32_t rej_signature; /* MAVLink frames refused by signing: unsigned where a signature is due, or bad */
+    uint32_t rej_age;       /* samples older than MAX_AGE periods by their age stamp */
     uint32_t can_error_passive, can_bus_off; /* entries into each state */
     uint32_t last_valid_us;                  /* time of the last valid sample */
 } upr_health_t;

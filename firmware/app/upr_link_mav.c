@@ -59,7 +59,7 @@ void upr_link_mav_health(upr_app_t *app, uint32_t now)
         upr_elapsed(now, app->boot_us) / 1000u, st[UPR_E2E_OK], st[UPR_E2E_OK_SOME_LOST], st[UPR_E2E_REPEATED],
         st[UPR_E2E_WRONG_SEQUENCE], st[UPR_E2E_ERROR], h->rej_range, h->rej_glitch, h->stale_events, h->overruns,
         h->max_gap_us, upr_elapsed(h->last_valid_us, app->boot_us) / 1000u, h->unhandled, h->gaps, h->can_error_passive,
-        h->can_bus_off, h->rej_signature, app->mav_lost, (uint8_t)app->fault, (uint8_t)app->state,
+        h->can_bus_off, h->rej_signature, h->rej_age, app->mav_lost, (uint8_t)app->fault, (uint8_t)app->state,
         (uint8_t)app->can_bus, invalid);
     mav_send(app);
 }

@@ -229,6 +229,13 @@ void upr_app_on_sample(upr_app_t *app, const upr_sample_t *s)
     const uint32_t periods = app->sample.valid ? upr_elapsed(now, app->last_sample_us) / app->cfg.period_us : 1u;
     const uint8_t was_stuck = app->guard.stuck_mask;
     app->heard[s->link] = true;
+    /* stale by its own age stamp (the sensor's latency before the frame was
+     * sent): rejected and counted, and it feeds nothing, the watchdog least.
+     * The library's test, floor(age / period) > MAX_AGE, without a division. */
+    if (s->age_us >= ((uint32_t)app->param[UPR_P_MAX_AGE] + 1u) * app->cfg.period_us) {
+        app->health.rej_age++;
+        return;
+    }
     switch (upr_guard_check(&app->guard, s->enc, s->lc, periods)) {
     case UPR_GUARD_OK: break;
     case UPR_GUARD_RANGE: app->health.rej_range++; return;

@@ -167,6 +167,7 @@
       <field type="uint32_t" name="can_error_passive">Times the CAN controller went error-passive</field>
       <field type="uint32_t" name="can_bus_off">Times the CAN controller went bus-off</field>
       <field type="uint32_t" name="rej_signature">MAVLink frames refused by signing: unsigned where a signature is due, or badly signed</field>
+      <field type="uint32_t" name="rej_age">Samples rejected: older than MAX_AGE periods by their own age stamp (never fed to the watchdog)</field>
       <field type="uint32_t" name="mav_lost">MAVLink frames missing from a sender's stream, seen as sequence gaps before frames that are not samples (loss, not rejects)</field>
       <field type="uint8_t" name="fault_cause" enum="UPR_FAULT">Why the node is in FAULT</field>
       <field type="uint8_t" name="state" enum="UPR_STATE">Controller state</field>

@@ -825,6 +825,35 @@ static void test_out_of_range_samples_rejected_and_do_not_feed_the_watchdog(void
     assert_int_equal(app.samples_ok, 0);
 }
 
+/* A sample whose own age stamp is past MAX_AGE periods (5 ms) is stale: it is
+ * rejected and counted, and does not feed the watchdog, which then faults. One
+ * just inside (5.999 ms: floor(age / period) = 5, the library's test) is used. */
+static void test_samples_stale_by_age_are_rejected_and_do_not_feed_the_watchdog(void **s)
+{
+    mavlink_message_t m;
+    mavlink_status_t st;
+    const uint16_t lc[4] = { lc_of(2.7), lc_of(2.7), lc_of(2.7), lc_of(2.7) };
+    uint32_t k;
+    (void)s;
+    setup_app(1);
+    mav_sample(0, 0.0, 5.4, 5.4);
+    can_command(UPR_CMD_ARM);
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    for (k = 1; k <= 25; k++) {
+        memset(&st, 0, sizeof st);
+        st.current_tx_seq = mav_seq++;
+        mavlink_msg_upr_sensor_sample_pack_status(255, 0, &st, &m, k, 0, lc, k == 1 ? 5999u : 6000u);
+        mav_in(&m);
+        upr_app_poll(&app);
+        g_hal.now_us += 1000u;
+    }
+    assert_int_equal(app.samples_ok, 2); /* the arming sample and the one at 5.999 ms */
+    assert_int_equal(app.health.rej_age, 24);
+    assert_int_equal(app.state, UPR_STATE_FAULT); /* 20 ms after the last fresh sample */
+    assert_int_equal(app.fault, UPR_FAULT_WATCHDOG);
+    assert_true(g_hal.motor_nm == 0.0f);
+}
+
 static void test_stuck_loadcell_is_stale_after_n(void **s)
 {
     int k;
@@ -1187,6 +1216,7 @@ int main(void)
         cmocka_unit_test(test_free_running_sends_each_period),
         cmocka_unit_test(test_e2e_profile1_statuses_and_error_counter),
         cmocka_unit_test(test_out_of_range_samples_rejected_and_do_not_feed_the_watchdog),
+        cmocka_unit_test(test_samples_stale_by_age_are_rejected_and_do_not_feed_the_watchdog),
         cmocka_unit_test(test_stuck_loadcell_is_stale_after_n),
         cmocka_unit_test(test_encoder_spike_costs_two_samples_and_no_fault),
         cmocka_unit_test(test_param_push_is_checked_whole),

@@ -271,3 +271,31 @@ def test_stm32_production_image_faults_on_a_missing_clock_instead_of_hanging(tmp
         link.close()
     finally:
         _terminate(qemu)
+
+
+@needs_sil
+@pytest.mark.parametrize("delay_ms", [0, 2, 5, 6, 10])
+def test_delay_sweep_against_the_samples_age(delay_ms, tmp_path):
+    """Check 14's delay sweep: samples reach the SIL node delay_ms late, each
+    stamped with its age (the sensor's latency, UPR_SENSOR_SAMPLE.age_us). Up
+    to the stated delay, MAX_AGE = 5 periods, the node takes them and the body
+    stands through push_recovery's push; beyond it every sample is stale by its
+    age, rejected and counted (rej_age), never fed to the watchdog, which
+    faults 20 ms after the last fresh one. Negative control: at 10 ms on a node
+    whose MAX_AGE is 100 periods, nothing is rejected and nothing faults."""
+    o = {"dut.kind": "sil", "scenario.duration_s": 8.0, "rig.sensor_delay_s": delay_ms / 1000.0}
+    s = runner.run(scn.load("push_recovery", o), tmp_path / "run", progress=False, figure=False)
+    rej_age = s["dut_health"].get("rej_age")
+    if delay_ms <= 5:
+        assert s["as_expected"] and s["outcome"] == "completed", (s["outcome"], s["phases"])
+        assert rej_age == 0
+        return
+    assert s["outcome"] == "dut_fault" and s["dut_fault"] == "watchdog", s["outcome"]
+    assert s["fault_causes"] == ["watchdog"]
+    # the first delay_ms ticks fill the delay line with younger samples: the last fresh one is 5 ms old
+    assert s["dut_fault_at_s"] == pytest.approx(0.005 + 0.020, abs=0.0015), s["dut_fault_at_s"]
+    assert rej_age is not None and rej_age >= 15
+    if delay_ms == 10:
+        o["dut.params"] = {"MAX_AGE": 100}
+        s = runner.run(scn.load("push_recovery", o), tmp_path / "control", progress=False, figure=False)
+        assert s["outcome"] != "dut_fault" and s["dut_health"].get("rej_age") == 0, s["outcome"]
