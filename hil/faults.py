@@ -18,6 +18,8 @@ the response the run asserts:
   out_of_range  the encoder reads beyond +-pi/2                encoder
   nan           the controller's inputs are NaN (in-process)   theta, toe, heel
   stall         the harness pauses stall_ms of wall time       -                stall_ms
+  hold          a fixture holds the body to the plate          body
+                (the bench's stand); released at the end
   reset         the DUT is killed and started again            -
   bus_off       the CAN controller reports bus-off, then       -                (SIL --test-hooks: the
                 error-active again at the window's end                          HAL path vcan cannot drive)
@@ -42,6 +44,13 @@ expect:
   recover       ACTIVE again within 0.1 s of the clear (and the scenario's stand criterion)
   max_dtau_nm   no torque step above this between two ACTIVE ticks, from the onset to
                 0.5 s after the fault's end
+  saturated     on at least this fraction of the window's ticks the library reports
+                saturation (the output clipped, or the integrator held at its clamp by
+                the anti-windup: UPR_FLAG_SATURATED, INT_FROZEN, INT_CLAMPED)
+  int_within_clamp  the force part K_f tau_f never exceeds the torque limit
+  recover_s     after the window, theta is back within 0.01 rad of its final value, for
+                good, within this long
+  max_excursion_rad  the peak |theta - final| after the window stays below this
   counts        minimum values of the node's counters at the end of the run (UPR_HEALTH
                 fields, and rej_unknown, rej_length, rej_crc, rej_seq of UPR_TELEMETRY)
 """
@@ -55,13 +64,14 @@ import time
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
+import upright_lib
 from rig_sim.config import ConfigError, fill
 from rig_sim.rig import Rig, Sample
 
 FRAME_KINDS = ("drop", "duplicate", "reorder", "delay", "corrupt")
 SENSOR_KINDS = ("stuck", "saturate", "offset", "gain", "glitch", "out_of_range", "nan")
 BUS_KINDS = ("bus_off", "error_passive")
-KINDS = FRAME_KINDS + SENSOR_KINDS + ("stall", "reset") + BUS_KINDS
+KINDS = FRAME_KINDS + SENSOR_KINDS + ("stall", "reset", "hold") + BUS_KINDS
 CELLS = ("lc1", "lc2", "lc3", "lc4")
 CAUSES = ("watchdog", "tilt", "contact", "stale", "e2e", "loop", "bus_off")
 OTHER_EXPECT = ("any", "none", "idle")
@@ -80,6 +90,7 @@ TARGETS = {
     "out_of_range": ("encoder",),
     "nan": ("theta", "toe", "heel"),
     "stall": ("-",),
+    "hold": ("body",),
     "reset": ("-",),
     "bus_off": ("-",),
     "error_passive": ("-",),
@@ -103,6 +114,10 @@ class Expect:
     clear_refused: bool = False  # the clear must be refused (posture or contact still bad)
     recover: bool = False
     max_dtau_nm: float = -1.0  # < 0: not checked
+    saturated: float = -1.0  # < 0: not checked; else the least fraction of the window's ticks at the limit
+    int_within_clamp: bool = False
+    recover_s: float = -1.0  # < 0: not checked
+    max_excursion_rad: float = -1.0  # < 0: not checked
     counts: dict[str, Any] = field(default_factory=dict)
 
 
@@ -198,7 +213,8 @@ def parse(items: object, duration_s: float, dut_kind: str, transport_kind: str, 
             raise FaultError(
                 f"{key}.expect",
                 "FAULT states, clears and counters are the firmware's: in-process only "
-                'fault = "none" and max_dtau_nm can be checked',
+                'fault = "none" and what the trace shows (max_dtau_nm, saturated, int_within_clamp, '
+                "recover_s, max_excursion_rad) can be checked",
             )
         out.append(f)
     starts = [f.at_s for f in out]
@@ -226,6 +242,7 @@ class Injector:
         self.delayed: list[tuple[int, bytes]] = []  # (due tick, raw bytes)
         self.swap: bytes | None = None  # reorder: the frame waiting for the next one
         self.events: list[tuple[float, str, str]] = []  # (t_s, kind, what)
+        self.hold_ends: list[int] = []  # the end ticks of the holds in force
         self.commands: dict[
             int, list[str | int]
         ] = {}  # tick -> the commands to send before its sample: "clear", "arm", or a code
@@ -250,6 +267,11 @@ class Injector:
         """Start tick k: a stall or a reset happens now; returns the commands
         ("clear", "arm", or a test-hook code) to send before this tick's sample."""
         self.k = k
+        if self.hold_ends and min(self.hold_ends) <= k:
+            self.hold_ends = [e for e in self.hold_ends if e > k]
+            if not self.hold_ends:
+                self.events.append((k * self.dt, "hold", "released"))
+                self.rig.hold(False)
         # the faults are listed by their start: keep the ones still running, add the ones
         # starting now (once per tick, not a scan of every fault: a soak has hundreds)
         self._now = [(f, i) for f, i in self._now if k < self.windows[i][1]]
@@ -262,6 +284,10 @@ class Injector:
             if f.kind == "stall" and k == self.windows[i][0]:
                 self.events.append((k * self.dt, "stall", f"{f.stall_ms:g} ms"))
                 time.sleep(f.stall_ms / 1000.0)
+            if f.kind == "hold" and k == self.windows[i][0]:
+                self.events.append((k * self.dt, "hold", "the body held to the plate"))
+                self.rig.hold(True)
+                self.hold_ends.append(self.windows[i][1])
             if f.kind == "reset" and k == self.windows[i][0] and self.on_reset is not None:
                 self.events.append((k * self.dt, "reset", "killed and restarted"))
                 self.on_reset()
@@ -354,6 +380,7 @@ def evaluate(
     state_fault: int,
     state_active: int,
     state_idle: int = 1,
+    torque_limit_nm: float = math.inf,
 ) -> list[dict[str, Any]]:
     """Each fault's expectations against the run: a row per fault with what
     was expected, what was measured, and whether it passed."""
@@ -491,6 +518,7 @@ def evaluate(
                     "passed": bool(worst <= e.max_dtau_nm),
                 }
             )
+        checks += _saturation_checks(e, cols, k0, k1, torque_limit_nm)
         for name, least in sorted(e.counts.items()):
             got = counters.get(name)
             checks.append(
@@ -513,3 +541,83 @@ def evaluate(
             }
         )
     return rows
+
+
+# a command at its limit: within the wire's resolution (CAN's 1e-4 N m) of it
+LIMIT_TOL_NM = 1.5e-4
+# the library's own flags (its binding reads them from the library)
+SATURATION_FLAGS = upright_lib.FLAGS["SATURATED"] | upright_lib.FLAGS["INT_FROZEN"] | upright_lib.FLAGS["INT_CLAMPED"]
+SETTLED_RAD = 0.01  # recovered: within this of the final angle, for good
+
+
+def _saturation_checks(e: Expect, cols: dict[str, Any], k0: int, k1: int, limit: float) -> list[dict[str, Any]]:
+    """Check 10: saturated through the window, the integrator within its
+    clamp, and after the window the recovery: how long until theta is back
+    within SETTLED_RAD of its final value for good, and the peak excursion."""
+    import numpy as np
+
+    t, theta, tau_f, flags = cols["t_s"], cols["theta_rad"], cols["tau_force_nm"], cols["flags"].astype(int)
+    n = len(t)
+    out: list[dict[str, Any]] = []
+    if e.saturated >= 0:
+        at = (flags[k0 : min(k1, n)] & SATURATION_FLAGS) != 0
+        frac = float(at.mean()) if at.size else 0.0
+        out.append(
+            {
+                "check": "saturated",
+                "expected": f">= {e.saturated:.0%} of the window's ticks (clipped, or the integrator at its clamp)",
+                "measured": f"{frac:.1%} of {at.size}",
+                "passed": bool(at.size and frac >= e.saturated),
+            }
+        )
+    if e.int_within_clamp:
+        seg = np.abs(tau_f[k0:])
+        seg = seg[np.isfinite(seg)]
+        worst = float(seg.max()) if seg.size else 0.0
+        out.append(
+            {
+                "check": "integrator within its clamp",
+                "expected": f"|K_f tau_f| <= {limit:g} N m",
+                "measured": f"max {worst:.4g} N m",
+                "passed": bool(worst <= limit + LIMIT_TOL_NM),
+            }
+        )
+    if e.recover_s < 0 and e.max_excursion_rad < 0:
+        return out
+    dt = float(t[1] - t[0]) if n > 1 else 1.0
+    if n < k1 + int(round(1.0 / dt)):
+        out.append(
+            {
+                "check": "recovery",
+                "expected": "a second of run after the window",
+                "measured": "the run ended",
+                "passed": False,
+            }
+        )
+        return out
+    final = float(theta[n - int(round(1.0 / dt)) :].mean())  # the last second
+    after = theta[k1:] - final
+    off = np.nonzero(np.abs(after) > SETTLED_RAD)[0]
+    settled_at = int(off[-1]) + 1 if off.size else 0
+    settled = settled_at < after.size
+    rec_s = settled_at * dt
+    peak = float(np.max(np.abs(after)))
+    if e.recover_s >= 0:
+        out.append(
+            {
+                "check": "recovery time",
+                "expected": f"within {SETTLED_RAD} rad of the final {final:+.4f} rad for good, in <= {e.recover_s:g} s",
+                "measured": f"{rec_s:.3f} s" if settled else "never settled",
+                "passed": bool(settled and rec_s <= e.recover_s),
+            }
+        )
+    if e.max_excursion_rad >= 0:
+        out.append(
+            {
+                "check": "excursion after the release",
+                "expected": f"peak |theta - final| <= {e.max_excursion_rad:g} rad",
+                "measured": f"{peak:.4f} rad",
+                "passed": bool(peak <= e.max_excursion_rad),
+            }
+        )
+    return out

@@ -40,7 +40,8 @@ class InprocController:
     """The library's controller as the scenario defines it. dut.defect turns it
     into one of the broken controllers that the criteria must reject (negative
     controls): "zero_torque" (tau = 0 always), "flip_kf" (K_f of the other
-    sign), "frozen_integrator" (K_f tau_f held from dut.defect_at_s on)."""
+    sign), "frozen_integrator" (K_f tau_f held from dut.defect_at_s on), "windup"
+    (no anti-windup: the integral of the library's own integrand, unclamped)."""
 
     def __init__(self, sc: Scenario, dt_s: float) -> None:
         c, md = sc.controller, sc.model()
@@ -50,6 +51,7 @@ class InprocController:
         self.limit = c.torque_limit_nm
         self.ticks = 0
         self.frozen: float | None = None
+        self.kf, self.dt_s, self.tau_f_windup = c.kf, dt_s, 0.0
         kf = -c.kf if self.defect == "flip_kf" else c.kf
         self.ctl = upright_lib.Controller(
             c.variant,
@@ -80,6 +82,10 @@ class InprocController:
         tau, tau_force = o.tau_nm, o.tau_force_nm
         if self.defect == "zero_torque":
             tau = 0.0
+        elif self.defect == "windup" and not o.flags & upright_lib.ZERO_TORQUE_FLAGS:
+            self.tau_f_windup += self.ctl.force_error(f_toe_n, f_heel_n, theta_rad) * self.dt_s
+            tau_force = self.kf * self.tau_f_windup
+            tau = max(-self.limit, min(self.limit, o.tau_theta_nm + tau_force))
         elif self.defect == "frozen_integrator" and self.ticks > self.defect_at_ticks:
             if self.frozen is None:
                 self.frozen = tau_force

@@ -621,7 +621,17 @@ def _report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[st
         counters = dict(st.dut_health)
         counters.update({f"rej_{k}": v for k, v in st.dut_status.get("rejects", {}).items()})
         fault_rows = (
-            fl.evaluate(sc.faults, cols, dt, counters, st.fault_causes, STATE_FAULT, STATE_ACTIVE, proto.STATE_IDLE)
+            fl.evaluate(
+                sc.faults,
+                cols,
+                dt,
+                counters,
+                st.fault_causes,
+                STATE_FAULT,
+                STATE_ACTIVE,
+                proto.STATE_IDLE,
+                float(sc.dut.params.get("TAU_LIMIT", sc.controller.torque_limit_nm)),
+            )
             if len(t)
             else []
         )

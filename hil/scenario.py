@@ -51,7 +51,7 @@ from typing import Any
 from rig_sim.config import ConfigError, EnvironmentConfig, RigConfig, RobotConfig, fill, paper_plate_profile
 
 SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
-DEFECTS = ("none", "zero_torque", "flip_kf", "frozen_integrator")  # dut.defect: the negative controls
+DEFECTS = ("none", "zero_torque", "flip_kf", "frozen_integrator", "windup")  # dut.defect: the negative controls
 MAX_DURATION_S = 3600.0  # one run at most an hour of simulated time (a soak is many runs)
 
 
@@ -134,7 +134,7 @@ class DutSection:
     image: str = ""  # PIL: default the board's image (build/mps2/..., build/stm32f4/..._qemu.elf)
     board: str = "mps2-an386"  # PIL: the QEMU machine, "mps2-an386", "netduinoplus2" (the STM32F4 port) or "microbit" (Cortex-M0)
     timeout_s: float = 5.0  # a DUT silent this long is an error (lockstep)
-    defect: str = "none"  # inproc only, negative controls: "zero_torque", "flip_kf", "frozen_integrator"
+    defect: str = "none"  # inproc only, negative controls: "zero_torque", "flip_kf", "frozen_integrator", "windup"
     defect_at_s: float = 2.0  # frozen_integrator: K_f tau_f is held from this time on
     link: str = "mavlink"  # inproc only: "mavlink" (frames through the dialect's codec, in memory) or "direct" (calls)
     params: dict[str, Any] = field(

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import Box2D as B
 import numpy as np
@@ -140,6 +141,7 @@ class Rig:
             motorSpeed=0.0,
             maxMotorTorque=r.motor.coulomb_nm,
         )
+        self.hold_joint: Any = None  # a fixture holding the body to the plate (hold())
         self.t = 0.0
         self._vel_it = cfg.physics.velocity_iterations
         self._pos_it = cfg.physics.position_iterations
@@ -259,6 +261,18 @@ class Rig:
         f_f = max(0.0, u_f * (1.0 - pa.k_per_m * x - pa.b_per_mps * xd))
         f_e = max(0.0, u_e * (1.0 + pa.k_per_m * x + pa.b_per_mps * xd))
         return lm * (f_f - f_e)  # (35)
+
+    def hold(self, on: bool) -> None:
+        """A fixture on the plate holds the body where it is (a weld joint), as a
+        technician holds a robot on the bench; the ankle torque then goes into
+        the fixture, and the foot's reaction reaches the loadcells. Off: released."""
+        if on and self.hold_joint is None:
+            self.hold_joint = self.world.CreateWeldJoint(
+                bodyA=self.plate, bodyB=self.body, anchor=self.body.worldCenter, collideConnected=False
+            )
+        elif not on and self.hold_joint is not None:
+            self.world.DestroyJoint(self.hold_joint)
+            self.hold_joint = None
 
     # ------------------------------------------------------------------ sensors
     @property

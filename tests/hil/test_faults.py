@@ -33,6 +33,9 @@ NEGATIVE = {
     # bus-off is the firmware's rule too, and no parameter switches it off: firmware test
     # test_bus_off_faults_and_never_resumes_on_its_own and its mutant
     "can_bus_off": None,
+    # the anti-windup is the library's, and no parameter switches it off: the in-process
+    # controller without it must fail (test_saturation_release_fails_without_anti_windup)
+    "saturation_release": None,
 }
 
 needs_sil = pytest.mark.skipif("sil-serial" not in selected(), reason="UPRIGHT_HIL does not select sil-serial")
@@ -299,3 +302,19 @@ def test_delay_sweep_against_the_samples_age(delay_ms, tmp_path):
         o["dut.params"] = {"MAX_AGE": 100}
         s = runner.run(scn.load("push_recovery", o), tmp_path / "control", progress=False, figure=False)
         assert s["outcome"] != "dut_fault" and s["dut_health"].get("rej_age") == 0, s["outcome"]
+
+
+def test_saturation_release_fails_without_anti_windup(tmp_path):
+    """Check 10's negative control: the same scenario in-process passes with the
+    library's controller and fails with one whose integrator has no clamp
+    (dut.defect = "windup"): K_f tau_f runs far past TAU_LIMIT while the body
+    is held, and once released the body falls."""
+    path = FAULT_DIR / "saturation_release.toml"
+    good = runner.run(scn.load(path, {"dut.kind": "inproc"}), tmp_path / "good", progress=False, figure=False)
+    assert good["as_expected"], [c for r in good["faults"] for c in r["checks"] if not c["passed"]]
+    bad = runner.run(
+        scn.load(path, {"dut.kind": "inproc", "dut.defect": "windup"}), tmp_path / "bad", progress=False, figure=False
+    )
+    failed = {c["check"] for r in bad["faults"] for c in r["checks"] if not c["passed"]}
+    assert not bad["as_expected"] and "integrator within its clamp" in failed, failed
+    assert bad["fell"]
