@@ -166,6 +166,13 @@ MUTANTS = [
         "test_samples_stale_by_age_are_rejected_and_do_not_feed_the_watchdog",
         "samples stale by age feed the watchdog",
     ),
+    (
+        "firmware/app/upr_link_mav.c",
+        "            m.payload[3] != FTP_NAK) {",
+        "            m.payload[3] != FTP_NAK && 0) {",
+        "test_ftp_requests_answered_at_once",
+        "FTP requests left unanswered",
+    ),
 ]
 
 

@@ -26,6 +26,35 @@ void upr_link_mav_statustext(upr_app_t *app, uint8_t severity, const char *text)
     mav_send(app);
 }
 
+/* MAVLink FTP, as a node without files answers it (the payload's header:
+ * seq 0-1, session 2, opcode 3, size 4, req_opcode 5, burst_complete 6,
+ * offset 8-11, data from 12). */
+enum { FTP_TERMINATE = 1, FTP_RESET = 2, FTP_READ = 5, FTP_WRITE = 7, FTP_BURST = 15, FTP_ACK = 128, FTP_NAK = 129 };
+enum { FTP_ERR_INVALID_SESSION = 4, FTP_ERR_FILE_NOT_FOUND = 10 };
+
+static void ftp_answer(upr_app_t *app, const mavlink_message_t *req, const mavlink_file_transfer_protocol_t *in)
+{
+    uint8_t p[251];
+    const uint8_t op = in->payload[3];
+    const uint16_t seq = (uint16_t)(in->payload[0] | (in->payload[1] << 8));
+    memset(p, 0, sizeof p);
+    p[0] = (uint8_t)((seq + 1u) & 0xFFu);
+    p[1] = (uint8_t)((seq + 1u) >> 8);
+    p[2] = in->payload[2];
+    p[5] = op;
+    if (op == FTP_TERMINATE || op == FTP_RESET) {
+        p[3] = FTP_ACK; /* no sessions: nothing to end */
+    } else {
+        p[3] = FTP_NAK;
+        p[4] = 1u;
+        p[12] =
+            (op == FTP_READ || op == FTP_WRITE || op == FTP_BURST) ? FTP_ERR_INVALID_SESSION : FTP_ERR_FILE_NOT_FOUND;
+    }
+    (void)mavlink_msg_file_transfer_protocol_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status,
+                                                         &app->mav_tx, 0u, req->sysid, req->compid, p);
+    mav_send(app);
+}
+
 void upr_link_mav_torque(upr_app_t *app)
 {
     const upr_app_out_t *o = &app->out;
@@ -183,6 +212,15 @@ static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
         if (i >= 0) {
             /* the value in force, old or new (staged, during a push) */
             upr_link_mav_param_value(app, (unsigned)i, app->staging ? app->staged[i] : app->param[i]);
+        }
+        break;
+    }
+    case MAVLINK_MSG_ID_FILE_TRANSFER_PROTOCOL: {
+        mavlink_file_transfer_protocol_t m;
+        mavlink_msg_file_transfer_protocol_decode(msg, &m);
+        if ((m.target_system == 0u || m.target_system == app->cfg.mav_sysid) && m.payload[3] != FTP_ACK &&
+            m.payload[3] != FTP_NAK) {
+            ftp_answer(app, msg, &m);
         }
         break;
     }

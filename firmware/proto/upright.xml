@@ -97,6 +97,13 @@
       <field type="float" name="param_value">Onboard parameter value</field>
       <field type="uint8_t" name="param_type" enum="MAV_PARAM_TYPE">Onboard parameter type.</field>
     </message>
+    <message id="110" name="FILE_TRANSFER_PROTOCOL">
+      <description>MAVLink FTP (common.xml). The node has no files: it answers every request at once (a NAK, or an ACK to a session reset), so that a ground station trying FTP for the parameters falls back to PARAM_REQUEST_LIST without waiting out its timeouts.</description>
+      <field type="uint8_t" name="target_network">Network ID (0 for broadcast)</field>
+      <field type="uint8_t" name="target_system">System ID (0 for broadcast)</field>
+      <field type="uint8_t" name="target_component">Component ID (0 for broadcast)</field>
+      <field type="uint8_t[251]" name="payload">The FTP header (seq, session, opcode, size, req_opcode, burst_complete, padding, offset) and data</field>
+    </message>
     <message id="253" name="STATUSTEXT">
       <description>Status text message (common.xml).</description>
       <field type="uint8_t" name="severity" enum="MAV_SEVERITY">Severity of status.</field>

@@ -1113,6 +1113,40 @@ static void test_heartbeat_from_boot_on_every_link(void **s)
     assert_int_equal(app.state, UPR_STATE_IDLE);
 }
 
+/* MAVLink FTP: no files here, and the answer comes at once (MAVProxy tries FTP
+ * for the parameters first and would wait out its timeouts otherwise). */
+static void test_ftp_requests_answered_at_once(void **s)
+{
+    mavlink_message_t m, out;
+    mavlink_status_t st;
+    uint8_t p[251];
+    (void)s;
+    setup_app(1);
+    mav_sample(0, 0.0, 5.4, 5.4);
+    memset(p, 0, sizeof p);
+    p[0] = 7u;  /* seq 7 */
+    p[3] = 4u;  /* OpenFileRO */
+    p[4] = 16u; /* the path's length */
+    memcpy(&p[12], "@PARAM/param.pck", 16);
+    memset(&st, 0, sizeof st);
+    st.current_tx_seq = mav_seq++;
+    mavlink_msg_file_transfer_protocol_pack_status(255, 190, &st, &m, 0, 1, 1, p);
+    g_hal.nserial = 0;
+    mav_in(&m);
+    assert_int_equal(mav_out(MAVLINK_MSG_ID_FILE_TRANSFER_PROTOCOL, &out), 1);
+    {
+        uint8_t q[251];
+        mavlink_msg_file_transfer_protocol_get_payload(&out, q);
+        assert_int_equal(q[0] | (q[1] << 8), 8); /* seq + 1 */
+        assert_int_equal(q[3], 129);             /* NAK */
+        assert_int_equal(q[5], 4);               /* to OpenFileRO */
+        assert_int_equal(q[12], 10);             /* FileNotFound */
+        assert_int_equal(mavlink_msg_file_transfer_protocol_get_target_system(&out), 255);
+        assert_int_equal(mavlink_msg_file_transfer_protocol_get_target_component(&out), 190);
+    }
+    assert_int_equal(app.health.unhandled, 0);
+}
+
 static void test_signing_refuses_unsigned_changes(void **s)
 {
     uint8_t key[32];
@@ -1226,6 +1260,7 @@ int main(void)
         cmocka_unit_test(test_mav_sequence_per_sender),
         cmocka_unit_test(test_lost_samples_are_a_gap_not_a_rate_kick),
         cmocka_unit_test(test_heartbeat_from_boot_on_every_link),
+        cmocka_unit_test(test_ftp_requests_answered_at_once),
         cmocka_unit_test(test_signing_refuses_unsigned_changes),
         cmocka_unit_test(test_bus_off_faults_and_never_resumes_on_its_own),
         cmocka_unit_test(test_port_fault_is_permanent),

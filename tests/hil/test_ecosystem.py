@@ -198,8 +198,9 @@ MAVPROXY = Path(sys.executable).parent / "mavproxy.py"
 def test_mavproxy_param_module(tmp_path):
     """MAVProxy's console and its param module, as an operator would use them
     (commands on its stdin): it detects the node from its HEARTBEAT, fetches
-    the whole list (MAVProxy first tries MAVLink FTP, which the node does not
-    offer, then falls back to PARAM_REQUEST_LIST; the node's HEARTBEAT says
+    the whole list (MAVProxy first tries MAVLink FTP: the node, which has no
+    files, answers with a NAK at once, so MAVProxy falls back to
+    PARAM_REQUEST_LIST without waiting out its FTP timeouts; the node's HEARTBEAT says
     MAV_AUTOPILOT_GENERIC, so MAVProxy makes it its target), shows a value, sets a safe
     K_d, and an unsafe K_p is refused with the node's reason while the value
     in force stays."""
@@ -253,8 +254,9 @@ def test_mavproxy_param_module(tmp_path):
             stderr=subprocess.DEVNULL,
         )
         expect(r"Detected vehicle 1:1", 10.0)
-        n = int(expect(r"Received (\d+) parameters", 60.0).group(1))
+        n = int(expect(r"Received (\d+) parameters", 15.0).group(1))
         assert n == len(params.table())
+        assert not [x for x in seen if "FTP: request timed out" in x], seen
         kp, kd = shown("KP"), shown("KD")
         assert kd != pytest.approx(1.6)
         send("param set KD 1.6")

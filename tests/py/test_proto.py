@@ -107,11 +107,19 @@ def test_mavlink_pymavlink_encodes_c_decodes():
 
 
 def test_copied_standard_messages_match_common_xml():
-    """STATUSTEXT and PARAM_* are copies of common.xml's: same id, same CRC_EXTRA."""
+    """STATUSTEXT, PARAM_* and FILE_TRANSFER_PROTOCOL are copies of common.xml's: same id, same CRC_EXTRA."""
     from pymavlink.dialects.v20 import common
 
     mav = proto.mavlink_module()
-    for name in ("STATUSTEXT", "PARAM_REQUEST_READ", "PARAM_REQUEST_LIST", "PARAM_VALUE", "PARAM_SET", "HEARTBEAT"):
+    for name in (
+        "STATUSTEXT",
+        "PARAM_REQUEST_READ",
+        "PARAM_REQUEST_LIST",
+        "PARAM_VALUE",
+        "PARAM_SET",
+        "HEARTBEAT",
+        "FILE_TRANSFER_PROTOCOL",
+    ):
         ours = getattr(mav, f"MAVLink_{name.lower()}_message")
         theirs = getattr(common, f"MAVLink_{name.lower()}_message")
         assert (ours.id, ours.crc_extra) == (theirs.id, theirs.crc_extra), name
