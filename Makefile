@@ -258,14 +258,17 @@ $(eval $(call fuzz_cov_target,fuzz_can))
 $(eval $(call fuzz_cov_target,fuzz_mav))
 # Executions each target must reach: a target that runs, say, 100 inputs in its
 # time (a slow path, a hang) has not fuzzed anything, whatever its exit status.
-FUZZ_MIN_EXECS ?= $(shell echo $$(( $(FUZZ_SECONDS) * 500 )))
+# FUZZ_RUNS=N instead runs each target for exactly N inputs (make fuzz FUZZ_RUNS=10000000).
+FUZZ_RUNS ?=
+FUZZ_LIMIT := $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS),-max_total_time=$(FUZZ_SECONDS))
+FUZZ_MIN_EXECS ?= $(if $(FUZZ_RUNS),$(FUZZ_RUNS),$(shell echo $$(( $(FUZZ_SECONDS) * 500 ))))
 FUZZ_CORPUS := firmware/fuzz/corpus
 test-fuzz: $(BUILD)/fuzz/fuzz_can $(BUILD)/fuzz/fuzz_mav $(BUILD)/fuzzcov/fuzz_can $(BUILD)/fuzzcov/fuzz_mav
-	@echo "== tier fuzz: libFuzzer, $(FUZZ_SECONDS) s per target under ASan+UBSan, torque finite and within its limit"
+	@echo "== tier fuzz: libFuzzer, $(if $(FUZZ_RUNS),$(FUZZ_RUNS) inputs,$(FUZZ_SECONDS) s) per target under ASan+UBSan, torque finite and within its limit"
 	@for t in fuzz_can fuzz_mav; do \
 	  mkdir -p $(BUILD)/fuzz/corpus_$$t; cp $(FUZZ_CORPUS)/$$t/* $(BUILD)/fuzz/corpus_$$t/; \
-	  echo "fuzz: $$t for $(FUZZ_SECONDS) s, at least $(FUZZ_MIN_EXECS) executions"; \
-	  ASAN_OPTIONS=detect_leaks=1 $(BUILD)/fuzz/$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 -print_final_stats=1 \
+	  echo "fuzz: $$t for $(if $(FUZZ_RUNS),$(FUZZ_RUNS) inputs,$(FUZZ_SECONDS) s), at least $(FUZZ_MIN_EXECS) executions"; \
+	  ASAN_OPTIONS=detect_leaks=1 $(BUILD)/fuzz/$$t $(FUZZ_LIMIT) -rss_limit_mb=2048 -print_final_stats=1 \
 	    -artifact_prefix=$(BUILD)/fuzz/$$t- $(BUILD)/fuzz/corpus_$$t > $(BUILD)/fuzz/$$t.log 2>&1; rc=$$?; \
 	  grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss|==|SUMMARY|torque|reported)" $(BUILD)/fuzz/$$t.log; \
 	  test $$rc -eq 0 || exit 1; \
@@ -276,7 +279,7 @@ test-fuzz: $(BUILD)/fuzz/fuzz_can $(BUILD)/fuzz/fuzz_mav $(BUILD)/fuzzcov/fuzz_c
 	@echo "fuzz: coverage of the corpus (llvm-cov): the paths the fuzzers must reach"
 	$(PY) tools/fuzz_coverage.py $(BUILD)
 
-# The long run, on demand: make fuzz FUZZ_SECONDS=3600
+# The long run, on demand: make fuzz FUZZ_SECONDS=3600, or make fuzz FUZZ_RUNS=10000000
 fuzz: test-fuzz
 
 # ---------------------------------------------------------------- lint
