@@ -51,7 +51,11 @@ void upr_variant_skip(upr_variant_t *v, uint32_t n)
 
 #else
 
-static int32_t q_of(float x, int frac)
+/* x in Q(frac), saturated to +-INT32_MAX: rounded to nearest (half away from
+ * zero), or toward zero for a bound the output must never pass (the torque
+ * limit: rounded to nearest, a TAU_LIMIT of 0.50001 N m became 0.5000153 in
+ * Q15.16, and the node commanded 0.500015 N m; found by the CAN fuzz target). */
+static int32_t q_conv(float x, int frac, bool nearest)
 {
     const float v = x * (float)(1L << frac);
     if (v >= 2147483520.0f) {
@@ -59,24 +63,21 @@ static int32_t q_of(float x, int frac)
     }
     if (v <= -2147483520.0f) {
         return -INT32_MAX;
+    }
+    if (!nearest) {
+        return (int32_t)v; /* C's conversion truncates toward zero */
     }
     return (int32_t)(v < 0.0f ? v - 0.5f : v + 0.5f);
 }
 
-/* A bound the output must never pass (the torque limit): rounded toward zero,
- * so that the fixed-point limit never exceeds the one configured. Rounded to
- * nearest, a TAU_LIMIT of 0.50001 N m became 0.5000153 in Q15.16, and the
- * node commanded 0.500015 N m (found by the CAN fuzz target). */
+static int32_t q_of(float x, int frac)
+{
+    return q_conv(x, frac, true);
+}
+
 static int32_t q_bound_of(float x, int frac)
 {
-    const float v = x * (float)(1L << frac);
-    if (v >= 2147483520.0f) {
-        return INT32_MAX;
-    }
-    if (v <= -2147483520.0f) {
-        return -INT32_MAX;
-    }
-    return (int32_t)v; /* C's conversion truncates toward zero */
+    return q_conv(x, frac, false);
 }
 
 static upr_controller_def_q_t def_q_from(const upr_controller_def_f32_t *d, uint32_t period_us)
