@@ -168,8 +168,8 @@ MUTANTS = [
     ),
     (
         "firmware/app/upr_link_mav.c",
-        "            m.payload[3] != FTP_NAK) {",
-        "            m.payload[3] != FTP_NAK && 0) {",
+        "        return; /* another system's, or an answer */",
+        "        return; /* another system's, or an answer */\n    }\n    if (1) {\n        return;",
         "test_ftp_requests_answered_at_once",
         "FTP requests left unanswered",
     ),

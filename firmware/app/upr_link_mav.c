@@ -32,15 +32,30 @@ void upr_link_mav_statustext(upr_app_t *app, uint8_t severity, const char *text)
 enum { FTP_TERMINATE = 1, FTP_RESET = 2, FTP_READ = 5, FTP_WRITE = 7, FTP_BURST = 15, FTP_ACK = 128, FTP_NAK = 129 };
 enum { FTP_ERR_INVALID_SESSION = 4, FTP_ERR_FILE_NOT_FOUND = 10 };
 
-static void ftp_answer(upr_app_t *app, const mavlink_message_t *req, const mavlink_file_transfer_protocol_t *in)
+#if defined(__GNUC__)
+#define MAV_COLD static __attribute__((noinline, cold))
+#else
+#define MAV_COLD static
+#endif
+
+/* Not inlined: its frame (the request and the reply, about 500 B) is paid on
+ * this path only, not by the dispatch that every sample goes through. */
+MAV_COLD void ftp_request(upr_app_t *app, const mavlink_message_t *msg)
 {
+    mavlink_file_transfer_protocol_t in;
     uint8_t p[251];
-    const uint8_t op = in->payload[3];
-    const uint16_t seq = (uint16_t)(in->payload[0] | (in->payload[1] << 8));
+    uint8_t op;
+    uint16_t seq;
+    mavlink_msg_file_transfer_protocol_decode(msg, &in);
+    op = in.payload[3];
+    if (!((in.target_system == 0u || in.target_system == app->cfg.mav_sysid) && op != FTP_ACK && op != FTP_NAK)) {
+        return; /* another system's, or an answer */
+    }
+    seq = (uint16_t)(in.payload[0] | (in.payload[1] << 8));
     memset(p, 0, sizeof p);
     p[0] = (uint8_t)((seq + 1u) & 0xFFu);
     p[1] = (uint8_t)((seq + 1u) >> 8);
-    p[2] = in->payload[2];
+    p[2] = in.payload[2];
     p[5] = op;
     if (op == FTP_TERMINATE || op == FTP_RESET) {
         p[3] = FTP_ACK; /* no sessions: nothing to end */
@@ -51,7 +66,7 @@ static void ftp_answer(upr_app_t *app, const mavlink_message_t *req, const mavli
             (op == FTP_READ || op == FTP_WRITE || op == FTP_BURST) ? FTP_ERR_INVALID_SESSION : FTP_ERR_FILE_NOT_FOUND;
     }
     (void)mavlink_msg_file_transfer_protocol_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status,
-                                                         &app->mav_tx, 0u, req->sysid, req->compid, p);
+                                                         &app->mav_tx, 0u, msg->sysid, msg->compid, p);
     mav_send(app);
 }
 
@@ -216,12 +231,7 @@ static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
         break;
     }
     case MAVLINK_MSG_ID_FILE_TRANSFER_PROTOCOL: {
-        mavlink_file_transfer_protocol_t m;
-        mavlink_msg_file_transfer_protocol_decode(msg, &m);
-        if ((m.target_system == 0u || m.target_system == app->cfg.mav_sysid) && m.payload[3] != FTP_ACK &&
-            m.payload[3] != FTP_NAK) {
-            ftp_answer(app, msg, &m);
-        }
+        ftp_request(app, msg);
         break;
     }
     case MAVLINK_MSG_ID_UPR_SIM_TICK: {
