@@ -386,8 +386,10 @@ soak: $(HIL_DEPS)
 	$(PY) -m hil soak --seconds $(SOAK_S) --seed $(SOAK_SEED) --out out/soak
 
 # Seeded Monte Carlo: the declared robustness envelope (README, "Sweeps and soak"). The
-# controller keeps the nominal robot as its model; the rig's robot varies around it.
-SWEEP_ENVELOPE := --set controller.model.body_mass_kg=0.62 --set controller.model.body_com_m=0.275 \
+# controller keeps the nominal robot as its model; the rig's robot varies around it. Both
+# sweeps take the in-process fast path (dut.link = direct): thousands of runs, and the codec
+# is the default placement's and the link tiers' to exercise.
+SWEEP_ENVELOPE := --set dut.link=direct --set controller.model.body_mass_kg=0.62 --set controller.model.body_com_m=0.275 \
   --set controller.model.body_inertia_kgm2=0.052 --set controller.model.foot_mass_kg=0.49 \
   --vary robot.body_mass_kg=+-5% --vary robot.body_com_m=+-3% --vary robot.body_inertia_kgm2=0.055:0.062 \
   --vary robot.foot_mass_kg=+-20% --vary robot.loadcell.gain_error=+-0.02 --vary robot.loadcell.noise_n=0.005:0.02 \
@@ -401,7 +403,7 @@ sweep: $(HIL_DEPS)
 	$(PY) -m hil sweep --config paper_slope --runs $(SWEEP_RUNS) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) $(SWEEP_ENVELOPE) \
 	  --out out/sweep || rc=1; \
 	$(PY) -m hil sweep --config push_recovery --runs $(SWEEP_NOMINAL_RUNS) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) \
-	  --set scenario.duration_s=12.0 --vary robot.loadcell.noise_n=0.005:0.02 --vary robot.encoder.noise_rad=0:0.0002 \
+	  --set dut.link=direct --set scenario.duration_s=12.0 --vary robot.loadcell.noise_n=0.005:0.02 --vary robot.encoder.noise_rad=0:0.0002 \
 	  --out out/sweep_nominal || rc=1; \
 	exit $$rc
 
