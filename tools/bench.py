@@ -289,7 +289,11 @@ def section_sweep(quick: bool) -> dict[str, object]:
         "dut.link": "direct",
     }
     varies = [sweep.parse_vary("robot.body_mass_kg=+-10%"), sweep.parse_vary("robot.loadcell.noise_n=0.005:0.02")]
-    out: dict[str, object] = {"config": "paper_slope (3 s, level, in-process direct)", "runs": runs, "cpus": os.cpu_count()}
+    out: dict[str, object] = {
+        "config": "paper_slope (3 s, level, in-process direct)",
+        "runs": runs,
+        "cpus": os.cpu_count(),
+    }
     for label, jobs, executor in (("process_1", 1, "process"), ("process_2", 2, "process"), ("dask_2", 2, "dask")):
         with tempfile.TemporaryDirectory(prefix="upr-bench-sweep-") as d:
             s = sweep.sweep(
