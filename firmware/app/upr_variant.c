@@ -131,9 +131,11 @@ void upr_variant_step(upr_variant_t *v, const upr_sample_t *s, const upr_variant
     const int32_t cpr = sc->enc_cpr;
     const int32_t zero = sc->lc_zero;
     /* |enc| <= cpr keeps enc * enc_k below 2 pi 2^48 < 2^51 */
-    in.theta_rad = (s->enc > cpr || s->enc < -cpr) ? INT32_MAX : upr_rshift_round_sat((int64_t)s->enc * v->enc_k, 20u);
+    /* the library's rounding, inline: each sample pays shifts, not five calls */
+    in.theta_rad =
+        (s->enc > cpr || s->enc < -cpr) ? INT32_MAX : upr_rshift_round_sat_inline((int64_t)s->enc * v->enc_k, 20u);
     for (i = 0u; i < 4u; i++) {
-        cell[i] = upr_rshift_round_sat((int64_t)((int32_t)s->lc[i] - zero) * v->npc_q26, 16u);
+        cell[i] = upr_rshift_round_sat_inline((int64_t)((int32_t)s->lc[i] - zero) * v->npc_q26, 16u);
     }
     in.f_toe_n = upr_add_sat(cell[0], cell[2]);
     in.f_heel_n = upr_add_sat(cell[1], cell[3]);

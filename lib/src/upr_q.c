@@ -86,20 +86,7 @@ int32_t upr_sat_i32(int64_t x)
 
 int32_t upr_rshift_round_sat(int64_t x, unsigned shift)
 {
-    /* Work on the magnitude in unsigned arithmetic: no signed overflow and
-     * no right shift of a negative value. Ties round away from zero. */
-    const bool neg = x < 0;
-    uint64_t u = neg ? (uint64_t)0 - (uint64_t)x : (uint64_t)x;
-    if (shift > 62u) {
-        shift = 62u;
-    }
-    if (shift > 0u) {
-        u = (u >> shift) + ((u >> (shift - 1u)) & 1u);
-    }
-    if (u > (uint64_t)INT32_MAX) {
-        return neg ? -INT32_MAX : INT32_MAX;
-    }
-    return neg ? -(int32_t)u : (int32_t)u;
+    return upr_rshift_round_sat_inline(x, shift); /* one implementation, in upr_q.h */
 }
 
 int32_t upr_mul_shift_sat(int32_t a, int32_t b, unsigned shift)

@@ -176,6 +176,27 @@ upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qang_t th
 int32_t upr_sat_i32(int64_t x);
 /** round(x * 2^-shift) with ties away from zero, saturating; shift 0..62. */
 int32_t upr_rshift_round_sat(int64_t x, unsigned shift);
+
+/** upr_rshift_round_sat, inline: the same code (the library's function is this
+ *  one), for a port's per-sample scaling, where a constant shift folds into a
+ *  few instructions instead of a call. */
+static inline int32_t upr_rshift_round_sat_inline(int64_t x, unsigned shift)
+{
+    /* Work on the magnitude in unsigned arithmetic: no signed overflow and
+     * no right shift of a negative value. Ties round away from zero. */
+    const bool neg = x < 0;
+    uint64_t u = neg ? (uint64_t)0 - (uint64_t)x : (uint64_t)x;
+    if (shift > 62u) {
+        shift = 62u;
+    }
+    if (shift > 0u) {
+        u = (u >> shift) + ((u >> (shift - 1u)) & 1u);
+    }
+    if (u > (uint64_t)INT32_MAX) {
+        return neg ? -INT32_MAX : INT32_MAX;
+    }
+    return neg ? -(int32_t)u : (int32_t)u;
+}
 /** round(a * b * 2^-shift), saturating. */
 int32_t upr_mul_shift_sat(int32_t a, int32_t b, unsigned shift);
 /** Saturating a + b and a - b. */
