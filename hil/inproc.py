@@ -15,7 +15,7 @@ sample, no frames. The reproduction (hundreds of simulations) uses it; `make
 bench` reports the two side by side (loops: inproc and inproc-direct).
 
 The bare library has no state machine: it is ACTIVE from its first sample, and
-commands (ARM, CLEAR_FAULT, ...) are counted and otherwise ignored.
+commands (ARM, CLEAR_FAULT, ...) are ignored.
 """
 
 from __future__ import annotations
@@ -33,7 +33,6 @@ from .scenario import Scenario
 from .transports import LoopbackStream, MavlinkTransport, Reply
 
 Decoded = Callable[[tuple[float, float, float]], tuple[float, float, float]]
-LINKS = ("mavlink", "direct")
 
 
 class InprocController:
@@ -52,6 +51,7 @@ class InprocController:
         self.ticks = 0
         self.frozen: float | None = None
         self.kf, self.dt_s, self.tau_f_windup = c.kf, dt_s, 0.0
+        self.input_filter: Decoded | None = None  # fault injection: the inputs (theta, F_T, F_H), a nan fault
         kf = -c.kf if self.defect == "flip_kf" else c.kf
         self.ctl = upright_lib.Controller(
             c.variant,
@@ -73,11 +73,10 @@ class InprocController:
             **sc.options(),
         )
 
-    def step(
-        self, theta_rad: float, f_toe_n: float, f_heel_n: float, age_ticks: int = 0
-    ) -> tuple[float, float, float, int]:
-        """(tau, tau_theta, K_f tau_f, flags) for one sample, age_ticks periods old."""
-        o = self.ctl.step(theta_rad, f_toe_n, f_heel_n, age_ticks)
+    def step(self, x: tuple[float, float, float], age_us: int) -> tuple[float, float, float, int]:
+        """(tau, tau_theta, K_f tau_f, flags) for one sample (theta, F_T, F_H), age_us old."""
+        theta_rad, f_toe_n, f_heel_n = x if self.input_filter is None else self.input_filter(x)
+        o = self.ctl.step(theta_rad, f_toe_n, f_heel_n, age_us // self.period_us)
         self.ticks += 1
         tau, tau_force = o.tau_nm, o.tau_force_nm
         if self.defect == "zero_torque":
@@ -103,32 +102,18 @@ class InprocNode:
         self.mod = proto.mavlink_module()
         self.mav = self.mod.MAVLink(None, srcSystem=1, srcComponent=1)
         self.mav.robust_parsing = True
-        self.input_filter: Decoded | None = None  # fault injection: the controller's inputs (a nan fault)
-        self.samples = 0
-        self.commands = 0
-        self.rejected = 0  # bytes that did not parse as a frame of the dialect (BAD_DATA)
-        self.ignored = 0  # valid frames of messages this node does not handle
 
     def __call__(self, data: bytes) -> bytes:
+        """The answers to these bytes: a UPR_TORQUE per sample; anything else is ignored."""
         out = bytearray()
         for m in self.mav.parse_buffer(data) or []:
-            t = m.get_type()
-            if t == "UPR_SENSOR_SAMPLE":
+            if m.get_type() == "UPR_SENSOR_SAMPLE":
                 out += self._sample(m)
-            elif t == "UPR_COMMAND":
-                self.commands += 1
-            elif t == "BAD_DATA":
-                self.rejected += 1
-            else:
-                self.ignored += 1
         return bytes(out)
 
     def _sample(self, m: Any) -> bytes:
-        self.samples += 1
         x = self.rig.decode_counts(m.encoder_count, tuple(m.loadcell_count))
-        if self.input_filter is not None:
-            x = self.input_filter(x)
-        tau, tau_theta, tau_force, flags = self.ctl.step(*x, m.age_us // self.ctl.period_us)
+        tau, tau_theta, tau_force, flags = self.ctl.step(x, m.age_us)
         msg = self.mod.MAVLink_upr_torque_message(m.sample_idx, tau, tau_theta, tau_force, flags, proto.STATE_ACTIVE)
         raw: bytes = msg.pack(self.mav)
         self.mav.seq = (self.mav.seq + 1) % 256
@@ -144,24 +129,11 @@ class InprocDut(Dut):
     def __init__(self, sc: Scenario, rig: Rig, out_dir: Path | None = None) -> None:
         self.rig = rig
         self.controller = InprocController(sc, rig.dt)
-        self.node: InprocNode | None = None
         if sc.dut.link == "mavlink":
-            self.node = InprocNode(self.controller, rig)
             log = out_dir / "bus.tlog" if out_dir is not None and sc.transport.log != "none" else None
-            self.link = MavlinkTransport(LoopbackStream(self.node), log)
-
-    def set_input_filter(self, decoded: Decoded | None) -> None:
-        """A fault injector's hook on the controller's inputs (theta, F_T, F_H)."""
-        self._decoded = decoded
-        if self.node is not None:
-            self.node.input_filter = decoded
-
-    _decoded: Decoded | None = None
+            self.link = MavlinkTransport(LoopbackStream(InprocNode(self.controller, rig)), log)
 
     def step(self, idx: int, sample: Sample, age_us: int = 0) -> Reply:
         """The direct path: one control step on this sample, no frames."""
-        x = self.rig.decode(sample)
-        if self._decoded is not None:
-            x = self._decoded(x)
-        tau, tau_theta, tau_force, flags = self.controller.step(*x, age_us // self.controller.period_us)
+        tau, tau_theta, tau_force, flags = self.controller.step(self.rig.decode(sample), age_us)
         return Reply(idx, tau, tau_theta, tau_force, flags, proto.STATE_ACTIVE)

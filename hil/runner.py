@@ -426,7 +426,7 @@ def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> 
         fl.Injector(sc.faults, dt, sc.scenario.seed, rig, on_reset=getattr(dut, "restart", None)) if sc.faults else None
     )
     if inj is not None and isinstance(dut, InprocDut):
-        dut.set_input_filter(inj.decoded)
+        dut.controller.input_filter = inj.decoded
     if inj is not None and link is not None and not inproc:
         link.tx_filter = inj.frames
     try:
