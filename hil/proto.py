@@ -52,6 +52,7 @@ def crc8_j1850(data: bytes, crc: int = 0xFF) -> int:
 
 
 def e2e_crc(data_id: int, frame: bytes | bytearray) -> int:
+    """Over the data ID and bytes 1..len-1 of the frame (its DBC length)."""
     return crc8_j1850(bytes([data_id & 0xFF, data_id >> 8]) + bytes(frame[1:8])) ^ 0xFF
 
 
@@ -64,12 +65,13 @@ def e2e_protect(data_id: int, counter: int, frame: bytearray) -> bytearray:
 class E2ERx:
     """Receiver side of E2E: 'ok', 'crc', 'repeated' or 'skipped'; resyncs on errors."""
 
-    def __init__(self, data_id: int):
+    def __init__(self, data_id: int, length: int = 8):
         self.data_id = data_id
+        self.length = length
         self.last: int | None = None
 
     def check(self, frame: bytes) -> str:
-        if len(frame) != 8 or frame[0] != e2e_crc(self.data_id, frame):
+        if len(frame) != self.length or frame[0] != e2e_crc(self.data_id, frame):
             return "crc"
         cnt = frame[1] & 0x0F
         if cnt >= COUNTER_MOD:
@@ -142,6 +144,7 @@ class CanCodec:
         self.by_name = {m.name: FastLayout(m) for m in self.db.messages}
         self.by_id = {m.frame_id: self.by_name[m.name] for m in self.db.messages}
         self.data_ids = {m.name: data_id(m.name) for m in self.db.messages}
+        self.host_to_node = {m.name for m in self.db.messages if "RIG" in (m.senders or [])}
 
     def encode(self, name: str, **fields: float) -> tuple[int, bytes]:
         lay = self.by_name[name]
@@ -162,7 +165,7 @@ class CanCodec:
         if did:
             rx = self.rx.get(frame_id)
             if rx is None:
-                rx = self.rx[frame_id] = E2ERx(did)
+                rx = self.rx[frame_id] = E2ERx(did, lay.length)
             status = rx.check(data)
         return lay.name, lay.decode(data), status
 
@@ -181,6 +184,29 @@ def mavlink_module() -> ModuleType:
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod
+
+
+SUM_LOW, SUM_HIGH = 32768, 98303  # SENSOR's FT_SUM and FH_SUM: their rails, the DBC's range
+
+
+def sensor_sum(a: int, b: int) -> int:
+    """Two cells' counts as SENSOR carries their sum: a cell at a rail (0 or
+    65535) makes the sum that rail, and a sum beyond the range saturates to it
+    (the node takes either rail as out of range, as it does a cell's)."""
+    if a <= 0 or b <= 0:
+        return SUM_LOW
+    if a >= 65535 or b >= 65535:
+        return SUM_HIGH
+    return min(SUM_HIGH, max(SUM_LOW, a + b))
+
+
+def cycle_ratio(name: str, per: str) -> int:
+    """How many `per` frames go by for one `name` frame, by the DBC's cycle times."""
+    db = dbc()
+    a, b = db.get_message_by_name(name).cycle_time, db.get_message_by_name(per).cycle_time
+    if not a or not b:
+        raise ValueError(f"the DBC gives {name} or {per} no GenMsgCycleTime")
+    return int(a // b)
 
 
 def can_frame_bits_worst(dlc: int) -> int:

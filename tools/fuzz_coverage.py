@@ -40,6 +40,7 @@ REQUIRED = [
     ("firmware/app/upr_state.c", "app->health.rej_glitch++;", "reject: encoder glitch"),
     ("firmware/app/upr_state.c", "app->health.rej_age++;", "reject: sample stale by its age"),
     ("firmware/app/upr_state.c", "app->health.stale_events++;", "a stuck loadcell: STALE"),
+    ("firmware/app/upr_link_can.c", "upr_app_stale(app, was);", "a cell stuck on CAN's per-cell frames"),
     ("firmware/app/upr_state.c", "set_state(app, UPR_STATE_FAULT, UPR_FAULT_WATCHDOG);", "the watchdog"),
     ("firmware/app/upr_link_mav.c", "app->health.unhandled++; /* HEARTBEAT", "valid, unhandled MAVLink"),
     ("firmware/app/upr_e2e.c", "return UPR_E2E_REPEATED;", "E2E REPEATED"),

@@ -2,7 +2,8 @@
 """Seed inputs for the fuzz targets: inputs that arm the controller and then
 stream samples, so the fuzzer starts from the ACTIVE paths (where the torque
 invariant matters) instead of having to discover ARM by chance; one that
-pushes a parameter set over each link; one with a stuck loadcell.
+pushes a parameter set over each link; one with a stuck loadcell; and, on
+CAN, one whose per-cell frames show a cell stuck while the sums move.
 
 The seeds live in the repository (firmware/fuzz/corpus/); this script
 writes them there, and a test checks that they are what it writes.
@@ -40,28 +41,39 @@ def can_seed(theta_of_k, n=200) -> bytes:
         v = {s.name: 0 for s in m.signals}
         v.update(f)
         data = m.encode(v)
-        return struct.pack("<HBB", 0x8000 | sel, 8, 20) + data  # fixup flag: the target sets CRC and counter
+        # fixup flag: the target sets CRC, counter and the DBC's length
+        return struct.pack("<HBB", 0x8000 | sel, m.length, 20) + bytes(data).ljust(8, b"\0")
 
-    def sample(k, th, stuck=False):
+    def sample(k, th, stuck=False, cell_stuck=False):
         enc = int(round(th / (2 * math.pi / CPR)))
         c = [lc(2.7)] * 4 if stuck else [noisy(k, i) for i in range(4)]
-        return rec(0, "SENSOR_A", SAMPLE_IDX=k % 16, ENC_COUNT=enc, LC1_COUNT=c[0], LC2_COUNT=c[1]) + rec(
-            1, "SENSOR_B", SAMPLE_IDX=k % 16, LC3_COUNT=c[2], LC4_COUNT=c[3], AGE_US=0
-        )
+        cells = b""
+        if k % 20 == 0:  # the per-cell frames, every 20th sample
+            cells = rec(3, "SENSOR_CELLS_A", LC1_COUNT=c[0], LC2_COUNT=c[1])
+            cells += rec(4, "SENSOR_CELLS_B", LC3_COUNT=lc(2.7) if cell_stuck else c[2], LC4_COUNT=c[3])
+        ft, fh = proto.sensor_sum(c[0], c[2]), proto.sensor_sum(c[1], c[3])
+        return cells + rec(0, "SENSOR", AGE_MS=0, ENC_COUNT=enc, FT_SUM=ft, FH_SUM=fh)
 
     if theta_of_k is None:  # a parameter push: BEGIN, KP and BODY_MASS, COMMIT, then one refused alone
         idx = {str(v): k for k, v in db.get_message_by_name("PARAM_SET").get_signal_by_name("INDEX").choices.items()}
         bits = lambda v: struct.unpack("<I", struct.pack("<f", v))[0]  # noqa: E731
-        out += rec(2, "COMMAND", CMD=4, ARG=0)
-        out += rec(3, "PARAM_SET", INDEX=idx["KP"], VALUE_BITS=bits(5.0))
-        out += rec(3, "PARAM_SET", INDEX=idx["BODY_MASS"], VALUE_BITS=bits(1.2))
-        out += rec(2, "COMMAND", CMD=5, ARG=0)
-        out += rec(3, "PARAM_SET", INDEX=idx["KP"], VALUE_BITS=bits(1.0))
+        out += rec(1, "COMMAND", CMD=4, ARG=0)
+        out += rec(2, "PARAM_SET", INDEX=idx["KP"], VALUE_BITS=bits(5.0))
+        out += rec(2, "PARAM_SET", INDEX=idx["BODY_MASS"], VALUE_BITS=bits(1.2))
+        out += rec(1, "COMMAND", CMD=5, ARG=0)
+        out += rec(2, "PARAM_SET", INDEX=idx["KP"], VALUE_BITS=bits(1.0))
         return out
+    cell_stuck = n == 0  # one cell stuck on the per-cell frames, with STUCK_N 3: STALE at the 3rd
+    if cell_stuck:
+        idx = {str(v): k for k, v in db.get_message_by_name("PARAM_SET").get_signal_by_name("INDEX").choices.items()}
+        out += rec(1, "COMMAND", CMD=4, ARG=0)
+        out += rec(2, "PARAM_SET", INDEX=idx["STUCK_N"], VALUE_BITS=struct.unpack("<I", struct.pack("<f", 3.0))[0])
+        out += rec(1, "COMMAND", CMD=5, ARG=0)
+        n = 100
     stuck = n < 0
-    out += sample(0, 0.0) + rec(2, "COMMAND", CMD=1, ARG=0)
+    out += sample(0, 0.0) + rec(1, "COMMAND", CMD=1, ARG=0)
     for k in range(1, abs(n)):
-        out += sample(k, theta_of_k(k), stuck)
+        out += sample(k, theta_of_k(k), stuck, cell_stuck)
     return out
 
 
@@ -108,6 +120,7 @@ def seeds() -> dict:
         out[(name, "seed_fall")] = make(lambda k: 0.01 * k)
         out[(name, "seed_stuck")] = make(lambda k: 0.001 * math.sin(k / 20), -150)
         out[(name, "seed_params")] = make(None)
+    out[("fuzz_can", "seed_stuck_cell")] = can_seed(lambda k: 0.001 * math.sin(k / 20), 0)
     return out
 
 

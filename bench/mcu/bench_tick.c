@@ -56,7 +56,7 @@ void upr_hal_motor_torque(float tau_nm)
 }
 
 static upr_app_t bench_app;
-static uint8_t bench_cnt_a, bench_cnt_b, bench_cnt_c, bench_seq;
+static uint8_t bench_cnt_a, bench_cnt_c, bench_seq;
 
 /* the nominal sample: theta 0.01 rad, F_T 5.4 N, F_H 5.5 N, half on each cell
  * (20 N over 32768 counts per cell) */
@@ -69,24 +69,16 @@ static int32_t bench_enc(void)
     return 163; /* 0.01 rad at 102400 counts/rev */
 }
 
-static void bench_can_frames(uint8_t idx, uint8_t a[8], uint8_t b[8])
+static void bench_can_frame(uint8_t f[8])
 {
-    struct upright_sensor_a_t ma;
-    struct upright_sensor_b_t mb;
-    upright_sensor_a_init(&ma);
-    upright_sensor_b_init(&mb);
-    ma.sample_idx = mb.sample_idx = (uint8_t)(idx & 15u);
-    ma.enc_count = (int16_t)bench_enc();
-    ma.lc1_count = bench_lc(2700);
-    ma.lc2_count = bench_lc(2750);
-    mb.lc3_count = bench_lc(2700);
-    mb.lc4_count = bench_lc(2750);
-    upright_sensor_a_pack(a, &ma, 8);
-    upright_sensor_b_pack(b, &mb, 8);
-    upr_e2e_protect(UPR_CAN_SENSOR_A_DATA_ID, bench_cnt_a, a);
-    upr_e2e_protect(UPR_CAN_SENSOR_B_DATA_ID, bench_cnt_b, b);
+    struct upright_sensor_t m;
+    upright_sensor_init(&m);
+    m.enc_count = (int16_t)bench_enc();
+    m.ft_sum = (int16_t)(2 * (int32_t)bench_lc(2700) - 65536);
+    m.fh_sum = (int16_t)(2 * (int32_t)bench_lc(2750) - 65536);
+    upright_sensor_pack(f, &m, 8);
+    upr_e2e_protect(UPR_CAN_SENSOR_DATA_ID, bench_cnt_a, f, UPR_CAN_SENSOR_DLC);
     bench_cnt_a = (uint8_t)((bench_cnt_a + 1u) % 15u);
-    bench_cnt_b = (uint8_t)((bench_cnt_b + 1u) % 15u);
 }
 
 static void bench_can_command(uint8_t cmd)
@@ -96,7 +88,7 @@ static void bench_can_command(uint8_t cmd)
     upright_command_init(&m);
     m.cmd = cmd;
     upright_command_pack(f, &m, 8);
-    upr_e2e_protect(UPR_CAN_COMMAND_DATA_ID, bench_cnt_c, f);
+    upr_e2e_protect(UPR_CAN_COMMAND_DATA_ID, bench_cnt_c, f, 8);
     bench_cnt_c = (uint8_t)((bench_cnt_c + 1u) % 15u);
     upr_app_can_rx(&bench_app, UPR_CAN_COMMAND_ID, f, 8);
 }
@@ -124,7 +116,7 @@ static void bench_report(const char *name, uint32_t ok, uint32_t stack)
 int main(void)
 {
     upr_app_cfg_t cfg = upr_app_default_cfg();
-    uint8_t a[8], b[8];
+    uint8_t a[8];
     static uint8_t mbuf[MAVLINK_MAX_PACKET_LEN];
     uint32_t idx = 0u;
     uintptr_t sp;
@@ -134,27 +126,34 @@ int main(void)
     upr_app_init(&bench_app, &cfg);
     semihost_puts("upr-bench begin\n");
     /* warm up over CAN and arm */
-    bench_can_frames((uint8_t)idx++, a, b);
-    upr_app_can_rx(&bench_app, UPR_CAN_SENSOR_A_ID, a, 8);
-    upr_app_can_rx(&bench_app, UPR_CAN_SENSOR_B_ID, b, 8);
+    bench_can_frame(a);
+    idx++;
+    upr_app_can_rx(&bench_app, UPR_CAN_SENSOR_ID, a, 8);
     upr_app_poll(&bench_app);
     g_now_us += 1000u;
     bench_can_command(UPR_CMD_ARM);
-    for (k = 0; k < BENCH_TICKS; k++) {
+    /* ten ticks: the 9th is the common one (TORQUE alone), the 10th also
+     * sends TORQUE_PARTS (every 10th reply; the warm-up sample's was the 1st) */
+    for (k = 0; k < BENCH_TICKS + 2; k++) {
         const uint32_t frames = g_tx_frames;
-        bench_can_frames((uint8_t)idx++, a, b);
+        bench_can_frame(a);
+        idx++;
         BENCH_SP(sp);
         BENCH_PAINT(sp);
         bench_mark_begin();
-        upr_app_can_rx(&bench_app, UPR_CAN_SENSOR_A_ID, a, 8);
-        upr_app_can_rx(&bench_app, UPR_CAN_SENSOR_B_ID, b, 8);
+        upr_app_can_rx(&bench_app, UPR_CAN_SENSOR_ID, a, 8);
         upr_app_poll(&bench_app);
         bench_mark_end();
         g_now_us += 1000u;
         {
             const int ok = bench_app.state == UPR_STATE_ACTIVE && g_tx_frames > frames;
             failures += !ok;
-            bench_report(k == BENCH_TICKS - 1 ? "can" : "can_warmup", (uint32_t)ok, bench_depth(sp));
+            const uint32_t sent = g_tx_frames - frames;
+            failures += k == BENCH_TICKS + 1 && sent != 2u; /* TORQUE and TORQUE_PARTS */
+            bench_report(k == BENCH_TICKS       ? "can"
+                         : k == BENCH_TICKS + 1 ? "can_parts"
+                                                : "can_warmup",
+                         (uint32_t)ok, bench_depth(sp));
         }
     }
     for (k = 0; k < BENCH_TICKS; k++) {

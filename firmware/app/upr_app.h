@@ -94,13 +94,19 @@ typedef struct {
     void (*on_unknown_command)(uint8_t cmd); /* a port's test hook for commands the app does not know; NULL: ignored */
 } upr_app_cfg_t;
 
-#define UPR_MAV_PEERS 4 /* MAVLink senders whose sequence numbers are tracked apart */
+#define UPR_MAV_PEERS    4 /* MAVLink senders whose sequence numbers are tracked apart */
+#define UPR_CAN_RX_COUNT 5 /* CAN frames received, each its own E2E channel */
 
 typedef struct {
     bool valid;
-    uint32_t idx;
+    uint32_t idx; /* MAVLink: the sample's index; CAN: its SENSOR frame's E2E counter */
     int32_t enc;
-    uint16_t lc[4];
+    /* the loadcell channels as the link carries them, for the checks:
+     * MAVLink the four cells; CAN the two sums (toe, heel), biased by -32768
+     * into 0..65535, so that the rails are 0 and 65535 as a cell's are */
+    uint16_t ch[4];
+    uint8_t n_ch;
+    int32_t sum_toe, sum_heel; /* cells 1 + 3 and 2 + 4, counts (0..131070) */
     uint16_t age_us;
     uint32_t rx_us;
     upr_link_t link;
@@ -134,15 +140,10 @@ typedef struct {
     int32_t enc_cpr;   /* ENC_CPR, LC_ZERO and 2 pi / ENC_CPR of the parameters in force */
     int32_t lc_zero;
     float rad_per_count;
-    upr_sample_t sample; /* latest complete, valid sample */
-    struct {
-        bool have_a;
-        uint8_t idx;
-        int16_t enc;
-        uint16_t lc1, lc2;
-    } part;                 /* CAN: SENSOR_A waiting for B */
-    upr_e2e_rx_t e2e_rx[4]; /* SENSOR_A, SENSOR_B, COMMAND, PARAM_SET */
+    upr_sample_t sample;                   /* latest complete, valid sample */
+    upr_e2e_rx_t e2e_rx[UPR_CAN_RX_COUNT]; /* SENSOR, COMMAND, PARAM_SET, SENSOR_CELLS_A, SENSOR_CELLS_B */
     upr_guard_t guard;
+    upr_stuck_t cells; /* CAN: the stuck check of each cell, on the per-cell diagnostic frames */
     upr_health_t health;
     bool staging; /* a parameter push is open */
     float staged[UPR_P_COUNT];
@@ -152,7 +153,7 @@ typedef struct {
     upr_can_bus_t can_bus;  /* the CAN controller's state, from the port */
     const char *port_fault; /* the port's failed check, or NULL */
     uint32_t last_step_us;
-    uint8_t tx_counter[3]; /* TORQUE, STATUS, PARAM_VALUE */
+    uint8_t tx_counter[4]; /* TORQUE, STATUS, PARAM_VALUE, TORQUE_PARTS */
     uint32_t rejects[UPR_LINK_COUNT][UPR_REJ_COUNT];
     uint32_t rejects_at_status;
     uint32_t samples_ok;

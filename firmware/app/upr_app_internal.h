@@ -15,11 +15,13 @@
 #define STATUS_PERIOD_US    (UPR_CAN_STATUS_CYCLE_MS * 1000u)
 #define HEARTBEAT_PERIOD_US (UPR_CAN_HEARTBEAT_CYCLE_MS * 1000u)
 #define TELEMETRY_PERIOD_US 100000u
-#define PROTO_VERSION       1u
-#define UPR_WHY_LEN         51u /* a reason: MAVLink STATUSTEXT's 50 characters and a NUL */
+#define PROTO_VERSION       2u /* 2: one SENSOR frame of summed forces (bus load 26.7 %) */
+/* TORQUE_PARTS rides with every 10th TORQUE: the DBC's cycle times */
+#define PARTS_EVERY (UPR_CAN_TORQUE_PARTS_CYCLE_MS / UPR_CAN_TORQUE_CYCLE_MS)
+#define UPR_WHY_LEN 51u /* a reason: MAVLink STATUSTEXT's 50 characters and a NUL */
 
-enum { RX_SENSOR_A = 0, RX_SENSOR_B = 1, RX_COMMAND = 2, RX_PARAM_SET = 3 };
-enum { TX_TORQUE = 0, TX_STATUS = 1, TX_PARAM_VALUE = 2 };
+enum { RX_SENSOR = 0, RX_COMMAND = 1, RX_PARAM_SET = 2, RX_CELLS_A = 3, RX_CELLS_B = 4 };
+enum { TX_TORQUE = 0, TX_STATUS = 1, TX_PARAM_VALUE = 2, TX_TORQUE_PARTS = 3 };
 
 static inline uint32_t upr_elapsed(uint32_t now, uint32_t then)
 {
@@ -32,6 +34,8 @@ void upr_app_set_state(upr_app_t *app, upr_state_t s, upr_fault_t cause);
 void upr_app_motor(upr_app_t *app, float tau_nm);
 /** A complete, decoded-from-the-wire sample from either link: checks, then the control step. */
 void upr_app_on_sample(upr_app_t *app, const upr_sample_t *s);
+/** A loadcell found stuck (was_stuck: the stuck masks before): STALE, counted once per event. */
+void upr_app_stale(upr_app_t *app, uint8_t was_stuck);
 /** The torque reply for the sample just stepped, on its link. */
 void upr_app_send_torque(upr_app_t *app, upr_link_t link);
 /** After a commit: every value in force, on the link the commit came from. */

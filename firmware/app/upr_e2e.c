@@ -39,18 +39,19 @@ uint8_t upr_crc8_j1850(const uint8_t *data, size_t len)
     return (uint8_t)(upr_crc8_j1850_update(0xFFu, data, len) ^ 0xFFu);
 }
 
-uint8_t upr_e2e_crc(uint16_t data_id, const uint8_t frame[8])
+uint8_t upr_e2e_crc(uint16_t data_id, const uint8_t *frame, uint8_t len)
 {
     const uint8_t id[2] = { (uint8_t)(data_id & 0xFFu), (uint8_t)(data_id >> 8) };
+    const uint8_t n = len < UPR_E2E_MIN_LEN ? UPR_E2E_MIN_LEN : len > UPR_E2E_MAX_LEN ? UPR_E2E_MAX_LEN : len;
     uint8_t crc = upr_crc8_j1850_update(0xFFu, id, 2u);
-    crc = upr_crc8_j1850_update(crc, &frame[1], 7u);
+    crc = upr_crc8_j1850_update(crc, &frame[1], (size_t)n - 1u);
     return (uint8_t)(crc ^ 0xFFu);
 }
 
-void upr_e2e_protect(uint16_t data_id, uint8_t counter, uint8_t frame[8])
+void upr_e2e_protect(uint16_t data_id, uint8_t counter, uint8_t *frame, uint8_t len)
 {
     frame[1] = (uint8_t)((frame[1] & 0xF0u) | (counter % UPR_E2E_COUNTER_MOD));
-    frame[0] = upr_e2e_crc(data_id, frame);
+    frame[0] = upr_e2e_crc(data_id, frame, len);
 }
 
 void upr_e2e_rx_init(upr_e2e_rx_t *rx, uint8_t max_delta)
@@ -68,11 +69,11 @@ void upr_e2e_rx_init(upr_e2e_rx_t *rx, uint8_t max_delta)
     }
 }
 
-static upr_e2e_status_t classify(upr_e2e_rx_t *rx, uint16_t data_id, const uint8_t frame[8])
+static upr_e2e_status_t classify(upr_e2e_rx_t *rx, uint16_t data_id, const uint8_t *frame, uint8_t len)
 {
     const uint8_t cnt = (uint8_t)(frame[1] & 0x0Fu);
     uint8_t delta;
-    if (frame[0] != upr_e2e_crc(data_id, frame) || cnt >= UPR_E2E_COUNTER_MOD) {
+    if (frame[0] != upr_e2e_crc(data_id, frame, len) || cnt >= UPR_E2E_COUNTER_MOD) {
         return UPR_E2E_ERROR; /* 15 is never sent */
     }
     if (!rx->synced) {
@@ -91,9 +92,9 @@ static upr_e2e_status_t classify(upr_e2e_rx_t *rx, uint16_t data_id, const uint8
     return delta <= rx->max_delta ? UPR_E2E_OK_SOME_LOST : UPR_E2E_WRONG_SEQUENCE;
 }
 
-upr_e2e_status_t upr_e2e_check(upr_e2e_rx_t *rx, uint16_t data_id, const uint8_t frame[8])
+upr_e2e_status_t upr_e2e_check(upr_e2e_rx_t *rx, uint16_t data_id, const uint8_t *frame, uint8_t len)
 {
-    const upr_e2e_status_t st = classify(rx, data_id, frame);
+    const upr_e2e_status_t st = classify(rx, data_id, frame, len);
     rx->count[st]++;
     if (st == UPR_E2E_OK) {
         if (rx->errors > 0u) {

@@ -1,7 +1,8 @@
 /*
  * E2E protection in the style of AUTOSAR E2E profile 1 for classic CAN:
  *   byte 0       CRC-8/SAE-J1850 (poly 0x1D, init 0xFF, xorout 0xFF) over the
- *                data ID (low byte, then high byte) and bytes 1..7;
+ *                data ID (low byte, then high byte) and bytes 1..len-1 of a
+ *                frame of len bytes (2..8: the DBC's length of the frame);
  *   byte 1 [3:0] rolling counter 0..14 (15 is never sent).
  *
  * Receive state machine (one per data ID), with profile 1's statuses:
@@ -33,11 +34,15 @@
 uint8_t upr_crc8_j1850_update(uint8_t crc, const uint8_t *data, size_t len);
 uint8_t upr_crc8_j1850(const uint8_t *data, size_t len);
 
-/** CRC of an 8-byte frame under data_id (byte 0 excluded). */
-uint8_t upr_e2e_crc(uint16_t data_id, const uint8_t frame[8]);
+#define UPR_E2E_MIN_LEN 2u /* the CRC and the counter's byte */
+#define UPR_E2E_MAX_LEN 8u /* classic CAN */
+
+/** CRC of a frame of len bytes under data_id (byte 0 excluded); len is
+ *  clamped to UPR_E2E_MIN_LEN..UPR_E2E_MAX_LEN. */
+uint8_t upr_e2e_crc(uint16_t data_id, const uint8_t *frame, uint8_t len);
 
 /** Fill in counter (low nibble of byte 1, keeping the high nibble) and CRC. */
-void upr_e2e_protect(uint16_t data_id, uint8_t counter, uint8_t frame[8]);
+void upr_e2e_protect(uint16_t data_id, uint8_t counter, uint8_t *frame, uint8_t len);
 
 typedef enum {
     UPR_E2E_OK = 0,
@@ -61,7 +66,7 @@ typedef struct {
 void upr_e2e_rx_init(upr_e2e_rx_t *rx, uint8_t max_delta);
 
 /** Check one frame: its status, counted; the error counter and validity updated. */
-upr_e2e_status_t upr_e2e_check(upr_e2e_rx_t *rx, uint16_t data_id, const uint8_t frame[8]);
+upr_e2e_status_t upr_e2e_check(upr_e2e_rx_t *rx, uint16_t data_id, const uint8_t *frame, uint8_t len);
 
 /** Whether a frame of this status may be used: OK or OK_SOME_LOST, on a
  *  channel that is not invalid. */

@@ -1,60 +1,73 @@
 /* Plausibility checks of raw sensor samples; see upr_guard.h. */
 #include "upr_guard.h"
 
-#define LC_RAIL_LOW  0u
-#define LC_RAIL_HIGH 65535u
+void upr_stuck_init(upr_stuck_t *st, uint32_t stuck_n)
+{
+    st->stuck_n = stuck_n;
+    upr_stuck_reset(st);
+}
+
+void upr_stuck_reset(upr_stuck_t *st)
+{
+    unsigned i;
+    st->mask = 0u;
+    for (i = 0u; i < UPR_GUARD_CHANNELS; i++) {
+        st->last[i] = 0u;
+        st->same[i] = 0u;
+    }
+}
+
+uint8_t upr_stuck_update(upr_stuck_t *st, unsigned first, const uint16_t *v, unsigned n)
+{
+    unsigned k;
+    for (k = 0u; k < n && first + k < UPR_GUARD_CHANNELS; k++) {
+        const unsigned i = first + k;
+        const uint8_t bit = (uint8_t)(1u << i);
+        if (st->same[i] > 0u && v[k] == st->last[i]) {
+            if (st->same[i] < UINT32_MAX) {
+                st->same[i]++;
+            }
+        } else {
+            st->same[i] = 1u;
+            st->last[i] = v[k];
+        }
+        st->mask = (st->stuck_n > 0u && st->same[i] >= st->stuck_n) ? (uint8_t)(st->mask | bit)
+                                                                    : (uint8_t)(st->mask & (uint8_t)~bit);
+    }
+    return st->mask;
+}
 
 void upr_guard_init(upr_guard_t *g, uint32_t stuck_n, int32_t enc_limit, int32_t enc_step_max)
 {
-    g->stuck_n = stuck_n;
     g->enc_limit = enc_limit;
     g->enc_step_max = enc_step_max < 1 ? 1 : enc_step_max;
+    upr_stuck_init(&g->stuck, stuck_n);
     upr_guard_reset(g);
 }
 
 void upr_guard_reset(upr_guard_t *g)
 {
-    unsigned i;
     g->have_last = false;
     g->last_enc = 0;
-    g->stuck_mask = 0u;
-    for (i = 0u; i < 4u; i++) {
-        g->last_lc[i] = 0u;
-        g->same[i] = 0u;
-    }
+    g->n_ch = 0u;
+    upr_stuck_reset(&g->stuck);
 }
 
-/* Update the repeat counters; true when some channel is stuck. */
-static bool stuck(upr_guard_t *g, const uint16_t lc[4])
+upr_guard_result_t upr_guard_check(upr_guard_t *g, int32_t enc, const uint16_t *ch, unsigned n_ch, uint32_t periods)
 {
     unsigned i;
-    g->stuck_mask = 0u;
-    for (i = 0u; i < 4u; i++) {
-        if (g->same[i] > 0u && lc[i] == g->last_lc[i]) {
-            if (g->same[i] < UINT32_MAX) {
-                g->same[i]++;
-            }
-        } else {
-            g->same[i] = 1u;
-            g->last_lc[i] = lc[i];
-        }
-        if (g->stuck_n > 0u && g->same[i] >= g->stuck_n) {
-            g->stuck_mask = (uint8_t)(g->stuck_mask | (1u << i));
-        }
-    }
-    return g->stuck_mask != 0u;
-}
-
-upr_guard_result_t upr_guard_check(upr_guard_t *g, int32_t enc, const uint16_t lc[4], uint32_t periods)
-{
-    unsigned i;
+    const unsigned n = n_ch < 1u ? 1u : n_ch > UPR_GUARD_CHANNELS ? UPR_GUARD_CHANNELS : n_ch;
     if (enc > g->enc_limit || enc < -g->enc_limit) {
         return UPR_GUARD_RANGE;
     }
-    for (i = 0u; i < 4u; i++) {
-        if (lc[i] == LC_RAIL_LOW || lc[i] == LC_RAIL_HIGH) {
+    for (i = 0u; i < n; i++) {
+        if (ch[i] == UPR_LC_RAIL_LOW || ch[i] == UPR_LC_RAIL_HIGH) {
             return UPR_GUARD_RANGE;
         }
+    }
+    if (n != g->n_ch) {
+        upr_stuck_reset(&g->stuck); /* another link's channels: not comparable */
+        g->n_ch = (uint8_t)n;
     }
     {
         const int64_t step = (int64_t)enc - (int64_t)g->last_enc;
@@ -62,7 +75,7 @@ upr_guard_result_t upr_guard_check(upr_guard_t *g, int32_t enc, const uint16_t l
         const bool glitch = g->have_last && (step > lim || step < -lim);
         g->have_last = true;
         g->last_enc = enc; /* a jump that persists is accepted from its second sample */
-        if (stuck(g, lc)) {
+        if (upr_stuck_update(&g->stuck, 0u, ch, n) != 0u) {
             return UPR_GUARD_STUCK;
         }
         return glitch ? UPR_GUARD_GLITCH : UPR_GUARD_OK;

@@ -31,20 +31,35 @@ static int16_t torque_raw(float tau_nm)
     return sat16((int32_t)(r < 0.0f ? r - 0.5f : r + 0.5f));
 }
 
+/* TORQUE every tick (4 bytes: the command alone), and its parts with every
+ * PARTS_EVERY-th: the frame set that keeps the 1 kHz loop under 30 % of a
+ * 1 Mbit/s bus. Both echo the counter of the SENSOR frame they answer. */
 void upr_link_can_torque(upr_app_t *app)
 {
     const upr_app_out_t *o = &app->out;
-    struct upright_torque_t m;
+    const uint8_t ctr = (uint8_t)(app->sample.idx % UPR_E2E_COUNTER_MOD);
     uint8_t f[8];
-    (void)upright_torque_init(&m);
-    m.sample_idx = (uint8_t)(app->sample.idx & 0x0Fu);
-    m.tau = torque_raw(o->tau_nm);
-    m.tau_theta = torque_raw(o->tau_theta_nm);
-    m.tau_force = torque_raw(o->tau_force_nm);
-    (void)upright_torque_pack(f, &m, sizeof f);
-    upr_e2e_protect(UPR_CAN_TORQUE_DATA_ID, app->tx_counter[TX_TORQUE], f);
-    app->tx_counter[TX_TORQUE] = (uint8_t)((app->tx_counter[TX_TORQUE] + 1u) % UPR_E2E_COUNTER_MOD);
-    upr_hal_can_send(UPR_CAN_TORQUE_ID, f, 8u);
+    {
+        struct upright_torque_t m;
+        (void)upright_torque_init(&m);
+        m.sample_ctr = ctr;
+        m.tau = torque_raw(o->tau_nm);
+        (void)upright_torque_pack(f, &m, sizeof f);
+        upr_e2e_protect(UPR_CAN_TORQUE_DATA_ID, app->tx_counter[TX_TORQUE], f, UPR_CAN_TORQUE_DLC);
+        app->tx_counter[TX_TORQUE] = (uint8_t)((app->tx_counter[TX_TORQUE] + 1u) % UPR_E2E_COUNTER_MOD);
+        upr_hal_can_send(UPR_CAN_TORQUE_ID, f, UPR_CAN_TORQUE_DLC);
+    }
+    if (app->replies % PARTS_EVERY == 0u) {
+        struct upright_torque_parts_t m;
+        (void)upright_torque_parts_init(&m);
+        m.sample_ctr = ctr;
+        m.tau_theta = torque_raw(o->tau_theta_nm);
+        m.tau_force = torque_raw(o->tau_force_nm);
+        (void)upright_torque_parts_pack(f, &m, sizeof f);
+        upr_e2e_protect(UPR_CAN_TORQUE_PARTS_DATA_ID, app->tx_counter[TX_TORQUE_PARTS], f, UPR_CAN_TORQUE_PARTS_DLC);
+        app->tx_counter[TX_TORQUE_PARTS] = (uint8_t)((app->tx_counter[TX_TORQUE_PARTS] + 1u) % UPR_E2E_COUNTER_MOD);
+        upr_hal_can_send(UPR_CAN_TORQUE_PARTS_ID, f, UPR_CAN_TORQUE_PARTS_DLC);
+    }
 }
 
 void upr_link_can_status(upr_app_t *app)
@@ -59,9 +74,9 @@ void upr_link_can_status(upr_app_t *app)
     m.rej_crc = (uint8_t)(app->rejects[UPR_LINK_CAN][UPR_REJ_CRC] & 0xFFu);
     m.rej_seq = (uint8_t)(app->rejects[UPR_LINK_CAN][UPR_REJ_SEQ] & 0xFFu);
     (void)upright_status_pack(f, &m, sizeof f);
-    upr_e2e_protect(UPR_CAN_STATUS_DATA_ID, app->tx_counter[TX_STATUS], f);
+    upr_e2e_protect(UPR_CAN_STATUS_DATA_ID, app->tx_counter[TX_STATUS], f, UPR_CAN_STATUS_DLC);
     app->tx_counter[TX_STATUS] = (uint8_t)((app->tx_counter[TX_STATUS] + 1u) % UPR_E2E_COUNTER_MOD);
-    upr_hal_can_send(UPR_CAN_STATUS_ID, f, 8u);
+    upr_hal_can_send(UPR_CAN_STATUS_ID, f, UPR_CAN_STATUS_DLC);
 }
 
 void upr_link_can_heartbeat(upr_app_t *app, uint32_t now)
@@ -75,7 +90,7 @@ void upr_link_can_heartbeat(upr_app_t *app, uint32_t now)
     m.proto_version = PROTO_VERSION;
     m.variant = UPR_VARIANT_F32 ? 1u : 0u;
     (void)upright_heartbeat_pack(f, &m, sizeof f);
-    upr_hal_can_send(UPR_CAN_HEARTBEAT_ID, f, 8u);
+    upr_hal_can_send(UPR_CAN_HEARTBEAT_ID, f, UPR_CAN_HEARTBEAT_DLC);
 }
 
 /* PARAM_SET over CAN: set by index, answer PARAM_VALUE with the value in
@@ -90,9 +105,9 @@ void upr_link_can_param_value(upr_app_t *app, uint8_t index, float value, bool a
     memcpy(&out.value_bits, &value, sizeof out.value_bits);
     out.accepted = accepted ? 1u : 0u;
     (void)upright_param_value_pack(f, &out, sizeof f);
-    upr_e2e_protect(UPR_CAN_PARAM_VALUE_DATA_ID, app->tx_counter[TX_PARAM_VALUE], f);
+    upr_e2e_protect(UPR_CAN_PARAM_VALUE_DATA_ID, app->tx_counter[TX_PARAM_VALUE], f, UPR_CAN_PARAM_VALUE_DLC);
     app->tx_counter[TX_PARAM_VALUE] = (uint8_t)((app->tx_counter[TX_PARAM_VALUE] + 1u) % UPR_E2E_COUNTER_MOD);
-    upr_hal_can_send(UPR_CAN_PARAM_VALUE_ID, f, 8u);
+    upr_hal_can_send(UPR_CAN_PARAM_VALUE_ID, f, UPR_CAN_PARAM_VALUE_DLC);
 }
 
 static void can_param_set(upr_app_t *app, const uint8_t data[8])
@@ -110,6 +125,51 @@ static void can_param_set(upr_app_t *app, const uint8_t data[8])
     upr_link_can_param_value(app, in.index, now_v, ok);
 }
 
+/* SENSOR: one sample. Its two channels are the sums, biased into 0..65535
+ * (raw -32768 and 32767, the DBC's rails, land on 0 and 65535). */
+static void can_sensor(upr_app_t *app, const uint8_t *data)
+{
+    struct upright_sensor_t m;
+    upr_sample_t s;
+    (void)upright_sensor_unpack(&m, data, UPR_CAN_SENSOR_DLC);
+    memset(&s, 0, sizeof s);
+    s.idx = (uint32_t)(data[1] & 0x0Fu); /* the E2E counter names the sample */
+    s.enc = m.enc_count;
+    s.ch[0] = (uint16_t)((int32_t)m.ft_sum + 32768);
+    s.ch[1] = (uint16_t)((int32_t)m.fh_sum + 32768);
+    s.n_ch = 2u;
+    s.sum_toe = (int32_t)m.ft_sum + 65536;
+    s.sum_heel = (int32_t)m.fh_sum + 65536;
+    s.age_us = (uint16_t)(m.age_ms * 1000u);
+    s.link = UPR_LINK_CAN;
+    upr_app_on_sample(app, &s);
+}
+
+/* SENSOR_CELLS_A/B: the raw cells, at a twentieth of the rate, for what
+ * the sums hide: one cell stuck while the other moves. A cell at its rail
+ * is the sample's business (its sum carries the rail); here each cell's
+ * value is counted like a sample channel's, STUCK_N frames bit-identical
+ * being a stuck cell: STALE, as on MAVLink. */
+static void can_cells(upr_app_t *app, unsigned first, const uint8_t *data)
+{
+    uint16_t v[2];
+    const uint8_t was = app->cells.mask;
+    if (first == 0u) {
+        struct upright_sensor_cells_a_t m;
+        (void)upright_sensor_cells_a_unpack(&m, data, UPR_CAN_SENSOR_CELLS_A_DLC);
+        v[0] = m.lc1_count;
+        v[1] = m.lc2_count;
+    } else {
+        struct upright_sensor_cells_b_t m;
+        (void)upright_sensor_cells_b_unpack(&m, data, UPR_CAN_SENSOR_CELLS_B_DLC);
+        v[0] = m.lc3_count;
+        v[1] = m.lc4_count;
+    }
+    if (upr_stuck_update(&app->cells, first, v, 2u) != 0u) {
+        upr_app_stale(app, was);
+    }
+}
+
 /* Longer than the rest, on purpose: the id switch, then the checks in the
  * order the README states them (length, E2E), then the dispatch, read top
  * to bottom in one place. */
@@ -120,15 +180,20 @@ void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dl
     uint8_t expect;
     uint32_t *rej = app->rejects[UPR_LINK_CAN];
     switch (id) {
-    case UPR_CAN_SENSOR_A_ID:
-        rx = RX_SENSOR_A;
-        data_id = UPR_CAN_SENSOR_A_DATA_ID;
-        expect = UPR_CAN_SENSOR_A_DLC;
+    case UPR_CAN_SENSOR_ID:
+        rx = RX_SENSOR;
+        data_id = UPR_CAN_SENSOR_DATA_ID;
+        expect = UPR_CAN_SENSOR_DLC;
         break;
-    case UPR_CAN_SENSOR_B_ID:
-        rx = RX_SENSOR_B;
-        data_id = UPR_CAN_SENSOR_B_DATA_ID;
-        expect = UPR_CAN_SENSOR_B_DLC;
+    case UPR_CAN_SENSOR_CELLS_A_ID:
+        rx = RX_CELLS_A;
+        data_id = UPR_CAN_SENSOR_CELLS_A_DATA_ID;
+        expect = UPR_CAN_SENSOR_CELLS_A_DLC;
+        break;
+    case UPR_CAN_SENSOR_CELLS_B_ID:
+        rx = RX_CELLS_B;
+        data_id = UPR_CAN_SENSOR_CELLS_B_DATA_ID;
+        expect = UPR_CAN_SENSOR_CELLS_B_DLC;
         break;
     case UPR_CAN_COMMAND_ID:
         rx = RX_COMMAND;
@@ -148,42 +213,20 @@ void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dl
     }
     {
         upr_e2e_rx_t *e = &app->e2e_rx[rx];
-        const upr_e2e_status_t st = upr_e2e_check(e, data_id, data);
+        const upr_e2e_status_t st = upr_e2e_check(e, data_id, data, dlc);
         if (!upr_e2e_usable(e, st)) {
             rej[st == UPR_E2E_ERROR ? UPR_REJ_CRC : UPR_REJ_SEQ]++;
-            if (e->invalid && (rx == RX_SENSOR_A || rx == RX_SENSOR_B) && app->state == UPR_STATE_ACTIVE) {
+            if (e->invalid && rx != RX_COMMAND && rx != RX_PARAM_SET && app->state == UPR_STATE_ACTIVE) {
                 upr_app_set_state(app, UPR_STATE_FAULT, UPR_FAULT_E2E);
             }
             return;
         }
     }
     app->heard[UPR_LINK_CAN] = true;
-    if (rx == RX_SENSOR_A) {
-        struct upright_sensor_a_t a;
-        (void)upright_sensor_a_unpack(&a, data, 8u);
-        app->part.have_a = true;
-        app->part.idx = a.sample_idx;
-        app->part.enc = a.enc_count;
-        app->part.lc1 = a.lc1_count;
-        app->part.lc2 = a.lc2_count;
-    } else if (rx == RX_SENSOR_B) {
-        struct upright_sensor_b_t b;
-        (void)upright_sensor_b_unpack(&b, data, 8u);
-        if (app->part.have_a && app->part.idx == b.sample_idx) {
-            upr_sample_t s;
-            memset(&s, 0, sizeof s);
-            s.idx = b.sample_idx;
-            s.enc = app->part.enc;
-            s.lc[0] = app->part.lc1;
-            s.lc[1] = app->part.lc2;
-            s.lc[2] = b.lc3_count;
-            s.lc[3] = b.lc4_count;
-            s.age_us = b.age_us;
-            s.link = UPR_LINK_CAN;
-            app->part.have_a = false;
-            upr_app_on_sample(app, &s);
-        }
-        /* a B without its A is dropped: both passed E2E, so nothing is counted */
+    if (rx == RX_SENSOR) {
+        can_sensor(app, data);
+    } else if (rx == RX_CELLS_A || rx == RX_CELLS_B) {
+        can_cells(app, rx == RX_CELLS_A ? 0u : 2u, data);
     } else if (rx == RX_COMMAND) {
         struct upright_command_t c;
         (void)upright_command_unpack(&c, data, 8u);

@@ -91,11 +91,11 @@ void upr_link_mav_health(upr_app_t *app, uint32_t now)
     }
     for (c = 0u; c < (unsigned)UPR_E2E_STATUS_COUNT; c++) {
         st[c] = 0u;
-        for (k = 0u; k < 4u; k++) {
+        for (k = 0u; k < (unsigned)UPR_CAN_RX_COUNT; k++) {
             st[c] += app->e2e_rx[k].count[c];
         }
     }
-    for (k = 0u; k < 4u; k++) {
+    for (k = 0u; k < (unsigned)UPR_CAN_RX_COUNT; k++) {
         invalid = (uint8_t)(invalid | (app->e2e_rx[k].invalid ? (1u << k) : 0u));
     }
     (void)mavlink_msg_upr_health_pack_status(
@@ -173,8 +173,11 @@ static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
         s.idx = m.sample_idx;
         s.enc = m.encoder_count;
         for (i = 0u; i < 4u; i++) {
-            s.lc[i] = m.loadcell_count[i];
+            s.ch[i] = m.loadcell_count[i];
         }
+        s.n_ch = 4u;
+        s.sum_toe = (int32_t)s.ch[0] + (int32_t)s.ch[2];
+        s.sum_heel = (int32_t)s.ch[1] + (int32_t)s.ch[3];
         s.age_us = m.age_us;
         s.link = UPR_LINK_MAV;
         upr_app_on_sample(app, &s);

@@ -132,7 +132,8 @@ bool upr_params_apply(upr_app_t *app, const float *p, char why[UPR_WHY_LEN])
         unsigned k;
         upr_guard_init(&app->guard, (uint32_t)p[UPR_P_STUCK_N], app->enc_cpr / 4,
                        step >= 2.0e9f ? INT32_MAX : (int32_t)step);
-        for (k = 0u; k < 4u; k++) {
+        upr_stuck_init(&app->cells, (uint32_t)p[UPR_P_STUCK_N]);
+        for (k = 0u; k < (unsigned)UPR_CAN_RX_COUNT; k++) {
             app->e2e_rx[k].max_delta = (uint8_t)p[UPR_P_MAX_DELTA_CTR];
         }
     }

@@ -79,7 +79,7 @@ uint16_t upr_app_telemetry_flags(const upr_app_t *app)
     if (upr_app_total_rejects(app) != app->rejects_at_status) {
         f |= UPR_APP_FLAG_REJECTS;
     }
-    if (app->guard.stuck_mask != 0u) {
+    if ((app->guard.stuck.mask | app->cells.mask) != 0u) {
         f |= UPR_APP_FLAG_STALE;
     }
     if (app->can_bus != UPR_CAN_ERROR_ACTIVE) {
@@ -199,12 +199,12 @@ static void decode_sample(upr_app_t *app, upr_sample_t *s)
     const float npc = app->param[UPR_P_LC_NPC];
     const int32_t zero = app->lc_zero;
     s->theta_rad = (float)s->enc * app->rad_per_count;
-    s->f_toe_n = (float)((int32_t)s->lc[0] - zero + (int32_t)s->lc[2] - zero) * npc;
-    s->f_heel_n = (float)((int32_t)s->lc[1] - zero + (int32_t)s->lc[3] - zero) * npc;
+    s->f_toe_n = (float)(s->sum_toe - 2 * zero) * npc;
+    s->f_heel_n = (float)(s->sum_heel - 2 * zero) * npc;
 }
 
 /* Samples lost before this one (by index: deterministic on any clock; CAN's
- * index has 4 bits): the controller differentiates over the gap, so that a
+ * E2E counter counts mod 15): the controller differentiates over the gap, so that a
  * burst of lost frames does not kick its D term. */
 static void note_gap(upr_app_t *app, const upr_sample_t *s)
 {
@@ -212,10 +212,8 @@ static void note_gap(upr_app_t *app, const upr_sample_t *s)
     if (!app->sample.valid || !app->cfg.lockstep) {
         return;
     }
-    gap = s->idx - app->sample.idx - 1u;
-    if (s->link == UPR_LINK_CAN) {
-        gap &= 0x0Fu;
-    }
+    gap = s->link == UPR_LINK_CAN ? (s->idx + 2u * UPR_E2E_COUNTER_MOD - app->sample.idx - 1u) % UPR_E2E_COUNTER_MOD
+                                  : s->idx - app->sample.idx - 1u;
     if (gap == 0u || gap >= UPR_SKIP_MAX) {
         return; /* in order, or a repeat */
     }
@@ -227,7 +225,7 @@ void upr_app_on_sample(upr_app_t *app, const upr_sample_t *s)
 {
     const uint32_t now = upr_app_now_us(app);
     const uint32_t periods = app->sample.valid ? upr_elapsed(now, app->last_sample_us) / app->cfg.period_us : 1u;
-    const uint8_t was_stuck = app->guard.stuck_mask;
+    const uint8_t was_stuck = app->guard.stuck.mask | app->cells.mask;
     app->heard[s->link] = true;
     /* stale by its own age stamp (the sensor's latency before the frame was
      * sent): rejected and counted, and it feeds nothing, the watchdog least.
@@ -236,18 +234,16 @@ void upr_app_on_sample(upr_app_t *app, const upr_sample_t *s)
         app->health.rej_age++;
         return;
     }
-    switch (upr_guard_check(&app->guard, s->enc, s->lc, periods)) {
-    case UPR_GUARD_OK: break;
+    switch (upr_guard_check(&app->guard, s->enc, s->ch, s->n_ch, periods)) {
+    case UPR_GUARD_OK:
+        if (s->link == UPR_LINK_CAN && app->cells.mask != 0u) {
+            upr_app_stale(app, was_stuck); /* a cell its diagnostic frames found stuck */
+            return;
+        }
+        break;
     case UPR_GUARD_RANGE: app->health.rej_range++; return;
     case UPR_GUARD_GLITCH: app->health.rej_glitch++; return;
-    default: /* a loadcell stuck: the sample is stale, and feeds nothing */
-        if (was_stuck == 0u) {
-            app->health.stale_events++;
-        }
-        if (app->state == UPR_STATE_ACTIVE) {
-            upr_app_set_state(app, UPR_STATE_FAULT, UPR_FAULT_STALE);
-        }
-        return;
+    default: upr_app_stale(app, was_stuck); return;
     }
     note_gap(app, s);
     app->sample = *s;
@@ -265,11 +261,26 @@ void upr_app_on_sample(upr_app_t *app, const upr_sample_t *s)
     }
 }
 
+void upr_app_stale(upr_app_t *app, uint8_t was_stuck)
+{
+    /* a loadcell stuck: the sample is stale, and feeds nothing */
+    if (was_stuck == 0u) {
+        app->health.stale_events++;
+    }
+    if (app->state == UPR_STATE_ACTIVE) {
+        upr_app_set_state(app, UPR_STATE_FAULT, UPR_FAULT_STALE);
+    }
+}
+
 static bool posture_ok(const upr_app_t *app, uint32_t now, char why[UPR_WHY_LEN])
 {
     const upr_sample_t *s = &app->sample;
     if (!s->valid || upr_elapsed(now, app->last_sample_us) > (uint32_t)app->param[UPR_P_WDG_MS] * 1000u) {
         (void)upr_fmt_str(why, 0u, UPR_WHY_LEN, "no fresh sensor sample");
+        return false;
+    }
+    if ((app->guard.stuck.mask | app->cells.mask) != 0u) {
+        (void)upr_fmt_str(why, 0u, UPR_WHY_LEN, "a loadcell stuck");
         return false;
     }
     if (absf(s->theta_rad) > app->param[UPR_P_CLR_THETA]) {
@@ -398,7 +409,7 @@ void upr_app_init(upr_app_t *app, const upr_app_cfg_t *cfg)
     for (i = 0u; i < (unsigned)UPR_P_COUNT; i++) {
         app->param[i] = upr_param_default(i);
     }
-    for (i = 0u; i < 4u; i++) {
+    for (i = 0u; i < (unsigned)UPR_CAN_RX_COUNT; i++) {
         upr_e2e_rx_init(&app->e2e_rx[i], (uint8_t)UPR_E2E_MAX_DELTA_DEFAULT);
     }
     app->boot_us = upr_app_now_us(app);

@@ -126,19 +126,16 @@ void upr_variant_step(upr_variant_t *v, const upr_sample_t *s, const upr_variant
 {
     upr_input_q_t in;
     upr_output_q_t r;
-    int32_t cell[4];
-    unsigned i;
     const int32_t cpr = sc->enc_cpr;
     const int32_t zero = sc->lc_zero;
     /* |enc| <= cpr keeps enc * enc_k below 2 pi 2^48 < 2^51 */
     /* the library's rounding, inline: each sample pays shifts, not five calls */
     in.theta_rad =
         (s->enc > cpr || s->enc < -cpr) ? INT32_MAX : upr_rshift_round_sat_inline((int64_t)s->enc * v->enc_k, 20u);
-    for (i = 0u; i < 4u; i++) {
-        cell[i] = upr_rshift_round_sat_inline((int64_t)((int32_t)s->lc[i] - zero) * v->npc_q26, 16u);
-    }
-    in.f_toe_n = upr_add_sat(cell[0], cell[2]);
-    in.f_heel_n = upr_add_sat(cell[1], cell[3]);
+    /* the summed forces, as both links deliver them: |sum - 2 zero| < 2^18
+     * and npc_q26 < 2^31 keep the product within 2^49 */
+    in.f_toe_n = upr_rshift_round_sat_inline((int64_t)(s->sum_toe - 2 * zero) * v->npc_q26, 16u);
+    in.f_heel_n = upr_rshift_round_sat_inline((int64_t)(s->sum_heel - 2 * zero) * v->npc_q26, 16u);
     in.age_ticks = age_ticks;
     r = upr_controller_step_q(&v->ctl, &in);
     o->tau_nm = (float)r.tau_nm / 65536.0f;

@@ -8,7 +8,9 @@
  * explored too; clear: raw bytes as they came. */
 #include "fuzz_common.h"
 
-static uint8_t g_cnt[4];
+#define RX_FRAMES 5u
+
+static uint8_t g_cnt[RX_FRAMES];
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -24,18 +26,22 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         uint8_t f[8];
         memcpy(f, &r[4], 8);
         if (raw_id & 0x8000u) {
-            /* map onto the four RX frames and make it pass E2E */
-            static const uint16_t ids[4] = { UPR_CAN_SENSOR_A_ID, UPR_CAN_SENSOR_B_ID, UPR_CAN_COMMAND_ID,
-                                             UPR_CAN_PARAM_SET_ID };
-            static const uint16_t dids[4] = { UPR_CAN_SENSOR_A_DATA_ID, UPR_CAN_SENSOR_B_DATA_ID,
-                                              UPR_CAN_COMMAND_DATA_ID, UPR_CAN_PARAM_SET_DATA_ID };
-            const unsigned k = (unsigned)((raw_id & 0x3FFFu) % 4u);
+            /* map onto the RX frames, at their DBC length, and make it pass E2E */
+            static const uint16_t ids[RX_FRAMES] = { UPR_CAN_SENSOR_ID, UPR_CAN_COMMAND_ID, UPR_CAN_PARAM_SET_ID,
+                                                     UPR_CAN_SENSOR_CELLS_A_ID, UPR_CAN_SENSOR_CELLS_B_ID };
+            static const uint16_t dids[RX_FRAMES] = { UPR_CAN_SENSOR_DATA_ID, UPR_CAN_COMMAND_DATA_ID,
+                                                      UPR_CAN_PARAM_SET_DATA_ID, UPR_CAN_SENSOR_CELLS_A_DATA_ID,
+                                                      UPR_CAN_SENSOR_CELLS_B_DATA_ID };
+            static const uint8_t dlcs[RX_FRAMES] = { UPR_CAN_SENSOR_DLC, UPR_CAN_COMMAND_DLC, UPR_CAN_PARAM_SET_DLC,
+                                                     UPR_CAN_SENSOR_CELLS_A_DLC, UPR_CAN_SENSOR_CELLS_B_DLC };
+            const unsigned k = (unsigned)((raw_id & 0x3FFFu) % RX_FRAMES);
             id = ids[k];
-            dlc = 8;
-            upr_e2e_protect(dids[k], g_cnt[k], f);
+            dlc = dlcs[k];
+            upr_e2e_protect(dids[k], g_cnt[k], f, dlc);
             g_cnt[k] = (uint8_t)((g_cnt[k] + 1u) % 15u);
         } else if (raw_id & 0x4000u && off > 0) {
-            g_cnt[raw_id % 4u] = (uint8_t)((g_cnt[raw_id % 4u] + 1u + (raw_id >> 4) % 3u) % 15u); /* lose frames */
+            /* lose frames */
+            g_cnt[raw_id % RX_FRAMES] = (uint8_t)((g_cnt[raw_id % RX_FRAMES] + 1u + (raw_id >> 4) % 3u) % 15u);
         }
         upr_app_can_rx(&g_app, id, f, dlc > 8 ? 8 : dlc);
         g_hal.now_us += 50u * r[3];

@@ -179,7 +179,7 @@
       <field type="uint8_t" name="fault_cause" enum="UPR_FAULT">Why the node is in FAULT</field>
       <field type="uint8_t" name="state" enum="UPR_STATE">Controller state</field>
       <field type="uint8_t" name="can_state">0 error-active, 1 error-passive, 2 bus-off</field>
-      <field type="uint8_t" name="e2e_invalid">Bit i: CAN receive channel i is invalid (0 SENSOR_A, 1 SENSOR_B, 2 COMMAND, 3 PARAM_SET)</field>
+      <field type="uint8_t" name="e2e_invalid">Bit i: CAN receive channel i is invalid (0 SENSOR, 1 COMMAND, 2 PARAM_SET, 3 SENSOR_CELLS_A, 4 SENSOR_CELLS_B)</field>
     </message>
   </messages>
 </mavlink>

@@ -29,47 +29,53 @@ static void can_encode(void)
     int k;
     for (k = 0; k < 8; k++) {
         uint8_t f[8];
-        struct upright_sensor_a_t a;
-        struct upright_sensor_b_t b;
+        struct upright_sensor_t a;
+        struct upright_sensor_cells_a_t c;
         struct upright_torque_t t;
+        struct upright_torque_parts_t tp;
         struct upright_status_t st;
         const uint8_t cnt = (uint8_t)(k * 2 % 15);
-        upright_sensor_a_init(&a);
-        a.sample_idx = (uint8_t)(k & 15);
+        upright_sensor_init(&a);
+        a.age_ms = (uint8_t)(k * 2 % 16);
         a.enc_count = (int16_t)(k * 4099 - 16000);
-        a.lc1_count = (uint16_t)(32768 + k * 1000);
-        a.lc2_count = (uint16_t)(65535 - k * 7);
-        upright_sensor_a_pack(f, &a, 8);
-        upr_e2e_protect(UPR_CAN_SENSOR_A_DATA_ID, cnt, f);
-        printf("{\"name\": \"SENSOR_A\", \"id\": %u, \"data\": \"", UPR_CAN_SENSOR_A_ID);
-        hex(f, 8);
-        printf("\", \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"ENC_COUNT\": %d, \"LC1_COUNT\": %u, "
-               "\"LC2_COUNT\": %u}}\n",
-               cnt, a.sample_idx, a.enc_count, a.lc1_count, a.lc2_count);
-        upright_sensor_b_init(&b);
-        b.sample_idx = (uint8_t)(k & 15);
-        b.lc3_count = (uint16_t)(k * 9000);
-        b.lc4_count = (uint16_t)(12345 + k);
-        b.age_us = (uint16_t)(k * 333);
-        upright_sensor_b_pack(f, &b, 8);
-        upr_e2e_protect(UPR_CAN_SENSOR_B_DATA_ID, cnt, f);
-        printf("{\"name\": \"SENSOR_B\", \"id\": %u, \"data\": \"", UPR_CAN_SENSOR_B_ID);
-        hex(f, 8);
-        printf("\", \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"LC3_COUNT\": %u, \"LC4_COUNT\": %u, "
-               "\"AGE_US\": %u}}\n",
-               cnt, b.sample_idx, b.lc3_count, b.lc4_count, b.age_us);
+        a.ft_sum = (int16_t)(k * 9000 - 32768);
+        a.fh_sum = (int16_t)(32767 - k * 7);
+        upright_sensor_pack(f, &a, 8);
+        upr_e2e_protect(UPR_CAN_SENSOR_DATA_ID, cnt, f, UPR_CAN_SENSOR_DLC);
+        printf("{\"name\": \"SENSOR\", \"id\": %u, \"data\": \"", UPR_CAN_SENSOR_ID);
+        hex(f, UPR_CAN_SENSOR_DLC);
+        /* the DBC's physical sums: the raw value + 65536 counts */
+        printf("\", \"fields\": {\"COUNTER\": %u, \"AGE_MS\": %u, \"ENC_COUNT\": %d, \"FT_SUM\": %ld, "
+               "\"FH_SUM\": %ld}}\n",
+               cnt, a.age_ms, a.enc_count, (long)a.ft_sum + 65536L, (long)a.fh_sum + 65536L);
+        upright_sensor_cells_a_init(&c);
+        c.lc1_count = (uint16_t)(k * 9000);
+        c.lc2_count = (uint16_t)(65535 - k);
+        upright_sensor_cells_a_pack(f, &c, 8);
+        upr_e2e_protect(UPR_CAN_SENSOR_CELLS_A_DATA_ID, cnt, f, UPR_CAN_SENSOR_CELLS_A_DLC);
+        printf("{\"name\": \"SENSOR_CELLS_A\", \"id\": %u, \"data\": \"", UPR_CAN_SENSOR_CELLS_A_ID);
+        hex(f, UPR_CAN_SENSOR_CELLS_A_DLC);
+        printf("\", \"fields\": {\"COUNTER\": %u, \"LC1_COUNT\": %u, \"LC2_COUNT\": %u}}\n", cnt, c.lc1_count,
+               c.lc2_count);
         upright_torque_init(&t);
-        t.sample_idx = (uint8_t)(k & 15);
+        t.sample_ctr = (uint8_t)(k % 15);
         t.tau = (int16_t)(k * 5000 - 20000);
-        t.tau_theta = (int16_t)(-k * 3);
-        t.tau_force = (int16_t)(k * 4681);
         upright_torque_pack(f, &t, 8);
-        upr_e2e_protect(UPR_CAN_TORQUE_DATA_ID, cnt, f);
+        upr_e2e_protect(UPR_CAN_TORQUE_DATA_ID, cnt, f, UPR_CAN_TORQUE_DLC);
         printf("{\"name\": \"TORQUE\", \"id\": %u, \"data\": \"", UPR_CAN_TORQUE_ID);
-        hex(f, 8);
-        printf("\", \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"TAU\": %.4f, \"TAU_THETA\": %.4f, "
-               "\"TAU_FORCE\": %.4f}}\n",
-               cnt, t.sample_idx, t.tau * 1e-4, t.tau_theta * 1e-4, t.tau_force * 1e-4);
+        hex(f, UPR_CAN_TORQUE_DLC);
+        printf("\", \"fields\": {\"COUNTER\": %u, \"SAMPLE_CTR\": %u, \"TAU\": %.4f}}\n", cnt, t.sample_ctr,
+               t.tau * 1e-4);
+        upright_torque_parts_init(&tp);
+        tp.sample_ctr = (uint8_t)(14 - k);
+        tp.tau_theta = (int16_t)(-k * 3);
+        tp.tau_force = (int16_t)(k * 4681);
+        upright_torque_parts_pack(f, &tp, 8);
+        upr_e2e_protect(UPR_CAN_TORQUE_PARTS_DATA_ID, cnt, f, UPR_CAN_TORQUE_PARTS_DLC);
+        printf("{\"name\": \"TORQUE_PARTS\", \"id\": %u, \"data\": \"", UPR_CAN_TORQUE_PARTS_ID);
+        hex(f, UPR_CAN_TORQUE_PARTS_DLC);
+        printf("\", \"fields\": {\"COUNTER\": %u, \"SAMPLE_CTR\": %u, \"TAU_THETA\": %.4f, \"TAU_FORCE\": %.4f}}\n",
+               cnt, tp.sample_ctr, tp.tau_theta * 1e-4, tp.tau_force * 1e-4);
         upright_status_init(&st);
         st.state = (uint8_t)(k % 4);
         st.flags = (uint16_t)(1u << k | 0x1000u);
@@ -78,7 +84,7 @@ static void can_encode(void)
         st.rej_crc = (uint8_t)(k * 30);
         st.rej_seq = 255;
         upright_status_pack(f, &st, 8);
-        upr_e2e_protect(UPR_CAN_STATUS_DATA_ID, cnt, f);
+        upr_e2e_protect(UPR_CAN_STATUS_DATA_ID, cnt, f, UPR_CAN_STATUS_DLC);
         printf("{\"name\": \"STATUS\", \"id\": %u, \"data\": \"", UPR_CAN_STATUS_ID);
         hex(f, 8);
         printf("\", \"fields\": {\"COUNTER\": %u, \"STATE\": %u, \"FLAGS\": %u, \"REJ_ID\": %u, \"REJ_LEN\": %u, "
@@ -101,6 +107,17 @@ static int unhex(const char *s, uint8_t *out, size_t max)
     return (int)n;
 }
 
+static int dlc_of(unsigned id)
+{
+    switch (id) {
+    case UPR_CAN_SENSOR_ID: return UPR_CAN_SENSOR_DLC;
+    case UPR_CAN_SENSOR_CELLS_A_ID: return UPR_CAN_SENSOR_CELLS_A_DLC;
+    case UPR_CAN_SENSOR_CELLS_B_ID: return UPR_CAN_SENSOR_CELLS_B_DLC;
+    case UPR_CAN_COMMAND_ID: return UPR_CAN_COMMAND_DLC;
+    default: return -1;
+    }
+}
+
 static void can_decode(void)
 {
     char line[256], hx[64];
@@ -108,33 +125,48 @@ static void can_decode(void)
     while (fgets(line, sizeof line, stdin)) {
         uint8_t f[8];
         upr_e2e_rx_t rx;
+        int n;
         upr_e2e_rx_init(&rx, UPR_E2E_MAX_DELTA_DEFAULT);
-        if (sscanf(line, "%x %63s", &id, hx) != 2 || unhex(hx, f, 8) != 8) {
+        if (sscanf(line, "%x %63s", &id, hx) != 2) {
             printf("{\"error\": \"bad line\"}\n");
             continue;
         }
-        if (id == UPR_CAN_SENSOR_A_ID) {
-            struct upright_sensor_a_t a;
-            const int ok = upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f) == UPR_E2E_OK;
-            upright_sensor_a_unpack(&a, f, 8);
-            printf("{\"id\": %u, \"e2e_ok\": %d, \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"ENC_COUNT\": %d, "
-                   "\"LC1_COUNT\": %u, \"LC2_COUNT\": %u}}\n",
-                   id, ok, a.counter, a.sample_idx, a.enc_count, a.lc1_count, a.lc2_count);
-        } else if (id == UPR_CAN_SENSOR_B_ID) {
-            struct upright_sensor_b_t b;
-            const int ok = upr_e2e_check(&rx, UPR_CAN_SENSOR_B_DATA_ID, f) == UPR_E2E_OK;
-            upright_sensor_b_unpack(&b, f, 8);
-            printf("{\"id\": %u, \"e2e_ok\": %d, \"fields\": {\"COUNTER\": %u, \"SAMPLE_IDX\": %u, \"LC3_COUNT\": %u, "
-                   "\"LC4_COUNT\": %u, \"AGE_US\": %u}}\n",
-                   id, ok, b.counter, b.sample_idx, b.lc3_count, b.lc4_count, b.age_us);
-        } else if (id == UPR_CAN_COMMAND_ID) {
+        n = dlc_of(id);
+        if (n < 0) {
+            printf("{\"id\": %u, \"error\": \"not a host-to-node frame\"}\n", id);
+            continue;
+        }
+        if (unhex(hx, f, 8) != n) {
+            printf("{\"error\": \"bad length\"}\n");
+            continue;
+        }
+        if (id == UPR_CAN_SENSOR_ID) {
+            struct upright_sensor_t a;
+            const int ok = upr_e2e_check(&rx, UPR_CAN_SENSOR_DATA_ID, f, (uint8_t)n) == UPR_E2E_OK;
+            upright_sensor_unpack(&a, f, (size_t)n);
+            printf("{\"id\": %u, \"e2e_ok\": %d, \"fields\": {\"COUNTER\": %u, \"AGE_MS\": %u, \"ENC_COUNT\": %d, "
+                   "\"FT_SUM\": %ld, \"FH_SUM\": %ld}}\n",
+                   id, ok, a.counter, a.age_ms, a.enc_count, (long)a.ft_sum + 65536L, (long)a.fh_sum + 65536L);
+        } else if (id == UPR_CAN_SENSOR_CELLS_A_ID) {
+            struct upright_sensor_cells_a_t c;
+            const int ok = upr_e2e_check(&rx, UPR_CAN_SENSOR_CELLS_A_DATA_ID, f, (uint8_t)n) == UPR_E2E_OK;
+            upright_sensor_cells_a_unpack(&c, f, (size_t)n);
+            printf(
+                "{\"id\": %u, \"e2e_ok\": %d, \"fields\": {\"COUNTER\": %u, \"LC1_COUNT\": %u, \"LC2_COUNT\": %u}}\n",
+                id, ok, c.counter, c.lc1_count, c.lc2_count);
+        } else if (id == UPR_CAN_SENSOR_CELLS_B_ID) {
+            struct upright_sensor_cells_b_t c;
+            const int ok = upr_e2e_check(&rx, UPR_CAN_SENSOR_CELLS_B_DATA_ID, f, (uint8_t)n) == UPR_E2E_OK;
+            upright_sensor_cells_b_unpack(&c, f, (size_t)n);
+            printf(
+                "{\"id\": %u, \"e2e_ok\": %d, \"fields\": {\"COUNTER\": %u, \"LC3_COUNT\": %u, \"LC4_COUNT\": %u}}\n",
+                id, ok, c.counter, c.lc3_count, c.lc4_count);
+        } else {
             struct upright_command_t c;
-            const int ok = upr_e2e_check(&rx, UPR_CAN_COMMAND_DATA_ID, f) == UPR_E2E_OK;
+            const int ok = upr_e2e_check(&rx, UPR_CAN_COMMAND_DATA_ID, f, (uint8_t)n) == UPR_E2E_OK;
             upright_command_unpack(&c, f, 8);
             printf("{\"id\": %u, \"e2e_ok\": %d, \"fields\": {\"COUNTER\": %u, \"CMD\": %u, \"ARG\": %u}}\n", id, ok,
                    c.counter, c.cmd, (unsigned)c.arg);
-        } else {
-            printf("{\"id\": %u, \"error\": \"not a host-to-node frame\"}\n", id);
         }
     }
 }

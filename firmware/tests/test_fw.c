@@ -16,7 +16,7 @@
 #include "upright.h"
 
 static upr_app_t app;
-static uint8_t cnt_a, cnt_b, cnt_c, mav_seq;
+static uint8_t cnt_a, cnt_b, cnt_c, cnt_d, mav_seq;
 
 #define CPR  102400
 #define PI_D 3.14159265358979323846
@@ -28,9 +28,24 @@ static int32_t enc_of(double theta)
     return (int32_t)lround(theta / (2 * PI_D / CPR));
 }
 
+/* A cell's count, clamped to the ADC's range (20 N and more: the high rail). */
 static uint16_t lc_of(double f_n)
 {
-    return (uint16_t)lround(f_n / NPC + ZERO);
+    const long c = lround(f_n / NPC + ZERO);
+    return (uint16_t)(c < 0 ? 0 : c > 65535 ? 65535 : c);
+}
+
+/* Two cells as SENSOR sums them: the DBC's rails for a cell at its rail. */
+static int16_t sum_raw(uint16_t c0, uint16_t c1)
+{
+    const int32_t v = (int32_t)c0 + (int32_t)c1 - 65536;
+    if (c0 == 0u || c1 == 0u || v < -32768) {
+        return INT16_MIN;
+    }
+    if (c0 == 65535u || c1 == 65535u || v > 32767) {
+        return INT16_MAX;
+    }
+    return (int16_t)v;
 }
 
 static void setup_app(int lockstep)
@@ -39,37 +54,60 @@ static void setup_app(int lockstep)
     cfg.lockstep = lockstep != 0;
     fake_hal_reset();
     upr_app_init(&app, &cfg);
-    cnt_a = cnt_b = cnt_c = 0;
+    cnt_a = cnt_b = cnt_c = cnt_d = 0;
     mav_seq = 0;
 }
 
-static void sensor_frames(uint8_t idx, double theta, double ft, double fh, uint8_t a[8], uint8_t b[8])
+/* A SENSOR frame: the forces as sums of two equal cells, the next counter. */
+static void sensor_frame(double theta, double ft, double fh, uint8_t f[8])
 {
-    struct upright_sensor_a_t ma;
-    struct upright_sensor_b_t mb;
-    upright_sensor_a_init(&ma);
-    upright_sensor_b_init(&mb);
-    ma.sample_idx = mb.sample_idx = (uint8_t)(idx & 15u);
-    ma.enc_count = (int16_t)enc_of(theta);
-    ma.lc1_count = lc_of(ft / 2);
-    ma.lc2_count = lc_of(fh / 2);
-    mb.lc3_count = lc_of(ft / 2);
-    mb.lc4_count = lc_of(fh / 2);
-    upright_sensor_a_pack(a, &ma, 8);
-    upright_sensor_b_pack(b, &mb, 8);
-    upr_e2e_protect(UPR_CAN_SENSOR_A_DATA_ID, cnt_a, a);
-    upr_e2e_protect(UPR_CAN_SENSOR_B_DATA_ID, cnt_b, b);
+    struct upright_sensor_t m;
+    upright_sensor_init(&m);
+    m.enc_count = (int16_t)enc_of(theta);
+    m.ft_sum = sum_raw(lc_of(ft / 2), lc_of(ft / 2));
+    m.fh_sum = sum_raw(lc_of(fh / 2), lc_of(fh / 2));
+    upright_sensor_pack(f, &m, 8);
+    upr_e2e_protect(UPR_CAN_SENSOR_DATA_ID, cnt_a, f, UPR_CAN_SENSOR_DLC);
     cnt_a = (uint8_t)((cnt_a + 1) % 15);
-    cnt_b = (uint8_t)((cnt_b + 1) % 15);
+}
+
+/* The per-cell diagnostic frames: cells 1, 2 (pair 0) or 3, 4 (pair 1). */
+static void cells_frame(int pair, uint16_t c0, uint16_t c1, uint8_t f[8])
+{
+    memset(f, 0, 8);
+    if (pair == 0) {
+        struct upright_sensor_cells_a_t m;
+        upright_sensor_cells_a_init(&m);
+        m.lc1_count = c0;
+        m.lc2_count = c1;
+        upright_sensor_cells_a_pack(f, &m, 8);
+        upr_e2e_protect(UPR_CAN_SENSOR_CELLS_A_DATA_ID, cnt_b, f, UPR_CAN_SENSOR_CELLS_A_DLC);
+        cnt_b = (uint8_t)((cnt_b + 1) % 15);
+    } else {
+        struct upright_sensor_cells_b_t m;
+        upright_sensor_cells_b_init(&m);
+        m.lc3_count = c0;
+        m.lc4_count = c1;
+        upright_sensor_cells_b_pack(f, &m, 8);
+        upr_e2e_protect(UPR_CAN_SENSOR_CELLS_B_DATA_ID, cnt_d, f, UPR_CAN_SENSOR_CELLS_B_DLC);
+        cnt_d = (uint8_t)((cnt_d + 1) % 15);
+    }
+}
+
+static void can_cells(int pair, uint16_t c0, uint16_t c1)
+{
+    uint8_t f[8];
+    cells_frame(pair, c0, c1, f);
+    upr_app_can_rx(&app, pair == 0 ? UPR_CAN_SENSOR_CELLS_A_ID : UPR_CAN_SENSOR_CELLS_B_ID, f,
+                   pair == 0 ? UPR_CAN_SENSOR_CELLS_A_DLC : UPR_CAN_SENSOR_CELLS_B_DLC);
 }
 
 /* One sample over CAN, then 1 ms passes. */
-static void can_sample(uint8_t idx, double theta, double ft, double fh)
+static void can_sample(double theta, double ft, double fh)
 {
-    uint8_t a[8], b[8];
-    sensor_frames(idx, theta, ft, fh, a, b);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 8);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, 8);
+    uint8_t f[8];
+    sensor_frame(theta, ft, fh, f);
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, f, 8);
     upr_app_poll(&app);
     g_hal.now_us += 1000u;
 }
@@ -81,7 +119,7 @@ static void can_command(uint8_t cmd)
     upright_command_init(&m);
     m.cmd = cmd;
     upright_command_pack(f, &m, 8);
-    upr_e2e_protect(UPR_CAN_COMMAND_DATA_ID, cnt_c, f);
+    upr_e2e_protect(UPR_CAN_COMMAND_DATA_ID, cnt_c, f, 8);
     cnt_c = (uint8_t)((cnt_c + 1) % 15);
     upr_app_can_rx(&app, UPR_CAN_COMMAND_ID, f, 8);
 }
@@ -90,7 +128,7 @@ static void can_command(uint8_t cmd)
 static void setup_armed(void)
 {
     setup_app(1);
-    can_sample(0, 0.0, 5.4, 5.4);
+    can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
     assert_int_equal(app.state, UPR_STATE_ACTIVE);
 }
@@ -153,38 +191,49 @@ static void test_crc8_check_value(void **s)
 
 static void test_can_codec_round_trip(void **s)
 {
-    struct upright_sensor_a_t a, a2;
+    struct upright_sensor_t a, a2;
     struct upright_torque_t t, t2;
+    struct upright_torque_parts_t p, p2;
     uint8_t f[8];
     upr_e2e_rx_t rx;
     upr_e2e_rx_init(&rx, UPR_E2E_MAX_DELTA_DEFAULT);
     (void)s;
-    upright_sensor_a_init(&a);
-    a.sample_idx = 9;
+    upright_sensor_init(&a);
+    a.age_ms = 9;
     a.enc_count = -12345;
-    a.lc1_count = 40000;
-    a.lc2_count = 65535;
-    assert_int_equal(upright_sensor_a_pack(f, &a, 8), 8);
-    upr_e2e_protect(UPR_CAN_SENSOR_A_DATA_ID, 3, f);
-    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_OK);
-    assert_int_equal(upright_sensor_a_unpack(&a2, f, 8), 0);
-    assert_int_equal(a2.sample_idx, 9);
+    a.ft_sum = -32768;
+    a.fh_sum = 32767;
+    assert_int_equal(upright_sensor_pack(f, &a, 8), 8);
+    upr_e2e_protect(UPR_CAN_SENSOR_DATA_ID, 3, f, 8);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_DATA_ID, f, 8), UPR_E2E_OK);
+    assert_int_equal(upright_sensor_unpack(&a2, f, 8), 0);
+    assert_int_equal(a2.age_ms, 9);
     assert_int_equal(a2.enc_count, -12345);
-    assert_int_equal(a2.lc1_count, 40000);
-    assert_int_equal(a2.lc2_count, 65535);
+    assert_int_equal(a2.ft_sum, -32768);
+    assert_int_equal(a2.fh_sum, 32767);
     assert_int_equal(a2.counter, 3);
     /* the same bytes under another frame's data ID fail: IDs are not interchangeable */
     rx.synced = false;
-    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_B_DATA_ID, f), UPR_E2E_ERROR);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_CELLS_A_DATA_ID, f, 8), UPR_E2E_ERROR);
+    /* and under the same ID, a frame's length is part of what the CRC covers */
+    rx.synced = false;
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_DATA_ID, f, 7), UPR_E2E_ERROR);
+    assert_int_equal(UPR_CAN_TORQUE_DLC, 4);
+    assert_int_equal(UPR_CAN_TORQUE_PARTS_DLC, 6);
     upright_torque_init(&t);
     t.tau = -32768;
-    t.tau_theta = 32767;
-    t.tau_force = 1;
-    upright_torque_pack(f, &t, 8);
-    upright_torque_unpack(&t2, f, 8);
+    t.sample_ctr = 14;
+    assert_int_equal(upright_torque_pack(f, &t, 8), UPR_CAN_TORQUE_DLC);
+    upright_torque_unpack(&t2, f, UPR_CAN_TORQUE_DLC);
     assert_int_equal(t2.tau, -32768);
-    assert_int_equal(t2.tau_theta, 32767);
-    assert_int_equal(t2.tau_force, 1);
+    assert_int_equal(t2.sample_ctr, 14);
+    upright_torque_parts_init(&p);
+    p.tau_theta = 32767;
+    p.tau_force = 1;
+    assert_int_equal(upright_torque_parts_pack(f, &p, 8), UPR_CAN_TORQUE_PARTS_DLC);
+    upright_torque_parts_unpack(&p2, f, UPR_CAN_TORQUE_PARTS_DLC);
+    assert_int_equal(p2.tau_theta, 32767);
+    assert_int_equal(p2.tau_force, 1);
 }
 
 static void test_param_defaults_equal_library_defaults(void **s)
@@ -242,26 +291,30 @@ static void test_lockstep_one_reply_per_sample(void **s)
     (void)s;
     setup_app(1);
     for (k = 0; k < 50; k++) {
-        can_sample((uint8_t)k, 0.05, 5.4, 5.4);
+        can_sample(0.05, 5.4, 5.4);
     }
     assert_int_equal(count_id(UPR_CAN_TORQUE_ID), 50);
     {
         struct upright_torque_t t;
-        upright_torque_unpack(&t, last_id(UPR_CAN_TORQUE_ID)->data, 8);
+        upright_torque_unpack(&t, last_id(UPR_CAN_TORQUE_ID)->data, UPR_CAN_TORQUE_DLC);
         assert_int_equal(t.tau, 0); /* IDLE: zero torque */
     }
     can_command(UPR_CMD_ARM);
     assert_int_equal(app.state, UPR_STATE_ACTIVE);
     for (k = 0; k < 10; k++) {
-        can_sample((uint8_t)k, 0.05, 5.4, 5.4);
+        can_sample(0.05, 5.4, 5.4);
     }
     assert_int_equal(count_id(UPR_CAN_TORQUE_ID), 60);
+    assert_int_equal(count_id(UPR_CAN_TORQUE_PARTS_ID), 6);
     {
         struct upright_torque_t t;
-        upright_torque_unpack(&t, last_id(UPR_CAN_TORQUE_ID)->data, 8);
+        struct upright_torque_parts_t p;
+        upright_torque_unpack(&t, last_id(UPR_CAN_TORQUE_ID)->data, UPR_CAN_TORQUE_DLC);
+        upright_torque_parts_unpack(&p, last_id(UPR_CAN_TORQUE_PARTS_ID)->data, UPR_CAN_TORQUE_PARTS_DLC);
         /* tau_theta = -2.5 * 0.05 = -0.125 N m = -1250 counts of 1e-4 */
-        assert_true(t.tau_theta < -1200 && t.tau_theta > -1300);
-        assert_int_equal(t.sample_idx, 9);
+        assert_true(p.tau_theta < -1200 && p.tau_theta > -1300);
+        assert_int_equal(t.sample_ctr, 59 % 15); /* the counter of the 60th SENSOR frame */
+        assert_int_equal(p.sample_ctr, 50 % 15); /* the parts ride with every 10th: the 51st */
     }
     assert_true(g_hal.motor_nm < -0.1f);
 }
@@ -284,7 +337,7 @@ static void test_watchdog(void **s)
     assert_true(g_hal.motor_nm == 0.0f);
     /* samples again: the fault stays latched, torque stays zero */
     for (k = 0; k < 5; k++) {
-        can_sample((uint8_t)k, 0.1, 5.4, 5.4);
+        can_sample(0.1, 5.4, 5.4);
     }
     assert_int_equal(app.state, UPR_STATE_FAULT);
     assert_true(g_hal.motor_nm == 0.0f);
@@ -293,26 +346,24 @@ static void test_watchdog(void **s)
 static void test_rejected_frames_do_not_feed_the_watchdog(void **s)
 {
     int k;
-    uint8_t a[8], b[8];
+    uint8_t a[8];
     (void)s;
     setup_app(1);
-    can_sample(0, 0.0, 5.4, 5.4);
+    can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
     for (k = 0; k < 25; k++) {
-        sensor_frames((uint8_t)k, 0.0, 5.4, 5.4, a, b);
-        a[3] ^= 0x10; /* corrupt: CRC fails */
-        b[0] ^= 0x01;
-        upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 8);
-        upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, 8);
+        sensor_frame(0.0, 5.4, 5.4, a);
+        a[3 + k % 4] ^= 0x10; /* corrupt: CRC fails */
+        upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a, 8);
         upr_app_poll(&app);
         g_hal.now_us += 1000u;
     }
-    /* five net E2E errors make each sensor channel invalid: FAULT at the fifth
-     * corrupted pair, before the watchdog's 20 ms */
+    /* five net E2E errors make the sensor channel invalid: FAULT at the fifth
+     * corrupted frame, before the watchdog's 20 ms */
     assert_int_equal(app.state, UPR_STATE_FAULT);
     assert_int_equal(app.fault, UPR_FAULT_E2E);
-    assert_true(app.e2e_rx[0].invalid && app.e2e_rx[1].invalid);
-    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_CRC], 50);
+    assert_true(app.e2e_rx[0].invalid);
+    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_CRC], 25);
     assert_int_equal(app.e2e_rx[0].count[UPR_E2E_ERROR], 25);
     assert_true(g_hal.motor_nm == 0.0f);
     assert_int_equal(app.samples_ok, 1);
@@ -323,25 +374,25 @@ static void test_fault_latch_and_clearing_rule(void **s)
     int k;
     (void)s;
     setup_app(1);
-    can_sample(0, 0.0, 5.4, 5.4);
+    can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
-    can_sample(1, 1.1, 5.4, 5.4); /* a jump of 1.1 rad in 1 ms: an encoder glitch, rejected */
+    can_sample(1.1, 5.4, 5.4); /* a jump of 1.1 rad in 1 ms: an encoder glitch, rejected */
     assert_int_equal(app.state, UPR_STATE_ACTIVE);
     assert_int_equal(app.health.rej_glitch, 1);
-    can_sample(2, 1.1, 5.4, 5.4); /* it persists: accepted, beyond THETA_LIMIT 1.0: fall */
+    can_sample(1.1, 5.4, 5.4); /* it persists: accepted, beyond THETA_LIMIT 1.0: fall */
     assert_int_equal(app.state, UPR_STATE_FAULT);
     assert_int_equal(app.fault, UPR_FAULT_TILT);
     assert_true(g_hal.motor_nm == 0.0f);
     can_command(UPR_CMD_CLEAR_FAULT); /* posture still bad: refused */
     assert_int_equal(app.state, UPR_STATE_FAULT);
-    can_sample(2, 0.0, 0.05, 10.0); /* upright, but the toe is off the ground */
+    can_sample(0.0, 0.05, 10.0); /* upright, but the toe is off the ground */
     can_command(UPR_CMD_CLEAR_FAULT);
     assert_int_equal(app.state, UPR_STATE_FAULT);
-    can_sample(3, 0.0, 5.4, 5.4);
+    can_sample(0.0, 5.4, 5.4);
     g_hal.now_us += 30000u; /* stale sample: refused */
     can_command(UPR_CMD_CLEAR_FAULT);
     assert_int_equal(app.state, UPR_STATE_FAULT);
-    can_sample(4, 0.02, 5.4, 5.4);
+    can_sample(0.02, 5.4, 5.4);
     can_command(UPR_CMD_CLEAR_FAULT);
     assert_int_equal(app.state, UPR_STATE_IDLE); /* cleared to IDLE, not straight to ACTIVE */
     assert_int_equal(app.fault, UPR_FAULT_NONE);
@@ -349,7 +400,7 @@ static void test_fault_latch_and_clearing_rule(void **s)
     assert_int_equal(app.state, UPR_STATE_ACTIVE);
     /* contact loss: 50 ticks with the heel below CONTACT_MIN */
     for (k = 0; k < 60; k++) {
-        can_sample((uint8_t)k, 0.0, 10.8, 0.0);
+        can_sample(0.0, 10.8, 0.0);
     }
     assert_int_equal(app.state, UPR_STATE_FAULT);
     assert_int_equal(app.fault, UPR_FAULT_CONTACT);
@@ -357,17 +408,19 @@ static void test_fault_latch_and_clearing_rule(void **s)
 
 /* ------------------------------------------------------------ reject counters */
 
-static void test_reject_every_dlc_but_8(void **s)
+static void test_reject_every_dlc_but_the_dbcs(void **s)
 {
     uint8_t a[8], b[8];
     int dlc;
     (void)s;
     setup_app(1);
     for (dlc = 0; dlc <= 8; dlc++) {
-        sensor_frames(0, 0.0, 5.4, 5.4, a, b);
-        upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, (uint8_t)dlc);
-        upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, (uint8_t)dlc);
+        sensor_frame(0.0, 5.4, 5.4, a);
+        cells_frame(0, 32800, 32801, b);
+        upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a, (uint8_t)dlc);
+        upr_app_can_rx(&app, UPR_CAN_SENSOR_CELLS_A_ID, b, (uint8_t)dlc);
     }
+    /* SENSOR is 8 bytes, SENSOR_CELLS_A 6: 8 wrong lengths of each */
     assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_LENGTH], 16);
     assert_int_equal(app.samples_ok, 1);
     assert_int_equal(total_rejects(), 16);
@@ -375,12 +428,13 @@ static void test_reject_every_dlc_but_8(void **s)
 
 static void test_reject_unknown_ids(void **s)
 {
-    const uint32_t ids[] = { 0x000, 0x07F, 0x102, 0x180, 0x181, 0x7F0, 0x7FF, 0x1FFFFFFF };
-    uint8_t a[8], b[8];
+    /* 0x101: SENSOR_B of protocol 1, whose senders must not be taken for SENSOR */
+    const uint32_t ids[] = { 0x000, 0x07F, 0x101, 0x104, 0x180, 0x181, 0x183, 0x7F0, 0x7FF, 0x1FFFFFFF };
+    uint8_t a[8];
     size_t i;
     (void)s;
     setup_app(1);
-    sensor_frames(0, 0.0, 5.4, 5.4, a, b);
+    sensor_frame(0.0, 5.4, 5.4, a);
     for (i = 0; i < sizeof ids / sizeof ids[0]; i++) {
         upr_app_can_rx(&app, ids[i], a, 8); /* our own TX ids are not RX ids either */
     }
@@ -390,69 +444,69 @@ static void test_reject_unknown_ids(void **s)
 
 static void test_every_single_bit_flip_is_rejected(void **s)
 {
-    uint8_t a[8], b[8], f[8];
+    uint8_t a[8], f[8];
     int bit, which;
     (void)s;
     for (which = 0; which < 2; which++) {
+        const int len = which ? (int)UPR_CAN_SENSOR_CELLS_A_DLC : (int)UPR_CAN_SENSOR_DLC;
         setup_app(1);
-        for (bit = 0; bit < 64; bit++) {
-            sensor_frames(0, 0.3, 5.4, 5.4, a, b);
-            memcpy(f, which ? b : a, 8);
+        for (bit = 0; bit < 8 * len; bit++) {
+            if (which) {
+                cells_frame(0, 32800, 32801, a);
+            } else {
+                sensor_frame(0.3, 5.4, 5.4, a);
+            }
+            memcpy(f, a, 8);
             f[bit / 8] ^= (uint8_t)(1u << (bit % 8));
-            upr_app_can_rx(&app, which ? UPR_CAN_SENSOR_B_ID : UPR_CAN_SENSOR_A_ID, f, 8);
+            upr_app_can_rx(&app, which ? UPR_CAN_SENSOR_CELLS_A_ID : UPR_CAN_SENSOR_ID, f, (uint8_t)len);
         }
         /* CRC-8 with polynomial 0x1D detects every single-bit error */
-        assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_CRC], 64);
-        assert_int_equal(total_rejects(), 64);
+        assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_CRC], 8 * len);
+        assert_int_equal(total_rejects(), 8 * len);
         assert_int_equal(app.samples_ok, 0);
     }
 }
 
 static void test_repeated_and_skipped_counters(void **s)
 {
-    uint8_t a[8], b[8], a2[8], b2[8];
+    uint8_t a[8], a2[8];
     (void)s;
     setup_app(1);
-    sensor_frames(0, 0.0, 5.4, 5.4, a, b);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 8);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, 8);
+    sensor_frame(0.0, 5.4, 5.4, a);
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a, 8);
     assert_int_equal(app.samples_ok, 1);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 8); /* repeated */
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, 8);
-    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 2);
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a, 8); /* repeated */
+    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 1);
     assert_int_equal(app.samples_ok, 1);
-    sensor_frames(1, 0.0, 5.4, 5.4, a, b);   /* counter 1: lost */
-    sensor_frames(2, 0.0, 5.4, 5.4, a2, b2); /* counter 2: one lost, within MaxDeltaCounter 2 */
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a2, 8);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b2, 8);
-    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 2);
+    sensor_frame(0.0, 5.4, 5.4, a);  /* counter 1: lost */
+    sensor_frame(0.0, 5.4, 5.4, a2); /* counter 2: one lost, within MaxDeltaCounter 2 */
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a2, 8);
+    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 1);
     assert_int_equal(app.samples_ok, 2);
     assert_int_equal(app.e2e_rx[0].count[UPR_E2E_OK_SOME_LOST], 1);
-    sensor_frames(3, 0.0, 5.4, 5.4, a, b); /* counters 3, 4 lost: a jump of 3 */
-    sensor_frames(4, 0.0, 5.4, 5.4, a, b);
-    sensor_frames(5, 0.0, 5.4, 5.4, a2, b2);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a2, 8);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b2, 8);
-    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 4);
+    sensor_frame(0.0, 5.4, 5.4, a); /* counters 3, 4 lost: a jump of 3 */
+    sensor_frame(0.0, 5.4, 5.4, a);
+    sensor_frame(0.0, 5.4, 5.4, a2);
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a2, 8);
+    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 2);
     assert_int_equal(app.e2e_rx[0].count[UPR_E2E_WRONG_SEQUENCE], 1);
     assert_int_equal(app.samples_ok, 2);
-    sensor_frames(6, 0.0, 5.4, 5.4, a, b); /* resynchronised: in order again */
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 8);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, 8);
+    sensor_frame(0.0, 5.4, 5.4, a); /* resynchronised: in order again */
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a, 8);
     assert_int_equal(app.samples_ok, 3);
-    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 4);
+    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 2);
 }
 
 static void test_status_reports_rejects(void **s)
 {
-    uint8_t a[8], b[8];
+    uint8_t a[8];
     struct upright_status_t st;
     int k;
     (void)s;
     setup_app(1);
-    can_sample(0, 0.0, 5.4, 5.4);
-    sensor_frames(1, 0.0, 5.4, 5.4, a, b);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 7);
+    can_sample(0.0, 5.4, 5.4);
+    sensor_frame(0.0, 5.4, 5.4, a);
+    upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a, 7);
     upr_app_can_rx(&app, 0x555, a, 8);
     for (k = 0; k < 12; k++) {
         upr_app_poll(&app);
@@ -597,7 +651,7 @@ static void test_param_set_refused_while_active(void **s)
     char why[51];
     (void)s;
     setup_app(1);
-    can_sample(0, 0.0, 5.4, 5.4);
+    can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
     assert_false(upr_app_param_set(&app, "KP", 3.0f, why));
     assert_non_null(strstr(why, "disarm"));
@@ -619,12 +673,12 @@ static void test_saturated_torque_never_exceeds_the_configured_limit(void **s)
     (void)s;
     setup_app(1);
     assert_true(upr_app_param_set(&app, "TAU_LIMIT", lim, why));
-    can_sample(0, 0.0, 5.4, 5.4);
+    can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
     assert_int_equal(app.state, UPR_STATE_ACTIVE);
     g_hal.motor_max_abs = 0.0f;
     for (k = 1; k < 30; k++) {
-        can_sample((uint8_t)k, 0.25, 5.4, 5.4); /* tau_theta = -0.625 N m: saturated */
+        can_sample(0.25, 5.4, 5.4); /* tau_theta = -0.625 N m: saturated */
         assert_true(app.out.tau_nm >= -lim && app.out.tau_nm <= lim);
     }
     assert_int_equal(app.state, UPR_STATE_ACTIVE);
@@ -645,7 +699,7 @@ static void can_param(uint8_t index, float v, struct upright_param_value_t *repl
     m.index = index;
     memcpy(&m.value_bits, &v, sizeof v);
     upright_param_set_pack(f, &m, 8);
-    upr_e2e_protect(UPR_CAN_PARAM_SET_DATA_ID, cnt, f);
+    upr_e2e_protect(UPR_CAN_PARAM_SET_DATA_ID, cnt, f, 8);
     cnt = (uint8_t)((cnt + 1) % 15);
     upr_app_can_rx(&app, UPR_CAN_PARAM_SET_ID, f, 8);
     assert_non_null(last_id(UPR_CAN_PARAM_VALUE_ID));
@@ -726,7 +780,7 @@ static void test_free_running_sends_each_period(void **s)
     int k;
     (void)s;
     setup_app(0);
-    can_sample(0, 0.0, 5.4, 5.4);
+    can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
     for (k = 0; k < 10; k++) {
         upr_app_poll(&app);
@@ -745,7 +799,7 @@ static void e2e_frame(uint8_t counter, uint8_t f[8])
 {
     memset(f, 0, 8);
     f[2] = 0x5A;
-    upr_e2e_protect(UPR_CAN_SENSOR_A_DATA_ID, counter, f);
+    upr_e2e_protect(UPR_CAN_SENSOR_DATA_ID, counter, f, 8);
 }
 
 static void test_e2e_profile1_statuses_and_error_counter(void **s)
@@ -756,22 +810,22 @@ static void test_e2e_profile1_statuses_and_error_counter(void **s)
     (void)s;
     upr_e2e_rx_init(&rx, 2);
     e2e_frame(13, f);
-    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_OK); /* synchronises */
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_DATA_ID, f, 8), UPR_E2E_OK); /* synchronises */
     e2e_frame(14, f);
-    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_OK);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_DATA_ID, f, 8), UPR_E2E_OK);
     e2e_frame(0, f); /* the wrap, 14 -> 0 */
-    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_OK);
-    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_REPEATED);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_DATA_ID, f, 8), UPR_E2E_OK);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_DATA_ID, f, 8), UPR_E2E_REPEATED);
     e2e_frame(2, f); /* one lost: within MaxDeltaCounter */
-    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_OK_SOME_LOST);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_DATA_ID, f, 8), UPR_E2E_OK_SOME_LOST);
     e2e_frame(5, f); /* a jump of 3 */
-    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_WRONG_SEQUENCE);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_DATA_ID, f, 8), UPR_E2E_WRONG_SEQUENCE);
     f[0] ^= 0x80u;
-    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_ERROR);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_DATA_ID, f, 8), UPR_E2E_ERROR);
     e2e_frame(6, f);
     f[1] = (uint8_t)((f[1] & 0xF0u) | 15u); /* 15 is never sent */
-    f[0] = upr_e2e_crc(UPR_CAN_SENSOR_A_DATA_ID, f);
-    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_ERROR);
+    f[0] = upr_e2e_crc(UPR_CAN_SENSOR_DATA_ID, f, 8);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_DATA_ID, f, 8), UPR_E2E_ERROR);
     assert_int_equal(rx.count[UPR_E2E_OK], 3);
     assert_int_equal(rx.count[UPR_E2E_REPEATED], 1);
     assert_int_equal(rx.count[UPR_E2E_OK_SOME_LOST], 1);
@@ -782,11 +836,11 @@ static void test_e2e_profile1_statuses_and_error_counter(void **s)
     assert_int_equal(rx.errors, 5);
     assert_true(rx.invalid);
     e2e_frame(6, f);
-    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_OK);
+    assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_DATA_ID, f, 8), UPR_E2E_OK);
     assert_false(upr_e2e_usable(&rx, UPR_E2E_OK)); /* still invalid until drained */
     for (k = 7; k < 11; k++) {
         e2e_frame((uint8_t)k, f);
-        assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f), UPR_E2E_OK);
+        assert_int_equal(upr_e2e_check(&rx, UPR_CAN_SENSOR_DATA_ID, f, 8), UPR_E2E_OK);
     }
     assert_int_equal(rx.errors, 0);
     assert_false(rx.invalid);
@@ -798,7 +852,7 @@ static void test_e2e_profile1_statuses_and_error_counter(void **s)
         if (k % 5 == 0) {
             f[3] ^= 1u;
         }
-        (void)upr_e2e_check(&rx, UPR_CAN_SENSOR_A_DATA_ID, f);
+        (void)upr_e2e_check(&rx, UPR_CAN_SENSOR_DATA_ID, f, 8);
         assert_false(rx.invalid);
     }
 }
@@ -809,18 +863,18 @@ static void test_out_of_range_samples_rejected_and_do_not_feed_the_watchdog(void
     (void)s;
     setup_armed();
     for (k = 0; k < 19; k++) {
-        can_sample((uint8_t)(k + 1), 0.0, 5.4, 40.0); /* 20 N per heel cell: the ADC's rail */
+        can_sample(0.0, 5.4, 40.0); /* 20 N per heel cell: the ADC's rail */
     }
     assert_int_equal(app.health.rej_range, 19);
     assert_int_equal(app.samples_ok, 1);
     assert_int_equal(app.state, UPR_STATE_ACTIVE);
-    can_sample(20, 0.0, 5.4, 40.0);
-    can_sample(21, 0.0, 5.4, 40.0);
+    can_sample(0.0, 5.4, 40.0);
+    can_sample(0.0, 5.4, 40.0);
     assert_int_equal(app.state, UPR_STATE_FAULT); /* 20 ms after the last valid sample */
     assert_int_equal(app.fault, UPR_FAULT_WATCHDOG);
     assert_true(g_hal.motor_nm == 0.0f);
     setup_app(1);
-    can_sample(0, 1.6, 5.4, 5.4); /* beyond pi/2 */
+    can_sample(1.6, 5.4, 5.4); /* beyond pi/2 */
     assert_int_equal(app.health.rej_range, 1);
     assert_int_equal(app.samples_ok, 0);
 }
@@ -857,26 +911,22 @@ static void test_samples_stale_by_age_are_rejected_and_do_not_feed_the_watchdog(
 static void test_stuck_loadcell_is_stale_after_n(void **s)
 {
     int k;
-    uint8_t a[8], b[8];
+    uint8_t a[8];
     (void)s;
     setup_app(1);
-    /* the cells vary (ADC noise) while the encoder stays: no STALE */
+    /* the sums vary (ADC noise) while the encoder stays: no STALE */
     for (k = 0; k < 300; k++) {
-        can_sample((uint8_t)k, 0.0, 5.4 + 0.001 * (k % 7), 5.4 - 0.001 * (k % 5));
+        can_sample(0.0, 5.4 + 0.001 * (k % 7), 5.4 - 0.001 * (k % 5));
         if (k == 0) {
             can_command(UPR_CMD_ARM);
         }
     }
     assert_int_equal(app.state, UPR_STATE_ACTIVE);
     assert_int_equal(app.health.stale_events, 0);
-    /* now cell 4 repeats one value: STALE at exactly the 100th identical sample */
+    /* now the heel's sum repeats one value: STALE at exactly the 100th identical sample */
     for (k = 0; k < 100; k++) {
-        sensor_frames((uint8_t)k, 0.0, 5.4 + 0.001 * (k % 7), 5.4 - 0.001 * (k % 5), a, b);
-        b[4] = 0x40; /* LC4 (bits 32..47) fixed */
-        b[5] = 0x81;
-        b[0] = upr_e2e_crc(UPR_CAN_SENSOR_B_DATA_ID, b);
-        upr_app_can_rx(&app, UPR_CAN_SENSOR_A_ID, a, 8);
-        upr_app_can_rx(&app, UPR_CAN_SENSOR_B_ID, b, 8);
+        sensor_frame(0.0, 5.4 + 0.001 * (k % 7), 5.4, a);
+        upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a, 8);
         upr_app_poll(&app);
         g_hal.now_us += 1000u;
         if (k < 99) {
@@ -887,18 +937,48 @@ static void test_stuck_loadcell_is_stale_after_n(void **s)
     assert_int_equal(app.fault, UPR_FAULT_STALE);
     assert_int_equal(app.health.stale_events, 1);
     assert_true(g_hal.motor_nm == 0.0f);
+    can_command(UPR_CMD_CLEAR_FAULT); /* refused: a loadcell stuck */
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+
+    /* one cell stuck while its partner moves: the sum moves, the per-cell
+     * frames show it, STALE at the STUCK_N-th identical diagnostic frame */
+    setup_app(1);
+    can_sample(0.0, 5.4, 5.4);
+    can_command(UPR_CMD_ARM);
+    for (k = 0; k < 100; k++) {
+        can_cells(0, (uint16_t)(41000 + k % 7), (uint16_t)(41000 - k % 5));
+        can_cells(1, 41500, (uint16_t)(41000 + k % 3)); /* cell 3 fixed */
+        can_sample(0.0, 5.4 + 0.001 * (k % 7), 5.4 - 0.001 * (k % 5));
+        if (k < 99) {
+            assert_int_equal(app.state, UPR_STATE_ACTIVE);
+        }
+    }
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(app.fault, UPR_FAULT_STALE);
+    assert_int_equal(app.health.stale_events, 1);
+    assert_int_equal(app.cells.mask, 1u << 2);
+    k = (int)app.samples_ok;
+    can_sample(0.0, 5.4, 5.4); /* the sums are fine, but a cell is known stuck: not fed */
+    assert_int_equal((int)app.samples_ok, k);
+    can_command(UPR_CMD_CLEAR_FAULT);
+    assert_int_equal(app.state, UPR_STATE_FAULT);
+    can_cells(1, 41501, 41000); /* it moves again: the samples count, the clear is allowed */
+    can_sample(0.0, 5.4, 5.4);
+    assert_int_equal((int)app.samples_ok, k + 1);
+    can_command(UPR_CMD_CLEAR_FAULT);
+    assert_int_equal(app.state, UPR_STATE_IDLE);
 }
 
 static void test_encoder_spike_costs_two_samples_and_no_fault(void **s)
 {
     (void)s;
     setup_app(1);
-    can_sample(0, 0.0, 5.4, 5.4);
+    can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
-    can_sample(1, 0.001, 5.4, 5.4);
-    can_sample(2, 0.5, 5.4, 5.4);   /* a spike of 0.5 rad in 1 ms */
-    can_sample(3, 0.002, 5.4, 5.4); /* and back: rejected too */
-    can_sample(4, 0.003, 5.4, 5.4);
+    can_sample(0.001, 5.4, 5.4);
+    can_sample(0.5, 5.4, 5.4);   /* a spike of 0.5 rad in 1 ms */
+    can_sample(0.002, 5.4, 5.4); /* and back: rejected too */
+    can_sample(0.003, 5.4, 5.4);
     assert_int_equal(app.health.rej_glitch, 2);
     assert_int_equal(app.samples_ok, 3);
     assert_int_equal(app.state, UPR_STATE_ACTIVE);
@@ -918,7 +998,7 @@ static void test_param_push_is_checked_whole(void **s)
     assert_true(upr_app_param_set(&app, "KP", 5.0f, why));
     assert_true(app.param[UPR_P_KP] == kp0);                 /* staged, not in force */
     assert_false(upr_app_param_set(&app, "KP", -1.0f, why)); /* the range is still checked */
-    can_sample(0, 0.0, 5.4, 5.4);
+    can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM); /* refused while the push is open */
     assert_int_equal(app.state, UPR_STATE_IDLE);
     assert_true(upr_app_params_commit(&app, why));
@@ -1021,7 +1101,7 @@ static void test_free_running_counts_overruns(void **s)
 {
     (void)s;
     setup_app(0);
-    can_sample(0, 0.0, 5.4, 5.4);
+    can_sample(0.0, 5.4, 5.4);
     upr_app_poll(&app);
     g_hal.now_us += 1000u;
     upr_app_poll(&app);
@@ -1090,6 +1170,26 @@ static void test_lost_samples_are_a_gap_not_a_rate_kick(void **s)
     (void)mav_out(MAVLINK_MSG_ID_UPR_TORQUE, &m);
     mavlink_msg_upr_torque_decode(&m, &t);
     assert_int_equal(t.sample_idx, 59);
+}
+
+/* CAN names a sample by SENSOR's E2E counter, mod 15: a frame lost at the
+ * wrap (14 -> 0) is a gap of one, not of one plus a multiple of 16. */
+static void test_can_gap_across_the_counter_wrap(void **s)
+{
+    uint8_t f[8];
+    int k;
+    (void)s;
+    setup_armed(); /* counter 0 */
+    for (k = 1; k <= 13; k++) {
+        can_sample(0.0, 5.4 + 0.001 * (k % 7), 5.4 - 0.001 * (k % 5));
+    }
+    sensor_frame(0.0, 5.4, 5.4, f); /* counter 14: lost */
+    g_hal.now_us += 1000u;
+    can_sample(0.0, 5.4, 5.4); /* counter 0 */
+    assert_int_equal(app.e2e_rx[0].count[UPR_E2E_OK_SOME_LOST], 1);
+    assert_int_equal(app.health.gaps, 1);
+    assert_int_equal(app.sample.idx, 0);
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
 }
 
 static void test_heartbeat_from_boot_on_every_link(void **s)
@@ -1189,7 +1289,7 @@ static void test_bus_off_faults_and_never_resumes_on_its_own(void **s)
     (void)s;
     setup_armed();
     upr_app_can_bus_state(&app, UPR_CAN_ERROR_PASSIVE); /* failing, not failed: counted, flagged */
-    can_sample(1, 0.0, 5.4, 5.4);
+    can_sample(0.0, 5.4, 5.4);
     assert_int_equal(app.state, UPR_STATE_ACTIVE);
     assert_int_equal(app.health.can_error_passive, 1);
     upr_app_can_bus_state(&app, UPR_CAN_BUS_OFF);
@@ -1215,7 +1315,7 @@ static void test_port_fault_is_permanent(void **s)
     assert_int_equal(app.state, UPR_STATE_FAULT);
     assert_int_equal(app.fault, UPR_FAULT_PORT);
     assert_true(g_hal.motor_nm == 0.0f);
-    can_sample(1, 0.0, 5.4, 5.4);
+    can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_CLEAR_FAULT);
     assert_int_equal(app.state, UPR_STATE_FAULT);
     can_command(UPR_CMD_ARM);
@@ -1234,7 +1334,7 @@ int main(void)
         cmocka_unit_test(test_watchdog),
         cmocka_unit_test(test_rejected_frames_do_not_feed_the_watchdog),
         cmocka_unit_test(test_fault_latch_and_clearing_rule),
-        cmocka_unit_test(test_reject_every_dlc_but_8),
+        cmocka_unit_test(test_reject_every_dlc_but_the_dbcs),
         cmocka_unit_test(test_reject_unknown_ids),
         cmocka_unit_test(test_every_single_bit_flip_is_rejected),
         cmocka_unit_test(test_repeated_and_skipped_counters),
@@ -1259,6 +1359,7 @@ int main(void)
         cmocka_unit_test(test_free_running_counts_overruns),
         cmocka_unit_test(test_mav_sequence_per_sender),
         cmocka_unit_test(test_lost_samples_are_a_gap_not_a_rate_kick),
+        cmocka_unit_test(test_can_gap_across_the_counter_wrap),
         cmocka_unit_test(test_heartbeat_from_boot_on_every_link),
         cmocka_unit_test(test_ftp_requests_answered_at_once),
         cmocka_unit_test(test_signing_refuses_unsigned_changes),

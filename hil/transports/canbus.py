@@ -82,6 +82,9 @@ class CanTransport(Transport):
         if log_path is not None:
             self.writer = can.Logger(str(log_path))
         self.param_replies: dict[int, tuple[bool, float]] = {}
+        self.cells_every = proto.cycle_ratio("SENSOR_CELLS_A", "SENSOR")
+        self.sample_of_ctr: dict[int, int] = {}  # SENSOR's E2E counter -> the harness's sample index
+        self.parts = (float("nan"), float("nan"))  # the latest TORQUE_PARTS: held until the next
         idx: dict[int, Any] = proto.dbc().get_message_by_name("PARAM_SET").get_signal_by_name("INDEX").choices or {}
         self.param_index = {str(v): int(k) for k, v in idx.items()}
         self.name = f"CAN ({interface}:{channel})"
@@ -96,9 +99,20 @@ class CanTransport(Transport):
         self.counters.sent += 1
 
     def send_sample(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int = 0) -> None:
-        i = idx & 0x0F
-        self._send("SENSOR_A", SAMPLE_IDX=i, ENC_COUNT=int(enc), LC1_COUNT=lc[0], LC2_COUNT=lc[1])
-        self._send("SENSOR_B", SAMPLE_IDX=i, LC3_COUNT=lc[2], LC4_COUNT=lc[3], AGE_US=min(65535, int(age_us)))
+        """One SENSOR frame of summed forces; with every 20th sample (the DBC's
+        cycle times) first the raw cells, for the node's per-cell stuck check.
+        The node's TORQUE names its sample by SENSOR's E2E counter."""
+        if idx % self.cells_every == 0:
+            self._send("SENSOR_CELLS_A", LC1_COUNT=lc[0], LC2_COUNT=lc[1])
+            self._send("SENSOR_CELLS_B", LC3_COUNT=lc[2], LC4_COUNT=lc[3])
+        self.sample_of_ctr[self.codec.tx_counter.get("SENSOR", 0)] = idx
+        self._send(
+            "SENSOR",
+            AGE_MS=min(15, max(0, int(age_us)) // 1000),
+            ENC_COUNT=int(enc),
+            FT_SUM=proto.sensor_sum(lc[0], lc[2]),
+            FH_SUM=proto.sensor_sum(lc[1], lc[3]),
+        )
 
     def _handle(self, msg: can.Message) -> None:
         if self.writer:
@@ -113,7 +127,7 @@ class CanTransport(Transport):
         except Exception:
             self.counters.rejected += 1
             return
-        if name in ("SENSOR_A", "SENSOR_B", "COMMAND", "PARAM_SET"):
+        if name in self.codec.host_to_node:
             return  # host-to-node frames seen on the bus
         if e2e == "crc":
             self.counters.rejected += 1
@@ -125,17 +139,21 @@ class CanTransport(Transport):
             return
         self.counters.received += 1
         if name == "TORQUE":
+            # the parts (and the flags, from STATUS) are those last received:
+            # they come every 10th tick, so a trace holds each for up to 10
             self.replies.append(
                 Reply(
-                    f["SAMPLE_IDX"],
+                    self.sample_of_ctr.get(f["SAMPLE_CTR"], -1),
                     f["TAU"],
-                    f["TAU_THETA"],
-                    f["TAU_FORCE"],
+                    self.parts[0],
+                    self.parts[1],
                     self.status.get("flags", 0),
                     self.status.get("state", 0),
                     time.monotonic(),
                 )
             )
+        elif name == "TORQUE_PARTS":
+            self.parts = (f["TAU_THETA"], f["TAU_FORCE"])
         elif name == "PARAM_VALUE":
             self.param_replies[f["INDEX"]] = (
                 bool(f["ACCEPTED"]),
@@ -161,17 +179,22 @@ class CanTransport(Transport):
         last sender, so the first frame of each id from a new sender is
         rejected once (a counter jump) and resynchronises it. Spend that
         rejection on frames that do nothing: a NOP command, an invalid
-        PARAM_SET index and a sample pair whose reply is dropped."""
-        for _ in range(2):
+        PARAM_SET index, cells that move and a sample at the rails, which
+        the node rejects as out of range."""
+        for k in range(2):
             self._send("COMMAND", CMD=proto.CMD_NOP, ARG=0)
             self._send("PARAM_SET", INDEX=255, VALUE_BITS=0)
-            # a sample pair with an index the harness never uses first (15): its reply is discarded
-            self._send("SENSOR_A", SAMPLE_IDX=15, ENC_COUNT=0, LC1_COUNT=0, LC2_COUNT=0)
-            self._send("SENSOR_B", SAMPLE_IDX=15, LC3_COUNT=0, LC4_COUNT=0, AGE_US=0)
+            # cells that move, and a sample at the rails (out of range: it feeds nothing);
+            # its counter maps to no sample of the run
+            self._send("SENSOR_CELLS_A", LC1_COUNT=32768 + k, LC2_COUNT=32768)
+            self._send("SENSOR_CELLS_B", LC3_COUNT=32768 + k, LC4_COUNT=32768)
+            self.sample_of_ctr[self.codec.tx_counter.get("SENSOR", 0)] = -1
+            self._send("SENSOR", AGE_MS=0, ENC_COUNT=0, FT_SUM=proto.SUM_LOW, FH_SUM=proto.SUM_LOW)
         self.drain(0.25)  # socketcand daemons hold frames back briefly after rawmode
         self.param_replies.clear()
         self.replies.clear()
         self.counters = Counters()
+        self.parts = (float("nan"), float("nan"))
 
     def set_param(self, name: str, value: float, timeout_s: float = 2.0) -> tuple[bool, float, str]:
         """PARAM_SET by index, resent up to three times (a frame can be lost

@@ -65,7 +65,8 @@ def test_can_logs_open_in_python_can_and_cantools(ext, tmp_path):
     finally:
         t.close()
     frames = [m for m in can.LogReader(str(log)) if not m.is_error_frame]
-    assert len(frames) == 40 and {m.arbitration_id for m in frames} == {0x100, 0x101}
+    # 20 SENSOR frames, and the cells with the 1st (index 0) only: every 20th
+    assert len(frames) == 22 and {m.arbitration_id for m in frames} == {0x100, 0x102, 0x103}
     bindir = Path(sys.executable).parent
     candump = tmp_path / "bus.log"
     subprocess.run([str(bindir / "can_logconvert"), str(log), str(candump)], check=True, capture_output=True)
@@ -76,8 +77,8 @@ def test_can_logs_open_in_python_can_and_cantools(ext, tmp_path):
         text=True,
         check=True,
     ).stdout
-    assert out.count("SENSOR_A(") == 20 and out.count("SENSOR_B(") == 20, out[:500]
-    assert "ENC_COUNT: 119" in out and "LC4_COUNT: 32800" in out
+    assert out.count("SENSOR(") == 20 and out.count("SENSOR_CELLS_B(") == 1, out[:500]
+    assert "ENC_COUNT: 119" in out and "FH_SUM: 65600" in out and "LC4_COUNT: 32800" in out
 
 
 def test_tlog_opens_in_mavlogdump_with_the_dialect(tmp_path):

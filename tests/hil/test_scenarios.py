@@ -128,16 +128,20 @@ def test_bus_load_measured_from_the_log(link, tmp_path):
     s = runner.run(sc, tmp_path, progress=False, figure=False)
     assert s["outcome"] == "completed", s.get("abort_reason")
     db = proto.dbc()
-    sensor_a = db.get_message_by_name("SENSOR_A").frame_id
+    sensor = db.get_message_by_name("SENSOR").frame_id
     # the loop's steady load: the periodic frames; the parameter push and the
     # commands of the setup are on demand (and the arming sends a few samples)
     on_demand = tuple(m.frame_id for m in db.messages if not m.cycle_time)
-    m = busload.measure(tmp_path / "bus.asc", tick_id=sensor_a, skip_ids=on_demand)
+    m = busload.measure(tmp_path / "bus.asc", tick_id=sensor, skip_ids=on_demand)
     assert s["ticks"] == 2000 and s["ticks"] <= m.ticks <= s["ticks"] + 20, (m.ticks, s["ticks"])
     per_tick = {db.get_message_by_frame_id(i).name: round(n / m.ticks, 3) for i, n in m.by_id.items()}
-    assert per_tick["SENSOR_B"] == 1.0 and per_tick["TORQUE"] == pytest.approx(1.0, abs=0.01), per_tick
+    assert per_tick["SENSOR"] == 1.0 and per_tick["TORQUE"] == pytest.approx(1.0, abs=0.01), per_tick
+    assert per_tick["SENSOR_CELLS_A"] == pytest.approx(0.05, abs=0.002), per_tick
+    assert per_tick["TORQUE_PARTS"] == pytest.approx(0.1, abs=0.005), per_tick
     bound = proto.bus_load(1_000_000)["load"]
     assert m.load(1_000_000) <= bound + 1e-9, (m.load(1_000_000), bound)
+    # the frame set's goal, measured: at most 30 % of 1 Mbit/s, worst-case stuffing too
+    assert m.worst_load(1_000_000) <= 0.30, m.worst_load(1_000_000)
     rec = {
         "link": link,
         "ticks": m.ticks,

@@ -96,6 +96,8 @@ def test_can_handler_counts_what_it_cannot_use(fid, data, ext, err):
         writer=None,
         codec=proto.CanCodec(),
         param_replies={},
+        sample_of_ctr={},
+        parts=(0.0, 0.0),
     )
     before = (t.counters.received, t.counters.rejected)
     t._handle(FakeMsg(fid, data, ext, err))
@@ -113,13 +115,17 @@ def proto_counters():
 
 def test_can_e2e_decode_of_every_single_bit_flip_is_not_ok():
     """The harness's E2E check (hil/proto.py) catches every single-bit flip of
-    a TORQUE frame, as the node's does."""
-    codec = proto.CanCodec()
-    fid, data = codec.encode("TORQUE", SAMPLE_IDX=3, TAU=0.5, TAU_THETA=0.25, TAU_FORCE=0.25)
-    for bit in range(64):
-        rx = proto.CanCodec()
-        bad = bytearray(data)
-        bad[bit // 8] ^= 1 << (bit % 8)
-        _, _, status = rx.decode(fid, bytes(bad))
-        assert status != "ok", bit
+    a TORQUE, TORQUE_PARTS and SENSOR frame, as the node's does."""
+    for name, fields in (
+        ("TORQUE", {"SAMPLE_CTR": 3, "TAU": 0.5}),
+        ("TORQUE_PARTS", {"SAMPLE_CTR": 3, "TAU_THETA": 0.25, "TAU_FORCE": 0.25}),
+        ("SENSOR", {"AGE_MS": 1, "ENC_COUNT": 7, "FT_SUM": 70000, "FH_SUM": 60000}),
+    ):
+        fid, data = proto.CanCodec().encode(name, **fields)
+        for bit in range(8 * len(data)):
+            rx = proto.CanCodec()
+            bad = bytearray(data)
+            bad[bit // 8] ^= 1 << (bit % 8)
+            _, _, status = rx.decode(fid, bytes(bad))
+            assert status != "ok", (name, bit)
     assert struct.calcsize("<f") == 4

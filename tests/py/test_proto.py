@@ -27,14 +27,15 @@ def test_crc_is_sae_j1850():
 def test_can_c_encodes_python_decodes():
     db = proto.dbc()
     lines = [json.loads(x) for x in run("can-encode")]
-    assert len(lines) == 32
+    assert len(lines) == 40
     for v in lines:
         data = bytes.fromhex(v["data"])
         m = db.get_message_by_frame_id(v["id"])
         got = m.decode(data, decode_choices=False)
         for k, want in v["fields"].items():
             assert got[k] == pytest.approx(want, abs=1e-9), (v["name"], k)
-        # CRC by an independent implementation (crccheck) over data ID + bytes 1..7
+        assert len(data) == m.length, v["name"]
+        # CRC by an independent implementation (crccheck) over data ID + bytes 1..len-1
         did = proto.data_id(v["name"])
         assert data[0] == Crc8SaeJ1850.calc(bytes([did & 0xFF, did >> 8]) + data[1:])
 
@@ -43,12 +44,16 @@ def test_can_python_encodes_c_decodes():
     codec = proto.CanCodec()
     sent, lines = [], []
     for k in range(10):
-        f = {"SAMPLE_IDX": k % 16, "ENC_COUNT": -32768 + 6553 * k, "LC1_COUNT": 1000 * k, "LC2_COUNT": 65535 - k}
-        fid, data = codec.encode("SENSOR_A", **f)
+        f = {"AGE_MS": k, "ENC_COUNT": -32768 + 6553 * k, "FT_SUM": 32768 + 6000 * k, "FH_SUM": 98303 - k}
+        fid, data = codec.encode("SENSOR", **f)
         sent.append(f)
         lines.append(f"{fid:x} {data.hex()}")
-        g = {"SAMPLE_IDX": k % 16, "LC3_COUNT": 7 * k, "LC4_COUNT": 40000, "AGE_US": 100 * k}
-        fid, data = codec.encode("SENSOR_B", **g)
+        g = {"LC1_COUNT": 7 * k, "LC2_COUNT": 40000}
+        fid, data = codec.encode("SENSOR_CELLS_A", **g)
+        sent.append(g)
+        lines.append(f"{fid:x} {data.hex()}")
+        g = {"LC3_COUNT": 65535 - k, "LC4_COUNT": 1}
+        fid, data = codec.encode("SENSOR_CELLS_B", **g)
         sent.append(g)
         lines.append(f"{fid:x} {data.hex()}")
         c = {"CMD": 1 + k % 3, "ARG": 123456 * k}
@@ -139,9 +144,13 @@ def test_dbc_and_dialect_enums_agree():
 def test_bus_load_with_worst_case_stuffing():
     # 8-byte base frame: 47 + 64 + floor(97 / 4) = 135 bits
     assert proto.can_frame_bits_worst(8) == 135
-    # SENSOR_A, SENSOR_B, TORQUE at 1 kHz and STATUS at 100 Hz (heartbeat 1 Hz)
+    # 4 and 6 bytes: 47 + 32 + floor(65 / 4) = 95, 47 + 48 + floor(81 / 4) = 115
+    assert proto.can_frame_bits_worst(4) == 95 and proto.can_frame_bits_worst(6) == 115
+    # SENSOR (8 bytes) and TORQUE (4) at 1 kHz, TORQUE_PARTS (6) and STATUS (8)
+    # at 100 Hz, SENSOR_CELLS_A and _B (6 each) at 50 Hz, the heartbeat at 1 Hz
     load = proto.bus_load(500_000)
-    assert load["bits_per_s"] == pytest.approx(3 * 135 * 1000 + 135 * 100 + 135)
+    assert load["bits_per_s"] == pytest.approx((135 + 95) * 1000 + (115 + 135) * 100 + 2 * 115 * 50 + 135)
+    assert proto.bus_load(1_000_000)["load"] <= 0.30  # the frame set's goal, at 1 Mbit/s
     assert proto.bus_load(1_000_000)["load"] == pytest.approx(load["load"] / 2)
     readme = (ROOT / "README.md").read_text()
     for rate in (500_000, 1_000_000):
@@ -162,7 +171,7 @@ def test_fast_layout_matches_cantools():
             for sg in m.signals:
                 lo, hi = sg.minimum, sg.maximum
                 raw = rnd.randint(round((lo - sg.offset) / sg.scale), round((hi - sg.offset) / sg.scale))
-                vals[sg.name] = raw * sg.scale + sg.offset if sg.scale != 1 else raw
+                vals[sg.name] = raw * sg.scale + sg.offset if (sg.scale != 1 or sg.offset) else raw
             a = bytes(lay.encode(vals))
             b = m.encode(vals, scaling=True, strict=True)
             assert a == b, m.name
