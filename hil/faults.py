@@ -201,10 +201,13 @@ def parse(items: object, duration_s: float, dut_kind: str, transport_kind: str, 
             raise FaultError(f"{key}.expect.counts", "must be a table of counter = least value (whole numbers >= 0)")
         if f.kind in FRAME_KINDS and dut_kind == "inproc":
             raise FaultError(f"{key}.kind", f"a {f.kind} fault needs frames on a link: dut.kind sil, pil or external")
-        if f.kind in FRAME_KINDS and transport_kind != "serial":
+        if f.kind in FRAME_KINDS and transport_kind != "serial" and ex.fault != "none":
+            # over CAN the node keeps its own clock (the serial link's UPR_SIM_TICK has no
+            # CAN frame): a FAULT's timing in ticks would depend on the host's speed
             raise FaultError(
-                f"{key}.kind",
-                f"frame faults are injected on the serial (MAVLink) link only so far, not {transport_kind!r}",
+                f"{key}.expect.fault",
+                f'on CAN ({transport_kind}) the node keeps its own clock: a frame fault may expect fault = "none" '
+                "only; a timed FAULT needs the serial link's simulated clock",
             )
         if f.kind == "nan" and dut_kind != "inproc":
             raise FaultError(f"{key}.kind", 'the wire carries integer counts: a nan fault needs dut.kind = "inproc"')
@@ -239,8 +242,13 @@ class Injector:
         self._next = 0  # the first fault not started yet
         self.k = -1
         self.held: dict[int, int] = {}  # fault index -> the value held by a stuck fault
+        self.frames_from, self.frames_until = 1 << 62, -(1 << 62)  # the frame faults' span so far, in ticks
         self.delayed: list[tuple[int, bytes]] = []  # (due tick, raw bytes)
         self.swap: bytes | None = None  # reorder: the frame waiting for the next one
+        # where a corruption lands in the link's frame: the bytes a bit flip may hit
+        # [lo, len + hi_from_end), and the CRC's byte (MAVLink: payload, CRC last;
+        # CAN: bytes 1.., the E2E CRC first); the transport says (Transport.frame_layout)
+        self.layout: tuple[int, int, int] = (10, -2, -1)
         self.events: list[tuple[float, str, str]] = []  # (t_s, kind, what)
         self.hold_ends: list[int] = []  # the end ticks of the holds in force
         self.commands: dict[
@@ -255,6 +263,13 @@ class Injector:
                 a, b = self.windows[i]
                 self.commands.setdefault(a, []).append(0xF1 if f.kind == "bus_off" else 0xF2)
                 self.commands.setdefault(b, []).append(0xF3)
+
+    def frames_unsettled(self, k: int, after: int = 10) -> bool:
+        """A frame fault is on at tick k, or ended fewer than `after` ticks ago:
+        the node may reject an intact frame now (over CAN, the first after a gap
+        beyond MaxDeltaCounter, or after a swap, is a wrong sequence)."""
+        assert k == self.k, "frames_unsettled() answers for the current tick only"
+        return self.frames_from <= k < self.frames_until + after
 
     def active(self, k: int) -> list[tuple[Fault, int]]:
         """The faults whose window holds tick k, the tick begin_tick started."""
@@ -279,6 +294,9 @@ class Injector:
             i = self._next
             if k < self.windows[i][1]:
                 self._now.append((self.faults[i], i))
+                if self.faults[i].kind in FRAME_KINDS:
+                    self.frames_from = min(self.frames_from, k)
+                    self.frames_until = max(self.frames_until, self.windows[i][1])
             self._next += 1
         for f, i in self._now:
             if f.kind == "stall" and k == self.windows[i][0]:
@@ -357,12 +375,13 @@ class Injector:
                 return out
             if f.kind == "corrupt":
                 b = bytearray(raw)
+                lo, hi, crc_at = self.layout
                 if f.mode == "bitflip":
-                    pos = self.rng.randrange(10, len(b) - 2)  # a payload bit: the CRC must catch it
+                    pos = self.rng.randrange(lo, len(b) + hi)  # a payload bit: the CRC must catch it
                     b[pos] ^= 1 << self.rng.randrange(8)
                 elif f.mode == "crc":
-                    b[-1] ^= 0xFF
-                else:  # truncate: the frame ends early; the parser reads into the next one
+                    b[crc_at] ^= 0xFF
+                else:  # truncate: the frame ends early (MAVLink: the parser reads into the next; CAN: a short DLC)
                     b = b[: max(1, len(b) // 2)]
                 return out + [bytes(b)]
         return out + [raw]

@@ -429,6 +429,8 @@ def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> 
         dut.controller.input_filter = inj.decoded
     if inj is not None and link is not None and not inproc:
         link.tx_filter = inj.frames
+        inj.layout = link.frame_layout
+    last_r: Reply | None = None  # the last reply: what a held tick reports
     try:
         for k in range(n):
             cmds = inj.begin_tick(k) if inj is not None else []
@@ -490,6 +492,19 @@ def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> 
                         silent_since = None
                 elif link.sim_clock:
                     r = _recv_tick(dut, timeout)  # one reply per tick, whatever reached the node
+                elif not link.reply_expected:
+                    # a frame fault kept the sample from the node: no reply will come, and
+                    # the motor holds its last command, the trace its last reported state
+                    # (a late reply is skipped by its index)
+                    r = last_r
+                    link.reply_expected = True
+                elif inj is not None and inj.frames_unsettled(k):
+                    # the node may reject an intact frame just after a fault (over CAN the
+                    # first one after a gap beyond MaxDeltaCounter): wait briefly, then hold
+                    r = _recv(dut, 0.1)
+                    while r is not None and (r.sample_idx & 0x0F) != (idx & 0x0F):
+                        r = _recv(dut, 0.1)
+                    r = r or last_r
                 else:
                     r = _recv(dut, timeout)
                     while r is not None and (r.sample_idx & 0x0F) != (idx & 0x0F):
@@ -497,6 +512,7 @@ def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> 
                     if r is None:
                         raise DutSilent(f"the DUT stopped answering at tick {k} (no reply within {timeout} s)")
             idx += 1
+            last_r = r or last_r
             if r is not None:
                 tau = r.tau_nm
                 parts = (r.tau_theta_nm, r.tau_force_nm, r.flags, r.state)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The vcan tier: every shipped HIL scenario over SocketCAN vcan0.
+# The vcan tier: every shipped HIL scenario over SocketCAN vcan0, and the CAN frame faults.
 #
 # With vcan on the host: the SIL firmware and the harness (python-can
 # "socketcan") run here. Without it (this kernel has no CAN): Debian's kernel,
@@ -14,7 +14,8 @@
 # emulation.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-tests=(tests/hil/test_scenarios.py)
+tests=(tests/hil/test_scenarios.py tests/hil/test_faults.py::test_fault_scenario
+  tests/hil/test_faults.py::test_fault_scenario_fails_on_a_node_without_the_check)
 # VCAN_K="expr": only the tests pytest -k selects (a developer's shortcut; make test runs all)
 [ -n "${VCAN_K:-}" ] && tests+=(-k "$VCAN_K")
 if ip link show vcan0 >/dev/null 2>&1 || { [ "$(id -u)" = 0 ] && modprobe vcan 2>/dev/null && ip link add dev vcan0 type vcan 2>/dev/null && ip link set up vcan0; }; then
@@ -22,6 +23,7 @@ if ip link show vcan0 >/dev/null 2>&1 || { [ "$(id -u)" = 0 ] && modprobe vcan 2
   UPRIGHT_HIL=sil-socketcan .venv/bin/python -m pytest -q -p no:cacheprovider "${tests[@]}"
   rc=$?
   [ -f build/vcan/bus_load.json ] && echo "vcan: bus load measured from the log: $(tr -d '\n' < build/vcan/bus_load.json)"
+  [ -f build/vcan/can_frames.json ] && echo "vcan: CAN frame faults: $(cat build/vcan/can_frames.json)"
   exit $rc
 fi
 kernel=$(ls -1 /boot/vmlinuz-* 2>/dev/null | sort -V | tail -n 1)
@@ -51,4 +53,5 @@ UPRIGHT_HIL=ext-socketcand UPRIGHT_SOCKETCAND="127.0.0.1:$port" .venv/bin/python
 rc=$?
 echo "vcan: firmware in the guest: $(tail -n 1 "$out/fw.log" 2>/dev/null)"
 [ -f build/vcan/bus_load.json ] && echo "vcan: bus load measured from the log: $(tr -d '\n' < build/vcan/bus_load.json)"
+[ -f build/vcan/can_frames.json ] && echo "vcan: CAN frame faults: $(cat build/vcan/can_frames.json)"
 exit $rc

@@ -46,8 +46,14 @@ class Transport(ABC):
 
     sim_clock = False  # True: the node keeps the harness's time (send_tick after each tick's frames)
     synchronous = False  # True: the node answers within the send (in-process): nothing to wait for
-    # fault injection: callable(raw bytes of a sample) -> the byte strings to write now (MAVLink honours it)
+    # fault injection: callable(raw bytes of a sample) -> the byte strings to write now
     tx_filter: Callable[[bytes], list[bytes]] | None = None
+    # where the filter's corruptions land in a sample's frame: (first byte a bit flip may
+    # hit, the end of that span counted from the frame's end, the CRC's byte)
+    frame_layout: tuple[int, int, int] = (10, -2, -1)  # MAVLink 2: header, payload, CRC last
+    # False when the filter kept this tick's sample from reaching the node intact: a
+    # lockstep loop without a simulated clock then holds the last command, not waits
+    reply_expected = True
 
     def __init__(self) -> None:
         self.counters = Counters()

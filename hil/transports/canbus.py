@@ -19,6 +19,7 @@ if TYPE_CHECKING:
 
 class CanTransport(Transport):
     name = "CAN"
+    frame_layout = (1, 0, 0)  # E2E: the CRC in byte 0, the counter and the signals after it
 
     @staticmethod
     def _open_socketcand(channel: str, kwargs: dict[str, Any], tries: int = 3) -> can.BusABC:
@@ -85,18 +86,24 @@ class CanTransport(Transport):
         self.cells_every = proto.cycle_ratio("SENSOR_CELLS_A", "SENSOR")
         self.sample_of_ctr: dict[int, int] = {}  # SENSOR's E2E counter -> the harness's sample index
         self.parts = (float("nan"), float("nan"))  # the latest TORQUE_PARTS: held until the next
+        self.rejects_base: dict[str, int] | None = None  # STATUS's counters at the session's start
         idx: dict[int, Any] = proto.dbc().get_message_by_name("PARAM_SET").get_signal_by_name("INDEX").choices or {}
         self.param_index = {str(v): int(k) for k, v in idx.items()}
         self.name = f"CAN ({interface}:{channel})"
 
-    def _send(self, name: str, **fields: int) -> None:
+    def _send(self, name: str, sample: bool = False, **fields: int) -> None:
         fid, data = self.codec.encode(name, **fields)
-        msg = self.can.Message(arbitration_id=fid, data=data, is_extended_id=False)
-        self.bus.send(msg)
-        if self.writer:
-            msg.timestamp = time.time()
-            self.writer.on_message_received(msg)
-        self.counters.sent += 1
+        out = [data]
+        if sample and self.tx_filter is not None:
+            out = self.tx_filter(data)  # dropped, repeated, held back, or corrupted (a short one: a wrong DLC)
+            self.reply_expected = data in out
+        for b in out:
+            msg = self.can.Message(arbitration_id=fid, data=b, dlc=len(b), is_extended_id=False)
+            self.bus.send(msg)
+            if self.writer:
+                msg.timestamp = time.time()
+                self.writer.on_message_received(msg)
+            self.counters.sent += 1
 
     def send_sample(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int = 0) -> None:
         """One SENSOR frame of summed forces; with every 20th sample (the DBC's
@@ -108,6 +115,7 @@ class CanTransport(Transport):
         self.sample_of_ctr[self.codec.tx_counter.get("SENSOR", 0)] = idx
         self._send(
             "SENSOR",
+            sample=True,
             AGE_MS=min(15, max(0, int(age_us)) // 1000),
             ENC_COUNT=int(enc),
             FT_SUM=proto.sensor_sum(lc[0], lc[2]),
@@ -160,10 +168,16 @@ class CanTransport(Transport):
                 struct.unpack("<f", struct.pack("<I", f["VALUE_BITS"]))[0],
             )
         elif name == "STATUS":
+            # the counters are mod 256 and a node outlives a session (an external one):
+            # report them since the session's start, as a fresh node would
+            raw = {"unknown": f["REJ_ID"], "length": f["REJ_LEN"], "crc": f["REJ_CRC"], "seq": f["REJ_SEQ"]}
+            if self.rejects_base is None:
+                self.rejects_base = raw
+            base = self.rejects_base
             self.status = {
                 "state": f["STATE"],
                 "flags": f["FLAGS"],
-                "rejects": {"unknown": f["REJ_ID"], "length": f["REJ_LEN"], "crc": f["REJ_CRC"], "seq": f["REJ_SEQ"]},
+                "rejects": {k: (v - base[k]) % 256 for k, v in raw.items()},
             }
 
     def _pump(self, timeout_s: float) -> None:
@@ -195,6 +209,9 @@ class CanTransport(Transport):
         self.replies.clear()
         self.counters = Counters()
         self.parts = (float("nan"), float("nan"))
+        # the rejects of the synchronisation above are the session's start, not its faults
+        self.rejects_base = None
+        self.status.pop("rejects", None)
 
     def set_param(self, name: str, value: float, timeout_s: float = 2.0) -> tuple[bool, float, str]:
         """PARAM_SET by index, resent up to three times (a frame can be lost

@@ -1,10 +1,13 @@
 """Faults in the loop: every shipped fault scenario (hil/scenarios/faults/)
 against the SIL firmware over its serial link and against the Cortex-M4
 image in QEMU (the PIL tier), in lockstep on the simulator's clock, each
-with the response it states; negative controls (the same scenario on a SIL
-node whose check is switched off by a parameter must fail); and the
-loader's errors for bad [[faults]] tables."""
+with the response it states; the CAN frame scenario against the firmware
+on vcan (the vcan tier); negative controls (the same scenario on a node
+whose check is switched off by a parameter must fail); and the loader's
+errors for bad [[faults]] tables."""
 
+import json
+import tomllib
 from pathlib import Path
 
 import pytest
@@ -12,7 +15,7 @@ import pytest
 from hil import runner
 from hil import scenario as scn
 
-from .conftest import selected
+from .conftest import overrides, selected
 
 FAULT_DIR = scn.SCENARIO_DIR / "faults"
 FAULT_SCENARIOS = sorted(p.stem for p in FAULT_DIR.glob("*.toml"))
@@ -36,7 +39,18 @@ NEGATIVE = {
     # the anti-windup is the library's, and no parameter switches it off: the in-process
     # controller without it must fail (test_saturation_release_fails_without_anti_windup)
     "saturation_release": None,
+    # over CAN: a watchdog shorter than the 5-frame gap (the node's own clock, about 1.5 ms
+    # a tick on the emulated vcan tier) must FAULT where none is allowed
+    "can_frames": {"WDG_MS": 3},
 }
+CAN_LINKS = ("sil-socketcan", "ext-socketcand")
+
+
+def on_can(name: str) -> bool:
+    """A scenario written for a CAN transport (the rest are the serial link's)."""
+    with open(FAULT_DIR / f"{name}.toml", "rb") as f:
+        return tomllib.load(f).get("transport", {}).get("kind", "serial") != "serial"
+
 
 needs_sil = pytest.mark.skipif("sil-serial" not in selected(), reason="UPRIGHT_HIL does not select sil-serial")
 PLACEMENTS = {
@@ -52,6 +66,21 @@ def test_every_fault_scenario_has_a_negative_control():
 
 @pytest.mark.parametrize("name", FAULT_SCENARIOS)
 def test_fault_scenario(name, link, tmp_path):
+    if on_can(name) != (link in CAN_LINKS):
+        pytest.skip(f"{name} is written for {'CAN' if on_can(name) else 'the serial link'}, not {link}")
+    if link in CAN_LINKS:
+        sc = scn.load(FAULT_DIR / f"{name}.toml", overrides(link))
+        s = runner.run(sc, tmp_path, progress=False, figure=False)
+        bad = [(r["kind"], c) for r in s["faults"] for c in r["checks"] if not c["passed"]]
+        assert s["as_expected"] and not bad, (bad, s["phases"], s["outcome"])
+        assert s["outcome"] == "completed" and s["ticks"] == round(sc.scenario.duration_s / sc.rig.dt_s)
+        # the figures for the README, as the vcan tier prints them
+        steps = [c["measured"] for r in s["faults"] for c in r["checks"] if c["check"].startswith("torque step")]
+        counts = {k: v for k, v in s["dut_status"].get("rejects", {}).items()}
+        out = Path(__file__).resolve().parents[2] / "build" / "vcan"
+        out.mkdir(parents=True, exist_ok=True)
+        (out / f"{name}.json").write_text(json.dumps({"link": link, "rejects": counts, "torque_steps": steps}) + "\n")
+        return
     if link not in PLACEMENTS:
         pytest.skip(f"frame and node faults run over serial (SIL, PIL), not {link}")
     if link in ("pil", "pil-microbit") and name in ("dut_reset", "can_bus_off"):
@@ -64,12 +93,14 @@ def test_fault_scenario(name, link, tmp_path):
     assert (tmp_path / "bus.tlog").stat().st_size > 0
 
 
-@needs_sil
 @pytest.mark.parametrize("name", FAULT_SCENARIOS)
-def test_fault_scenario_fails_on_a_node_without_the_check(name, tmp_path):
+def test_fault_scenario_fails_on_a_node_without_the_check(name, link, tmp_path):
     if NEGATIVE[name] is None:
         pytest.skip("no parameter switches this check off (see NEGATIVE)")
-    sc = scn.load(FAULT_DIR / f"{name}.toml", {"dut.params": NEGATIVE[name]})
+    if on_can(name) != (link in CAN_LINKS) or link not in ("sil-serial",) + CAN_LINKS:
+        pytest.skip(f"the negative control of {name} runs on {'CAN' if on_can(name) else 'sil-serial'}")
+    o = overrides(link) if link in CAN_LINKS else {}
+    sc = scn.load(FAULT_DIR / f"{name}.toml", {**o, "dut.params": NEGATIVE[name]})
     s = runner.run(sc, tmp_path, progress=False, figure=False)
     assert not s["as_expected"], s["faults"]
 
@@ -96,6 +127,17 @@ def test_bad_fault_tables_name_the_key(fault, key):
     with pytest.raises(scn.ScenarioError) as e:
         scn.from_dict({"dut": {"kind": "sil"}, "faults": [fault]})
     assert e.value.key == key, str(e.value)
+
+
+def test_can_frame_faults_expect_no_timed_fault():
+    """Over CAN the node keeps its own clock: a frame fault there may not
+    state a FAULT (its timing in ticks would be the host's speed)."""
+    base = {"dut": {"kind": "sil"}, "transport": {"kind": "socketcan", "channel": "vcan0"}}
+    with pytest.raises(scn.ScenarioError) as e:
+        scn.from_dict({**base, "faults": [{"kind": "drop", "at_s": 1.0, "expect": {"fault": "watchdog"}}]})
+    assert e.value.key == "faults[0].expect.fault" and "own clock" in str(e.value)
+    sc = scn.from_dict({**base, "faults": [{"kind": "drop", "at_s": 1.0, "expect": {"fault": "none"}}]})
+    assert sc.faults[0].kind == "drop"
 
 
 def test_fault_placement_and_order_are_checked():
