@@ -196,6 +196,13 @@ MUTANTS = [
     ),
     (
         "firmware/app/upr_link_can.c",
+        "        if (app->cfg.lockstep && !app->cfg.sim_clock && app->replies == replies) {",
+        "        if (0) {",
+        "test_out_of_range_samples_rejected_and_do_not_feed_the_watchdog",
+        "a rejected CAN sample unanswered in lockstep (the loop waits for ever)",
+    ),
+    (
+        "firmware/app/upr_link_can.c",
         "    if (app->replies % PARTS_EVERY == 0u) {",
         "    if (1) {",
         "test_lockstep_one_reply_per_sample",

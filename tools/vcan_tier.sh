@@ -23,7 +23,9 @@ if ip link show vcan0 >/dev/null 2>&1 || { [ "$(id -u)" = 0 ] && modprobe vcan 2
   UPRIGHT_HIL=sil-socketcan .venv/bin/python -m pytest -q -p no:cacheprovider "${tests[@]}"
   rc=$?
   [ -f build/vcan/bus_load.json ] && echo "vcan: bus load measured from the log: $(tr -d '\n' < build/vcan/bus_load.json)"
-  [ -f build/vcan/can_frames.json ] && echo "vcan: CAN frame faults: $(cat build/vcan/can_frames.json)"
+  for f in build/vcan/can_frames.json build/vcan/can_stuck_cell.json; do
+  [ -f "$f" ] && echo "vcan: $(basename "$f" .json): $(cat "$f")"
+done
   exit $rc
 fi
 kernel=$(ls -1 /boot/vmlinuz-* 2>/dev/null | sort -V | tail -n 1)
@@ -53,5 +55,7 @@ UPRIGHT_HIL=ext-socketcand UPRIGHT_SOCKETCAND="127.0.0.1:$port" .venv/bin/python
 rc=$?
 echo "vcan: firmware in the guest: $(tail -n 1 "$out/fw.log" 2>/dev/null)"
 [ -f build/vcan/bus_load.json ] && echo "vcan: bus load measured from the log: $(tr -d '\n' < build/vcan/bus_load.json)"
-[ -f build/vcan/can_frames.json ] && echo "vcan: CAN frame faults: $(cat build/vcan/can_frames.json)"
+for f in build/vcan/can_frames.json build/vcan/can_stuck_cell.json; do
+  [ -f "$f" ] && echo "vcan: $(basename "$f" .json): $(cat "$f")"
+done
 exit $rc

@@ -34,21 +34,25 @@ static int16_t torque_raw(float tau_nm)
 /* TORQUE every tick (4 bytes: the command alone), and its parts with every
  * PARTS_EVERY-th: the frame set that keeps the 1 kHz loop under 30 % of a
  * 1 Mbit/s bus. Both echo the counter of the SENSOR frame they answer. */
+static void send_torque(upr_app_t *app, uint8_t ctr, float tau_nm)
+{
+    struct upright_torque_t m;
+    uint8_t f[8];
+    (void)upright_torque_init(&m);
+    m.sample_ctr = ctr;
+    m.tau = torque_raw(tau_nm);
+    (void)upright_torque_pack(f, &m, sizeof f);
+    upr_e2e_protect(UPR_CAN_TORQUE_DATA_ID, app->tx_counter[TX_TORQUE], f, UPR_CAN_TORQUE_DLC);
+    app->tx_counter[TX_TORQUE] = (uint8_t)((app->tx_counter[TX_TORQUE] + 1u) % UPR_E2E_COUNTER_MOD);
+    upr_hal_can_send(UPR_CAN_TORQUE_ID, f, UPR_CAN_TORQUE_DLC);
+}
+
 void upr_link_can_torque(upr_app_t *app)
 {
     const upr_app_out_t *o = &app->out;
     const uint8_t ctr = (uint8_t)(app->sample.idx % UPR_E2E_COUNTER_MOD);
     uint8_t f[8];
-    {
-        struct upright_torque_t m;
-        (void)upright_torque_init(&m);
-        m.sample_ctr = ctr;
-        m.tau = torque_raw(o->tau_nm);
-        (void)upright_torque_pack(f, &m, sizeof f);
-        upr_e2e_protect(UPR_CAN_TORQUE_DATA_ID, app->tx_counter[TX_TORQUE], f, UPR_CAN_TORQUE_DLC);
-        app->tx_counter[TX_TORQUE] = (uint8_t)((app->tx_counter[TX_TORQUE] + 1u) % UPR_E2E_COUNTER_MOD);
-        upr_hal_can_send(UPR_CAN_TORQUE_ID, f, UPR_CAN_TORQUE_DLC);
-    }
+    send_torque(app, ctr, o->tau_nm);
     if (app->replies % PARTS_EVERY == 0u) {
         struct upright_torque_parts_t m;
         (void)upright_torque_parts_init(&m);
@@ -142,7 +146,17 @@ static void can_sensor(upr_app_t *app, const uint8_t *data)
     s.sum_heel = (int32_t)m.fh_sum + 65536;
     s.age_us = (uint16_t)(m.age_ms * 1000u);
     s.link = UPR_LINK_CAN;
-    upr_app_on_sample(app, &s);
+    {
+        const uint32_t replies = app->replies;
+        upr_app_on_sample(app, &s);
+        if (app->cfg.lockstep && !app->cfg.sim_clock && app->replies == replies) {
+            /* lockstep: every SENSOR that passed E2E is answered; one the checks
+             * rejected (range, glitch, age, a stuck channel) with the motor
+             * command in force, which such a sample does not change */
+            send_torque(app, (uint8_t)s.idx, app->motor_nm);
+            app->replies++;
+        }
+    }
 }
 
 /* SENSOR_CELLS_A/B: the raw cells, at a twentieth of the rate, for what

@@ -144,7 +144,8 @@ void upr_app_set_state(upr_app_t *app, upr_state_t s, upr_fault_t cause)
                                 : cause == UPR_FAULT_BUS_OFF ? "FAULT: CAN bus-off"
                                 : cause == UPR_FAULT_PORT    ? "FAULT: the board's own check failed"
                                                              : "FAULT: control loop overrun");
-        upr_link_mav_health(app, now); /* the cause, before the node may go silent */
+        upr_link_mav_health(app, now);    /* the cause, before the node may go silent */
+        upr_link_can_heartbeat(app, now); /* and on CAN, whose HEARTBEAT carries it */
     } else if (s != UPR_STATE_ACTIVE) {
         upr_app_motor(app, 0.0f);
     }

@@ -860,12 +860,22 @@ static void test_e2e_profile1_statuses_and_error_counter(void **s)
 static void test_out_of_range_samples_rejected_and_do_not_feed_the_watchdog(void **s)
 {
     int k;
+    size_t torques;
     (void)s;
     setup_armed();
+    torques = count_id(UPR_CAN_TORQUE_ID);
     for (k = 0; k < 19; k++) {
         can_sample(0.0, 5.4, 40.0); /* 20 N per heel cell: the ADC's rail */
     }
     assert_int_equal(app.health.rej_range, 19);
+    /* lockstep: each rejected sample is still answered, with the command in force */
+    assert_int_equal(count_id(UPR_CAN_TORQUE_ID), torques + 19);
+    {
+        struct upright_torque_t t;
+        upright_torque_unpack(&t, last_id(UPR_CAN_TORQUE_ID)->data, UPR_CAN_TORQUE_DLC);
+        assert_int_equal(t.sample_ctr, 19 % 15); /* the rejected frame's own counter (setup's was 0) */
+        assert_true(fabs(t.tau * 1e-4 - g_hal.motor_nm) < 1e-4);
+    }
     assert_int_equal(app.samples_ok, 1);
     assert_int_equal(app.state, UPR_STATE_ACTIVE);
     can_sample(0.0, 5.4, 40.0);
@@ -937,6 +947,14 @@ static void test_stuck_loadcell_is_stale_after_n(void **s)
     assert_int_equal(app.fault, UPR_FAULT_STALE);
     assert_int_equal(app.health.stale_events, 1);
     assert_true(g_hal.motor_nm == 0.0f);
+    {
+        /* the cause goes out at once on CAN too, in a HEARTBEAT, not a second later */
+        struct upright_heartbeat_t hb;
+        assert_non_null(last_id(UPR_CAN_HEARTBEAT_ID));
+        upright_heartbeat_unpack(&hb, last_id(UPR_CAN_HEARTBEAT_ID)->data, 8);
+        assert_int_equal(hb.fault_cause, UPR_FAULT_STALE);
+        assert_int_equal(hb.state, UPR_STATE_FAULT);
+    }
     can_command(UPR_CMD_CLEAR_FAULT); /* refused: a loadcell stuck */
     assert_int_equal(app.state, UPR_STATE_FAULT);
 

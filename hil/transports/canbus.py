@@ -137,6 +137,13 @@ class CanTransport(Transport):
             return
         if name in self.codec.host_to_node:
             return  # host-to-node frames seen on the bus
+        if name == "HEARTBEAT":  # no E2E; its fault cause (sent at once on a FAULT, and each second)
+            self.counters.received += 1
+            cause = int(f["FAULT_CAUSE"])
+            if cause and (not self.fault_causes or self.fault_causes[-1] != cause):
+                self.fault_causes.append(cause)
+            self.health["fault_cause"] = cause
+            return
         if e2e == "crc":
             self.counters.rejected += 1
             return

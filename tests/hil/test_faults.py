@@ -6,6 +6,7 @@ on vcan (the vcan tier); negative controls (the same scenario on a node
 whose check is switched off by a parameter must fail); and the loader's
 errors for bad [[faults]] tables."""
 
+import dataclasses
 import json
 import tomllib
 from pathlib import Path
@@ -39,9 +40,12 @@ NEGATIVE = {
     # the anti-windup is the library's, and no parameter switches it off: the in-process
     # controller without it must fail (test_saturation_release_fails_without_anti_windup)
     "saturation_release": None,
-    # over CAN: a watchdog shorter than the 5-frame gap (the node's own clock, about 1.5 ms
-    # a tick on the emulated vcan tier) must FAULT where none is allowed
-    "can_frames": {"WDG_MS": 3},
+    # over CAN no parameter switches the E2E and length checks off (their mutants are
+    # killed by the firmware tests), and the node's own clock makes a short watchdog
+    # fail at the ARM, not at the gaps; so the control shows that the counts are the
+    # damage's: the same schedule with every damaged frame sent intact (twice) must fail
+    "can_frames": "intact",
+    "can_stuck_cell": {"STUCK_N": 0},  # no stuck-value check: the sums alone never show it
 }
 CAN_LINKS = ("sil-socketcan", "ext-socketcand")
 
@@ -79,7 +83,9 @@ def test_fault_scenario(name, link, tmp_path):
         counts = {k: v for k, v in s["dut_status"].get("rejects", {}).items()}
         out = Path(__file__).resolve().parents[2] / "build" / "vcan"
         out.mkdir(parents=True, exist_ok=True)
-        (out / f"{name}.json").write_text(json.dumps({"link": link, "rejects": counts, "torque_steps": steps}) + "\n")
+        checks = sorted({f"{c['check']}: {c['measured']}" for r in s["faults"] for c in r["checks"]})
+        rec = {"link": link, "rejects": counts, "worst_torque_step": max(steps, default=""), "checks": checks}
+        (out / f"{name}.json").write_text(json.dumps(rec) + "\n")
         return
     if link not in PLACEMENTS:
         pytest.skip(f"frame and node faults run over serial (SIL, PIL), not {link}")
@@ -100,7 +106,11 @@ def test_fault_scenario_fails_on_a_node_without_the_check(name, link, tmp_path):
     if on_can(name) != (link in CAN_LINKS) or link not in ("sil-serial",) + CAN_LINKS:
         pytest.skip(f"the negative control of {name} runs on {'CAN' if on_can(name) else 'sil-serial'}")
     o = overrides(link) if link in CAN_LINKS else {}
-    sc = scn.load(FAULT_DIR / f"{name}.toml", {**o, "dut.params": NEGATIVE[name]})
+    if NEGATIVE[name] == "intact":
+        sc = scn.load(FAULT_DIR / f"{name}.toml", o)
+        sc.faults = [dataclasses.replace(f, kind="duplicate") if f.kind == "corrupt" else f for f in sc.faults]
+    else:
+        sc = scn.load(FAULT_DIR / f"{name}.toml", {**o, "dut.params": NEGATIVE[name]})
     s = runner.run(sc, tmp_path, progress=False, figure=False)
     assert not s["as_expected"], s["faults"]
 
