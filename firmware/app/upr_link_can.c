@@ -51,10 +51,10 @@ void upr_link_can_torque(upr_app_t *app)
 {
     const upr_app_out_t *o = &app->out;
     const uint8_t ctr = (uint8_t)(app->sample.idx % UPR_E2E_COUNTER_MOD);
-    uint8_t f[8];
     send_torque(app, ctr, o->tau_nm);
     if (app->replies % PARTS_EVERY == 0u) {
         struct upright_torque_parts_t m;
+        uint8_t f[8];
         (void)upright_torque_parts_init(&m);
         m.sample_ctr = ctr;
         m.tau_theta = torque_raw(o->tau_theta_nm);
