@@ -3,8 +3,9 @@
  * runs it, between two marker calls: a MAVLink UPR_SENSOR_SAMPLE frame
  * handed to upr_app_serial_rx (framing, CRC, sequence, guard, step, the
  * UPR_TORQUE reply encoded) then upr_app_poll; and the same over CAN, the
- * two sensor frames through upr_app_can_rx (DBC decode, E2E, guard, step,
- * the torque frames encoded) then upr_app_poll. Lockstep and ACTIVE, fixed
+ * SENSOR frame through upr_app_can_rx (DBC decode, E2E, guard, step, the
+ * TORQUE frame encoded, and on the tick in ten TORQUE_PARTS too) then
+ * upr_app_poll. Lockstep and ACTIVE, fixed
  * point, nominal inputs. The HAL here is a stub (named upr_hal_*, and left
  * out of the count with the harness): what a board's UART or CAN driver
  * costs is the port's, not the app's.
