@@ -18,6 +18,7 @@ tests=(tests/hil/test_scenarios.py tests/hil/test_faults.py::test_fault_scenario
   tests/hil/test_faults.py::test_fault_scenario_fails_on_a_node_without_the_check)
 # VCAN_K="expr": only the tests pytest -k selects (a developer's shortcut; make test runs all)
 [ -n "${VCAN_K:-}" ] && tests+=(-k "$VCAN_K")
+rm -f build/vcan/*.json # the figures printed at the end are this run's
 if ip link show vcan0 >/dev/null 2>&1 || { [ "$(id -u)" = 0 ] && modprobe vcan 2>/dev/null && ip link add dev vcan0 type vcan 2>/dev/null && ip link set up vcan0; }; then
   echo "vcan: host kernel has vcan0: SIL firmware and harness on the host"
   UPRIGHT_HIL=sil-socketcan .venv/bin/python -m pytest -q -p no:cacheprovider "${tests[@]}"
@@ -36,11 +37,21 @@ port=$(.venv/bin/python -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1
 out=$(mktemp -d /tmp/upright-vcan.XXXXXX)
 echo "vcan: the host kernel has no CAN: booting $kernel under virtme-ng (TCG); vcan0 in the guest, bridge on 127.0.0.1:$port"
 export PATH="$PWD/.venv/bin:$PATH"
-vng --run "$kernel" --disable-kvm --cpus 2 --memory 1G --rwdir="$out" \
+# setsid: vng, virtme-run and QEMU in a process group of their own, which the
+# cleanup ends whole (killing vng alone once left QEMU running for an hour)
+setsid vng --run "$kernel" --disable-kvm --cpus 2 --memory 1G --rwdir="$out" \
   --qemu-opts="-device virtio-serial-pci -chardev socket,id=uprcan,host=127.0.0.1,port=$port,server=on,wait=off,nodelay=on -device virtserialport,chardev=uprcan,name=upr.can" \
   --exec "tools/vcan_guest.sh $out" > "$out/console.log" 2>&1 &
 vng_pid=$!
-cleanup() { touch "$out/stop"; sleep 2; kill "$vng_pid" 2>/dev/null; pkill -P "$vng_pid" 2>/dev/null; wait "$vng_pid" 2>/dev/null; }
+cleanup() {
+  touch "$out/stop" # the guest's script sees it and powers the guest off
+  for _ in $(seq 1 40); do kill -0 "$vng_pid" 2>/dev/null || break; sleep 0.25; done
+  kill -TERM -- "-$vng_pid" 2>/dev/null
+  sleep 0.5
+  kill -KILL -- "-$vng_pid" 2>/dev/null
+  wait "$vng_pid" 2>/dev/null
+  return 0
+}
 trap cleanup EXIT
 for _ in $(seq 1 600); do
   [ -e "$out/ready" ] && break
