@@ -29,7 +29,7 @@ from rig_sim.rig import Rig
 
 from . import faults as fl
 from . import proto
-from .dut import Dut, make_dut
+from .dut import Dut, make_dut, param_in_force
 from .inproc import InprocDut
 from .scenario import Scenario, to_dict
 from .transports import DutExited, LinkError, MavlinkTransport, Reply, Transport
@@ -646,7 +646,7 @@ def _report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[st
                 STATE_FAULT,
                 STATE_ACTIVE,
                 proto.STATE_IDLE,
-                float(sc.dut.params.get("TAU_LIMIT", sc.controller.torque_limit_nm)),
+                param_in_force(sc, "TAU_LIMIT", sc.controller.torque_limit_nm),
             )
             if len(t)
             else []
