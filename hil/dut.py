@@ -31,8 +31,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def param_in_force(sc: Scenario, name: str, derived: float) -> float:
     """What a node runs with for one parameter: the scenario's `[dut] params`
-    over what the harness derives (firmware_params applies the same rule to
-    every parameter; the run's checks read their limits through here)."""
+    over what the harness derives. The run's checks read their limits through
+    here; firmware_params applies the same rule to the whole set at once."""
     return float(sc.dut.params.get(name, derived))
 
 
@@ -84,8 +84,7 @@ def firmware_params(sc: Scenario, rig: Rig, sim_clock: bool = False) -> dict[str
         # the stuck-value check would call that STALE, so it is off there.
         "STUCK_N": 100.0 if r.loadcell.noise_n >= 2 * rig.calibration.n_per_count else 0.0,
     }
-    out = {k: param_in_force(sc, k, v) for k, v in out.items()}  # [dut] params: the scenario's own word
-    out.update({k: float(v) for k, v in sc.dut.params.items() if k not in out})
+    out.update({k: float(v) for k, v in sc.dut.params.items()})  # [dut] params: the scenario's own word
     # every other parameter at the table's default: a node flashed with other values
     # then still runs exactly this scenario
     table = params.table()

@@ -68,6 +68,8 @@ import upright_lib
 from rig_sim.config import ConfigError, fill
 from rig_sim.rig import Rig, Sample
 
+from .transports.base import Transport
+
 FRAME_KINDS = ("drop", "duplicate", "reorder", "delay", "corrupt")
 SENSOR_KINDS = ("stuck", "saturate", "offset", "gain", "glitch", "out_of_range", "nan")
 BUS_KINDS = ("bus_off", "error_passive")
@@ -245,10 +247,9 @@ class Injector:
         self.frames_from, self.frames_until = 1 << 62, -(1 << 62)  # the frame faults' span so far, in ticks
         self.delayed: list[tuple[int, bytes]] = []  # (due tick, raw bytes)
         self.swap: bytes | None = None  # reorder: the frame waiting for the next one
-        # where a corruption lands in the link's frame: the bytes a bit flip may hit
-        # [lo, len + hi_from_end), and the CRC's byte (MAVLink: payload, CRC last;
-        # CAN: bytes 1.., the E2E CRC first); the transport says (Transport.frame_layout)
-        self.layout: tuple[int, int, int] = (10, -2, -1)
+        # where a corruption lands in the link's frame: the link's own layout
+        # (Transport.frame_layout; the runner sets the link's), MAVLink's by default
+        self.layout: tuple[int, int, int] = Transport.frame_layout
         self.events: list[tuple[float, str, str]] = []  # (t_s, kind, what)
         self.hold_ends: list[int] = []  # the end ticks of the holds in force
         self.commands: dict[
