@@ -73,12 +73,6 @@ Q_INLINE int32_t rshift_round(int64_t x, unsigned s)
     return sat32(asr_i64(q, 1u));
 }
 
-/* upr_mul_shift_sat(a, b, s) for 1 <= s <= 62. */
-Q_INLINE int32_t mul_round(int32_t a, int32_t b, unsigned s)
-{
-    return rshift_round(mul_i64(a, b), s);
-}
-
 int32_t upr_sat_i32(int64_t x)
 {
     return sat32(x);
@@ -148,7 +142,8 @@ static bool make_gain(uint64_t num, uint64_t den, upr_qgain_t *g)
     uint64_t q = 0u;
     unsigned s;
     g->m = 0;
-    g->shift = 0u;
+    g->half = 1;
+    g->shift = 33u; /* a zero gain: gain_apply's short path gives 0 */
     if (num == 0u) {
         return true;
     }
@@ -172,13 +167,114 @@ static bool make_gain(uint64_t num, uint64_t den, upr_qgain_t *g)
     }
     g->m = (int32_t)q;
     g->shift = (uint8_t)s;
+    g->half = s > 32u ? (int32_t)1 << (s - 33u) : 0;
     return true;
 }
 
-/* value * x for a folded gain: make_gain leaves shift in 0..62. */
-Q_INLINE int32_t gain_apply(upr_qgain_t g, int32_t x)
+/* A signed gain num/den (|num| < 2^62, den > 0): make_gain on the magnitude,
+ * the sign on m. */
+static bool make_gain_signed(int64_t num, uint64_t den, upr_qgain_t *g)
 {
-    return g.shift == 0u ? sat32(mul_i64(g.m, x)) : mul_round(g.m, x, g.shift);
+    const bool neg = num < 0;
+    const uint64_t un = neg ? (uint64_t)0 - (uint64_t)num : (uint64_t)num;
+    if (!make_gain(un, den, g)) {
+        return false;
+    }
+    if (neg) {
+        g->m = -g->m;
+    }
+    return true;
+}
+
+/* The step's terms: every product, the rate estimate and tau_theta stay
+ * within +-Q_TERM_MAX, so that a sum or difference of two fits int32. */
+#define Q_TERM_MAX ((int32_t)0x3FFFFFFF)
+
+/* -lim <= x <= lim, for 0 <= lim <= 2^30: one addition and one unsigned comparison */
+Q_INLINE bool within(int32_t x, int32_t lim)
+{
+    return (uint32_t)x + (uint32_t)lim <= 2u * (uint32_t)lim;
+}
+
+Q_INLINE bool is_term(int32_t x)
+{
+    return within(x, Q_TERM_MAX);
+}
+
+Q_INLINE int32_t clamp_term(int32_t x)
+{
+    return x > Q_TERM_MAX ? Q_TERM_MAX : x < -Q_TERM_MAX ? -Q_TERM_MAX : x;
+}
+
+/* floor(x 2^-s) for 0 <= s < 32, never shifting a negative value; one ASR. */
+Q_INLINE int32_t asr_i32(int32_t x, unsigned s)
+{
+    return x < 0 ? ~(~x >> s) : x >> s;
+}
+
+/* A folded gain's shift below 33 (a gain of 1/4 LSB per LSB or more): the
+ * 64-bit product shifted, rounded half up. Of the default controller's
+ * products only the rate's 1/dt takes it. */
+Q_NOINLINE int64_t wide_round(int64_t p, unsigned s)
+{
+    if (s == 0u) {
+        return p;
+    }
+    /* |p| < 2^62 and 2^(s-1) <= 2^31: the sum cannot overflow */
+    return asr_i64(p + ((int64_t)1 << (s - 1u)), s);
+}
+
+/* The rate's 1/dt (a gain of 0.31 or more: dt <= 0.1 s), whose result
+ * spans the whole Q8.23 range: the 64-bit product shifted, rounded half up,
+ * saturated to int32. */
+Q_INLINE int32_t gain_apply_rate(upr_qgain_t g, int32_t x)
+{
+    return sat32(wide_round(mul_i64(g.m, x), g.shift));
+}
+
+/* The rate dtheta / dt, as gain_apply_rate gives it. A dtheta that fits
+ * int32 shifted left by k = 32 - shift (up to 62.5 rad/s at 1 ms) takes
+ * the high word of the product, rounded by the low word's top bit:
+ * floor((m dtheta 2^k + 2^31) 2^-32) = floor((m dtheta + 2^(shift-1)) 2^-shift),
+ * below 2^30 in magnitude, so without saturation. */
+Q_INLINE int32_t rate_of(const upr_controller_q_t *ctl, int32_t dtheta)
+{
+    if (dtheta <= ctl->rate_fast_max && dtheta >= -ctl->rate_fast_max) {
+        const int64_t p = mul_i64(ctl->rate_scale.m, dtheta * ((int32_t)1 << ctl->rate_pre));
+        return (int32_t)asr_i64(p, 32u) + (int32_t)((uint32_t)p >> 31);
+    }
+    return gain_apply_rate(ctl->rate_scale, dtheta);
+}
+
+/* value * x for a folded gain, rounded half up: floor(v + 1/2), within 1/2
+ * LSB, as the products' ties-away rounding was. A shift above 32 (a gain
+ * below 1/4 LSB per LSB: each of the default controller's but the rate's)
+ * is the product's high word and one 32-bit shift: with p = hi 2^32 + lo and t = shift - 32 >= 1,
+ * floor((p + 2^(shift-1)) 2^-shift) = floor((hi + 2^(t-1)) 2^-t), since the
+ * low word adds less than one to an integer numerator. It cannot overflow
+ * (|m x| <= 2^62, so |hi| <= 2^30, and 2^(t-1) <= 2^29), and the result is
+ * a term (within [-2^29, 3 2^28]) without saturation. On the Cortex-M4:
+ * SMULL, ADD, ASR. */
+Q_INLINE int32_t gain_apply_in(upr_qgain_t g, int32_t x, bool fast)
+{
+    const int64_t p = mul_i64(g.m, x);
+    if (fast || g.shift > 32u) {
+        return asr_i32((int32_t)asr_i64(p, 32u) + g.half, (unsigned)g.shift - 32u);
+    }
+    {
+        const int64_t q = wide_round(p, g.shift); /* a term: saturated to one */
+        return q > Q_TERM_MAX ? Q_TERM_MAX : q < -Q_TERM_MAX ? -Q_TERM_MAX : (int32_t)q;
+    }
+}
+
+/* alpha * diff for the rate filter, |diff| < 2^31 and alpha <= 1: as
+ * gain_apply_in, but never saturated (|alpha diff| < 2^31 fits int32). */
+Q_INLINE int32_t filter_step(upr_qgain_t g, int32_t diff, bool fast)
+{
+    if (fast || g.shift > 32u) {
+        return gain_apply_in(g, diff, true);
+    }
+    return (int32_t)wide_round(mul_i64(g.m, diff), g.shift);
 }
 
 upr_controller_def_q_t upr_default_controller_def_q(void)
@@ -243,7 +339,7 @@ static upr_err_t validate(const upr_controller_def_q_t *d)
     if (d->gravity_mps2 <= 0) {
         return UPR_ERR_GRAVITY;
     }
-    if (d->torque_limit_nm <= 0) {
+    if (d->torque_limit_nm <= 0 || d->torque_limit_nm > Q_TERM_MAX) {
         return UPR_ERR_TORQUE_LIMIT;
     }
     if (d->theta_limit_rad <= 0 || d->theta_limit_rad > Q_PI_2_QANG) {
@@ -292,6 +388,7 @@ upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_de
         return UPR_ERR_NULL;
     }
     ctl->ready = false;
+    ctl->fast = false;
     if (def == NULL) {
         return UPR_ERR_NULL;
     }
@@ -327,8 +424,14 @@ upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_de
         ctl->tau_f_max_sum = (int32_t)tmp;
     }
     /* rate [Q8.23] = dtheta [Q3.28] / dt = dtheta * 1e6 / (dt_us * 2^5). */
-    if (!make_gain(1000000u, (uint64_t)def->dt_us << 5, &ctl->rate_scale)) {
-        return UPR_ERR_DT;
+    if (!make_gain(1000000u, (uint64_t)def->dt_us << 5, &ctl->rate_scale) || ctl->rate_scale.shift == 0u ||
+        ctl->rate_scale.shift > 32u) {
+        return UPR_ERR_DT; /* 1/dt in [10, 10^6] /s: a shift in [16, 32] */
+    }
+    {
+        const unsigned k = 32u - (unsigned)ctl->rate_scale.shift; /* 0..31 */
+        ctl->rate_pre = (uint8_t)k;
+        ctl->rate_fast_max = (int32_t)((1u << (31u - k)) - 1u);
     }
     /* alpha = x / (1 + x), x = 2 pi fc dt = 2pi_q24 * fc_q16 * dt_us / (2^40 * 1e6). */
     {
@@ -342,6 +445,13 @@ upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_de
         }
         ctl->rate_alpha_q30 = (int32_t)tmp;
     }
+    /* The step's products as folded gains (gain_apply): K_p Q15.16 x angle
+     * Q3.28 -> torque Q15.16, K_d Q15.16 x rate Q8.23 -> Q15.16, alpha Q1.30. */
+    if (!make_gain((uint64_t)def->kp, (uint64_t)1 << 28, &ctl->kp_g) ||
+        !make_gain((uint64_t)def->kd, (uint64_t)1 << 23, &ctl->kd_g) ||
+        !make_gain((uint64_t)ctl->rate_alpha_q30, (uint64_t)1 << 30, &ctl->alpha_g)) {
+        return UPR_ERR_RANGE; /* cannot happen for validated fields: each ratio is below 2^8 */
+    }
     /* Integrand (30), (31) with (6) folded:
      * e = F_H - F_T - r (F_H + F_T) + 2 l_G m g / (l_T + l_H),  r = (l_T - l_H)/(l_T + l_H). */
     if (def->compensate_asymmetry) {
@@ -352,6 +462,9 @@ upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_de
             return UPR_ERR_FOOT_MASS;
         }
         ctl->asym_ratio_q30 = ratio_q30(def->toe_m - def->heel_m, span);
+        if (!make_gain_signed(ctl->asym_ratio_q30, (uint64_t)1 << 30, &ctl->asym_g)) {
+            return UPR_ERR_RANGE; /* |r| < 1: cannot fail */
+        }
         /* 2 * (l_G/span)[Q30] * weight[Q16] -> Q10: shift 30 + 6 - 1 */
         bias = upr_mul_shift_sat(ratio_q30(def->foot_com_m, span), weight_q16, 35u);
         if (abs_i32(bias) > Q_FORCE_MAX_LIMIT) {
@@ -360,6 +473,7 @@ upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_de
         ctl->e_bias_n = bias;
     } else {
         ctl->asym_ratio_q30 = 0;
+        (void)make_gain(0u, 1u, &ctl->asym_g);
         ctl->e_bias_n = 0;
     }
     /* The options: m g; 2 h_ankle / span; 2 h_foot m g / span (Q16 products, then Q10). */
@@ -374,6 +488,9 @@ upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_de
             return UPR_ERR_RANGE;
         }
     }
+    ctl->fast = ctl->kp_g.shift > 32u && ctl->kd_g.shift > 32u && ctl->alpha_g.shift > 32u && ctl->asym_g.shift > 32u &&
+                ctl->kf_dt.shift > 32u && !def->compensate_slope && def->ankle_height_m == 0 &&
+                def->foot_com_height_m == 0;
     ctl->ready = true;
     upr_controller_reset_q(ctl);
     return UPR_OK;
@@ -452,22 +569,20 @@ static int32_t force_error_full(const upr_controller_q_t *ctl, upr_qang_t theta,
 }
 
 /* The step's integrand: force_error_full's result, for inputs the step has
- * validated (|F| <= force_max <= 2^28). Without the options (a slope, heights)
- * every term fits int32: |F_H - F_T| <= 2^29, |r (F_H + F_T)| <= 2^29 and
- * |bias| <= 2^28, so the sum stays below 2^31 and needs no saturation. */
+ * validated (|F| <= force_max <= 2^28), as a term (|e| <= Q_TERM_MAX, so
+ * that the integrator's sum fits int32). Without the options (a slope,
+ * heights) it is one without saturation: (1 - r) F_H - (1 + r) F_T is at
+ * most 2 force_max <= 2^29 for |r| < 1, the product's rounding and r's
+ * adds at most 1, and |bias| <= 2^28: 3 2^28 + 1 in all. */
 Q_INLINE int32_t force_error(const upr_controller_q_t *ctl, upr_qang_t theta, upr_qforce_t f_toe_n,
-                             upr_qforce_t f_heel_n)
+                             upr_qforce_t f_heel_n, bool fast)
 {
     const upr_controller_def_q_t *d = &ctl->def;
-    int32_t e;
-    if (d->compensate_slope || d->ankle_height_m > 0 || d->foot_com_height_m > 0) {
-        return force_error_full(ctl, theta, f_toe_n, f_heel_n);
+    if (!fast && (d->compensate_slope || d->ankle_height_m > 0 || d->foot_com_height_m > 0)) {
+        return clamp_term(force_error_full(ctl, theta, f_toe_n, f_heel_n));
     }
-    e = f_heel_n - f_toe_n;
-    if (d->compensate_asymmetry) {
-        e = e - mul_round(ctl->asym_ratio_q30, f_heel_n + f_toe_n, 30u) + ctl->e_bias_n;
-    }
-    return e;
+    /* (16) is (30) with r = 0 and no bias: init leaves both 0 without the compensation */
+    return f_heel_n - f_toe_n - gain_apply_in(ctl->asym_g, f_heel_n + f_toe_n, fast) + ctl->e_bias_n;
 }
 
 upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qang_t theta_rad, upr_qforce_t f_toe_n,
@@ -479,26 +594,25 @@ upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qang_t th
     return force_error_full(ctl, theta_rad, f_toe_n, f_heel_n);
 }
 
-upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_t *in)
+/* The step, for a ready ctl. `fast` is a constant at each of the two calls
+ * below: one source, compiled twice, once for a controller whose products
+ * all take gain_apply's short path and that has no options (ctl->fast,
+ * which init decides), where every test of a gain's shift folds away. */
+Q_INLINE upr_output_q_t step_body(upr_controller_q_t *ctl, const upr_input_q_t *in, bool fast)
 {
     upr_output_q_t out = { 0, 0, 0, 0, 0, 0, 0u };
-    const upr_controller_def_q_t *d;
+    const upr_controller_def_q_t *d = &ctl->def;
     int32_t e;
-    int64_t sum;
+    int32_t sum;
     int32_t tau_force;
-    int64_t tau_unsat;
+    int32_t tau_unsat;
 
-    if (ctl == NULL || in == NULL || !ctl->ready) {
-        out.flags = UPR_FLAG_NOT_INIT;
-        return out;
-    }
-    d = &ctl->def;
     out.tau_f_sum = ctl->tau_f_sum;
     out.theta_dot_radps = ctl->theta_dot_radps;
 
     /* 1. Input validation. */
-    if (in->theta_rad > Q_PI_2_QANG || in->theta_rad < -Q_PI_2_QANG || in->f_toe_n > d->force_max_n ||
-        in->f_toe_n < -d->force_max_n || in->f_heel_n > d->force_max_n || in->f_heel_n < -d->force_max_n) {
+    if (!within(in->theta_rad, Q_PI_2_QANG) || !within(in->f_toe_n, d->force_max_n) ||
+        !within(in->f_heel_n, d->force_max_n)) {
         out.flags |= UPR_FLAG_RANGE;
     }
     if (in->age_ticks > d->max_age_ticks) {
@@ -529,16 +643,21 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
         const int32_t dtheta = in->theta_rad - ctl->theta_prev_rad;
         /* over a gap, the difference spans 1 + skipped periods (an integer
          * division, rounding toward zero; none in the usual case) */
-        const int32_t raw = ctl->skipped_ticks == 0u
-                                ? gain_apply(ctl->rate_scale, dtheta)
-                                : gain_apply(ctl->rate_scale, dtheta) / (int32_t)(1u + ctl->skipped_ticks);
-        const int64_t diff = (int64_t)raw - (int64_t)ctl->theta_dot_radps;
-        /* |diff| < 2^32 and alpha <= 2^30; a difference inside int32 (any
-         * usual one) takes the 32 x 32 product */
-        const int32_t step = (diff >= -INT32_MAX && diff <= INT32_MAX)
-                                 ? mul_round(ctl->rate_alpha_q30, (int32_t)diff, 30u)
-                                 : rshift_round((int64_t)ctl->rate_alpha_q30 * diff, 30u);
-        ctl->theta_dot_radps = sat32((int64_t)ctl->theta_dot_radps + step);
+        const int32_t raw =
+            ctl->skipped_ticks == 0u ? rate_of(ctl, dtheta) : rate_of(ctl, dtheta) / (int32_t)(1u + ctl->skipped_ticks);
+        if (is_term(raw) && is_term(ctl->theta_dot_radps)) {
+            /* both terms: the difference fits int32, and the update, a convex
+             * combination of the two (alpha <= 1), moves past neither but by
+             * its rounding, so it fits too */
+            ctl->theta_dot_radps += filter_step(ctl->alpha_g, raw - ctl->theta_dot_radps, fast);
+        } else {
+            /* |diff| < 2^32 and alpha <= 1 */
+            const int64_t diff = (int64_t)raw - (int64_t)ctl->theta_dot_radps;
+            const int32_t step = (diff >= -INT32_MAX && diff <= INT32_MAX)
+                                     ? filter_step(ctl->alpha_g, (int32_t)diff, false)
+                                     : rshift_round((int64_t)ctl->rate_alpha_q30 * diff, 30u);
+            ctl->theta_dot_radps = sat32((int64_t)ctl->theta_dot_radps + step);
+        }
     } else {
         ctl->theta_dot_radps = 0;
         ctl->primed = true;
@@ -548,7 +667,7 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
     out.theta_dot_radps = ctl->theta_dot_radps;
 
     /* 4. Integrand of (16) or (30). */
-    e = force_error(ctl, in->theta_rad, in->f_toe_n, in->f_heel_n);
+    e = force_error(ctl, in->theta_rad, in->f_toe_n, in->f_heel_n, fast);
     out.error_n = e;
 
     if (ctl->latched != 0u) {
@@ -556,24 +675,22 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
         return out;
     }
 
-    /* 5. PD (12), integrator with anti-windup, PDF (17). */
-    {
-        const int64_t p = (int64_t)mul_round(d->kp, d->theta_d_rad - in->theta_rad, 28u);
-        const int64_t dd = (int64_t)mul_round(d->kd, ctl->theta_dot_radps, 23u);
-        out.tau_theta_nm = sat32(p - dd);
-    }
-    sum = (int64_t)ctl->tau_f_sum + (int64_t)e;
+    /* 5. PD (12), integrator with anti-windup, PDF (17). Every product is a
+     * term (|x| <= Q_TERM_MAX = 2^30 - 1), and so is tau_theta, so that
+     * tau_theta + K_f tau_f fits int32. torque_limit is at most 2^30 LSB. */
+    out.tau_theta_nm = clamp_term(gain_apply_in(ctl->kp_g, d->theta_d_rad - in->theta_rad, fast) -
+                                  gain_apply_in(ctl->kd_g, ctl->theta_dot_radps, fast));
+    sum = ctl->tau_f_sum + e; /* |sum| <= 2^30 + |e|, and e is a term: int32 */
     if (d->kf == 0) {
         ctl->tau_f_sum = 0;
         tau_force = 0;
     } else {
-        const int32_t sum32 = sat32(sum);
-        const int32_t tau_force_new = gain_apply(ctl->kf_dt, sum32);
+        const int32_t tau_force_new = gain_apply_in(ctl->kf_dt, sum, fast);
+        const int32_t unsat = out.tau_theta_nm + tau_force_new;
         bool held = false;
-        tau_unsat = (int64_t)out.tau_theta_nm + (int64_t)tau_force_new;
         /* the integrand pushes the torque up when K_f e > 0 */
         const int32_t push = (d->kf > 0) ? e : -e;
-        if ((tau_unsat > d->torque_limit_nm && push > 0) || (tau_unsat < -d->torque_limit_nm && push < 0)) {
+        if ((unsat > d->torque_limit_nm && push > 0) || (unsat < -d->torque_limit_nm && push < 0)) {
             sum = ctl->tau_f_sum; /* conditional integration */
             out.flags |= UPR_FLAG_INT_FROZEN;
             held = true;
@@ -582,16 +699,15 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
             sum = ctl->tau_f_max_sum;
             out.flags |= UPR_FLAG_INT_CLAMPED;
             held = true;
-        } else if (sum <= -(int64_t)ctl->tau_f_max_sum) {
-            sum = -(int64_t)ctl->tau_f_max_sum;
+        } else if (sum <= -ctl->tau_f_max_sum) {
+            sum = -ctl->tau_f_max_sum;
             out.flags |= UPR_FLAG_INT_CLAMPED;
             held = true;
         }
-        ctl->tau_f_sum = (int32_t)sum; /* within +-tau_f_max_sum < 2^31 */
-        /* a sum that was neither held nor clamped is sum32 (|sum| < 2^30) */
-        tau_force = held ? gain_apply(ctl->kf_dt, ctl->tau_f_sum) : tau_force_new;
+        ctl->tau_f_sum = sum; /* within +-tau_f_max_sum <= 2^30 */
+        tau_force = held ? gain_apply_in(ctl->kf_dt, ctl->tau_f_sum, fast) : tau_force_new;
     }
-    tau_unsat = (int64_t)out.tau_theta_nm + (int64_t)tau_force;
+    tau_unsat = out.tau_theta_nm + tau_force;
     if (tau_unsat > d->torque_limit_nm) {
         out.tau_nm = d->torque_limit_nm;
         out.flags |= UPR_FLAG_SATURATED;
@@ -599,9 +715,19 @@ upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_
         out.tau_nm = -d->torque_limit_nm;
         out.flags |= UPR_FLAG_SATURATED;
     } else {
-        out.tau_nm = (int32_t)tau_unsat;
+        out.tau_nm = tau_unsat;
     }
     out.tau_force_nm = tau_force;
     out.tau_f_sum = ctl->tau_f_sum;
     return out;
+}
+
+upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_t *in)
+{
+    if (ctl == NULL || in == NULL || !ctl->ready) {
+        upr_output_q_t out = { 0, 0, 0, 0, 0, 0, 0u };
+        out.flags = UPR_FLAG_NOT_INIT;
+        return out;
+    }
+    return ctl->fast ? step_body(ctl, in, true) : step_body(ctl, in, false);
 }

@@ -1,6 +1,7 @@
 /* Fixed-point variant: saturating helpers, the exact integrator, and the
  * same safety behaviour as the float variant. */
 #include <limits.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "suites.h"
@@ -298,6 +299,134 @@ static void test_skip_differentiates_over_the_gap(void **state)
     upr_controller_skip_q(NULL, 1u);
 }
 
+/* ------------------------------------------------------------------------
+ * The step's products against plain int64 arithmetic: each folded gain
+ * (value m 2^-shift) applied as floor((m x + 2^(shift-1)) 2^-shift), a
+ * product saturated to +-(2^30 - 1), the rate saturated to int32. Checked
+ * bit for bit, every step, on random controllers that take the step's short
+ * form (ctl.fast) and the general one, through falls, jumps of theta that
+ * leave the rate's short path, and gaps. */
+#define TERM ((int64_t)0x3FFFFFFF)
+
+static uint64_t rng_state = 20261215u;
+static int32_t rnd_in(int32_t lo, int32_t hi)
+{
+    rng_state = rng_state * 6364136223846793005u + 1442695040888963407u;
+    return lo + (int32_t)((rng_state >> 33) % (uint64_t)((int64_t)hi - lo + 1));
+}
+
+static int64_t floor_shift(int64_t p, unsigned s)
+{
+    const int64_t d = (int64_t)1 << s;
+    int64_t q = p / d;
+    if (p % d != 0 && p < 0) {
+        q--;
+    }
+    return q;
+}
+
+static int64_t ref_round(int64_t p, unsigned s)
+{
+    return s == 0u ? p : floor_shift(p + ((int64_t)1 << (s - 1u)), s);
+}
+
+static int64_t ref_gain(upr_qgain_t g, int64_t x)
+{
+    const int64_t v = ref_round((int64_t)g.m * x, g.shift);
+    return v > TERM ? TERM : v < -TERM ? -TERM : v;
+}
+
+static int64_t clamp64(int64_t v, int64_t lim)
+{
+    return v > lim ? lim : v < -lim ? -lim : v;
+}
+
+static void test_step_matches_plain_int64(void **state)
+{
+    int ep;
+    int fast = 0;
+    int general = 0;
+    int wide_rate = 0;
+    (void)state;
+    for (ep = 0; ep < 240; ep++) {
+        upr_controller_def_q_t d = upr_default_controller_def_q();
+        upr_controller_q_t c;
+        upr_input_q_t in = sample(0.0, F(5), F(5));
+        int32_t rate = 0;
+        int primed = 0;
+        int k;
+        const int big = ep % 3 == 0; /* gains of 1/4 LSB per LSB or more: the general form */
+        d.kp = rnd_in(0, big ? tq(1000.0, 16) : tq(60.0, 16));
+        d.kd = rnd_in(0, big ? tq(1000.0, 16) : tq(10.0, 16));
+        d.kf = big ? rnd_in(-tq(0.5, 24), tq(0.5, 24)) : rnd_in(-tq(0.05, 24), tq(0.05, 24));
+        d.dt_us = (uint32_t)rnd_in(100, big ? 50000 : 10000);
+        /* alpha below 1/4 takes fc dt below 0.053 */
+        d.rate_cutoff_hz =
+            rnd_in(tq(0.5, 16), (int32_t)((int64_t)tq(big ? 0.45 : 0.05, 16) * 1000000 / (int64_t)d.dt_us));
+        d.toe_m = rnd_in(tq(0.03, 16), tq(0.12, 16));
+        d.heel_m = rnd_in(tq(0.03, 16), tq(0.12, 16));
+        d.foot_com_m = rnd_in(-d.heel_m + 1, d.toe_m - 1);
+        d.compensate_asymmetry = ep % 4 != 1;
+        d.torque_limit_nm = rnd_in(tq(0.5, 16), tq(80.0, 16));
+        d.theta_limit_rad = tq(1.5, 28);
+        d.contact_min_n = 0;
+        assert_int_equal(upr_controller_init_q(&c, &d), UPR_OK);
+        if (c.fast) {
+            fast++;
+        } else {
+            general++;
+        }
+        for (k = 0; k < 400; k++) {
+            const int32_t prev = in.theta_rad;
+            upr_output_q_t o;
+            int64_t want;
+            in.theta_rad += rnd_in(-tq(0.002, 28), tq(0.002, 28));
+            if (rnd_in(0, 60) == 0) {
+                in.theta_rad = rnd_in(-tq(1.45, 28), tq(1.45, 28)); /* a jump: the rate's general path */
+            }
+            if (in.theta_rad > tq(1.45, 28) || in.theta_rad < -tq(1.45, 28)) {
+                in.theta_rad /= 2;
+            }
+            in.f_toe_n = rnd_in(0, F(100));
+            in.f_heel_n = rnd_in(0, F(100));
+            o = upr_controller_step_q(&c, &in);
+            /* the rate filter */
+            if (primed) {
+                const int64_t dtheta = (int64_t)in.theta_rad - prev;
+                const int64_t raw = clamp64(ref_round((int64_t)c.rate_scale.m * dtheta, c.rate_scale.shift), INT32_MAX);
+                const int64_t diff = raw - rate;
+                if (dtheta > c.rate_fast_max || dtheta < -c.rate_fast_max) {
+                    wide_rate++;
+                }
+                if (diff >= -INT32_MAX && diff <= INT32_MAX) {
+                    rate = (int32_t)clamp64(rate + ref_round((int64_t)c.alpha_g.m * diff, c.alpha_g.shift), INT32_MAX);
+                } else {
+                    rate =
+                        (int32_t)clamp64(rate + upr_rshift_round_sat((int64_t)c.rate_alpha_q30 * diff, 30u), INT32_MAX);
+                }
+            }
+            primed = 1;
+            assert_int_equal(o.theta_dot_radps, rate);
+            /* the integrand, (16) or (30) */
+            want =
+                (int64_t)in.f_heel_n - in.f_toe_n - ref_gain(c.asym_g, (int64_t)in.f_heel_n + in.f_toe_n) + c.e_bias_n;
+            assert_int_equal(o.error_n, want);
+            if (o.flags & UPR_FLAG_FALL) {
+                continue;
+            }
+            /* PD (12), and K_f tau_f from the integrator's reported sum */
+            want = clamp64(ref_gain(c.kp_g, (int64_t)d.theta_d_rad - in.theta_rad) - ref_gain(c.kd_g, rate), TERM);
+            assert_int_equal(o.tau_theta_nm, want);
+            if (d.kf != 0) {
+                assert_int_equal(o.tau_force_nm, ref_gain(c.kf_dt, o.tau_f_sum));
+            }
+        }
+    }
+    printf("plain int64: %d controllers of the short form, %d of the general one, %d rate steps on its general path\n",
+           fast, general, wide_rate);
+    assert_true(fast > 40 && general > 40 && wide_rate > 100);
+}
+
 int suite_q(void)
 {
     const struct CMUnitTest tests[] = {
@@ -310,6 +439,7 @@ int suite_q(void)
         cmocka_unit_test(test_bad_input_and_fall_latch),
         cmocka_unit_test(test_small_kf_uses_integrator_range),
         cmocka_unit_test(test_skip_differentiates_over_the_gap),
+        cmocka_unit_test(test_step_matches_plain_int64),
     };
     return cmocka_run_group_tests_name("q", tests, NULL, NULL);
 }

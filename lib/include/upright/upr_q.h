@@ -39,6 +39,18 @@
  * [INT32_MIN+1, INT32_MAX] (symmetric, so negation cannot overflow); inputs
  * outside the validated ranges set UPR_FLAG_RANGE and give zero torque.
  *
+ * The step's products: init folds each gain into m 2^-shift with |m| in
+ * [2^30, 2^31) (K_p, K_d, the filter's alpha, the ratio r of (30), K_f dt,
+ * 1/dt), and the step rounds each product half up, floor(v + 1/2), within
+ * 1/2 LSB. A gain below 1/4 LSB per LSB (shift > 32) is the 32 x 32 -> 64
+ * product's high word and one 32-bit shift, which cannot overflow: on the
+ * Cortex-M4, SMULL, ADD and ASR. Each product of (12) and (17), and
+ * tau_theta itself, is a "term", within +-(2^30 - 1) LSB (+-16384 N*m), so
+ * that a sum of two fits int32 without 64-bit arithmetic; the torque limit
+ * is below that. A controller whose gains are all of that kind and that
+ * uses none of the options (the default, and any usual one) runs a form of
+ * the step compiled without the general path's tests of each gain.
+ *
  * Use UPR_Q16(x), UPR_QANG(x), ... only on compile-time constants: they are
  * float expressions that a C compiler folds, and on an FPU-less core a
  * non-constant argument would call a soft-float helper.
@@ -89,7 +101,7 @@ typedef struct {
     upr_q16_t foot_mass_kg;        /**< m, kg, Q15.16, >= 0 */
     upr_q16_t gravity_mps2;        /**< g, m/s^2, Q15.16, > 0 */
     bool compensate_asymmetry;     /**< use (30)-(31) instead of (16) */
-    upr_qtorque_t torque_limit_nm; /**< N*m, Q15.16, > 0 */
+    upr_qtorque_t torque_limit_nm; /**< N*m, Q15.16, (0, 16384): below 2^30 LSB, the step's terms' range */
     upr_qang_t theta_limit_rad;    /**< rad, Q3.28, (0, pi/2] */
     upr_qforce_t force_max_n;      /**< N, Q21.10, > 0 */
     upr_qforce_t contact_min_n;    /**< N, Q21.10, [0, force_max) */
@@ -110,7 +122,7 @@ typedef struct {
 
 typedef struct {
     upr_qtorque_t tau_nm;        /**< command after saturation, Q15.16 */
-    upr_qtorque_t tau_theta_nm;  /**< tau_theta (12), Q15.16, saturated to int32 */
+    upr_qtorque_t tau_theta_nm;  /**< tau_theta (12), Q15.16, saturated to +-16384 N*m (2^30 LSB) */
     upr_qtorque_t tau_force_nm;  /**< K_f tau_f, Q15.16 */
     int32_t tau_f_sum;           /**< the integrator: sum of e in force LSB ticks; tau_f = sum*dt/1024 N*s */
     upr_qforce_t error_n;        /**< the integrand e this tick, Q21.10 */
@@ -118,9 +130,11 @@ typedef struct {
     uint32_t flags;              /**< UPR_FLAG_* */
 } upr_output_q_t;
 
-/** Folded gain: value = m * 2^-shift, m in [2^30, 2^31) unless the value is 0. */
+/** Folded gain: value = m * 2^-shift, |m| in [2^30, 2^31) unless the value
+ *  is 0; half = 2^(shift-33) when shift > 32 (the step's rounding), else 0. */
 typedef struct {
     int32_t m;
+    int32_t half;
     uint8_t shift;
 } upr_qgain_t;
 
@@ -130,6 +144,11 @@ typedef struct {
     int32_t tau_f_max_sum;  /* clamp on |sum| */
     upr_qgain_t kf_dt;      /* K_f dt 2^-10 in torque LSB per sum LSB */
     upr_qgain_t rate_scale; /* 1/dt, Q8.23 rate LSB per Q3.28 angle LSB */
+    upr_qgain_t kp_g;       /* K_p, torque LSB per angle LSB */
+    upr_qgain_t kd_g;       /* K_d, torque LSB per rate LSB */
+    upr_qgain_t alpha_g;    /* the rate filter's alpha */
+    upr_qgain_t asym_g;     /* r = (l_T - l_H)/(l_T + l_H) */
+    int32_t rate_fast_max;  /* |dtheta| up to this takes the rate's short path */
     int32_t rate_alpha_q30; /* filter coefficient, Q1.30 in (0, 2^30] */
     int32_t asym_ratio_q30; /* (l_T - l_H)/(l_T + l_H), Q1.30 */
     upr_qforce_t e_bias_n;  /* e = (1 - r) F_H - (1 + r) F_T + bias */
@@ -143,6 +162,8 @@ typedef struct {
     uint32_t skipped_ticks; /* periods without a sample before the next step */
     bool primed;
     bool ready;
+    bool fast;        /* every product's gain below 1/4 LSB per LSB, no options: the step's short form */
+    uint8_t rate_pre; /* the rate's short path pre-shifts dtheta by this, 32 - rate_scale.shift */
 } upr_controller_q_t;
 
 /** Defaults: the paper's robot and gains, as upr_default_controller_def_f32()
@@ -153,8 +174,8 @@ upr_controller_def_q_t upr_default_controller_def_q(void);
  *  (a few int64 divisions), no allocation. */
 upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_def_q_t *def);
 
-/** One control tick. Constant time (about 12 int64 multiplies), no
- *  allocation, reentrant on distinct ctl. */
+/** One control tick. Constant time (six 32 x 32 -> 64 multiplies in the
+ *  usual case), no allocation, reentrant on distinct ctl. */
 upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_t *in);
 
 /** Clear integrator, rate filter and a latched FALL. Constant time. */

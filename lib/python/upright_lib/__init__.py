@@ -146,7 +146,7 @@ class OutQ(C.Structure):
 
 
 class Gain(C.Structure):
-    _fields_ = [("m", C.c_int32), ("shift", C.c_uint8)]
+    _fields_ = [("m", C.c_int32), ("half", C.c_int32), ("shift", C.c_uint8)]
 
 
 class CtlQ(C.Structure):
@@ -156,6 +156,11 @@ class CtlQ(C.Structure):
         ("tau_f_max_sum", C.c_int32),
         ("kf_dt", Gain),
         ("rate_scale", Gain),
+        ("kp_g", Gain),
+        ("kd_g", Gain),
+        ("alpha_g", Gain),
+        ("asym_g", Gain),
+        ("rate_fast_max", C.c_int32),
         ("rate_alpha_q30", C.c_int32),
         ("asym_ratio_q30", C.c_int32),
         ("e_bias_n", C.c_int32),
@@ -169,6 +174,8 @@ class CtlQ(C.Structure):
         ("skipped_ticks", C.c_uint32),
         ("primed", C.c_bool),
         ("ready", C.c_bool),
+        ("fast", C.c_bool),
+        ("rate_pre", C.c_uint8),
     ]
 
 
