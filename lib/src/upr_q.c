@@ -3,9 +3,9 @@
  * upr_rshift_round_sat, which are free of undefined behaviour for any input. */
 #include "upright/upr_q.h"
 
-#define Q_PI_2_QANG       ((int32_t)421657428)  /* pi/2 in Q3.28 */
-#define Q_TWO_PI_Q24      ((uint64_t)105414357) /* 2 pi in Q.24 */
-#define Q_FORCE_MAX_LIMIT ((int32_t)1 << 28)    /* keeps every integrand inside int32 */
+#define Q_PI_2_QANG       ((int32_t)421657428)     /* pi/2 in Q3.28 */
+#define Q_TWO_PI_Q24      ((uint64_t)105414357)    /* 2 pi in Q.24 */
+#define Q_FORCE_MAX_LIMIT (((int32_t)1 << 28) - 1) /* keeps every integrand a term, and 4 (F_T + F_H) int32 */
 
 /* ------------------------------------------------------------------------
  * The step's own arithmetic: inline, for the paths a control tick takes.
@@ -462,7 +462,9 @@ upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_de
             return UPR_ERR_FOOT_MASS;
         }
         ctl->asym_ratio_q30 = ratio_q30(def->toe_m - def->heel_m, span);
-        if (!make_gain_signed(ctl->asym_ratio_q30, (uint64_t)1 << 30, &ctl->asym_g)) {
+        /* r/4 applied to 4 (F_H + F_T): the same value and rounding as r to
+         * the sum, but a gain below 1/4, the product's short path, for any foot */
+        if (!make_gain_signed(ctl->asym_ratio_q30, (uint64_t)1 << 32, &ctl->asym_g)) {
             return UPR_ERR_RANGE; /* |r| < 1: cannot fail */
         }
         /* 2 * (l_G/span)[Q30] * weight[Q16] -> Q10: shift 30 + 6 - 1 */
@@ -582,7 +584,8 @@ Q_INLINE int32_t force_error(const upr_controller_q_t *ctl, upr_qang_t theta, up
         return clamp_term(force_error_full(ctl, theta, f_toe_n, f_heel_n));
     }
     /* (16) is (30) with r = 0 and no bias: init leaves both 0 without the compensation */
-    return f_heel_n - f_toe_n - gain_apply_in(ctl->asym_g, f_heel_n + f_toe_n, fast) + ctl->e_bias_n;
+    /* |F| < 2^28 (force_max): 4 (F_H + F_T) fits int32 */
+    return f_heel_n - f_toe_n - gain_apply_in(ctl->asym_g, 4 * (f_heel_n + f_toe_n), fast) + ctl->e_bias_n;
 }
 
 upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qang_t theta_rad, upr_qforce_t f_toe_n,

@@ -408,8 +408,8 @@ static void test_step_matches_plain_int64(void **state)
             primed = 1;
             assert_int_equal(o.theta_dot_radps, rate);
             /* the integrand, (16) or (30) */
-            want =
-                (int64_t)in.f_heel_n - in.f_toe_n - ref_gain(c.asym_g, (int64_t)in.f_heel_n + in.f_toe_n) + c.e_bias_n;
+            want = (int64_t)in.f_heel_n - in.f_toe_n - ref_gain(c.asym_g, 4 * ((int64_t)in.f_heel_n + in.f_toe_n)) +
+                   c.e_bias_n;
             assert_int_equal(o.error_n, want);
             if (o.flags & UPR_FLAG_FALL) {
                 continue;

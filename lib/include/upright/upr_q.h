@@ -103,7 +103,7 @@ typedef struct {
     bool compensate_asymmetry;     /**< use (30)-(31) instead of (16) */
     upr_qtorque_t torque_limit_nm; /**< N*m, Q15.16, (0, 16384): below 2^30 LSB, the step's terms' range */
     upr_qang_t theta_limit_rad;    /**< rad, Q3.28, (0, pi/2] */
-    upr_qforce_t force_max_n;      /**< N, Q21.10, > 0 */
+    upr_qforce_t force_max_n;      /**< N, Q21.10, (0, 2^28) LSB: below 262144 N */
     upr_qforce_t contact_min_n;    /**< N, Q21.10, [0, force_max) */
     uint32_t contact_loss_ticks;   /**< >= 1 */
     uint32_t max_age_ticks;        /**< >= 1 */
@@ -147,7 +147,7 @@ typedef struct {
     upr_qgain_t kp_g;       /* K_p, torque LSB per angle LSB */
     upr_qgain_t kd_g;       /* K_d, torque LSB per rate LSB */
     upr_qgain_t alpha_g;    /* the rate filter's alpha */
-    upr_qgain_t asym_g;     /* r = (l_T - l_H)/(l_T + l_H) */
+    upr_qgain_t asym_g;     /* r/4, r = (l_T - l_H)/(l_T + l_H), applied to 4 (F_H + F_T) */
     int32_t rate_fast_max;  /* |dtheta| up to this takes the rate's short path */
     int32_t rate_alpha_q30; /* filter coefficient, Q1.30 in (0, 2^30] */
     int32_t asym_ratio_q30; /* (l_T - l_H)/(l_T + l_H), Q1.30 */
