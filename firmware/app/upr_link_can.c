@@ -137,7 +137,7 @@ static void can_sensor(upr_app_t *app, const uint8_t *data)
     upr_sample_t s;
     (void)upright_sensor_unpack(&m, data, UPR_CAN_SENSOR_DLC);
     memset(&s, 0, sizeof s);
-    s.idx = (uint32_t)(data[1] & 0x0Fu); /* the E2E counter names the sample */
+    s.idx = (uint32_t)m.counter; /* the E2E counter names the sample */
     s.enc = m.enc_count;
     s.ch[0] = (uint16_t)((int32_t)m.ft_sum + 32768);
     s.ch[1] = (uint16_t)((int32_t)m.fh_sum + 32768);

@@ -73,6 +73,8 @@ static void test_init_names_each_bad_field(void **state)
     CASE(UPR_ERR_ANKLE_HEIGHT, d.ankle_height_m = -1);
     CASE(UPR_ERR_FOOT_COM_HEIGHT, d.foot_com_height_m = 2 << 16);
     CASE(UPR_ERR_FORCE_MAX, d.force_max_n = INT32_MAX);
+    CASE(UPR_ERR_FORCE_MAX, d.force_max_n = 1 << 28);        /* 4 (F_T + F_H) must fit int32 */
+    CASE(UPR_ERR_TORQUE_LIMIT, d.torque_limit_nm = 1 << 30); /* the step's terms' range */
     CASE(UPR_ERR_CONTACT_MIN, d.contact_min_n = d.force_max_n);
     CASE(UPR_ERR_CONTACT_TICKS, d.contact_loss_ticks = 0u);
     CASE(UPR_ERR_MAX_AGE, d.max_age_ticks = 0u);
