@@ -216,11 +216,18 @@ def can_frame_bits_worst(dlc: int) -> int:
     return 47 + 8 * dlc + (34 + 8 * dlc - 1) // 4
 
 
+def test_only(m: Any) -> bool:
+    """A frame the DBC marks UprTestOnly (SIM_TICK): never on a robot's bus."""
+    a = m.dbc.attributes.get("UprTestOnly") if m.dbc is not None else None
+    return bool(a is not None and a.value)
+
+
 def bus_load(bitrate: int) -> dict[str, Any]:
-    """Load of the 1 kHz loop: every frame with a cycle time in the DBC."""
+    """Load of the 1 kHz loop: every frame with a cycle time in the DBC, but
+    the test-only ones."""
     bits_per_s = 0.0
     for m in dbc().messages:
-        if m.cycle_time:
+        if m.cycle_time and not test_only(m):
             bits_per_s += can_frame_bits_worst(m.length) * 1000.0 / m.cycle_time
     return {"bits_per_s": bits_per_s, "load": bits_per_s / bitrate}
 

@@ -27,7 +27,16 @@ REQUIRED = [
     ("firmware/app/upr_link_mav.c", "upr_app_command(app, (upr_cmd_t)m.command, UPR_LINK_MAV);", "MAVLink COMMAND"),
     ("firmware/app/upr_state.c", "if (!upr_app_params_begin(app, why)) {", "PARAM_BEGIN"),
     ("firmware/app/upr_state.c", "const bool ok = upr_app_params_commit(app, why);", "PARAM_COMMIT"),
-    ("firmware/app/upr_link_mav.c", "app->sim_tick = m.tick;", "UPR_SIM_TICK in sim-clock mode"),
+    (
+        "firmware/app/upr_link_mav.c",
+        "upr_app_sim_tick(app, (uint32_t)m.time_us, m.tick);",
+        "UPR_SIM_TICK in sim-clock mode",
+    ),
+    (
+        "firmware/app/upr_link_can.c",
+        "upr_app_sim_tick(app, m.time_us, app->sim_tick + 1u);",
+        "CAN SIM_TICK in sim-clock mode",
+    ),
     ("firmware/app/upr_state.c", "set_state(app, UPR_STATE_ACTIVE, UPR_FAULT_NONE);", "ARM accepted: ACTIVE"),
     ("firmware/app/upr_link_can.c", "rej[UPR_REJ_UNKNOWN]++;", "reject: unknown id (CAN)"),
     ("firmware/app/upr_link_mav.c", "rej[UPR_REJ_UNKNOWN]++;", "reject: unknown id (MAVLink)"),

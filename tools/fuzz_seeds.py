@@ -3,7 +3,8 @@
 stream samples, so the fuzzer starts from the ACTIVE paths (where the torque
 invariant matters) instead of having to discover ARM by chance; one that
 pushes a parameter set over each link; one with a stuck loadcell; and, on
-CAN, one whose per-cell frames show a cell stuck while the sums move.
+CAN, one whose per-cell frames show a cell stuck while the sums move, and
+one in sim-clock mode (each sample followed by a SIM_TICK).
 
 The seeds live in the repository (firmware/fuzz/corpus/); this script
 writes them there, and a test checks that they are what it writes.
@@ -54,6 +55,14 @@ def can_seed(theta_of_k, n=200) -> bytes:
         ft, fh = proto.sensor_sum(c[0], c[2]), proto.sensor_sum(c[1], c[3])
         return cells + rec(0, "SENSOR", AGE_MS=0, ENC_COUNT=enc, FT_SUM=ft, FH_SUM=fh)
 
+    if theta_of_k == "sim":  # sim-clock mode: the first record's bit 13 (0x2003 selects SIM_TICK, 8195 % 6 = 5)
+        out += struct.pack("<HBB", 0x8000 | 0x2003, 6, 20) + bytes(
+            db.get_message_by_name("SIM_TICK").encode({"CRC": 0, "COUNTER": 0, "TIME_US": 0})
+        ).ljust(8, b"\0")
+        out += sample(0, 0.0) + rec(5, "SIM_TICK", TIME_US=1000) + rec(1, "COMMAND", CMD=1, ARG=0)
+        for k in range(1, n):
+            out += sample(k, 0.3 * math.sin(k / 20)) + rec(5, "SIM_TICK", TIME_US=(k + 1) * 1000)
+        return out
     if theta_of_k is None:  # a parameter push: BEGIN, KP and BODY_MASS, COMMIT, then one refused alone
         idx = {str(v): k for k, v in db.get_message_by_name("PARAM_SET").get_signal_by_name("INDEX").choices.items()}
         bits = lambda v: struct.unpack("<I", struct.pack("<f", v))[0]  # noqa: E731
@@ -121,6 +130,7 @@ def seeds() -> dict:
         out[(name, "seed_stuck")] = make(lambda k: 0.001 * math.sin(k / 20), -150)
         out[(name, "seed_params")] = make(None)
     out[("fuzz_can", "seed_stuck_cell")] = can_seed(lambda k: 0.001 * math.sin(k / 20), 0)
+    out[("fuzz_can", "seed_sim_clock")] = can_seed("sim", 100)
     return out
 
 

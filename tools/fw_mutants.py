@@ -83,9 +83,9 @@ MUTANTS = [
         "a watchdog fed from the future",
     ),
     (
-        "firmware/app/upr_link_mav.c",
-        "        app->sim_us = (uint32_t)m.time_us;",
-        "        app->sim_us = 0u;",
+        "firmware/app/upr_state.c",
+        "    app->sim_us = time_us;",
+        "    app->sim_us = 0u;",
         "test_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time",
         "a sim clock that never advances",
     ),
@@ -214,6 +214,13 @@ MUTANTS = [
         "        return; /* another system's, or an answer */\n    }\n    if (1) {\n        return;",
         "test_ftp_requests_answered_at_once",
         "FTP requests left unanswered",
+    ),
+    (
+        "firmware/app/upr_link_can.c",
+        "    if (!app->cfg.sim_clock) {\n        app->health.unhandled++; /* a robot's clock is its own */",
+        "    if (0) {\n        app->health.unhandled++; /* a robot's clock is its own */",
+        "test_can_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time",
+        "a CAN SIM_TICK obeyed by a node not in sim-clock mode (any sender sets a robot's clock)",
     ),
 ]
 

@@ -95,7 +95,7 @@ typedef struct {
 } upr_app_cfg_t;
 
 #define UPR_MAV_PEERS    4 /* MAVLink senders whose sequence numbers are tracked apart */
-#define UPR_CAN_RX_COUNT 5 /* CAN frames received, each its own E2E channel */
+#define UPR_CAN_RX_COUNT 6 /* CAN frames received, each its own E2E channel */
 
 typedef struct {
     bool valid;
@@ -141,7 +141,7 @@ typedef struct {
     int32_t lc_zero;
     float rad_per_count;
     upr_sample_t sample;                   /* latest complete, valid sample */
-    upr_e2e_rx_t e2e_rx[UPR_CAN_RX_COUNT]; /* SENSOR, COMMAND, PARAM_SET, SENSOR_CELLS_A, SENSOR_CELLS_B */
+    upr_e2e_rx_t e2e_rx[UPR_CAN_RX_COUNT]; /* SENSOR, COMMAND, PARAM_SET, SENSOR_CELLS_A/B, SIM_TICK */
     upr_guard_t guard;
     upr_stuck_t cells; /* CAN: the stuck check of each cell, on the per-cell diagnostic frames */
     upr_health_t health;

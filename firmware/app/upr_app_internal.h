@@ -20,7 +20,7 @@
 #define PARTS_EVERY (UPR_CAN_TORQUE_PARTS_CYCLE_MS / UPR_CAN_TORQUE_CYCLE_MS)
 #define UPR_WHY_LEN 51u /* a reason: MAVLink STATUSTEXT's 50 characters and a NUL */
 
-enum { RX_SENSOR = 0, RX_COMMAND = 1, RX_PARAM_SET = 2, RX_CELLS_A = 3, RX_CELLS_B = 4 };
+enum { RX_SENSOR = 0, RX_COMMAND = 1, RX_PARAM_SET = 2, RX_CELLS_A = 3, RX_CELLS_B = 4, RX_SIM_TICK = 5 };
 enum { TX_TORQUE = 0, TX_STATUS = 1, TX_PARAM_VALUE = 2, TX_TORQUE_PARTS = 3 };
 
 static inline uint32_t upr_elapsed(uint32_t now, uint32_t then)
@@ -38,6 +38,10 @@ void upr_app_on_sample(upr_app_t *app, const upr_sample_t *s);
 void upr_app_stale(upr_app_t *app, uint8_t was_stuck);
 /** The torque reply for the sample just stepped, on its link. */
 void upr_app_send_torque(upr_app_t *app, upr_link_t link);
+/* Sim-clock mode: the simulator's tick at time_us (either link's tick frame):
+ * the clock is set (the first tick after boot is the boot) and the periodic
+ * work runs; the link then answers with the motor command in force. */
+void upr_app_sim_tick(upr_app_t *app, uint32_t time_us, uint32_t tick);
 /** After a commit: every value in force, on the link the commit came from. */
 void upr_app_send_all_params(upr_app_t *app, upr_link_t link, bool accepted);
 uint16_t upr_app_telemetry_flags(const upr_app_t *app);

@@ -47,11 +47,11 @@ static void send_torque(upr_app_t *app, uint8_t ctr, float tau_nm)
     upr_hal_can_send(UPR_CAN_TORQUE_ID, f, UPR_CAN_TORQUE_DLC);
 }
 
-void upr_link_can_torque(upr_app_t *app)
+/* TORQUE (tau_nm) echoing ctr, with TORQUE_PARTS every PARTS_EVERY-th reply. */
+static void torque_reply(upr_app_t *app, uint8_t ctr, float tau_nm)
 {
     const upr_app_out_t *o = &app->out;
-    const uint8_t ctr = (uint8_t)(app->sample.idx % UPR_E2E_COUNTER_MOD);
-    send_torque(app, ctr, o->tau_nm);
+    send_torque(app, ctr, tau_nm);
     if (app->replies % PARTS_EVERY == 0u) {
         struct upright_torque_parts_t m;
         uint8_t f[8];
@@ -64,6 +64,11 @@ void upr_link_can_torque(upr_app_t *app)
         app->tx_counter[TX_TORQUE_PARTS] = (uint8_t)((app->tx_counter[TX_TORQUE_PARTS] + 1u) % UPR_E2E_COUNTER_MOD);
         upr_hal_can_send(UPR_CAN_TORQUE_PARTS_ID, f, UPR_CAN_TORQUE_PARTS_DLC);
     }
+}
+
+void upr_link_can_torque(upr_app_t *app)
+{
+    torque_reply(app, (uint8_t)(app->sample.idx % UPR_E2E_COUNTER_MOD), app->out.tau_nm);
 }
 
 void upr_link_can_status(upr_app_t *app)
@@ -184,6 +189,21 @@ static void can_cells(upr_app_t *app, unsigned first, const uint8_t *data)
     }
 }
 
+/* SIM_TICK (test only): the simulator's clock, honoured in sim-clock mode
+ * only; the answer is the motor command in force, named by the tick's counter. */
+static void can_sim_tick(upr_app_t *app, const uint8_t *data)
+{
+    struct upright_sim_tick_t m;
+    if (!app->cfg.sim_clock) {
+        app->health.unhandled++; /* a robot's clock is its own */
+        return;
+    }
+    (void)upright_sim_tick_unpack(&m, data, UPR_CAN_SIM_TICK_DLC);
+    upr_app_sim_tick(app, m.time_us, app->sim_tick + 1u);
+    torque_reply(app, m.counter, app->motor_nm);
+    app->replies++;
+}
+
 /* Longer than the rest, on purpose: the id switch, then the checks in the
  * order the README states them (length, E2E), then the dispatch, read top
  * to bottom in one place. */
@@ -219,6 +239,11 @@ void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dl
         data_id = UPR_CAN_PARAM_SET_DATA_ID;
         expect = UPR_CAN_PARAM_SET_DLC;
         break;
+    case UPR_CAN_SIM_TICK_ID:
+        rx = RX_SIM_TICK;
+        data_id = UPR_CAN_SIM_TICK_DATA_ID;
+        expect = UPR_CAN_SIM_TICK_DLC;
+        break;
     default: rej[UPR_REJ_UNKNOWN]++; return;
     }
     if (dlc != expect || data == NULL) {
@@ -230,7 +255,8 @@ void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dl
         const upr_e2e_status_t st = upr_e2e_check(e, data_id, data, dlc);
         if (!upr_e2e_usable(e, st)) {
             rej[st == UPR_E2E_ERROR ? UPR_REJ_CRC : UPR_REJ_SEQ]++;
-            if (e->invalid && rx != RX_COMMAND && rx != RX_PARAM_SET && app->state == UPR_STATE_ACTIVE) {
+            if (e->invalid && (rx == RX_SENSOR || rx == RX_CELLS_A || rx == RX_CELLS_B) &&
+                app->state == UPR_STATE_ACTIVE) {
                 upr_app_set_state(app, UPR_STATE_FAULT, UPR_FAULT_E2E);
             }
             return;
@@ -241,6 +267,8 @@ void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dl
         can_sensor(app, data);
     } else if (rx == RX_CELLS_A || rx == RX_CELLS_B) {
         can_cells(app, rx == RX_CELLS_A ? 0u : 2u, data);
+    } else if (rx == RX_SIM_TICK) {
+        can_sim_tick(app, data);
     } else if (rx == RX_COMMAND) {
         struct upright_command_t c;
         (void)upright_command_unpack(&c, data, 8u);

@@ -244,16 +244,7 @@ static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
             break;
         }
         mavlink_msg_upr_sim_tick_decode(msg, &m);
-        app->sim_us = (uint32_t)m.time_us;
-        app->sim_tick = m.tick;
-        if (!app->sim_synced) {
-            /* the first tick after boot is the boot, on the simulator's clock: uptime
-             * counts from it (a reset mid-run shows as uptime going back) */
-            app->sim_synced = true;
-            app->boot_us = app->last_status_us = app->last_hb_us = app->last_tick_us = app->last_telemetry_us =
-                app->sim_us;
-        }
-        upr_app_poll(app);
+        upr_app_sim_tick(app, (uint32_t)m.time_us, m.tick);
         upr_app_send_torque(app, UPR_LINK_MAV); /* the motor command in force at this tick */
         break;
     }

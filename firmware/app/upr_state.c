@@ -91,6 +91,19 @@ uint16_t upr_app_telemetry_flags(const upr_app_t *app)
     return (uint16_t)f;
 }
 
+void upr_app_sim_tick(upr_app_t *app, uint32_t time_us, uint32_t tick)
+{
+    app->sim_us = time_us;
+    app->sim_tick = tick;
+    if (!app->sim_synced) {
+        /* the first tick after boot is the boot, on the simulator's clock: uptime
+         * counts from it (a reset mid-run shows as uptime going back) */
+        app->sim_synced = true;
+        app->boot_us = app->last_status_us = app->last_hb_us = app->last_tick_us = app->last_telemetry_us = app->sim_us;
+    }
+    upr_app_poll(app);
+}
+
 void upr_app_send_torque(upr_app_t *app, upr_link_t link)
 {
     if (link == UPR_LINK_CAN) {

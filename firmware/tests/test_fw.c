@@ -16,7 +16,7 @@
 #include "upright.h"
 
 static upr_app_t app;
-static uint8_t cnt_a, cnt_b, cnt_c, cnt_d, mav_seq;
+static uint8_t cnt_a, cnt_b, cnt_c, cnt_d, cnt_t, mav_seq;
 
 #define CPR  102400
 #define PI_D 3.14159265358979323846
@@ -54,7 +54,7 @@ static void setup_app(int lockstep)
     cfg.lockstep = lockstep != 0;
     fake_hal_reset();
     upr_app_init(&app, &cfg);
-    cnt_a = cnt_b = cnt_c = cnt_d = 0;
+    cnt_a = cnt_b = cnt_c = cnt_d = cnt_t = 0;
     mav_seq = 0;
 }
 
@@ -429,7 +429,7 @@ static void test_reject_every_dlc_but_the_dbcs(void **s)
 static void test_reject_unknown_ids(void **s)
 {
     /* 0x101: SENSOR_B of protocol 1, whose senders must not be taken for SENSOR */
-    const uint32_t ids[] = { 0x000, 0x07F, 0x101, 0x104, 0x180, 0x181, 0x183, 0x7F0, 0x7FF, 0x1FFFFFFF };
+    const uint32_t ids[] = { 0x000, 0x07F, 0x101, 0x105, 0x180, 0x181, 0x183, 0x7F0, 0x7FF, 0x1FFFFFFF };
     uint8_t a[8];
     size_t i;
     (void)s;
@@ -1115,6 +1115,67 @@ static void test_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time(void **s)
     assert_int_equal(mav_out(MAVLINK_MSG_ID_UPR_TORQUE, NULL), 1);
 }
 
+/* SIM_TICK over CAN: the simulator's clock at t_us, the next counter. */
+static void can_tick(uint32_t t_us)
+{
+    struct upright_sim_tick_t m;
+    uint8_t f[8];
+    memset(f, 0, sizeof f);
+    upright_sim_tick_init(&m);
+    m.time_us = t_us;
+    upright_sim_tick_pack(f, &m, sizeof f);
+    upr_e2e_protect(UPR_CAN_SIM_TICK_DATA_ID, cnt_t, f, UPR_CAN_SIM_TICK_DLC);
+    cnt_t = (uint8_t)((cnt_t + 1) % 15);
+    upr_app_can_rx(&app, UPR_CAN_SIM_TICK_ID, f, UPR_CAN_SIM_TICK_DLC);
+}
+
+static void test_can_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time(void **s)
+{
+    upr_app_cfg_t cfg = upr_app_default_cfg();
+    struct upright_torque_t t;
+    uint8_t f[8];
+    uint32_t k;
+    size_t n;
+    (void)s;
+    cfg.sim_clock = true;
+    fake_hal_reset();
+    g_hal.now_us = 123456789u; /* the HAL's clock runs on its own: ignored */
+    upr_app_init(&app, &cfg);
+    cnt_a = cnt_b = cnt_c = cnt_d = cnt_t = 0;
+    for (k = 1; k <= 10; k++) {
+        sensor_frame(0.01, 5.4, 5.4, f);
+        upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, f, UPR_CAN_SENSOR_DLC);
+        can_tick(k * 1000u);
+        if (k == 2) {
+            can_command(UPR_CMD_ARM);
+        }
+    }
+    assert_int_equal(count_id(UPR_CAN_TORQUE_ID), 10); /* one per tick, none per sample */
+    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    upright_torque_unpack(&t, last_id(UPR_CAN_TORQUE_ID)->data, UPR_CAN_TORQUE_DLC);
+    assert_int_equal(t.sample_ctr, (cnt_t + 14) % 15); /* named by the tick's counter */
+    assert_true(t.tau != 0);
+    /* the stream stops; ticks go on: FAULT at the tick 20 ms after the last valid sample's */
+    for (k = 11; k <= 40; k++) {
+        can_tick(k * 1000u);
+        assert_int_equal(count_id(UPR_CAN_TORQUE_ID), k);
+        upright_torque_unpack(&t, last_id(UPR_CAN_TORQUE_ID)->data, UPR_CAN_TORQUE_DLC);
+        assert_int_equal(app.state, k < 30 ? UPR_STATE_ACTIVE : UPR_STATE_FAULT);
+        if (k >= 30) {
+            assert_int_equal(t.tau, 0);
+        }
+    }
+    assert_int_equal(app.fault, UPR_FAULT_WATCHDOG);
+    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_CRC] + app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 0);
+    /* a node without sim-clock mode counts the tick as unhandled and answers nothing */
+    setup_app(1);
+    can_sample(0.0, 5.4, 5.4);
+    n = count_id(UPR_CAN_TORQUE_ID);
+    can_tick(5000u);
+    assert_int_equal(app.health.unhandled, 1);
+    assert_int_equal(count_id(UPR_CAN_TORQUE_ID), n);
+}
+
 static void test_free_running_counts_overruns(void **s)
 {
     (void)s;
@@ -1374,6 +1435,7 @@ int main(void)
         cmocka_unit_test(test_param_push_is_checked_whole),
         cmocka_unit_test(test_can_param_commit_answers_every_value),
         cmocka_unit_test(test_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time),
+        cmocka_unit_test(test_can_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time),
         cmocka_unit_test(test_free_running_counts_overruns),
         cmocka_unit_test(test_mav_sequence_per_sender),
         cmocka_unit_test(test_lost_samples_are_a_gap_not_a_rate_kick),
