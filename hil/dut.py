@@ -152,7 +152,7 @@ def _transport(
         return MavlinkTransport(stream, log, sim_clock_period_us=sim_clock_period_us, key=key)
     ext = "blf" if t.log == "blf" else "asc"
     log = out_dir / f"bus.{ext}" if t.log != "none" else None
-    link = CanTransport(t.kind, t.channel, t.bitrate, log, socketcand=t.host)
+    link = CanTransport(t.kind, t.channel, t.bitrate, log, socketcand=t.host, sim_clock_period_us=sim_clock_period_us)
     link.sync()
     return link
 
@@ -216,9 +216,10 @@ class SilDut(Dut):
         args.append("--lockstep")  # in real time too the node answers each sample; the harness keeps the clock
         period_us = int(round(rig.dt * 1e6))
         args += ["--period-us", str(period_us)]
-        # lockstep over serial: the node keeps the simulator's time (UPR_SIM_TICK), so its
-        # watchdog and timeouts run on simulated time, deterministically
-        sim_clock = sc.transport.kind == "serial" and sc.scenario.loop == "lockstep"
+        # lockstep over serial, or over CAN with faults: the node keeps the simulator's time
+        # (UPR_SIM_TICK, SIM_TICK), so its watchdog and timeouts run on simulated time,
+        # deterministically (scenario.keeps_sim_clock)
+        sim_clock = sc.keeps_sim_clock()
         if sim_clock:
             args.append("--sim-clock")
         for k, v in firmware_params(sc, rig, sim_clock).items():  # the node checks the set whole
@@ -239,7 +240,7 @@ class SilDut(Dut):
                 raise LinkError("a SIL DUT over serial needs the harness's pty")
             args += ["--serial", stream.slave_path]
         elif sc.transport.kind == "socketcan":
-            self.link = _transport(sc, out_dir)
+            self.link = _transport(sc, out_dir, sim_clock_period_us=period_us if sim_clock else None)
             args += ["--can", sc.transport.channel]
         else:
             raise LinkError(f"a SIL DUT speaks serial or socketcan, not {sc.transport.kind!r}")
@@ -361,7 +362,7 @@ class PilDut(Dut):
         board = BOARDS[sc.dut.board]
         # a fault scenario in lockstep judges the node's timing to the millisecond: it runs the
         # test image on the simulator's clock; every other run, the production image
-        self.sim_clock = bool(sc.faults) and sc.scenario.loop == "lockstep"
+        self.sim_clock = sc.keeps_sim_clock()
         name = board["sim_image"] if self.sim_clock else board["image"]
         if name is None:
             raise LinkError(
@@ -430,9 +431,11 @@ class ExternalDut(Dut):
     kind = "external"
 
     def __init__(self, sc: Scenario, rig: Rig, out_dir: Path) -> None:
-        self.link = _transport(sc, out_dir)
+        # a node started in sim-clock mode (transport.sim_clock) keeps the harness's time
+        sim_clock = sc.keeps_sim_clock()
+        self.link = _transport(sc, out_dir, sim_clock_period_us=int(round(rig.dt * 1e6)) if sim_clock else None)
         try:
-            push_params(self.link, sc, rig)
+            push_params(self.link, sc, rig, sim_clock=sim_clock)
         except BaseException:
             self.close()
             raise

@@ -25,11 +25,13 @@ the response the run asserts:
                 error-active again at the window's end                          HAL path vcan cannot drive)
   error_passive the same with error-passive                    -
 
-Frame faults need a link (dut.kind sil, pil or external over serial); nan
+Frame faults need a link (dut.kind sil, pil or external, serial or CAN); nan
 needs the in-process library (the wire carries integer counts); the rest
-work everywhere. In lockstep over serial the node keeps the simulator's
-clock (UPR_SIM_TICK), so its watchdog and its counters run on simulated
-time and every expectation below is exact, not a race.
+work everywhere. In lockstep a node with faults keeps the simulator's clock
+(UPR_SIM_TICK over serial, SIM_TICK over CAN; an external node only when
+started so: transport.sim_clock), so its watchdog and its counters run on
+simulated time and every expectation below is exact, not a race; a CAN
+node on its own clock may be given frame faults that expect no FAULT.
 
 expect:
   fault         the FAULT cause the node must report ("watchdog", "stale", "e2e",
@@ -143,7 +145,9 @@ class Fault:
         return k0, k0 + max(1, int(round(self.duration_s / dt)))
 
 
-def parse(items: object, duration_s: float, dut_kind: str, transport_kind: str, prefix: str = "faults") -> list[Fault]:
+def parse(
+    items: object, duration_s: float, dut_kind: str, transport_kind: str, prefix: str = "faults", sim_clock: bool = True
+) -> list[Fault]:
     """The `[[faults]]` list, validated; FaultError names the dotted key."""
     if not isinstance(items, list) or not all(isinstance(x, dict) for x in items):
         raise FaultError(prefix, "must be a list of tables ([[faults]])")
@@ -203,13 +207,14 @@ def parse(items: object, duration_s: float, dut_kind: str, transport_kind: str, 
             raise FaultError(f"{key}.expect.counts", "must be a table of counter = least value (whole numbers >= 0)")
         if f.kind in FRAME_KINDS and dut_kind == "inproc":
             raise FaultError(f"{key}.kind", f"a {f.kind} fault needs frames on a link: dut.kind sil, pil or external")
-        if f.kind in FRAME_KINDS and transport_kind != "serial" and ex.fault != "none":
-            # over CAN the node keeps its own clock (the serial link's UPR_SIM_TICK has no
-            # CAN frame): a FAULT's timing in ticks would depend on the host's speed
+        if f.kind in FRAME_KINDS and transport_kind != "serial" and ex.fault != "none" and not sim_clock:
+            # a CAN node on its own clock: a FAULT's timing in ticks would depend on the
+            # host's speed (a SIL node, or an external one started in sim-clock mode,
+            # keeps the harness's time through SIM_TICK)
             raise FaultError(
                 f"{key}.expect.fault",
-                f'on CAN ({transport_kind}) the node keeps its own clock: a frame fault may expect fault = "none" '
-                "only; a timed FAULT needs the serial link's simulated clock",
+                f'on CAN ({transport_kind}) this node keeps its own clock: a frame fault may expect fault = "none" '
+                "only; a timed FAULT needs a node on the simulated clock (dut.kind sil, or transport.sim_clock)",
             )
         if f.kind == "nan" and dut_kind != "inproc":
             raise FaultError(f"{key}.kind", 'the wire carries integer counts: a nan fault needs dut.kind = "inproc"')

@@ -362,7 +362,7 @@ def _recv_tick(dut: Dut, timeout_s: float) -> Reply | None:
     50 ms; the node answers a repeated tick idempotently, and a reply to an
     older tick is skipped by its tick number."""
     link = dut.link
-    assert isinstance(link, MavlinkTransport)  # the sim clock is MAVLink's UPR_SIM_TICK
+    assert link is not None and link.sim_clock  # UPR_SIM_TICK over MAVLink, SIM_TICK over CAN
     deadline = time.monotonic() + timeout_s
     while True:
         left = deadline - time.monotonic()

@@ -32,7 +32,9 @@ slope held 10 s, then level again):
   [transport]    kind: "serial" | "socketcan" | any other python-can interface (e.g. "slcan");
                  device ("pty", a tty path, or "tcp:HOST:PORT") for serial; channel, bitrate
                  for CAN; host ("HOST:PORT") for socketcand; log ("auto" | "asc" | "blf" | "none");
-                 mav_key (MAVLink 2 signing: 64 hex digits; the harness signs, a SIL node is given it)
+                 mav_key (MAVLink 2 signing: 64 hex digits; the harness signs, a SIL node is given it);
+                 sim_clock (an external node started in sim-clock mode: the harness keeps its
+                 time with SIM_TICK or UPR_SIM_TICK; a SIL or PIL node's mode the harness chooses)
   [[faults]]     what goes wrong, when, and the response expected: hil/faults.py
 
 An unknown key, a wrong type or an impossible value raises ScenarioError
@@ -152,6 +154,7 @@ class TransportSection:
     host: str = "127.0.0.1:29536"  # socketcand: HOST:PORT of the daemon (or of upr_socketcand)
     log: str = "auto"
     mav_key: str = ""  # MAVLink 2 signing: the shared key, 64 hex digits; the harness signs, a SIL node gets it
+    sim_clock: bool = False  # an external node in sim-clock mode (a test build option): the harness keeps its time
 
 
 @dataclass
@@ -231,6 +234,21 @@ class Scenario:
                 f"{self.controller.kf:.3g}) fails {', '.join(bad)} of Theorem 1 "
                 "(set controller.gain_check = false to run it anyway)",
             )
+
+    def keeps_sim_clock(self, with_faults: bool | None = None) -> bool:
+        """Whether the node will run on the harness's clock (sim-clock mode): in
+        lockstep, a SIL or PIL node over serial always; a SIL node over CAN
+        when the scenario has faults (SIM_TICK); an external node when
+        transport.sim_clock says it was started so. with_faults: as if the
+        scenario had faults (or none), while they are being read."""
+        faults = bool(self.faults) if with_faults is None else with_faults
+        if self.scenario.loop != "lockstep":
+            return False
+        if self.dut.kind == "external":
+            return self.transport.sim_clock
+        if self.dut.kind == "pil":
+            return faults
+        return self.dut.kind == "sil" and (self.transport.kind == "serial" or faults)
 
     def validate(self) -> "Scenario":
         try:
@@ -401,7 +419,13 @@ def from_dict(data: dict[str, Any], source: str = "<dict>") -> Scenario:
     sc.validate()
     if "faults" in data:
         try:
-            sc.faults = fl.parse(data["faults"], sc.scenario.duration_s, sc.dut.kind, sc.transport.kind)
+            sc.faults = fl.parse(
+                data["faults"],
+                sc.scenario.duration_s,
+                sc.dut.kind,
+                sc.transport.kind,
+                sim_clock=sc.keeps_sim_clock(with_faults=True),
+            )
         except fl.FaultError as e:
             raise ScenarioError(e.key, e.msg) from None
         sc.validate()

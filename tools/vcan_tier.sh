@@ -24,23 +24,25 @@ if ip link show vcan0 >/dev/null 2>&1 || { [ "$(id -u)" = 0 ] && modprobe vcan 2
   UPRIGHT_HIL=sil-socketcan .venv/bin/python -m pytest -q -p no:cacheprovider "${tests[@]}"
   rc=$?
   [ -f build/vcan/bus_load.json ] && echo "vcan: bus load measured from the log: $(tr -d '\n' < build/vcan/bus_load.json)"
-  for f in build/vcan/can_frames.json build/vcan/can_stuck_cell.json; do
-  [ -f "$f" ] && echo "vcan: $(basename "$f" .json): $(cat "$f")"
-done
+  for f in build/vcan/can_*.json; do
+    [ -f "$f" ] && echo "vcan: $(basename "$f" .json): $(cat "$f")"
+  done
   exit $rc
 fi
 kernel=$(ls -1 /boot/vmlinuz-* 2>/dev/null | sort -V | tail -n 1)
 if [ -z "$kernel" ]; then
   echo "vcan: the host kernel has no CAN and no guest kernel is installed (Debian package linux-image-amd64)"; exit 1
 fi
-port=$(.venv/bin/python -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+free_port() { .venv/bin/python -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
+port=$(free_port)
+port1=$(free_port)
 out=$(mktemp -d /tmp/upright-vcan.XXXXXX)
-echo "vcan: the host kernel has no CAN: booting $kernel under virtme-ng (TCG); vcan0 in the guest, bridge on 127.0.0.1:$port"
+echo "vcan: the host kernel has no CAN: booting $kernel under virtme-ng (TCG); vcan0 and vcan1 in the guest, bridges on 127.0.0.1:$port and :$port1 (the sim-clock node)"
 export PATH="$PWD/.venv/bin:$PATH"
 # setsid: vng, virtme-run and QEMU in a process group of their own, which the
 # cleanup ends whole (killing vng alone once left QEMU running for an hour)
 setsid vng --run "$kernel" --disable-kvm --cpus 2 --memory 1G --rwdir="$out" \
-  --qemu-opts="-device virtio-serial-pci -chardev socket,id=uprcan,host=127.0.0.1,port=$port,server=on,wait=off,nodelay=on -device virtserialport,chardev=uprcan,name=upr.can" \
+  --qemu-opts="-device virtio-serial-pci -chardev socket,id=uprcan,host=127.0.0.1,port=$port,server=on,wait=off,nodelay=on -device virtserialport,chardev=uprcan,name=upr.can -chardev socket,id=uprcan1,host=127.0.0.1,port=$port1,server=on,wait=off,nodelay=on -device virtserialport,chardev=uprcan1,name=upr.can1" \
   --exec "tools/vcan_guest.sh $out" > "$out/console.log" 2>&1 &
 vng_pid=$!
 cleanup() {
@@ -62,11 +64,13 @@ if [ "$(cat "$out/ready" 2>/dev/null)" != ok ]; then
   echo "vcan: the guest did not come up"; tail -n 20 "$out/console.log"; cat "$out/guest.log" 2>/dev/null; exit 1
 fi
 grep "vcan_guest" "$out/guest.log"
-UPRIGHT_HIL=ext-socketcand UPRIGHT_SOCKETCAND="127.0.0.1:$port" .venv/bin/python -m pytest -q -p no:cacheprovider "${tests[@]}"
+UPRIGHT_HIL=ext-socketcand,ext-socketcand-sim UPRIGHT_SOCKETCAND="127.0.0.1:$port" UPRIGHT_SOCKETCAND_SIM="127.0.0.1:$port1" \
+  .venv/bin/python -m pytest -q -p no:cacheprovider "${tests[@]}"
 rc=$?
 echo "vcan: firmware in the guest: $(tail -n 1 "$out/fw.log" 2>/dev/null)"
+echo "vcan: firmware in the guest, sim-clock: $(tail -n 1 "$out/fw_sim.log" 2>/dev/null)"
 [ -f build/vcan/bus_load.json ] && echo "vcan: bus load measured from the log: $(tr -d '\n' < build/vcan/bus_load.json)"
-for f in build/vcan/can_frames.json build/vcan/can_stuck_cell.json; do
+for f in build/vcan/can_*.json; do
   [ -f "$f" ] && echo "vcan: $(basename "$f" .json): $(cat "$f")"
 done
 exit $rc

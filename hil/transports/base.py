@@ -100,8 +100,11 @@ class Transport(ABC):
     @abstractmethod
     def command(self, cmd: int) -> None: ...
 
-    def send_tick(self) -> None:
-        """Advance a sim-clock node by one period; it answers with one reply."""
+    sim_ticks = 0  # a sim-clock link: the ticks sent
+
+    def send_tick(self, again: bool = False) -> None:
+        """Advance a sim-clock node by one period; it answers with one reply
+        (again: the last tick once more, its frame or reply lost)."""
         raise LinkError(f"{self.name}: this link has no simulated clock")
 
     def set_param(self, name: str, value: float, timeout_s: float = 2.0) -> tuple[bool, float, str]:

@@ -98,6 +98,7 @@ class CanTransport(Transport):
         bitrate: int | None = None,
         log_path: Path | None = None,
         socketcand: str | None = None,
+        sim_clock_period_us: int | None = None,
     ) -> None:
         super().__init__()
         import can
@@ -135,6 +136,14 @@ class CanTransport(Transport):
         idx: dict[int, Any] = proto.dbc().get_message_by_name("PARAM_SET").get_signal_by_name("INDEX").choices or {}
         self.param_index = {str(v): int(k) for k, v in idx.items()}
         self.name = f"CAN ({interface}:{channel})"
+        # a node in sim-clock mode: SIM_TICK after each tick's frames, one TORQUE per tick
+        # named by the tick's E2E counter
+        self.sim_clock = sim_clock_period_us is not None
+        self.sim_period_us = sim_clock_period_us or 0
+        self.sim_us = 0
+        self.sim_ticks = 0
+        self.tick_of_ctr: dict[int, int] = {}
+        self.last_sample_idx = -1
 
     def _send(self, name: str, sample: bool = False, **fields: int) -> None:
         fid, data = self.codec.encode(name, **fields)
@@ -158,6 +167,7 @@ class CanTransport(Transport):
             self._send("SENSOR_CELLS_A", LC1_COUNT=lc[0], LC2_COUNT=lc[1])
             self._send("SENSOR_CELLS_B", LC3_COUNT=lc[2], LC4_COUNT=lc[3])
         self.sample_of_ctr[self.codec.tx_counter.get("SENSOR", 0)] = idx
+        self.last_sample_idx = idx
         self._send(
             "SENSOR",
             sample=True,
@@ -200,16 +210,19 @@ class CanTransport(Transport):
         self.counters.received += 1
         if name == "TORQUE":
             # the parts (and the flags, from STATUS) are those last received:
-            # they come every 10th tick, so a trace holds each for up to 10
+            # they come every 10th tick, so a trace holds each for up to 10.
+            # A sim-clock node's TORQUE answers a SIM_TICK (its counter), not a sample.
+            ctr = f["SAMPLE_CTR"]
             self.replies.append(
                 Reply(
-                    self.sample_of_ctr.get(f["SAMPLE_CTR"], -1),
+                    self.last_sample_idx if self.sim_clock else self.sample_of_ctr.get(ctr, -1),
                     f["TAU"],
                     self.parts[0],
                     self.parts[1],
                     self.status.get("flags", 0),
                     self.status.get("state", 0),
                     time.monotonic(),
+                    tick=self.tick_of_ctr.get(ctr, -1) if self.sim_clock else 0,
                 )
             )
         elif name == "TORQUE_PARTS":
@@ -240,6 +253,17 @@ class CanTransport(Transport):
     def command(self, cmd: int) -> None:
         self._send("COMMAND", CMD=cmd, ARG=0)
 
+    def send_tick(self, again: bool = False) -> None:
+        """Advance a sim-clock node's clock by one period (again: the same tick
+        once more, its reply lost or late; a new frame, whose counter names the
+        same tick, and the node's periodic work at an unchanged time does
+        nothing twice)."""
+        if not again:
+            self.sim_us += self.sim_period_us
+            self.sim_ticks += 1
+        self.tick_of_ctr[self.codec.tx_counter.get("SIM_TICK", 0)] = self.sim_ticks
+        self._send("SIM_TICK", TIME_US=self.sim_us & 0xFFFFFFFF)
+
     def sync(self) -> None:
         """Start of a session: a node keeps its E2E receive counters from the
         last sender, so the first frame of each id from a new sender is
@@ -256,6 +280,9 @@ class CanTransport(Transport):
             self._send("SENSOR_CELLS_B", LC3_COUNT=32768 + k, LC4_COUNT=32768)
             self.sample_of_ctr[self.codec.tx_counter.get("SENSOR", 0)] = -1
             self._send("SENSOR", AGE_MS=0, ENC_COUNT=0, FT_SUM=proto.SUM_LOW, FH_SUM=proto.SUM_LOW)
+            if self.sim_clock:  # the clock at 0, the session's start; its replies name no tick
+                self.tick_of_ctr[self.codec.tx_counter.get("SIM_TICK", 0)] = -1
+                self._send("SIM_TICK", TIME_US=0)
         self.drain(0.25)  # socketcand daemons hold frames back briefly after rawmode
         self.param_replies.clear()
         self.replies.clear()

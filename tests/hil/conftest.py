@@ -9,6 +9,8 @@ machine can run. UPRIGHT_HIL selects the combinations (comma separated):
   pil-microbit    the micro:bit port's image (nRF51822, Cortex-M0, fixed point) on QEMU's microbit, over its UART
   ext-socketcand  an external node on SocketCAN, reached through python-can's socketcand
                   interface at $UPRIGHT_SOCKETCAND (HOST:PORT): the vcan tier's guest kernel
+  ext-socketcand-sim  the same for a node started in sim-clock mode (its time from the
+                  harness's SIM_TICK), at $UPRIGHT_SOCKETCAND_SIM: the guest's vcan1
 
 `make test-hil` runs inproc and sil-serial, `make test-vcan` sil-socketcan
 (in a guest kernel when the host has no CAN), `make test-pil` pil.
@@ -18,7 +20,16 @@ import os
 
 import pytest
 
-ALL = ("inproc", "sil-serial", "sil-socketcan", "pil", "pil-stm32", "pil-microbit", "ext-socketcand")
+ALL = (
+    "inproc",
+    "sil-serial",
+    "sil-socketcan",
+    "pil",
+    "pil-stm32",
+    "pil-microbit",
+    "ext-socketcand",
+    "ext-socketcand-sim",
+)
 
 
 def selected() -> list:
@@ -50,9 +61,18 @@ def overrides(kind: str) -> dict:
             "transport.host": os.environ.get("UPRIGHT_SOCKETCAND", "127.0.0.1:29536"),
             "dut.timeout_s": 20.0,
         },
+        "ext-socketcand-sim": {
+            "dut.kind": "external",
+            "transport.kind": "socketcand",
+            "transport.channel": "vcan1",
+            "transport.host": os.environ.get("UPRIGHT_SOCKETCAND_SIM", "127.0.0.1:29537"),
+            "transport.sim_clock": True,
+            "dut.timeout_s": 20.0,
+        },
     }[kind]
 
 
 def pytest_generate_tests(metafunc):
     if "link" in metafunc.fixturenames:
-        metafunc.parametrize("link", selected())
+        skip = getattr(metafunc.module, "EXCLUDE_LINKS", ())  # placements a module does not run on
+        metafunc.parametrize("link", [k for k in selected() if k not in skip])

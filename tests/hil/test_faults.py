@@ -46,8 +46,33 @@ NEGATIVE = {
     # damage's: the same schedule with every damaged frame sent intact (twice) must fail
     "can_frames": "intact",
     "can_stuck_cell": {"STUCK_N": 0},  # no stuck-value check: the sums alone never show it
+    "can_timed": {"WDG_MS": 60000},  # no watchdog: never FAULT
 }
-CAN_LINKS = ("sil-socketcan", "ext-socketcand")
+CAN_LINKS = ("sil-socketcan", "ext-socketcand", "ext-socketcand-sim")
+# a node on its own clock (the vcan guest's vcan0) cannot keep a timed FAULT's
+# expectation; the guest's sim-clock node runs only the scenarios that need it
+OWN_CLOCK = ("ext-socketcand",)
+SIM_ONLY = ("ext-socketcand-sim",)
+
+
+def needs_sim_clock(name: str) -> bool:
+    """A CAN scenario with a frame fault that expects a FAULT: timed in ticks."""
+    with open(FAULT_DIR / f"{name}.toml", "rb") as f:
+        d = tomllib.load(f)
+    return any(
+        f.get("kind") in ("drop", "duplicate", "reorder", "delay", "corrupt")
+        and f.get("expect", {}).get("fault", "none") != "none"
+        for f in d.get("faults", [])
+    )
+
+
+def can_skip(name: str, link: str) -> str:
+    """Why a CAN scenario does not run on this CAN link ("": it does)."""
+    if link in OWN_CLOCK and needs_sim_clock(name):
+        return f"{name} times a FAULT: it needs a node on the simulated clock, not {link}'s own"
+    if link in SIM_ONLY and not needs_sim_clock(name):
+        return f"the sim-clock node runs the timed CAN scenarios; {name} runs on the other CAN links"
+    return ""
 
 
 def on_can(name: str) -> bool:
@@ -72,6 +97,8 @@ def test_every_fault_scenario_has_a_negative_control():
 def test_fault_scenario(name, link, tmp_path):
     if on_can(name) != (link in CAN_LINKS):
         pytest.skip(f"{name} is written for {'CAN' if on_can(name) else 'the serial link'}, not {link}")
+    if link in CAN_LINKS and can_skip(name, link):
+        pytest.skip(can_skip(name, link))
     if link in CAN_LINKS:
         sc = scn.load(FAULT_DIR / f"{name}.toml", overrides(link))
         s = runner.run(sc, tmp_path, progress=False, figure=False)
@@ -105,6 +132,8 @@ def test_fault_scenario_fails_on_a_node_without_the_check(name, link, tmp_path):
         pytest.skip("no parameter switches this check off (see NEGATIVE)")
     if on_can(name) != (link in CAN_LINKS) or link not in ("sil-serial",) + CAN_LINKS:
         pytest.skip(f"the negative control of {name} runs on {'CAN' if on_can(name) else 'sil-serial'}")
+    if link in CAN_LINKS and can_skip(name, link):
+        pytest.skip(can_skip(name, link))
     o = overrides(link) if link in CAN_LINKS else {}
     if NEGATIVE[name] == "intact":
         sc = scn.load(FAULT_DIR / f"{name}.toml", o)
@@ -139,15 +168,27 @@ def test_bad_fault_tables_name_the_key(fault, key):
     assert e.value.key == key, str(e.value)
 
 
-def test_can_frame_faults_expect_no_timed_fault():
-    """Over CAN the node keeps its own clock: a frame fault there may not
-    state a FAULT (its timing in ticks would be the host's speed)."""
-    base = {"dut": {"kind": "sil"}, "transport": {"kind": "socketcan", "channel": "vcan0"}}
+def test_can_frame_faults_time_a_fault_only_on_the_simulated_clock():
+    """A CAN node on its own clock (an external node not started in sim-clock
+    mode) may not be given a frame fault that states a FAULT: its timing in
+    ticks would be the host's speed. A SIL node keeps the harness's clock
+    over CAN (SIM_TICK) when the scenario has faults, and an external one
+    when transport.sim_clock says it was started so."""
+    watchdog = [{"kind": "drop", "at_s": 1.0, "expect": {"fault": "watchdog"}}]
+    own = {"dut": {"kind": "external"}, "transport": {"kind": "socketcand", "channel": "vcan0"}}
     with pytest.raises(scn.ScenarioError) as e:
-        scn.from_dict({**base, "faults": [{"kind": "drop", "at_s": 1.0, "expect": {"fault": "watchdog"}}]})
+        scn.from_dict({**own, "faults": watchdog})
     assert e.value.key == "faults[0].expect.fault" and "own clock" in str(e.value)
-    sc = scn.from_dict({**base, "faults": [{"kind": "drop", "at_s": 1.0, "expect": {"fault": "none"}}]})
-    assert sc.faults[0].kind == "drop"
+    sc = scn.from_dict({**own, "faults": [{"kind": "drop", "at_s": 1.0, "expect": {"fault": "none"}}]})
+    assert sc.faults[0].kind == "drop" and not sc.keeps_sim_clock()
+    sim = {"dut": {"kind": "external"}, "transport": {"kind": "socketcand", "channel": "vcan1", "sim_clock": True}}
+    assert scn.from_dict({**sim, "faults": watchdog}).keeps_sim_clock()
+    sil = scn.from_dict({"dut": {"kind": "sil"}, "transport": {"kind": "socketcan"}, "faults": watchdog})
+    assert sil.keeps_sim_clock()
+    assert not scn.from_dict({"dut": {"kind": "sil"}, "transport": {"kind": "socketcan"}}).keeps_sim_clock()
+    with pytest.raises(scn.ScenarioError) as e:  # real time: no simulated clock
+        scn.from_dict({**sim, "scenario": {"loop": "realtime"}, "faults": watchdog})
+    assert e.value.key == "faults[0].expect.fault"
 
 
 def test_fault_placement_and_order_are_checked():

@@ -109,6 +109,8 @@ def test_a_dead_controller_fails_the_shipped_criteria(name, tmp_path):
 
 
 CAN_LINKS = ("sil-socketcan", "ext-socketcand")
+# the vcan guest's sim-clock node runs the timed CAN fault scenarios (test_faults.py)
+EXCLUDE_LINKS = ("ext-socketcand-sim",)
 
 
 def test_bus_load_measured_from_the_log(link, tmp_path):
@@ -131,7 +133,7 @@ def test_bus_load_measured_from_the_log(link, tmp_path):
     sensor = db.get_message_by_name("SENSOR").frame_id
     # the loop's steady load: the periodic frames; the parameter push and the
     # commands of the setup are on demand (and the arming sends a few samples)
-    on_demand = tuple(m.frame_id for m in db.messages if not m.cycle_time)
+    on_demand = tuple(m.frame_id for m in db.messages if not m.cycle_time or proto.test_only(m))
     m = busload.measure(tmp_path / "bus.asc", tick_id=sensor, skip_ids=on_demand)
     assert s["ticks"] == 2000 and s["ticks"] <= m.ticks <= s["ticks"] + 20, (m.ticks, s["ticks"])
     per_tick = {db.get_message_by_frame_id(i).name: round(n / m.ticks, 3) for i, n in m.by_id.items()}

@@ -411,8 +411,10 @@ int main(int argc, char **argv)
     while (!g_stop) {
         struct pollfd p = { can_if ? g_can_fd : g_ser_fd, POLLIN, 0 };
         /* the poll tick for the watchdog, status and free-running periods: 0.2 ms
-         * free-running; 1 ms in lockstep, where samples wake the loop anyway */
-        struct timespec to = { 0, cfg.lockstep ? 1000000 : 200000 };
+         * free-running; 1 ms in lockstep, where samples wake the loop anyway; 100 ms
+         * on the simulator's clock, where only its ticks make time pass (an idle
+         * sim-clock node under emulation then costs next to nothing) */
+        struct timespec to = { 0, cfg.sim_clock ? 100000000 : cfg.lockstep ? 1000000 : 200000 };
         const int rc = ppoll(&p, 1, &to, NULL);
         if (rc < 0 && errno != EINTR) {
             (void)fprintf(stderr, "upright_fw_host: poll: %s\n", strerror(errno));
