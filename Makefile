@@ -1,7 +1,8 @@
 # Upright: one entry point. `make demo` and `make test` come first (README).
 #
 # Tiers of `make test` (each also runs alone as make test-<tier>):
-#   lib     cmocka unit tests of lib/, float and fixed point, plus the numpy golden vectors
+#   lib     cmocka unit tests of lib/, float and fixed point, plus the numpy golden vectors; mutants of
+#           the fixed-point step (tools/lib_mutants.py)
 #   asan    the same suite built with -fsanitize=address,undefined
 #   cross   arm-none-eabi builds (Cortex-M0+ fixed point, Cortex-M4F both) and the no-float check;
 #           a CMake consumer project built against lib/ every way (tests/consumer)
@@ -89,6 +90,8 @@ $(BUILD)/golden/golden.h: tests/lib/gen_golden.py $(VENV)/.requirements.stamp
 test-lib: $(BUILD)/host/test_lib
 	@echo "== tier lib: cmocka unit tests (float, fixed point, analysis, closed loop)"
 	$(BUILD)/host/test_lib
+	@echo "lib: negative controls: the fixed-point step broken in turn must fail its test"
+	$(PY) tools/lib_mutants.py $(BUILD)/golden
 test-asan: $(BUILD)/asan/test_lib
 	@echo "== tier asan: lib suite under -fsanitize=address,undefined"
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

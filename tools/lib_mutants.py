@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+"""Negative controls for the fixed-point controller: break one piece of
+lib/src/upr_q.c at a time in a copy of the library, build the lib tests
+against it, and require that the test written for it fails. Mostly the
+step's arithmetic, whose agreement with plain int64 arithmetic
+(test_step_matches_plain_int64) and with the float64 reference (the golden
+vectors) is what lets it take short paths; and the step's safety rules.
+
+usage: tools/lib_mutants.py BUILD_GOLDEN_DIR   (run by `make test-lib`)
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SRC = "lib/src/upr_q.c"
+
+# (text to replace, replacement, the test that must fail, what the mutant breaks)
+MUTANTS = [
+    (
+        "return asr_i32((int32_t)asr_i64(p, 32u) + g.half, (unsigned)g.shift - 32u);",
+        "return asr_i32((int32_t)asr_i64(p, 32u), (unsigned)g.shift - 32u);",
+        "test_step_matches_plain_int64",
+        "a product's short path without its rounding",
+    ),
+    (
+        "    ctl->ready = true;\n    upr_controller_reset_q(ctl);",
+        "    ctl->fast = ctl->fast || !def->compensate_slope;\n    ctl->ready = true;\n    upr_controller_reset_q(ctl);",
+        "test_step_matches_plain_int64",
+        "the short form for gains it cannot take",
+    ),
+    (
+        "ctl->rate_fast_max = (int32_t)((1u << (31u - k)) - 1u);",
+        "ctl->rate_fast_max = (int32_t)((1u << (31u - k)) * 2u - 1u);",
+        "test_step_matches_plain_int64",
+        "the rate's short path one bit too wide",
+    ),
+    (
+        "        ctl->rate_pre = (uint8_t)k;",
+        "        ctl->rate_pre = (uint8_t)(k - 1u);",
+        "test_golden_vectors",
+        "the rate pre-shifted one bit short",
+    ),
+    (
+        "    return (int32_t)wide_round(mul_i64(g.m, diff), g.shift);",
+        "    return gain_apply_in(g, diff, false);",
+        "test_step_matches_plain_int64",
+        "the rate filter's step saturated as a term",
+    ),
+    (
+        "        if (is_term(raw) && is_term(ctl->theta_dot_radps)) {",
+        "        if (1) {",
+        "test_step_matches_plain_int64",
+        "the 32-bit rate filter without its range test",
+    ),
+    (
+        "            sum = ctl->tau_f_sum; /* conditional integration */",
+        "            (void)0; /* conditional integration */",
+        "test_saturation_and_anti_windup",
+        "no anti-windup",
+    ),
+    (
+        "        if (sum >= ctl->tau_f_max_sum) {",
+        "        if (0) {",
+        "test_integrator_clamp",
+        "no integrator clamp",
+    ),
+    (
+        "    if (!within(in->theta_rad, Q_PI_2_QANG) ||",
+        "    if (0 ||",
+        "test_bad_input_and_fall_latch",
+        "no range check of theta",
+    ),
+]
+
+
+def main() -> int:
+    golden = Path(sys.argv[1]).resolve() if len(sys.argv) > 1 else ROOT / "build" / "golden"
+    survived = []
+    tests = sorted(str(p) for p in (ROOT / "tests/lib").glob("*.c"))
+    with tempfile.TemporaryDirectory(prefix="upr-lib-mutants-") as tmp:
+        for k, (old, new, test, what) in enumerate(MUTANTS):
+            work = Path(tmp) / str(k)
+            shutil.copytree(ROOT / "lib", work / "lib")
+            src = work / SRC
+            text = src.read_text()
+            if text.count(old) != 1:
+                print(f"lib-mutants: {SRC}: the text to mutate for '{what}' is not there once: update {__file__}")
+                return 2
+            src.write_text(text.replace(old, new))
+            exe = work / "test_lib"
+            cmd = [
+                "cc",
+                "-std=c99",
+                "-O1",
+                "-w",
+                f"-I{work}/lib/include",
+                f"-I{golden}",
+                f"-I{ROOT}/tests/lib",
+                "-o",
+                str(exe),
+                *tests,
+                *sorted(str(p) for p in (work / "lib/src").glob("*.c")),
+                "-lcmocka",
+                "-lm",
+            ]
+            b = subprocess.run(cmd, capture_output=True, text=True)
+            if b.returncode != 0:
+                print(f"lib-mutants: the mutant '{what}' does not build:\n{b.stderr[-2000:]}")
+                return 2
+            r = subprocess.run([str(exe)], capture_output=True, text=True, timeout=300)
+            failed = f"[  FAILED  ] {test}" in (r.stdout + r.stderr)
+            print(f"lib-mutants: {what:<48} {'killed by ' + test if failed else 'SURVIVED (' + test + ' passed)'}")
+            if not failed:
+                survived.append(what)
+    if survived:
+        print(f"lib-mutants: {len(survived)} of {len(MUTANTS)} mutants went unnoticed: {survived}")
+        return 1
+    print(f"lib-mutants: all {len(MUTANTS)} mutants were caught")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
