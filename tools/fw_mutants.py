@@ -9,13 +9,13 @@ usage: tools/fw_mutants.py BUILD_GEN_DIR   (run by `make test-fw`)
 
 from __future__ import annotations
 
-import shutil
-import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import mutants  # noqa: E402
+
+ROOT = mutants.ROOT
 
 # (file, text to replace, replacement, the test that must fail, what the mutant breaks)
 MUTANTS = [
@@ -227,56 +227,33 @@ MUTANTS = [
 
 def main() -> int:
     gen = Path(sys.argv[1]).resolve() if len(sys.argv) > 1 else ROOT / "build" / "gen"
-    survived = []
-    with tempfile.TemporaryDirectory(prefix="upr-mutants-") as tmp:
-        for k, (rel, old, new, test, what) in enumerate(MUTANTS):
-            work = Path(tmp) / str(k)
-            for d in ("firmware", "lib"):
-                shutil.copytree(ROOT / d, work / d)
-            src = work / rel
-            text = src.read_text()
-            if text.count(old) != 1:
-                print(f"fw-mutants: {rel}: the text to mutate for '{what}' is not there once: update {__file__}")
-                return 2
-            src.write_text(text.replace(old, new))
-            exe = work / "test_fw"
-            cmd = [
-                "cc",
-                "-std=c99",
-                "-O1",
-                "-w",
-                f"-I{work}/lib/include",
-                f"-I{work}/firmware/app",
-                f"-I{work}/firmware/hal",
-                "-isystem",
-                f"{gen}/can",
-                "-isystem",
-                f"{gen}/mavlink",
-                f"-I{work}/firmware/tests",
-                "-o",
-                str(exe),
-                str(work / "firmware/tests/test_fw.c"),
-                str(work / "firmware/tests/test_support_fake_hal.c"),
-                *sorted(str(p) for p in (work / "firmware/app").glob("*.c")),
-                *sorted(str(p) for p in (work / "lib/src").glob("*.c")),
-                f"{gen}/can/upright.c",
-                "-lcmocka",
-                "-lm",
-            ]
-            b = subprocess.run(cmd, capture_output=True, text=True)
-            if b.returncode != 0:
-                print(f"fw-mutants: the mutant '{what}' does not build:\n{b.stderr[-2000:]}")
-                return 2
-            r = subprocess.run([str(exe)], capture_output=True, text=True, timeout=120)
-            failed = f"[  FAILED  ] {test}" in (r.stdout + r.stderr)
-            print(f"fw-mutants: {what:<40} {'killed by ' + test if failed else 'SURVIVED (' + test + ' passed)'}")
-            if not failed:
-                survived.append(what)
-    if survived:
-        print(f"fw-mutants: {len(survived)} of {len(MUTANTS)} broken checks went unnoticed: {survived}")
-        return 1
-    print(f"fw-mutants: all {len(MUTANTS)} broken checks were caught")
-    return 0
+
+    def build(work: Path, exe: Path) -> list[str]:
+        return [
+            "cc",
+            "-std=c99",
+            "-O1",
+            "-w",
+            f"-I{work}/lib/include",
+            f"-I{work}/firmware/app",
+            f"-I{work}/firmware/hal",
+            "-isystem",
+            f"{gen}/can",
+            "-isystem",
+            f"{gen}/mavlink",
+            f"-I{work}/firmware/tests",
+            "-o",
+            str(exe),
+            str(work / "firmware/tests/test_fw.c"),
+            str(work / "firmware/tests/test_support_fake_hal.c"),
+            *sorted(str(p) for p in (work / "firmware/app").glob("*.c")),
+            *sorted(str(p) for p in (work / "lib/src").glob("*.c")),
+            f"{gen}/can/upright.c",
+            "-lcmocka",
+            "-lm",
+        ]
+
+    return mutants.run("fw-mutants", MUTANTS, ("firmware", "lib"), build)
 
 
 if __name__ == "__main__":

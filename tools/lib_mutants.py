@@ -11,13 +11,13 @@ usage: tools/lib_mutants.py BUILD_GOLDEN_DIR   (run by `make test-lib`)
 
 from __future__ import annotations
 
-import shutil
-import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import mutants  # noqa: E402
+
+ROOT = mutants.ROOT
 SRC = "lib/src/upr_q.c"
 
 # (text to replace, replacement, the test that must fail, what the mutant breaks)
@@ -81,48 +81,26 @@ MUTANTS = [
 
 def main() -> int:
     golden = Path(sys.argv[1]).resolve() if len(sys.argv) > 1 else ROOT / "build" / "golden"
-    survived = []
     tests = sorted(str(p) for p in (ROOT / "tests/lib").glob("*.c"))
-    with tempfile.TemporaryDirectory(prefix="upr-lib-mutants-") as tmp:
-        for k, (old, new, test, what) in enumerate(MUTANTS):
-            work = Path(tmp) / str(k)
-            shutil.copytree(ROOT / "lib", work / "lib")
-            src = work / SRC
-            text = src.read_text()
-            if text.count(old) != 1:
-                print(f"lib-mutants: {SRC}: the text to mutate for '{what}' is not there once: update {__file__}")
-                return 2
-            src.write_text(text.replace(old, new))
-            exe = work / "test_lib"
-            cmd = [
-                "cc",
-                "-std=c99",
-                "-O1",
-                "-w",
-                f"-I{work}/lib/include",
-                f"-I{golden}",
-                f"-I{ROOT}/tests/lib",
-                "-o",
-                str(exe),
-                *tests,
-                *sorted(str(p) for p in (work / "lib/src").glob("*.c")),
-                "-lcmocka",
-                "-lm",
-            ]
-            b = subprocess.run(cmd, capture_output=True, text=True)
-            if b.returncode != 0:
-                print(f"lib-mutants: the mutant '{what}' does not build:\n{b.stderr[-2000:]}")
-                return 2
-            r = subprocess.run([str(exe)], capture_output=True, text=True, timeout=300)
-            failed = f"[  FAILED  ] {test}" in (r.stdout + r.stderr)
-            print(f"lib-mutants: {what:<48} {'killed by ' + test if failed else 'SURVIVED (' + test + ' passed)'}")
-            if not failed:
-                survived.append(what)
-    if survived:
-        print(f"lib-mutants: {len(survived)} of {len(MUTANTS)} mutants went unnoticed: {survived}")
-        return 1
-    print(f"lib-mutants: all {len(MUTANTS)} mutants were caught")
-    return 0
+
+    def build(work: Path, exe: Path) -> list[str]:
+        return [
+            "cc",
+            "-std=c99",
+            "-O1",
+            "-w",
+            f"-I{work}/lib/include",
+            f"-I{golden}",
+            f"-I{ROOT}/tests/lib",
+            "-o",
+            str(exe),
+            *tests,
+            *sorted(str(p) for p in (work / "lib/src").glob("*.c")),
+            "-lcmocka",
+            "-lm",
+        ]
+
+    return mutants.run("lib-mutants", [(SRC, *m) for m in MUTANTS], ("lib",), build)
 
 
 if __name__ == "__main__":
