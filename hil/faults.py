@@ -146,7 +146,7 @@ class Fault:
 
 
 def parse(
-    items: object, duration_s: float, dut_kind: str, transport_kind: str, prefix: str = "faults", sim_clock: bool = True
+    items: object, duration_s: float, dut_kind: str, transport_kind: str, *, sim_clock: bool, prefix: str = "faults"
 ) -> list[Fault]:
     """The `[[faults]]` list, validated; FaultError names the dotted key."""
     if not isinstance(items, list) or not all(isinstance(x, dict) for x in items):
