@@ -242,7 +242,7 @@ FUZZ_SECONDS ?= 45
 FUZZ_CC := clang
 FUZZ_FLAGS := -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Wno-address-of-packed-member
 define fuzz_target
-$(BUILD)/fuzz/$(1): firmware/fuzz/$(1).c firmware/fuzz/fuzz_common.h firmware/tests/test_support_fake_hal.c $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
+$(BUILD)/fuzz/$(1): firmware/fuzz/$(1).c firmware/fuzz/fuzz_common.h $(wildcard firmware/tests/*.h) firmware/tests/test_support_fake_hal.c $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
 	@mkdir -p $$(@D)
 	$(FUZZ_CC) $(FUZZ_FLAGS) $(FW_INC) -Ifirmware/tests -o $$@ firmware/fuzz/$(1).c firmware/tests/test_support_fake_hal.c \
 	  $(FW_APP_SRC) $(LIB_SRC) $(GEN)/can/upright.c -lm
@@ -251,7 +251,7 @@ $(eval $(call fuzz_target,fuzz_can))
 $(eval $(call fuzz_target,fuzz_mav))
 # The same targets with source-based coverage (no sanitizers), to show what the corpus reaches.
 define fuzz_cov_target
-$(BUILD)/fuzzcov/$(1): firmware/fuzz/$(1).c firmware/fuzz/fuzz_common.h firmware/tests/test_support_fake_hal.c $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
+$(BUILD)/fuzzcov/$(1): firmware/fuzz/$(1).c firmware/fuzz/fuzz_common.h $(wildcard firmware/tests/*.h) firmware/tests/test_support_fake_hal.c $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
 	@mkdir -p $$(@D)
 	$(FUZZ_CC) -std=c99 -g -O0 -fsanitize=fuzzer -fprofile-instr-generate -fcoverage-mapping -Wno-address-of-packed-member \
 	  $(FW_INC) -Ifirmware/tests -o $$@ firmware/fuzz/$(1).c firmware/tests/test_support_fake_hal.c \

@@ -59,6 +59,20 @@ REQUIRED = [
         "E2E OK_SOME_LOST / WRONG_SEQUENCE",
     ),
     ("firmware/app/upr_e2e.c", "rx->invalid = true;", "an E2E channel made invalid"),
+    ("firmware/app/upr_mav_frame.c", "/* the whole frame in this read: in place */", "a MAVLink frame read in place"),
+    (
+        "firmware/app/upr_mav_frame.c",
+        "*result = frame_done(rx, rx->buf, status, msg, entry);",
+        "a MAVLink frame buffered",
+    ),
+    ("firmware/app/upr_mav_frame.c", "*bad = true;", "MAVLink 2 incompatibility flags unknown"),
+    ("firmware/app/upr_mav_frame.c", "status->flags |= MAVLINK_STATUS_FLAG_IN_MAVLINK1;", "a MAVLink 1 frame"),
+    (
+        "firmware/app/upr_mav_frame.c",
+        "bool ok = mavlink_signature_check(",
+        "a signed MAVLink frame's signature checked",
+    ),
+    ("firmware/app/upr_mav_frame.c", "r = MAVLINK_FRAMING_BAD_SIGNATURE; /* unsigned,", "unsigned, on a signing link"),
 ]
 
 

@@ -4,7 +4,9 @@ stream samples, so the fuzzer starts from the ACTIVE paths (where the torque
 invariant matters) instead of having to discover ARM by chance; one that
 pushes a parameter set over each link; one with a stuck loadcell; and, on
 CAN, one whose per-cell frames show a cell stuck while the sums move, and
-one in sim-clock mode (each sample followed by a SIM_TICK).
+one in sim-clock mode (each sample followed by a SIM_TICK); on MAVLink, the
+parameter push signed to a node that checks signatures, and unsigned to it,
+and a raw stream of what the frame scanner must resynchronise on.
 
 The seeds live in the repository (firmware/fuzz/corpus/); this script
 writes them there, and a test checks that they are what it writes.
@@ -86,10 +88,10 @@ def can_seed(theta_of_k, n=200) -> bytes:
     return out
 
 
-def mav_seed(theta_of_k, n=200) -> bytes:
+def mav_seed(theta_of_k, n=200, mode=1) -> bytes:
     mav = proto.mavlink_module()
     m = mav.MAVLink(None, 255, 0)
-    out = bytearray(b"\x01")  # odd: framed records, lockstep
+    out = bytearray(bytes([mode]))  # odd: framed records, lockstep; | 8 | 16: signed
 
     def rec(sel, msg):
         payload = msg.pack(m)[10:-2]
@@ -118,6 +120,31 @@ def mav_seed(theta_of_k, n=200) -> bytes:
     return bytes(out)
 
 
+def mav_raw_seed() -> bytes:
+    """A raw stream (even mode byte: chunks of at most 64 bytes, as a UART
+    delivers them) of what the scanner must resynchronise on: a sample split
+    across reads, a MAVLink 1 heartbeat, a frame with an incompatibility
+    flag the node does not know, noise holding start bytes, a bad CRC."""
+    mav = proto.mavlink_module()
+    m = mav.MAVLink(None, 255, 0)
+    sample = mav.MAVLink_upr_sensor_sample_message(0, 0, [lc(2.7)] * 4, 0).pack(m)
+    hb1 = mav.MAVLink_heartbeat_message(0, 0, 0, 0, 0, 3).pack(m, force_mavlink1=True)
+    odd = bytearray(mav.MAVLink_heartbeat_message(0, 0, 0, 0, 0, 3).pack(m))
+    odd[2] |= 0x02  # an incompatibility flag MAVLink 2 does not define
+    bad = bytearray(mav.MAVLink_upr_sensor_sample_message(1, 0, [lc(2.7)] * 4, 0).pack(m))
+    bad[-1] ^= 0x01
+    stream = sample + hb1 + b"\xfd\x07\xfe" + bytes(odd) + bytes(bad) + sample
+    out = bytearray(b"\x00")  # even: raw, lockstep
+    cuts = [7, 20, 3, 64, 1, 40]
+    k = i = 0
+    while k < len(stream):
+        n = min(cuts[i % len(cuts)], len(stream) - k)
+        out += bytes([n - 1]) + stream[k : k + n]
+        k += n
+        i += 1
+    return bytes(out)
+
+
 CORPUS = Path(__file__).resolve().parents[1] / "firmware" / "fuzz" / "corpus"
 
 
@@ -131,6 +158,9 @@ def seeds() -> dict:
         out[(name, "seed_params")] = make(None)
     out[("fuzz_can", "seed_stuck_cell")] = can_seed(lambda k: 0.001 * math.sin(k / 20), 0)
     out[("fuzz_can", "seed_sim_clock")] = can_seed("sim", 100)
+    out[("fuzz_mav", "seed_signed")] = mav_seed(None, mode=25)  # the parameter push, signed, to a node with the key
+    out[("fuzz_mav", "seed_unsigned")] = mav_seed(None, mode=9)  # the same unsigned: refused
+    out[("fuzz_mav", "seed_raw")] = mav_raw_seed()
     return out
 
 

@@ -21,8 +21,8 @@ ROOT = mutants.ROOT
 MUTANTS = [
     (
         "firmware/app/upr_guard.c",
-        "st->mask = (st->stuck_n > 0u && st->same[i] >= st->stuck_n)",
-        "st->mask = (0)",
+        "mask = (stuck_n != 0u && same >= stuck_n) ? mask | (1u << i)",
+        "mask = (0) ? mask | (1u << i)",
         "test_stuck_loadcell_is_stale_after_n",
         "no stuck-value detection",
     ),
@@ -221,6 +221,48 @@ MUTANTS = [
         "    if (0) {\n        app->health.unhandled++; /* a robot's clock is its own */",
         "test_can_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time",
         "a CAN SIM_TICK obeyed by a node not in sim-clock mode (any sender sets a robot's clock)",
+    ),
+    (
+        "firmware/app/upr_mav_frame.c",
+        "        r = (ck[0] == (uint8_t)(crc & 0xFFu) && ck[1] == (uint8_t)(crc >> 8)) ? MAVLINK_FRAMING_OK",
+        "        r = (1) ? MAVLINK_FRAMING_OK",
+        "test_mav_scanner_matches_mavgens_parser",
+        "MAVLink frames taken without their CRC checked",
+    ),
+    (
+        "firmware/app/upr_mav_frame.c",
+        "        *bad = true;\n        return 3u;",
+        "        *bad = true;\n        return 1u;",
+        "test_mav_scanner_matches_mavgens_parser",
+        "a frame of unknown incompatibility flags resynchronised at its second byte (not mavgen's fourth)",
+    ),
+    (
+        "firmware/app/upr_mav_frame.c",
+        "        if (len < fill) {",
+        "        if (0) {",
+        "test_mav_scanner_matches_mavgens_parser",
+        "a trimmed MAVLink frame read with the last frame's bytes where its zeros were",
+    ),
+    (
+        "firmware/app/upr_mav_frame.c",
+        "    } else if (status->signing != NULL && r != MAVLINK_FRAMING_BAD_CRC &&",
+        "    } else if (0 && status->signing != NULL && r != MAVLINK_FRAMING_BAD_CRC &&",
+        "test_signing_refuses_unsigned_changes",
+        "unsigned MAVLink frames taken on a link that signs",
+    ),
+    (
+        "firmware/app/upr_mav_frame.c",
+        "    while (n > 1u && out[V2_HEADER + n - 1u] == 0u) {",
+        "    while (0) {",
+        "test_mav_tx_frame_matches_mavgens",
+        "UPR_TORQUE sent untrimmed (not the bytes mavgen sends)",
+    ),
+    (
+        "firmware/app/upr_mav_frame.c",
+        "    if ((len & 1u) != 0u) {\n        c = (c >> 8)",
+        "    if (0) {\n        c = (c >> 8)",
+        "test_crc16_matches_mavgens",
+        "the CRC blind to an odd length's last byte",
     ),
 ]
 

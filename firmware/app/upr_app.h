@@ -60,6 +60,7 @@
 #include "upr_e2e.h"
 #include "upr_guard.h"
 #include "upr_variant.h"
+#include "upr_mav_frame.h"
 #include "upright/mavlink.h"
 
 #ifdef __cplusplus
@@ -162,7 +163,8 @@ typedef struct {
     uint32_t boot_us, last_sample_us, last_status_us, last_hb_us, last_tick_us, last_telemetry_us;
     upr_app_out_t out;
     /* MAVLink */
-    mavlink_message_t mav_rx, mav_msg, mav_tx; /* parser buffer, last frame, transmit buffer */
+    upr_mav_rx_t mav_rx;               /* the frame being received */
+    mavlink_message_t mav_msg, mav_tx; /* the last frame, mavgen's transmit buffer */
     mavlink_status_t mav_rx_status, mav_tx_status;
     mavlink_signing_t mav_signing; /* MAVLink 2 signing, when a key is set */
     mavlink_signing_streams_t mav_streams;

@@ -19,21 +19,25 @@ void upr_stuck_reset(upr_stuck_t *st)
 
 uint8_t upr_stuck_update(upr_stuck_t *st, unsigned first, const uint16_t *v, unsigned n)
 {
-    unsigned k;
-    for (k = 0u; k < n && first + k < UPR_GUARD_CHANNELS; k++) {
-        const unsigned i = first + k;
-        const uint8_t bit = (uint8_t)(1u << i);
-        if (st->same[i] > 0u && v[k] == st->last[i]) {
-            if (st->same[i] < UINT32_MAX) {
-                st->same[i]++;
-            }
+    const unsigned end = first >= UPR_GUARD_CHANNELS      ? first
+                         : n > UPR_GUARD_CHANNELS - first ? UPR_GUARD_CHANNELS
+                                                          : first + n;
+    const uint32_t stuck_n = st->stuck_n;
+    uint32_t mask = st->mask;
+    unsigned i;
+    for (i = first; i < end; i++) {
+        const uint16_t x = v[i - first];
+        uint32_t same = st->same[i];
+        if (same != 0u && x == st->last[i]) {
+            same += same != UINT32_MAX ? 1u : 0u;
         } else {
-            st->same[i] = 1u;
-            st->last[i] = v[k];
+            same = 1u;
+            st->last[i] = x;
         }
-        st->mask = (st->stuck_n > 0u && st->same[i] >= st->stuck_n) ? (uint8_t)(st->mask | bit)
-                                                                    : (uint8_t)(st->mask & (uint8_t)~bit);
+        st->same[i] = same;
+        mask = (stuck_n != 0u && same >= stuck_n) ? mask | (1u << i) : mask & ~(1u << i);
     }
+    st->mask = (uint8_t)mask;
     return st->mask;
 }
 

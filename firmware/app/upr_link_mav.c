@@ -70,13 +70,36 @@ MAV_COLD void ftp_request(upr_app_t *app, const mavlink_message_t *msg)
     mav_send(app);
 }
 
+/* Every sample's reply, so framed here, not by mavgen's pack (a copy into
+ * its message, a CRC call a byte, another copy out): the generated struct is
+ * the payload, in wire order, and upr_mav_tx_frame frames it. mavgen still
+ * frames it when the link signs (or on a big-endian core). */
 void upr_link_mav_torque(upr_app_t *app)
 {
     const upr_app_out_t *o = &app->out;
+    const uint32_t tick = app->cfg.sim_clock ? app->sim_tick : 0u;
+#if !MAVLINK_NEED_BYTE_SWAP
+    uint8_t buf[MAVLINK_NUM_NON_PAYLOAD_BYTES + MAVLINK_MSG_ID_UPR_TORQUE_LEN];
+    mavlink_upr_torque_t t;
+    uint16_t n;
+    t.sample_idx = app->sample.idx;
+    t.tau_nm = app->motor_nm;
+    t.tau_theta_nm = o->tau_theta_nm;
+    t.tau_force_nm = o->tau_force_nm;
+    t.flags = upr_app_telemetry_flags(app);
+    t.state = (uint8_t)app->state;
+    t.tick = tick;
+    memcpy(&buf[MAVLINK_NUM_HEADER_BYTES], &t, sizeof t);
+    n = upr_mav_tx_frame(buf, &app->mav_tx_status, app->cfg.mav_sysid, app->cfg.mav_compid, MAVLINK_MSG_ID_UPR_TORQUE,
+                         MAVLINK_MSG_ID_UPR_TORQUE_LEN, MAVLINK_MSG_ID_UPR_TORQUE_CRC);
+    if (n != 0u) {
+        upr_hal_serial_write(buf, n);
+        return;
+    }
+#endif
     (void)mavlink_msg_upr_torque_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
                                              app->sample.idx, app->motor_nm, o->tau_theta_nm, o->tau_force_nm,
-                                             upr_app_telemetry_flags(app), (uint8_t)app->state,
-                                             app->cfg.sim_clock ? app->sim_tick : 0u);
+                                             upr_app_telemetry_flags(app), (uint8_t)app->state, tick);
     mav_send(app);
 }
 
@@ -165,22 +188,28 @@ static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
 {
     switch (msg->msgid) {
     case MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE: {
-        mavlink_upr_sensor_sample_t m;
-        upr_sample_t s;
-        unsigned i;
-        mavlink_msg_upr_sensor_sample_decode(msg, &m);
-        memset(&s, 0, sizeof s);
-        s.idx = m.sample_idx;
-        s.enc = m.encoder_count;
-        for (i = 0u; i < 4u; i++) {
-            s.ch[i] = m.loadcell_count[i];
+        /* read in place by mavgen's getters (the payload is zero-filled past
+         * a trimmed frame's end); every field named, so no memset */
+        uint16_t ch[4];
+        (void)mavlink_msg_upr_sensor_sample_get_loadcell_count(msg, ch);
+        {
+            const upr_sample_t s = {
+                .valid = false,
+                .idx = mavlink_msg_upr_sensor_sample_get_sample_idx(msg),
+                .enc = mavlink_msg_upr_sensor_sample_get_encoder_count(msg),
+                .ch = { ch[0], ch[1], ch[2], ch[3] },
+                .n_ch = 4u,
+                .sum_toe = (int32_t)ch[0] + (int32_t)ch[2],
+                .sum_heel = (int32_t)ch[1] + (int32_t)ch[3],
+                .age_us = mavlink_msg_upr_sensor_sample_get_age_us(msg),
+                .rx_us = 0u,
+                .link = UPR_LINK_MAV,
+                .theta_rad = 0.0f,
+                .f_toe_n = 0.0f,
+                .f_heel_n = 0.0f,
+            };
+            upr_app_on_sample(app, &s);
         }
-        s.n_ch = 4u;
-        s.sum_toe = (int32_t)s.ch[0] + (int32_t)s.ch[2];
-        s.sum_heel = (int32_t)s.ch[1] + (int32_t)s.ch[3];
-        s.age_us = m.age_us;
-        s.link = UPR_LINK_MAV;
-        upr_app_on_sample(app, &s);
         break;
     }
     case MAVLINK_MSG_ID_UPR_COMMAND: {
@@ -308,49 +337,52 @@ void upr_app_set_signing_key(upr_app_t *app, const uint8_t key[32])
     app->mav_tx_status.signing = &app->mav_signing;
 }
 
+/* One complete frame from the scanner: reject it with its cause, or take it. */
+static void mav_frame(upr_app_t *app, uint8_t r, const mavlink_msg_entry_t *e)
+{
+    uint32_t *rej = app->rejects[UPR_LINK_MAV];
+    if (e == NULL) {
+        rej[UPR_REJ_UNKNOWN]++;
+    } else if (app->mav_msg.len > e->max_msg_len) {
+        rej[UPR_REJ_LENGTH]++;
+    } else if (r == MAVLINK_FRAMING_BAD_SIGNATURE) {
+        app->health.rej_signature++;
+    } else if (r != MAVLINK_FRAMING_OK) {
+        rej[UPR_REJ_CRC]++;
+    } else {
+        /* Sequence numbers belong to each sender. The sample stream is strict: a
+         * sample after a gap or a repeat is rejected (and the sender's sequence
+         * resynchronised: one loss costs one rejection). For other messages a gap
+         * is loss to report, not a reason to drop a ground station's PARAM_SET. */
+        const uint8_t seq = app->mav_msg.seq;
+        bool fresh = false;
+        const uint8_t gap = (uint8_t)(seq - (uint8_t)(mav_peer_last(app, &fresh) + 1u));
+        const bool sample = app->mav_msg.msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE;
+        if (!fresh && gap != 0u && sample) {
+            rej[UPR_REJ_SEQ]++;
+        } else {
+            if (!fresh && gap != 0u && gap < 128u) {
+                app->mav_lost += gap;
+            }
+            app->heard[UPR_LINK_MAV] = true;
+            on_mav_message(app, &app->mav_msg);
+        }
+    }
+}
+
 void upr_app_serial_rx(upr_app_t *app, const uint8_t *data, size_t len)
 {
-    size_t k;
-    uint32_t *rej = app->rejects[UPR_LINK_MAV];
-    for (k = 0u; k < len; k++) {
-        mavlink_status_t st;
-        const uint8_t c = data[k];
-        const uint8_t r = mavlink_frame_char_buffer(&app->mav_rx, &app->mav_rx_status, c, &app->mav_msg, &st);
-        if (r == MAVLINK_FRAMING_INCOMPLETE) {
-            continue;
+    size_t k = 0u;
+    while (k < len) {
+        uint8_t r;
+        const mavlink_msg_entry_t *e;
+        k += upr_mav_rx_feed(&app->mav_rx, &app->mav_rx_status, &data[k], len - k, &app->mav_msg, &r, &e);
+        /* A bad frame is consumed whole: hunting resumes after its last byte
+         * (as mavgen's mavlink_frame_char_buffer, not mavlink_parse_char, which
+         * re-reads that byte as a start byte: a CRC byte of 0xFD would swallow
+         * the next frame). */
+        if (r != MAVLINK_FRAMING_INCOMPLETE) {
+            mav_frame(app, r, e);
         }
-        {
-            const mavlink_msg_entry_t *e = mavlink_get_msg_entry(app->mav_msg.msgid);
-            if (e == NULL) {
-                rej[UPR_REJ_UNKNOWN]++;
-            } else if (app->mav_msg.len > e->max_msg_len) {
-                rej[UPR_REJ_LENGTH]++;
-            } else if (r == MAVLINK_FRAMING_BAD_SIGNATURE) {
-                app->health.rej_signature++;
-            } else if (r != MAVLINK_FRAMING_OK) {
-                rej[UPR_REJ_CRC]++;
-            } else {
-                /* Sequence numbers belong to each sender. The sample stream is strict: a
-                 * sample after a gap or a repeat is rejected (and the sender's sequence
-                 * resynchronised: one loss costs one rejection). For other messages a gap
-                 * is loss to report, not a reason to drop a ground station's PARAM_SET. */
-                const uint8_t seq = app->mav_msg.seq;
-                bool fresh = false;
-                const uint8_t gap = (uint8_t)(seq - (uint8_t)(mav_peer_last(app, &fresh) + 1u));
-                const bool sample = app->mav_msg.msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE;
-                if (!fresh && gap != 0u && sample) {
-                    rej[UPR_REJ_SEQ]++;
-                } else {
-                    if (!fresh && gap != 0u && gap < 128u) {
-                        app->mav_lost += gap;
-                    }
-                    app->heard[UPR_LINK_MAV] = true;
-                    on_mav_message(app, &app->mav_msg);
-                }
-            }
-        }
-        /* A bad frame leaves the parser IDLE after its last byte. (Unlike
-         * mavlink_parse_char, do not re-read that byte as a new STX: the frame
-         * was complete, and a CRC byte of 0xFD would swallow the next frame.) */
     }
 }

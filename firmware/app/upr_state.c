@@ -191,7 +191,12 @@ static void control_step(upr_app_t *app, uint32_t now)
     }
     app->stepped = true;
     app->last_step_us = now;
-    memset(o, 0, sizeof *o);
+    o->tau_nm = 0.0f; /* not memset: newlib's is a byte loop, 60 instructions here */
+    o->tau_theta_nm = 0.0f;
+    o->tau_force_nm = 0.0f;
+    o->tau_f_ns = 0.0f;
+    o->theta_dot_radps = 0.0f;
+    o->flags = 0u;
     if (app->state == UPR_STATE_ACTIVE) {
         {
             const upr_variant_scale_t sc = { app->enc_cpr, app->lc_zero, app->cfg.period_us };

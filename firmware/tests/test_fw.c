@@ -11,6 +11,7 @@
 #include <cmocka.h>
 
 #include "fake_hal.h"
+#include "mav_frame_diff.h"
 #include "upr_app.h"
 #include "upr_can_meta.h"
 #include "upright.h"
@@ -187,6 +188,245 @@ static void test_crc8_check_value(void **s)
 {
     (void)s;
     assert_int_equal(upr_crc8_j1850((const uint8_t *)"123456789", 9), 0x4B); /* CRC-8/SAE-J1850 check */
+}
+
+/* ------------------------------------------------------------ MAVLink framing */
+
+/* The CRC-16/MCRF4XX tables against mavgen's bitwise crc_accumulate: every
+ * entry, and buffers of every length to 300 from random states. */
+static void test_crc16_matches_mavgens(void **s)
+{
+    uint8_t buf[300];
+    unsigned i, n;
+    uint32_t x = 12345u;
+    (void)s;
+    for (i = 0u; i < 256u; i++) {
+        uint16_t want = (uint16_t)i;
+        crc_accumulate(0u, &want);
+        assert_int_equal(upr_crc16_table[i], want);
+    }
+    for (i = 0u; i < sizeof buf; i++) {
+        x = x * 1664525u + 1013904223u;
+        buf[i] = (uint8_t)(x >> 24);
+    }
+    for (n = 0u; n <= sizeof buf; n++) {
+        uint16_t want;
+        const uint16_t init = (uint16_t)(n * 2654435761u >> 16);
+        want = init;
+        crc_accumulate_buffer(&want, (const char *)buf, (uint16_t)n);
+        assert_int_equal(upr_crc16_mcrf4xx(init, buf, n), want);
+    }
+    assert_int_equal(upr_crc16_mcrf4xx(X25_INIT_CRC, (const uint8_t *)"123456789", 9u), 0x6F91); /* check value */
+}
+
+static uint32_t rng_state;
+static uint32_t rng(void)
+{
+    rng_state = rng_state * 1664525u + 1013904223u;
+    return rng_state >> 8;
+}
+
+/* A stream such as a link delivers: frames of the node's messages, of an
+ * unknown one, MAVLink 1 and 2, signed with key or not, short (trimmed) or
+ * full, between noise that holds start bytes; then damaged: bits flipped,
+ * bytes dropped or inserted, a frame's incompatibility flags set to one
+ * the node does not know. */
+static size_t mav_stream(uint8_t *out, size_t cap, const uint8_t *key)
+{
+    static const uint32_t ids[] = {
+        MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE,  MAVLINK_MSG_ID_UPR_COMMAND,
+        MAVLINK_MSG_ID_PARAM_SET,          MAVLINK_MSG_ID_PARAM_REQUEST_READ,
+        MAVLINK_MSG_ID_PARAM_REQUEST_LIST, MAVLINK_MSG_ID_HEARTBEAT,
+        MAVLINK_MSG_ID_UPR_TORQUE,         MAVLINK_MSG_ID_STATUSTEXT,
+        MAVLINK_MSG_ID_UPR_SIM_TICK,       MAVLINK_MSG_ID_FILE_TRANSFER_PROTOCOL,
+    };
+    mavlink_status_t tx;
+    mavlink_signing_t sg;
+    size_t n = 0u, f;
+    const size_t frames = 1u + rng() % 6u;
+    memset(&tx, 0, sizeof tx);
+    memset(&sg, 0, sizeof sg);
+    sg.timestamp = 1000u + rng() % 3u;
+    if (key != NULL) {
+        memcpy(sg.secret_key, key, sizeof sg.secret_key);
+        if (rng() % 4u == 0u) {
+            sg.secret_key[rng() % 32u] ^= 0x10u; /* a sender with another key */
+        }
+        sg.flags = MAVLINK_SIGNING_FLAG_SIGN_OUTGOING;
+    }
+    for (f = 0u; f < frames; f++) {
+        const unsigned kind = rng() % 8u;
+        if (kind == 0u) { /* noise, start bytes likely */
+            const size_t k = rng() % 24u;
+            size_t i;
+            for (i = 0u; i < k && n < cap; i++) {
+                const uint32_t r = rng();
+                out[n++] = (r & 3u) == 0u ? MAVLINK_STX : (r & 3u) == 1u ? MAVLINK_STX_MAVLINK1 : (uint8_t)(r >> 8);
+            }
+        } else {
+            uint8_t buf[MAVLINK_MAX_PACKET_LEN];
+            mavlink_message_t m;
+            const uint32_t id = ids[rng() % (sizeof ids / sizeof ids[0])];
+            const mavlink_msg_entry_t *e = mavlink_get_msg_entry(id);
+            size_t i, len;
+            uint16_t k;
+            memset(&m, 0, sizeof m);
+            len = e->max_msg_len;
+            for (i = 0u; i < len; i++) {
+                _MAV_PAYLOAD_NON_CONST(&m)[i] = (char)(rng() % 3u == 0u ? 0u : rng());
+            }
+            if (rng() % 2u == 0u) { /* trailing zeros: a trimmed frame */
+                const size_t z = rng() % (len + 1u);
+                memset(&_MAV_PAYLOAD_NON_CONST(&m)[len - z], 0, z);
+            }
+            m.msgid = kind == 1u ? 40000u + rng() % 8u : id; /* 40000..: no such message */
+            tx.flags = kind == 2u ? MAVLINK_STATUS_FLAG_OUT_MAVLINK1 : 0u;
+            tx.signing = (key != NULL && kind >= 5u) ? &sg : NULL;
+            if (kind == 2u && m.msgid > 255u) {
+                m.msgid = MAVLINK_MSG_ID_HEARTBEAT; /* MAVLink 1 carries 8-bit ids */
+                e = mavlink_get_msg_entry(m.msgid);
+            }
+            (void)mavlink_finalize_message_buffer(&m, (uint8_t)(1u + rng() % 3u), 0, &tx, e->min_msg_len,
+                                                  e->max_msg_len, e->crc_extra);
+            if (rng() % 8u == 0u) {
+                tx.current_tx_seq = (uint8_t)rng();
+            }
+            k = mavlink_msg_to_send_buffer(buf, &m);
+            if (kind == 3u && rng() % 3u == 0u && buf[0] == MAVLINK_STX) {
+                buf[2] = (uint8_t)(buf[2] | 0x02u); /* an unknown incompatibility flag */
+            }
+            for (i = 0u; i < k && n < cap; i++) {
+                out[n++] = buf[i];
+            }
+        }
+    }
+    /* damage */
+    if (n > 0u) {
+        const unsigned d = rng() % 6u;
+        if (d == 0u) {
+            out[rng() % n] ^= (uint8_t)(1u << (rng() % 8u));
+        } else if (d == 1u) {
+            const size_t at = rng() % n;
+            memmove(&out[at], &out[at + 1u], n - at - 1u);
+            n--;
+        } else if (d == 2u && n < cap) {
+            const size_t at = rng() % n;
+            memmove(&out[at + 1u], &out[at], n - at);
+            out[at] = rng() % 2u ? MAVLINK_STX : (uint8_t)rng();
+            n++;
+        } else if (d == 3u) {
+            n -= rng() % (n < 12u ? n : 12u); /* cut short */
+        }
+    }
+    return n;
+}
+
+/* The scanner against mavgen's parser on 20,000 streams, each read whole,
+ * a byte at a time and in random cuts, with and without signing. It must
+ * also meet every outcome: frames good, bad by CRC, unknown, refused for
+ * their signature, MAVLink 1, and signed. */
+static void test_mav_scanner_matches_mavgens_parser(void **s)
+{
+    static uint8_t data[4096];
+    static mav_diff_frame_t frames[4096 / 8 + 8];
+    uint8_t key[32];
+    uint16_t cuts[16];
+    unsigned trial, i;
+    unsigned long seen[4] = { 0u, 0u, 0u, 0u }, v1 = 0u, signed_ok = 0u, total = 0u;
+    char why[200];
+    (void)s;
+    rng_state = 7u;
+    for (i = 0u; i < sizeof key; i++) {
+        key[i] = (uint8_t)(i * 7u + 1u);
+    }
+    for (trial = 0u; trial < 20000u; trial++) {
+        const uint8_t *k = trial % 2u == 0u ? NULL : key;
+        const size_t n = mav_stream(data, sizeof data, k);
+        const uint16_t one = 1u;
+        size_t f;
+        long got;
+        for (i = 0u; i < sizeof cuts / sizeof cuts[0]; i++) {
+            cuts[i] = (uint16_t)(1u + rng() % 70u);
+        }
+        got = mav_frame_diff(data, n, NULL, 0u, k, frames, sizeof frames / sizeof frames[0], why, sizeof why);
+        if (got < 0) {
+            fail_msg("trial %u, one read: %s", trial, why);
+        }
+        for (f = 0u; f < (size_t)got; f++) {
+            seen[frames[f].result & 3u]++;
+            v1 += frames[f].msg.magic == MAVLINK_STX_MAVLINK1;
+            signed_ok += frames[f].result == MAVLINK_FRAMING_OK && (frames[f].msg.incompat_flags & 1u) != 0u;
+        }
+        total += (unsigned long)got;
+        if (mav_frame_diff(data, n, &one, 1u, k, frames, sizeof frames / sizeof frames[0], why, sizeof why) != got) {
+            fail_msg("trial %u, a byte a read: %s", trial, why);
+        }
+        if (mav_frame_diff(data, n, cuts, sizeof cuts / sizeof cuts[0], k, frames, sizeof frames / sizeof frames[0],
+                           why, sizeof why) != got) {
+            fail_msg("trial %u, random cuts: %s", trial, why);
+        }
+    }
+    print_message("scanner vs mavgen: %lu frames: %lu good, %lu bad CRC, %lu bad signature; %lu MAVLink 1, %lu "
+                  "signed and good\n",
+                  total, seen[MAVLINK_FRAMING_OK], seen[MAVLINK_FRAMING_BAD_CRC], seen[MAVLINK_FRAMING_BAD_SIGNATURE],
+                  v1, signed_ok);
+    assert_true(seen[MAVLINK_FRAMING_OK] > 1000u);
+    assert_true(seen[MAVLINK_FRAMING_BAD_CRC] > 1000u);
+    assert_true(seen[MAVLINK_FRAMING_BAD_SIGNATURE] > 100u);
+    assert_true(v1 > 100u && signed_ok > 100u);
+}
+
+/* The transmit framer gives mavgen's bytes for UPR_TORQUE payloads of any
+ * content (trailing zeros trimmed as mavgen trims them), and steps aside
+ * when the link signs or speaks MAVLink 1. */
+static void test_mav_tx_frame_matches_mavgens(void **s)
+{
+    unsigned trial, i;
+    (void)s;
+    rng_state = 99u;
+    for (trial = 0u; trial < 2000u; trial++) {
+        uint8_t mine[MAVLINK_NUM_NON_PAYLOAD_BYTES + MAVLINK_MSG_ID_UPR_TORQUE_LEN];
+        uint8_t want[MAVLINK_MAX_PACKET_LEN];
+        mavlink_status_t a, b;
+        mavlink_message_t m;
+        uint16_t n, wn;
+        const size_t zeros = rng() % (MAVLINK_MSG_ID_UPR_TORQUE_LEN + 1u);
+        memset(&a, 0, sizeof a);
+        a.current_tx_seq = (uint8_t)rng();
+        b = a;
+        memset(&m, 0, sizeof m);
+        for (i = 0u; i < MAVLINK_MSG_ID_UPR_TORQUE_LEN; i++) {
+            mine[MAVLINK_NUM_HEADER_BYTES + i] =
+                i + zeros >= MAVLINK_MSG_ID_UPR_TORQUE_LEN ? 0u : (uint8_t)(rng() % 4u == 0u ? 0u : rng());
+        }
+        memcpy(_MAV_PAYLOAD_NON_CONST(&m), &mine[MAVLINK_NUM_HEADER_BYTES], MAVLINK_MSG_ID_UPR_TORQUE_LEN);
+        m.msgid = MAVLINK_MSG_ID_UPR_TORQUE;
+        n = upr_mav_tx_frame(mine, &a, 7u, 3u, MAVLINK_MSG_ID_UPR_TORQUE, MAVLINK_MSG_ID_UPR_TORQUE_LEN,
+                             MAVLINK_MSG_ID_UPR_TORQUE_CRC);
+        (void)mavlink_finalize_message_buffer(&m, 7u, 3u, &b, MAVLINK_MSG_ID_UPR_TORQUE_MIN_LEN,
+                                              MAVLINK_MSG_ID_UPR_TORQUE_LEN, MAVLINK_MSG_ID_UPR_TORQUE_CRC);
+        wn = mavlink_msg_to_send_buffer(want, &m);
+        assert_int_equal(n, wn);
+        assert_memory_equal(mine, want, wn);
+        assert_int_equal(a.current_tx_seq, b.current_tx_seq);
+    }
+    {
+        uint8_t frame[MAVLINK_MAX_PACKET_LEN];
+        mavlink_status_t st;
+        mavlink_signing_t sg;
+        memset(&st, 0, sizeof st);
+        memset(&sg, 0, sizeof sg);
+        memset(frame, 0x55, sizeof frame);
+        sg.flags = MAVLINK_SIGNING_FLAG_SIGN_OUTGOING;
+        st.signing = &sg;
+        st.current_tx_seq = 9u;
+        assert_int_equal(upr_mav_tx_frame(frame, &st, 1u, 1u, MAVLINK_MSG_ID_UPR_TORQUE, 23u, 0u), 0);
+        st.signing = NULL;
+        st.flags = MAVLINK_STATUS_FLAG_OUT_MAVLINK1;
+        assert_int_equal(upr_mav_tx_frame(frame, &st, 1u, 1u, MAVLINK_MSG_ID_UPR_TORQUE, 23u, 0u), 0);
+        assert_int_equal(st.current_tx_seq, 9u);
+        assert_int_equal(frame[0], 0x55u);
+    }
 }
 
 static void test_can_codec_round_trip(void **s)
@@ -1406,6 +1646,9 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_crc8_check_value),
         cmocka_unit_test(test_crc8_table_matches_the_polynomial),
+        cmocka_unit_test(test_crc16_matches_mavgens),
+        cmocka_unit_test(test_mav_scanner_matches_mavgens_parser),
+        cmocka_unit_test(test_mav_tx_frame_matches_mavgens),
         cmocka_unit_test(test_can_codec_round_trip),
         cmocka_unit_test(test_param_defaults_equal_library_defaults),
         cmocka_unit_test(test_never_hearing_a_sample_stays_idle),

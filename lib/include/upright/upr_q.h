@@ -198,10 +198,18 @@ int32_t upr_sat_i32(int64_t x);
 /** round(x * 2^-shift) with ties away from zero, saturating; shift 0..62. */
 int32_t upr_rshift_round_sat(int64_t x, unsigned shift);
 
+/* Inline even at -Os, where GCC would otherwise keep one out-of-line copy
+ * with a variable shift (about 30 instructions a call on a Cortex-M4). */
+#if defined(__GNUC__)
+#define UPR_ALWAYS_INLINE static inline __attribute__((always_inline))
+#else
+#define UPR_ALWAYS_INLINE static inline
+#endif
+
 /** upr_rshift_round_sat, inline: the same code (the library's function is this
  *  one), for a port's per-sample scaling, where a constant shift folds into a
  *  few instructions instead of a call. */
-static inline int32_t upr_rshift_round_sat_inline(int64_t x, unsigned shift)
+UPR_ALWAYS_INLINE int32_t upr_rshift_round_sat_inline(int64_t x, unsigned shift)
 {
     /* Work on the magnitude in unsigned arithmetic: no signed overflow and
      * no right shift of a negative value. Ties round away from zero. */
