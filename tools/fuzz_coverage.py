@@ -69,7 +69,7 @@ REQUIRED = [
     ("firmware/app/upr_mav_frame.c", "status->flags |= MAVLINK_STATUS_FLAG_IN_MAVLINK1;", "a MAVLink 1 frame"),
     (
         "firmware/app/upr_mav_frame.c",
-        "bool ok = mavlink_signature_check(",
+        "ok = mavlink_signature_check(status->signing, status->signing_streams, msg);",
         "a signed MAVLink frame's signature checked",
     ),
     ("firmware/app/upr_mav_frame.c", "r = MAVLINK_FRAMING_BAD_SIGNATURE; /* unsigned,", "unsigned, on a signing link"),

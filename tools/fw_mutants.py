@@ -264,6 +264,13 @@ MUTANTS = [
         "test_crc16_matches_mavgens",
         "the CRC blind to an odd length's last byte",
     ),
+    (
+        "firmware/app/upr_mav_frame.c",
+        "        ok = mavlink_signature_check(status->signing, status->signing_streams, msg);\n        if (r == MAVLINK_FRAMING_OK) {\n",
+        "        ok = true;\n        if (r == MAVLINK_FRAMING_OK) {\n            ok = mavlink_signature_check(status->signing, status->signing_streams, msg);\n",
+        "test_mav_scanner_matches_mavgens_parser",
+        "a signed frame with a bad CRC not signature-checked (mavgen's replay timestamps move on it)",
+    ),
 ]
 
 

@@ -209,9 +209,12 @@ static uint8_t frame_done(upr_mav_rx_t *rx, const uint8_t *p, mavlink_status_t *
                                                                               : MAVLINK_FRAMING_BAD_CRC;
     }
     if (!v1 && (msg->incompat_flags & MAVLINK_IFLAG_SIGNED) != 0u) {
+        /* mavgen checks the signature of a frame whose CRC failed too, and
+         * a valid one moves the replay timestamps on; so does this */
+        bool ok;
         memcpy(msg->signature, &ck[CHECKSUM], MAVLINK_SIGNATURE_BLOCK_LEN);
+        ok = mavlink_signature_check(status->signing, status->signing_streams, msg);
         if (r == MAVLINK_FRAMING_OK) {
-            bool ok = mavlink_signature_check(status->signing, status->signing_streams, msg);
             if (!ok && status->signing->accept_unsigned_callback != NULL &&
                 status->signing->accept_unsigned_callback(status, msg->msgid)) {
                 ok = true; /* mavgen: the application may take it anyway */

@@ -281,7 +281,7 @@ static size_t mav_stream(uint8_t *out, size_t cap, const uint8_t *key)
             }
             m.msgid = kind == 1u ? 40000u + rng() % 8u : id; /* 40000..: no such message */
             tx.flags = kind == 2u ? MAVLINK_STATUS_FLAG_OUT_MAVLINK1 : 0u;
-            tx.signing = (key != NULL && kind >= 5u) ? &sg : NULL;
+            tx.signing = (key != NULL && rng() % 2u == 0u) ? &sg : NULL; /* unknown ids signed too */
             if (kind == 2u && m.msgid > 255u) {
                 m.msgid = MAVLINK_MSG_ID_HEARTBEAT; /* MAVLink 1 carries 8-bit ids */
                 e = mavlink_get_msg_entry(m.msgid);
