@@ -240,9 +240,10 @@ $(BUILD)/host/proto_vectors: firmware/tests/proto_vectors.c $(FW_APP_SRC) $(FW_A
 # ---------------------------------------------------------------- fuzzing (libFuzzer, ASan + UBSan)
 FUZZ_SECONDS ?= 45
 FUZZ_CC := clang
-FUZZ_FLAGS := -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Wno-address-of-packed-member
+FUZZ_FLAGS := -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Wno-address-of-packed-member \
+  -fsanitize-coverage-ignorelist=firmware/fuzz/coverage_ignore.txt
 define fuzz_target
-$(BUILD)/fuzz/$(1): firmware/fuzz/$(1).c firmware/fuzz/fuzz_common.h $(wildcard firmware/tests/*.h) firmware/tests/test_support_fake_hal.c $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
+$(BUILD)/fuzz/$(1): firmware/fuzz/$(1).c firmware/fuzz/fuzz_common.h firmware/fuzz/coverage_ignore.txt $(wildcard firmware/tests/*.h) firmware/tests/test_support_fake_hal.c $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
 	@mkdir -p $$(@D)
 	$(FUZZ_CC) $(FUZZ_FLAGS) $(FW_INC) -Ifirmware/tests -o $$@ firmware/fuzz/$(1).c firmware/tests/test_support_fake_hal.c \
 	  $(FW_APP_SRC) $(LIB_SRC) $(GEN)/can/upright.c -lm
