@@ -23,8 +23,8 @@ SRC = "lib/src/upr_q.c"
 # (text to replace, replacement, the test that must fail, what the mutant breaks)
 MUTANTS = [
     (
-        "return asr_i32((int32_t)asr_i64(p, 32u) + g.half, (unsigned)g.shift - 32u);",
-        "return asr_i32((int32_t)asr_i64(p, 32u), (unsigned)g.shift - 32u);",
+        "return asr_i32((int32_t)asr_i64(p, 32u) + g.half, g.short_shift);",
+        "return asr_i32((int32_t)asr_i64(p, 32u), g.short_shift);",
         "test_step_matches_plain_int64",
         "a product's short path without its rounding",
     ),

@@ -114,6 +114,7 @@ static const upr_abi_field_t FIELDS[] = {
     F(upr_qgain_t, m),
     F(upr_qgain_t, half),
     F(upr_qgain_t, shift),
+    F(upr_qgain_t, short_shift),
     S(upr_controller_q_t),
     F(upr_controller_q_t, def),
     F(upr_controller_q_t, tau_f_sum),

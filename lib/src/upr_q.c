@@ -144,6 +144,7 @@ static bool make_gain(uint64_t num, uint64_t den, upr_qgain_t *g)
     g->m = 0;
     g->half = 1;
     g->shift = 33u; /* a zero gain: gain_apply's short path gives 0 */
+    g->short_shift = 1u;
     if (num == 0u) {
         return true;
     }
@@ -168,6 +169,7 @@ static bool make_gain(uint64_t num, uint64_t den, upr_qgain_t *g)
     g->m = (int32_t)q;
     g->shift = (uint8_t)s;
     g->half = s > 32u ? (int32_t)1 << (s - 33u) : 0;
+    g->short_shift = (uint8_t)(s > 32u ? s - 32u : 0u);
     return true;
 }
 
@@ -259,7 +261,7 @@ Q_INLINE int32_t gain_apply_in(upr_qgain_t g, int32_t x, bool fast)
 {
     const int64_t p = mul_i64(g.m, x);
     if (fast || g.shift > 32u) {
-        return asr_i32((int32_t)asr_i64(p, 32u) + g.half, (unsigned)g.shift - 32u);
+        return asr_i32((int32_t)asr_i64(p, 32u) + g.half, g.short_shift);
     }
     {
         const int64_t q = wide_round(p, g.shift); /* a term: saturated to one */

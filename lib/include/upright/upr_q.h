@@ -131,11 +131,13 @@ typedef struct {
 } upr_output_q_t;
 
 /** Folded gain: value = m * 2^-shift, |m| in [2^30, 2^31) unless the value
- *  is 0; half = 2^(shift-33) when shift > 32 (the step's rounding), else 0. */
+ *  is 0; half = 2^(shift-33) when shift > 32 (the step's rounding), else 0;
+ *  short_shift = shift - 32 when shift > 32 (the short path's one shift), else 0. */
 typedef struct {
     int32_t m;
     int32_t half;
     uint8_t shift;
+    uint8_t short_shift;
 } upr_qgain_t;
 
 typedef struct {

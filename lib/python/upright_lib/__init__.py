@@ -146,7 +146,7 @@ class OutQ(C.Structure):
 
 
 class Gain(C.Structure):
-    _fields_ = [("m", C.c_int32), ("half", C.c_int32), ("shift", C.c_uint8)]
+    _fields_ = [("m", C.c_int32), ("half", C.c_int32), ("shift", C.c_uint8), ("short_shift", C.c_uint8)]
 
 
 class CtlQ(C.Structure):
