@@ -1,10 +1,16 @@
 #!/usr/bin/env python3
-"""Negative controls for the fixed-point controller: break one piece of
-lib/src/upr_q.c at a time in a copy of the library, build the lib tests
-against it, and require that the test written for it fails. Mostly the
-step's arithmetic, whose agreement with plain int64 arithmetic
+"""Negative controls for the controller library: break one piece of it at a
+time in a copy, build the lib tests against it, and require that the test
+written for it fails. In lib/src/upr_q.c mostly the fixed-point step's
+arithmetic, whose agreement with plain int64 arithmetic
 (test_step_matches_plain_int64) and with the float64 reference (the golden
-vectors) is what lets it take short paths; and the step's safety rules.
+vectors) is what lets it take short paths, and its safety rules; in
+lib/src/upr_f32.c the float step's safety rules and equations; in
+lib/src/upr_analysis.c Theorem 1's conditions (18)-(20) and (29). (Dropping
+(20) or (29) alone from the verdict is an equivalent mutant, not a test:
+for the plant of (26), p1 p2 - p0 of (29) is (20)'s margin times a
+positive constant, 6163.7 for the default robot; so the (20) mutant breaks
+its formula instead.)
 
 usage: tools/lib_mutants.py BUILD_GOLDEN_DIR   (run by `make test-lib`)
 """
@@ -79,6 +85,88 @@ MUTANTS = [
 ]
 
 
+# (file, text to replace, replacement, the test that must fail, what the mutant breaks)
+OTHER_MUTANTS = [
+    (
+        "lib/src/upr_f32.c",
+        "            ctl->latched = UPR_FLAG_FALL | UPR_FLAG_TILT;",
+        "            (void)0;",
+        "test_fall_latch_tilt",
+        "float: no fall latch on tilt",
+    ),
+    (
+        "lib/src/upr_f32.c",
+        "                ctl->latched = UPR_FLAG_FALL | UPR_FLAG_CONTACT_LOSS;",
+        "                (void)0;",
+        "test_fall_latch_contact_loss",
+        "float: no fall latch on contact loss",
+    ),
+    (
+        "lib/src/upr_f32.c",
+        "        tau_f = ctl->tau_f_ns; /* conditional integration",
+        "        (void)0; /* conditional integration",
+        "test_anti_windup_freezes_into_saturation_only",
+        "float: no anti-windup",
+    ),
+    (
+        "lib/src/upr_f32.c",
+        "    } else if (abs_f(tau_f) >= ctl->tau_f_max_ns) {",
+        "    } else if (0) {",
+        "test_integrator_clamp",
+        "float: no integrator clamp",
+    ),
+    (
+        "lib/src/upr_f32.c",
+        "    if (!is_finite_f(in->theta_rad) || !is_finite_f(in->f_toe_n) || !is_finite_f(in->f_heel_n)) {",
+        "    if (0) {",
+        "test_bad_input_zero_torque_state_kept",
+        "float: NaN and Inf inputs not rejected",
+    ),
+    (
+        "lib/src/upr_f32.c",
+        "    out.tau_nm = clamp_f(tau_unsat, d->torque_limit_nm);",
+        "    out.tau_nm = tau_unsat;",
+        "test_saturation",
+        "float: no torque limit",
+    ),
+    (
+        "lib/src/upr_f32.c",
+        "        e -= ctl->asym_ratio * (f_heel_n + f_toe_n - mass_sum); /* (31) */",
+        "        (void)0; /* (31) */",
+        "test_eq30_asymmetric_by_hand",
+        "float: no asymmetric-foot compensation (30)",
+    ),
+    (
+        "lib/src/upr_f32.c",
+        "(d->dt_s * (float)(1u + ctl->skipped_ticks))",
+        "(d->dt_s)",
+        "test_skip_differentiates_over_the_gap",
+        "float: a gap differentiated as one period",
+    ),
+    (
+        "lib/src/upr_analysis.c",
+        "    margin->m18 = kp - mlg; ",
+        "    margin->m18 = kp; ",
+        "test_gain_check_theorem1",
+        "(18) without M L g",
+    ),
+    (
+        "lib/src/upr_analysis.c",
+        "positive_finite(margin->m19_lower) && positive_finite(margin->m20)",
+        "positive_finite(margin->m20)",
+        "test_gain_check_theorem1",
+        "(19) without 0 < K_f",
+    ),
+    (
+        "lib/src/upr_analysis.c",
+        "margin->m20 = (kd * ell - kf * robot->body_inertia_kgm2) * kp - kd * ell * mlg;",
+        "margin->m20 = (kd * ell - kf * robot->body_inertia_kgm2) * kp;",
+        "test_gain_check_theorem1",
+        "(20) without its K_d l M L g term",
+    ),
+]
+
+
 def main() -> int:
     golden = Path(sys.argv[1]).resolve() if len(sys.argv) > 1 else ROOT / "build" / "golden"
     tests = sorted(str(p) for p in (ROOT / "tests/lib").glob("*.c"))
@@ -100,7 +188,7 @@ def main() -> int:
             "-lm",
         ]
 
-    return mutants.run("lib-mutants", [(SRC, *m) for m in MUTANTS], ("lib",), build)
+    return mutants.run("lib-mutants", [(SRC, *m) for m in MUTANTS] + OTHER_MUTANTS, ("lib",), build)
 
 
 if __name__ == "__main__":

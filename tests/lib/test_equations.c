@@ -173,6 +173,13 @@ static void test_gain_check_theorem1(void **state)
     assert_true(m.m18 > 0.0f && m.m19_upper > 0.0f);
     assert_true(m.m20 < 0.0f);
     assert_false(m.ok);
+    /* K_f <= 0 violates (19)'s lower bound alone: (20) and (29) only grow with -K_f */
+    assert_int_equal(upr_gain_check(&r, 2.5f, 1.5f, -0.01f, 1.0f, &m), UPR_OK);
+    assert_true(m.m18 > 0.0f && m.m19_upper > 0.0f && m.m20 > 0.0f && m.hurwitz > 0.0f);
+    assert_true(m.m19_lower < 0.0f);
+    assert_false(m.ok);
+    assert_int_equal(upr_gain_check(&r, 2.5f, 1.5f, 0.0f, 1.0f, &m), UPR_OK);
+    assert_false(m.ok); /* 0 < K_f is strict */
     /* a flow field with sqrt(a^2+b^2) = 1.5 needs K_p > 2.509: the paper's gains fail */
     assert_int_equal(upr_gain_check(&r, 2.5f, 1.5f, 0.01f, 1.5f, &m), UPR_OK);
     assert_false(m.ok);
