@@ -5,8 +5,8 @@
 #include <string.h>
 
 /* CRC-16/MCRF4XX (polynomial 0x1021 reflected, 0x8408; init 0xFFFF), two
- * bytes per step: upr_crc16_table[i] (t0) is the CRC register i run through eight zero bits,
- * t1[i] through sixteen. A step XORs the next two bytes into the register
+ * bytes per step: upr_crc16_table[i] is the CRC register i run through eight zero bits,
+ * crc16_t1[i] through sixteen. A step XORs the next two bytes into the register
  * and looks both halves up. mavgen's crc_accumulate costs about 10
  * instructions a byte on a Cortex-M4, a call each; this about 4.
  * firmware/tests checks every entry against crc_accumulate. 1 KiB of flash. */

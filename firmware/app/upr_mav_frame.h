@@ -49,8 +49,8 @@ typedef struct {
  * frame completed (then all of data was consumed), else the frame's
  * MAVLINK_FRAMING_OK, _BAD_CRC or _BAD_SIGNATURE, with msg filled as
  * mavlink_frame_char_buffer fills its r_message, and status updated as it
- * updates its status (parse_state is left IDLE; this scanner does not use
- * it). *entry is the message's entry in mavgen's table, NULL when unknown.
+ * updates its status (but parse_state, which this scanner neither uses nor
+ * changes). *entry is the message's entry in mavgen's table, NULL when unknown.
  */
 size_t upr_mav_rx_feed(upr_mav_rx_t *rx, mavlink_status_t *status, const uint8_t *data, size_t len,
                        mavlink_message_t *msg, uint8_t *result, const mavlink_msg_entry_t **entry);
