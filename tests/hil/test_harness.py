@@ -228,6 +228,15 @@ def _fw_processes() -> set:
     return set(out.split())
 
 
+def _sigint_default() -> None:
+    """In the child, before exec: SIGINT back to its default. A test runner
+    started in the background without job control (`nohup make test &`)
+    hands its children SIGINT ignored, and a Python started so installs no
+    KeyboardInterrupt handler: Ctrl-C could then not reach the harness at
+    all, which is not what this test asks about."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 @pytest.mark.parametrize("after_s", [0.0, 0.3, 1.0])
 def test_ctrl_c_stops_cleanly_and_leaves_no_process(tmp_path, after_s):
     """SIGINT while the firmware starts, while it is armed, and mid-run: exit
@@ -251,6 +260,7 @@ def test_ctrl_c_stops_cleanly_and_leaves_no_process(tmp_path, after_s):
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
+        preexec_fn=_sigint_default,
     )
     deadline = time.monotonic() + 20
     while not (_fw_processes() - before) and time.monotonic() < deadline:
