@@ -43,7 +43,7 @@ ARM_COMMON := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wdouble-pro
 M0_FLAGS := -mcpu=cortex-m0plus -mfloat-abi=soft
 M4_FLAGS := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 
-.PHONY: help setup lib cross cross-lib cross-fw gen fw-host test demo reproduce clean bench bench-mcu bench-check install format fuzz soak sweep \
+.PHONY: help setup lib cross cross-lib cross-fw gen fw-host test demo reproduce clean bench bench-mcu bench-check step-diff install format fuzz soak sweep \
         test-lib test-asan test-cross test-lint test-fw test-fuzz test-py test-bench test-hil test-pil test-vcan
 
 help:
@@ -458,6 +458,13 @@ bench: $(BENCH_DEPS)
 # Before a merge: a new run against the committed figures, within each figure's noise band.
 bench-check: $(BENCH_DEPS)
 	$(PY) tools/bench.py --out $(BUILD)/bench/results.json --check bench/results.json
+
+# Before a merge of a change to the fixed-point step meant to leave every bit
+# as it was: this tree's step against REV's, output for output and state for state.
+REV ?= HEAD
+STEP_DIFF_CONTROLLERS ?= 20000
+step-diff:
+	sh tools/step_diff.sh $(REV) $(STEP_DIFF_CONTROLLERS)
 
 # make test's check of the benchmarks: the quick run works and writes valid JSON (no figure is judged).
 test-bench: $(BENCH_DEPS)

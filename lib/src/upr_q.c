@@ -14,9 +14,11 @@
 #if defined(__GNUC__)
 #define Q_INLINE   static inline __attribute__((always_inline))
 #define Q_NOINLINE static __attribute__((noinline))
+#define Q_RARE(x)  __builtin_expect(!!(x), 0) /* lays the usual case out straight */
 #else
 #define Q_INLINE   static inline
 #define Q_NOINLINE static
+#define Q_RARE(x)  (x)
 #endif
 
 /* a * b as int64. One SMULL on ARMv7-M. ARMv6-M has no long multiply and
@@ -192,15 +194,23 @@ static bool make_gain_signed(int64_t num, uint64_t den, upr_qgain_t *g)
  * within +-Q_TERM_MAX, so that a sum or difference of two fits int32. */
 #define Q_TERM_MAX ((int32_t)0x3FFFFFFF)
 
-/* -lim <= x <= lim, for 0 <= lim <= 2^30: one addition and one unsigned comparison */
+/* -lim <= x <= lim, for 0 <= lim < 2^31: one addition and one unsigned
+ * comparison (x + lim wraps above 2 lim for x beyond either bound). */
 Q_INLINE bool within(int32_t x, int32_t lim)
 {
     return (uint32_t)x + (uint32_t)lim <= 2u * (uint32_t)lim;
 }
 
+/* |x|, taken in uint32: defined for every x (2^31 for INT32_MIN). */
+Q_INLINE uint32_t mag_u32(int32_t x)
+{
+    return x < 0 ? 0u - (uint32_t)x : (uint32_t)x;
+}
+
+/* |x| <= Q_TERM_MAX: the magnitude below 2^30, one comparison with an immediate. */
 Q_INLINE bool is_term(int32_t x)
 {
-    return within(x, Q_TERM_MAX);
+    return mag_u32(x) < (uint32_t)Q_TERM_MAX + 1u;
 }
 
 Q_INLINE int32_t clamp_term(int32_t x)
@@ -234,18 +244,15 @@ Q_INLINE int32_t gain_apply_rate(upr_qgain_t g, int32_t x)
     return sat32(wide_round(mul_i64(g.m, x), g.shift));
 }
 
-/* The rate dtheta / dt, as gain_apply_rate gives it. A dtheta that fits
- * int32 shifted left by k = 32 - shift (up to 62.5 rad/s at 1 ms) takes
- * the high word of the product, rounded by the low word's top bit:
- * floor((m dtheta 2^k + 2^31) 2^-32) = floor((m dtheta + 2^(shift-1)) 2^-shift),
- * below 2^30 in magnitude, so without saturation. */
-Q_INLINE int32_t rate_of(const upr_controller_q_t *ctl, int32_t dtheta)
+/* The rate dtheta / dt, as gain_apply_rate gives it, for |dtheta| up to
+ * rate_fast_max: dtheta shifted left by k = 32 - shift (up to 62.5 rad/s
+ * at 1 ms) takes the high word of the product, rounded by the low word's
+ * top bit: floor((m dtheta 2^k + 2^31) 2^-32) = floor((m dtheta + 2^(shift-1)) 2^-shift),
+ * below 2^30 in magnitude (a term), so without saturation. */
+Q_INLINE int32_t rate_short(const upr_controller_q_t *ctl, int32_t dtheta)
 {
-    if (dtheta <= ctl->rate_fast_max && dtheta >= -ctl->rate_fast_max) {
-        const int64_t p = mul_i64(ctl->rate_scale.m, dtheta * ((int32_t)1 << ctl->rate_pre));
-        return (int32_t)asr_i64(p, 32u) + (int32_t)((uint32_t)p >> 31);
-    }
-    return gain_apply_rate(ctl->rate_scale, dtheta);
+    const int64_t p = mul_i64(ctl->rate_scale.m, dtheta * ((int32_t)1 << ctl->rate_pre));
+    return (int32_t)asr_i64(p, 32u) + (int32_t)((uint32_t)p >> 31);
 }
 
 /* value * x for a folded gain, rounded half up: floor(v + 1/2), within 1/2
@@ -493,7 +500,7 @@ upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_de
         }
     }
     ctl->fast = ctl->kp_g.shift > 32u && ctl->kd_g.shift > 32u && ctl->alpha_g.shift > 32u && ctl->asym_g.shift > 32u &&
-                ctl->kf_dt.shift > 32u && !def->compensate_slope && def->ankle_height_m == 0 &&
+                ctl->kf_dt.shift > 32u && def->kf != 0 && !def->compensate_slope && def->ankle_height_m == 0 &&
                 def->foot_com_height_m == 0;
     ctl->ready = true;
     upr_controller_reset_q(ctl);
@@ -599,140 +606,190 @@ upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qang_t th
     return force_error_full(ctl, theta_rad, f_toe_n, f_heel_n);
 }
 
+/* tau limited to +-lim (0 < lim <= 2^30), with the flag when it is. */
+Q_INLINE int32_t saturate(int32_t tau, int32_t lim, uint32_t *flags)
+{
+    if (within(tau, lim)) {
+        return tau;
+    }
+    *flags |= UPR_FLAG_SATURATED;
+    return tau > 0 ? lim : -lim;
+}
+
+/* The step's output, built where the step returns (so that no field is
+ * held in a register or on the stack across the step). */
+Q_INLINE upr_output_q_t step_output(int32_t tau, int32_t tau_theta, int32_t tau_force, int32_t sum, int32_t e,
+                                    int32_t rate, uint32_t flags)
+{
+    upr_output_q_t out;
+    out.tau_nm = tau;
+    out.tau_theta_nm = tau_theta;
+    out.tau_force_nm = tau_force;
+    out.tau_f_sum = sum;
+    out.error_n = e;
+    out.theta_dot_radps = rate;
+    out.flags = flags;
+    return out;
+}
+
 /* The step, for a ready ctl. `fast` is a constant at each of the two calls
  * below: one source, compiled twice, once for a controller whose products
  * all take gain_apply's short path and that has no options (ctl->fast,
- * which init decides), where every test of a gain's shift folds away. */
+ * which init decides), where every test of a gain's shift folds away.
+ * Each range test is written as its usual case first (within: one
+ * addition, one comparison), the rare case's detail inside it. */
 Q_INLINE upr_output_q_t step_body(upr_controller_q_t *ctl, const upr_input_q_t *in, bool fast)
 {
-    upr_output_q_t out = { 0, 0, 0, 0, 0, 0, 0u };
     const upr_controller_def_q_t *d = &ctl->def;
+    const int32_t theta = in->theta_rad;
+    const int32_t f_toe = in->f_toe_n;
+    const int32_t f_heel = in->f_heel_n;
+    uint32_t latched = ctl->latched;
+    uint32_t flags = 0u;
+    int32_t rate;
     int32_t e;
     int32_t sum;
+    int32_t tau_theta;
     int32_t tau_force;
-    int32_t tau_unsat;
-
-    out.tau_f_sum = ctl->tau_f_sum;
-    out.theta_dot_radps = ctl->theta_dot_radps;
+    int32_t tau;
 
     /* 1. Input validation. */
-    if (!within(in->theta_rad, Q_PI_2_QANG) || !within(in->f_toe_n, d->force_max_n) ||
-        !within(in->f_heel_n, d->force_max_n)) {
-        out.flags |= UPR_FLAG_RANGE;
+    if (Q_RARE(!within(theta, Q_PI_2_QANG) || !within(f_toe, d->force_max_n) || !within(f_heel, d->force_max_n))) {
+        flags = UPR_FLAG_RANGE;
     }
-    if (in->age_ticks > d->max_age_ticks) {
-        out.flags |= UPR_FLAG_STALE;
+    if (Q_RARE(in->age_ticks > d->max_age_ticks)) {
+        flags |= UPR_FLAG_STALE;
     }
-    if (out.flags != 0u) {
+    if (Q_RARE(flags != 0u)) {
         ctl->primed = false;
-        out.flags |= ctl->latched;
-        return out;
+        return step_output(0, 0, 0, ctl->tau_f_sum, 0, ctl->theta_dot_radps, flags | latched);
     }
 
-    /* 2. Fall and contact-loss detection (inputs are now bounded, so abs is safe). */
-    if (ctl->latched == 0u) {
-        if (abs_i32(in->theta_rad) > d->theta_limit_rad) {
-            ctl->latched = UPR_FLAG_FALL | UPR_FLAG_TILT;
-        } else if (in->f_toe_n < d->contact_min_n || in->f_heel_n < d->contact_min_n) {
+    /* 2. Fall and contact-loss detection (inputs are now bounded). */
+    if (!Q_RARE(latched != 0u)) {
+        if (Q_RARE(!within(theta, d->theta_limit_rad))) {
+            latched = UPR_FLAG_FALL | UPR_FLAG_TILT;
+            ctl->latched = latched;
+        } else if (Q_RARE(f_toe < d->contact_min_n || f_heel < d->contact_min_n)) {
             ctl->contact_low_ticks++;
             if (ctl->contact_low_ticks >= d->contact_loss_ticks) {
-                ctl->latched = UPR_FLAG_FALL | UPR_FLAG_CONTACT_LOSS;
+                latched = UPR_FLAG_FALL | UPR_FLAG_CONTACT_LOSS;
+                ctl->latched = latched;
             }
         } else {
             ctl->contact_low_ticks = 0u;
         }
     }
 
-    /* 3. thetadot: filtered backward difference; |dtheta| <= pi < 2^30 LSB. */
-    if (ctl->primed) {
-        const int32_t dtheta = in->theta_rad - ctl->theta_prev_rad;
+    /* 3. Integrand of (16) or (30) (here, so that the forces are done with). */
+    e = force_error(ctl, theta, f_toe, f_heel, fast);
+
+    /* 4. thetadot: filtered backward difference; |dtheta| <= pi < 2^30 LSB. */
+    rate = ctl->theta_dot_radps;
+    if (!Q_RARE(!ctl->primed)) {
+        const int32_t dtheta = theta - ctl->theta_prev_rad;
+        const uint32_t gap = ctl->skipped_ticks;
+        int32_t raw;
+        bool raw_is_term;
+        if (!Q_RARE(!within(dtheta, ctl->rate_fast_max))) {
+            raw = rate_short(ctl, dtheta);
+            raw_is_term = true; /* and stays one when divided below */
+        } else {
+            raw = gain_apply_rate(ctl->rate_scale, dtheta);
+            raw_is_term = false; /* tested below, after any division */
+        }
         /* over a gap, the difference spans 1 + skipped periods (an integer
          * division, rounding toward zero; none in the usual case) */
-        const int32_t raw =
-            ctl->skipped_ticks == 0u ? rate_of(ctl, dtheta) : rate_of(ctl, dtheta) / (int32_t)(1u + ctl->skipped_ticks);
-        if (is_term(raw) && is_term(ctl->theta_dot_radps)) {
+        if (Q_RARE(gap != 0u)) {
+            raw /= (int32_t)(1u + gap);
+        }
+        if (!Q_RARE(!((raw_is_term || is_term(raw)) && is_term(rate)))) {
             /* both terms: the difference fits int32, and the update, a convex
              * combination of the two (alpha <= 1), moves past neither but by
              * its rounding, so it fits too */
-            ctl->theta_dot_radps += filter_step(ctl->alpha_g, raw - ctl->theta_dot_radps, fast);
+            rate += filter_step(ctl->alpha_g, raw - rate, fast);
         } else {
             /* |diff| < 2^32 and alpha <= 1 */
-            const int64_t diff = (int64_t)raw - (int64_t)ctl->theta_dot_radps;
+            const int64_t diff = (int64_t)raw - (int64_t)rate;
             const int32_t step = (diff >= -INT32_MAX && diff <= INT32_MAX)
                                      ? filter_step(ctl->alpha_g, (int32_t)diff, false)
                                      : rshift_round((int64_t)ctl->rate_alpha_q30 * diff, 30u);
-            ctl->theta_dot_radps = sat32((int64_t)ctl->theta_dot_radps + step);
+            rate = sat32((int64_t)rate + step);
         }
     } else {
-        ctl->theta_dot_radps = 0;
+        rate = 0;
         ctl->primed = true;
     }
-    ctl->theta_prev_rad = in->theta_rad;
+    ctl->theta_dot_radps = rate;
+    ctl->theta_prev_rad = theta;
     ctl->skipped_ticks = 0u;
-    out.theta_dot_radps = ctl->theta_dot_radps;
 
-    /* 4. Integrand of (16) or (30). */
-    e = force_error(ctl, in->theta_rad, in->f_toe_n, in->f_heel_n, fast);
-    out.error_n = e;
-
-    if (ctl->latched != 0u) {
-        out.flags |= ctl->latched;
-        return out;
+    if (Q_RARE(latched != 0u)) {
+        return step_output(0, 0, 0, ctl->tau_f_sum, e, rate, latched);
     }
 
     /* 5. PD (12), integrator with anti-windup, PDF (17). Every product is a
      * term (|x| <= Q_TERM_MAX = 2^30 - 1), and so is tau_theta, so that
      * tau_theta + K_f tau_f fits int32. torque_limit is at most 2^30 LSB. */
-    out.tau_theta_nm = clamp_term(gain_apply_in(ctl->kp_g, d->theta_d_rad - in->theta_rad, fast) -
-                                  gain_apply_in(ctl->kd_g, ctl->theta_dot_radps, fast));
-    sum = ctl->tau_f_sum + e; /* |sum| <= 2^30 + |e|, and e is a term: int32 */
-    if (d->kf == 0) {
-        ctl->tau_f_sum = 0;
+    tau_theta = gain_apply_in(ctl->kp_g, d->theta_d_rad - theta, fast) - gain_apply_in(ctl->kd_g, rate, fast);
+    if (Q_RARE(!is_term(tau_theta))) {
+        tau_theta = clamp_term(tau_theta);
+    }
+    if (!fast && Q_RARE(d->kf == 0)) { /* the short form has K_f != 0 */
+        sum = 0;
         tau_force = 0;
+        tau = saturate(tau_theta, d->torque_limit_nm, &flags);
     } else {
-        const int32_t tau_force_new = gain_apply_in(ctl->kf_dt, sum, fast);
-        const int32_t unsat = out.tau_theta_nm + tau_force_new;
-        bool held = false;
-        /* the integrand pushes the torque up when K_f e > 0 */
-        const int32_t push = (d->kf > 0) ? e : -e;
-        if ((unsat > d->torque_limit_nm && push > 0) || (unsat < -d->torque_limit_nm && push < 0)) {
-            sum = ctl->tau_f_sum; /* conditional integration */
-            out.flags |= UPR_FLAG_INT_FROZEN;
-            held = true;
+        const int32_t held = ctl->tau_f_sum;
+        const int32_t summed = held + e; /* |held| <= 2^30 and e is a term: int32 */
+        const int32_t unsat = tau_theta + gain_apply_in(ctl->kf_dt, summed, fast);
+        sum = summed;
+        tau_force = unsat - tau_theta;
+        tau = unsat;
+        /* The usual case ends here: the torque within its limit (so neither
+         * the anti-windup nor the saturation acts) and the sum inside the clamp. */
+        if (Q_RARE(!within(unsat, d->torque_limit_nm) || mag_u32(summed) >= (uint32_t)ctl->tau_f_max_sum)) {
+            if (!within(unsat, d->torque_limit_nm)) {
+                /* the integrand pushes the torque up when K_f e > 0 */
+                const int32_t push = (d->kf > 0) ? e : -e;
+                if ((unsat > d->torque_limit_nm && push > 0) || (unsat < -d->torque_limit_nm && push < 0)) {
+                    sum = held; /* conditional integration */
+                    flags = UPR_FLAG_INT_FROZEN;
+                }
+            }
+            /* the clamp: a sum at +-tau_f_max_sum (<= 2^30) or beyond is held there */
+            if (mag_u32(sum) >= (uint32_t)ctl->tau_f_max_sum) {
+                sum = sum > 0 ? ctl->tau_f_max_sum : -ctl->tau_f_max_sum;
+                flags |= UPR_FLAG_INT_CLAMPED;
+            }
+            if (sum != summed) {
+                tau_force = gain_apply_in(ctl->kf_dt, sum, fast);
+            }
+            tau = saturate(tau_theta + tau_force, d->torque_limit_nm, &flags);
         }
-        if (sum >= ctl->tau_f_max_sum) {
-            sum = ctl->tau_f_max_sum;
-            out.flags |= UPR_FLAG_INT_CLAMPED;
-            held = true;
-        } else if (sum <= -ctl->tau_f_max_sum) {
-            sum = -ctl->tau_f_max_sum;
-            out.flags |= UPR_FLAG_INT_CLAMPED;
-            held = true;
-        }
-        ctl->tau_f_sum = sum; /* within +-tau_f_max_sum <= 2^30 */
-        tau_force = held ? gain_apply_in(ctl->kf_dt, ctl->tau_f_sum, fast) : tau_force_new;
     }
-    tau_unsat = out.tau_theta_nm + tau_force;
-    if (tau_unsat > d->torque_limit_nm) {
-        out.tau_nm = d->torque_limit_nm;
-        out.flags |= UPR_FLAG_SATURATED;
-    } else if (tau_unsat < -d->torque_limit_nm) {
-        out.tau_nm = -d->torque_limit_nm;
-        out.flags |= UPR_FLAG_SATURATED;
-    } else {
-        out.tau_nm = tau_unsat;
-    }
-    out.tau_force_nm = tau_force;
-    out.tau_f_sum = ctl->tau_f_sum;
-    return out;
+    ctl->tau_f_sum = sum;
+    return step_output(tau, tau_theta, tau_force, sum, e, rate, flags);
 }
 
-upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_t *in)
+/* The general form, and a step that is refused (no controller, no input,
+ * or one that init did not accept). */
+Q_NOINLINE upr_output_q_t step_general(upr_controller_q_t *ctl, const upr_input_q_t *in)
 {
     if (ctl == NULL || in == NULL || !ctl->ready) {
         upr_output_q_t out = { 0, 0, 0, 0, 0, 0, 0u };
         out.flags = UPR_FLAG_NOT_INIT;
         return out;
     }
-    return ctl->fast ? step_body(ctl, in, true) : step_body(ctl, in, false);
+    return step_body(ctl, in, false);
+}
+
+/* The short form is the entry itself, compiled apart from the general
+ * form, so that neither shares the other's registers or branches. */
+upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_t *in)
+{
+    if (ctl != NULL && in != NULL && ctl->fast) {
+        return step_body(ctl, in, true);
+    }
+    return step_general(ctl, in);
 }

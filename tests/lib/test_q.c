@@ -349,6 +349,10 @@ static void test_step_matches_plain_int64(void **state)
     int fast = 0;
     int general = 0;
     int wide_rate = 0;
+    int frozen = 0;
+    int clamped = 0;
+    int saturated = 0;
+    int kf_zero = 0;
     (void)state;
     for (ep = 0; ep < 240; ep++) {
         upr_controller_def_q_t d = upr_default_controller_def_q();
@@ -361,6 +365,9 @@ static void test_step_matches_plain_int64(void **state)
         d.kp = rnd_in(0, big ? tq(1000.0, 16) : tq(60.0, 16));
         d.kd = rnd_in(0, big ? tq(1000.0, 16) : tq(10.0, 16));
         d.kf = big ? rnd_in(-tq(0.5, 24), tq(0.5, 24)) : rnd_in(-tq(0.05, 24), tq(0.05, 24));
+        if (ep % 12 == 7) {
+            d.kf = 0; /* PD alone: the integrator stays 0 (the general form) */
+        }
         d.dt_us = (uint32_t)rnd_in(100, big ? 50000 : 10000);
         /* alpha below 1/4 takes fc dt below 0.053 */
         d.rate_cutoff_hz =
@@ -421,12 +428,23 @@ static void test_step_matches_plain_int64(void **state)
             assert_int_equal(o.tau_theta_nm, want);
             if (d.kf != 0) {
                 assert_int_equal(o.tau_force_nm, ref_gain(c.kf_dt, o.tau_f_sum));
+            } else {
+                assert_int_equal(o.tau_force_nm, 0);
+                assert_int_equal(o.tau_f_sum, 0);
+                assert_int_equal(o.flags & (UPR_FLAG_INT_FROZEN | UPR_FLAG_INT_CLAMPED),
+                                 0u); /* no integrator to hold */
+                kf_zero++;
             }
+            frozen += (o.flags & UPR_FLAG_INT_FROZEN) != 0u;
+            clamped += (o.flags & UPR_FLAG_INT_CLAMPED) != 0u;
+            saturated += (o.flags & UPR_FLAG_SATURATED) != 0u;
         }
     }
-    printf("plain int64: %d controllers of the short form, %d of the general one, %d rate steps on its general path\n",
-           fast, general, wide_rate);
+    printf("plain int64: %d controllers of the short form, %d of the general one, %d rate steps on its general path; "
+           "steps frozen %d, clamped %d, saturated %d, with K_f = 0 %d\n",
+           fast, general, wide_rate, frozen, clamped, saturated, kf_zero);
     assert_true(fast > 40 && general > 40 && wide_rate > 100);
+    assert_true(frozen > 100 && clamped > 100 && saturated > 100 && kf_zero > 1000);
 }
 
 int suite_q(void)

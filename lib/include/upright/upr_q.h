@@ -164,7 +164,7 @@ typedef struct {
     uint32_t skipped_ticks; /* periods without a sample before the next step */
     bool primed;
     bool ready;
-    bool fast;        /* every product's gain below 1/4 LSB per LSB, no options: the step's short form */
+    bool fast;        /* every gain below 1/4 LSB per LSB, K_f != 0, no options: the short form (implies ready) */
     uint8_t rate_pre; /* the rate's short path pre-shifts dtheta by this, 32 - rate_scale.shift */
 } upr_controller_q_t;
 

@@ -1,0 +1,166 @@
+/* Upright: the fixed-point step of this tree against the same step at
+ * another revision, output for output and state for state, on random
+ * controllers and samples (tools/step_diff.sh builds it). For a change
+ * meant to leave every bit as it was: a faster step, a reordered one.
+ *
+ * The other revision's objects have every symbol prefixed with "old_", so
+ * that both link into one program; both use this tree's headers, which
+ * step_diff.sh has checked declare the same layouts. */
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "upright/upr_q.h"
+
+upr_err_t old_upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_def_q_t *def);
+upr_output_q_t old_upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_t *in);
+void old_upr_controller_skip_q(upr_controller_q_t *ctl, uint32_t n);
+void old_upr_controller_reset_q(upr_controller_q_t *ctl);
+
+static uint64_t rng = 88172645463325252u;
+
+static uint32_t rnd(void)
+{
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
+    return (uint32_t)rng;
+}
+
+static int32_t rnd_in(int32_t lo, int32_t hi)
+{
+    return (int32_t)((int64_t)lo + (int64_t)(rnd() % (uint32_t)((int64_t)hi - lo + 1)));
+}
+
+/* A random definition: gains of both forms, K_f of either sign and 0, the
+ * options now and then, tight limits now and then. */
+static upr_controller_def_q_t random_def(int ep)
+{
+    upr_controller_def_q_t d = upr_default_controller_def_q();
+    const int big = ep % 5 == 0;
+    d.kp = rnd_in(0, big ? 1000 << 16 : 60 << 16);
+    d.kd = rnd_in(0, big ? 1000 << 16 : 10 << 16);
+    d.kf = rnd_in(-(1 << 23), 1 << 23);
+    if (ep % 9 == 4) {
+        d.kf = 0;
+    } else if (ep % 13 == 5) {
+        d.kf = rnd_in(-(1 << 30), 1 << 30);
+    }
+    d.dt_us = (uint32_t)rnd_in(100, big ? 50000 : 10000);
+    d.rate_cutoff_hz = rnd_in(1 << 15, (int32_t)((int64_t)(big ? 29491 : 3276) * 1000000 / (int64_t)d.dt_us));
+    d.toe_m = rnd_in(1966, 7864);
+    d.heel_m = rnd_in(1966, 7864);
+    d.foot_com_m = rnd_in(-d.heel_m + 1, d.toe_m - 1);
+    d.compensate_asymmetry = ep % 4 != 1;
+    d.torque_limit_nm = ep % 17 == 3 ? rnd_in(1, 100) : rnd_in(1 << 14, 80 << 16);
+    d.theta_limit_rad = rnd_in(1 << 26, 421657428);
+    d.contact_min_n = rnd_in(0, 2000);
+    d.contact_loss_ticks = (uint32_t)rnd_in(1, 60);
+    d.max_age_ticks = (uint32_t)rnd_in(1, 6);
+    if (ep % 7 == 2) {
+        d.compensate_slope = true;
+        d.ankle_height_m = rnd_in(0, 4000);
+        d.foot_com_height_m = rnd_in(0, 2000);
+    }
+    d.theta_d_rad = rnd_in(-(1 << 24), 1 << 24);
+    return d;
+}
+
+int main(int argc, char **argv)
+{
+    const int controllers = argc > 1 ? atoi(argv[1]) : 2000;
+    long steps = 0;
+    long diffs = 0;
+    long flag_count[12] = { 0 };
+    int ep;
+    for (ep = 0; ep < controllers; ep++) {
+        const upr_controller_def_q_t d = random_def(ep);
+        upr_controller_q_t a;
+        upr_controller_q_t b;
+        upr_input_q_t in;
+        int k;
+        const upr_err_t ea = old_upr_controller_init_q(&a, &d);
+        const upr_err_t eb = upr_controller_init_q(&b, &d);
+        if (ea != eb) {
+            printf("step-diff: controller %d: init gives %d, before %d\n", ep, (int)eb, (int)ea);
+            return 1;
+        }
+        if (ea != UPR_OK) {
+            continue;
+        }
+        in.theta_rad = rnd_in(-(1 << 25), 1 << 25);
+        in.f_toe_n = rnd_in(0, 50000);
+        in.f_heel_n = rnd_in(0, 50000);
+        in.age_ticks = 0u;
+        for (k = 0; k < 2000; k++) {
+            const uint32_t r = rnd() % 1000u;
+            upr_output_q_t oa;
+            upr_output_q_t ob;
+            bool fast_a;
+            int q;
+            in.theta_rad += rnd_in(-(1 << 20), 1 << 20);
+            if (r < 8u) {
+                in.theta_rad = rnd_in(-430000000, 430000000); /* a jump, or out of range */
+            } else if (r < 10u) {
+                in.theta_rad = (int32_t)rnd();
+            }
+            if (in.theta_rad > 421657428 || in.theta_rad < -421657428) {
+                in.theta_rad /= 2;
+            }
+            in.f_toe_n += rnd_in(-3000, 3000);
+            in.f_heel_n += rnd_in(-3000, 3000);
+            if (r >= 10u && r < 14u) {
+                in.f_toe_n = (int32_t)rnd();
+            } else if (r >= 14u && r < 17u) {
+                in.f_heel_n = rnd_in(-100, 300); /* contact lost */
+            }
+            if (in.f_toe_n < -1000 || in.f_toe_n > 300000) {
+                in.f_toe_n = rnd_in(0, 50000);
+            }
+            if (in.f_heel_n < -1000 || in.f_heel_n > 300000) {
+                in.f_heel_n = rnd_in(0, 50000);
+            }
+            in.age_ticks = r >= 30u && r < 40u ? (uint32_t)rnd_in(0, 10) : 0u;
+            if (r >= 40u && r < 50u) {
+                const uint32_t gap = (uint32_t)rnd_in(1, 5);
+                old_upr_controller_skip_q(&a, gap);
+                upr_controller_skip_q(&b, gap);
+            } else if (r >= 50u && r < 60u) {
+                old_upr_controller_reset_q(&a);
+                upr_controller_reset_q(&b);
+            }
+            oa = old_upr_controller_step_q(&a, &in);
+            ob = upr_controller_step_q(&b, &in);
+            steps++;
+            for (q = 0; q < 12; q++) {
+                flag_count[q] += (long)((ob.flags >> q) & 1u);
+            }
+            /* `fast` is init's choice of form, which a revision may draw differently */
+            fast_a = a.fast;
+            a.fast = b.fast;
+            if (memcmp(&oa, &ob, sizeof oa) != 0 || memcmp(&a, &b, sizeof a) != 0) {
+                if (diffs < 5) {
+                    printf("step-diff: controller %d step %d (short form %d): tau %d, before %d; tau_theta %d, %d; "
+                           "tau_force %d, %d; sum %d, %d; e %d, %d; rate %d, %d; flags %#x, %#x\n",
+                           ep, k, (int)b.fast, (int)ob.tau_nm, (int)oa.tau_nm, (int)ob.tau_theta_nm,
+                           (int)oa.tau_theta_nm, (int)ob.tau_force_nm, (int)oa.tau_force_nm, (int)ob.tau_f_sum,
+                           (int)oa.tau_f_sum, (int)ob.error_n, (int)oa.error_n, (int)ob.theta_dot_radps,
+                           (int)oa.theta_dot_radps, (unsigned)ob.flags, (unsigned)oa.flags);
+                }
+                diffs++;
+                b = a; /* go on from the old state */
+            }
+            a.fast = fast_a;
+        }
+    }
+    printf("step-diff: %ld steps of %d controllers, %ld differing; steps with each flag:", steps, controllers, diffs);
+    {
+        int q;
+        for (q = 0; q < 12; q++) {
+            printf(" %ld", flag_count[q]);
+        }
+    }
+    printf("\n");
+    return diffs == 0 ? 0 : 1;
+}
