@@ -78,24 +78,40 @@ $(BUILD)/host/test_lib: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/g
 	@mkdir -p $(@D)
 	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g $(LIB_INC) -I$(BUILD)/golden -Itests/lib \
 	  -o $@ $(TEST_SRC) $(LIB_SRC) -lcmocka -lm
+# The same suite with the step's products formed as ARMv6-M forms them
+# (four 16 x 16 products for the high word, UPR_Q_SPLIT_MUL), on the host.
+$(BUILD)/host/test_lib_split: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/golden/golden.h
+	@mkdir -p $(@D)
+	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g -DUPR_Q_SPLIT_MUL $(LIB_INC) -I$(BUILD)/golden -Itests/lib \
+	  -o $@ $(TEST_SRC) $(LIB_SRC) -lcmocka -lm
+# under the sanitizers, both ways (UBSan sees the split products' int32 arithmetic)
 $(BUILD)/asan/test_lib: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/golden/golden.h
 	@mkdir -p $(@D)
 	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g -fsanitize=address,undefined \
+	  -fno-sanitize-recover=all -fno-omit-frame-pointer $(LIB_INC) -I$(BUILD)/golden -Itests/lib \
+	  -o $@ $(TEST_SRC) $(LIB_SRC) -lcmocka -lm
+$(BUILD)/asan/test_lib_split: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/golden/golden.h
+	@mkdir -p $(@D)
+	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g -DUPR_Q_SPLIT_MUL -fsanitize=address,undefined \
 	  -fno-sanitize-recover=all -fno-omit-frame-pointer $(LIB_INC) -I$(BUILD)/golden -Itests/lib \
 	  -o $@ $(TEST_SRC) $(LIB_SRC) -lcmocka -lm
 $(BUILD)/golden/golden.h: tests/lib/gen_golden.py $(VENV)/.requirements.stamp
 	@mkdir -p $(@D)
 	$(PY) tests/lib/gen_golden.py $@
 
-test-lib: $(BUILD)/host/test_lib
+test-lib: $(BUILD)/host/test_lib $(BUILD)/host/test_lib_split
 	@echo "== tier lib: cmocka unit tests (float, fixed point, analysis, closed loop)"
 	$(BUILD)/host/test_lib
+	@echo "lib: again with the products split as on ARMv6-M (UPR_Q_SPLIT_MUL)"
+	$(BUILD)/host/test_lib_split
 	@echo "lib: negative controls: the fixed-point step broken in turn must fail its test"
 	$(PY) tools/lib_mutants.py $(BUILD)/golden
-test-asan: $(BUILD)/asan/test_lib
+test-asan: $(BUILD)/asan/test_lib $(BUILD)/asan/test_lib_split
 	@echo "== tier asan: lib suite under -fsanitize=address,undefined"
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  $(BUILD)/asan/test_lib
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  $(BUILD)/asan/test_lib_split
 
 # ---------------------------------------------------------------- cross
 M0_OBJ := $(patsubst lib/src/%.c,$(BUILD)/m0plus/lib/%.o,lib/src/upr_common.c lib/src/upr_q.c)

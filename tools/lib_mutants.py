@@ -12,6 +12,10 @@ for the plant of (26), p1 p2 - p0 of (29) is (20)'s margin times a
 positive constant, 6163.7 for the default robot; so the (20) mutant breaks
 its formula instead.)
 
+The mutants' builds form the step's products as ARMv6-M does
+(UPR_Q_SPLIT_MUL: the high word from four 16 x 16 products), the least
+obvious of its arithmetic; the host's own int64 form is one expression.
+
 usage: tools/lib_mutants.py BUILD_GOLDEN_DIR   (run by `make test-lib`)
 """
 
@@ -29,8 +33,8 @@ SRC = "lib/src/upr_q.c"
 # (text to replace, replacement, the test that must fail, what the mutant breaks)
 MUTANTS = [
     (
-        "return asr_i32((int32_t)asr_i64(p, 32u) + g.half, g.short_shift);",
-        "return asr_i32((int32_t)asr_i64(p, 32u), g.short_shift);",
+        "return asr_i32(mul_hi(g.m, x) + g.half, g.short_shift);",
+        "return asr_i32(mul_hi(g.m, x), g.short_shift);",
         "test_step_matches_plain_int64",
         "a product's short path without its rounding",
     ),
@@ -111,6 +115,24 @@ MUTANTS = [
         "ctl->kf_dt.shift > 32u && !def->compensate_slope",
         "test_step_matches_plain_int64",
         "the short form for K_f = 0 (its clamp of 0 flags every step)",
+    ),
+    (
+        "    const uint32_t carry = ((low >> 16) + ((uint32_t)cross1 & 0xFFFFu) + ((uint32_t)cross2 & 0xFFFFu) + r) >> 16;",
+        "    const uint32_t carry = ((low >> 16) + ((uint32_t)cross1 & 0xFFFFu) + r) >> 16;",
+        "test_step_matches_plain_int64",
+        "the split product's carry without one cross term",
+    ),
+    (
+        "    return ah * bh + asr_i32(cross1, 16u) + asr_i32(cross2, 16u) + (int32_t)carry;",
+        "    return ah * bh + asr_i32(cross1, 16u) + asr_i32(cross2, 16u);",
+        "test_step_matches_plain_int64",
+        "the split product without its carry",
+    ),
+    (
+        "    return mul_hi_split(a, b, 0x8000u);",
+        "    return mul_hi_split(a, b, 0u);",
+        "test_step_matches_plain_int64",
+        "the split rate not rounded",
     ),
 ]
 
@@ -207,6 +229,7 @@ def main() -> int:
             "-std=c99",
             "-O1",
             "-w",
+            "-DUPR_Q_SPLIT_MUL",
             f"-I{work}/lib/include",
             f"-I{golden}",
             f"-I{ROOT}/tests/lib",

@@ -23,8 +23,9 @@
 
 /* a * b as int64. One SMULL on ARMv7-M. ARMv6-M has no long multiply and
  * GCC would call its 64 x 64 helper (__aeabi_lmul); four 16 x 16 products
- * of the magnitudes cost about half of that. Out of line there: inlined at
- * every product it cost 2.4 kB of flash for about 30 instructions a step. */
+ * of the magnitudes cost about half of that. Out of line there: only the
+ * general form's products take it; the short paths take the high word
+ * alone (mul_hi below), inline. */
 #if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
 Q_NOINLINE int64_t mul_i64(int32_t a, int32_t b)
 {
@@ -52,6 +53,54 @@ Q_INLINE int64_t asr_i64(int64_t x, unsigned s)
 {
     return x < 0 ? ~(~x >> s) : x >> s;
 }
+
+/* floor(x 2^-s) for 0 <= s < 32, never shifting a negative value; one ASR. */
+Q_INLINE int32_t asr_i32(int32_t x, unsigned s)
+{
+    return x < 0 ? ~(~x >> s) : x >> s;
+}
+
+/* The high word of a b, floor(a b 2^-32), and the same rounded by the low
+ * word's top bit, floor((a b + 2^31) 2^-32): what the step's short paths
+ * take of a product. ARMv6-M (or UPR_Q_SPLIT_MUL, which the lib tier builds
+ * on the host to test it) forms only that word, from the 16-bit halves
+ * a = ah 2^16 + al, b = bh 2^16 + bl (ah, bh signed, al, bl in [0, 2^16)):
+ * a b = ah bh 2^32 + (ah bl + al bh) 2^16 + al bl, where each of the four
+ * products fits 32 bits (one MULS each) and the parts below 2^32 add up to
+ * the carry, (al bl 2^-16 + the cross terms' low halves + r) 2^-16 < 4.
+ * Elsewhere, the 64-bit product (SMULL on ARMv7-M). */
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__) || defined(UPR_Q_SPLIT_MUL)
+Q_INLINE int32_t mul_hi_split(int32_t a, int32_t b, uint32_t r)
+{
+    const int32_t ah = asr_i32(a, 16u);
+    const int32_t bh = asr_i32(b, 16u);
+    const int32_t al = (int32_t)((uint32_t)a & 0xFFFFu);
+    const int32_t bl = (int32_t)((uint32_t)b & 0xFFFFu);
+    const int32_t cross1 = ah * bl; /* within (-2^31, 2^31) */
+    const int32_t cross2 = al * bh;
+    const uint32_t low = (uint32_t)al * (uint32_t)bl;
+    const uint32_t carry = ((low >> 16) + ((uint32_t)cross1 & 0xFFFFu) + ((uint32_t)cross2 & 0xFFFFu) + r) >> 16;
+    return ah * bh + asr_i32(cross1, 16u) + asr_i32(cross2, 16u) + (int32_t)carry;
+}
+Q_INLINE int32_t mul_hi(int32_t a, int32_t b)
+{
+    return mul_hi_split(a, b, 0u);
+}
+Q_INLINE int32_t mul_hi_round(int32_t a, int32_t b)
+{
+    return mul_hi_split(a, b, 0x8000u);
+}
+#else
+Q_INLINE int32_t mul_hi(int32_t a, int32_t b)
+{
+    return (int32_t)asr_i64(mul_i64(a, b), 32u);
+}
+Q_INLINE int32_t mul_hi_round(int32_t a, int32_t b)
+{
+    const int64_t p = mul_i64(a, b);
+    return (int32_t)asr_i64(p, 32u) + (int32_t)((uint32_t)p >> 31);
+}
+#endif
 
 /* Saturation to [-INT32_MAX, INT32_MAX], for any x (upr_sat_i32 is this):
  * one unsigned comparison decides whether x fits. */
@@ -218,12 +267,6 @@ Q_INLINE int32_t clamp_term(int32_t x)
     return x > Q_TERM_MAX ? Q_TERM_MAX : x < -Q_TERM_MAX ? -Q_TERM_MAX : x;
 }
 
-/* floor(x 2^-s) for 0 <= s < 32, never shifting a negative value; one ASR. */
-Q_INLINE int32_t asr_i32(int32_t x, unsigned s)
-{
-    return x < 0 ? ~(~x >> s) : x >> s;
-}
-
 /* A folded gain's shift below 33 (a gain of 1/4 LSB per LSB or more): the
  * 64-bit product shifted, rounded half up. Of the default controller's
  * products only the rate's 1/dt takes it. */
@@ -251,8 +294,7 @@ Q_INLINE int32_t gain_apply_rate(upr_qgain_t g, int32_t x)
  * below 2^30 in magnitude (a term), so without saturation. */
 Q_INLINE int32_t rate_short(const upr_controller_q_t *ctl, int32_t dtheta)
 {
-    const int64_t p = mul_i64(ctl->rate_scale.m, dtheta * ((int32_t)1 << ctl->rate_pre));
-    return (int32_t)asr_i64(p, 32u) + (int32_t)((uint32_t)p >> 31);
+    return mul_hi_round(ctl->rate_scale.m, dtheta * ((int32_t)1 << ctl->rate_pre));
 }
 
 /* value * x for a folded gain, rounded half up: floor(v + 1/2), within 1/2
@@ -266,12 +308,11 @@ Q_INLINE int32_t rate_short(const upr_controller_q_t *ctl, int32_t dtheta)
  * SMULL, ADD, ASR. */
 Q_INLINE int32_t gain_apply_in(upr_qgain_t g, int32_t x, bool fast)
 {
-    const int64_t p = mul_i64(g.m, x);
     if (fast || g.shift > 32u) {
-        return asr_i32((int32_t)asr_i64(p, 32u) + g.half, g.short_shift);
+        return asr_i32(mul_hi(g.m, x) + g.half, g.short_shift);
     }
     {
-        const int64_t q = wide_round(p, g.shift); /* a term: saturated to one */
+        const int64_t q = wide_round(mul_i64(g.m, x), g.shift); /* a term: saturated to one */
         return q > Q_TERM_MAX ? Q_TERM_MAX : q < -Q_TERM_MAX ? -Q_TERM_MAX : (int32_t)q;
     }
 }
@@ -616,6 +657,18 @@ Q_INLINE int32_t saturate(int32_t tau, int32_t lim, uint32_t *flags)
     return tau > 0 ? lim : -lim;
 }
 
+/* raw / (1 + gap), rounding toward zero. On ARMv6-M out of line, so that
+ * the compiler does not divide by 1 in the usual case (there a library
+ * call); ARMv7-M divides in one SDIV. */
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+Q_NOINLINE int32_t div_gap(int32_t raw, uint32_t gap)
+#else
+Q_INLINE int32_t div_gap(int32_t raw, uint32_t gap)
+#endif
+{
+    return raw / (int32_t)(1u + gap);
+}
+
 /* The step's output, built where the step returns (so that no field is
  * held in a register or on the stack across the step). */
 Q_INLINE upr_output_q_t step_output(int32_t tau, int32_t tau_theta, int32_t tau_force, int32_t sum, int32_t e,
@@ -701,7 +754,7 @@ Q_INLINE upr_output_q_t step_body(upr_controller_q_t *ctl, const upr_input_q_t *
         /* over a gap, the difference spans 1 + skipped periods (an integer
          * division, rounding toward zero; none in the usual case) */
         if (Q_RARE(gap != 0u)) {
-            raw /= (int32_t)(1u + gap);
+            raw = div_gap(raw, gap);
         }
         if (!Q_RARE(!((raw_is_term || is_term(raw)) && is_term(rate)))) {
             /* both terms: the difference fits int32, and the update, a convex
