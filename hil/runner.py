@@ -259,13 +259,22 @@ class TraceWriter(Trace):
     def __init__(self, path: Path, flush_ticks: int) -> None:
         super().__init__()
         self.f = open(path, "w", newline="")
-        self.w = csv.writer(self.f)
-        self.w.writerow(self.cols)
+        csv.writer(self.f).writerow(self.cols)
         self.flush_ticks = max(1, flush_ticks)
+        self._formats: dict[tuple[type, ...], str] = {}
+
+    def _format(self, kinds: tuple[type, ...]) -> str:
+        """The row format for values of these types: a float as %.6g, anything
+        else as its int (%d), as a csv writer would write the row (no field
+        needs quoting; the excel dialect ends a row with CR LF)."""
+        fmt = ",".join("%.6g" if issubclass(k, float) else "%d" for k in kinds) + "\r\n"
+        self._formats[kinds] = fmt
+        return fmt
 
     def add(self, *vals: float) -> None:
         super().add(*vals)
-        self.w.writerow([f"{v:.6g}" if isinstance(v, float) else int(v) for v in vals])
+        kinds = tuple(map(type, vals))
+        self.f.write((self._formats.get(kinds) or self._format(kinds)) % vals)
         if self.n % self.flush_ticks == 0:
             self.f.flush()
 

@@ -154,6 +154,19 @@ class Rig:
         self._f_toe = 0.0
         self._f_heel = 0.0
         self._touch = (False, False)
+        # Per-step constants, from the config validated above (a Rig's config
+        # does not change after construction): the same values the step
+        # would compute each time, looked up once.
+        m = r.motor
+        self._lag_k = 1.0 - math.exp(-self.h / m.lag_s) if m.lag_s > 0 else 0.0
+        self._neg_viscous = -m.viscous_nms
+        e = cfg.environment
+        self._forced = bool(e.fx_n or e.fy_n or e.pushes)
+        # pybox2d's own accessors, without the lists its properties build on
+        # every call (pybox2d is pinned): the foot's first contact edge, and
+        # the sole fixture's address, to know it in a contact
+        self._contacts = self.foot._b2Body__GetContactList_internal
+        self._sole_ptr = int(self.sole_fx.this)
         self._settle()
 
     # ------------------------------------------------------------------ physics
@@ -182,41 +195,60 @@ class Rig:
         return fx, fy
 
     def _substep_once(self, tau: float) -> tuple[float, float]:
-        r = self.cfg.robot
-        t_next = self.t + self.h
+        h = self.h
+        t_next = self.t + h
         # plate: angular velocity that lands exactly on the profile at t_next
         target = self.profile.angle(t_next)
         plate = self.plate
-        plate.angularVelocity = (target - plate.angle) / self.h
+        plate.angularVelocity = (target - plate.angle) / h
         body, foot = self.body, self.foot
         w_foot = foot.angularVelocity
         # motor torque pair: + tau toward the toe is clockwise on the body
-        tau_visc = -r.motor.viscous_nms * (body.angularVelocity - w_foot)  # counter-clockwise on the body
+        tau_visc = self._neg_viscous * (body.angularVelocity - w_foot)  # counter-clockwise on the body
         body.ApplyTorque(-tau + tau_visc, True)
         foot.ApplyTorque(tau - tau_visc, True)
-        fx, fy = self._force_at(self.t)
-        if fx or fy:
-            body.ApplyForce((fx, fy), body.worldCenter, True)
-        self.world.Step(self.h, self._vel_it, self._pos_it)
+        if self._forced:
+            fx, fy = self._force_at(self.t)
+            if fx or fy:
+                body.ApplyForce((fx, fy), body.worldCenter, True)
+        self.world.Step(h, self._vel_it, self._pos_it)
         self.t = t_next
         return self._loads()
 
     def _loads(self) -> tuple[float, float]:
         """Normal impulses of this step at the toe and the heel: the points of
-        the sole's manifold, told apart by where they lie along the foot."""
+        the sole's manifold, told apart by where they lie along the foot.
+
+        A manifold point's localPoint is in the frame of the incident
+        polygon's body (fixture B of a faceA manifold, A of a faceB one).
+        When that is the sole, as it is whenever the sole rests on the plate
+        (the plate's face is the reference), its x is the point's place along
+        the foot; otherwise the points are placed through the world manifold,
+        as for any contact."""
         toe = heel = 0.0
-        foot = self.foot
-        for ce in foot.contacts:
-            ct = ce.contact
-            if not ct.touching:
-                continue
-            pts = ct.worldManifold.points
-            for i, mp in enumerate(ct.manifold.points):
-                x_local = foot.GetLocalPoint(pts[i])[0]
-                if x_local > 0.0:
-                    toe += mp.normalImpulse
+        foot, sole = self.foot, self._sole_ptr
+        edge = self._contacts()
+        while edge is not None:
+            ct = edge.contact
+            if ct.touching:
+                mf = ct.manifold
+                incident = ct.fixtureB if mf.type_ == B.b2Manifold.e_faceA else ct.fixtureA
+                if int(incident.this) == sole:
+                    point = mf._b2Manifold__GetPoint
+                    for i in range(mf.pointCount):
+                        mp = point(i)
+                        if mp.localPoint.x > 0.0:
+                            toe += mp.normalImpulse
+                        else:
+                            heel += mp.normalImpulse
                 else:
-                    heel += mp.normalImpulse
+                    pts = ct.worldManifold.points
+                    for i, mp in enumerate(mf.points):
+                        if foot.GetLocalPoint(pts[i])[0] > 0.0:
+                            toe += mp.normalImpulse
+                        else:
+                            heel += mp.normalImpulse
+            edge = edge.next
         return toe, heel
 
     def step(self, tau_cmd_nm: float) -> None:
@@ -228,7 +260,7 @@ class Rig:
         pa = self.cfg.robot.passive
         for _ in range(self.cfg.physics.substeps):
             if m.lag_s > 0:
-                self.tau_motor += (tau_cmd_nm - self.tau_motor) * (1.0 - math.exp(-self.h / m.lag_s))
+                self.tau_motor += (tau_cmd_nm - self.tau_motor) * self._lag_k
             else:
                 self.tau_motor = tau_cmd_nm
             if pa.kind == "muscles":
@@ -305,17 +337,25 @@ class Rig:
             self._enc_angle = theta
         angle = self._enc_angle + (float(self.rng_enc.normal(0.0, enc.noise_rad)) if enc.noise_rad > 0 else 0.0)
         noise = self._noise()
-        pad = (self._f_toe, self._f_heel, self._f_toe, self._f_heel)
-        counts = []
-        for i in range(4):
-            f = pad[i] * self._split[i] * self._gain[i] + self._offset[i] + noise[i]
-            c = int(math.floor(f / cal.n_per_count + 0.5)) + cal.zero_count
-            counts.append(0 if c < 0 else cal.max_count if c > cal.max_count else c)
+        toe, heel = self._f_toe, self._f_heel
+        split, gain, offset = self._split, self._gain, self._offset
+        npc, zero, top = cal.n_per_count, cal.zero_count, cal.max_count
+        floor = math.floor
+        # cells 1..4: toe, heel, toe, heel; each in the same order of operations as one loop would
+        c1 = int(floor((toe * split[0] * gain[0] + offset[0] + noise[0]) / npc + 0.5)) + zero
+        c2 = int(floor((heel * split[1] * gain[1] + offset[1] + noise[1]) / npc + 0.5)) + zero
+        c3 = int(floor((toe * split[2] * gain[2] + offset[2] + noise[2]) / npc + 0.5)) + zero
+        c4 = int(floor((heel * split[3] * gain[3] + offset[3] + noise[3]) / npc + 0.5)) + zero
         return Sample(
             t_s=self.t,
             index=self.index,
-            encoder_count=int(math.floor(angle / self.enc_res + 0.5)) if enc.fitted else 0,
-            loadcell_counts=(counts[0], counts[1], counts[2], counts[3]),
+            encoder_count=int(floor(angle / self.enc_res + 0.5)) if enc.fitted else 0,
+            loadcell_counts=(
+                0 if c1 < 0 else top if c1 > top else c1,
+                0 if c2 < 0 else top if c2 > top else c2,
+                0 if c3 < 0 else top if c3 > top else c3,
+                0 if c4 < 0 else top if c4 > top else c4,
+            ),
             theta_rad=theta,
             theta_dot_radps=self.theta_dot,
             f_toe_n=self._f_toe,
@@ -332,6 +372,11 @@ class Rig:
         return self.decode_counts(s.encoder_count, s.loadcell_counts)
 
     def decode_counts(self, encoder_count: int, loadcell_counts: tuple[int, ...]) -> tuple[float, float, float]:
-        """decode() for raw counts as they arrive over a link."""
-        f = self.calibration.to_newton(loadcell_counts)
-        return encoder_count * self.enc_res, float(f[0] + f[2]), float(f[1] + f[3])
+        """decode() for raw counts as they arrive over a link. (to_newton's
+        arithmetic in plain floats, the same IEEE operations without numpy's
+        per-call cost on four values.)"""
+        cal = self.calibration
+        zero, npc = float(cal.zero_count), cal.n_per_count
+        c1, c2, c3, c4 = loadcell_counts
+        f1, f2, f3, f4 = (c1 - zero) * npc, (c2 - zero) * npc, (c3 - zero) * npc, (c4 - zero) * npc
+        return encoder_count * self.enc_res, f1 + f3, f2 + f4

@@ -332,3 +332,41 @@ def test_no_encoder_reads_zero():
     cfg.robot.encoder.fitted = False
     rig = Rig(cfg, theta0_rad=0.1)
     assert rig.sample().encoder_count == 0
+
+
+def test_loads_by_the_manifold_frame_equal_the_world_manifolds():
+    """_loads places a point by the manifold's own frame when the sole is the
+    incident polygon (always so in the shipped scenarios), and through the
+    world manifold otherwise. Forced onto the second way on the same steps,
+    it must give the same impulses bit for bit; the first way must have
+    been the one taken."""
+    cfg = RigConfig()
+    cfg.environment.pushes = [Push(t_s=0.5, duration_s=0.1, fx_n=6.0)]  # a heel lift and back
+    rig = Rig(cfg)
+    sole, sole_ptr = rig.sole_fx, rig._sole_ptr
+    incident = 0
+    for k in range(1500):
+        s = rig.sample()
+        rig.step(-2.5 * s.theta_rad - 1.5 * s.theta_dot_radps + (0.6 if 300 <= k < 400 else 0.0))
+        fast = rig._loads()
+        rig._sole_ptr = 0  # no fixture is the sole: every point through the world manifold
+        slow = rig._loads()
+        rig._sole_ptr = sole_ptr
+        assert fast == slow, k
+        e = rig._contacts()
+        while e is not None:
+            incident += e.contact.touching and e.contact.fixtureB == sole
+            e = e.next
+    assert incident > 1000
+
+
+def test_decode_counts_equals_the_calibrations_arrays():
+    """decode_counts does to_newton's arithmetic in plain floats: the same
+    values bit for bit, over the whole ADC range."""
+    rig = Rig(RigConfig())
+    cal = rig.calibration
+    rng = np.random.default_rng(5)
+    for _ in range(20000):
+        c = tuple(int(x) for x in rng.integers(0, cal.max_count + 1, 4))
+        f = cal.to_newton(c)
+        assert rig.decode_counts(-17, c) == (-17 * rig.enc_res, float(f[0] + f[2]), float(f[1] + f[3]))

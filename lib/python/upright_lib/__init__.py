@@ -326,6 +326,7 @@ ZERO_TORQUE_FLAGS = FLAGS["NONFINITE"] | FLAGS["RANGE"] | FLAGS["STALE"] | FLAGS
 
 # Q formats (upr_q.h)
 Q_ANG, Q_RATE, Q_FORCE, Q_TORQUE, Q16, Q_KF = 28, 23, 10, 16, 16, 24
+_TORQUE_ONE, _FORCE_ONE, _RATE_ONE = 2**Q_TORQUE, 2**Q_FORCE, 2**Q_RATE  # one unit of each Q format, in LSB
 
 
 def _q(x: float, frac: int, key: str) -> int:
@@ -437,6 +438,9 @@ class Controller:
         self._in_f = InF32()
         self._in_q = InQ()
         self._dt_q = self._def.dt_us * 1e-6 if isinstance(self._def, DefQ) else self.dt_s
+        # the step's arguments, made once (they stay valid while self holds the structures)
+        self._ctl_ref = C.byref(self._ctl)
+        self._in_f_ref, self._in_q_ref = C.byref(self._in_f), C.byref(self._in_q)
 
     def reset(self) -> None:
         if self.variant == "float":
@@ -448,21 +452,21 @@ class Controller:
         if self.variant == "float":
             i = self._in_f
             i.theta_rad, i.f_toe_n, i.f_heel_n, i.age_ticks = theta_rad, f_toe_n, f_heel_n, age_ticks
-            o = _lib.upr_controller_step_f32(C.byref(self._ctl), C.byref(i))
+            o = _lib.upr_controller_step_f32(self._ctl_ref, self._in_f_ref)
             return Output(o.tau_nm, o.tau_theta_nm, o.tau_force_nm, o.tau_f_ns, o.error_n, o.theta_dot_radps, o.flags)
         iq = self._in_q
         iq.theta_rad = _sat32(theta_rad, Q_ANG)
         iq.f_toe_n = _sat32(f_toe_n, Q_FORCE)
         iq.f_heel_n = _sat32(f_heel_n, Q_FORCE)
         iq.age_ticks = age_ticks
-        o = _lib.upr_controller_step_q(C.byref(self._ctl), C.byref(iq))
+        o = _lib.upr_controller_step_q(self._ctl_ref, self._in_q_ref)
         return Output(
-            o.tau_nm / 2**Q_TORQUE,
-            o.tau_theta_nm / 2**Q_TORQUE,
-            o.tau_force_nm / 2**Q_TORQUE,
-            o.tau_f_sum * self._dt_q / 2**Q_FORCE,
-            o.error_n / 2**Q_FORCE,
-            o.theta_dot_radps / 2**Q_RATE,
+            o.tau_nm / _TORQUE_ONE,
+            o.tau_theta_nm / _TORQUE_ONE,
+            o.tau_force_nm / _TORQUE_ONE,
+            o.tau_f_sum * self._dt_q / _FORCE_ONE,
+            o.error_n / _FORCE_ONE,
+            o.theta_dot_radps / _RATE_ONE,
             o.flags,
         )
 
