@@ -205,6 +205,10 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link);
  *  signing off. */
 void upr_app_set_signing_key(upr_app_t *app, const uint8_t key[32]);
 
+/** That rule: true for the message ids a signing node still takes unsigned
+ *  (mavgen's accept_unsigned_callback on the node's signing state). */
+bool upr_app_mav_accepts_unsigned(const mavlink_status_t *status, uint32_t msgid);
+
 /** The port reports its CAN controller's error state. Error-passive is
  *  counted and flagged (UPR_APP_FLAG_CAN_PASSIVE); bus-off is a FAULT
  *  (UPR_FAULT_BUS_OFF), whatever the state, and never resumes on its own:

@@ -310,7 +310,7 @@ static uint8_t mav_peer_last(upr_app_t *app, bool *fresh)
 }
 
 /* With signing on, what may still come unsigned: nothing that changes the node. */
-static bool accept_unsigned(const mavlink_status_t *status, uint32_t msgid)
+bool upr_app_mav_accepts_unsigned(const mavlink_status_t *status, uint32_t msgid)
 {
     (void)status;
     return msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE || msgid == MAVLINK_MSG_ID_UPR_SIM_TICK ||
@@ -330,7 +330,7 @@ void upr_app_set_signing_key(upr_app_t *app, const uint8_t key[32])
     memset(&app->mav_streams, 0, sizeof app->mav_streams);
     memcpy(app->mav_signing.secret_key, key, sizeof app->mav_signing.secret_key);
     app->mav_signing.flags = MAVLINK_SIGNING_FLAG_SIGN_OUTGOING;
-    app->mav_signing.accept_unsigned_callback = accept_unsigned;
+    app->mav_signing.accept_unsigned_callback = upr_app_mav_accepts_unsigned;
     /* no clock of the wall: the timestamp starts at 0 and follows the newest signed frame heard */
     app->mav_rx_status.signing = &app->mav_signing;
     app->mav_rx_status.signing_streams = &app->mav_streams;

@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "upr_app.h"
 #include "upr_mav_frame.h"
 
 typedef struct {
@@ -23,21 +24,12 @@ typedef struct {
     mavlink_signing_streams_t streams;
 } mav_diff_side_t;
 
-/* As the node's own rule (upr_link_mav.c): samples and reads may come unsigned. */
-static bool mav_diff_accept_unsigned(const mavlink_status_t *status, uint32_t msgid)
-{
-    (void)status;
-    return msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE || msgid == MAVLINK_MSG_ID_UPR_SIM_TICK ||
-           msgid == MAVLINK_MSG_ID_HEARTBEAT || msgid == MAVLINK_MSG_ID_PARAM_REQUEST_LIST ||
-           msgid == MAVLINK_MSG_ID_PARAM_REQUEST_READ;
-}
-
 static void mav_diff_side_init(mav_diff_side_t *d, const uint8_t *key)
 {
     memset(d, 0, sizeof *d);
     if (key != NULL) {
         memcpy(d->signing.secret_key, key, sizeof d->signing.secret_key);
-        d->signing.accept_unsigned_callback = mav_diff_accept_unsigned;
+        d->signing.accept_unsigned_callback = upr_app_mav_accepts_unsigned; /* the node's own rule */
         d->status.signing = &d->signing;
         d->status.signing_streams = &d->streams;
     }
