@@ -20,6 +20,13 @@ ROOT = mutants.ROOT
 # (file, text to replace, replacement, the test that must fail, what the mutant breaks)
 MUTANTS = [
     (
+        "firmware/app/upr_link_can.c",
+        "    app->tx_counter[tx] = (uint8_t)((app->tx_counter[tx] + 1u) % UPR_E2E_COUNTER_MOD);",
+        "    app->tx_counter[tx] = (uint8_t)((app->tx_counter[tx] + 0u) % UPR_E2E_COUNTER_MOD);",
+        "test_can_frames_sent_pass_e2e_in_sequence",
+        "the node's E2E counters standing still",
+    ),
+    (
         "firmware/app/upr_guard.c",
         "mask = (stuck_n != 0u && same >= stuck_n) ? mask | (1u << i)",
         "mask = (0) ? mask | (1u << i)",

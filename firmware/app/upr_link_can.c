@@ -31,6 +31,29 @@ static int16_t torque_raw(float tau_nm)
     return sat16((int32_t)(r < 0.0f ? r - 0.5f : r + 0.5f));
 }
 
+/* The node's E2E-protected frames, by their tx_counter index: CAN id,
+ * E2E data id, length. */
+static const struct {
+    uint16_t can_id;
+    uint16_t data_id;
+    uint8_t dlc;
+} TX_FRAMES[] = {
+    [TX_TORQUE] = { UPR_CAN_TORQUE_ID, UPR_CAN_TORQUE_DATA_ID, UPR_CAN_TORQUE_DLC },
+    [TX_STATUS] = { UPR_CAN_STATUS_ID, UPR_CAN_STATUS_DATA_ID, UPR_CAN_STATUS_DLC },
+    [TX_PARAM_VALUE] = { UPR_CAN_PARAM_VALUE_ID, UPR_CAN_PARAM_VALUE_DATA_ID, UPR_CAN_PARAM_VALUE_DLC },
+    [TX_TORQUE_PARTS] = { UPR_CAN_TORQUE_PARTS_ID, UPR_CAN_TORQUE_PARTS_DATA_ID, UPR_CAN_TORQUE_PARTS_DLC },
+};
+
+/* One protected frame out: E2E profile 1 with the message's own counter
+ * (tx_counter[tx]), which then moves on. Inline at each of its four calls,
+ * each with a constant tx (out of line it cost 12 instructions a frame). */
+UPR_ALWAYS_INLINE void send_protected(upr_app_t *app, unsigned tx, uint8_t f[8])
+{
+    upr_e2e_protect(TX_FRAMES[tx].data_id, app->tx_counter[tx], f, TX_FRAMES[tx].dlc);
+    app->tx_counter[tx] = (uint8_t)((app->tx_counter[tx] + 1u) % UPR_E2E_COUNTER_MOD);
+    upr_hal_can_send(TX_FRAMES[tx].can_id, f, TX_FRAMES[tx].dlc);
+}
+
 /* TORQUE every tick (4 bytes: the command alone), and its parts with every
  * PARTS_EVERY-th: the frame set that keeps the 1 kHz loop under 30 % of a
  * 1 Mbit/s bus. Both echo the counter of the SENSOR frame they answer. */
@@ -42,9 +65,7 @@ static void send_torque(upr_app_t *app, uint8_t ctr, float tau_nm)
     m.sample_ctr = ctr;
     m.tau = torque_raw(tau_nm);
     (void)upright_torque_pack(f, &m, sizeof f);
-    upr_e2e_protect(UPR_CAN_TORQUE_DATA_ID, app->tx_counter[TX_TORQUE], f, UPR_CAN_TORQUE_DLC);
-    app->tx_counter[TX_TORQUE] = (uint8_t)((app->tx_counter[TX_TORQUE] + 1u) % UPR_E2E_COUNTER_MOD);
-    upr_hal_can_send(UPR_CAN_TORQUE_ID, f, UPR_CAN_TORQUE_DLC);
+    send_protected(app, TX_TORQUE, f);
 }
 
 /* TORQUE (tau_nm) echoing ctr, with TORQUE_PARTS every PARTS_EVERY-th reply. */
@@ -60,9 +81,7 @@ static void torque_reply(upr_app_t *app, uint8_t ctr, float tau_nm)
         m.tau_theta = torque_raw(o->tau_theta_nm);
         m.tau_force = torque_raw(o->tau_force_nm);
         (void)upright_torque_parts_pack(f, &m, sizeof f);
-        upr_e2e_protect(UPR_CAN_TORQUE_PARTS_DATA_ID, app->tx_counter[TX_TORQUE_PARTS], f, UPR_CAN_TORQUE_PARTS_DLC);
-        app->tx_counter[TX_TORQUE_PARTS] = (uint8_t)((app->tx_counter[TX_TORQUE_PARTS] + 1u) % UPR_E2E_COUNTER_MOD);
-        upr_hal_can_send(UPR_CAN_TORQUE_PARTS_ID, f, UPR_CAN_TORQUE_PARTS_DLC);
+        send_protected(app, TX_TORQUE_PARTS, f);
     }
 }
 
@@ -83,9 +102,7 @@ void upr_link_can_status(upr_app_t *app)
     m.rej_crc = (uint8_t)(app->rejects[UPR_LINK_CAN][UPR_REJ_CRC] & 0xFFu);
     m.rej_seq = (uint8_t)(app->rejects[UPR_LINK_CAN][UPR_REJ_SEQ] & 0xFFu);
     (void)upright_status_pack(f, &m, sizeof f);
-    upr_e2e_protect(UPR_CAN_STATUS_DATA_ID, app->tx_counter[TX_STATUS], f, UPR_CAN_STATUS_DLC);
-    app->tx_counter[TX_STATUS] = (uint8_t)((app->tx_counter[TX_STATUS] + 1u) % UPR_E2E_COUNTER_MOD);
-    upr_hal_can_send(UPR_CAN_STATUS_ID, f, UPR_CAN_STATUS_DLC);
+    send_protected(app, TX_STATUS, f);
 }
 
 void upr_link_can_heartbeat(upr_app_t *app, uint32_t now)
@@ -114,9 +131,7 @@ void upr_link_can_param_value(upr_app_t *app, uint8_t index, float value, bool a
     memcpy(&out.value_bits, &value, sizeof out.value_bits);
     out.accepted = accepted ? 1u : 0u;
     (void)upright_param_value_pack(f, &out, sizeof f);
-    upr_e2e_protect(UPR_CAN_PARAM_VALUE_DATA_ID, app->tx_counter[TX_PARAM_VALUE], f, UPR_CAN_PARAM_VALUE_DLC);
-    app->tx_counter[TX_PARAM_VALUE] = (uint8_t)((app->tx_counter[TX_PARAM_VALUE] + 1u) % UPR_E2E_COUNTER_MOD);
-    upr_hal_can_send(UPR_CAN_PARAM_VALUE_ID, f, UPR_CAN_PARAM_VALUE_DLC);
+    send_protected(app, TX_PARAM_VALUE, f);
 }
 
 static void can_param_set(upr_app_t *app, const uint8_t data[8])

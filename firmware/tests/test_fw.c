@@ -965,6 +965,44 @@ static void test_can_param_set(void **s)
     assert_int_equal(r.index, 200);
 }
 
+/* Every protected frame the node sends passes a receiver's E2E check in
+ * sequence: each message its own counter, moving on by one each frame. */
+static void expect_e2e_stream(uint16_t can_id, uint16_t data_id, uint8_t dlc, size_t at_least)
+{
+    upr_e2e_rx_t rx;
+    size_t i, n = 0;
+    upr_e2e_rx_init(&rx, 1u); /* MaxDeltaCounter 1: not one frame skipped */
+    for (i = 0; i < g_hal.nframes; i++) {
+        if (g_hal.frames[i].id == can_id) {
+            assert_int_equal(g_hal.frames[i].dlc, dlc);
+            assert_int_equal(upr_e2e_check(&rx, data_id, g_hal.frames[i].data, dlc), UPR_E2E_OK);
+            n++;
+        }
+    }
+    if (n < at_least) {
+        printf("e2e stream 0x%03x: %zu frames, at least %zu expected\n", (unsigned)can_id, n, at_least);
+    }
+    assert_true(n >= at_least);
+}
+
+static void test_can_frames_sent_pass_e2e_in_sequence(void **s)
+{
+    struct upright_param_value_t r;
+    int k;
+    (void)s;
+    setup_armed();
+    for (k = 0; k < 300; k++) {
+        can_sample(0.01 * (k % 7), 5.4, 5.5);
+        if (k % 50 == 0) {
+            can_param(UPRIGHT_PARAM_SET_INDEX_KP_CHOICE, 3.0f, &r);
+        }
+    }
+    expect_e2e_stream(UPR_CAN_TORQUE_ID, UPR_CAN_TORQUE_DATA_ID, UPR_CAN_TORQUE_DLC, 300u);
+    expect_e2e_stream(UPR_CAN_TORQUE_PARTS_ID, UPR_CAN_TORQUE_PARTS_DATA_ID, UPR_CAN_TORQUE_PARTS_DLC, 20u);
+    expect_e2e_stream(UPR_CAN_STATUS_ID, UPR_CAN_STATUS_DATA_ID, UPR_CAN_STATUS_DLC, 3u);
+    expect_e2e_stream(UPR_CAN_PARAM_VALUE_ID, UPR_CAN_PARAM_VALUE_DATA_ID, UPR_CAN_PARAM_VALUE_DLC, 6u);
+}
+
 static void test_gain_check_can_be_turned_off_loudly(void **s)
 {
     mavlink_message_t m;
@@ -1668,6 +1706,7 @@ int main(void)
         cmocka_unit_test(test_saturated_torque_never_exceeds_the_configured_limit),
         cmocka_unit_test(test_gain_check_can_be_turned_off_loudly),
         cmocka_unit_test(test_can_param_set),
+        cmocka_unit_test(test_can_frames_sent_pass_e2e_in_sequence),
         cmocka_unit_test(test_mav_rejects),
         cmocka_unit_test(test_free_running_sends_each_period),
         cmocka_unit_test(test_e2e_profile1_statuses_and_error_counter),
