@@ -117,14 +117,14 @@ MUTANTS = [
         "the short form for K_f = 0 (its clamp of 0 flags every step)",
     ),
     (
-        "    const uint32_t carry = ((low >> 16) + ((uint32_t)cross1 & 0xFFFFu) + ((uint32_t)cross2 & 0xFFFFu) + r) >> 16;",
-        "    const uint32_t carry = ((low >> 16) + ((uint32_t)cross1 & 0xFFFFu) + r) >> 16;",
+        "    below += (uint32_t)cross2 & 0xFFFFu;",
+        "    below += 0u;",
         "test_step_matches_plain_int64",
         "the split product's carry without one cross term",
     ),
     (
-        "    return ah * bh + asr_i32(cross1, 16u) + asr_i32(cross2, 16u) + (int32_t)carry;",
-        "    return ah * bh + asr_i32(cross1, 16u) + asr_i32(cross2, 16u);",
+        "    return hi + (int32_t)(below >> 16);",
+        "    return hi;",
         "test_step_matches_plain_int64",
         "the split product without its carry",
     ),

@@ -76,11 +76,15 @@ Q_INLINE int32_t mul_hi_split(int32_t a, int32_t b, uint32_t r)
     const int32_t bh = asr_i32(b, 16u);
     const int32_t al = (int32_t)((uint32_t)a & 0xFFFFu);
     const int32_t bl = (int32_t)((uint32_t)b & 0xFFFFu);
+    /* each part added as soon as it is formed (8 low registers on ARMv6-M) */
     const int32_t cross1 = ah * bl; /* within (-2^31, 2^31) */
+    int32_t hi = ah * bh + asr_i32(cross1, 16u);
+    uint32_t below = ((uint32_t)cross1 & 0xFFFFu) + r;
     const int32_t cross2 = al * bh;
-    const uint32_t low = (uint32_t)al * (uint32_t)bl;
-    const uint32_t carry = ((low >> 16) + ((uint32_t)cross1 & 0xFFFFu) + ((uint32_t)cross2 & 0xFFFFu) + r) >> 16;
-    return ah * bh + asr_i32(cross1, 16u) + asr_i32(cross2, 16u) + (int32_t)carry;
+    hi += asr_i32(cross2, 16u);
+    below += (uint32_t)cross2 & 0xFFFFu;
+    below += ((uint32_t)al * (uint32_t)bl) >> 16;
+    return hi + (int32_t)(below >> 16);
 }
 Q_INLINE int32_t mul_hi(int32_t a, int32_t b)
 {
