@@ -63,7 +63,7 @@ MUTANTS = [
         "the rate filter's step saturated as a term",
     ),
     (
-        "        if (!Q_RARE(!((raw_is_term || is_term(raw)) && is_term(rate)))) {",
+        "        if (Q_USUAL((raw_is_term || is_term(raw)) && is_term(rate))) {",
         "        if (1) {",
         "test_step_matches_plain_int64",
         "the 32-bit rate filter without its range test",

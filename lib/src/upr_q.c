@@ -14,11 +14,13 @@
 #if defined(__GNUC__)
 #define Q_INLINE   static inline __attribute__((always_inline))
 #define Q_NOINLINE static __attribute__((noinline))
-#define Q_RARE(x)  __builtin_expect(!!(x), 0) /* lays the usual case out straight */
+#define Q_RARE(x)  __builtin_expect(!!(x), 0) /* the rare case, and the usual one: */
+#define Q_USUAL(x) __builtin_expect(!!(x), 1) /* the compiler lays the usual case out straight */
 #else
 #define Q_INLINE   static inline
 #define Q_NOINLINE static
 #define Q_RARE(x)  (x)
+#define Q_USUAL(x) (x)
 #endif
 
 /* a * b as int64. One SMULL on ARMv7-M. ARMv6-M has no long multiply and
@@ -723,7 +725,7 @@ Q_INLINE upr_output_q_t step_body(upr_controller_q_t *ctl, const upr_input_q_t *
     }
 
     /* 2. Fall and contact-loss detection (inputs are now bounded). */
-    if (!Q_RARE(latched != 0u)) {
+    if (Q_USUAL(latched == 0u)) {
         if (Q_RARE(!within(theta, d->theta_limit_rad))) {
             latched = UPR_FLAG_FALL | UPR_FLAG_TILT;
             ctl->latched = latched;
@@ -743,12 +745,12 @@ Q_INLINE upr_output_q_t step_body(upr_controller_q_t *ctl, const upr_input_q_t *
 
     /* 4. thetadot: filtered backward difference; |dtheta| <= pi < 2^30 LSB. */
     rate = ctl->theta_dot_radps;
-    if (!Q_RARE(!ctl->primed)) {
+    if (Q_USUAL(ctl->primed)) {
         const int32_t dtheta = theta - ctl->theta_prev_rad;
         const uint32_t gap = ctl->skipped_ticks;
         int32_t raw;
         bool raw_is_term;
-        if (!Q_RARE(!within(dtheta, ctl->rate_fast_max))) {
+        if (Q_USUAL(within(dtheta, ctl->rate_fast_max))) {
             raw = rate_short(ctl, dtheta);
             raw_is_term = true; /* and stays one when divided below */
         } else {
@@ -760,7 +762,7 @@ Q_INLINE upr_output_q_t step_body(upr_controller_q_t *ctl, const upr_input_q_t *
         if (Q_RARE(gap != 0u)) {
             raw = div_gap(raw, gap);
         }
-        if (!Q_RARE(!((raw_is_term || is_term(raw)) && is_term(rate)))) {
+        if (Q_USUAL((raw_is_term || is_term(raw)) && is_term(rate))) {
             /* both terms: the difference fits int32, and the update, a convex
              * combination of the two (alpha <= 1), moves past neither but by
              * its rounding, so it fits too */
