@@ -361,3 +361,34 @@ def test_inproc_link_is_checked_by_the_scenario(tmp_path):
         scn.load("push_recovery", {"dut.link": "can"})
     with pytest.raises(scn.ScenarioError, match="dut.link"):
         scn.load("push_recovery", {"dut.kind": "sil", "dut.link": "direct"})
+
+
+def test_trace_writer_writes_what_the_csv_writer_would(tmp_path):
+    """TraceWriter formats a row with one % per row type: the bytes must be
+    the csv writer's for the same rows (floats as %.6g, anything else as
+    its int, CR LF, no quoting), whatever the values."""
+    import csv
+    import io
+    import random
+
+    import numpy as np
+
+    rng = random.Random(3)
+    rows = []
+    for k in range(3000):
+        v = [rng.uniform(-1e7, 1e7) * 10 ** rng.randint(-12, 3) for _ in range(9)]
+        v[3] = float("nan") if k % 50 == 0 else v[3]
+        v[4] = float("inf") if k % 77 == 0 else v[4]
+        v[5] = -0.0 if k % 91 == 0 else v[5]
+        flags = rng.randint(0, 2**20) if k % 13 else 0
+        rows.append((*v, flags, rng.randint(-1, 4), rng.random() < 0.5, True, np.float64(v[0])))
+    w = runner.TraceWriter(tmp_path / "t.csv", 100)
+    for r in rows:
+        w.add(*r)
+    w.close()
+    ref = io.StringIO(newline="")
+    cw = csv.writer(ref)
+    cw.writerow(runner.Trace.cols)
+    for r in rows:
+        cw.writerow([f"{v:.6g}" if isinstance(v, float) else int(v) for v in r])
+    assert (tmp_path / "t.csv").read_bytes().decode() == ref.getvalue()
