@@ -74,27 +74,21 @@ lib: $(BUILD)/host/libupright.a $(BUILD)/host/libupright.so
 # ---------------------------------------------------------------- lib tests
 TEST_SRC := $(wildcard tests/lib/test_*.c)
 TEST_HDR := $(wildcard tests/lib/*.h)
-$(BUILD)/host/test_lib: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/golden/golden.h
-	@mkdir -p $(@D)
-	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g $(LIB_INC) -I$(BUILD)/golden -Itests/lib \
-	  -o $@ $(TEST_SRC) $(LIB_SRC) -lcmocka -lm
-# The same suite with the step's products formed as ARMv6-M forms them
-# (four 16 x 16 products for the high word, UPR_Q_SPLIT_MUL), on the host.
-$(BUILD)/host/test_lib_split: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/golden/golden.h
-	@mkdir -p $(@D)
-	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g -DUPR_Q_SPLIT_MUL $(LIB_INC) -I$(BUILD)/golden -Itests/lib \
-	  -o $@ $(TEST_SRC) $(LIB_SRC) -lcmocka -lm
-# under the sanitizers, both ways (UBSan sees the split products' int32 arithmetic)
-$(BUILD)/asan/test_lib: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/golden/golden.h
-	@mkdir -p $(@D)
-	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g -fsanitize=address,undefined \
-	  -fno-sanitize-recover=all -fno-omit-frame-pointer $(LIB_INC) -I$(BUILD)/golden -Itests/lib \
-	  -o $@ $(TEST_SRC) $(LIB_SRC) -lcmocka -lm
-$(BUILD)/asan/test_lib_split: $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/golden/golden.h
-	@mkdir -p $(@D)
-	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g -DUPR_Q_SPLIT_MUL -fsanitize=address,undefined \
-	  -fno-sanitize-recover=all -fno-omit-frame-pointer $(LIB_INC) -I$(BUILD)/golden -Itests/lib \
-	  -o $@ $(TEST_SRC) $(LIB_SRC) -lcmocka -lm
+# The lib suite, built four ways: plain and under the sanitizers, each with
+# the host's int64 products and with the step's products formed as ARMv6-M
+# forms them (four 16 x 16 products for the high word, UPR_Q_SPLIT_MUL;
+# under UBSan its int32 arithmetic is checked too).
+ASAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+define lib_test_build
+$(BUILD)/$(1): $(TEST_SRC) $(TEST_HDR) $(LIB_SRC) $(LIB_HDR) $(BUILD)/golden/golden.h
+	@mkdir -p $$(@D)
+	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g $(2) $(LIB_INC) -I$(BUILD)/golden -Itests/lib \
+	  -o $$@ $(TEST_SRC) $(LIB_SRC) -lcmocka -lm
+endef
+$(eval $(call lib_test_build,host/test_lib,))
+$(eval $(call lib_test_build,host/test_lib_split,-DUPR_Q_SPLIT_MUL))
+$(eval $(call lib_test_build,asan/test_lib,$(ASAN_FLAGS)))
+$(eval $(call lib_test_build,asan/test_lib_split,-DUPR_Q_SPLIT_MUL $(ASAN_FLAGS)))
 $(BUILD)/golden/golden.h: tests/lib/gen_golden.py $(VENV)/.requirements.stamp
 	@mkdir -p $(@D)
 	$(PY) tests/lib/gen_golden.py $@

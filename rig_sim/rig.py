@@ -233,21 +233,15 @@ class Rig:
             if ct.touching:
                 mf = ct.manifold
                 incident = ct.fixtureB if mf.type_ == B.b2Manifold.e_faceA else ct.fixtureA
-                if int(incident.this) == sole:
-                    point = mf._b2Manifold__GetPoint
-                    for i in range(mf.pointCount):
-                        mp = point(i)
-                        if mp.localPoint.x > 0.0:
-                            toe += mp.normalImpulse
-                        else:
-                            heel += mp.normalImpulse
-                else:
-                    pts = ct.worldManifold.points
-                    for i, mp in enumerate(mf.points):
-                        if foot.GetLocalPoint(pts[i])[0] > 0.0:
-                            toe += mp.normalImpulse
-                        else:
-                            heel += mp.normalImpulse
+                world = None if int(incident.this) == sole else ct.worldManifold.points
+                point = mf._b2Manifold__GetPoint
+                for i in range(mf.pointCount):
+                    mp = point(i)
+                    x_local = mp.localPoint.x if world is None else foot.GetLocalPoint(world[i])[0]
+                    if x_local > 0.0:
+                        toe += mp.normalImpulse
+                    else:
+                        heel += mp.normalImpulse
             edge = edge.next
         return toe, heel
 

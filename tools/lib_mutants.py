@@ -93,8 +93,8 @@ MUTANTS = [
         "the wide rate taken for a term untested",
     ),
     (
-        " || mag_u32(summed) >= (uint32_t)ctl->tau_f_max_sum)) {",
-        ")) {",
+        "if (Q_RARE(beyond || mag_u32(summed) >= (uint32_t)ctl->tau_f_max_sum)) {",
+        "if (Q_RARE(beyond)) {",
         "test_integrator_clamp",
         "the clamp only where the torque is beyond its limit",
     ),

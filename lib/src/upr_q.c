@@ -802,13 +802,14 @@ Q_INLINE upr_output_q_t step_body(upr_controller_q_t *ctl, const upr_input_q_t *
         const int32_t held = ctl->tau_f_sum;
         const int32_t summed = held + e; /* |held| <= 2^30 and e is a term: int32 */
         const int32_t unsat = tau_theta + gain_apply_in(ctl->kf_dt, summed, fast);
+        const bool beyond = !within(unsat, d->torque_limit_nm);
         sum = summed;
         tau_force = unsat - tau_theta;
         tau = unsat;
         /* The usual case ends here: the torque within its limit (so neither
          * the anti-windup nor the saturation acts) and the sum inside the clamp. */
-        if (Q_RARE(!within(unsat, d->torque_limit_nm) || mag_u32(summed) >= (uint32_t)ctl->tau_f_max_sum)) {
-            if (!within(unsat, d->torque_limit_nm)) {
+        if (Q_RARE(beyond || mag_u32(summed) >= (uint32_t)ctl->tau_f_max_sum)) {
+            if (beyond) {
                 /* the integrand pushes the torque up when K_f e > 0 */
                 const int32_t push = (d->kf > 0) ? e : -e;
                 if ((unsat > d->torque_limit_nm && push > 0) || (unsat < -d->torque_limit_nm && push < 0)) {
