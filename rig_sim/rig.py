@@ -24,14 +24,38 @@ Geometry notes:
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 import Box2D as B
 import numpy as np
+from Box2D import _Box2D as _b2
 
 from .config import RigConfig
 from .plate import PlateProfile
+
+# pybox2d's own functions behind the properties and methods the step calls
+# each tick (pybox2d is pinned): the same calls, without the property's
+# Python frame around each (about 0.03 us a call, some 30 calls a tick)
+_ANGLE: Callable[[Any], float] = _b2.b2Body___GetAngle
+_OMEGA: Callable[[Any], float] = _b2.b2Body___GetAngularVelocity
+_SET_OMEGA = _b2.b2Body___SetAngularVelocity
+_TORQUE = _b2.b2Body_ApplyTorque
+_WORLD_STEP = _b2.b2World_Step
+_EDGE_CONTACT = _b2.b2ContactEdge_contact_get
+_EDGE_NEXT = _b2.b2ContactEdge_next_get
+_TOUCHING = _b2.b2Contact___IsTouching
+_MANIFOLD = _b2.b2Contact___GetManifold
+_FIXTURE_A = _b2.b2Contact___GetFixtureA
+_FIXTURE_B = _b2.b2Contact___GetFixtureB
+_MF_TYPE = _b2.b2Manifold_type__get
+_MF_COUNT = _b2.b2Manifold_pointCount_get
+_MF_POINT = _b2.b2Manifold___GetPoint
+_MP_LOCAL = _b2.b2ManifoldPoint_localPoint_get
+_MP_IMPULSE: Callable[[Any], float] = _b2.b2ManifoldPoint_normalImpulse_get
+_VEC_X: Callable[[Any], float] = _b2.b2Vec2_x_get
+_FACE_A = B.b2Manifold.e_faceA
 
 SKIN_M = 0.01  # b2_polygonRadius in pybox2d 2.3
 SOLE_M = 0.01  # thickness of the sole polygon (drawn)
@@ -162,11 +186,16 @@ class Rig:
         self._neg_viscous = -m.viscous_nms
         e = cfg.environment
         self._forced = bool(e.fx_n or e.fy_n or e.pushes)
+        self._substeps = cfg.physics.substeps
+        self._lagged = m.lag_s > 0
+        self._tau_max = m.torque_limit_nm
+        self._passive = r.passive.kind
         # pybox2d's own accessors, without the lists its properties build on
         # every call (pybox2d is pinned): the foot's first contact edge, and
         # the sole fixture's address, to know it in a contact
         self._contacts = self.foot._b2Body__GetContactList_internal
         self._sole_ptr = int(self.sole_fx.this)
+        self._contact_views: dict[int, tuple[Any, ...]] = {}  # by contact edge address (see _loads)
         self._settle()
 
     # ------------------------------------------------------------------ physics
@@ -200,18 +229,18 @@ class Rig:
         # plate: angular velocity that lands exactly on the profile at t_next
         target = self.profile.angle(t_next)
         plate = self.plate
-        plate.angularVelocity = (target - plate.angle) / h
+        _SET_OMEGA(plate, (target - _ANGLE(plate)) / h)
         body, foot = self.body, self.foot
-        w_foot = foot.angularVelocity
+        w_foot = _OMEGA(foot)
         # motor torque pair: + tau toward the toe is clockwise on the body
-        tau_visc = self._neg_viscous * (body.angularVelocity - w_foot)  # counter-clockwise on the body
-        body.ApplyTorque(-tau + tau_visc, True)
-        foot.ApplyTorque(tau - tau_visc, True)
+        tau_visc = self._neg_viscous * (_OMEGA(body) - w_foot)  # counter-clockwise on the body
+        _TORQUE(body, -tau + tau_visc, True)
+        _TORQUE(foot, tau - tau_visc, True)
         if self._forced:
             fx, fy = self._force_at(self.t)
             if fx or fy:
                 body.ApplyForce((fx, fy), body.worldCenter, True)
-        self.world.Step(h, self._vel_it, self._pos_it)
+        _WORLD_STEP(self.world, h, self._vel_it, self._pos_it)
         self.t = t_next
         return self._loads()
 
@@ -224,45 +253,74 @@ class Rig:
         When that is the sole, as it is whenever the sole rests on the plate
         (the plate's face is the reference), its x is the point's place along
         the foot; otherwise the points are placed through the world manifold,
-        as for any contact."""
+        as for any contact. Each contact is read through proxies made once
+        (_contact_view), not made anew each step."""
         toe = heel = 0.0
         foot, sole = self.foot, self._sole_ptr
         edge = self._contacts()
         while edge is not None:
-            ct = edge.contact
-            if ct.touching:
-                mf = ct.manifold
-                incident = ct.fixtureB if mf.type_ == B.b2Manifold.e_faceA else ct.fixtureA
-                world = None if int(incident.this) == sole else ct.worldManifold.points
-                point = mf._b2Manifold__GetPoint
-                for i in range(mf.pointCount):
-                    mp = point(i)
-                    x_local = mp.localPoint.x if world is None else foot.GetLocalPoint(world[i])[0]
+            view = self._contact_views.get(int(edge.this))
+            if view is None:
+                view = self._contact_view(edge)
+            ct, mf, fixture_a, fixture_b, points, local_points = view
+            if _TOUCHING(ct):
+                incident = fixture_b if _MF_TYPE(mf) == _FACE_A else fixture_a
+                world = None if incident == sole else ct.worldManifold.points
+                for i in range(_MF_COUNT(mf)):
+                    mp = points[i]
+                    x_local = _VEC_X(local_points[i]) if world is None else foot.GetLocalPoint(world[i])[0]
                     if x_local > 0.0:
-                        toe += mp.normalImpulse
+                        toe += _MP_IMPULSE(mp)
                     else:
-                        heel += mp.normalImpulse
-            edge = edge.next
+                        heel += _MP_IMPULSE(mp)
+            edge = _EDGE_NEXT(edge)
         return toe, heel
+
+    def _contact_view(self, edge: Any) -> tuple[Any, ...]:
+        """pybox2d's proxies into one contact, made once (each costs about
+        0.3 us to make): the contact, its manifold, its fixtures' addresses,
+        and the manifold's two point slots with their local points. Kept by
+        the address of the foot's contact edge, which lies inside its contact
+        at the offset of the foot's side (A or B): an edge at that address in
+        the foot's list now is that side of a live contact at that address,
+        so the proxies read that contact (Box2D's block allocator reuses a
+        destroyed contact's block for the next one: the same address is the
+        usual case, and its view is the same). A view is not used unless its
+        edge is in the list now."""
+        if len(self._contact_views) > 16:
+            self._contact_views.clear()  # contacts that ended: no need to keep their views
+        ct = _EDGE_CONTACT(edge)
+        mf = _MANIFOLD(ct)
+        points = (_MF_POINT(mf, 0), _MF_POINT(mf, 1))  # b2_maxManifoldPoints slots
+        view = (
+            ct,
+            mf,
+            int(_FIXTURE_A(ct).this),
+            int(_FIXTURE_B(ct).this),
+            points,
+            (_MP_LOCAL(points[0]), _MP_LOCAL(points[1])),
+        )
+        self._contact_views[int(edge.this)] = view
+        return view
 
     def step(self, tau_cmd_nm: float) -> None:
         """Advance one control period with the torque command held (ZOH)."""
-        m = self.cfg.robot.motor
         if not math.isfinite(tau_cmd_nm):
             tau_cmd_nm = 0.0  # a driver ignores a non-finite set point
         toe = heel = 0.0
         pa = self.cfg.robot.passive
-        for _ in range(self.cfg.physics.substeps):
-            if m.lag_s > 0:
+        for _ in range(self._substeps):
+            if self._lagged:
                 self.tau_motor += (tau_cmd_nm - self.tau_motor) * self._lag_k
             else:
                 self.tau_motor = tau_cmd_nm
-            if pa.kind == "muscles":
+            if self._passive == "muscles":
                 tau = self._muscles(self.tau_motor)  # the lag is the pair's activation dynamics
             else:
-                self.tau_motor = max(-m.torque_limit_nm, min(m.torque_limit_nm, self.tau_motor))
+                lim = self._tau_max
+                self.tau_motor = max(-lim, min(lim, self.tau_motor))
                 tau = self.tau_motor
-                if pa.kind == "spring":
+                if self._passive == "spring":
                     tau += (
                         -pa.stiffness_nm_per_rad * (self.theta - pa.rest_rad) - pa.damping_nms_per_rad * self.theta_dot
                     )
@@ -303,11 +361,11 @@ class Rig:
     # ------------------------------------------------------------------ sensors
     @property
     def theta(self) -> float:
-        return -float(self.body.angle - self.foot.angle)
+        return -(_ANGLE(self.body) - _ANGLE(self.foot))
 
     @property
     def theta_dot(self) -> float:
-        return -float(self.body.angularVelocity - self.foot.angularVelocity)
+        return -(_OMEGA(self.body) - _OMEGA(self.foot))
 
     def _noise(self) -> list[float]:
         if self._noise_i >= len(self._noise_block):
@@ -340,24 +398,25 @@ class Rig:
         c2 = int(floor((heel * split[1] * gain[1] + offset[1] + noise[1]) / npc + 0.5)) + zero
         c3 = int(floor((toe * split[2] * gain[2] + offset[2] + noise[2]) / npc + 0.5)) + zero
         c4 = int(floor((heel * split[3] * gain[3] + offset[3] + noise[3]) / npc + 0.5)) + zero
-        return Sample(
-            t_s=self.t,
-            index=self.index,
-            encoder_count=int(floor(angle / self.enc_res + 0.5)) if enc.fitted else 0,
-            loadcell_counts=(
+        touch = self._touch
+        return Sample(  # by position, in the field order (keywords cost 0.4 us more a tick)
+            self.t,  # t_s
+            self.index,
+            int(floor(angle / self.enc_res + 0.5)) if enc.fitted else 0,  # encoder_count
+            (  # loadcell_counts
                 0 if c1 < 0 else top if c1 > top else c1,
                 0 if c2 < 0 else top if c2 > top else c2,
                 0 if c3 < 0 else top if c3 > top else c3,
                 0 if c4 < 0 else top if c4 > top else c4,
             ),
-            theta_rad=theta,
-            theta_dot_radps=self.theta_dot,
-            f_toe_n=self._f_toe,
-            f_heel_n=self._f_heel,
-            plate_rad=self.plate.angle,
-            toe_contact=self._touch[0],
-            heel_contact=self._touch[1],
-            tau_applied_nm=self.tau_ankle,
+            theta,  # theta_rad
+            self.theta_dot,  # theta_dot_radps
+            toe,  # f_toe_n
+            heel,  # f_heel_n
+            _ANGLE(self.plate),  # plate_rad
+            touch[0],  # toe_contact
+            touch[1],  # heel_contact
+            self.tau_ankle,  # tau_applied_nm
         )
 
     def decode(self, s: Sample) -> tuple[float, float, float]:

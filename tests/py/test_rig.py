@@ -360,6 +360,61 @@ def test_loads_by_the_manifold_frame_equal_the_world_manifolds():
     assert incident > 1000
 
 
+def _loads_by_the_properties(rig: Rig) -> tuple[float, float]:
+    """The toe's and heel's impulses through pybox2d's public properties
+    alone (new proxies every call): what _loads must give with its views."""
+    toe = heel = 0.0
+    for edge in rig.foot.contacts:
+        ct = edge.contact
+        if ct.touching:
+            for mp, wp in zip(ct.manifold.points, ct.worldManifold.points, strict=False):
+                if rig.foot.GetLocalPoint(wp)[0] > 0.0:
+                    toe += mp.normalImpulse
+                else:
+                    heel += mp.normalImpulse
+    return toe, heel
+
+
+def test_loads_through_kept_contact_views_follow_contacts_that_end_and_begin():
+    """_loads keeps pybox2d's proxies into a contact by the address of the
+    foot's contact edge. The foot is lifted clear of the plate until its
+    contact is destroyed, and set down again, three times; the second time a
+    box dropped on the plate meanwhile takes the freed contact's memory, so
+    that the foot's next contact is made elsewhere. A new contact, at a
+    reused address or a new one, must read as the public properties read
+    it, step by step."""
+    rig = Rig(RigConfig())
+    ended = begun = 0
+    had = True
+    addresses = [int(rig._contacts().this)]
+    box = None
+    for k in range(1800):
+        if k % 600 == 200:  # lift the robot 0.5 m, well beyond the broadphase's margin
+            for b in (rig.foot, rig.body):
+                b.position = (b.position[0], b.position[1] + 0.5)
+                b.linearVelocity = (0.0, 0.0)
+        if k == 800:  # the second lift: a box on the plate's far end makes a contact of its own
+            box = rig.world.CreateDynamicBody(position=(rig.cfg.plate.pivot_x_m + 0.2, 0.03))
+            box.CreatePolygonFixture(box=(0.01, 0.01), density=1.0)
+        if k % 600 == 260:  # and put it back, just above where it stood
+            for b in (rig.foot, rig.body):
+                b.position = (b.position[0], b.position[1] - 0.5 + 0.002)
+                b.linearVelocity = (0.0, 0.0)
+        s = rig.sample()
+        rig.step(-2.5 * s.theta_rad - 1.5 * s.theta_dot_radps)
+        assert rig._loads() == _loads_by_the_properties(rig), k
+        has = rig.foot.contacts != []
+        ended += had and not has
+        begun += has and not had
+        if has and not had:
+            addresses.append(int(rig._contacts().this))
+        had = has
+    assert box is not None and box.contacts != []  # the box took a contact while the foot was up
+    assert ended == 3 and begun == 3, (ended, begun)
+    assert len(set(addresses)) > 1 and len(set(addresses)) < len(addresses), addresses  # both kinds
+    assert rig.sample().toe_contact and rig.sample().heel_contact  # standing again at the end
+
+
 def test_decode_counts_equals_the_calibrations_arrays():
     """decode_counts does to_newton's arithmetic in plain floats: the same
     values bit for bit, over the whole ADC range."""
