@@ -3,20 +3,65 @@
  * controllers and samples (tools/step_diff.sh builds it). For a change
  * meant to leave every bit as it was: a faster step, a reordered one.
  *
- * The other revision's objects have every symbol prefixed with "old_", so
- * that both link into one program; both use this tree's headers, which
- * step_diff.sh has checked declare the same layouts. */
+ * Each revision's step runs behind tools/step_diff_shim.c, compiled
+ * against that revision's headers (the other's symbols prefixed with
+ * "old_"), so that both link into one program even when their controller
+ * structures are laid out differently: each controller lives in a buffer
+ * that only its own revision's code touches, and the two states are
+ * compared field by field, by name. The definition, the input and the
+ * output cross between them, so their layouts must agree: checked first. */
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "step_diff.h"
 #include "upright/upr_q.h"
 
-upr_err_t old_upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_def_q_t *def);
-upr_output_q_t old_upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_t *in);
-void old_upr_controller_skip_q(upr_controller_q_t *ctl, uint32_t n);
-void old_upr_controller_reset_q(upr_controller_q_t *ctl);
+/* a controller of either revision: room for any layout, aligned for any field */
+typedef union {
+    uint64_t align;
+    unsigned char bytes[1024];
+} ctl_buf_t;
+
+static bool same_state(const ctl_buf_t *a, const ctl_buf_t *b)
+{
+    int64_t sa[SD_STATE_N];
+    int64_t sb[SD_STATE_N];
+    upr_controller_def_q_t da;
+    upr_controller_def_q_t db;
+    memset(&da, 0, sizeof da);
+    memset(&db, 0, sizeof db);
+    (void)old_sd_state(a, sa, &da);
+    (void)sd_state(b, sb, &db);
+    return memcmp(sa, sb, sizeof sa) == 0 && memcmp(&da, &db, sizeof da) == 0;
+}
+
+/* the shared structures laid out alike, and the state read whole on both sides */
+static bool comparable(void)
+{
+    size_t la[SD_LAYOUT_N];
+    size_t lb[SD_LAYOUT_N];
+    int64_t st[SD_STATE_N];
+    upr_controller_def_q_t d;
+    ctl_buf_t c;
+    const size_t na = old_sd_layout(la);
+    const size_t nb = sd_layout(lb);
+    if (na != SD_LAYOUT_N || nb != SD_LAYOUT_N || memcmp(la, lb, sizeof la) != 0) {
+        printf("step-diff: the definition, input or output is laid out otherwise at that revision: not comparable\n");
+        return false;
+    }
+    if (old_sd_ctl_size() > sizeof c.bytes || sd_ctl_size() > sizeof c.bytes) {
+        printf("step-diff: a controller is larger than the %u bytes kept for it\n", (unsigned)sizeof c.bytes);
+        return false;
+    }
+    memset(&c, 0, sizeof c);
+    if (sd_state(&c, st, &d) != SD_STATE_N || old_sd_state(&c, st, &d) != SD_STATE_N) {
+        printf("step-diff: the shim's state list and SD_STATE_N disagree\n");
+        return false;
+    }
+    return true;
+}
 
 static uint64_t rng = 88172645463325252u;
 
@@ -74,14 +119,21 @@ int main(int argc, char **argv)
     long diffs = 0;
     long flag_count[12] = { 0 };
     int ep;
+    if (!comparable()) {
+        return 2;
+    }
     for (ep = 0; ep < controllers; ep++) {
         const upr_controller_def_q_t d = random_def(ep);
-        upr_controller_q_t a;
-        upr_controller_q_t b;
+        ctl_buf_t a;
+        ctl_buf_t b;
         upr_input_q_t in;
         int k;
-        const upr_err_t ea = old_upr_controller_init_q(&a, &d);
-        const upr_err_t eb = upr_controller_init_q(&b, &d);
+        upr_err_t ea;
+        upr_err_t eb;
+        memset(&a, 0, sizeof a);
+        memset(&b, 0, sizeof b);
+        ea = old_sd_init(&a, &d);
+        eb = sd_init(&b, &d);
         if (ea != eb) {
             printf("step-diff: controller %d: init gives %d, before %d\n", ep, (int)eb, (int)ea);
             return 1;
@@ -97,7 +149,6 @@ int main(int argc, char **argv)
             const uint32_t r = rnd() % 1000u;
             upr_output_q_t oa;
             upr_output_q_t ob;
-            bool fast_a;
             int q;
             in.theta_rad += rnd_in(-(1 << 20), 1 << 20);
             if (r < 8u) {
@@ -124,37 +175,35 @@ int main(int argc, char **argv)
             in.age_ticks = r >= 30u && r < 40u ? (uint32_t)rnd_in(0, 10) : 0u;
             if (r >= 40u && r < 50u) {
                 const uint32_t gap = (uint32_t)rnd_in(1, 5);
-                old_upr_controller_skip_q(&a, gap);
-                upr_controller_skip_q(&b, gap);
+                old_sd_skip(&a, gap);
+                sd_skip(&b, gap);
             } else if (r >= 50u && r < 60u) {
-                old_upr_controller_reset_q(&a);
-                upr_controller_reset_q(&b);
+                old_sd_reset(&a);
+                sd_reset(&b);
             }
-            oa = old_upr_controller_step_q(&a, &in);
-            ob = upr_controller_step_q(&b, &in);
+            oa = old_sd_step(&a, &in);
+            ob = sd_step(&b, &in);
             steps++;
             for (q = 0; q < 12; q++) {
                 flag_count[q] += (long)((ob.flags >> q) & 1u);
             }
-            /* `fast` is init's choice of form, which a revision may draw differently */
-            fast_a = a.fast;
-            a.fast = b.fast;
-            if (memcmp(&oa, &ob, sizeof oa) != 0 || memcmp(&a, &b, sizeof a) != 0) {
+            if (memcmp(&oa, &ob, sizeof oa) != 0 || !same_state(&a, &b)) {
                 if (diffs < 5) {
                     printf("step-diff: controller %d step %d (short form %d): tau %d, before %d; tau_theta %d, %d; "
                            "tau_force %d, %d; sum %d, %d; e %d, %d; rate %d, %d; flags %#x, %#x\n",
-                           ep, k, (int)b.fast, (int)ob.tau_nm, (int)oa.tau_nm, (int)ob.tau_theta_nm,
+                           ep, k, (int)sd_fast(&b), (int)ob.tau_nm, (int)oa.tau_nm, (int)ob.tau_theta_nm,
                            (int)oa.tau_theta_nm, (int)ob.tau_force_nm, (int)oa.tau_force_nm, (int)ob.tau_f_sum,
                            (int)oa.tau_f_sum, (int)ob.error_n, (int)oa.error_n, (int)ob.theta_dot_radps,
                            (int)oa.theta_dot_radps, (unsigned)ob.flags, (unsigned)oa.flags);
                 }
                 diffs++;
-                b = a; /* go on from the old state */
+                break; /* the states part here: the next controller */
             }
-            a.fast = fast_a;
         }
     }
-    printf("step-diff: %ld steps of %d controllers, %ld differing; steps with each flag:", steps, controllers, diffs);
+    printf("step-diff: %ld steps of %d controllers, %ld controllers differing (each stopped at its first); steps "
+           "with each flag:",
+           steps, controllers, diffs);
     {
         int q;
         for (q = 0; q < 12; q++) {
