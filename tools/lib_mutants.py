@@ -105,7 +105,7 @@ MUTANTS = [
         "the torque's force part not recomputed for a held sum",
     ),
     (
-        "            tau = saturate(tau_theta + tau_force, d->torque_limit_nm, &flags);",
+        "            tau = saturate(tau_theta + tau_force, lim->torque_limit_nm, &flags);",
         "            tau = tau_theta + tau_force;",
         "test_saturation_and_anti_windup",
         "no saturation",
@@ -127,6 +127,48 @@ MUTANTS = [
         "    return hi;",
         "test_step_matches_plain_int64",
         "the split product without its carry",
+    ),
+    (
+        "        if (ctl->asym_g.m != 0) { /* r = 0 (a symmetric foot): the product is 0 */",
+        "        if (0) {",
+        "test_step_matches_plain_int64",
+        "the asymmetry's product skipped for any foot",
+    ),
+    (
+        "    ctl->lim.theta_d_rad = def->theta_d_rad;",
+        "    ctl->lim.theta_d_rad = 0;",
+        "test_limits_at_their_boundaries",
+        "theta_d not copied to the step's limits",
+    ),
+    (
+        "    ctl->lim.torque_limit_nm = def->torque_limit_nm;",
+        "    ctl->lim.torque_limit_nm = Q_TERM_MAX;",
+        "test_limits_at_their_boundaries",
+        "the torque limit not copied to the step's limits",
+    ),
+    (
+        "    ctl->lim.theta_limit_rad = def->theta_limit_rad;",
+        "    ctl->lim.theta_limit_rad = Q_PI_2_QANG;",
+        "test_limits_at_their_boundaries",
+        "the tilt limit not copied to the step's limits",
+    ),
+    (
+        "    ctl->lim.force_max_n = def->force_max_n;",
+        "    ctl->lim.force_max_n = Q_FORCE_MAX_LIMIT;",
+        "test_limits_at_their_boundaries",
+        "the force range not copied to the step's limits",
+    ),
+    (
+        "    ctl->lim.contact_min_n = def->contact_min_n;",
+        "    ctl->lim.contact_min_n = 0;",
+        "test_limits_at_their_boundaries",
+        "the contact threshold not copied to the step's limits",
+    ),
+    (
+        "    ctl->lim.max_age_ticks = def->max_age_ticks;",
+        "    ctl->lim.max_age_ticks = def->max_age_ticks + 1u;",
+        "test_limits_at_their_boundaries",
+        "the sample age limit not copied to the step's limits",
     ),
     (
         "    return mul_hi_split(a, b, 0x8000u);",

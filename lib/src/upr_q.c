@@ -3,6 +3,16 @@
  * upr_rshift_round_sat, which are free of undefined behaviour for any input. */
 #include "upright/upr_q.h"
 
+#include <stddef.h>
+
+/* upr_controller_q_t's promise (upr_q.h): what the usual step reads lies
+ * within one Thumb-1 load of ctl (a word 124 bytes, a halfword 62, a byte 31). */
+#define Q_STATIC_ASSERT(c, name) typedef char name[(c) ? 1 : -1] /* NOLINT(bugprone-macro-parentheses): a declarator */
+Q_STATIC_ASSERT(offsetof(upr_controller_q_t, rate_scale) <= 124u, q_words_within_one_load);
+Q_STATIC_ASSERT(offsetof(upr_controller_q_t, asym_g) + offsetof(upr_qgain_t, short_shift) <= 62u,
+                q_shifts_within_one_load);
+Q_STATIC_ASSERT(offsetof(upr_controller_q_t, ready) <= 31u, q_flags_within_one_load);
+
 #define Q_PI_2_QANG       ((int32_t)421657428)     /* pi/2 in Q3.28 */
 #define Q_TWO_PI_Q24      ((uint64_t)105414357)    /* 2 pi in Q.24 */
 #define Q_FORCE_MAX_LIMIT (((int32_t)1 << 28) - 1) /* keeps every integrand a term, and 4 (F_T + F_H) int32 */
@@ -453,6 +463,12 @@ upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_de
         return err;
     }
     ctl->def = *def;
+    ctl->lim.theta_d_rad = def->theta_d_rad;
+    ctl->lim.torque_limit_nm = def->torque_limit_nm;
+    ctl->lim.theta_limit_rad = def->theta_limit_rad;
+    ctl->lim.force_max_n = def->force_max_n;
+    ctl->lim.contact_min_n = def->contact_min_n;
+    ctl->lim.max_age_ticks = def->max_age_ticks;
 
     /* K_f*tau_f [Q15.16] = kf * dt * 2^-10 * sum:
      * kf_q24 * 2^-24 * dt_us * 1e-6 * 2^-10 * 2^16 = kf_q24 * dt_us / (1e6 * 2^18). */
@@ -641,7 +657,13 @@ Q_INLINE int32_t force_error(const upr_controller_q_t *ctl, upr_qang_t theta, up
     }
     /* (16) is (30) with r = 0 and no bias: init leaves both 0 without the compensation */
     /* |F| < 2^28 (force_max): 4 (F_H + F_T) fits int32 */
-    return f_heel_n - f_toe_n - gain_apply_in(ctl->asym_g, 4 * (f_heel_n + f_toe_n), fast) + ctl->e_bias_n;
+    {
+        int32_t e = f_heel_n - f_toe_n + ctl->e_bias_n;
+        if (ctl->asym_g.m != 0) { /* r = 0 (a symmetric foot): the product is 0 */
+            e -= gain_apply_in(ctl->asym_g, 4 * (f_heel_n + f_toe_n), fast);
+        }
+        return e;
+    }
 }
 
 upr_qforce_t upr_controller_error_q(const upr_controller_q_t *ctl, upr_qang_t theta_rad, upr_qforce_t f_toe_n,
@@ -700,6 +722,7 @@ Q_INLINE upr_output_q_t step_output(int32_t tau, int32_t tau_theta, int32_t tau_
 Q_INLINE upr_output_q_t step_body(upr_controller_q_t *ctl, const upr_input_q_t *in, bool fast)
 {
     const upr_controller_def_q_t *d = &ctl->def;
+    const upr_qlimits_t *lim = &ctl->lim;
     const int32_t theta = in->theta_rad;
     const int32_t f_toe = in->f_toe_n;
     const int32_t f_heel = in->f_heel_n;
@@ -713,10 +736,10 @@ Q_INLINE upr_output_q_t step_body(upr_controller_q_t *ctl, const upr_input_q_t *
     int32_t tau;
 
     /* 1. Input validation. */
-    if (Q_RARE(!within(theta, Q_PI_2_QANG) || !within(f_toe, d->force_max_n) || !within(f_heel, d->force_max_n))) {
+    if (Q_RARE(!within(theta, Q_PI_2_QANG) || !within(f_toe, lim->force_max_n) || !within(f_heel, lim->force_max_n))) {
         flags = UPR_FLAG_RANGE;
     }
-    if (Q_RARE(in->age_ticks > d->max_age_ticks)) {
+    if (Q_RARE(in->age_ticks > lim->max_age_ticks)) {
         flags |= UPR_FLAG_STALE;
     }
     if (Q_RARE(flags != 0u)) {
@@ -726,10 +749,10 @@ Q_INLINE upr_output_q_t step_body(upr_controller_q_t *ctl, const upr_input_q_t *
 
     /* 2. Fall and contact-loss detection (inputs are now bounded). */
     if (Q_USUAL(latched == 0u)) {
-        if (Q_RARE(!within(theta, d->theta_limit_rad))) {
+        if (Q_RARE(!within(theta, lim->theta_limit_rad))) {
             latched = UPR_FLAG_FALL | UPR_FLAG_TILT;
             ctl->latched = latched;
-        } else if (Q_RARE(f_toe < d->contact_min_n || f_heel < d->contact_min_n)) {
+        } else if (Q_RARE(f_toe < lim->contact_min_n || f_heel < lim->contact_min_n)) {
             ctl->contact_low_ticks++;
             if (ctl->contact_low_ticks >= d->contact_loss_ticks) {
                 latched = UPR_FLAG_FALL | UPR_FLAG_CONTACT_LOSS;
@@ -790,19 +813,19 @@ Q_INLINE upr_output_q_t step_body(upr_controller_q_t *ctl, const upr_input_q_t *
     /* 5. PD (12), integrator with anti-windup, PDF (17). Every product is a
      * term (|x| <= Q_TERM_MAX = 2^30 - 1), and so is tau_theta, so that
      * tau_theta + K_f tau_f fits int32. torque_limit is at most 2^30 LSB. */
-    tau_theta = gain_apply_in(ctl->kp_g, d->theta_d_rad - theta, fast) - gain_apply_in(ctl->kd_g, rate, fast);
+    tau_theta = gain_apply_in(ctl->kp_g, lim->theta_d_rad - theta, fast) - gain_apply_in(ctl->kd_g, rate, fast);
     if (Q_RARE(!is_term(tau_theta))) {
         tau_theta = clamp_term(tau_theta);
     }
     if (!fast && Q_RARE(d->kf == 0)) { /* the short form has K_f != 0 */
         sum = 0;
         tau_force = 0;
-        tau = saturate(tau_theta, d->torque_limit_nm, &flags);
+        tau = saturate(tau_theta, lim->torque_limit_nm, &flags);
     } else {
         const int32_t held = ctl->tau_f_sum;
         const int32_t summed = held + e; /* |held| <= 2^30 and e is a term: int32 */
         const int32_t unsat = tau_theta + gain_apply_in(ctl->kf_dt, summed, fast);
-        const bool beyond = !within(unsat, d->torque_limit_nm);
+        const bool beyond = !within(unsat, lim->torque_limit_nm);
         sum = summed;
         tau_force = unsat - tau_theta;
         tau = unsat;
@@ -812,7 +835,7 @@ Q_INLINE upr_output_q_t step_body(upr_controller_q_t *ctl, const upr_input_q_t *
             if (beyond) {
                 /* the integrand pushes the torque up when K_f e > 0 */
                 const int32_t push = (d->kf > 0) ? e : -e;
-                if ((unsat > d->torque_limit_nm && push > 0) || (unsat < -d->torque_limit_nm && push < 0)) {
+                if ((unsat > lim->torque_limit_nm && push > 0) || (unsat < -lim->torque_limit_nm && push < 0)) {
                     sum = held; /* conditional integration */
                     flags = UPR_FLAG_INT_FROZEN;
                 }
@@ -825,7 +848,7 @@ Q_INLINE upr_output_q_t step_body(upr_controller_q_t *ctl, const upr_input_q_t *
             if (sum != summed) {
                 tau_force = gain_apply_in(ctl->kf_dt, sum, fast);
             }
-            tau = saturate(tau_theta + tau_force, d->torque_limit_nm, &flags);
+            tau = saturate(tau_theta + tau_force, lim->torque_limit_nm, &flags);
         }
     }
     ctl->tau_f_sum = sum;

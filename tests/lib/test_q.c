@@ -447,6 +447,80 @@ static void test_step_matches_plain_int64(void **state)
     assert_true(frozen > 100 && clamped > 100 && saturated > 100 && kf_zero > 1000);
 }
 
+/* Each limit of the definition as the step checks it, at its boundary and
+ * one LSB beyond, on random definitions of both forms: theta_d (no PD
+ * torque there), the tilt limit, the force range, the contact threshold
+ * over contact_loss_ticks, the sample's age, and the torque limit. */
+static void test_limits_at_their_boundaries(void **state)
+{
+    int ep;
+    int fast = 0;
+    int saturated = 0;
+    (void)state;
+    for (ep = 0; ep < 60; ep++) {
+        upr_controller_def_q_t d = upr_default_controller_def_q();
+        upr_controller_q_t c;
+        upr_input_q_t in;
+        upr_output_q_t o;
+        uint32_t k;
+        if (ep % 2 == 1) {
+            d.kd = rnd_in(tq(40.0, 16), tq(200.0, 16)); /* 1/4 LSB per LSB or more: the general form */
+        }
+        d.theta_limit_rad = rnd_in(tq(0.2, 28), tq(1.5, 28));
+        d.theta_d_rad = rnd_in(-d.theta_limit_rad / 2, d.theta_limit_rad / 2);
+        d.force_max_n = rnd_in(F(50), F(2000));
+        d.contact_min_n = rnd_in(1, F(10));
+        d.contact_loss_ticks = (uint32_t)rnd_in(1, 30);
+        d.max_age_ticks = (uint32_t)rnd_in(1, 20);
+        d.torque_limit_nm = rnd_in(tq(0.1, 16), tq(5.0, 16));
+        assert_int_equal(upr_controller_init_q(&c, &d), UPR_OK);
+        fast += c.fast;
+        in.theta_rad = d.theta_d_rad; /* the first step: no rate yet, so tau_theta = K_p (theta_d - theta) = 0 */
+        in.f_toe_n = d.force_max_n;
+        in.f_heel_n = d.contact_min_n;
+        in.age_ticks = d.max_age_ticks;
+        o = upr_controller_step_q(&c, &in);
+        assert_int_equal(o.flags & UPR_FLAGS_ZERO_TORQUE, 0u); /* every value at its limit is accepted */
+        assert_int_equal(o.tau_theta_nm, 0);
+        in.age_ticks = d.max_age_ticks + 1u;
+        assert_int_equal(upr_controller_step_q(&c, &in).flags, UPR_FLAG_STALE);
+        in.age_ticks = 0u;
+        in.f_toe_n = d.force_max_n + 1;
+        assert_int_equal(upr_controller_step_q(&c, &in).flags, UPR_FLAG_RANGE);
+        in.f_toe_n = d.force_max_n;
+        in.f_heel_n = -d.force_max_n - 1;
+        assert_int_equal(upr_controller_step_q(&c, &in).flags, UPR_FLAG_RANGE);
+        /* the torque at its limit: theta_d far off */
+        in.f_heel_n = d.contact_min_n;
+        in.theta_rad = d.theta_d_rad > 0 ? -d.theta_limit_rad : d.theta_limit_rad;
+        o = upr_controller_step_q(&c, &in);
+        if (o.flags & UPR_FLAG_SATURATED) {
+            assert_int_equal(o.tau_nm < 0 ? -o.tau_nm : o.tau_nm, d.torque_limit_nm);
+            saturated++;
+        } else {
+            assert_true((o.tau_nm < 0 ? -o.tau_nm : o.tau_nm) <= d.torque_limit_nm);
+        }
+        /* one LSB below the contact threshold, contact_loss_ticks times in a row: the latch at the last */
+        in.theta_rad = d.theta_d_rad;
+        in.f_heel_n = d.contact_min_n - 1;
+        for (k = 1u; k <= d.contact_loss_ticks; k++) {
+            o = upr_controller_step_q(&c, &in);
+            assert_int_equal(o.flags & UPR_FLAG_FALL, k == d.contact_loss_ticks ? UPR_FLAG_FALL : 0u);
+        }
+        assert_true(o.flags & UPR_FLAG_CONTACT_LOSS);
+        /* the tilt limit: at it, standing; one LSB beyond, the latch */
+        upr_controller_reset_q(&c);
+        in.f_heel_n = d.contact_min_n;
+        in.theta_rad = ep % 4 < 2 ? d.theta_limit_rad : -d.theta_limit_rad;
+        assert_int_equal(upr_controller_step_q(&c, &in).flags & UPR_FLAG_FALL, 0u);
+        in.theta_rad += ep % 4 < 2 ? 1 : -1;
+        o = upr_controller_step_q(&c, &in);
+        assert_int_equal(o.flags & (UPR_FLAG_FALL | UPR_FLAG_TILT), UPR_FLAG_FALL | UPR_FLAG_TILT);
+    }
+    assert_true(fast > 10 && fast < 50); /* both forms met */
+    assert_true(saturated > 30);
+}
+
 int suite_q(void)
 {
     const struct CMUnitTest tests[] = {
@@ -460,6 +534,7 @@ int suite_q(void)
         cmocka_unit_test(test_small_kf_uses_integrator_range),
         cmocka_unit_test(test_skip_differentiates_over_the_gap),
         cmocka_unit_test(test_step_matches_plain_int64),
+        cmocka_unit_test(test_limits_at_their_boundaries),
     };
     return cmocka_run_group_tests_name("q", tests, NULL, NULL);
 }

@@ -132,40 +132,60 @@ typedef struct {
 
 /** Folded gain: value = m * 2^-shift, |m| in [2^30, 2^31) unless the value
  *  is 0; half = 2^(shift-33) when shift > 32 (the step's rounding), else 0;
- *  short_shift = shift - 32 when shift > 32 (the short path's one shift), else 0. */
+ *  short_shift = shift - 32 when shift > 32 (the short path's one shift), else 0.
+ *  The shifts are 16-bit so that ARMv6-M reaches each of the step's five
+ *  in one halfword load (offsets up to 62; a byte load reaches 31). */
 typedef struct {
     int32_t m;
     int32_t half;
-    uint8_t shift;
-    uint8_t short_shift;
+    uint16_t shift;
+    uint16_t short_shift;
 } upr_qgain_t;
 
+/** The limits the step checks every tick, as init copied them from the
+ *  definition (so that they lie within one load's reach, below). */
 typedef struct {
-    upr_controller_def_q_t def;
-    int32_t tau_f_sum;      /* integrator, force LSB * ticks */
-    int32_t tau_f_max_sum;  /* clamp on |sum| */
-    upr_qgain_t kf_dt;      /* K_f dt 2^-10 in torque LSB per sum LSB */
+    upr_qang_t theta_d_rad;
+    upr_qtorque_t torque_limit_nm;
+    upr_qang_t theta_limit_rad;
+    upr_qforce_t force_max_n;
+    upr_qforce_t contact_min_n;
+    uint32_t max_age_ticks;
+} upr_qlimits_t;
+
+/* A controller. Its fields are init's: change a controller by init, not by
+ * writing them. What the usual step reads comes first, so that ARMv6-M
+ * (Thumb-1: a word load reaches 124 bytes from its base, a halfword 62, a
+ * byte 31) loads each in one instruction from ctl: the flags, the five
+ * gains of the products, the state, the limits, 1/dt's mantissa. The
+ * definition as given, and what only the options use, follow. */
+typedef struct {
+    bool fast; /* every gain below 1/4 LSB per LSB, K_f != 0, no options: the short form (implies ready) */
+    bool primed;
+    uint8_t rate_pre; /* the rate's short path pre-shifts dtheta by this, 32 - rate_scale.shift */
+    bool ready;
+    upr_qgain_t kp_g;    /* K_p, torque LSB per angle LSB */
+    upr_qgain_t kd_g;    /* K_d, torque LSB per rate LSB */
+    upr_qgain_t kf_dt;   /* K_f dt 2^-10 in torque LSB per sum LSB */
+    upr_qgain_t alpha_g; /* the rate filter's alpha */
+    upr_qgain_t asym_g;  /* r/4, r = (l_T - l_H)/(l_T + l_H), applied to 4 (F_H + F_T) */
+    upr_qang_t theta_prev_rad;
+    upr_qrate_t theta_dot_radps;
+    int32_t tau_f_sum; /* integrator, force LSB * ticks */
+    uint32_t latched;
+    uint32_t skipped_ticks; /* periods without a sample before the next step */
+    uint32_t contact_low_ticks;
+    int32_t rate_fast_max; /* |dtheta| up to this takes the rate's short path */
+    upr_qforce_t e_bias_n; /* e = (1 - r) F_H - (1 + r) F_T + bias */
+    int32_t tau_f_max_sum; /* clamp on |sum| */
+    upr_qlimits_t lim;
     upr_qgain_t rate_scale; /* 1/dt, Q8.23 rate LSB per Q3.28 angle LSB */
-    upr_qgain_t kp_g;       /* K_p, torque LSB per angle LSB */
-    upr_qgain_t kd_g;       /* K_d, torque LSB per rate LSB */
-    upr_qgain_t alpha_g;    /* the rate filter's alpha */
-    upr_qgain_t asym_g;     /* r/4, r = (l_T - l_H)/(l_T + l_H), applied to 4 (F_H + F_T) */
-    int32_t rate_fast_max;  /* |dtheta| up to this takes the rate's short path */
+    upr_controller_def_q_t def;
     int32_t rate_alpha_q30; /* filter coefficient, Q1.30 in (0, 2^30] */
     int32_t asym_ratio_q30; /* (l_T - l_H)/(l_T + l_H), Q1.30 */
-    upr_qforce_t e_bias_n;  /* e = (1 - r) F_H - (1 + r) F_T + bias */
     upr_qforce_t weight_n;  /* m g, Q21.10 (the options) */
     int32_t along_k_q16;    /* 2 h_ankle / (l_T + l_H), Q15.16 */
     upr_qforce_t foot_w_n;  /* 2 h_foot m g / (l_T + l_H), Q21.10 */
-    upr_qang_t theta_prev_rad;
-    upr_qrate_t theta_dot_radps;
-    uint32_t contact_low_ticks;
-    uint32_t latched;
-    uint32_t skipped_ticks; /* periods without a sample before the next step */
-    bool primed;
-    bool ready;
-    bool fast;        /* every gain below 1/4 LSB per LSB, K_f != 0, no options: the short form (implies ready) */
-    uint8_t rate_pre; /* the rate's short path pre-shifts dtheta by this, 32 - rate_scale.shift */
 } upr_controller_q_t;
 
 /** Defaults: the paper's robot and gains, as upr_default_controller_def_f32()
@@ -177,7 +197,8 @@ upr_controller_def_q_t upr_default_controller_def_q(void);
 upr_err_t upr_controller_init_q(upr_controller_q_t *ctl, const upr_controller_def_q_t *def);
 
 /** One control tick. Constant time (six 32 x 32 -> 64 multiplies in the
- *  usual case), no allocation, reentrant on distinct ctl. */
+ *  usual case, five for a symmetric foot), no allocation, reentrant on
+ *  distinct ctl. */
 upr_output_q_t upr_controller_step_q(upr_controller_q_t *ctl, const upr_input_q_t *in);
 
 /** Clear integrator, rate filter and a latched FALL. Constant time. */

@@ -146,36 +146,48 @@ class OutQ(C.Structure):
 
 
 class Gain(C.Structure):
-    _fields_ = [("m", C.c_int32), ("half", C.c_int32), ("shift", C.c_uint8), ("short_shift", C.c_uint8)]
+    _fields_ = [("m", C.c_int32), ("half", C.c_int32), ("shift", C.c_uint16), ("short_shift", C.c_uint16)]
+
+
+class Limits(C.Structure):
+    _fields_ = [
+        ("theta_d_rad", C.c_int32),
+        ("torque_limit_nm", C.c_int32),
+        ("theta_limit_rad", C.c_int32),
+        ("force_max_n", C.c_int32),
+        ("contact_min_n", C.c_int32),
+        ("max_age_ticks", C.c_uint32),
+    ]
 
 
 class CtlQ(C.Structure):
     _fields_ = [
-        ("def_", DefQ),
-        ("tau_f_sum", C.c_int32),
-        ("tau_f_max_sum", C.c_int32),
-        ("kf_dt", Gain),
-        ("rate_scale", Gain),
+        ("fast", C.c_bool),
+        ("primed", C.c_bool),
+        ("rate_pre", C.c_uint8),
+        ("ready", C.c_bool),
         ("kp_g", Gain),
         ("kd_g", Gain),
+        ("kf_dt", Gain),
         ("alpha_g", Gain),
         ("asym_g", Gain),
+        ("theta_prev_rad", C.c_int32),
+        ("theta_dot_radps", C.c_int32),
+        ("tau_f_sum", C.c_int32),
+        ("latched", C.c_uint32),
+        ("skipped_ticks", C.c_uint32),
+        ("contact_low_ticks", C.c_uint32),
         ("rate_fast_max", C.c_int32),
+        ("e_bias_n", C.c_int32),
+        ("tau_f_max_sum", C.c_int32),
+        ("lim", Limits),
+        ("rate_scale", Gain),
+        ("def_", DefQ),
         ("rate_alpha_q30", C.c_int32),
         ("asym_ratio_q30", C.c_int32),
-        ("e_bias_n", C.c_int32),
         ("weight_n", C.c_int32),
         ("along_k_q16", C.c_int32),
         ("foot_w_n", C.c_int32),
-        ("theta_prev_rad", C.c_int32),
-        ("theta_dot_radps", C.c_int32),
-        ("contact_low_ticks", C.c_uint32),
-        ("latched", C.c_uint32),
-        ("skipped_ticks", C.c_uint32),
-        ("primed", C.c_bool),
-        ("ready", C.c_bool),
-        ("fast", C.c_bool),
-        ("rate_pre", C.c_uint8),
     ]
 
 
@@ -211,6 +223,7 @@ _ABI = {
     "upr_input_q_t": InQ,
     "upr_output_q_t": OutQ,
     "upr_qgain_t": Gain,
+    "upr_qlimits_t": Limits,
     "upr_controller_q_t": CtlQ,
     "upr_robot_t": Robot,
     "upr_gain_margin_t": Margin,
