@@ -481,7 +481,7 @@ test-bench: $(BENCH_DEPS)
 	@echo "== tier bench: make bench --quick runs and writes valid JSON (figures are reported, never asserted)"
 	$(PY) tools/bench.py --quick --out $(BUILD)/bench/quick.json
 	$(PY) -c "import json,sys; d=json.load(open('$(BUILD)/bench/quick.json')); \
-	  miss=[k for k in ('schema','date','machine','mcu','rig','loops','realtime','sweep','profile') if k not in d]; \
+	  miss=[k for k in ('schema','date','machine','mcu','rig','loops','realtime','sweep','profile','vcan') if k not in d]; \
 	  err=[k for k,v in d.items() if isinstance(v,dict) and 'error' in v]; \
 	  sys.exit('bench: results lack %s, failed %s' % (miss, err) if miss or err else 0)"
 

@@ -237,6 +237,7 @@ class RunState:
     abort_reason: str | None = None  # dut_exited, link_error, silence, interrupted, harness_error
     abort_detail: str | None = None
     lat: list[Any] = field(default_factory=list)
+    outstanding_max: int = 0  # most samples awaiting a reply at once (match_reply)
     jit: list[Any] = field(default_factory=list)
     misses: int = 0
     counters: dict[str, Any] = field(default_factory=lambda: {"sent": 0, "received": 0, "rejected": 0, "lost": 0})
@@ -413,6 +414,25 @@ def _command_code(cmd: str | int) -> int:
     raise ValueError(f"not a command: {cmd!r}")
 
 
+REPLY_INDEX_BITS = 4  # what every link's reply carries of its sample's index (CAN's TORQUE: 4 bits)
+
+
+def match_reply(pending: collections.deque[Any], got: Reply, st: RunState) -> None:
+    """The real-time loop's reply to its sample, for the latency. Replies
+    come in order, so the oldest outstanding sample with the reply's index
+    is the one it answers (the older ones were never answered). The index
+    has 4 bits: once more than 16 samples are outstanding, two share it,
+    and a reply 16 or more ticks late cannot be told from a prompt one (its
+    latency and its miss are then wrong); the summary's index_wrapped says
+    that this happened, outstanding_max how far."""
+    span = 1 << REPLY_INDEX_BITS
+    st.outstanding_max = max(st.outstanding_max, len(pending))
+    while pending and (pending[0][0] % span) != (got.sample_idx % span):
+        pending.popleft()  # never answered
+    if pending:
+        st.lat.append(got.t_rx - pending.popleft()[1])
+
+
 def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> None:
     sc, dt = st.sc, st.dt
     n = int(round(sc.scenario.duration_s / dt))
@@ -479,12 +499,7 @@ def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> 
                         got = link.recv_reply(max(0.0, t_next - time.perf_counter() - 0.0001))
                         if got is None:
                             break
-                        # replies come in order: the oldest outstanding sample with the
-                        # reply's index (4 bits on CAN) is the one it answers
-                        while pending and (pending[0][0] & 0x0F) != (got.sample_idx & 0x0F):
-                            pending.popleft()  # never answered
-                        if pending:
-                            st.lat.append(got.t_rx - pending.popleft()[1])
+                        match_reply(pending, got, st)
                         r = got
                         if (got.sample_idx & 0x0F) == (idx & 0x0F):
                             break
@@ -729,6 +744,10 @@ def _report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[st
         la = np.array(st.lat) * 1e6
         ji = np.array(st.jit) * 1e6
         summary["realtime"] = {
+            # more than 16 samples awaited a reply at once: beyond that the 4-bit
+            # index wraps, and the latency and the misses are not to be trusted
+            "outstanding_max": st.outstanding_max,
+            "index_wrapped": st.outstanding_max > (1 << REPLY_INDEX_BITS),
             "deadline_misses": st.misses,
             "deadline_misses_per_10k": 1e4 * st.misses / len(trace) if len(trace) else None,
             "latency_us": {

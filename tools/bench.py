@@ -17,6 +17,12 @@ Sections:
         deadline misses, histogram; default scheduler and SCHED_FIFO+mlockall
   sweep upright sweep's runs per minute on 1 and 2 workers and on Dask
   profile  cProfile of the in-process and SIL loops -> bench/profile_*.txt
+  vcan  over SocketCAN vcan0: the lockstep loop's real-time factor, and the
+        1 kHz wall-clock loop as over the pty (both policies). This kernel
+        has no CAN, so it boots the vcan tier's emulated guest
+        (tools/vcan_tier.sh with VCAN_RUN) and measures from inside that
+        run; on a host with vcan, the SIL firmware on the host's vcan0.
+        Not in --quick (the guest takes a minute to boot).
 
 Writes bench/results.json (or --out) and prints a table. --quick runs the
 short version (make test checks that it runs and writes valid JSON).
@@ -217,20 +223,20 @@ def _rt_policy(fifo: bool) -> str:
     return "SCHED_OTHER"
 
 
-def section_realtime(quick: bool) -> dict[str, object]:
-    """The 1 kHz wall-clock loop over the pty (SIL firmware, MAVLink): latency
-    from a sample sent to its torque received, p50/p99/max, deadline misses
-    per 10,000 ticks, and the latency histogram; with the default scheduler
-    and with SCHED_FIFO + mlockall, side by side in one run."""
-    dur = 2.0 if quick else 10.0
-    out: dict[str, object] = {"link": "sil-serial (pty, MAVLink)", "sim_seconds": dur}
+def _realtime(placement: dict, link: str, dur: float) -> dict[str, object]:
+    """The 1 kHz wall-clock loop on one placement: latency from a sample sent
+    to its torque received, p50/p99/max, deadline misses per 10,000 ticks,
+    and the latency histogram; with the default scheduler and with
+    SCHED_FIFO + mlockall (the harness's; a SIL DUT inherits it), side by
+    side in one run."""
+    out: dict[str, object] = {"link": link, "sim_seconds": dur}
     for label, fifo in (("default", False), ("fifo_mlockall", True)):
         applied = _rt_policy(fifo)
         try:
             if fifo and applied.startswith("not permitted"):
                 out[label] = {"policy": applied}
                 continue
-            s = _run({**PLACEMENTS["sil-serial"], "scenario.loop": "realtime", "scenario.duration_s": dur})
+            s = _run({**placement, "scenario.loop": "realtime", "scenario.duration_s": dur})
         finally:
             _rt_policy(False)
         rt = s["realtime"]
@@ -241,12 +247,97 @@ def section_realtime(quick: bool) -> dict[str, object]:
             "deadline_misses_per_10k": rt["deadline_misses_per_10k"],
             "latency_hist_us": rt["latency_hist_us"],
             "ticks": s["ticks"],
+            "outcome": s["outcome"],
+            # beyond 16 samples awaiting a reply CAN's 4-bit index wraps (hil/runner.py match_reply)
+            "outstanding_max": rt.get("outstanding_max"),
+            "index_wrapped": rt.get("index_wrapped"),
         }
-    out["figure"] = _latency_figure(out, ROOT / ("build/bench" if quick else "bench") / "realtime_latency.png")
     return out
 
 
-def _latency_figure(rt: dict, path: Path) -> str:
+def section_realtime(quick: bool) -> dict[str, object]:
+    """The 1 kHz wall-clock loop over the pty (SIL firmware, MAVLink)."""
+    out = _realtime(PLACEMENTS["sil-serial"], "sil-serial (pty, MAVLink)", 2.0 if quick else 10.0)
+    out["figure"] = _latency_figure(
+        out, ROOT / ("build/bench" if quick else "bench") / "realtime_latency.png", "over the pty"
+    )
+    return out
+
+
+def _vcan_placement() -> tuple[dict[str, object], str]:
+    """Where the vcan section's DUT is: the guest's node through its bridge
+    (tools/vcan_tier.sh exports UPRIGHT_SOCKETCAND), or on a host with vcan
+    (UPRIGHT_BENCH_VCAN=host) the SIL firmware here."""
+    if os.environ.get("UPRIGHT_BENCH_VCAN") == "host":
+        return (
+            {"dut.kind": "sil", "transport.kind": "socketcan", "transport.channel": "vcan0"},
+            "sil-socketcan (the SIL firmware on this host's vcan0)",
+        )
+    host = os.environ.get("UPRIGHT_SOCKETCAND")
+    if not host:
+        raise RuntimeError("no vcan here: run through tools/vcan_tier.sh (VCAN_RUN), as make bench does")
+    return (
+        {
+            "dut.kind": "external",
+            "transport.kind": "socketcand",
+            "transport.channel": "vcan0",
+            "transport.host": host,
+            "dut.timeout_s": 20.0,
+        },
+        "ext-socketcand (the SIL firmware on vcan0 in the emulated guest, through its socketcand bridge)",
+    )
+
+
+VCAN_TIMEOUT_S = 900
+
+
+def section_vcan(quick: bool) -> dict[str, object]:
+    """The lockstep loop and the 1 kHz wall-clock loop over SocketCAN vcan0."""
+    if quick:
+        return {"measured": False, "why": "not in --quick: the guest takes a minute to boot (make bench measures it)"}
+    if os.environ.get("UPRIGHT_SOCKETCAND") or os.environ.get("UPRIGHT_BENCH_VCAN") == "host":
+        placement, link = _vcan_placement()
+        s = _run({**placement, "scenario.duration_s": 10.0})
+        out: dict[str, object] = {
+            "link": link,
+            "scenario": LOOP_SCENARIO,
+            "lockstep": {
+                "realtime_factor": float(s["loop_real_time_factor"]),
+                "wall_s_per_scenario_s": 1.0 / float(s["loop_real_time_factor"]),
+                "ticks": s["ticks"],
+                "outcome": s["outcome"],
+            },
+            "goal_lockstep": 2.0,
+        }
+        out["realtime"] = _realtime(placement, link, 10.0)
+        return out
+    # here: boot the vcan tier's guest, and measure from inside that run
+    inner = ROOT / "build" / "bench" / "vcan.json"
+    inner.unlink(missing_ok=True)
+    cmd = f"{sys.executable} tools/bench.py --only vcan --out {inner}"
+    try:
+        r = subprocess.run(
+            ["bash", "tools/vcan_tier.sh"],
+            cwd=ROOT,
+            env={**os.environ, "VCAN_RUN": cmd},
+            capture_output=True,
+            text=True,
+            timeout=VCAN_TIMEOUT_S,
+        )
+    except subprocess.TimeoutExpired as e:
+        raise RuntimeError(f"the vcan guest's run did not finish within {VCAN_TIMEOUT_S} s") from e
+    if r.returncode != 0 or not inner.exists():
+        raise RuntimeError(f"the vcan guest's run failed (rc {r.returncode}):\n{(r.stdout + r.stderr)[-3000:]}")
+    got = json.loads(inner.read_text()).get("vcan")
+    if not isinstance(got, dict) or "error" in got:
+        raise RuntimeError(f"the vcan guest's run measured nothing: {got}")
+    rt = got.get("realtime")
+    if isinstance(rt, dict):
+        rt["figure"] = _latency_figure(rt, ROOT / "bench" / "realtime_latency_vcan.png", "over vcan (emulated guest)")
+    return got
+
+
+def _latency_figure(rt: dict, path: Path, where: str) -> str:
     """Both latency histograms on one figure, bins as the runner counts them."""
     import matplotlib
 
@@ -263,7 +354,7 @@ def _latency_figure(rt: dict, path: Path) -> str:
     ax.set_yscale("log")
     ax.set_xlabel("sample sent -> torque received, us")
     ax.set_ylabel("ticks")
-    ax.set_title(f"1 kHz loop over the pty, {rt['sim_seconds']:g} s per policy")
+    ax.set_title(f"1 kHz loop {where}, {rt['sim_seconds']:g} s per policy")
     ax.legend(fontsize=8)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -357,6 +448,7 @@ SECTIONS = {
     "realtime": section_realtime,
     "sweep": section_sweep,
     "profile": section_profile,
+    "vcan": section_vcan,
 }
 
 
@@ -378,6 +470,9 @@ def figures(res: dict[str, object]) -> dict[str, tuple[float, float]]:
         for name in PLACEMENTS:
             if isinstance(loops.get(name), dict):
                 flat[f"loops.{name}.realtime_factor"] = (float(loops[name]["realtime_factor"]), BAND_TIMING)
+    vc = res.get("vcan")
+    if isinstance(vc, dict) and isinstance(vc.get("lockstep"), dict):
+        flat["vcan.lockstep.realtime_factor"] = (float(vc["lockstep"]["realtime_factor"]), BAND_TIMING)
     sw = res.get("sweep")
     if isinstance(sw, dict):
         for label in ("process_1", "process_2", "dask_2"):
@@ -450,21 +545,40 @@ def table(res: dict[str, object]) -> str:
             f"in-process, the MAVLink codec on the in-memory link costs {loops['codec_cost_ratio']:.2f}x "
             "(inproc-direct over inproc, side by side)"
         )
-    rt = res.get("realtime")
-    if isinstance(rt, dict):
+    vc = res.get("vcan")
+    if isinstance(vc, dict) and isinstance(vc.get("lockstep"), dict):
         lines.append("")
-        lines.append("| 1 kHz real time over the pty | policy | latency p50 / p99 / max (us) | misses per 10k ticks |")
-        lines.append("|---|---|---|---|")
+        lines.append(
+            f"vcan, lockstep ({vc['link']}): {vc['lockstep']['realtime_factor']:.2f}x real time "
+            f"(goal ≥ {vc['goal_lockstep']:.0f}x)"
+        )
+    elif isinstance(vc, dict) and vc.get("measured") is False:
+        lines.append("")
+        lines.append(f"vcan: not measured ({vc['why']})")
+    for key, where in (("realtime", "over the pty"), ("vcan", "over vcan")):
+        rt = res.get(key)
+        if key == "vcan":
+            rt = rt.get("realtime") if isinstance(rt, dict) else None
+        if not isinstance(rt, dict):
+            continue
+        lines.append("")
+        lines.append(
+            f"| 1 kHz real time {where} | policy | latency p50 / p99 / max (us) | misses per 10k ticks | run |"
+        )
+        lines.append("|---|---|---|---|---|")
         for label in ("default", "fifo_mlockall"):
             r = rt.get(label)
             if isinstance(r, dict) and "latency_us" in r:
                 la = r["latency_us"]
+                run = f"{r.get('outcome', '?')} after {r['ticks']} ticks"
+                if r.get("index_wrapped"):
+                    run += f"; up to {r['outstanding_max']} samples awaited a reply (the index wrapped)"
                 lines.append(
                     f"| {label} | {r['policy']} | {la['p50']:.0f} / {la['p99']:.0f} / {la['max']:.0f} | "
-                    f"{r['deadline_misses_per_10k']:.1f} |"
+                    f"{r['deadline_misses_per_10k']:.1f} | {run} |"
                 )
             elif isinstance(r, dict):
-                lines.append(f"| {label} | {r['policy']} | - | - |")
+                lines.append(f"| {label} | {r['policy']} | - | - | - |")
     sw = res.get("sweep")
     if isinstance(sw, dict) and "process_1" in sw:
         lines.append("")

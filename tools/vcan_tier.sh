@@ -10,8 +10,12 @@
 # that QEMU serves on a local TCP port; the harness stays on the host and
 # reaches vcan0 through python-can's "socketcand" interface. (The whole
 # Python harness inside the emulated guest ran about 80x slower: a 40 s
-# scenario took 8 minutes.) Lockstep only: real time means nothing under
-# emulation.
+# scenario took 8 minutes.) The tier runs lockstep only.
+#
+# VCAN_RUN="command": instead of the tier's tests, run that command once the
+# node is up, with UPRIGHT_SOCKETCAND (the guest's bridge) or
+# UPRIGHT_BENCH_VCAN=host (vcan on this host) in its environment: how make
+# bench measures the loops over vcan (tools/bench.py's vcan section).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 tests=(tests/hil/test_scenarios.py tests/hil/test_faults.py::test_fault_scenario
@@ -21,6 +25,10 @@ tests=(tests/hil/test_scenarios.py tests/hil/test_faults.py::test_fault_scenario
 rm -f build/vcan/*.json # the figures printed at the end are this run's
 if ip link show vcan0 >/dev/null 2>&1 || { [ "$(id -u)" = 0 ] && modprobe vcan 2>/dev/null && ip link add dev vcan0 type vcan 2>/dev/null && ip link set up vcan0; }; then
   echo "vcan: host kernel has vcan0: SIL firmware and harness on the host"
+  if [ -n "${VCAN_RUN:-}" ]; then
+    UPRIGHT_BENCH_VCAN=host bash -c "$VCAN_RUN"
+    exit $?
+  fi
   UPRIGHT_HIL=sil-socketcan .venv/bin/python -m pytest -q -p no:cacheprovider "${tests[@]}"
   rc=$?
   [ -f build/vcan/bus_load.json ] && echo "vcan: bus load measured from the log: $(tr -d '\n' < build/vcan/bus_load.json)"
@@ -64,6 +72,12 @@ if [ "$(cat "$out/ready" 2>/dev/null)" != ok ]; then
   echo "vcan: the guest did not come up"; tail -n 20 "$out/console.log"; cat "$out/guest.log" 2>/dev/null; exit 1
 fi
 grep "vcan_guest" "$out/guest.log"
+if [ -n "${VCAN_RUN:-}" ]; then
+  UPRIGHT_SOCKETCAND="127.0.0.1:$port" UPRIGHT_SOCKETCAND_SIM="127.0.0.1:$port1" bash -c "$VCAN_RUN"
+  rc=$?
+  echo "vcan: firmware in the guest: $(tail -n 1 "$out/fw.log" 2>/dev/null)"
+  exit $rc
+fi
 UPRIGHT_HIL=ext-socketcand,ext-socketcand-sim UPRIGHT_SOCKETCAND="127.0.0.1:$port" UPRIGHT_SOCKETCAND_SIM="127.0.0.1:$port1" \
   .venv/bin/python -m pytest -q -p no:cacheprovider "${tests[@]}"
 rc=$?

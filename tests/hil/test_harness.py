@@ -96,6 +96,30 @@ def test_cli_scenarios_run_report(tmp_path):
     assert r.returncode == 2 and "robot.body_mass_kg" in r.stderr
 
 
+def test_a_reply_is_matched_to_its_sample():
+    """The real-time loop's latency: a reply pairs with the oldest
+    outstanding sample of its 4-bit index. Replies in order, some lost,
+    up to 16 outstanding: each latency is the true one. More outstanding
+    is reported (index_wrapped), since the index then no longer tells a
+    prompt reply from one 16 ticks late."""
+    import collections
+
+    from hil.transports import Reply
+
+    def reply(i: int, t: float) -> Reply:
+        return Reply(i % 16, 0.0, 0.0, 0.0, 0, 2, t_rx=t)
+
+    st = runner.RunState(scn.load("push_recovery", {}), Path("."), 0.001, None)  # type: ignore[arg-type]
+    # sixteen samples 1 ms apart, all sent before the first reply; each answered 15.5 ms after it, but 4 and 9
+    pending: collections.deque = collections.deque((i, i * 1e-3) for i in range(16))
+    for i in range(16):
+        if i not in (4, 9):
+            runner.match_reply(pending, reply(i, i * 1e-3 + 15.5e-3), st)
+    assert st.lat == pytest.approx([15.5e-3] * 14) and not pending and st.outstanding_max == 16
+    runner.match_reply(collections.deque((i, 0.0) for i in range(17)), reply(0, 0.0), st)
+    assert st.outstanding_max == 17  # beyond what the index tells apart: the summary says so
+
+
 def test_realtime_over_serial(tmp_path):
     """The real-time loop (1 kHz wall clock) on the host over the serial
     link: it records latency, jitter and deadline misses (reported, not
