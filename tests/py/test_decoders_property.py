@@ -77,14 +77,8 @@ class FakeMsg:
         self.arbitration_id, self.data, self.is_extended_id, self.is_error_frame = fid, data, ext, err
 
 
-@settings(max_examples=500, deadline=None)
-@given(
-    st.sampled_from([0x180, 0x181, 0x182, 0x7F0, 0x100, 0x101, 0x080, 0x081, 0x555, 0x7FF]),
-    st.binary(min_size=0, max_size=8),
-    st.booleans(),
-    st.booleans(),
-)
-def test_can_handler_counts_what_it_cannot_use(fid, data, ext, err):
+def _can_transport_without_a_bus() -> CanTransport:
+    """A CanTransport's receive side as __init__ leaves it, with no bus."""
     t = CanTransport.__new__(CanTransport)
     t.__dict__.update(
         counters=proto_counters(),
@@ -98,7 +92,41 @@ def test_can_handler_counts_what_it_cannot_use(fid, data, ext, err):
         param_replies={},
         sample_of_ctr={},
         parts=(0.0, 0.0),
+        rejects_base=None,
+        sim_clock=False,
+        tick_of_ctr={},
+        last_sample_idx=-1,
     )
+    return t
+
+
+def test_can_handler_takes_every_frame_the_node_sends():
+    """Each frame the node sends, validly protected, is read and counted
+    once: the branches that random bytes reach only when their CRC happens
+    to be right (a STATUS frame once failed so, on an attribute the test's
+    transport lacked), every run."""
+    t = _can_transport_without_a_bus()
+    sender = proto.CanCodec()
+    names = [m.name for m in sender.db.messages if m.name not in sender.host_to_node]
+    assert {"TORQUE", "TORQUE_PARTS", "STATUS", "HEARTBEAT", "PARAM_VALUE"} <= set(names)
+    for _ in range(2):  # twice: the E2E counters move on
+        for name in names:
+            fid, data = sender.encode(name)
+            t._handle(FakeMsg(fid, data))
+    assert t.counters.received == 2 * len(names) and t.counters.rejected == 0
+    assert t.status["rejects"] == {"unknown": 0, "length": 0, "crc": 0, "seq": 0}
+    assert len(t.replies) == 2
+
+
+@settings(max_examples=500, deadline=None)
+@given(
+    st.sampled_from([0x180, 0x181, 0x182, 0x7F0, 0x100, 0x101, 0x080, 0x081, 0x555, 0x7FF]),
+    st.binary(min_size=0, max_size=8),
+    st.booleans(),
+    st.booleans(),
+)
+def test_can_handler_counts_what_it_cannot_use(fid, data, ext, err):
+    t = _can_transport_without_a_bus()
     before = (t.counters.received, t.counters.rejected)
     t._handle(FakeMsg(fid, data, ext, err))
     after = (t.counters.received, t.counters.rejected)
