@@ -414,7 +414,12 @@ def _command_code(cmd: str | int) -> int:
     raise ValueError(f"not a command: {cmd!r}")
 
 
-REPLY_INDEX_BITS = 4  # what every link's reply carries of its sample's index (CAN's TORQUE: 4 bits)
+REPLY_INDEX_SPAN = 16  # what every link's reply carries of its sample's index (CAN's TORQUE: 4 bits)
+
+
+def _same_index(a: int, b: int) -> bool:
+    """Two sample indices alike in the bits a reply carries of them."""
+    return a % REPLY_INDEX_SPAN == b % REPLY_INDEX_SPAN
 
 
 def match_reply(pending: collections.deque[Any], got: Reply, st: RunState) -> None:
@@ -425,9 +430,8 @@ def match_reply(pending: collections.deque[Any], got: Reply, st: RunState) -> No
     and a reply 16 or more ticks late cannot be told from a prompt one (its
     latency and its miss are then wrong); the summary's index_wrapped says
     that this happened, outstanding_max how far."""
-    span = 1 << REPLY_INDEX_BITS
     st.outstanding_max = max(st.outstanding_max, len(pending))
-    while pending and (pending[0][0] % span) != (got.sample_idx % span):
+    while pending and not _same_index(pending[0][0], got.sample_idx):
         pending.popleft()  # never answered
     if pending:
         st.lat.append(got.t_rx - pending.popleft()[1])
@@ -501,9 +505,9 @@ def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> 
                             break
                         match_reply(pending, got, st)
                         r = got
-                        if (got.sample_idx & 0x0F) == (idx & 0x0F):
+                        if _same_index(got.sample_idx, idx):
                             break
-                    if r is None or (r.sample_idx & 0x0F) != (idx & 0x0F):
+                    if r is None or not _same_index(r.sample_idx, idx):
                         st.misses += 1
                     if r is None:
                         why = dut.exited()
@@ -526,12 +530,12 @@ def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> 
                     # the node may reject an intact frame just after a fault (over CAN the
                     # first one after a gap beyond MaxDeltaCounter): wait briefly, then hold
                     r = _recv(dut, 0.1)
-                    while r is not None and (r.sample_idx & 0x0F) != (idx & 0x0F):
+                    while r is not None and not _same_index(r.sample_idx, idx):
                         r = _recv(dut, 0.1)
                     r = r or last_r
                 else:
                     r = _recv(dut, timeout)
-                    while r is not None and (r.sample_idx & 0x0F) != (idx & 0x0F):
+                    while r is not None and not _same_index(r.sample_idx, idx):
                         r = _recv(dut, timeout)  # a stale reply to an earlier sample
                     if r is None:
                         raise DutSilent(f"the DUT stopped answering at tick {k} (no reply within {timeout} s)")
@@ -747,7 +751,7 @@ def _report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[st
             # more than 16 samples awaited a reply at once: beyond that the 4-bit
             # index wraps, and the latency and the misses are not to be trusted
             "outstanding_max": st.outstanding_max,
-            "index_wrapped": st.outstanding_max > (1 << REPLY_INDEX_BITS),
+            "index_wrapped": st.outstanding_max > REPLY_INDEX_SPAN,
             "deadline_misses": st.misses,
             "deadline_misses_per_10k": 1e4 * st.misses / len(trace) if len(trace) else None,
             "latency_us": {
