@@ -10,7 +10,10 @@ from typing import Any
 
 from .. import proto
 from .base import LinkError, Reply, Transport
+from .mav_hot import HotFrames
 from .streams import _Stream
+
+_TLOG_TIME = struct.Struct(">Q")
 
 
 class MavlinkTransport(Transport):
@@ -23,6 +26,7 @@ class MavlinkTransport(Transport):
         sysid: int = 255,
         sim_clock_period_us: int | None = None,
         key: bytes | None = None,
+        hot: bool = True,
     ) -> None:
         super().__init__()
         self.stream = stream
@@ -39,6 +43,9 @@ class MavlinkTransport(Transport):
             self.mav.signing.secret_key = key
             self.mav.signing.sign_outgoing = True
             self.mav.signing.timestamp = int((time.time() - 1420070400) * 1e5)  # 10 us since 2015, as the spec
+        # the tick's frames packed and taken without pymavlink's objects (mav_hot.py);
+        # signed links go through pymavlink whole
+        self.hot = HotFrames(mod, self.mav) if hot and key is None else None
         self.tlog = open(log_path, "wb") if log_path else None
         self.params: dict[str, float] = {}
         self.telemetry: dict[str, Any] = {}
@@ -47,10 +54,12 @@ class MavlinkTransport(Transport):
 
     def _log(self, raw: bytes) -> None:
         if self.tlog:
-            self.tlog.write(struct.pack(">Q", int(time.time() * 1e6)) + raw)
+            self.tlog.write(_TLOG_TIME.pack(int(time.time() * 1e6)) + raw)
 
     def _send(self, msg: Any, sample: bool = False) -> None:
-        raw: bytes = msg.pack(self.mav)
+        self._send_raw(msg.pack(self.mav), sample)
+
+    def _send_raw(self, raw: bytes, sample: bool = False) -> None:
         self.mav.seq = (self.mav.seq + 1) % 256
         out = self.tx_filter(raw) if sample and self.tx_filter is not None else [raw]
         for b in out:
@@ -58,11 +67,38 @@ class MavlinkTransport(Transport):
             self._log(b)
             self.counters.sent += 1
 
+    def _hot_replies(self, data: bytes, now: float) -> bytes:
+        """Takes the whole, valid UPR_TORQUE frames at the front of data (the
+        lockstep reply, mav_hot.py) and returns what is left, from the first
+        byte that is not one, for pymavlink. Only called while pymavlink holds
+        no bytes of its own, so it sees every byte it would have."""
+        hot = self.hot
+        assert hot is not None
+        at = 0
+        while at < len(data):
+            got = hot.torque(data, at)
+            if got is None:
+                break
+            (idx, tau, tau_theta, tau_force, flags, state, tick), seq, n = got
+            if self.tlog:
+                self._log(data[at : at + n])
+            if self._dut_seq is not None and seq != (self._dut_seq + 1) % 256:
+                self.counters.lost += (seq - self._dut_seq - 1) % 256
+            self._dut_seq = seq
+            self.counters.received += 1
+            self.replies.append(Reply(idx, tau, tau_theta, tau_force, flags, state, now, tick))
+            at += n
+        return data[at:] if at else data
+
     def _pump(self, timeout_s: float) -> None:
         data = self.stream.read(timeout_s)
         if not data:
             return
         now = time.monotonic()
+        if self.hot is not None and self.mav.buf_len() == 0:
+            data = self._hot_replies(data, now)
+            if not data:
+                return
         try:
             msgs = self.mav.parse_buffer(data) or []
         except self.mod.MAVError:
@@ -115,6 +151,9 @@ class MavlinkTransport(Transport):
                 self.params[pid.rstrip("\x00")] = m.param_value
 
     def send_sample(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int = 0) -> None:
+        if self.hot is not None:
+            self._send_raw(self.hot.sample(idx & 0xFFFFFFFF, int(enc), lc, int(age_us)), sample=True)
+            return
         self._send(
             self.mod.MAVLink_upr_sensor_sample_message(idx & 0xFFFFFFFF, int(enc), list(lc), int(age_us)), sample=True
         )
@@ -139,6 +178,9 @@ class MavlinkTransport(Transport):
         if not again:
             self.sim_us += self.sim_period_us
             self.sim_ticks += 1
+        if self.hot is not None:
+            self._send_raw(self.hot.sim_tick(self.sim_us, self.sim_ticks))
+            return
         self._send(self.mod.MAVLink_upr_sim_tick_message(self.sim_us, self.sim_ticks))
 
     def set_param(self, name: str, value: float, timeout_s: float = 2.0) -> tuple[bool, float, str]:
