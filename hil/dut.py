@@ -24,7 +24,16 @@ from rig_sim.rig import Rig
 
 from . import params, proto
 from .scenario import Scenario
-from .transports import CanTransport, LinkError, MavlinkTransport, PtyStream, TcpStream, Transport, open_stream
+from .transports import (
+    CanTransport,
+    LinkError,
+    MavlinkTransport,
+    PtyStream,
+    SocketPairStream,
+    TcpStream,
+    Transport,
+    open_stream,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -230,24 +239,40 @@ class SilDut(Dut):
             args.append(
                 "--test-hooks"
             )  # the CAN controller states vcan cannot produce, through the HAL's path  # provisioning over a trusted path: the command line
+        pass_fds: tuple[int, ...] = ()
+        if sc.transport.spin_us:
+            args += ["--spin-us", str(sc.transport.spin_us)]
         if sc.transport.kind == "serial":
-            if sc.transport.device != "pty":
-                raise LinkError('a SIL DUT runs on a pty the harness creates: set transport.device = "pty"')
+            if sc.transport.device not in ("pty", "socket"):
+                raise LinkError(
+                    'a SIL DUT runs on a link the harness creates: set transport.device = "pty" or "socket"'
+                )
             link = _transport(sc, out_dir, sim_clock_period_us=period_us if sim_clock else None)
             self.link = link
             stream = link.stream if isinstance(link, MavlinkTransport) else None
-            if not isinstance(stream, PtyStream):
-                raise LinkError("a SIL DUT over serial needs the harness's pty")
-            args += ["--serial", stream.slave_path]
+            if isinstance(stream, PtyStream):
+                args += ["--serial", stream.slave_path]
+            elif isinstance(stream, SocketPairStream):
+                stream.spin_s = sc.transport.spin_us * 1e-6
+                args += ["--serial", f"fd:{stream.peer_fd}"]
+                pass_fds = (stream.peer_fd,)
+            else:
+                raise LinkError("a SIL DUT over serial needs the harness's pty or socket pair")
         elif sc.transport.kind == "socketcan":
             self.link = _transport(sc, out_dir, sim_clock_period_us=period_us if sim_clock else None)
             args += ["--can", sc.transport.channel]
         else:
             raise LinkError(f"a SIL DUT speaks serial or socketcan, not {sc.transport.kind!r}")
         self.args = args
+        self.pass_fds = pass_fds
         try:
             self.proc = subprocess.Popen(
-                args, stdout=self.log_file, stderr=subprocess.PIPE, text=True, start_new_session=True
+                args,
+                stdout=self.log_file,
+                stderr=subprocess.PIPE,
+                text=True,
+                start_new_session=True,
+                pass_fds=pass_fds,
             )
             self._wait_ready(5.0)
         except BaseException:
@@ -274,7 +299,12 @@ class SilDut(Dut):
         rest = self.proc.stderr.read() if self.proc.stderr else ""
         self.log_file.write(rest + "--- restarted by the harness (a reset fault) ---\n")
         self.proc = subprocess.Popen(
-            self.args, stdout=self.log_file, stderr=subprocess.PIPE, text=True, start_new_session=True
+            self.args,
+            stdout=self.log_file,
+            stderr=subprocess.PIPE,
+            text=True,
+            start_new_session=True,
+            pass_fds=self.pass_fds,
         )
         self._wait_ready(5.0)
 

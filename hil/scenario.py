@@ -30,7 +30,10 @@ slope held 10 s, then level again):
                  velocity_iterations, position_iterations (Box2D), sensor_delay_s (transport delay
                  of the samples to the controller, whole periods)
   [transport]    kind: "serial" | "socketcan" | any other python-can interface (e.g. "slcan");
-                 device ("pty", a tty path, or "tcp:HOST:PORT") for serial; channel, bitrate
+                 device ("pty", a tty path, or "tcp:HOST:PORT") for serial, or "socket" (a SIL
+                 node on a UNIX socket pair: SITL's serial port as a socket); spin_us (a SIL
+                 node, and the harness on a socket pair, reads without sleeping this long
+                 before it waits: lockstep without wake-ups, a core busy meanwhile); channel, bitrate
                  for CAN; host ("HOST:PORT") for socketcand; log ("auto" | "asc" | "blf" | "none");
                  mav_key (MAVLink 2 signing: 64 hex digits; the harness signs, a SIL node is given it);
                  sim_clock (an external node started in sim-clock mode: the harness keeps its
@@ -155,6 +158,7 @@ class TransportSection:
     log: str = "auto"
     mav_key: str = ""  # MAVLink 2 signing: the shared key, 64 hex digits; the harness signs, a SIL node gets it
     sim_clock: bool = False  # an external node in sim-clock mode (a test build option): the harness keeps its time
+    spin_us: int = 0  # a SIL node (and the harness on a socket pair) reads without sleeping this long first
 
 
 @dataclass
@@ -358,6 +362,15 @@ class Scenario:
             raise ScenarioError("transport.log", f"must be auto, asc, blf or none, not {t.log!r}")
         if t.mav_key and not (len(t.mav_key) == 64 and all(c in "0123456789abcdefABCDEF" for c in t.mav_key)):
             raise ScenarioError("transport.mav_key", "must be 64 hex digits (a 32-byte key), or empty for no signing")
+        if not (isinstance(t.spin_us, int) and not isinstance(t.spin_us, bool) and 0 <= t.spin_us <= 1000):
+            raise ScenarioError("transport.spin_us", f"must be a whole number of us in 0..1000, not {t.spin_us!r}")
+        if t.spin_us and not (self.dut.kind == "sil" and t.kind == "serial"):
+            raise ScenarioError("transport.spin_us", "only a SIL node on a serial link spins; set it to 0")
+        if self.dut.kind == "sil" and t.kind == "serial" and t.device not in ("pty", "socket"):
+            raise ScenarioError(
+                "transport.device",
+                f"a SIL node runs on a link the harness creates: 'pty' or 'socket', not {t.device!r}",
+            )
         if self.dut.kind in ("pil", "external") and abs(self.rig.dt_s - 0.001) > 1e-12:
             raise ScenarioError(
                 "rig.dt_s", f"a {self.dut.kind} node runs its own 1 ms period; only inproc and sil take another"

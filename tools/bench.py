@@ -118,6 +118,14 @@ PLACEMENTS = {
     "inproc": {"dut.kind": "inproc"},  # the default: frames through the MAVLink codec, in memory
     "inproc-direct": {"dut.kind": "inproc", "dut.link": "direct"},  # the fast path: the library called
     "sil-serial": {"dut.kind": "sil", "transport.kind": "serial", "transport.device": "pty"},
+    # the same firmware on a UNIX socket pair, node and harness reading without sleep for up
+    # to 200 us once bytes came (transport.spin_us): lockstep without the kernel's wake-ups
+    "sil-socket": {
+        "dut.kind": "sil",
+        "transport.kind": "serial",
+        "transport.device": "socket",
+        "transport.spin_us": 200,
+    },
     "pil-mps2": {"dut.kind": "pil", "transport.kind": "serial", "dut.timeout_s": 20.0},
     "pil-microbit": {"dut.kind": "pil", "dut.board": "microbit", "transport.kind": "serial", "dut.timeout_s": 20.0},
 }
@@ -183,7 +191,14 @@ def section_loops(quick: bool) -> dict[str, object]:
     out: dict[str, object] = {
         "scenario": LOOP_SCENARIO,
         "sim_seconds": dur,
-        "goals": {"inproc": 50.0, "inproc-direct": 50.0, "sil-serial": 20.0, "pil-mps2": 2.0, "pil-microbit": 2.0},
+        "goals": {
+            "inproc": 50.0,
+            "inproc-direct": 50.0,
+            "sil-serial": 20.0,
+            "sil-socket": 20.0,
+            "pil-mps2": 2.0,
+            "pil-microbit": 2.0,
+        },
     }
     out["pty_round_trip"] = pty_round_trip(500 if quick else 5000)
     for name, o in PLACEMENTS.items():
@@ -419,7 +434,7 @@ def section_profile(quick: bool) -> dict[str, object]:
     dest = ROOT / ("build/bench" if quick else "bench")
     dest.mkdir(parents=True, exist_ok=True)
     out: dict[str, object] = {"sim_seconds": dur}
-    for name in ("inproc", "sil-serial"):
+    for name in ("inproc", "sil-serial", "sil-socket"):
         _run({**PLACEMENTS[name], "scenario.duration_s": 0.1})  # imports and first calls, outside the profile
         prof = cProfile.Profile()
         prof.enable()

@@ -72,6 +72,70 @@ class PtyStream(_Stream):
                 pass
 
 
+class SocketPairStream(_Stream):
+    """A connected pair of UNIX stream sockets the harness owns: the DUT is
+    given `peer_fd` (the host firmware's --serial fd:N), as a simulator hands
+    a SITL its serial ports as sockets. With spin_s > 0 a read tries again
+    without sleeping for up to spin_s before it waits in select: a lockstep
+    peer's answer is then taken without a wake-up (the cost is a core kept
+    busy for that long)."""
+
+    def __init__(self, spin_s: float = 0.0) -> None:
+        self.sock, self.peer = socket.socketpair(socket.AF_UNIX, socket.SOCK_STREAM)
+        self.sock.setblocking(False)
+        self.fd = self.sock.fileno()
+        self.peer_fd = self.peer.fileno()
+        self.spin_s = spin_s
+
+    def read(self, timeout_s: float) -> bytes:
+        fd = self.fd
+        if self.spin_s > 0.0:
+            end = time.perf_counter() + min(self.spin_s, timeout_s)
+            while True:
+                try:
+                    data = os.read(fd, 65536)
+                except BlockingIOError:
+                    if time.perf_counter() >= end:
+                        break
+                    continue
+                except OSError as e:
+                    raise LinkError(f"socket link: the link is gone ({e.strerror})") from None
+                if not data:
+                    raise LinkError("socket link: the DUT closed its end")
+                return data
+        try:
+            r, _, _ = select.select([fd], [], [], timeout_s)
+        except (OSError, ValueError) as e:
+            raise LinkError(f"socket link: the link is gone ({e})") from None
+        if not r:
+            return b""
+        try:
+            data = os.read(fd, 65536)
+        except BlockingIOError:
+            return b""
+        except OSError as e:
+            raise LinkError(f"socket link: the link is gone ({e.strerror})") from None
+        if not data:
+            raise LinkError("socket link: the DUT closed its end")
+        return data
+
+    def write(self, data: bytes) -> None:
+        view = memoryview(data)
+        while view:
+            try:
+                view = view[os.write(self.fd, view) :]
+            except BlockingIOError:
+                select.select([], [self.fd], [], 0.1)
+            except OSError as e:
+                raise LinkError(f"socket link: the link is gone ({e.strerror})") from None
+
+    def close(self) -> None:
+        # the peer's end stays open here while the DUT lives: a DUT restarted mid-run
+        # is given the same end again
+        self.sock.close()
+        self.peer.close()
+
+
 class TcpStream(_Stream):
     def __init__(self, host: str, port: int, connect_timeout_s: float = 10.0) -> None:
         deadline = time.monotonic() + connect_timeout_s
@@ -139,6 +203,8 @@ class SerialStream(_Stream):
 def open_stream(device: str) -> _Stream:
     if device == "pty":
         return PtyStream()
+    if device == "socket":
+        return SocketPairStream()
     if device.startswith("tcp:"):
         host, _, port = device[4:].rpartition(":")
         if not host or not port.isdigit():

@@ -3,6 +3,7 @@ machine can run. UPRIGHT_HIL selects the combinations (comma separated):
 
   inproc          the C library in-process (no link)
   sil-serial      the host firmware over a pty (MAVLink)
+  sil-socket      the host firmware over a UNIX socket pair, spinning 200 us (MAVLink)
   sil-socketcan   the host firmware over SocketCAN vcan0 (needs a kernel with vcan)
   pil             the mps2-an386 image in qemu-system-arm over its UART
   pil-stm32       the STM32F4 port's image on QEMU's netduinoplus2 (STM32F405), MAVLink on USART2
@@ -23,6 +24,7 @@ import pytest
 ALL = (
     "inproc",
     "sil-serial",
+    "sil-socket",
     "sil-socketcan",
     "pil",
     "pil-stm32",
@@ -45,6 +47,12 @@ def overrides(kind: str) -> dict:
     return {
         "inproc": {"dut.kind": "inproc"},
         "sil-serial": {"dut.kind": "sil", "transport.kind": "serial", "transport.device": "pty"},
+        "sil-socket": {
+            "dut.kind": "sil",
+            "transport.kind": "serial",
+            "transport.device": "socket",
+            "transport.spin_us": 200,
+        },
         "sil-socketcan": {"dut.kind": "sil", "transport.kind": "socketcan", "transport.channel": "vcan0"},
         "pil": {"dut.kind": "pil", "transport.kind": "serial", "dut.timeout_s": 20.0},
         "pil-stm32": {

@@ -84,6 +84,7 @@ def on_can(name: str) -> bool:
 needs_sil = pytest.mark.skipif("sil-serial" not in selected(), reason="UPRIGHT_HIL does not select sil-serial")
 PLACEMENTS = {
     "sil-serial": {"dut.kind": "sil"},
+    "sil-socket": {"dut.kind": "sil", "transport.device": "socket", "transport.spin_us": 200},
     "pil": {"dut.kind": "pil", "dut.timeout_s": 20.0},
     "pil-microbit": {"dut.kind": "pil", "dut.board": "microbit", "dut.timeout_s": 20.0},
 }

@@ -49,6 +49,11 @@ PY = sys.executable
             "robot.passive",
         ),  # the whole ankle fails (18)
         ({"robot": {"passive": {"kind": "rubber"}}}, "robot.passive.kind"),
+        ({"dut": {"kind": "sil"}, "transport": {"spin_us": 1001}}, "transport.spin_us"),
+        ({"dut": {"kind": "sil"}, "transport": {"spin_us": True}}, "transport.spin_us"),
+        ({"dut": {"kind": "inproc"}, "transport": {"spin_us": 100}}, "transport.spin_us"),
+        ({"dut": {"kind": "sil"}, "transport": {"kind": "socketcan", "spin_us": 100}}, "transport.spin_us"),
+        ({"dut": {"kind": "sil"}, "transport": {"device": "/dev/ttyUSB0"}}, "transport.device"),
     ],
 )
 def test_bad_scenario_names_the_key(data, key):

@@ -68,7 +68,7 @@ def test_firmware_refuses_unsafe_gains(name, link, tmp_path):
 def test_results_agree_across_links(link, tmp_path):
     """Whole traces, not one final angle, against the SIL firmware over a pty
     (lockstep, fixed point). The same firmware build on another link (the
-    Cortex-M4 image over its UART) must give a bit-identical trace: same
+    Cortex-M4 image over its UART, or a socket pair) must give a bit-identical trace: same
     integer code, same bytes in, lockstep. Over CAN the torque travels at
     1e-4 N m resolution, and in-process the sample is scaled by the binding
     rather than by the firmware (SI float, then rounded to the Q formats):
@@ -85,7 +85,7 @@ def test_results_agree_across_links(link, tmp_path):
     runner.run(scn.load("push_recovery", ref_o), tmp_path / "ref", progress=False, figure=False, arrays=ref)
     runner.run(scn.load("push_recovery", got_o), tmp_path / "got", progress=False, figure=False, arrays=got)
     assert len(ref["t_s"]) == len(got["t_s"]) == 12000
-    if link in ("sil-serial", "pil", "pil-stm32", "pil-microbit"):
+    if link in ("sil-serial", "sil-socket", "pil", "pil-stm32", "pil-microbit"):
         for col in ("theta_rad", "tau_nm", "tau_theta_nm", "tau_force_nm", "f_toe_n", "f_heel_n", "flags"):
             assert np.array_equal(ref[col], got[col]), (col, float(np.abs(ref[col] - got[col]).max()))
     else:

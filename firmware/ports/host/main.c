@@ -4,10 +4,16 @@
  *   upright_fw_host --can vcan0            SocketCAN raw socket
  *   upright_fw_host --serial /dev/pts/7    MAVLink on a tty or pty
  *   upright_fw_host --serial tcp:127.0.0.1:5760
+ *   upright_fw_host --serial fd:N          MAVLink on an inherited stream socket
+ *                                          (a socketpair end the harness passes)
  * options: --free-running [--period-us N], --param NAME=VALUE (repeatable),
  *          --sysid N, --quiet, --sim-clock (lockstep against a simulator:
  *          time comes from its UPR_SIM_TICK messages; for tests only),
  *          --mav-key HEX (MAVLink 2 signing with this 32-byte key, 64 hex digits),
+ *          --spin-us N (lockstep on a serial link: once bytes come, read without
+ *          sleeping for up to N us, at most 1000, for the next ones; a peer that
+ *          sends within N us is served without a wake-up, at the cost of a busy
+ *          core meanwhile; a link quiet for N us is waited for asleep),
  *          --test-hooks (tests only: UPR_COMMAND 0xF1/0xF2/0xF3 report the CAN
  *          controller bus-off / error-passive / error-active through the HAL path,
  *          for the bus states vcan cannot produce)
@@ -147,9 +153,27 @@ static int open_can(const char *ifname)
     return fd;
 }
 
+static int parse_u32(const char *opt, const char *text, unsigned long lo, unsigned long hi, uint32_t *out);
+
 static int open_serial(const char *path)
 {
     int fd;
+    if (strncmp(path, "fd:", 3) == 0) {
+        /* a stream socket the parent made and left open for us (a socketpair) */
+        uint32_t n;
+        int type = 0;
+        socklen_t len = sizeof type;
+        if (parse_u32("--serial fd:", path + 3, 0ul, 65535ul, &n) != 0) {
+            return -1;
+        }
+        fd = (int)n;
+        if (getsockopt(fd, SOL_SOCKET, SO_TYPE, &type, &len) != 0 || type != SOCK_STREAM) {
+            (void)fprintf(stderr, "upright_fw_host: --serial %s: not an open stream socket\n", path);
+            return -1;
+        }
+        (void)fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);
+        return fd;
+    }
     if (strncmp(path, "tcp:", 4) == 0) {
         char host[256];
         const char *colon = strrchr(path + 4, ':');
@@ -276,12 +300,39 @@ static int can_error_state(const struct can_frame *f)
     return -1;
 }
 
+/* One read of the serial link into the app: 1 when bytes came, 0 when none
+ * were waiting, -1 when a socket's peer has closed it. */
+static int serial_read(upr_app_t *app)
+{
+    uint8_t buf[512];
+    const ssize_t n = read(g_ser_fd, buf, sizeof buf);
+    if (n > 0) {
+        upr_app_serial_rx(app, buf, (size_t)n);
+        return 1;
+    }
+    return (n == 0 && !isatty(g_ser_fd)) ? -1 : 0;
+}
+
+/* Reads until bytes come or spin_us have passed (the fd is non-blocking). */
+static int serial_spin(upr_app_t *app, uint32_t spin_us)
+{
+    const uint32_t t0 = upr_hal_time_us();
+    do {
+        const int got = serial_read(app);
+        if (got != 0) {
+            return got;
+        }
+    } while (!g_stop && (uint32_t)(upr_hal_time_us() - t0) < spin_us);
+    return 0;
+}
+
 static void usage(void)
 {
     (void)fprintf(
-        stderr, "usage: upright_fw_host (--can IFACE | --serial PATH|tcp:HOST:PORT) [--free-running] [--period-us N]\n"
-                "                       [--param NAME=VALUE ...] [--sysid N] [--quiet] [--sim-clock] [--mav-key HEX]\n"
-                "                       [--test-hooks]\n");
+        stderr,
+        "usage: upright_fw_host (--can IFACE | --serial PATH|tcp:HOST:PORT|fd:N) [--free-running] [--period-us N]\n"
+        "                       [--param NAME=VALUE ...] [--sysid N] [--quiet] [--sim-clock] [--mav-key HEX]\n"
+        "                       [--spin-us N] [--test-hooks]\n");
 }
 
 int main(int argc, char **argv)
@@ -291,6 +342,8 @@ int main(int argc, char **argv)
     const char *can_if = NULL, *serial = NULL;
     const char *params[64];
     int nparams = 0, i, quiet = 0, have_key = 0;
+    uint32_t spin_us = 0;
+    bool spinning = false; /* --spin-us: bytes came since the last spin ran out */
     uint8_t key[32];
     struct sigaction sa;
 
@@ -313,6 +366,10 @@ int main(int argc, char **argv)
                 return 2;
             }
             cfg.mav_sysid = (uint8_t)v;
+        } else if (strcmp(argv[i], "--spin-us") == 0 && i + 1 < argc) {
+            if (parse_u32("--spin-us", argv[++i], 0ul, 1000ul, &spin_us) != 0) {
+                return 2;
+            }
         } else if (strcmp(argv[i], "--sim-clock") == 0) {
             cfg.sim_clock = true;
         } else if (strcmp(argv[i], "--test-hooks") == 0) {
@@ -343,6 +400,10 @@ int main(int argc, char **argv)
     }
     if (cfg.sim_clock && !cfg.lockstep) {
         (void)fprintf(stderr, "upright_fw_host: --sim-clock needs lockstep (the simulator keeps the time)\n");
+        return 2;
+    }
+    if (spin_us > 0u && (!cfg.lockstep || can_if != NULL)) {
+        (void)fprintf(stderr, "upright_fw_host: --spin-us is for a lockstep node on a serial link\n");
         return 2;
     }
     upr_app_init(&app, &cfg);
@@ -410,6 +471,21 @@ int main(int argc, char **argv)
 
     while (!g_stop) {
         struct pollfd p = { can_if ? g_can_fd : g_ser_fd, POLLIN, 0 };
+        if (spinning) {
+            /* --spin-us: after bytes came, read without sleeping for up to spin_us,
+             * so a lockstep peer's next frame is taken without a wake-up; a link
+             * quiet for that long is waited for in the poll below, and the spin
+             * starts again only once bytes come (an idle node sleeps) */
+            const int got = serial_spin(&app, spin_us);
+            if (got < 0) {
+                break;
+            }
+            spinning = got > 0;
+            if (spinning) {
+                upr_app_poll(&app);
+                continue;
+            }
+        }
         /* the poll tick for the watchdog, status and free-running periods: 0.2 ms
          * free-running; 1 ms in lockstep, where samples wake the loop anyway; 100 ms
          * on the simulator's clock, where only its ticks make time pass (an idle
@@ -435,13 +511,11 @@ int main(int argc, char **argv)
                     upr_app_can_rx(&app, 0xFFFFFFFFu, f.data, f.can_dlc); /* extended/RTR/error: unknown id */
                 }
             } else {
-                uint8_t buf[512];
-                const ssize_t n = read(g_ser_fd, buf, sizeof buf);
-                if (n > 0) {
-                    upr_app_serial_rx(&app, buf, (size_t)n);
-                } else if (n == 0 && !isatty(g_ser_fd)) {
-                    break; /* TCP peer closed */
+                const int got = serial_read(&app);
+                if (got < 0) {
+                    break; /* the socket's peer closed */
                 }
+                spinning = spin_us > 0u && got > 0;
             }
         } else if (rc > 0 && (p.revents & (POLLHUP | POLLERR)) && !can_if) {
             /* a pty whose master closed: the harness is gone */
