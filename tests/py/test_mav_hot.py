@@ -9,6 +9,7 @@ import random
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from test_decoders_property import ChunkStream  # a stream handing out given chunks, one per read
 
 from hil import proto
 from hil.transports import MavlinkTransport
@@ -80,20 +81,6 @@ def test_a_torque_is_refused_when_it_is_not_whole_or_not_valid():
 
 
 # ------------------------------------------------------------------ whole streams
-
-
-class ChunkStream:
-    def __init__(self, chunks):
-        self.chunks = list(chunks)
-
-    def read(self, timeout_s):
-        return self.chunks.pop(0) if self.chunks else b""
-
-    def write(self, data):
-        pass
-
-    def close(self):
-        pass
 
 
 def _node_frames(rnd: random.Random, n: int) -> list[bytes]:
