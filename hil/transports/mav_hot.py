@@ -46,9 +46,10 @@ class HotFrames:
 
     def __init__(self, mod: ModuleType, mav: Any) -> None:
         self.mav = mav
-        self._crc = mod.mcrf4xx  # CRC-16/MCRF4XX (X.25), the dialect module's own (fastcrc)
-        if self._crc is None:
-            raise ImportError("fastcrc is not installed: the hot frames need its CRC")
+        # CRC-16/MCRF4XX (X.25) as the dialect module computes it: fastcrc's when pymavlink
+        # found it, else the module's own Python one
+        fast = getattr(mod, "mcrf4xx", None)
+        self._crc = fast if fast is not None else (lambda data, crc: mod.x25crc(data).crc)
         sample = mod.MAVLink_upr_sensor_sample_message
         tick = mod.MAVLink_upr_sim_tick_message
         torque = mod.MAVLink_upr_torque_message

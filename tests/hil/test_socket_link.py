@@ -136,3 +136,33 @@ def test_a_socket_node_that_dies_is_noticed_at_once(tmp_path):
         runner.run(sc, tmp_path / "out", progress=False)
     assert time.monotonic() - t0 < 4.5
     assert '"abort_reason": "dut_exited"' in (tmp_path / "out" / "summary.json").read_text()
+
+
+def test_a_spinning_node_on_tcp_keeps_its_loop_going():
+    """--spin-us on a TCP link: the socket is non-blocking, so a spin that
+    finds nothing returns to the loop, which goes on sending its HEARTBEATs
+    (a blocking read there would hold the loop, and its watchdog, until the
+    peer spoke again)."""
+    from pymavlink import mavutil
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    gcs = mavutil.mavlink_connection(f"tcpin:127.0.0.1:{port}", source_system=200)
+    proc = subprocess.Popen(
+        [str(FW), "--serial", f"tcp:127.0.0.1:{port}", "--lockstep", "--spin-us", "1000", "--quiet"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    try:
+        assert gcs.wait_heartbeat(timeout=3.0) is not None, "no HEARTBEAT at all"
+        gcs.write(b"\xfd\x00")  # bytes came: the node spins once, then finds nothing
+        t0 = time.monotonic()
+        heard = 0
+        while heard < 2 and time.monotonic() - t0 < 5.0:
+            heard += gcs.recv_match(type="HEARTBEAT", blocking=True, timeout=0.5) is not None
+        assert heard == 2, "the node's loop stopped after the spin"
+    finally:
+        proc.terminate()
+        proc.wait(5)
+        gcs.close()

@@ -184,3 +184,17 @@ def test_the_hot_path_takes_the_replies_of_a_clean_stream():
 def test_a_signed_link_goes_through_pymavlink_whole():
     t = MavlinkTransport(ChunkStream([]), key=bytes(range(32)))
     assert t.hot is None
+
+
+def test_without_fastcrc_the_module_s_own_crc_gives_the_same_frames():
+    """pymavlink falls back to a Python CRC when fastcrc is missing; so do the hot frames."""
+
+    class NoFastCrc:
+        def __getattr__(self, name):
+            return None if name == "mcrf4xx" else getattr(MOD, name)
+
+    mav = _mav(255, 0, 7)
+    hot = HotFrames(NoFastCrc(), mav)
+    assert hot.sample(9, -5, (1, 2, 3, 4), 0) == MOD.MAVLink_upr_sensor_sample_message(9, -5, [1, 2, 3, 4], 0).pack(mav)
+    raw = MOD.MAVLink_upr_torque_message(1, 0.5, 0.25, 0.25, 3, 2, 7).pack(_mav(1, 1, 0))
+    assert hot.torque(raw, 0) is not None

@@ -204,6 +204,7 @@ static int open_serial(const char *path)
         }
         freeaddrinfo(res);
         (void)setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one); /* a byte per exchange, not 40 ms */
+        (void)fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);        /* --spin-us reads without waiting */
         return fd;
     }
     fd = open(path, O_RDWR | O_NOCTTY | O_NONBLOCK);
