@@ -242,11 +242,7 @@ class SilDut(Dut):
         pass_fds: tuple[int, ...] = ()
         if sc.transport.spin_us:
             args += ["--spin-us", str(sc.transport.spin_us)]
-        if sc.transport.kind == "serial":
-            if sc.transport.device not in ("pty", "socket"):
-                raise LinkError(
-                    'a SIL DUT runs on a link the harness creates: set transport.device = "pty" or "socket"'
-                )
+        if sc.transport.kind == "serial":  # transport.device is "pty" or "socket" (Scenario.validate)
             link = _transport(sc, out_dir, sim_clock_period_us=period_us if sim_clock else None)
             self.link = link
             stream = link.stream if isinstance(link, MavlinkTransport) else None

@@ -67,6 +67,14 @@ class MavlinkTransport(Transport):
             self._log(b)
             self.counters.sent += 1
 
+    def _received(self, seq: int) -> None:
+        """A frame from the node, whichever path took it: counted, and the
+        frames its sequence number says were lost on the way."""
+        if self._dut_seq is not None and seq != (self._dut_seq + 1) % 256:
+            self.counters.lost += (seq - self._dut_seq - 1) % 256
+        self._dut_seq = seq
+        self.counters.received += 1
+
     def _hot_replies(self, data: bytes, now: float) -> bytes:
         """Takes the whole, valid UPR_TORQUE frames at the front of data (the
         lockstep reply, mav_hot.py) and returns what is left, from the first
@@ -82,10 +90,7 @@ class MavlinkTransport(Transport):
             (idx, tau, tau_theta, tau_force, flags, state, tick), seq, n = got
             if self.tlog:
                 self._log(data[at : at + n])
-            if self._dut_seq is not None and seq != (self._dut_seq + 1) % 256:
-                self.counters.lost += (seq - self._dut_seq - 1) % 256
-            self._dut_seq = seq
-            self.counters.received += 1
+            self._received(seq)
             self.replies.append(Reply(idx, tau, tau_theta, tau_force, flags, state, now, tick))
             at += n
         return data[at:] if at else data
@@ -110,11 +115,7 @@ class MavlinkTransport(Transport):
                 self.counters.rejected += 1
                 continue
             self._log(m.get_msgbuf())
-            seq = m.get_seq()
-            if self._dut_seq is not None and seq != (self._dut_seq + 1) % 256:
-                self.counters.lost += (seq - self._dut_seq - 1) % 256
-            self._dut_seq = seq
-            self.counters.received += 1
+            self._received(m.get_seq())
             if t == "UPR_TORQUE":
                 self.replies.append(
                     Reply(

@@ -15,6 +15,18 @@ from abc import ABC, abstractmethod
 from .base import LinkError
 
 
+def _write_all(fd: int, data: bytes, what: str) -> None:
+    """All of data to a non-blocking fd, waiting while it is full."""
+    view = memoryview(data)
+    while view:
+        try:
+            view = view[os.write(fd, view) :]
+        except BlockingIOError:
+            select.select([], [fd], [], 0.1)
+        except OSError as e:
+            raise LinkError(f"{what}: the link is gone ({e.strerror})") from None
+
+
 class _Stream(ABC):
     synchronous = False  # True: a peer in this process answers within write(); reads never wait
 
@@ -54,15 +66,7 @@ class PtyStream(_Stream):
             return b""
 
     def write(self, data: bytes) -> None:
-        view = memoryview(data)
-        while view:
-            try:
-                n = os.write(self.master, view)
-                view = view[n:]
-            except BlockingIOError:
-                select.select([], [self.master], [], 0.1)
-            except OSError as e:
-                raise LinkError(f"pty {self.slave_path}: the link is gone ({e.strerror})") from None
+        _write_all(self.master, data, f"pty {self.slave_path}")
 
     def close(self) -> None:
         for fd in (self.master, self.slave):
@@ -87,47 +91,35 @@ class SocketPairStream(_Stream):
         self.peer_fd = self.peer.fileno()
         self.spin_s = spin_s
 
-    def read(self, timeout_s: float) -> bytes:
-        fd = self.fd
-        if self.spin_s > 0.0:
-            end = time.perf_counter() + min(self.spin_s, timeout_s)
-            while True:
-                try:
-                    data = os.read(fd, 65536)
-                except BlockingIOError:
-                    if time.perf_counter() >= end:
-                        break
-                    continue
-                except OSError as e:
-                    raise LinkError(f"socket link: the link is gone ({e.strerror})") from None
-                if not data:
-                    raise LinkError("socket link: the DUT closed its end")
-                return data
+    def _read_now(self) -> bytes | None:
+        """What is waiting, or None when nothing is."""
         try:
-            r, _, _ = select.select([fd], [], [], timeout_s)
-        except (OSError, ValueError) as e:
-            raise LinkError(f"socket link: the link is gone ({e})") from None
-        if not r:
-            return b""
-        try:
-            data = os.read(fd, 65536)
+            data = os.read(self.fd, 65536)
         except BlockingIOError:
-            return b""
+            return None
         except OSError as e:
             raise LinkError(f"socket link: the link is gone ({e.strerror})") from None
         if not data:
             raise LinkError("socket link: the DUT closed its end")
         return data
 
+    def read(self, timeout_s: float) -> bytes:
+        if self.spin_s > 0.0:
+            end = time.perf_counter() + min(self.spin_s, timeout_s)
+            while True:
+                data = self._read_now()
+                if data is not None:
+                    return data
+                if time.perf_counter() >= end:
+                    break
+        try:
+            r, _, _ = select.select([self.fd], [], [], timeout_s)
+        except (OSError, ValueError) as e:
+            raise LinkError(f"socket link: the link is gone ({e})") from None
+        return (self._read_now() or b"") if r else b""
+
     def write(self, data: bytes) -> None:
-        view = memoryview(data)
-        while view:
-            try:
-                view = view[os.write(self.fd, view) :]
-            except BlockingIOError:
-                select.select([], [self.fd], [], 0.1)
-            except OSError as e:
-                raise LinkError(f"socket link: the link is gone ({e.strerror})") from None
+        _write_all(self.fd, data, "socket link")
 
     def close(self) -> None:
         # the peer's end stays open here while the DUT lives: a DUT restarted mid-run

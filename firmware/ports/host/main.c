@@ -171,7 +171,6 @@ static int open_serial(const char *path)
             (void)fprintf(stderr, "upright_fw_host: --serial %s: not an open stream socket\n", path);
             return -1;
         }
-        (void)fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);
         return fd;
     }
     if (strncmp(path, "tcp:", 4) == 0) {
@@ -204,7 +203,6 @@ static int open_serial(const char *path)
         }
         freeaddrinfo(res);
         (void)setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one); /* a byte per exchange, not 40 ms */
-        (void)fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);        /* --spin-us reads without waiting */
         return fd;
     }
     fd = open(path, O_RDWR | O_NOCTTY | O_NONBLOCK);
@@ -453,6 +451,8 @@ int main(int argc, char **argv)
         if (g_ser_fd < 0) {
             return 1;
         }
+        /* every serial link reads without waiting (--spin-us depends on it; a tty is opened so) */
+        (void)fcntl(g_ser_fd, F_SETFL, fcntl(g_ser_fd, F_GETFL) | O_NONBLOCK);
     }
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
