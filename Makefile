@@ -55,7 +55,7 @@ help:
 	@echo "make bench   benchmarks (not tests) -> bench/results.json; make bench-check compares with it"
 
 setup: $(VENV)/.requirements.stamp
-$(VENV)/.requirements.stamp: requirements.lock requirements-nodeps.lock pyproject.toml tools/setup.sh
+$(VENV)/.requirements.stamp: requirements.lock requirements-nodeps.lock pyproject.toml setup.py tools/setup.sh
 	SKIP="$(SKIP)" tools/setup.sh
 
 # ---------------------------------------------------------------- lib (host)
@@ -170,7 +170,7 @@ $(BUILD)/host/$(1): $(FW_APP_SRC) $(FW_APP_HDR) firmware/ports/host/main.c $(LIB
 endef
 $(eval $(call fw_host,upright_fw_host,))
 $(eval $(call fw_host,upright_fw_host_f32,-DUPR_APP_F32))
-$(BUILD)/host/upr_socketcand: hil/bridge/upr_socketcand.c
+$(BUILD)/host/upr_socketcand: upright/hil/bridge/upr_socketcand.c
 	@mkdir -p $(@D)
 	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -g -o $@ $<
 fw-host: $(BUILD)/host/upright_fw_host $(BUILD)/host/upright_fw_host_f32 $(BUILD)/host/upr_socketcand
@@ -297,12 +297,12 @@ test-fuzz: $(BUILD)/fuzz/fuzz_can $(BUILD)/fuzz/fuzz_mav $(BUILD)/fuzzcov/fuzz_c
 fuzz: test-fuzz
 
 # ---------------------------------------------------------------- lint
-PY_SRC := hil rig_sim tools tests lib/python
+PY_SRC := upright tools tests
 C_FORMAT_SRC := $(wildcard lib/src/*.c lib/include/upright/*.h lib/python/*.c lib/examples/*.c firmware/app/*.c \
   firmware/app/*.h firmware/hal/*.h firmware/ports/*/*.c firmware/ports/*/*.h firmware/tests/*.c firmware/tests/*.h \
   firmware/fuzz/*.c firmware/fuzz/*.h bench/mcu/*.c bench/mcu/*.h tests/lib/*.c tests/lib/*.h tests/cross/*.c \
-  tests/consumer/*.c tools/*.c hil/bridge/*.c bench/host/*.c)
-TIDY_HOST_SRC := $(wildcard lib/src/*.c firmware/app/*.c firmware/ports/host/*.c hil/bridge/*.c)
+  tests/consumer/*.c tools/*.c upright/hil/bridge/*.c bench/host/*.c)
+TIDY_HOST_SRC := $(wildcard lib/src/*.c firmware/app/*.c firmware/ports/host/*.c upright/hil/bridge/*.c)
 TIDY_MCU_SRC := $(wildcard firmware/ports/cortex-m/*.c firmware/ports/mps2-an386/*.c firmware/ports/stm32f4/*.c \
   firmware/ports/microbit/*.c)
 TIDY_INC := -Ilib/include -Ifirmware/app -Ifirmware/hal -isystem $(GEN)/can -isystem $(GEN)/mavlink
@@ -312,7 +312,7 @@ test-lint: $(VENV)/.requirements.stamp $(GEN)/stamp
 	@echo "== tier lint: ruff and clang-format (format checks), clang-tidy and cppcheck on lib/ and firmware/"
 	$(VENV)/bin/ruff check $(PY_SRC)
 	$(VENV)/bin/ruff format --check $(PY_SRC)
-	$(VENV)/bin/mypy hil rig_sim lib/python/upright_lib
+	$(VENV)/bin/mypy -p upright
 	clang-format --dry-run --Werror $(C_FORMAT_SRC)
 	@for f in $(TIDY_HOST_SRC); do clang-tidy --quiet $$f -- -std=c99 $(TIDY_INC) 2>/dev/null || exit 1; done
 	@for f in $(TIDY_MCU_SRC); do clang-tidy --quiet $$f -- -std=c99 $(TIDY_MCU) $(TIDY_INC) 2>/dev/null || exit 1; done
@@ -386,7 +386,7 @@ demo: $(HIL_DEPS)
 # and the negative controls (tests/hil/test_reproduce.py).
 REPRO_OUT ?= docs/reproduction
 reproduce: $(VENV)/.requirements.stamp lib
-	$(PY) -m hil reproduce --out $(REPRO_OUT)
+	$(PY) -m upright reproduce --out $(REPRO_OUT)
 
 # ---------------------------------------------------------------- all
 TIERS := lib asan cross lint fw fuzz py bench hil pil vcan
@@ -397,7 +397,7 @@ test: setup
 SOAK_S ?= 3600
 SOAK_SEED ?= 1
 soak: $(HIL_DEPS)
-	$(PY) -m hil soak --seconds $(SOAK_S) --seed $(SOAK_SEED) --out out/soak
+	$(PY) -m upright soak --seconds $(SOAK_S) --seed $(SOAK_SEED) --out out/soak
 
 # Seeded Monte Carlo: the declared robustness envelope (README, "Sweeps and soak"). The
 # controller keeps the nominal robot as its model; the rig's robot varies around it. Both
@@ -414,9 +414,9 @@ SWEEP_JOBS ?= 2
 SWEEP_SEED ?= 1
 sweep: $(HIL_DEPS)
 	@rc=0; \
-	$(PY) -m hil sweep --config paper_slope --runs $(SWEEP_RUNS) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) $(SWEEP_ENVELOPE) \
+	$(PY) -m upright sweep --config paper_slope --runs $(SWEEP_RUNS) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) $(SWEEP_ENVELOPE) \
 	  --out out/sweep || rc=1; \
-	$(PY) -m hil sweep --config push_recovery --runs $(SWEEP_NOMINAL_RUNS) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) \
+	$(PY) -m upright sweep --config push_recovery --runs $(SWEEP_NOMINAL_RUNS) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) \
 	  --set dut.link=direct --set scenario.duration_s=12.0 --vary robot.loadcell.noise_n=0.005:0.02 --vary robot.encoder.noise_rad=0:0.0002 \
 	  --out out/sweep_nominal || rc=1; \
 	exit $$rc

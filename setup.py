@@ -1,9 +1,9 @@
 """The Python package's build steps that pyproject.toml cannot state:
 
-- the C library, compiled into the package as upright_lib/_libupright*.so (a
+- the C library, compiled into the package as upright/lib/_libupright*.so (a
   shared library that the ctypes binding loads; a setuptools extension only
   so that pip builds it: it has no Python module init);
-- the wire schemas and the parameter table copied into hil/_schema, and the
+- the wire schemas and the parameter table copied into upright/hil/_schema, and the
   dialect's pymavlink module generated there (tools/gen_proto.py), so that an
   installed package runs outside the checkout.
 """
@@ -24,7 +24,7 @@ SCHEMA = ("firmware/proto/upright.dbc", "firmware/proto/upright.xml", "firmware/
 class BuildPyWithSchema(build_py):
     def run(self):
         super().run()
-        dst = Path(self.build_lib) / "hil" / "_schema"
+        dst = Path(self.build_lib) / "upright" / "hil" / "_schema"
         dst.mkdir(parents=True, exist_ok=True)
         for rel in SCHEMA:
             shutil.copy(ROOT / rel, dst / Path(rel).name)
@@ -34,7 +34,7 @@ class BuildPyWithSchema(build_py):
 
 
 lib = Extension(
-    "upright_lib._libupright",
+    "upright.lib._libupright",
     sources=[
         "lib/src/upr_common.c",
         "lib/src/upr_f32.c",

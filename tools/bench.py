@@ -135,8 +135,8 @@ LOOP_SCENARIO = "push_recovery"
 def _run(overrides: dict) -> dict:
     import tempfile
 
-    from hil import runner
-    from hil import scenario as scn
+    from upright.hil import runner
+    from upright.hil import scenario as scn
 
     sc = scn.load(LOOP_SCENARIO, overrides)
     with tempfile.TemporaryDirectory(prefix="upr-bench-") as d:
@@ -263,7 +263,7 @@ def _realtime(placement: dict, link: str, dur: float) -> dict[str, object]:
             "latency_hist_us": rt["latency_hist_us"],
             "ticks": s["ticks"],
             "outcome": s["outcome"],
-            # beyond 16 samples awaiting a reply CAN's 4-bit index wraps (hil/runner.py match_reply)
+            # beyond 16 samples awaiting a reply CAN's 4-bit index wraps (upright/hil/runner.py match_reply)
             "outstanding_max": rt.get("outstanding_max"),
             "index_wrapped": rt.get("index_wrapped"),
         }
@@ -384,7 +384,7 @@ def section_sweep(quick: bool) -> dict[str, object]:
     LocalCluster (127.0.0.1) with 2 workers, the same points each time."""
     import tempfile
 
-    from hil import sweep
+    from upright.hil import sweep
 
     runs = 2 if quick else 12
     # the in-process fast path, as make sweep runs it

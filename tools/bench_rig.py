@@ -7,8 +7,8 @@ import statistics
 import sys
 import time
 
-from rig_sim.config import RigConfig
-from rig_sim.rig import Rig
+from upright.rig.config import RigConfig
+from upright.rig.rig import Rig
 
 
 def once(substeps: int, seconds: float = 10.0) -> float:

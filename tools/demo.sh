@@ -13,4 +13,4 @@ if ip link show vcan0 >/dev/null 2>&1; then
 else
   echo "demo: no vcan0: SIL firmware over MAVLink on a pty"
 fi
-exec .venv/bin/python -m hil run --config paper_slope --out "$out" "${args[@]}"
+exec .venv/bin/python -m upright run --config paper_slope --out "$out" "${args[@]}"

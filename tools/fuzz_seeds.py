@@ -20,7 +20,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from hil import proto  # noqa: E402
+from upright.hil import proto  # noqa: E402
 
 CPR, ZERO, NPC = 102400, 32768, 20.0 / 32768
 

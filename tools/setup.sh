@@ -39,7 +39,7 @@ if [ ! -x .venv/bin/python ]; then
   echo "setup: creating .venv"
   "$PY" -m venv .venv
 fi
-want=$(cat requirements.lock requirements-nodeps.lock)
+want=$(cat requirements.lock requirements-nodeps.lock pyproject.toml setup.py)  # the package's own build too
 if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
   echo "setup: installing pinned Python packages into .venv"
   .venv/bin/python -m pip install -q --disable-pip-version-check -r requirements.lock

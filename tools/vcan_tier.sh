@@ -6,7 +6,7 @@
 # which has vcan, boots under qemu-system-x86_64 via virtme-ng with software
 # emulation (a nested KVM guest hangs at boot here), sharing this filesystem.
 # Inside it run only C programs, the project's SIL firmware on vcan0 and a
-# socketcand bridge (hil/bridge/upr_socketcand.c) on a virtio-serial port
+# socketcand bridge (upright/hil/bridge/upr_socketcand.c) on a virtio-serial port
 # that QEMU serves on a local TCP port; the harness stays on the host and
 # reaches vcan0 through python-can's "socketcand" interface. (The whole
 # Python harness inside the emulated guest ran about 80x slower: a 40 s

@@ -1,4 +1,4 @@
-/* Layout facts for the Python binding (lib/python/upright_lib): the binding
+/* Layout facts for the Python binding (upright/lib): the binding
  * compares its ctypes structures against these at load time, field by field
  * (name, offset, size), so a header change that the binding missed fails
  * loudly instead of corrupting memory. Only built into the host shared

@@ -9,7 +9,7 @@ import math
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hil import scenario as scn
+from upright.hil import scenario as scn
 
 SECTIONS = {
     name: scn.Scenario.__dataclass_fields__[name].default_factory()

@@ -54,8 +54,8 @@ def test_can_logs_open_in_python_can_and_cantools(ext, tmp_path):
     `cantools decode` and the project's DBC: every frame, signals by name."""
     import can
 
-    from hil import proto
-    from hil.transports import CanTransport
+    from upright.hil import proto
+    from upright.hil.transports import CanTransport
 
     log = tmp_path / f"bus.{ext}"
     t = CanTransport("virtual", "upr-eco", 1_000_000, log)
@@ -85,8 +85,8 @@ def test_tlog_opens_in_mavlogdump_with_the_dialect(tmp_path):
     """A SIL run's bus.tlog in pymavlink's mavlogdump.py: the project's
     dialect registered as pymavlink.dialects.v20.upright (a sitecustomize on
     the path, as a user would after generating it), every sample and torque."""
-    from hil import proto, runner
-    from hil import scenario as scn
+    from upright.hil import proto, runner
+    from upright.hil import scenario as scn
 
     sc = scn.load("push_recovery", {"dut.kind": "sil", "scenario.duration_s": 1.0})
     runner.run(sc, tmp_path / "run", progress=False, figure=False)
@@ -128,7 +128,7 @@ def test_ground_station_parameter_protocol():
     accepted safe one, reads by name and by index, an unknown name."""
     from pymavlink import mavutil
 
-    from hil import params
+    from upright.hil import params
 
     port = free_port()
     gcs = mavutil.mavlink_connection(f"tcpin:127.0.0.1:{port}", source_system=200)
@@ -209,7 +209,7 @@ def test_mavproxy_param_module(tmp_path):
     import re
     import threading
 
-    from hil import params
+    from upright.hil import params
 
     port = free_port()
     mp = subprocess.Popen(

@@ -1,4 +1,4 @@
-"""Faults in the loop: every shipped fault scenario (hil/scenarios/faults/)
+"""Faults in the loop: every shipped fault scenario (upright/hil/scenarios/faults/)
 against the SIL firmware over its serial link and against the Cortex-M4
 image in QEMU (the PIL tier), in lockstep on the simulator's clock, each
 with the response it states; the CAN frame scenario against the firmware
@@ -13,8 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from hil import runner
-from hil import scenario as scn
+from upright.hil import runner
+from upright.hil import scenario as scn
 
 from .conftest import overrides, selected
 
@@ -244,9 +244,9 @@ def test_inproc_sensor_fault_runs_and_is_replayable(tmp_path):
 def test_silent_boot_stays_idle_with_zero_torque(tmp_path):
     """Check 2: a node that never hears a sample stays IDLE with exactly zero
     torque, through 2 s of ticks and repeated ARMs."""
-    from hil import proto
-    from hil.dut import SilDut
-    from rig_sim.rig import Rig
+    from upright.hil import proto
+    from upright.hil.dut import SilDut
+    from upright.rig.rig import Rig
 
     sc = scn.from_dict({"dut": {"kind": "sil"}, "transport": {"kind": "serial"}, "scenario": {"duration_s": 2.0}})
     rig = Rig(sc.rig_config())
@@ -276,9 +276,9 @@ def test_pil_hardware_watchdog_zeroes_torque_when_the_loop_blocks(tmp_path):
     import re
     import time
 
-    from hil import proto
-    from hil.dut import PilDut
-    from rig_sim.rig import Rig
+    from upright.hil import proto
+    from upright.hil.dut import PilDut
+    from upright.rig.rig import Rig
 
     sc = scn.from_dict(
         {
@@ -324,9 +324,9 @@ def test_stm32_production_image_faults_on_a_missing_clock_instead_of_hanging(tmp
     import subprocess
     import time
 
-    from hil import proto
-    from hil.dut import ROOT, _free_port, _terminate
-    from hil.transports import MavlinkTransport, TcpStream
+    from upright.hil import proto
+    from upright.hil.dut import ROOT, _free_port, _terminate
+    from upright.hil.transports import MavlinkTransport, TcpStream
 
     image = ROOT / "build" / "stm32f4" / "upright_fw_stm32f4.elf"
     port = _free_port()

@@ -11,10 +11,10 @@ from pathlib import Path
 
 import pytest
 
-from hil import runner
-from hil import scenario as scn
-from hil.runner import DutSilent
-from hil.transports import DutExited, LinkError
+from upright.hil import runner
+from upright.hil import scenario as scn
+from upright.hil.runner import DutSilent
+from upright.hil.transports import DutExited, LinkError
 
 ROOT = Path(__file__).resolve().parents[2]
 PY = sys.executable
@@ -79,7 +79,7 @@ def test_theta_expected_is_eq9():
 
 
 def cli(*args, **kw):
-    return subprocess.run([PY, "-m", "hil", *args], capture_output=True, text=True, cwd=ROOT, **kw)
+    return subprocess.run([PY, "-m", "upright", *args], capture_output=True, text=True, cwd=ROOT, **kw)
 
 
 def test_cli_scenarios_run_report(tmp_path):
@@ -109,7 +109,7 @@ def test_a_reply_is_matched_to_its_sample():
     prompt reply from one 16 ticks late."""
     import collections
 
-    from hil.transports import Reply
+    from upright.hil.transports import Reply
 
     def reply(i: int, t: float) -> Reply:
         return Reply(i % 16, 0.0, 0.0, 0.0, 0, 2, t_rx=t)
@@ -170,7 +170,7 @@ def _record(out):
     import pymavlink.dialects.v20 as v20
     from pymavlink import mavutil
 
-    from hil import proto
+    from upright.hil import proto
 
     v20.upright = sys.modules.setdefault("pymavlink.dialects.v20.upright", proto.mavlink_module())
     os.environ["MAVLINK20"] = "1"
@@ -206,7 +206,7 @@ def test_dut_that_dies_mid_run_leaves_its_record(tmp_path):
 
 
 def test_a_cut_link_leaves_its_record(tmp_path, monkeypatch):
-    from hil import transports as transport
+    from upright.hil import transports as transport
 
     real = transport.MavlinkTransport.send_sample
     calls = {"n": 0}
@@ -228,7 +228,7 @@ def test_a_cut_link_leaves_its_record(tmp_path, monkeypatch):
 
 
 def test_a_harness_that_raises_leaves_its_record(tmp_path, monkeypatch):
-    from rig_sim import rig as rig_mod
+    from upright.rig import rig as rig_mod
 
     real = rig_mod.Rig.step
 
@@ -275,7 +275,7 @@ def test_ctrl_c_stops_cleanly_and_leaves_no_process(tmp_path, after_s):
         [
             PY,
             "-m",
-            "hil",
+            "upright",
             "run",
             "--config",
             "paper_slope",
@@ -330,7 +330,7 @@ def _through_the_codec(out) -> list[str]:
     import pymavlink.dialects.v20 as v20
     from pymavlink import mavutil
 
-    from hil import proto
+    from upright.hil import proto
 
     v20.upright = sys.modules.setdefault("pymavlink.dialects.v20.upright", proto.mavlink_module())
     os.environ["MAVLINK20"] = "1"

@@ -7,8 +7,8 @@ import json
 
 import pytest
 
-from hil import claims as C
-from hil import reproduce
+from upright.hil import claims as C
+from upright.hil import reproduce
 
 
 @pytest.fixture(scope="module")

@@ -4,9 +4,9 @@ import math
 
 import pytest
 
-from hil import runner
-from hil import scenario as scn
-from hil.transports import LinkError
+from upright.hil import runner
+from upright.hil import scenario as scn
+from upright.hil.transports import LinkError
 
 from .conftest import overrides
 
@@ -55,7 +55,7 @@ def test_firmware_refuses_unsafe_gains(name, link, tmp_path):
     sc = scn.load(name, {**overrides(link), "controller.gain_check": True})
     if link == "inproc":
         # the bare library runs any gains; its gain check is what the firmware calls
-        import upright_lib
+        from upright import lib as upright_lib
 
         c = sc.controller
         m = upright_lib.gain_check(c.kp, c.kd, c.kf)
@@ -116,13 +116,13 @@ EXCLUDE_LINKS = ("ext-socketcand-sim",)
 def test_bus_load_measured_from_the_log(link, tmp_path):
     """The bus load of the 1 kHz loop, counted from the run's own CAN log
     (python-can's LogReader, every frame's exact bits with its stuffing;
-    hil/busload.py), not only bounded from the DBC: every tick's frames must
+    upright/hil/busload.py), not only bounded from the DBC: every tick's frames must
     be in the log, and the measured load below the DBC's worst-case bound.
     The figure goes to build/vcan/bus_load.json (the vcan tier prints it)."""
     import json
     from pathlib import Path
 
-    from hil import busload, proto
+    from upright.hil import busload, proto
 
     if link not in CAN_LINKS:
         pytest.skip(f"a CAN bus log: {', '.join(CAN_LINKS)}, not {link}")
@@ -164,7 +164,7 @@ def test_a_pil_setup_that_fails_leaves_no_emulator(link, tmp_path, monkeypatch):
     emulator keeps running behind a run that died."""
     import psutil
 
-    from hil import dut as dut_mod
+    from upright.hil import dut as dut_mod
 
     if not link.startswith("pil"):
         pytest.skip(f"a QEMU board: pil placements, not {link}")

@@ -5,10 +5,10 @@ key, and a run then goes as it would unsigned."""
 
 import pytest
 
-from hil import proto, runner
-from hil import scenario as scn
-from hil.dut import SilDut
-from hil.transports import LinkError
+from upright.hil import proto, runner
+from upright.hil import scenario as scn
+from upright.hil.dut import SilDut
+from upright.hil.transports import LinkError
 
 from .conftest import selected
 
@@ -41,7 +41,7 @@ def test_a_signed_run_goes_as_an_unsigned_one(tmp_path):
 
 @needs_sil
 def test_an_unkeyed_ground_station_is_refused(tmp_path):
-    from rig_sim.rig import Rig
+    from upright.rig.rig import Rig
 
     sc = scn.load("paper_slope", {"dut.kind": "sil", "transport.mav_key": KEY})
     rig = Rig(sc.rig_config())

@@ -5,13 +5,13 @@ import json
 
 import pytest
 
-from hil import soak
+from upright.hil import soak
 
 from .conftest import selected
 
 
 def test_schedule_is_seeded_and_valid():
-    from hil import scenario as scn
+    from upright.hil import scenario as scn
 
     a, b = soak.schedule(120, 4), soak.schedule(120, 4)
     assert a == b and a != soak.schedule(120, 5)

@@ -15,9 +15,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hil import runner
-from hil import scenario as scn
-from hil.transports import DutExited
+from upright.hil import runner
+from upright.hil import scenario as scn
+from upright.hil.transports import DutExited
 
 ROOT = Path(__file__).resolve().parents[2]
 FW = ROOT / "build" / "host" / "upright_fw_host"

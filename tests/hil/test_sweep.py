@@ -5,7 +5,7 @@ import json
 
 import pytest
 
-from hil import cli, sweep
+from upright.hil import cli, sweep
 
 SHORT = {"scenario.duration_s": 3.0, "scenario.plate": [[0.0, 0.0]], "scenario.theta0_rad": 0.02}
 VARY = [

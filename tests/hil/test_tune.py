@@ -3,9 +3,9 @@ the tuner (the library's gain check, the Box2D rig)."""
 
 import pytest
 
-import upright_lib
-from hil import cli, tune
-from hil import scenario as scn
+from upright import lib as upright_lib
+from upright.hil import cli, tune
+from upright.hil import scenario as scn
 
 
 def test_tuned_gains_keep_their_margins_and_beat_the_papers():

@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-import upright_lib as U
+from upright import lib as U
 
 
 def test_defaults_are_paper_gains():

@@ -1,4 +1,4 @@
-"""The bus load measured from a log (hil/busload.py): exact frame lengths,
+"""The bus load measured from a log (upright/hil/busload.py): exact frame lengths,
 bit stuffing as a transmitter inserts it, and the load per control tick."""
 
 import random
@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from hil import busload, proto
+from upright.hil import busload, proto
 
 
 def test_crc15_check_value():

@@ -9,8 +9,8 @@ import struct
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hil import proto
-from hil.transports import CanTransport, MavlinkTransport
+from upright.hil import proto
+from upright.hil.transports import CanTransport, MavlinkTransport
 
 
 class ChunkStream:
@@ -136,13 +136,13 @@ def test_can_handler_counts_what_it_cannot_use(fid, data, ext, err):
 
 
 def proto_counters():
-    from hil.transports import Counters
+    from upright.hil.transports import Counters
 
     return Counters()
 
 
 def test_can_e2e_decode_of_every_single_bit_flip_is_not_ok():
-    """The harness's E2E check (hil/proto.py) catches every single-bit flip of
+    """The harness's E2E check (upright/hil/proto.py) catches every single-bit flip of
     a TORQUE, TORQUE_PARTS and SENSOR frame, as the node's does."""
     for name, fields in (
         ("TORQUE", {"SAMPLE_CTR": 3, "TAU": 0.5}),

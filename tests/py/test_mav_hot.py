@@ -1,5 +1,5 @@
 """The tick's frames packed and taken without pymavlink's objects
-(hil/transports/mav_hot.py) must be pymavlink's, byte for byte out and
+(upright/hil/transports/mav_hot.py) must be pymavlink's, byte for byte out and
 field for field in; and a transport with that path must see any byte
 stream, in any chunks, as one without it does: the same replies, rejects,
 losses and everything else it reports."""
@@ -11,9 +11,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from test_decoders_property import ChunkStream  # a stream handing out given chunks, one per read
 
-from hil import proto
-from hil.transports import MavlinkTransport
-from hil.transports.mav_hot import HotFrames
+from upright.hil import proto
+from upright.hil.transports import MavlinkTransport
+from upright.hil.transports.mav_hot import HotFrames
 
 MOD = proto.mavlink_module()
 U8, U16, U32 = st.integers(0, 255), st.integers(0, 65535), st.integers(0, 2**32 - 1)

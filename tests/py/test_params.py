@@ -5,11 +5,11 @@ harness's parameter list and the library's defaults."""
 
 import pytest
 
-import upright_lib
-from hil import params, proto
-from hil import scenario as scn
-from hil.dut import firmware_params
-from rig_sim.rig import Rig
+from upright import lib as upright_lib
+from upright.hil import params, proto
+from upright.hil import scenario as scn
+from upright.hil.dut import firmware_params
+from upright.rig.rig import Rig
 
 
 def test_the_dbc_index_tables_are_the_parameter_table():

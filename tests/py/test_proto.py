@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 from crccheck.crc import Crc8SaeJ1850
 
-from hil import proto
+from upright.hil import proto
 
 ROOT = Path(__file__).resolve().parents[2]
 TOOL = ROOT / "build" / "host" / "proto_vectors"

@@ -7,8 +7,8 @@ import struct
 import numpy as np
 import pytest
 
-from rig_sim.config import ConfigError, Push, RigConfig, from_dict
-from rig_sim.rig import Rig
+from upright.rig.config import ConfigError, Push, RigConfig, from_dict
+from upright.rig.rig import Rig
 
 G = 9.81
 
@@ -218,7 +218,7 @@ def test_bad_config_names_the_key(data, key):
 
 
 def test_render_frames_and_gif(tmp_path):
-    from rig_sim import render
+    from upright.rig import render
 
     cfg = RigConfig()
     cfg.plate.profile = [[0.0, 0.0], [0.5, 0.2]]
@@ -242,7 +242,7 @@ def _closed_loop(cfg: RigConfig, seconds: float, kf: float = 0.01):
     """The rig under the library's controller (in-process), with the truth per tick."""
     import numpy as np
 
-    import upright_lib
+    from upright import lib as upright_lib
 
     r = cfg.robot
     rig = Rig(cfg)

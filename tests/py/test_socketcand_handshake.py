@@ -15,7 +15,7 @@ import can
 import pytest
 from can.interfaces.socketcand import SocketCanDaemonBus
 
-from hil.transports.canbus import CanTransport
+from upright.hil.transports.canbus import CanTransport
 
 STALE = "< frame 181 1797329804.402177 0615000000000015 >< frame 180 1797329804.403001 01020304 >"
 AFTER = "< frame 123 1797329805.000000 AABB >"

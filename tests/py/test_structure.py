@@ -1,6 +1,7 @@
 """The structure stays one-way and the project stands alone:
 - the library includes nothing but the C standard headers and its own;
-- rig_sim imports nothing from hil (the rig knows no harness);
+- the rig (upright.rig) imports nothing from the harness (upright.hil);
+- the package installs one top-level name, `upright`;
 - no file points outside the repository."""
 
 import ast
@@ -21,19 +22,30 @@ def test_the_library_includes_only_the_standard_and_itself():
                 assert f.name == "upr_analysis.c", f"{f.name}: libm belongs to the offline helpers only"
 
 
-def test_rig_sim_imports_nothing_from_hil():
-    for f in (ROOT / "rig_sim").glob("*.py"):
-        tree = ast.parse(f.read_text())
-        for node in ast.walk(tree):
-            names = (
-                [a.name for a in node.names]
-                if isinstance(node, ast.Import)
-                else [node.module or ""]
-                if isinstance(node, ast.ImportFrom)
-                else []
-            )
-            for n in names:
-                assert not n.split(".")[0] == "hil", f"{f.name} imports {n}"
+def imports_of(path: Path) -> set[str]:
+    """The absolute names of the modules a Python file imports, relative
+    imports resolved against the file's own package."""
+    rel = path.relative_to(ROOT).with_suffix("")
+    package = list(rel.parts[:-1]) if rel.name != "__init__" else list(rel.parts[:-1])
+    out: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            out.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package[: len(package) - (node.level - 1)]
+                mod = ".".join(base + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            out.add(mod)
+            out.update(f"{mod}.{a.name}" for a in node.names)  # `from pkg import module`
+    return out
+
+
+def test_the_rig_imports_nothing_from_the_harness():
+    for f in (ROOT / "upright" / "rig").rglob("*.py"):
+        bad = sorted(n for n in imports_of(f) if n == "upright.hil" or n.startswith("upright.hil."))
+        assert not bad, f"{f.relative_to(ROOT)} imports {bad}"
 
 
 def test_no_file_points_outside_the_repository():
@@ -55,16 +67,20 @@ def test_no_file_points_outside_the_repository():
     assert not bad, bad
 
 
-def test_every_python_package_is_in_the_distribution():
-    """pyproject.toml lists the packages the wheel carries by name: a new
-    subpackage left out installs a harness that cannot import itself
-    (tests/package/check.sh found hil.transports missing once)."""
+def test_one_top_level_name():
+    """The distribution installs `upright` and nothing else at the top level
+    (a generic `hil` beside another package of that name would overwrite it):
+    every Python package of the repository's is under upright/, and the
+    build finds exactly those."""
     import tomllib
 
-    listed = set(tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
-    found = {
-        ".".join(p.parent.relative_to(ROOT).parts)
-        for top in ("hil", "rig_sim")
-        for p in (ROOT / top).rglob("__init__.py")
+    find = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"]["find"]
+    assert find["include"] == ["upright", "upright.*"], find
+    tops = {
+        p.relative_to(ROOT).parts[0]
+        for p in ROOT.rglob("__init__.py")
+        if not any(
+            part in (".venv", "build", "out", "tests") or part.startswith(".") for part in p.relative_to(ROOT).parts
+        )
     }
-    assert found <= listed, sorted(found - listed)
+    assert tops == {"upright"}, tops

@@ -1,4 +1,4 @@
-"""The HIL loop: rig_sim makes a sample, the transport carries it, the DUT
+"""The HIL loop: the rig makes a sample, the transport carries it, the DUT
 answers with a torque, the rig applies it.
 
   lockstep   the rig waits for the reply to each sample: deterministic, faster than real time
@@ -24,8 +24,8 @@ from typing import Any
 
 import numpy as np
 
-import upright_lib
-from rig_sim.rig import Rig
+from upright import lib as upright_lib
+from upright.rig.rig import Rig
 
 from . import faults as fl
 from . import proto
@@ -140,7 +140,7 @@ FALL_TOL = 0.25  # a predicted fall happens within 25 % of the reference model's
 
 
 def predicted_fall_s(sc: Scenario) -> float | None:
-    """When the paper's model (hil/reference.py) says this scenario falls: a
+    """When the paper's model (upright/hil/reference.py) says this scenario falls: a
     fall criterion checks the time, so that a dead controller, which falls
     at once, does not pass for one whose oscillation grows (violates_18)."""
     from . import reference

@@ -8,7 +8,7 @@ The runs are in-process (the C library through its binding, on the Box2D
 rig, lockstep), spread over a local process pool. --defect replaces the
 controller under test by a broken one (zero_torque, flip_kf,
 frozen_integrator): a negative control, which must fail the claims that
-list it (hil/claims.py). The exit status is 0 when every claim passes
+list it (upright/hil/claims.py). The exit status is 0 when every claim passes
 (without --defect) or when every claim that must fail does (with it).
 """
 
@@ -140,7 +140,7 @@ def write_report(out: Path, s: dict[str, Any]) -> Path:
     L.append(
         'What each claim of "Upright Posture Stabilization by Ground Reaction Force Control" '
         "becomes on the simulated bench: the scenario, the criterion, what the paper's model "
-        "predicts (`hil/reference.py`, scipy's solve_ivp of (1)-(6) and the poles of (26)-(28)) "
+        "predicts (`upright/hil/reference.py`, scipy's solve_ivp of (1)-(6) and the poles of (26)-(28)) "
         "and what the Box2D rig measured with the C library in the loop.\n"
     )
     mode = "quick (coarse grids)" if s["quick"] else "full"
@@ -184,7 +184,7 @@ def write_report(out: Path, s: dict[str, Any]) -> Path:
         L.append(
             "The tuner maximises the slowest pole's decay rate with a margin of 25 % on each of (18)-(20), "
             "every pole within a quarter of the rate filter's bandwidth, and the paper's experiment and a "
-            "0.05 rad step kept within 80 % of what the foot supports (hil/tune.py).\n"
+            "0.05 rad step kept within 80 % of what the foot supports (upright/hil/tune.py).\n"
         )
         L.append("```")
         L += t["lines"]

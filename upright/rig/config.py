@@ -152,7 +152,7 @@ class PlateConfig:
     profile: list[list[float]] = field(default_factory=paper_plate_profile)  # [[t_s, angle_rad], ...], + raises the toe
     length_m: float = 0.6
     pivot_x_m: float = -0.3  # hinge under the heel end of the plate, foot centred at x = 0
-    blend_s: float = 0.5  # corners rounded by parabolic blends this long (rig_sim/plate.py); 0: sharp
+    blend_s: float = 0.5  # corners rounded by parabolic blends this long (upright/rig/plate.py); 0: sharp
 
 
 @dataclass

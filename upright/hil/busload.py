@@ -1,7 +1,7 @@
 """CAN bus load measured from a bus log: every frame's exact length on the
 wire, bit stuffing included, summed per control tick.
 
-The DBC gives a bound (every frame at worst-case stuffing, hil/proto.py's
+The DBC gives a bound (every frame at worst-case stuffing, upright/hil/proto.py's
 bus_load). This module counts what a real log holds instead: it reads the
 log with python-can's LogReader, rebuilds each classic data frame's bits
 (SOF, identifier, control field, data, CRC-15 as ISO 11898-1 computes it),
@@ -70,7 +70,7 @@ def frame_bits(arbitration_id: int, dlc: int, data: bytes, extended: bool = Fals
 
 def worst_frame_bits(dlc: int) -> int:
     """The bound for an 11-bit frame: one stuff bit per four after the first
-    of the 34 + 8 dlc stuffable bits (as hil/proto.py's bus_load uses)."""
+    of the 34 + 8 dlc stuffable bits (as upright/hil/proto.py's bus_load uses)."""
     return 47 + 8 * dlc + (34 + 8 * dlc - 1) // 4
 
 

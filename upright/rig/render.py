@@ -1,7 +1,7 @@
 """Pictures of the rig from a trace, like the paper's Fig. 4: plate, foot,
 body, and the ground reaction forces as arrows at toe and heel.
 
-    python -m rig_sim.render trace.csv OUTDIR [--frames 6] [--gif rig.gif]
+    python -m upright.rig.render trace.csv OUTDIR [--frames 6] [--gif rig.gif]
 
 The trace needs columns t_s, theta_rad, plate_rad, f_toe_n, f_heel_n (the
 harness's trace.csv has them). Poses are rebuilt from the geometry in the
@@ -137,7 +137,7 @@ def gif(trace: Trace, path: str | Path, fps: int = 10, speed: float = 4.0, cfg: 
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m rig_sim.render", description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="python -m upright.rig.render", description=__doc__.splitlines()[0])
     ap.add_argument("trace")
     ap.add_argument("out_dir")
     ap.add_argument("--frames", type=int, default=6)

@@ -1,4 +1,4 @@
-"""MAVLink 2 over a byte stream (hil/transports/streams.py), with the
+"""MAVLink 2 over a byte stream (upright/hil/transports/streams.py), with the
 project's dialect; logs a .tlog."""
 
 from __future__ import annotations

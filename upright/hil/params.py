@@ -9,10 +9,10 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
+from .._paths import SCHEMA_DIR, in_checkout
+
 # the checkout's file, or the copy an installed package carries (setup.py)
-DEF_FILE = Path(__file__).resolve().parents[1] / "firmware" / "app" / "upr_params.def"
-if not DEF_FILE.exists():
-    DEF_FILE = Path(__file__).resolve().parent / "_schema" / "upr_params.def"
+DEF_FILE = in_checkout("firmware", "app", "upr_params.def") or SCHEMA_DIR / "upr_params.def"
 _LINE = re.compile(
     r"^UPR_PARAM\(\s*(\w+)\s*,\s*([-+0-9.eE]+)f\s*,\s*([-+0-9.eE]+)f\s*,\s*([-+0-9.eE]+)f\s*,"
     r'\s*(REAL|INT)\s*,\s*"([^"]*)"\s*,\s*(GAINS|ROBOT|NONE)\s*,\s*"([^"]*)"\s*\)\s*$'

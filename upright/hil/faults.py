@@ -66,9 +66,9 @@ import time
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
-import upright_lib
-from rig_sim.config import ConfigError, fill
-from rig_sim.rig import Rig, Sample
+from upright import lib as upright_lib
+from upright.rig.config import ConfigError, fill
+from upright.rig.rig import Rig, Sample
 
 from .transports.base import Transport
 

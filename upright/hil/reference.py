@@ -2,7 +2,7 @@
 integrated with the PDF law (12), (16)/(30), (17) by scipy's solve_ivp, and
 the eigenvalues of its linearisation (26)-(28).
 
-It is written apart from the Box2D rig (rig_sim) and from the library's
+It is written apart from the Box2D rig (upright.rig) and from the library's
 analysis helpers (upr_analysis.c), so that the three check one another: the
 rig is a rigid-body simulation with contacts, a motor, sensors and a sampled
 controller; this is the paper's continuous model, nothing else.
@@ -11,7 +11,7 @@ The model, generalised to a tilted plate (docs/theory.md):
   lambda = theta - phi is the body's lean from the vertical, + toward the toe
   I theta'' = I phi'' + M L g sin(lambda) + F_x L cos(lambda) - F_y L sin(lambda) + tau   (1)
 with F_x, F_y in the world frame. The plate follows the scenario's schedule
-with blended corners (rig_sim/plate.py: the input both simulations share);
+with blended corners (upright/rig/plate.py: the input both simulations share);
 with sharp corners (blend 0) phi'' is a train of impulses, and at each
 corner the body's absolute rate is continuous while theta' jumps by the
 change of phi'. The loads at toe and
@@ -34,7 +34,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import fsolve
 
-from rig_sim.plate import PlateProfile
+from upright.rig.plate import PlateProfile
 
 if TYPE_CHECKING:
     from .scenario import Scenario

@@ -1,7 +1,7 @@
 """Devices under test, as context managers that leave no process behind.
 
 InprocDut    the C library through its Python binding, in this process, behind an in-memory
-             MAVLink link or called directly (hil/inproc.py)
+             MAVLink link or called directly (upright/hil/inproc.py)
 SilDut       the host firmware process (build/host/upright_fw_host), over a pty or SocketCAN
 PilDut       the Cortex-M4 image in qemu-system-arm -M mps2-an386, MAVLink on UART0 over TCP
 ExternalDut  a real MCU already on the bus: nothing to launch
@@ -19,9 +19,10 @@ import time
 from pathlib import Path
 from typing import Any, TypedDict
 
-import upright_lib
-from rig_sim.rig import Rig
+from upright import lib as upright_lib
+from upright.rig.rig import Rig
 
+from .._paths import CHECKOUT
 from . import params, proto
 from .scenario import Scenario
 from .transports import (
@@ -35,7 +36,8 @@ from .transports import (
     open_stream,
 )
 
-ROOT = Path(__file__).resolve().parents[1]
+# build/ of the checkout (an installed package looks for images and binaries from the working directory)
+ROOT = CHECKOUT if CHECKOUT is not None else Path.cwd()
 
 
 def param_in_force(sc: Scenario, name: str, derived: float) -> float:

@@ -7,7 +7,7 @@ slope held 10 s, then level again):
   [robot]        body_mass_kg, body_com_m, body_inertia_kgm2, body_height_m, foot_mass_kg,
                  toe_m, heel_m, foot_com_m, foot_com_height_m, ankle_height_m,
                  friction, and subsections [robot.motor], [robot.encoder], [robot.loadcell]
-                 (see rig_sim/config.py)
+                 (see upright/rig/config.py)
   [controller]   kp, kd, kf, theta_d_rad, variant ("fixed" | "float"), compensate_asymmetry,
                  torque_limit_nm, rate_cutoff_hz, theta_limit_rad, contact_min_n, watchdog_ms,
                  gain_check (true: the firmware refuses gains that fail Theorem 1), mode ("pdf" |
@@ -38,7 +38,7 @@ slope held 10 s, then level again):
                  mav_key (MAVLink 2 signing: 64 hex digits; the harness signs, a SIL node is given it);
                  sim_clock (an external node started in sim-clock mode: the harness keeps its
                  time with SIM_TICK or UPR_SIM_TICK; a SIL or PIL node's mode the harness chooses)
-  [[faults]]     what goes wrong, when, and the response expected: hil/faults.py
+  [[faults]]     what goes wrong, when, and the response expected: upright/hil/faults.py
 
 An unknown key, a wrong type or an impossible value raises ScenarioError
 naming the dotted key, before anything starts.
@@ -53,7 +53,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from rig_sim.config import ConfigError, EnvironmentConfig, RigConfig, RobotConfig, fill, paper_plate_profile
+from upright.rig.config import ConfigError, EnvironmentConfig, RigConfig, RobotConfig, fill, paper_plate_profile
 
 SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
 DEFECTS = ("none", "zero_torque", "flip_kf", "frozen_integrator", "windup")  # dut.defect: the negative controls
@@ -170,7 +170,7 @@ class Scenario:
     dut: DutSection = field(default_factory=DutSection)
     transport: TransportSection = field(default_factory=TransportSection)
     rig: RigSection = field(default_factory=RigSection)
-    faults: list[Any] = field(default_factory=list)  # hil/faults.py: [[faults]], each with its expected response
+    faults: list[Any] = field(default_factory=list)  # faults.py: [[faults]], each with its expected response
     source: str = "<defaults>"
 
     def rig_config(self) -> RigConfig:
@@ -208,7 +208,7 @@ class Scenario:
 
     def _check_with_passive(self) -> None:
         """Theorem 1 for the ankle as a whole (controller + passive ankle)."""
-        import upright_lib
+        from upright import lib as upright_lib
 
         kp, kd, _ = effective_pd(self)
         r = self.robot

@@ -2,7 +2,7 @@
 
 By default (dut.link = "mavlink") the harness reaches it as it reaches a
 firmware node: its MavlinkTransport packs each sample as UPR_SENSOR_SAMPLE,
-raw counts, onto an in-memory stream (hil/transports/loopback.py); the node
+raw counts, onto an in-memory stream (upright/hil/transports/loopback.py); the node
 here parses the bytes with the dialect's codec, scales the counts with the
 rig's nominal calibration, steps the controller and answers with a
 UPR_TORQUE packed the same way, which the transport parses, counts and logs
@@ -24,8 +24,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-import upright_lib
-from rig_sim.rig import Rig, Sample
+from upright import lib as upright_lib
+from upright.rig.rig import Rig, Sample
 
 from . import proto
 from .dut import Dut

@@ -6,7 +6,7 @@ in-process. Structures mirror lib/include/upright/*.h; their sizes are checked
 against the library at load time (upr_abi_size), so a header change the
 binding missed fails at import instead of corrupting memory.
 
-    from upright_lib import Controller, default_def
+    from upright.lib import Controller, default_def
     ctl = Controller(variant="fixed", kp=2.5, kd=1.5, kf=0.01)
     out = ctl.step(theta_rad=0.01, f_toe_n=5.4, f_heel_n=5.5)
     out.tau_nm, out.flags
@@ -20,6 +20,8 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+from .._paths import in_checkout
 
 __all__ = [
     "Controller",
@@ -275,12 +277,13 @@ def lib_path() -> Path:
     env = os.environ.get("UPRIGHT_LIB")
     if env:
         return Path(env)
-    here = Path(__file__).resolve().parent
-    checkout = here.parents[2] / "build" / "host" / "libupright.so"
-    if checkout.exists() and (here.parents[2] / "lib" / "CMakeLists.txt").exists():
+    checkout = in_checkout("build", "host", "libupright.so")
+    if checkout is not None and checkout.exists():
         return checkout
-    packaged = sorted(here.glob("_libupright*.so"))
-    return packaged[0] if packaged else checkout
+    packaged = sorted(Path(__file__).resolve().parent.glob("_libupright*.so"))
+    if packaged:
+        return packaged[0]
+    return checkout if checkout is not None else Path(__file__).resolve().parent / "_libupright.so"
 
 
 def _load() -> C.CDLL:

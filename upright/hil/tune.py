@@ -9,7 +9,7 @@ It maximises the decay rate of the slowest pole of (26)-(28), subject to:
     quarter of the rate filter's cutoff (2 pi f_c / 4), so that the filter
     and the 1 ms sampling stay negligible;
   - the scenario's own experiment, and a step of --step rad (0.05) off
-    upright, integrated with the reference model (hil/reference.py): the
+    upright, integrated with the reference model (upright/hil/reference.py): the
     torque stays within the motor's limit and within 80 % of what the foot
     supports, l (M + m) g, and both foot loads stay above twice the
     controller's contact threshold.
