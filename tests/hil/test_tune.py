@@ -43,3 +43,45 @@ def test_cli_writes_a_scenario_that_runs(tmp_path, capsys):
     assert sc.robot.toe_m == 0.08 and sc.controller.kp > 2.5
     assert "speed-up" in capsys.readouterr().out
     assert cli.main(["tune", "--config", "paper_slope", "--margin", "-1"]) == 2
+
+
+MY_ROBOT = """\
+# A robot of one's own: a heavier, taller body than the paper's, with the paper's gains,
+# which violate (18) for it (K_p 2.5 < M L g = 2.65): it falls on the rig.
+[scenario]
+name = "my_robot"
+description = "A heavier body than the paper's, with the paper's gains"
+duration_s = 20.0
+
+[robot]
+body_mass_kg = 0.9
+body_com_m = 0.30
+body_inertia_kgm2 = 0.09
+"""
+
+
+def test_a_newcomers_robot_tune_write_then_run(tmp_path, capsys, monkeypatch):
+    """The README's path for a robot of one's own: a scenario file with its
+    masses and lengths, `upright tune --write`, then `upright run` of the
+    written file. The given gains fall on the rig, so every branch of the
+    report is taken: an unstable pole, a phase never reached, an angle never
+    within 10 mrad. The tuned gains must stand and reach theta_f: a tuner that
+    ignores the integrator's clamp (K_p theta_f > torque limit on the slope)
+    chose gains that stood 79 mrad short of it on this robot."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "my_robot.toml").write_text(MY_ROBOT)
+    assert cli.main(["tune", "--config", "my_robot.toml", "--write", "tuned.toml"]) == 0
+    out = capsys.readouterr().out
+    assert "given gains are unstable by Theorem 1" in out and "unstable by Theorem 1: the slowest pole grows" in out
+    assert "rig       tuned: passed" in out and "rig       given: FAILED, fell" in out
+    assert "error - rad, within 10 mrad never" in out
+    assert "written   tuned.toml" in out
+    sc = scn.load(tmp_path / "tuned.toml")
+    assert sc.robot.body_mass_kg == 0.9 and sc.controller.kp > 2.65  # (18) for this robot
+    assert cli.main(["run", "--config", "tuned.toml", "--out", "run", "--no-progress"]) == 0
+    import json
+
+    s = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert s["as_expected"] and not s["fell"]
+    slope = [p for p in s["phases"] if p["plate_rad"] == 0.3][0]
+    assert abs(slope["theta_final_rad"] - 0.3) <= sc.scenario.tolerance_rad

@@ -119,17 +119,13 @@ def _tune(a: argparse.Namespace) -> int:
         print(f"upright tune: {e}", file=sys.stderr)
         return 1
     print("\n".join(tune.describe("tuned", best) + tune.describe("given", own)))
-    print(f"speed-up  the slowest pole decays {best.sigma / own.sigma:.1f}x faster than with the given gains")
+    print(f"speed-up  {tune.speedup(best, own)}")
     if not a.no_verify:
         with tempfile.TemporaryDirectory() as d:
             vt = tune.verify(sc, best, Path(d) / "tuned")
             vo = tune.verify(sc, own, Path(d) / "given")
         for name, v in (("tuned", vt), ("given", vo)):
-            ph = "; ".join(
-                f"plate {p['plate_rad']:+.2f}: error {p['final_error_rad']:.4f} rad, within 10 mrad after "
-                f"{p['within_10mrad_after_s']:.1f} s"
-                for p in v["phases"]
-            )
+            ph = "; ".join(tune.phase_line(p) for p in v["phases"])
             print(f"rig       {name}: {'passed' if v['passed'] else 'FAILED'}{', fell' if v['fell'] else ''}; {ph}")
         if not vt["passed"]:
             print("upright tune: the tuned gains failed on the rig", file=sys.stderr)

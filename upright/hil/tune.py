@@ -11,8 +11,11 @@ It maximises the decay rate of the slowest pole of (26)-(28), subject to:
   - the scenario's own experiment, and a step of --step rad (0.05) off
     upright, integrated with the reference model (upright/hil/reference.py): the
     torque stays within the motor's limit and within 80 % of what the foot
-    supports, l (M + m) g, and both foot loads stay above twice the
-    controller's contact threshold.
+    supports, l (M + m) g; each of its parts, K_p (theta_d - theta) and
+    K_f tau_f, stays within 90 % of the limit the controller clamps it to
+    (a stiff K_p on a slope needs a K_f tau_f beyond its clamp to hold
+    theta_f, and then stands short of it); and both foot loads stay above
+    twice the controller's contact threshold.
 The search is a log-spaced grid over (K_p, K_d, K_f), ranked by the decay
 rate, refined around the best point; the experiment is simulated only for
 candidates that could beat the best so far. The choice is then verified on
@@ -45,6 +48,7 @@ class Choice:
     margins: dict[str, Any]  # relative margins of (18), (19), (20)
     max_tau_nm: float
     min_load_n: float
+    max_part_nm: float = math.nan  # the larger of max |tau_theta| and max |K_f tau_f|
 
 
 def margins(kp: float, kd: float, kf: float, k: float, ell: float, I: float) -> dict[str, Any]:
@@ -75,7 +79,7 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
         sigma = float(ev[0].real)
         if not simulate:
             return Choice(kp, kd, kf, sigma, ev, m, math.nan, math.nan)
-        tau, load = 0.0, math.inf
+        tau, load, part = 0.0, math.inf, 0.0
         # the scenario's experiment, and a step of step_rad off upright on level ground
         for p, t_end, th0 in (
             (plant, sc.scenario.duration_s, sc.scenario.theta0_rad),
@@ -83,16 +87,22 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
         ):
             r = R.simulate(p, law, t_end, theta0=th0, dt_out=0.002, theta_limit=c.theta_limit_rad)
             if r.fell_at_s is not None:
-                return Choice(kp, kd, kf, sigma, ev, m, math.inf, -math.inf)
+                return Choice(kp, kd, kf, sigma, ev, m, math.inf, -math.inf, math.inf)
             tau = max(tau, float(np.max(np.abs(r.tau))))
+            part = max(part, float(np.max(np.abs(r.tau_theta))), float(np.max(np.abs(r.tau_force))))
             load = min(load, float(min(r.f_toe.min(), r.f_heel.min())))
-        return Choice(kp, kd, kf, sigma, ev, m, tau, load)
+        return Choice(kp, kd, kf, sigma, ev, m, tau, load, part)
 
     def feasible_cheap(ch: Choice) -> bool:
         return min(ch.margins.values()) >= margin and float(np.max(np.abs(ch.poles))) <= w_max
 
     def feasible(ch: Choice) -> bool:
-        return feasible_cheap(ch) and ch.max_tau_nm <= tau_cap and ch.min_load_n >= load_min
+        return (
+            feasible_cheap(ch)
+            and ch.max_tau_nm <= tau_cap
+            and ch.max_part_nm <= 0.9 * c.torque_limit_nm
+            and ch.min_load_n >= load_min
+        )
 
     def search(kps: np.ndarray, kds: np.ndarray, kfs: np.ndarray, best: Choice | None) -> Choice | None:
         cands = []
@@ -139,13 +149,38 @@ def settling_s(sigma: float) -> float:
 
 def describe(name: str, ch: Choice) -> list[Any]:
     poles = ", ".join(f"{p.real:+.3f}{p.imag:+.3f}j" if abs(p.imag) > 1e-9 else f"{p.real:+.3f}" for p in ch.poles)
+    if ch.sigma < 0:
+        slow = f"slowest time constant {-1 / ch.sigma:.2f} s, settles (5 of them) in {settling_s(ch.sigma):.1f} s"
+    else:
+        slow = f"unstable by Theorem 1: the slowest pole grows at {ch.sigma:+.3f} 1/s"
+    if math.isinf(ch.max_tau_nm):
+        sim = "the reference model falls in the experiment or the step"
+    else:
+        sim = f"peak |tau| {ch.max_tau_nm:.3f} N m, least foot load {ch.min_load_n:.2f} N"
+        if not math.isnan(ch.max_part_nm):
+            sim += f", peak part {ch.max_part_nm:.3f} N m"
     return [
         f"{name:8s} K_p {ch.kp:.4g} N m/rad, K_d {ch.kd:.4g} N m s/rad, K_f {ch.kf:.4g} m/s",
         f"         margins (18) {ch.margins['(18)']:+.2f}, (19) {ch.margins['(19)']:+.2f}, (20) {ch.margins['(20)']:+.2f}",
-        f"         poles {poles} 1/s; slowest time constant {-1 / ch.sigma:.2f} s, settles (5 of them) in "
-        f"{settling_s(ch.sigma):.1f} s",
-        f"         the experiment and the step: peak |tau| {ch.max_tau_nm:.3f} N m, least foot load {ch.min_load_n:.2f} N",
+        f"         poles {poles} 1/s; {slow}",
+        f"         the experiment and the step: {sim}",
     ]
+
+
+def speedup(best: Choice, own: Choice) -> str:
+    """How much faster the tuned gains' slowest pole decays than the given ones'."""
+    if own.sigma >= 0:
+        return "the given gains are unstable by Theorem 1; the tuned ones are not"
+    return f"the slowest pole decays {best.sigma / own.sigma:.1f}x faster than with the given gains"
+
+
+def phase_line(p: dict[str, Any]) -> str:
+    """One phase of verify(): "-" for a phase the run never reached (it fell
+    before), "never" for an angle that never stayed within 10 mrad."""
+    err = "-" if p["final_error_rad"] is None else f"{p['final_error_rad']:.4f}"
+    after = p["within_10mrad_after_s"]
+    settled = "never" if after is None or math.isinf(after) else f"after {after:.1f} s"
+    return f"plate {p['plate_rad']:+.2f}: error {err} rad, within 10 mrad {settled}"
 
 
 def _toml_value(v: object) -> str:
@@ -209,7 +244,7 @@ def verify(sc: scn.Scenario, ch: Choice, out_dir: str | Path) -> dict[str, Any]:
             {
                 "plate_rad": ph["plate_rad"],
                 "final_error_rad": float(err[-500:].mean()) if err.size else None,
-                "within_10mrad_after_s": float(settle),
+                "within_10mrad_after_s": float(settle) if err.size else None,
             }
         )
     return {"passed": s["passed"], "fell": s["fell"], "phases": out}
