@@ -73,17 +73,17 @@ class ScenarioError(ValueError):
 @dataclass
 class ModelSection:
     """What the controller believes about the robot (its compensation (30)
-    and its gain check use it). A value left at -1 is the rig's own."""
+    and its gain check use it). A value left unset (None) is the rig's own."""
 
-    body_mass_kg: float = -1.0
-    body_com_m: float = -1.0
-    body_inertia_kgm2: float = -1.0
-    foot_mass_kg: float = -1.0
-    toe_m: float = -1.0
-    heel_m: float = -1.0
-    foot_com_m: float = -1.0e9  # a negative l_G is meaningful: unset is -1e9
-    ankle_height_m: float = -1.0
-    foot_com_height_m: float = -1.0e9
+    body_mass_kg: float | None = None
+    body_com_m: float | None = None
+    body_inertia_kgm2: float | None = None
+    foot_mass_kg: float | None = None
+    toe_m: float | None = None
+    heel_m: float | None = None
+    foot_com_m: float | None = None
+    ankle_height_m: float | None = None
+    foot_com_height_m: float | None = None
 
 
 @dataclass
@@ -187,14 +187,7 @@ class Scenario:
     def model(self) -> dict[str, Any]:
         """The robot as the controller knows it: the rig's, with [controller.model] on top."""
         r, m = self.robot, self.controller.model
-        out = {}
-        for k in ("body_mass_kg", "body_com_m", "body_inertia_kgm2", "foot_mass_kg", "toe_m", "heel_m"):
-            v = getattr(m, k)
-            out[k] = getattr(r, k) if v == -1.0 else v
-        out["foot_com_m"] = r.foot_com_m if m.foot_com_m == -1.0e9 else m.foot_com_m
-        out["ankle_height_m"] = r.ankle_height_m if m.ankle_height_m == -1.0 else m.ankle_height_m
-        out["foot_com_height_m"] = r.foot_com_height_m if m.foot_com_height_m == -1.0e9 else m.foot_com_height_m
-        return out
+        return {k: getattr(r, k) if v is None else v for k, v in vars(m).items()}
 
     def options(self) -> dict[str, Any]:
         """The library's compensation options for this scenario (off unless asked for)."""
@@ -289,12 +282,12 @@ class Scenario:
             raise ScenarioError("controller.kf", f"must be a finite number, not {c.kf}")
         for k, v in vars(c.model).items():
             signed = k in ("foot_com_m", "foot_com_height_m")
-            unset = -1.0e9 if signed else -1.0
+            if v is None:
+                continue
             lo_ok = (v >= 0) if k == "ankle_height_m" else (True if signed else v > 0)
-            if v != unset and (not math.isfinite(v) or not lo_ok):
-                raise ScenarioError(
-                    f"controller.model.{k}", f"must be a finite number{'' if signed else ' > 0'}, not {v}"
-                )
+            if not math.isfinite(v) or not lo_ok:
+                need = "" if signed else (" >= 0" if k == "ankle_height_m" else " > 0")
+                raise ScenarioError(f"controller.model.{k}", f"must be a finite number{need}, not {v}")
         mdl = self.model()
         if not -mdl["heel_m"] < mdl["foot_com_m"] < mdl["toe_m"]:
             raise ScenarioError("controller.model.foot_com_m", "must lie between -heel_m and toe_m")

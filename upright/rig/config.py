@@ -142,7 +142,7 @@ def paper_plate_profile() -> list[list[float]]:
     must build K_p/K_f * 0.3 = 75 N s, at a rate e = tau/l that the foot
     caps (a contact lifts beyond |tau| ~ l (M + m) g = 0.65 N m), so in the
     paper's own model (1)-(5) a lift faster than about 7 s unloads the toe
-    or heel (README, 'What we measured').
+    or heel (docs/rig.md, 'What the rig taught us').
     """
     return [[0.0, 0.0], [2.0, 0.0], [12.0, 0.3], [22.0, 0.3], [32.0, 0.0], [42.0, 0.0]]
 
@@ -315,7 +315,7 @@ def fill(obj: Any, data: dict[str, Any], prefix: str) -> Any:
             if isinstance(v, bool) or not isinstance(v, int):
                 raise ConfigError(key, f"must be an integer, not {v!r}")
             setattr(obj, k, v)
-        elif isinstance(cur, float):
+        elif isinstance(cur, float) or (cur is None and "float" in str(fields[k].type)):  # `float | None`: unset
             if isinstance(v, bool) or not isinstance(v, (int, float)):
                 raise ConfigError(key, f"must be a number, not {v!r}")
             if not math.isfinite(v):  # TOML has inf and nan; no key of ours means them
