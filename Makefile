@@ -399,7 +399,7 @@ SOAK_SEED ?= 1
 soak: $(HIL_DEPS)
 	$(PY) -m upright soak --seconds $(SOAK_S) --seed $(SOAK_SEED) --out out/soak
 
-# Seeded Monte Carlo: the declared robustness envelope (README, "Sweeps and soak"). The
+# Seeded Monte Carlo: the declared robustness envelope (docs/reliability.md, "Sweeps and soak"). The
 # controller keeps the nominal robot as its model; the rig's robot varies around it. Both
 # sweeps take the in-process fast path (dut.link = direct): thousands of runs, and the codec
 # is the default placement's and the link tiers' to exercise.
@@ -460,7 +460,7 @@ BENCH_OUT ?= bench/results.json
 $(BUILD)/bench/pty_echo: bench/host/pty_echo.c
 	@mkdir -p $(@D)
 	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -o $@ $<
-BENCH_DEPS := $(HIL_DEPS) bench-mcu $(BUILD)/mps2/upright_fw_mps2-an386.elf $(BUILD)/microbit/upright_fw_microbit.elf \
+BENCH_DEPS := $(HIL_DEPS) bench-mcu cross-lib $(FW_IMAGES) \
   $(BUILD)/bench/pty_echo
 bench: $(BENCH_DEPS)
 	$(PY) tools/bench.py --out $(BENCH_OUT) $(BENCH_ARGS)

@@ -7,6 +7,8 @@ are shared and noisy). A section fails only when it cannot produce its figure
 disagree).
 
 Sections:
+  sizes flash and RAM of each library variant and each firmware image, as
+        make cross builds them (arm-none-eabi-size; the state structs' sizeof)
   mcu   instructions and stack per control step on the Cortex-M4 and the
         Cortex-M0 by emulation (tools/bench_mcu.py), beside a plain PID step,
         and per firmware tick (CAN and MAVLink)
@@ -24,7 +26,10 @@ Sections:
         run; on a host with vcan, the SIL firmware on the host's vcan0.
         Not in --quick (the guest takes a minute to boot).
 
-Writes bench/results.json (or --out) and prints a table. --quick runs the
+Writes bench/results.json (or --out) and prints a table; --merge keeps the
+sections of an existing results file that this run did not measure (and
+says which were merged when). tools/gen_docs.py renders the documents'
+figures from the file. --quick runs the
 short version (make test checks that it runs and writes valid JSON).
 --check FILE compares this run with a committed results file within each
 figure's noise band and exits 1 on a regression: for developers before a
@@ -90,6 +95,64 @@ def machine_info() -> dict[str, object]:
         "qemu": tool_version(["qemu-system-arm", "--version"]),
         "arm_gcc": tool_version(["arm-none-eabi-gcc", "--version"]),
     }
+
+
+def _sym_size(obj: Path, sym: str) -> int:
+    out = subprocess.run(["arm-none-eabi-nm", "-S", str(obj)], capture_output=True, text=True, check=True).stdout
+    for line in out.splitlines():
+        f = line.split()
+        if len(f) == 4 and f[3] == sym:
+            return int(f[1], 16)
+    raise RuntimeError(f"{obj}: no symbol {sym}")
+
+
+def _size(files: list[Path]) -> tuple[int, int]:
+    """(flash = text + data, RAM = data + bss) summed over the files."""
+    out = subprocess.run(["arm-none-eabi-size", *map(str, files)], capture_output=True, text=True, check=True).stdout
+    flash = ram = 0
+    for line in out.splitlines()[1:]:
+        text, data, bss = (int(x) for x in line.split()[:3])
+        flash, ram = flash + text + data, ram + data + bss
+    return flash, ram
+
+
+def section_sizes(quick: bool) -> dict[str, object]:
+    del quick  # a few calls of arm-none-eabi-size: the same in both modes
+    b = ROOT / "build"
+    lib = [
+        (
+            "Cortex-M0+, fixed point (`libupright_q.a`)",
+            [b / "m0plus" / "libupright_q.a"],
+            "m0plus",
+            "upr_size_controller_q",
+        ),
+        (
+            "Cortex-M4F, float (`upr_f32.o` + common)",
+            [b / "m4" / "lib" / "upr_f32.o", b / "m4" / "lib" / "upr_common.o"],
+            "m4",
+            "upr_size_controller_f32",
+        ),
+        (
+            "Cortex-M4F, fixed point (`upr_q.o` + common)",
+            [b / "m4" / "lib" / "upr_q.o", b / "m4" / "lib" / "upr_common.o"],
+            "m4",
+            "upr_size_controller_q",
+        ),
+    ]
+    images = [
+        ("build/mps2/upright_fw_mps2-an386.elf", "fixed"),
+        ("build/stm32f4/upright_fw_stm32f4.elf", "fixed"),
+        ("build/microbit/upright_fw_microbit.elf", "fixed, Cortex-M0"),
+    ]
+    out: dict[str, object] = {"lib": [], "images": []}
+    for variant, files, core, sym in lib:
+        flash, _ = _size(files)
+        state = _sym_size(b / core / "state_sizes.o", sym)
+        out["lib"].append({"variant": variant, "flash_bytes": flash, "state_bytes": state})  # type: ignore[attr-defined]
+    for rel, variant in images:
+        flash, ram = _size([ROOT / rel])
+        out["images"].append({"image": rel, "variant": variant, "flash_bytes": flash, "ram_bytes": ram})  # type: ignore[attr-defined]
+    return out
 
 
 def section_mcu(quick: bool) -> dict[str, object]:
@@ -457,6 +520,7 @@ def section_profile(quick: bool) -> dict[str, object]:
 
 
 SECTIONS = {
+    "sizes": section_sizes,
     "mcu": section_mcu,
     "rig": section_rig,
     "loops": section_loops,
@@ -634,6 +698,7 @@ def main() -> int:
     ap.add_argument("--out", type=Path, default=ROOT / "bench" / "results.json")
     ap.add_argument("--only", default=",".join(SECTIONS), help=f"comma-separated sections: {', '.join(SECTIONS)}")
     ap.add_argument("--check", type=Path, help="compare with this results file within the noise bands")
+    ap.add_argument("--merge", action="store_true", help="keep the sections of --out that this run does not measure")
     args = ap.parse_args()
     wanted = [s for s in args.only.split(",") if s]
     unknown = [s for s in wanted if s not in SECTIONS]
@@ -657,6 +722,10 @@ def main() -> int:
             res[name] = {"error": f"{type(e).__name__}: {e}"}
             failed.append(name)
         print(f"bench: {name} in {time.monotonic() - t0:.1f} s", file=sys.stderr)
+    if args.merge and args.out.exists():
+        old = json.loads(args.out.read_text())
+        merged = {**old.get("merged", {}), **{name: res["date"] for name in wanted}}
+        res = {**old, **{name: res[name] for name in wanted}, "merged": merged}
     print(table(res))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     tmp = args.out.with_suffix(".json.tmp")

@@ -106,7 +106,7 @@ def test_fault_scenario(name, link, tmp_path):
         bad = [(r["kind"], c) for r in s["faults"] for c in r["checks"] if not c["passed"]]
         assert s["as_expected"] and not bad, (bad, s["phases"], s["outcome"])
         assert s["outcome"] == "completed" and s["ticks"] == round(sc.scenario.duration_s / sc.rig.dt_s)
-        # the figures for the README, as the vcan tier prints them
+        # the figures for docs/reliability.md, as the vcan tier prints them
         steps = [c["measured"] for r in s["faults"] for c in r["checks"] if c["check"].startswith("torque step")]
         counts = {k: v for k, v in s["dut_status"].get("rejects", {}).items()}
         out = Path(__file__).resolve().parents[2] / "build" / "vcan"

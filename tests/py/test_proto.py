@@ -152,10 +152,10 @@ def test_bus_load_with_worst_case_stuffing():
     assert load["bits_per_s"] == pytest.approx((135 + 95) * 1000 + (115 + 135) * 100 + 2 * 115 * 50 + 135)
     assert proto.bus_load(1_000_000)["load"] <= 0.30  # the frame set's goal, at 1 Mbit/s
     assert proto.bus_load(1_000_000)["load"] == pytest.approx(load["load"] / 2)
-    readme = (ROOT / "README.md").read_text()
+    doc = (ROOT / "docs" / "protocol.md").read_text()
     for rate in (500_000, 1_000_000):
         pct = f"{100 * proto.bus_load(rate)['load']:.1f} %"
-        assert pct in readme, f"README must state the bus load {pct} at {rate} bit/s"
+        assert pct in doc, f"docs/protocol.md must state the bus load {pct} at {rate} bit/s"
 
 
 def test_fast_layout_matches_cantools():
@@ -184,15 +184,15 @@ def test_fast_layout_matches_cantools():
 
 
 def test_serial_load_and_baud_rate():
-    """921600 baud carries the 1 kHz loop both ways with room to spare; the README says so."""
+    """921600 baud carries the 1 kHz loop both ways with room to spare; docs/protocol.md says so."""
     assert proto.mav_frame_bytes("UPR_SENSOR_SAMPLE") == 30
     assert proto.mav_frame_bytes("UPR_TORQUE") == 35  # 31 on the real link: a zero tick extension is dropped
     ld = proto.serial_load(921600)
     assert ld["to_node"] < 0.5 and ld["to_host"] < 0.5
     assert proto.serial_load(460800)["to_host"] > 0.6  # half the rate would run at ~70 %
-    readme = (ROOT / "README.md").read_text()
+    doc = (ROOT / "docs" / "protocol.md").read_text()
     for k in ("to_node", "to_host"):
-        assert f"{100 * ld[k]:.1f} %" in readme
+        assert f"{100 * ld[k]:.1f} %" in doc
 
 
 def test_dbc_value_tables_are_the_dialect_enums():
