@@ -252,9 +252,32 @@ def test_summary_is_written_atomically(tmp_path):
     assert (tmp_path / "summary.json").read_text().endswith("}\n")
 
 
-def _fw_processes() -> set:
-    out = subprocess.run(["pgrep", "-f", "upright_fw_host"], capture_output=True, text=True).stdout
-    return set(out.split())
+def _fw_children(p: subprocess.Popen) -> set:
+    """The SIL firmware processes the run `p` started (its descendants):
+    not every upright_fw_host on the machine, which another tier running
+    beside this one may own."""
+    import psutil
+
+    try:
+        kids = psutil.Process(p.pid).children(recursive=True)
+    except psutil.NoSuchProcess:
+        return set()
+    out = set()
+    for c in kids:
+        try:
+            if "upright_fw_host" in " ".join(c.cmdline()):
+                out.add(c)
+        except psutil.NoSuchProcess:
+            pass
+    return out
+
+
+def _alive(procs: set) -> set:
+    """Those of procs still running (a process object compares its pid and
+    start time, so a reused pid is not mistaken for it)."""
+    import psutil
+
+    return {c for c in procs if c.is_running() and c.status() != psutil.STATUS_ZOMBIE}
 
 
 def _sigint_default() -> None:
@@ -270,7 +293,6 @@ def _sigint_default() -> None:
 def test_ctrl_c_stops_cleanly_and_leaves_no_process(tmp_path, after_s):
     """SIGINT while the firmware starts, while it is armed, and mid-run: exit
     130, no process left, and a summary that says interrupted."""
-    before = _fw_processes()
     p = subprocess.Popen(
         [
             PY,
@@ -292,15 +314,18 @@ def test_ctrl_c_stops_cleanly_and_leaves_no_process(tmp_path, after_s):
         preexec_fn=_sigint_default,
     )
     deadline = time.monotonic() + 20
-    while not (_fw_processes() - before) and time.monotonic() < deadline:
+    started: set = set()
+    while not started and time.monotonic() < deadline:
+        started = _fw_children(p)
         time.sleep(0.1)
-    assert _fw_processes() - before, "the firmware never started"
+    assert started, "the firmware never started"
     time.sleep(after_s)
+    started |= _fw_children(p)
     p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=20)
     assert p.returncode == 130, err
     time.sleep(0.2)
-    assert not (_fw_processes() - before), "a firmware process was left behind"
+    assert not _alive(started), "a firmware process was left behind"
     s = json.loads((tmp_path / "summary.json").read_text())
     assert s["interrupted"] and s["abort_reason"] == "interrupted" and s["outcome"] == "aborted"
     if after_s >= 1.0:

@@ -8,9 +8,17 @@ from upright.hil import cli, tune
 from upright.hil import scenario as scn
 
 
-def test_tuned_gains_keep_their_margins_and_beat_the_papers():
+@pytest.fixture(scope="module")
+def paper_tuned():
+    """One tune of the paper's experiment (a few seconds of the reference
+    model), shared by the tests that judge it."""
     sc = scn.load("paper_slope")
     best, own = tune.tune(sc, margin=0.25)
+    return sc, best, own
+
+
+def test_tuned_gains_keep_their_margins_and_beat_the_papers(paper_tuned):
+    _, best, own = paper_tuned
     m = upright_lib.gain_check(best.kp, best.kd, best.kf)  # the library's check, not the tuner's
     assert m.ok
     assert best.kp >= 1.25 * 0.62 * 0.275 * 9.81  # (18) with its margin
@@ -19,9 +27,8 @@ def test_tuned_gains_keep_their_margins_and_beat_the_papers():
     assert best.max_tau_nm <= 0.8 * 0.06 * 1.11 * 9.81 and best.min_load_n >= 0.4
 
 
-def test_verified_on_the_rig(tmp_path):
-    sc = scn.load("paper_slope")
-    best, own = tune.tune(sc)
+def test_verified_on_the_rig(paper_tuned, tmp_path):
+    sc, best, own = paper_tuned
     v_best = tune.verify(sc, best, tmp_path / "t")
     v_own = tune.verify(sc, own, tmp_path / "o")
     assert v_best["passed"] and not v_best["fell"]

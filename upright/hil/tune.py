@@ -219,7 +219,8 @@ def write_scenario(path: str | Path, sc: scn.Scenario, src: str, ch: Choice) -> 
 
 
 def verify(sc: scn.Scenario, ch: Choice, out_dir: str | Path) -> dict[str, Any]:
-    """Run the scenario on the Box2D rig in-process with these gains; per
+    """Run the scenario on the Box2D rig in-process (the library called
+    directly) with these gains; per
     phase of constant plate, the final |theta - theta_f| and how long after
     the phase began theta stayed within 0.01 rad of theta_f for good."""
 
@@ -227,7 +228,14 @@ def verify(sc: scn.Scenario, ch: Choice, out_dir: str | Path) -> dict[str, Any]:
 
     sc2 = scn.load(
         sc.source if sc.source != "<defaults>" else "paper_slope",
-        {"controller.kp": ch.kp, "controller.kd": ch.kd, "controller.kf": ch.kf, "dut.kind": "inproc"},
+        # the control law on the rig: the library called, no frames (the codec is the link tiers' subject)
+        {
+            "controller.kp": ch.kp,
+            "controller.kd": ch.kd,
+            "controller.kf": ch.kf,
+            "dut.kind": "inproc",
+            "dut.link": "direct",
+        },
     )
     arrays: dict[str, Any] = {}
     s = runner.run(sc2, Path(out_dir), progress=False, figure=False, arrays=arrays)
