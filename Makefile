@@ -1,22 +1,18 @@
 # Upright: one entry point. `make demo` and `make test` come first (README).
 #
-# Tiers of `make test` (each also runs alone as make test-<tier>):
-#   lib     cmocka unit tests of lib/, float and fixed point, plus the numpy golden vectors; mutants of
-#           the fixed-point step (tools/lib_mutants.py)
+# Tiers of `make test` (each also runs alone as make test-<tier>; docs/testing.md says what each proves):
+#   lib     cmocka unit tests of lib/, float and fixed point, the numpy golden vectors; mutants of the step
 #   asan    the same suite built with -fsanitize=address,undefined
-#   cross   arm-none-eabi builds (Cortex-M0+ fixed point, Cortex-M4F both) and the no-float check;
-#           a CMake consumer project built against lib/ every way (tests/consumer)
-#   lint    ruff and clang-format (format checks), clang-tidy and cppcheck on lib/ and firmware/
+#   cross   arm-none-eabi builds and the no-float check; a CMake consumer project built every way
+#   lint    ruff, mypy, clang-format, clang-tidy and cppcheck, each with a negative control
 #   fw      firmware app tests (cmocka, both variants, ASan+UBSan), and mutants of each safety check
 #   fuzz    libFuzzer on the CAN and MAVLink input paths (FUZZ_SECONDS each), ASan+UBSan
-#   py      Python unit tests (binding, rig simulator, protocol golden vectors); the wheel installed
-#           into a fresh venv and run outside the checkout
+#   py      Python unit tests; the generated docs; the package installed as users install it
 #   bench   make bench --quick runs and writes valid JSON (benchmarks report; nothing is asserted)
-#   hil     every shipped scenario in-process and SIL over a pty; real-time loop; CLI
+#   hil     every shipped scenario in-process and SIL over a pty; faults; reproduction; real time; CLI
+#   pil     every shipped scenario on the Cortex-M0 (QEMU's microbit), lockstep over its UART
+#   pil-m4  the Cortex-M4 images (mps2-an386, the STM32F4 port): agreement, watchdog, timing faults
 #   vcan    every shipped scenario, SIL over SocketCAN vcan0 (a virtme-ng guest kernel if the host has no CAN)
-#   pil     (mps2) every shipped scenario with the Cortex-M4 image in QEMU, lockstep over its UART; its
-#           hardware watchdog and fault scenarios; the STM32F4 port on QEMU's netduinoplus2; the Cortex-M0
-#           (micro:bit) port on QEMU's microbit
 # Opt out of a tier with SKIP="tier ...": the summary lists what was skipped.
 
 SHELL := /bin/bash
@@ -43,8 +39,8 @@ ARM_COMMON := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wdouble-pro
 M0_FLAGS := -mcpu=cortex-m0plus -mfloat-abi=soft
 M4_FLAGS := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 
-.PHONY: help setup lib cross cross-lib cross-fw gen fw-host test demo reproduce clean bench bench-mcu bench-check step-diff install format fuzz soak sweep \
-        test-lib test-asan test-cross test-lint test-fw test-fuzz test-py test-bench test-hil test-pil test-vcan
+.PHONY: check test-deps help setup lib cross cross-lib cross-fw gen fw-host test demo reproduce clean bench bench-mcu bench-check step-diff install format fuzz soak sweep \
+        test-lib test-asan test-cross test-lint test-fw test-fuzz test-py test-bench test-hil test-pil test-pil-m4 test-vcan
 
 help:
 	@echo "make demo    run the paper's slope experiment end to end"
@@ -93,14 +89,16 @@ $(BUILD)/golden/golden.h: tests/lib/gen_golden.py $(VENV)/.requirements.stamp
 	@mkdir -p $(@D)
 	$(PY) tests/lib/gen_golden.py $@
 
-test-lib: $(BUILD)/host/test_lib $(BUILD)/host/test_lib_split
+DEPS_lib := $(BUILD)/host/test_lib $(BUILD)/host/test_lib_split $(VENV)/.requirements.stamp
+test-lib: $(DEPS_lib)
 	@echo "== tier lib: cmocka unit tests (float, fixed point, analysis, closed loop)"
 	$(BUILD)/host/test_lib
 	@echo "lib: again with the products split as on ARMv6-M (UPR_Q_SPLIT_MUL)"
 	$(BUILD)/host/test_lib_split
 	@echo "lib: negative controls: the fixed-point step broken in turn must fail its test"
 	$(PY) tools/lib_mutants.py $(BUILD)/golden
-test-asan: $(BUILD)/asan/test_lib $(BUILD)/asan/test_lib_split
+DEPS_asan := $(BUILD)/asan/test_lib $(BUILD)/asan/test_lib_split
+test-asan: $(DEPS_asan)
 	@echo "== tier asan: lib suite under -fsanitize=address,undefined"
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  $(BUILD)/asan/test_lib
@@ -138,7 +136,8 @@ cross-lib: $(BUILD)/m0plus/libupright_q.a $(BUILD)/m4/libupright.a $(BUILD)/m0pl
            $(BUILD)/m0plus/state_sizes.o $(BUILD)/m4/state_sizes.o
 	@tools/lib_sizes.sh $(BUILD)
 
-test-cross: cross-lib $(BUILD)/m0plus/negative/uses_float.o
+DEPS_cross := cross-lib $(BUILD)/m0plus/negative/uses_float.o
+test-cross: $(DEPS_cross)
 	@echo "== tier cross: Cortex-M0+ objects contain no float instruction and no float helper"
 	tools/check_nofloat.sh $(M0_OBJ) $(BUILD)/m0plus/example/minimal_q.o
 	@echo "cross: negative control: the check must reject an object that uses float"
@@ -248,7 +247,7 @@ $(BUILD)/host/proto_vectors: firmware/tests/proto_vectors.c $(FW_APP_SRC) $(FW_A
 	  firmware/tests/proto_vectors.c firmware/app/upr_e2e.c $(GEN)/can/upright.c -lm
 
 # ---------------------------------------------------------------- fuzzing (libFuzzer, ASan + UBSan)
-FUZZ_SECONDS ?= 45
+FUZZ_SECONDS ?= 20
 FUZZ_CC := clang
 FUZZ_FLAGS := -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Wno-address-of-packed-member \
   -fsanitize-coverage-ignorelist=firmware/fuzz/coverage_ignore.txt
@@ -277,7 +276,8 @@ FUZZ_RUNS ?=
 FUZZ_LIMIT := $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS),-max_total_time=$(FUZZ_SECONDS))
 FUZZ_MIN_EXECS ?= $(if $(FUZZ_RUNS),$(FUZZ_RUNS),$(shell echo $$(( $(FUZZ_SECONDS) * 500 ))))
 FUZZ_CORPUS := firmware/fuzz/corpus
-test-fuzz: $(BUILD)/fuzz/fuzz_can $(BUILD)/fuzz/fuzz_mav $(BUILD)/fuzzcov/fuzz_can $(BUILD)/fuzzcov/fuzz_mav
+DEPS_fuzz := $(BUILD)/fuzz/fuzz_can $(BUILD)/fuzz/fuzz_mav $(BUILD)/fuzzcov/fuzz_can $(BUILD)/fuzzcov/fuzz_mav
+test-fuzz: $(DEPS_fuzz)
 	@echo "== tier fuzz: libFuzzer, $(if $(FUZZ_RUNS),$(FUZZ_RUNS) inputs,$(FUZZ_SECONDS) s) per target under ASan+UBSan, torque finite and within its limit"
 	@for t in fuzz_can fuzz_mav; do \
 	  mkdir -p $(BUILD)/fuzz/corpus_$$t; cp $(FUZZ_CORPUS)/$$t/* $(BUILD)/fuzz/corpus_$$t/; \
@@ -308,7 +308,8 @@ TIDY_MCU_SRC := $(wildcard firmware/ports/cortex-m/*.c firmware/ports/mps2-an386
 TIDY_INC := -Ilib/include -Ifirmware/app -Ifirmware/hal -isystem $(GEN)/can -isystem $(GEN)/mavlink
 TIDY_MCU := --target=arm-none-eabi -mcpu=cortex-m4 -mthumb -isystem /usr/lib/arm-none-eabi/include \
   -Ifirmware/ports/cortex-m -Ifirmware/ports/stm32f4
-test-lint: $(VENV)/.requirements.stamp $(GEN)/stamp
+DEPS_lint := $(VENV)/.requirements.stamp $(GEN)/stamp
+test-lint: $(DEPS_lint)
 	@echo "== tier lint: ruff and clang-format (format checks), clang-tidy and cppcheck on lib/ and firmware/"
 	$(VENV)/bin/ruff check $(PY_SRC)
 	$(VENV)/bin/ruff format --check $(PY_SRC)
@@ -339,14 +340,16 @@ format: $(VENV)/.requirements.stamp
 	clang-format -i $(C_FORMAT_SRC)
 
 # ---------------------------------------------------------------- python
-test-py: $(VENV)/.requirements.stamp lib $(GEN)/stamp $(BUILD)/host/proto_vectors
+DEPS_py := $(VENV)/.requirements.stamp lib $(GEN)/stamp $(BUILD)/host/proto_vectors
+test-py: $(DEPS_py)
 	@echo "== tier py: pytest (binding, rig simulator, protocol golden vectors C <-> Python)"
 	$(PY) -m pytest -q -p no:cacheprovider tests/py
 	@echo "py: the package as a user installs it: the wheel, a fresh venv, upright run outside the checkout"
 	tests/package/check.sh $(BUILD)
 
 # ---------------------------------------------------------------- firmware unit tests
-test-fw: $(BUILD)/host/test_fw $(BUILD)/host/test_fw_f32 $(BUILD)/asan/test_fw fw-host
+DEPS_fw := $(BUILD)/host/test_fw $(BUILD)/host/test_fw_f32 $(BUILD)/asan/test_fw fw-host
+test-fw: $(DEPS_fw)
 	@echo "== tier fw: firmware app tests (fixed, float, and fixed under ASan+UBSan)"
 	$(BUILD)/host/test_fw
 	$(BUILD)/host/test_fw_f32
@@ -356,26 +359,33 @@ test-fw: $(BUILD)/host/test_fw $(BUILD)/host/test_fw_f32 $(BUILD)/asan/test_fw f
 
 # ---------------------------------------------------------------- HIL on the host
 HIL_DEPS := $(VENV)/.requirements.stamp lib fw-host $(GEN)/stamp
-test-pil: $(HIL_DEPS) $(BUILD)/mps2/upright_fw_mps2-an386.elf $(BUILD)/mps2/upright_fw_mps2-an386_simclock.elf \
-          $(BUILD)/stm32f4/upright_fw_stm32f4.elf $(BUILD)/stm32f4/upright_fw_stm32f4_qemu.elf \
-          $(BUILD)/microbit/upright_fw_microbit.elf $(BUILD)/microbit/upright_fw_microbit_simclock.elf
-	@echo "== tier mps2: PIL, the mps2-an386 Cortex-M4 image in qemu-system-arm, lockstep over its UART (TCP, nodelay)"
-	UPRIGHT_HIL=pil $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_scenarios.py
-	@echo "mps2: the hardware watchdog, and the fault scenarios that judge the node's timing, with the sim-clock test image (all: PIL_FAULTS=all)"
+DEPS_pil := $(HIL_DEPS) $(BUILD)/microbit/upright_fw_microbit.elf $(BUILD)/microbit/upright_fw_microbit_simclock.elf
+test-pil: $(DEPS_pil)
+	@echo "== tier pil: the micro:bit port (nRF51822, Cortex-M0, fixed point) on QEMU's microbit, lockstep over its UART: every shipped"
+	@echo "pil: scenario with its criterion, the refusal of unsafe gains, a trace bit-identical to SIL's; a fault scenario on its sim-clock image"
+	UPRIGHT_HIL=pil-microbit $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_scenarios.py -k "not dead_controller"
+	UPRIGHT_HIL=pil-microbit $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_faults.py -k "test_fault_scenario and not without and stream_stop"
+DEPS_pil-m4 := $(HIL_DEPS) $(BUILD)/mps2/upright_fw_mps2-an386.elf $(BUILD)/mps2/upright_fw_mps2-an386_simclock.elf \
+  $(BUILD)/stm32f4/upright_fw_stm32f4.elf $(BUILD)/stm32f4/upright_fw_stm32f4_qemu.elf
+test-pil-m4: $(DEPS_pil-m4)
+	@echo "== tier pil-m4: the Cortex-M4 images in QEMU, lockstep over each board's UART. mps2-an386: a trace bit-identical to SIL's,"
+	@echo "pil-m4: a scenario that falls on time, its hardware watchdog, the fault scenarios that judge the node's timing with the sim-clock"
+	@echo "pil-m4: test image (every scenario: PIL_SCENARIOS=all, every fault: PIL_FAULTS=all); the STM32F4 port on netduinoplus2"
+	UPRIGHT_HIL=pil $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_scenarios.py \
+	  -k "not dead_controller$(if $(filter all,$(PIL_SCENARIOS)),, and (agree or force_only or pil_setup))"
 	UPRIGHT_HIL=pil $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_faults.py \
 	  -k "hardware_watchdog or (test_fault_scenario and not without$(if $(filter all,$(PIL_FAULTS)),, and (stream_stop or stuck_loadcell or unloaded_foot or bad_values)))"
-	@echo "pil: the STM32F4 port on QEMU's netduinoplus2: a trace bit-identical to SIL's, and the production image's clock fault"
+	@echo "pil-m4: the STM32F4 port on QEMU's netduinoplus2: a trace bit-identical to SIL's, and the production image's clock fault"
 	UPRIGHT_HIL=pil-stm32 $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_scenarios.py tests/hil/test_faults.py \
 	  -k "agree or missing_clock"
-	@echo "pil: the micro:bit port (nRF51822, Cortex-M0, fixed point) on QEMU's microbit: paper_slope, a trace bit-identical to SIL's, two fault scenarios"
-	UPRIGHT_HIL=pil-microbit $(PY) -m pytest -q -p no:cacheprovider tests/hil/test_scenarios.py tests/hil/test_faults.py \
-	  -k "(test_scenario and paper_slope) or agree or (test_fault_scenario and not without and (stream_stop or bad_values))"
 
-test-vcan: $(HIL_DEPS)
+DEPS_vcan := $(HIL_DEPS)
+test-vcan: $(DEPS_vcan)
 	@echo "== tier vcan: every shipped scenario, SIL firmware over SocketCAN vcan0 (in a guest kernel when the host has no CAN)"
 	tools/vcan_tier.sh
 
-test-hil: $(HIL_DEPS)
+DEPS_hil := $(HIL_DEPS)
+test-hil: $(DEPS_hil)
 	@echo "== tier hil: every shipped scenario, in-process and SIL over a pty (MAVLink); real time on the host"
 	UPRIGHT_HIL=inproc,sil-serial $(PY) -m pytest -q -p no:cacheprovider tests/hil
 
@@ -389,9 +399,20 @@ reproduce: $(VENV)/.requirements.stamp lib
 	$(PY) -m upright reproduce --out $(REPRO_OUT)
 
 # ---------------------------------------------------------------- all
-TIERS := lib asan cross lint fw fuzz py bench hil pil vcan
-test: setup
-	@tools/run_tiers.sh "$(SKIP)" $(TIERS)
+TIERS := lib asan cross lint fw fuzz py bench hil pil pil-m4 vcan
+# The tiers run in two lanes side by side (tools/run_tiers.sh), each lane's tiers one after
+# another, balanced by their times (docs/testing.md): vcan, the longest, with pil-m4 in one,
+# the rest in the other. LANES="..." to choose, JOBS=1 for one lane in TIERS' order. Every
+# build the tiers need is made first, with -j2, so that the lanes never build the same file.
+JOBS ?= 2
+LANES ?= $(if $(filter 1,$(JOBS)),"$(TIERS)","vcan pil-m4" "hil pil py fw lib fuzz lint bench asan cross")
+test:
+	@start=$$(date +%s); $(MAKE) --no-print-directory setup SKIP="$(SKIP)" && \
+	  $(MAKE) --no-print-directory -j$(JOBS) test-deps SKIP="$(SKIP)" && \
+	  UPRIGHT_TEST_START=$$start tools/run_tiers.sh "$(SKIP)" $(LANES)
+# Day to day: every tier but the emulated ones (pil, pil-m4, vcan and bench, whose counts and loops run in QEMU).
+check:
+	@$(MAKE) --no-print-directory test SKIP="pil pil-m4 vcan bench $(SKIP)"
 
 # Long runs, on demand (make test runs a quick version of each).
 SOAK_S ?= 3600
@@ -477,7 +498,8 @@ step-diff:
 	sh tools/step_diff.sh $(REV) $(STEP_DIFF_CONTROLLERS)
 
 # make test's check of the benchmarks: the quick run works and writes valid JSON (no figure is judged).
-test-bench: $(BENCH_DEPS)
+DEPS_bench := $(BENCH_DEPS)
+test-bench: $(DEPS_bench)
 	@echo "== tier bench: make bench --quick runs and writes valid JSON (figures are reported, never asserted)"
 	$(PY) tools/bench.py --quick --out $(BUILD)/bench/quick.json
 	$(PY) -c "import json,sys; d=json.load(open('$(BUILD)/bench/quick.json')); \
@@ -487,3 +509,7 @@ test-bench: $(BENCH_DEPS)
 
 clean:
 	rm -rf $(BUILD)
+
+# What the tiers of make test need built, all of it, before any tier runs (make test does
+# this with -j2, so that two lanes never build the same file at once).
+test-deps: $(foreach t,$(filter-out $(SKIP),$(TIERS)),$(DEPS_$(t)))

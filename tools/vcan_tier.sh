@@ -20,8 +20,9 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 tests=(tests/hil/test_scenarios.py tests/hil/test_faults.py::test_fault_scenario
   tests/hil/test_faults.py::test_fault_scenario_fails_on_a_node_without_the_check)
+# The in-process negative controls of test_scenarios.py take no link: the hil tier runs them.
 # VCAN_K="expr": only the tests pytest -k selects (a developer's shortcut; make test runs all)
-[ -n "${VCAN_K:-}" ] && tests+=(-k "$VCAN_K")
+tests+=(-k "not dead_controller${VCAN_K:+ and ($VCAN_K)}")
 rm -f build/vcan/*.json # the figures printed at the end are this run's
 if ip link show vcan0 >/dev/null 2>&1 || { [ "$(id -u)" = 0 ] && modprobe vcan 2>/dev/null && ip link add dev vcan0 type vcan 2>/dev/null && ip link set up vcan0; }; then
   echo "vcan: host kernel has vcan0: SIL firmware and harness on the host"
@@ -47,9 +48,12 @@ port1=$(free_port)
 out=$(mktemp -d /tmp/upright-vcan.XXXXXX)
 echo "vcan: the host kernel has no CAN: booting $kernel under virtme-ng (TCG); vcan0 and vcan1 in the guest, bridges on 127.0.0.1:$port and :$port1 (the sim-clock node)"
 export PATH="$PWD/.venv/bin:$PATH"
+# One vCPU (VCAN_CPUS): the bridge and the firmware then share it, and each tick's wake-ups stay
+# on one emulated CPU; with two, the same scenario ran 1.65x slower here (cross-vCPU wake-ups
+# under TCG, side by side on this machine: push_recovery's 30 s in 130 s against 79 s).
 # setsid: vng, virtme-run and QEMU in a process group of their own, which the
 # cleanup ends whole (killing vng alone once left QEMU running for an hour)
-setsid vng --run "$kernel" --disable-kvm --cpus 2 --memory 1G --rwdir="$out" \
+setsid vng --run "$kernel" --disable-kvm --cpus "${VCAN_CPUS:-1}" --memory 1G --rwdir="$out" \
   --qemu-opts="-device virtio-serial-pci -chardev socket,id=uprcan,host=127.0.0.1,port=$port,server=on,wait=off,nodelay=on -device virtserialport,chardev=uprcan,name=upr.can -chardev socket,id=uprcan1,host=127.0.0.1,port=$port1,server=on,wait=off,nodelay=on -device virtserialport,chardev=uprcan1,name=upr.can1" \
   --exec "tools/vcan_guest.sh $out" > "$out/console.log" 2>&1 &
 vng_pid=$!
