@@ -245,7 +245,7 @@ def test_silent_boot_stays_idle_with_zero_torque(tmp_path):
     """Check 2: a node that never hears a sample stays IDLE with exactly zero
     torque, through 2 s of ticks and repeated ARMs."""
     from upright.hil import proto
-    from upright.hil.dut import SilDut
+    from upright.hil.dut.sil import SilDut
     from upright.rig.rig import Rig
 
     sc = scn.from_dict({"dut": {"kind": "sil"}, "transport": {"kind": "serial"}, "scenario": {"duration_s": 2.0}})
@@ -277,7 +277,7 @@ def test_pil_hardware_watchdog_zeroes_torque_when_the_loop_blocks(tmp_path):
     import time
 
     from upright.hil import proto
-    from upright.hil.dut import PilDut
+    from upright.hil.dut.pil import PilDut
     from upright.rig.rig import Rig
 
     sc = scn.from_dict(
@@ -325,11 +325,11 @@ def test_stm32_production_image_faults_on_a_missing_clock_instead_of_hanging(tmp
     import time
 
     from upright.hil import proto
-    from upright.hil.dut import ROOT, _free_port, _terminate
+    from upright.hil.dut.process import ROOT, free_port, terminate
     from upright.hil.transports import MavlinkTransport, TcpStream
 
     image = ROOT / "build" / "stm32f4" / "upright_fw_stm32f4.elf"
-    port = _free_port()
+    port = free_port()
     qemu = subprocess.Popen(
         [
             shutil.which("qemu-system-arm"),
@@ -367,7 +367,7 @@ def test_stm32_production_image_faults_on_a_missing_clock_instead_of_hanging(tmp
         assert any("CLEAR refused: port: HSE crystal never ready" in t for t in link.texts), link.texts
         link.close()
     finally:
-        _terminate(qemu)
+        terminate(qemu)
 
 
 @needs_sil

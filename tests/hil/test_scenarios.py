@@ -164,7 +164,7 @@ def test_a_pil_setup_that_fails_leaves_no_emulator(link, tmp_path, monkeypatch):
     emulator keeps running behind a run that died."""
     import psutil
 
-    from upright.hil import dut as dut_mod
+    from upright.hil.dut import pil as pil_mod
 
     if not link.startswith("pil"):
         pytest.skip(f"a QEMU board: pil placements, not {link}")
@@ -172,7 +172,7 @@ def test_a_pil_setup_that_fails_leaves_no_emulator(link, tmp_path, monkeypatch):
     def broken(*args, **kwargs):
         raise RuntimeError("injected: the harness failed during the push")
 
-    monkeypatch.setattr(dut_mod, "push_params", broken)
+    monkeypatch.setattr(pil_mod, "push_params", broken)
     sc = scn.load("push_recovery", {**overrides(link), "scenario.duration_s": 1.0})
     with pytest.raises(RuntimeError, match="injected"):
         runner.run(sc, tmp_path, progress=False, figure=False)

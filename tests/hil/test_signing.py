@@ -7,7 +7,7 @@ import pytest
 
 from upright.hil import proto, runner
 from upright.hil import scenario as scn
-from upright.hil.dut import SilDut
+from upright.hil.dut.sil import SilDut
 from upright.hil.transports import LinkError
 
 from .conftest import selected

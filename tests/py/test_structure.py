@@ -1,12 +1,14 @@
 """The structure stays one-way and the project stands alone:
 - the library includes nothing but the C standard headers and its own;
 - the rig (upright.rig) imports nothing from the harness (upright.hil);
+- no import cycle anywhere in the package, read from the code's imports;
 - the package installs one top-level name, `upright`;
 - no file points outside the repository."""
 
 import ast
 import re
 import subprocess
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -40,6 +42,93 @@ def imports_of(path: Path) -> set[str]:
             out.add(mod)
             out.update(f"{mod}.{a.name}" for a in node.names)  # `from pkg import module`
     return out
+
+
+def module_name(path: Path) -> str:
+    rel = path.relative_to(ROOT).with_suffix("")
+    parts = rel.parts[:-1] if rel.name == "__init__" else rel.parts
+    return ".".join(parts)
+
+
+def import_graph(top: Path) -> dict[str, set[str]]:
+    """module -> the modules of the same tree it imports, at any depth of the
+    code (a function's import closes a cycle as surely as the file's head
+    does). `from pkg import name` is an edge to pkg.name where that is a
+    module, else to pkg."""
+    files = {module_name(f): f for f in top.rglob("*.py")}
+    graph: dict[str, set[str]] = {}
+    for mod, f in files.items():
+        package = mod.split(".") if f.name == "__init__.py" else mod.split(".")[:-1]
+        edges = set()
+        for node in ast.walk(ast.parse(f.read_text())):
+            if isinstance(node, ast.Import):
+                targets = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                base = ".".join(package[: len(package) - (node.level - 1)]) if node.level else ""
+                m = ".".join(x for x in (base, node.module or "") if x)
+                targets = [f"{m}.{a.name}" if f"{m}.{a.name}" in files else m for a in node.names]
+            else:
+                continue
+            edges.update(x for x in targets if x in files and x != mod)
+        graph[mod] = edges
+    return graph
+
+
+def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components of more than one module (Tarjan)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on: set[str] = set()
+    out: list[list[str]] = []
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in sorted(graph.get(v, ())):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return out
+
+
+def test_no_import_cycle_in_the_package():
+    found = cycles(import_graph(ROOT / "upright"))
+    assert not found, f"import cycles: {found}"
+
+
+def test_the_cycle_check_finds_a_cycle(tmp_path, monkeypatch):
+    """Negative control: the check above, on a copy of the package with the
+    cycle this layout removed put back (the in-process DUT importing the
+    placements' registry, which imports it), must find it."""
+    import shutil
+
+    copy = tmp_path / "upright"
+    shutil.copytree(ROOT / "upright", copy, ignore=shutil.ignore_patterns("__pycache__", "*.so", "_schema"))
+    monkeypatch.setattr(sys.modules[__name__], "ROOT", tmp_path)
+    assert not cycles(import_graph(copy))
+    reg = copy / "hil" / "dut" / "__init__.py"
+    reg.write_text(reg.read_text() + "\nfrom .inproc import InprocDut  # noqa\n")
+    inproc = copy / "hil" / "dut" / "inproc.py"
+    inproc.write_text(inproc.read_text() + "\nfrom . import make_dut  # noqa\n")
+    assert cycles(import_graph(copy)) == [["upright.hil.dut", "upright.hil.dut.inproc"]]
 
 
 def test_the_rig_imports_nothing_from_the_harness():

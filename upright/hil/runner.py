@@ -30,7 +30,7 @@ from upright.rig.rig import Rig
 from . import faults as fl
 from . import proto
 from .dut import Dut, make_dut, param_in_force
-from .inproc import InprocDut
+from .dut.base import restart_hook
 from .scenario import Scenario, to_dict
 from .transports import DutExited, LinkError, MavlinkTransport, Reply, Transport
 
@@ -332,7 +332,7 @@ def run(
         rig = Rig(cfg, theta0_rad=sc.scenario.theta0_rad)
         with make_dut(sc, rig, out) as dut:
             try:
-                idx = 0 if isinstance(dut, InprocDut) else _arm(dut, rig, sc, sc.dut.timeout_s)
+                idx = _arm(dut, rig, sc, sc.dut.timeout_s) if dut.needs_arming else 0
                 t_loop = time.monotonic()
                 try:
                     _loop(st, dut, rig, idx, progress)
@@ -441,13 +441,12 @@ def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> 
     sc, dt = st.sc, st.dt
     n = int(round(sc.scenario.duration_s / dt))
     realtime = sc.scenario.loop == "realtime"
-    inproc = isinstance(dut, InprocDut)
     link = dut.link  # None: an in-process DUT with dut.link = "direct" (the library called, no frames)
     timeout = sc.dut.timeout_s
     prog = Progress(
         n,
         (sc.scenario.duration_s > 3.0) if progress is None else progress,
-        f"upright {sc.scenario.name} ({sc.dut.kind}, {sc.dut.link if inproc else sc.transport.kind})",
+        f"upright {sc.scenario.name} ({sc.dut.kind}, {sc.dut.link if sc.dut.kind == 'inproc' else sc.transport.kind})",
     )
     pending: collections.deque[Any] = collections.deque()  # (sample index, send time) awaiting a reply
     tau = 0.0
@@ -456,11 +455,11 @@ def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> 
     delay = int(round(sc.rig.sensor_delay_s / dt))
     queue: collections.deque[Any] = collections.deque(maxlen=delay + 1)
     inj = (
-        fl.Injector(sc.faults, dt, sc.scenario.seed, rig, on_reset=getattr(dut, "restart", None)) if sc.faults else None
+        fl.Injector(sc.faults, dt, sc.scenario.seed, rig, on_reset=restart_hook(dut)) if sc.faults else None
     )
-    if inj is not None and isinstance(dut, InprocDut):
-        dut.controller.input_filter = inj.decoded
-    if inj is not None and link is not None and not inproc:
+    # a DUT that decodes its samples itself takes the faults on its inputs; any other on its frames
+    on_frames = inj is not None and not dut.set_input_filter(inj.decoded) and link is not None
+    if inj is not None and on_frames and link is not None:
         link.tx_filter = inj.frames
         inj.layout = link.frame_layout
     last_r: Reply | None = None  # the last reply: what a held tick reports
@@ -476,7 +475,6 @@ def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> 
             if inj is not None:
                 s_tx = inj.sample(s_tx)
             if link is None:
-                assert isinstance(dut, InprocDut)
                 r = dut.step(idx, s_tx, age_us)
             else:
                 for cmd in cmds:
@@ -589,7 +587,7 @@ def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> 
         prog.update(len(st.trace), force=True)
         if inj is not None:
             st.fault_events = inj.events
-            if not inproc and dut.link is not None:
+            if on_frames and dut.link is not None:
                 dut.link.tx_filter = None
 
 

@@ -1,5 +1,5 @@
 """An in-memory byte stream to a peer in the same process: the in-process
-DUT's link (upright/hil/inproc.py). The harness's MavlinkTransport runs over it
+DUT's link (upright/hil/dut/inproc.py). The harness's MavlinkTransport runs over it
 unchanged, so an in-process run packs and parses every frame with the
 dialect's codec, counts and logs them, as it does over a pty or a UART."""
 

@@ -20,19 +20,16 @@ commands (ARM, CLEAR_FAULT, ...) are ignored.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 from upright import lib as upright_lib
 from upright.rig.rig import Rig, Sample
 
-from . import proto
-from .dut import Dut
-from .scenario import Scenario
-from .transports import LoopbackStream, MavlinkTransport, Reply
-
-Decoded = Callable[[tuple[float, float, float]], tuple[float, float, float]]
+from .. import proto
+from ..scenario import Scenario
+from ..transports import LoopbackStream, MavlinkTransport, Reply
+from .base import Decoded, Dut
 
 
 class InprocController:
@@ -125,6 +122,7 @@ class InprocDut(Dut):
     (dut.link = "mavlink", the default) or called directly ("direct")."""
 
     kind = "inproc"
+    needs_arming = False  # the bare library has no state machine: ACTIVE from its first sample
 
     def __init__(self, sc: Scenario, rig: Rig, out_dir: Path | None = None) -> None:
         self.rig = rig
@@ -137,3 +135,7 @@ class InprocDut(Dut):
         """The direct path: one control step on this sample, no frames."""
         tau, tau_theta, tau_force, flags = self.controller.step(self.rig.decode(sample), age_us)
         return Reply(idx, tau, tau_theta, tau_force, flags, proto.STATE_ACTIVE)
+
+    def set_input_filter(self, f: Decoded | None) -> bool:
+        self.controller.input_filter = f
+        return True

@@ -1,0 +1,135 @@
+"""What a firmware node is told before a run: its parameters, derived from
+the scenario once and pushed as one set, and why a refused set was refused."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+from upright import lib as upright_lib
+from upright.rig.rig import Rig
+
+from .. import params
+from ..scenario import Scenario
+from ..transports import CanTransport, LinkError, MavlinkTransport, Transport, open_stream
+
+
+def param_in_force(sc: Scenario, name: str, derived: float) -> float:
+    """What a node runs with for one parameter: the scenario's `[dut] params`
+    over what the harness derives. The run's checks read their limits through
+    here; firmware_params applies the same rule to the whole set at once."""
+    return float(sc.dut.params.get(name, derived))
+
+
+def firmware_params(sc: Scenario, rig: Rig, sim_clock: bool = False) -> dict[str, Any]:
+    """Parameters the firmware needs for this scenario: gains, limits, the
+    robot it must check Theorem 1 against, and the rig's sensor calibration.
+    sim_clock: the node keeps the harness's time, so its watchdog keeps the
+    scenario's value even in lockstep."""
+    c, r = sc.controller, sc.robot
+    md, opt = sc.model(), sc.options()
+    env = upright_lib.env_magnitude(
+        sc.environment.fx_n, sc.environment.fy_n, md["body_mass_kg"], sc.environment.gravity_mps2
+    )
+    out = {
+        "GAIN_CHECK": 1.0 if c.gain_check and r.passive.kind == "none" else 0.0,
+        # with a passive ankle the harness checks Theorem 1 for the whole ankle (scenario.py): the node
+        # sees only its own part, which in force_only mode has no PD term
+        "KP": c.kp,
+        "KD": c.kd,
+        "KF": c.kf,
+        "THETA_D": c.theta_d_rad,
+        "TAU_LIMIT": c.torque_limit_nm,
+        "RATE_FC": c.rate_cutoff_hz,
+        "THETA_LIMIT": c.theta_limit_rad,
+        "CONTACT_MIN": c.contact_min_n,
+        # In lockstep the harness sets the pace, and a shared or emulated host can pause it
+        # for longer than 20 ms: a node on its own wall clock then gets its watchdog widened
+        # to the harness's silence timeout. A sim-clock node and real-time runs keep the
+        # scenario's watchdog.
+        "WDG_MS": c.watchdog_ms
+        if sc.scenario.loop == "realtime" or sim_clock
+        else max(c.watchdog_ms, 1000.0 * sc.dut.timeout_s),
+        "COMP_ASYM": 1.0 if c.compensate_asymmetry else 0.0,
+        "TOE_M": md["toe_m"],
+        "HEEL_M": md["heel_m"],
+        "FOOT_COM_M": md["foot_com_m"],
+        "FOOT_MASS": md["foot_mass_kg"],
+        "BODY_MASS": md["body_mass_kg"],
+        "BODY_COM": md["body_com_m"],
+        "BODY_INERTIA": md["body_inertia_kgm2"],
+        "ENV_MAX": max(1.0, math.ceil(env * 1000) / 1000),
+        "ENC_CPR": float(r.encoder.counts_per_rev),
+        "LC_NPC": rig.calibration.n_per_count,
+        "LC_ZERO": float(rig.calibration.zero_count),
+        "ANKLE_H": opt["ankle_height_m"],
+        "FOOT_COM_H": opt["foot_com_height_m"],
+        "COMP_SLOPE": 1.0 if opt["compensate_slope"] else 0.0,
+        # A rig whose loadcell noise is below two ADC counts repeats values honestly:
+        # the stuck-value check would call that STALE, so it is off there.
+        "STUCK_N": 100.0 if r.loadcell.noise_n >= 2 * rig.calibration.n_per_count else 0.0,
+    }
+    out.update({k: float(v) for k, v in sc.dut.params.items()})  # [dut] params: the scenario's own word
+    # every other parameter at the table's default: a node flashed with other values
+    # then still runs exactly this scenario
+    table = params.table()
+    unknown = set(out) - {p.name for p in table}
+    if unknown:
+        raise LinkError(f"firmware_params: {sorted(unknown)} are not in firmware/app/upr_params.def")
+    # GAIN_CHECK first: set at launch, the gains that follow are then checked against it
+    order = ["GAIN_CHECK"] + [p.name for p in table if p.name != "GAIN_CHECK"]
+    defaults = {p.name: p.default for p in table}
+    return {k: out.get(k, defaults[k]) for k in order}
+
+
+def open_transport(
+    sc: Scenario, out_dir: Path, device: str | None = None, sim_clock_period_us: int | None = None
+) -> Transport:
+    t = sc.transport
+    if t.kind == "serial":
+        stream = open_stream(device or t.device)
+        log = out_dir / "bus.tlog" if t.log != "none" else None
+        key = bytes.fromhex(t.mav_key) if t.mav_key else None
+        return MavlinkTransport(stream, log, sim_clock_period_us=sim_clock_period_us, key=key)
+    ext = "blf" if t.log == "blf" else "asc"
+    log = out_dir / f"bus.{ext}" if t.log != "none" else None
+    link = CanTransport(t.kind, t.channel, t.bitrate, log, socketcand=t.host, sim_clock_period_us=sim_clock_period_us)
+    link.sync()
+    return link
+
+
+def explain_gains(sc: Scenario) -> str:
+    """Which of Theorem 1's conditions the scenario's gains fail, from the library."""
+    c, r = sc.controller, sc.robot
+    env = upright_lib.env_magnitude(
+        sc.environment.fx_n, sc.environment.fy_n, r.body_mass_kg, sc.environment.gravity_mps2
+    )
+    m = upright_lib.gain_check(
+        c.kp,
+        c.kd,
+        c.kf,
+        max(1.0, env),
+        robot={
+            "body_mass_kg": r.body_mass_kg,
+            "body_com_m": r.body_com_m,
+            "body_inertia_kgm2": r.body_inertia_kgm2,
+            "toe_m": r.toe_m,
+            "heel_m": r.heel_m,
+        },
+    )
+    bad = [
+        name
+        for name, v in (("(18)", m.m18), ("(19)", min(m.m19_upper, m.m19_lower)), ("(20)", m.m20), ("(29)", m.hurwitz))
+        if not v > 0
+    ]
+    return ("the library's gain check fails " + ", ".join(bad)) if bad else "the gains pass Theorem 1"
+
+
+def push_params(link: Transport, sc: Scenario, rig: Rig, sim_clock: bool = False) -> None:
+    """Every parameter as one push (Transport.push_params): the node checks the
+    complete set once, and a push that dies half way changes nothing."""
+    try:
+        link.push_params(firmware_params(sc, rig, sim_clock), timeout_s=sc.dut.timeout_s)
+    except LinkError as e:
+        raise LinkError(f"{e}; {explain_gains(sc)}") from None
