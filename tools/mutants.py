@@ -22,6 +22,17 @@ def run(tag: str, mutants: Sequence[Mutant], copy: Sequence[str], build: Callabl
     """Copy the `copy` directories, apply one mutant, build the tests with
     build(work, exe) (a compiler command line), run them. 0: every mutant
     killed; 1: some survived; 2: a mutant's text is gone or it does not build."""
+    # every site first, so that a file reformatted or moved names each mutant it lost at once
+    lost = [
+        f"{what} ({rel}: {(ROOT / rel).read_text().count(old) if (ROOT / rel).exists() else 'no such file'} matches)"
+        for rel, old, _new, _test, what in mutants
+        if not (ROOT / rel).exists() or (ROOT / rel).read_text().count(old) != 1
+    ]
+    if lost:
+        for x in lost:
+            print(f"{tag}: the text to mutate is not there once: {x}: update the mutant")
+        print(f"{tag}: {len(lost)} of {len(mutants)} mutants lost their site")
+        return 2
     survived = []
     with tempfile.TemporaryDirectory(prefix=f"upr-{tag}-") as tmp:
         for k, (rel, old, new, test, what) in enumerate(mutants):

@@ -1465,7 +1465,7 @@ static void test_free_running_counts_overruns(void **s)
     g_hal.now_us += 3000u; /* the loop was held 3 ms */
     upr_app_poll(&app);
     assert_int_equal(app.health.overruns, 1);
-    assert_true(app.health.max_gap_us >= 3000u);
+    assert_int_equal(app.health.max_gap_us, 3000u); /* the held 3 ms exactly: the fake clock has no jitter */
 }
 
 static void test_mav_sequence_per_sender(void **s)

@@ -32,11 +32,13 @@ def test_steps_match_eq12_16_17(variant, kf):
     assert o.flags == 0
 
 
-@pytest.mark.parametrize("variant", ["float", "fixed"])
-def test_variants_agree_over_a_trajectory(variant):
-    """The binding converts SI to Q formats the way a port would."""
+def test_the_fixed_point_controller_follows_the_float_one_over_a_trajectory():
+    """The binding converts SI to Q formats the way a port would: the
+    fixed-point controller, fed the same trajectory, stays within the
+    inputs' rounding of the float one (an asymmetric foot, so that (30)'s
+    terms are in it too)."""
     f = U.Controller("float", kf=0.02, toe_m=0.08, heel_m=0.04, foot_com_m=0.01)
-    q = U.Controller(variant, kf=0.02, toe_m=0.08, heel_m=0.04, foot_com_m=0.01)
+    q = U.Controller("fixed", kf=0.02, toe_m=0.08, heel_m=0.04, foot_com_m=0.01)
     worst = 0.0
     for k in range(5000):
         th = 0.2 * math.sin(k * 0.003)
