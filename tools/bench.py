@@ -195,7 +195,7 @@ PLACEMENTS = {
 LOOP_SCENARIO = "push_recovery"
 
 
-def _run(overrides: dict) -> dict:
+def _run(overrides: dict, mcap: bool = True) -> dict:
     import tempfile
 
     from upright.hil import runner
@@ -203,7 +203,7 @@ def _run(overrides: dict) -> dict:
 
     sc = scn.load(LOOP_SCENARIO, overrides)
     with tempfile.TemporaryDirectory(prefix="upr-bench-") as d:
-        return runner.run(sc, d, progress=False, figure=False)
+        return runner.run(sc, d, progress=False, figure=False, mcap=mcap)
 
 
 def pty_round_trip(n: int) -> dict[str, float]:
@@ -278,6 +278,21 @@ def section_loops(quick: bool) -> dict[str, object]:
     inproc, direct = out["inproc"], out["inproc-direct"]
     assert isinstance(inproc, dict) and isinstance(direct, dict)
     out["codec_cost_ratio"] = direct["realtime_factor"] / inproc["realtime_factor"]
+    # what run.mcap costs in-process (every placement above writes it, as `upright run` does):
+    # with and without it, alternated, the median of each
+    runs: dict[bool, list[float]] = {True: [], False: []}
+    for _ in range(1 if quick else 3):
+        for mc in (True, False):
+            runs[mc].append(
+                float(_run({**PLACEMENTS["inproc"], "scenario.duration_s": dur}, mcap=mc)["loop_real_time_factor"])
+            )
+    with_mcap, without = statistics.median(runs[True]), statistics.median(runs[False])
+    out["mcap"] = {
+        "inproc_with_mcap": with_mcap,
+        "inproc_without_mcap": without,
+        "cost_ratio": without / with_mcap,
+        "what": "in-process real-time factor without run.mcap over with it (upright run --no-mcap), side by side",
+    }
     return out
 
 
@@ -618,6 +633,12 @@ def table(res: dict[str, object]) -> str:
             f"the pty alone (a C echo, 40 bytes): round trip p50 {pr['p50_us']:.0f} us, "
             f"p99 {pr['p99_us']:.0f} us: it bounds a lockstep loop over a pty at "
             f"{pr['bound_realtime_factor']:.0f}x"
+        )
+    if isinstance(loops, dict) and isinstance(loops.get("mcap"), dict):
+        mc = loops["mcap"]
+        lines.append(
+            f"in-process, run.mcap costs {mc['cost_ratio']:.2f}x: {mc['inproc_with_mcap']:.1f}x real time with it, "
+            f"{mc['inproc_without_mcap']:.1f}x without (--no-mcap), side by side (goal: at most 2x)"
         )
     if isinstance(loops, dict) and isinstance(loops.get("codec_cost_ratio"), float):
         lines.append(

@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from upright.hil import runner
+from upright.hil import record, runner
 from upright.hil import scenario as scn
 from upright.hil.transports import LinkError
 
@@ -43,6 +43,14 @@ def test_scenario(name, link, tmp_path):
         assert abs(s["fell_at_s"] - s["fall_expected_at_s"]) <= 0.25 * s["fall_expected_at_s"]
     assert (tmp_path / "fig5.png").stat().st_size > 10000
     assert (tmp_path / "trace.csv").exists()
+    # run.mcap, read back with its CRCs: a tick a trace message, every frame of the link in it
+    rb = record.read_back(tmp_path / "run.mcap")
+    assert len(rb.messages[record.TRACE_TOPIC]) == s["ticks"]
+    if link in CAN_LINKS:
+        frames = rb.messages[record.CAN_TOPIC]
+        assert len(frames) >= s["ticks"] and not [m for _, m in frames if m["rejected"]]  # each decodes by the DBC
+    else:
+        assert len(rb.messages[record.MAV_TOPIC]) == f["sent"] + f["received"]
     if link.startswith("sil") or link in ("pil", "inproc"):
         logs = list(tmp_path.glob("bus.*"))
         assert logs and logs[0].stat().st_size > 0

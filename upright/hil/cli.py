@@ -5,6 +5,7 @@ upright scenarios
 upright report DIR
 upright reproduce [--out DIR] [--quick] [--jobs N] [--defect KIND] [--only ID ...]
 upright tune --config FILE.toml [--margin M] [--step RAD] [--write OUT.toml] [--no-verify]
+upright export DIR   (run.mcap from a run directory recorded without it)
 """
 
 from __future__ import annotations
@@ -49,6 +50,8 @@ def _print_summary(s: dict[str, Any], out: Path) -> None:
         )
     print(f"summary    {out / 'summary.json'}")
     print(f"figure     {out / 'fig5.png'}")
+    if (out / "run.mcap").exists():
+        print(f"mcap       {out / 'run.mcap'}  (Foxglove, PlotJuggler: docs/foxglove.md)")
 
 
 def _parse_set(items: list[Any]) -> dict[str, Any]:
@@ -151,9 +154,12 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--out", required=True, help="output directory")
     r.add_argument("--set", action="append", metavar="KEY=VALUE", help='override a key, e.g. dut.kind="sil"')
     r.add_argument("--no-progress", action="store_true")
+    r.add_argument("--no-mcap", action="store_true", help="no run.mcap (the trace, frames, events and 3-D scene)")
     sub.add_parser("scenarios", help="list the shipped scenarios")
     rep = sub.add_parser("report", help="re-plot a run directory")
     rep.add_argument("dir")
+    ex = sub.add_parser("export", help="write run.mcap from a run directory recorded without it")
+    ex.add_argument("dir")
     rp = sub.add_parser("reproduce", help="every claim of the paper on the simulated bench, with its report")
     rp.add_argument("--out", default="out/reproduction", help="output directory (report.md, figures, results.json)")
     rp.add_argument("--quick", action="store_true", help="coarser grids and fewer sweep points (what make test runs)")
@@ -242,6 +248,15 @@ def main(argv: list[str] | None = None) -> int:
         return 0 if ok else 1
     if a.cmd == "tune":
         return _tune(a)
+    if a.cmd == "export":
+        from .record import export
+
+        try:
+            print(f"mcap       {export(Path(a.dir))}")
+        except (OSError, ValueError, KeyError) as e:
+            print(f"upright export: {e}", file=sys.stderr)
+            return 2
+        return 0
     if a.cmd == "report":
         from .report import fig5
 
@@ -267,7 +282,7 @@ def main(argv: list[str] | None = None) -> int:
         _aborted_record(out, "harness_error", f"{type(e).__name__}: {e}")
         raise
     try:
-        summary = run(sc, out, progress=not a.no_progress)
+        summary = run(sc, out, progress=not a.no_progress, mcap=not a.no_mcap)
     except KeyboardInterrupt:  # before the run had its record (the runner writes one from then on)
         _aborted_record(out, "interrupted", "interrupted before the run began")
         return 130

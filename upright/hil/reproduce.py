@@ -35,7 +35,7 @@ def _execute(spec: C.RunSpec, run_dir: str, defect: str) -> C.RunOut:
     sc = C.scenario_of(spec, defect)
     arrays: dict[str, Any] = {}
     d = Path(run_dir) / spec.key
-    summary = runner.run(sc, d, progress=False, figure=False, arrays=arrays)
+    summary = runner.run(sc, d, progress=False, figure=False, arrays=arrays, mcap=False)  # a study, in temporary dirs
     return C.RunOut(spec.key, spec, summary, arrays)
 
 

@@ -257,8 +257,9 @@ class TraceWriter(Trace):
     flush_ticks rows (100 ms of simulated time), so a run that dies keeps
     it up to its last flushed tick; the rows stay in memory for the summary."""
 
-    def __init__(self, path: Path, flush_ticks: int) -> None:
+    def __init__(self, path: Path, flush_ticks: int, recorder: Any = None) -> None:
         super().__init__()
+        self.recorder = recorder  # run.mcap (upright/hil/record.py): each row too, flushed with the csv
         self.f = open(path, "w", newline="")
         csv.writer(self.f).writerow(self.cols)
         self.flush_ticks = max(1, flush_ticks)
@@ -276,8 +277,12 @@ class TraceWriter(Trace):
         super().add(*vals)
         kinds = tuple(map(type, vals))
         self.f.write((self._formats.get(kinds) or self._format(kinds)) % vals)
+        if self.recorder is not None:
+            self.recorder.tick(vals)
         if self.n % self.flush_ticks == 0:
             self.f.flush()
+            if self.recorder is not None:
+                self.recorder.flush()
 
     def close(self) -> None:
         if not self.f.closed:
@@ -313,6 +318,7 @@ def run(
     realtime_stats: bool = True,
     figure: bool = True,
     arrays: dict[str, Any] | None = None,
+    mcap: bool = True,
 ) -> dict[str, Any]:
     """Run one scenario: setup, arm, loop, teardown, report. Writes
     scenario.json at once, streams trace.csv, and writes summary.json
@@ -320,13 +326,19 @@ def run(
     early, abort_reason: dut_exited, link_error, silence, interrupted or
     harness_error. Ctrl-C returns the summary (interrupted); any other abort
     writes the record and re-raises. When arrays is a dict it receives the
-    trace's columns as numpy arrays."""
+    trace's columns as numpy arrays. mcap: write run.mcap as well
+    (upright/hil/record.py)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "scenario.json", json.dumps(to_dict(sc), indent=2, default=str) + "\n")
     cfg = sc.rig_config()
     dt = cfg.physics.dt_s
-    st = RunState(sc, out, dt, TraceWriter(out / "trace.csv", int(round(0.1 / dt))))
+    recorder = None
+    if mcap:
+        from .record import Geometry, Recorder
+
+        recorder = Recorder(out / "run.mcap", Trace.cols, Geometry.of(sc), dt)
+    st = RunState(sc, out, dt, TraceWriter(out / "trace.csv", int(round(0.1 / dt)), recorder))
     error: BaseException | None = None
     try:
         rig = Rig(cfg, theta0_rad=sc.scenario.theta0_rad)
@@ -355,6 +367,12 @@ def run(
         cols = st.trace.arrays()
         summary = _report(st, cols, realtime_stats)
         write_atomic(out / "summary.json", json.dumps(summary, indent=2, default=_json_value) + "\n")
+        if recorder is not None:
+            from .record import state_changes
+
+            recorder.finish(
+                out, json.loads(json.dumps(summary, default=_json_value)), state_changes(cols["t_s"], cols["state"])
+            )
     if arrays is not None:
         arrays.update(cols)
     if error is not None:
@@ -454,9 +472,7 @@ def _loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> 
     silent_since = None
     delay = int(round(sc.rig.sensor_delay_s / dt))
     queue: collections.deque[Any] = collections.deque(maxlen=delay + 1)
-    inj = (
-        fl.Injector(sc.faults, dt, sc.scenario.seed, rig, on_reset=restart_hook(dut)) if sc.faults else None
-    )
+    inj = fl.Injector(sc.faults, dt, sc.scenario.seed, rig, on_reset=restart_hook(dut)) if sc.faults else None
     # a DUT that decodes its samples itself takes the faults on its inputs; any other on its frames
     on_frames = inj is not None and not dut.set_input_filter(inj.decoded) and link is not None
     if inj is not None and on_frames and link is not None:

@@ -173,7 +173,7 @@ def one_run(config: str, p: dict[str, Any]) -> dict[str, Any]:
     try:
         sc = scn.load(config, p["set"])
         with tempfile.TemporaryDirectory(prefix="upr-sweep-") as d:
-            s = runner.run(sc, d, progress=False, figure=False, realtime_stats=False)
+            s = runner.run(sc, d, progress=False, figure=False, realtime_stats=False, mcap=False)
         errs = [
             abs(ph["theta_final_rad"] - ph["theta_expected_rad"])
             for ph in s["phases"]

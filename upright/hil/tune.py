@@ -238,7 +238,7 @@ def verify(sc: scn.Scenario, ch: Choice, out_dir: str | Path) -> dict[str, Any]:
         },
     )
     arrays: dict[str, Any] = {}
-    s = runner.run(sc2, Path(out_dir), progress=False, figure=False, arrays=arrays)
+    s = runner.run(sc2, Path(out_dir), progress=False, figure=False, arrays=arrays, mcap=False)
     t, th = arrays["t_s"], arrays["theta_rad"]
     out = []
     for ph in s["phases"]:
