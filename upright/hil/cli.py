@@ -155,6 +155,13 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--set", action="append", metavar="KEY=VALUE", help='override a key, e.g. dut.kind="sil"')
     r.add_argument("--no-progress", action="store_true")
     r.add_argument("--no-mcap", action="store_true", help="no run.mcap (the trace, frames, events and 3-D scene)")
+    r.add_argument(
+        "--live",
+        nargs="?",
+        const="127.0.0.1:8765",
+        metavar="HOST:PORT",
+        help="serve run.mcap's channels over Foxglove's WebSocket protocol while the run goes (127.0.0.1:8765)",
+    )
     sub.add_parser("scenarios", help="list the shipped scenarios")
     rep = sub.add_parser("report", help="re-plot a run directory")
     rep.add_argument("dir")
@@ -267,6 +274,18 @@ def main(argv: list[str] | None = None) -> int:
         print(fig5(d))
         return 0
     out = Path(a.out)
+    live = None
+    if a.live is not None:
+        from .live import parse_address
+
+        try:
+            live = parse_address(a.live)
+        except ValueError as e:
+            print(f"upright: {e}", file=sys.stderr)
+            return 2
+        if a.no_mcap:
+            print("upright: --live serves run.mcap's channels: it cannot go with --no-mcap", file=sys.stderr)
+            return 2
     try:
         sc = scn.load(a.config, _parse_set(a.set))
     except scn.ScenarioError as e:
@@ -282,7 +301,7 @@ def main(argv: list[str] | None = None) -> int:
         _aborted_record(out, "harness_error", f"{type(e).__name__}: {e}")
         raise
     try:
-        summary = run(sc, out, progress=not a.no_progress, mcap=not a.no_mcap)
+        summary = run(sc, out, progress=not a.no_progress, mcap=not a.no_mcap, live=live)
     except KeyboardInterrupt:  # before the run had its record (the runner writes one from then on)
         _aborted_record(out, "interrupted", "interrupted before the run began")
         return 130

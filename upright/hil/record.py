@@ -330,6 +330,8 @@ class Recorder:
     _ix: dict[str, int] = field(default_factory=dict)
     _tpl: tuple[str, str] | tuple[()] = ()
     _trace_fmt: str = ""
+    live: Any = None  # a LiveView (upright/hil/live.py): each message served as it is written
+    _topic_schema: dict[str, tuple[str, bytes]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         from mcap.writer import CompressionType, Writer
@@ -337,10 +339,9 @@ class Recorder:
         self._f = open(self.path, "wb")
         self._w = Writer(self._f, chunk_size=self.chunk_size, compression=CompressionType.ZSTD)
         self._w.start(profile="", library="upright")
-        ids = {name: self._w.register_schema(name, "jsonschema", json.dumps(s).encode()) for name, s in SCHEMAS.items()}
-        ids["upright.Trace"] = self._w.register_schema(
-            "upright.Trace", "jsonschema", json.dumps(trace_schema(self.cols)).encode()
-        )
+        data = {name: json.dumps(s).encode() for name, s in SCHEMAS.items()}
+        data["upright.Trace"] = json.dumps(trace_schema(self.cols)).encode()
+        ids = {name: self._w.register_schema(name, "jsonschema", d) for name, d in data.items()}
         for topic, schema in (
             (TRACE_TOPIC, "upright.Trace"),
             (EVENTS_TOPIC, "upright.Event"),
@@ -351,6 +352,7 @@ class Recorder:
             (SCENE_TOPIC, "foxglove.SceneUpdate"),
         ):
             self._ch[topic] = self._w.register_channel(topic, "json", ids[schema])
+            self._topic_schema[topic] = (schema, data[schema])
         self._ix = {c: i for i, c in enumerate(self.cols)}
 
     def _put(self, topic: str, t_s: float, msg: dict[str, Any]) -> None:
@@ -359,6 +361,16 @@ class Recorder:
     def _put_raw(self, topic: str, ns: int, data: bytes) -> None:
         self._seq += 1
         self._w.add_message(self._ch[topic], log_time=ns, data=data, publish_time=ns, sequence=self._seq)
+        if self.live is not None:
+            self.live.publish(topic, ns, data)
+
+    def serve(self, host: str, port: int) -> int:
+        """Serve the channels live (Foxglove's WebSocket protocol) until
+        finish(); returns the port it listens on."""
+        from .live import LiveView
+
+        self.live = LiveView(host, port, self._topic_schema)
+        return int(self.live.port)
 
     def tick(self, vals: Sequence[float]) -> None:
         ix = self._ix
@@ -430,8 +442,13 @@ class Recorder:
         try:
             add_records(self, out_dir, summary, states)
         finally:
-            self._w.finish()
-            self._f.close()
+            try:
+                self._w.finish()
+                self._f.close()
+            finally:
+                if self.live is not None:
+                    self.live.stop()
+                    self.live = None
 
 
 def state_changes(t: Any, state: Any) -> list[tuple[float, int]]:

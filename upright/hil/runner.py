@@ -319,6 +319,7 @@ def run(
     figure: bool = True,
     arrays: dict[str, Any] | None = None,
     mcap: bool = True,
+    live: tuple[str, int] | None = None,
 ) -> dict[str, Any]:
     """Run one scenario: setup, arm, loop, teardown, report. Writes
     scenario.json at once, streams trace.csv, and writes summary.json
@@ -327,7 +328,8 @@ def run(
     harness_error. Ctrl-C returns the summary (interrupted); any other abort
     writes the record and re-raises. When arrays is a dict it receives the
     trace's columns as numpy arrays. mcap: write run.mcap as well
-    (upright/hil/record.py)."""
+    (upright/hil/record.py); live (HOST, PORT): serve its channels over
+    Foxglove's WebSocket protocol while the run goes (upright/hil/live.py)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "scenario.json", json.dumps(to_dict(sc), indent=2, default=str) + "\n")
@@ -338,6 +340,15 @@ def run(
         from .record import Geometry, Recorder
 
         recorder = Recorder(out / "run.mcap", Trace.cols, Geometry.of(sc), dt)
+    elif live is not None:
+        raise ValueError("live: the live view serves run.mcap's channels: it needs mcap")
+    if recorder is not None and live is not None:
+        try:
+            port = recorder.serve(*live)
+        except BaseException:
+            recorder.finish(out, None)
+            raise
+        print(f"live       ws://{live[0]}:{port}  (Foxglove: Open connection, Foxglove WebSocket)", file=sys.stderr)
     st = RunState(sc, out, dt, TraceWriter(out / "trace.csv", int(round(0.1 / dt)), recorder))
     error: BaseException | None = None
     try:
