@@ -144,6 +144,7 @@ SCHEMAS: dict[str, dict[str, Any]] = {
         },
     },
 }
+PARAM_FRAMES = ("PARAM_SET", "PARAM_VALUE")  # MAVLink's and the DBC's, by name
 LEVELS = {"debug": 1, "info": 2, "warning": 3, "error": 4, "fatal": 5}
 # MAVLink STATUSTEXT severities (MAV_SEVERITY 0 emergency .. 7 debug) as foxglove.Log levels
 MAV_LEVEL = {0: 5, 1: 5, 2: 5, 3: 4, 4: 3, 5: 2, 6: 2, 7: 1}
@@ -484,7 +485,10 @@ def add_records(
             t_end,
             "outcome",
             f"{summary.get('outcome', '?')}; {'as expected' if summary.get('as_expected') else 'not as expected'}",
-            {k: summary.get(k) for k in ("outcome", "abort_reason", "passed", "as_expected", "fell", "fell_at_s")},
+            {
+                k: summary.get(k)
+                for k in ("outcome", "abort_reason", "abort_detail", "passed", "as_expected", "fell", "fell_at_s")
+            },
         )
     log = out_dir / "dut.log"
     if log.exists():
@@ -498,6 +502,13 @@ def add_records(
         if p.exists():
             for topic, t_s, msg in bus_frames(p, rec.dt_s):
                 rec.frame(topic, t_s, msg)
+                if msg["name"] in PARAM_FRAMES:  # a push and its answers, as events too
+                    f = msg["fields"]
+                    what = f.get("param_id") or f.get("index", "")
+                    rec.event(t_s, "param", f"{msg['name']} {what} = {f.get('param_value', f.get('value', ''))}", f)
+                elif msg["name"] == "STATUSTEXT":  # the node's own words (a refusal's reason among them)
+                    f = msg["fields"]
+                    rec.log(t_s, MAV_LEVEL.get(int(f.get("severity", 6)), 2), str(f.get("text", "")), "node")
 
 
 def bus_frames(path: Path, dt_s: float = 0.001) -> Iterator[tuple[str, float, dict[str, Any]]]:
