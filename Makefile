@@ -27,8 +27,11 @@ CC ?= cc
 WARN := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wdouble-promotion -Wshadow \
         -Wstrict-prototypes -Wmissing-prototypes -Wcast-qual -Wundef
 LIB_INC := -Ilib/include
-LIB_SRC_CORE := lib/src/upr_common.c lib/src/upr_f32.c lib/src/upr_q.c
-LIB_SRC_ANALYSIS := lib/src/upr_analysis.c
+# the library's sources by part, from their one list (lib/sources.txt)
+lib_part = $(addprefix lib/,$(shell awk '!/^\#/ && $$1 == "$(1)" {print $$2}' lib/sources.txt))
+LIB_SRC_CORE := $(call lib_part,common) $(call lib_part,float) $(call lib_part,fixed)
+LIB_SRC_FIXED := $(call lib_part,common) $(call lib_part,fixed)
+LIB_SRC_ANALYSIS := $(call lib_part,analysis)
 LIB_SRC := $(LIB_SRC_CORE) $(LIB_SRC_ANALYSIS)
 LIB_HDR := $(wildcard lib/include/upright/*.h)
 
@@ -106,7 +109,7 @@ test-asan: $(DEPS_asan)
 	  $(BUILD)/asan/test_lib_split
 
 # ---------------------------------------------------------------- cross
-M0_OBJ := $(patsubst lib/src/%.c,$(BUILD)/m0plus/lib/%.o,lib/src/upr_common.c lib/src/upr_q.c)
+M0_OBJ := $(patsubst lib/src/%.c,$(BUILD)/m0plus/lib/%.o,$(LIB_SRC_FIXED))
 M4_OBJ := $(patsubst lib/src/%.c,$(BUILD)/m4/lib/%.o,$(LIB_SRC_CORE))
 $(BUILD)/m0plus/lib/%.o: lib/src/%.c $(LIB_HDR)
 	@mkdir -p $(@D)
@@ -448,7 +451,7 @@ sweep: $(HIL_DEPS)
 BENCH_MCU := $(BUILD)/bench_mcu
 BENCH_MCU_SRC := $(wildcard bench/mcu/*.c)
 BENCH_MCU_HDR := $(wildcard bench/mcu/*.h)
-BENCH_LIB := upr_common upr_f32 upr_q upr_analysis
+BENCH_LIB := $(basename $(notdir $(LIB_SRC)))
 BENCH_FW := $(patsubst firmware/app/%.c,%,$(FW_APP_SRC))
 define bench_mcu_core
 $(BENCH_MCU)/$(1)/lib/%.o: lib/src/%.c $(LIB_HDR)

@@ -33,15 +33,15 @@ class BuildPyWithSchema(build_py):
             shutil.copy(Path(gen) / "py" / "upright_mav.py", dst / "upright_mav.py")
 
 
+def lib_sources() -> list[str]:
+    """Every source of the library, from its one list (lib/sources.txt)."""
+    lines = (ROOT / "lib" / "sources.txt").read_text().splitlines()
+    return [f"lib/{ln.split()[1]}" for ln in lines if ln.strip() and not ln.startswith("#")]
+
+
 lib = Extension(
     "upright.lib._libupright",
-    sources=[
-        "lib/src/upr_common.c",
-        "lib/src/upr_f32.c",
-        "lib/src/upr_q.c",
-        "lib/src/upr_analysis.c",
-        "lib/python/upr_abi.c",
-    ],
+    sources=[*lib_sources(), "lib/python/upr_abi.c"],
     include_dirs=["lib/include"],
     extra_compile_args=["-std=c99", "-O2"],
     libraries=["m"],

@@ -149,16 +149,22 @@ def test_bus_load_measured_from_the_log(link, tmp_path):
     assert per_tick["SENSOR_CELLS_A"] == pytest.approx(0.05, abs=0.002), per_tick
     assert per_tick["TORQUE_PARTS"] == pytest.approx(0.1, abs=0.005), per_tick
     bound = proto.bus_load(1_000_000)["load"]
-    assert m.load(1_000_000) <= bound + 1e-9, (m.load(1_000_000), bound)
+    # STATUS and HEARTBEAT go by the node's own clock: in lockstep slower than real time they come
+    # more often per tick than the 1 kHz loop sends them, so they count per second of the log's
+    # (the node's) clock, everything else per tick (busload.BusLoad.loop_load)
+    clock = tuple(db.get_message_by_name(n).frame_id for n in ("STATUS", "HEARTBEAT"))
+    loop = m.loop_load(1_000_000, clock)
+    assert loop <= bound + 1e-9, (loop, bound, m.load(1_000_000))
     # the frame set's goal, measured: at most 30 % of 1 Mbit/s, worst-case stuffing too
-    assert m.worst_load(1_000_000) <= 0.30, m.worst_load(1_000_000)
+    assert m.loop_load(1_000_000, clock, worst=True) <= 0.30, m.loop_load(1_000_000, clock, worst=True)
     rec = {
         "link": link,
         "ticks": m.ticks,
         "frames_per_tick": per_tick,
         "bits_per_tick": m.per_tick(),
-        "load_1mbit": m.load(1_000_000),
-        "load_500kbit": m.load(500_000),
+        "load_1mbit": loop,
+        "load_500kbit": m.loop_load(500_000, clock),
+        "load_1mbit_per_lockstep_tick": m.load(1_000_000),
         "worst_case_bound_1mbit": bound,
     }
     out = Path(__file__).resolve().parents[2] / "build" / "vcan"

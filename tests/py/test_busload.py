@@ -78,3 +78,33 @@ def test_a_frame_more_per_tick_shows(tmp_path):
     a = busload.measure(tmp_path / "a.asc", tick_id=0x100)
     b = busload.measure(tmp_path / "b.asc", tick_id=0x100)
     assert 0.111 <= b.load(1_000_000) - a.load(1_000_000) <= 0.135
+
+
+def test_the_nodes_clock_frames_count_by_its_clock_not_by_tick(tmp_path):
+    """A lockstep log at a third of real time: a tick every 3 ms of the
+    log's clock, and the node's status every 10 ms of it. Per tick the
+    status shows 0.3 times a tick; in the 1 kHz loop run in real time it is
+    0.1. loop_load counts it per second of the log's clock, the tick's
+    frames per tick."""
+    rng = random.Random(4)
+    with can.Logger(str(tmp_path / "slow.asc")) as w:
+        for k in range(600):
+            t = k * 3e-3
+            for fid in (0x100, 0x180):
+                w(
+                    can.Message(
+                        timestamp=t,
+                        arbitration_id=fid,
+                        is_extended_id=False,
+                        data=bytes(rng.getrandbits(8) for _ in range(8)),
+                    )
+                )
+        for j in range(int(600 * 3e-3 / 10e-3)):
+            w(can.Message(timestamp=j * 10e-3, arbitration_id=0x181, is_extended_id=False, data=bytes(8)))
+    m = busload.measure(tmp_path / "slow.asc", tick_id=0x100)
+    status_bits = m.bits_by_id[0x181] / m.by_id[0x181]
+    assert m.by_id[0x181] / m.ticks == pytest.approx(0.3, abs=0.01)  # per tick: three times the real loop's
+    tick_part = (m.bits_by_id[0x100] + m.bits_by_id[0x180]) / m.ticks * 1000
+    assert m.loop_load(1_000_000, (0x181,)) == pytest.approx((tick_part + 100 * status_bits) / 1e6, rel=0.01)
+    assert m.loop_load(1_000_000, (0x181,)) < m.load(1_000_000)
+    assert m.loop_load(1_000_000, (), worst=True) == pytest.approx(m.worst_load(1_000_000))

@@ -82,6 +82,8 @@ class BusLoad:
     by_id: Counter[int] = field(default_factory=Counter)  # frame id -> frames
     bits_by_id: Counter[int] = field(default_factory=Counter)
     worst_bits: int = 0
+    worst_by_id: Counter[int] = field(default_factory=Counter)
+    span_s: float = 0.0  # first to last frame, by the log's (wall) clock
 
     def per_tick(self) -> float:
         return self.bits / self.ticks if self.ticks else 0.0
@@ -93,6 +95,23 @@ class BusLoad:
     def worst_load(self, bitrate: int, rate_hz: float = 1000.0) -> float:
         return (self.worst_bits / self.ticks if self.ticks else 0.0) * rate_hz / bitrate
 
+    def loop_load(
+        self, bitrate: int, clock_ids: tuple[int, ...], rate_hz: float = 1000.0, worst: bool = False
+    ) -> float:
+        """The load of the loop run in real time at rate_hz, from a lockstep
+        log: frames sent per tick (the sample, the torque, every n-th tick's
+        frames) counted per tick, and frames the node sends by its own clock
+        (clock_ids: its status and heartbeat) per second of the log's own
+        time, which is the node's. In lockstep slower than real time a tick
+        lasts longer than 1/rate_hz, so per tick the clock's frames would
+        count more often than a real-time loop sends them."""
+        by = self.worst_by_id if worst else self.bits_by_id
+        tick_bits = sum(b for i, b in by.items() if i not in clock_ids)
+        clock_bits = sum(b for i, b in by.items() if i in clock_ids)
+        per_s = (tick_bits / self.ticks if self.ticks else 0.0) * rate_hz
+        per_s += clock_bits / self.span_s if self.span_s > 0 else 0.0
+        return per_s / bitrate
+
 
 def measure(log: str | Path, tick_id: int, skip_ids: tuple[int, ...] = ()) -> BusLoad:
     """The load of a bus log: every data frame counted, error frames left
@@ -100,15 +119,20 @@ def measure(log: str | Path, tick_id: int, skip_ids: tuple[int, ...] = ()) -> Bu
     import can
 
     out = BusLoad()
+    t_first: float | None = None
     for msg in can.LogReader(str(log)):
         if msg.is_error_frame or msg.arbitration_id in skip_ids:
             continue
+        t_first = msg.timestamp if t_first is None else t_first
+        out.span_s = msg.timestamp - t_first
         if getattr(msg, "is_fd", False):
             raise ValueError("CAN FD frames: this counts classic CAN only")
         bits = frame_bits(msg.arbitration_id, msg.dlc, bytes(msg.data), msg.is_extended_id, msg.is_remote_frame)
         out.frames += 1
         out.bits += bits
-        out.worst_bits += worst_frame_bits(msg.dlc) if not msg.is_extended_id else bits
+        worst = worst_frame_bits(msg.dlc) if not msg.is_extended_id else bits
+        out.worst_bits += worst
+        out.worst_by_id[msg.arbitration_id] += worst
         out.by_id[msg.arbitration_id] += 1
         out.bits_by_id[msg.arbitration_id] += bits
         if msg.arbitration_id == tick_id:
