@@ -404,11 +404,13 @@ reproduce: $(VENV)/.requirements.stamp lib
 # ---------------------------------------------------------------- all
 TIERS := lib asan cross lint fw fuzz py bench hil pil pil-m4 vcan
 # The tiers run in two lanes side by side (tools/run_tiers.sh), each lane's tiers one after
-# another, balanced by their times (docs/testing.md): vcan, the longest, with pil-m4 in one,
-# the rest in the other. LANES="..." to choose, JOBS=1 for one lane in TIERS' order. Every
-# build the tiers need is made first, with -j2, so that the lanes never build the same file.
+# another: the emulated lockstep tiers in one, never two at once (each is a ping-pong between
+# QEMU and the harness, slowed most by a busy core: the micro:bit set took 317 s alone and
+# 950 s beside vcan and mps2), the rest in the other. LANES="..." to choose, JOBS=1 for one
+# lane in TIERS' order. Every build the tiers need is made first, with -j2, so that the lanes
+# never build the same file.
 JOBS ?= 2
-LANES ?= $(if $(filter 1,$(JOBS)),"$(TIERS)","vcan pil-m4" "hil pil py fw lib fuzz lint bench asan cross")
+LANES ?= $(if $(filter 1,$(JOBS)),"$(TIERS)","vcan pil pil-m4" "hil py fw lib fuzz lint bench asan cross")
 test:
 	@start=$$(date +%s); $(MAKE) --no-print-directory setup SKIP="$(SKIP)" && \
 	  $(MAKE) --no-print-directory -j$(JOBS) test-deps SKIP="$(SKIP)" && \
