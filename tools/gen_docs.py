@@ -19,6 +19,9 @@ and is rendered here from one source:
   bench-tables   (docs/performance.md) every table of make bench (tools/bench.py)
   scenario-keys  (docs/scenarios.md) every scenario key with its type and
                  default, from the dataclasses the loader validates against
+  run-outputs    (docs/scenarios.md) what a run leaves: the docstring of upright/hil/runner.py
+  faults-reference  (docs/reliability.md) every fault kind and expectation key:
+                 the docstring of upright/hil/faults.py
   tier-times     (docs/testing.md) what each tier of make test took
                  (docs/test_times.json, from build/test_times.json)
 
@@ -187,6 +190,21 @@ def scenario_keys() -> str:
     return "\n".join(rows)
 
 
+def faults_reference() -> str:
+    from upright.hil import faults
+
+    doc = (faults.__doc__ or "").strip()
+    return "```text\n" + doc + "\n```"
+
+
+def run_outputs() -> str:
+    from upright.hil import runner
+
+    doc = runner.__doc__ or ""
+    part = doc[doc.index("What a run leaves") :].strip()
+    return "```text\n" + part + "\n```"
+
+
 def tier_times() -> str:
     t = _load("docs/test_times.json")
     lines = ["| tier | wall time (s) |", "|---|---|"]
@@ -203,6 +221,8 @@ RENDER: dict[str, Callable[[], str]] = {
     "bench-tables": bench_tables,
     "scenario-keys": scenario_keys,
     "tier-times": tier_times,
+    "faults-reference": faults_reference,
+    "run-outputs": run_outputs,
 }
 DOCUMENTS = [
     "README.md",
@@ -211,6 +231,7 @@ DOCUMENTS = [
     "docs/performance.md",
     "docs/scenarios.md",
     "docs/testing.md",
+    "docs/reliability.md",
 ]
 
 

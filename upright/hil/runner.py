@@ -6,6 +6,26 @@ answers with a torque, the rig applies it.
              latency, jitter and deadline misses are recorded
 
 A DUT that stops answering raises DutSilent (with the DUT's log tail), never hangs.
+
+What a run leaves in its directory, on every exit path, a run that dies included:
+  summary.json  written atomically: outcome (completed, fell, dut_fault, aborted), and
+                for an aborted run abort_reason (dut_exited, link_error, silence,
+                interrupted, harness_error, config) and its detail; passed, fell and
+                when (and when the reference model said it would), ticks and the last
+                tick's time, phases with the final and expected theta and the final
+                integrand of (30), frames sent, received, rejected and lost, a DUT fault
+                that is not a fall (the watchdog), the DUT's last status and messages,
+                and for real-time runs latency, jitter and deadline misses
+  trace.csv     streamed as the run goes: t, theta, theta_dot, tau, tau_theta, K_f tau_f,
+                F_T, F_H, the plate angle, flags, state, contacts, the torque across the ankle
+  bus.tlog      the link's frames (MAVLink), or bus.asc / bus.blf (CAN, python-can's
+                formats), closed on every exit
+  scenario.json the scenario as run, every key resolved
+  fig5.png      the three panels of the paper's Fig. 5
+  dut.log       the DUT's own output (SIL, PIL)
+  run.mcap      all of it in one file for Foxglove and PlotJuggler (record.py;
+                `upright run --no-mcap` leaves it out)
+A DUT process that exits is noticed at once, not after the silence timeout.
 """
 
 from __future__ import annotations
