@@ -116,15 +116,3 @@ bool upr_e2e_usable(const upr_e2e_rx_t *rx, upr_e2e_status_t status)
 {
     return !rx->invalid && (status == UPR_E2E_OK || status == UPR_E2E_OK_SOME_LOST);
 }
-
-const char *upr_e2e_status_name(upr_e2e_status_t status)
-{
-    switch (status) {
-    case UPR_E2E_OK: return "OK";
-    case UPR_E2E_OK_SOME_LOST: return "OK_SOME_LOST";
-    case UPR_E2E_REPEATED: return "REPEATED";
-    case UPR_E2E_WRONG_SEQUENCE: return "WRONG_SEQUENCE";
-    case UPR_E2E_ERROR: return "ERROR";
-    default: return "?";
-    }
-}

@@ -72,6 +72,4 @@ upr_e2e_status_t upr_e2e_check(upr_e2e_rx_t *rx, uint16_t data_id, const uint8_t
  *  channel that is not invalid. */
 bool upr_e2e_usable(const upr_e2e_rx_t *rx, upr_e2e_status_t status);
 
-const char *upr_e2e_status_name(upr_e2e_status_t status);
-
 #endif

@@ -469,9 +469,8 @@ def add_records(
 ) -> None:
     from . import proto
 
-    names = {int(v): k for k, v in vars(proto).items() if k.startswith("STATE_") and isinstance(v, int)}
     for t_s, s in states:
-        rec.event(t_s, "state", f"state {names.get(s, s)}", {"state": s})
+        rec.event(t_s, "state", f"state {proto.STATES.get(s, s)}", {"state": s})
     t_end = float(summary.get("t_end_s") or 0.0) if summary else 0.0
     if summary:
         for f in summary.get("faults", []) or []:
