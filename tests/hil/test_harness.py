@@ -194,11 +194,13 @@ def test_dut_that_dies_mid_run_leaves_its_record(tmp_path):
     binary = _stub(tmp_path, f'exec timeout -s KILL 1.5 {fw} "$@"\n')
     sc = scn.load("paper_slope", {"dut.kind": "sil", "dut.binary": binary, "dut.timeout_s": 5.0})
     out = tmp_path / "out"
-    t0 = time.monotonic()
     with pytest.raises(DutExited, match="signal 9"):
         runner.run(sc, out, progress=False)
-    assert time.monotonic() - t0 < 4.5  # 1.5 s of life, well inside the 5 s timeout
     s, rows, msgs = _record(out)
+    # the loop ended with the process, well inside the 5 s timeout: the firmware lives 1.5 s of
+    # wall time, however slowly the ticks go, so a loop that waited for the silence would last
+    # at least 5 s (the loop alone: the record written after it is not the notice's time)
+    assert s["loop_wall_s"] < 4.5, s["loop_wall_s"]
     assert s["outcome"] == "aborted" and s["abort_reason"] == "dut_exited"
     assert s["ticks"] > 100 and len(rows) == s["ticks"]
     assert float(rows[-1]["t_s"]) == pytest.approx(s["last_tick_s"])

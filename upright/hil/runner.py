@@ -788,6 +788,7 @@ def _report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[st
         "real_time_factor": (len(trace) * dt / wall) if wall > 0 else None,
         # the tick loop alone: what one more scenario second costs, without the DUT's start
         "loop_real_time_factor": (len(trace) * dt / st.loop_wall_s) if st.loop_wall_s else None,
+        "loop_wall_s": st.loop_wall_s,  # the tick loop alone: without setup, arming, teardown and the record
     }
     if sc.scenario.loop == "realtime" and realtime_stats:
         la = np.array(st.lat) * 1e6
