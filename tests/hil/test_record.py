@@ -213,3 +213,34 @@ def test_a_value_json_has_not_is_null(tmp_path):
     (a, m0), (_, m1) = record.read_back(tmp_path / "run.mcap").messages[record.TRACE_TOPIC]
     assert m0["tau_theta_nm"] is None and m0["tau_force_nm"] is None and m0["theta_rad"] == 0.01
     assert m1["tau_theta_nm"] == 0.2 and m1["state"] == -1
+
+
+def test_the_fast_frame_decoder_is_pymavlinks(slope_run):
+    """record's decoder unpacks a frame with its message's struct (the end
+    of a run decodes every frame of its log): it must give pymavlink's name
+    and fields for every frame, strings and arrays included, and reject a
+    frame whose CRC is wrong."""
+    from upright.hil import proto
+
+    out, _, _ = slope_run
+    mod = proto.mavlink_module()
+    mav = mod.MAVLink(None, srcSystem=1, srcComponent=1)
+    made = [
+        mod.MAVLink_statustext_message(4, b"ARM refused: not IDLE", 0, 0).pack(mav),
+        mod.MAVLink_heartbeat_message(18, 0, 0, 0, 3, 3).pack(mav),
+        mod.MAVLink_param_set_message(1, 1, b"KP", 2.5, 9).pack(mav),
+        mod.MAVLink_param_value_message(b"TAU_LIMIT", 0.5, 9, 40, 3).pack(mav),
+    ]
+    frames = [bytes.fromhex(m["data"]) for _, _, m in record.bus_frames(out / "bus.tlog")][:2000] + made
+    parser = mod.MAVLink(None)
+    parser.robust_parsing = True
+    dec = record._MavDecoder(mod)
+    for f in frames:
+        ref = parser.parse_buffer(f)[0]
+        name, msgid, fields = dec(f)
+        assert (name, msgid) == (ref.get_type(), ref.get_msgId())
+        want = {k: v for k, v in ref.to_dict().items() if k != "mavpackettype"}
+        assert record._jsonable(fields) == record._jsonable(want), name
+    broken = bytearray(made[0])
+    broken[-1] ^= 0xFF
+    assert dec(bytes(broken)) == ("BAD_DATA", -1, {})
