@@ -208,7 +208,8 @@ def run_outputs() -> str:
 def tier_times() -> str:
     t = _load("docs/test_times.json")
     lines = ["| tier | wall time (s) |", "|---|---|"]
-    lines += [f"| `{k}` | {v} |" for k, v in t["tiers"].items()]
+    failed = set(str(t.get("failed", "")).split())
+    lines += [f"| `{k}` | {v}{' (failed)' if k in failed else ''} |" for k, v in t["tiers"].items()]
     lines.append(f"| **make test**, setup included | **{t['total_s']}** |")
     return f"A run from a fresh clone on {t['machine']}:\n\n" + "\n".join(lines)
 

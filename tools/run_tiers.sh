@@ -65,7 +65,7 @@ done
 total=$(($(date +%s) - start_all))
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)
 cat >build/test_times.json <<EOF
-{"machine": "$cpu, $(nproc) cores", "lanes": $#, "skipped": "${skipped[*]:-}", "tiers": {$json_tiers}, "total_s": $total}
+{"machine": "$cpu, $(nproc) cores", "lanes": $#, "skipped": "${skipped[*]:-}", "failed": "${failed[*]:-}", "tiers": {$json_tiers}, "total_s": $total}
 EOF
 echo
 echo "================ test summary ($total s from the start of make test, setup included)"
