@@ -417,7 +417,7 @@ test:
 	  UPRIGHT_TEST_START=$$start tools/run_tiers.sh "$(SKIP)" $(LANES)
 # Day to day: every tier but the emulated ones (pil, pil-m4, vcan and bench, whose counts and loops run in QEMU).
 check:
-	@$(MAKE) --no-print-directory test SKIP="pil pil-m4 vcan bench $(SKIP)"
+	@$(MAKE) --no-print-directory test SKIP="pil pil-m4 vcan bench $(SKIP)" LANES='"hil" "py fw lib fuzz lint asan cross"'
 
 # Long runs, on demand (make test runs a quick version of each).
 SOAK_S ?= 3600
