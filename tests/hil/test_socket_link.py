@@ -6,6 +6,7 @@ the pty's trace bit for bit; the spin must leave an idle node asleep; the
 node's end of the pair must be handed over again when a reset restarts
 it; bad options are refused by name."""
 
+import json
 import os
 import socket
 import subprocess
@@ -131,11 +132,13 @@ def test_a_socket_node_that_dies_is_noticed_at_once(tmp_path):
     stub.chmod(0o755)
     o = {**SOCKET, "transport.spin_us": 200, "dut.binary": str(stub), "dut.timeout_s": 5.0}
     sc = scn.load("push_recovery", {**o, "scenario.duration_s": 600.0})  # far longer than 1.5 s at any speed
-    t0 = time.monotonic()
     with pytest.raises(DutExited, match="signal 9"):
         runner.run(sc, tmp_path / "out", progress=False)
-    assert time.monotonic() - t0 < 4.5
-    assert '"abort_reason": "dut_exited"' in (tmp_path / "out" / "summary.json").read_text()
+    s = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert s["abort_reason"] == "dut_exited"
+    # the tick loop ended with the process (1.5 s of wall time), not after the 5 s of silence;
+    # the loop alone: the record written after it (run.mcap's frames) is not the notice's time
+    assert s["loop_wall_s"] < 4.5, s["loop_wall_s"]
 
 
 def test_a_spinning_node_on_tcp_keeps_its_loop_going():
