@@ -2,7 +2,6 @@
 from its results file (tools/gen_docs.py), the README stays a newcomer's
 page, and every link in them leads somewhere."""
 
-import importlib.util
 import re
 import subprocess
 import sys
@@ -12,14 +11,6 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), ROOT / "docs" / "reproduction" / "README.md"]
-
-
-def _gen_docs():
-    spec = importlib.util.spec_from_file_location("gen_docs", ROOT / "tools" / "gen_docs.py")
-    assert spec and spec.loader
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def test_the_committed_figures_are_their_sources():
@@ -37,11 +28,11 @@ def test_the_committed_figures_are_their_sources():
         ("README.md", "ready = (upr_controller_init_q(&ctl, &def) == UPR_OK);", "ready = true;"),
     ],
 )
-def test_a_figure_edited_by_hand_is_caught(doc, old, new):
+def test_a_figure_edited_by_hand_is_caught(doc, old, new, tool):
     """Negative control: the check renders the block from its source, so a
     hand edit inside a generated block (a figure, the example's code) is
     undone, and --check would fail."""
-    g = _gen_docs()
+    g = tool("gen_docs")
     text = (ROOT / doc).read_text()
     assert old in text, f"{doc} no longer has {old!r}: update the control"
     edited = text.replace(old, new, 1)

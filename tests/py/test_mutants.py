@@ -2,22 +2,9 @@
 mutant whose text is not in its file exactly once fails the run by name,
 before anything is built."""
 
-import importlib.util
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
-
-
-def _mutants():
-    spec = importlib.util.spec_from_file_location("mutants", ROOT / "tools" / "mutants.py")
-    assert spec and spec.loader
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-def test_a_mutant_whose_site_is_gone_fails_the_run_by_name(capsys):
-    m = _mutants()
+def test_a_mutant_whose_site_is_gone_fails_the_run_by_name(capsys, tool):
+    m = tool("mutants")
     built = []
 
     def build(work, exe):

@@ -63,7 +63,7 @@ _ARROW = {
         "color": _COLOR,
     },
 }
-_SPHERE = {"type": "object", "properties": {"pose": _POSE, "size": _VEC3, "color": _COLOR}}
+_SPHERE = _CUBE  # foxglove's SpherePrimitive has a cube's fields: pose, size, color
 SCHEMAS: dict[str, dict[str, Any]] = {
     "foxglove.FrameTransforms": {
         "title": "foxglove.FrameTransforms",
@@ -328,6 +328,7 @@ class Recorder:
     _ch: dict[str, int] = field(default_factory=dict)
     _seq: int = 0
     _ticks: int = 0
+    _scene_every: int = 1
     _ix: dict[str, int] = field(default_factory=dict)
     _tpl: tuple[str, str] | tuple[()] = ()
     _trace_fmt: str = ""
@@ -355,6 +356,7 @@ class Recorder:
             self._ch[topic] = self._w.register_channel(topic, "json", ids[schema])
             self._topic_schema[topic] = (schema, data[schema])
         self._ix = {c: i for i, c in enumerate(self.cols)}
+        self._scene_every = max(1, int(round(1.0 / (SCENE_HZ * self.dt_s))))  # ticks between scene updates
 
     def _put(self, topic: str, t_s: float, msg: dict[str, Any]) -> None:
         self._put_raw(topic, _ns(t_s), json.dumps(_finite(msg), separators=(",", ":")).encode())
@@ -385,9 +387,8 @@ class Recorder:
             self._put(TRACE_TOPIC, t_s, dict(zip(self.cols, vals, strict=True)))
         else:
             self._put_raw(TRACE_TOPIC, _ns(t_s), data.encode())
-        every = max(1, int(round(1.0 / (SCENE_HZ * self.dt_s))))
         self._ticks += 1
-        if (self._ticks - 1) % every == 0:
+        if (self._ticks - 1) % self._scene_every == 0:
             self.scene(
                 t_s,
                 float(vals[ix["plate_rad"]]),

@@ -397,13 +397,12 @@ def run(
         st.trace.close()
         cols = st.trace.arrays()
         summary = _report(st, cols, realtime_stats)
-        write_atomic(out / "summary.json", json.dumps(summary, indent=2, default=_json_value) + "\n")
+        text = json.dumps(summary, indent=2, default=_json_value)
+        write_atomic(out / "summary.json", text + "\n")
         if recorder is not None:
             from .record import state_changes
 
-            recorder.finish(
-                out, json.loads(json.dumps(summary, default=_json_value)), state_changes(cols["t_s"], cols["state"])
-            )
+            recorder.finish(out, json.loads(text), state_changes(cols["t_s"], cols["state"]))  # as written
     if arrays is not None:
         arrays.update(cols)
     if error is not None:

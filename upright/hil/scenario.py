@@ -199,16 +199,16 @@ class Scenario:
             "compensate_slope": bool(c.compensate_slope),
         }
 
-    def _check_with_passive(self) -> None:
-        """Theorem 1 for the ankle as a whole (controller + passive ankle)."""
+    def gain_check(self, kp: float, kd: float) -> Any:
+        """Theorem 1, by the library's check, for these K_p and K_d with the
+        scenario's K_f, environment and robot (what the firmware checks too)."""
         from upright import lib as upright_lib
 
-        kp, kd, _ = effective_pd(self)
         r = self.robot
         env = upright_lib.env_magnitude(
             self.environment.fx_n, self.environment.fy_n, r.body_mass_kg, self.environment.gravity_mps2
         )
-        m = upright_lib.gain_check(
+        return upright_lib.gain_check(
             kp,
             kd,
             self.controller.kf,
@@ -221,10 +221,13 @@ class Scenario:
                 "heel_m": r.heel_m,
             },
         )
+
+    def _check_with_passive(self) -> None:
+        """Theorem 1 for the ankle as a whole (controller + passive ankle)."""
+        kp, kd, _ = effective_pd(self)
+        m = self.gain_check(kp, kd)
         if not m.ok:
-            bad = [
-                n for n, v in (("(18)", m.m18), ("(19)", min(m.m19_upper, m.m19_lower)), ("(20)", m.m20)) if not v > 0
-            ]
+            bad = failed_conditions(m, hurwitz=False)
             raise ScenarioError(
                 "robot.passive",
                 f"the ankle as a whole (K_p {kp:.3g}, K_d {kd:.3g}, K_f "
@@ -476,3 +479,13 @@ def to_dict(sc: Scenario) -> dict[str, Any]:
     d = dataclasses.asdict(sc)
     d.pop("source", None)
     return d
+
+
+def failed_conditions(m: Any, hurwitz: bool = True) -> list[str]:
+    """The conditions of Theorem 1 a gain check (upright.lib.gain_check) fails:
+    (18), (19) (either side), (20), and with hurwitz the characteristic
+    polynomial's (29)."""
+    conds = [("(18)", m.m18), ("(19)", min(m.m19_upper, m.m19_lower)), ("(20)", m.m20)]
+    if hurwitz:
+        conds.append(("(29)", m.hurwitz))
+    return [name for name, v in conds if not v > 0]

@@ -11,7 +11,7 @@ from upright import lib as upright_lib
 from upright.rig.rig import Rig
 
 from .. import params
-from ..scenario import Scenario
+from ..scenario import Scenario, failed_conditions
 from ..transports import CanTransport, LinkError, MavlinkTransport, Transport, open_stream
 
 
@@ -101,28 +101,7 @@ def open_transport(
 
 def explain_gains(sc: Scenario) -> str:
     """Which of Theorem 1's conditions the scenario's gains fail, from the library."""
-    c, r = sc.controller, sc.robot
-    env = upright_lib.env_magnitude(
-        sc.environment.fx_n, sc.environment.fy_n, r.body_mass_kg, sc.environment.gravity_mps2
-    )
-    m = upright_lib.gain_check(
-        c.kp,
-        c.kd,
-        c.kf,
-        max(1.0, env),
-        robot={
-            "body_mass_kg": r.body_mass_kg,
-            "body_com_m": r.body_com_m,
-            "body_inertia_kgm2": r.body_inertia_kgm2,
-            "toe_m": r.toe_m,
-            "heel_m": r.heel_m,
-        },
-    )
-    bad = [
-        name
-        for name, v in (("(18)", m.m18), ("(19)", min(m.m19_upper, m.m19_lower)), ("(20)", m.m20), ("(29)", m.hurwitz))
-        if not v > 0
-    ]
+    bad = failed_conditions(sc.gain_check(sc.controller.kp, sc.controller.kd))
     return ("the library's gain check fails " + ", ".join(bad)) if bad else "the gains pass Theorem 1"
 
 
