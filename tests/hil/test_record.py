@@ -1,4 +1,4 @@
-"""run.mcap (upright/hil/record.py), read back with Foxglove's own reader,
+"""run.mcap (upright/hil/record/), read back with Foxglove's own reader,
 every chunk's CRC checked: what a run leaves must open in Foxglove and
 PlotJuggler, and say what the run's other records say."""
 
@@ -13,6 +13,7 @@ import pytest
 
 from upright.hil import record, runner
 from upright.hil import scenario as scn
+from upright.hil.record import frames as bus_log
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -234,13 +235,13 @@ def test_the_fast_frame_decoder_is_pymavlinks(slope_run):
     frames = [bytes.fromhex(m["data"]) for _, _, m in record.bus_frames(out / "bus.tlog")][:2000] + made
     parser = mod.MAVLink(None)
     parser.robust_parsing = True
-    dec = record._MavDecoder(mod)
+    dec = bus_log._MavDecoder(mod)
     for f in frames:
         ref = parser.parse_buffer(f)[0]
         name, msgid, fields = dec(f)
         assert (name, msgid) == (ref.get_type(), ref.get_msgId())
         want = {k: v for k, v in ref.to_dict().items() if k != "mavpackettype"}
-        assert record._jsonable(fields) == record._jsonable(want), name
+        assert bus_log._jsonable(fields) == bus_log._jsonable(want), name
     broken = bytearray(made[0])
     broken[-1] ^= 0xFF
     assert dec(bytes(broken)) == ("BAD_DATA", -1, {})

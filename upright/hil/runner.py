@@ -23,7 +23,7 @@ What a run leaves in its directory, on every exit path, a run that dies included
   scenario.json the scenario as run, every key resolved
   fig5.png      the three panels of the paper's Fig. 5
   dut.log       the DUT's own output (SIL, PIL)
-  run.mcap      all of it in one file for Foxglove and PlotJuggler (record.py;
+  run.mcap      all of it in one file for Foxglove and PlotJuggler (upright/hil/record/;
                 `upright run --no-mcap` leaves it out)
 A DUT process that exits is noticed at once, not after the silence timeout.
 """
@@ -279,7 +279,7 @@ class TraceWriter(Trace):
 
     def __init__(self, path: Path, flush_ticks: int, recorder: Any = None) -> None:
         super().__init__()
-        self.recorder = recorder  # run.mcap (upright/hil/record.py): each row too, flushed with the csv
+        self.recorder = recorder  # run.mcap (upright/hil/record/): each row too, flushed with the csv
         self.f = open(path, "w", newline="")
         csv.writer(self.f).writerow(self.cols)
         self.flush_ticks = max(1, flush_ticks)
@@ -348,7 +348,7 @@ def run(
     harness_error. Ctrl-C returns the summary (interrupted); any other abort
     writes the record and re-raises. When arrays is a dict it receives the
     trace's columns as numpy arrays. mcap: write run.mcap as well
-    (upright/hil/record.py); live (HOST, PORT): serve its channels over
+    (upright/hil/record/); live (HOST, PORT): serve its channels over
     Foxglove's WebSocket protocol while the run goes (upright/hil/live.py)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
