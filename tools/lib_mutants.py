@@ -6,7 +6,9 @@ arithmetic, whose agreement with plain int64 arithmetic
 (test_step_matches_plain_int64) and with the float64 reference (the golden
 vectors) is what lets it take short paths, and its safety rules; in
 lib/src/upr_f32.c the float step's safety rules and equations; in
-lib/src/upr_analysis.c Theorem 1's conditions (18)-(20) and (29). (Dropping
+lib/src/upr_analysis.c Theorem 1's conditions (18)-(20) and (29); in
+lib/src/upr_discrete.c each part of the discrete loop's model and its test.
+(Dropping
 (20) or (29) alone from the verdict is an equivalent mutant, not a test:
 for the plant of (26), p1 p2 - p0 of (29) is (20)'s margin times a
 positive constant, 6163.7 for the default robot; so the (20) mutant breaks
@@ -257,6 +259,48 @@ OTHER_MUTANTS = [
         "margin->m20 = (kd * ell - kf * robot->body_inertia_kgm2) * kp;",
         "test_gain_check_theorem1",
         "(20) without its K_d l M L g term",
+    ),
+    (
+        "lib/src/upr_discrete.c",
+        "        gam[2] = 1.0;     /* by the command",
+        "        gam[2] = 0.0;     /* by the command",
+        "test_discrete_pinned_by_the_reference",
+        "discrete: the loadcells blind to the held torque",
+    ),
+    (
+        "lib/src/upr_discrete.c",
+        "    poly_mul(binom, delay + 1u, ddc, 4u + nd - 1u, p);",
+        "    poly_mul(binom, 1u, ddc, 4u + nd - 1u, p);",
+        "test_discrete_pinned_by_the_reference",
+        "discrete: the delay left out",
+    ),
+    (
+        "lib/src/upr_discrete.c",
+        "    const double kdr = (double)l->kd * alpha / dt;",
+        "    const double kdr = (double)l->kd / dt;",
+        "test_discrete_pinned_by_the_reference",
+        "discrete: the rate filter left out of the K_d path",
+    ),
+    (
+        "lib/src/upr_discrete.c",
+        "        aug[2][2] = -dt / lag;",
+        "        aug[2][2] = 0.0;",
+        "test_discrete_pinned_by_the_reference",
+        "discrete: a motor that integrates instead of lagging",
+    ),
+    (
+        "lib/src/upr_discrete.c",
+        "        if (n1 == 0u || !(r1[0] > 0.0) || !isfinite(r1[0])) {",
+        "        if (n1 == 0u || !isfinite(r1[0])) {",
+        "test_discrete_pinned_by_the_reference",
+        "discrete: Routh's first column not checked for sign",
+    ),
+    (
+        "lib/src/upr_discrete.c",
+        "                tmp[i][j] = 2.0 * out[i][j] + s;",
+        "                tmp[i][j] = out[i][j] + s;",
+        "test_discrete_pinned_by_the_reference",
+        "discrete: exp(A dt) - I squared as if it were exp(A dt)",
     ),
 ]
 

@@ -26,6 +26,9 @@ const char *upr_err_field(upr_err_t err)
         "range",
         "ankle_height_m",
         "foot_com_height_m",
+        "motor_lag_s",
+        "delay_ticks",
+        "robot",
     };
     if ((unsigned)err >= (unsigned)UPR_ERR_COUNT_) {
         return "unknown";

@@ -14,6 +14,7 @@ int suite_f32(void);
 int suite_q(void);
 int suite_golden(void);
 int suite_closed_loop(void);
+int suite_discrete(void);
 
 /* Float <-> Q conversion for tests (the library itself never converts). */
 int32_t tq(double x, int frac);

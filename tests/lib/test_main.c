@@ -46,6 +46,7 @@ int main(void)
     failed += suite_q();
     failed += suite_golden();
     failed += suite_closed_loop();
+    failed += suite_discrete();
     printf("lib tests: %s (%d failed)\n", failed ? "FAILED" : "all suites passed", failed);
     return failed ? 1 : 0;
 }

@@ -35,6 +35,10 @@ __all__ = [
     "equilibrium",
     "char_poly",
     "gain_check",
+    "discrete_check",
+    "discrete_causes",
+    "DiscreteMargin",
+    "DiscreteCauses",
     "GainMargin",
     "lib_path",
 ]
@@ -215,6 +219,37 @@ class Margin(C.Structure):
     ]
 
 
+class Loop(C.Structure):
+    _fields_ = [
+        ("kp", C.c_float),
+        ("kd", C.c_float),
+        ("kf", C.c_float),
+        ("dt_s", C.c_float),
+        ("rate_cutoff_hz", C.c_float),
+        ("motor_lag_s", C.c_float),
+        ("delay_ticks", C.c_uint32),
+    ]
+
+
+class DiscreteMarginC(C.Structure):
+    _fields_ = [
+        ("radius", C.c_float),
+        ("slow_mode_per_s", C.c_float),
+        ("order", C.c_uint32),
+        ("ok", C.c_bool),
+    ]
+
+
+class DiscreteCausesC(C.Structure):
+    _fields_ = [
+        ("full_per_s", C.c_float),
+        ("no_delay_per_s", C.c_float),
+        ("no_motor_per_s", C.c_float),
+        ("no_filter_per_s", C.c_float),
+        ("continuous_per_s", C.c_float),
+    ]
+
+
 # ctypes structure <-> C type; the binding's field "def_" is C's "def" (a Python keyword)
 _ABI = {
     "upr_controller_def_f32_t": DefF32,
@@ -229,6 +264,9 @@ _ABI = {
     "upr_controller_q_t": CtlQ,
     "upr_robot_t": Robot,
     "upr_gain_margin_t": Margin,
+    "upr_loop_t": Loop,
+    "upr_discrete_margin_t": DiscreteMarginC,
+    "upr_discrete_causes_t": DiscreteCausesC,
 }
 
 
@@ -325,6 +363,16 @@ def _load() -> C.CDLL:
             None,
         ),
         "upr_gain_check": ([C.POINTER(Robot), C.c_float, C.c_float, C.c_float, C.c_float, C.POINTER(Margin)], C.c_int),
+        "upr_discrete_check": (
+            [C.POINTER(Robot), C.POINTER(Loop), C.c_float, C.POINTER(DiscreteMarginC)],
+            C.c_int,
+        ),
+        "upr_discrete_causes": (
+            [C.POINTER(Robot), C.POINTER(Loop), C.c_float, C.POINTER(DiscreteCausesC)],
+            C.c_int,
+        ),
+        "upr_loop_from_def_f32": ([C.POINTER(DefF32), C.c_float, C.c_uint32], Loop),
+        "upr_loop_from_def_q": ([C.POINTER(DefQ), C.c_float, C.c_uint32], Loop),
     }
     for name, (args, res) in sig.items():
         fn = getattr(lib, name)
@@ -564,6 +612,94 @@ def gain_check(
     r = _robot(robot)
     _lib.upr_gain_check(C.byref(r), kp, kd, kf, env_max, C.byref(m))
     return GainMargin(m.m18, m.m19_upper, m.m19_lower, m.m20, m.hurwitz, bool(m.ok))
+
+
+@dataclass
+class DiscreteMargin:
+    """upr_discrete_check: the verdict on the loop as the step runs it."""
+
+    radius: float  # spectral radius of the closed loop's transition matrix
+    slow_mode_per_s: float  # ln(radius)/dt: the slowest mode goes as e^(rate t); < 0 decays
+    order: int  # the closed loop's order
+    ok: bool  # every mode strictly inside the unit circle
+
+
+@dataclass
+class DiscreteCauses:
+    """upr_discrete_causes: the slowest mode's rate (1/s) with each cause taken away."""
+
+    full_per_s: float
+    no_delay_per_s: float
+    no_motor_per_s: float
+    no_filter_per_s: float
+    continuous_per_s: float  # Theorem 1's loop (27)
+
+
+def _loop(
+    kp: float, kd: float, kf: float, dt_s: float, rate_cutoff_hz: float, motor_lag_s: float, delay_ticks: int
+) -> Loop:
+    if not 0 <= delay_ticks < 2**32:
+        raise ValueError(f"delay_ticks must be a count of periods, not {delay_ticks}")
+    return Loop(kp, kd, kf, dt_s, rate_cutoff_hz, motor_lag_s, delay_ticks)
+
+
+DISCRETE_MAX_DELAY = 16  # UPR_DISCRETE_MAX_DELAY (upr_analysis.h)
+
+
+def loop_from_def(variant: str, d: dict[str, Any], motor_lag_s: float = 0.0, delay_ticks: int = 0) -> dict[str, Any]:
+    """upr_loop_from_def_f32 / _q: the loop the discrete check sees for a
+    definition (default_def() keys), converted to the variant first."""
+    c = Controller(variant, **d)  # the definition as the variant holds it (a Q one rounded)
+    if isinstance(c._def, DefF32):
+        lp = _lib.upr_loop_from_def_f32(C.byref(c._def), motor_lag_s, delay_ticks)
+    else:
+        lp = _lib.upr_loop_from_def_q(C.byref(c._def), motor_lag_s, delay_ticks)
+    return {f[0]: getattr(lp, f[0]) for f in Loop._fields_}
+
+
+def discrete_check(
+    kp: float,
+    kd: float,
+    kf: float,
+    dt_s: float = 0.001,
+    rate_cutoff_hz: float = 30.0,
+    motor_lag_s: float = 0.0,
+    delay_ticks: int = 0,
+    env: float = 1.0,
+    robot: dict[str, Any] | None = None,
+) -> DiscreteMargin:
+    """The exact stability check of the sampled loop (upr_discrete_check).
+    Raises ValueError naming the field the library refuses."""
+    m = DiscreteMarginC()
+    r = _robot(robot)
+    err = _lib.upr_discrete_check(
+        C.byref(r), C.byref(_loop(kp, kd, kf, dt_s, rate_cutoff_hz, motor_lag_s, delay_ticks)), env, C.byref(m)
+    )
+    if err != 0:
+        raise ValueError(f"discrete check refuses {_lib.upr_err_field(err).decode()}")
+    return DiscreteMargin(m.radius, m.slow_mode_per_s, int(m.order), bool(m.ok))
+
+
+def discrete_causes(
+    kp: float,
+    kd: float,
+    kf: float,
+    dt_s: float = 0.001,
+    rate_cutoff_hz: float = 30.0,
+    motor_lag_s: float = 0.0,
+    delay_ticks: int = 0,
+    env: float = 1.0,
+    robot: dict[str, Any] | None = None,
+) -> DiscreteCauses:
+    """The slowest mode's rate with each cause removed (upr_discrete_causes)."""
+    c = DiscreteCausesC()
+    r = _robot(robot)
+    err = _lib.upr_discrete_causes(
+        C.byref(r), C.byref(_loop(kp, kd, kf, dt_s, rate_cutoff_hz, motor_lag_s, delay_ticks)), env, C.byref(c)
+    )
+    if err != 0:
+        raise ValueError(f"discrete check refuses {_lib.upr_err_field(err).decode()}")
+    return DiscreteCauses(c.full_per_s, c.no_delay_per_s, c.no_motor_per_s, c.no_filter_per_s, c.continuous_per_s)
 
 
 def env_magnitude(fx_n: float, fy_n: float, body_mass_kg: float, g: float = 9.81) -> float:

@@ -8,6 +8,8 @@
 #define UPRIGHT_UPR_ANALYSIS_H
 
 #include "upr_common.h"
+#include "upr_f32.h"
+#include "upr_q.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -60,6 +62,75 @@ typedef struct {
  *  Constant time. */
 upr_err_t upr_gain_check(const upr_robot_t *robot, float kp, float kd, float kf, float env_max,
                          upr_gain_margin_t *margin);
+
+/* ---- The discrete loop: stability of the controller as the step runs it ----
+ *
+ * Theorem 1 is the continuous loop with a perfect rate. The step is sampled at
+ * dt with the torque held, differentiates theta backward through a first-order
+ * low pass, integrates loads that see the torque held over the last period,
+ * and on a bench a motor lags the command and the samples may arrive late.
+ * upr_discrete_check() decides the stability of that loop exactly, linearised
+ * about theta_f (26) with the plant discretised by zero-order hold (derivation:
+ * docs/theory.md, "The loop as it runs"). Not modelled: gear friction, torque
+ * saturation, the integrator's clamp, quantisation, sensor noise. */
+
+/** Largest delay_ticks the check takes: the closed loop is then of order
+ *  5 + 16 = 21 (its buffers are on the stack, 2 x 22 doubles). */
+#define UPR_DISCRETE_MAX_DELAY 16u
+
+/** The loop to check: the gains and timing of the step, and the bench. */
+typedef struct {
+    float kp;             /**< K_p, N*m/rad */
+    float kd;             /**< K_d, N*m*s/rad */
+    float kf;             /**< K_f, m/s; 0: no integrator (the PD loop alone) */
+    float dt_s;           /**< control period, s, (0, 0.1] */
+    float rate_cutoff_hz; /**< the rate filter's cutoff, Hz, (0, 1/(2 dt)); the
+                               filter's alpha = w dt/(1 + w dt) as both variants compute it */
+    float motor_lag_s;    /**< first-order lag of the torque behind the command, s; 0: none */
+    uint32_t delay_ticks; /**< samples reach the step this many periods late, 0..UPR_DISCRETE_MAX_DELAY */
+} upr_loop_t;
+
+/** The loop of a float definition, with the bench's motor lag and delay. */
+upr_loop_t upr_loop_from_def_f32(const upr_controller_def_f32_t *def, float motor_lag_s, uint32_t delay_ticks);
+/** The loop of a fixed-point definition (its Q values read back as reals). */
+upr_loop_t upr_loop_from_def_q(const upr_controller_def_q_t *def, float motor_lag_s, uint32_t delay_ticks);
+
+/** The verdict of the discrete check. */
+typedef struct {
+    float radius;          /**< spectral radius of the closed loop's transition matrix */
+    float slow_mode_per_s; /**< ln(radius) / dt: the slowest mode goes as e^(rate t); < 0: it decays */
+    uint32_t order;        /**< order of the closed loop: 5 + delay (4 + delay when K_f = 0) */
+    bool ok;               /**< every mode strictly inside the unit circle (Schur-Cohn) */
+} upr_discrete_margin_t;
+
+/** Decide the stability of the loop for a robot at environment magnitude env
+ *  (as upr_gain_check's env_max). Builds the characteristic polynomial of the
+ *  closed loop, tests it by the Schur-Cohn recursion, and finds the spectral
+ *  radius by bisection on the radius of that test (no eigenvalue solver).
+ *  Double precision, no allocation, about 200 bytes of stack beside its two
+ *  polynomial buffers; cost O(n^2) for the verdict and at most 48 more tests
+ *  for the radius (n = order; instruction counts in docs/performance.md).
+ *  Returns UPR_ERR_NULL, UPR_ERR_ROBOT, or the field of the loop that is out of
+ *  range (UPR_ERR_KP, _KD, _KF, _DT, _RATE_CUTOFF, _MOTOR_LAG, _DELAY), else UPR_OK. */
+upr_err_t upr_discrete_check(const upr_robot_t *robot, const upr_loop_t *loop, float env,
+                             upr_discrete_margin_t *margin);
+
+/** What each cause costs: the slowest mode's rate (1/s, as slow_mode_per_s)
+ *  of the loop as given, and of the same loop with one cause taken away. A
+ *  cause's margin is full_per_s minus its entry: how much faster the loop
+ *  decays without it. */
+typedef struct {
+    float full_per_s;       /**< the loop as given */
+    float no_delay_per_s;   /**< delay_ticks = 0 */
+    float no_motor_per_s;   /**< motor_lag_s = 0 */
+    float no_filter_per_s;  /**< the raw backward difference (alpha = 1) */
+    float continuous_per_s; /**< Theorem 1's loop (27): the largest real part of its poles */
+} upr_discrete_causes_t;
+
+/** The rates of upr_discrete_causes_t; errors as upr_discrete_check. About
+ *  four times its cost. */
+upr_err_t upr_discrete_causes(const upr_robot_t *robot, const upr_loop_t *loop, float env,
+                              upr_discrete_causes_t *causes);
 
 #ifdef __cplusplus
 }

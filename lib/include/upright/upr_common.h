@@ -52,6 +52,9 @@ typedef enum {
     UPR_ERR_RANGE,           /**< a fixed-point field whose derived constant does not fit its Q format */
     UPR_ERR_ANKLE_HEIGHT,    /**< ankle_height_m: not finite, < 0 or > 1 m */
     UPR_ERR_FOOT_COM_HEIGHT, /**< foot_com_height_m: not finite, < 0 or > 1 m */
+    UPR_ERR_MOTOR_LAG,       /**< motor_lag_s (upr_loop_t): not finite, < 0 or > 1 s */
+    UPR_ERR_DELAY,           /**< delay_ticks (upr_loop_t): above UPR_DISCRETE_MAX_DELAY */
+    UPR_ERR_ROBOT,           /**< a robot constant or env: not finite or <= 0 */
     UPR_ERR_COUNT_           /**< number of codes; not an error */
 } upr_err_t;
 
