@@ -83,6 +83,20 @@ MUTANTS = [
         "a push that is not staged",
     ),
     (
+        "firmware/app/upr_params.c",
+        "    if (p[UPR_P_GAIN_CHECK] > 0.5f && !discrete_check(&robot, &d, p, why)) {",
+        "    if (0 && !discrete_check(&robot, &d, p, why)) {",
+        "test_discrete_check_refuses_what_the_loop_cannot_hold",
+        "gains the sampled loop cannot hold, accepted",
+    ),
+    (
+        "firmware/app/upr_params.c",
+        "upr_loop_from_def_f32(d, p[UPR_P_MOTOR_LAG], (uint32_t)p[UPR_P_MAX_AGE]);",
+        "upr_loop_from_def_f32(d, p[UPR_P_MOTOR_LAG], 0u);",
+        "test_discrete_check_refuses_what_the_loop_cannot_hold",
+        "the discrete check blind to late samples",
+    ),
+    (
         "firmware/app/upr_state.c",
         "    app->samples_ok++;\n    app->last_sample_us = now;",
         "    app->samples_ok++;\n    app->last_sample_us = now + 100000u;",

@@ -53,6 +53,22 @@ size_t upr_fmt_float(char *buf, size_t len, size_t cap, float v)
     return len;
 }
 
+/* Append an unsigned integer in decimal. */
+size_t upr_fmt_u32(char *buf, size_t len, size_t cap, uint32_t v)
+{
+    char tmp[10];
+    size_t n = 0u;
+    do {
+        tmp[n++] = (char)('0' + v % 10u);
+        v /= 10u;
+    } while (v != 0u);
+    while (n > 0u && len + 1u < cap) {
+        buf[len++] = tmp[--n];
+    }
+    buf[len] = '\0';
+    return len;
+}
+
 /* strnlen, which C99 lacks. */
 size_t upr_fmt_strnlen(const char *s, size_t max)
 {

@@ -85,6 +85,38 @@ static upr_controller_def_f32_t def_from(const float *p, uint32_t period_us)
     return d;
 }
 
+/* The loop as this node runs it (its period, RATE_FC, the motor's lag, and
+ * samples up to MAX_AGE ticks late) must hold: upr_discrete_check_delays. */
+static bool discrete_check(const upr_robot_t *robot, const upr_controller_def_f32_t *d, const float *p,
+                           char why[UPR_WHY_LEN])
+{
+    const upr_loop_t loop = upr_loop_from_def_f32(d, p[UPR_P_MOTOR_LAG], (uint32_t)p[UPR_P_MAX_AGE]);
+    upr_discrete_margin_t m;
+    uint32_t at = 0u;
+    size_t n;
+    const upr_err_t err = upr_discrete_check_delays(robot, &loop, p[UPR_P_ENV_MAX], &m, &at);
+    if (err == UPR_OK && m.ok) {
+        return true;
+    }
+    if (err == UPR_ERR_DELAY) {
+        (void)upr_fmt_str(why, 0u, UPR_WHY_LEN, "discrete check takes MAX_AGE <= 16");
+        return false;
+    }
+    if (err != UPR_OK) {
+        n = upr_fmt_str(why, 0u, UPR_WHY_LEN, "discrete check refuses ");
+        (void)upr_fmt_str(why, n, UPR_WHY_LEN, upr_err_field(err));
+        return false;
+    }
+    /* "discrete: radius 1.0087 slow +8.6414/s delay 5" */
+    n = upr_fmt_str(why, 0u, UPR_WHY_LEN, "discrete: radius ");
+    n = upr_fmt_float(why, n, UPR_WHY_LEN, m.radius);
+    n = upr_fmt_str(why, n, UPR_WHY_LEN, m.slow_mode_per_s >= 0.0f ? " slow +" : " slow ");
+    n = upr_fmt_float(why, n, UPR_WHY_LEN, m.slow_mode_per_s);
+    n = upr_fmt_str(why, n, UPR_WHY_LEN, "/s delay ");
+    (void)upr_fmt_u32(why, n, UPR_WHY_LEN, at);
+    return false;
+}
+
 /* why names the failing field or condition. */
 bool upr_params_apply(upr_app_t *app, const float *p, char why[UPR_WHY_LEN])
 {
@@ -113,6 +145,9 @@ bool upr_params_apply(upr_app_t *app, const float *p, char why[UPR_WHY_LEN])
         n = upr_fmt_str(why, n, UPR_WHY_LEN, cond);
         n = upr_fmt_str(why, n, UPR_WHY_LEN, " margin ");
         (void)upr_fmt_float(why, n, UPR_WHY_LEN, margin);
+        return false;
+    }
+    if (p[UPR_P_GAIN_CHECK] > 0.5f && !discrete_check(&robot, &d, p, why)) {
         return false;
     }
     err = upr_variant_init(&app->var, &d, app->cfg.period_us, p[UPR_P_ENC_CPR], p[UPR_P_LC_NPC]);
@@ -175,7 +210,7 @@ bool upr_app_param_set(upr_app_t *app, const char *name, float value, char why[U
     }
     memcpy(app->param, cand, sizeof cand);
     if (cand[UPR_P_GAIN_CHECK] < 0.5f) {
-        (void)upr_fmt_str(why, 0u, UPR_WHY_LEN, "GAIN_CHECK=0: Theorem 1 not enforced");
+        (void)upr_fmt_str(why, 0u, UPR_WHY_LEN, "GAIN_CHECK=0: gains not checked");
         upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, why);
     }
     return true;
@@ -206,7 +241,7 @@ bool upr_app_params_commit(upr_app_t *app, char why[UPR_WHY_LEN])
     }
     memcpy(app->param, app->staged, sizeof app->param);
     if (app->param[UPR_P_GAIN_CHECK] < 0.5f) {
-        (void)upr_fmt_str(why, 0u, UPR_WHY_LEN, "GAIN_CHECK=0: Theorem 1 not enforced");
+        (void)upr_fmt_str(why, 0u, UPR_WHY_LEN, "GAIN_CHECK=0: gains not checked");
         upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, why);
     }
     return true;

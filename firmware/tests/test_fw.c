@@ -886,6 +886,30 @@ static void test_negative_kf_runs_with_the_gain_check_off(void **s)
     assert_non_null(strstr(why, "range"));
 }
 
+static void test_discrete_check_refuses_what_the_loop_cannot_hold(void **s)
+{
+    /* K_p 8, K_d 10, K_f 0.01 pass (18)-(20) with margin; behind the 30 Hz
+     * filter and the 2 ms motor the sampled loop holds with samples up to 2
+     * ticks late, and not 5 (MAX_AGE's default; tests/lib/test_discrete.c):
+     * the check names the first delay that fails, 4 ticks. */
+    char why[51];
+    (void)s;
+    setup_app(1);
+    assert_true(upr_app_param_set(&app, "KP", 8.0f, why));
+    assert_false(upr_app_param_set(&app, "KD", 10.0f, why));
+    assert_string_equal(why, "discrete: radius 1.0025 slow +2.4698/s delay 4");
+    assert_true(upr_app_param_set(&app, "MAX_AGE", 2.0f, why));
+    assert_true(upr_app_param_set(&app, "KD", 10.0f, why));
+    assert_false(upr_app_param_set(&app, "MAX_AGE", 5.0f, why)); /* the whole set is checked again */
+    assert_non_null(strstr(why, "discrete: radius 1.0025"));
+    assert_false(upr_app_param_set(&app, "MAX_AGE", 17.0f, why));
+    assert_string_equal(why, "discrete check takes MAX_AGE <= 16");
+    assert_true(upr_app_param_set(&app, "MOTOR_LAG", 0.0f, why)); /* an ideal motor holds 2 ticks too */
+    assert_true(upr_app_param_set(&app, "GAIN_CHECK", 0.0f, why));
+    assert_true(upr_app_param_set(&app, "MAX_AGE", 5.0f, why)); /* unchecked, with a warning */
+    assert_non_null(strstr(why, "GAIN_CHECK=0"));
+}
+
 static void test_param_set_refused_while_active(void **s)
 {
     char why[51];
@@ -1702,6 +1726,7 @@ int main(void)
         cmocka_unit_test(test_mav_sample_gets_one_torque_reply),
         cmocka_unit_test(test_mav_unsafe_gain_refused),
         cmocka_unit_test(test_negative_kf_runs_with_the_gain_check_off),
+        cmocka_unit_test(test_discrete_check_refuses_what_the_loop_cannot_hold),
         cmocka_unit_test(test_param_set_refused_while_active),
         cmocka_unit_test(test_saturated_torque_never_exceeds_the_configured_limit),
         cmocka_unit_test(test_gain_check_can_be_turned_off_loudly),

@@ -10,9 +10,8 @@
 
 #include <math.h>
 
-#define PI_D              3.14159265358979323846
-#define MAX_ORDER         (5 + UPR_DISCRETE_MAX_DELAY)
-#define RADIUS_ITERATIONS 56
+#define PI_D      3.14159265358979323846
+#define MAX_ORDER (5 + UPR_DISCRETE_MAX_DELAY)
 
 /* ---- polynomials in w = z - 1: p[k] is the coefficient of w^k ----
  *
@@ -126,8 +125,9 @@ static bool inside_radius(const double *p, unsigned n, double r)
     nb = 1u;
     two_k = ldexp(1.0, (int)n);
     for (k = n;; k--) {
+        const double c = a[k] * two_k;
         for (j = 0u; j < nb; j++) {
-            h[k + j] += a[k] * two_k * b[j];
+            h[k + j] += c * b[j];
         }
         if (k == 0u) {
             break;
@@ -342,7 +342,7 @@ static upr_err_t validate(const upr_robot_t *robot, const upr_loop_t *l, float e
  * late (z^d = (1 + w)^d),
  *   p = (1 + w)^d D D_c - (N_th N_u + N_e N_v).
  * With K_f = 0 the step integrates nothing: D_c = w + alpha, N_v = 0. */
-static unsigned char_poly(const plant_consts_t *pc, const upr_loop_t *l, double alpha, double lag, unsigned delay,
+static unsigned char_poly(const plant_consts_t *pc, const upr_loop_t *l, double alpha, double lag, uint32_t delay,
                           double p[MAX_ORDER + 1])
 {
     const double dt = (double)l->dt_s;
@@ -404,34 +404,40 @@ static unsigned char_poly(const plant_consts_t *pc, const upr_loop_t *l, double 
     return n;
 }
 
-/* The spectral radius: the least r with every root inside |z| < r, by
- * bisection: from [0, 1] when the loop is stable, else from [1, 2^j] with j
- * the first doubling that holds every root (at most 64). */
-static double spectral_radius(const double *p, unsigned n, bool stable)
+/* The slowest mode's rate sigma = ln(radius)/dt, to RATE_REL of itself or
+ * RATE_ABS 1/s, whichever is coarser: the least sigma with every root inside
+ * |z| < e^(sigma dt). The verdict at sigma = 0 gives its sign; doubling
+ * |sigma| from RATE_ABS brackets it; bisection narrows the bracket. About
+ * 2 + log2(|sigma|/RATE_ABS) + log2(1/RATE_REL) tests (some 20 for the
+ * paper's loop), at most 2 RATE_STEPS. */
+#define RATE_ABS   1e-4
+#define RATE_REL   1e-5
+#define RATE_STEPS 64u
+static double slow_rate(const double *p, unsigned n, double dt, bool stable)
 {
-    double lo = 0.0;
-    double hi = 1.0;
+    const double dir = stable ? -1.0 : 1.0; /* toward the bracket's far end */
+    double near = 0.0;                      /* inside(near) == !stable */
+    double far = RATE_ABS;
     unsigned i;
-    if (!stable) {
-        lo = 1.0;
-        hi = 2.0;
-        for (i = 0u; !inside_radius(p, n, hi); i++) {
-            if (i == 64u) {
-                return INFINITY;
-            }
-            lo = hi;
-            hi *= 2.0;
+    /* stable: every root inside at e^0 = 1; find far < 0 with some root outside */
+    for (i = 0u; i < RATE_STEPS && inside_radius(p, n, exp(dir * far * dt)) == stable; i++) {
+        near = far;
+        far *= 2.0;
+        if (dir * far * dt > 700.0) {
+            return stable ? -INFINITY : INFINITY; /* a radius of 0 or beyond double */
         }
     }
-    for (i = 0u; i < RADIUS_ITERATIONS && hi - lo > 1e-13 * hi; i++) {
-        const double mid = 0.5 * (lo + hi);
-        if (inside_radius(p, n, mid)) {
-            hi = mid;
+    /* the least rate with every root inside lies between dir near and dir far */
+    for (i = 0u; i < RATE_STEPS && far - near > RATE_ABS && far - near > RATE_REL * near; i++) {
+        const double mid = 0.5 * (near + far);
+        if (inside_radius(p, n, exp(dir * mid * dt)) == stable) {
+            near = mid;
         } else {
-            lo = mid;
+            far = mid;
         }
     }
-    return hi;
+    /* sigma lies in [-far, -near) when stable, [near, far) when not: the middle */
+    return dir * 0.5 * (near + far);
 }
 
 static double filter_alpha(const upr_loop_t *l)
@@ -441,24 +447,23 @@ static double filter_alpha(const upr_loop_t *l)
 }
 
 /* ln(radius)/dt of the loop with the given filter, lag and delay. */
-static double loop_rate(const plant_consts_t *pc, const upr_loop_t *l, double alpha, double lag, unsigned delay,
-                        bool *ok, double *radius, unsigned *order)
+static double loop_rate(const plant_consts_t *pc, const upr_loop_t *l, double alpha, double lag, uint32_t delay,
+                        bool *ok, double *radius, uint32_t *order)
 {
     double p[MAX_ORDER + 1];
     const unsigned n = char_poly(pc, l, alpha, lag, delay, p);
     const bool stable = inside_radius(p, n, 1.0);
-    double r;
-    r = spectral_radius(p, n, stable);
+    const double rate = slow_rate(p, n, (double)l->dt_s, stable);
     if (ok != NULL) {
         *ok = stable;
     }
     if (radius != NULL) {
-        *radius = r;
+        *radius = exp(rate * (double)l->dt_s);
     }
     if (order != NULL) {
-        *order = n;
+        *order = (uint32_t)n;
     }
-    return log(r) / (double)l->dt_s;
+    return rate;
 }
 
 upr_err_t upr_discrete_check(const upr_robot_t *robot, const upr_loop_t *loop, float env, upr_discrete_margin_t *margin)
@@ -485,6 +490,38 @@ upr_err_t upr_discrete_check(const upr_robot_t *robot, const upr_loop_t *loop, f
     margin->slow_mode_per_s = (float)rate;
     margin->ok = ok && isfinite(radius);
     return UPR_OK;
+}
+
+upr_err_t upr_discrete_check_delays(const upr_robot_t *robot, const upr_loop_t *loop, float env,
+                                    upr_discrete_margin_t *margin, uint32_t *at_delay)
+{
+    plant_consts_t pc;
+    upr_err_t err;
+    upr_loop_t at;
+    uint32_t d;
+    if (robot == NULL || loop == NULL || margin == NULL || at_delay == NULL) {
+        return UPR_ERR_NULL;
+    }
+    *at_delay = loop->delay_ticks;
+    err = validate(robot, loop, env, &pc);
+    if (err != UPR_OK) {
+        margin->ok = false;
+        margin->radius = NAN;
+        margin->slow_mode_per_s = NAN;
+        margin->order = 0u;
+        return err;
+    }
+    for (d = 0u; d < loop->delay_ticks; d++) {
+        double p[MAX_ORDER + 1];
+        const unsigned n = char_poly(&pc, loop, filter_alpha(loop), (double)loop->motor_lag_s, d, p);
+        if (!inside_radius(p, n, 1.0)) {
+            *at_delay = d;
+            break;
+        }
+    }
+    at = *loop;
+    at.delay_ticks = *at_delay;
+    return upr_discrete_check(robot, &at, env, margin);
 }
 
 /* Theorem 1's loop: the largest real part of the roots of (27), by bisection

@@ -20,7 +20,8 @@ static upr_loop_t loop(float kp, float kd, float kf, float lag, uint32_t delay)
 
 static void test_discrete_pinned_by_the_reference(void **state)
 {
-    /* radius and ln(radius)/dt by the reference, to 1e-9 and 1e-6 1/s */
+    /* radius and ln(radius)/dt by the reference; the rate to the check's
+     * resolution, 1e-4 1/s or 1e-5 of itself (upr_analysis.h) */
     static const struct {
         float kp, kd, kf, lag;
         uint32_t delay;
@@ -43,8 +44,8 @@ static void test_discrete_pinned_by_the_reference(void **state)
         assert_int_equal(upr_discrete_check(&r, &l, 1.0f, &m), UPR_OK);
         assert_true(m.ok == cases[i].ok);
         assert_int_equal(m.order, cases[i].order);
-        assert_near(m.radius, cases[i].radius, 1e-7); /* a float: 6e-8 at 1 */
-        assert_near(m.slow_mode_per_s, cases[i].rate, 1e-6 * (1.0 + fabs(cases[i].rate)));
+        assert_near(m.radius, cases[i].radius, 2e-7); /* e^(rate dt): 1e-7, and a float's 6e-8 at 1 */
+        assert_near(m.slow_mode_per_s, cases[i].rate, fmax(1e-4, 1e-5 * fabs(cases[i].rate)));
     }
 }
 
@@ -60,7 +61,7 @@ static void test_discrete_causes_of_the_delay_example(void **state)
     assert_int_equal(upr_gain_check(&r, l.kp, l.kd, l.kf, 1.0f, &g), UPR_OK);
     assert_true(g.ok);
     assert_int_equal(upr_discrete_causes(&r, &l, 1.0f, &c), UPR_OK);
-    assert_near(c.full_per_s, 8.641364770, 1e-5);
+    assert_near(c.full_per_s, 8.641364770, 1e-4);
     assert_true(c.no_delay_per_s < 0.0f && c.no_motor_per_s < 0.0f && c.no_filter_per_s < 0.0f);
     assert_true(c.continuous_per_s < 0.0f);
 }

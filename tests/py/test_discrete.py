@@ -4,10 +4,11 @@ plant discretised by scipy's matrix exponential, the samples delayed on their
 way in (the library delays the loop's polynomial instead), and the spectral
 radius taken from numpy's eigenvalues, which the library never computes.
 
-The band: ln(radius) (the slowest mode's rate times the period) agrees to
-within BAND plus the float rounding of the library's rate (REL). Verdicts may
-differ only where the reference's ln(radius) is within BAND of 0; every
-verdict farther out must agree. (A polynomial in z, as a first cut built
+The verdict is exact: it may differ from the reference's only where the
+reference's ln(radius) is within BAND of 0 (too close to the unit circle to
+call in double); every verdict farther out must agree. The slowest mode's
+rate ln(radius)/dt is found to the resolution the library states: RATE_ABS
+1/s or RATE_REL of itself, whichever is coarser. (A polynomial in z, as a first cut built
 it, was off by up to 1.2e-5 in ln(radius) on these loops; see upr_discrete.c
 on why the check works in w = z - 1.)"""
 
@@ -21,7 +22,7 @@ from upright import lib as U
 
 ROBOT = {"body_mass_kg": 0.62, "body_com_m": 0.275, "body_inertia_kgm2": 0.052, "toe_m": 0.06, "heel_m": 0.06}
 BAND = 1e-10  # |ln radius| within this of 0: too close to the unit circle to call
-REL = 1.2e-7  # float's epsilon: slow_mode_per_s is returned as a float
+RATE_ABS, RATE_REL = 1e-4, 1e-5  # upr_discrete_check's resolution of the rate (upr_analysis.h)
 
 
 def reference_matrix(kp, kd, kf, dt, fc, lag, delay, env=1.0, robot=ROBOT, g=9.81, rate_filter=True):
@@ -110,13 +111,11 @@ def lib_check(p, **kw):
 
 def test_ten_thousand_random_loops_agree_with_the_reference():
     stable = unstable = near = 0
-    worst = 0.0
     for p in random_loops(10_000, seed=26):
         ref = math.log(reference_radius(p["kp"], p["kd"], p["kf"], p["dt"], p["fc"], p["lag"], p["delay"]))
         m = lib_check(p)
-        got = m.slow_mode_per_s * p["dt"]
-        worst = max(worst, abs(got - ref))
-        assert abs(got - ref) <= BAND + REL * abs(ref), (p, got, ref)
+        rate = ref / p["dt"]
+        assert abs(m.slow_mode_per_s - rate) <= max(RATE_ABS, RATE_REL * abs(rate)), (p, m, rate)
         if abs(ref) < BAND:
             near += 1
             continue
@@ -185,9 +184,11 @@ def test_the_limit_is_theorem_1(kp, kd, kf):
     for dt in (1e-3, 1e-4, 1e-5):
         m = U.discrete_check(kp, kd, kf, dt, 0.1 / dt, robot=ROBOT)  # the filter 10 periods wide... then narrower
         errors.append(abs(m.slow_mode_per_s - cont))
-    # first order in the period: each tenth of it takes at least 5x off the error
+    # first order in the period: a hundredth of it takes at least 25x off the
+    # error, down to the check's resolution of the rate
+    res = max(RATE_ABS, RATE_REL * abs(cont))
     assert errors[2] < 0.02 * (1 + abs(cont)), errors
-    assert errors[2] < errors[0] / 25 or errors[0] < 1e-4, errors
+    assert errors[2] <= max(errors[0] / 25, 2 * res), errors
     assert U.discrete_check(kp, kd, kf, 1e-5, 1e4, robot=ROBOT).ok == theorem1
     c = U.discrete_causes(kp, kd, kf, 1e-3, 30.0, robot=ROBOT)
     assert c.continuous_per_s == pytest.approx(cont, abs=1e-4 * (1 + abs(cont)))

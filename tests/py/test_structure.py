@@ -21,7 +21,12 @@ def test_the_library_includes_only_the_standard_and_itself():
             own = inc.startswith("upright/") or (ROOT / "lib" / "include" / "upright" / inc).exists()
             assert inc in STD_C or own, f"{f.relative_to(ROOT)} includes {inc}"
             if inc == "math.h":
-                assert f.name == "upr_analysis.c", f"{f.name}: libm belongs to the offline helpers only"
+                analysis = [
+                    ln.split()[1]
+                    for ln in (ROOT / "lib" / "sources.txt").read_text().splitlines()
+                    if ln.split() and ln.split()[0] == "analysis"
+                ]
+                assert f"src/{f.name}" in analysis, f"{f.name}: libm belongs to the offline helpers only"
 
 
 def imports_of(path: Path) -> set[str]:

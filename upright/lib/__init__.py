@@ -37,6 +37,7 @@ __all__ = [
     "gain_check",
     "discrete_check",
     "discrete_causes",
+    "discrete_check_delays",
     "DiscreteMargin",
     "DiscreteCauses",
     "GainMargin",
@@ -371,6 +372,10 @@ def _load() -> C.CDLL:
             [C.POINTER(Robot), C.POINTER(Loop), C.c_float, C.POINTER(DiscreteCausesC)],
             C.c_int,
         ),
+        "upr_discrete_check_delays": (
+            [C.POINTER(Robot), C.POINTER(Loop), C.c_float, C.POINTER(DiscreteMarginC), C.POINTER(C.c_uint32)],
+            C.c_int,
+        ),
         "upr_loop_from_def_f32": ([C.POINTER(DefF32), C.c_float, C.c_uint32], Loop),
         "upr_loop_from_def_q": ([C.POINTER(DefQ), C.c_float, C.c_uint32], Loop),
     }
@@ -657,6 +662,13 @@ def loop_from_def(variant: str, d: dict[str, Any], motor_lag_s: float = 0.0, del
     return {f[0]: getattr(lp, f[0]) for f in Loop._fields_}
 
 
+def _discrete(fn: str, loop: Loop, env: float, robot: dict[str, Any] | None, *out: Any) -> None:
+    """One of the library's discrete checks; a refused loop raises ValueError naming its field."""
+    err = getattr(_lib, fn)(C.byref(_robot(robot)), C.byref(loop), env, *(C.byref(o) for o in out))
+    if err != 0:
+        raise ValueError(f"discrete check refuses {_lib.upr_err_field(err).decode()}")
+
+
 def discrete_check(
     kp: float,
     kd: float,
@@ -668,19 +680,34 @@ def discrete_check(
     env: float = 1.0,
     robot: dict[str, Any] | None = None,
 ) -> DiscreteMargin:
-    """The exact stability check of the sampled loop (upr_discrete_check).
-    Raises ValueError naming the field the library refuses."""
+    """The exact stability check of the sampled loop (upr_discrete_check):
+    gains, period, rate filter, motor lag and samples delay_ticks late."""
     m = DiscreteMarginC()
-    r = _robot(robot)
-    err = _lib.upr_discrete_check(
-        C.byref(r), C.byref(_loop(kp, kd, kf, dt_s, rate_cutoff_hz, motor_lag_s, delay_ticks)), env, C.byref(m)
-    )
-    if err != 0:
-        raise ValueError(f"discrete check refuses {_lib.upr_err_field(err).decode()}")
+    _discrete("upr_discrete_check", _loop(kp, kd, kf, dt_s, rate_cutoff_hz, motor_lag_s, delay_ticks), env, robot, m)
     return DiscreteMargin(m.radius, m.slow_mode_per_s, int(m.order), bool(m.ok))
 
 
-def discrete_causes(
+def discrete_check_delays(kp: float, kd: float, kf: float, *args: Any, **kw: Any) -> tuple[DiscreteMargin, int]:
+    """upr_discrete_check_delays, with discrete_check's arguments: the loop
+    must hold with samples 0 to delay_ticks late (what the firmware checks,
+    with MAX_AGE). Returns the margin of the first delay that fails, or of
+    delay_ticks, and that delay."""
+    loop, env, robot = _loop_args(kp, kd, kf, *args, **kw)
+    m, at = DiscreteMarginC(), C.c_uint32()
+    _discrete("upr_discrete_check_delays", loop, env, robot, m, at)
+    return DiscreteMargin(m.radius, m.slow_mode_per_s, int(m.order), bool(m.ok)), int(at.value)
+
+
+def discrete_causes(kp: float, kd: float, kf: float, *args: Any, **kw: Any) -> DiscreteCauses:
+    """The slowest mode's rate with each cause removed (upr_discrete_causes),
+    with discrete_check's arguments."""
+    loop, env, robot = _loop_args(kp, kd, kf, *args, **kw)
+    c = DiscreteCausesC()
+    _discrete("upr_discrete_causes", loop, env, robot, c)
+    return DiscreteCauses(c.full_per_s, c.no_delay_per_s, c.no_motor_per_s, c.no_filter_per_s, c.continuous_per_s)
+
+
+def _loop_args(
     kp: float,
     kd: float,
     kf: float,
@@ -690,16 +717,8 @@ def discrete_causes(
     delay_ticks: int = 0,
     env: float = 1.0,
     robot: dict[str, Any] | None = None,
-) -> DiscreteCauses:
-    """The slowest mode's rate with each cause removed (upr_discrete_causes)."""
-    c = DiscreteCausesC()
-    r = _robot(robot)
-    err = _lib.upr_discrete_causes(
-        C.byref(r), C.byref(_loop(kp, kd, kf, dt_s, rate_cutoff_hz, motor_lag_s, delay_ticks)), env, C.byref(c)
-    )
-    if err != 0:
-        raise ValueError(f"discrete check refuses {_lib.upr_err_field(err).decode()}")
-    return DiscreteCauses(c.full_per_s, c.no_delay_per_s, c.no_motor_per_s, c.no_filter_per_s, c.continuous_per_s)
+) -> tuple[Loop, float, dict[str, Any] | None]:
+    return _loop(kp, kd, kf, dt_s, rate_cutoff_hz, motor_lag_s, delay_ticks), env, robot
 
 
 def env_magnitude(fx_n: float, fy_n: float, body_mass_kg: float, g: float = 9.81) -> float:

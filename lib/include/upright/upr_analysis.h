@@ -75,7 +75,7 @@ upr_err_t upr_gain_check(const upr_robot_t *robot, float kp, float kd, float kf,
  * saturation, the integrator's clamp, quantisation, sensor noise. */
 
 /** Largest delay_ticks the check takes: the closed loop is then of order
- *  5 + 16 = 21 (its buffers are on the stack, 2 x 22 doubles). */
+ *  5 + 16 = 21 (its buffers are on the stack, a few of 22 doubles each). */
 #define UPR_DISCRETE_MAX_DELAY 16u
 
 /** The loop to check: the gains and timing of the step, and the bench. */
@@ -105,15 +105,27 @@ typedef struct {
 
 /** Decide the stability of the loop for a robot at environment magnitude env
  *  (as upr_gain_check's env_max). Builds the characteristic polynomial of the
- *  closed loop, tests it by the Schur-Cohn recursion, and finds the spectral
- *  radius by bisection on the radius of that test (no eigenvalue solver).
- *  Double precision, no allocation, about 200 bytes of stack beside its two
- *  polynomial buffers; cost O(n^2) for the verdict and at most 48 more tests
- *  for the radius (n = order; instruction counts in docs/performance.md).
- *  Returns UPR_ERR_NULL, UPR_ERR_ROBOT, or the field of the loop that is out of
- *  range (UPR_ERR_KP, _KD, _KF, _DT, _RATE_CUTOFF, _MOTOR_LAG, _DELAY), else UPR_OK. */
+ *  closed loop, decides it by Routh-Hurwitz on its bilinear image (equivalent
+ *  to Schur-Cohn, no eigenvalue solver), and finds the slowest mode's rate by
+ *  bracketing and bisecting the radius of that same test: to 1e-5 of itself
+ *  or 1e-4 1/s, whichever is coarser (the verdict is exact; the radius is
+ *  e^(rate dt)). Double precision, no allocation, under 2 KB of stack; cost
+ *  O(n^2) per test and about 20 tests (n = order; instruction counts on the
+ *  Cortex-M4 and M0 in docs/performance.md). Returns UPR_ERR_NULL,
+ *  UPR_ERR_ROBOT, or the field of the loop that is out of range (UPR_ERR_KP,
+ *  _KD, _KF, _DT, _RATE_CUTOFF, _MOTOR_LAG, _DELAY), else UPR_OK; on an error
+ *  margin->ok is false. */
 upr_err_t upr_discrete_check(const upr_robot_t *robot, const upr_loop_t *loop, float env,
                              upr_discrete_margin_t *margin);
+
+/** The check for every delay from 0 to loop->delay_ticks: a sample may come
+ *  as late as that, or not late at all, and the loop must hold at each. The
+ *  verdict of each delay (one test each), then the margin of the first delay
+ *  that fails, or of delay_ticks when every one holds; *at_delay says which.
+ *  Errors as upr_discrete_check. What the firmware runs at a parameter commit
+ *  with delay_ticks = MAX_AGE. */
+upr_err_t upr_discrete_check_delays(const upr_robot_t *robot, const upr_loop_t *loop, float env,
+                                    upr_discrete_margin_t *margin, uint32_t *at_delay);
 
 /** What each cause costs: the slowest mode's rate (1/s, as slow_mode_per_s)
  *  of the loop as given, and of the same loop with one cause taken away. A

@@ -24,7 +24,8 @@ def param_in_force(sc: Scenario, name: str, derived: float) -> float:
 
 def firmware_params(sc: Scenario, rig: Rig, sim_clock: bool = False) -> dict[str, Any]:
     """Parameters the firmware needs for this scenario: gains, limits, the
-    robot it must check Theorem 1 against, and the rig's sensor calibration.
+    robot and motor it checks its gains against (Theorem 1 and the discrete
+    loop), and the rig's sensor calibration.
     sim_clock: the node keeps the harness's time, so its watchdog keeps the
     scenario's value even in lockstep."""
     c, r = sc.controller, sc.robot
@@ -60,6 +61,7 @@ def firmware_params(sc: Scenario, rig: Rig, sim_clock: bool = False) -> dict[str
         "BODY_COM": md["body_com_m"],
         "BODY_INERTIA": md["body_inertia_kgm2"],
         "ENV_MAX": max(1.0, math.ceil(env * 1000) / 1000),
+        "MOTOR_LAG": r.motor.lag_s,  # the motor the discrete check models: the rig's
         "ENC_CPR": float(r.encoder.counts_per_rev),
         "LC_NPC": rig.calibration.n_per_count,
         "LC_ZERO": float(rig.calibration.zero_count),
