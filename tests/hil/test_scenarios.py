@@ -56,21 +56,50 @@ def test_scenario(name, link, tmp_path):
         assert logs and logs[0].stat().st_size > 0
 
 
-@pytest.mark.parametrize("name", ["violates_18", "force_only"])
-def test_firmware_refuses_unsafe_gains(name, link, tmp_path):
+@pytest.mark.parametrize(
+    "name,why",
+    [
+        ("violates_18", r"\(18\)"),
+        ("force_only", r"\(18\)"),
+        # Theorem 1 accepts these; the sampled loop with samples 3 ticks late does not
+        ("refused/delay_unstable", r"discrete: radius 1\.00[0-9]+ slow \+[0-9.]+/s delay 3"),
+    ],
+)
+def test_firmware_refuses_unsafe_gains(name, why, link, tmp_path):
     """With its gain check on (the default), the firmware refuses gains that
-    fail Theorem 1 before the run starts, and says which condition."""
+    fail Theorem 1 or the discrete check before the run starts, and says
+    which condition, or how fast the sampled loop's slow mode grows and at
+    what delay. The in-process placement applies the same checks."""
     sc = scn.load(name, {**overrides(link), "controller.gain_check": True})
-    if link == "inproc":
-        # the bare library runs any gains; its gain check is what the firmware calls
-        from upright import lib as upright_lib
-
-        c = sc.controller
-        m = upright_lib.gain_check(c.kp, c.kd, c.kf)
-        assert not m.ok and m.m18 < 0
-        return
-    with pytest.raises(LinkError, match=r"\(18\)"):
+    with pytest.raises(LinkError, match=why):
         runner.run(sc, tmp_path, progress=False)
+
+
+def test_delay_unstable_falls_with_the_check_off(link, tmp_path):
+    """What the refusal above prevents, on the rig: with the check off, the
+    loop's oscillation grows until the foot lifts, and the body falls within
+    half a second. Negative controls: the same gains with samples 2 ms late
+    (which the check accepts) stand, and a dead controller takes three times
+    as long to fall, so the fall is the loop's, not the absence of one.
+    (In-process, direct: the rig is the subject.)"""
+    if link != "inproc":
+        pytest.skip("the rig's side of the refusal: once, in-process")
+    base = {"dut.kind": "inproc", "dut.link": "direct", "controller.gain_check": False}
+    s = runner.run(scn.load("refused/delay_unstable", base), tmp_path / "late", progress=False, figure=False)
+    assert s["fell"] and s["fell_at_s"] < 0.5, s
+    from upright import lib as upright_lib
+
+    assert upright_lib.discrete_check(8.0, 12.0, 0.01, 0.001, 30.0, 0.002, 2).ok  # 2 ticks late: accepted
+    sc = scn.load("refused/delay_unstable", {**base, "rig.sensor_delay_s": 0.002})
+    s2 = runner.run(sc, tmp_path / "2ms", progress=False, figure=False)
+    assert not s2["fell"] and abs(s2["phases"][0]["theta_final_rad"]) < 0.01, s2
+    dead = runner.run(
+        scn.load("refused/delay_unstable", {**base, "dut.link": "mavlink", "dut.defect": "zero_torque"}),
+        tmp_path / "dead",
+        progress=False,
+        figure=False,
+    )
+    assert dead["fell_at_s"] > 3 * s["fell_at_s"], (dead["fell_at_s"], s["fell_at_s"])
 
 
 def test_results_agree_across_links(link, tmp_path):

@@ -102,9 +102,49 @@ def open_transport(
 
 
 def explain_gains(sc: Scenario) -> str:
-    """Which of Theorem 1's conditions the scenario's gains fail, from the library."""
+    """Which of Theorem 1's conditions the scenario's gains fail, from the library,
+    or the discrete check's verdict."""
     bad = failed_conditions(sc.gain_check(sc.controller.kp, sc.controller.kd))
-    return ("the library's gain check fails " + ", ".join(bad)) if bad else "the gains pass Theorem 1"
+    if bad:
+        return "the library's gain check fails " + ", ".join(bad)
+    why = discrete_refusal(sc)
+    return f"the library's {why}" if why else "the gains pass Theorem 1 and the discrete check"
+
+
+def discrete_refusal(sc: Scenario) -> str | None:
+    """What the firmware's discrete check (upr_discrete_check_delays at a
+    commit) says of this scenario's loop, by the same library call with the
+    parameters a node runs with (the period, RATE_FC, MOTOR_LAG, MAX_AGE),
+    in the firmware's words; None when it holds."""
+    c, md = sc.controller, sc.model()
+    defaults = {p.name: p.default for p in params.table()}
+    max_age = int(param_in_force(sc, "MAX_AGE", defaults["MAX_AGE"]))
+    lag = param_in_force(sc, "MOTOR_LAG", sc.robot.motor.lag_s)
+    env = upright_lib.env_magnitude(
+        sc.environment.fx_n, sc.environment.fy_n, md["body_mass_kg"], sc.environment.gravity_mps2
+    )
+    robot = {k: md[k] for k in ("body_mass_kg", "body_com_m", "body_inertia_kgm2", "toe_m", "heel_m")}
+    try:
+        m, at = upright_lib.discrete_check_delays(
+            c.kp, c.kd, c.kf, sc.rig.dt_s, c.rate_cutoff_hz, lag, max_age, env=max(1.0, env), robot=robot
+        )
+    except ValueError as e:
+        return f"discrete check: {e}"
+    if m.ok:
+        return None
+    return f"discrete: radius {m.radius:.4f} slow {m.slow_mode_per_s:+.4f}/s delay {at}"
+
+
+def gain_refusal(sc: Scenario) -> str | None:
+    """Why a node with its gain check on (the default) would refuse this
+    scenario's gains, or None: what the in-process placement applies, so that
+    it refuses what every firmware placement refuses."""
+    if not sc.controller.gain_check or sc.robot.passive.kind != "none":
+        return None  # a passive ankle: the scenario checks the ankle as a whole when it loads
+    bad = failed_conditions(sc.gain_check(sc.controller.kp, sc.controller.kd))
+    if bad:
+        return "unsafe gains: " + ", ".join(bad) + " of Theorem 1"
+    return discrete_refusal(sc)
 
 
 def push_params(link: Transport, sc: Scenario, rig: Rig, sim_clock: bool = False) -> None:

@@ -15,7 +15,10 @@ sample, no frames. The reproduction (hundreds of simulations) uses it; `make
 bench` reports the two side by side (loops: inproc and inproc-direct).
 
 The bare library has no state machine: it is ACTIVE from its first sample, and
-commands (ARM, CLEAR_FAULT, ...) are ignored.
+commands (ARM, CLEAR_FAULT, ...) are ignored. Its gains are checked as a
+node checks them at a commit (Theorem 1 and the discrete check, when
+controller.gain_check is on): what every firmware placement refuses, this
+one refuses too.
 """
 
 from __future__ import annotations
@@ -28,8 +31,9 @@ from upright.rig.rig import Rig, Sample
 
 from .. import proto
 from ..scenario import Scenario
-from ..transports import LoopbackStream, MavlinkTransport, Reply
+from ..transports import LinkError, LoopbackStream, MavlinkTransport, Reply
 from .base import Decoded, Dut
+from .firmware import gain_refusal
 
 
 class InprocController:
@@ -125,6 +129,10 @@ class InprocDut(Dut):
     needs_arming = False  # the bare library has no state machine: ACTIVE from its first sample
 
     def __init__(self, sc: Scenario, rig: Rig, out_dir: Path | None = None) -> None:
+        why = gain_refusal(sc)
+        if why is not None:
+            # as a firmware node refuses the push (controller.gain_check = false runs it anyway)
+            raise LinkError(f"the gains are refused as a node refuses them: {why}")
         self.rig = rig
         self.controller = InprocController(sc, rig.dt)
         if sc.dut.link == "mavlink":
