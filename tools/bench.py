@@ -607,6 +607,20 @@ def table(res: dict[str, object]) -> str:
                     f"| {r['core']} | {link}, fixed point, lockstep | {p['instructions']} | "
                     f"{p['stack_bytes']} | {'≤ ' + str(goal) if goal else '-'} |"
                 )
+        checks = [(r, r["paths"]["check"]) for r in mcu.values() if "check" in r["paths"]]
+        if checks:
+            what = {
+                "theorem1": "Theorem 1, (18)-(20) and (29)",
+                "discrete_d0": "discrete check, the paper's gains, no motor lag, no delay",
+                "discrete_d5": "discrete check, 2 ms motor, samples 5 ticks late",
+                "commit_max_age5": "what a commit runs: every delay 0 to MAX_AGE 5",
+            }
+            lines.append("")
+            lines.append("| core | gain check (at a parameter commit, not in the step) | instructions | stack (B) |")
+            lines.append("|---|---|---|---|")
+            for r, paths in checks:
+                for name, p in paths.items():
+                    lines.append(f"| {r['core']} | {what.get(name, name)} | {p['instructions']} | {p['stack_bytes']} |")
     rig = res.get("rig")
     loops = res.get("loops")
     if isinstance(rig, dict) or isinstance(loops, dict):

@@ -292,17 +292,19 @@ static void bench_run_checks(void)
 {
     static const struct {
         const char *name;
-        float kd, lag;
+        float kd;
+        float lag;
         uint32_t delay;
-        uint32_t want;
     } loops[] = {
-        { "discrete_d0", 1.5f, 0.0f, 0u, 0u },     /* the paper's gains, an ideal motor, no delay */
-        { "discrete_d5", 1.5f, 0.002f, 5u, 0u },   /* as the firmware checks by default: MAX_AGE 5, 2 ms motor */
-        { "discrete_d16", 1.5f, 0.002f, 16u, 0u }, /* the longest delay the check takes */
-        { "discrete_refused", 10.0f, 0.002f, 5u, 1u },
+        { "discrete_d0", 1.5f, 0.0f, 0u },   /* the paper's gains, an ideal motor, no delay */
+        { "discrete_d5", 1.5f, 0.002f, 5u }, /* with the rig's 2 ms motor, samples 5 ticks late */
     };
     const upr_robot_t robot = upr_default_robot();
     upr_gain_margin_t gm;
+    upr_discrete_margin_t m;
+    upr_loop_t l;
+    upr_err_t err;
+    uint32_t at;
     uintptr_t sp;
     unsigned i;
     BENCH_SP(sp);
@@ -311,15 +313,12 @@ static void bench_run_checks(void)
     (void)upr_gain_check(&robot, 2.5f, 1.5f, 0.01f, 1.0f, &gm);
     bench_mark_end();
     bench_report("check", "theorem1", gm.ok ? 0u : 1u, 0u, bench_depth(sp));
+    l.kp = 2.5f;
+    l.kf = 0.01f;
+    l.dt_s = 0.001f;
+    l.rate_cutoff_hz = 30.0f;
     for (i = 0u; i < sizeof loops / sizeof loops[0]; i++) {
-        upr_loop_t l;
-        upr_discrete_margin_t m;
-        upr_err_t err;
-        l.kp = 8.0f;
         l.kd = loops[i].kd;
-        l.kf = 0.01f;
-        l.dt_s = 0.001f;
-        l.rate_cutoff_hz = 30.0f;
         l.motor_lag_s = loops[i].lag;
         l.delay_ticks = loops[i].delay;
         BENCH_SP(sp);
@@ -327,8 +326,18 @@ static void bench_run_checks(void)
         bench_mark_begin();
         err = upr_discrete_check(&robot, &l, 1.0f, &m);
         bench_mark_end();
-        bench_report("check", loops[i].name, (err == UPR_OK && m.ok) ? 0u : 1u, loops[i].want, bench_depth(sp));
+        bench_report("check", loops[i].name, (err == UPR_OK && m.ok) ? 0u : 1u, 0u, bench_depth(sp));
     }
+    /* what a firmware commit runs by default: every delay up to MAX_AGE 5 */
+    l.kd = 1.5f;
+    l.motor_lag_s = 0.002f;
+    l.delay_ticks = 5u;
+    BENCH_SP(sp);
+    BENCH_PAINT(sp);
+    bench_mark_begin();
+    err = upr_discrete_check_delays(&robot, &l, 1.0f, &m, &at);
+    bench_mark_end();
+    bench_report("check", "commit_max_age5", (err == UPR_OK && m.ok && at == 5u) ? 0u : 1u, 0u, bench_depth(sp));
 }
 
 int main(void)

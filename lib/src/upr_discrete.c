@@ -289,6 +289,13 @@ typedef struct {
     double k; /* M L g env, N*m/rad */
     double inertia;
     double ell; /* (l_T + l_H) / 2 */
+    /* the sampled plant for one motor lag, kept: it is most of a check's
+     * cost on a core without a double FPU, and does not depend on the delay */
+    double lag;
+    bool have;
+    double den[4];
+    double nth[3];
+    double ne[3];
 } plant_consts_t;
 
 static upr_err_t validate(const upr_robot_t *robot, const upr_loop_t *l, float env, plant_consts_t *pc)
@@ -324,6 +331,8 @@ static upr_err_t validate(const upr_robot_t *robot, const upr_loop_t *l, float e
     pc->k = (double)robot->body_mass_kg * (double)robot->body_com_m * (double)robot->gravity_mps2 * (double)env;
     pc->inertia = (double)robot->body_inertia_kgm2;
     pc->ell = 0.5 * ((double)robot->toe_m + (double)robot->heel_m); /* Theorem 2 */
+    pc->have = false;
+    pc->lag = 0.0;
     return UPR_OK;
 }
 
@@ -342,16 +351,16 @@ static upr_err_t validate(const upr_robot_t *robot, const upr_loop_t *l, float e
  * late (z^d = (1 + w)^d),
  *   p = (1 + w)^d D D_c - (N_th N_u + N_e N_v).
  * With K_f = 0 the step integrates nothing: D_c = w + alpha, N_v = 0. */
-static unsigned char_poly(const plant_consts_t *pc, const upr_loop_t *l, double alpha, double lag, uint32_t delay,
+static unsigned char_poly(plant_consts_t *pc, const upr_loop_t *l, double alpha, double lag, uint32_t delay,
                           double p[MAX_ORDER + 1])
 {
     const double dt = (double)l->dt_s;
     const double kp = (double)l->kp;
     const double kdr = (double)l->kd * alpha / dt;
     const double kf = (double)l->kf;
-    double den[4];
-    double nth[3];
-    double ne[3];
+    const double *den = pc->den;
+    const double *nth = pc->nth;
+    const double *ne = pc->ne;
     double dc[3];
     double nu[3];
     double nv[3];
@@ -361,7 +370,11 @@ static unsigned char_poly(const plant_consts_t *pc, const upr_loop_t *l, double 
     unsigned nd; /* terms of D_c */
     unsigned n;
     unsigned i;
-    plant(pc->k, pc->inertia, pc->ell, dt, lag, den, nth, ne);
+    if (!pc->have || pc->lag != lag) {
+        plant(pc->k, pc->inertia, pc->ell, dt, lag, pc->den, pc->nth, pc->ne);
+        pc->lag = lag;
+        pc->have = true;
+    }
     if (kf != 0.0) {
         nd = 3u;
         dc[0] = 0.0;
@@ -447,8 +460,8 @@ static double filter_alpha(const upr_loop_t *l)
 }
 
 /* ln(radius)/dt of the loop with the given filter, lag and delay. */
-static double loop_rate(const plant_consts_t *pc, const upr_loop_t *l, double alpha, double lag, uint32_t delay,
-                        bool *ok, double *radius, uint32_t *order)
+static double loop_rate(plant_consts_t *pc, const upr_loop_t *l, double alpha, double lag, uint32_t delay, bool *ok,
+                        double *radius, uint32_t *order)
 {
     double p[MAX_ORDER + 1];
     const unsigned n = char_poly(pc, l, alpha, lag, delay, p);
@@ -466,30 +479,41 @@ static double loop_rate(const plant_consts_t *pc, const upr_loop_t *l, double al
     return rate;
 }
 
-upr_err_t upr_discrete_check(const upr_robot_t *robot, const upr_loop_t *loop, float env, upr_discrete_margin_t *margin)
+/* The margin of a validated loop at delay d. */
+static void check_at(plant_consts_t *pc, const upr_loop_t *loop, uint32_t d, upr_discrete_margin_t *margin)
 {
-    plant_consts_t pc;
-    upr_err_t err;
     double radius;
-    double rate;
     bool ok;
-    if (robot == NULL || loop == NULL || margin == NULL) {
-        return UPR_ERR_NULL;
-    }
+    const double rate =
+        loop_rate(pc, loop, filter_alpha(loop), (double)loop->motor_lag_s, d, &ok, &radius, &margin->order);
+    margin->radius = (float)radius;
+    margin->slow_mode_per_s = (float)rate;
+    margin->ok = ok && isfinite(radius);
+}
+
+/* Validate, or leave a margin that says nothing is known. */
+static upr_err_t begin(const upr_robot_t *robot, const upr_loop_t *loop, float env, upr_discrete_margin_t *margin,
+                       plant_consts_t *pc)
+{
     margin->ok = false;
     margin->radius = NAN;
     margin->slow_mode_per_s = NAN;
     margin->order = 0u;
-    err = validate(robot, loop, env, &pc);
-    if (err != UPR_OK) {
-        return err;
+    return validate(robot, loop, env, pc);
+}
+
+upr_err_t upr_discrete_check(const upr_robot_t *robot, const upr_loop_t *loop, float env, upr_discrete_margin_t *margin)
+{
+    plant_consts_t pc;
+    upr_err_t err;
+    if (robot == NULL || loop == NULL || margin == NULL) {
+        return UPR_ERR_NULL;
     }
-    rate = loop_rate(&pc, loop, filter_alpha(loop), (double)loop->motor_lag_s, loop->delay_ticks, &ok, &radius,
-                     &margin->order);
-    margin->radius = (float)radius;
-    margin->slow_mode_per_s = (float)rate;
-    margin->ok = ok && isfinite(radius);
-    return UPR_OK;
+    err = begin(robot, loop, env, margin, &pc);
+    if (err == UPR_OK) {
+        check_at(&pc, loop, loop->delay_ticks, margin);
+    }
+    return err;
 }
 
 upr_err_t upr_discrete_check_delays(const upr_robot_t *robot, const upr_loop_t *loop, float env,
@@ -497,21 +521,16 @@ upr_err_t upr_discrete_check_delays(const upr_robot_t *robot, const upr_loop_t *
 {
     plant_consts_t pc;
     upr_err_t err;
-    upr_loop_t at;
     uint32_t d;
     if (robot == NULL || loop == NULL || margin == NULL || at_delay == NULL) {
         return UPR_ERR_NULL;
     }
     *at_delay = loop->delay_ticks;
-    err = validate(robot, loop, env, &pc);
+    err = begin(robot, loop, env, margin, &pc);
     if (err != UPR_OK) {
-        margin->ok = false;
-        margin->radius = NAN;
-        margin->slow_mode_per_s = NAN;
-        margin->order = 0u;
         return err;
     }
-    for (d = 0u; d < loop->delay_ticks; d++) {
+    for (d = 0u; d < loop->delay_ticks; d++) { /* the verdicts alone, on the one sampled plant */
         double p[MAX_ORDER + 1];
         const unsigned n = char_poly(&pc, loop, filter_alpha(loop), (double)loop->motor_lag_s, d, p);
         if (!inside_radius(p, n, 1.0)) {
@@ -519,9 +538,8 @@ upr_err_t upr_discrete_check_delays(const upr_robot_t *robot, const upr_loop_t *
             break;
         }
     }
-    at = *loop;
-    at.delay_ticks = *at_delay;
-    return upr_discrete_check(robot, &at, env, margin);
+    check_at(&pc, loop, *at_delay, margin);
+    return UPR_OK;
 }
 
 /* Theorem 1's loop: the largest real part of the roots of (27), by bisection

@@ -1,5 +1,6 @@
-"""`upright tune`: gains from the margins of Theorem 1, checked apart from
-the tuner (the library's gain check, the Box2D rig)."""
+"""`upright tune`: gains for the loop that runs, with the margins of
+Theorem 1, checked apart from the tuner (the library's checks, the Box2D
+rig)."""
 
 import pytest
 
@@ -25,6 +26,18 @@ def test_tuned_gains_keep_their_margins_and_beat_the_papers(paper_tuned):
     assert min(best.margins.values()) >= 0.25
     assert best.sigma < 5 * own.sigma  # at least five times faster than the paper's gains
     assert best.max_tau_nm <= 0.8 * 0.06 * 1.11 * 9.81 and best.min_load_n >= 0.4
+
+
+def test_tuned_for_the_loop_that_runs(paper_tuned):
+    """The tuner ranks by the discrete loop's slowest mode and keeps only
+    gains a node accepts: the library's discrete check (not the tuner's call
+    of it) holds at every delay to MAX_AGE 5 with the rig's 2 ms motor, and
+    the rate the tuner reports is the check's."""
+    _, best, _ = paper_tuned
+    m, at = upright_lib.discrete_check_delays(best.kp, best.kd, best.kf, 0.001, 30.0, 0.002, 5)
+    assert m.ok and at == 5 and best.discrete_ok
+    assert best.sigma == pytest.approx(m.slow_mode_per_s, abs=1e-4)
+    assert best.sigma != pytest.approx(best.sigma_continuous, abs=1e-3)  # the two models differ here
 
 
 def test_verified_on_the_rig(paper_tuned, tmp_path):
@@ -79,7 +92,9 @@ def test_a_newcomers_robot_tune_write_then_run(tmp_path, capsys, monkeypatch):
     (tmp_path / "my_robot.toml").write_text(MY_ROBOT)
     assert cli.main(["tune", "--config", "my_robot.toml", "--write", "tuned.toml"]) == 0
     out = capsys.readouterr().out
-    assert "given gains are unstable by Theorem 1" in out and "unstable by Theorem 1: the slowest pole grows" in out
+    assert "given gains are unstable as the loop runs" in out and "unstable by Theorem 1: the slowest pole grows" in out
+    assert "unstable as it runs: the slowest mode grows" in out  # the discrete loop's verdict, reported too
+    assert "discrete loop (period, filter, motor): slowest mode -" in out  # the tuned gains' mode decays
     assert "rig       tuned: passed" in out and "rig       given: FAILED, fell" in out
     assert "error - rad, within 10 mrad never" in out
     assert "written   tuned.toml" in out

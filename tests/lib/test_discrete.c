@@ -64,6 +64,16 @@ static void test_discrete_causes_of_the_delay_example(void **state)
     assert_near(c.full_per_s, 8.641364770, 1e-4);
     assert_true(c.no_delay_per_s < 0.0f && c.no_motor_per_s < 0.0f && c.no_filter_per_s < 0.0f);
     assert_true(c.continuous_per_s < 0.0f);
+    {
+        /* every delay up to 5: 4 ticks late is the first that fails */
+        upr_discrete_margin_t m;
+        uint32_t at = 99u;
+        assert_int_equal(upr_discrete_check_delays(&r, &l, 1.0f, &m, &at), UPR_OK);
+        assert_int_equal(at, 4u);
+        assert_false(m.ok);
+        assert_near(m.slow_mode_per_s, 2.4698, 1e-3);
+        assert_int_equal(upr_discrete_check_delays(&r, &l, 1.0f, &m, NULL), UPR_ERR_NULL);
+    }
 }
 
 static void test_discrete_bad_loops_name_their_field(void **state)

@@ -178,7 +178,9 @@ def main(argv: list[str] | None = None) -> int:
         help="a negative control: run every claim with a broken controller",
     )
     rp.add_argument("--only", nargs="+", metavar="ID", help="only these claims (their numbers)")
-    tu = sub.add_parser("tune", help="gains from the margins of Theorem 1, verified on the rig")
+    tu = sub.add_parser(
+        "tune", help="gains for the loop as it runs (discrete check), with Theorem 1 margins, verified on the rig"
+    )
     tu.add_argument(
         "--config", required=True, help="scenario TOML (its robot, limits and experiment), or a shipped name"
     )

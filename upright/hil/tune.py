@@ -1,8 +1,13 @@
-"""`upright tune`: gains from the margins of Theorem 1.
+"""`upright tune`: gains for the loop that runs, with the margins of Theorem 1.
 
   upright tune --config ROBOT.toml [--margin 0.25] [--write OUT.toml] [--no-verify]
 
-It maximises the decay rate of the slowest pole of (26)-(28), subject to:
+It maximises the decay rate of the slowest mode of the discrete loop as the
+controller runs it (upr_discrete_check: the scenario's period, rate
+filter, motor lag, and samples up to the node's MAX_AGE late, the worst the
+node accepts), subject to:
+  - the discrete check holding at every delay up to MAX_AGE (what a node
+    checks at the commit, so the gains are never refused);
   - a relative margin on each of (18), (19) and (20), for the largest
     environment the scenario declares (its constant force, or ENV_MAX);
   - every pole inside the bandwidth the sampled controller can deliver: a
@@ -16,8 +21,9 @@ It maximises the decay rate of the slowest pole of (26)-(28), subject to:
     (a stiff K_p on a slope needs a K_f tau_f beyond its clamp to hold
     theta_f, and then stands short of it); and both foot loads stay above
     twice the controller's contact threshold.
-The search is a log-spaced grid over (K_p, K_d, K_f), ranked by the decay
-rate, refined around the best point; the experiment is simulated only for
+The search is a log-spaced grid over (K_p, K_d, K_f), ranked by the discrete
+loop's decay rate, refined around the best point; the report gives both the
+continuous poles of (27) and the discrete loop's slowest mode; the experiment is simulated only for
 candidates that could beat the best so far. The choice is then verified on
 the Box2D rig in-process, beside the scenario's own gains.
 """
@@ -43,12 +49,15 @@ class Choice:
     kp: float
     kd: float
     kf: float
-    sigma: float  # slowest pole's real part, 1/s
-    poles: np.ndarray
+    sigma: float  # the discrete loop's slowest mode, 1/s (ln of its spectral radius / period)
+    poles: np.ndarray  # the continuous poles of (26)-(28)
     margins: dict[str, Any]  # relative margins of (18), (19), (20)
     max_tau_nm: float
     min_load_n: float
     max_part_nm: float = math.nan  # the larger of max |tau_theta| and max |K_f tau_f|
+    sigma_continuous: float = math.nan  # the slowest continuous pole's real part, 1/s
+    discrete_ok: bool = False  # the discrete check holds at every delay up to MAX_AGE
+    discrete_at: int = 0  # the delay (ticks) the slowest mode is given for: MAX_AGE, or the first that fails
 
 
 def margins(kp: float, kd: float, kf: float, k: float, ell: float, I: float) -> dict[str, Any]:
@@ -71,14 +80,19 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
     tau_cap = min(c.torque_limit_nm, 0.8 * support)
     load_min = 2.0 * c.contact_min_n
     w_max = 2 * math.pi * c.rate_cutoff_hz / 4.0
+    loop = _discrete_loop(sc, k)
 
     def evaluate(kp: float, kd: float, kf: float, simulate: bool = True) -> Choice:
         m = margins(kp, kd, kf, k, ell, I)
         law = replace(law0, kp=kp, kd=kd, kf=kf)
         ev = R.poles_eq26(plant, law)
-        sigma = float(ev[0].real)
+        dm, at = loop(kp, kd, kf)
+        sigma, extra = (
+            dm.slow_mode_per_s,
+            {"sigma_continuous": float(ev[0].real), "discrete_ok": dm.ok, "discrete_at": at},
+        )
         if not simulate:
-            return Choice(kp, kd, kf, sigma, ev, m, math.nan, math.nan)
+            return Choice(kp, kd, kf, sigma, ev, m, math.nan, math.nan, **extra)
         tau, load, part = 0.0, math.inf, 0.0
         # the scenario's experiment, and a step of step_rad off upright on level ground
         for p, t_end, th0 in (
@@ -87,14 +101,14 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
         ):
             r = R.simulate(p, law, t_end, theta0=th0, dt_out=0.002, theta_limit=c.theta_limit_rad)
             if r.fell_at_s is not None:
-                return Choice(kp, kd, kf, sigma, ev, m, math.inf, -math.inf, math.inf)
+                return Choice(kp, kd, kf, sigma, ev, m, math.inf, -math.inf, math.inf, **extra)
             tau = max(tau, float(np.max(np.abs(r.tau))))
             part = max(part, float(np.max(np.abs(r.tau_theta))), float(np.max(np.abs(r.tau_force))))
             load = min(load, float(min(r.f_toe.min(), r.f_heel.min())))
-        return Choice(kp, kd, kf, sigma, ev, m, tau, load, part)
+        return Choice(kp, kd, kf, sigma, ev, m, tau, load, part, **extra)
 
     def feasible_cheap(ch: Choice) -> bool:
-        return min(ch.margins.values()) >= margin and float(np.max(np.abs(ch.poles))) <= w_max
+        return ch.discrete_ok and min(ch.margins.values()) >= margin and float(np.max(np.abs(ch.poles))) <= w_max
 
     def feasible(ch: Choice) -> bool:
         return (
@@ -142,6 +156,28 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
     return best, own
 
 
+def _discrete_loop(sc: scn.Scenario, k: float) -> Any:
+    """The discrete check of a node running this scenario, as a function of
+    the gains: (margin, delay) of upr_discrete_check_delays."""
+    from upright import lib as upright_lib
+
+    from .dut.firmware import param_in_force
+    from .params import table
+
+    md = sc.model()
+    max_age = int(param_in_force(sc, "MAX_AGE", {p.name: p.default for p in table()}["MAX_AGE"]))
+    lag = param_in_force(sc, "MOTOR_LAG", sc.robot.motor.lag_s)
+    robot = {key: md[key] for key in ("body_mass_kg", "body_com_m", "body_inertia_kgm2", "toe_m", "heel_m")}
+    env = k / (md["body_mass_kg"] * md["body_com_m"] * sc.environment.gravity_mps2)
+
+    def check(kp: float, kd: float, kf: float) -> tuple[Any, int]:
+        return upright_lib.discrete_check_delays(
+            kp, kd, kf, sc.rig.dt_s, sc.controller.rate_cutoff_hz, lag, max_age, env=max(1.0, env), robot=robot
+        )
+
+    return check
+
+
 def settling_s(sigma: float) -> float:
     """Five time constants of the slowest pole (about 0.7 % left)."""
     return 5.0 / -sigma if sigma < 0 else math.inf
@@ -149,10 +185,19 @@ def settling_s(sigma: float) -> float:
 
 def describe(name: str, ch: Choice) -> list[Any]:
     poles = ", ".join(f"{p.real:+.3f}{p.imag:+.3f}j" if abs(p.imag) > 1e-9 else f"{p.real:+.3f}" for p in ch.poles)
-    if ch.sigma < 0:
-        slow = f"slowest time constant {-1 / ch.sigma:.2f} s, settles (5 of them) in {settling_s(ch.sigma):.1f} s"
+    sc_ = ch.sigma_continuous
+    if sc_ < 0:
+        cont = f"slowest time constant {-1 / sc_:.2f} s"
     else:
-        slow = f"unstable by Theorem 1: the slowest pole grows at {ch.sigma:+.3f} 1/s"
+        cont = f"unstable by Theorem 1: the slowest pole grows at {sc_:+.3f} 1/s"
+    late = f"samples up to {ch.discrete_at} ticks late" if ch.discrete_ok else f"samples {ch.discrete_at} ticks late"
+    if ch.sigma < 0 and ch.discrete_ok:
+        slow = (
+            f"slowest mode {ch.sigma:+.3f} 1/s with {late}: time constant {-1 / ch.sigma:.2f} s, "
+            f"settles (5 of them) in {settling_s(ch.sigma):.1f} s"
+        )
+    else:
+        slow = f"unstable as it runs: the slowest mode grows at {ch.sigma:+.3f} 1/s with {late}"
     if math.isinf(ch.max_tau_nm):
         sim = "the reference model falls in the experiment or the step"
     else:
@@ -162,16 +207,17 @@ def describe(name: str, ch: Choice) -> list[Any]:
     return [
         f"{name:8s} K_p {ch.kp:.4g} N m/rad, K_d {ch.kd:.4g} N m s/rad, K_f {ch.kf:.4g} m/s",
         f"         margins (18) {ch.margins['(18)']:+.2f}, (19) {ch.margins['(19)']:+.2f}, (20) {ch.margins['(20)']:+.2f}",
-        f"         poles {poles} 1/s; {slow}",
+        f"         continuous poles (27) {poles} 1/s; {cont}",
+        f"         discrete loop (period, filter, motor): {slow}",
         f"         the experiment and the step: {sim}",
     ]
 
 
 def speedup(best: Choice, own: Choice) -> str:
     """How much faster the tuned gains' slowest pole decays than the given ones'."""
-    if own.sigma >= 0:
-        return "the given gains are unstable by Theorem 1; the tuned ones are not"
-    return f"the slowest pole decays {best.sigma / own.sigma:.1f}x faster than with the given gains"
+    if own.sigma >= 0 or not own.discrete_ok:
+        return "the given gains are unstable as the loop runs; the tuned ones are not"
+    return f"the slowest mode decays {best.sigma / own.sigma:.1f}x faster than with the given gains"
 
 
 def phase_line(p: dict[str, Any]) -> str:
@@ -235,6 +281,7 @@ def verify(sc: scn.Scenario, ch: Choice, out_dir: str | Path) -> dict[str, Any]:
             "controller.kf": ch.kf,
             "dut.kind": "inproc",
             "dut.link": "direct",
+            "controller.gain_check": False,  # the rig's word on any gains, the given ones too
         },
     )
     arrays: dict[str, Any] = {}
