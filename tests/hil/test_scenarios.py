@@ -222,3 +222,31 @@ def test_a_pil_setup_that_fails_leaves_no_emulator(link, tmp_path, monkeypatch):
     left = [p for p in psutil.Process().children(recursive=True) if "qemu" in p.name()]
     assert not left, left
     assert (tmp_path / "summary.json").exists()
+
+
+def test_a_pd_only_run_is_judged_against_theta_0(link, tmp_path):
+    """The expectation comes from the model of the controller that runs: with
+    the PD law alone (K_f = 0) the body rests at theta_0 of (15), not at
+    theta_f, and the run is judged there. On a 0.1 rad slope with K_p 8,
+    theta_0 = -0.026 rad; theta_f would be 0.1 rad, beyond the tolerance, so
+    judging against theta_f (the negative control: the same run's angle
+    against it) fails."""
+    if link != "inproc":
+        pytest.skip("the runner's judgement: once, in-process")
+    o = {
+        "dut.kind": "inproc",
+        "dut.link": "direct",
+        "controller.kf": 0.0,
+        "controller.kp": 8.0,
+        "controller.gain_check": False,  # K_f = 0 is outside Theorem 1
+        "scenario.plate": [[0.0, 0.0], [2.0, 0.0], [6.0, 0.1], [20.0, 0.1]],
+        "scenario.duration_s": 20.0,
+    }
+    sc = scn.load("paper_slope", o)
+    s = runner.run(sc, tmp_path, progress=False, figure=False)
+    (ph,) = s["phases"]
+    k = 0.62 * 0.275 * 9.81
+    assert ph["theta_expected_rad"] == pytest.approx(-k * 0.1 / (8.0 - k), rel=0.02)  # (15), linearised
+    assert s["as_expected"] and abs(ph["theta_final_rad"] - ph["theta_expected_rad"]) < 0.005, s
+    theta_f = runner.theta_expected(scn.load("paper_slope", {**o, "controller.kf": 0.01}), 0.1)
+    assert abs(ph["theta_final_rad"] - theta_f) > sc.scenario.tolerance_rad

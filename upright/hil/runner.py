@@ -106,9 +106,21 @@ class Trace:
 
 
 def theta_expected(sc: Scenario, plate_rad: float) -> float:
-    """theta_f of eq. (9) for a plate angle and the scenario's constant force,
-    from the library: the body's total force (gravity plus flow, world frame)
-    expressed in the foot's frame gives alpha and beta of (7)-(8)."""
+    """Where the controller that runs rests for a plate angle and the
+    scenario's constant force. With force feedback (K_f != 0), theta_f of
+    eq. (9), from the library: the body's total force (gravity plus flow,
+    world frame) expressed in the foot's frame gives alpha and beta of
+    (7)-(8). With the PD law alone (K_f = 0) the body rests elsewhere, at
+    theta_0 of (15): the rest point of the paper's model with that law
+    (upright/hil/reference.py, the nonlinear form of (15))."""
+    if sc.controller.kf == 0 and sc.robot.passive.kind == "none":
+        from dataclasses import replace
+
+        from . import reference
+
+        plant, law = reference.from_scenario(sc)
+        frozen = replace(plant, plate=((0.0, plate_rad),), plate_blend_s=0.0, ramp_s=0.0, pushes=())
+        return float(reference.equilibrium(frozen, law)[0])
     m, g = sc.robot.body_mass_kg, sc.environment.gravity_mps2
     gx, gy = sc.environment.fx_n, sc.environment.fy_n - m * g
     c, s = math.cos(plate_rad), math.sin(plate_rad)
