@@ -393,7 +393,8 @@ def test_delay_sweep_against_the_samples_age(delay_ms, tmp_path):
     assert s["dut_fault_at_s"] == pytest.approx(0.005 + 0.020, abs=0.0015), s["dut_fault_at_s"]
     assert rej_age is not None and rej_age >= 15
     if delay_ms == 10:
-        o["dut.params"] = {"MAX_AGE": 100}
+        # GAIN_CHECK 0: the discrete check covers delays to 16 periods and refuses a MAX_AGE beyond
+        o["dut.params"] = {"MAX_AGE": 100, "GAIN_CHECK": 0}
         s = runner.run(scn.load("push_recovery", o), tmp_path / "control", progress=False, figure=False)
         assert s["outcome"] != "dut_fault" and s["dut_health"].get("rej_age") == 0, s["outcome"]
 

@@ -100,6 +100,9 @@ def scenario_of(spec: RunSpec, defect: str = "none") -> scn.Scenario:
     # the fast path: the reproduction runs hundreds of simulations, and the codecs it would
     # exercise are the default placement's and every link tier's job (make bench: loops)
     ov.setdefault("dut.link", "direct")
+    # the claims study the control law on the rig, gains outside Theorem 1 and the discrete
+    # check among them; refusing gains is the firmware's policy, tested where it is applied
+    ov.setdefault("controller.gain_check", False)
     if spec.under_test and defect != "none":
         ov["dut.defect"] = defect
     return scn.load(spec.base, ov)

@@ -139,7 +139,9 @@ def gain_refusal(sc: Scenario) -> str | None:
     """Why a node with its gain check on (the default) would refuse this
     scenario's gains, or None: what the in-process placement applies, so that
     it refuses what every firmware placement refuses."""
-    if not sc.controller.gain_check or sc.robot.passive.kind != "none":
+    if not sc.controller.gain_check or param_in_force(sc, "GAIN_CHECK", 1.0) < 0.5:
+        return None
+    if sc.robot.passive.kind != "none":
         return None  # a passive ankle: the scenario checks the ankle as a whole when it loads
     bad = failed_conditions(sc.gain_check(sc.controller.kp, sc.controller.kd))
     if bad:
