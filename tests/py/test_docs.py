@@ -2,6 +2,7 @@
 from its results file (tools/gen_docs.py), the README stays a newcomer's
 page, and every link in them leads somewhere."""
 
+import json
 import re
 import subprocess
 import sys
@@ -24,7 +25,7 @@ def test_the_committed_figures_are_their_sources():
         ("README.md", "claims pass on the simulated bench", "claims pass on the simulated bench, all of them"),
         ("README.md", "| 142 | ≤ 150 | yes |", "| 140 | ≤ 150 | yes |"),
         ("docs/performance.md", "M0+) | fixed | 300 |", "M0+) | fixed | 299 |"),
-        ("README.md", "| 6794 | 240 |", "| 6790 | 240 |"),
+        ("README.md", "| {m0_flash} | 240 |", "| {m0_flash_off} | 240 |"),
         ("README.md", "ready = (upr_controller_init_q(&ctl, &def) == UPR_OK);", "ready = true;"),
     ],
 )
@@ -34,6 +35,10 @@ def test_a_figure_edited_by_hand_is_caught(doc, old, new, tool):
     undone, and --check would fail."""
     g = tool("gen_docs")
     text = (ROOT / doc).read_text()
+    if "{m0_flash" in old:  # the M0+ archive's size, as bench/results.json has it now
+        m0 = json.loads((ROOT / "bench" / "results.json").read_text())["sizes"]["lib"][0]
+        old = old.format(m0_flash=m0["flash_bytes"])
+        new = new.format(m0_flash_off=m0["flash_bytes"] - 4)
     assert old in text, f"{doc} no longer has {old!r}: update the control"
     edited = text.replace(old, new, 1)
     assert g.render(edited, {}) != edited
