@@ -6,7 +6,7 @@
 #   cross   arm-none-eabi builds and the no-float check; a CMake consumer project built every way
 #   lint    ruff, mypy, clang-format, clang-tidy and cppcheck, each with a negative control
 #   fw      firmware app tests (cmocka, both variants, ASan+UBSan), and mutants of each safety check
-#   fuzz    libFuzzer on the CAN and MAVLink input paths (FUZZ_SECONDS each), ASan+UBSan
+#   fuzz    libFuzzer on the CAN and MAVLink input paths (FUZZ_RUNS inputs each), ASan+UBSan
 #   py      Python unit tests; the generated docs; the package installed as users install it
 #   bench   make bench --quick runs and writes valid JSON (benchmarks report; nothing is asserted)
 #   hil     every shipped scenario in-process and SIL over a pty; faults; reproduction; real time; CLI
@@ -250,7 +250,7 @@ $(BUILD)/host/proto_vectors: firmware/tests/proto_vectors.c $(FW_APP_SRC) $(FW_A
 	  firmware/tests/proto_vectors.c firmware/app/upr_e2e.c $(GEN)/can/upright.c -lm
 
 # ---------------------------------------------------------------- fuzzing (libFuzzer, ASan + UBSan)
-FUZZ_SECONDS ?= 20
+FUZZ_SECONDS ?=
 FUZZ_CC := clang
 FUZZ_FLAGS := -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Wno-address-of-packed-member \
   -fsanitize-coverage-ignorelist=firmware/fuzz/coverage_ignore.txt
@@ -272,11 +272,12 @@ $(BUILD)/fuzzcov/$(1): firmware/fuzz/$(1).c firmware/fuzz/fuzz_common.h $(wildca
 endef
 $(eval $(call fuzz_cov_target,fuzz_can))
 $(eval $(call fuzz_cov_target,fuzz_mav))
-# Executions each target must reach: a target that runs, say, 100 inputs in its
-# time (a slow path, a hang) has not fuzzed anything, whatever its exit status.
-# FUZZ_RUNS=N instead runs each target for exactly N inputs (make fuzz FUZZ_RUNS=10000000).
-FUZZ_RUNS ?=
-FUZZ_LIMIT := $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS),-max_total_time=$(FUZZ_SECONDS))
+# make test runs each target for exactly FUZZ_RUNS inputs, a count, not a time: a shared
+# machine's load changes how long it takes, never what it proves; a target that stops short
+# (a slow path, a hang: it meets the 600 s guard) fails, whatever its exit status. The long
+# run by time: make fuzz FUZZ_SECONDS=1500 (then 500 executions a second at least).
+FUZZ_RUNS ?= $(if $(FUZZ_SECONDS),,20000)
+FUZZ_LIMIT := $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS) -max_total_time=600,-max_total_time=$(FUZZ_SECONDS))
 FUZZ_MIN_EXECS ?= $(if $(FUZZ_RUNS),$(FUZZ_RUNS),$(shell echo $$(( $(FUZZ_SECONDS) * 500 ))))
 FUZZ_CORPUS := firmware/fuzz/corpus
 DEPS_fuzz := $(BUILD)/fuzz/fuzz_can $(BUILD)/fuzz/fuzz_mav $(BUILD)/fuzzcov/fuzz_can $(BUILD)/fuzzcov/fuzz_mav
