@@ -82,8 +82,11 @@ if [ -n "${VCAN_RUN:-}" ]; then
   echo "vcan: firmware in the guest: $(tail -n 1 "$out/fw.log" 2>/dev/null)"
   exit $rc
 fi
+# The hang guard per test: the guest is a TCG emulation whose speed follows the host's load
+# (a 40 s scenario took 174 s at 0.23x real time and over 300 s on a busier host); the
+# pyproject's 300 s is the host tiers' guard.
 UPRIGHT_HIL=ext-socketcand,ext-socketcand-sim UPRIGHT_SOCKETCAND="127.0.0.1:$port" UPRIGHT_SOCKETCAND_SIM="127.0.0.1:$port1" \
-  .venv/bin/python -m pytest -q -p no:cacheprovider "${tests[@]}"
+  .venv/bin/python -m pytest -q -p no:cacheprovider -o timeout=900 "${tests[@]}"
 rc=$?
 echo "vcan: firmware in the guest: $(tail -n 1 "$out/fw.log" 2>/dev/null)"
 echo "vcan: firmware in the guest, sim-clock: $(tail -n 1 "$out/fw_sim.log" 2>/dev/null)"
