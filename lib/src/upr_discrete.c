@@ -5,7 +5,11 @@
  * matrix: the plant's three states give its numerator and denominator by the
  * Faddeev-LeVerrier adjugate of a 3x3 matrix, the step's filter and integrator
  * are known polynomials, and the delay is a power of z. Everything is in
- * double, and every polynomial is in w = z - 1 (below). */
+ * double, and every polynomial is in w = z - 1 (below).
+ *
+ * Over 400 lines on purpose: one job, the check, whose parts (the sampled
+ * plant, the closed loop's polynomial, the test, the rate's search) share
+ * its private types and are used nowhere else. */
 #include "upright/upr_analysis.h"
 
 #include <math.h>

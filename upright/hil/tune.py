@@ -80,13 +80,13 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
     tau_cap = min(c.torque_limit_nm, 0.8 * support)
     load_min = 2.0 * c.contact_min_n
     w_max = 2 * math.pi * c.rate_cutoff_hz / 4.0
-    loop = _discrete_loop(sc, k)
+    from .dut.firmware import node_discrete_check
 
     def evaluate(kp: float, kd: float, kf: float, simulate: bool = True) -> Choice:
         m = margins(kp, kd, kf, k, ell, I)
         law = replace(law0, kp=kp, kd=kd, kf=kf)
         ev = R.poles_eq26(plant, law)
-        dm, at = loop(kp, kd, kf)
+        dm, at = node_discrete_check(sc, kp, kd, kf)
         sigma, extra = (
             dm.slow_mode_per_s,
             {"sigma_continuous": float(ev[0].real), "discrete_ok": dm.ok, "discrete_at": at},
@@ -154,28 +154,6 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
             f"(among the {MAX_SIMULATED} fastest candidates that pass the margins)"
         )
     return best, own
-
-
-def _discrete_loop(sc: scn.Scenario, k: float) -> Any:
-    """The discrete check of a node running this scenario, as a function of
-    the gains: (margin, delay) of upr_discrete_check_delays."""
-    from upright import lib as upright_lib
-
-    from .dut.firmware import param_in_force
-    from .params import table
-
-    md = sc.model()
-    max_age = int(param_in_force(sc, "MAX_AGE", {p.name: p.default for p in table()}["MAX_AGE"]))
-    lag = param_in_force(sc, "MOTOR_LAG", sc.robot.motor.lag_s)
-    robot = {key: md[key] for key in ("body_mass_kg", "body_com_m", "body_inertia_kgm2", "toe_m", "heel_m")}
-    env = k / (md["body_mass_kg"] * md["body_com_m"] * sc.environment.gravity_mps2)
-
-    def check(kp: float, kd: float, kf: float) -> tuple[Any, int]:
-        return upright_lib.discrete_check_delays(
-            kp, kd, kf, sc.rig.dt_s, sc.controller.rate_cutoff_hz, lag, max_age, env=max(1.0, env), robot=robot
-        )
-
-    return check
 
 
 def settling_s(sigma: float) -> float:

@@ -669,21 +669,13 @@ def _discrete(fn: str, loop: Loop, env: float, robot: dict[str, Any] | None, *ou
         raise ValueError(f"discrete check refuses {_lib.upr_err_field(err).decode()}")
 
 
-def discrete_check(
-    kp: float,
-    kd: float,
-    kf: float,
-    dt_s: float = 0.001,
-    rate_cutoff_hz: float = 30.0,
-    motor_lag_s: float = 0.0,
-    delay_ticks: int = 0,
-    env: float = 1.0,
-    robot: dict[str, Any] | None = None,
-) -> DiscreteMargin:
+def discrete_check(kp: float, kd: float, kf: float, *args: Any, **kw: Any) -> DiscreteMargin:
     """The exact stability check of the sampled loop (upr_discrete_check):
-    gains, period, rate filter, motor lag and samples delay_ticks late."""
+    gains, then dt_s (0.001), rate_cutoff_hz (30), motor_lag_s (0),
+    delay_ticks (0), env (1) and robot (the default), as _loop_args takes them."""
+    loop, env, robot = _loop_args(kp, kd, kf, *args, **kw)
     m = DiscreteMarginC()
-    _discrete("upr_discrete_check", _loop(kp, kd, kf, dt_s, rate_cutoff_hz, motor_lag_s, delay_ticks), env, robot, m)
+    _discrete("upr_discrete_check", loop, env, robot, m)
     return DiscreteMargin(m.radius, m.slow_mode_per_s, int(m.order), bool(m.ok))
 
 

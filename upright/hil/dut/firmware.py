@@ -111,11 +111,11 @@ def explain_gains(sc: Scenario) -> str:
     return f"the library's {why}" if why else "the gains pass Theorem 1 and the discrete check"
 
 
-def discrete_refusal(sc: Scenario) -> str | None:
-    """What the firmware's discrete check (upr_discrete_check_delays at a
-    commit) says of this scenario's loop, by the same library call with the
-    parameters a node runs with (the period, RATE_FC, MOTOR_LAG, MAX_AGE),
-    in the firmware's words; None when it holds."""
+def node_discrete_check(sc: Scenario, kp: float, kd: float, kf: float) -> tuple[Any, int]:
+    """upr_discrete_check_delays for these gains on the loop a node runs for
+    this scenario (its period, RATE_FC, MOTOR_LAG, MAX_AGE, the controller's
+    robot at the scenario's environment): what a commit checks. Raises
+    ValueError naming a field the library refuses."""
     c, md = sc.controller, sc.model()
     defaults = {p.name: p.default for p in params.table()}
     max_age = int(param_in_force(sc, "MAX_AGE", defaults["MAX_AGE"]))
@@ -124,10 +124,17 @@ def discrete_refusal(sc: Scenario) -> str | None:
         sc.environment.fx_n, sc.environment.fy_n, md["body_mass_kg"], sc.environment.gravity_mps2
     )
     robot = {k: md[k] for k in ("body_mass_kg", "body_com_m", "body_inertia_kgm2", "toe_m", "heel_m")}
+    return upright_lib.discrete_check_delays(
+        kp, kd, kf, sc.rig.dt_s, c.rate_cutoff_hz, lag, max_age, env=max(1.0, env), robot=robot
+    )
+
+
+def discrete_refusal(sc: Scenario) -> str | None:
+    """What the firmware's discrete check says of this scenario's loop, in
+    the firmware's words; None when it holds."""
+    c = sc.controller
     try:
-        m, at = upright_lib.discrete_check_delays(
-            c.kp, c.kd, c.kf, sc.rig.dt_s, c.rate_cutoff_hz, lag, max_age, env=max(1.0, env), robot=robot
-        )
+        m, at = node_discrete_check(sc, c.kp, c.kd, c.kf)
     except ValueError as e:
         return f"discrete check: {e}"
     if m.ok:
