@@ -274,10 +274,10 @@ $(eval $(call fuzz_cov_target,fuzz_can))
 $(eval $(call fuzz_cov_target,fuzz_mav))
 # make test runs each target for exactly FUZZ_RUNS inputs, a count, not a time: a shared
 # machine's load changes how long it takes, never what it proves; a target that stops short
-# (a slow path, a hang: it meets the 600 s guard) fails, whatever its exit status. The long
+# (a slow path, a hang: it meets the guard of 600 s plus a second per 250 inputs) fails, whatever its exit status. The long
 # run by time: make fuzz FUZZ_SECONDS=1500 (then 500 executions a second at least).
 FUZZ_RUNS ?= $(if $(FUZZ_SECONDS),,20000)
-FUZZ_LIMIT := $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS) -max_total_time=600,-max_total_time=$(FUZZ_SECONDS))
+FUZZ_LIMIT := $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS) -max_total_time=$(shell echo $$(( 600 + $(FUZZ_RUNS) / 250 ))),-max_total_time=$(FUZZ_SECONDS))
 FUZZ_MIN_EXECS ?= $(if $(FUZZ_RUNS),$(FUZZ_RUNS),$(shell echo $$(( $(FUZZ_SECONDS) * 500 ))))
 FUZZ_CORPUS := firmware/fuzz/corpus
 DEPS_fuzz := $(BUILD)/fuzz/fuzz_can $(BUILD)/fuzz/fuzz_mav $(BUILD)/fuzzcov/fuzz_can $(BUILD)/fuzzcov/fuzz_mav
@@ -297,8 +297,11 @@ test-fuzz: $(DEPS_fuzz)
 	@echo "fuzz: coverage of the corpus (llvm-cov): the paths the fuzzers must reach"
 	$(PY) tools/fuzz_coverage.py $(BUILD)
 
-# The long run, on demand: make fuzz FUZZ_SECONDS=3600, or make fuzz FUZZ_RUNS=10000000
+# The long run, on demand: make fuzz FUZZ_SECONDS=3600, or make fuzz FUZZ_RUNS=10000000; it
+# records what it ran in docs/reliability/results.json (docs/fuzzing.md renders it).
 fuzz: test-fuzz
+	$(PY) tools/record_results.py --command "make fuzz $(if $(FUZZ_RUNS),FUZZ_RUNS=$(FUZZ_RUNS),FUZZ_SECONDS=$(FUZZ_SECONDS))" \
+	  fuzz $(BUILD)/fuzz fuzz_can fuzz_mav
 
 # ---------------------------------------------------------------- lint
 PY_SRC := upright tools tests
@@ -425,6 +428,7 @@ SOAK_S ?= 3600
 SOAK_SEED ?= 1
 soak: $(HIL_DEPS)
 	$(PY) -m upright soak --seconds $(SOAK_S) --seed $(SOAK_SEED) --out out/soak
+	$(PY) tools/record_results.py --command "make soak SOAK_S=$(SOAK_S) SOAK_SEED=$(SOAK_SEED)" soak out/soak
 
 # Seeded Monte Carlo: the declared robustness envelope (docs/reliability.md, "Sweeps and soak"). The
 # controller keeps the nominal robot as its model; the rig's robot varies around it. Both
@@ -439,13 +443,17 @@ SWEEP_RUNS ?= 300
 SWEEP_NOMINAL_RUNS ?= 1000
 SWEEP_JOBS ?= 2
 SWEEP_SEED ?= 1
+# The envelope's edge: the same with body mass +-10 %, beyond what it declares.
+SWEEP_WIDE := $(subst robot.body_mass_kg=+-5%,robot.body_mass_kg=+-10%,$(SWEEP_ENVELOPE))
+SWEEP_NOMINAL := --set dut.link=direct --set scenario.duration_s=12.0 --vary robot.loadcell.noise_n=0.005:0.02 \
+  --vary robot.encoder.noise_rad=0:0.0002
+sweep_one = $(PY) -m upright sweep --config $(2) --runs $(3) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) $(4) --out out/sweep_$(1) \
+  && $(PY) tools/record_results.py --command "make sweep SWEEP_SEED=$(SWEEP_SEED)" sweep $(1) out/sweep_$(1)
 sweep: $(HIL_DEPS)
 	@rc=0; \
-	$(PY) -m upright sweep --config paper_slope --runs $(SWEEP_RUNS) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) $(SWEEP_ENVELOPE) \
-	  --out out/sweep || rc=1; \
-	$(PY) -m upright sweep --config push_recovery --runs $(SWEEP_NOMINAL_RUNS) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) \
-	  --set dut.link=direct --set scenario.duration_s=12.0 --vary robot.loadcell.noise_n=0.005:0.02 --vary robot.encoder.noise_rad=0:0.0002 \
-	  --out out/sweep_nominal || rc=1; \
+	$(call sweep_one,envelope,paper_slope,$(SWEEP_RUNS),$(SWEEP_ENVELOPE)) || rc=1; \
+	$(call sweep_one,wide_mass,paper_slope,$(SWEEP_RUNS),$(SWEEP_WIDE)) || true; \
+	$(call sweep_one,false_falls,push_recovery,$(SWEEP_NOMINAL_RUNS),$(SWEEP_NOMINAL)) || rc=1; \
 	exit $$rc
 
 # ---------------------------------------------------------------- benchmarks (they report, they assert nothing)
