@@ -157,7 +157,7 @@ $(GEN)/stamp: firmware/proto/upright.dbc firmware/proto/upright.xml tools/gen_pr
 gen: $(GEN)/stamp
 
 # ---------------------------------------------------------------- firmware (host port)
-FW_INC := -Ilib/include -Ifirmware/app -Ifirmware/hal -isystem $(GEN)/can -isystem $(GEN)/mavlink
+FW_INC := -Ilib/include -Ifirmware/app -Ifirmware/hal -isystem $(GEN)/can -isystem $(GEN)/proto -isystem $(GEN)/mavlink
 FW_WARN := -std=c99 -Wall -Wextra -Werror -Wconversion -Wdouble-promotion -Wshadow -Wno-address-of-packed-member
 FW_APP_SRC := $(wildcard firmware/app/*.c)
 FW_APP_HDR := $(wildcard firmware/app/*.h firmware/app/*.def firmware/hal/*.h)
@@ -312,7 +312,7 @@ C_FORMAT_SRC := $(wildcard lib/src/*.c lib/include/upright/*.h lib/python/*.c li
 TIDY_HOST_SRC := $(wildcard lib/src/*.c firmware/app/*.c firmware/ports/host/*.c upright/hil/bridge/*.c)
 TIDY_MCU_SRC := $(wildcard firmware/ports/cortex-m/*.c firmware/ports/mps2-an386/*.c firmware/ports/stm32f4/*.c \
   firmware/ports/microbit/*.c)
-TIDY_INC := -Ilib/include -Ifirmware/app -Ifirmware/hal -isystem $(GEN)/can -isystem $(GEN)/mavlink
+TIDY_INC := $(FW_INC)
 TIDY_MCU := --target=arm-none-eabi -mcpu=cortex-m4 -mthumb -isystem /usr/lib/arm-none-eabi/include \
   -Ifirmware/ports/cortex-m -Ifirmware/ports/stm32f4
 DEPS_lint := $(VENV)/.requirements.stamp $(GEN)/stamp

@@ -140,10 +140,25 @@ def count_windows(log: Path, sm: SymbolMap) -> tuple[list[Counter[str]], int]:
     return windows, loop_n
 
 
+INDIRECT = "__indirect_call"
+
+
+def link_ops() -> set[str]:
+    """Every function a link puts in its upr_link_ops_t table: the targets of
+    the firmware core's indirect calls, read from the tables themselves."""
+    names: set[str] = set()
+    for src in (ROOT / "firmware" / "app").glob("*.c"):
+        for body in re.findall(r"upr_link_ops_t\s+\w+\s*=\s*\{(.*?)\};", src.read_text(), re.S):
+            names |= {n for n in re.findall(r"=\s*(\w+)\s*,", body) if n != "NULL"}
+    return names
+
+
 def static_stack(ci_files: list[Path], roots: list[str]) -> dict[str, dict[str, object]]:
     """Worst stack depth from each root over GCC's call graph (.ci files):
-    the largest sum of frames along any call chain. Functions without a
-    frame size (libgcc helpers, indirect calls) are listed as unknown."""
+    the largest sum of frames along any call chain. An indirect call is
+    taken to reach the worst of the links' table entries (link_ops), the
+    only function pointers the firmware calls on its own; functions without
+    a frame size (libgcc helpers, other indirect calls) are listed as unknown."""
     frame: dict[str, int] = {}
     edges: dict[str, set[str]] = {}
     node_re = re.compile(r'node: \{ title: "([^"]+)" label: "[^"]*?\\n(?:[^"]*?\\n)?(\d+) bytes')
@@ -157,6 +172,11 @@ def static_stack(ci_files: list[Path], roots: list[str]) -> dict[str, dict[str, 
 
     def short(n: str) -> str:
         return n.rsplit(":", 1)[-1]
+
+    ops = link_ops()
+    if INDIRECT in frame or any(INDIRECT in t for t in edges.values()):
+        frame[INDIRECT] = 0
+        edges[INDIRECT] = {k for k in frame if short(k) in ops}
 
     def worst(
         n: str, seen: frozenset[str], memo: dict[str, tuple[int, list[str]]], unknown: set[str]
@@ -253,7 +273,7 @@ def run_core(key: str) -> dict[str, object]:
     """The step program, and the firmware tick program, on one core."""
     res = run_program(key, "bench", ["upr_controller_step_q", "upr_controller_step_f32"], [BUILD / key / "lib"])
     tick = run_program(
-        key, "tick", ["upr_app_can_rx", "upr_app_serial_rx", "upr_app_poll"], [BUILD / key / "lib", BUILD / key / "fw"]
+        key, "tick", ["upr_link_can_rx", "upr_link_mav_rx", "upr_app_poll"], [BUILD / key / "lib", BUILD / key / "fw"]
     )
     res["paths"].update(tick["paths"])  # type: ignore[union-attr]
     res["tick_static_stack"] = tick.get("static_stack", {})

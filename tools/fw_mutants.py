@@ -21,8 +21,8 @@ ROOT = mutants.ROOT
 MUTANTS = [
     (
         "firmware/app/upr_link_can.c",
-        "    app->tx_counter[tx] = (uint8_t)((app->tx_counter[tx] + 1u) % UPR_E2E_COUNTER_MOD);",
-        "    app->tx_counter[tx] = (uint8_t)((app->tx_counter[tx] + 0u) % UPR_E2E_COUNTER_MOD);",
+        "    can->tx_counter[tx] = (uint8_t)((can->tx_counter[tx] + 1u) % UPR_E2E_COUNTER_MOD);",
+        "    can->tx_counter[tx] = (uint8_t)((can->tx_counter[tx] + 0u) % UPR_E2E_COUNTER_MOD);",
         "test_can_frames_sent_pass_e2e_in_sequence",
         "the node's E2E counters standing still",
     ),
@@ -119,8 +119,8 @@ MUTANTS = [
     ),
     (
         "firmware/app/upr_link_mav.c",
-        "app->mav_peer[i].used && app->mav_peer[i].sysid == sys && app->mav_peer[i].compid == comp",
-        "app->mav_peer[i].used",
+        "mav->peer[i].used && mav->peer[i].sysid == sys && mav->peer[i].compid == comp",
+        "mav->peer[i].used",
         "test_mav_sequence_per_sender",
         "one sequence shared by all senders",
     ),
@@ -133,8 +133,8 @@ MUTANTS = [
     ),
     (
         "firmware/app/upr_link_mav.c",
-        "void upr_link_mav_heartbeat(upr_app_t *app)\n{\n",
-        "void upr_link_mav_heartbeat(upr_app_t *app)\n{\n    if (!app->heard[UPR_LINK_MAV]) {\n        return;\n    }\n",
+        "    const upr_app_t *app = mav->app;\n    const uint8_t st = app->state == UPR_STATE_ACTIVE",
+        "    const upr_app_t *app = mav->app;\n    if (!app->heard[UPR_LINK_MAV]) {\n        return;\n    }\n    const uint8_t st = app->state == UPR_STATE_ACTIVE",
         "test_heartbeat_from_boot_on_every_link",
         "HEARTBEAT only once spoken to",
     ),
@@ -147,8 +147,8 @@ MUTANTS = [
     ),
     (
         "firmware/app/upr_state.c",
-        '        } else if (app->can_bus == UPR_CAN_BUS_OFF) {\n            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, "CLEAR refused: CAN bus-off");',
-        '        } else if (0) {\n            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, "CLEAR refused: CAN bus-off");',
+        '        } else if (app->can_bus == UPR_CAN_BUS_OFF) {\n            upr_app_say(app, UPR_LEVEL_WARNING, "CLEAR refused: CAN bus-off");',
+        '        } else if (0) {\n            upr_app_say(app, UPR_LEVEL_WARNING, "CLEAR refused: CAN bus-off");',
         "test_bus_off_faults_and_never_resumes_on_its_own",
         "a clear accepted on a bus-off bus",
     ),
@@ -224,7 +224,7 @@ MUTANTS = [
     ),
     (
         "firmware/app/upr_link_can.c",
-        "    if (app->replies % PARTS_EVERY == 0u) {",
+        "    if (can->app->replies % PARTS_EVERY == 0u) {",
         "    if (1) {",
         "test_lockstep_one_reply_per_sample",
         "TORQUE_PARTS every tick (the bus load the frame set exists to save)",
@@ -309,6 +309,8 @@ def main() -> int:
             f"-I{work}/firmware/hal",
             "-isystem",
             f"{gen}/can",
+            "-isystem",
+            f"{gen}/proto",
             "-isystem",
             f"{gen}/mavlink",
             f"-I{work}/firmware/tests",

@@ -14,7 +14,7 @@
 #include <string.h>
 
 #include "bench_common.h"
-#include "upr_app.h"
+#include "upr_node.h"
 #include "upr_can_meta.h"
 #include "upr_hal.h"
 #include "upright.h"
@@ -56,7 +56,7 @@ void upr_hal_motor_torque(float tau_nm)
     (void)tau_nm;
 }
 
-static upr_app_t bench_app;
+static upr_node_t bench_node;
 static uint8_t bench_cnt_a, bench_cnt_c, bench_seq;
 
 /* the nominal sample: theta 0.01 rad, F_T 5.4 N, F_H 5.5 N, half on each cell
@@ -91,7 +91,7 @@ static void bench_can_command(uint8_t cmd)
     upright_command_pack(f, &m, 8);
     upr_e2e_protect(UPR_CAN_COMMAND_DATA_ID, bench_cnt_c, f, 8);
     bench_cnt_c = (uint8_t)((bench_cnt_c + 1u) % 15u);
-    upr_app_can_rx(&bench_app, UPR_CAN_COMMAND_ID, f, 8);
+    upr_link_can_rx(&bench_node.can, UPR_CAN_COMMAND_ID, f, 8);
 }
 
 static uint16_t bench_mav_frame(uint32_t idx, uint8_t *buf)
@@ -124,13 +124,13 @@ int main(void)
     int failures = 0;
     int k;
     cfg.lockstep = true;
-    upr_app_init(&bench_app, &cfg);
+    upr_node_init(&bench_node, &cfg);
     semihost_puts("upr-bench begin\n");
     /* warm up over CAN and arm */
     bench_can_frame(a);
     idx++;
-    upr_app_can_rx(&bench_app, UPR_CAN_SENSOR_ID, a, 8);
-    upr_app_poll(&bench_app);
+    upr_link_can_rx(&bench_node.can, UPR_CAN_SENSOR_ID, a, 8);
+    upr_app_poll(&bench_node.app);
     g_now_us += 1000u;
     bench_can_command(UPR_CMD_ARM);
     /* ten ticks: the 9th is the common one (TORQUE alone), the 10th also
@@ -142,12 +142,12 @@ int main(void)
         BENCH_SP(sp);
         BENCH_PAINT(sp);
         bench_mark_begin();
-        upr_app_can_rx(&bench_app, UPR_CAN_SENSOR_ID, a, 8);
-        upr_app_poll(&bench_app);
+        upr_link_can_rx(&bench_node.can, UPR_CAN_SENSOR_ID, a, 8);
+        upr_app_poll(&bench_node.app);
         bench_mark_end();
         g_now_us += 1000u;
         {
-            const int ok = bench_app.state == UPR_STATE_ACTIVE && g_tx_frames > frames;
+            const int ok = bench_node.app.state == UPR_STATE_ACTIVE && g_tx_frames > frames;
             failures += !ok;
             const uint32_t sent = g_tx_frames - frames;
             failures += k == BENCH_TICKS + 1 && sent != 2u; /* TORQUE and TORQUE_PARTS */
@@ -163,12 +163,12 @@ int main(void)
         BENCH_SP(sp);
         BENCH_PAINT(sp);
         bench_mark_begin();
-        upr_app_serial_rx(&bench_app, mbuf, n);
-        upr_app_poll(&bench_app);
+        upr_link_mav_rx(&bench_node.mav, mbuf, n);
+        upr_app_poll(&bench_node.app);
         bench_mark_end();
         g_now_us += 1000u;
         {
-            const int ok = bench_app.state == UPR_STATE_ACTIVE && g_tx_bytes > bytes;
+            const int ok = bench_node.app.state == UPR_STATE_ACTIVE && g_tx_bytes > bytes;
             failures += !ok;
             bench_report(k == BENCH_TICKS - 1 ? "mavlink" : "mavlink_warmup", (uint32_t)ok, bench_depth(sp));
         }

@@ -2,9 +2,12 @@
  * Upright firmware: the control task.
  *
  * One task that links lib/ and talks over CAN (firmware/proto/upright.dbc)
- * and MAVLink (firmware/proto/upright.xml). A port feeds it received frames
- * and bytes and calls upr_app_poll() often (at least every 1 ms); the app
- * answers through upr_hal.h only.
+ * and MAVLink (firmware/proto/upright.xml). This is its core, which speaks
+ * neither: the links (upr_link_can.h, upr_link_mav.h) decode what comes in
+ * and call the core, and the core answers through the table each link
+ * registers (upr_link.h). A port owns the links it has (upr_node.h bundles
+ * both), feeds them received frames and bytes, and calls upr_app_poll()
+ * often (at least every 1 ms); the node answers through upr_hal.h only.
  *
  * State machine:  BOOT -> IDLE (zero torque) -> ACTIVE -> FAULT (latched, zero torque)
  *   IDLE   -> ACTIVE  on ARM, if a sample is fresh and posture and contact are
@@ -43,11 +46,15 @@
  * (PARAM_* speak float) and are converted to the variant's formats when
  * applied.
  *
- * Units (firmware/app): upr_state.c the state machine and the control task,
- * upr_params.c the parameter table and pushes, upr_link_can.c and
- * upr_link_mav.c the two links, upr_variant.c the adapter to the library's
- * variant, upr_fmt.c text without printf, upr_e2e.c and upr_guard.c the
- * receive checks; upr_app_internal.h is what they share.
+ * Units (firmware/app), in layers that only call downward: upr_fmt.c
+ * text without printf, upr_e2e.c and upr_guard.c the receive checks; then
+ * the core: upr_state.c the state machine and the control task,
+ * upr_params.c the parameter table and pushes, upr_variant.c the adapter to
+ * the library's variant; then the links, upr_link_can.c, and
+ * upr_link_mav.c with upr_mav_frame.c, its frame scanner; then upr_node.c,
+ * both links on one core. upr_app_internal.h is what the core offers the
+ * links. tests/py/test_fw_layers.py holds the layers, read from each
+ * object's symbols and each unit's includes.
  */
 #ifndef UPR_APP_H
 #define UPR_APP_H
@@ -57,11 +64,11 @@
 #include <stdint.h>
 
 #include "upright/upright.h"
+#include "upr_dialect.h" /* the dialect's enums, generated from firmware/proto/upright.xml */
 #include "upr_e2e.h"
 #include "upr_guard.h"
+#include "upr_link.h"
 #include "upr_variant.h"
-#include "upr_mav_frame.h"
-#include "upright/mavlink.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -87,16 +94,11 @@ typedef enum {
 } upr_param_t;
 
 typedef struct {
-    bool lockstep;      /* true: one reply per sample; false: free-running */
-    uint32_t period_us; /* control period in free-running mode (the lib's dt too) */
-    uint8_t mav_sysid;  /* MAVLink system and component id of this node */
-    uint8_t mav_compid;
+    bool lockstep;                           /* true: one reply per sample; false: free-running */
+    uint32_t period_us;                      /* control period in free-running mode (the lib's dt too) */
     bool sim_clock;                          /* time from UPR_SIM_TICK (tests against a simulator only) */
     void (*on_unknown_command)(uint8_t cmd); /* a port's test hook for commands the app does not know; NULL: ignored */
 } upr_app_cfg_t;
-
-#define UPR_MAV_PEERS    4 /* MAVLink senders whose sequence numbers are tracked apart */
-#define UPR_CAN_RX_COUNT 6 /* CAN frames received, each its own E2E channel */
 
 typedef struct {
     bool valid;
@@ -141,10 +143,12 @@ typedef struct {
     int32_t enc_cpr;   /* ENC_CPR, LC_ZERO and 2 pi / ENC_CPR of the parameters in force */
     int32_t lc_zero;
     float rad_per_count;
-    upr_sample_t sample;                   /* latest complete, valid sample */
-    upr_e2e_rx_t e2e_rx[UPR_CAN_RX_COUNT]; /* SENSOR, COMMAND, PARAM_SET, SENSOR_CELLS_A/B, SIM_TICK */
+    upr_sample_t sample; /* latest complete, valid sample */
     upr_guard_t guard;
-    upr_stuck_t cells; /* CAN: the stuck check of each cell, on the per-cell diagnostic frames */
+    upr_stuck_t cells;     /* CAN: the stuck check of each cell, on the per-cell diagnostic frames */
+    uint8_t e2e_max_delta; /* MAX_DELTA_CTR in force: the largest counter step an E2E check accepts */
+    upr_e2e_rx_t *e2e_rx;  /* the E2E receive channels of the link that has them (upr_app_attach_e2e) */
+    uint8_t e2e_rx_count;
     upr_health_t health;
     bool staging; /* a parameter push is open */
     float staged[UPR_P_COUNT];
@@ -154,7 +158,6 @@ typedef struct {
     upr_can_bus_t can_bus;  /* the CAN controller's state, from the port */
     const char *port_fault; /* the port's failed check, or NULL */
     uint32_t last_step_us;
-    uint8_t tx_counter[4]; /* TORQUE, STATUS, PARAM_VALUE, TORQUE_PARTS */
     uint32_t rejects[UPR_LINK_COUNT][UPR_REJ_COUNT];
     uint32_t rejects_at_status;
     uint32_t samples_ok;
@@ -162,21 +165,12 @@ typedef struct {
     bool heard[UPR_LINK_COUNT];
     uint32_t boot_us, last_sample_us, last_status_us, last_hb_us, last_tick_us, last_telemetry_us;
     upr_app_out_t out;
-    /* MAVLink */
-    upr_mav_rx_t mav_rx;               /* the frame being received */
-    mavlink_message_t mav_msg, mav_tx; /* the last frame, mavgen's transmit buffer */
-    mavlink_status_t mav_rx_status, mav_tx_status;
-    mavlink_signing_t mav_signing; /* MAVLink 2 signing, when a key is set */
-    mavlink_signing_streams_t mav_streams;
-    struct {
-        bool used;
-        uint8_t sysid, compid, last_seq;
-    } mav_peer[UPR_MAV_PEERS]; /* sequence per sender */
-    uint8_t mav_peer_next;     /* the slot a new sender takes when all are used */
-    uint32_t mav_lost;
     uint32_t sim_tick; /* sim-clock mode: the tick of the last UPR_SIM_TICK */
     bool sim_synced;   /* sim-clock mode: a tick has set the clock since boot */
-    uint16_t statustext_id;
+    struct {
+        const upr_link_ops_t *ops; /* NULL: no such link on this port */
+        void *self;
+    } link[UPR_LINK_COUNT];
 } upr_app_t;
 
 upr_app_cfg_t upr_app_default_cfg(void);
@@ -184,30 +178,18 @@ upr_app_cfg_t upr_app_default_cfg(void);
 /** BOOT -> IDLE with the default parameters. */
 void upr_app_init(upr_app_t *app, const upr_app_cfg_t *cfg);
 
-/** A received classic CAN frame. */
-void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dlc);
+/** A link registers what it does when the core has something to say (upr_link.h). */
+void upr_app_attach(upr_app_t *app, upr_link_t link, const upr_link_ops_t *ops, void *self);
 
-/** Received serial bytes (any split). */
-void upr_app_serial_rx(upr_app_t *app, const uint8_t *data, size_t len);
+/** A link's E2E receive channels: the core keeps their MAX_DELTA_CTR, and
+ *  every link may report their statuses in its health message. */
+void upr_app_attach_e2e(upr_app_t *app, upr_e2e_rx_t *rx, uint8_t count);
 
 /** Watchdog, periodic status and heartbeat, and the free-running control step. */
 void upr_app_poll(upr_app_t *app);
 
 /** A command from either link (also for ports' local buttons). */
 void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link);
-
-/** MAVLink 2 message signing (as ArduPilot and PX4 offer it), with a 32-byte
- *  shared key provisioned over a trusted path (the host port's --mav-key, a
- *  build-time define on a board). From then on the node signs what it sends,
- *  and refuses, counting them, unsigned or badly signed frames of every
- *  message that changes it (PARAM_SET, UPR_COMMAND); sensor samples, sim
- *  ticks, heartbeats and parameter reads may still come unsigned. NULL turns
- *  signing off. */
-void upr_app_set_signing_key(upr_app_t *app, const uint8_t key[32]);
-
-/** That rule: true for the message ids a signing node still takes unsigned
- *  (mavgen's accept_unsigned_callback on the node's signing state). */
-bool upr_app_mav_accepts_unsigned(const mavlink_status_t *status, uint32_t msgid);
 
 /** The port reports its CAN controller's error state. Error-passive is
  *  counted and flagged (UPR_APP_FLAG_CAN_PASSIVE); bus-off is a FAULT

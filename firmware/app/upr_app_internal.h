@@ -1,27 +1,20 @@
 /*
- * Upright firmware: what the app's units share. Not for ports (they use
- * upr_app.h and upr_hal.h); the links reach the state machine only through
- * the functions below.
+ * Upright firmware: what the core offers its links, and what the core's
+ * units share. Not for ports (they use upr_app.h, the links' headers and
+ * upr_hal.h). The links call down into these; the core calls no link, only
+ * the tables the links registered (upr_link.h).
  */
 #ifndef UPR_APP_INTERNAL_H
 #define UPR_APP_INTERNAL_H
 
 #include "upr_app.h"
-#include "upr_can_meta.h" /* data IDs and scales, generated from the DBC */
+#include "upr_can_meta.h" /* the DBC's cycle times, which the status and heartbeat periods follow */
 #include "upr_fmt.h"
 #include "upr_hal.h"
-#include "upright.h" /* cantools-generated CAN codec */
 
 #define STATUS_PERIOD_US    (UPR_CAN_STATUS_CYCLE_MS * 1000u)
 #define HEARTBEAT_PERIOD_US (UPR_CAN_HEARTBEAT_CYCLE_MS * 1000u)
-#define TELEMETRY_PERIOD_US 100000u
-#define PROTO_VERSION       2u /* 2: one SENSOR frame of summed forces (bus load 26.7 %) */
-/* TORQUE_PARTS rides with every 10th TORQUE: the DBC's cycle times */
-#define PARTS_EVERY (UPR_CAN_TORQUE_PARTS_CYCLE_MS / UPR_CAN_TORQUE_CYCLE_MS)
-#define UPR_WHY_LEN 51u /* a reason: MAVLink STATUSTEXT's 50 characters and a NUL */
-
-enum { RX_SENSOR = 0, RX_COMMAND = 1, RX_PARAM_SET = 2, RX_CELLS_A = 3, RX_CELLS_B = 4, RX_SIM_TICK = 5 };
-enum { TX_TORQUE = 0, TX_STATUS = 1, TX_PARAM_VALUE = 2, TX_TORQUE_PARTS = 3 };
+#define UPR_WHY_LEN         51u /* a reason: a link's text, 50 characters, and a NUL */
 
 static inline uint32_t upr_elapsed(uint32_t now, uint32_t then)
 {
@@ -44,6 +37,8 @@ void upr_app_send_torque(upr_app_t *app, upr_link_t link);
 void upr_app_sim_tick(upr_app_t *app, uint32_t time_us, uint32_t tick);
 /** After a commit: every value in force, on the link the commit came from. */
 void upr_app_send_all_params(upr_app_t *app, upr_link_t link, bool accepted);
+/** A text on every link that carries text (upr_link_ops_t.text). */
+void upr_app_say(upr_app_t *app, upr_level_t level, const char *text);
 uint16_t upr_app_telemetry_flags(const upr_app_t *app);
 uint32_t upr_app_total_rejects(const upr_app_t *app);
 
@@ -52,21 +47,6 @@ uint32_t upr_app_total_rejects(const upr_app_t *app);
 bool upr_params_apply(upr_app_t *app, const float *p, char why[UPR_WHY_LEN]);
 const char *upr_param_name(unsigned i);
 float upr_param_default(unsigned i);
-
-/* ---- the links (upr_link_can.c, upr_link_mav.c) */
-void upr_link_can_torque(upr_app_t *app);
-void upr_link_can_status(upr_app_t *app);
-void upr_link_can_heartbeat(upr_app_t *app, uint32_t now);
-void upr_link_can_param_value(upr_app_t *app, uint8_t index, float value, bool accepted);
-/** A STATUSTEXT, once the MAVLink side has been heard. */
-void upr_link_mav_statustext(upr_app_t *app, uint8_t severity, const char *text);
-void upr_link_mav_torque(upr_app_t *app);
-/** UPR_TELEMETRY and UPR_HEALTH at their period, once heard. */
-void upr_link_mav_telemetry(upr_app_t *app, uint32_t now);
-/** UPR_HEALTH now (at every FAULT: the cause, before the node may go silent). */
-void upr_link_mav_health(upr_app_t *app, uint32_t now);
-void upr_link_mav_heartbeat(upr_app_t *app);
-void upr_link_mav_param_value(upr_app_t *app, unsigned i, float value);
 
 /* ---- the controller variant (upr_variant.c) */
 typedef struct {

@@ -1,8 +1,26 @@
-/* Upright firmware: the CAN link (firmware/proto/upright.dbc through the
- * cantools codec, E2E profile 1 on every real-time frame); see upr_app.h. */
-#include "upr_app_internal.h"
+/* Upright firmware: the CAN link; see upr_link_can.h. */
+#include "upr_link_can.h"
 
 #include <string.h>
+
+#include "upr_app_internal.h"
+#include "upright.h" /* cantools-generated CAN codec */
+
+#define PROTO_VERSION 2u /* 2: one SENSOR frame of summed forces (bus load 26.7 %) */
+/* TORQUE_PARTS rides with every 10th TORQUE: the DBC's cycle times */
+#define PARTS_EVERY (UPR_CAN_TORQUE_PARTS_CYCLE_MS / UPR_CAN_TORQUE_CYCLE_MS)
+
+/* PARAM_SET and PARAM_VALUE carry a parameter by its index: every index is
+ * its entry in the DBC's INDEX value tables (the core's table order):
+ * checked at compile time, one assertion per parameter. */
+#define UPR_PARAM(name, def, min, max, kind, unit, theorem1, text)                                                   \
+    typedef char param_##name##_matches_dbc_set[(UPR_P_##name == UPRIGHT_PARAM_SET_INDEX_##name##_CHOICE) ? 1 : -1]; \
+    typedef char param_##name##_matches_dbc_value[(UPR_P_##name == UPRIGHT_PARAM_VALUE_INDEX_##name##_CHOICE) ? 1 : -1];
+#include "upr_params.def"
+#undef UPR_PARAM
+
+enum { RX_SENSOR = 0, RX_COMMAND = 1, RX_PARAM_SET = 2, RX_CELLS_A = 3, RX_CELLS_B = 4, RX_SIM_TICK = 5 };
+enum { TX_TORQUE = 0, TX_STATUS = 1, TX_PARAM_VALUE = 2, TX_TORQUE_PARTS = 3 };
 
 static int16_t sat16(int32_t v)
 {
@@ -47,17 +65,17 @@ static const struct {
 /* One protected frame out: E2E profile 1 with the message's own counter
  * (tx_counter[tx]), which then moves on. Inline at each of its four calls,
  * each with a constant tx (out of line it cost 12 instructions a frame). */
-UPR_ALWAYS_INLINE void send_protected(upr_app_t *app, unsigned tx, uint8_t f[8])
+UPR_ALWAYS_INLINE void send_protected(upr_link_can_t *can, unsigned tx, uint8_t f[8])
 {
-    upr_e2e_protect(TX_FRAMES[tx].data_id, app->tx_counter[tx], f, TX_FRAMES[tx].dlc);
-    app->tx_counter[tx] = (uint8_t)((app->tx_counter[tx] + 1u) % UPR_E2E_COUNTER_MOD);
+    upr_e2e_protect(TX_FRAMES[tx].data_id, can->tx_counter[tx], f, TX_FRAMES[tx].dlc);
+    can->tx_counter[tx] = (uint8_t)((can->tx_counter[tx] + 1u) % UPR_E2E_COUNTER_MOD);
     upr_hal_can_send(TX_FRAMES[tx].can_id, f, TX_FRAMES[tx].dlc);
 }
 
 /* TORQUE every tick (4 bytes: the command alone), and its parts with every
  * PARTS_EVERY-th: the frame set that keeps the 1 kHz loop under 30 % of a
  * 1 Mbit/s bus. Both echo the counter of the SENSOR frame they answer. */
-static void send_torque(upr_app_t *app, uint8_t ctr, float tau_nm)
+static void send_torque(upr_link_can_t *can, uint8_t ctr, float tau_nm)
 {
     struct upright_torque_t m;
     uint8_t f[8];
@@ -65,15 +83,15 @@ static void send_torque(upr_app_t *app, uint8_t ctr, float tau_nm)
     m.sample_ctr = ctr;
     m.tau = torque_raw(tau_nm);
     (void)upright_torque_pack(f, &m, sizeof f);
-    send_protected(app, TX_TORQUE, f);
+    send_protected(can, TX_TORQUE, f);
 }
 
 /* TORQUE (tau_nm) echoing ctr, with TORQUE_PARTS every PARTS_EVERY-th reply. */
-static void torque_reply(upr_app_t *app, uint8_t ctr, float tau_nm)
+static void torque_reply(upr_link_can_t *can, uint8_t ctr, float tau_nm)
 {
-    const upr_app_out_t *o = &app->out;
-    send_torque(app, ctr, tau_nm);
-    if (app->replies % PARTS_EVERY == 0u) {
+    const upr_app_out_t *o = &can->app->out;
+    send_torque(can, ctr, tau_nm);
+    if (can->app->replies % PARTS_EVERY == 0u) {
         struct upright_torque_parts_t m;
         uint8_t f[8];
         (void)upright_torque_parts_init(&m);
@@ -81,19 +99,26 @@ static void torque_reply(upr_app_t *app, uint8_t ctr, float tau_nm)
         m.tau_theta = torque_raw(o->tau_theta_nm);
         m.tau_force = torque_raw(o->tau_force_nm);
         (void)upright_torque_parts_pack(f, &m, sizeof f);
-        send_protected(app, TX_TORQUE_PARTS, f);
+        send_protected(can, TX_TORQUE_PARTS, f);
     }
 }
 
-void upr_link_can_torque(upr_app_t *app)
+static void can_torque(void *self)
 {
-    torque_reply(app, (uint8_t)(app->sample.idx % UPR_E2E_COUNTER_MOD), app->out.tau_nm);
+    upr_link_can_t *can = (upr_link_can_t *)self;
+    torque_reply(can, (uint8_t)(can->app->sample.idx % UPR_E2E_COUNTER_MOD), can->app->out.tau_nm);
 }
 
-void upr_link_can_status(upr_app_t *app)
+static void can_status(void *self, uint32_t now)
 {
+    upr_link_can_t *can = (upr_link_can_t *)self;
+    const upr_app_t *app = can->app;
     struct upright_status_t m;
     uint8_t f[8];
+    (void)now;
+    if (!app->heard[UPR_LINK_CAN]) {
+        return;
+    }
     (void)upright_status_init(&m);
     m.state = (uint8_t)app->state;
     m.flags = upr_app_telemetry_flags(app);
@@ -102,11 +127,13 @@ void upr_link_can_status(upr_app_t *app)
     m.rej_crc = (uint8_t)(app->rejects[UPR_LINK_CAN][UPR_REJ_CRC] & 0xFFu);
     m.rej_seq = (uint8_t)(app->rejects[UPR_LINK_CAN][UPR_REJ_SEQ] & 0xFFu);
     (void)upright_status_pack(f, &m, sizeof f);
-    send_protected(app, TX_STATUS, f);
+    send_protected(can, TX_STATUS, f);
 }
 
-void upr_link_can_heartbeat(upr_app_t *app, uint32_t now)
+/* Sent from boot, and at once at a FAULT: it carries the cause. */
+static void can_heartbeat(void *self, uint32_t now)
 {
+    const upr_app_t *app = ((upr_link_can_t *)self)->app;
     struct upright_heartbeat_t m;
     uint8_t f[8];
     (void)upright_heartbeat_init(&m);
@@ -122,7 +149,7 @@ void upr_link_can_heartbeat(upr_app_t *app, uint32_t now)
 /* PARAM_SET over CAN: set by index, answer PARAM_VALUE with the value in
  * force (IEEE-754 bits) and whether it was accepted. An index past the table
  * is answered with ACCEPTED 0 and value 0. */
-void upr_link_can_param_value(upr_app_t *app, uint8_t index, float value, bool accepted)
+static void param_value(upr_link_can_t *can, uint8_t index, float value, bool accepted)
 {
     struct upright_param_value_t out;
     uint8_t f[8];
@@ -131,11 +158,17 @@ void upr_link_can_param_value(upr_app_t *app, uint8_t index, float value, bool a
     memcpy(&out.value_bits, &value, sizeof out.value_bits);
     out.accepted = accepted ? 1u : 0u;
     (void)upright_param_value_pack(f, &out, sizeof f);
-    send_protected(app, TX_PARAM_VALUE, f);
+    send_protected(can, TX_PARAM_VALUE, f);
 }
 
-static void can_param_set(upr_app_t *app, const uint8_t data[8])
+static void can_param_value(void *self, unsigned index, float value, bool accepted)
 {
+    param_value((upr_link_can_t *)self, (uint8_t)index, value, accepted);
+}
+
+static void can_param_set(upr_link_can_t *can, const uint8_t data[8])
+{
+    upr_app_t *app = can->app;
     struct upright_param_set_t in;
     float v, now_v = 0.0f;
     bool ok = false;
@@ -146,13 +179,14 @@ static void can_param_set(upr_app_t *app, const uint8_t data[8])
         ok = upr_app_param_set(app, upr_param_name(in.index), v, why);
         now_v = app->staging ? app->staged[in.index] : app->param[in.index];
     }
-    upr_link_can_param_value(app, in.index, now_v, ok);
+    param_value(can, in.index, now_v, ok);
 }
 
 /* SENSOR: one sample. Its two channels are the sums, biased into 0..65535
  * (raw -32768 and 32767, the DBC's rails, land on 0 and 65535). */
-static void can_sensor(upr_app_t *app, const uint8_t *data)
+static void can_sensor(upr_link_can_t *can, const uint8_t *data)
 {
+    upr_app_t *app = can->app;
     struct upright_sensor_t m;
     upr_sample_t s;
     (void)upright_sensor_unpack(&m, data, UPR_CAN_SENSOR_DLC);
@@ -173,7 +207,7 @@ static void can_sensor(upr_app_t *app, const uint8_t *data)
             /* lockstep: every SENSOR that passed E2E is answered; one the checks
              * rejected (range, glitch, age, a stuck channel) with the motor
              * command in force, which such a sample does not change */
-            send_torque(app, (uint8_t)s.idx, app->motor_nm);
+            send_torque(can, (uint8_t)s.idx, app->motor_nm);
             app->replies++;
         }
     }
@@ -206,8 +240,9 @@ static void can_cells(upr_app_t *app, unsigned first, const uint8_t *data)
 
 /* SIM_TICK (test only): the simulator's clock, honoured in sim-clock mode
  * only; the answer is the motor command in force, named by the tick's counter. */
-static void can_sim_tick(upr_app_t *app, const uint8_t *data)
+static void can_sim_tick(upr_link_can_t *can, const uint8_t *data)
 {
+    upr_app_t *app = can->app;
     struct upright_sim_tick_t m;
     if (!app->cfg.sim_clock) {
         app->health.unhandled++; /* a robot's clock is its own */
@@ -215,15 +250,16 @@ static void can_sim_tick(upr_app_t *app, const uint8_t *data)
     }
     (void)upright_sim_tick_unpack(&m, data, UPR_CAN_SIM_TICK_DLC);
     upr_app_sim_tick(app, m.time_us, app->sim_tick + 1u);
-    torque_reply(app, m.counter, app->motor_nm);
+    torque_reply(can, m.counter, app->motor_nm);
     app->replies++;
 }
 
 /* Longer than the rest, on purpose: the id switch, then the checks in the
  * order the README states them (length, E2E), then the dispatch, read top
  * to bottom in one place. */
-void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dlc)
+void upr_link_can_rx(upr_link_can_t *can, uint32_t id, const uint8_t *data, uint8_t dlc)
 {
+    upr_app_t *app = can->app;
     int rx;
     uint16_t data_id;
     uint8_t expect;
@@ -266,7 +302,7 @@ void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dl
         return;
     }
     {
-        upr_e2e_rx_t *e = &app->e2e_rx[rx];
+        upr_e2e_rx_t *e = &can->e2e_rx[rx];
         const upr_e2e_status_t st = upr_e2e_check(e, data_id, data, dlc);
         if (!upr_e2e_usable(e, st)) {
             rej[st == UPR_E2E_ERROR ? UPR_REJ_CRC : UPR_REJ_SEQ]++;
@@ -279,16 +315,37 @@ void upr_app_can_rx(upr_app_t *app, uint32_t id, const uint8_t *data, uint8_t dl
     }
     app->heard[UPR_LINK_CAN] = true;
     if (rx == RX_SENSOR) {
-        can_sensor(app, data);
+        can_sensor(can, data);
     } else if (rx == RX_CELLS_A || rx == RX_CELLS_B) {
         can_cells(app, rx == RX_CELLS_A ? 0u : 2u, data);
     } else if (rx == RX_SIM_TICK) {
-        can_sim_tick(app, data);
+        can_sim_tick(can, data);
     } else if (rx == RX_COMMAND) {
         struct upright_command_t c;
         (void)upright_command_unpack(&c, data, 8u);
         upr_app_command(app, (upr_cmd_t)c.cmd, UPR_LINK_CAN);
     } else {
-        can_param_set(app, data);
+        can_param_set(can, data);
     }
+}
+
+static const upr_link_ops_t CAN_OPS = {
+    .torque = can_torque,
+    .status = can_status,
+    .heartbeat = can_heartbeat,
+    .fault = can_heartbeat, /* the HEARTBEAT carries the cause */
+    .text = NULL,           /* no room for text on the bus: MAVLink's STATUSTEXT carries it */
+    .param_value = can_param_value,
+};
+
+void upr_link_can_init(upr_link_can_t *can, upr_app_t *app)
+{
+    unsigned i;
+    memset(can, 0, sizeof *can);
+    can->app = app;
+    for (i = 0u; i < (unsigned)UPR_CAN_RX_COUNT; i++) {
+        upr_e2e_rx_init(&can->e2e_rx[i], (uint8_t)UPR_E2E_MAX_DELTA_DEFAULT);
+    }
+    upr_app_attach(app, UPR_LINK_CAN, &CAN_OPS, can);
+    upr_app_attach_e2e(app, can->e2e_rx, (uint8_t)UPR_CAN_RX_COUNT); /* MAX_DELTA_CTR, and the health report */
 }

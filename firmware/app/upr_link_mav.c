@@ -1,29 +1,44 @@
-/* Upright firmware: the MAVLink link (firmware/proto/upright.xml through
- * mavgen's C headers; per-sender sequences, signing); see upr_app.h. */
-#include "upr_app_internal.h"
+/* Upright firmware: the MAVLink link; see upr_link_mav.h. */
+#include "upr_link_mav.h"
 
 #include <string.h>
 
-static void mav_send(upr_app_t *app)
+#include "upr_app_internal.h"
+
+#define TELEMETRY_PERIOD_US 100000u
+
+static void mav_send(upr_link_mav_t *mav)
 {
     uint8_t buf[MAVLINK_MAX_PACKET_LEN];
-    const uint16_t n = mavlink_msg_to_send_buffer(buf, &app->mav_tx);
+    const uint16_t n = mavlink_msg_to_send_buffer(buf, &mav->tx);
     upr_hal_serial_write(buf, n);
 }
 
-void upr_link_mav_statustext(upr_app_t *app, uint8_t severity, const char *text)
+/* The core's levels as STATUSTEXT severities. */
+static const uint8_t SEVERITY[] = {
+    [UPR_LEVEL_CRITICAL] = MAV_SEVERITY_CRITICAL,
+    [UPR_LEVEL_ERROR] = MAV_SEVERITY_ERROR,
+    [UPR_LEVEL_WARNING] = MAV_SEVERITY_WARNING,
+    [UPR_LEVEL_INFO] = MAV_SEVERITY_INFO,
+};
+
+static void statustext(upr_link_mav_t *mav, uint8_t severity, const char *text)
 {
     char t[50];
-    if (!app->heard[UPR_LINK_MAV]) {
+    if (!mav->app->heard[UPR_LINK_MAV]) {
         return;
     }
     /* MAVLink's text is NUL-padded, and unterminated when all 50 are used */
     memset(t, 0, sizeof t);
     memcpy(t, text, upr_fmt_strnlen(text, sizeof t));
-    app->statustext_id++;
-    (void)mavlink_msg_statustext_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
-                                             severity, t, 0u, 0u);
-    mav_send(app);
+    mav->statustext_id++;
+    (void)mavlink_msg_statustext_pack_status(mav->sysid, mav->compid, &mav->tx_status, &mav->tx, severity, t, 0u, 0u);
+    mav_send(mav);
+}
+
+static void mav_text(void *self, upr_level_t level, const char *text)
+{
+    statustext((upr_link_mav_t *)self, SEVERITY[level], text);
 }
 
 /* MAVLink FTP, as a node without files answers it (the payload's header:
@@ -40,7 +55,7 @@ enum { FTP_ERR_INVALID_SESSION = 4, FTP_ERR_FILE_NOT_FOUND = 10 };
 
 /* Not inlined: its frame (the request and the reply, about 500 B) is paid on
  * this path only, not by the dispatch that every sample goes through. */
-MAV_COLD void ftp_request(upr_app_t *app, const mavlink_message_t *msg)
+MAV_COLD void ftp_request(upr_link_mav_t *mav, const mavlink_message_t *msg)
 {
     mavlink_file_transfer_protocol_t in;
     uint8_t p[251];
@@ -48,7 +63,7 @@ MAV_COLD void ftp_request(upr_app_t *app, const mavlink_message_t *msg)
     uint16_t seq;
     mavlink_msg_file_transfer_protocol_decode(msg, &in);
     op = in.payload[3];
-    if (!((in.target_system == 0u || in.target_system == app->cfg.mav_sysid) && op != FTP_ACK && op != FTP_NAK)) {
+    if (!((in.target_system == 0u || in.target_system == mav->sysid) && op != FTP_ACK && op != FTP_NAK)) {
         return; /* another system's, or an answer */
     }
     seq = (uint16_t)(in.payload[0] | (in.payload[1] << 8));
@@ -65,17 +80,19 @@ MAV_COLD void ftp_request(upr_app_t *app, const mavlink_message_t *msg)
         p[12] =
             (op == FTP_READ || op == FTP_WRITE || op == FTP_BURST) ? FTP_ERR_INVALID_SESSION : FTP_ERR_FILE_NOT_FOUND;
     }
-    (void)mavlink_msg_file_transfer_protocol_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status,
-                                                         &app->mav_tx, 0u, msg->sysid, msg->compid, p);
-    mav_send(app);
+    (void)mavlink_msg_file_transfer_protocol_pack_status(mav->sysid, mav->compid, &mav->tx_status, &mav->tx, 0u,
+                                                         msg->sysid, msg->compid, p);
+    mav_send(mav);
 }
 
 /* Every sample's reply, so framed here, not by mavgen's pack (a copy into
  * its message, a CRC call a byte, another copy out): the generated struct is
  * the payload, in wire order, and upr_mav_tx_frame frames it. mavgen still
  * frames it when the link signs (or on a big-endian core). */
-void upr_link_mav_torque(upr_app_t *app)
+static void mav_torque(void *self)
 {
+    upr_link_mav_t *mav = (upr_link_mav_t *)self;
+    const upr_app_t *app = mav->app;
     const upr_app_out_t *o = &app->out;
     const uint32_t tick = app->cfg.sim_clock ? app->sim_tick : 0u;
 #if !MAVLINK_NEED_BYTE_SWAP
@@ -90,59 +107,63 @@ void upr_link_mav_torque(upr_app_t *app)
     t.state = (uint8_t)app->state;
     t.tick = tick;
     memcpy(&buf[MAVLINK_NUM_HEADER_BYTES], &t, sizeof t);
-    n = upr_mav_tx_frame(buf, &app->mav_tx_status, app->cfg.mav_sysid, app->cfg.mav_compid, MAVLINK_MSG_ID_UPR_TORQUE,
+    n = upr_mav_tx_frame(buf, &mav->tx_status, mav->sysid, mav->compid, MAVLINK_MSG_ID_UPR_TORQUE,
                          MAVLINK_MSG_ID_UPR_TORQUE_LEN, MAVLINK_MSG_ID_UPR_TORQUE_CRC);
     if (n != 0u) {
         upr_hal_serial_write(buf, n);
         return;
     }
 #endif
-    (void)mavlink_msg_upr_torque_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
-                                             app->sample.idx, app->motor_nm, o->tau_theta_nm, o->tau_force_nm,
+    (void)mavlink_msg_upr_torque_pack_status(mav->sysid, mav->compid, &mav->tx_status, &mav->tx, app->sample.idx,
+                                             app->motor_nm, o->tau_theta_nm, o->tau_force_nm,
                                              upr_app_telemetry_flags(app), (uint8_t)app->state, tick);
-    mav_send(app);
+    mav_send(mav);
 }
 
-void upr_link_mav_health(upr_app_t *app, uint32_t now)
+/* UPR_HEALTH now (at every FAULT: the cause, before the node may go silent). */
+static void mav_health(void *self, uint32_t now)
 {
+    upr_link_mav_t *mav = (upr_link_mav_t *)self;
+    const upr_app_t *app = mav->app;
+    const upr_health_t *h = &app->health;
     uint32_t st[UPR_E2E_STATUS_COUNT];
     unsigned k, c;
     uint8_t invalid = 0u;
-    const upr_health_t *h = &app->health;
     if (!app->heard[UPR_LINK_MAV]) {
         return;
     }
     for (c = 0u; c < (unsigned)UPR_E2E_STATUS_COUNT; c++) {
         st[c] = 0u;
-        for (k = 0u; k < (unsigned)UPR_CAN_RX_COUNT; k++) {
+        for (k = 0u; k < app->e2e_rx_count; k++) {
             st[c] += app->e2e_rx[k].count[c];
         }
     }
-    for (k = 0u; k < (unsigned)UPR_CAN_RX_COUNT; k++) {
+    for (k = 0u; k < app->e2e_rx_count; k++) {
         invalid = (uint8_t)(invalid | (app->e2e_rx[k].invalid ? (1u << k) : 0u));
     }
     (void)mavlink_msg_upr_health_pack_status(
-        app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
-        upr_elapsed(now, app->boot_us) / 1000u, st[UPR_E2E_OK], st[UPR_E2E_OK_SOME_LOST], st[UPR_E2E_REPEATED],
-        st[UPR_E2E_WRONG_SEQUENCE], st[UPR_E2E_ERROR], h->rej_range, h->rej_glitch, h->stale_events, h->overruns,
-        h->max_gap_us, upr_elapsed(h->last_valid_us, app->boot_us) / 1000u, h->unhandled, h->gaps, h->can_error_passive,
-        h->can_bus_off, h->rej_signature, h->rej_age, app->mav_lost, (uint8_t)app->fault, (uint8_t)app->state,
-        (uint8_t)app->can_bus, invalid);
-    mav_send(app);
+        mav->sysid, mav->compid, &mav->tx_status, &mav->tx, upr_elapsed(now, app->boot_us) / 1000u, st[UPR_E2E_OK],
+        st[UPR_E2E_OK_SOME_LOST], st[UPR_E2E_REPEATED], st[UPR_E2E_WRONG_SEQUENCE], st[UPR_E2E_ERROR], h->rej_range,
+        h->rej_glitch, h->stale_events, h->overruns, h->max_gap_us, upr_elapsed(h->last_valid_us, app->boot_us) / 1000u,
+        h->unhandled, h->gaps, h->can_error_passive, h->can_bus_off, h->rej_signature, h->rej_age, mav->lost,
+        (uint8_t)app->fault, (uint8_t)app->state, (uint8_t)app->can_bus, invalid);
+    mav_send(mav);
 }
 
-void upr_link_mav_telemetry(upr_app_t *app, uint32_t now)
+/* UPR_TELEMETRY and UPR_HEALTH at their period, once heard. */
+static void mav_telemetry(void *self, uint32_t now)
 {
+    upr_link_mav_t *mav = (upr_link_mav_t *)self;
+    upr_app_t *app = mav->app;
     if (app->heard[UPR_LINK_MAV] && upr_elapsed(now, app->last_telemetry_us) >= TELEMETRY_PERIOD_US) {
         const uint32_t *r = app->rejects[UPR_LINK_MAV];
         app->last_telemetry_us = now;
         (void)mavlink_msg_upr_telemetry_pack_status(
-            app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
-            upr_elapsed(now, app->boot_us) / 1000u, app->out.tau_f_ns, app->out.theta_dot_radps, app->samples_ok,
-            r[UPR_REJ_UNKNOWN], r[UPR_REJ_LENGTH], r[UPR_REJ_CRC], r[UPR_REJ_SEQ], upr_app_telemetry_flags(app),
-            (uint8_t)app->state, (uint8_t)app->fault);
-        mav_send(app);
-        upr_link_mav_health(app, now);
+            mav->sysid, mav->compid, &mav->tx_status, &mav->tx, upr_elapsed(now, app->boot_us) / 1000u,
+            app->out.tau_f_ns, app->out.theta_dot_radps, app->samples_ok, r[UPR_REJ_UNKNOWN], r[UPR_REJ_LENGTH],
+            r[UPR_REJ_CRC], r[UPR_REJ_SEQ], upr_app_telemetry_flags(app), (uint8_t)app->state, (uint8_t)app->fault);
+        mav_send(mav);
+        mav_health(mav, now);
     }
 }
 
@@ -150,19 +171,21 @@ void upr_link_mav_telemetry(upr_app_t *app, uint32_t now)
  * ground station targets for its parameters. MAVProxy and QGroundControl take a
  * MAV_AUTOPILOT_INVALID heartbeat for a peripheral (a camera, a gimbal) and
  * never make it their target, so a plain `param show` found nothing. */
-void upr_link_mav_heartbeat(upr_app_t *app)
+static void mav_heartbeat(void *self, uint32_t now)
 {
+    upr_link_mav_t *mav = (upr_link_mav_t *)self;
+    const upr_app_t *app = mav->app;
     const uint8_t st = app->state == UPR_STATE_ACTIVE  ? MAV_STATE_ACTIVE
                        : app->state == UPR_STATE_FAULT ? MAV_STATE_CRITICAL
                                                        : MAV_STATE_STANDBY;
-    (void)mavlink_msg_heartbeat_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status, &app->mav_tx,
-                                            MAV_TYPE_GENERIC, MAV_AUTOPILOT_GENERIC,
-                                            app->state == UPR_STATE_ACTIVE ? MAV_MODE_FLAG_SAFETY_ARMED : 0u,
-                                            (uint32_t)app->state, st);
-    mav_send(app);
+    (void)mavlink_msg_heartbeat_pack_status(
+        mav->sysid, mav->compid, &mav->tx_status, &mav->tx, MAV_TYPE_GENERIC, MAV_AUTOPILOT_GENERIC,
+        app->state == UPR_STATE_ACTIVE ? MAV_MODE_FLAG_SAFETY_ARMED : 0u, (uint32_t)app->state, st);
+    mav_send(mav);
+    (void)now;
 }
 
-void upr_link_mav_param_value(upr_app_t *app, unsigned i, float value)
+static void param_value(upr_link_mav_t *mav, unsigned i, float value)
 {
     char id[16];
     size_t k;
@@ -171,21 +194,22 @@ void upr_link_mav_param_value(upr_app_t *app, unsigned i, float value)
     for (k = 0u; k < sizeof id && name[k] != '\0'; k++) {
         id[k] = name[k];
     }
-    (void)mavlink_msg_param_value_pack_status(app->cfg.mav_sysid, app->cfg.mav_compid, &app->mav_tx_status,
-                                              &app->mav_tx, id, value, MAV_PARAM_TYPE_REAL32, (uint16_t)UPR_P_COUNT,
-                                              (uint16_t)i);
-    mav_send(app);
+    (void)mavlink_msg_param_value_pack_status(mav->sysid, mav->compid, &mav->tx_status, &mav->tx, id, value,
+                                              MAV_PARAM_TYPE_REAL32, (uint16_t)UPR_P_COUNT, (uint16_t)i);
+    mav_send(mav);
 }
 
-static void param_value(upr_app_t *app, unsigned i)
+static void mav_param_value(void *self, unsigned index, float value, bool accepted)
 {
-    upr_link_mav_param_value(app, i, app->param[i]);
+    (void)accepted; /* PARAM_VALUE has no such field: a refusal is a STATUSTEXT */
+    param_value((upr_link_mav_t *)self, index, value);
 }
 
 /* One case per message the node handles; long because the dispatch stays
  * in one switch, each case short. */
-static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
+static void on_mav_message(upr_link_mav_t *mav, const mavlink_message_t *msg)
 {
+    upr_app_t *app = mav->app;
     switch (msg->msgid) {
     case MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE: {
         /* read in place by mavgen's getters (the payload is zero-filled past
@@ -221,7 +245,7 @@ static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
     case MAVLINK_MSG_ID_PARAM_REQUEST_LIST: {
         unsigned i;
         for (i = 0u; i < (unsigned)UPR_P_COUNT; i++) {
-            param_value(app, i);
+            param_value(mav, i, app->param[i]);
         }
         break;
     }
@@ -234,9 +258,9 @@ static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
         id[16] = '\0';
         i = (m.param_index >= 0) ? (int)m.param_index : upr_app_param_index(id);
         if (i >= 0 && i < (int)UPR_P_COUNT) {
-            param_value(app, (unsigned)i);
+            param_value(mav, (unsigned)i, app->param[i]);
         } else {
-            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, "PARAM_REQUEST_READ: unknown parameter");
+            statustext(mav, MAV_SEVERITY_WARNING, "PARAM_REQUEST_READ: unknown parameter");
         }
         break;
     }
@@ -254,16 +278,16 @@ static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
             size_t n = upr_fmt_str(t, 0u, sizeof t, id);
             n = upr_fmt_str(t, n, sizeof t, " refused: ");
             (void)upr_fmt_str(t, n, sizeof t, why);
-            upr_link_mav_statustext(app, MAV_SEVERITY_ERROR, t);
+            statustext(mav, MAV_SEVERITY_ERROR, t);
         }
         if (i >= 0) {
             /* the value in force, old or new (staged, during a push) */
-            upr_link_mav_param_value(app, (unsigned)i, app->staging ? app->staged[i] : app->param[i]);
+            param_value(mav, (unsigned)i, app->staging ? app->staged[i] : app->param[i]);
         }
         break;
     }
     case MAVLINK_MSG_ID_FILE_TRANSFER_PROTOCOL: {
-        ftp_request(app, msg);
+        ftp_request(mav, msg);
         break;
     }
     case MAVLINK_MSG_ID_UPR_SIM_TICK: {
@@ -286,31 +310,31 @@ static void on_mav_message(upr_app_t *app, const mavlink_message_t *msg)
 /* The last sequence number of the current frame's sender, which becomes this
  * frame's; fresh: a sender not seen before (it takes the oldest slot when
  * all are used). */
-static uint8_t mav_peer_last(upr_app_t *app, bool *fresh)
+static uint8_t mav_peer_last(upr_link_mav_t *mav, bool *fresh)
 {
-    const uint8_t sys = app->mav_msg.sysid, comp = app->mav_msg.compid;
+    const uint8_t sys = mav->msg.sysid, comp = mav->msg.compid;
     unsigned i;
     uint8_t last;
     for (i = 0u; i < (unsigned)UPR_MAV_PEERS; i++) {
-        if (app->mav_peer[i].used && app->mav_peer[i].sysid == sys && app->mav_peer[i].compid == comp) {
+        if (mav->peer[i].used && mav->peer[i].sysid == sys && mav->peer[i].compid == comp) {
             break;
         }
     }
     if (i == (unsigned)UPR_MAV_PEERS) {
-        i = app->mav_peer_next;
-        app->mav_peer_next = (uint8_t)((app->mav_peer_next + 1u) % (unsigned)UPR_MAV_PEERS);
-        app->mav_peer[i].used = true;
-        app->mav_peer[i].sysid = sys;
-        app->mav_peer[i].compid = comp;
+        i = mav->peer_next;
+        mav->peer_next = (uint8_t)((mav->peer_next + 1u) % (unsigned)UPR_MAV_PEERS);
+        mav->peer[i].used = true;
+        mav->peer[i].sysid = sys;
+        mav->peer[i].compid = comp;
         *fresh = true;
     }
-    last = app->mav_peer[i].last_seq;
-    app->mav_peer[i].last_seq = app->mav_msg.seq;
+    last = mav->peer[i].last_seq;
+    mav->peer[i].last_seq = mav->msg.seq;
     return last;
 }
 
 /* With signing on, what may still come unsigned: nothing that changes the node. */
-bool upr_app_mav_accepts_unsigned(const mavlink_status_t *status, uint32_t msgid)
+bool upr_link_mav_accepts_unsigned(const mavlink_status_t *status, uint32_t msgid)
 {
     (void)status;
     return msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE || msgid == MAVLINK_MSG_ID_UPR_SIM_TICK ||
@@ -318,32 +342,33 @@ bool upr_app_mav_accepts_unsigned(const mavlink_status_t *status, uint32_t msgid
            msgid == MAVLINK_MSG_ID_PARAM_REQUEST_READ;
 }
 
-void upr_app_set_signing_key(upr_app_t *app, const uint8_t key[32])
+void upr_link_mav_set_signing_key(upr_link_mav_t *mav, const uint8_t key[32])
 {
     if (key == NULL) {
-        app->mav_rx_status.signing = NULL;
-        app->mav_rx_status.signing_streams = NULL;
-        app->mav_tx_status.signing = NULL;
+        mav->rx_status.signing = NULL;
+        mav->rx_status.signing_streams = NULL;
+        mav->tx_status.signing = NULL;
         return;
     }
-    memset(&app->mav_signing, 0, sizeof app->mav_signing);
-    memset(&app->mav_streams, 0, sizeof app->mav_streams);
-    memcpy(app->mav_signing.secret_key, key, sizeof app->mav_signing.secret_key);
-    app->mav_signing.flags = MAVLINK_SIGNING_FLAG_SIGN_OUTGOING;
-    app->mav_signing.accept_unsigned_callback = upr_app_mav_accepts_unsigned;
+    memset(&mav->signing, 0, sizeof mav->signing);
+    memset(&mav->streams, 0, sizeof mav->streams);
+    memcpy(mav->signing.secret_key, key, sizeof mav->signing.secret_key);
+    mav->signing.flags = MAVLINK_SIGNING_FLAG_SIGN_OUTGOING;
+    mav->signing.accept_unsigned_callback = upr_link_mav_accepts_unsigned;
     /* no clock of the wall: the timestamp starts at 0 and follows the newest signed frame heard */
-    app->mav_rx_status.signing = &app->mav_signing;
-    app->mav_rx_status.signing_streams = &app->mav_streams;
-    app->mav_tx_status.signing = &app->mav_signing;
+    mav->rx_status.signing = &mav->signing;
+    mav->rx_status.signing_streams = &mav->streams;
+    mav->tx_status.signing = &mav->signing;
 }
 
 /* One complete frame from the scanner: reject it with its cause, or take it. */
-static void mav_frame(upr_app_t *app, uint8_t r, const mavlink_msg_entry_t *e)
+static void mav_frame(upr_link_mav_t *mav, uint8_t r, const mavlink_msg_entry_t *e)
 {
+    upr_app_t *app = mav->app;
     uint32_t *rej = app->rejects[UPR_LINK_MAV];
     if (e == NULL) {
         rej[UPR_REJ_UNKNOWN]++;
-    } else if (app->mav_msg.len > e->max_msg_len) {
+    } else if (mav->msg.len > e->max_msg_len) {
         rej[UPR_REJ_LENGTH]++;
     } else if (r == MAVLINK_FRAMING_BAD_SIGNATURE) {
         app->health.rej_signature++;
@@ -354,35 +379,53 @@ static void mav_frame(upr_app_t *app, uint8_t r, const mavlink_msg_entry_t *e)
          * sample after a gap or a repeat is rejected (and the sender's sequence
          * resynchronised: one loss costs one rejection). For other messages a gap
          * is loss to report, not a reason to drop a ground station's PARAM_SET. */
-        const uint8_t seq = app->mav_msg.seq;
+        const uint8_t seq = mav->msg.seq;
         bool fresh = false;
-        const uint8_t gap = (uint8_t)(seq - (uint8_t)(mav_peer_last(app, &fresh) + 1u));
-        const bool sample = app->mav_msg.msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE;
+        const uint8_t gap = (uint8_t)(seq - (uint8_t)(mav_peer_last(mav, &fresh) + 1u));
+        const bool sample = mav->msg.msgid == MAVLINK_MSG_ID_UPR_SENSOR_SAMPLE;
         if (!fresh && gap != 0u && sample) {
             rej[UPR_REJ_SEQ]++;
         } else {
             if (!fresh && gap != 0u && gap < 128u) {
-                app->mav_lost += gap;
+                mav->lost += gap;
             }
             app->heard[UPR_LINK_MAV] = true;
-            on_mav_message(app, &app->mav_msg);
+            on_mav_message(mav, &mav->msg);
         }
     }
 }
 
-void upr_app_serial_rx(upr_app_t *app, const uint8_t *data, size_t len)
+void upr_link_mav_rx(upr_link_mav_t *mav, const uint8_t *data, size_t len)
 {
     size_t k = 0u;
     while (k < len) {
         uint8_t r;
         const mavlink_msg_entry_t *e;
-        k += upr_mav_rx_feed(&app->mav_rx, &app->mav_rx_status, &data[k], len - k, &app->mav_msg, &r, &e);
+        k += upr_mav_rx_feed(&mav->rx, &mav->rx_status, &data[k], len - k, &mav->msg, &r, &e);
         /* A bad frame is consumed whole: hunting resumes after its last byte
          * (as mavgen's mavlink_frame_char_buffer, not mavlink_parse_char, which
          * re-reads that byte as a start byte: a CRC byte of 0xFD would swallow
          * the next frame). */
         if (r != MAVLINK_FRAMING_INCOMPLETE) {
-            mav_frame(app, r, e);
+            mav_frame(mav, r, e);
         }
     }
+}
+
+static const upr_link_ops_t MAV_OPS = {
+    .torque = mav_torque,
+    .status = mav_telemetry,
+    .heartbeat = mav_heartbeat,
+    .fault = mav_health,
+    .text = mav_text,
+    .param_value = mav_param_value,
+};
+
+void upr_link_mav_init(upr_link_mav_t *mav, upr_app_t *app, uint8_t sysid, uint8_t compid)
+{
+    memset(mav, 0, sizeof *mav);
+    mav->app = app;
+    mav->sysid = sysid;
+    mav->compid = compid;
+    upr_app_attach(app, UPR_LINK_MAV, &MAV_OPS, mav);
 }

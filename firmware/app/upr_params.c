@@ -6,14 +6,6 @@
 
 #define TWO_PI_D 6.283185307179586
 
-/* Every parameter's index is its entry in the DBC's PARAM_SET and PARAM_VALUE
- * INDEX value tables: checked at compile time, one assertion per parameter. */
-#define UPR_PARAM(name, def, min, max, kind, unit, theorem1, text)                                                   \
-    typedef char param_##name##_matches_dbc_set[(UPR_P_##name == UPRIGHT_PARAM_SET_INDEX_##name##_CHOICE) ? 1 : -1]; \
-    typedef char param_##name##_matches_dbc_value[(UPR_P_##name == UPRIGHT_PARAM_VALUE_INDEX_##name##_CHOICE) ? 1 : -1];
-#include "upr_params.def"
-#undef UPR_PARAM
-
 typedef struct {
     const char *name;
     float def, min, max;
@@ -164,12 +156,13 @@ bool upr_params_apply(upr_app_t *app, const float *p, char why[UPR_WHY_LEN])
     {
         /* the encoder's largest step per period, and +-pi/2 as its range */
         const float step = p[UPR_P_ENC_RATE_MAX] * ((float)app->cfg.period_us * 1e-6f) / app->rad_per_count + 1.0f;
-        unsigned k;
+        uint8_t k;
         upr_guard_init(&app->guard, (uint32_t)p[UPR_P_STUCK_N], app->enc_cpr / 4,
                        step >= 2.0e9f ? INT32_MAX : (int32_t)step);
         upr_stuck_init(&app->cells, (uint32_t)p[UPR_P_STUCK_N]);
-        for (k = 0u; k < (unsigned)UPR_CAN_RX_COUNT; k++) {
-            app->e2e_rx[k].max_delta = (uint8_t)p[UPR_P_MAX_DELTA_CTR];
+        app->e2e_max_delta = (uint8_t)p[UPR_P_MAX_DELTA_CTR];
+        for (k = 0u; k < app->e2e_rx_count; k++) {
+            app->e2e_rx[k].max_delta = app->e2e_max_delta;
         }
     }
     return true;
@@ -211,7 +204,7 @@ bool upr_app_param_set(upr_app_t *app, const char *name, float value, char why[U
     memcpy(app->param, cand, sizeof cand);
     if (cand[UPR_P_GAIN_CHECK] < 0.5f) {
         (void)upr_fmt_str(why, 0u, UPR_WHY_LEN, "GAIN_CHECK=0: gains not checked");
-        upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, why);
+        upr_app_say(app, UPR_LEVEL_WARNING, why);
     }
     return true;
 }
@@ -242,7 +235,7 @@ bool upr_app_params_commit(upr_app_t *app, char why[UPR_WHY_LEN])
     memcpy(app->param, app->staged, sizeof app->param);
     if (app->param[UPR_P_GAIN_CHECK] < 0.5f) {
         (void)upr_fmt_str(why, 0u, UPR_WHY_LEN, "GAIN_CHECK=0: gains not checked");
-        upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, why);
+        upr_app_say(app, UPR_LEVEL_WARNING, why);
     }
     return true;
 }

@@ -37,7 +37,7 @@ void upr_app_port_fault(upr_app_t *app, const char *why)
     app->port_fault = (why != NULL) ? why : "port fault";
     app->state = UPR_STATE_IDLE; /* so that set_state reports the change */
     upr_app_set_state(app, UPR_STATE_FAULT, UPR_FAULT_PORT);
-    upr_link_mav_statustext(app, MAV_SEVERITY_CRITICAL, app->port_fault);
+    upr_app_say(app, UPR_LEVEL_CRITICAL, app->port_fault);
 }
 
 void upr_app_can_bus_state(upr_app_t *app, upr_can_bus_t state)
@@ -48,7 +48,7 @@ void upr_app_can_bus_state(upr_app_t *app, upr_can_bus_t state)
     app->can_bus = state;
     if (state == UPR_CAN_ERROR_PASSIVE) {
         app->health.can_error_passive++;
-        upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, "CAN error-passive");
+        upr_app_say(app, UPR_LEVEL_WARNING, "CAN error-passive");
     } else if (state == UPR_CAN_BUS_OFF) {
         app->health.can_bus_off++;
         if (app->state != UPR_STATE_FAULT) {
@@ -104,22 +104,58 @@ void upr_app_sim_tick(upr_app_t *app, uint32_t time_us, uint32_t tick)
     upr_app_poll(app);
 }
 
+void upr_app_attach(upr_app_t *app, upr_link_t link, const upr_link_ops_t *ops, void *self)
+{
+    if ((unsigned)link < (unsigned)UPR_LINK_COUNT) {
+        app->link[link].ops = ops;
+        app->link[link].self = self;
+    }
+}
+
+void upr_app_attach_e2e(upr_app_t *app, upr_e2e_rx_t *rx, uint8_t count)
+{
+    uint8_t k;
+    app->e2e_rx = rx;
+    app->e2e_rx_count = count;
+    for (k = 0u; k < count; k++) {
+        rx[k].max_delta = app->e2e_max_delta;
+    }
+}
+
+/* What the core has to say goes to the links' tables, in link order; an
+ * entry a link leaves NULL is a thing that link does not say. */
+static const upr_link_ops_t *ops_of(const upr_app_t *app, unsigned l)
+{
+    return app->link[l].ops;
+}
+
+void upr_app_say(upr_app_t *app, upr_level_t level, const char *text)
+{
+    unsigned l;
+    for (l = 0u; l < (unsigned)UPR_LINK_COUNT; l++) {
+        if (ops_of(app, l) != NULL && ops_of(app, l)->text != NULL) {
+            ops_of(app, l)->text(app->link[l].self, level, text);
+        }
+    }
+}
+
 void upr_app_send_torque(upr_app_t *app, upr_link_t link)
 {
-    if (link == UPR_LINK_CAN) {
-        upr_link_can_torque(app);
-    } else {
-        upr_link_mav_torque(app);
+    const upr_link_ops_t *ops = app->link[link].ops;
+    if (ops != NULL && ops->torque != NULL) {
+        ops->torque(app->link[link].self);
     }
     app->replies++;
 }
 
 static void send_status(upr_app_t *app, uint32_t now)
 {
-    if (app->heard[UPR_LINK_CAN]) {
-        upr_link_can_status(app);
+    unsigned l;
+    for (l = 0u; l < (unsigned)UPR_LINK_COUNT; l++) {
+        if (ops_of(app, l) != NULL && ops_of(app, l)->status != NULL) {
+            ops_of(app, l)->status(app->link[l].self, now);
+        }
     }
-    upr_link_mav_telemetry(app, now);
     app->rejects_at_status = upr_app_total_rejects(app);
 }
 
@@ -128,8 +164,22 @@ static void send_status(upr_app_t *app, uint32_t now)
  * ours sees the node without speaking first. It commands nothing. */
 static void send_heartbeat(upr_app_t *app, uint32_t now)
 {
-    upr_link_can_heartbeat(app, now);
-    upr_link_mav_heartbeat(app);
+    unsigned l;
+    for (l = 0u; l < (unsigned)UPR_LINK_COUNT; l++) {
+        if (ops_of(app, l) != NULL && ops_of(app, l)->heartbeat != NULL) {
+            ops_of(app, l)->heartbeat(app->link[l].self, now);
+        }
+    }
+}
+
+static void send_fault(upr_app_t *app, uint32_t now)
+{
+    unsigned l;
+    for (l = 0u; l < (unsigned)UPR_LINK_COUNT; l++) {
+        if (ops_of(app, l) != NULL && ops_of(app, l)->fault != NULL) {
+            ops_of(app, l)->fault(app->link[l].self, now);
+        }
+    }
 }
 
 void upr_app_set_state(upr_app_t *app, upr_state_t s, upr_fault_t cause)
@@ -148,17 +198,16 @@ void upr_app_set_state(upr_app_t *app, upr_state_t s, upr_fault_t cause)
     if (s == UPR_STATE_FAULT) {
         app->fault = cause;
         upr_app_motor(app, 0.0f);
-        upr_link_mav_statustext(app, MAV_SEVERITY_CRITICAL,
-                                cause == UPR_FAULT_WATCHDOG  ? "FAULT: watchdog, no valid sample"
-                                : cause == UPR_FAULT_TILT    ? "FAULT: fall, |theta| beyond THETA_LIMIT"
-                                : cause == UPR_FAULT_CONTACT ? "FAULT: foot contact lost"
-                                : cause == UPR_FAULT_STALE   ? "FAULT: stale, a loadcell value stuck"
-                                : cause == UPR_FAULT_E2E     ? "FAULT: E2E, sample channel invalid"
-                                : cause == UPR_FAULT_BUS_OFF ? "FAULT: CAN bus-off"
-                                : cause == UPR_FAULT_PORT    ? "FAULT: the board's own check failed"
-                                                             : "FAULT: control loop overrun");
-        upr_link_mav_health(app, now);    /* the cause, before the node may go silent */
-        upr_link_can_heartbeat(app, now); /* and on CAN, whose HEARTBEAT carries it */
+        upr_app_say(app, UPR_LEVEL_CRITICAL,
+                    cause == UPR_FAULT_WATCHDOG  ? "FAULT: watchdog, no valid sample"
+                    : cause == UPR_FAULT_TILT    ? "FAULT: fall, |theta| beyond THETA_LIMIT"
+                    : cause == UPR_FAULT_CONTACT ? "FAULT: foot contact lost"
+                    : cause == UPR_FAULT_STALE   ? "FAULT: stale, a loadcell value stuck"
+                    : cause == UPR_FAULT_E2E     ? "FAULT: E2E, sample channel invalid"
+                    : cause == UPR_FAULT_BUS_OFF ? "FAULT: CAN bus-off"
+                    : cause == UPR_FAULT_PORT    ? "FAULT: the board's own check failed"
+                                                 : "FAULT: control loop overrun");
+        send_fault(app, now); /* the cause, before the node may go silent */
     } else if (s != UPR_STATE_ACTIVE) {
         upr_app_motor(app, 0.0f);
     }
@@ -326,17 +375,17 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
     switch (cmd) {
     case UPR_CMD_ARM:
         if (app->state != UPR_STATE_IDLE) {
-            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, "ARM refused: not IDLE");
+            upr_app_say(app, UPR_LEVEL_WARNING, "ARM refused: not IDLE");
         } else if (app->staging) {
-            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, "ARM refused: a parameter push is open");
+            upr_app_say(app, UPR_LEVEL_WARNING, "ARM refused: a parameter push is open");
         } else if (!posture_ok(app, now, why)) {
             const size_t n = upr_fmt_str(msg, 0u, sizeof msg, "ARM refused: ");
             (void)upr_fmt_str(msg, n, sizeof msg, why);
-            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, msg);
+            upr_app_say(app, UPR_LEVEL_WARNING, msg);
         } else {
             upr_variant_reset(&app->var);
             upr_app_set_state(app, UPR_STATE_ACTIVE, UPR_FAULT_NONE);
-            upr_link_mav_statustext(app, MAV_SEVERITY_INFO, "ACTIVE");
+            upr_app_say(app, UPR_LEVEL_INFO, "ACTIVE");
         }
         break;
     case UPR_CMD_DISARM:
@@ -351,13 +400,13 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
         if (app->port_fault != NULL) {
             const size_t n = upr_fmt_str(msg, 0u, sizeof msg, "CLEAR refused: ");
             (void)upr_fmt_str(msg, n, sizeof msg, app->port_fault);
-            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, msg);
+            upr_app_say(app, UPR_LEVEL_WARNING, msg);
         } else if (app->can_bus == UPR_CAN_BUS_OFF) {
-            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, "CLEAR refused: CAN bus-off");
+            upr_app_say(app, UPR_LEVEL_WARNING, "CLEAR refused: CAN bus-off");
         } else if (!posture_ok(app, now, why)) {
             const size_t n = upr_fmt_str(msg, 0u, sizeof msg, "CLEAR refused: ");
             (void)upr_fmt_str(msg, n, sizeof msg, why);
-            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, msg);
+            upr_app_say(app, UPR_LEVEL_WARNING, msg);
         } else {
             upr_variant_reset(&app->var);
             upr_app_set_state(app, UPR_STATE_IDLE, UPR_FAULT_NONE);
@@ -367,7 +416,7 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
         if (!upr_app_params_begin(app, why)) {
             const size_t n = upr_fmt_str(msg, 0u, sizeof msg, "PARAM_BEGIN refused: ");
             (void)upr_fmt_str(msg, n, sizeof msg, why);
-            upr_link_mav_statustext(app, MAV_SEVERITY_WARNING, msg);
+            upr_app_say(app, UPR_LEVEL_WARNING, msg);
         }
         break;
     case UPR_CMD_PARAM_COMMIT: {
@@ -375,9 +424,9 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
         if (!ok) {
             const size_t n = upr_fmt_str(msg, 0u, sizeof msg, "params refused: ");
             (void)upr_fmt_str(msg, n, sizeof msg, why);
-            upr_link_mav_statustext(app, MAV_SEVERITY_ERROR, msg);
+            upr_app_say(app, UPR_LEVEL_ERROR, msg);
         } else {
-            upr_link_mav_statustext(app, MAV_SEVERITY_INFO, "params committed");
+            upr_app_say(app, UPR_LEVEL_INFO, "params committed");
         }
         upr_app_send_all_params(app, link, ok); /* the values in force, whichever set that is */
         break;
@@ -393,13 +442,13 @@ void upr_app_command(upr_app_t *app, upr_cmd_t cmd, upr_link_t link)
 
 void upr_app_send_all_params(upr_app_t *app, upr_link_t link, bool accepted)
 {
+    const upr_link_ops_t *ops = app->link[link].ops;
     unsigned i;
+    if (ops == NULL || ops->param_value == NULL) {
+        return;
+    }
     for (i = 0u; i < (unsigned)UPR_P_COUNT; i++) {
-        if (link == UPR_LINK_CAN) {
-            upr_link_can_param_value(app, (uint8_t)i, app->param[i], accepted);
-        } else {
-            upr_link_mav_param_value(app, i, app->param[i]);
-        }
+        ops->param_value(app->link[link].self, i, app->param[i], accepted);
     }
 }
 
@@ -408,8 +457,6 @@ upr_app_cfg_t upr_app_default_cfg(void)
     upr_app_cfg_t c;
     c.lockstep = true;
     c.period_us = 1000u;
-    c.mav_sysid = 1u;
-    c.mav_compid = 1u;
     c.sim_clock = false;
     c.on_unknown_command = NULL;
     return c;
@@ -427,9 +474,6 @@ void upr_app_init(upr_app_t *app, const upr_app_cfg_t *cfg)
     app->state = UPR_STATE_BOOT;
     for (i = 0u; i < (unsigned)UPR_P_COUNT; i++) {
         app->param[i] = upr_param_default(i);
-    }
-    for (i = 0u; i < (unsigned)UPR_CAN_RX_COUNT; i++) {
-        upr_e2e_rx_init(&app->e2e_rx[i], (uint8_t)UPR_E2E_MAX_DELTA_DEFAULT);
     }
     app->boot_us = upr_app_now_us(app);
     app->last_status_us = app->last_tick_us = app->last_telemetry_us = app->boot_us;

@@ -19,7 +19,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     size_t off = 0;
     fuzz_reset(!(size >= 2 && (data[1] & 0x40u))); /* bit 14 of the first id: free-running */
-    g_app.cfg.sim_clock = size >= 2 && (data[1] & 0x20u) && g_app.cfg.lockstep; /* bit 13: sim clock */
+    g_node.app.cfg.sim_clock = size >= 2 && (data[1] & 0x20u) && g_node.app.cfg.lockstep; /* bit 13: sim clock */
     memset(g_cnt, 0, sizeof g_cnt);
     while (off + 12 <= size) {
         const uint8_t *r = &data[off];
@@ -48,9 +48,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             /* lose frames */
             g_cnt[raw_id % LOSS_FRAMES] = (uint8_t)((g_cnt[raw_id % LOSS_FRAMES] + 1u + (raw_id >> 4) % 3u) % 15u);
         }
-        upr_app_can_rx(&g_app, id, f, dlc > 8 ? 8 : dlc);
+        upr_link_can_rx(&g_node.can, id, f, dlc > 8 ? 8 : dlc);
         g_hal.now_us += 50u * r[3];
-        upr_app_poll(&g_app);
+        upr_app_poll(&g_node.app);
         check_torque();
         off += 12;
     }

@@ -7,25 +7,26 @@
 #include <string.h>
 
 #include "fake_hal.h"
-#include "upr_app.h"
+#include "upr_node.h"
 #include "upr_can_meta.h"
 #include "upright.h"
 
-static upr_app_t g_app;
+static upr_node_t g_node;
 
 /* Every torque the app commanded since the last check is finite and within
  * TAU_LIMIT (the limit cannot change while torque is non-zero: parameters
  * are refused while ACTIVE). Abort otherwise: libFuzzer reports the input. */
 static void check_torque(void)
 {
-    const float lim = g_app.param[UPR_P_TAU_LIMIT];
+    const float lim = g_node.app.param[UPR_P_TAU_LIMIT];
     if (g_hal.motor_nonfinite || g_hal.motor_max_abs > lim * 1.000001f) {
         fprintf(stderr, "torque invariant violated: max |tau| %g > limit %g, nonfinite %d\n",
                 (double)g_hal.motor_max_abs, (double)lim, g_hal.motor_nonfinite);
         abort();
     }
-    if (!(g_app.out.tau_nm == g_app.out.tau_nm) || g_app.out.tau_nm > lim || g_app.out.tau_nm < -lim) {
-        fprintf(stderr, "reported torque %g out of limit %g\n", (double)g_app.out.tau_nm, (double)lim);
+    if (!(g_node.app.out.tau_nm == g_node.app.out.tau_nm) || g_node.app.out.tau_nm > lim ||
+        g_node.app.out.tau_nm < -lim) {
+        fprintf(stderr, "reported torque %g out of limit %g\n", (double)g_node.app.out.tau_nm, (double)lim);
         abort();
     }
     g_hal.motor_max_abs = 0.0f;
@@ -35,8 +36,9 @@ static void check_torque(void)
 static void fuzz_report(void)
 {
     if (getenv("UPR_FUZZ_VERBOSE") != NULL) {
-        fprintf(stderr, "fuzz input: state %s, %u samples, %u replies, last |tau| %g\n", upr_state_name(g_app.state),
-                (unsigned)g_app.samples_ok, (unsigned)g_app.replies, (double)g_app.out.tau_nm);
+        fprintf(stderr, "fuzz input: state %s, %u samples, %u replies, last |tau| %g\n",
+                upr_state_name(g_node.app.state), (unsigned)g_node.app.samples_ok, (unsigned)g_node.app.replies,
+                (double)g_node.app.out.tau_nm);
     }
 }
 
@@ -45,6 +47,6 @@ static void fuzz_reset(int lockstep)
     upr_app_cfg_t cfg = upr_app_default_cfg();
     cfg.lockstep = lockstep != 0;
     fake_hal_reset();
-    upr_app_init(&g_app, &cfg);
+    upr_node_init(&g_node, &cfg);
 }
 #endif

@@ -58,18 +58,18 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     g_nstream = 0u;
     g_ncuts = 0u;
     fuzz_reset((data[0] & 2) == 0);
-    g_app.cfg.sim_clock = (data[0] & 4) != 0 && g_app.cfg.lockstep; /* time from UPR_SIM_TICK */
+    g_node.app.cfg.sim_clock = (data[0] & 4) != 0 && g_node.app.cfg.lockstep; /* time from UPR_SIM_TICK */
     if ((data[0] & 8) != 0) {
-        upr_app_set_signing_key(&g_app, g_key); /* and the records below are signed with it */
+        upr_link_mav_set_signing_key(&g_node.mav, g_key); /* and the records below are signed with it */
     }
     if ((data[0] & 1) == 0) {
         while (off < size) {
             const size_t n = (size_t)(1 + data[off] % 64);
             const size_t take = (off + 1 + n <= size) ? n : size - off - 1;
-            upr_app_serial_rx(&g_app, &data[off + 1], take);
+            upr_link_mav_rx(&g_node.mav, &data[off + 1], take);
             keep(&data[off + 1], take);
             g_hal.now_us += 100u * (data[off] >> 6);
-            upr_app_poll(&g_app);
+            upr_app_poll(&g_node.app);
             check_torque();
             off += 1 + take;
         }
@@ -114,10 +114,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             off += len;
             (void)mavlink_finalize_message_buffer(&m, 255, 0, &st, e->min_msg_len, e->max_msg_len, e->crc_extra);
             n = mavlink_msg_to_send_buffer(buf, &m);
-            upr_app_serial_rx(&g_app, buf, n);
+            upr_link_mav_rx(&g_node.mav, buf, n);
             keep(buf, n);
             g_hal.now_us += 500u;
-            upr_app_poll(&g_app);
+            upr_app_poll(&g_node.app);
             check_torque();
         }
     }

@@ -15,7 +15,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "upr_app.h"
+#include "upr_link_mav.h"
 #include "upr_mav_frame.h"
 
 typedef struct {
@@ -29,7 +29,7 @@ static void mav_diff_side_init(mav_diff_side_t *d, const uint8_t *key)
     memset(d, 0, sizeof *d);
     if (key != NULL) {
         memcpy(d->signing.secret_key, key, sizeof d->signing.secret_key);
-        d->signing.accept_unsigned_callback = upr_app_mav_accepts_unsigned; /* the node's own rule */
+        d->signing.accept_unsigned_callback = upr_link_mav_accepts_unsigned; /* the node's own rule */
         d->status.signing = &d->signing;
         d->status.signing_streams = &d->streams;
     }

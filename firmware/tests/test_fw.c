@@ -12,11 +12,11 @@
 
 #include "fake_hal.h"
 #include "mav_frame_diff.h"
-#include "upr_app.h"
+#include "upr_node.h"
 #include "upr_can_meta.h"
 #include "upright.h"
 
-static upr_app_t app;
+static upr_node_t node;
 static uint8_t cnt_a, cnt_b, cnt_c, cnt_d, cnt_t, mav_seq;
 
 #define CPR  102400
@@ -54,7 +54,7 @@ static void setup_app(int lockstep)
     upr_app_cfg_t cfg = upr_app_default_cfg();
     cfg.lockstep = lockstep != 0;
     fake_hal_reset();
-    upr_app_init(&app, &cfg);
+    upr_node_init(&node, &cfg);
     cnt_a = cnt_b = cnt_c = cnt_d = cnt_t = 0;
     mav_seq = 0;
 }
@@ -99,8 +99,8 @@ static void can_cells(int pair, uint16_t c0, uint16_t c1)
 {
     uint8_t f[8];
     cells_frame(pair, c0, c1, f);
-    upr_app_can_rx(&app, pair == 0 ? UPR_CAN_SENSOR_CELLS_A_ID : UPR_CAN_SENSOR_CELLS_B_ID, f,
-                   pair == 0 ? UPR_CAN_SENSOR_CELLS_A_DLC : UPR_CAN_SENSOR_CELLS_B_DLC);
+    upr_link_can_rx(&node.can, pair == 0 ? UPR_CAN_SENSOR_CELLS_A_ID : UPR_CAN_SENSOR_CELLS_B_ID, f,
+                    pair == 0 ? UPR_CAN_SENSOR_CELLS_A_DLC : UPR_CAN_SENSOR_CELLS_B_DLC);
 }
 
 /* One sample over CAN, then 1 ms passes. */
@@ -108,8 +108,8 @@ static void can_sample(double theta, double ft, double fh)
 {
     uint8_t f[8];
     sensor_frame(theta, ft, fh, f);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, f, 8);
-    upr_app_poll(&app);
+    upr_link_can_rx(&node.can, UPR_CAN_SENSOR_ID, f, 8);
+    upr_app_poll(&node.app);
     g_hal.now_us += 1000u;
 }
 
@@ -122,7 +122,7 @@ static void can_command(uint8_t cmd)
     upright_command_pack(f, &m, 8);
     upr_e2e_protect(UPR_CAN_COMMAND_DATA_ID, cnt_c, f, 8);
     cnt_c = (uint8_t)((cnt_c + 1) % 15);
-    upr_app_can_rx(&app, UPR_CAN_COMMAND_ID, f, 8);
+    upr_link_can_rx(&node.can, UPR_CAN_COMMAND_ID, f, 8);
 }
 
 /* A lockstep node that has heard one sample over CAN and is ACTIVE. */
@@ -131,7 +131,7 @@ static void setup_armed(void)
     setup_app(1);
     can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
 }
 
 static size_t count_id(uint16_t id)
@@ -159,7 +159,7 @@ static uint32_t total_rejects(void)
     uint32_t t = 0;
     int i;
     for (i = 0; i < UPR_REJ_COUNT; i++) {
-        t += app.rejects[UPR_LINK_CAN][i];
+        t += node.app.rejects[UPR_LINK_CAN][i];
     }
     return t;
 }
@@ -484,10 +484,10 @@ static void test_param_defaults_equal_library_defaults(void **s)
     float v;
     (void)s;
     setup_app(1);
-#define P(n, want)                                                                         \
-    do {                                                                                   \
-        assert_true(upr_app_param_get(&app, (unsigned)upr_app_param_index(n), &name, &v)); \
-        assert_true(v == (float)(want));                                                   \
+#define P(n, want)                                                                              \
+    do {                                                                                        \
+        assert_true(upr_app_param_get(&node.app, (unsigned)upr_app_param_index(n), &name, &v)); \
+        assert_true(v == (float)(want));                                                        \
     } while (0)
     P("KP", d.kp);
     P("KD", d.kd);
@@ -515,13 +515,13 @@ static void test_never_hearing_a_sample_stays_idle(void **s)
     (void)s;
     setup_app(1);
     for (k = 0; k < 200; k++) {
-        upr_app_poll(&app);
+        upr_app_poll(&node.app);
         g_hal.now_us += 1000u;
     }
-    assert_int_equal(app.state, UPR_STATE_IDLE);
+    assert_int_equal(node.app.state, UPR_STATE_IDLE);
     assert_true(g_hal.motor_nm == 0.0f);
     can_command(UPR_CMD_ARM); /* nothing heard: ARM is refused */
-    assert_int_equal(app.state, UPR_STATE_IDLE);
+    assert_int_equal(node.app.state, UPR_STATE_IDLE);
     assert_int_equal(count_id(UPR_CAN_TORQUE_ID), 0);
 }
 
@@ -540,7 +540,7 @@ static void test_lockstep_one_reply_per_sample(void **s)
         assert_int_equal(t.tau, 0); /* IDLE: zero torque */
     }
     can_command(UPR_CMD_ARM);
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
     for (k = 0; k < 10; k++) {
         can_sample(0.05, 5.4, 5.4);
     }
@@ -565,21 +565,21 @@ static void test_watchdog(void **s)
     (void)s;
     setup_armed();
     for (k = 0; k < 19; k++) { /* 19 ms + the 1 ms after the sample: not yet */
-        upr_app_poll(&app);
+        upr_app_poll(&node.app);
         g_hal.now_us += 1000u;
     }
-    upr_app_poll(&app);
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    upr_app_poll(&node.app);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
     g_hal.now_us += 1001u;
-    upr_app_poll(&app);
-    assert_int_equal(app.state, UPR_STATE_FAULT);
-    assert_int_equal(app.fault, UPR_FAULT_WATCHDOG);
+    upr_app_poll(&node.app);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.fault, UPR_FAULT_WATCHDOG);
     assert_true(g_hal.motor_nm == 0.0f);
     /* samples again: the fault stays latched, torque stays zero */
     for (k = 0; k < 5; k++) {
         can_sample(0.1, 5.4, 5.4);
     }
-    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
     assert_true(g_hal.motor_nm == 0.0f);
 }
 
@@ -594,19 +594,19 @@ static void test_rejected_frames_do_not_feed_the_watchdog(void **s)
     for (k = 0; k < 25; k++) {
         sensor_frame(0.0, 5.4, 5.4, a);
         a[3 + k % 4] ^= 0x10; /* corrupt: CRC fails */
-        upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a, 8);
-        upr_app_poll(&app);
+        upr_link_can_rx(&node.can, UPR_CAN_SENSOR_ID, a, 8);
+        upr_app_poll(&node.app);
         g_hal.now_us += 1000u;
     }
     /* five net E2E errors make the sensor channel invalid: FAULT at the fifth
      * corrupted frame, before the watchdog's 20 ms */
-    assert_int_equal(app.state, UPR_STATE_FAULT);
-    assert_int_equal(app.fault, UPR_FAULT_E2E);
-    assert_true(app.e2e_rx[0].invalid);
-    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_CRC], 25);
-    assert_int_equal(app.e2e_rx[0].count[UPR_E2E_ERROR], 25);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.fault, UPR_FAULT_E2E);
+    assert_true(node.can.e2e_rx[0].invalid);
+    assert_int_equal(node.app.rejects[UPR_LINK_CAN][UPR_REJ_CRC], 25);
+    assert_int_equal(node.can.e2e_rx[0].count[UPR_E2E_ERROR], 25);
     assert_true(g_hal.motor_nm == 0.0f);
-    assert_int_equal(app.samples_ok, 1);
+    assert_int_equal(node.app.samples_ok, 1);
 }
 
 static void test_fault_latch_and_clearing_rule(void **s)
@@ -617,33 +617,33 @@ static void test_fault_latch_and_clearing_rule(void **s)
     can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
     can_sample(1.1, 5.4, 5.4); /* a jump of 1.1 rad in 1 ms: an encoder glitch, rejected */
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
-    assert_int_equal(app.health.rej_glitch, 1);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.app.health.rej_glitch, 1);
     can_sample(1.1, 5.4, 5.4); /* it persists: accepted, beyond THETA_LIMIT 1.0: fall */
-    assert_int_equal(app.state, UPR_STATE_FAULT);
-    assert_int_equal(app.fault, UPR_FAULT_TILT);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.fault, UPR_FAULT_TILT);
     assert_true(g_hal.motor_nm == 0.0f);
     can_command(UPR_CMD_CLEAR_FAULT); /* posture still bad: refused */
-    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
     can_sample(0.0, 0.05, 10.0); /* upright, but the toe is off the ground */
     can_command(UPR_CMD_CLEAR_FAULT);
-    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
     can_sample(0.0, 5.4, 5.4);
     g_hal.now_us += 30000u; /* stale sample: refused */
     can_command(UPR_CMD_CLEAR_FAULT);
-    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
     can_sample(0.02, 5.4, 5.4);
     can_command(UPR_CMD_CLEAR_FAULT);
-    assert_int_equal(app.state, UPR_STATE_IDLE); /* cleared to IDLE, not straight to ACTIVE */
-    assert_int_equal(app.fault, UPR_FAULT_NONE);
+    assert_int_equal(node.app.state, UPR_STATE_IDLE); /* cleared to IDLE, not straight to ACTIVE */
+    assert_int_equal(node.app.fault, UPR_FAULT_NONE);
     can_command(UPR_CMD_ARM);
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
     /* contact loss: 50 ticks with the heel below CONTACT_MIN */
     for (k = 0; k < 60; k++) {
         can_sample(0.0, 10.8, 0.0);
     }
-    assert_int_equal(app.state, UPR_STATE_FAULT);
-    assert_int_equal(app.fault, UPR_FAULT_CONTACT);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.fault, UPR_FAULT_CONTACT);
 }
 
 /* ------------------------------------------------------------ reject counters */
@@ -657,12 +657,12 @@ static void test_reject_every_dlc_but_the_dbcs(void **s)
     for (dlc = 0; dlc <= 8; dlc++) {
         sensor_frame(0.0, 5.4, 5.4, a);
         cells_frame(0, 32800, 32801, b);
-        upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a, (uint8_t)dlc);
-        upr_app_can_rx(&app, UPR_CAN_SENSOR_CELLS_A_ID, b, (uint8_t)dlc);
+        upr_link_can_rx(&node.can, UPR_CAN_SENSOR_ID, a, (uint8_t)dlc);
+        upr_link_can_rx(&node.can, UPR_CAN_SENSOR_CELLS_A_ID, b, (uint8_t)dlc);
     }
     /* SENSOR is 8 bytes, SENSOR_CELLS_A 6: 8 wrong lengths of each */
-    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_LENGTH], 16);
-    assert_int_equal(app.samples_ok, 1);
+    assert_int_equal(node.app.rejects[UPR_LINK_CAN][UPR_REJ_LENGTH], 16);
+    assert_int_equal(node.app.samples_ok, 1);
     assert_int_equal(total_rejects(), 16);
 }
 
@@ -676,10 +676,10 @@ static void test_reject_unknown_ids(void **s)
     setup_app(1);
     sensor_frame(0.0, 5.4, 5.4, a);
     for (i = 0; i < sizeof ids / sizeof ids[0]; i++) {
-        upr_app_can_rx(&app, ids[i], a, 8); /* our own TX ids are not RX ids either */
+        upr_link_can_rx(&node.can, ids[i], a, 8); /* our own TX ids are not RX ids either */
     }
-    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_UNKNOWN], sizeof ids / sizeof ids[0]);
-    assert_int_equal(app.samples_ok, 0);
+    assert_int_equal(node.app.rejects[UPR_LINK_CAN][UPR_REJ_UNKNOWN], sizeof ids / sizeof ids[0]);
+    assert_int_equal(node.app.samples_ok, 0);
 }
 
 static void test_every_single_bit_flip_is_rejected(void **s)
@@ -698,12 +698,12 @@ static void test_every_single_bit_flip_is_rejected(void **s)
             }
             memcpy(f, a, 8);
             f[bit / 8] ^= (uint8_t)(1u << (bit % 8));
-            upr_app_can_rx(&app, which ? UPR_CAN_SENSOR_CELLS_A_ID : UPR_CAN_SENSOR_ID, f, (uint8_t)len);
+            upr_link_can_rx(&node.can, which ? UPR_CAN_SENSOR_CELLS_A_ID : UPR_CAN_SENSOR_ID, f, (uint8_t)len);
         }
         /* CRC-8 with polynomial 0x1D detects every single-bit error */
-        assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_CRC], 8 * len);
+        assert_int_equal(node.app.rejects[UPR_LINK_CAN][UPR_REJ_CRC], 8 * len);
         assert_int_equal(total_rejects(), 8 * len);
-        assert_int_equal(app.samples_ok, 0);
+        assert_int_equal(node.app.samples_ok, 0);
     }
 }
 
@@ -713,28 +713,28 @@ static void test_repeated_and_skipped_counters(void **s)
     (void)s;
     setup_app(1);
     sensor_frame(0.0, 5.4, 5.4, a);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a, 8);
-    assert_int_equal(app.samples_ok, 1);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a, 8); /* repeated */
-    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 1);
-    assert_int_equal(app.samples_ok, 1);
+    upr_link_can_rx(&node.can, UPR_CAN_SENSOR_ID, a, 8);
+    assert_int_equal(node.app.samples_ok, 1);
+    upr_link_can_rx(&node.can, UPR_CAN_SENSOR_ID, a, 8); /* repeated */
+    assert_int_equal(node.app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 1);
+    assert_int_equal(node.app.samples_ok, 1);
     sensor_frame(0.0, 5.4, 5.4, a);  /* counter 1: lost */
     sensor_frame(0.0, 5.4, 5.4, a2); /* counter 2: one lost, within MaxDeltaCounter 2 */
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a2, 8);
-    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 1);
-    assert_int_equal(app.samples_ok, 2);
-    assert_int_equal(app.e2e_rx[0].count[UPR_E2E_OK_SOME_LOST], 1);
+    upr_link_can_rx(&node.can, UPR_CAN_SENSOR_ID, a2, 8);
+    assert_int_equal(node.app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 1);
+    assert_int_equal(node.app.samples_ok, 2);
+    assert_int_equal(node.can.e2e_rx[0].count[UPR_E2E_OK_SOME_LOST], 1);
     sensor_frame(0.0, 5.4, 5.4, a); /* counters 3, 4 lost: a jump of 3 */
     sensor_frame(0.0, 5.4, 5.4, a);
     sensor_frame(0.0, 5.4, 5.4, a2);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a2, 8);
-    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 2);
-    assert_int_equal(app.e2e_rx[0].count[UPR_E2E_WRONG_SEQUENCE], 1);
-    assert_int_equal(app.samples_ok, 2);
+    upr_link_can_rx(&node.can, UPR_CAN_SENSOR_ID, a2, 8);
+    assert_int_equal(node.app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 2);
+    assert_int_equal(node.can.e2e_rx[0].count[UPR_E2E_WRONG_SEQUENCE], 1);
+    assert_int_equal(node.app.samples_ok, 2);
     sensor_frame(0.0, 5.4, 5.4, a); /* resynchronised: in order again */
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a, 8);
-    assert_int_equal(app.samples_ok, 3);
-    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 2);
+    upr_link_can_rx(&node.can, UPR_CAN_SENSOR_ID, a, 8);
+    assert_int_equal(node.app.samples_ok, 3);
+    assert_int_equal(node.app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 2);
 }
 
 static void test_status_reports_rejects(void **s)
@@ -746,10 +746,10 @@ static void test_status_reports_rejects(void **s)
     setup_app(1);
     can_sample(0.0, 5.4, 5.4);
     sensor_frame(0.0, 5.4, 5.4, a);
-    upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a, 7);
-    upr_app_can_rx(&app, 0x555, a, 8);
+    upr_link_can_rx(&node.can, UPR_CAN_SENSOR_ID, a, 7);
+    upr_link_can_rx(&node.can, 0x555, a, 8);
     for (k = 0; k < 12; k++) {
-        upr_app_poll(&app);
+        upr_app_poll(&node.app);
         g_hal.now_us += 1000u;
     }
     assert_non_null(last_id(UPR_CAN_STATUS_ID));
@@ -765,7 +765,7 @@ static void mav_in(const mavlink_message_t *m)
 {
     uint8_t buf[MAVLINK_MAX_PACKET_LEN];
     const uint16_t n = mavlink_msg_to_send_buffer(buf, m);
-    upr_app_serial_rx(&app, buf, n);
+    upr_link_mav_rx(&node.mav, buf, n);
 }
 
 /* One sample over MAVLink, nothing else. */
@@ -784,7 +784,7 @@ static void mav_sample_only(uint32_t idx, double theta, double ft, double fh)
 static void mav_sample(uint32_t idx, double theta, double ft, double fh)
 {
     mav_sample_only(idx, theta, ft, fh);
-    upr_app_poll(&app);
+    upr_app_poll(&node.app);
     g_hal.now_us += 1000u;
 }
 
@@ -878,11 +878,11 @@ static void test_negative_kf_runs_with_the_gain_check_off(void **s)
     char why[51];
     (void)s;
     setup_app(1);
-    assert_false(upr_app_param_set(&app, "KF", -0.3f, why));
+    assert_false(upr_app_param_set(&node.app, "KF", -0.3f, why));
     assert_non_null(strstr(why, "(19)"));
-    assert_true(upr_app_param_set(&app, "GAIN_CHECK", 0.0f, why));
-    assert_true(upr_app_param_set(&app, "KF", -0.3f, why));
-    assert_false(upr_app_param_set(&app, "KF", -101.0f, why));
+    assert_true(upr_app_param_set(&node.app, "GAIN_CHECK", 0.0f, why));
+    assert_true(upr_app_param_set(&node.app, "KF", -0.3f, why));
+    assert_false(upr_app_param_set(&node.app, "KF", -101.0f, why));
     assert_non_null(strstr(why, "range"));
 }
 
@@ -895,18 +895,18 @@ static void test_discrete_check_refuses_what_the_loop_cannot_hold(void **s)
     char why[51];
     (void)s;
     setup_app(1);
-    assert_true(upr_app_param_set(&app, "KP", 8.0f, why));
-    assert_false(upr_app_param_set(&app, "KD", 10.0f, why));
+    assert_true(upr_app_param_set(&node.app, "KP", 8.0f, why));
+    assert_false(upr_app_param_set(&node.app, "KD", 10.0f, why));
     assert_string_equal(why, "discrete: radius 1.0025 slow +2.4698/s delay 4");
-    assert_true(upr_app_param_set(&app, "MAX_AGE", 2.0f, why));
-    assert_true(upr_app_param_set(&app, "KD", 10.0f, why));
-    assert_false(upr_app_param_set(&app, "MAX_AGE", 5.0f, why)); /* the whole set is checked again */
+    assert_true(upr_app_param_set(&node.app, "MAX_AGE", 2.0f, why));
+    assert_true(upr_app_param_set(&node.app, "KD", 10.0f, why));
+    assert_false(upr_app_param_set(&node.app, "MAX_AGE", 5.0f, why)); /* the whole set is checked again */
     assert_non_null(strstr(why, "discrete: radius 1.0025"));
-    assert_false(upr_app_param_set(&app, "MAX_AGE", 17.0f, why));
+    assert_false(upr_app_param_set(&node.app, "MAX_AGE", 17.0f, why));
     assert_string_equal(why, "discrete check takes MAX_AGE <= 16");
-    assert_true(upr_app_param_set(&app, "MOTOR_LAG", 0.0f, why)); /* an ideal motor holds 2 ticks too */
-    assert_true(upr_app_param_set(&app, "GAIN_CHECK", 0.0f, why));
-    assert_true(upr_app_param_set(&app, "MAX_AGE", 5.0f, why)); /* unchecked, with a warning */
+    assert_true(upr_app_param_set(&node.app, "MOTOR_LAG", 0.0f, why)); /* an ideal motor holds 2 ticks too */
+    assert_true(upr_app_param_set(&node.app, "GAIN_CHECK", 0.0f, why));
+    assert_true(upr_app_param_set(&node.app, "MAX_AGE", 5.0f, why)); /* unchecked, with a warning */
     assert_non_null(strstr(why, "GAIN_CHECK=0"));
 }
 
@@ -917,11 +917,11 @@ static void test_param_set_refused_while_active(void **s)
     setup_app(1);
     can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
-    assert_false(upr_app_param_set(&app, "KP", 3.0f, why));
+    assert_false(upr_app_param_set(&node.app, "KP", 3.0f, why));
     assert_non_null(strstr(why, "disarm"));
     can_command(UPR_CMD_DISARM);
-    assert_true(upr_app_param_set(&app, "KP", 3.0f, why));
-    assert_false(upr_app_param_set(&app, "TAU_LIMIT", -1.0f, why));
+    assert_true(upr_app_param_set(&node.app, "KP", 3.0f, why));
+    assert_false(upr_app_param_set(&node.app, "TAU_LIMIT", -1.0f, why));
     assert_non_null(strstr(why, "range"));
 }
 
@@ -936,22 +936,22 @@ static void test_saturated_torque_never_exceeds_the_configured_limit(void **s)
     int k;
     (void)s;
     setup_app(1);
-    assert_true(upr_app_param_set(&app, "TAU_LIMIT", lim, why));
+    assert_true(upr_app_param_set(&node.app, "TAU_LIMIT", lim, why));
     can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
     g_hal.motor_max_abs = 0.0f;
     for (k = 1; k < 30; k++) {
         can_sample(0.25, 5.4, 5.4); /* tau_theta = -0.625 N m: saturated */
-        assert_true(app.out.tau_nm >= -lim && app.out.tau_nm <= lim);
+        assert_true(node.app.out.tau_nm >= -lim && node.app.out.tau_nm <= lim);
     }
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
     assert_true(g_hal.motor_max_abs > 0.49f); /* it did saturate */
     assert_true(g_hal.motor_max_abs <= lim);  /* and no further */
     /* disarmed, the reported command is the motor's zero, not the last step's */
     can_command(UPR_CMD_DISARM);
-    assert_int_equal(app.state, UPR_STATE_IDLE);
-    assert_true(app.out.tau_nm == 0.0f);
+    assert_int_equal(node.app.state, UPR_STATE_IDLE);
+    assert_true(node.app.out.tau_nm == 0.0f);
 }
 
 static void can_param(uint8_t index, float v, struct upright_param_value_t *reply)
@@ -965,7 +965,7 @@ static void can_param(uint8_t index, float v, struct upright_param_value_t *repl
     upright_param_set_pack(f, &m, 8);
     upr_e2e_protect(UPR_CAN_PARAM_SET_DATA_ID, cnt, f, 8);
     cnt = (uint8_t)((cnt + 1) % 15);
-    upr_app_can_rx(&app, UPR_CAN_PARAM_SET_ID, f, 8);
+    upr_link_can_rx(&node.can, UPR_CAN_PARAM_SET_ID, f, 8);
     assert_non_null(last_id(UPR_CAN_PARAM_VALUE_ID));
     upright_param_value_unpack(reply, last_id(UPR_CAN_PARAM_VALUE_ID)->data, 8);
 }
@@ -1035,15 +1035,15 @@ static void test_gain_check_can_be_turned_off_loudly(void **s)
     (void)s;
     setup_app(1);
     mav_sample(0, 0.0, 5.4, 5.4);
-    assert_false(upr_app_param_set(&app, "KP", 1.0f, why));
+    assert_false(upr_app_param_set(&node.app, "KP", 1.0f, why));
     mav_param_set("GAIN_CHECK", 0.0f);
     assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, &m), 1);
     mavlink_msg_statustext_decode(&m, &txt);
     assert_non_null(strstr(txt.text, "GAIN_CHECK=0"));
-    assert_true(upr_app_param_set(&app, "KP", 1.0f, why)); /* now accepted, with a warning */
+    assert_true(upr_app_param_set(&node.app, "KP", 1.0f, why)); /* now accepted, with a warning */
     assert_int_equal(mav_out(MAVLINK_MSG_ID_STATUSTEXT, NULL), 2);
     /* turning it back on re-checks the gains in force: KP 1.0 fails (18) */
-    assert_false(upr_app_param_set(&app, "GAIN_CHECK", 1.0f, why));
+    assert_false(upr_app_param_set(&node.app, "GAIN_CHECK", 1.0f, why));
     assert_non_null(strstr(why, "(18)"));
 }
 
@@ -1062,19 +1062,19 @@ static void test_mav_rejects(void **s)
     mavlink_msg_upr_sensor_sample_pack_status(255, 0, &st, &m, 1, 0, lc, 0);
     n = mavlink_msg_to_send_buffer(buf, &m);
     buf[12] ^= 0x04; /* payload bit: bad CRC */
-    upr_app_serial_rx(&app, buf, n);
-    assert_int_equal(app.rejects[UPR_LINK_MAV][UPR_REJ_CRC], 1);
+    upr_link_mav_rx(&node.mav, buf, n);
+    assert_int_equal(node.app.rejects[UPR_LINK_MAV][UPR_REJ_CRC], 1);
     /* an id the dialect does not have */
     n = mavlink_msg_to_send_buffer(buf, &m);
     buf[7] = 0x77;
-    upr_app_serial_rx(&app, buf, n);
-    assert_int_equal(app.rejects[UPR_LINK_MAV][UPR_REJ_UNKNOWN], 1);
+    upr_link_mav_rx(&node.mav, buf, n);
+    assert_int_equal(node.app.rejects[UPR_LINK_MAV][UPR_REJ_UNKNOWN], 1);
     /* sequence: skip ahead by 5 */
     mav_seq = (uint8_t)(mav_seq + 5);
     mav_sample(2, 0.0, 5.4, 5.4);
-    assert_int_equal(app.rejects[UPR_LINK_MAV][UPR_REJ_SEQ], 1);
+    assert_int_equal(node.app.rejects[UPR_LINK_MAV][UPR_REJ_SEQ], 1);
     mav_sample(3, 0.0, 5.4, 5.4);
-    assert_int_equal(app.samples_ok, 2);
+    assert_int_equal(node.app.samples_ok, 2);
 }
 
 static void test_free_running_sends_each_period(void **s)
@@ -1085,13 +1085,13 @@ static void test_free_running_sends_each_period(void **s)
     can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
     for (k = 0; k < 10; k++) {
-        upr_app_poll(&app);
+        upr_app_poll(&node.app);
         g_hal.now_us += 1000u;
     }
     /* 11 ms: about 11 periods, each with a torque frame; the sample ages and
      * turns stale after MAX_AGE ticks, giving zero torque */
     assert_true(count_id(UPR_CAN_TORQUE_ID) >= 10);
-    assert_true(app.out.flags & UPR_FLAG_STALE);
+    assert_true(node.app.out.flags & UPR_FLAG_STALE);
     assert_true(g_hal.motor_nm == 0.0f);
 }
 
@@ -1169,7 +1169,7 @@ static void test_out_of_range_samples_rejected_and_do_not_feed_the_watchdog(void
     for (k = 0; k < 19; k++) {
         can_sample(0.0, 5.4, 40.0); /* 20 N per heel cell: the ADC's rail */
     }
-    assert_int_equal(app.health.rej_range, 19);
+    assert_int_equal(node.app.health.rej_range, 19);
     /* lockstep: each rejected sample is still answered, with the command in force */
     assert_int_equal(count_id(UPR_CAN_TORQUE_ID), torques + 19);
     {
@@ -1178,17 +1178,17 @@ static void test_out_of_range_samples_rejected_and_do_not_feed_the_watchdog(void
         assert_int_equal(t.sample_ctr, 19 % 15); /* the rejected frame's own counter (setup's was 0) */
         assert_true(fabs(t.tau * 1e-4 - g_hal.motor_nm) < 1e-4);
     }
-    assert_int_equal(app.samples_ok, 1);
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.app.samples_ok, 1);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
     can_sample(0.0, 5.4, 40.0);
     can_sample(0.0, 5.4, 40.0);
-    assert_int_equal(app.state, UPR_STATE_FAULT); /* 20 ms after the last valid sample */
-    assert_int_equal(app.fault, UPR_FAULT_WATCHDOG);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT); /* 20 ms after the last valid sample */
+    assert_int_equal(node.app.fault, UPR_FAULT_WATCHDOG);
     assert_true(g_hal.motor_nm == 0.0f);
     setup_app(1);
     can_sample(1.6, 5.4, 5.4); /* beyond pi/2 */
-    assert_int_equal(app.health.rej_range, 1);
-    assert_int_equal(app.samples_ok, 0);
+    assert_int_equal(node.app.health.rej_range, 1);
+    assert_int_equal(node.app.samples_ok, 0);
 }
 
 /* A sample whose own age stamp is past MAX_AGE periods (5 ms) is stale: it is
@@ -1204,19 +1204,19 @@ static void test_samples_stale_by_age_are_rejected_and_do_not_feed_the_watchdog(
     setup_app(1);
     mav_sample(0, 0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM);
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
     for (k = 1; k <= 25; k++) {
         memset(&st, 0, sizeof st);
         st.current_tx_seq = mav_seq++;
         mavlink_msg_upr_sensor_sample_pack_status(255, 0, &st, &m, k, 0, lc, k == 1 ? 5999u : 6000u);
         mav_in(&m);
-        upr_app_poll(&app);
+        upr_app_poll(&node.app);
         g_hal.now_us += 1000u;
     }
-    assert_int_equal(app.samples_ok, 2); /* the arming sample and the one at 5.999 ms */
-    assert_int_equal(app.health.rej_age, 24);
-    assert_int_equal(app.state, UPR_STATE_FAULT); /* 20 ms after the last fresh sample */
-    assert_int_equal(app.fault, UPR_FAULT_WATCHDOG);
+    assert_int_equal(node.app.samples_ok, 2); /* the arming sample and the one at 5.999 ms */
+    assert_int_equal(node.app.health.rej_age, 24);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT); /* 20 ms after the last fresh sample */
+    assert_int_equal(node.app.fault, UPR_FAULT_WATCHDOG);
     assert_true(g_hal.motor_nm == 0.0f);
 }
 
@@ -1233,21 +1233,21 @@ static void test_stuck_loadcell_is_stale_after_n(void **s)
             can_command(UPR_CMD_ARM);
         }
     }
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
-    assert_int_equal(app.health.stale_events, 0);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.app.health.stale_events, 0);
     /* now the heel's sum repeats one value: STALE at exactly the 100th identical sample */
     for (k = 0; k < 100; k++) {
         sensor_frame(0.0, 5.4 + 0.001 * (k % 7), 5.4, a);
-        upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, a, 8);
-        upr_app_poll(&app);
+        upr_link_can_rx(&node.can, UPR_CAN_SENSOR_ID, a, 8);
+        upr_app_poll(&node.app);
         g_hal.now_us += 1000u;
         if (k < 99) {
-            assert_int_equal(app.state, UPR_STATE_ACTIVE);
+            assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
         }
     }
-    assert_int_equal(app.state, UPR_STATE_FAULT);
-    assert_int_equal(app.fault, UPR_FAULT_STALE);
-    assert_int_equal(app.health.stale_events, 1);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.fault, UPR_FAULT_STALE);
+    assert_int_equal(node.app.health.stale_events, 1);
     assert_true(g_hal.motor_nm == 0.0f);
     {
         /* the cause goes out at once on CAN too, in a HEARTBEAT, not a second later */
@@ -1258,7 +1258,7 @@ static void test_stuck_loadcell_is_stale_after_n(void **s)
         assert_int_equal(hb.state, UPR_STATE_FAULT);
     }
     can_command(UPR_CMD_CLEAR_FAULT); /* refused: a loadcell stuck */
-    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
 
     /* one cell stuck while its partner moves: the sum moves, the per-cell
      * frames show it, STALE at the STUCK_N-th identical diagnostic frame */
@@ -1270,23 +1270,23 @@ static void test_stuck_loadcell_is_stale_after_n(void **s)
         can_cells(1, 41500, (uint16_t)(41000 + k % 3)); /* cell 3 fixed */
         can_sample(0.0, 5.4 + 0.001 * (k % 7), 5.4 - 0.001 * (k % 5));
         if (k < 99) {
-            assert_int_equal(app.state, UPR_STATE_ACTIVE);
+            assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
         }
     }
-    assert_int_equal(app.state, UPR_STATE_FAULT);
-    assert_int_equal(app.fault, UPR_FAULT_STALE);
-    assert_int_equal(app.health.stale_events, 1);
-    assert_int_equal(app.cells.mask, 1u << 2);
-    k = (int)app.samples_ok;
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.fault, UPR_FAULT_STALE);
+    assert_int_equal(node.app.health.stale_events, 1);
+    assert_int_equal(node.app.cells.mask, 1u << 2);
+    k = (int)node.app.samples_ok;
     can_sample(0.0, 5.4, 5.4); /* the sums are fine, but a cell is known stuck: not fed */
-    assert_int_equal((int)app.samples_ok, k);
+    assert_int_equal((int)node.app.samples_ok, k);
     can_command(UPR_CMD_CLEAR_FAULT);
-    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
     can_cells(1, 41501, 41000); /* it moves again: the samples count, the clear is allowed */
     can_sample(0.0, 5.4, 5.4);
-    assert_int_equal((int)app.samples_ok, k + 1);
+    assert_int_equal((int)node.app.samples_ok, k + 1);
     can_command(UPR_CMD_CLEAR_FAULT);
-    assert_int_equal(app.state, UPR_STATE_IDLE);
+    assert_int_equal(node.app.state, UPR_STATE_IDLE);
 }
 
 static void test_encoder_spike_costs_two_samples_and_no_fault(void **s)
@@ -1299,9 +1299,9 @@ static void test_encoder_spike_costs_two_samples_and_no_fault(void **s)
     can_sample(0.5, 5.4, 5.4);   /* a spike of 0.5 rad in 1 ms */
     can_sample(0.002, 5.4, 5.4); /* and back: rejected too */
     can_sample(0.003, 5.4, 5.4);
-    assert_int_equal(app.health.rej_glitch, 2);
-    assert_int_equal(app.samples_ok, 3);
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.app.health.rej_glitch, 2);
+    assert_int_equal(node.app.samples_ok, 3);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
 }
 
 static void test_param_push_is_checked_whole(void **s)
@@ -1310,33 +1310,33 @@ static void test_param_push_is_checked_whole(void **s)
     float kp0;
     (void)s;
     setup_app(1);
-    kp0 = app.param[UPR_P_KP];
+    kp0 = node.app.param[UPR_P_KP];
     /* a set whose intermediate steps fail Theorem 1 but whose whole passes:
      * a heavier body needs a larger K_p (18) */
-    assert_true(upr_app_params_begin(&app, why));
-    assert_true(upr_app_param_set(&app, "BODY_MASS", 1.2f, why));
-    assert_true(upr_app_param_set(&app, "KP", 5.0f, why));
-    assert_true(app.param[UPR_P_KP] == kp0);                 /* staged, not in force */
-    assert_false(upr_app_param_set(&app, "KP", -1.0f, why)); /* the range is still checked */
+    assert_true(upr_app_params_begin(&node.app, why));
+    assert_true(upr_app_param_set(&node.app, "BODY_MASS", 1.2f, why));
+    assert_true(upr_app_param_set(&node.app, "KP", 5.0f, why));
+    assert_true(node.app.param[UPR_P_KP] == kp0);                 /* staged, not in force */
+    assert_false(upr_app_param_set(&node.app, "KP", -1.0f, why)); /* the range is still checked */
     can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_ARM); /* refused while the push is open */
-    assert_int_equal(app.state, UPR_STATE_IDLE);
-    assert_true(upr_app_params_commit(&app, why));
-    assert_true(app.param[UPR_P_KP] == 5.0f && app.param[UPR_P_BODY_MASS] == 1.2f);
+    assert_int_equal(node.app.state, UPR_STATE_IDLE);
+    assert_true(upr_app_params_commit(&node.app, why));
+    assert_true(node.app.param[UPR_P_KP] == 5.0f && node.app.param[UPR_P_BODY_MASS] == 1.2f);
     /* a push whose whole fails: the old set stays, the gain check stays on */
-    assert_true(upr_app_params_begin(&app, why));
-    assert_true(upr_app_param_set(&app, "KP", 1.0f, why));
-    assert_false(upr_app_params_commit(&app, why));
+    assert_true(upr_app_params_begin(&node.app, why));
+    assert_true(upr_app_param_set(&node.app, "KP", 1.0f, why));
+    assert_false(upr_app_params_commit(&node.app, why));
     assert_non_null(strstr(why, "(18)"));
-    assert_true(app.param[UPR_P_KP] == 5.0f);
-    assert_true(app.param[UPR_P_GAIN_CHECK] == 1.0f);
+    assert_true(node.app.param[UPR_P_KP] == 5.0f);
+    assert_true(node.app.param[UPR_P_GAIN_CHECK] == 1.0f);
     /* a push that dies half way (GAIN_CHECK=0 staged, never committed) changes nothing */
-    assert_true(upr_app_params_begin(&app, why));
-    assert_true(upr_app_param_set(&app, "GAIN_CHECK", 0.0f, why));
-    assert_true(upr_app_param_set(&app, "KP", 1.0f, why));
-    upr_app_params_abort(&app);
-    assert_true(app.param[UPR_P_GAIN_CHECK] == 1.0f && app.param[UPR_P_KP] == 5.0f);
-    assert_false(upr_app_params_commit(&app, why)); /* nothing open */
+    assert_true(upr_app_params_begin(&node.app, why));
+    assert_true(upr_app_param_set(&node.app, "GAIN_CHECK", 0.0f, why));
+    assert_true(upr_app_param_set(&node.app, "KP", 1.0f, why));
+    upr_app_params_abort(&node.app);
+    assert_true(node.app.param[UPR_P_GAIN_CHECK] == 1.0f && node.app.param[UPR_P_KP] == 5.0f);
+    assert_false(upr_app_params_commit(&node.app, why)); /* nothing open */
 }
 
 static void test_can_param_commit_answers_every_value(void **s)
@@ -1353,7 +1353,7 @@ static void test_can_param_commit_answers_every_value(void **s)
     assert_int_equal(count_id(UPR_CAN_PARAM_VALUE_ID) - n0, UPR_P_COUNT);
     upright_param_value_unpack(&r, last_id(UPR_CAN_PARAM_VALUE_ID)->data, 8);
     assert_int_equal(r.accepted, 0); /* refused: (18) */
-    assert_true(app.param[UPR_P_KP] == 2.5f);
+    assert_true(node.app.param[UPR_P_KP] == 2.5f);
 }
 
 static void mav_tick(uint64_t t_us)
@@ -1378,7 +1378,7 @@ static void test_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time(void **s)
     cfg.sim_clock = true;
     fake_hal_reset();
     g_hal.now_us = 123456789u; /* the HAL's clock runs on its own: ignored */
-    upr_app_init(&app, &cfg);
+    upr_node_init(&node, &cfg);
     mav_seq = 0;
     for (k = 1; k <= 10; k++) {
         mav_sample_only(k, 0.01, 5.4, 5.4);
@@ -1391,7 +1391,7 @@ static void test_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time(void **s)
         }
     }
     assert_int_equal(mav_out(MAVLINK_MSG_ID_UPR_TORQUE, &m), 10); /* one per tick, none per sample */
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
     /* the stream stops; ticks go on: FAULT at the tick 20 ms after the last valid sample's */
     for (k = 11; k <= 40; k++) {
         mav_tick((uint64_t)k * 1000u);
@@ -1406,14 +1406,14 @@ static void test_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time(void **s)
             assert_true(t.tau_nm == 0.0f);
         }
     }
-    assert_int_equal(app.fault, UPR_FAULT_WATCHDOG);
+    assert_int_equal(node.app.fault, UPR_FAULT_WATCHDOG);
     assert_int_equal(mav_out(MAVLINK_MSG_ID_UPR_HEALTH, NULL) >= 1, 1); /* the snapshot at the fault */
     (void)c;
     /* a node without sim-clock mode counts the tick as unhandled and answers nothing */
     setup_app(1);
     mav_sample(1, 0.0, 5.4, 5.4);
     mav_tick(5000u);
-    assert_int_equal(app.health.unhandled, 1);
+    assert_int_equal(node.app.health.unhandled, 1);
     assert_int_equal(mav_out(MAVLINK_MSG_ID_UPR_TORQUE, NULL), 1);
 }
 
@@ -1428,7 +1428,7 @@ static void can_tick(uint32_t t_us)
     upright_sim_tick_pack(f, &m, sizeof f);
     upr_e2e_protect(UPR_CAN_SIM_TICK_DATA_ID, cnt_t, f, UPR_CAN_SIM_TICK_DLC);
     cnt_t = (uint8_t)((cnt_t + 1) % 15);
-    upr_app_can_rx(&app, UPR_CAN_SIM_TICK_ID, f, UPR_CAN_SIM_TICK_DLC);
+    upr_link_can_rx(&node.can, UPR_CAN_SIM_TICK_ID, f, UPR_CAN_SIM_TICK_DLC);
 }
 
 static void test_can_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time(void **s)
@@ -1442,18 +1442,18 @@ static void test_can_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time(void 
     cfg.sim_clock = true;
     fake_hal_reset();
     g_hal.now_us = 123456789u; /* the HAL's clock runs on its own: ignored */
-    upr_app_init(&app, &cfg);
+    upr_node_init(&node, &cfg);
     cnt_a = cnt_b = cnt_c = cnt_d = cnt_t = 0;
     for (k = 1; k <= 10; k++) {
         sensor_frame(0.01, 5.4, 5.4, f);
-        upr_app_can_rx(&app, UPR_CAN_SENSOR_ID, f, UPR_CAN_SENSOR_DLC);
+        upr_link_can_rx(&node.can, UPR_CAN_SENSOR_ID, f, UPR_CAN_SENSOR_DLC);
         can_tick(k * 1000u);
         if (k == 2) {
             can_command(UPR_CMD_ARM);
         }
     }
     assert_int_equal(count_id(UPR_CAN_TORQUE_ID), 10); /* one per tick, none per sample */
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
     upright_torque_unpack(&t, last_id(UPR_CAN_TORQUE_ID)->data, UPR_CAN_TORQUE_DLC);
     assert_int_equal(t.sample_ctr, (cnt_t + 14) % 15); /* named by the tick's counter */
     assert_true(t.tau != 0);
@@ -1462,19 +1462,19 @@ static void test_can_sim_clock_one_reply_per_tick_and_watchdog_on_sim_time(void 
         can_tick(k * 1000u);
         assert_int_equal(count_id(UPR_CAN_TORQUE_ID), k);
         upright_torque_unpack(&t, last_id(UPR_CAN_TORQUE_ID)->data, UPR_CAN_TORQUE_DLC);
-        assert_int_equal(app.state, k < 30 ? UPR_STATE_ACTIVE : UPR_STATE_FAULT);
+        assert_int_equal(node.app.state, k < 30 ? UPR_STATE_ACTIVE : UPR_STATE_FAULT);
         if (k >= 30) {
             assert_int_equal(t.tau, 0);
         }
     }
-    assert_int_equal(app.fault, UPR_FAULT_WATCHDOG);
-    assert_int_equal(app.rejects[UPR_LINK_CAN][UPR_REJ_CRC] + app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 0);
+    assert_int_equal(node.app.fault, UPR_FAULT_WATCHDOG);
+    assert_int_equal(node.app.rejects[UPR_LINK_CAN][UPR_REJ_CRC] + node.app.rejects[UPR_LINK_CAN][UPR_REJ_SEQ], 0);
     /* a node without sim-clock mode counts the tick as unhandled and answers nothing */
     setup_app(1);
     can_sample(0.0, 5.4, 5.4);
     n = count_id(UPR_CAN_TORQUE_ID);
     can_tick(5000u);
-    assert_int_equal(app.health.unhandled, 1);
+    assert_int_equal(node.app.health.unhandled, 1);
     assert_int_equal(count_id(UPR_CAN_TORQUE_ID), n);
 }
 
@@ -1483,13 +1483,13 @@ static void test_free_running_counts_overruns(void **s)
     (void)s;
     setup_app(0);
     can_sample(0.0, 5.4, 5.4);
-    upr_app_poll(&app);
+    upr_app_poll(&node.app);
     g_hal.now_us += 1000u;
-    upr_app_poll(&app);
+    upr_app_poll(&node.app);
     g_hal.now_us += 3000u; /* the loop was held 3 ms */
-    upr_app_poll(&app);
-    assert_int_equal(app.health.overruns, 1);
-    assert_int_equal(app.health.max_gap_us, 3000u); /* the held 3 ms exactly: the fake clock has no jitter */
+    upr_app_poll(&node.app);
+    assert_int_equal(node.app.health.overruns, 1);
+    assert_int_equal(node.app.health.max_gap_us, 3000u); /* the held 3 ms exactly: the fake clock has no jitter */
 }
 
 static void test_mav_sequence_per_sender(void **s)
@@ -1512,11 +1512,11 @@ static void test_mav_sequence_per_sender(void **s)
             mav_in(&m);
         }
     }
-    assert_int_equal(app.samples_ok, 10); /* the other sender's frames never break the sample stream */
-    assert_int_equal(app.rejects[UPR_LINK_MAV][UPR_REJ_SEQ], 0);
-    assert_true(app.param[UPR_P_KP] == 3.0f); /* a gap before a PARAM_SET is loss, not a reject */
-    assert_int_equal(app.mav_lost, 3);
-    assert_int_equal(app.health.unhandled, 10); /* the HEARTBEATs: valid, not for us, not errors */
+    assert_int_equal(node.app.samples_ok, 10); /* the other sender's frames never break the sample stream */
+    assert_int_equal(node.app.rejects[UPR_LINK_MAV][UPR_REJ_SEQ], 0);
+    assert_true(node.app.param[UPR_P_KP] == 3.0f); /* a gap before a PARAM_SET is loss, not a reject */
+    assert_int_equal(node.mav.lost, 3);
+    assert_int_equal(node.app.health.unhandled, 10); /* the HEARTBEATs: valid, not for us, not errors */
 }
 
 static void test_lost_samples_are_a_gap_not_a_rate_kick(void **s)
@@ -1539,15 +1539,15 @@ static void test_lost_samples_are_a_gap_not_a_rate_kick(void **s)
             can_command(UPR_CMD_ARM);
         }
         if (k == 39) {
-            before = app.out.theta_dot_radps;
+            before = node.app.out.theta_dot_radps;
         }
         if (k == 49) {
             /* the rate over the gap is the true 0.1 rad/s, not ten times it */
-            assert_true(fabsf(app.out.theta_dot_radps - before) < 0.02f);
+            assert_true(fabsf(node.app.out.theta_dot_radps - before) < 0.02f);
         }
     }
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
-    assert_int_equal(app.health.gaps, 1);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.app.health.gaps, 1);
     (void)mav_out(MAVLINK_MSG_ID_UPR_TORQUE, &m);
     mavlink_msg_upr_torque_decode(&m, &t);
     assert_int_equal(t.sample_idx, 59);
@@ -1567,10 +1567,10 @@ static void test_can_gap_across_the_counter_wrap(void **s)
     sensor_frame(0.0, 5.4, 5.4, f); /* counter 14: lost */
     g_hal.now_us += 1000u;
     can_sample(0.0, 5.4, 5.4); /* counter 0 */
-    assert_int_equal(app.e2e_rx[0].count[UPR_E2E_OK_SOME_LOST], 1);
-    assert_int_equal(app.health.gaps, 1);
-    assert_int_equal(app.sample.idx, 0);
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.can.e2e_rx[0].count[UPR_E2E_OK_SOME_LOST], 1);
+    assert_int_equal(node.app.health.gaps, 1);
+    assert_int_equal(node.app.sample.idx, 0);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
 }
 
 static void test_heartbeat_from_boot_on_every_link(void **s)
@@ -1579,7 +1579,7 @@ static void test_heartbeat_from_boot_on_every_link(void **s)
     (void)s;
     setup_app(1);
     for (k = 0; k < 1500; k++) { /* 1.5 s, hearing nothing: one at boot, one a second later */
-        upr_app_poll(&app);
+        upr_app_poll(&node.app);
         g_hal.now_us += 1000u;
     }
     assert_int_equal(count_id(UPR_CAN_HEARTBEAT_ID), 2);
@@ -1591,7 +1591,7 @@ static void test_heartbeat_from_boot_on_every_link(void **s)
     }
     assert_int_equal(mav_out(MAVLINK_MSG_ID_UPR_TORQUE, NULL), 0); /* and nothing else that commands */
     assert_int_equal(count_id(UPR_CAN_TORQUE_ID), 0);
-    assert_int_equal(app.state, UPR_STATE_IDLE);
+    assert_int_equal(node.app.state, UPR_STATE_IDLE);
 }
 
 /* MAVLink FTP: no files here, and the answer comes at once (MAVProxy tries FTP
@@ -1625,7 +1625,7 @@ static void test_ftp_requests_answered_at_once(void **s)
         assert_int_equal(mavlink_msg_file_transfer_protocol_get_target_system(&out), 255);
         assert_int_equal(mavlink_msg_file_transfer_protocol_get_target_component(&out), 190);
     }
-    assert_int_equal(app.health.unhandled, 0);
+    assert_int_equal(node.app.health.unhandled, 0);
 }
 
 static void test_signing_refuses_unsigned_changes(void **s)
@@ -1634,13 +1634,13 @@ static void test_signing_refuses_unsigned_changes(void **s)
     (void)s;
     memset(key, 0x4f, sizeof key);
     setup_app(1);
-    upr_app_set_signing_key(&app, key);
+    upr_link_mav_set_signing_key(&node.mav, key);
     mav_sample(0, 0.0, 5.4, 5.4); /* unsigned samples still flow */
     mav_sample(1, 0.0, 5.4, 5.4);
-    assert_int_equal(app.samples_ok, 2);
+    assert_int_equal(node.app.samples_ok, 2);
     mav_param_set("KP", 3.0f); /* unsigned: refused and counted */
-    assert_true(app.param[UPR_P_KP] == 2.5f);
-    assert_int_equal(app.health.rej_signature, 1);
+    assert_true(node.app.param[UPR_P_KP] == 2.5f);
+    assert_int_equal(node.app.health.rej_signature, 1);
     {
         mavlink_message_t m;
         mavlink_status_t st;
@@ -1655,13 +1655,13 @@ static void test_signing_refuses_unsigned_changes(void **s)
         st.current_tx_seq = mav_seq++;
         mavlink_msg_param_set_pack_status(255, 0, &st, &m, 1, 1, pid, 3.0f, MAV_PARAM_TYPE_REAL32);
         mav_in(&m); /* signed with the key: accepted */
-        assert_true(app.param[UPR_P_KP] == 3.0f);
+        assert_true(node.app.param[UPR_P_KP] == 3.0f);
         sg.secret_key[0] ^= 1u; /* another key: refused */
         st.current_tx_seq = mav_seq++;
         mavlink_msg_param_set_pack_status(255, 0, &st, &m, 1, 1, pid, 4.0f, MAV_PARAM_TYPE_REAL32);
         mav_in(&m);
-        assert_true(app.param[UPR_P_KP] == 3.0f);
-        assert_int_equal(app.health.rej_signature, 2);
+        assert_true(node.app.param[UPR_P_KP] == 3.0f);
+        assert_int_equal(node.app.health.rej_signature, 2);
     }
 }
 
@@ -1669,38 +1669,38 @@ static void test_bus_off_faults_and_never_resumes_on_its_own(void **s)
 {
     (void)s;
     setup_armed();
-    upr_app_can_bus_state(&app, UPR_CAN_ERROR_PASSIVE); /* failing, not failed: counted, flagged */
+    upr_app_can_bus_state(&node.app, UPR_CAN_ERROR_PASSIVE); /* failing, not failed: counted, flagged */
     can_sample(0.0, 5.4, 5.4);
-    assert_int_equal(app.state, UPR_STATE_ACTIVE);
-    assert_int_equal(app.health.can_error_passive, 1);
-    upr_app_can_bus_state(&app, UPR_CAN_BUS_OFF);
-    assert_int_equal(app.state, UPR_STATE_FAULT);
-    assert_int_equal(app.fault, UPR_FAULT_BUS_OFF);
+    assert_int_equal(node.app.state, UPR_STATE_ACTIVE);
+    assert_int_equal(node.app.health.can_error_passive, 1);
+    upr_app_can_bus_state(&node.app, UPR_CAN_BUS_OFF);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.fault, UPR_FAULT_BUS_OFF);
     assert_true(g_hal.motor_nm == 0.0f);
     mav_sample(2, 0.0, 5.4, 5.4); /* samples on another link: still FAULT, and CLEAR refused while bus-off */
-    upr_app_command(&app, UPR_CMD_CLEAR_FAULT, UPR_LINK_MAV);
-    assert_int_equal(app.state, UPR_STATE_FAULT);
-    upr_app_can_bus_state(&app, UPR_CAN_ERROR_ACTIVE); /* the bus is back: nothing resumes by itself */
+    upr_app_command(&node.app, UPR_CMD_CLEAR_FAULT, UPR_LINK_MAV);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
+    upr_app_can_bus_state(&node.app, UPR_CAN_ERROR_ACTIVE); /* the bus is back: nothing resumes by itself */
     mav_sample(3, 0.0, 5.4, 5.4);
-    assert_int_equal(app.state, UPR_STATE_FAULT);
-    upr_app_command(&app, UPR_CMD_CLEAR_FAULT, UPR_LINK_MAV);
-    assert_int_equal(app.state, UPR_STATE_IDLE);
-    assert_int_equal(app.health.can_bus_off, 1);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
+    upr_app_command(&node.app, UPR_CMD_CLEAR_FAULT, UPR_LINK_MAV);
+    assert_int_equal(node.app.state, UPR_STATE_IDLE);
+    assert_int_equal(node.app.health.can_bus_off, 1);
 }
 
 static void test_port_fault_is_permanent(void **s)
 {
     (void)s;
     setup_armed();
-    upr_app_port_fault(&app, "clock: HSE not ready");
-    assert_int_equal(app.state, UPR_STATE_FAULT);
-    assert_int_equal(app.fault, UPR_FAULT_PORT);
+    upr_app_port_fault(&node.app, "clock: HSE not ready");
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.fault, UPR_FAULT_PORT);
     assert_true(g_hal.motor_nm == 0.0f);
     can_sample(0.0, 5.4, 5.4);
     can_command(UPR_CMD_CLEAR_FAULT);
-    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
     can_command(UPR_CMD_ARM);
-    assert_int_equal(app.state, UPR_STATE_FAULT);
+    assert_int_equal(node.app.state, UPR_STATE_FAULT);
 }
 
 int main(void)

@@ -16,8 +16,8 @@
 #include <stdint.h>
 
 #include "cortexm.h"
-#include "upr_app.h"
 #include "upr_hal.h"
+#include "upr_link_mav.h" /* MAVLink alone: the image holds no CAN code */
 
 #define SYSCLK_HZ 25000000u
 
@@ -149,6 +149,7 @@ void upr_hal_motor_torque(float tau_nm)
 int main(void)
 {
     static upr_app_t app;
+    static upr_link_mav_t mav;
     upr_app_cfg_t cfg = upr_app_default_cfg();
 #ifdef UPR_PORT_SIM_CLOCK
     cfg.sim_clock = true; /* a test image: time from UPR_SIM_TICK (lockstep fault scenarios in PIL) */
@@ -158,6 +159,7 @@ int main(void)
     UART0->CTRL = 3u;
     cortexm_systick_start(SYSCLK_HZ);
     upr_app_init(&app, &cfg);
+    upr_link_mav_init(&mav, &app, 1u, 1u);
     wdog_start();
     for (;;) {
         wdog_feed(); /* fed only by the live loop */
@@ -171,7 +173,7 @@ int main(void)
             UART0->STATE = 0xCu; /* write 1 to clear */
         }
         if (n > 0) {
-            upr_app_serial_rx(&app, buf, n);
+            upr_link_mav_rx(&mav, buf, n);
         }
         upr_app_poll(&app);
     }

@@ -28,8 +28,8 @@
 
 #include "cortexm.h"
 #include "stm32f4_regs.h"
-#include "upr_app.h"
 #include "upr_hal.h"
+#include "upr_node.h"
 
 #define HCLK_HZ 168000000u
 #define APB1_HZ 42000000u
@@ -259,7 +259,8 @@ static upr_can_bus_t can1_state(void)
 
 int main(void)
 {
-    static upr_app_t app;
+    static upr_node_t node;
+    upr_app_t *app = &node.app;
     upr_app_cfg_t cfg = upr_app_default_cfg();
     const char *fault = EMULATED ? NULL : clock_init();
     cortexm_systick_start(HCLK_HZ);
@@ -267,10 +268,10 @@ int main(void)
     if (!EMULATED && fault == NULL) {
         fault = can1_init();
     }
-    upr_app_init(&app, &cfg);
+    upr_node_init(&node, &cfg);
     /* cppcheck-suppress knownConditionTrueFalse ; always NULL only in the emulator build */
     if (fault != NULL) {
-        upr_app_port_fault(&app, fault); /* zero torque for good; the links still answer and say why */
+        upr_app_port_fault(app, fault); /* zero torque for good; the links still answer and say why */
     }
     if (!EMULATED) {
         iwdg_start();
@@ -278,7 +279,7 @@ int main(void)
     for (;;) {
         if (!EMULATED) {
             iwdg_feed(); /* fed only by the live loop */
-            upr_app_can_bus_state(&app, can1_state());
+            upr_app_can_bus_state(app, can1_state());
         }
         while (g_uart_tail != g_uart_head) {
             uint8_t buf[64];
@@ -287,7 +288,7 @@ int main(void)
                 buf[n++] = g_uart_ring[g_uart_tail];
                 g_uart_tail = (g_uart_tail + 1u) % UART_RING;
             }
-            upr_app_serial_rx(&app, buf, n);
+            upr_link_mav_rx(&node.mav, buf, n);
         }
         while (g_can_tail != g_can_head) {
             const volatile can_rx_t *m = &g_can_ring[g_can_tail];
@@ -296,9 +297,9 @@ int main(void)
             for (i = 0; i < 8u; i++) {
                 d[i] = m->data[i];
             }
-            upr_app_can_rx(&app, m->id, d, m->dlc);
+            upr_link_can_rx(&node.can, m->id, d, m->dlc);
             g_can_tail = (g_can_tail + 1u) % CAN_RING;
         }
-        upr_app_poll(&app);
+        upr_app_poll(app);
     }
 }
