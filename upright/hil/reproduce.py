@@ -8,7 +8,7 @@ The runs are in-process (the C library through its binding, on the Box2D
 rig, lockstep), spread over a local process pool. --defect replaces the
 controller under test by a broken one (zero_torque, flip_kf,
 frozen_integrator): a negative control, which must fail the claims that
-list it (upright/hil/claims.py). The exit status is 0 when every claim passes
+list it (upright/hil/claims/, one module a claim). The exit status is 0 when every claim passes
 (without --defect) or when every claim that must fail does (with it).
 """
 
