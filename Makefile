@@ -234,7 +234,7 @@ install:
 	cmake --install $(BUILD)/cmake-install
 
 # ---------------------------------------------------------------- firmware tests
-FW_TEST_SRC := firmware/tests/test_fw.c firmware/tests/test_support_fake_hal.c
+FW_TEST_SRC := $(wildcard firmware/tests/test_fw*.c) firmware/tests/fw_test.c firmware/tests/test_support_fake_hal.c
 define fw_test
 $(BUILD)/$(1)/test_fw$(3): $(FW_TEST_SRC) $(wildcard firmware/tests/*.h) $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
 	@mkdir -p $$(@D)
@@ -447,8 +447,9 @@ SWEEP_SEED ?= 1
 SWEEP_WIDE := $(subst robot.body_mass_kg=+-5%,robot.body_mass_kg=+-10%,$(SWEEP_ENVELOPE))
 SWEEP_NOMINAL := --set dut.link=direct --set scenario.duration_s=12.0 --vary robot.loadcell.noise_n=0.005:0.02 \
   --vary robot.encoder.noise_rad=0:0.0002
-sweep_one = $(PY) -m upright sweep --config $(2) --runs $(3) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) $(4) --out out/sweep_$(1) \
-  && $(PY) tools/record_results.py --command "make sweep SWEEP_SEED=$(SWEEP_SEED)" sweep $(1) out/sweep_$(1)
+# each sweep is recorded whatever it found (the docs show what was measured), then fails the target if it failed
+sweep_one = $(PY) -m upright sweep --config $(2) --runs $(3) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) $(4) --out out/sweep_$(1); \
+  r=$$?; $(PY) tools/record_results.py --command "make sweep SWEEP_SEED=$(SWEEP_SEED)" sweep $(1) out/sweep_$(1) && [ $$r -eq 0 ]
 sweep: $(HIL_DEPS)
 	@rc=0; \
 	$(call sweep_one,envelope,paper_slope,$(SWEEP_RUNS),$(SWEEP_ENVELOPE)) || rc=1; \
