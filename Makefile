@@ -165,9 +165,9 @@ $(BUILD)/host/fw/upright_can.o: $(GEN)/stamp
 	@mkdir -p $(@D)
 	$(CC) -std=c99 -O2 -g -fPIC -c $(GEN)/can/upright.c -I$(GEN)/can -o $@
 define fw_host
-$(BUILD)/host/$(1): $(FW_APP_SRC) $(FW_APP_HDR) firmware/ports/host/main.c $(LIB_SRC_CORE) $(LIB_SRC_ANALYSIS) $(LIB_HDR) $(BUILD)/host/fw/upright_can.o
+$(BUILD)/host/$(1): $(FW_APP_SRC) $(FW_APP_HDR) $(wildcard firmware/ports/host/*.[ch]) $(LIB_SRC_CORE) $(LIB_SRC_ANALYSIS) $(LIB_HDR) $(BUILD)/host/fw/upright_can.o
 	@mkdir -p $$(@D)
-	$(CC) $(FW_WARN) -O2 -g $(2) $(FW_INC) -o $$@ firmware/ports/host/main.c $(FW_APP_SRC) $(LIB_SRC_CORE) $(LIB_SRC_ANALYSIS) \
+	$(CC) $(FW_WARN) -O2 -g $(2) $(FW_INC) -o $$@ $(wildcard firmware/ports/host/*.c) $(FW_APP_SRC) $(LIB_SRC_CORE) $(LIB_SRC_ANALYSIS) \
 	  $(BUILD)/host/fw/upright_can.o -lm
 endef
 $(eval $(call fw_host,upright_fw_host,))

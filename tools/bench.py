@@ -341,7 +341,7 @@ def _realtime(placement: dict, link: str, dur: float) -> dict[str, object]:
             "latency_hist_us": rt["latency_hist_us"],
             "ticks": s["ticks"],
             "outcome": s["outcome"],
-            # beyond 16 samples awaiting a reply CAN's 4-bit index wraps (upright/hil/runner.py match_reply)
+            # beyond 16 samples awaiting a reply CAN's 4-bit index wraps (upright/hil/runner/exchange.py match_reply)
             "outstanding_max": rt.get("outstanding_max"),
             "index_wrapped": rt.get("index_wrapped"),
         }

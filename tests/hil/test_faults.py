@@ -258,7 +258,7 @@ def test_silent_boot_stays_idle_with_zero_torque(tmp_path):
             if k % 100 == 0:
                 link.command(proto.CMD_ARM)
             link.send_tick()
-            r = runner._recv_tick(dut, 5.0)
+            r = runner.recv_tick(dut, 5.0)
             assert r is not None, k
             states.add(r.state)
             taus.add(r.tau_nm)
@@ -291,7 +291,7 @@ def test_pil_hardware_watchdog_zeroes_torque_when_the_loop_blocks(tmp_path):
     rig = Rig(sc.rig_config())
     with PilDut(sc, rig, tmp_path) as dut:  # a fault scenario: the sim-clock test image
         link = dut.link
-        runner._arm(dut, rig, sc, 20.0)
+        runner.arm(dut, rig, sc, 20.0)
         hb0 = len(link.texts)
         link.command(0xF0)  # UPR_TEST_CMD_HANG
         deadline = time.monotonic() + 10.0

@@ -19,7 +19,7 @@ needs_sil = pytest.mark.skipif("sil-serial" not in selected(), reason="UPRIGHT_H
 def health_after_ticks(link, dut, n=110):
     for _ in range(n):
         link.send_tick()
-        runner._recv_tick(dut, 5.0)
+        runner.recv_tick(dut, 5.0)
     return link.health
 
 
@@ -56,7 +56,7 @@ def test_an_unkeyed_ground_station_is_refused(tmp_path):
         for k in range(30):  # unsigned samples still flow
             link.send_sample(k, s.encoder_count, s.loadcell_counts)
             link.send_tick()
-            r = runner._recv_tick(dut, 5.0)
+            r = runner.recv_tick(dut, 5.0)
         assert r.sample_idx == 29
         link.command(proto.CMD_ARM)
         h = health_after_ticks(link, dut)

@@ -10,7 +10,7 @@ the FAULT, latched, cleared, recovered). While it runs, the firmware
 process's resident memory is sampled every second of wall time. Checks at
 the end:
 
-  - every fault's expectation held (upright/hil/faults.py);
+  - every fault's expectation held (upright/hil/faults/__init__.py);
   - no unexplained reset: the node's uptime (UPR_HEALTH) never went back;
   - no integrator drift: on the level plate, the mean of K_f tau_f over the
     last 0.5 s of each quiet stretch, fitted with a line over the soak, moves

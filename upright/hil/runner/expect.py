@@ -1,0 +1,94 @@
+"""What a run is judged against: where the controller rests (theta_expected),
+the stretches of constant plate angle (phases), the integrand of (30), and
+when the paper's model says a scenario falls."""
+
+from __future__ import annotations
+
+import math
+from itertools import pairwise
+from typing import Any
+
+import numpy as np
+
+from upright import lib as upright_lib
+
+from ..scenario import Scenario
+
+
+def theta_expected(sc: Scenario, plate_rad: float) -> float:
+    """Where the controller that runs rests for a plate angle and the
+    scenario's constant force. With force feedback (K_f != 0), theta_f of
+    eq. (9), from the library: the body's total force (gravity plus flow,
+    world frame) expressed in the foot's frame gives alpha and beta of
+    (7)-(8). With the PD law alone (K_f = 0) the body rests elsewhere, at
+    theta_0 of (15): the rest point of the paper's model with that law
+    (upright/hil/reference.py, the nonlinear form of (15))."""
+    if sc.controller.kf == 0 and sc.robot.passive.kind == "none":
+        from dataclasses import replace
+
+        from .. import reference
+
+        plant, law = reference.from_scenario(sc)
+        frozen = replace(plant, plate=((0.0, plate_rad),), plate_blend_s=0.0, ramp_s=0.0, pushes=())
+        return float(reference.equilibrium(frozen, law)[0])
+    m, g = sc.robot.body_mass_kg, sc.environment.gravity_mps2
+    gx, gy = sc.environment.fx_n, sc.environment.fy_n - m * g
+    c, s = math.cos(plate_rad), math.sin(plate_rad)
+    x_f = gx * c + gy * s
+    y_f = -gx * s + gy * c
+    return upright_lib.theta_f(x_f / (m * g), -y_f / (m * g))
+
+
+def phases(profile: list[Any], duration_s: float, min_s: float = 3.0) -> list[dict[str, float]]:
+    """Stretches of constant plate angle lasting at least min_s."""
+    pts = [(float(t), float(a)) for t, a in profile]
+    if pts[0][0] > 0:
+        pts.insert(0, (0.0, pts[0][1]))
+    if pts[-1][0] < duration_s:
+        pts.append((duration_s, pts[-1][1]))
+    out: list[dict[str, float]] = []
+    for (t0, a0), (t1, a1) in pairwise(pts):
+        t1 = min(t1, duration_s)
+        if a0 == a1 and t1 - t0 >= min_s:
+            if out and out[-1]["t_end_s"] == t0 and out[-1]["plate_rad"] == a0:
+                out[-1]["t_end_s"] = t1
+            else:
+                out.append({"t_start_s": t0, "t_end_s": t1, "plate_rad": a0})
+    return out
+
+
+def eq30_integrand(sc: Scenario, f_toe: np.ndarray, f_heel: np.ndarray, theta: np.ndarray | None = None) -> np.ndarray:
+    """The integrand of (30) (or (16)) for these loads, computed by the library
+    itself (upr_controller_error_f32) with the controller's idea of the robot."""
+    md = sc.model()
+    ctl = upright_lib.Controller(
+        "float",
+        toe_m=md["toe_m"],
+        heel_m=md["heel_m"],
+        foot_com_m=md["foot_com_m"],
+        foot_mass_kg=md["foot_mass_kg"],
+        gravity_mps2=sc.environment.gravity_mps2,
+        compensate_asymmetry=sc.controller.compensate_asymmetry,
+        **sc.options(),
+    )
+    th = np.zeros_like(f_toe) if theta is None else theta
+    return np.array(
+        [ctl.force_error(a, b, c) for a, b, c in zip(f_toe.tolist(), f_heel.tolist(), th.tolist(), strict=True)],
+        dtype=float,
+    )
+
+
+FALL_TOL = 0.25  # a predicted fall happens within 25 % of the reference model's time
+
+
+def predicted_fall_s(sc: Scenario) -> float | None:
+    """When the paper's model (upright/hil/reference.py) says this scenario falls: a
+    fall criterion checks the time, so that a dead controller, which falls
+    at once, does not pass for one whose oscillation grows (violates_18)."""
+    from .. import reference
+
+    plant, law = reference.from_scenario(sc)
+    r = reference.simulate(
+        plant, law, sc.scenario.duration_s, theta0=sc.scenario.theta0_rad, theta_limit=sc.controller.theta_limit_rad
+    )
+    return r.fell_at_s
