@@ -160,9 +160,9 @@ MUTANTS = [
         "a port fault that a clear lifts",
     ),
     (
-        "firmware/app/upr_variant.c",
-        "    q.torque_limit_nm = q_bound_of(d->torque_limit_nm, UPR_QTORQUE_FRAC);",
-        "    q.torque_limit_nm = q_of(d->torque_limit_nm, UPR_QTORQUE_FRAC);",
+        "lib/src/upr_convert.c",
+        "    if (!q_of(def->torque_limit_nm, UPR_QTORQUE_FRAC, false, &q.torque_limit_nm)) {",
+        "    if (!q_of(def->torque_limit_nm, UPR_QTORQUE_FRAC, true, &q.torque_limit_nm)) {",
         "test_saturated_torque_never_exceeds_the_configured_limit",
         "the torque limit rounded to nearest",
     ),

@@ -184,6 +184,20 @@ MUTANTS = [
 # (file, text to replace, replacement, the test that must fail, what the mutant breaks)
 OTHER_MUTANTS = [
     (
+        "lib/src/upr_convert.c",
+        "    if (nearest && v < 8388608.0f && v > -8388608.0f) { /* beyond, v is whole */",
+        "    if (nearest) {\n        i = (int32_t)(v < 0.0f ? v - 0.5f : v + 0.5f);\n    }\n    if (0) {",
+        "test_convert_agrees_with_double_scaling",
+        "conversion: rounding by v + 0.5 in float (wrong just below a half, and from 2^23 up)",
+    ),
+    (
+        "lib/src/upr_convert.c",
+        "    if (!q_of(def->torque_limit_nm, UPR_QTORQUE_FRAC, false, &q.torque_limit_nm)) {",
+        "    if (!q_of(def->torque_limit_nm, UPR_QTORQUE_FRAC, true, &q.torque_limit_nm)) {",
+        "test_convert_rounds_halves_away_and_the_limit_down",
+        "conversion: the torque limit rounded to nearest (a command above the limit)",
+    ),
+    (
         "lib/src/upr_f32.c",
         "            ctl->latched = UPR_FLAG_FALL | UPR_FLAG_TILT;",
         "            (void)0;",

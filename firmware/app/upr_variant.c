@@ -51,72 +51,34 @@ void upr_variant_skip(upr_variant_t *v, uint32_t n)
 
 #else
 
-/* x in Q(frac), saturated to +-INT32_MAX: rounded to nearest (half away from
- * zero), or toward zero for a bound the output must never pass (the torque
- * limit: rounded to nearest, a TAU_LIMIT of 0.50001 N m became 0.5000153 in
- * Q15.16, and the node commanded 0.500015 N m; found by the CAN fuzz target). */
-static int32_t q_conv(float x, int frac, bool nearest)
+/* LC_NPC in Q(26), to nearest, saturated (its range reaches 1000 N a count);
+ * rounded by the exact remainder, as upr_controller_def_q_from_f32 rounds */
+static int32_t npc_q26(float lc_npc)
 {
-    const float v = x * (float)(1L << frac);
+    const float v = lc_npc * 67108864.0f; /* LC_NPC > 0 */
+    int32_t i;
     if (v >= 2147483520.0f) {
         return INT32_MAX;
     }
-    if (v <= -2147483520.0f) {
-        return -INT32_MAX;
-    }
-    if (!nearest) {
-        return (int32_t)v; /* C's conversion truncates toward zero */
-    }
-    return (int32_t)(v < 0.0f ? v - 0.5f : v + 0.5f);
-}
-
-static int32_t q_of(float x, int frac)
-{
-    return q_conv(x, frac, true);
-}
-
-static int32_t q_bound_of(float x, int frac)
-{
-    return q_conv(x, frac, false);
-}
-
-static upr_controller_def_q_t def_q_from(const upr_controller_def_f32_t *d, uint32_t period_us)
-{
-    upr_controller_def_q_t q;
-    q.kp = q_of(d->kp, UPR_Q16_FRAC);
-    q.kd = q_of(d->kd, UPR_Q16_FRAC);
-    q.kf = q_of(d->kf, UPR_QKF_FRAC);
-    q.theta_d_rad = q_of(d->theta_d_rad, UPR_QANG_FRAC);
-    q.dt_us = period_us;
-    q.rate_cutoff_hz = q_of(d->rate_cutoff_hz, UPR_Q16_FRAC);
-    q.toe_m = q_of(d->toe_m, UPR_Q16_FRAC);
-    q.heel_m = q_of(d->heel_m, UPR_Q16_FRAC);
-    q.foot_com_m = q_of(d->foot_com_m, UPR_Q16_FRAC);
-    q.foot_mass_kg = q_of(d->foot_mass_kg, UPR_Q16_FRAC);
-    q.gravity_mps2 = q_of(d->gravity_mps2, UPR_Q16_FRAC);
-    q.compensate_asymmetry = d->compensate_asymmetry;
-    q.torque_limit_nm = q_bound_of(d->torque_limit_nm, UPR_QTORQUE_FRAC);
-    q.theta_limit_rad = q_of(d->theta_limit_rad, UPR_QANG_FRAC);
-    q.force_max_n = q_of(d->force_max_n, UPR_QFORCE_FRAC);
-    q.contact_min_n = q_of(d->contact_min_n, UPR_QFORCE_FRAC);
-    q.contact_loss_ticks = d->contact_loss_ticks;
-    q.max_age_ticks = d->max_age_ticks;
-    q.ankle_height_m = q_of(d->ankle_height_m, UPR_Q16_FRAC);
-    q.foot_com_height_m = q_of(d->foot_com_height_m, UPR_Q16_FRAC);
-    q.compensate_slope = d->compensate_slope;
-    return q;
+    i = (int32_t)v;
+    return (v < 8388608.0f && v - (float)i >= 0.5f) ? i + 1 : i;
 }
 
 upr_err_t upr_variant_init(upr_variant_t *v, const upr_controller_def_f32_t *d, uint32_t period_us, float enc_cpr,
                            float lc_npc)
 {
     upr_controller_q_t tmp;
-    const upr_controller_def_q_t dq = def_q_from(d, period_us);
-    const upr_err_t err = upr_controller_init_q(&tmp, &dq);
+    upr_controller_def_q_t dq;
+    upr_err_t err = upr_controller_def_q_from_f32(&dq, d); /* the library's scaling, as the binding's */
+    if (err != UPR_OK) {
+        return err;
+    }
+    dq.dt_us = period_us;
+    err = upr_controller_init_q(&tmp, &dq);
     if (err == UPR_OK) {
         v->ctl = tmp;
         v->enc_k = (int64_t)(TWO_PI_D * 281474976710656.0 / (double)enc_cpr + 0.5); /* 2 pi 2^48 / cpr */
-        v->npc_q26 = q_of(lc_npc, 26);
+        v->npc_q26 = npc_q26(lc_npc);
     }
     return err;
 }

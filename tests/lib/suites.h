@@ -15,6 +15,7 @@ int suite_q(void);
 int suite_golden(void);
 int suite_closed_loop(void);
 int suite_discrete(void);
+int suite_convert(void);
 
 /* Float <-> Q conversion for tests (the library itself never converts). */
 int32_t tq(double x, int frac);

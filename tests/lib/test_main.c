@@ -47,6 +47,7 @@ int main(void)
     failed += suite_golden();
     failed += suite_closed_loop();
     failed += suite_discrete();
+    failed += suite_convert();
     printf("lib tests: %s (%d failed)\n", failed ? "FAILED" : "all suites passed", failed);
     return failed ? 1 : 0;
 }

@@ -378,6 +378,7 @@ def _load() -> C.CDLL:
         ),
         "upr_loop_from_def_f32": ([C.POINTER(DefF32), C.c_float, C.c_uint32], Loop),
         "upr_loop_from_def_q": ([C.POINTER(DefQ), C.c_float, C.c_uint32], Loop),
+        "upr_controller_def_q_from_f32": ([C.POINTER(DefQ), C.POINTER(DefF32)], C.c_int),
     }
     for name, (args, res) in sig.items():
         fn = getattr(lib, name)
@@ -396,22 +397,6 @@ ZERO_TORQUE_FLAGS = FLAGS["NONFINITE"] | FLAGS["RANGE"] | FLAGS["STALE"] | FLAGS
 # Q formats (upr_q.h)
 Q_ANG, Q_RATE, Q_FORCE, Q_TORQUE, Q16, Q_KF = 28, 23, 10, 16, 16, 24
 _TORQUE_ONE, _FORCE_ONE, _RATE_ONE = 2**Q_TORQUE, 2**Q_FORCE, 2**Q_RATE  # one unit of each Q format, in LSB
-
-
-def _q(x: float, frac: int, key: str) -> int:
-    v = round(float(x) * (1 << frac))
-    if not -(2**31) < v < 2**31:
-        raise ConfigError(key, f"{x} does not fit its Q format (2^-{frac} resolution, int32)")
-    return v
-
-
-def _q_bound(x: float, frac: int, key: str) -> int:
-    """A bound the output must never pass (the torque limit), toward zero, as
-    the firmware scales it (firmware/app/upr_variant.c)."""
-    v = math.trunc(float(x) * (1 << frac))
-    if not -(2**31) < v < 2**31:
-        raise ConfigError(key, f"{x} does not fit its Q format (2^-{frac} resolution, int32)")
-    return v
 
 
 class ConfigError(ValueError):
@@ -450,9 +435,10 @@ class Output:
 class Controller:
     """One controller, either variant, with SI floats in and out.
 
-    variant "float" runs upr_controller_step_f32; "fixed" converts the
-    sample to Q3.28 / Q21.10 (round to nearest, as a port's scaling would)
-    and runs upr_controller_step_q. Keyword arguments override fields of the
+    variant "float" runs upr_controller_step_f32; "fixed" scales the
+    definition with the library's upr_controller_def_q_from_f32 (as the
+    firmware does), converts the sample to Q3.28 / Q21.10 (round to
+    nearest, as a port's scaling would) and runs upr_controller_step_q. Keyword arguments override fields of the
     float default definition (see upr_f32.h); unknown keys raise ConfigError.
     """
 
@@ -474,29 +460,11 @@ class Controller:
             self._ctl = CtlF32()
             err = _lib.upr_controller_init_f32(C.byref(self._ctl), C.byref(self._def))
         else:
-            self._def = DefQ(
-                kp=_q(d["kp"], Q16, "kp"),
-                kd=_q(d["kd"], Q16, "kd"),
-                kf=_q(d["kf"], Q_KF, "kf"),
-                theta_d_rad=_q(d["theta_d_rad"], Q_ANG, "theta_d_rad"),
-                dt_us=int(round(d["dt_s"] * 1e6)) if d["dt_s"] > 0 else 0,
-                rate_cutoff_hz=_q(d["rate_cutoff_hz"], Q16, "rate_cutoff_hz"),
-                toe_m=_q(d["toe_m"], Q16, "toe_m"),
-                heel_m=_q(d["heel_m"], Q16, "heel_m"),
-                foot_com_m=_q(d["foot_com_m"], Q16, "foot_com_m"),
-                foot_mass_kg=_q(d["foot_mass_kg"], Q16, "foot_mass_kg"),
-                gravity_mps2=_q(d["gravity_mps2"], Q16, "gravity_mps2"),
-                compensate_asymmetry=bool(d["compensate_asymmetry"]),
-                torque_limit_nm=_q_bound(d["torque_limit_nm"], Q_TORQUE, "torque_limit_nm"),
-                theta_limit_rad=_q(d["theta_limit_rad"], Q_ANG, "theta_limit_rad"),
-                force_max_n=_q(d["force_max_n"], Q_FORCE, "force_max_n"),
-                contact_min_n=_q(d["contact_min_n"], Q_FORCE, "contact_min_n"),
-                contact_loss_ticks=int(d["contact_loss_ticks"]),
-                max_age_ticks=int(d["max_age_ticks"]),
-                ankle_height_m=_q(d["ankle_height_m"], Q16, "ankle_height_m"),
-                foot_com_height_m=_q(d["foot_com_height_m"], Q16, "foot_com_height_m"),
-                compensate_slope=bool(d["compensate_slope"]),
-            )
+            self._def = DefQ()
+            err = _lib.upr_controller_def_q_from_f32(C.byref(self._def), C.byref(DefF32(**d)))
+            if err != 0:  # the library's scaling, as the firmware's (upr_convert.h)
+                key = _lib.upr_err_field(err).decode()
+                raise ConfigError(key, f"{d.get(key, '?')} does not fit its Q format (int32) or is not finite")
             self._ctl = CtlQ()
             err = _lib.upr_controller_init_q(C.byref(self._ctl), C.byref(self._def))
         if err != 0:

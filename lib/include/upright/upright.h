@@ -4,5 +4,6 @@
 #include "upr_common.h"
 #include "upr_f32.h"
 #include "upr_q.h"
+#include "upr_convert.h"
 #include "upr_analysis.h"
 #endif

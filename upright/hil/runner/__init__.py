@@ -43,7 +43,8 @@ from ..scenario import Scenario, to_dict
 from ..transports import DutExited, LinkError
 from .exchange import DutSilent, arm, match_reply, recv_tick
 from .expect import eq30_integrand, phases, predicted_fall_s, theta_expected
-from .loop import RunState, loop, teardown
+from .loop import loop, teardown
+from .state import RunState
 from .summary import report
 from .trace import Trace, TraceWriter, _json_value, write_atomic
 

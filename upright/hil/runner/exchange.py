@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import collections
 import time
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from upright.rig.rig import Rig
 
@@ -14,9 +14,7 @@ from .. import proto
 from ..dut import Dut
 from ..scenario import Scenario
 from ..transports import DutExited, LinkError, MavlinkTransport, Reply, Transport
-
-if TYPE_CHECKING:
-    from .loop import RunState
+from .state import RunState
 
 STATE_ACTIVE, STATE_FAULT = proto.STATE_ACTIVE, proto.STATE_FAULT
 

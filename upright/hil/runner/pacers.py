@@ -22,11 +22,10 @@ from .. import faults as fl
 from ..dut import Dut
 from ..transports import DutExited, Reply, Transport
 from .exchange import DutSilent, command_code, match_reply, recv, recv_tick, same_index
+from .state import RunState
 
 if TYPE_CHECKING:
     from upright.rig.rig import Sample
-
-    from .loop import RunState
 
 
 class Pacer:

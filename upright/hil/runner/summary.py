@@ -14,7 +14,8 @@ from .. import proto
 from ..dut import param_in_force
 from .exchange import REPLY_INDEX_SPAN
 from .expect import FALL_TOL, eq30_integrand, phases, predicted_fall_s, theta_expected
-from .loop import STATE_ACTIVE, STATE_FAULT, RunState
+from .loop import STATE_ACTIVE, STATE_FAULT
+from .state import RunState
 
 LATENCY_EDGES_US = [0.0, 25.0, 50.0, 100.0, 200.0, 400.0, 700.0, 1000.0, 2000.0, 5000.0, 10000.0, 1e9]
 
