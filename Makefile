@@ -448,14 +448,23 @@ SWEEP_WIDE := $(subst robot.body_mass_kg=+-5%,robot.body_mass_kg=+-10%,$(SWEEP_E
 SWEEP_NOMINAL := --set dut.link=direct --set scenario.duration_s=12.0 --vary robot.loadcell.noise_n=0.005:0.02 \
   --vary robot.encoder.noise_rad=0:0.0002
 # each sweep is recorded whatever it found (the docs show what was measured), then fails the target if it failed
-sweep_one = $(PY) -m upright sweep --config $(2) --runs $(3) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) $(4) --out out/sweep_$(1); \
+sweep_one = $(PY) -m upright sweep --config $(SWEEP_CONFIG_$(1)) --runs $(SWEEP_N_$(1)) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) \
+  $(SWEEP_ARGS_$(1)) --out out/sweep_$(1); \
   r=$$?; $(PY) tools/record_results.py --command "make sweep SWEEP_SEED=$(SWEEP_SEED)" sweep $(1) out/sweep_$(1) && [ $$r -eq 0 ]
+# make sweep SWEEPS=wide_mass: one of them; the edge is beyond the envelope by design, so its
+# failures are recorded, not a failure of the target
+SWEEPS ?= envelope wide_mass false_falls
+SWEEP_CONFIG_envelope := paper_slope
+SWEEP_N_envelope = $(SWEEP_RUNS)
+SWEEP_ARGS_envelope = $(SWEEP_ENVELOPE)
+SWEEP_CONFIG_wide_mass := paper_slope
+SWEEP_N_wide_mass = $(SWEEP_RUNS)
+SWEEP_ARGS_wide_mass = $(SWEEP_WIDE)
+SWEEP_CONFIG_false_falls := push_recovery
+SWEEP_N_false_falls = $(SWEEP_NOMINAL_RUNS)
+SWEEP_ARGS_false_falls = $(SWEEP_NOMINAL)
 sweep: $(HIL_DEPS)
-	@rc=0; \
-	$(call sweep_one,envelope,paper_slope,$(SWEEP_RUNS),$(SWEEP_ENVELOPE)) || rc=1; \
-	$(call sweep_one,wide_mass,paper_slope,$(SWEEP_RUNS),$(SWEEP_WIDE)) || true; \
-	$(call sweep_one,false_falls,push_recovery,$(SWEEP_NOMINAL_RUNS),$(SWEEP_NOMINAL)) || rc=1; \
-	exit $$rc
+	@rc=0; $(foreach s,$(SWEEPS),$(call sweep_one,$(s)) $(if $(filter wide_mass,$(s)),|| true,|| rc=1);) exit $$rc
 
 # ---------------------------------------------------------------- benchmarks (they report, they assert nothing)
 # The step benchmark's bare-metal programs: the library compiled exactly as make cross ships it

@@ -19,11 +19,14 @@ and is rendered here from one source:
   bench-tables   (docs/performance.md) every table of make bench (tools/bench.py)
   scenario-keys  (docs/scenarios.md) every scenario key with its type and
                  default, from the dataclasses the loader validates against
-  run-outputs    (docs/scenarios.md) what a run leaves: the docstring of upright/hil/runner.py
+  run-outputs    (docs/scenarios.md) what a run leaves: the docstring of upright/hil/runner/__init__.py
   faults-reference  (docs/reliability.md) every fault kind and expectation key:
-                 the docstring of upright/hil/faults.py
+                 the docstring of upright/hil/faults/__init__.py
   tier-times     (docs/testing.md) what each tier of make test took
                  (docs/test_times.json, from build/test_times.json)
+  sweeps, soak   (docs/reliability.md) what make sweep and make soak last
+                 measured (docs/reliability/results.json, tools/docs_reliability.py)
+  fuzz-runs      (docs/fuzzing.md) what make fuzz last ran (the same file)
 
   tools/gen_docs.py            rewrite the blocks in place
   tools/gen_docs.py --check    exit 1 if a committed block differs from its
@@ -214,7 +217,12 @@ def tier_times() -> str:
     return f"A run from a fresh clone on {t['machine']}:\n\n" + "\n".join(lines)
 
 
+import docs_reliability as DR  # noqa: E402
+
 RENDER: dict[str, Callable[[], str]] = {
+    "sweeps": DR.sweeps,
+    "soak": DR.soak,
+    "fuzz-runs": DR.fuzz_runs,
     "at-a-glance": at_a_glance,
     "example": example,
     "lib-sizes": lib_sizes,
@@ -233,6 +241,7 @@ DOCUMENTS = [
     "docs/scenarios.md",
     "docs/testing.md",
     "docs/reliability.md",
+    "docs/fuzzing.md",
 ]
 
 

@@ -68,6 +68,7 @@ def sweep_record(d: Path, command: str) -> dict[str, Any]:
         "config": s["config"],
         "seed": s["seed"],
         "vary": s["vary"],
+        "nominal": s.get("nominal", {}),
         "runs": s["runs"],
         "passed": s["passed"],
         "false_falls": s["false_falls"],

@@ -27,6 +27,8 @@ def test_the_committed_figures_are_their_sources():
         ("docs/performance.md", "M0+) | fixed | 300 |", "M0+) | fixed | 299 |"),
         ("README.md", "| {m0_flash} | 240 |", "| {m0_flash_off} | 240 |"),
         ("README.md", "ready = (upr_controller_init_q(&ctl, &def) == UPR_OK);", "ready = true;"),
+        ("docs/reliability.md", "**{env_passed} of {env_runs} passed**", "**{env_runs} of {env_runs} passed**"),
+        ("docs/fuzzing.md", "| `fuzz_can` | {can_inputs} | 0 |", "| `fuzz_can` | 10,000,000 | 0 |"),
     ],
 )
 def test_a_figure_edited_by_hand_is_caught(doc, old, new, tool):
@@ -39,6 +41,13 @@ def test_a_figure_edited_by_hand_is_caught(doc, old, new, tool):
         m0 = json.loads((ROOT / "bench" / "results.json").read_text())["sizes"]["lib"][0]
         old = old.format(m0_flash=m0["flash_bytes"])
         new = new.format(m0_flash_off=m0["flash_bytes"] - 4)
+    rel = json.loads((ROOT / "docs" / "reliability" / "results.json").read_text())
+    if "{env_" in old:  # the envelope sweep as last recorded: one run fewer passed than recorded
+        env = rel["sweeps"]["envelope"]
+        old = old.format(env_passed=env["passed"], env_runs=env["runs"])
+        new = new.format(env_runs=env["runs"]).replace(f"**{env['runs']} of", f"**{env['passed'] - 1} of", 1)
+    if "{can_inputs}" in old:
+        old = old.format(can_inputs=f"{rel['fuzz']['fuzz_can']['inputs']:,}")
     assert old in text, f"{doc} no longer has {old!r}: update the control"
     edited = text.replace(old, new, 1)
     assert g.render(edited, {}) != edited

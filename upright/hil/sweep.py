@@ -276,11 +276,15 @@ def sweep(
     worst = sorted((r for r in rows if r["worst_theta_err_rad"] is not None), key=lambda r: -r["worst_theta_err_rad"])[
         :10
     ]
+    from . import scenario as scn
+
+    base = scn.to_dict(scn.load(config, dict(fixed or {})))
     summary = {
         "config": config,
         "runs": len(rows),
         "seed": seed,
         "vary": {v.key: v.text() for v in varies},
+        "nominal": {v.key: _get(base, v.key) for v in varies},
         "executor": executor,
         "jobs": jobs,
         "passed": len(rows) - len(failed),
