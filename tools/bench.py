@@ -133,8 +133,8 @@ def section_sizes(quick: bool) -> dict[str, object]:
             "upr_size_controller_f32",
         ),
         (
-            "Cortex-M4F, fixed point (`upr_q.o` + common)",
-            [b / "m4" / "lib" / "upr_q.o", b / "m4" / "lib" / "upr_common.o"],
+            "Cortex-M4F, fixed point (`upr_q*.o` + common)",
+            [b / "m4" / "lib" / f for f in ("upr_q.o", "upr_q_init.o", "upr_q_arith.o", "upr_common.o")],
             "m4",
             "upr_size_controller_q",
         ),

@@ -68,9 +68,8 @@ def sweeps() -> str:
         lines.append(
             f"- **{title}** (`{r['config']}`, seed {r['seed']}; {varied}): **{r['passed']} of {r['runs']} passed** "
             f"({pct:.1f} %), worst error {worst:.3f} rad, {r['false_falls']} false fall detections, "
-            f"{r['errors']} errors, {r['runs_per_minute']:.0f} runs a minute on {r['jobs']} workers."
-            + _failures(r)
-            + f" ({_provenance(r)}.)"
+            f"{r['errors']} errors, {r['runs_per_minute']:.0f} runs a minute on {r['jobs']} "
+            f"worker{'s' if r['jobs'] != 1 else ''}." + _failures(r) + f" ({_provenance(r)}.)"
         )
     return "\n".join(lines)
 

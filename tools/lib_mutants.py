@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Negative controls for the controller library: break one piece of it at a
 time in a copy, build the lib tests against it, and require that the test
-written for it fails. In lib/src/upr_q.c mostly the fixed-point step's
+written for it fails. In lib/src/upr_q*.c mostly the fixed-point step's
 arithmetic, whose agreement with plain int64 arithmetic
 (test_step_matches_plain_int64) and with the float64 reference (the golden
 vectors) is what lets it take short paths, and its safety rules; in
@@ -31,6 +31,16 @@ import mutants  # noqa: E402
 
 ROOT = mutants.ROOT
 SRC = "lib/src/upr_q.c"
+# the fixed-point variant's units: a mutant's site is in the one that holds its text once
+FIXED = ("lib/src/upr_q.c", "lib/src/upr_q_init.c", "lib/src/upr_q_arith.c", "lib/src/upr_q_internal.h")
+
+
+def src_of(text: str) -> str:
+    """The unit that holds text exactly once; upr_q.c when none does, so that a lost
+    site is reported there (the runner fails naming the mutant)."""
+    hits = [f for f in FIXED if (ROOT / f).read_text().count(text) == 1]
+    return hits[0] if len(hits) == 1 else SRC
+
 
 # (text to replace, replacement, the test that must fail, what the mutant breaks)
 MUTANTS = [
@@ -341,7 +351,7 @@ def main() -> int:
             "-lm",
         ]
 
-    return mutants.run("lib-mutants", [(SRC, *m) for m in MUTANTS] + OTHER_MUTANTS, ("lib",), build)
+    return mutants.run("lib-mutants", [(src_of(m[0]), *m) for m in MUTANTS] + OTHER_MUTANTS, ("lib",), build)
 
 
 if __name__ == "__main__":

@@ -16,9 +16,16 @@ STD_C = {"stdint.h", "stdbool.h", "stddef.h", "string.h", "math.h"}  # math.h: t
 
 
 def test_the_library_includes_only_the_standard_and_itself():
-    for f in list((ROOT / "lib" / "src").glob("*.c")) + list((ROOT / "lib" / "include").rglob("*.h")):
+    src = ROOT / "lib" / "src"
+    files = list(src.glob("*.c")) + list(src.glob("*.h")) + list((ROOT / "lib" / "include").rglob("*.h"))
+    for f in files:
         for inc in re.findall(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]', f.read_text(), re.M):
-            own = inc.startswith("upright/") or (ROOT / "lib" / "include" / "upright" / inc).exists()
+            # its public headers, or a unit's private one beside the sources (upr_q_internal.h)
+            own = (
+                inc.startswith("upright/")
+                or (ROOT / "lib" / "include" / "upright" / inc).exists()
+                or (f.parent == src and (src / inc).exists())
+            )
             assert inc in STD_C or own, f"{f.relative_to(ROOT)} includes {inc}"
             if inc == "math.h":
                 analysis = [
