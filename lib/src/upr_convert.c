@@ -11,13 +11,12 @@ static bool q_of(float x, unsigned frac, bool nearest, int32_t *out)
 {
     const float v = x * (float)(1UL << frac);
     int32_t i;
-    float rest;
     if (!(v >= -2147483520.0f && v <= 2147483520.0f)) {
         return false;
     }
     i = (int32_t)v;                                     /* toward zero */
     if (nearest && v < 8388608.0f && v > -8388608.0f) { /* beyond, v is whole */
-        rest = v - (float)i;
+        const float rest = v - (float)i;
         if (rest >= 0.5f) {
             i++;
         } else if (rest <= -0.5f) {

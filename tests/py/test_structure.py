@@ -189,15 +189,16 @@ def test_one_top_level_name():
 
 def test_the_library_sources_are_listed_once():
     """lib/sources.txt is the one list of the library's sources: every
-    lib/src/*.c is in it once, and the three builds that read it (the
-    Makefile, lib/CMakeLists.txt, setup.py) name no source of their own."""
+    lib/src/*.c is in it once, and the builds that read it (the Makefile
+    and its mk/*.mk, lib/CMakeLists.txt, setup.py) name no source of their own."""
     listed = [
         ln.split()[1]
         for ln in (ROOT / "lib" / "sources.txt").read_text().splitlines()
         if ln.strip() and not ln.startswith("#")
     ]
     assert sorted(listed) == sorted(f"src/{p.name}" for p in (ROOT / "lib" / "src").glob("*.c"))
-    for build in ("Makefile", "lib/CMakeLists.txt", "setup.py"):
+    builds = ["Makefile", *sorted(str(p.relative_to(ROOT)) for p in (ROOT / "mk").glob("*.mk"))]
+    for build in [*builds, "lib/CMakeLists.txt", "setup.py"]:
         text = (ROOT / build).read_text()
         named = [s for s in listed if Path(s).name in text]
         assert not named, f"{build} names {named}: read lib/sources.txt instead"
