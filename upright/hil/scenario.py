@@ -199,6 +199,32 @@ class Scenario:
             "compensate_slope": bool(c.compensate_slope),
         }
 
+    def controller_def(self, dt_s: float | None = None) -> dict[str, Any]:
+        """The controller as the library defines it (upright.lib.default_def()
+        keys, SI units): the one mapping from the scenario's keys. The
+        in-process controller is built from it, and the firmware's parameters
+        are derived from it (dut/firmware.py, DEF_PARAMS). dt_s: the period
+        it runs at, the rig's by default."""
+        c, md = self.controller, self.model()
+        return {
+            "kp": c.kp,
+            "kd": c.kd,
+            "kf": c.kf,
+            "theta_d_rad": c.theta_d_rad,
+            "dt_s": self.rig.dt_s if dt_s is None else dt_s,
+            "rate_cutoff_hz": c.rate_cutoff_hz,
+            "toe_m": md["toe_m"],
+            "heel_m": md["heel_m"],
+            "foot_com_m": md["foot_com_m"],
+            "foot_mass_kg": md["foot_mass_kg"],
+            "gravity_mps2": self.environment.gravity_mps2,
+            "compensate_asymmetry": c.compensate_asymmetry,
+            "torque_limit_nm": c.torque_limit_nm,
+            "theta_limit_rad": c.theta_limit_rad,
+            "contact_min_n": c.contact_min_n,
+            **self.options(),
+        }
+
     def gain_check(self, kp: float, kd: float) -> Any:
         """Theorem 1, by the library's check, for these K_p and K_d with the
         scenario's K_f, environment and robot (what the firmware checks too)."""

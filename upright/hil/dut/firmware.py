@@ -22,6 +22,29 @@ def param_in_force(sc: Scenario, name: str, derived: float) -> float:
     return float(sc.dut.params.get(name, derived))
 
 
+# The library definition's fields (Scenario.controller_def) as the firmware's parameters
+# (firmware/app/upr_params.def), which upr_params.c turns back into the same definition;
+# dt_s and gravity are the node's own (its period, 9.81).
+DEF_PARAMS = {
+    "kp": "KP",
+    "kd": "KD",
+    "kf": "KF",
+    "theta_d_rad": "THETA_D",
+    "torque_limit_nm": "TAU_LIMIT",
+    "rate_cutoff_hz": "RATE_FC",
+    "theta_limit_rad": "THETA_LIMIT",
+    "contact_min_n": "CONTACT_MIN",
+    "compensate_asymmetry": "COMP_ASYM",
+    "toe_m": "TOE_M",
+    "heel_m": "HEEL_M",
+    "foot_com_m": "FOOT_COM_M",
+    "foot_mass_kg": "FOOT_MASS",
+    "ankle_height_m": "ANKLE_H",
+    "foot_com_height_m": "FOOT_COM_H",
+    "compensate_slope": "COMP_SLOPE",
+}
+
+
 def firmware_params(sc: Scenario, rig: Rig, sim_clock: bool = False) -> dict[str, Any]:
     """Parameters the firmware needs for this scenario: gains, limits, the
     robot and motor it checks its gains against (Theorem 1 and the discrete
@@ -29,22 +52,15 @@ def firmware_params(sc: Scenario, rig: Rig, sim_clock: bool = False) -> dict[str
     sim_clock: the node keeps the harness's time, so its watchdog keeps the
     scenario's value even in lockstep."""
     c, r = sc.controller, sc.robot
-    md, opt = sc.model(), sc.options()
+    md, d = sc.model(), sc.controller_def(rig.dt)
     env = upright_lib.env_magnitude(
         sc.environment.fx_n, sc.environment.fy_n, md["body_mass_kg"], sc.environment.gravity_mps2
     )
-    out = {
+    out: dict[str, Any] = {
         "GAIN_CHECK": 1.0 if c.gain_check and r.passive.kind == "none" else 0.0,
         # with a passive ankle the harness checks Theorem 1 for the whole ankle (scenario.py): the node
         # sees only its own part, which in force_only mode has no PD term
-        "KP": c.kp,
-        "KD": c.kd,
-        "KF": c.kf,
-        "THETA_D": c.theta_d_rad,
-        "TAU_LIMIT": c.torque_limit_nm,
-        "RATE_FC": c.rate_cutoff_hz,
-        "THETA_LIMIT": c.theta_limit_rad,
-        "CONTACT_MIN": c.contact_min_n,
+        **{p: float(d[k]) for k, p in DEF_PARAMS.items()},  # the definition, as the in-process one's
         # In lockstep the harness sets the pace, and a shared or emulated host can pause it
         # for longer than 20 ms: a node on its own wall clock then gets its watchdog widened
         # to the harness's silence timeout. A sim-clock node and real-time runs keep the
@@ -52,11 +68,6 @@ def firmware_params(sc: Scenario, rig: Rig, sim_clock: bool = False) -> dict[str
         "WDG_MS": c.watchdog_ms
         if sc.scenario.loop == "realtime" or sim_clock
         else max(c.watchdog_ms, 1000.0 * sc.dut.timeout_s),
-        "COMP_ASYM": 1.0 if c.compensate_asymmetry else 0.0,
-        "TOE_M": md["toe_m"],
-        "HEEL_M": md["heel_m"],
-        "FOOT_COM_M": md["foot_com_m"],
-        "FOOT_MASS": md["foot_mass_kg"],
         "BODY_MASS": md["body_mass_kg"],
         "BODY_COM": md["body_com_m"],
         "BODY_INERTIA": md["body_inertia_kgm2"],
@@ -65,9 +76,6 @@ def firmware_params(sc: Scenario, rig: Rig, sim_clock: bool = False) -> dict[str
         "ENC_CPR": float(r.encoder.counts_per_rev),
         "LC_NPC": rig.calibration.n_per_count,
         "LC_ZERO": float(rig.calibration.zero_count),
-        "ANKLE_H": opt["ankle_height_m"],
-        "FOOT_COM_H": opt["foot_com_height_m"],
-        "COMP_SLOPE": 1.0 if opt["compensate_slope"] else 0.0,
         # A rig whose loadcell noise is below two ADC counts repeats values honestly:
         # the stuck-value check would call that STALE, so it is off there.
         "STUCK_N": 100.0 if r.loadcell.noise_n >= 2 * rig.calibration.n_per_count else 0.0,

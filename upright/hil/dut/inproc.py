@@ -44,7 +44,7 @@ class InprocController:
     (no anti-windup: the integral of the library's own integrand, unclamped)."""
 
     def __init__(self, sc: Scenario, dt_s: float) -> None:
-        c, md = sc.controller, sc.model()
+        c = sc.controller
         self.period_us = int(round(dt_s * 1e6))
         self.defect = sc.dut.defect
         self.defect_at_ticks = int(round(sc.dut.defect_at_s / dt_s))
@@ -53,26 +53,10 @@ class InprocController:
         self.frozen: float | None = None
         self.kf, self.dt_s, self.tau_f_windup = c.kf, dt_s, 0.0
         self.input_filter: Decoded | None = None  # fault injection: the inputs (theta, F_T, F_H), a nan fault
-        kf = -c.kf if self.defect == "flip_kf" else c.kf
-        self.ctl = upright_lib.Controller(
-            c.variant,
-            kp=c.kp,
-            kd=c.kd,
-            kf=kf,
-            theta_d_rad=c.theta_d_rad,
-            dt_s=dt_s,
-            rate_cutoff_hz=c.rate_cutoff_hz,
-            toe_m=md["toe_m"],
-            heel_m=md["heel_m"],
-            foot_com_m=md["foot_com_m"],
-            foot_mass_kg=md["foot_mass_kg"],
-            gravity_mps2=sc.environment.gravity_mps2,
-            compensate_asymmetry=c.compensate_asymmetry,
-            torque_limit_nm=c.torque_limit_nm,
-            theta_limit_rad=c.theta_limit_rad,
-            contact_min_n=c.contact_min_n,
-            **sc.options(),
-        )
+        d = sc.controller_def(dt_s)
+        if self.defect == "flip_kf":
+            d["kf"] = -c.kf
+        self.ctl = upright_lib.Controller(c.variant, **d)
 
     def step(self, x: tuple[float, float, float], age_us: int) -> tuple[float, float, float, int]:
         """(tau, tau_theta, K_f tau_f, flags) for one sample (theta, F_T, F_H), age_us old."""

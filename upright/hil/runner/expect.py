@@ -60,16 +60,10 @@ def phases(profile: list[Any], duration_s: float, min_s: float = 3.0) -> list[di
 def eq30_integrand(sc: Scenario, f_toe: np.ndarray, f_heel: np.ndarray, theta: np.ndarray | None = None) -> np.ndarray:
     """The integrand of (30) (or (16)) for these loads, computed by the library
     itself (upr_controller_error_f32) with the controller's idea of the robot."""
-    md = sc.model()
+    d = sc.controller_def()
+    geometry = ("toe_m", "heel_m", "foot_com_m", "foot_mass_kg", "gravity_mps2", "compensate_asymmetry")
     ctl = upright_lib.Controller(
-        "float",
-        toe_m=md["toe_m"],
-        heel_m=md["heel_m"],
-        foot_com_m=md["foot_com_m"],
-        foot_mass_kg=md["foot_mass_kg"],
-        gravity_mps2=sc.environment.gravity_mps2,
-        compensate_asymmetry=sc.controller.compensate_asymmetry,
-        **sc.options(),
+        "float", **{k: d[k] for k in geometry + ("ankle_height_m", "foot_com_height_m", "compensate_slope")}
     )
     th = np.zeros_like(f_toe) if theta is None else theta
     return np.array(
