@@ -51,3 +51,13 @@ SWEEP_N_false_falls = $(SWEEP_NOMINAL_RUNS)
 SWEEP_ARGS_false_falls = $(SWEEP_NOMINAL)
 sweep: $(HIL_DEPS)
 	@rc=0; $(foreach s,$(SWEEPS),$(call sweep_one,$(s)) $(if $(filter wide_mass,$(s)),|| true,|| rc=1);) exit $$rc
+
+# What each shipped serial fault scenario measures, for docs/reliability.md: one SIL run each,
+# recorded in docs/reliability/results.json (the CAN ones need the vcan guest; the vcan tier runs them).
+FAULTS_SERIAL = $(filter-out can_%,$(basename $(notdir $(wildcard upright/hil/scenarios/faults/*.toml))))
+faults-report: $(HIL_DEPS)
+	@mkdir -p out/faults; rc=0; for f in $(FAULTS_SERIAL); do \
+	  $(PY) -m upright run --config faults/$$f --out out/faults/$$f --no-progress --no-mcap > out/faults_$$f.log 2>&1 \
+	    || { echo "faults-report: $$f failed (out/faults_$$f.log)"; rc=1; }; \
+	done; $(PY) tools/record_results.py --command "make faults-report" faults $(addprefix out/faults/,$(FAULTS_SERIAL)); \
+	exit $$rc

@@ -97,6 +97,26 @@ def soak() -> str:
     )
 
 
+def fault_runs() -> str:
+    res = _results().get("faults", {})
+    if not res:
+        return "Not recorded yet (`make faults-report`)."
+    first = next(iter(res.values()))
+    lines = [
+        f"Each shipped fault scenario on the serial link, SIL ({_provenance(first)}):",
+        "",
+        "| scenario | fault | check | expected | measured | |",
+        "|---|---|---|---|---|---|",
+    ]
+    for name, r in sorted(res.items()):
+        for f in r["faults"]:
+            where = f"{f['kind']} {f['target'] or ''} at {f['at_s']:g} s".replace("  ", " ")
+            for c in f["checks"]:
+                ok = "passed" if c["passed"] else "**failed**"
+                lines.append(f"| `{name}` | {where} | {c['check']} | {c['expected']} | {c['measured']} | {ok} |")
+    return "\n".join(lines)
+
+
 def fuzz_runs() -> str:
     res = _results().get("fuzz", {})
     if not res:

@@ -27,6 +27,8 @@ and is rendered here from one source:
   sweeps, soak   (docs/reliability.md) what make sweep and make soak last
                  measured (docs/reliability/results.json, tools/docs_reliability.py)
   fuzz-runs      (docs/fuzzing.md) what make fuzz last ran (the same file)
+  fault-runs     (docs/reliability.md) what each fault scenario last measured
+                 (make faults-report, the same file)
 
   tools/gen_docs.py            rewrite the blocks in place
   tools/gen_docs.py --check    exit 1 if a committed block differs from its
@@ -223,6 +225,7 @@ RENDER: dict[str, Callable[[], str]] = {
     "sweeps": DR.sweeps,
     "soak": DR.soak,
     "fuzz-runs": DR.fuzz_runs,
+    "fault-runs": DR.fault_runs,
     "at-a-glance": at_a_glance,
     "example": example,
     "lib-sizes": lib_sizes,

@@ -11,6 +11,9 @@ from a hand-typed number.
   tools/record_results.py soak DIR           DIR/soak.json of upright soak
   tools/record_results.py fuzz DIR T [T...]  libFuzzer's final stats in
                                              DIR/T.log of each target T
+  tools/record_results.py faults DIR [DIR...]
+                                             each fault scenario's run: its
+                                             summary's fault rows, as faults.NAME
 
 Each section also records the machine, the date and the commit it ran on.
 """
@@ -141,6 +144,29 @@ def fuzz_record(d: Path, target: str, command: str) -> dict[str, Any]:
     }
 
 
+def faults_record(d: Path, command: str) -> dict[str, Any]:
+    s = json.loads((d / "summary.json").read_text())
+    rows = [
+        {
+            "kind": r["kind"],
+            "target": r.get("target"),
+            "at_s": r["at_s"],
+            "passed": r["passed"],
+            "checks": [{k: c[k] for k in ("check", "expected", "measured", "passed")} for c in r["checks"]],
+        }
+        for r in s["faults"]
+    ]
+    return {
+        **_provenance(command),
+        "scenario": s["scenario"],
+        "dut": s["dut"],
+        "transport": s["transport"],
+        "passed": s["passed"],
+        "outcome": s["outcome"],
+        "faults": rows,
+    }
+
+
 def merge(path: Path, where: list[str], value: dict[str, Any]) -> None:
     data: dict[str, Any] = json.loads(path.read_text()) if path.exists() else {"schema": 1}
     node = data
@@ -166,14 +192,19 @@ def main(argv: list[str] | None = None) -> int:
     p = sub.add_parser("fuzz")
     p.add_argument("dir", type=Path)
     p.add_argument("targets", nargs="+")
+    p = sub.add_parser("faults")
+    p.add_argument("dirs", type=Path, nargs="+")
     a = ap.parse_args(argv)
     if a.what == "sweep":
         merge(a.results, ["sweeps", a.name], sweep_record(a.dir, a.command or "make sweep"))
     elif a.what == "soak":
         merge(a.results, ["soak"], soak_record(a.dir, a.command or "make soak"))
-    else:
+    elif a.what == "fuzz":
         for t in a.targets:
             merge(a.results, ["fuzz", t], fuzz_record(a.dir, t, a.command or "make fuzz"))
+    else:
+        for d in a.dirs:
+            merge(a.results, ["faults", d.name], faults_record(d, a.command or "make faults-report"))
     print(f"record_results: {a.what} -> {a.results.relative_to(ROOT) if a.results.is_relative_to(ROOT) else a.results}")
     return 0
 
