@@ -113,7 +113,9 @@ def fault_runs() -> str:
             where = f"{f['kind']} {f['target'] or ''} at {f['at_s']:g} s".replace("  ", " ")
             for c in f["checks"]:
                 ok = "passed" if c["passed"] else "**failed**"
-                lines.append(f"| `{name}` | {where} | {c['check']} | {c['expected']} | {c['measured']} | {ok} |")
+                cells = [c["check"], c["expected"], c["measured"]]
+                check, expected, measured = (x.replace("|", "\\|") for x in cells)  # a cell's own bars
+                lines.append(f"| `{name}` | {where} | {check} | {expected} | {measured} | {ok} |")
     return "\n".join(lines)
 
 

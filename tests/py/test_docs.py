@@ -29,6 +29,11 @@ def test_the_committed_figures_are_their_sources():
         ("README.md", "ready = (upr_controller_init_q(&ctl, &def) == UPR_OK);", "ready = true;"),
         ("docs/reliability.md", "**{env_passed} of {env_runs} passed**", "**{env_runs} of {env_runs} passed**"),
         ("docs/fuzzing.md", "| `fuzz_can` | {can_inputs} | 0 |", "| `fuzz_can` | 10,000,000 | 0 |"),
+        (
+            "docs/reliability.md",
+            "| latency | <= 20 ms after the last good tick | 20.0 ms |",
+            "| latency | <= 20 ms after the last good tick | 19.0 ms |",
+        ),
     ],
 )
 def test_a_figure_edited_by_hand_is_caught(doc, old, new, tool):
