@@ -38,7 +38,7 @@ slope held 10 s, then level again):
                  mav_key (MAVLink 2 signing: 64 hex digits; the harness signs, a SIL node is given it);
                  sim_clock (an external node started in sim-clock mode: the harness keeps its
                  time with SIM_TICK or UPR_SIM_TICK; a SIL or PIL node's mode the harness chooses)
-  [[faults]]     what goes wrong, when, and the response expected: upright/hil/faults.py
+  [[faults]]     what goes wrong, when, and the response expected: upright/hil/faults/
 
 An unknown key, a wrong type or an impossible value raises ScenarioError
 naming the dotted key, before anything starts.
@@ -170,7 +170,7 @@ class Scenario:
     dut: DutSection = field(default_factory=DutSection)
     transport: TransportSection = field(default_factory=TransportSection)
     rig: RigSection = field(default_factory=RigSection)
-    faults: list[Any] = field(default_factory=list)  # faults.py: [[faults]], each with its expected response
+    faults: list[Any] = field(default_factory=list)  # upright/hil/faults/: [[faults]], each with its expected response
     source: str = "<defaults>"
 
     def rig_config(self) -> RigConfig:
