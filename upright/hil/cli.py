@@ -210,6 +210,7 @@ def main(argv: list[str] | None = None) -> int:
     so.add_argument("--seconds", type=float, default=3600.0, help="simulated seconds (at most 3600)")
     so.add_argument("--seed", type=int, default=1)
     so.add_argument("--out", required=True)
+    so.add_argument("--mcap", action="store_true", help="write run.mcap too (slow at the end of a long soak)")
     a = ap.parse_args(argv)
     logging.basicConfig(
         level=getattr(logging, a.log_level.upper()),
@@ -220,7 +221,7 @@ def main(argv: list[str] | None = None) -> int:
         from . import soak
 
         try:
-            v = soak.soak(a.seconds, a.seed, a.out)
+            v = soak.soak(a.seconds, a.seed, a.out, mcap=a.mcap)
         except scn.ScenarioError as e:
             print(f"upright soak: {e}", file=sys.stderr)
             return 2

@@ -20,7 +20,10 @@ the end:
     within RSS_GROWTH_KB of the one after the first minute of wall time.
 
 DIR gets the run's record (summary.json, trace.csv, bus.tlog, fig5.png) and
-soak.json with the figures and the verdict.
+soak.json with the figures and the verdict. run.mcap only with --mcap: for
+an hour's soak its frames alone (13 million) take longer to write at the
+end than the soak takes to run; `upright export DIR` makes it from the
+record afterwards.
 """
 
 from __future__ import annotations
@@ -164,7 +167,7 @@ class RssSampler(threading.Thread):
             self.samples.append((time.monotonic() - t0, int(kv.get("VmRSS", 0)), int(kv.get("VmHWM", 0))))
 
 
-def soak(seconds: float, seed: int, out: str | Path) -> dict[str, Any]:
+def soak(seconds: float, seed: int, out: str | Path, mcap: bool = False) -> dict[str, Any]:
     import numpy as np
 
     from . import runner
@@ -177,7 +180,7 @@ def soak(seconds: float, seed: int, out: str | Path) -> dict[str, Any]:
     rss.start()
     cols: dict[str, Any] = {}
     try:
-        s = runner.run(sc, out, progress=seconds > 60, figure=True, arrays=cols)
+        s = runner.run(sc, out, progress=seconds > 60, figure=True, arrays=cols, mcap=mcap)
     finally:
         rss.stop_evt.set()
         rss.join(5)
