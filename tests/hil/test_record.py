@@ -245,3 +245,45 @@ def test_the_fast_frame_decoder_is_pymavlinks(slope_run):
     broken = bytearray(made[0])
     broken[-1] ^= 0xFF
     assert dec(bytes(broken)) == ("BAD_DATA", -1, {})
+
+
+def test_a_truncated_frame_in_the_bus_log_costs_only_itself(tmp_path):
+    """A corrupt fault's truncated frame is logged with a length byte that
+    claims more than it has. The frames after it must still decode: the
+    reader resynchronises on the next record (a timestamp, then a frame's
+    start byte), where it once took the whole rest of the log for one frame."""
+    import struct
+
+    from upright.hil import proto
+
+    mav = proto.mavlink_module().MAVLink(None, srcSystem=200, srcComponent=1)
+    frames = [mav.heartbeat_encode(6, 8, 0, 0, 0).pack(mav) for _ in range(3)]
+    stamp = struct.Struct(">Q")
+    t0 = 1_700_000_000_000_000
+    cut = frames[1][:6]  # its length byte still says the whole payload
+    log = b"".join(stamp.pack(t0 + i * 1000) + f for i, f in enumerate([frames[0], cut, frames[2], frames[0]]))
+    p = tmp_path / "bus.tlog"
+    p.write_bytes(log)
+    got = [m for _topic, _t, m in bus_log.bus_frames(p)]
+    assert [m["name"] for m in got] == ["HEARTBEAT", "BAD_DATA", "HEARTBEAT", "HEARTBEAT"], got
+    assert got[1]["rejected"] and got[1]["dlc"] == len(cut)
+
+
+def test_the_bus_log_reader_without_its_resync_loses_frames(tmp_path, monkeypatch):
+    """Negative control: read by the length bytes alone, the same log loses
+    the frame after the cut one (it is swallowed into it)."""
+    import struct
+
+    from upright.hil import proto
+
+    mav = proto.mavlink_module().MAVLink(None, srcSystem=200, srcComponent=1)
+    frames = [mav.heartbeat_encode(6, 8, 0, 0, 0).pack(mav) for _ in range(3)]
+    stamp = struct.Struct(">Q")
+    log = b"".join(
+        stamp.pack(1_700_000_000_000_000 + i) + f for i, f in enumerate([frames[0], frames[1][:6], frames[2]])
+    )
+    p = tmp_path / "bus.tlog"
+    p.write_bytes(log)
+    monkeypatch.setattr(bus_log, "_record_at", lambda *a: True)
+    names = [m["name"] for _topic, _t, m in bus_log.bus_frames(p)]
+    assert names.count("HEARTBEAT") < 2, names

@@ -9,6 +9,35 @@ from typing import Any
 from .schemas import CAN_TOPIC, MAV_TOPIC
 
 
+def _frame_len(raw: bytes, s: int, end: int) -> int:
+    """The length a MAVLink frame at s says it has (the rest, for no frame)."""
+    head = raw[s]
+    length = raw[s + 1] if s + 1 < end else 0
+    flags = raw[s + 2] if s + 2 < end else 0
+    return (12 + length + (13 if flags & 1 else 0)) if head == 0xFD else (8 + length) if head == 0xFE else end - s
+
+
+def _record_at(raw: bytes, r: int, end: int, stamp: bytes) -> bool:
+    """A tlog record plausibly starts at r: a frame's start byte after a timestamp
+    within 60 s of the last one (big-endian microseconds)."""
+    if r + 9 > end or raw[r + 8] not in (0xFD, 0xFE):
+        return False
+    return abs(int.from_bytes(raw[r : r + 8], "big") - int.from_bytes(stamp, "big")) < 60_000_000
+
+
+def _resync(raw: bytes, s: int, end: int, stamp: bytes) -> int:
+    """Where the record after the broken one at s starts (end, if none does)."""
+    r = s + 1
+    while r + 9 <= end:
+        q = min((i for i in (raw.find(b"\xfd", r + 8), raw.find(b"\xfe", r + 8)) if i >= 0), default=-1)
+        if q < 0:
+            return end
+        if _record_at(raw, q - 8, end, stamp):
+            return q - 8
+        r = q - 7
+    return end
+
+
 def bus_frames(path: Path, dt_s: float = 0.001) -> Iterator[tuple[str, float, dict[str, Any]]]:
     """The frames of a run's bus log, decoded: MAVLink (bus.tlog: each frame
     after its 8-byte timestamp) by the dialect, CAN (bus.asc or .blf) by the
@@ -20,12 +49,19 @@ def bus_frames(path: Path, dt_s: float = 0.001) -> Iterator[tuple[str, float, di
     if path.suffix == ".tlog":
         decode = _MavDecoder(proto.mavlink_module())
         raw = path.read_bytes()
+        end = len(raw)
         at, ticks = 0, 0
-        while at + 9 <= len(raw):
-            b = raw[at + 8 :]
-            n = (12 + b[1] + (13 if b[2] & 1 else 0)) if b[0] == 0xFD else (8 + b[1]) if b[0] == 0xFE else len(b)
-            frame = bytes(b[:n])
-            at += 8 + n
+        while at + 9 <= end:
+            # read in place (a slice of the rest of the log per frame copied it whole); a
+            # record whose frame is not what its length byte says (a truncated frame, as the
+            # corrupt fault sends) ends where the next record plausibly starts, not at the end
+            # of the log: an hour's soak once decoded its last 400 MB as one frame
+            s = at + 8
+            n = _frame_len(raw, s, end)
+            if s + n < end and not _record_at(raw, s + n, end, raw[at : at + 8]):
+                n = _resync(raw, s, end, raw[at : at + 8]) - s
+            frame = raw[s : s + n]
+            at = s + n
             name, msgid, fields = decode(frame)
             bad = name == "BAD_DATA"
             if name == "UPR_SENSOR_SAMPLE":
