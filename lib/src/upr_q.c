@@ -2,7 +2,9 @@
  * Integer arithmetic only; every narrowing goes through upr_sat_i32 or
  * upr_rshift_round_sat, which are free of undefined behaviour for any input.
  * This unit is the step; upr_q_init.c makes its constants from the
- * definition, upr_q_arith.c holds the public helpers. */
+ * definition, upr_q_arith.c holds the public helpers. It is longer than the
+ * project's 400-line guide on purpose: the step's arithmetic lives here, in
+ * the step's unit, so that the compiler inlines it into the step. */
 #include "upr_q_internal.h"
 
 #include <stddef.h>
