@@ -104,6 +104,7 @@ SOAK_KEYS = (
     "uptime_ms_end",
     "integrator_drift_nm",
     "integrator_scatter_nm",
+    "quiet_stretches",
     "hwm_kb_end",
     "hwm_growth_kb_after_1min",
     "wall_s",
