@@ -146,14 +146,14 @@ MUTANTS = [
         "signing that accepts anything unsigned",
     ),
     (
-        "firmware/app/upr_state.c",
+        "firmware/app/upr_command.c",
         '        } else if (app->can_bus == UPR_CAN_BUS_OFF) {\n            upr_app_say(app, UPR_LEVEL_WARNING, "CLEAR refused: CAN bus-off");',
         '        } else if (0) {\n            upr_app_say(app, UPR_LEVEL_WARNING, "CLEAR refused: CAN bus-off");',
         "test_bus_off_faults_and_never_resumes_on_its_own",
         "a clear accepted on a bus-off bus",
     ),
     (
-        "firmware/app/upr_state.c",
+        "firmware/app/upr_command.c",
         "        if (app->port_fault != NULL) {",
         "        if (0) {",
         "test_port_fault_is_permanent",
@@ -202,7 +202,7 @@ MUTANTS = [
         "CAN samples fed while a cell is known stuck",
     ),
     (
-        "firmware/app/upr_state.c",
+        "firmware/app/upr_command.c",
         '    if ((app->guard.stuck.mask | app->cells.mask) != 0u) {\n        (void)upr_fmt_str(why, 0u, UPR_WHY_LEN, "a loadcell stuck");',
         '    if (0) {\n        (void)upr_fmt_str(why, 0u, UPR_WHY_LEN, "a loadcell stuck");',
         "test_stuck_loadcell_is_stale_after_n",

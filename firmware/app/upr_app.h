@@ -49,7 +49,8 @@
  * Units (firmware/app), in layers that only call downward: upr_fmt.c
  * text without printf, upr_e2e.c and upr_guard.c the receive checks; then
  * the core: upr_state.c the state machine and the control task,
- * upr_params.c the parameter table and pushes, upr_variant.c the adapter to
+ * upr_command.c the commands and their refusal rules, upr_params.c the
+ * parameter table and pushes, upr_variant.c the adapter to
  * the library's variant; then the links, upr_link_can.c, and
  * upr_link_mav.c with upr_mav_frame.c, its frame scanner; then upr_node.c,
  * both links on one core. upr_app_internal.h is what the core offers the

@@ -1,4 +1,9 @@
-/* Upright firmware: the MAVLink link; see upr_link_mav.h. */
+/* Upright firmware: the MAVLink link; see upr_link_mav.h.
+ *
+ * Over 400 lines on purpose: mavgen's packing and CRC helpers are static in
+ * its headers, so every unit that encodes a MAVLink message carries its own
+ * copy of them. The FTP answer alone in a unit of its own cost 1.3 KB of the
+ * micro:bit's flash; one unit for the link keeps one copy. */
 #include "upr_link_mav.h"
 
 #include <string.h>

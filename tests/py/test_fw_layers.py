@@ -9,7 +9,7 @@ register (upr_link.h), so it names no link's function and includes neither
 mavgen's headers nor the CAN codec.
 
     util   text without printf, the receive checks
-    core   the state machine, the parameter table, the variant adapter
+    core   the state machine, the commands, the parameter table, the variant adapter
     link   CAN, and MAVLink with its frame scanner
     node   both links on one core
 """
@@ -31,6 +31,7 @@ LAYERS = {
     "upr_guard": "util",
     "upr_mav_frame": "link",
     "upr_state": "core",
+    "upr_command": "core",
     "upr_params": "core",
     "upr_variant": "core",
     "upr_link_can": "link",
