@@ -176,10 +176,11 @@ class RigConfig:
         _pos("robot.body_mass_kg", r.body_mass_kg)
         _pos("robot.body_com_m", r.body_com_m)
         _pos("robot.body_inertia_kgm2", r.body_inertia_kgm2)
-        if r.body_inertia_kgm2 <= r.body_mass_kg * r.body_com_m**2:
+        ml2 = r.body_mass_kg * r.body_com_m * r.body_com_m  # a product, not **: inf for a huge L, never OverflowError
+        if r.body_inertia_kgm2 <= ml2:
             raise ConfigError(
                 "robot.body_inertia_kgm2",
-                f"{r.body_inertia_kgm2} must exceed M L^2 = {r.body_mass_kg * r.body_com_m**2:.4g} "
+                f"{r.body_inertia_kgm2} must exceed M L^2 = {ml2:.4g} "
                 "(inertia about the ankle includes the parallel-axis term)",
             )
         _pos("robot.body_height_m", r.body_height_m)

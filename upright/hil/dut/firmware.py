@@ -58,7 +58,7 @@ def firmware_params(sc: Scenario, rig: Rig, sim_clock: bool = False) -> dict[str
     )
     out: dict[str, Any] = {
         "GAIN_CHECK": 1.0 if c.gain_check and r.passive.kind == "none" else 0.0,
-        # with a passive ankle the harness checks Theorem 1 for the whole ankle (scenario.py): the node
+        # with a passive ankle the harness checks Theorem 1 for the whole ankle (scenario/check.py): the node
         # sees only its own part, which in force_only mode has no PD term
         **{p: float(d[k]) for k, p in DEF_PARAMS.items()},  # the definition, as the in-process one's
         # In lockstep the harness sets the pace, and a shared or emulated host can pause it
