@@ -140,7 +140,7 @@ def write_report(out: Path, s: dict[str, Any]) -> Path:
     L.append(
         'What each claim of "Upright Posture Stabilization by Ground Reaction Force Control" '
         "becomes on the simulated bench: the scenario, the criterion, what the paper's model "
-        "predicts (`upright/hil/reference.py`, scipy's solve_ivp of (1)-(6) and the poles of (26)-(28)) "
+        "predicts (`upright/hil/reference/`, scipy's solve_ivp of (1)-(6) and the poles of (26)-(28)) "
         "and what the Box2D rig measured with the C library in the loop.\n"
     )
     mode = "quick (coarse grids)" if s["quick"] else "full"

@@ -14,7 +14,7 @@ node accepts), subject to:
     quarter of the rate filter's cutoff (2 pi f_c / 4), so that the filter
     and the 1 ms sampling stay negligible;
   - the scenario's own experiment, and a step of --step rad (0.05) off
-    upright, integrated with the reference model (upright/hil/reference.py): the
+    upright, integrated with the reference model (upright/hil/reference/): the
     torque stays within the motor's limit and within 80 % of what the foot
     supports, l (M + m) g; each of its parts, K_p (theta_d - theta) and
     K_f tau_f, stays within 90 % of the limit the controller clamps it to

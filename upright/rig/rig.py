@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
 from typing import Any
 
 import Box2D as B
@@ -34,6 +33,7 @@ from Box2D import _Box2D as _b2
 
 from .config import RigConfig
 from .plate import PlateProfile
+from .sample import Calibration, Sample
 
 # pybox2d's own functions behind the properties and methods the step calls
 # each tick (pybox2d is pinned): the same calls, without the property's
@@ -60,41 +60,6 @@ _FACE_A = B.b2Manifold.e_faceA
 SKIN_M = 0.01  # b2_polygonRadius in pybox2d 2.3
 SOLE_M = 0.01  # thickness of the sole polygon (drawn)
 SINK_M = 0.0025  # the sole rests this far into the plate's skin: half of b2_linearSlop
-
-
-@dataclass
-class Sample:
-    """What the sensors report, plus the ground truth beside it."""
-
-    t_s: float
-    index: int
-    encoder_count: int
-    loadcell_counts: tuple[int, int, int, int]  # cells 1..4 (1, 3 toe; 2, 4 heel), raw ADC counts
-    # ground truth
-    theta_rad: float
-    theta_dot_radps: float
-    f_toe_n: float  # true normal force at the toe
-    f_heel_n: float
-    plate_rad: float
-    toe_contact: bool
-    heel_contact: bool
-    tau_applied_nm: (
-        float  # torque across the ankle: motor after lag and limit, plus a passive ankle's (before gear friction)
-    )
-
-
-class Calibration:
-    """Nominal loadcell calibration, as a data sheet would give it: force =
-    (count - zero_count) * n_per_count. The cells' real gain and offset
-    errors are not in it, as on a real bench."""
-
-    def __init__(self, full_scale_n: float, adc_bits: int):
-        self.zero_count = 1 << (adc_bits - 1)
-        self.max_count = (1 << adc_bits) - 1
-        self.n_per_count = full_scale_n / self.zero_count
-
-    def to_newton(self, counts: tuple[int, ...] | list[int] | np.ndarray) -> np.ndarray:
-        return (np.asarray(counts, dtype=float) - self.zero_count) * self.n_per_count
 
 
 class Rig:

@@ -3,7 +3,7 @@ dead or wrong controller fails.
 
 A claim names the runs it needs (scenario overrides on top of the paper's
 defaults) and, given their traces, returns checks: what the paper says,
-what the independent reference model (upright/hil/reference.py) predicts, what the
+what the independent reference model (upright/hil/reference/) predicts, what the
 rig measured, and whether it passed. Criteria scale with the predicted
 dynamics: holds last at least five of the slowest time constants, final
 values must lie within the residual that the slowest pole leaves plus the

@@ -9,7 +9,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from upright.rig.rig import Rig, Sample
+from upright.rig.rig import Rig
+from upright.rig.sample import Sample
 
 from ..scenario import Scenario
 from ..transports import Reply, Transport

@@ -27,7 +27,8 @@ from pathlib import Path
 from typing import Any
 
 from upright import lib as upright_lib
-from upright.rig.rig import Rig, Sample
+from upright.rig.rig import Rig
+from upright.rig.sample import Sample
 
 from .. import proto
 from ..scenario import Scenario

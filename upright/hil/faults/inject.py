@@ -9,7 +9,8 @@ import random
 import time
 from typing import Callable
 
-from upright.rig.rig import Rig, Sample
+from upright.rig.rig import Rig
+from upright.rig.sample import Sample
 
 from ..transports.base import Transport
 from .spec import BUS_KINDS, CELLS, FRAME_KINDS, SENSOR_KINDS, Fault

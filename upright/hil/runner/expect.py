@@ -22,7 +22,7 @@ def theta_expected(sc: Scenario, plate_rad: float) -> float:
     world frame) expressed in the foot's frame gives alpha and beta of
     (7)-(8). With the PD law alone (K_f = 0) the body rests elsewhere, at
     theta_0 of (15): the rest point of the paper's model with that law
-    (upright/hil/reference.py, the nonlinear form of (15))."""
+    (upright/hil/reference/, the nonlinear form of (15))."""
     if sc.controller.kf == 0 and sc.robot.passive.kind == "none":
         from dataclasses import replace
 
@@ -76,7 +76,7 @@ FALL_TOL = 0.25  # a predicted fall happens within 25 % of the reference model's
 
 
 def predicted_fall_s(sc: Scenario) -> float | None:
-    """When the paper's model (upright/hil/reference.py) says this scenario falls: a
+    """When the paper's model (upright/hil/reference/) says this scenario falls: a
     fall criterion checks the time, so that a dead controller, which falls
     at once, does not pass for one whose oscillation grows (violates_18)."""
     from .. import reference

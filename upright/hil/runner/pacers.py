@@ -25,7 +25,7 @@ from .exchange import DutSilent, command_code, match_reply, recv, recv_tick, sam
 from .state import RunState
 
 if TYPE_CHECKING:
-    from upright.rig.rig import Sample
+    from upright.rig.sample import Sample
 
 
 class Pacer:

@@ -1,43 +1,22 @@
-"""An independent reference for the reproduction: the paper's model (1)-(6)
-integrated with the PDF law (12), (16)/(30), (17) by scipy's solve_ivp, and
-the eigenvalues of its linearisation (26)-(28).
-
-It is written apart from the Box2D rig (upright.rig) and from the library's
-analysis helpers (upr_analysis.c), so that the three check one another: the
-rig is a rigid-body simulation with contacts, a motor, sensors and a sampled
-controller; this is the paper's continuous model, nothing else.
-
-The model, generalised to a tilted plate (docs/theory.md):
-  lambda = theta - phi is the body's lean from the vertical, + toward the toe
-  I theta'' = I phi'' + M L g sin(lambda) + F_x L cos(lambda) - F_y L sin(lambda) + tau   (1)
-with F_x, F_y in the world frame. The plate follows the scenario's schedule
-with blended corners (upright/rig/plate.py: the input both simulations share);
-with sharp corners (blend 0) phi'' is a train of impulses, and at each
-corner the body's absolute rate is continuous while theta' jumps by the
-change of phi'. The loads at toe and
-heel follow (4)-(5), with f_y the body's push on the foot along the foot's
-normal (the generalisation of (3)) and the foot's own weight m g cos(phi)
-split by (6). The ankle is on the contact line and fixed in space (the
-plate's pivot motion is neglected).
-"""
+"""The paper's model (1)-(6) with the PDF law, integrated by solve_ivp: the
+plant, the law, one run of it (see the package's docstring)."""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from functools import cached_property
 from itertools import pairwise
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from scipy.integrate import solve_ivp
-from scipy.optimize import fsolve
 
 from upright.rig.plate import PlateProfile
 
 if TYPE_CHECKING:
-    from .scenario import Scenario
+    pass
 
 
 @dataclass(frozen=True)
@@ -291,123 +270,3 @@ def _fill(plant: Plant, law: Law, t: np.ndarray, Y: np.ndarray, fell: float | No
 
 
 # ---------------------------------------------------------------- linearisation
-def equilibrium(plant: Plant, law: Law, t: float = 1e9) -> np.ndarray:
-    """The rest point of the closed loop at time t (constant plate and force):
-    (25) for (17); theta_0 of (15) with the PD law alone."""
-    f = _rhs(_frozen(plant, t), law)
-    th_f = plant.theta_f(t)
-    if law.kf == 0:
-
-        def pd_only(x: np.ndarray) -> list[float]:
-            return [f(0.0, [float(x[0]), 0.0, 0.0])[1]]
-
-        x = fsolve(pd_only, [th_f], xtol=1e-13)
-        return np.array([x[0], 0.0, 0.0])
-    guess = [th_f, 0.0, law.kp / law.kf * (th_f - law.theta_d)]
-
-    def pdf(x: np.ndarray) -> list[float]:
-        r = f(0.0, [float(x[0]), 0.0, float(x[1])])
-        return [r[1], r[2]]
-
-    x = fsolve(pdf, [guess[0], guess[2]], xtol=1e-13)
-    return np.array([x[0], 0.0, x[1]])
-
-
-def _frozen(plant: Plant, t: float) -> Plant:
-    fx, fy = plant.force(t)
-    return replace(plant, fx=fx, fy=fy, ramp_s=0.0, pushes=(), plate=((0.0, plant.phi(t)[0]),), plate_blend_s=0.0)
-
-
-def jacobian(plant: Plant, law: Law, t: float = 1e9, h: float = 1e-7) -> np.ndarray:
-    """The closed loop's Jacobian at its rest point, by central differences of
-    the model above (for K_f = 0 the integrator state is dropped)."""
-    P = _frozen(plant, t)
-    f = _rhs(P, law)
-    x0 = equilibrium(plant, law, t)
-    n = 2 if law.kf == 0 else 3
-    J = np.zeros((n, n))
-    for j in range(n):
-        dx = np.zeros(3)
-        dx[j] = h
-        J[:, j] = (np.array(f(0.0, x0 + dx)) - np.array(f(0.0, x0 - dx)))[:n] / (2 * h)
-    return J
-
-
-def poles(plant: Plant, law: Law, t: float = 1e9) -> np.ndarray:
-    """Eigenvalues of the linearised closed loop, slowest (largest real part) first."""
-    ev = np.linalg.eigvals(jacobian(plant, law, t))
-    return ev[np.argsort(-ev.real)]
-
-
-def poles_eq26(plant: Plant, law: Law, t: float = 1e9) -> np.ndarray:
-    """The same from the matrix (26) as the paper writes it (symmetric foot,
-    level ground in the foot frame): a cross-check of the numerical Jacobian."""
-    k = plant.mlg_env(t)
-    ell = plant.span / 2
-    A = np.array(
-        [
-            [0.0, 1.0, 0.0],
-            [(k - law.kp) / plant.I, -law.kd / plant.I, law.kf / plant.I],
-            [-law.kp / ell, -law.kd / ell, law.kf / ell],
-        ]
-    )
-    if law.kf == 0:
-        A = A[:2, :2]
-    ev = np.linalg.eigvals(A)
-    return ev[np.argsort(-ev.real)]
-
-
-def theta0_pd(plant: Plant, law: Law, t: float = 1e9) -> float:
-    """(15): where the PD law alone holds the body (linearised about theta_f)."""
-    k = plant.mlg_env(t)
-    th_f = plant.theta_f(t)
-    return (law.kp * law.theta_d - k * th_f) / (law.kp - k)
-
-
-def open_loop_rate(plant: Plant, t: float = 1e9) -> float:
-    """sqrt(M L g sqrt(alpha^2 + beta^2) / I): how fast an uncontrolled body falls."""
-    return math.sqrt(plant.mlg_env(t) / plant.I)
-
-
-def from_scenario(sc: Scenario) -> tuple[Plant, Law]:
-    """The Plant and Law of a hil Scenario (the controller's robot is the rig's)."""
-    r, e, c = sc.robot, sc.environment, sc.controller
-    plant = Plant(
-        M=r.body_mass_kg,
-        L=r.body_com_m,
-        I=r.body_inertia_kgm2,
-        m=r.foot_mass_kg,
-        l_toe=r.toe_m,
-        l_heel=r.heel_m,
-        l_g=r.foot_com_m,
-        g=e.gravity_mps2,
-        fx=e.fx_n,
-        fy=e.fy_n,
-        ramp_s=e.ramp_s,
-        ankle_h=r.ankle_height_m,
-        foot_h=r.ankle_height_m + r.foot_com_height_m,
-        pushes=tuple((p.t_s, p.duration_s, p.fx_n, p.fy_n) for p in e.pushes),
-        plate=tuple((float(a), float(b)) for a, b in sc.scenario.plate),
-        plate_blend_s=sc.rig.plate_blend_s,
-    )
-    from .scenario import effective_pd
-
-    kp, kd, th_d = effective_pd(sc)  # a passive ankle (spring, muscles) adds to the PD part
-    md, opt = sc.model(), sc.options()
-    law = Law(
-        kp=kp,
-        kd=kd,
-        kf=c.kf,
-        theta_d=th_d,
-        compensate=c.compensate_asymmetry,
-        torque_limit=c.torque_limit_nm if sc.robot.passive.kind == "none" else math.inf,
-        g=e.gravity_mps2,
-        l_toe=md["toe_m"],
-        l_heel=md["heel_m"],
-        l_g=md["foot_com_m"],
-        m=md["foot_mass_kg"],
-        ankle_h=opt["ankle_height_m"],
-        foot_h=opt["foot_com_height_m"],
-        compensate_slope=opt["compensate_slope"],
-    )
-    return plant, law
