@@ -49,11 +49,10 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tools"))
 
-from bench_common import BAND_EXACT, BAND_TIMING, GOALS, PLACEMENTS, SCHEMA, machine_info  # noqa: E402,F401
+from bench_common import BAND_EXACT, BAND_TIMING, GOALS, PLACEMENTS, SCHEMA, machine_info  # noqa: E402
 from bench_loops import section_loops, section_realtime, section_vcan  # noqa: E402
-from bench_mcu import BenchError  # noqa: E402,F401
 from bench_sections import section_mcu, section_profile, section_rig, section_sizes, section_sweep  # noqa: E402
-from bench_table import table  # noqa: E402,F401
+from bench_table import table  # noqa: E402
 
 SECTIONS = {
     "sizes": section_sizes,

@@ -36,7 +36,7 @@ sys.path.insert(0, str(ROOT / "tools"))
 
 
 def _provenance(command: str) -> dict[str, Any]:
-    import bench
+    import bench_common
 
     try:
         commit = subprocess.run(
@@ -48,7 +48,7 @@ def _provenance(command: str) -> dict[str, Any]:
         "command": command,
         "date": dt.date.today().isoformat(),
         "commit": commit or "unknown",
-        "machine": bench.machine_info(),
+        "machine": bench_common.machine_info(),
     }
 
 

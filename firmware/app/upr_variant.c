@@ -51,17 +51,12 @@ void upr_variant_skip(upr_variant_t *v, uint32_t n)
 
 #else
 
-/* LC_NPC in Q(26), to nearest, saturated (its range reaches 1000 N a count);
- * rounded by the exact remainder, as upr_controller_def_q_from_f32 rounds */
+/* LC_NPC in Q(26), by the library's rounding, saturated: its range reaches
+ * 1000 N a count, and LC_NPC > 0 */
 static int32_t npc_q26(float lc_npc)
 {
-    const float v = lc_npc * 67108864.0f; /* LC_NPC > 0 */
-    int32_t i;
-    if (v >= 2147483520.0f) {
-        return INT32_MAX;
-    }
-    i = (int32_t)v;
-    return (v < 8388608.0f && v - (float)i >= 0.5f) ? i + 1 : i;
+    int32_t q;
+    return upr_q_from_f32(lc_npc, 26u, &q) ? q : INT32_MAX;
 }
 
 upr_err_t upr_variant_init(upr_variant_t *v, const upr_controller_def_f32_t *d, uint32_t period_us, float enc_cpr,

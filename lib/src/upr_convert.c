@@ -27,6 +27,11 @@ static bool q_of(float x, unsigned frac, bool nearest, int32_t *out)
     return true;
 }
 
+bool upr_q_from_f32(float x, unsigned frac, int32_t *out)
+{
+    return out != NULL && frac <= 30u && q_of(x, frac, true, out);
+}
+
 upr_err_t upr_controller_def_q_from_f32(upr_controller_def_q_t *out, const upr_controller_def_f32_t *def)
 {
     upr_controller_def_q_t q;

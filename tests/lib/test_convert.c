@@ -93,12 +93,32 @@ static void test_convert_names_what_does_not_fit(void **s)
     assert_int_equal(upr_controller_def_q_from_f32(&q, NULL), UPR_ERR_NULL);
 }
 
+/* The one rounding rule on its own, as the firmware scales LC_NPC with it. */
+static void test_q_from_f32_rounds_and_refuses(void **s)
+{
+    int32_t v = 7;
+    (void)s;
+    assert_true(upr_q_from_f32((float)(-3.5 / 268435456.0), 28u, &v));
+    assert_int_equal(v, -4);
+    assert_true(upr_q_from_f32(nextafterf(2.5f, 0.0f) / 65536.0f, 16u, &v));
+    assert_int_equal(v, 2);
+    assert_true(upr_q_from_f32(0.00061035156f, 26u, &v)); /* the default LC_NPC */
+    assert_int_equal(v, tq(0.00061035156f, 26));
+    v = 7;
+    assert_false(upr_q_from_f32(NAN, 16u, &v));
+    assert_false(upr_q_from_f32(40000.0f, 16u, &v));
+    assert_false(upr_q_from_f32(1.0f, 31u, &v));
+    assert_int_equal(v, 7); /* left as it was */
+    assert_false(upr_q_from_f32(1.0f, 16u, NULL));
+}
+
 int suite_convert(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_convert_agrees_with_double_scaling),
         cmocka_unit_test(test_convert_rounds_halves_away_and_the_limit_down),
         cmocka_unit_test(test_convert_names_what_does_not_fit),
+        cmocka_unit_test(test_q_from_f32_rounds_and_refuses),
     };
     return cmocka_run_group_tests_name("convert", tests, NULL, NULL);
 }

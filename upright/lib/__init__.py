@@ -14,8 +14,8 @@ binding missed fails at import instead of corrupting memory.
 
 from __future__ import annotations
 
+from ._native import _ABI as _ABI
 from ._native import (
-    _ABI,
     FLAG_NAMES,
     FLAGS,
     Q16,
@@ -41,11 +41,11 @@ from ._native import (
     OutF32,
     OutQ,
     Robot,
-    _check_abi,
-    _lib,
     flag_names,
     lib_path,
 )
+from ._native import _check_abi as _check_abi
+from ._native import _lib as _lib
 from .analysis import (
     DISCRETE_MAX_DELAY,
     DiscreteCauses,
@@ -63,7 +63,8 @@ from .analysis import (
 )
 from .controller import Controller, Output, default_def
 
-# the private names are for the tests (the ABI check, the library handle)
+# _ABI, _check_abi and _lib are imported for the tests (the ABI check, the
+# library's handle); they are not in __all__.
 __all__ = [
     "ConfigError",
     "Controller",
@@ -108,7 +109,4 @@ __all__ = [
     "lib_path",
     "loop_from_def",
     "theta_f",
-    "_ABI",
-    "_check_abi",
-    "_lib",
 ]

@@ -23,6 +23,11 @@
 extern "C" {
 #endif
 
+/** x in Q(frac) into *out, to nearest with halves away from zero (the rule
+ *  below uses for every field but the torque limit). false, and *out left
+ *  as it was, when x is not finite or does not fit int32. frac <= 30. */
+bool upr_q_from_f32(float x, unsigned frac, int32_t *out);
+
 /** out = def in fixed point. UPR_ERR_<field> when that field is not finite
  *  or does not fit its Q format (int32), and out is then left as it was.
  *  It scales; upr_controller_init_q checks what the values mean. */
