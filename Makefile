@@ -42,7 +42,7 @@ ARM_COMMON := -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wdouble-pro
 M0_FLAGS := -mcpu=cortex-m0plus -mfloat-abi=soft
 M4_FLAGS := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 
-.PHONY: check test-deps help setup lib cross cross-lib cross-fw gen fw-host test demo reproduce clean bench bench-mcu \
+.PHONY: check test-deps help setup lib cross cross-lib cross-fw gen fw-host fw-sim test demo reproduce clean bench bench-mcu \
         bench-check step-diff install format fuzz soak sweep faults-report \
         test-lib test-asan test-cross test-lint test-fw test-fuzz test-py test-bench test-hil test-pil test-pil-m4 test-vcan
 

@@ -3,6 +3,11 @@
 - the C library, compiled into the package as upright/lib/_libupright*.so (a
   shared library that the ctypes binding loads; a setuptools extension only
   so that pip builds it: it has no Python module init);
+- the firmware's app as a host library (the sim port, firmware/ports/sim/),
+  compiled into the package as upright/hil/_fwsim*.so (fixed point) and
+  _fwsim_f32*.so (float): the default in-process placement
+  (upright/hil/dut/fwsim.py), from the same sources as every other port, with
+  the protocol codecs generated for it (tools/gen_proto.py);
 - the wire schemas and the parameter table copied into upright/hil/_schema, and the
   dialect's pymavlink module generated there (tools/gen_proto.py), so that an
   installed package runs outside the checkout.
@@ -47,4 +52,39 @@ lib = Extension(
     libraries=["m"],
 )
 
-setup(ext_modules=[lib], cmdclass={"build_py": BuildPyWithSchema})
+
+def generated() -> Path:
+    """The protocol codecs the firmware compiles (tools/gen_proto.py), made
+    once into build/setup-gen (relative, as setuptools wants its sources)."""
+    gen = Path("build") / "setup-gen"
+    if not (ROOT / gen / "can" / "upright.c").exists():
+        subprocess.run([sys.executable, str(ROOT / "tools" / "gen_proto.py"), str(ROOT / gen)], check=True)
+    return gen
+
+
+def fw_sim(name: str, defines: list[tuple[str, str | None]]) -> Extension:
+    """The firmware's app with the sim port's in-memory HAL, as a shared library."""
+    gen = generated()
+    app = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "firmware" / "app").glob("*.c"))
+    return Extension(
+        name,
+        sources=["firmware/ports/sim/sim.c", *app, *lib_sources(), str(gen / "can" / "upright.c")],
+        include_dirs=[
+            "lib/include",
+            "firmware/app",
+            "firmware/hal",
+            "firmware/ports/sim",
+            str(gen / "can"),
+            str(gen / "proto"),
+            str(gen / "mavlink"),
+        ],
+        define_macros=defines,
+        extra_compile_args=["-std=c99", "-O2", "-Wno-address-of-packed-member"],
+        libraries=["m"],
+    )
+
+
+setup(
+    ext_modules=[lib, fw_sim("upright.hil._fwsim", []), fw_sim("upright.hil._fwsim_f32", [("UPR_APP_F32", None)])],
+    cmdclass={"build_py": BuildPyWithSchema},
+)

@@ -28,6 +28,19 @@ $(BUILD)/host/upr_socketcand: upright/hil/bridge/upr_socketcand.c
 	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -g -o $@ $<
 fw-host: $(BUILD)/host/upright_fw_host $(BUILD)/host/upright_fw_host_f32 $(BUILD)/host/upr_socketcand
 
+# ---------------------------------------------------------------- firmware as a host library (sim port)
+# The same app sources with an in-memory HAL, loaded in-process by the harness (upright/hil/dut/fwsim.py).
+define fw_sim
+$(BUILD)/sim/$(1): $(FW_APP_SRC) $(FW_APP_HDR) $(wildcard firmware/ports/sim/*.[ch]) $(LIB_SRC_CORE) $(LIB_SRC_ANALYSIS) \
+  $(LIB_HDR) $(BUILD)/host/fw/upright_can.o
+	@mkdir -p $$(@D)
+	$(CC) $(FW_WARN) -O2 -g -fPIC -shared $(2) $(FW_INC) -Ifirmware/ports/sim -o $$@ \
+	  $(wildcard firmware/ports/sim/*.c) $(FW_APP_SRC) $(LIB_SRC_CORE) $(LIB_SRC_ANALYSIS) $(BUILD)/host/fw/upright_can.o -lm
+endef
+$(eval $(call fw_sim,libupright_fw_sim.so,))
+$(eval $(call fw_sim,libupright_fw_sim_f32.so,-DUPR_APP_F32))
+fw-sim: $(BUILD)/sim/libupright_fw_sim.so $(BUILD)/sim/libupright_fw_sim_f32.so
+
 # ---------------------------------------------------------------- firmware images (cross)
 # Firmware images: the app and lib for each board (fixed point by default; FW_VARIANT=f32 for float).
 FW_VARIANT ?= fixed

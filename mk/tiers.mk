@@ -6,7 +6,7 @@ C_FORMAT_SRC := $(wildcard lib/src/*.c lib/include/upright/*.h lib/python/*.c li
   firmware/app/*.h firmware/hal/*.h firmware/ports/*/*.c firmware/ports/*/*.h firmware/tests/*.c firmware/tests/*.h \
   firmware/fuzz/*.c firmware/fuzz/*.h bench/mcu/*.c bench/mcu/*.h tests/lib/*.c tests/lib/*.h tests/cross/*.c \
   tests/consumer/*.c tools/*.c upright/hil/bridge/*.c bench/host/*.c)
-TIDY_HOST_SRC := $(wildcard lib/src/*.c firmware/app/*.c firmware/ports/host/*.c upright/hil/bridge/*.c)
+TIDY_HOST_SRC := $(wildcard lib/src/*.c firmware/app/*.c firmware/ports/host/*.c firmware/ports/sim/*.c upright/hil/bridge/*.c)
 TIDY_MCU_SRC := $(wildcard firmware/ports/cortex-m/*.c firmware/ports/mps2-an386/*.c firmware/ports/stm32f4/*.c \
   firmware/ports/microbit/*.c)
 TIDY_INC := $(FW_INC)
@@ -63,7 +63,7 @@ test-fw: $(DEPS_fw)
 	$(PY) tools/fw_mutants.py $(GEN)
 
 # ---------------------------------------------------------------- HIL on the host
-HIL_DEPS := $(VENV)/.requirements.stamp lib fw-host $(GEN)/stamp
+HIL_DEPS := $(VENV)/.requirements.stamp lib fw-host fw-sim $(GEN)/stamp
 DEPS_pil := $(HIL_DEPS) $(BUILD)/microbit/upright_fw_microbit.elf $(BUILD)/microbit/upright_fw_microbit_simclock.elf
 test-pil: $(DEPS_pil)
 	@echo "== tier pil: the micro:bit port (nRF51822, Cortex-M0, fixed point) on QEMU's microbit, lockstep over its UART: every shipped"

@@ -83,6 +83,7 @@ def on_can(name: str) -> bool:
 
 needs_sil = pytest.mark.skipif("sil-serial" not in selected(), reason="UPRIGHT_HIL does not select sil-serial")
 PLACEMENTS = {
+    "inproc": {"dut.kind": "inproc"},  # the firmware's app in-process (the sim port), over MAVLink in memory
     "sil-serial": {"dut.kind": "sil"},
     "sil-socket": {"dut.kind": "sil", "transport.device": "socket", "transport.spin_us": 200},
     "pil": {"dut.kind": "pil", "dut.timeout_s": 20.0},
@@ -94,8 +95,20 @@ def test_every_fault_scenario_has_a_negative_control():
     assert set(FAULT_SCENARIOS) == set(NEGATIVE)
 
 
+# the firmware in-process over CAN in memory: the scenarios written for CAN, on the simulated clock
+INPROC_CAN = {"dut.kind": "inproc", "dut.link": "can"}
+
+
 @pytest.mark.parametrize("name", FAULT_SCENARIOS)
 def test_fault_scenario(name, link, tmp_path):
+    if link == "inproc" and on_can(name):
+        sc = scn.load(FAULT_DIR / f"{name}.toml", INPROC_CAN)
+        s = runner.run(sc, tmp_path, progress=False, figure=False)
+        bad = [(r["kind"], c) for r in s["faults"] for c in r["checks"] if not c["passed"]]
+        assert s["as_expected"] and not bad, (bad, s["phases"], s["outcome"])
+        assert s["outcome"] == "completed" and s["ticks"] == round(sc.scenario.duration_s / sc.rig.dt_s)
+        assert (tmp_path / "bus.asc").stat().st_size > 0
+        return
     if on_can(name) != (link in CAN_LINKS):
         pytest.skip(f"{name} is written for {'CAN' if on_can(name) else 'the serial link'}, not {link}")
     if link in CAN_LINKS and can_skip(name, link):
@@ -118,7 +131,7 @@ def test_fault_scenario(name, link, tmp_path):
     if link not in PLACEMENTS:
         pytest.skip(f"frame and node faults run over serial (SIL, PIL), not {link}")
     if link in ("pil", "pil-microbit") and name in ("dut_reset", "can_bus_off"):
-        pytest.skip("a reset restarts a process, and bus states come through the SIL port's test hooks: SIL only")
+        pytest.skip("a reset restarts the node, and bus states come through the host and sim ports' test hooks")
     sc = scn.load(FAULT_DIR / f"{name}.toml", PLACEMENTS[link])
     s = runner.run(sc, tmp_path, progress=False, figure=False)
     bad = [(r["kind"], c) for r in s["faults"] for c in r["checks"] if not c["passed"]]
@@ -131,11 +144,14 @@ def test_fault_scenario(name, link, tmp_path):
 def test_fault_scenario_fails_on_a_node_without_the_check(name, link, tmp_path):
     if NEGATIVE[name] is None:
         pytest.skip("no parameter switches this check off (see NEGATIVE)")
-    if on_can(name) != (link in CAN_LINKS) or link not in ("sil-serial",) + CAN_LINKS:
-        pytest.skip(f"the negative control of {name} runs on {'CAN' if on_can(name) else 'sil-serial'}")
+    inproc = link == "inproc"  # the firmware in-process, over CAN for the CAN scenarios
+    if not inproc and (on_can(name) != (link in CAN_LINKS) or link not in ("sil-serial",) + CAN_LINKS):
+        pytest.skip(f"the negative control of {name} runs on {'CAN' if on_can(name) else 'sil-serial'} and inproc")
     if link in CAN_LINKS and can_skip(name, link):
         pytest.skip(can_skip(name, link))
     o = overrides(link) if link in CAN_LINKS else {}
+    if inproc:
+        o = INPROC_CAN if on_can(name) else PLACEMENTS["inproc"]
     if NEGATIVE[name] == "intact":
         sc = scn.load(FAULT_DIR / f"{name}.toml", o)
         sc.faults = [dataclasses.replace(f, kind="duplicate") if f.kind == "corrupt" else f for f in sc.faults]
@@ -193,8 +209,8 @@ def test_can_frame_faults_time_a_fault_only_on_the_simulated_clock():
 
 
 def test_fault_placement_and_order_are_checked():
-    with pytest.raises(scn.ScenarioError) as e:  # frames need a link
-        scn.from_dict({"faults": [{"kind": "drop", "at_s": 1.0}]})
+    with pytest.raises(scn.ScenarioError) as e:  # frames need a link: the bare library has none
+        scn.from_dict({"dut": {"link": "direct"}, "faults": [{"kind": "drop", "at_s": 1.0}]})
     assert e.value.key == "faults[0].kind"
     with pytest.raises(scn.ScenarioError) as e:  # the wire carries integer counts
         scn.from_dict({"dut": {"kind": "sil"}, "faults": [{"kind": "nan", "at_s": 1.0}]})
@@ -205,7 +221,12 @@ def test_fault_placement_and_order_are_checked():
         )
     assert e.value.key == "faults"
     with pytest.raises(scn.ScenarioError) as e:  # FAULT states are the firmware's
-        scn.from_dict({"faults": [{"kind": "stuck", "target": "lc1", "at_s": 1.0, "expect": {"fault": "stale"}}]})
+        scn.from_dict(
+            {
+                "dut": {"link": "direct"},
+                "faults": [{"kind": "stuck", "target": "lc1", "at_s": 1.0, "expect": {"fault": "stale"}}],
+            }
+        )
     assert e.value.key == "faults[0].expect"
     with pytest.raises(scn.ScenarioError) as e:
         scn.from_dict({"dut": {"kind": "sil", "params": {"NOPE": 1}}})
@@ -220,6 +241,7 @@ def test_inproc_sensor_fault_runs_and_is_replayable(tmp_path):
     which the force integral of (17) absorbs into a small posture bias; the
     run is deterministic, so two runs give the same trace."""
     data = {
+        "dut": {"link": "direct"},
         "scenario": {"duration_s": 3.0, "plate": [[0.0, 0.0]], "seed": 3},
         "faults": [
             {
@@ -405,11 +427,10 @@ def test_saturation_release_fails_without_anti_windup(tmp_path):
     (dut.defect = "windup"): K_f tau_f runs far past TAU_LIMIT while the body
     is held, and once released the body falls."""
     path = FAULT_DIR / "saturation_release.toml"
-    good = runner.run(scn.load(path, {"dut.kind": "inproc"}), tmp_path / "good", progress=False, figure=False)
+    lib = {"dut.kind": "inproc", "dut.link": "direct"}  # the broken controllers are built on the bare library
+    good = runner.run(scn.load(path, lib), tmp_path / "good", progress=False, figure=False)
     assert good["as_expected"], [c for r in good["faults"] for c in r["checks"] if not c["passed"]]
-    bad = runner.run(
-        scn.load(path, {"dut.kind": "inproc", "dut.defect": "windup"}), tmp_path / "bad", progress=False, figure=False
-    )
+    bad = runner.run(scn.load(path, {**lib, "dut.defect": "windup"}), tmp_path / "bad", progress=False, figure=False)
     failed = {c["check"] for r in bad["faults"] for c in r["checks"] if not c["passed"]}
     assert not bad["as_expected"] and "integrator within its clamp" in failed, failed
     assert bad["fell"]

@@ -38,6 +38,9 @@ PY = sys.executable
         ({"rig": {"plate_blend_s": 5.0}}, "rig.plate_blend_s"),  # longer than the profile's 2 s segment
         ({"dut": {"defect": "broken"}}, "dut.defect"),
         ({"dut": {"kind": "sil", "defect": "zero_torque"}}, "dut.defect"),
+        ({"dut": {"defect": "zero_torque"}}, "dut.defect"),  # the firmware in-process: broken only on the library
+        ({"dut": {"link": "usb"}}, "dut.link"),
+        ({"dut": {"link": "direct", "params": {"WDG_MS": 100}}}, "dut.params"),
         ({"controller": {"mode": "magic"}}, "controller.mode"),
         ({"controller": {"mode": "force_only"}}, "controller.mode"),  # no passive ankle to stand on
         ({"controller": {"mode": "force_only", "kd": 0.0}, "robot": {"passive": {"kind": "spring"}}}, "controller.kp"),
@@ -375,25 +378,30 @@ def _through_the_codec(out) -> list[str]:
             samples += 1
         else:
             taus.append(m.tau_nm)
-    if samples != ticks or len(taus) != ticks:
+    if samples < ticks or len(taus) < ticks:
         problems.append(f"{samples} samples and {len(taus)} torques logged for {ticks} ticks")
     else:
+        # a node also answers the arming's samples and the teardown's ticks: the loop's
+        # torques are one run of `ticks` consecutive replies among them
         applied = np.array([float(r["tau_nm"]) for r in rows])
         logged = np.array(taus, dtype=np.float32).astype(float)
-        worst = float(np.max(np.abs(applied - logged) / np.maximum(np.abs(logged), 1e-3)))
+        worst = min(
+            float(np.max(np.abs(applied - logged[k : k + ticks]) / np.maximum(np.abs(logged[k : k + ticks]), 1e-3)))
+            for k in range(len(logged) - ticks + 1)
+        )
         if worst > 1e-5:  # trace.csv keeps 6 significant digits
             problems.append(f"the applied torque is not the logged one (relative {worst:.2g})")
     return problems
 
 
 def test_inproc_default_placement_goes_through_the_codec(tmp_path):
-    """The default placement (in-process) reaches the library as a firmware
-    node is reached: every sample packed as UPR_SENSOR_SAMPLE and every torque
-    parsed from a UPR_TORQUE, on an in-memory MAVLink link, logged to a
-    bus.tlog that pymavlink reads. The fast path (dut.link = "direct")
+    """The default placement (in-process) is the firmware itself, reached as
+    any node is: every sample packed as UPR_SENSOR_SAMPLE into the node's own
+    MAVLink link, and every torque parsed from its UPR_TORQUE, logged to a
+    bus.tlog that pymavlink reads. The bare library (dut.link = "direct")
     sends no frame, and the same check must fail on it (negative control);
-    the two end within an encoder count of each other (the torque crosses the
-    wire as float32)."""
+    the two end within an encoder count of each other (the firmware scales
+    the counts itself, the binding takes SI floats)."""
     import numpy as np
 
     sc = scn.load("push_recovery", {"scenario.duration_s": 2.0})
@@ -414,7 +422,7 @@ def test_inproc_default_placement_goes_through_the_codec(tmp_path):
 
 def test_inproc_link_is_checked_by_the_scenario(tmp_path):
     with pytest.raises(scn.ScenarioError, match="dut.link"):
-        scn.load("push_recovery", {"dut.link": "can"})
+        scn.load("push_recovery", {"dut.link": "uart"})
     with pytest.raises(scn.ScenarioError, match="dut.link"):
         scn.load("push_recovery", {"dut.kind": "sil", "dut.link": "direct"})
 

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import psutil
 import pytest
+from websockets.exceptions import ConnectionClosed
 
 from upright.hil import record, runner
 from upright.hil import scenario as scn
@@ -43,7 +44,8 @@ def test_a_foxglove_client_watches_the_run(tmp_path):
 
     LiveView("127.0.0.1", 0, {}).stop()
     threads_before = psutil.Process().num_threads() - sum(1 for x in threading.enumerate() if x.name == "tqdm_monitor")
-    sc = scn.load("push_recovery", {"scenario.duration_s": 20.0})  # lockstep: faster than real time
+    # lockstep, faster than real time: long enough to outlast the client's 1.5 s of watching
+    sc = scn.load("push_recovery", {"scenario.duration_s": 120.0})
     done: dict = {}
     th = threading.Thread(
         target=lambda: done.update(s=runner.run(sc, tmp_path, progress=False, figure=False, live=("127.0.0.1", port)))
@@ -76,6 +78,8 @@ def test_a_foxglove_client_watches_the_run(tmp_path):
                     data = ws.recv(timeout=0.5)
                 except TimeoutError:
                     continue
+                except ConnectionClosed:
+                    break  # the run ended (its server stopped) before the watching did
                 if isinstance(data, bytes) and data[0] == 0x01:
                     sub, ts = struct.unpack_from("<IQ", data, 1)
                     got[subs[sub]].append((ts, json.loads(data[13:])))

@@ -94,7 +94,7 @@ def test_delay_unstable_falls_with_the_check_off(link, tmp_path):
     s2 = runner.run(sc, tmp_path / "2ms", progress=False, figure=False)
     assert not s2["fell"] and abs(s2["phases"][0]["theta_final_rad"]) < 0.01, s2
     dead = runner.run(
-        scn.load("refused/delay_unstable", {**base, "dut.link": "mavlink", "dut.defect": "zero_torque"}),
+        scn.load("refused/delay_unstable", {**base, "dut.defect": "zero_torque"}),
         tmp_path / "dead",
         progress=False,
         figure=False,
@@ -140,7 +140,7 @@ def test_a_dead_controller_fails_the_shipped_criteria(name, tmp_path):
     oscillation). force_only, eq. (11), is the exception the paper makes:
     (11) is no better than no control. (In-process only: the broken
     controller is built there; it runs once per tier.)"""
-    sc = scn.load(name, {"dut.kind": "inproc", "dut.defect": "zero_torque"})
+    sc = scn.load(name, {"dut.kind": "inproc", "dut.link": "direct", "dut.defect": "zero_torque"})
     s = runner.run(sc, tmp_path, progress=False, figure=False)
     assert not s["as_expected"], s
 

@@ -63,9 +63,8 @@ def test_dask_local_cluster_gives_the_same_rows(tmp_path):
 def test_a_dead_controller_fails_the_sweep(tmp_path):
     """Negative control: the sweep's pass rate with tau = 0 is 0, and every
     failure comes with the command that replays it."""
-    s = sweep.sweep(
-        "paper_slope", VARY, 3, 5, tmp_path, jobs=1, progress=False, fixed={**SHORT, "dut.defect": "zero_torque"}
-    )
+    dead = {**SHORT, "dut.link": "direct", "dut.defect": "zero_torque"}  # broken on the bare library
+    s = sweep.sweep("paper_slope", VARY, 3, 5, tmp_path, jobs=1, progress=False, fixed=dead)
     assert s["pass_rate"] == 0.0 and len(s["failures"]) == 3
     assert all("dut.defect=zero_torque" in f["replay"] for f in s["failures"])
 

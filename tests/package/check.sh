@@ -6,7 +6,7 @@
 # and after each, from an empty directory outside the checkout: only `upright`
 # at the top level, the binding loads the library inside the package (not the
 # checkout's), the shipped scenarios are listed, `python -m upright` answers and
-# `upright run --config paper_slope` runs in-process.
+# `upright run --config paper_slope` runs in-process, on the firmware the package carries.
 # usage: tests/package/check.sh BUILD_DIR
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -39,6 +39,13 @@ PY
       "$out"/venv/*) ;;
       *) echo "package ($1): the binding loads $lib, not the installed library"; exit 1 ;;
     esac
+    fw=$("$py" -c "from upright.hil.dut import fwsim; print(fwsim.library_path('fixed'), fwsim.library_path('float'))")
+    for f in $fw; do
+      case "$f" in
+        "$out"/venv/*) [ -f "$f" ] || { echo "package ($1): no in-process firmware at $f"; exit 1; } ;;
+        *) echo "package ($1): the in-process firmware loads $f, not the installed one"; exit 1 ;;
+      esac
+    done
     shipped=$("$out/venv/bin/upright" scenarios)
     grep -q "^paper_slope" <<<"$shipped" || { echo "package ($1): paper_slope is not shipped"; exit 1; }
     "$py" -m upright --help >/dev/null || { echo "package ($1): python -m upright fails"; exit 1; }
@@ -47,8 +54,9 @@ PY
     "$py" - "$1" <<'PY'
 import json, os, sys
 s = json.load(open("run/summary.json"))
-if s["outcome"] != "completed" or s["ticks"] != 3000:
-    sys.exit(f"package ({sys.argv[1]}): the run did not complete: {s['outcome']}, {s['ticks']} ticks")
+if s["outcome"] != "completed" or s["ticks"] != 3000 or s["placement"] != "firmware-inproc":
+    sys.exit(f"package ({sys.argv[1]}): the run did not complete on the firmware: {s['outcome']}, {s['ticks']} ticks, "
+             f"{s['placement']}")
 print(f"package ({sys.argv[1]}): only upright at the top level; upright run paper_slope from {os.getcwd()}: "
       f"{s['ticks']} ticks, completed")
 PY

@@ -3,8 +3,10 @@ for it (as python-can loads an interface by name), each a context manager
 that leaves no process behind. The runner sees only the Dut interface
 (base.py).
 
-  inproc    the C library through its Python binding, in this process,
-            behind an in-memory MAVLink link or called directly (inproc.py)
+  inproc    the firmware's app in this process (the sim port, loaded with
+            ctypes), over MAVLink or CAN in memory (fwsim.py); with
+            dut.link = "direct" the bare library through its Python binding,
+            called with each sample (inproc.py)
   sil       the host firmware process (build/host/upright_fw_host), over a
             pty, a UNIX socket pair or SocketCAN (sil.py)
   pil       a firmware image in qemu-system-arm, MAVLink on its UART over
@@ -39,7 +41,8 @@ __all__ = [
 
 # dut.kind -> (module, class): the registry, read only when a placement is made
 PLACEMENTS = {
-    "inproc": ("inproc", "InprocDut"),
+    "firmware-inproc": ("fwsim", "FirmwareInprocDut"),
+    "library": ("inproc", "InprocDut"),
     "sil": ("sil", "SilDut"),
     "pil": ("pil", "PilDut"),
     "external": ("external", "ExternalDut"),
@@ -47,7 +50,7 @@ PLACEMENTS = {
 
 
 def dut_class(kind: str) -> type[Dut]:
-    """The class of a placement, its module imported on first use."""
+    """The class of a placement (Scenario.placement()), its module imported on first use."""
     try:
         mod, name = PLACEMENTS[kind]
     except KeyError:
@@ -57,4 +60,4 @@ def dut_class(kind: str) -> type[Dut]:
 
 
 def make_dut(sc: Scenario, rig: Rig, out_dir: Path) -> Dut:
-    return dut_class(sc.dut.kind)(sc, rig, out_dir)
+    return dut_class(sc.placement())(sc, rig, out_dir)

@@ -1,18 +1,9 @@
-"""The in-process DUT: the C library through its Python binding, behind a link.
-
-By default (dut.link = "mavlink") the harness reaches it as it reaches a
-firmware node: its MavlinkTransport packs each sample as UPR_SENSOR_SAMPLE,
-raw counts, onto an in-memory stream (upright/hil/transports/loopback.py); the node
-here parses the bytes with the dialect's codec, scales the counts with the
-rig's nominal calibration, steps the controller and answers with a
-UPR_TORQUE packed the same way, which the transport parses, counts and logs
-(bus.tlog). So the default placement exercises the codecs of the serial link
-on every tick, and its torque crosses the wire as float32, as it does to a
-motor driver.
-
-dut.link = "direct" is the fast path: the same controller called with the
-sample, no frames. The reproduction (hundreds of simulations) uses it; `make
-bench` reports the two side by side (loops: inproc and inproc-direct).
+"""The bare library in-process (dut.kind = "inproc", dut.link = "direct"):
+the C library through its Python binding, called with each sample, no
+frames. What studies the control law alone takes: the reproduction's
+hundreds of simulations, the maps, tune's checks, and the broken controllers
+of the negative controls (dut.defect). The default in-process placement is
+the firmware itself (fwsim.py); `make bench` reports the two side by side.
 
 The bare library has no state machine: it is ACTIVE from its first sample, and
 commands (ARM, CLEAR_FAULT, ...) are ignored. Its gains are checked as a
@@ -24,7 +15,6 @@ one refuses too.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
 
 from upright import lib as upright_lib
 from upright.rig.rig import Rig
@@ -32,7 +22,7 @@ from upright.rig.sample import Sample
 
 from .. import proto
 from ..scenario import Scenario
-from ..transports import LinkError, LoopbackStream, MavlinkTransport, Reply
+from ..transports import LinkError, Reply
 from .base import Decoded, Dut
 from .firmware import gain_refusal
 
@@ -80,35 +70,8 @@ class InprocController:
         return tau, o.tau_theta_nm, tau_force, o.flags
 
 
-class InprocNode:
-    """The node's end of the in-memory MAVLink link: bytes in, bytes out."""
-
-    def __init__(self, ctl: InprocController, rig: Rig) -> None:
-        self.ctl, self.rig = ctl, rig
-        self.mod = proto.mavlink_module()
-        self.mav = self.mod.MAVLink(None, srcSystem=1, srcComponent=1)
-        self.mav.robust_parsing = True
-
-    def __call__(self, data: bytes) -> bytes:
-        """The answers to these bytes: a UPR_TORQUE per sample; anything else is ignored."""
-        out = bytearray()
-        for m in self.mav.parse_buffer(data) or []:
-            if m.get_type() == "UPR_SENSOR_SAMPLE":
-                out += self._sample(m)
-        return bytes(out)
-
-    def _sample(self, m: Any) -> bytes:
-        x = self.rig.decode_counts(m.encoder_count, tuple(m.loadcell_count))
-        tau, tau_theta, tau_force, flags = self.ctl.step(x, m.age_us)
-        msg = self.mod.MAVLink_upr_torque_message(m.sample_idx, tau, tau_theta, tau_force, flags, proto.STATE_ACTIVE)
-        raw: bytes = msg.pack(self.mav)
-        self.mav.seq = (self.mav.seq + 1) % 256
-        return raw
-
-
 class InprocDut(Dut):
-    """The library in-process: behind the in-memory MAVLink link
-    (dut.link = "mavlink", the default) or called directly ("direct")."""
+    """The bare library in-process, called directly (dut.link = "direct")."""
 
     kind = "inproc"
     needs_arming = False  # the bare library has no state machine: ACTIVE from its first sample
@@ -120,9 +83,6 @@ class InprocDut(Dut):
             raise LinkError(f"the gains are refused as a node refuses them: {why}")
         self.rig = rig
         self.controller = InprocController(sc, rig.dt)
-        if sc.dut.link == "mavlink":
-            log = out_dir / "bus.tlog" if out_dir is not None and sc.transport.log != "none" else None
-            self.link = MavlinkTransport(LoopbackStream(InprocNode(self.controller, rig)), log)
 
     def step(self, idx: int, sample: Sample, age_us: int = 0) -> Reply:
         """The direct path: one control step on this sample, no frames."""

@@ -12,6 +12,7 @@ from upright.rig.config import ConfigError, fill
 FRAME_KINDS = ("drop", "duplicate", "reorder", "delay", "corrupt")
 SENSOR_KINDS = ("stuck", "saturate", "offset", "gain", "glitch", "out_of_range", "nan")
 BUS_KINDS = ("bus_off", "error_passive")
+HOOKED = ("sil", "firmware-inproc")  # the ports with test hooks and a restart: host and sim
 KINDS = FRAME_KINDS + SENSOR_KINDS + ("stall", "reset", "hold") + BUS_KINDS
 CELLS = ("lc1", "lc2", "lc3", "lc4")
 CAUSES = ("watchdog", "tilt", "contact", "stale", "e2e", "loop", "bus_off")
@@ -83,9 +84,11 @@ class Fault:
 
 
 def parse(
-    items: object, duration_s: float, dut_kind: str, transport_kind: str, *, sim_clock: bool, prefix: str = "faults"
+    items: object, duration_s: float, placement: str, transport_kind: str, *, sim_clock: bool, prefix: str = "faults"
 ) -> list[Fault]:
-    """The `[[faults]]` list, validated; FaultError names the dotted key."""
+    """The `[[faults]]` list, validated; FaultError names the dotted key.
+    placement: Scenario.placement() (the bare library, the firmware in-process,
+    sil, pil or external); transport_kind: Scenario.link_kind()."""
     if not isinstance(items, list) or not all(isinstance(x, dict) for x in items):
         raise FaultError(prefix, "must be a list of tables ([[faults]])")
     if len(items) > MAX_FAULTS:
@@ -126,12 +129,16 @@ def parse(
             raise FaultError(
                 f"{key}.expect.fault", f"must be one of {', '.join(CAUSES + OTHER_EXPECT)}, not {ex.fault!r}"
             )
-        if f.kind in BUS_KINDS and dut_kind != "sil":
+        if f.kind in BUS_KINDS and placement not in HOOKED:
             raise FaultError(
-                f"{key}.kind", f'{f.kind} is injected through the SIL host port\'s test hooks: dut.kind = "sil" only'
+                f"{key}.kind",
+                f"{f.kind} is injected through the host and sim ports' test hooks: "
+                'dut.kind = "sil", or "inproc" with the firmware',
             )
-        if f.kind == "reset" and dut_kind != "sil":
-            raise FaultError(f"{key}.kind", 'a reset restarts the DUT\'s process: dut.kind = "sil" only so far')
+        if f.kind == "reset" and placement not in HOOKED:
+            raise FaultError(
+                f"{key}.kind", 'a reset restarts the firmware: dut.kind = "sil", or "inproc" with the firmware'
+            )
         if ex.clear_at_s >= 0 and not f.at_s < ex.clear_at_s < duration_s:
             raise FaultError(f"{key}.expect.clear_at_s", f"must come after the onset ({f.at_s:g} s) and within the run")
         if ex.clear_refused and (ex.clear_at_s < 0 or ex.recover):
@@ -142,8 +149,8 @@ def parse(
             isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in ex.counts.values()
         ):
             raise FaultError(f"{key}.expect.counts", "must be a table of counter = least value (whole numbers >= 0)")
-        if f.kind in FRAME_KINDS and dut_kind == "inproc":
-            raise FaultError(f"{key}.kind", f"a {f.kind} fault needs frames on a link: dut.kind sil, pil or external")
+        if f.kind in FRAME_KINDS and placement == "library":
+            raise FaultError(f"{key}.kind", f'a {f.kind} fault needs frames on a link: not dut.link = "direct"')
         if f.kind in FRAME_KINDS and transport_kind != "serial" and ex.fault != "none" and not sim_clock:
             # a CAN node on its own clock: a FAULT's timing in ticks would depend on the
             # host's speed (a SIL node, or an external one started in sim-clock mode,
@@ -153,13 +160,16 @@ def parse(
                 f'on CAN ({transport_kind}) this node keeps its own clock: a frame fault may expect fault = "none" '
                 "only; a timed FAULT needs a node on the simulated clock (dut.kind sil, or transport.sim_clock)",
             )
-        if f.kind == "nan" and dut_kind != "inproc":
-            raise FaultError(f"{key}.kind", 'the wire carries integer counts: a nan fault needs dut.kind = "inproc"')
+        if f.kind == "nan" and placement != "library":
+            raise FaultError(
+                f"{key}.kind",
+                'the wire carries integer counts: a nan fault needs the bare library (dut.link = "direct")',
+            )
         node_only = ex.fault not in ("none", "any") or ex.clear_at_s >= 0 or ex.counts
-        if dut_kind == "inproc" and node_only:
+        if placement == "library" and node_only:
             raise FaultError(
                 f"{key}.expect",
-                "FAULT states, clears and counters are the firmware's: in-process only "
+                "FAULT states, clears and counters are the firmware's: on the bare library only "
                 'fault = "none" and what the trace shows (max_dtau_nm, saturated, int_within_clamp, '
                 "recover_s, max_excursion_rad) can be checked",
             )

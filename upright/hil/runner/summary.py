@@ -125,8 +125,10 @@ def report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[str
         "ticks": len(trace),
         "last_tick_s": float(t[-1]) if t.size else None,
         "dut": sc.dut.kind,
-        # in-process: "mavlink" (frames on the in-memory link) or None (dut.link = "direct")
-        "transport": (None if sc.dut.link == "direct" else "mavlink-inproc")
+        "placement": sc.placement(),
+        # in-process: "mavlink-inproc" or "can-inproc" (the firmware, frames in memory), or None
+        # (dut.link = "direct", the bare library called)
+        "transport": (None if sc.dut.link == "direct" else f"{sc.dut.link}-inproc")
         if sc.dut.kind == "inproc"
         else sc.transport.kind,
         "loop": sc.scenario.loop,

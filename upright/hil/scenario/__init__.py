@@ -23,8 +23,10 @@ slope held 10 s, then level again):
                  node's responses to [[faults]] alone),
                  loop ("lockstep" | "realtime"), theta0_rad
   [dut]          kind: "inproc" | "sil" | "pil" | "external"; binary, image (paths), timeout_s;
-                 defect, defect_at_s (inproc only: a broken controller, for negative controls);
-                 link (inproc only: "mavlink", frames through the codec in memory, or "direct");
+                 link (inproc only: the firmware's app in this process over "mavlink" (the
+                 default) or "can" in memory, or "direct": the bare library called, no frames);
+                 defect, defect_at_s (the bare library only: a broken controller, for negative
+                 controls);
                  params = {NAME = value} (node parameters over the scenario's, firmware/app/upr_params.def)
   [rig]          plate_length_m, plate_pivot_x_m, plate_blend_s, dt_s (control period), substeps,
                  velocity_iterations, position_iterations (Box2D), sensor_delay_s (transport delay
@@ -86,8 +88,8 @@ def from_dict(data: dict[str, Any], source: str = "<dict>") -> Scenario:
             sc.faults = fl.parse(
                 data["faults"],
                 sc.scenario.duration_s,
-                sc.dut.kind,
-                sc.transport.kind,
+                sc.placement(),
+                sc.link_kind(),
                 sim_clock=sc.keeps_sim_clock(with_faults=True),
             )
         except fl.FaultError as e:

@@ -101,12 +101,15 @@ def validate(sc: Scenario) -> Scenario:
         raise ScenarioError("dut.timeout_s", "must be > 0")
     if sc.dut.defect not in DEFECTS:
         raise ScenarioError("dut.defect", f"must be one of {', '.join(DEFECTS)}, not {sc.dut.defect!r}")
-    if sc.dut.defect != "none" and sc.dut.kind != "inproc":
-        raise ScenarioError("dut.defect", 'a broken controller is built in-process only: set dut.kind = "inproc"')
-    if sc.dut.link not in ("mavlink", "direct"):
-        raise ScenarioError("dut.link", f"must be 'mavlink' or 'direct', not {sc.dut.link!r}")
+    if sc.dut.link not in ("mavlink", "can", "direct"):
+        raise ScenarioError("dut.link", f"must be 'mavlink', 'can' or 'direct', not {sc.dut.link!r}")
     if sc.dut.link != "mavlink" and sc.dut.kind != "inproc":
-        raise ScenarioError("dut.link", "only an in-process DUT is called directly; a node's link is transport.kind")
+        raise ScenarioError("dut.link", "only an in-process DUT takes dut.link; a node's link is transport.kind")
+    if sc.dut.defect != "none" and sc.placement() != "library":
+        raise ScenarioError(
+            "dut.defect",
+            'a broken controller is built on the bare library: set dut.kind = "inproc", dut.link = "direct"',
+        )
     if not (math.isfinite(sc.dut.defect_at_s) and sc.dut.defect_at_s >= 0):
         raise ScenarioError("dut.defect_at_s", f"must be a finite number >= 0, not {sc.dut.defect_at_s}")
     t = sc.transport
@@ -153,8 +156,8 @@ def validate(sc: Scenario) -> Scenario:
                 raise ScenarioError(
                     f"dut.params.{k}", f"must be a number in [{table[k].min:g}, {table[k].max:g}], not {v!r}"
                 )
-        if sc.dut.kind == "inproc":
-            raise ScenarioError("dut.params", "node parameters need the firmware: dut.kind sil, pil or external")
+        if sc.placement() == "library":
+            raise ScenarioError("dut.params", 'node parameters need the firmware: not dut.link = "direct"')
     if sc.faults and s.expect == "offset":
         raise ScenarioError("scenario.expect", "a fault scenario expects 'stand' (it recovers) or 'fault'")
     if s.expect == "fault" and not sc.faults:

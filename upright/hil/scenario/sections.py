@@ -94,9 +94,11 @@ class DutSection:
     image: str = ""  # PIL: default the board's image (build/mps2/..., build/stm32f4/..._qemu.elf)
     board: str = "mps2-an386"  # PIL: the QEMU machine, "mps2-an386", "netduinoplus2" (the STM32F4 port) or "microbit" (Cortex-M0)
     timeout_s: float = 5.0  # a DUT silent this long is an error (lockstep)
-    defect: str = "none"  # inproc only, negative controls: "zero_torque", "flip_kf", "frozen_integrator", "windup"
+    defect: str = "none"  # the bare library only (inproc, link "direct"), negative controls: "zero_torque", "flip_kf", "frozen_integrator", "windup"
     defect_at_s: float = 2.0  # frozen_integrator: K_f tau_f is held from this time on
-    link: str = "mavlink"  # inproc only: "mavlink" (frames through the dialect's codec, in memory) or "direct" (calls)
+    link: str = (
+        "mavlink"  # inproc only: the firmware over "mavlink" or "can" in memory, or "direct" (the bare library called)
+    )
     params: dict[str, Any] = field(
         default_factory=dict
     )  # node parameters over the scenario's (firmware/app/upr_params.def):
@@ -229,7 +231,24 @@ class Scenario:
             return self.transport.sim_clock
         if self.dut.kind == "pil":
             return faults
+        if self.placement() == "firmware-inproc":
+            return self.dut.link == "mavlink" or faults  # as a SIL node on the same link
         return self.dut.kind == "sil" and (self.transport.kind == "serial" or faults)
+
+    def placement(self) -> str:
+        """What runs the controller: "library" (the bare library in-process,
+        dut.link = "direct"), "firmware-inproc" (the firmware's app in-process,
+        the sim port), "sil", "pil" or "external"."""
+        if self.dut.kind == "inproc":
+            return "library" if self.dut.link == "direct" else "firmware-inproc"
+        return self.dut.kind
+
+    def link_kind(self) -> str:
+        """The link the node is reached over: "serial" (MAVLink), a python-can
+        interface name (CAN), or "none" (the bare library, called)."""
+        if self.dut.kind == "inproc":
+            return {"direct": "none", "mavlink": "serial"}.get(self.dut.link, "can")
+        return self.transport.kind
 
 
 def effective_pd(sc: "Scenario") -> tuple[float, float, float]:

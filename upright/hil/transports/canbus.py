@@ -99,7 +99,10 @@ class CanTransport(Transport):
         log_path: Path | None = None,
         socketcand: str | None = None,
         sim_clock_period_us: int | None = None,
+        bus: can.BusABC | None = None,
     ) -> None:
+        """bus: a python-can bus already open (the in-process firmware's,
+        upright/hil/dut/fwsim.py); interface and channel then only name it."""
         super().__init__()
         import can
 
@@ -115,7 +118,9 @@ class CanTransport(Transport):
             # python-can's socketcand client waits for the daemon's greeting
             # without a timeout: bound it, so a silent daemon is an error, not a hang
             socket.setdefaulttimeout(10.0)
-            if interface == "socketcand":
+            if bus is not None:
+                self.bus = bus
+            elif interface == "socketcand":
                 self.bus = self._open_socketcand(channel, kwargs)
             else:
                 self.bus = can.Bus(interface=interface, channel=channel, receive_own_messages=False, **kwargs)
@@ -247,8 +252,10 @@ class CanTransport(Transport):
 
     def _pump(self, timeout_s: float) -> None:
         msg = self.bus.recv(timeout=timeout_s)
-        if msg is not None:
+        while msg is not None:
             self._handle(msg)
+            # a synchronous bus (the in-process node) has all of its answer already: take it whole
+            msg = self.bus.recv(timeout=0.0) if self.synchronous else None
 
     def command(self, cmd: int) -> None:
         self._send("COMMAND", CMD=cmd, ARG=0)

@@ -14,19 +14,25 @@ from .streams import _Stream
 class LoopbackStream(_Stream):
     """What the harness writes goes to `peer(data)`, which returns the peer's
     answer bytes at once; read() hands them back. Synchronous: every answer
-    is there when write() returns, so a read that finds nothing has nothing
-    to wait for (the transport then does not wait)."""
+    is there when read() is called, so a read that finds nothing has nothing
+    to wait for (the transport then does not wait). What is written between
+    two reads reaches the peer in one call, as bytes written back to back
+    reach a node in one read of its UART or socket."""
 
     synchronous = True
 
     def __init__(self, peer: Callable[[bytes], bytes]) -> None:
         self.peer = peer
         self._rx = bytearray()
+        self._tx: list[bytes] = []
         self.closed = False
 
     def read(self, timeout_s: float) -> bytes:
         if self.closed:
             raise LinkError("loopback: the link is closed")
+        if self._tx:
+            out, self._tx = self._tx, []
+            self._rx += self.peer(b"".join(out))
         data = bytes(self._rx)
         self._rx.clear()
         return data
@@ -34,7 +40,7 @@ class LoopbackStream(_Stream):
     def write(self, data: bytes) -> None:
         if self.closed:
             raise LinkError("loopback: the link is closed")
-        self._rx += self.peer(bytes(data))
+        self._tx.append(bytes(data))
 
     def close(self) -> None:
         self.closed = True

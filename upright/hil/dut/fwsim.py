@@ -1,0 +1,305 @@
+"""The firmware in-process: the app built as a host library (the sim port,
+firmware/ports/sim/), loaded with ctypes and driven over its own link.
+
+The default in-process placement (dut.kind = "inproc", dut.link = "mavlink"
+or "can"). It is the same node as the SIL host port, from the same sources:
+the state machine, the receive guard, E2E, the watchdog, the parameter table
+and its gain check, the fault latch and both links. Only the board is
+replaced: an in-memory HAL takes what the node writes.
+
+  mavlink  the harness's MavlinkTransport over an in-memory stream: every
+           byte it writes goes into the node's MAVLink link, and what the
+           node writes comes back (transports/loopback.py)
+  can      the harness's CanTransport over an in-memory python-can bus
+           (SimCanBus): each frame into the node's CAN link, the node's
+           frames back
+
+The clock is the SIL node's: the simulator's ticks when the scenario keeps
+it (Scenario.keeps_sim_clock: always over MAVLink, with faults over CAN),
+else the host's monotonic clock. Parameters are pushed at start as one set,
+as the host port's --param does; a refused set is refused with the node's
+reason. A reset fault destroys the node and makes it again with the same
+parameters, as a SIL node's process is killed and started again.
+"""
+
+from __future__ import annotations
+
+import ctypes as C
+import time
+from pathlib import Path
+from typing import Any
+
+from upright._paths import PACKAGE, in_checkout
+from upright.rig.rig import Rig
+
+from ..scenario import Scenario
+from ..transports import CanTransport, LinkError, LoopbackStream, MavlinkTransport
+from .base import Dut
+from .firmware import explain_gains, firmware_params
+
+ABI = 1  # UPR_SIM_ABI of firmware/ports/sim/upr_sim.h
+LINK_CAN, LINK_MAV = 0, 1
+TX_CAP = 16384  # UPR_SIM_TX_CAP: one exchange returns at most this many bytes
+CAN_MAX = 256  # UPR_SIM_CAN_CAP
+
+
+class Frame(C.Structure):
+    _fields_ = [("id", C.c_uint16), ("dlc", C.c_uint8), ("data", C.c_uint8 * 8)]
+
+
+_LIBS: dict[str, C.CDLL] = {}
+
+
+def library_path(variant: str) -> Path:
+    """The sim port's shared library of this variant ("fixed" or "float"):
+    the checkout's build (make fw-sim), or the one an installed package carries."""
+    name = "libupright_fw_sim" + ("_f32" if variant == "float" else "")
+    built = in_checkout("build", "sim", name + ".so")
+    if built is not None:
+        return built
+    found = sorted((PACKAGE / "hil").glob(f"_fwsim{'_f32' if variant == 'float' else ''}.*.so"))
+    return found[0] if found else PACKAGE / "hil" / f"_fwsim{'_f32' if variant == 'float' else ''}.so"
+
+
+def load(variant: str) -> C.CDLL:
+    """The sim port of this variant, loaded once and checked (ABI, variant)."""
+    if variant in _LIBS:
+        return _LIBS[variant]
+    path = library_path(variant)
+    if not path.exists():
+        raise LinkError(f"the in-process firmware {path} is not built: `make fw-sim`")
+    lib = C.CDLL(str(path))
+    P = C.c_void_p
+    lib.upr_sim_abi.restype = C.c_uint32
+    lib.upr_sim_variant_f32.restype = C.c_int
+    lib.upr_sim_create.argtypes = [C.c_uint32, C.c_int, C.c_int, C.c_uint8, C.c_int]
+    lib.upr_sim_create.restype = P
+    lib.upr_sim_destroy.argtypes = [P]
+    lib.upr_sim_destroy.restype = None
+    lib.upr_sim_set_signing_key.argtypes = [P, C.c_char_p]
+    lib.upr_sim_set_signing_key.restype = None
+    for f in ("upr_sim_params_begin", "upr_sim_params_commit"):
+        getattr(lib, f).argtypes = [P, C.c_char_p]
+        getattr(lib, f).restype = C.c_int
+    lib.upr_sim_param_set.argtypes = [P, C.c_char_p, C.c_float, C.c_char_p]
+    lib.upr_sim_param_set.restype = C.c_int
+    lib.upr_sim_set_time_us.argtypes = [P, C.c_uint32]
+    lib.upr_sim_set_time_us.restype = None
+    lib.upr_sim_poll.argtypes = [P]
+    lib.upr_sim_poll.restype = None
+    lib.upr_sim_serial_exchange.argtypes = [P, C.c_char_p, C.c_size_t, C.c_char_p, C.c_size_t]
+    lib.upr_sim_serial_exchange.restype = C.c_size_t
+    lib.upr_sim_can_exchange.argtypes = [P, C.POINTER(Frame), C.c_size_t, C.POINTER(Frame), C.c_size_t]
+    lib.upr_sim_can_exchange.restype = C.c_size_t
+    lib.upr_sim_can_bus_state.argtypes = [P, C.c_int]
+    lib.upr_sim_can_bus_state.restype = None
+    lib.upr_sim_info.argtypes = [P, C.c_char_p, C.c_size_t]
+    lib.upr_sim_info.restype = C.c_size_t
+    if lib.upr_sim_abi() != ABI:
+        raise LinkError(f"{path}: sim port ABI {lib.upr_sim_abi()}, the harness speaks {ABI}: rebuild (make fw-sim)")
+    if bool(lib.upr_sim_variant_f32()) != (variant == "float"):
+        raise LinkError(f"{path}: not the {variant} variant")
+    _LIBS[variant] = lib
+    return lib
+
+
+class SimNode:
+    """One firmware node in this process (upr_sim_t): a context manager."""
+
+    def __init__(
+        self,
+        variant: str,
+        period_us: int,
+        link: int,
+        sim_clock: bool,
+        params: dict[str, float],
+        key: bytes | None = None,
+        test_hooks: bool = False,
+        sysid: int = 1,
+    ) -> None:
+        self.lib = load(variant)
+        self.h = self.lib.upr_sim_create(period_us, link, int(sim_clock), sysid, int(test_hooks))
+        if not self.h:
+            raise LinkError(f"the in-process firmware refused its configuration (period {period_us} us)")
+        self._out = C.create_string_buffer(TX_CAP)
+        self._frames_out = (Frame * CAN_MAX)()
+        self._frames_in = (Frame * CAN_MAX)()
+        if key is not None:
+            self.lib.upr_sim_set_signing_key(self.h, key)
+        self.push(params)
+
+    def push(self, params: dict[str, float]) -> None:
+        """The parameters as one set (the host port's --param): all, or LinkError with the node's reason."""
+        if not params:
+            return
+        why = C.create_string_buffer(51)
+        self.lib.upr_sim_params_begin(self.h, why)  # IDLE after create: cannot be refused
+        for k, v in params.items():
+            if not self.lib.upr_sim_param_set(self.h, k.encode(), float(v), why):
+                raise LinkError(f"--param {k}={v:.9g} refused: {why.value.decode(errors='replace')}")
+        if not self.lib.upr_sim_params_commit(self.h, why):
+            raise LinkError(f"--param set refused: {why.value.decode(errors='replace')}")
+
+    def serial(self, data: bytes) -> bytes:
+        """These bytes into the node's MAVLink link, one poll, and what it wrote."""
+        out = bytearray()
+        n = self.lib.upr_sim_serial_exchange(self.h, data, len(data), self._out, TX_CAP)
+        out += self._out.raw[:n]
+        while n == TX_CAP:  # more was held than one call returns
+            n = self.lib.upr_sim_serial_exchange(self.h, b"", 0, self._out, TX_CAP)
+            out += self._out.raw[:n]
+        return bytes(out)
+
+    def can(self, frames: list[tuple[int, bytes]]) -> list[tuple[int, bytes]]:
+        """These frames (id, data) into the node's CAN link, in order, one
+        poll, and the frames it queued."""
+        out: list[tuple[int, bytes]] = []
+        for k in range(0, max(1, len(frames)), CAN_MAX):
+            part = frames[k : k + CAN_MAX]
+            for f, (fid, data) in zip(self._frames_in, part, strict=False):
+                f.id, f.dlc = fid if fid <= 0x7FF else 0xFFFF, len(data)
+                C.memmove(f.data, data, min(8, len(data)))
+            n = self.lib.upr_sim_can_exchange(self.h, self._frames_in, len(part), self._frames_out, CAN_MAX)
+            out += [(f.id, bytes(f.data[: f.dlc])) for f in self._frames_out[:n]]
+            while n == CAN_MAX:  # more was queued than one call returns
+                n = self.lib.upr_sim_can_exchange(self.h, self._frames_in, 0, self._frames_out, CAN_MAX)
+                out += [(f.id, bytes(f.data[: f.dlc])) for f in self._frames_out[:n]]
+        return out
+
+    def info(self) -> str:
+        buf = C.create_string_buffer(256)
+        n = self.lib.upr_sim_info(self.h, buf, 256)
+        return buf.raw[:n].decode(errors="replace")
+
+    def close(self) -> None:
+        if self.h:
+            self.lib.upr_sim_destroy(self.h)
+            self.h = None
+
+    def __enter__(self) -> SimNode:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def _sim_can_bus(owner: FirmwareInprocDut) -> Any:
+    """A python-can bus whose other end is the in-process node: what is sent
+    goes into the node at once, and what the node queued is what recv gives."""
+    import can
+
+    class SimCanBus(can.BusABC):
+        channel_info = "upright in-process firmware"
+
+        def __init__(self) -> None:
+            super().__init__(channel="fwsim")
+            self.tx: list[tuple[int, bytes]] = []  # sent since the last receive: the node takes them in one call
+            self.rx: list[tuple[int, bytes]] = []
+
+        def send(self, msg: can.Message, timeout: float | None = None) -> None:
+            del timeout
+            self.tx.append((msg.arbitration_id, bytes(msg.data)))
+
+        def _recv_internal(self, timeout: float | None) -> tuple[can.Message | None, bool]:
+            del timeout
+            if self.tx or not self.rx:
+                tx, self.tx = self.tx, []
+                self.rx += owner.node.can(tx)
+            if not self.rx:
+                return None, False
+            fid, data = self.rx.pop(0)
+            return can.Message(arbitration_id=fid, data=data, is_extended_id=False, timestamp=time.time()), False
+
+        def shutdown(self) -> None:
+            super().shutdown()
+
+    return SimCanBus()
+
+
+class FirmwareInprocDut(Dut):
+    """The firmware's app in this process (the sim port), over MAVLink or CAN in memory."""
+
+    kind = "inproc"
+
+    def __init__(self, sc: Scenario, rig: Rig, out_dir: Path | None = None) -> None:
+        self.sc = sc
+        self.period_us = int(round(rig.dt * 1e6))
+        self.sim_clock = sc.keeps_sim_clock()
+        self.params = firmware_params(sc, rig, self.sim_clock)
+        self.key = bytes.fromhex(sc.transport.mav_key) if sc.transport.mav_key else None
+        self.test_hooks = any(f.kind in ("bus_off", "error_passive") for f in sc.faults)
+        self.link_kind = LINK_CAN if sc.dut.link == "can" else LINK_MAV
+        self.log_path = out_dir / "dut.log" if out_dir is not None else None
+        self.log_file = open(self.log_path, "w") if self.log_path is not None else None
+        try:
+            self.node = self._make()
+        except LinkError as e:
+            if "refused" in str(e):
+                e = LinkError(f"{e} ({explain_gains(sc)})")
+            self._log(f"upright_fw_sim: {e}")
+            self._close_log()
+            raise e from None
+        sim_period = self.period_us if self.sim_clock else None
+        t = sc.transport
+        if self.link_kind == LINK_MAV:
+            log = out_dir / "bus.tlog" if out_dir is not None and t.log != "none" else None
+            self.link = MavlinkTransport(
+                LoopbackStream(self._serial), log, sim_clock_period_us=sim_period, key=self.key
+            )
+        else:
+            ext = "blf" if t.log == "blf" else "asc"
+            log = out_dir / f"bus.{ext}" if out_dir is not None and t.log != "none" else None
+            link = CanTransport("fwsim", "fwsim", None, log, sim_clock_period_us=sim_period, bus=_sim_can_bus(self))
+            link.synchronous = True
+            link.sync()
+            self.link = link
+
+    def _make(self) -> SimNode:
+        node = SimNode(
+            self.sc.controller.variant,
+            self.period_us,
+            self.link_kind,
+            self.sim_clock,
+            self.params,
+            key=self.key,
+            test_hooks=self.test_hooks,
+        )
+        self._log(
+            f"upright_fw_sim: ready on {'can' if self.link_kind == LINK_CAN else 'serial'} in-process "
+            f"(lockstep{', sim clock' if self.sim_clock else ''}, {self.sc.controller.variant} variant, "
+            f"period {self.period_us} us)"
+        )
+        return node
+
+    def _serial(self, data: bytes) -> bytes:
+        return self.node.serial(data)
+
+    def _log(self, line: str) -> None:
+        if self.log_file is not None:
+            self.log_file.write(line + "\n")
+            self.log_file.flush()
+
+    def _close_log(self) -> None:
+        if self.log_file is not None:
+            self.log_file.close()
+            self.log_file = None
+
+    def restart(self, hard: bool = True) -> None:
+        """A reset fault: the node is destroyed and made again with the same
+        parameters, on the same link (a SIL node's process killed and started
+        again). It comes back IDLE."""
+        del hard
+        self._log(f"upright_fw_sim: exit: {self.node.info()}")
+        self.node.close()
+        self._log("--- restarted by the harness (a reset fault) ---")
+        self.node = self._make()
+
+    def close(self) -> None:
+        try:
+            super().close()
+        finally:
+            node = getattr(self, "node", None)
+            if node is not None and node.h:
+                self._log(f"upright_fw_sim: exit: {node.info()}")
+                node.close()
+            self._close_log()
