@@ -56,8 +56,9 @@ def machine_info() -> dict[str, object]:
 
 
 PLACEMENTS = {
-    "inproc": {"dut.kind": "inproc"},  # the default: frames through the MAVLink codec, in memory
-    "inproc-direct": {"dut.kind": "inproc", "dut.link": "direct"},  # the fast path: the library called
+    "inproc": {"dut.kind": "inproc"},  # the default: the firmware in-process, MAVLink in memory
+    "inproc-can": {"dut.kind": "inproc", "dut.link": "can"},  # the firmware in-process, CAN frames in memory
+    "inproc-direct": {"dut.kind": "inproc", "dut.link": "direct"},  # the bare library, called
     "sil-serial": {"dut.kind": "sil", "transport.kind": "serial", "transport.device": "pty"},
     # the same firmware on a UNIX socket pair, node and harness reading without sleep for up
     # to 200 us once bytes came (transport.spin_us): lockstep without the kernel's wake-ups

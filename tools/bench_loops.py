@@ -68,6 +68,7 @@ def section_loops(quick: bool) -> dict[str, object]:
         "sim_seconds": dur,
         "goals": {
             "inproc": 50.0,
+            "inproc-can": 50.0,
             "inproc-direct": 50.0,
             "sil-serial": 20.0,
             "sil-socket": 20.0,
@@ -86,10 +87,16 @@ def section_loops(quick: bool) -> dict[str, object]:
             "whole_run_realtime_factor": float(s["real_time_factor"]),
             "outcome": s["outcome"],
         }
-    # what the codec costs in-process, measured side by side: the reason the fast path exists
+    # what the firmware and its link cost in-process over the bare library, side by side
     inproc, direct = out["inproc"], out["inproc-direct"]
     assert isinstance(inproc, dict) and isinstance(direct, dict)
-    out["codec_cost_ratio"] = direct["realtime_factor"] / inproc["realtime_factor"]
+    out["firmware_cost_ratio"] = direct["realtime_factor"] / inproc["realtime_factor"]
+    # the in-process placements without run.mcap, side by side: what the harness's own loop
+    # (rig, trace, link codecs) reaches when the recording is left out (upright run --no-mcap)
+    out["no_mcap"] = {
+        name: float(_run({**PLACEMENTS[name], "scenario.duration_s": dur}, mcap=False)["loop_real_time_factor"])
+        for name in ("inproc", "inproc-can", "inproc-direct")
+    }
     # what run.mcap costs in-process (every placement above writes it, as `upright run` does):
     # with and without it, alternated, the median of each
     runs: dict[bool, list[float]] = {True: [], False: []}

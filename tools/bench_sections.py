@@ -155,7 +155,7 @@ def section_profile(quick: bool) -> dict[str, object]:
     dest = ROOT / ("build/bench" if quick else "bench")
     dest.mkdir(parents=True, exist_ok=True)
     out: dict[str, object] = {"sim_seconds": dur}
-    for name in ("inproc", "sil-serial", "sil-socket"):
+    for name in ("inproc", "inproc-can", "inproc-direct", "sil-serial", "sil-socket"):
         _run({**PLACEMENTS[name], "scenario.duration_s": 0.1})  # imports and first calls, outside the profile
         prof = cProfile.Profile()
         prof.enable()

@@ -93,10 +93,17 @@ def table(res: dict[str, object]) -> str:
             f"in-process, run.mcap costs {mc['cost_ratio']:.2f}x: {mc['inproc_with_mcap']:.1f}x real time with it, "
             f"{mc['inproc_without_mcap']:.1f}x without (--no-mcap), side by side (goal: at most 2x)"
         )
-    if isinstance(loops, dict) and isinstance(loops.get("codec_cost_ratio"), float):
+    if isinstance(loops, dict) and isinstance(loops.get("firmware_cost_ratio"), float):
         lines.append(
-            f"in-process, the MAVLink codec on the in-memory link costs {loops['codec_cost_ratio']:.2f}x "
-            "(inproc-direct over inproc, side by side)"
+            f"in-process, the firmware and its MAVLink link cost {loops['firmware_cost_ratio']:.2f}x "
+            "over the bare library (inproc-direct over inproc, side by side)"
+        )
+    if isinstance(loops, dict) and isinstance(loops.get("no_mcap"), dict):
+        nm = loops["no_mcap"]
+        lines.append(
+            "without run.mcap (--no-mcap), side by side: "
+            + ", ".join(f"{k} {v:.1f}x" for k, v in nm.items())
+            + " real time"
         )
     vc = res.get("vcan")
     if isinstance(vc, dict) and isinstance(vc.get("lockstep"), dict):

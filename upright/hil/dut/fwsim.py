@@ -25,6 +25,7 @@ parameters, as a SIL node's process is killed and started again.
 from __future__ import annotations
 
 import ctypes as C
+import struct
 import time
 from pathlib import Path
 from typing import Any
@@ -45,6 +46,10 @@ CAN_MAX = 256  # UPR_SIM_CAN_CAP
 
 class Frame(C.Structure):
     _fields_ = [("id", C.c_uint16), ("dlc", C.c_uint8), ("data", C.c_uint8 * 8)]
+
+
+FRAME = struct.Struct("<HB8sx")  # upr_sim_frame_t as bytes: id, dlc, data, the padding
+assert FRAME.size == C.sizeof(Frame)
 
 
 _LIBS: dict[str, C.CDLL] = {}
@@ -123,7 +128,8 @@ class SimNode:
             raise LinkError(f"the in-process firmware refused its configuration (period {period_us} us)")
         self._out = C.create_string_buffer(TX_CAP)
         self._frames_out = (Frame * CAN_MAX)()
-        self._frames_in = (Frame * CAN_MAX)()
+        self._in_raw = bytearray(FRAME.size * CAN_MAX)
+        self._frames_in = (Frame * CAN_MAX).from_buffer(self._in_raw)
         if key is not None:
             self.lib.upr_sim_set_signing_key(self.h, key)
         self.push(params)
@@ -152,19 +158,23 @@ class SimNode:
 
     def can(self, frames: list[tuple[int, bytes]]) -> list[tuple[int, bytes]]:
         """These frames (id, data) into the node's CAN link, in order, one
-        poll, and the frames it queued."""
+        poll, and the frames it queued. The frames cross as upr_sim_frame_t
+        packed by struct (FRAME), not field by field through ctypes."""
         out: list[tuple[int, bytes]] = []
         for k in range(0, max(1, len(frames)), CAN_MAX):
             part = frames[k : k + CAN_MAX]
-            for f, (fid, data) in zip(self._frames_in, part, strict=False):
-                f.id, f.dlc = fid if fid <= 0x7FF else 0xFFFF, len(data)
-                C.memmove(f.data, data, min(8, len(data)))
+            for i, (fid, data) in enumerate(part):
+                FRAME.pack_into(self._in_raw, i * FRAME.size, fid if fid <= 0x7FF else 0xFFFF, len(data), data)
             n = self.lib.upr_sim_can_exchange(self.h, self._frames_in, len(part), self._frames_out, CAN_MAX)
-            out += [(f.id, bytes(f.data[: f.dlc])) for f in self._frames_out[:n]]
+            out += self._taken(n)
             while n == CAN_MAX:  # more was queued than one call returns
                 n = self.lib.upr_sim_can_exchange(self.h, self._frames_in, 0, self._frames_out, CAN_MAX)
-                out += [(f.id, bytes(f.data[: f.dlc])) for f in self._frames_out[:n]]
+                out += self._taken(n)
         return out
+
+    def _taken(self, n: int) -> list[tuple[int, bytes]]:
+        raw = C.string_at(self._frames_out, n * FRAME.size)
+        return [(fid, data[:dlc]) for fid, dlc, data in FRAME.iter_unpack(raw)]
 
     def info(self) -> str:
         buf = C.create_string_buffer(256)
@@ -202,7 +212,7 @@ def _sim_can_bus(owner: FirmwareInprocDut) -> Any:
 
         def _recv_internal(self, timeout: float | None) -> tuple[can.Message | None, bool]:
             del timeout
-            if self.tx or not self.rx:
+            if self.tx:  # what was sent since the last call, in one exchange (as over MAVLink)
                 tx, self.tx = self.tx, []
                 self.rx += owner.node.can(tx)
             if not self.rx:

@@ -16,18 +16,20 @@ the response the run asserts:
   gain          the cell's force scales by value               lc1..lc4         value (factor)
   glitch        the encoder jumps by value radians             encoder          value (rad)
   out_of_range  the encoder reads beyond +-pi/2                encoder
-  nan           the controller's inputs are NaN (in-process)   theta, toe, heel
+  nan           the controller's inputs are NaN (bare library) theta, toe, heel
   stall         the harness pauses stall_ms of wall time       -                stall_ms
   hold          a fixture holds the body to the plate          body
                 (the bench's stand); released at the end
   reset         the DUT is killed and started again            -
-  bus_off       the CAN controller reports bus-off, then       -                (SIL --test-hooks: the
-                error-active again at the window's end                          HAL path vcan cannot drive)
+  bus_off       the CAN controller reports bus-off, then       -                (the host and sim ports'
+                error-active again at the window's end                          test hooks: the HAL path
+                                                                                vcan cannot drive)
   error_passive the same with error-passive                    -
 
-Frame faults need a link (dut.kind sil, pil or external, serial or CAN); nan
-needs the in-process library (the wire carries integer counts); the rest
-work everywhere. In lockstep a node with faults keeps the simulator's clock
+Frame faults need a link (any placement but the bare library, dut.link =
+"direct"); nan needs the bare library (the wire carries integer counts);
+reset and the bus states need the host or sim port (dut.kind sil, or inproc
+with the firmware); the rest work everywhere. In lockstep a node with faults keeps the simulator's clock
 (UPR_SIM_TICK over serial, SIM_TICK over CAN; an external node only when
 started so: transport.sim_clock), so its watchdog and its counters run on
 simulated time and every expectation below is exact, not a race; a CAN
