@@ -33,6 +33,15 @@ $(BENCH_MCU)/tick_$(1).elf: bench/mcu/bench_tick.c bench/mcu/startup.c $(BENCH_M
 endef
 $(eval $(call bench_mcu_core,m4,$(M4_FLAGS),$(FW_ARM_FLAGS)))
 $(eval $(call bench_mcu_core,m0,$(M0_FLAGS),$(FW_M0_FLAGS)))
+# the cross tier's negative control: the Cortex-M0 tick with a float operation put back into the hot path
+$(BENCH_MCU)/m0/fw_float/upr_variant.o: firmware/app/upr_variant.c $(FW_APP_HDR) $(LIB_HDR) $(GEN)/stamp
+	@mkdir -p $(@D)
+	$(ARM_CC) $(FW_M0_FLAGS) -DUPR_NEGATIVE_FLOAT_IN_HOT_PATH -c $< -o $@
+$(BENCH_MCU)/tick_m0_float.elf: $(BENCH_MCU)/tick_m0.elf $(BENCH_MCU)/m0/fw_float/upr_variant.o
+	$(ARM_CC) $(FW_M0_FLAGS) -Ibench/mcu -nostartfiles --specs=nano.specs --specs=nosys.specs -Wl,--gc-sections \
+	  -T bench/mcu/linker.ld -o $@ bench/mcu/bench_tick.c bench/mcu/startup.c $(BENCH_MCU)/m0/fw_float/upr_variant.o \
+	  $(patsubst %,$(BENCH_MCU)/m0/fw/%.o,$(filter-out upr_variant,$(BENCH_FW)) upright_can) \
+	  $(patsubst %,$(BENCH_MCU)/m0/lib/%.o,$(BENCH_LIB)) -lm
 bench-mcu: $(BENCH_MCU)/bench_m4.elf $(BENCH_MCU)/bench_m0.elf $(BENCH_MCU)/tick_m4.elf $(BENCH_MCU)/tick_m0.elf
 
 BENCH_ARGS ?=

@@ -15,7 +15,7 @@ lib: $(BUILD)/host/libupright.a $(BUILD)/host/libupright.so
 
 # ---------------------------------------------------------------- lib tests
 TEST_SRC := $(wildcard tests/lib/test_*.c)
-TEST_HDR := $(wildcard tests/lib/*.h)
+TEST_HDR := $(wildcard tests/lib/*.h tests/support/*.h)
 # The lib suite, built four ways: plain and under the sanitizers, each with
 # the host's int64 products and with the step's products formed as ARMv6-M
 # forms them (four 16 x 16 products for the high word, UPR_Q_SPLIT_MUL;
@@ -82,7 +82,8 @@ cross-lib: $(BUILD)/m0plus/libupright_q.a $(BUILD)/m4/libupright.a $(BUILD)/m0pl
            $(BUILD)/m0plus/state_sizes.o $(BUILD)/m4/state_sizes.o
 	@tools/lib_sizes.sh $(BUILD)
 
-DEPS_cross := cross-lib $(BUILD)/m0plus/negative/uses_float.o
+DEPS_cross := cross-lib $(BUILD)/m0plus/negative/uses_float.o $(BUILD)/bench_mcu/tick_m0.elf \
+  $(BUILD)/bench_mcu/tick_m0_float.elf $(VENV)/.requirements.stamp
 test-cross: $(DEPS_cross)
 	@echo "== tier cross: Cortex-M0+ objects contain no float instruction and no float helper"
 	tools/check_nofloat.sh $(M0_OBJ) $(BUILD)/m0plus/example/minimal_q.o
@@ -90,6 +91,9 @@ test-cross: $(DEPS_cross)
 	@if tools/check_nofloat.sh $(BUILD)/m0plus/negative/uses_float.o >/dev/null; then \
 	  echo "check_nofloat accepted a float object: the check is broken"; exit 1; \
 	else echo "cross: negative control rejected, as it must be"; fi
+	@echo "cross: the fixed-point firmware's hot path on the Cortex-M0 (a tick over MAVLink and CAN) calls no float helper"
+	$(PY) tools/check_hot_nofloat.py $(BUILD)/bench_mcu/tick_m0.elf
+	$(PY) tools/check_hot_nofloat.py --expect-float $(BUILD)/bench_mcu/tick_m0_float.elf
 	@echo "cross: a CMake consumer project (tests/consumer): add_subdirectory, FetchContent,"
 	@echo "cross: make install + find_package and pkg-config, the M4 and the M0+"
 	tests/consumer/check.sh $(BUILD)

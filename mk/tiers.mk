@@ -4,7 +4,7 @@
 PY_SRC := upright tools tests
 C_FORMAT_SRC := $(wildcard lib/src/*.c lib/include/upright/*.h lib/python/*.c lib/examples/*.c firmware/app/*.c \
   firmware/app/*.h firmware/hal/*.h firmware/ports/*/*.c firmware/ports/*/*.h firmware/tests/*.c firmware/tests/*.h \
-  firmware/fuzz/*.c firmware/fuzz/*.h bench/mcu/*.c bench/mcu/*.h tests/lib/*.c tests/lib/*.h tests/cross/*.c \
+  firmware/fuzz/*.c firmware/fuzz/*.h bench/mcu/*.c bench/mcu/*.h tests/lib/*.c tests/lib/*.h tests/support/*.h tests/cross/*.c \
   tests/consumer/*.c tools/*.c upright/hil/bridge/*.c bench/host/*.c)
 TIDY_HOST_SRC := $(wildcard lib/src/*.c firmware/app/*.c firmware/ports/host/*.c firmware/ports/sim/*.c upright/hil/bridge/*.c)
 TIDY_MCU_SRC := $(wildcard firmware/ports/cortex-m/*.c firmware/ports/mps2-an386/*.c firmware/ports/stm32f4/*.c \

@@ -18,8 +18,11 @@ SCHEMA = 1
 GOALS = {
     "mcu.m4.q.nominal": 150,
     "mcu.m0.q.nominal": 300,
-    "mcu.m4.tick.can": 1500,
+    "mcu.m4.tick.can": 900,
     "mcu.m4.tick.mavlink": 1500,
+    # the fixed-point firmware's tick on the Cortex-M0, integer from end to end
+    "mcu.m0.tick.can": 2000,
+    "mcu.m0.tick.mavlink": 2500,
     "rig.realtime_factor": 100.0,
 }
 # Noise bands for --check: instruction counts come from emulation and are

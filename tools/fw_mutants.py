@@ -182,10 +182,31 @@ MUTANTS = [
     ),
     (
         "firmware/app/upr_state.c",
-        "    if (s->age_us >= ((uint32_t)app->param[UPR_P_MAX_AGE] + 1u) * app->cfg.period_us) {",
+        "    if (s->age_us >= app->age_limit_us) {",
         "    if (0) {",
         "test_samples_stale_by_age_are_rejected_and_do_not_feed_the_watchdog",
         "samples stale by age feed the watchdog",
+    ),
+    (
+        "firmware/app/upr_num.c",
+        "        if (low > half || (low == half && (m & 1u))) {",
+        "        if (low >= half) {",
+        "test_f32_from_q_equals_the_float_conversion",
+        "torques to float32 with ties away from even, not to even as the conversion",
+    ),
+    (
+        "firmware/app/upr_num.c",
+        "        prod = (prod + ((uint64_t)1 << (sh - 1u))) >> sh; /* half away from zero; sh in 1..54 */",
+        "        prod = prod >> sh; /* half away from zero; sh in 1..54 */",
+        "test_round_scaled_is_the_exact_rounding",
+        "CAN torques truncated, not rounded",
+    ),
+    (
+        "firmware/app/upr_params.c",
+        "    app->wdg_us = (uint32_t)p[UPR_P_WDG_MS] * 1000u;",
+        "    app->wdg_us = (uint32_t)p[UPR_P_WDG_MS] * 10000u;",
+        "test_watchdog",
+        "the watchdog's integer copy ten times WDG_MS",
     ),
     (
         "firmware/app/upr_link_can.c",

@@ -114,12 +114,21 @@ typedef struct {
     uint16_t age_us;
     uint32_t rx_us;
     upr_link_t link;
-    float theta_rad, f_toe_n, f_heel_n; /* decoded for checks and telemetry */
-} upr_sample_t;
+} upr_sample_t; /* the counts as they came: SI units only where a check needs them (upr_sample_si_t) */
 
 typedef struct {
-    float tau_nm, tau_theta_nm, tau_force_nm, tau_f_ns, theta_dot_radps;
+    float theta_rad, f_toe_n, f_heel_n;
+} upr_sample_si_t;
+
+/* A step's output. tau_nm and flags are every variant's; the rest through
+ * upr_variant_parts/_theta_dot/_tau_f_ns: the fixed-point variant keeps them
+ * in the library's Q formats (the *_q fields) and makes floats of them only
+ * when a frame carries them, not every tick (its hot path is integer). */
+typedef struct {
+    float tau_nm;
     uint32_t flags;
+    float tau_theta_nm, tau_force_nm, tau_f_ns, theta_dot_radps; /* the float variant */
+    int32_t tau_theta_q, tau_force_q, tau_f_sum, theta_dot_q; /* the fixed-point variant: Q16.16, Q16.16, raw, Q8.23 */
 } upr_app_out_t;
 
 /* The CAN controller's error state, as the port reads it (bxCAN ESR, SocketCAN error frames). */
@@ -160,6 +169,8 @@ typedef struct {
     const char *port_fault; /* the port's failed check, or NULL */
     uint32_t last_step_us;
     uint32_t rejects[UPR_LINK_COUNT][UPR_REJ_COUNT];
+    uint32_t wdg_us;       /* WDG_MS in force, in us: the hot path reads no float parameter */
+    uint32_t age_limit_us; /* (MAX_AGE + 1) periods: a sample this old by its stamp is refused */
     uint32_t rejects_at_status;
     uint32_t samples_ok;
     uint32_t replies;

@@ -21,6 +21,19 @@ static inline uint32_t upr_elapsed(uint32_t now, uint32_t then)
     return now - then; /* unsigned: correct across the 2^32 wrap */
 }
 
+/** n / d for the quotients of the tick (ages, gaps in periods), which are
+ *  nearly always 0, 1 or 2: by subtraction up to 3, else the division (an
+ *  ARMv6-M core has none: __udivsi3 costs about 40 instructions). */
+static inline uint32_t upr_div_small(uint32_t n, uint32_t d)
+{
+    uint32_t q = 0u;
+    while (n >= d && q < 3u) {
+        n -= d;
+        q++;
+    }
+    return n >= d ? q + n / d : q;
+}
+
 /* ---- the state machine (upr_state.c) */
 void upr_app_set_state(upr_app_t *app, upr_state_t s, upr_fault_t cause);
 /** The motor command: every change goes through here, so that the command in force is known. */
@@ -52,12 +65,32 @@ float upr_param_default(unsigned i);
 typedef struct {
     int32_t enc_cpr, lc_zero; /* ENC_CPR and LC_ZERO in force */
     uint32_t period_us;
+    float rad_per_count, lc_npc; /* the sample in SI units: the float variant's input, and the checks' */
 } upr_variant_scale_t;
+/** The scaling in force. */
+upr_variant_scale_t upr_app_scale(const upr_app_t *app);
+/** A sample's theta, F_T and F_H in SI units, by the scaling in force: the
+ *  float variant's input, and the commands' checks. The fixed-point variant
+ *  steps on the counts and never calls it on the hot path. */
+static inline upr_sample_si_t upr_sample_decode(const upr_sample_t *s, const upr_variant_scale_t *sc)
+{
+    upr_sample_si_t si;
+    si.theta_rad = (float)s->enc * sc->rad_per_count;
+    si.f_toe_n = (float)(s->sum_toe - 2 * sc->lc_zero) * sc->lc_npc;
+    si.f_heel_n = (float)(s->sum_heel - 2 * sc->lc_zero) * sc->lc_npc;
+    return si;
+}
 upr_err_t upr_variant_init(upr_variant_t *v, const upr_controller_def_f32_t *d, uint32_t period_us, float enc_cpr,
                            float lc_npc);
 void upr_variant_step(upr_variant_t *v, const upr_sample_t *s, const upr_variant_scale_t *sc, uint32_t age_ticks,
                       upr_app_out_t *o);
 void upr_variant_reset(upr_variant_t *v);
+/** tau_f of (17) in N s, from a step's output (the fixed variant keeps the raw integral). */
+float upr_variant_tau_f_ns(const upr_app_out_t *o, uint32_t period_us);
+/** The step's PD part and K_f tau_f, N m. */
+void upr_variant_parts(const upr_app_out_t *o, float *tau_theta_nm, float *tau_force_nm);
+/** The rate filter's theta-dot, rad/s. */
+float upr_variant_theta_dot(const upr_app_out_t *o);
 void upr_variant_skip(upr_variant_t *v, uint32_t n);
 
 #endif

@@ -9,8 +9,11 @@ static float absf(float x)
 
 static bool posture_ok(const upr_app_t *app, uint32_t now, char why[UPR_WHY_LEN])
 {
-    const upr_sample_t *s = &app->sample;
-    if (!s->valid || upr_elapsed(now, app->last_sample_us) > (uint32_t)app->param[UPR_P_WDG_MS] * 1000u) {
+    const upr_sample_t *r = &app->sample;
+    const upr_variant_scale_t sc = upr_app_scale(app);
+    const upr_sample_si_t si = upr_sample_decode(r, &sc); /* in SI units here, not on every tick */
+    const upr_sample_si_t *s = &si;
+    if (!r->valid || upr_elapsed(now, app->last_sample_us) > app->wdg_us) {
         (void)upr_fmt_str(why, 0u, UPR_WHY_LEN, "no fresh sensor sample");
         return false;
     }

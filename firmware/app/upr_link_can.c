@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "upr_app_internal.h"
+#include "upr_num.h"
 #include "upright.h" /* cantools-generated CAN codec */
 
 #define PROTO_VERSION 2u /* 2: one SENSOR frame of summed forces (bus load 26.7 %) */
@@ -22,31 +23,11 @@
 enum { RX_SENSOR = 0, RX_COMMAND = 1, RX_PARAM_SET = 2, RX_CELLS_A = 3, RX_CELLS_B = 4, RX_SIM_TICK = 5 };
 enum { TX_TORQUE = 0, TX_STATUS = 1, TX_PARAM_VALUE = 2, TX_TORQUE_PARTS = 3 };
 
-static int16_t sat16(int32_t v)
-{
-    if (v > INT16_MAX) {
-        return INT16_MAX;
-    }
-    if (v < INT16_MIN) {
-        return INT16_MIN;
-    }
-    return (int16_t)v;
-}
-
+/* A torque in the DBC's TAU units (UPR_CAN_TORQUE_TAU_PER_UNIT counts per
+ * N m), by integer operations: the fixed-point reply calls no float helper. */
 static int16_t torque_raw(float tau_nm)
 {
-    /* the DBC's TAU scale: UPR_CAN_TORQUE_TAU_PER_UNIT counts per N*m */
-    const float r = tau_nm * (float)UPR_CAN_TORQUE_TAU_PER_UNIT;
-    if (!(r == r)) {
-        return 0;
-    }
-    if (r >= 32767.0f) {
-        return INT16_MAX;
-    }
-    if (r <= -32768.0f) {
-        return INT16_MIN;
-    }
-    return sat16((int32_t)(r < 0.0f ? r - 0.5f : r + 0.5f));
+    return (int16_t)upr_num_round_scaled(tau_nm, (uint32_t)UPR_CAN_TORQUE_TAU_PER_UNIT, INT16_MIN, INT16_MAX);
 }
 
 /* The node's E2E-protected frames, by their tx_counter index: CAN id,
@@ -79,7 +60,8 @@ static void send_torque(upr_link_can_t *can, uint8_t ctr, float tau_nm)
 {
     struct upright_torque_t m;
     uint8_t f[8];
-    (void)upright_torque_init(&m);
+    m.crc = 0u; /* every field set, as upright_torque_init would (its memset is a byte loop) */
+    m.counter = 0u;
     m.sample_ctr = ctr;
     m.tau = torque_raw(tau_nm);
     (void)upright_torque_pack(f, &m, sizeof f);
@@ -94,10 +76,12 @@ static void torque_reply(upr_link_can_t *can, uint8_t ctr, float tau_nm)
     if (can->app->replies % PARTS_EVERY == 0u) {
         struct upright_torque_parts_t m;
         uint8_t f[8];
+        float tau_theta, tau_force;
         (void)upright_torque_parts_init(&m);
         m.sample_ctr = ctr;
-        m.tau_theta = torque_raw(o->tau_theta_nm);
-        m.tau_force = torque_raw(o->tau_force_nm);
+        upr_variant_parts(o, &tau_theta, &tau_force); /* every 10th reply: made here, not every tick */
+        m.tau_theta = torque_raw(tau_theta);
+        m.tau_force = torque_raw(tau_force);
         (void)upright_torque_parts_pack(f, &m, sizeof f);
         send_protected(can, TX_TORQUE_PARTS, f);
     }
@@ -190,7 +174,11 @@ static void can_sensor(upr_link_can_t *can, const uint8_t *data)
     struct upright_sensor_t m;
     upr_sample_t s;
     (void)upright_sensor_unpack(&m, data, UPR_CAN_SENSOR_DLC);
-    memset(&s, 0, sizeof s);
+    /* every field set (not memset: newlib's is a byte loop) */
+    s.valid = false;
+    s.rx_us = 0u;
+    s.ch[2] = 0u;
+    s.ch[3] = 0u;
     s.idx = (uint32_t)m.counter; /* the E2E counter names the sample */
     s.enc = m.enc_count;
     s.ch[0] = (uint16_t)((int32_t)m.ft_sum + 32768);

@@ -6,6 +6,7 @@
  * micro:bit's flash; one unit for the link keeps one copy. */
 #include "upr_link_mav.h"
 
+#include <stddef.h>
 #include <string.h>
 
 #include "upr_app_internal.h"
@@ -90,6 +91,32 @@ MAV_COLD void ftp_request(upr_link_mav_t *mav, const mavlink_message_t *msg)
     mav_send(mav);
 }
 
+/* Little-endian stores into a frame's payload (MAVLink's byte order): on
+ * ARMv6-M, which has no unaligned access, byte by byte (a memcpy there is a
+ * call of newlib's byte loop); elsewhere one unaligned store (the cores this
+ * runs on are little-endian: upr_mav_tx_frame frames only then). */
+static void put_u32(uint8_t *p, uint32_t v)
+{
+#if defined(__ARM_ARCH_6M__)
+    p[0] = (uint8_t)v;
+    p[1] = (uint8_t)(v >> 8);
+    p[2] = (uint8_t)(v >> 16);
+    p[3] = (uint8_t)(v >> 24);
+#else
+    memcpy(p, &v, sizeof v);
+#endif
+}
+
+static void put_f32(uint8_t *p, float v)
+{
+    uint32_t b;
+    memcpy(&b, &v, sizeof b); /* constant size, aligned: a register move, not a call */
+    put_u32(p, b);
+}
+
+/* where UPR_SENSOR_SAMPLE carries its four cells (its struct is the payload, in wire order) */
+#define LOADCELL_OFFSET offsetof(mavlink_upr_sensor_sample_t, loadcell_count)
+
 /* Every sample's reply, so framed here, not by mavgen's pack (a copy into
  * its message, a CRC call a byte, another copy out): the generated struct is
  * the payload, in wire order, and upr_mav_tx_frame frames it. mavgen still
@@ -100,18 +127,26 @@ static void mav_torque(void *self)
     const upr_app_t *app = mav->app;
     const upr_app_out_t *o = &app->out;
     const uint32_t tick = app->cfg.sim_clock ? app->sim_tick : 0u;
+    float tau_theta, tau_force;
+    upr_variant_parts(o, &tau_theta, &tau_force);
 #if !MAVLINK_NEED_BYTE_SWAP
     uint8_t buf[MAVLINK_NUM_NON_PAYLOAD_BYTES + MAVLINK_MSG_ID_UPR_TORQUE_LEN];
-    mavlink_upr_torque_t t;
+    uint8_t *const p = &buf[MAVLINK_NUM_HEADER_BYTES];
     uint16_t n;
-    t.sample_idx = app->sample.idx;
-    t.tau_nm = app->motor_nm;
-    t.tau_theta_nm = o->tau_theta_nm;
-    t.tau_force_nm = o->tau_force_nm;
-    t.flags = upr_app_telemetry_flags(app);
-    t.state = (uint8_t)app->state;
-    t.tick = tick;
-    memcpy(&buf[MAVLINK_NUM_HEADER_BYTES], &t, sizeof t);
+    /* the payload in wire order (mavlink_upr_torque_t's, little-endian), each
+     * field stored where it goes: a struct copy on a Cortex-M0 is a call of
+     * newlib's memcpy, a byte loop */
+    put_u32(&p[offsetof(mavlink_upr_torque_t, sample_idx)], app->sample.idx);
+    put_f32(&p[offsetof(mavlink_upr_torque_t, tau_nm)], app->motor_nm);
+    put_f32(&p[offsetof(mavlink_upr_torque_t, tau_theta_nm)], tau_theta);
+    put_f32(&p[offsetof(mavlink_upr_torque_t, tau_force_nm)], tau_force);
+    {
+        const uint16_t flags = upr_app_telemetry_flags(app);
+        p[offsetof(mavlink_upr_torque_t, flags)] = (uint8_t)flags;
+        p[offsetof(mavlink_upr_torque_t, flags) + 1u] = (uint8_t)(flags >> 8);
+    }
+    p[offsetof(mavlink_upr_torque_t, state)] = (uint8_t)app->state;
+    put_u32(&p[offsetof(mavlink_upr_torque_t, tick)], tick);
     n = upr_mav_tx_frame(buf, &mav->tx_status, mav->sysid, mav->compid, MAVLINK_MSG_ID_UPR_TORQUE,
                          MAVLINK_MSG_ID_UPR_TORQUE_LEN, MAVLINK_MSG_ID_UPR_TORQUE_CRC);
     if (n != 0u) {
@@ -120,8 +155,8 @@ static void mav_torque(void *self)
     }
 #endif
     (void)mavlink_msg_upr_torque_pack_status(mav->sysid, mav->compid, &mav->tx_status, &mav->tx, app->sample.idx,
-                                             app->motor_nm, o->tau_theta_nm, o->tau_force_nm,
-                                             upr_app_telemetry_flags(app), (uint8_t)app->state, tick);
+                                             app->motor_nm, tau_theta, tau_force, upr_app_telemetry_flags(app),
+                                             (uint8_t)app->state, tick);
     mav_send(mav);
 }
 
@@ -165,8 +200,9 @@ static void mav_telemetry(void *self, uint32_t now)
         app->last_telemetry_us = now;
         (void)mavlink_msg_upr_telemetry_pack_status(
             mav->sysid, mav->compid, &mav->tx_status, &mav->tx, upr_elapsed(now, app->boot_us) / 1000u,
-            app->out.tau_f_ns, app->out.theta_dot_radps, app->samples_ok, r[UPR_REJ_UNKNOWN], r[UPR_REJ_LENGTH],
-            r[UPR_REJ_CRC], r[UPR_REJ_SEQ], upr_app_telemetry_flags(app), (uint8_t)app->state, (uint8_t)app->fault);
+            upr_variant_tau_f_ns(&app->out, app->cfg.period_us), upr_variant_theta_dot(&app->out), app->samples_ok,
+            r[UPR_REJ_UNKNOWN], r[UPR_REJ_LENGTH], r[UPR_REJ_CRC], r[UPR_REJ_SEQ], upr_app_telemetry_flags(app),
+            (uint8_t)app->state, (uint8_t)app->fault);
         mav_send(mav);
         mav_health(mav, now);
     }
@@ -220,7 +256,18 @@ static void on_mav_message(upr_link_mav_t *mav, const mavlink_message_t *msg)
         /* read in place by mavgen's getters (the payload is zero-filled past
          * a trimmed frame's end); every field named, so no memset */
         uint16_t ch[4];
+#if defined(__ARM_ARCH_6M__)
+        {
+            /* the cells byte by byte: mavgen's array getter is a memcpy, on ARMv6-M a call */
+            const uint8_t *pl = (const uint8_t *)_MAV_PAYLOAD(msg) + LOADCELL_OFFSET;
+            unsigned c;
+            for (c = 0u; c < 4u; c++) {
+                ch[c] = (uint16_t)(pl[2u * c] | (pl[2u * c + 1u] << 8));
+            }
+        }
+#else
         (void)mavlink_msg_upr_sensor_sample_get_loadcell_count(msg, ch);
+#endif
         {
             const upr_sample_t s = {
                 .valid = false,
@@ -233,9 +280,6 @@ static void on_mav_message(upr_link_mav_t *mav, const mavlink_message_t *msg)
                 .age_us = mavlink_msg_upr_sensor_sample_get_age_us(msg),
                 .rx_us = 0u,
                 .link = UPR_LINK_MAV,
-                .theta_rad = 0.0f,
-                .f_toe_n = 0.0f,
-                .f_heel_n = 0.0f,
             };
             upr_app_on_sample(app, &s);
         }

@@ -117,6 +117,19 @@ static size_t frame_total(const uint8_t *p, size_t n, bool *bad)
  * loop back into a call to them): here moves of eight, four, two and one
  * bytes, each a constant-size memcpy, which is a load and a store on a
  * Cortex-M4. n is at most 255. */
+#if defined(__ARM_ARCH_6M__) && defined(__GNUC__) && !defined(__clang__)
+/* ARMv6-M has no unaligned access, so a constant-size memcpy there is a call
+ * of the byte loop: a byte loop of its own, which GCC must not turn back
+ * into that call */
+__attribute__((optimize("no-tree-loop-distribute-patterns"))) static void copy_bytes(uint8_t *dst, const uint8_t *src,
+                                                                                     size_t n)
+{
+    size_t i;
+    for (i = 0u; i < n; i++) {
+        dst[i] = src[i];
+    }
+}
+#else
 static void copy_bytes(uint8_t *dst, const uint8_t *src, size_t n)
 {
     size_t i = 0u;
@@ -135,6 +148,7 @@ static void copy_bytes(uint8_t *dst, const uint8_t *src, size_t n)
         dst[i] = src[i];
     }
 }
+#endif
 
 static void zero_bytes(uint8_t *dst, size_t n)
 {

@@ -165,6 +165,9 @@ bool upr_params_apply(upr_app_t *app, const float *p, char why[UPR_WHY_LEN])
             app->e2e_rx[k].max_delta = app->e2e_max_delta;
         }
     }
+    /* what the hot path reads, as integers: it converts no float parameter */
+    app->wdg_us = (uint32_t)p[UPR_P_WDG_MS] * 1000u;
+    app->age_limit_us = ((uint32_t)p[UPR_P_MAX_AGE] + 1u) * app->cfg.period_us;
     return true;
 }
 

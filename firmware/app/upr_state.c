@@ -217,8 +217,7 @@ static void control_step(upr_app_t *app, uint32_t now)
     upr_app_out_t *o = &app->out;
     const upr_sample_t *s = &app->sample;
     const uint32_t age_us = upr_elapsed(now, s->rx_us) + s->age_us;
-    const uint32_t age_ticks =
-        app->cfg.lockstep ? (uint32_t)s->age_us / app->cfg.period_us : age_us / app->cfg.period_us;
+    const uint32_t age_ticks = upr_div_small(app->cfg.lockstep ? (uint32_t)s->age_us : age_us, app->cfg.period_us);
     if (app->stepped) {
         /* the dt guard: the library integrates with a fixed period; count the
          * steps that came late, and fault on a gap the watchdog would */
@@ -229,7 +228,7 @@ static void control_step(upr_app_t *app, uint32_t now)
         if (gap > app->cfg.period_us + app->cfg.period_us / 2u) {
             app->health.overruns++;
         }
-        if (app->state == UPR_STATE_ACTIVE && gap > (uint32_t)app->param[UPR_P_WDG_MS] * 1000u) {
+        if (app->state == UPR_STATE_ACTIVE && gap > app->wdg_us) {
             upr_app_set_state(app, UPR_STATE_FAULT, UPR_FAULT_LOOP);
         }
     }
@@ -241,9 +240,13 @@ static void control_step(upr_app_t *app, uint32_t now)
     o->tau_f_ns = 0.0f;
     o->theta_dot_radps = 0.0f;
     o->flags = 0u;
+    o->tau_theta_q = 0;
+    o->tau_force_q = 0;
+    o->tau_f_sum = 0;
+    o->theta_dot_q = 0;
     if (app->state == UPR_STATE_ACTIVE) {
         {
-            const upr_variant_scale_t sc = { app->enc_cpr, app->lc_zero, app->cfg.period_us };
+            const upr_variant_scale_t sc = upr_app_scale(app);
             upr_variant_step(&app->var, s, &sc, age_ticks, o);
         }
         if (o->flags & UPR_FLAG_FALL) {
@@ -257,13 +260,11 @@ static void control_step(upr_app_t *app, uint32_t now)
     }
 }
 
-static void decode_sample(upr_app_t *app, upr_sample_t *s)
+upr_variant_scale_t upr_app_scale(const upr_app_t *app)
 {
-    const float npc = app->param[UPR_P_LC_NPC];
-    const int32_t zero = app->lc_zero;
-    s->theta_rad = (float)s->enc * app->rad_per_count;
-    s->f_toe_n = (float)(s->sum_toe - 2 * zero) * npc;
-    s->f_heel_n = (float)(s->sum_heel - 2 * zero) * npc;
+    const upr_variant_scale_t sc = { app->enc_cpr, app->lc_zero, app->cfg.period_us, app->rad_per_count,
+                                     app->param[UPR_P_LC_NPC] };
+    return sc;
 }
 
 /* Samples lost before this one (by index: deterministic on any clock; CAN's
@@ -287,13 +288,14 @@ static void note_gap(upr_app_t *app, const upr_sample_t *s)
 void upr_app_on_sample(upr_app_t *app, const upr_sample_t *s)
 {
     const uint32_t now = upr_app_now_us(app);
-    const uint32_t periods = app->sample.valid ? upr_elapsed(now, app->last_sample_us) / app->cfg.period_us : 1u;
+    const uint32_t periods =
+        app->sample.valid ? upr_div_small(upr_elapsed(now, app->last_sample_us), app->cfg.period_us) : 1u;
     const uint8_t was_stuck = app->guard.stuck.mask | app->cells.mask;
     app->heard[s->link] = true;
     /* stale by its own age stamp (the sensor's latency before the frame was
      * sent): rejected and counted, and it feeds nothing, the watchdog least.
      * The library's test, floor(age / period) > MAX_AGE, without a division. */
-    if (s->age_us >= ((uint32_t)app->param[UPR_P_MAX_AGE] + 1u) * app->cfg.period_us) {
+    if (s->age_us >= app->age_limit_us) {
         app->health.rej_age++;
         return;
     }
@@ -312,7 +314,6 @@ void upr_app_on_sample(upr_app_t *app, const upr_sample_t *s)
     app->sample = *s;
     app->sample.valid = true;
     app->sample.rx_us = now;
-    decode_sample(app, &app->sample);
     app->samples_ok++;
     app->last_sample_us = now;
     app->health.last_valid_us = now;
@@ -372,8 +373,7 @@ void upr_app_init(upr_app_t *app, const upr_app_cfg_t *cfg)
 void upr_app_poll(upr_app_t *app)
 {
     const uint32_t now = upr_app_now_us(app);
-    const uint32_t wdg_us = (uint32_t)app->param[UPR_P_WDG_MS] * 1000u;
-    if (app->state == UPR_STATE_ACTIVE && upr_elapsed(now, app->last_sample_us) > wdg_us) {
+    if (app->state == UPR_STATE_ACTIVE && upr_elapsed(now, app->last_sample_us) > app->wdg_us) {
         upr_app_set_state(app, UPR_STATE_FAULT, UPR_FAULT_WATCHDOG);
         memset(&app->out, 0, sizeof app->out);
     }

@@ -1,6 +1,7 @@
 /* Upright firmware: the controller variant's adapter; see upr_variant.h.
  * The one place where the app's code differs between the variants. */
 #include "upr_app_internal.h"
+#include "upr_num.h"
 
 #define TWO_PI_D 6.283185307179586
 
@@ -25,10 +26,10 @@ void upr_variant_step(upr_variant_t *v, const upr_sample_t *s, const upr_variant
 {
     upr_input_f32_t in;
     upr_output_f32_t r;
-    (void)sc;
-    in.theta_rad = s->theta_rad;
-    in.f_toe_n = s->f_toe_n;
-    in.f_heel_n = s->f_heel_n;
+    const upr_sample_si_t si = upr_sample_decode(s, sc);
+    in.theta_rad = si.theta_rad;
+    in.f_toe_n = si.f_toe_n;
+    in.f_heel_n = si.f_heel_n;
     in.age_ticks = age_ticks;
     r = upr_controller_step_f32(&v->ctl, &in);
     o->tau_nm = r.tau_nm;
@@ -37,6 +38,23 @@ void upr_variant_step(upr_variant_t *v, const upr_sample_t *s, const upr_variant
     o->tau_f_ns = r.tau_f_ns;
     o->theta_dot_radps = r.theta_dot_radps;
     o->flags = r.flags;
+}
+
+float upr_variant_tau_f_ns(const upr_app_out_t *o, uint32_t period_us)
+{
+    (void)period_us;
+    return o->tau_f_ns;
+}
+
+void upr_variant_parts(const upr_app_out_t *o, float *tau_theta_nm, float *tau_force_nm)
+{
+    *tau_theta_nm = o->tau_theta_nm;
+    *tau_force_nm = o->tau_force_nm;
+}
+
+float upr_variant_theta_dot(const upr_app_out_t *o)
+{
+    return o->theta_dot_radps;
 }
 
 void upr_variant_reset(upr_variant_t *v)
@@ -95,12 +113,34 @@ void upr_variant_step(upr_variant_t *v, const upr_sample_t *s, const upr_variant
     in.f_heel_n = upr_rshift_round_sat_inline((int64_t)(s->sum_heel - 2 * zero) * v->npc_q26, 16u);
     in.age_ticks = age_ticks;
     r = upr_controller_step_q(&v->ctl, &in);
+#ifdef UPR_NEGATIVE_FLOAT_IN_HOT_PATH
+    /* the cross tier's negative control: a float operation put back into the hot path */
     o->tau_nm = (float)r.tau_nm / 65536.0f;
-    o->tau_theta_nm = (float)r.tau_theta_nm / 65536.0f;
-    o->tau_force_nm = (float)r.tau_force_nm / 65536.0f;
-    o->tau_f_ns = (float)r.tau_f_sum * ((float)sc->period_us * 1e-6f / 1024.0f);
-    o->theta_dot_radps = (float)r.theta_dot_radps / 8388608.0f;
+#else
+    o->tau_nm = upr_num_f32_from_q(r.tau_nm, 16u); /* the library's Q16.16 N m */
+#endif
+    o->tau_theta_q = r.tau_theta_nm; /* kept in Q: floats only when a frame carries them */
+    o->tau_force_q = r.tau_force_nm;
+    o->tau_f_sum = r.tau_f_sum;
+    o->theta_dot_q = r.theta_dot_radps;
     o->flags = r.flags;
+}
+
+void upr_variant_parts(const upr_app_out_t *o, float *tau_theta_nm, float *tau_force_nm)
+{
+    *tau_theta_nm = upr_num_f32_from_q(o->tau_theta_q, 16u); /* the library's Q16.16 N m */
+    *tau_force_nm = upr_num_f32_from_q(o->tau_force_q, 16u);
+}
+
+float upr_variant_theta_dot(const upr_app_out_t *o)
+{
+    return upr_num_f32_from_q(o->theta_dot_q, 23u); /* Q8.23 rad/s */
+}
+
+float upr_variant_tau_f_ns(const upr_app_out_t *o, uint32_t period_us)
+{
+    /* the integral's units: one count is period / 1024 N s (the cold path: telemetry) */
+    return (float)o->tau_f_sum * ((float)period_us * 1e-6f / 1024.0f);
 }
 
 void upr_variant_reset(upr_variant_t *v)

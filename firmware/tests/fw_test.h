@@ -16,6 +16,7 @@
 #include "upr_node.h"
 #include "upr_can_meta.h"
 #include "upright.h"
+#include "upr_app_internal.h" /* upr_variant_theta_dot */
 
 #define CPR  102400
 #define PI_D 3.14159265358979323846
@@ -89,6 +90,9 @@ void test_param_set_refused_while_active(void **s);
 void test_saturated_torque_never_exceeds_the_configured_limit(void **s);
 void test_gain_check_can_be_turned_off_loudly(void **s);
 void test_param_push_is_checked_whole(void **s);
+/* num */
+void test_f32_from_q_equals_the_float_conversion(void **s);
+void test_round_scaled_is_the_exact_rounding(void **s);
 /* mav */
 void test_mav_sample_gets_one_torque_reply(void **s);
 void test_mav_rejects(void **s);

@@ -457,11 +457,11 @@ void test_lost_samples_are_a_gap_not_a_rate_kick(void **s)
             can_command(UPR_CMD_ARM);
         }
         if (k == 39) {
-            before = node.app.out.theta_dot_radps;
+            before = upr_variant_theta_dot(&node.app.out);
         }
         if (k == 49) {
             /* the rate over the gap is the true 0.1 rad/s, not ten times it */
-            assert_true(fabsf(node.app.out.theta_dot_radps - before) < 0.02f);
+            assert_true(fabsf(upr_variant_theta_dot(&node.app.out) - before) < 0.02f);
         }
     }
     assert_int_equal(node.app.state, UPR_STATE_ACTIVE);

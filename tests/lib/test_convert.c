@@ -5,14 +5,12 @@
 #include <string.h>
 
 #include "suites.h"
+#include "../support/xorshift.h"
 
 static uint32_t rng_state = 12345u;
 static uint32_t rng(void)
 {
-    rng_state ^= rng_state << 13;
-    rng_state ^= rng_state >> 17;
-    rng_state ^= rng_state << 5;
-    return rng_state;
+    return upr_test_xorshift32(&rng_state);
 }
 
 /* a float of about 2^-8..2^e, either sign */

@@ -27,6 +27,7 @@ GEN = ROOT / "build" / "gen"
 
 LAYERS = {
     "upr_fmt": "util",
+    "upr_num": "util",
     "upr_e2e": "util",
     "upr_guard": "util",
     "upr_mav_frame": "link",

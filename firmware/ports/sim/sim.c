@@ -198,7 +198,7 @@ size_t upr_sim_serial_exchange(upr_sim_t *sim, const uint8_t *in, size_t len, ui
 
 size_t upr_sim_can_exchange(upr_sim_t *sim, const upr_sim_frame_t *in, size_t count, upr_sim_frame_t *out, size_t max)
 {
-    size_t i, n;
+    size_t i, n, rest;
     g_cur = sim;
     for (i = 0; i < count; i++) {
         const uint8_t dlc = in[i].dlc <= 8u ? in[i].dlc : 8u;
@@ -208,10 +208,11 @@ size_t upr_sim_can_exchange(upr_sim_t *sim, const upr_sim_frame_t *in, size_t co
     upr_app_poll(&sim->node.app);
     n = sim->can_len < max ? sim->can_len : max;
     memcpy(out, sim->can, n * sizeof *out);
-    if (n < sim->can_len) {
-        memmove(sim->can, sim->can + n, (sim->can_len - n) * sizeof *out);
+    rest = sim->can_len - n; /* kept for the next call */
+    if (rest > 0u) {
+        memmove(sim->can, sim->can + n, rest * sizeof *out);
     }
-    sim->can_len -= n;
+    sim->can_len = rest;
     return n;
 }
 

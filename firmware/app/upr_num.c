@@ -1,0 +1,89 @@
+/* Upright firmware: numbers between the fixed-point variant and the float
+ * wire formats, by integer operations alone; see upr_num.h. */
+#include "upr_num.h"
+
+#include <string.h>
+
+float upr_num_f32_from_q(int32_t q, unsigned frac)
+{
+    uint32_t mag, bits;
+    unsigned p = 0u;
+    float f;
+    if (q == 0) {
+        return 0.0f;
+    }
+    mag = q < 0 ? 0u - (uint32_t)q : (uint32_t)q;
+    /* p: the top bit's place: one CLZ where the core has it, else by halving
+     * the range (ARMv6-M has none, and libgcc's __clzsi2 is a call) */
+#if defined(__ARM_FEATURE_CLZ) || defined(__x86_64__) || defined(__aarch64__)
+    p = 31u - (unsigned)__builtin_clz(mag);
+#else
+    if (mag >> 16) {
+        p += 16u;
+    }
+    if (mag >> (p + 8u)) {
+        p += 8u;
+    }
+    if (mag >> (p + 4u)) {
+        p += 4u;
+    }
+    if (mag >> (p + 2u)) {
+        p += 2u;
+    }
+    if (mag >> (p + 1u)) {
+        p += 1u;
+    }
+#endif
+    if (p > 23u) {
+        /* p <= 31: 1..8 bits go, rounded to nearest, ties to even */
+        const unsigned sh = p - 23u;
+        const uint32_t low = mag & ((1u << sh) - 1u);
+        const uint32_t half = 1u << (sh - 1u);
+        uint32_t m = mag >> sh;
+        if (low > half || (low == half && (m & 1u))) {
+            m++;
+            if (m == 0x01000000u) { /* rounded up to the next power of two */
+                m = 0x00800000u;
+                p++;
+            }
+        }
+        mag = m;
+    } else {
+        mag <<= 23u - p;
+    }
+    bits = (q < 0 ? 0x80000000u : 0u) | ((uint32_t)(p + 127u - frac) << 23) | (mag & 0x007FFFFFu);
+    memcpy(&f, &bits, sizeof f);
+    return f;
+}
+
+int32_t upr_num_round_scaled(float x, uint32_t k, int32_t lo, int32_t hi)
+{
+    uint32_t bits, e;
+    uint64_t prod;
+    int64_t v;
+    memcpy(&bits, &x, sizeof bits);
+    e = (bits >> 23) & 0xFFu;
+    if (e == 0xFFu) {
+        return (bits & 0x007FFFFFu) != 0u ? 0 : (bits >> 31) ? lo : hi; /* NaN; +-inf */
+    }
+    if (e < 96u) {
+        return 0; /* |x| < 2^-31, zero and subnormals too: |x k| < 2^-11, 0 */
+    }
+    if (e > 150u + 20u) {
+        return (bits >> 31) ? lo : hi; /* |x| >= 2^21: |x k| beyond any int32 rail with k >= 2^11 */
+    }
+    /* |x| = m 2^(e - 150), m of 24 bits, so |x| k = m k 2^(e - 150), m k < 2^44 */
+    prod = (uint64_t)((bits & 0x007FFFFFu) | 0x00800000u) * (uint64_t)k;
+    if (e >= 150u) {
+        const unsigned up = e - 150u;
+        prod = (prod >> (63u - up)) != 0u ? UINT64_MAX >> 1 : prod << up; /* saturated below */
+    } else {
+        const unsigned sh = 150u - e;
+        prod = (prod + ((uint64_t)1 << (sh - 1u))) >> sh; /* half away from zero; sh in 1..54 */
+    }
+    if (prod > (uint64_t)INT32_MAX + 1u) {
+        prod = (uint64_t)INT32_MAX + 1u;
+    }
+    v = (bits >> 31) ? -(int64_t)prod : (int64_t)prod;
+    return v > hi ? hi : v < lo ? lo : (int32_t)v;
+}
