@@ -96,7 +96,8 @@ install:
 # ---------------------------------------------------------------- firmware tests
 FW_TEST_SRC := $(wildcard firmware/tests/test_fw*.c) firmware/tests/fw_test.c firmware/tests/test_support_fake_hal.c
 define fw_test
-$(BUILD)/$(1)/test_fw$(3): $(FW_TEST_SRC) $(wildcard firmware/tests/*.h tests/support/*.h) $(FW_APP_SRC) $(FW_APP_HDR) $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
+$(BUILD)/$(1)/test_fw$(3): $(FW_TEST_SRC) $(wildcard firmware/tests/*.h tests/support/*.h) $(FW_APP_SRC) $(FW_APP_HDR) \
+  $(LIB_SRC) $(LIB_HDR) $(GEN)/stamp
 	@mkdir -p $$(@D)
 	$(CC) -std=c99 -Wall -Wextra -Werror -Wno-address-of-packed-member -O1 -g $(2) $(FW_INC) -Ifirmware/tests -o $$@ \
 	  $(FW_TEST_SRC) $(FW_APP_SRC) $(LIB_SRC) $(GEN)/can/upright.c -lcmocka -lm
