@@ -6,8 +6,9 @@ demo: $(HIL_DEPS)
 # The full reproduction (about 10 minutes on 2 cores); make test runs the quick one
 # and the negative controls (tests/hil/test_reproduce.py).
 REPRO_OUT ?= docs/reproduction
-reproduce: $(VENV)/.requirements.stamp lib
-	$(PY) -m upright reproduce --out $(REPRO_OUT)
+REPRO_ARGS ?=
+reproduce: $(VENV)/.requirements.stamp lib fw-sim
+	$(PY) -m upright reproduce --out $(REPRO_OUT) $(REPRO_ARGS)
 
 # Long runs, on demand (make test runs a quick version of each).
 SOAK_S ?= 3600
@@ -17,10 +18,11 @@ soak: $(HIL_DEPS)
 	$(PY) tools/record_results.py --command "make soak SOAK_S=$(SOAK_S) SOAK_SEED=$(SOAK_SEED)" soak out/soak
 
 # Seeded Monte Carlo: the declared robustness envelope (docs/reliability.md, "Sweeps and soak"). The
-# controller keeps the nominal robot as its model; the rig's robot varies around it. Both
-# sweeps take the in-process fast path (dut.link = direct): thousands of runs, and the codec
-# is the default placement's and the link tiers' to exercise.
-SWEEP_ENVELOPE := --set dut.link=direct --set controller.model.body_mass_kg=0.62 --set controller.model.body_com_m=0.275 \
+# controller keeps the nominal robot as its model; the rig's robot varies around it. The
+# sweeps take the bare library (dut.link = direct) by default, the control law alone;
+# SWEEP_LINK=mavlink runs them on the firmware in-process, the node every board runs.
+SWEEP_LINK ?= direct
+SWEEP_ENVELOPE := --set dut.link=$(SWEEP_LINK) --set controller.model.body_mass_kg=0.62 --set controller.model.body_com_m=0.275 \
   --set controller.model.body_inertia_kgm2=0.052 --set controller.model.foot_mass_kg=0.49 \
   --vary robot.body_mass_kg=+-5% --vary robot.body_com_m=+-3% --vary robot.body_inertia_kgm2=0.055:0.062 \
   --vary robot.foot_mass_kg=+-20% --vary robot.loadcell.gain_error=+-0.02 --vary robot.loadcell.noise_n=0.005:0.02 \
@@ -31,12 +33,13 @@ SWEEP_JOBS ?= 2
 SWEEP_SEED ?= 1
 # The envelope's edge: the same with body mass +-10 %, beyond what it declares.
 SWEEP_WIDE := $(subst robot.body_mass_kg=+-5%,robot.body_mass_kg=+-10%,$(SWEEP_ENVELOPE))
-SWEEP_NOMINAL := --set dut.link=direct --set scenario.duration_s=12.0 --vary robot.loadcell.noise_n=0.005:0.02 \
+SWEEP_NOMINAL := --set dut.link=$(SWEEP_LINK) --set scenario.duration_s=12.0 --vary robot.loadcell.noise_n=0.005:0.02 \
   --vary robot.encoder.noise_rad=0:0.0002
 # each sweep is recorded whatever it found (the docs show what was measured), then fails the target if it failed
 sweep_one = $(PY) -m upright sweep --config $(SWEEP_CONFIG_$(1)) --runs $(SWEEP_N_$(1)) --seed $(SWEEP_SEED) --jobs $(SWEEP_JOBS) \
   $(SWEEP_ARGS_$(1)) --out out/sweep_$(1); \
-  r=$$?; $(PY) tools/record_results.py --command "make sweep SWEEP_SEED=$(SWEEP_SEED)" sweep $(1) out/sweep_$(1) && [ $$r -eq 0 ]
+  r=$$?; $(PY) tools/record_results.py --command "make sweep SWEEP_SEED=$(SWEEP_SEED) SWEEP_LINK=$(SWEEP_LINK)" \
+  sweep $(1) out/sweep_$(1) && [ $$r -eq 0 ]
 # make sweep SWEEPS=wide_mass: one of them; the edge is beyond the envelope by design, so its
 # failures are recorded, not a failure of the target
 SWEEPS ?= envelope wide_mass false_falls

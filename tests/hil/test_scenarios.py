@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pytest
 
 from upright.hil import record, runner
@@ -18,11 +19,25 @@ def test_the_shipped_set_covers_the_paper():
         assert name in SCENARIOS
 
 
+# Over CAN the flags and the state come with STATUS, by the node's own clock, and the
+# parts with every 10th reply, counted since the node booted (an external node has
+# served earlier sessions): the columns a lockstep CAN run decides alone are these
+CAN_IDENTICAL = tuple(c for c in runner.Trace.cols if c not in ("flags", "state", "tau_theta_nm", "tau_force_nm"))
+
+
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_scenario(name, link, tmp_path):
     sc = scn.load(name, overrides(link))
-    s = runner.run(sc, tmp_path, progress=False)
+    ref: dict = {}
+    s = runner.run(sc, tmp_path, progress=False, arrays=ref)
     assert s["as_expected"], s
+    if link in CAN_LINKS:
+        # the firmware in-process over CAN in memory runs the same node: the same trace
+        got: dict = {}
+        o = {"dut.kind": "inproc", "dut.link": "can", "controller.variant": sc.controller.variant}
+        runner.run(scn.load(name, o), tmp_path / "inproc", progress=False, figure=False, mcap=False, arrays=got)
+        bad = [c for c in CAN_IDENTICAL if not np.array_equal(ref[c], got[c], equal_nan=True)]
+        assert len(got["t_s"]) == len(ref["t_s"]) and bad == [], bad
     f = s["frames"]  # in-process too: the default placement's frames cross an in-memory MAVLink link
     assert f["sent"] > 0 and f["received"] >= s["ticks"]  # a reply per sample, plus status
     assert f["rejected"] == 0 and f["lost"] == 0

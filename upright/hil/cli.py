@@ -3,7 +3,7 @@
 upright run --config FILE.toml --out DIR [--set KEY=VALUE ...]
 upright scenarios
 upright report DIR
-upright reproduce [--out DIR] [--quick] [--jobs N] [--defect KIND] [--only ID ...]
+upright reproduce [--out DIR] [--quick] [--jobs N] [--defect KIND | --firmware] [--only ID ...]
 upright tune --config FILE.toml [--margin M] [--step RAD] [--write OUT.toml] [--no-verify]
 upright export DIR   (run.mcap from a run directory recorded without it)
 """
@@ -177,6 +177,11 @@ def main(argv: list[str] | None = None) -> int:
         choices=["none", "zero_torque", "flip_kf", "frozen_integrator"],
         help="a negative control: run every claim with a broken controller",
     )
+    rp.add_argument(
+        "--firmware",
+        action="store_true",
+        help="run every simulation on the firmware in-process (the node every board runs), not the bare library",
+    )
     rp.add_argument("--only", nargs="+", metavar="ID", help="only these claims (their numbers)")
     tu = sub.add_parser(
         "tune", help="gains for the loop as it runs (discrete check), with Theorem 1 margins, verified on the rig"
@@ -245,7 +250,15 @@ def main(argv: list[str] | None = None) -> int:
         if a.jobs is not None and a.jobs < 1:
             print("upright reproduce: --jobs must be >= 1", file=sys.stderr)
             return 2
-        rs = reproduce.run_claims(Path(a.out), quick=a.quick, jobs=a.jobs, defect=a.defect, only=a.only)
+        if a.firmware and a.defect != "none":
+            print(
+                "upright reproduce: --defect builds a broken controller on the bare library: not with --firmware",
+                file=sys.stderr,
+            )
+            return 2
+        rs = reproduce.run_claims(
+            Path(a.out), quick=a.quick, jobs=a.jobs, defect=a.defect, only=a.only, firmware=a.firmware
+        )
         for c in rs["claims"]:
             print(f"claim {c['id']:>2}  {'passed' if c['passed'] else 'FAILED'}  {c['title']}")
             for k in c["checks"]:

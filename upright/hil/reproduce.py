@@ -2,10 +2,12 @@
 criteria that could fail, and a report (report.md, a figure per claim,
 results.json).
 
-  upright reproduce [--out DIR] [--quick] [--jobs N] [--defect KIND] [--only ID ...]
+  upright reproduce [--out DIR] [--quick] [--jobs N] [--defect KIND | --firmware] [--only ID ...]
 
 The runs are in-process (the C library through its binding, on the Box2D
-rig, lockstep), spread over a local process pool. --defect replaces the
+rig, lockstep), spread over a local process pool; --firmware runs each on
+the firmware in-process instead (the node every board runs, over its
+MAVLink link in memory). --defect replaces the
 controller under test by a broken one (zero_torque, flip_kf,
 frozen_integrator): a negative control, which must fail the claims that
 list it (upright/hil/claims/, one module a claim). The exit status is 0 when every claim passes
@@ -31,8 +33,8 @@ from . import runner
 log = logging.getLogger("upright.reproduce")
 
 
-def _execute(spec: C.RunSpec, run_dir: str, defect: str) -> C.RunOut:
-    sc = C.scenario_of(spec, defect)
+def _execute(spec: C.RunSpec, run_dir: str, defect: str, firmware: bool = False) -> C.RunOut:
+    sc = C.scenario_of(spec, defect, firmware)
     arrays: dict[str, Any] = {}
     d = Path(run_dir) / spec.key
     summary = runner.run(sc, d, progress=False, figure=False, arrays=arrays, mcap=False)  # a study, in temporary dirs
@@ -46,7 +48,10 @@ def run_claims(
     defect: str = "none",
     only: list[Any] | None = None,
     progress: bool = True,
+    firmware: bool = False,
 ) -> dict[str, Any]:
+    if firmware and defect != "none":
+        raise ValueError("a broken controller is built on the bare library: --defect excludes --firmware")
     out.mkdir(parents=True, exist_ok=True)
     run_dir = out / "runs"
     if run_dir.exists():
@@ -61,7 +66,9 @@ def run_claims(
     results: dict[str, Any] = {c.id: {} for c in selected}
     bar = _progress(len(specs), progress)
     with ProcessPoolExecutor(max_workers=jobs) as ex:
-        futs = {ex.submit(_execute, s, str(run_dir / f"claim{cid}"), defect): (cid, s.key) for cid, s in specs}
+        futs = {
+            ex.submit(_execute, s, str(run_dir / f"claim{cid}"), defect, firmware): (cid, s.key) for cid, s in specs
+        }
         for f in as_completed(futs):
             cid, key = futs[f]
             results[cid][key] = f.result()
@@ -76,6 +83,7 @@ def run_claims(
     summary = {
         "quick": quick,
         "defect": defect,
+        "placement": "firmware-inproc" if firmware else "library",
         "jobs": jobs,
         "runs": len(specs),
         "wall_s": wall,

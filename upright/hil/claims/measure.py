@@ -14,12 +14,19 @@ from .base import Check, RunOut, RunSpec
 
 
 # ---------------------------------------------------------------- helpers
-def scenario_of(spec: RunSpec, defect: str = "none") -> scn.Scenario:
+def scenario_of(spec: RunSpec, defect: str = "none", firmware: bool = False) -> scn.Scenario:
+    """The scenario of one run of a claim: the bare library by default (the
+    reproduction studies the control law, in hundreds of simulations), or
+    with firmware=True the firmware in-process over its MAVLink link, the
+    node that every board runs (`upright reproduce --firmware`). A broken
+    controller (defect) is built on the bare library only."""
+    if firmware and defect != "none":
+        raise ValueError("a broken controller is built on the bare library: --defect excludes --firmware")
     ov = dict(spec.overrides)
     ov["dut.kind"] = "inproc"
-    # the fast path: the reproduction runs hundreds of simulations, and the codecs it would
-    # exercise are the default placement's and every link tier's job (make bench: loops)
-    ov.setdefault("dut.link", "direct")
+    # a run that is itself a broken controller (a claim's own control) stays on the library
+    on_library = not firmware or ov.get("dut.defect", "none") != "none"
+    ov.setdefault("dut.link", "direct" if on_library else "mavlink")
     # the claims study the control law on the rig, gains outside Theorem 1 and the discrete
     # check among them; refusing gains is the firmware's policy, tested where it is applied
     ov.setdefault("controller.gain_check", False)
