@@ -189,8 +189,8 @@ MUTANTS = [
     ),
     (
         "firmware/app/upr_num.c",
-        "        if (low > half || (low == half && (m & 1u))) {",
-        "        if (low >= half) {",
+        "    if (low > 0x80u || (low == 0x80u && (m & 1u) != 0u)) {",
+        "    if (low >= 0x80u) {",
         "test_f32_from_q_equals_the_float_conversion",
         "torques to float32 with ties away from even, not to even as the conversion",
     ),
@@ -347,7 +347,7 @@ def main() -> int:
             "-lm",
         ]
 
-    return mutants.run("fw-mutants", MUTANTS, ("firmware", "lib"), build)
+    return mutants.run("fw-mutants", MUTANTS, ("firmware", "lib", "tests/support"), build)
 
 
 if __name__ == "__main__":

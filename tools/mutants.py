@@ -45,7 +45,7 @@ def run(tag: str, mutants: Sequence[Mutant], copy: Sequence[str], build: Callabl
                 print(f"{tag}: {rel}: the text to mutate for '{what}' is not there once: update the mutant")
                 return 2
             src.write_text(text.replace(old, new))
-            exe = work / "tests"
+            exe = work / "mutant_tests"
             b = subprocess.run(build(work, exe), capture_output=True, text=True)
             if b.returncode != 0:
                 print(f"{tag}: the mutant '{what}' does not build:\n{b.stderr[-2000:]}")

@@ -6,52 +6,53 @@
 
 float upr_num_f32_from_q(int32_t q, unsigned frac)
 {
-    uint32_t mag, bits;
-    unsigned p = 0u;
+    uint32_t mag, m, low, bits;
+    unsigned e = 31u; /* the top bit's place once mag is normalised to bit 31 */
     float f;
     if (q == 0) {
         return 0.0f;
     }
     mag = q < 0 ? 0u - (uint32_t)q : (uint32_t)q;
-    /* p: the top bit's place: one CLZ where the core has it, else by halving
-     * the range (ARMv6-M has none, and libgcc's __clzsi2 is a call) */
 #if defined(__ARM_FEATURE_CLZ) || defined(__x86_64__) || defined(__aarch64__)
-    p = 31u - (unsigned)__builtin_clz(mag);
+    {
+        const unsigned z = (unsigned)__builtin_clz(mag); /* one instruction where the core has it */
+        mag <<= z;
+        e -= z;
+    }
 #else
-    if (mag >> 16) {
-        p += 16u;
+    /* by halving the range: ARMv6-M has no CLZ, and libgcc's __clzsi2 is a call */
+    if ((mag >> 16) == 0u) {
+        mag <<= 16;
+        e -= 16u;
     }
-    if (mag >> (p + 8u)) {
-        p += 8u;
+    if ((mag >> 24) == 0u) {
+        mag <<= 8;
+        e -= 8u;
     }
-    if (mag >> (p + 4u)) {
-        p += 4u;
+    if ((mag >> 28) == 0u) {
+        mag <<= 4;
+        e -= 4u;
     }
-    if (mag >> (p + 2u)) {
-        p += 2u;
+    if ((mag >> 30) == 0u) {
+        mag <<= 2;
+        e -= 2u;
     }
-    if (mag >> (p + 1u)) {
-        p += 1u;
+    if ((mag >> 31) == 0u) {
+        mag <<= 1;
+        e -= 1u;
     }
 #endif
-    if (p > 23u) {
-        /* p <= 31: 1..8 bits go, rounded to nearest, ties to even */
-        const unsigned sh = p - 23u;
-        const uint32_t low = mag & ((1u << sh) - 1u);
-        const uint32_t half = 1u << (sh - 1u);
-        uint32_t m = mag >> sh;
-        if (low > half || (low == half && (m & 1u))) {
-            m++;
-            if (m == 0x01000000u) { /* rounded up to the next power of two */
-                m = 0x00800000u;
-                p++;
-            }
+    /* 24 bits stay, 8 go: to nearest, ties to even (below 2^24 the 8 are zero) */
+    m = mag >> 8;
+    low = mag & 0xFFu;
+    if (low > 0x80u || (low == 0x80u && (m & 1u) != 0u)) {
+        m++;
+        if (m == 0x01000000u) { /* rounded up to the next power of two */
+            m = 0x00800000u;
+            e++;
         }
-        mag = m;
-    } else {
-        mag <<= 23u - p;
     }
-    bits = (q < 0 ? 0x80000000u : 0u) | ((uint32_t)(p + 127u - frac) << 23) | (mag & 0x007FFFFFu);
+    bits = (q < 0 ? 0x80000000u : 0u) | ((uint32_t)(e + 127u - frac) << 23) | (m & 0x007FFFFFu);
     memcpy(&f, &bits, sizeof f);
     return f;
 }

@@ -56,10 +56,10 @@ def test_the_claims_run_on_the_firmware(tmp_path):
     in-process (each simulation through the node's MAVLink link, its state
     machine and checks), here two of them quick; a broken controller is the
     bare library's, so --defect excludes it."""
-    s = reproduce.run_claims(tmp_path, quick=True, only=[1, 3], progress=False, firmware=True)
-    assert s["placement"] == "firmware-inproc"
+    s = reproduce.run_claims(tmp_path, quick=True, only=["1", "3"], progress=False, firmware=True)
+    assert s["placement"] == "firmware-inproc" and len(s["claims"]) == 2
     assert all(c["passed"] for c in s["claims"]), [(c["id"], c["checks"]) for c in s["claims"] if not c["passed"]]
     runs = [json.loads(p.read_text()) for p in (tmp_path / "runs").rglob("summary.json")]
     assert runs and all(r["placement"] == "firmware-inproc" and r["frames"]["received"] >= r["ticks"] for r in runs)
     with pytest.raises(ValueError, match="bare library"):
-        reproduce.run_claims(tmp_path / "x", quick=True, only=[1], progress=False, firmware=True, defect="zero_torque")
+        reproduce.run_claims(tmp_path / "x", quick=True, only=["1"], progress=False, firmware=True, defect="zero_torque")
