@@ -27,6 +27,8 @@ def scenario_of(spec: RunSpec, defect: str = "none", firmware: bool = False) -> 
     # a run that is itself a broken controller (a claim's own control) stays on the library
     on_library = not firmware or ov.get("dut.defect", "none") != "none"
     ov.setdefault("dut.link", "direct" if on_library else "mavlink")
+    # a study's record is its summary and trace (in temporary directories): no bus log
+    ov.setdefault("transport.log", "none")
     # the claims study the control law on the rig, gains outside Theorem 1 and the discrete
     # check among them; refusing gains is the firmware's policy, tested where it is applied
     ov.setdefault("controller.gain_check", False)
