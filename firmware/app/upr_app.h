@@ -47,7 +47,8 @@
  * applied.
  *
  * Units (firmware/app), in layers that only call downward: upr_fmt.c
- * text without printf, upr_e2e.c and upr_guard.c the receive checks; then
+ * text without printf, upr_e2e.c and upr_guard.c the receive checks,
+ * upr_num.c the torques to their wire formats by integer operations; then
  * the core: upr_state.c the state machine and the control task,
  * upr_command.c the commands and their refusal rules, upr_params.c the
  * parameter table and pushes, upr_variant.c the adapter to
