@@ -115,8 +115,18 @@ def test_a_cut_or_damaged_file_fails_the_read_back(slope_run, tmp_path):
     cut.write_bytes(data[: len(data) // 2])
     with pytest.raises(ValueError, match="not a whole MCAP file"):
         record.read_back(cut)
+    # a byte in the middle of the largest chunk's data (the records are opcode, u64 length,
+    # content; a Chunk is opcode 0x06): where the messages are, and their CRC covers them
+    chunks, at = [], 8  # after the leading magic
+    while at + 9 <= len(data) and data[at] != 0x0F:  # 0x0F: the footer
+        n = int.from_bytes(data[at + 1 : at + 9], "little")
+        if data[at] == 0x06:
+            chunks.append((n, at + 9))
+        at += 9 + n
+    assert chunks, "no chunk found in run.mcap"
+    n, start = max(chunks)
     bad = bytearray(data)
-    bad[len(bad) // 3] ^= 0x55
+    bad[start + n - n // 3] ^= 0x55  # inside the chunk's records, past its header fields
     damaged = tmp_path / "damaged.mcap"
     damaged.write_bytes(bytes(bad))
     for allow in (False, True):  # damage is never taken for a cut end
