@@ -62,4 +62,6 @@ def test_the_claims_run_on_the_firmware(tmp_path):
     runs = [json.loads(p.read_text()) for p in (tmp_path / "runs").rglob("summary.json")]
     assert runs and all(r["placement"] == "firmware-inproc" and r["frames"]["received"] >= r["ticks"] for r in runs)
     with pytest.raises(ValueError, match="bare library"):
-        reproduce.run_claims(tmp_path / "x", quick=True, only=["1"], progress=False, firmware=True, defect="zero_torque")
+        reproduce.run_claims(
+            tmp_path / "x", quick=True, only=["1"], progress=False, firmware=True, defect="zero_torque"
+        )
