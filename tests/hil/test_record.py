@@ -108,7 +108,8 @@ def test_a_scene_that_does_not_move_fails_the_check(tmp_path, monkeypatch):
 
 
 def test_a_cut_or_damaged_file_fails_the_read_back(slope_run, tmp_path):
-    """Negative controls: half the file, or one byte flipped inside a chunk."""
+    """Negative controls: half the file, or one byte flipped inside a chunk or
+    between two chunks."""
     out, _, _ = slope_run
     data = (out / "run.mcap").read_bytes()
     cut = tmp_path / "cut.mcap"
@@ -125,13 +126,19 @@ def test_a_cut_or_damaged_file_fails_the_read_back(slope_run, tmp_path):
         at += 9 + n
     assert chunks, "no chunk found in run.mcap"
     n, start = max(chunks)
-    bad = bytearray(data)
-    bad[start + n - n // 3] ^= 0x55  # inside the chunk's records, past its header fields
-    damaged = tmp_path / "damaged.mcap"
-    damaged.write_bytes(bytes(bad))
-    for allow in (False, True):  # damage is never taken for a cut end
-        with pytest.raises(ValueError):
-            record.read_back(damaged, allow_truncated=allow)
+    # inside the largest chunk's records, past its header fields (the chunk's CRC), and
+    # between the first two chunks, in the message indexes (the data section's CRC)
+    between = next(s for _, s in chunks if s > chunks[0][1] + chunks[0][0]) - 9 - 4
+    assert between > chunks[0][1] + chunks[0][0], "no bytes between the chunks"
+    # (inside a compressed chunk the flip may fail its decompression before its CRC)
+    for at, why in ((start + n - n // 3, "CRC|Data corruption"), (between, "CRC")):
+        bad = bytearray(data)
+        bad[at] ^= 0x55
+        damaged = tmp_path / "damaged.mcap"
+        damaged.write_bytes(bytes(bad))
+        for allow in (False, True):  # damage is never taken for a cut end
+            with pytest.raises(ValueError, match=why):
+                record.read_back(damaged, allow_truncated=allow)
 
 
 def test_a_killed_run_leaves_a_readable_file(tmp_path):

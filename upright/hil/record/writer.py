@@ -61,7 +61,9 @@ class Recorder:
         from mcap.writer import CompressionType, Writer
 
         self._f = open(self.path, "wb")
-        self._w = Writer(self._f, chunk_size=self.chunk_size, compression=CompressionType.ZSTD)
+        # the data section's CRC too (DataEnd): a byte damaged between the chunks, in their
+        # message indexes, fails the read-back as one inside a chunk fails its chunk's CRC
+        self._w = Writer(self._f, chunk_size=self.chunk_size, compression=CompressionType.ZSTD, enable_data_crcs=True)
         self._w.start(profile="", library="upright")
         data = {name: json.dumps(s).encode() for name, s in SCHEMAS.items()}
         data["upright.Trace"] = json.dumps(trace_schema(self.cols)).encode()
