@@ -148,13 +148,12 @@ class SimNode:
 
     def serial(self, data: bytes) -> bytes:
         """These bytes into the node's MAVLink link, one poll, and what it wrote."""
-        out = bytearray()
         n = self.lib.upr_sim_serial_exchange(self.h, data, len(data), self._out, TX_CAP)
-        out += self._out.raw[:n]
+        out = C.string_at(self._out, n)  # the n bytes written (.raw would copy the whole buffer)
         while n == TX_CAP:  # more was held than one call returns
             n = self.lib.upr_sim_serial_exchange(self.h, b"", 0, self._out, TX_CAP)
-            out += self._out.raw[:n]
-        return bytes(out)
+            out += C.string_at(self._out, n)
+        return out
 
     def can(self, frames: list[tuple[int, bytes]]) -> list[tuple[int, bytes]]:
         """These frames (id, data) into the node's CAN link, in order, one
