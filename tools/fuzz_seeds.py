@@ -161,6 +161,35 @@ def seeds() -> dict:
     out[("fuzz_mav", "seed_signed")] = mav_seed(None, mode=25)  # the parameter push, signed, to a node with the key
     out[("fuzz_mav", "seed_unsigned")] = mav_seed(None, mode=9)  # the same unsigned: refused
     out[("fuzz_mav", "seed_raw")] = mav_raw_seed()
+    out[("fuzz_mav", "seed_sim_clock")] = mav_sim_clock_seed()
+    out[("fuzz_can", "seed_e2e_repeated_invalid")] = can_e2e_seed()
+    return out
+
+
+def mav_sim_clock_seed() -> bytes:
+    """Framed records (bit 0) to a lockstep node (bit 1 clear) on the simulator's
+    clock (bit 2): three UPR_SIM_TICKs (selector 8; time_us, tick), so that the
+    coverage check's sim-clock path is the corpus's own, not a mutation's."""
+    out = bytes([0x05])
+    for k in (1, 2, 3):
+        out += bytes([0x08, 12]) + struct.pack("<QI", 1000 * k, k)
+    return out
+
+
+def can_e2e_seed() -> bytes:
+    """Raw records (no fix-up): one SENSOR frame twice (E2E REPEATED), then six
+    with a bad CRC, which make the sample channel invalid."""
+    codec = proto.CanCodec()
+
+    def raw(fid: int, data: bytes) -> bytes:
+        return bytes([fid & 0xFF, (fid >> 8) & 0x07, len(data), 20]) + bytes(data).ljust(8, b"\0")
+
+    sums = {"FT_SUM": proto.sensor_sum(40000, 40000), "FH_SUM": proto.sensor_sum(40000, 40000)}
+    fid, first = codec.encode("SENSOR", AGE_MS=0, ENC_COUNT=0, **sums)
+    out = raw(fid, first) + raw(fid, first)
+    for k in range(6):
+        fid, d = codec.encode("SENSOR", AGE_MS=0, ENC_COUNT=k, **sums)
+        out += raw(fid, bytes([d[0] ^ 0xFF]) + d[1:])
     return out
 
 
