@@ -105,6 +105,66 @@ def test_theta_matches_independent_rk4_of_eq1():
     assert err < 2e-3, f"max |theta_box2d - theta_rk4| = {err:.4g} rad"
 
 
+def rk4_lagged(theta0, kp, kd, t_end, dt, r, lag):
+    """theta(t) of eq. (1) with a first-order motor lag (0: none) under
+    tau = -kp theta - kd (backward difference of theta), held per tick, by
+    RK4 at 40 steps a tick: the held torque acts over the whole tick."""
+    M, L, I = r.body_mass_kg, r.body_com_m, r.body_inertia_kgm2
+
+    def f(s, cmd):
+        return (s[1], (M * L * G * math.sin(s[0]) + s[2]) / I, (cmd - s[2]) / lag if lag > 0 else 0.0)
+
+    s, prev, out = (theta0, 0.0, 0.0), theta0, []
+    for _ in range(int(round(t_end / dt))):
+        out.append(s[0])
+        cmd = -kp * s[0] - kd * (s[0] - prev) / dt
+        prev = s[0]
+        if lag <= 0:
+            s = (s[0], s[1], cmd)
+        h = dt / 40
+        for _ in range(40):
+            k1 = f(s, cmd)
+            k2 = f(tuple(a + h / 2 * b for a, b in zip(s, k1, strict=True)), cmd)
+            k3 = f(tuple(a + h / 2 * b for a, b in zip(s, k2, strict=True)), cmd)
+            k4 = f(tuple(a + h * b for a, b in zip(s, k3, strict=True)), cmd)
+            s = tuple(
+                a + h / 6 * (b1 + 2 * b2 + 2 * b3 + b4) for a, b1, b2, b3, b4 in zip(s, k1, k2, k3, k4, strict=True)
+            )
+    return np.array(out)
+
+
+@pytest.mark.parametrize("lag", [0.0, 0.002])
+def test_centred_torque_removes_box2ds_lead(lag):
+    """Box2D's semi-implicit Euler step gives a torque's impulse at the start
+    of each step, half a step before the centre of the held torque, and the
+    rig's lag handed each step its end value. With physics.centred_torque each
+    step gets the mean of its torque and the last one's, with the lag's exact
+    mean. Against RK4 of the held torque (and the lag) over 5 s of a lightly
+    damped swing, the centred rig's error is less than 1 / 2.5 of Box2D's
+    own at each substep count (measured: 2.7x smaller without the lag, 5.5x
+    with it, at one substep). What remains is the step's first-order error in
+    gravity, which
+    halves with the substeps. The negative control is the default rig."""
+    ref = rk4_lagged(0.1, 2.5, 0.05, 5.0, 0.001, ideal_cfg().robot, lag)
+
+    def err(centred, sub):
+        cfg = ideal_cfg()
+        cfg.physics.substeps, cfg.physics.centred_torque, cfg.robot.motor.lag_s = sub, centred, lag
+        rig = Rig(cfg, theta0_rad=0.1)
+        got, prev = [], 0.1
+        for _ in range(len(ref)):
+            th = rig.sample().theta_rad
+            got.append(th)
+            rig.step(-2.5 * th - 0.05 * (th - prev) / rig.dt)
+            prev = th
+        return float(np.max(np.abs(np.array(got) - ref)))
+
+    for sub in (1, 2):
+        default, centred = err(False, sub), err(True, sub)
+        assert centred < default / 2.5, (sub, default, centred)
+    assert np.ptp(ref) > 0.1
+
+
 @pytest.mark.parametrize("phi", [-0.2, 0.1, 0.3])
 def test_tilted_plate_is_the_environment_of_eq7_to_9(phi):
     """On a plate tilted by phi the torque to hold the body at theta is
@@ -209,6 +269,10 @@ def test_determinism_trace_hash():
         ({"robot": {"body_inertia_kgm2": 0.01}}, "robot.body_inertia_kgm2"),
         ({"plate": {"profile": [[0, 0], [0, 0.1]]}}, "plate.profile[1]"),
         ({"environment": {"pushes": [{"t_s": 1.0, "duration_s": 0.0}]}}, "environment.pushes[0].duration_s"),
+        (
+            {"physics": {"centred_torque": True}, "robot": {"passive": {"kind": "muscles"}}},
+            "physics.centred_torque",
+        ),
     ],
 )
 def test_bad_config_names_the_key(data, key):

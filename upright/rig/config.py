@@ -159,6 +159,13 @@ class PlateConfig:
 class PhysicsConfig:
     dt_s: float = 0.001  # control step
     substeps: int = 1  # Box2D steps per control step (1 ms is already fine for Box2D)
+    # Box2D's semi-implicit Euler step gives a torque's impulse at the start of
+    # the step, half a step before the centre of a held torque: a lead of
+    # h / 2. True: each step gets the mean of its motor torque and the last
+    # step's, which puts the impulse at the held torque's centre (the body's
+    # angle then follows the held torque to second order), and the motor's
+    # lag gives each step its exact mean torque, not its end value.
+    centred_torque: bool = False
     velocity_iterations: int = 20
     position_iterations: int = 8
 
@@ -266,6 +273,8 @@ class RigConfig:
         for k in ("substeps", "velocity_iterations", "position_iterations"):
             if int(getattr(ph, k)) < 1:
                 raise ConfigError(f"physics.{k}", "must be >= 1")
+        if ph.centred_torque and self.robot.passive.kind == "muscles":
+            raise ConfigError("physics.centred_torque", "the muscles' ankle is not a held motor torque: it takes false")
         return self
 
 

@@ -148,6 +148,10 @@ class Rig:
         # would compute each time, looked up once.
         m = r.motor
         self._lag_k = 1.0 - math.exp(-self.h / m.lag_s) if m.lag_s > 0 else 0.0
+        self._centred = bool(cfg.physics.centred_torque)
+        # the lag's mean torque over a step that starts at tau: cmd + (tau - cmd) _lag_avg
+        self._lag_avg = (m.lag_s / self.h) * self._lag_k if m.lag_s > 0 else 0.0
+        self._tau_prev = 0.0  # centred_torque: the motor torque of the last step
         self._neg_viscous = -m.viscous_nms
         e = cfg.environment
         self._forced = bool(e.fx_n or e.fy_n or e.pushes)
@@ -275,20 +279,21 @@ class Rig:
         toe = heel = 0.0
         pa = self.cfg.robot.passive
         for _ in range(self._substeps):
-            if self._lagged:
-                self.tau_motor += (tau_cmd_nm - self.tau_motor) * self._lag_k
+            if self._centred:
+                tau = self._centred_motor(tau_cmd_nm)
             else:
-                self.tau_motor = tau_cmd_nm
-            if self._passive == "muscles":
-                tau = self._muscles(self.tau_motor)  # the lag is the pair's activation dynamics
-            else:
-                lim = self._tau_max
-                self.tau_motor = max(-lim, min(lim, self.tau_motor))
-                tau = self.tau_motor
-                if self._passive == "spring":
-                    tau += (
-                        -pa.stiffness_nm_per_rad * (self.theta - pa.rest_rad) - pa.damping_nms_per_rad * self.theta_dot
-                    )
+                if self._lagged:
+                    self.tau_motor += (tau_cmd_nm - self.tau_motor) * self._lag_k
+                else:
+                    self.tau_motor = tau_cmd_nm
+                if self._passive == "muscles":
+                    tau = self._muscles(self.tau_motor)  # the lag is the pair's activation dynamics
+                else:
+                    lim = self._tau_max
+                    self.tau_motor = max(-lim, min(lim, self.tau_motor))
+                    tau = self.tau_motor
+            if self._passive == "spring":
+                tau += -pa.stiffness_nm_per_rad * (self.theta - pa.rest_rad) - pa.damping_nms_per_rad * self.theta_dot
             self.tau_ankle = tau
             a, b = self._substep_once(tau)
             toe += a
@@ -297,6 +302,23 @@ class Rig:
         self._f_heel = heel / self.dt
         self._touch = (toe > 0.0, heel > 0.0)
         self.index += 1
+
+    def _centred_motor(self, tau_cmd: float) -> float:
+        """physics.centred_torque: this step's torque, the mean of its motor
+        torque and the last step's (the motor's exact mean over each step
+        through its lag, within the driver's limit)."""
+        lim = self._tau_max
+        start = self.tau_motor
+        if self._lagged:
+            mean = tau_cmd + (start - tau_cmd) * self._lag_avg
+            self.tau_motor = start + (tau_cmd - start) * self._lag_k
+        else:
+            mean = self.tau_motor = tau_cmd
+        self.tau_motor = max(-lim, min(lim, self.tau_motor))
+        mean = max(-lim, min(lim, mean))
+        tau = 0.5 * (self._tau_prev + mean)
+        self._tau_prev = mean
+        return tau
 
     def _muscles(self, tau_cmd: float) -> float:
         """(32)-(34): the flexor-extensor pair driven by u_f - u_e = tau_cmd / l_m

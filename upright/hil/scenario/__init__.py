@@ -30,7 +30,8 @@ slope held 10 s, then level again):
                  params = {NAME = value} (node parameters over the scenario's, firmware/app/upr_params.def)
   [rig]          plate_length_m, plate_pivot_x_m, plate_blend_s, dt_s (control period), substeps,
                  velocity_iterations, position_iterations (Box2D), sensor_delay_s (transport delay
-                 of the samples to the controller, whole periods)
+                 of the samples to the controller, whole periods), centred_torque (each Box2D
+                 step gets its held torque's impulse at the step's centre, not its start)
   [transport]    kind: "serial" | "socketcan" | any other python-can interface (e.g. "slcan");
                  device ("pty", a tty path, or "tcp:HOST:PORT") for serial, or "socket" (a SIL
                  node on a UNIX socket pair: SITL's serial port as a socket); spin_us (a SIL

@@ -85,6 +85,7 @@ class RigSection:
     velocity_iterations: int = 20
     position_iterations: int = 8
     sensor_delay_s: float = 0.0  # the sample reaches the controller this late (whole control periods)
+    centred_torque: bool = False  # each Box2D step gets its held torque's impulse at its centre (upright/rig/config.py)
 
 
 @dataclass
@@ -138,6 +139,7 @@ class Scenario:
         cfg.plate.blend_s = self.rig.plate_blend_s
         ph = cfg.physics
         ph.dt_s, ph.substeps = self.rig.dt_s, self.rig.substeps
+        ph.centred_torque = self.rig.centred_torque
         ph.velocity_iterations, ph.position_iterations = self.rig.velocity_iterations, self.rig.position_iterations
         return cfg
 
