@@ -3,7 +3,7 @@
 demo: $(HIL_DEPS)
 	@tools/demo.sh
 
-# The full reproduction (about 10 minutes on 2 cores); make test runs the quick one
+# The full reproduction (a few minutes on 2 cores); make test runs the quick one
 # and the negative controls (tests/hil/test_reproduce.py).
 REPRO_OUT ?= docs/reproduction
 REPRO_ARGS ?=

@@ -20,6 +20,7 @@ them (tests/hil/test_reproduce.py).
 from __future__ import annotations
 
 from .base import DEFECTS, Check, Claim, ClaimResult, RunOut, RunSpec
+from .discrete_map import DiscreteMap
 from .eq11 import Eq11
 from .flow import Flow
 from .force_only import ForceOnly
@@ -32,7 +33,19 @@ from .slope import Slope
 from .stability_map import Map
 from .theorem2 import Theorem2
 
-CLAIMS = [Slope(), Eq11(), PdOnly(), Map(), Theorem2(), Independence(), Flow(), Impulse(), ForceOnly(), Robustness()]
+CLAIMS = [
+    Slope(),
+    Eq11(),
+    PdOnly(),
+    Map(),
+    Theorem2(),
+    Independence(),
+    Flow(),
+    Impulse(),
+    ForceOnly(),
+    Robustness(),
+    DiscreteMap(),
+]
 
 __all__ = [
     "CLAIMS",

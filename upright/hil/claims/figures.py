@@ -41,3 +41,15 @@ Line = tuple[np.ndarray, np.ndarray, str, dict[str, Any]]
 K = {"color": "k", "lw": 1.2}
 REF = {"color": "tab:orange", "lw": 1.0, "ls": "--"}
 GREY = {"color": "0.6", "lw": 1.0, "ls": ":"}
+
+
+def map_marks(
+    a: Any, xs: np.ndarray, ys: np.ndarray, st: np.ndarray, predicted: np.ndarray, words: tuple[str, str]
+) -> None:
+    """A stability map's points: the rig's outcome (st, words for stable and
+    not), and a square where it disagrees with the prediction."""
+    a.scatter(xs[st], ys[st], marker="o", s=14, facecolors="none", edgecolors="tab:green", label=words[0])
+    a.scatter(xs[~st], ys[~st], marker="x", s=14, color="tab:red", label=words[1])
+    bad = st != predicted
+    if bad.any():
+        a.scatter(xs[bad], ys[bad], marker="s", s=50, facecolors="none", edgecolors="k", label="disagrees")

@@ -11,7 +11,7 @@ import numpy as np
 
 from .. import reference as R
 from .base import DEFECTS, GROWTH_MIN, Check, Claim, ClaimResult, RunOut, RunSpec
-from .figures import _plt
+from .figures import _plt, map_marks
 from .measure import bias_budget, fmt, growth_rate, scenario_of
 
 
@@ -232,11 +232,7 @@ class Map(Claim):
             a.axhline(0.0, color="k", lw=0.8, label="(19) K_f = 0")
             st = np.array([x["stable"] for x in rs])
             th = np.array([x["theory_stable"] for x in rs])
-            a.scatter(xs[st], ys[st], marker="o", s=14, facecolors="none", edgecolors="tab:green", label="stands (rig)")
-            a.scatter(xs[~st], ys[~st], marker="x", s=14, color="tab:red", label="falls / grows (rig)")
-            bad = st != th
-            if bad.any():
-                a.scatter(xs[bad], ys[bad], marker="s", s=50, facecolors="none", edgecolors="k", label="disagrees")
+            map_marks(a, xs, ys, st, th, ("stands (rig)", "falls / grows (rig)"))
             a.set_xlabel(xl)
             a.set_ylabel("K_f [m/s]")
             a.set_ylim(ys.min() - 0.05, ys.max() + 0.05)
