@@ -102,12 +102,17 @@ def test_delay_unstable_falls_with_the_check_off(link, tmp_path):
     base = {"dut.kind": "inproc", "dut.link": "direct", "controller.gain_check": False}
     s = runner.run(scn.load("refused/delay_unstable", base), tmp_path / "late", progress=False, figure=False)
     assert s["fell"] and s["fell_at_s"] < 0.5, s
+    # the run's record says what the model of the loop that runs predicts: Theorem 1 holds, the sampled loop grows
+    st = s["stability"]
+    assert st["theorem1_stable"] and st["delay_ticks"] == 5 and st["discrete_stable"] is False, st
+    assert st["slow_mode_per_s"] > 0
     from upright import lib as upright_lib
 
     assert upright_lib.discrete_check(8.0, 12.0, 0.01, 0.001, 30.0, 0.002, 2).ok  # 2 ticks late: accepted
     sc = scn.load("refused/delay_unstable", {**base, "rig.sensor_delay_s": 0.002})
     s2 = runner.run(sc, tmp_path / "2ms", progress=False, figure=False)
     assert not s2["fell"] and abs(s2["phases"][0]["theta_final_rad"]) < 0.01, s2
+    assert s2["stability"]["discrete_stable"] is True and s2["stability"]["delay_ticks"] == 2, s2["stability"]
     dead = runner.run(
         scn.load("refused/delay_unstable", {**base, "dut.defect": "zero_torque"}),
         tmp_path / "dead",

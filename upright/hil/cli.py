@@ -31,6 +31,14 @@ def _print_summary(s: dict[str, Any], out: Path) -> None:
         f"{' at %.2f s (the reference model, +-25 %%)' % s['fall_expected_at_s'] if s.get('fall_expected_at_s') else ''} -> "
         f"{'as expected' if s['as_expected'] else 'NOT as expected'}"
     )
+    lp = s.get("stability")
+    if lp and lp.get("discrete_stable") is not None:
+        print(
+            f"model      Theorem 1 {'holds' if lp['theorem1_stable'] else 'fails'}; the sampled loop "
+            f"({lp['delay_ticks']} ticks late) {'decays' if lp['discrete_stable'] else 'grows'}, "
+            f"slowest mode {lp['slow_mode_per_s']:+.3f} 1/s"
+            + ("" if lp["discrete_stable"] or s["expect"] != "stand" else "  (the scenario expects it to stand)")
+        )
     print(f"ticks      {s['ticks']} ({s['real_time_factor']:.1f}x real time)" if s["real_time_factor"] else "")
     for p in s["phases"]:
         th = p["theta_final_rad"]

@@ -13,7 +13,9 @@ What a run leaves in its directory, on every exit path, a run that dies included
                 interrupted, harness_error, config) and its detail; passed, fell and
                 when (and when the reference model said it would), ticks and the last
                 tick's time, phases with the final and expected theta and the final
-                integrand of (30), frames sent, received, rejected and lost, a DUT fault
+                integrand of (30), stability (what the model of the controller that
+                runs says of the loop: Theorem 1 and the discrete check at the rig's
+                delay), frames sent, received, rejected and lost, a DUT fault
                 that is not a fall (the watchdog), the DUT's last status and messages,
                 and for real-time runs latency, jitter and deadline misses
   trace.csv     streamed as the run goes: t, theta, theta_dot, tau, tau_theta, K_f tau_f,

@@ -86,3 +86,29 @@ def predicted_fall_s(sc: Scenario) -> float | None:
         plant, law, sc.scenario.duration_s, theta0=sc.scenario.theta0_rad, theta_limit=sc.controller.theta_limit_rad
     )
     return r.fell_at_s
+
+
+def loop_verdict(sc: Scenario) -> dict[str, Any] | None:
+    """What the model of the controller that runs says of this scenario's
+    loop: Theorem 1's conditions (18)-(20), and the library's discrete check
+    (upr_discrete_check) at the rig's period, the controller's rate filter,
+    the rig's motor lag and the samples' delay (rig.sensor_delay_s), with the
+    controller's robot. None for a loop the check does not describe (a
+    passive ankle, force-only control); a delay beyond its bound names it."""
+    c = sc.controller
+    if c.mode != "pdf" or sc.robot.passive.kind != "none":
+        return None
+    md = sc.model()
+    robot = {k: md[k] for k in ("body_mass_kg", "body_com_m", "body_inertia_kgm2", "toe_m", "heel_m")}
+    env = upright_lib.env_magnitude(
+        sc.environment.fx_n, sc.environment.fy_n, md["body_mass_kg"], sc.environment.gravity_mps2
+    )
+    d = round(sc.rig.sensor_delay_s / sc.rig.dt_s)
+    out: dict[str, Any] = {"theorem1_stable": bool(sc.gain_check(c.kp, c.kd).ok), "delay_ticks": d}
+    try:
+        m = upright_lib.discrete_check(
+            c.kp, c.kd, c.kf, sc.rig.dt_s, c.rate_cutoff_hz, sc.robot.motor.lag_s, d, env=max(1.0, env), robot=robot
+        )
+    except ValueError as e:
+        return {**out, "discrete_stable": None, "slow_mode_per_s": None, "why": str(e)}
+    return {**out, "discrete_stable": m.ok, "slow_mode_per_s": m.slow_mode_per_s, "why": None}

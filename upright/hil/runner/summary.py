@@ -13,7 +13,7 @@ from .. import faults as fl
 from .. import proto
 from ..dut import param_in_force
 from .exchange import REPLY_INDEX_SPAN
-from .expect import FALL_TOL, eq30_integrand, phases, predicted_fall_s, theta_expected
+from .expect import FALL_TOL, eq30_integrand, loop_verdict, phases, predicted_fall_s, theta_expected
 from .loop import STATE_ACTIVE, STATE_FAULT
 from .state import RunState
 
@@ -47,6 +47,10 @@ def report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[str
             fall_pred = predicted_fall_s(sc)
         except Exception:  # the record must land even if the prediction cannot be made
             fall_pred = None
+    try:
+        stability = loop_verdict(sc)
+    except Exception as e:  # the record must land even if the model cannot judge the loop
+        stability = {"discrete_stable": None, "why": f"{type(e).__name__}: {e}"}
     fall_ok = (
         fell
         and not aborted
@@ -112,6 +116,7 @@ def report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[str
         "dut_fault_at_s": st.fell_t if st.dut_fault else None,
         "expect": sc.scenario.expect,
         "fall_expected_at_s": fall_pred,
+        "stability": stability,  # the model of the controller that runs: Theorem 1 and the discrete check
         "as_expected": {
             "stand": bool(ok),
             "fall": bool(fall_ok),
