@@ -44,6 +44,8 @@ KP = 8.0
 FAST_WINDOW = 25  # ticks: the moving mean taken off the torque leaves what is faster than about 20 Hz
 FAST_FLOOR_NM = 2e-3  # the fast part's envelope below this has died out (the clean rig's residual is about 1e-3)
 THETA_FLOOR_RAD = 2e-3
+LIFT_N = 0.25  # a pad's load under this: the foot lifts there
+TORQUE_LIMIT_NM = 3.0  # the controller's and the motor's default clamp (the maps keep it)
 FAST_BAND = 2.0  # 1/s: a disagreement on a fast mode growing slower than this is explained as the rig's own damping
 
 # what the check does not model, taken off the maps (and put back in the side runs)
@@ -253,6 +255,7 @@ class DiscreteMap(Claim):
                             "how": why,
                             "fell_at_s": r.fell_at,
                             "max_tau": float(np.max(np.abs(r.a["tau_nm"]))),
+                            "min_load_n": float(min(r.a["f_toe_n"].min(), r.a["f_heel_n"].min())),
                         }
                     )
         for d in DELAYS_MS:
@@ -313,6 +316,17 @@ class DiscreteMap(Claim):
                 ", ".join(f"{n}: {v:.1%}" for n, v in worst.items()),
                 all(v < self.AGREE for v in worst.values()),
             )
+        )
+        refused = [x for x in rows if not x["check_stable"] and not x["stable"]]
+        bounded = [x for x in refused if x["fell_at_s"] is None]
+        at_limit = sum(x["max_tau"] >= 0.99 * TORQUE_LIMIT_NM for x in bounded)
+        lifts = sum(x["min_load_n"] < LIFT_N for x in bounded)
+        cr.notes.append(
+            f"Saturation: of the {len(refused)} points that the check refuses and the rig does not hold, the body "
+            f"falls at {len(refused) - len(bounded)}; at the other {len(bounded)} the growing mode settles into a "
+            f"bounded oscillation, {at_limit} of them at the {TORQUE_LIMIT_NM:g} N m torque limit and {lifts} with "
+            f"a foot load under {LIFT_N:g} N (the foot lifts). Those bound the motion but do not move the boundary: "
+            "the maps count a bounded oscillation as not holding, as the linear check does."
         )
         for x in rows:
             if x["stable"] != x["check_stable"]:
@@ -423,7 +437,7 @@ def _explain(x: dict[str, Any]) -> str:
         )
     elif abs(x["check_rate"]) < 0.05:
         why.append(f"near the boundary: the check's slowest mode is {x['check_rate']:+.3f} 1/s")
-    if x["max_tau"] >= 2.99:
+    if x["max_tau"] >= 0.99 * TORQUE_LIMIT_NM:
         why.append("the torque limit was reached")
     if not why:
         why.append("unexplained")
