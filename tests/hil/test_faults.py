@@ -176,6 +176,8 @@ def test_fault_scenario_fails_on_a_node_without_the_check(name, link, tmp_path):
         ({"kind": "drop", "at_s": 1.0, "expect": {"clear_at_s": 0.5}}, "faults[0].expect.clear_at_s"),
         ({"kind": "drop", "at_s": 1.0, "expect": {"recover": True, "fault": "watchdog"}}, "faults[0].expect.recover"),
         ({"kind": "drop", "at_s": 1.0, "expect": {"counts": {"rej_crc": -1}}}, "faults[0].expect.counts"),
+        ({"kind": "drop", "at_s": 1.0, "expect": {"within_ms": -1.0}}, "faults[0].expect.within_ms"),
+        ({"kind": "drop", "at_s": 1.0, "expect": {"fault": "none", "recover_s": -1}}, "faults[0].expect.recover_s"),
         ({"kind": "drop", "at_s": 1.0, "typo": 1}, "faults[0].typo"),
     ],
 )
@@ -272,7 +274,7 @@ def test_silent_boot_stays_idle_with_zero_torque(tmp_path):
 
     sc = scn.from_dict({"dut": {"kind": "sil"}, "transport": {"kind": "serial"}, "scenario": {"duration_s": 2.0}})
     rig = Rig(sc.rig_config())
-    with SilDut(sc, rig, tmp_path) as dut:
+    with SilDut(scn.resolve(sc), rig, tmp_path) as dut:
         link = dut.link
         assert link.sim_clock
         states, taus = set(), set()
@@ -311,9 +313,9 @@ def test_pil_hardware_watchdog_zeroes_torque_when_the_loop_blocks(tmp_path):
         }
     )
     rig = Rig(sc.rig_config())
-    with PilDut(sc, rig, tmp_path) as dut:  # a fault scenario: the sim-clock test image
+    with PilDut(scn.resolve(sc), rig, tmp_path) as dut:  # a fault scenario: the sim-clock test image
         link = dut.link
-        runner.arm(dut, rig, sc, 20.0)
+        runner.arm(dut, rig, 20.0)
         hb0 = len(link.texts)
         link.command(0xF0)  # UPR_TEST_CMD_HANG
         deadline = time.monotonic() + 10.0

@@ -76,9 +76,9 @@ def test_defaults_are_the_paper_experiment():
 
 def test_theta_expected_is_eq9():
     sc = scn.from_dict({})
-    assert runner.theta_expected(sc, 0.3) == pytest.approx(0.3, abs=1e-6)
+    assert runner.theta_expected(scn.resolve(sc), 0.3) == pytest.approx(0.3, abs=1e-6)
     sc = scn.from_dict({"environment": {"fx_n": 0.3 * 0.62 * 9.81}})
-    assert runner.theta_expected(sc, 0.0) == pytest.approx(-0.2915, abs=1e-4)
+    assert runner.theta_expected(scn.resolve(sc), 0.0) == pytest.approx(-0.2915, abs=1e-4)
 
 
 def cli(*args, **kw):
@@ -117,7 +117,7 @@ def test_a_reply_is_matched_to_its_sample():
     def reply(i: int, t: float) -> Reply:
         return Reply(i % 16, 0.0, 0.0, 0.0, 0, 2, t_rx=t)
 
-    st = runner.RunState(scn.load("push_recovery", {}), Path("."), 0.001, None)  # type: ignore[arg-type]
+    st = runner.RunState(scn.resolve(scn.load("push_recovery", {})), Path("."), 0.001, None)  # type: ignore[arg-type]
     # sixteen samples 1 ms apart, all sent before the first reply; each answered 15.5 ms after it, but 4 and 9
     pending: collections.deque = collections.deque((i, i * 1e-3) for i in range(16))
     for i in range(16):
@@ -456,3 +456,33 @@ def test_trace_writer_writes_what_the_csv_writer_would(tmp_path):
     for r in rows:
         cw.writerow([f"{v:.6g}" if isinstance(v, float) else int(v) for v in r])
     assert (tmp_path / "t.csv").read_bytes().decode() == ref.getvalue()
+
+
+def test_resolve_makes_one_plan_with_none_for_not_given():
+    """scenario.resolve: every part's definition once, in SI units, None
+    where the scenario gives nothing (no binary, no defect, no bus log, no
+    signing key), the placement and the delay settled."""
+    plan = scn.resolve(scn.load("paper_slope"))
+    assert plan.dut.placement == "firmware-inproc" and plan.link.kind == "serial" and plan.link.sim_clock
+    assert plan.dut.binary is None and plan.dut.image is None and plan.dut.defect is None
+    assert plan.link.mav_key is None and plan.link.log == "auto"
+    assert plan.rig.delay_ticks == 0 and plan.rig.dt_s == 0.001
+    assert plan.controller.definition == scn.load("paper_slope").controller_def()
+    assert plan.controller.kp == 2.5 and plan.controller.env_magnitude == 1.0
+    assert plan.run.plate[0] == (0.0, 0.0) and plan.faults == ()
+    other = scn.resolve(
+        scn.load(
+            "paper_slope",
+            {
+                "dut.link": "direct",
+                "dut.defect": "flip_kf",
+                "transport.log": "none",
+                "transport.mav_key": "ab" * 32,
+                "rig.sensor_delay_s": 0.003,
+                "controller.model.body_mass_kg": 0.7,
+            },
+        )
+    )
+    assert other.dut.placement == "library" and other.link.kind == "none" and other.dut.defect == "flip_kf"
+    assert other.link.log is None and other.link.mav_key == bytes([0xAB]) * 32 and other.rig.delay_ticks == 3
+    assert other.controller.model["body_mass_kg"] == 0.7 and other.rig.robot.body_mass_kg == 0.62

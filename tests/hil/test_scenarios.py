@@ -268,5 +268,5 @@ def test_a_pd_only_run_is_judged_against_theta_0(link, tmp_path):
     k = 0.62 * 0.275 * 9.81
     assert ph["theta_expected_rad"] == pytest.approx(-k * 0.1 / (8.0 - k), rel=0.02)  # (15), linearised
     assert s["as_expected"] and abs(ph["theta_final_rad"] - ph["theta_expected_rad"]) < 0.005, s
-    theta_f = runner.theta_expected(scn.load("paper_slope", {**o, "controller.kf": 0.01}), 0.1)
+    theta_f = runner.theta_expected(scn.resolve(scn.load("paper_slope", {**o, "controller.kf": 0.01})), 0.1)
     assert abs(ph["theta_final_rad"] - theta_f) > sc.scenario.tolerance_rad

@@ -45,7 +45,7 @@ def test_an_unkeyed_ground_station_is_refused(tmp_path):
 
     sc = scn.load("paper_slope", {"dut.kind": "sil", "transport.mav_key": KEY})
     rig = Rig(sc.rig_config())
-    with SilDut(sc, rig, tmp_path) as dut:
+    with SilDut(scn.resolve(sc), rig, tmp_path) as dut:
         link = dut.link
         s = rig.sample()
         key = link.mav.signing.secret_key

@@ -22,7 +22,8 @@ def test_the_dbc_index_tables_are_the_parameter_table():
 
 def test_the_harness_sets_exactly_the_table():
     sc = scn.load("paper_slope")
-    keys = list(firmware_params(sc, Rig(sc.rig_config())))
+    plan = scn.resolve(sc)
+    keys = list(firmware_params(plan, Rig(plan.rig.config)))
     assert sorted(keys) == sorted(params.names())
 
 

@@ -202,3 +202,81 @@ def test_the_library_sources_are_listed_once():
         text = (ROOT / build).read_text()
         named = [s for s in listed if Path(s).name in text]
         assert not named, f"{build} names {named}: read lib/sources.txt instead"
+
+
+def _section_rule() -> tuple[dict[str, set[str]], dict[str, set[str]], set[str]]:
+    """From the classes themselves: each scenario section's fields, what
+    each part of the resolved plan offers, and the Scenario's own methods
+    that the plan does not offer (what a module must not call on a
+    scenario)."""
+    import dataclasses
+    import typing
+
+    from upright.hil.scenario import Plan, Scenario
+
+    hints = typing.get_type_hints(Scenario)
+    sections = {
+        f.name: {g.name for g in dataclasses.fields(hints[f.name])}
+        for f in dataclasses.fields(Scenario)
+        if isinstance(hints[f.name], type) and dataclasses.is_dataclass(hints[f.name])
+    }
+    plan_hints = typing.get_type_hints(Plan)
+    offered = {
+        f.name: set(dir(plan_hints[f.name])) | {g.name for g in dataclasses.fields(plan_hints[f.name])}
+        for f in dataclasses.fields(Plan)
+        if isinstance(plan_hints[f.name], type) and dataclasses.is_dataclass(plan_hints[f.name])
+    }
+    own = {n for n, v in vars(Scenario).items() if callable(v) and not n.startswith("_")} - set(dir(Plan))
+    return sections, offered, own
+
+
+def section_reads(path: Path) -> list[str]:
+    """Every read of a scenario's section in one module: name.section.field
+    where the plan's part of that name has no such field (the name not
+    itself a part's, as rig = plan.rig is), and the
+    Scenario's own derivations called (name.rig_config(), ...). A read of the
+    plan (plan.controller.kp) passes: its parts offer what they hold."""
+    sections, offered, own = _section_rule()
+    out = []
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Attribute):
+            inner = node.value
+            if isinstance(inner.value, ast.Name) and inner.attr in sections and node.attr in sections[inner.attr]:
+                # a name like a plan's part (rig = plan.rig) holds that part: rig.robot.motor is the plan's
+                if node.attr not in offered.get(inner.attr, set()) and inner.value.id not in offered:
+                    out.append(f"{path.name}:{node.lineno}: {inner.value.id}.{inner.attr}.{node.attr}")
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) and node.func.attr in own:
+            if isinstance(node.func.value, ast.Name) and node.func.value.id != "self":
+                out.append(f"{path.name}:{node.lineno}: {node.func.value.id}.{node.func.attr}()")
+    return out
+
+
+def test_only_the_scenario_package_reads_the_sections():
+    """scenario.resolve() turns a Scenario into one plan; every other module
+    of the harness reads the plan (upright/hil/scenario/plan.py)."""
+    bad = []
+    for f in sorted((ROOT / "upright" / "hil").rglob("*.py")):
+        if "scenario" not in f.relative_to(ROOT / "upright" / "hil").parts[:1]:
+            bad += section_reads(f)
+    assert not bad, "sections read outside upright/hil/scenario (read the Plan):\n" + "\n".join(bad)
+
+
+def test_the_section_check_finds_a_read(tmp_path):
+    """Negative control: reads of a scenario's sections the plan does not
+    offer, and a derivation called on the scenario, are each found; the
+    same module reading the plan passes."""
+    bad = tmp_path / "bad.py"
+    bad.write_text(
+        "def f(sc):\n    return sc.transport.kind, sc.scenario.duration_s, sc.robot.motor, sc.rig_config()\n"
+    )
+    assert [x.split(": ")[1] for x in section_reads(bad)] == [
+        "sc.transport.kind",
+        "sc.scenario.duration_s",
+        "sc.robot.motor",
+        "sc.rig_config()",
+    ]
+    good = tmp_path / "good.py"
+    good.write_text(
+        "def f(plan):\n    return plan.link.kind, plan.run.duration_s, plan.rig.robot.motor, plan.rig.config\n"
+    )
+    assert section_reads(good) == []

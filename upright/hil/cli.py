@@ -249,8 +249,7 @@ def main(argv: list[str] | None = None) -> int:
         return _sweep(a)
     if a.cmd == "scenarios":
         for p in scn.shipped():
-            s = scn.load(p)
-            print(f"{p.stem:28s} {s.scenario.description}")
+            print(f"{p.stem:28s} {scn.resolve(scn.load(p)).run.description}")
         return 0
     if a.cmd == "reproduce":
         from . import reproduce

@@ -29,6 +29,7 @@ record afterwards.
 from __future__ import annotations
 
 import json
+import math
 import random
 import threading
 import time
@@ -175,7 +176,7 @@ def soak(seconds: float, seed: int, out: str | Path, mcap: bool = False) -> dict
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    sc = scn.from_dict(scenario_dict(seconds, seed), source=f"soak(seed={seed})")
+    sc = scn.resolve(scn.from_dict(scenario_dict(seconds, seed), source=f"soak(seed={seed})"))
     rss = RssSampler()
     rss.start()
     cols: dict[str, Any] = {}
@@ -186,10 +187,11 @@ def soak(seconds: float, seed: int, out: str | Path, mcap: bool = False) -> dict
         rss.join(5)
     # integrator drift: K_f tau_f at the end of each quiet stretch (>= 1.5 s after a fault's reach)
     t, tf, state = cols["t_s"], cols["tau_force_nm"], cols["state"]
-    ends = [f.at_s for f in sc.faults[1:]] + [sc.scenario.duration_s]
+    ends = [f.at_s for f in sc.faults[1:]] + [sc.run.duration_s]
     quiet, when = [], []
     for f, nxt in zip(sc.faults, ends, strict=True):
-        a = max(f.at_s + f.duration_s, f.expect.clear_at_s) + 1.5
+        clear = f.expect.clear_at_s
+        a = max(f.at_s + f.duration_s, clear if clear is not None else -math.inf) + 1.5
         sel = (t >= nxt - 0.5) & (t < nxt) & (state == 2)
         if nxt - a > 0.5 and sel.any():
             quiet.append(float(np.mean(tf[sel])))
@@ -216,7 +218,7 @@ def soak(seconds: float, seed: int, out: str | Path, mcap: bool = False) -> dict
             }
             for r in failed[:20]
         ],
-        "by_kind": _by_kind(sc.faults),
+        "by_kind": _by_kind(list(sc.faults)),
         "outcome": s["outcome"],
         "fell": s["fell"],
         "unexplained_resets": resets,

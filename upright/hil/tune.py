@@ -72,8 +72,9 @@ def margins(kp: float, kd: float, kf: float, k: float, ell: float, I: float) -> 
 
 def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int = 14) -> tuple[Choice, Choice]:
     """(tuned, the scenario's own gains), both evaluated the same way."""
-    plant, law0 = R.from_scenario(sc)
-    c = sc.controller
+    plan = scn.resolve(sc)
+    plant, law0 = R.from_plan(plan)
+    c = plan.controller
     k = max(plant.mlg_env(t) for t in (0.0, 1e9))
     ell, I = plant.span / 2, plant.I
     support = ell * (plant.M + plant.m) * plant.g
@@ -86,7 +87,7 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
         m = margins(kp, kd, kf, k, ell, I)
         law = replace(law0, kp=kp, kd=kd, kf=kf)
         ev = R.poles_eq26(plant, law)
-        dm, at = node_discrete_check(sc, kp, kd, kf)
+        dm, at = node_discrete_check(plan, kp, kd, kf)
         sigma, extra = (
             dm.slow_mode_per_s,
             {"sigma_continuous": float(ev[0].real), "discrete_ok": dm.ok, "discrete_at": at},
@@ -96,7 +97,7 @@ def tune(sc: scn.Scenario, margin: float = 0.25, step_rad: float = 0.05, n: int 
         tau, load, part = 0.0, math.inf, 0.0
         # the scenario's experiment, and a step of step_rad off upright on level ground
         for p, t_end, th0 in (
-            (plant, sc.scenario.duration_s, sc.scenario.theta0_rad),
+            (plant, plan.run.duration_s, plan.run.theta0_rad),
             (replace(plant, fx=0.0, fy=0.0, ramp_s=0.0, pushes=(), plate=((0.0, 0.0),)), 3.0, step_rad),
         ):
             r = R.simulate(p, law, t_end, theta0=th0, dt_out=0.002, theta_limit=c.theta_limit_rad)

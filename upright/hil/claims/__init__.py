@@ -26,7 +26,7 @@ from .flow import Flow
 from .force_only import ForceOnly
 from .impulse import Impulse
 from .independence import Independence
-from .measure import scenario_of
+from .measure import plan_of, scenario_of
 from .pd_only import PdOnly
 from .robustness import Robustness
 from .slope import Slope
@@ -55,5 +55,6 @@ __all__ = [
     "ClaimResult",
     "RunOut",
     "RunSpec",
+    "plan_of",
     "scenario_of",
 ]

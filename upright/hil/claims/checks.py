@@ -15,17 +15,17 @@ from .measure import bias_budget, fit_decay, fmt, mean_in, stiction_band, window
 
 # ---------------------------------------------------------------- the settle criteria (claims 1, 5, 6, 7)
 def settle_checks(
-    r: RunOut, sc: scn.Scenario, t0: float, t1: float, label: str, tail: bool = True, loads: bool = True
+    r: RunOut, plan: scn.Plan, t0: float, t1: float, label: str, tail: bool = True, loads: bool = True
 ) -> tuple[list[Any], dict[str, Any]]:
     """theta -> theta_f, tau -> 0, K_f tau_f -> K_p (theta_f - theta_d), F_T - F_H -> 0
     and the tail's decay rate, over a hold [t0, t1] of constant plate and force."""
-    plant, law = R.from_scenario(sc)
+    plant, law = R.from_plan(plan)
     tm = 0.5 * (t0 + t1)
     th_f = plant.theta_f(tm)
     ev = R.poles(plant, law, tm)
     sigma = float(ev[0].real)
     omega = abs(float(ev[0].imag))
-    b = bias_budget(sc, plant, law, tm)
+    b = bias_budget(plan, plant, law, tm)
     checks = []
     hold_ok = sigma < 0 and (t1 - t0) >= SETTLE_CONSTANTS / -sigma
     checks.append(
@@ -51,7 +51,7 @@ def settle_checks(
     if not loads:  # the rest point only (claim 6)
         return checks, info
     # tau -> 0 apart from the gear friction (and the loadcells' bias)
-    tau_band = b["coulomb_nm"] + b["tau_bias_nm"] + sc.controller.kp * resid + 1e-3
+    tau_band = b["coulomb_nm"] + b["tau_bias_nm"] + plan.controller.kp * resid + 1e-3
     tau_end = mean_in(r, "tau_nm", t1 - 2.0, t1)
     checks.append(within(f"{label}: tau -> 0 (gear friction)", tau_end, 0.0, tau_band, "N m"))
     if law.kf != 0:
@@ -94,11 +94,11 @@ def settle_checks(
     return checks, info
 
 
-def rms_check(r: RunOut, ref: R.Result, sc: scn.Scenario, label: str, t_end: float | None = None) -> Check:
+def rms_check(r: RunOut, ref: R.Result, plan: scn.Plan, label: str, t_end: float | None = None) -> Check:
     """The rig follows the reference within the deflection that the gear's
     Coulomb friction and the loadcells' bias explain through the PD stiffness."""
-    plant, law = R.from_scenario(sc)
-    b = bias_budget(sc, plant, law, 1e9)
+    plant, law = R.from_plan(plan)
+    b = bias_budget(plan, plant, law, 1e9)
     k_pd = law.kp - plant.mlg_env(1e9)
     tol = (b["coulomb_nm"] + b["tau_bias_nm"]) / k_pd if k_pd > 0 else math.inf
     t_end = min(r.t[-1], ref.t[-1]) if t_end is None else t_end
@@ -110,12 +110,12 @@ def rms_check(r: RunOut, ref: R.Result, sc: scn.Scenario, label: str, t_end: flo
     )
 
 
-def reference_of(sc: scn.Scenario, **law_changes: Any) -> R.Result:
-    plant, law = R.from_scenario(sc)
+def reference_of(plan: scn.Plan, **law_changes: Any) -> R.Result:
+    plant, law = R.from_plan(plan)
     if law_changes:
         from dataclasses import replace
 
         law = replace(law, **law_changes)
     return R.simulate(
-        plant, law, sc.scenario.duration_s, theta0=sc.scenario.theta0_rad, theta_limit=sc.controller.theta_limit_rad
+        plant, law, plan.run.duration_s, theta0=plan.run.theta0_rad, theta_limit=plan.controller.theta_limit_rad
     )

@@ -35,7 +35,7 @@ from upright import lib as upright_lib
 from .. import reference as R
 from .base import GROWTH_MIN, Check, Claim, ClaimResult, RunOut, RunSpec
 from .figures import _plt, map_marks
-from .measure import fmt, scenario_of
+from .measure import fmt, plan_of
 
 DELAYS_MS = (0, 2, 5)
 SUBSTEPS = 4  # Box2D steps per 1 ms period on the maps, each with its torque centred (rig.centred_torque)
@@ -202,24 +202,17 @@ class DiscreteMap(Claim):
     def check_of(r: RunOut) -> tuple[Any, R.Plant, R.Law]:
         """The discrete check's verdict on this run's loop: the scenario's
         period, rate filter, motor lag and delay, the controller's robot."""
-        sc = scenario_of(r.spec)
-        robot = _robot(sc)
-        c = sc.controller
-        d = round(sc.rig.sensor_delay_s / sc.rig.dt_s)
-        args = (c.kp, c.kd, c.kf, sc.rig.dt_s, c.rate_cutoff_hz, sc.robot.motor.lag_s, d)
-        m = upright_lib.discrete_check(*args, robot=robot)
-        p, law = R.from_scenario(sc)
+        plan = plan_of(r.spec)
+        m = upright_lib.discrete_check(*_loop_args(plan), robot=plan.controller.robot())
+        p, law = R.from_plan(plan)
         return m, p, law
 
     @staticmethod
     def causes_of(r: RunOut) -> Any:
         """upr_discrete_causes on this run's loop: the slowest mode's rate with
         the delay, the motor or the filter taken out of the model."""
-        sc = scenario_of(r.spec)
-        c = sc.controller
-        d = round(sc.rig.sensor_delay_s / sc.rig.dt_s)
-        args = (c.kp, c.kd, c.kf, sc.rig.dt_s, c.rate_cutoff_hz, sc.robot.motor.lag_s, d)
-        return upright_lib.discrete_causes(*args, robot=_robot(sc))
+        plan = plan_of(r.spec)
+        return upright_lib.discrete_causes(*_loop_args(plan), robot=plan.controller.robot())
 
     def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         kd, kf = self.grids(quick)
@@ -259,14 +252,14 @@ class DiscreteMap(Claim):
                         }
                     )
         for d in DELAYS_MS:
-            rs = [x for x in rows if x["delay_ms"] == d]
-            agree = sum(x["stable"] == x["check_stable"] for x in rs)
-            frac = agree / len(rs)
+            rplan = [x for x in rows if x["delay_ms"] == d]
+            agree = sum(x["stable"] == x["check_stable"] for x in rplan)
+            frac = agree / len(rplan)
             cr.checks.append(
                 Check(
                     f"{d} ms late: the simulated outcome agrees with the discrete check",
                     f">= {self.AGREE:.0%} of points",
-                    f"{frac:.1%} ({agree}/{len(rs)})",
+                    f"{frac:.1%} ({agree}/{len(rplan)})",
                     frac >= self.AGREE,
                 )
             )
@@ -370,16 +363,16 @@ class DiscreteMap(Claim):
     def _figure(self, path: Path, rows: list[dict[str, Any]], res: dict[str, RunOut], quick: bool) -> str:
         plt = _plt()
         fig, ax = plt.subplots(1, len(DELAYS_MS), figsize=(15, 4.8), dpi=100, sharey=True)
-        sc = scenario_of(res[f"d{DELAYS_MS[0]}_0_0"].spec)
-        p, _law = R.from_scenario(sc)
+        plan = plan_of(res[f"d{DELAYS_MS[0]}_0_0"].spec)
+        p, _law = R.from_plan(plan)
         k = p.mlg_env(0.0)
         ell, inertia = p.span / 2, p.I
         kd_line = np.geomspace(min(x["kd"] for x in rows), max(x["kd"] for x in rows), 200)
-        robot, lag = _robot(sc), sc.robot.motor.lag_s
+        robot, lag = plan.controller.robot(), plan.rig.robot.motor.lag_s
         for a, d in zip(ax, DELAYS_MS, strict=True):
-            rs = [x for x in rows if x["delay_ms"] == d]
-            xs = np.array([x["kd"] for x in rs])
-            ys = np.array([x["kf"] for x in rs])
+            rplan = [x for x in rows if x["delay_ms"] == d]
+            xs = np.array([x["kd"] for x in rplan])
+            ys = np.array([x["kf"] for x in rplan])
             a.plot(kd_line, kd_line * ell * (KP - k) / (inertia * KP), color="tab:red", lw=1, label="(20)")
             a.axhline(0.0, color="k", lw=0.8, label="(19) K_f = 0")
             # the discrete boundary: where the check's slowest mode crosses 0, on a fine grid
@@ -389,7 +382,7 @@ class DiscreteMap(Claim):
                 [
                     [
                         upright_lib.discrete_check(
-                            KP, float(x), float(y), sc.rig.dt_s, sc.controller.rate_cutoff_hz, lag, d, robot=robot
+                            KP, float(x), float(y), plan.rig.dt_s, plan.controller.rate_cutoff_hz, lag, d, robot=robot
                         ).slow_mode_per_s
                         for x in gx
                     ]
@@ -398,8 +391,8 @@ class DiscreteMap(Claim):
             )
             a.contour(gx, gy, rate, levels=[0.0], colors="tab:purple", linewidths=1.5)
             a.plot([], [], color="tab:purple", lw=1.5, label="discrete check")
-            st = np.array([x["stable"] for x in rs])
-            ck = np.array([x["check_stable"] for x in rs])
+            st = np.array([x["stable"] for x in rplan])
+            ck = np.array([x["check_stable"] for x in rplan])
             map_marks(a, xs, ys, st, ck, ("holds (rig)", "does not hold (rig)"))
             a.set_xscale("log")
             a.set_xlim(xs.min() / 1.2, xs.max() * 1.2)
@@ -423,9 +416,10 @@ def _slowest(p: R.Plant, law: R.Law) -> complex:
     return complex(R.poles(p, law, 0.0)[0])
 
 
-def _robot(sc: Any) -> dict[str, Any]:
-    md = sc.model()
-    return {k: md[k] for k in ("body_mass_kg", "body_com_m", "body_inertia_kgm2", "toe_m", "heel_m")}
+def _loop_args(plan: Any) -> tuple[Any, ...]:
+    """The discrete check's loop for a run: gains, period, filter, the rig's motor lag, the delay."""
+    c, rig = plan.controller, plan.rig
+    return (c.kp, c.kd, c.kf, rig.dt_s, c.rate_cutoff_hz, rig.robot.motor.lag_s, rig.delay_ticks)
 
 
 def _explain(x: dict[str, Any]) -> str:

@@ -11,7 +11,7 @@ from .. import reference as R
 from .base import FALL_TOL, RATE_TOL, Check, Claim, ClaimResult, RunOut, RunSpec
 from .checks import reference_of
 from .figures import REF, K, fig_runs
-from .measure import bias_budget, fmt, growth_rate, scenario_of, within
+from .measure import bias_budget, fmt, growth_rate, plan_of, within
 
 
 class Eq11(Claim):
@@ -38,11 +38,11 @@ class Eq11(Claim):
 
     def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         r, z = res["eq11"], res["none"]
-        sc = scenario_of(r.spec)
-        plant, law = R.from_scenario(sc)
+        plan = plan_of(r.spec)
+        plant, law = R.from_plan(plan)
         cr = self.result("eq11: level, theta_0 = 0.02 rad, K_p = K_d = 0, K_f = -l K_I (K_I = 5 1/s)")
-        ref = reference_of(sc)
-        b = bias_budget(sc, plant, law, 0.0)
+        ref = reference_of(plan)
+        b = bias_budget(plan, plant, law, 0.0)
         # (a) the controller meets its own objective. At release the foot still
         # carries the leaning body's moment; after one time constant 1/K_I of
         # (10)-(11), F_H - F_T stays at what the loadcells read as zero (it

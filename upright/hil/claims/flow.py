@@ -10,7 +10,7 @@ from .. import reference as R
 from .base import DEFECTS, Check, Claim, ClaimResult, RunOut, RunSpec
 from .checks import reference_of, rms_check, settle_checks
 from .figures import GREY, Line, fig_runs
-from .measure import scenario_of, stands, within
+from .measure import plan_of, stands, within
 
 
 class Flow(Claim):
@@ -61,22 +61,22 @@ class Flow(Claim):
         lines: list[Line] = []
         for key in ("fx", "fy", "both"):
             r = res[key]
-            sc = scenario_of(r.spec)
-            checks, _ = settle_checks(r, sc, 10.0, 40.0, key)
+            plan = plan_of(r.spec)
+            checks, _ = settle_checks(r, plan, 10.0, 40.0, key)
             cr.checks += checks
-            lines.append((r.t, r.theta, f"{key} (θ_f {R.from_scenario(sc)[0].theta_f():+.3f})", {"lw": 1}))
+            lines.append((r.t, r.theta, f"{key} (θ_f {R.from_plan(plan)[0].theta_f():+.3f})", {"lw": 1}))
         s = res["slow"]
-        sc = scenario_of(s.spec)
-        ref = reference_of(sc)
+        plan = plan_of(s.spec)
+        ref = reference_of(plan)
         cr.checks.append(stands(s))
-        cr.checks.append(rms_check(s, ref, sc, "slow ramp (30 s), tracked like the reference"))
-        plant, _ = R.from_scenario(sc)
+        cr.checks.append(rms_check(s, ref, plan, "slow ramp (30 s), tracked like the reference"))
+        plant, _ = R.from_plan(plan)
         thf = np.array([plant.theta_f(t) for t in s.t])
         lag = float(np.max(np.abs(s.theta - thf)))
         f = res["fast"]
-        scf = scenario_of(f.spec)
-        pf, _ = R.from_scenario(scf)
-        ref_f = reference_of(scf)
+        planf = plan_of(f.spec)
+        pf, _ = R.from_plan(planf)
+        ref_f = reference_of(planf)
         thf_f = np.array([pf.theta_f(t) for t in f.t])
         lag_f = float(np.max(np.abs(f.theta - thf_f)))
         foot = float(min(f.a["f_toe_n"].min(), f.a["f_heel_n"].min()))
@@ -86,7 +86,7 @@ class Flow(Claim):
             f"least foot load {foot:.2f} N (the reference's foot {'lifts at %.2f s' % ref_f.lift_at_s if ref_f.lift_at_s else 'stays loaded'})"
         )
         ref_lag = float(np.max(np.abs(ref.theta - np.array([plant.theta_f(t) for t in ref.t]))))
-        band = rms_check(s, ref, sc, "").expected
+        band = rms_check(s, ref, plan, "").expected
         cr.checks.append(
             within(
                 "slow ramp: the largest lag behind theta_f(t) as the reference's",
@@ -96,7 +96,7 @@ class Flow(Claim):
                 "rad",
             )
         )
-        lifted = f.fell_at is not None or foot < sc.controller.contact_min_n
+        lifted = f.fell_at is not None or foot < plan.controller.contact_min_n
         ref_lifted = ref_f.lift_at_s is not None or ref_f.fell_at_s is not None
         cr.checks.append(
             Check(

@@ -9,7 +9,7 @@ import numpy as np
 from .base import DEFECTS, Check, Claim, ClaimResult, RunOut, RunSpec
 from .checks import settle_checks
 from .figures import GREY, Line, fig_runs
-from .measure import scenario_of
+from .measure import plan_of
 
 
 class ForceOnly(Claim):
@@ -63,12 +63,12 @@ class ForceOnly(Claim):
         h = 0.25
         for key in [f"spring_{r:+.2f}" for r in self.rests(quick)] + ["muscles_+0.10"]:
             r = res[key]
-            sc = scenario_of(r.spec)
+            plan = plan_of(r.spec)
             # the torque across the ankle is what must vanish: the command plus the passive part
             a = dict(r.a)
             a["tau_nm"] = a["tau_ankle_nm"]
             r2 = RunOut(r.key, r.spec, r.summary, a)
-            checks, _ = settle_checks(r2, sc, 10.0 + h, 32.0, key, tail=False)
+            checks, _ = settle_checks(r2, plan, 10.0 + h, 32.0, key, tail=False)
             cr.checks += checks
             lines.append((r.t, r.theta, key, {"lw": 1}))
             # the command is the force feedback alone: no PD part, whatever the angle (no encoder is fitted)
@@ -78,7 +78,7 @@ class ForceOnly(Claim):
                     f"{key}: the command has no PD part (tau_theta = 0)",
                     "0 N m throughout",
                     f"{pd:.3g} N m",
-                    pd == 0.0 and sc.robot.encoder.fitted is False,
+                    pd == 0.0 and plan.rig.robot.encoder.fitted is False,
                 )
             )
         lines.append((r.t, r.a["plate_rad"], "plate = θ_f", GREY))

@@ -11,7 +11,7 @@ from .. import reference as R
 from .base import DEFECTS, Check, Claim, ClaimResult, RunOut, RunSpec
 from .checks import reference_of, rms_check
 from .figures import _plt
-from .measure import scenario_of, within
+from .measure import plan_of, within
 
 
 class Impulse(Claim):
@@ -58,8 +58,8 @@ class Impulse(Claim):
             f"impulse: level, a push of F_x toward the toe at {self.T_PUSH:g} s, "
             f"{len(amps)} amplitudes x {len(durs)} durations"
         )
-        sc = scenario_of(RunSpec("x", {}))
-        plant, law = R.from_scenario(sc)
+        plan = plan_of(RunSpec("x", {}))
+        plant, law = R.from_plan(plan)
         k0 = plant.M * plant.L * plant.g
         est_18 = plant.M * plant.g * math.sqrt(max((law.kp / k0) ** 2 - 1.0, 0.0))  # (18) with alpha = F_x / (M g)
         tip = plant.span / 2 * (plant.M + plant.m) * plant.g / plant.L  # static: F_x L = l (M + m) g
@@ -69,22 +69,22 @@ class Impulse(Claim):
             rig_ok, ref_ok = [], []
             for a in amps:
                 r = res[f"push_{d:g}_{a:g}"]
-                rs = scenario_of(r.spec)
-                rig_ok.append(self.recovered_rig(r, rs.controller.contact_min_n))
-                p, lw = R.from_scenario(rs)
-                ref = R.simulate(p, lw, rs.scenario.duration_s, theta_limit=rs.controller.theta_limit_rad)
+                rplan = plan_of(r.spec)
+                rig_ok.append(self.recovered_rig(r, rplan.controller.contact_min_n))
+                p, lw = R.from_plan(rplan)
+                ref = R.simulate(p, lw, rplan.run.duration_s, theta_limit=rplan.controller.theta_limit_rad)
                 ref_ok.append(
                     ref.fell_at_s is None
                     and ref.lift_at_s is None
-                    and float(min(ref.f_toe.min(), ref.f_heel.min())) >= rs.controller.contact_min_n
+                    and float(min(ref.f_toe.min(), ref.f_heel.min())) >= rplan.controller.contact_min_n
                 )
             big_rig = max([a for a, ok in zip(amps, rig_ok, strict=True) if ok], default=0.0)
             big_ref = max([a for a, ok in zip(amps, ref_ok, strict=True) if ok], default=0.0)
             table.append((d, big_rig, big_ref))
             if big_ref > 0:  # the recovery itself, from the largest push the reference survives
                 r = res[f"push_{d:g}_{big_ref:g}"]
-                rs = scenario_of(r.spec)
-                cr.checks.append(rms_check(r, reference_of(rs), rs, f"{d:g} s, {big_ref:g} N push: the recovery"))
+                rplan = plan_of(r.spec)
+                cr.checks.append(rms_check(r, reference_of(rplan), rplan, f"{d:g} s, {big_ref:g} N push: the recovery"))
             cr.checks.append(
                 within(
                     f"{d:g} s push: the largest recovered from (the foot stays down, no fall)",

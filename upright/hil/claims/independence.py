@@ -7,7 +7,7 @@ from pathlib import Path
 from .base import DEFECTS, Claim, ClaimResult, RunOut, RunSpec
 from .checks import settle_checks
 from .figures import Line, fig_runs
-from .measure import scenario_of
+from .measure import plan_of
 
 
 class Independence(Claim):
@@ -34,8 +34,8 @@ class Independence(Claim):
         lines: list[Line] = []
         for key in [f"td_{v:+.2f}" for v in tds] + [f"t0_{v:+.2f}" for v in t0s]:
             r = res[key]
-            sc = scenario_of(r.spec)
-            checks, _ = settle_checks(r, sc, 0.0, 30.0, key, tail=False, loads=False)
+            plan = plan_of(r.spec)
+            checks, _ = settle_checks(r, plan, 0.0, 30.0, key, tail=False, loads=False)
             cr.checks += checks
             lines.append((r.t, r.theta, key, {"lw": 1}))
         cr.figure = fig_runs(

@@ -37,6 +37,12 @@ def scenario_of(spec: RunSpec, defect: str = "none", firmware: bool = False) -> 
     return scn.load(spec.base, ov)
 
 
+def plan_of(spec: RunSpec, defect: str = "none", firmware: bool = False) -> scn.Plan:
+    """The resolved plan of one run of a claim (scenario_of, then resolve): what a
+    claim reads to judge the run."""
+    return scn.resolve(scenario_of(spec, defect, firmware))
+
+
 def window(r: RunOut, t0: float, t1: float) -> np.ndarray:
     return (r.t >= t0) & (r.t < t1)
 
@@ -48,12 +54,12 @@ def mean_in(r: RunOut, col: str, t0: float, t1: float) -> float | None:
     return float(r.a[col][sel].mean())
 
 
-def bias_budget(sc: scn.Scenario, plant: R.Plant, law: R.Law, t: float) -> dict[str, Any]:
+def bias_budget(plan: scn.Plan, plant: R.Plant, law: R.Law, t: float) -> dict[str, Any]:
     """What the rig's stated imperfections explain at the rest point of time t:
     the integrand's bias from the loadcells' gain and offset errors (e_bias,
     N), the torque it leaves (l e_bias), the gear's Coulomb friction, and the
     angle that the two shift (through the gravity stiffness M L g')."""
-    lc = sc.robot.loadcell
+    lc = plan.rig.robot.loadcell
     x = R.equilibrium(plant, law, t) if law.kf != 0 else None
     phi = plant.phi(t)[0]
     th = x[0] if x is not None else plant.theta_f(t)
@@ -65,7 +71,7 @@ def bias_budget(sc: scn.Scenario, plant: R.Plant, law: R.Law, t: float) -> dict[
     fh_m = fh * ((1 + g[1]) * s + (1 + g[3]) * (1 - s)) + o[1] + o[3]
     e_bias = R._integrand(law, plant, ft_m, fh_m, th) - R._integrand(law, plant, ft, fh, th)
     ell = plant.span / 2
-    coulomb = sc.robot.motor.coulomb_nm
+    coulomb = plan.rig.robot.motor.coulomb_nm
     k = plant.mlg_env(t)
     return {
         "e_bias_n": abs(e_bias),
@@ -74,7 +80,7 @@ def bias_budget(sc: scn.Scenario, plant: R.Plant, law: R.Law, t: float) -> dict[
         "theta_shift_rad": ell * e_bias / k,  # signed: where the integrator leaves the body, from theta_f
         "theta_bias_rad": ell * abs(e_bias) / k,
         "stiffness_nm": k,
-        "encoder_rad": 2 * math.pi / sc.robot.encoder.counts_per_rev,
+        "encoder_rad": 2 * math.pi / plan.rig.robot.encoder.counts_per_rev,
     }
 
 

@@ -11,7 +11,7 @@ from .. import reference as R
 from .base import FALL_TOL, RATE_TOL, SETTLE_CONSTANTS, Check, Claim, ClaimResult, RunOut, RunSpec
 from .checks import reference_of
 from .figures import GREY, REF, K, fig_runs
-from .measure import fmt, growth_rate, mean_in, scenario_of, stands, within
+from .measure import fmt, growth_rate, mean_in, plan_of, stands, within
 
 
 class PdOnly(Claim):
@@ -41,24 +41,24 @@ class PdOnly(Claim):
     def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         cr = self.result("pd_stiff: K_p = 2.5, 0.05 rad slope; pd_soft: K_p = 1.0 < MLg, level, theta_0 = 0.02 rad")
         r = res["stiff"]
-        sc = scenario_of(r.spec)
-        plant, law = R.from_scenario(sc)
+        plan = plan_of(r.spec)
+        plant, law = R.from_plan(plan)
         th0 = R.theta0_pd(plant, law, 10.0)
         th0_exact = R.equilibrium(plant, law, 10.0)[0]
         ev = R.poles(plant, law, 10.0)
         t_need = 3.0 + SETTLE_CONSTANTS / -float(ev[0].real)
-        c = sc.robot.motor.coulomb_nm
+        c = plan.rig.robot.motor.coulomb_nm
         band = abs(th0 - th0_exact) + c / (law.kp - plant.mlg_env(10.0)) + 1e-3
         cr.checks.append(stands(r))
         cr.checks.append(
             Check(
                 "stiff: run covers 5 time constants after the slope",
                 f">= {t_need:.1f} s",
-                f"{sc.scenario.duration_s:.1f} s",
-                sc.scenario.duration_s >= t_need,
+                f"{plan.run.duration_s:.1f} s",
+                plan.run.duration_s >= t_need,
             )
         )
-        th_end = mean_in(r, "theta_rad", sc.scenario.duration_s - 0.5, sc.scenario.duration_s)
+        th_end = mean_in(r, "theta_rad", plan.run.duration_s - 0.5, plan.run.duration_s)
         cr.checks.append(within("stiff: theta -> theta_0 of (15)", th_end, th0, band, "rad"))
         th_f = plant.theta_f(10.0)
         away = th_end is not None and abs(th_end - th_f) > band
@@ -71,11 +71,11 @@ class PdOnly(Claim):
             )
         )
         s = res["soft"]
-        sc2 = scenario_of(s.spec)
-        p2, l2 = R.from_scenario(sc2)
+        plan2 = plan_of(s.spec)
+        p2, l2 = R.from_plan(plan2)
         ev2 = R.poles(p2, l2, 0.0)
         lam = float(ev2[0].real)
-        ref2 = reference_of(sc2)
+        ref2 = reference_of(plan2)
         g = growth_rate(s.t, s.theta)
         cr.checks.append(within("soft: grows at the unstable pole of (14)", g, lam, RATE_TOL * abs(lam), "1/s"))
         cr.checks.append(
@@ -87,7 +87,7 @@ class PdOnly(Claim):
                 "s",
             )
         )
-        ref = reference_of(sc)
+        ref = reference_of(plan)
         cr.figure = fig_runs(
             out / "claim3_pd.png",
             "Claim 3: PD only",

@@ -11,7 +11,7 @@ import numpy as np
 from .. import reference as R
 from .base import DEFECTS, Claim, ClaimResult, RunOut, RunSpec
 from .figures import fig_runs
-from .measure import bias_budget, mean_in, scenario_of, stands, stiction_band, window, within
+from .measure import bias_budget, mean_in, plan_of, stands, stiction_band, window, within
 
 
 class Robustness(Claim):
@@ -116,11 +116,11 @@ class Robustness(Claim):
         table, lines = [], []
         for key, _ov, what, predicted in self.rows(quick):
             r = res[key.replace(" ", "_")]
-            sc = scenario_of(r.spec)
-            plant, law = R.from_scenario(sc)
+            plan = plan_of(r.spec)
+            plant, law = R.from_plan(plan)
             tm = 0.5 * (t0 + t1)
             th_f = plant.theta_f(tm)
-            b = bias_budget(sc, plant, law, tm)
+            b = bias_budget(plan, plant, law, tm)
             pred = float(R.equilibrium(plant, law, tm)[0]) + b["theta_shift_rad"]  # the model's rest point + loadcells
             ev = R.poles(plant, law, tm)
             start = window(r, t0, t0 + 1.0)
@@ -130,7 +130,7 @@ class Robustness(Claim):
                 resid
                 + stiction_band(b, law, plant, t1 - t0)
                 + b["encoder_rad"]
-                + sc.robot.encoder.backlash_rad / 2
+                + plan.rig.robot.encoder.backlash_rad / 2
                 + 1e-3
             )
             cr.checks.append(stands(r))
@@ -143,7 +143,7 @@ class Robustness(Claim):
                         f"{key}: theta within the scenario tolerance of theta_f",
                         th_end,
                         th_f,
-                        sc.scenario.tolerance_rad,
+                        plan.run.tolerance_rad,
                         "rad",
                     )
                 )

@@ -7,7 +7,7 @@ from pathlib import Path
 from .base import DEFECTS, Claim, ClaimResult, RunOut, RunSpec
 from .checks import reference_of, rms_check, settle_checks
 from .figures import GREY, REF, K, fig_runs
-from .measure import scenario_of
+from .measure import plan_of
 
 SLOPE_PROFILE = [[0.0, 0.0], [2.0, 0.0], [12.0, 0.3], [32.0, 0.3], [42.0, 0.0], [62.0, 0.0]]
 
@@ -27,14 +27,14 @@ class Slope(Claim):
 
     def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         r = res["slope"]
-        sc = scenario_of(r.spec)
+        plan = plan_of(r.spec)
         cr = self.result("repro_slope: level, 0.3 rad over 10 s, held 20 s, level over 10 s, held 20 s")
-        ref = reference_of(sc)
-        h = sc.rig.plate_blend_s / 2
+        ref = reference_of(plan)
+        h = plan.rig.config.plate.blend_s / 2
         for t0, t1, label in ((12.0 + h, 32.0 - h, "slope 0.3 rad"), (42.0 + h, 62.0, "level again")):
-            checks, info = settle_checks(r, sc, t0, t1, label)
+            checks, info = settle_checks(r, plan, t0, t1, label)
             cr.checks += checks
-        cr.checks.append(rms_check(r, ref, sc, "whole run"))
+        cr.checks.append(rms_check(r, ref, plan, "whole run"))
         cr.figure = fig_runs(
             out / "claim1_slope.png",
             "Claim 1: the slope (Fig. 5), rig against the reference",

@@ -12,7 +12,7 @@ import numpy as np
 from .. import reference as R
 from .base import DEFECTS, GROWTH_MIN, Check, Claim, ClaimResult, RunOut, RunSpec
 from .figures import _plt, map_marks
-from .measure import bias_budget, fmt, growth_rate, scenario_of
+from .measure import bias_budget, fmt, growth_rate, plan_of
 
 
 class Map(Claim):
@@ -122,19 +122,19 @@ class Map(Claim):
         cr = self.result(
             f"map_*: level, theta_0 = 0.05 rad, {self.duration(quick):g} s per point, {len(pts) // 2} points per grid"
         )
-        sc0 = scenario_of(RunSpec("x", {}))
-        plant, _ = R.from_scenario(sc0)
+        plan0 = plan_of(RunSpec("x", {}))
+        plant, _ = R.from_plan(plan0)
         rows: list[dict[str, Any]] = []
         for g, i, j, _ov in pts:
             r = res[f"{g}_{i}_{j}"]
-            sc = scenario_of(r.spec)
-            p, law = R.from_scenario(sc)
+            plan = plan_of(r.spec)
+            p, law = R.from_plan(plan)
             ev = R.poles(p, law, 0.0)
             pred = float(ev[0].real)
             # the rest point the loadcells' bias leaves (computed with the stabilising sign of K_f)
             from dataclasses import replace as _replace
 
-            shift = bias_budget(sc, p, _replace(law, kf=abs(law.kf)), 0.0)["theta_shift_rad"]
+            shift = bias_budget(plan, p, _replace(law, kf=abs(law.kf)), 0.0)["theta_shift_rad"]
             st, rate, why = self.outcome(r, 0.002, p.theta_f(0.0) + shift)
             k = p.mlg_env(0.0)
             ell, I = p.span / 2, p.I
@@ -218,9 +218,9 @@ class Map(Claim):
             (ax[0], "kp_kf", "kp", "K_p [N m/rad] (K_d = 1.5)"),
             (ax[1], "kd_kf", "kd", "K_d [N m s/rad] (K_p = 2.5)"),
         ):
-            rs = [x for x in rows if x["grid"] == g]
-            xs = np.array([x[xk] for x in rs])
-            ys = np.array([x["kf"] for x in rs])
+            rplan = [x for x in rows if x["grid"] == g]
+            xs = np.array([x[xk] for x in rplan])
+            ys = np.array([x["kf"] for x in rplan])
             xx = np.linspace(xs.min(), xs.max(), 300)
             if g == "kp_kf":
                 a.axvline(k, color="tab:blue", lw=1, label="(18) K_p = MLg")
@@ -230,8 +230,8 @@ class Map(Claim):
                 a.plot(xx, xx * ell * (2.5 - k) / (I * 2.5), color="tab:red", lw=1, label="(20)")
                 a.plot(xx, ell * xx / I, color="tab:green", lw=1, ls="--", label="(19) K_f = l K_d / I")
             a.axhline(0.0, color="k", lw=0.8, label="(19) K_f = 0")
-            st = np.array([x["stable"] for x in rs])
-            th = np.array([x["theory_stable"] for x in rs])
+            st = np.array([x["stable"] for x in rplan])
+            th = np.array([x["theory_stable"] for x in rplan])
             map_marks(a, xs, ys, st, th, ("stands (rig)", "falls / grows (rig)"))
             a.set_xlabel(xl)
             a.set_ylabel("K_f [m/s]")

@@ -11,7 +11,7 @@ from .. import reference as R
 from .base import DEFECTS, Check, Claim, ClaimResult, RunOut, RunSpec
 from .checks import reference_of, settle_checks
 from .figures import GREY, REF, K, fig_runs
-from .measure import bias_budget, fmt, mean_in, scenario_of, stands, window, within
+from .measure import bias_budget, fmt, mean_in, plan_of, stands, window, within
 
 
 class Theorem2(Claim):
@@ -39,19 +39,19 @@ class Theorem2(Claim):
     def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         cr = self.result("theorem2: toe 0.08 m, heel 0.04 m, l_G 0.01 m, 0.15 rad slope, F_y = +1.0 N (up)")
         r = res["comp"]
-        sc = scenario_of(r.spec)
-        h = sc.rig.plate_blend_s / 2
-        ref = reference_of(sc)
-        checks, _ = settle_checks(r, sc, 12.0 + h, 34.0, "with (30)-(31)")
+        plan = plan_of(r.spec)
+        h = plan.rig.config.plate.blend_s / 2
+        ref = reference_of(plan)
+        checks, _ = settle_checks(r, plan, 12.0 + h, 34.0, "with (30)-(31)")
         cr.checks += checks
         n = res["nocomp"]
-        scn_ = scenario_of(n.spec)
-        plant, law = R.from_scenario(scn_)
+        plan_n = plan_of(n.spec)
+        plant, law = R.from_plan(plan_n)
         eq = R.equilibrium(plant, law, 30.0)[0]  # where (16) rests on this foot: the bias of (4)-(6)
         th_f = plant.theta_f(30.0)
-        b = bias_budget(scn_, plant, law, 30.0)
+        b = bias_budget(plan_n, plant, law, 30.0)
         ev = R.poles(plant, law, 30.0)
-        ref_n = reference_of(scn_)
+        ref_n = reference_of(plan_n)
         a0 = float(np.max(np.abs(n.theta[window(n, 13.0, 14.0)] - eq))) if n.fell_at is None else 1.0
         band = a0 * math.exp(float(ev[0].real) * 20.0) + b["theta_bias_rad"] + 1e-3
         th_end = mean_in(n, "theta_rad", 33.5, 34.0)

@@ -24,7 +24,7 @@ from pathlib import Path
 
 from upright.rig.rig import Rig
 
-from ..scenario import Scenario
+from ..scenario import Plan
 from .base import Dut
 from .firmware import explain_gains, firmware_params, param_in_force, push_params
 
@@ -50,7 +50,7 @@ PLACEMENTS = {
 
 
 def dut_class(kind: str) -> type[Dut]:
-    """The class of a placement (Scenario.placement()), its module imported on first use."""
+    """The class of a placement (Plan.dut.placement), its module imported on first use."""
     try:
         mod, name = PLACEMENTS[kind]
     except KeyError:
@@ -59,5 +59,5 @@ def dut_class(kind: str) -> type[Dut]:
     return cls
 
 
-def make_dut(sc: Scenario, rig: Rig, out_dir: Path) -> Dut:
-    return dut_class(sc.placement())(sc, rig, out_dir)
+def make_dut(plan: Plan, rig: Rig, out_dir: Path) -> Dut:
+    return dut_class(plan.dut.placement)(plan, rig, out_dir)

@@ -12,7 +12,7 @@ from typing import Any
 from upright.rig.rig import Rig
 from upright.rig.sample import Sample
 
-from ..scenario import Scenario
+from ..scenario import Plan
 from ..transports import Reply, Transport
 
 # A fault injector's hook on the decoded inputs (theta, F_T, F_H) of a DUT
@@ -29,8 +29,8 @@ class Dut:
     link: Transport | None = None
     needs_arming = True
 
-    def __init__(self, sc: Scenario, rig: Rig, out_dir: Path | None = None) -> None:
-        del sc, rig, out_dir  # each placement opens its own link, or none
+    def __init__(self, plan: Plan, rig: Rig, out_dir: Path | None = None) -> None:
+        del plan, rig, out_dir  # each placement opens its own link, or none
 
     def step(self, idx: int, sample: Sample, age_us: int = 0) -> Reply:
         """One control step on this sample with no link (only a DUT whose link is None)."""

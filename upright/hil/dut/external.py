@@ -7,7 +7,7 @@ from pathlib import Path
 
 from upright.rig.rig import Rig
 
-from ..scenario import Scenario
+from ..scenario import Plan
 from .base import Dut
 from .firmware import open_transport, push_params
 
@@ -15,12 +15,12 @@ from .firmware import open_transport, push_params
 class ExternalDut(Dut):
     kind = "external"
 
-    def __init__(self, sc: Scenario, rig: Rig, out_dir: Path) -> None:
+    def __init__(self, plan: Plan, rig: Rig, out_dir: Path) -> None:
         # a node started in sim-clock mode (transport.sim_clock) keeps the harness's time
-        sim_clock = sc.keeps_sim_clock()
-        self.link = open_transport(sc, out_dir, sim_clock_period_us=int(round(rig.dt * 1e6)) if sim_clock else None)
+        sim_clock = plan.link.sim_clock
+        self.link = open_transport(plan, out_dir, sim_clock_period_us=int(round(rig.dt * 1e6)) if sim_clock else None)
         try:
-            push_params(self.link, sc, rig, sim_clock=sim_clock)
+            push_params(self.link, plan, rig, sim_clock=sim_clock)
         except BaseException:
             self.close()
             raise

@@ -11,18 +11,18 @@ from upright import lib as upright_lib
 from upright.rig.rig import Rig
 
 from .. import params
-from ..scenario import Scenario, failed_conditions
+from ..scenario import Plan, failed_conditions
 from ..transports import CanTransport, LinkError, MavlinkTransport, Transport, open_stream
 
 
-def param_in_force(sc: Scenario, name: str, derived: float) -> float:
+def param_in_force(plan: Plan, name: str, derived: float) -> float:
     """What a node runs with for one parameter: the scenario's `[dut] params`
     over what the harness derives. The run's checks read their limits through
     here; firmware_params applies the same rule to the whole set at once."""
-    return float(sc.dut.params.get(name, derived))
+    return float(plan.dut.params.get(name, derived))
 
 
-# The library definition's fields (Scenario.controller_def) as the firmware's parameters
+# The library definition's fields (Plan.controller.definition) as the firmware's parameters
 # (firmware/app/upr_params.def), which upr_params.c turns back into the same definition;
 # dt_s and gravity are the node's own (its period, 9.81).
 DEF_PARAMS = {
@@ -45,17 +45,14 @@ DEF_PARAMS = {
 }
 
 
-def firmware_params(sc: Scenario, rig: Rig, sim_clock: bool = False) -> dict[str, Any]:
+def firmware_params(plan: Plan, rig: Rig, sim_clock: bool = False) -> dict[str, Any]:
     """Parameters the firmware needs for this scenario: gains, limits, the
     robot and motor it checks its gains against (Theorem 1 and the discrete
     loop), and the rig's sensor calibration.
     sim_clock: the node keeps the harness's time, so its watchdog keeps the
     scenario's value even in lockstep."""
-    c, r = sc.controller, sc.robot
-    md, d = sc.model(), sc.controller_def(rig.dt)
-    env = upright_lib.env_magnitude(
-        sc.environment.fx_n, sc.environment.fy_n, md["body_mass_kg"], sc.environment.gravity_mps2
-    )
+    c, r = plan.controller, plan.rig.robot
+    md, d, env = c.model, c.definition, c.env_magnitude
     out: dict[str, Any] = {
         "GAIN_CHECK": 1.0 if c.gain_check and r.passive.kind == "none" else 0.0,
         # with a passive ankle the harness checks Theorem 1 for the whole ankle (scenario/check.py): the node
@@ -66,8 +63,8 @@ def firmware_params(sc: Scenario, rig: Rig, sim_clock: bool = False) -> dict[str
         # to the harness's silence timeout. A sim-clock node and real-time runs keep the
         # scenario's watchdog.
         "WDG_MS": c.watchdog_ms
-        if sc.scenario.loop == "realtime" or sim_clock
-        else max(c.watchdog_ms, 1000.0 * sc.dut.timeout_s),
+        if plan.run.loop == "realtime" or sim_clock
+        else max(c.watchdog_ms, 1000.0 * plan.dut.timeout_s),
         "BODY_MASS": md["body_mass_kg"],
         "BODY_COM": md["body_com_m"],
         "BODY_INERTIA": md["body_inertia_kgm2"],
@@ -80,7 +77,7 @@ def firmware_params(sc: Scenario, rig: Rig, sim_clock: bool = False) -> dict[str
         # the stuck-value check would call that STALE, so it is off there.
         "STUCK_N": 100.0 if r.loadcell.noise_n >= 2 * rig.calibration.n_per_count else 0.0,
     }
-    out.update({k: float(v) for k, v in sc.dut.params.items()})  # [dut] params: the scenario's own word
+    out.update({k: float(v) for k, v in plan.dut.params.items()})  # [dut] params: the scenario's own word
     # every other parameter at the table's default: a node flashed with other values
     # then still runs exactly this scenario
     table = params.table()
@@ -94,55 +91,50 @@ def firmware_params(sc: Scenario, rig: Rig, sim_clock: bool = False) -> dict[str
 
 
 def open_transport(
-    sc: Scenario, out_dir: Path, device: str | None = None, sim_clock_period_us: int | None = None
+    plan: Plan, out_dir: Path, device: str | None = None, sim_clock_period_us: int | None = None
 ) -> Transport:
-    t = sc.transport
+    t = plan.link
     if t.kind == "serial":
         stream = open_stream(device or t.device)
-        log = out_dir / "bus.tlog" if t.log != "none" else None
-        key = bytes.fromhex(t.mav_key) if t.mav_key else None
-        return MavlinkTransport(stream, log, sim_clock_period_us=sim_clock_period_us, key=key)
+        log = out_dir / "bus.tlog" if t.log is not None else None
+        return MavlinkTransport(stream, log, sim_clock_period_us=sim_clock_period_us, key=t.mav_key)
     ext = "blf" if t.log == "blf" else "asc"
-    log = out_dir / f"bus.{ext}" if t.log != "none" else None
+    log = out_dir / f"bus.{ext}" if t.log is not None else None
     link = CanTransport(t.kind, t.channel, t.bitrate, log, socketcand=t.host, sim_clock_period_us=sim_clock_period_us)
     link.sync()
     return link
 
 
-def explain_gains(sc: Scenario) -> str:
+def explain_gains(plan: Plan) -> str:
     """Which of Theorem 1's conditions the scenario's gains fail, from the library,
     or the discrete check's verdict."""
-    bad = failed_conditions(sc.gain_check(sc.controller.kp, sc.controller.kd))
+    bad = failed_conditions(plan.gain_check(plan.controller.kp, plan.controller.kd))
     if bad:
         return "the library's gain check fails " + ", ".join(bad)
-    why = discrete_refusal(sc)
+    why = discrete_refusal(plan)
     return f"the library's {why}" if why else "the gains pass Theorem 1 and the discrete check"
 
 
-def node_discrete_check(sc: Scenario, kp: float, kd: float, kf: float) -> tuple[Any, int]:
+def node_discrete_check(plan: Plan, kp: float, kd: float, kf: float) -> tuple[Any, int]:
     """upr_discrete_check_delays for these gains on the loop a node runs for
     this scenario (its period, RATE_FC, MOTOR_LAG, MAX_AGE, the controller's
     robot at the scenario's environment): what a commit checks. Raises
     ValueError naming a field the library refuses."""
-    c, md = sc.controller, sc.model()
+    c = plan.controller
     defaults = {p.name: p.default for p in params.table()}
-    max_age = int(param_in_force(sc, "MAX_AGE", defaults["MAX_AGE"]))
-    lag = param_in_force(sc, "MOTOR_LAG", sc.robot.motor.lag_s)
-    env = upright_lib.env_magnitude(
-        sc.environment.fx_n, sc.environment.fy_n, md["body_mass_kg"], sc.environment.gravity_mps2
-    )
-    robot = {k: md[k] for k in ("body_mass_kg", "body_com_m", "body_inertia_kgm2", "toe_m", "heel_m")}
+    max_age = int(param_in_force(plan, "MAX_AGE", defaults["MAX_AGE"]))
+    lag = param_in_force(plan, "MOTOR_LAG", plan.rig.robot.motor.lag_s)
     return upright_lib.discrete_check_delays(
-        kp, kd, kf, sc.rig.dt_s, c.rate_cutoff_hz, lag, max_age, env=max(1.0, env), robot=robot
+        kp, kd, kf, plan.rig.dt_s, c.rate_cutoff_hz, lag, max_age, env=c.env_magnitude, robot=c.robot()
     )
 
 
-def discrete_refusal(sc: Scenario) -> str | None:
+def discrete_refusal(plan: Plan) -> str | None:
     """What the firmware's discrete check says of this scenario's loop, in
     the firmware's words; None when it holds."""
-    c = sc.controller
+    c = plan.controller
     try:
-        m, at = node_discrete_check(sc, c.kp, c.kd, c.kf)
+        m, at = node_discrete_check(plan, c.kp, c.kd, c.kf)
     except ValueError as e:
         return f"discrete check: {e}"
     if m.ok:
@@ -150,24 +142,24 @@ def discrete_refusal(sc: Scenario) -> str | None:
     return f"discrete: radius {m.radius:.4f} slow {m.slow_mode_per_s:+.4f}/s delay {at}"
 
 
-def gain_refusal(sc: Scenario) -> str | None:
+def gain_refusal(plan: Plan) -> str | None:
     """Why a node with its gain check on (the default) would refuse this
     scenario's gains, or None: what the in-process placement applies, so that
     it refuses what every firmware placement refuses."""
-    if not sc.controller.gain_check or param_in_force(sc, "GAIN_CHECK", 1.0) < 0.5:
+    if not plan.controller.gain_check or param_in_force(plan, "GAIN_CHECK", 1.0) < 0.5:
         return None
-    if sc.robot.passive.kind != "none":
+    if plan.rig.robot.passive.kind != "none":
         return None  # a passive ankle: the scenario checks the ankle as a whole when it loads
-    bad = failed_conditions(sc.gain_check(sc.controller.kp, sc.controller.kd))
+    bad = failed_conditions(plan.gain_check(plan.controller.kp, plan.controller.kd))
     if bad:
         return "unsafe gains: " + ", ".join(bad) + " of Theorem 1"
-    return discrete_refusal(sc)
+    return discrete_refusal(plan)
 
 
-def push_params(link: Transport, sc: Scenario, rig: Rig, sim_clock: bool = False) -> None:
+def push_params(link: Transport, plan: Plan, rig: Rig, sim_clock: bool = False) -> None:
     """Every parameter as one push (Transport.push_params): the node checks the
     complete set once, and a push that dies half way changes nothing."""
     try:
-        link.push_params(firmware_params(sc, rig, sim_clock), timeout_s=sc.dut.timeout_s)
+        link.push_params(firmware_params(plan, rig, sim_clock), timeout_s=plan.dut.timeout_s)
     except LinkError as e:
-        raise LinkError(f"{e}; {explain_gains(sc)}") from None
+        raise LinkError(f"{e}; {explain_gains(plan)}") from None

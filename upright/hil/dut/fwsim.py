@@ -15,7 +15,7 @@ replaced: an in-memory HAL takes what the node writes.
            frames back
 
 The clock is the SIL node's: the simulator's ticks when the scenario keeps
-it (Scenario.keeps_sim_clock: always over MAVLink, with faults over CAN),
+it (Plan.link.sim_clock: always over MAVLink, with faults over CAN),
 else the host's monotonic clock. Parameters are pushed at start as one set,
 as the host port's --param does; a refused set is refused with the node's
 reason. A reset fault destroys the node and makes it again with the same
@@ -33,7 +33,7 @@ from typing import Any
 from upright._paths import PACKAGE, in_checkout
 from upright.rig.rig import Rig
 
-from ..scenario import Scenario
+from ..scenario import Plan
 from ..transports import CanTransport, LinkError, LoopbackStream, MavlinkTransport
 from .base import Dut
 from .firmware import explain_gains, firmware_params
@@ -230,34 +230,34 @@ class FirmwareInprocDut(Dut):
 
     kind = "inproc"
 
-    def __init__(self, sc: Scenario, rig: Rig, out_dir: Path | None = None) -> None:
-        self.sc = sc
+    def __init__(self, plan: Plan, rig: Rig, out_dir: Path | None = None) -> None:
+        self.plan = plan
         self.period_us = int(round(rig.dt * 1e6))
-        self.sim_clock = sc.keeps_sim_clock()
-        self.params = firmware_params(sc, rig, self.sim_clock)
-        self.key = bytes.fromhex(sc.transport.mav_key) if sc.transport.mav_key else None
-        self.test_hooks = any(f.kind in ("bus_off", "error_passive") for f in sc.faults)
-        self.link_kind = LINK_CAN if sc.dut.link == "can" else LINK_MAV
+        self.sim_clock = plan.link.sim_clock
+        self.params = firmware_params(plan, rig, self.sim_clock)
+        self.key = plan.link.mav_key
+        self.test_hooks = any(f.kind in ("bus_off", "error_passive") for f in plan.faults)
+        self.link_kind = LINK_CAN if plan.dut.link == "can" else LINK_MAV
         self.log_path = out_dir / "dut.log" if out_dir is not None else None
         self.log_file = open(self.log_path, "w") if self.log_path is not None else None
         try:
             self.node = self._make()
         except LinkError as e:
             if "refused" in str(e):
-                e = LinkError(f"{e} ({explain_gains(sc)})")
+                e = LinkError(f"{e} ({explain_gains(plan)})")
             self._log(f"upright_fw_sim: {e}")
             self._close_log()
             raise e from None
         sim_period = self.period_us if self.sim_clock else None
-        t = sc.transport
+        t = plan.link
         if self.link_kind == LINK_MAV:
-            log = out_dir / "bus.tlog" if out_dir is not None and t.log != "none" else None
+            log = out_dir / "bus.tlog" if out_dir is not None and t.log is not None else None
             self.link = MavlinkTransport(
                 LoopbackStream(self._serial), log, sim_clock_period_us=sim_period, key=self.key
             )
         else:
             ext = "blf" if t.log == "blf" else "asc"
-            log = out_dir / f"bus.{ext}" if out_dir is not None and t.log != "none" else None
+            log = out_dir / f"bus.{ext}" if out_dir is not None and t.log is not None else None
             link = CanTransport("fwsim", "fwsim", None, log, sim_clock_period_us=sim_period, bus=_sim_can_bus(self))
             link.synchronous = True
             link.sync()
@@ -265,7 +265,7 @@ class FirmwareInprocDut(Dut):
 
     def _make(self) -> SimNode:
         node = SimNode(
-            self.sc.controller.variant,
+            self.plan.controller.variant,
             self.period_us,
             self.link_kind,
             self.sim_clock,
@@ -275,7 +275,7 @@ class FirmwareInprocDut(Dut):
         )
         self._log(
             f"upright_fw_sim: ready on {'can' if self.link_kind == LINK_CAN else 'serial'} in-process "
-            f"(lockstep{', sim clock' if self.sim_clock else ''}, {self.sc.controller.variant} variant, "
+            f"(lockstep{', sim clock' if self.sim_clock else ''}, {self.plan.controller.variant} variant, "
             f"period {self.period_us} us)"
         )
         return node

@@ -21,7 +21,7 @@ from upright.rig.rig import Rig
 from upright.rig.sample import Sample
 
 from .. import proto
-from ..scenario import Scenario
+from ..scenario import Plan
 from ..transports import LinkError, Reply
 from .base import Decoded, Dut
 from .firmware import gain_refusal
@@ -34,17 +34,17 @@ class InprocController:
     sign), "frozen_integrator" (K_f tau_f held from dut.defect_at_s on), "windup"
     (no anti-windup: the integral of the library's own integrand, unclamped)."""
 
-    def __init__(self, sc: Scenario, dt_s: float) -> None:
-        c = sc.controller
+    def __init__(self, plan: Plan, dt_s: float) -> None:
+        c = plan.controller
         self.period_us = int(round(dt_s * 1e6))
-        self.defect = sc.dut.defect
-        self.defect_at_ticks = int(round(sc.dut.defect_at_s / dt_s))
+        self.defect = plan.dut.defect
+        self.defect_at_ticks = int(round(plan.dut.defect_at_s / dt_s))
         self.limit = c.torque_limit_nm
         self.ticks = 0
         self.frozen: float | None = None
         self.kf, self.dt_s, self.tau_f_windup = c.kf, dt_s, 0.0
         self.input_filter: Decoded | None = None  # fault injection: the inputs (theta, F_T, F_H), a nan fault
-        d = sc.controller_def(dt_s)
+        d = {**c.definition, "dt_s": dt_s}
         if self.defect == "flip_kf":
             d["kf"] = -c.kf
         self.ctl = upright_lib.Controller(c.variant, **d)
@@ -76,13 +76,13 @@ class InprocDut(Dut):
     kind = "inproc"
     needs_arming = False  # the bare library has no state machine: ACTIVE from its first sample
 
-    def __init__(self, sc: Scenario, rig: Rig, out_dir: Path | None = None) -> None:
-        why = gain_refusal(sc)
+    def __init__(self, plan: Plan, rig: Rig, out_dir: Path | None = None) -> None:
+        why = gain_refusal(plan)
         if why is not None:
             # as a firmware node refuses the push (controller.gain_check = false runs it anyway)
             raise LinkError(f"the gains are refused as a node refuses them: {why}")
         self.rig = rig
-        self.controller = InprocController(sc, rig.dt)
+        self.controller = InprocController(plan, rig.dt)
 
     def step(self, idx: int, sample: Sample, age_us: int = 0) -> Reply:
         """The direct path: one control step on this sample, no frames."""

@@ -11,7 +11,7 @@ from typing import TypedDict
 
 from upright.rig.rig import Rig
 
-from ..scenario import Scenario
+from ..scenario import Plan
 from ..transports import LinkError, MavlinkTransport, TcpStream
 from .base import Dut
 from .firmware import push_params
@@ -61,18 +61,18 @@ class PilDut(Dut):
 
     kind = "pil"
 
-    def __init__(self, sc: Scenario, rig: Rig, out_dir: Path) -> None:
-        board = BOARDS[sc.dut.board]
+    def __init__(self, plan: Plan, rig: Rig, out_dir: Path) -> None:
+        board = BOARDS[plan.dut.board]
         # a fault scenario in lockstep judges the node's timing to the millisecond: it runs the
         # test image on the simulator's clock; every other run, the production image
-        self.sim_clock = sc.keeps_sim_clock()
+        self.sim_clock = plan.link.sim_clock
         name = board["sim_image"] if self.sim_clock else board["image"]
         if name is None:
             raise LinkError(
-                f"fault scenarios in PIL need a sim-clock image, which {sc.dut.board} has not: "
+                f"fault scenarios in PIL need a sim-clock image, which {plan.dut.board} has not: "
                 'use dut.board = "mps2-an386" or "microbit"'
             )
-        image = Path(sc.dut.image) if sc.dut.image else ROOT / "build" / name
+        image = Path(plan.dut.image) if plan.dut.image else ROOT / "build" / name
         if not image.exists():
             raise LinkError(
                 f"PIL image {image} not found: build it with `make cross` "
@@ -91,7 +91,7 @@ class PilDut(Dut):
             [
                 qemu,
                 "-M",
-                sc.dut.board,
+                plan.dut.board,
                 "-nographic",
                 "-monitor",
                 "none",
@@ -111,13 +111,13 @@ class PilDut(Dut):
         except BaseException:  # any failure: no emulator is left running behind it
             terminate(self.proc)
             raise
-        log = out_dir / "bus.tlog" if sc.transport.log != "none" else None
+        log = out_dir / "bus.tlog" if plan.link.log is not None else None
         self.link = MavlinkTransport(
             stream, log, sim_clock_period_us=int(round(rig.dt * 1e6)) if self.sim_clock else None
         )
         try:
-            self.link.wait_heartbeat(sc.dut.timeout_s)  # the node announces itself at boot: its UART is up
-            push_params(self.link, sc, rig, sim_clock=self.sim_clock)
+            self.link.wait_heartbeat(plan.dut.timeout_s)  # the node announces itself at boot: its UART is up
+            push_params(self.link, plan, rig, sim_clock=self.sim_clock)
         except BaseException:  # a refused parameter, an interrupt, a bug: close QEMU and the link, then surface it
             self.close()
             raise

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from upright.rig.rig import Rig
 
-from ..scenario import Scenario
+from ..scenario import Plan
 from ..transports import LinkError, MavlinkTransport, PtyStream, SocketPairStream
 from .base import Dut
 from .firmware import explain_gains, firmware_params, open_transport
@@ -23,18 +23,18 @@ class SilDut(Dut):
 
     kind = "sil"
 
-    def __init__(self, sc: Scenario, rig: Rig, out_dir: Path) -> None:
+    def __init__(self, plan: Plan, rig: Rig, out_dir: Path) -> None:
         binary = (
-            Path(sc.dut.binary)
-            if sc.dut.binary
+            Path(plan.dut.binary)
+            if plan.dut.binary
             else ROOT
             / "build"
             / "host"
-            / ("upright_fw_host" if sc.controller.variant == "fixed" else "upright_fw_host_f32")
+            / ("upright_fw_host" if plan.controller.variant == "fixed" else "upright_fw_host_f32")
         )
         if not binary.exists():
             raise LinkError(f"SIL firmware {binary} not found: build it with `make fw-host`")
-        self.sc = sc
+        self.plan = plan
         self.log_path = out_dir / "dut.log"
         self.log_file = open(self.log_path, "w")
         args = [str(binary)]
@@ -44,37 +44,37 @@ class SilDut(Dut):
         # lockstep over serial, or over CAN with faults: the node keeps the simulator's time
         # (UPR_SIM_TICK, SIM_TICK), so its watchdog and timeouts run on simulated time,
         # deterministically (scenario.keeps_sim_clock)
-        sim_clock = sc.keeps_sim_clock()
+        sim_clock = plan.link.sim_clock
         if sim_clock:
             args.append("--sim-clock")
-        for k, v in firmware_params(sc, rig, sim_clock).items():  # the node checks the set whole
+        for k, v in firmware_params(plan, rig, sim_clock).items():  # the node checks the set whole
             args += ["--param", f"{k}={v:.9g}"]
-        if sc.transport.mav_key:
-            args += ["--mav-key", sc.transport.mav_key]
-        if any(f.kind in ("bus_off", "error_passive") for f in sc.faults):
+        if plan.link.mav_key is not None:
+            args += ["--mav-key", plan.link.mav_key.hex()]
+        if any(f.kind in ("bus_off", "error_passive") for f in plan.faults):
             args.append(
                 "--test-hooks"
             )  # the CAN controller states vcan cannot produce, through the HAL's path  # provisioning over a trusted path: the command line
         pass_fds: tuple[int, ...] = ()
-        if sc.transport.spin_us:
-            args += ["--spin-us", str(sc.transport.spin_us)]
-        if sc.transport.kind == "serial":  # transport.device is "pty" or "socket" (Scenario.validate)
-            link = open_transport(sc, out_dir, sim_clock_period_us=period_us if sim_clock else None)
+        if plan.link.spin_us:
+            args += ["--spin-us", str(plan.link.spin_us)]
+        if plan.link.kind == "serial":  # transport.device is "pty" or "socket" (Scenario.validate)
+            link = open_transport(plan, out_dir, sim_clock_period_us=period_us if sim_clock else None)
             self.link = link
             stream = link.stream if isinstance(link, MavlinkTransport) else None
             if isinstance(stream, PtyStream):
                 args += ["--serial", stream.slave_path]
             elif isinstance(stream, SocketPairStream):
-                stream.spin_s = sc.transport.spin_us * 1e-6
+                stream.spin_s = plan.link.spin_us * 1e-6
                 args += ["--serial", f"fd:{stream.peer_fd}"]
                 pass_fds = (stream.peer_fd,)
             else:
                 raise LinkError("a SIL DUT over serial needs the harness's pty or socket pair")
-        elif sc.transport.kind == "socketcan":
-            self.link = open_transport(sc, out_dir, sim_clock_period_us=period_us if sim_clock else None)
-            args += ["--can", sc.transport.channel]
+        elif plan.link.kind == "socketcan":
+            self.link = open_transport(plan, out_dir, sim_clock_period_us=period_us if sim_clock else None)
+            args += ["--can", plan.link.channel]
         else:
-            raise LinkError(f"a SIL DUT speaks serial or socketcan, not {sc.transport.kind!r}")
+            raise LinkError(f"a SIL DUT speaks serial or socketcan, not {plan.link.kind!r}")
         self.args = args
         self.pass_fds = pass_fds
         try:
@@ -137,7 +137,7 @@ class SilDut(Dut):
         err = "".join(lines).strip() or "(no output)"
         terminate(self.proc)
         if "unsafe gains" in err:
-            err += f" ({explain_gains(self.sc)})"
+            err += f" ({explain_gains(self.plan)})"
         raise LinkError(f"SIL firmware did not start: {err}")
 
     def close(self) -> None:

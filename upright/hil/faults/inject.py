@@ -44,7 +44,7 @@ class Injector:
             int, list[str | int]
         ] = {}  # tick -> the commands to send before its sample: "clear", "arm", or a code
         for i, f in enumerate(faults):
-            if f.expect.clear_at_s >= 0:
+            if f.expect.clear_at_s is not None:
                 kc = int(round(f.expect.clear_at_s / dt))
                 self.commands.setdefault(kc, []).append("clear")
                 self.commands.setdefault(kc + 2, []).append("arm")

@@ -114,7 +114,7 @@ def fault_check(w: Window) -> list[Row]:
             kf is not None and (e.fault == "any" or e.fault in w.causes),
         )
     ]
-    if e.within_ms >= 0:
+    if e.within_ms is not None:
         lat = None if kf is None else (t[kf] - t[max(0, w.k0 - 1)]) * 1000.0
         out.append(
             _row(
@@ -159,7 +159,7 @@ def recover_check(w: Window) -> list[Row]:
 
 def torque_step_check(w: Window) -> list[Row]:
     e, k0, state, tau = w.e, w.k0, w.state, w.tau
-    if e.max_dtau_nm < 0:
+    if e.max_dtau_nm is None:
         return []
     hi = min(w.n, w.k1 + int(round(0.5 / w.dt)))
     a = slice(max(1, k0), hi)
@@ -174,7 +174,7 @@ def saturation_check(w: Window) -> list[Row]:
     e, k0 = w.e, w.k0
     flags = w.cols["flags"].astype(int)
     out = []
-    if e.saturated >= 0:
+    if e.saturated is not None:
         at = (flags[k0 : min(w.k1, w.n)] & SATURATION_FLAGS) != 0
         frac = float(at.mean()) if at.size else 0.0
         out.append(
@@ -204,7 +204,7 @@ def recovery_check(w: Window) -> list[Row]:
     """After the window: how long until theta is back within SETTLED_RAD of
     its final value for good (recover_s), and the peak excursion."""
     e, t, theta, n, k1 = w.e, w.t, w.cols["theta_rad"], w.n, w.k1
-    if e.recover_s < 0 and e.max_excursion_rad < 0:
+    if e.recover_s is None and e.max_excursion_rad is None:
         return []
     dt = float(t[1] - t[0]) if n > 1 else 1.0
     if n < k1 + int(round(1.0 / dt)):
@@ -217,7 +217,7 @@ def recovery_check(w: Window) -> list[Row]:
     rec_s = settled_at * dt
     peak = float(np.max(np.abs(after)))
     out = []
-    if e.recover_s >= 0:
+    if e.recover_s is not None:
         out.append(
             _row(
                 "recovery time",
@@ -226,7 +226,7 @@ def recovery_check(w: Window) -> list[Row]:
                 settled and rec_s <= e.recover_s,
             )
         )
-    if e.max_excursion_rad >= 0:
+    if e.max_excursion_rad is not None:
         out.append(
             _row(
                 "excursion after the release",
@@ -290,7 +290,7 @@ def evaluate(
             reached = _row("reached", f"tick {k0}", f"run ended at {n}", False)
             rows.append({"fault": i, "kind": f.kind, "at_s": f.at_s, "passed": False, "checks": [reached]})
             continue
-        kc = int(round(e.clear_at_s / dt)) if e.clear_at_s >= 0 else n
+        kc = int(round(e.clear_at_s / dt)) if e.clear_at_s is not None else n
         later = [g.window(dt)[0] for g in faults if g.at_s > f.at_s]
         reach = min([n] + later)
         if e.fault == "none":

@@ -49,17 +49,17 @@ class FaultError(ValueError):
 @dataclass
 class Expect:
     fault: str = "any"
-    within_ms: float = -1.0  # < 0: not checked
+    within_ms: float | None = None  # None: not checked
     latched: bool = True
     zero_torque: bool = True
-    clear_at_s: float = -1.0  # < 0: no clear
+    clear_at_s: float | None = None  # None: no clear
     clear_refused: bool = False  # the clear must be refused (posture or contact still bad)
     recover: bool = False
-    max_dtau_nm: float = -1.0  # < 0: not checked
-    saturated: float = -1.0  # < 0: not checked; else the least fraction of the window's ticks at the limit
+    max_dtau_nm: float | None = None  # None: not checked
+    saturated: float | None = None  # None: not checked; else the least fraction of the window's ticks at the limit
     int_within_clamp: bool = False
-    recover_s: float = -1.0  # < 0: not checked
-    max_excursion_rad: float = -1.0  # < 0: not checked
+    recover_s: float | None = None  # None: not checked
+    max_excursion_rad: float | None = None  # None: not checked
     counts: dict[str, Any] = field(default_factory=dict)
 
 
@@ -139,11 +139,15 @@ def parse(
             raise FaultError(
                 f"{key}.kind", 'a reset restarts the firmware: dut.kind = "sil", or "inproc" with the firmware'
             )
-        if ex.clear_at_s >= 0 and not f.at_s < ex.clear_at_s < duration_s:
+        for name in ("within_ms", "max_dtau_nm", "saturated", "recover_s", "max_excursion_rad"):
+            v = getattr(ex, name)
+            if v is not None and v < 0:
+                raise FaultError(f"{key}.expect.{name}", f"must be >= 0, not {v:g} (leave it out: not checked)")
+        if ex.clear_at_s is not None and not f.at_s < ex.clear_at_s < duration_s:
             raise FaultError(f"{key}.expect.clear_at_s", f"must come after the onset ({f.at_s:g} s) and within the run")
-        if ex.clear_refused and (ex.clear_at_s < 0 or ex.recover):
+        if ex.clear_refused and (ex.clear_at_s is None or ex.recover):
             raise FaultError(f"{key}.expect.clear_refused", "needs expect.clear_at_s, and excludes recover")
-        if ex.recover and ex.clear_at_s < 0 and ex.fault != "none":
+        if ex.recover and ex.clear_at_s is None and ex.fault != "none":
             raise FaultError(f"{key}.expect.recover", "needs expect.clear_at_s: a FAULT is latched until it is cleared")
         if not isinstance(ex.counts, dict) or not all(
             isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in ex.counts.values()
@@ -165,7 +169,7 @@ def parse(
                 f"{key}.kind",
                 'the wire carries integer counts: a nan fault needs the bare library (dut.link = "direct")',
             )
-        node_only = ex.fault not in ("none", "any") or ex.clear_at_s >= 0 or ex.counts
+        node_only = ex.fault not in ("none", "any") or ex.clear_at_s is not None or ex.counts
         if placement == "library" and node_only:
             raise FaultError(
                 f"{key}.expect",

@@ -22,11 +22,10 @@ class Geometry:
     pivot_x_m: float = 0.0
 
     @classmethod
-    def of(cls, sc: Any) -> Geometry:
-        r, g = sc.robot, sc.rig
-        return cls(
-            r.toe_m, r.heel_m, r.body_com_m, r.body_height_m, r.ankle_height_m, g.plate_length_m, g.plate_pivot_x_m
-        )
+    def of(cls, plan: Any) -> Geometry:
+        """The drawing's figures from a run's plan (scenario.Plan): the rig's robot and plate."""
+        r, p = plan.rig.robot, plan.rig.config.plate
+        return cls(r.toe_m, r.heel_m, r.body_com_m, r.body_height_m, r.ankle_height_m, p.length_m, p.pivot_x_m)
 
 
 _PLACEHOLDERS = {

@@ -27,15 +27,16 @@ import math
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from ..scenario import Scenario
+    from ..scenario import Plan, Scenario
 
 from .linear import _frozen, equilibrium, jacobian, open_loop_rate, poles, poles_eq26, theta0_pd
 from .model import Law, Plant, Result, _fill, _integrand, _rhs, accel_and_loads, simulate, torque
 
 
-def from_scenario(sc: Scenario) -> tuple[Plant, Law]:
-    """The Plant and Law of a hil Scenario (the controller's robot is the rig's)."""
-    r, e, c = sc.robot, sc.environment, sc.controller
+def from_plan(plan: Plan) -> tuple[Plant, Law]:
+    """The Plant and Law of a run's plan (the plant is the rig's robot; the
+    law's geometry is the controller's)."""
+    r, e, c = plan.rig.robot, plan.rig.environment, plan.controller
     plant = Plant(
         M=r.body_mass_kg,
         L=r.body_com_m,
@@ -51,30 +52,35 @@ def from_scenario(sc: Scenario) -> tuple[Plant, Law]:
         ankle_h=r.ankle_height_m,
         foot_h=r.ankle_height_m + r.foot_com_height_m,
         pushes=tuple((p.t_s, p.duration_s, p.fx_n, p.fy_n) for p in e.pushes),
-        plate=tuple((float(a), float(b)) for a, b in sc.scenario.plate),
-        plate_blend_s=sc.rig.plate_blend_s,
+        plate=plan.run.plate,
+        plate_blend_s=plan.rig.config.plate.blend_s,
     )
-    from ..scenario import effective_pd
-
-    kp, kd, th_d = effective_pd(sc)  # a passive ankle (spring, muscles) adds to the PD part
-    md, opt = sc.model(), sc.options()
+    kp, kd, th_d = c.effective_pd  # a passive ankle (spring, muscles) adds to the PD part
+    md, d = c.model, c.definition
     law = Law(
         kp=kp,
         kd=kd,
         kf=c.kf,
         theta_d=th_d,
-        compensate=c.compensate_asymmetry,
-        torque_limit=c.torque_limit_nm if sc.robot.passive.kind == "none" else math.inf,
+        compensate=d["compensate_asymmetry"],
+        torque_limit=c.torque_limit_nm if r.passive.kind == "none" else math.inf,
         g=e.gravity_mps2,
         l_toe=md["toe_m"],
         l_heel=md["heel_m"],
         l_g=md["foot_com_m"],
         m=md["foot_mass_kg"],
-        ankle_h=opt["ankle_height_m"],
-        foot_h=opt["foot_com_height_m"],
-        compensate_slope=opt["compensate_slope"],
+        ankle_h=d["ankle_height_m"],
+        foot_h=d["foot_com_height_m"],
+        compensate_slope=d["compensate_slope"],
     )
     return plant, law
+
+
+def from_scenario(sc: Scenario) -> tuple[Plant, Law]:
+    """from_plan of the scenario's plan (Scenario -> resolve -> Plan)."""
+    from ..scenario import resolve
+
+    return from_plan(resolve(sc))
 
 
 __all__ = [
@@ -87,6 +93,7 @@ __all__ = [
     "_rhs",
     "accel_and_loads",
     "equilibrium",
+    "from_plan",
     "from_scenario",
     "jacobian",
     "open_loop_rate",

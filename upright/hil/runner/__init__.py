@@ -41,7 +41,7 @@ from typing import Any
 from upright.rig.rig import Rig
 
 from ..dut import make_dut
-from ..scenario import Scenario, to_dict
+from ..scenario import Plan, Scenario, resolve, to_dict
 from ..transports import DutExited, LinkError
 from .exchange import DutSilent, arm, match_reply, recv_tick
 from .expect import eq30_integrand, phases, predicted_fall_s, theta_expected
@@ -68,7 +68,7 @@ __all__ = [
 
 
 def run(
-    sc: Scenario,
+    sc: Scenario | Plan,
     out_dir: str | Path,
     progress: bool | None = None,
     realtime_stats: bool = True,
@@ -77,7 +77,8 @@ def run(
     mcap: bool = True,
     live: tuple[str, int] | None = None,
 ) -> dict[str, Any]:
-    """Run one scenario: setup, arm, loop, teardown, report. Writes
+    """Run one scenario (or its plan, scenario.resolve): setup, arm, loop,
+    teardown, report. Writes
     scenario.json at once, streams trace.csv, and writes summary.json
     atomically on every exit, with its outcome and, for a run that ended
     early, abort_reason: dut_exited, link_error, silence, interrupted or
@@ -86,16 +87,17 @@ def run(
     trace's columns as numpy arrays. mcap: write run.mcap as well
     (upright/hil/record/); live (HOST, PORT): serve its channels over
     Foxglove's WebSocket protocol while the run goes (upright/hil/live.py)."""
+    plan = sc if isinstance(sc, Plan) else resolve(sc)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    write_atomic(out / "scenario.json", json.dumps(to_dict(sc), indent=2, default=str) + "\n")
-    cfg = sc.rig_config()
+    write_atomic(out / "scenario.json", json.dumps(to_dict(plan.scenario), indent=2, default=str) + "\n")
+    cfg = plan.rig.config
     dt = cfg.physics.dt_s
     recorder = None
     if mcap:
         from ..record import Geometry, Recorder
 
-        recorder = Recorder(out / "run.mcap", Trace.cols, Geometry.of(sc), dt)
+        recorder = Recorder(out / "run.mcap", Trace.cols, Geometry.of(plan), dt)
     elif live is not None:
         raise ValueError("live: the live view serves run.mcap's channels: it needs mcap")
     if recorder is not None and live is not None:
@@ -105,13 +107,13 @@ def run(
             recorder.finish(out, None)
             raise
         print(f"live       ws://{live[0]}:{port}  (Foxglove: Open connection, Foxglove WebSocket)", file=sys.stderr)
-    st = RunState(sc, out, dt, TraceWriter(out / "trace.csv", int(round(0.1 / dt)), recorder))
+    st = RunState(plan, out, dt, TraceWriter(out / "trace.csv", int(round(0.1 / dt)), recorder))
     error: BaseException | None = None
     try:
-        rig = Rig(cfg, theta0_rad=sc.scenario.theta0_rad)
-        with make_dut(sc, rig, out) as dut:
+        rig = Rig(cfg, theta0_rad=plan.run.theta0_rad)
+        with make_dut(plan, rig, out) as dut:
             try:
-                idx = arm(dut, rig, sc, sc.dut.timeout_s) if dut.needs_arming else 0
+                idx = arm(dut, rig, plan.dut.timeout_s) if dut.needs_arming else 0
                 t_loop = time.monotonic()
                 try:
                     loop(st, dut, rig, idx, progress)

@@ -12,7 +12,6 @@ from upright.rig.rig import Rig
 
 from .. import proto
 from ..dut import Dut
-from ..scenario import Scenario
 from ..transports import DutExited, LinkError, MavlinkTransport, Reply, Transport
 from .state import RunState
 
@@ -28,7 +27,7 @@ def link_state(link: Transport, r: Reply) -> int:
     return r.state if isinstance(link, MavlinkTransport) else int(link.status.get("state", r.state))
 
 
-def arm(dut: Dut, rig: Rig, sc: Scenario, timeout_s: float) -> int:
+def arm(dut: Dut, rig: Rig, timeout_s: float) -> int:
     """Send samples until the DUT answers, clear a FAULT left by an earlier
     session, ARM it, and wait for ACTIVE. The rig is held meanwhile (it does
     not step). Returns the next sample index."""

@@ -12,10 +12,10 @@ import numpy as np
 
 from upright import lib as upright_lib
 
-from ..scenario import Scenario
+from ..scenario import Plan
 
 
-def theta_expected(sc: Scenario, plate_rad: float) -> float:
+def theta_expected(plan: Plan, plate_rad: float) -> float:
     """Where the controller that runs rests for a plate angle and the
     scenario's constant force. With force feedback (K_f != 0), theta_f of
     eq. (9), from the library: the body's total force (gravity plus flow,
@@ -23,16 +23,17 @@ def theta_expected(sc: Scenario, plate_rad: float) -> float:
     (7)-(8). With the PD law alone (K_f = 0) the body rests elsewhere, at
     theta_0 of (15): the rest point of the paper's model with that law
     (upright/hil/reference/, the nonlinear form of (15))."""
-    if sc.controller.kf == 0 and sc.robot.passive.kind == "none":
+    robot, env = plan.rig.robot, plan.rig.environment
+    if plan.controller.kf == 0 and robot.passive.kind == "none":
         from dataclasses import replace
 
         from .. import reference
 
-        plant, law = reference.from_scenario(sc)
+        plant, law = reference.from_plan(plan)
         frozen = replace(plant, plate=((0.0, plate_rad),), plate_blend_s=0.0, ramp_s=0.0, pushes=())
         return float(reference.equilibrium(frozen, law)[0])
-    m, g = sc.robot.body_mass_kg, sc.environment.gravity_mps2
-    gx, gy = sc.environment.fx_n, sc.environment.fy_n - m * g
+    m, g = robot.body_mass_kg, env.gravity_mps2
+    gx, gy = env.fx_n, env.fy_n - m * g
     c, s = math.cos(plate_rad), math.sin(plate_rad)
     x_f = gx * c + gy * s
     y_f = -gx * s + gy * c
@@ -57,10 +58,10 @@ def phases(profile: list[Any], duration_s: float, min_s: float = 3.0) -> list[di
     return out
 
 
-def eq30_integrand(sc: Scenario, f_toe: np.ndarray, f_heel: np.ndarray, theta: np.ndarray | None = None) -> np.ndarray:
+def eq30_integrand(plan: Plan, f_toe: np.ndarray, f_heel: np.ndarray, theta: np.ndarray | None = None) -> np.ndarray:
     """The integrand of (30) (or (16)) for these loads, computed by the library
     itself (upr_controller_error_f32) with the controller's idea of the robot."""
-    d = sc.controller_def()
+    d = plan.controller.definition
     geometry = ("toe_m", "heel_m", "foot_com_m", "foot_mass_kg", "gravity_mps2", "compensate_asymmetry")
     ctl = upright_lib.Controller(
         "float", **{k: d[k] for k in geometry + ("ankle_height_m", "foot_com_height_m", "compensate_slope")}
@@ -75,39 +76,42 @@ def eq30_integrand(sc: Scenario, f_toe: np.ndarray, f_heel: np.ndarray, theta: n
 FALL_TOL = 0.25  # a predicted fall happens within 25 % of the reference model's time
 
 
-def predicted_fall_s(sc: Scenario) -> float | None:
+def predicted_fall_s(plan: Plan) -> float | None:
     """When the paper's model (upright/hil/reference/) says this scenario falls: a
     fall criterion checks the time, so that a dead controller, which falls
     at once, does not pass for one whose oscillation grows (violates_18)."""
     from .. import reference
 
-    plant, law = reference.from_scenario(sc)
+    plant, law = reference.from_plan(plan)
     r = reference.simulate(
-        plant, law, sc.scenario.duration_s, theta0=sc.scenario.theta0_rad, theta_limit=sc.controller.theta_limit_rad
+        plant, law, plan.run.duration_s, theta0=plan.run.theta0_rad, theta_limit=plan.controller.theta_limit_rad
     )
     return r.fell_at_s
 
 
-def loop_verdict(sc: Scenario) -> dict[str, Any] | None:
+def loop_verdict(plan: Plan) -> dict[str, Any] | None:
     """What the model of the controller that runs says of this scenario's
     loop: Theorem 1's conditions (18)-(20), and the library's discrete check
     (upr_discrete_check) at the rig's period, the controller's rate filter,
     the rig's motor lag and the samples' delay (rig.sensor_delay_s), with the
     controller's robot. None for a loop the check does not describe (a
     passive ankle, force-only control); a delay beyond its bound names it."""
-    c = sc.controller
-    if c.mode != "pdf" or sc.robot.passive.kind != "none":
+    c = plan.controller
+    if c.mode != "pdf" or plan.rig.robot.passive.kind != "none":
         return None
-    md = sc.model()
-    robot = {k: md[k] for k in ("body_mass_kg", "body_com_m", "body_inertia_kgm2", "toe_m", "heel_m")}
-    env = upright_lib.env_magnitude(
-        sc.environment.fx_n, sc.environment.fy_n, md["body_mass_kg"], sc.environment.gravity_mps2
-    )
-    d = round(sc.rig.sensor_delay_s / sc.rig.dt_s)
-    out: dict[str, Any] = {"theorem1_stable": bool(sc.gain_check(c.kp, c.kd).ok), "delay_ticks": d}
+    d = plan.rig.delay_ticks
+    out: dict[str, Any] = {"theorem1_stable": bool(plan.gain_check(c.kp, c.kd).ok), "delay_ticks": d}
     try:
         m = upright_lib.discrete_check(
-            c.kp, c.kd, c.kf, sc.rig.dt_s, c.rate_cutoff_hz, sc.robot.motor.lag_s, d, env=max(1.0, env), robot=robot
+            c.kp,
+            c.kd,
+            c.kf,
+            plan.rig.dt_s,
+            c.rate_cutoff_hz,
+            plan.rig.robot.motor.lag_s,
+            d,
+            env=c.env_magnitude,
+            robot=c.robot(),
         )
     except ValueError as e:
         return {**out, "discrete_stable": None, "slow_mode_per_s": None, "why": str(e)}

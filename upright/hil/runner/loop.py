@@ -52,18 +52,18 @@ class Progress:
 
 
 def loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> None:
-    sc, dt = st.sc, st.dt
-    n = int(round(sc.scenario.duration_s / dt))
+    plan, dt = st.plan, st.dt
+    n = int(round(plan.run.duration_s / dt))
     link = dut.link  # None: an in-process DUT with dut.link = "direct" (the library called, no frames)
     prog = Progress(
         n,
-        (sc.scenario.duration_s > 3.0) if progress is None else progress,
-        f"upright {sc.scenario.name} ({sc.dut.kind}, {sc.dut.link if sc.dut.kind == 'inproc' else sc.transport.kind})",
+        (plan.run.duration_s > 3.0) if progress is None else progress,
+        f"upright {plan.run.name} ({plan.dut.kind}, {plan.dut.link if plan.dut.kind == 'inproc' else plan.link.kind})",
     )
     tau = 0.0
-    delay = int(round(sc.rig.sensor_delay_s / dt))
+    delay = plan.rig.delay_ticks
     queue: collections.deque[Any] = collections.deque(maxlen=delay + 1)
-    inj = fl.Injector(sc.faults, dt, sc.scenario.seed, rig, on_reset=restart_hook(dut)) if sc.faults else None
+    inj = fl.Injector(list(plan.faults), dt, plan.run.seed, rig, on_reset=restart_hook(dut)) if plan.faults else None
     # a DUT that decodes its samples itself takes the faults on its inputs; any other on its frames
     on_frames = inj is not None and not dut.set_input_filter(inj.decoded) and link is not None
     if inj is not None and on_frames and link is not None:
@@ -122,7 +122,7 @@ def _ends_here(st: RunState, s: Any, r: Any, no_faults: bool) -> bool:
     fault scenario the latch may answer an injected sensor fault: there only
     the body's angle counts, and the run goes on past a FAULT, whose
     expectations judge what follows."""
-    limit = st.sc.controller.theta_limit_rad
+    limit = st.plan.controller.theta_limit_rad
     if abs(s.theta_rad) > limit or (no_faults and r is not None and r.flags & FALL_FLAG):
         st.fell, st.fell_t = True, s.t_s
         # what the truth was when the fall was called: a latch that trips while the

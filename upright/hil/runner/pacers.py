@@ -31,7 +31,7 @@ if TYPE_CHECKING:
 class Pacer:
     def __init__(self, st: RunState, dut: Dut, inj: fl.Injector | None) -> None:
         self.st, self.dut, self.inj = st, dut, inj
-        self.timeout = st.sc.dut.timeout_s
+        self.timeout = st.plan.dut.timeout_s
         self.last: Reply | None = None  # the last reply: what a held tick reports
 
     def exchange(self, k: int, idx: int, s: Sample, age_us: int, cmds: list[Any]) -> Reply | None:
@@ -147,7 +147,7 @@ class Realtime(_Linked):
 def pacer_for(st: RunState, dut: Dut, inj: fl.Injector | None) -> Pacer:
     if dut.link is None:
         return Direct(st, dut, inj)
-    if st.sc.scenario.loop == "realtime":
+    if st.plan.run.loop == "realtime":
         return Realtime(st, dut, inj)
     if dut.link.sim_clock:
         return SimClock(st, dut, inj)

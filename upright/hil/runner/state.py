@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from ..scenario import Scenario
+from ..scenario import Plan
 from .trace import TraceWriter
 
 
@@ -15,7 +15,7 @@ from .trace import TraceWriter
 class RunState:
     """What a run has gathered so far: enough to write its record on any exit."""
 
-    sc: Scenario
+    plan: Plan
     out: Path
     dt: float
     trace: TraceWriter

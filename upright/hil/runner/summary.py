@@ -21,17 +21,17 @@ LATENCY_EDGES_US = [0.0, 25.0, 50.0, 100.0, 200.0, 400.0, 700.0, 1000.0, 2000.0,
 
 
 def report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[str, Any]:
-    sc, dt, trace = st.sc, st.dt, st.trace
+    plan, dt, trace = st.plan, st.dt, st.trace
     wall = time.monotonic() - st.t_wall0
     t, theta = cols["t_s"], cols["theta_rad"]
     ft, fh = cols["f_toe_n"], cols["f_heel_n"]
-    e30 = eq30_integrand(sc, ft, fh, theta)
+    e30 = eq30_integrand(plan, ft, fh, theta)
     fell, interrupted, aborted = st.fell, st.interrupted, st.abort_reason is not None
     ph_out: list[dict[str, Any]] = []
     ok = not fell and not aborted and st.dut_fault is None
-    for ph in phases(sc.scenario.plate, sc.scenario.duration_s):
+    for ph in phases(list(plan.run.plate), plan.run.duration_s):
         sel = (t >= ph["t_end_s"] - 1.0) & (t < ph["t_end_s"])
-        exp = theta_expected(sc, ph["plate_rad"])
+        exp = theta_expected(plan, ph["plate_rad"])
         if sel.sum() < 0.9 / dt:  # the run ended (fell) before this phase's last second
             ph_out.append({**ph, "theta_final_rad": None, "theta_expected_rad": exp, "force_error_final_n": None})
             ok = False
@@ -40,15 +40,15 @@ def report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[str
         ph_out.append(
             {**ph, "theta_final_rad": th_f, "theta_expected_rad": exp, "force_error_final_n": float(e30[sel].mean())}
         )
-        ok = ok and abs(th_f - exp) <= sc.scenario.tolerance_rad
+        ok = ok and abs(th_f - exp) <= plan.run.tolerance_rad
     fall_pred = None
-    if sc.scenario.expect == "fall":
+    if plan.run.expect == "fall":
         try:
-            fall_pred = predicted_fall_s(sc)
+            fall_pred = predicted_fall_s(plan)
         except Exception:  # the record must land even if the prediction cannot be made
             fall_pred = None
     try:
-        stability = loop_verdict(sc)
+        stability = loop_verdict(plan)
     except Exception as e:  # the record must land even if the model cannot judge the loop
         stability = {"discrete_stable": None, "why": f"{type(e).__name__}: {e}"}
     fall_ok = (
@@ -60,15 +60,15 @@ def report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[str
     )
     # a fault scenario's FAULTs are what it provokes: its run completes unless it fell or died
     outcome = (
-        "aborted" if aborted else "fell" if fell else "dut_fault" if st.dut_fault and not sc.faults else "completed"
+        "aborted" if aborted else "fell" if fell else "dut_fault" if st.dut_fault and not plan.faults else "completed"
     )
     fault_rows = []
-    if sc.faults:
+    if plan.faults:
         counters = dict(st.dut_health)
         counters.update({f"rej_{k}": v for k, v in st.dut_status.get("rejects", {}).items()})
         fault_rows = (
             fl.evaluate(
-                sc.faults,
+                list(plan.faults),
                 cols,
                 dt,
                 counters,
@@ -76,7 +76,7 @@ def report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[str
                 STATE_FAULT,
                 STATE_ACTIVE,
                 proto.STATE_IDLE,
-                param_in_force(sc, "TAU_LIMIT", sc.controller.torque_limit_nm),
+                param_in_force(plan, "TAU_LIMIT", plan.controller.torque_limit_nm),
             )
             if len(t)
             else []
@@ -85,19 +85,19 @@ def report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[str
         # a fault scenario that expects to stand must also recover its posture: the phases,
         # and no fall; one that expects 'fault' is judged by the node's responses alone
         ok = faults_ok and (
-            sc.scenario.expect == "fault"
+            plan.run.expect == "fault"
             or (
                 not fell
                 and all(
                     p["theta_final_rad"] is not None
-                    and abs(p["theta_final_rad"] - p["theta_expected_rad"]) <= sc.scenario.tolerance_rad
+                    and abs(p["theta_final_rad"] - p["theta_expected_rad"]) <= plan.run.tolerance_rad
                     for p in ph_out
                 )
             )
         )
     summary = {
-        "scenario": sc.scenario.name,
-        "source": sc.source,
+        "scenario": plan.run.name,
+        "source": plan.run.source,
         "outcome": outcome,
         "abort_reason": st.abort_reason,
         "abort_detail": st.abort_detail,
@@ -114,7 +114,7 @@ def report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[str
         ),
         "dut_fault": st.dut_fault,
         "dut_fault_at_s": st.fell_t if st.dut_fault else None,
-        "expect": sc.scenario.expect,
+        "expect": plan.run.expect,
         "fall_expected_at_s": fall_pred,
         "stability": stability,  # the model of the controller that runs: Theorem 1 and the discrete check
         "as_expected": {
@@ -122,22 +122,22 @@ def report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[str
             "fall": bool(fall_ok),
             "fault": bool(ok),
             "offset": not fell and not aborted and st.dut_fault is None and not ok,
-        }[sc.scenario.expect],
+        }[plan.run.expect],
         "faults": fault_rows,
         "fault_causes": st.fault_causes,
         "fault_events": [list(e) for e in st.fault_events[:200]],
         "interrupted": interrupted,
         "ticks": len(trace),
         "last_tick_s": float(t[-1]) if t.size else None,
-        "dut": sc.dut.kind,
-        "placement": sc.placement(),
+        "dut": plan.dut.kind,
+        "placement": plan.dut.placement,
         # in-process: "mavlink-inproc" or "can-inproc" (the firmware, frames in memory), or None
         # (dut.link = "direct", the bare library called)
-        "transport": (None if sc.dut.link == "direct" else f"{sc.dut.link}-inproc")
-        if sc.dut.kind == "inproc"
-        else sc.transport.kind,
-        "loop": sc.scenario.loop,
-        "variant": sc.controller.variant,
+        "transport": (None if plan.dut.link == "direct" else f"{plan.dut.link}-inproc")
+        if plan.dut.kind == "inproc"
+        else plan.link.kind,
+        "loop": plan.run.loop,
+        "variant": plan.controller.variant,
         "phases": ph_out,
         "frames": st.counters,
         "dut_status": st.dut_status,
@@ -150,7 +150,7 @@ def report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[str
         "loop_real_time_factor": (len(trace) * dt / st.loop_wall_s) if st.loop_wall_s else None,
         "loop_wall_s": st.loop_wall_s,  # the tick loop alone: without setup, arming, teardown and the record
     }
-    if sc.scenario.loop == "realtime" and realtime_stats:
+    if plan.run.loop == "realtime" and realtime_stats:
         la = np.array(st.lat) * 1e6
         ji = np.array(st.jit) * 1e6
         summary["realtime"] = {

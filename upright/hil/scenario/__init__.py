@@ -57,6 +57,7 @@ from typing import Any
 from upright.rig.config import ConfigError, fill
 
 from .check import validate
+from .plan import ControllerPlan, DutPlan, LinkPlan, Plan, RigPlan, RunPlan, resolve
 from .sections import (
     DEFECTS,
     MAX_DURATION_S,
@@ -140,12 +141,18 @@ def to_dict(sc: Scenario) -> dict[str, Any]:
 
 
 __all__ = [
+    "ControllerPlan",
     "ControllerSection",
     "DEFECTS",
+    "DutPlan",
     "DutSection",
+    "LinkPlan",
     "MAX_DURATION_S",
     "ModelSection",
+    "Plan",
+    "RigPlan",
     "RigSection",
+    "RunPlan",
     "SCENARIO_DIR",
     "Scenario",
     "ScenarioError",
@@ -155,6 +162,7 @@ __all__ = [
     "failed_conditions",
     "from_dict",
     "load",
+    "resolve",
     "shipped",
     "to_dict",
     "validate",
