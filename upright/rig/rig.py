@@ -19,6 +19,12 @@ Geometry notes:
     exert no moment. Toe and heel are the sole's two corners.
   - The body link has no collision shape: the rig's interest ends when the
     robot falls, and the harness stops the run there.
+
+Over 400 lines on purpose: one job, a tick of the bench. The step, the
+actuator and the sensors share the Box2D bodies and the per-tick proxies
+read once in __init__; split apart they would reach into each other's
+state on every tick, the loop the harness runs 50 times faster than real
+time.
 """
 
 from __future__ import annotations
