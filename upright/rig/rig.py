@@ -23,8 +23,7 @@ Geometry notes:
 Over 400 lines on purpose: one job, a tick of the bench. The step, the
 actuator and the sensors share the Box2D bodies and the per-tick proxies
 read once in __init__; split apart they would reach into each other's
-state on every tick, the loop the harness runs 50 times faster than real
-time.
+state on every tick, in the loop the harness runs faster than real time.
 """
 
 from __future__ import annotations
