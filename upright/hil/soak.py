@@ -33,6 +33,7 @@ import math
 import random
 import threading
 import time
+from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -218,7 +219,7 @@ def soak(seconds: float, seed: int, out: str | Path, mcap: bool = False) -> dict
             }
             for r in failed[:20]
         ],
-        "by_kind": _by_kind(list(sc.faults)),
+        "by_kind": _by_kind(sc.faults),
         "outcome": s["outcome"],
         "fell": s["fell"],
         "unexplained_resets": resets,
@@ -244,7 +245,7 @@ def soak(seconds: float, seed: int, out: str | Path, mcap: bool = False) -> dict
     return verdict
 
 
-def _by_kind(faults: list[Fault]) -> dict[str, int]:
+def _by_kind(faults: Sequence[Fault]) -> dict[str, int]:
     out: dict[str, int] = {}
     for f in faults:
         out[f.kind] = out.get(f.kind, 0) + 1

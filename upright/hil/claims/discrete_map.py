@@ -125,20 +125,13 @@ class DiscreteMap(Claim):
         return out
 
     @staticmethod
-    def check_of(r: RunOut) -> tuple[Any, R.Plant, R.Law]:
-        """The discrete check's verdict on this run's loop: the scenario's
-        period, rate filter, motor lag and delay, the controller's robot."""
-        plan = plan_of(r.spec)
-        m = upright_lib.discrete_check(*_loop_args(plan), robot=plan.controller.robot())
+    def check_of(plan: Any) -> tuple[Any, R.Plant, R.Law, np.ndarray]:
+        """The discrete check's verdict on a run's loop (Plan.loop: its period,
+        rate filter, motor lag and delay, the controller's robot), and the
+        reference's plant, law and poles of (27)."""
+        m = upright_lib.discrete_check(*plan.loop(), robot=plan.controller.robot())
         p, law = R.from_plan(plan)
-        return m, p, law
-
-    @staticmethod
-    def causes_of(r: RunOut) -> Any:
-        """upr_discrete_causes on this run's loop: the slowest mode's rate with
-        the delay, the motor or the filter taken out of the model."""
-        plan = plan_of(r.spec)
-        return upright_lib.discrete_causes(*_loop_args(plan), robot=plan.controller.robot())
+        return m, p, law, R.poles(p, law, 0.0)
 
     def evaluate(self, res: dict[str, RunOut], out: Path, quick: bool) -> ClaimResult:
         kd, kf = self.grids(quick)
@@ -151,10 +144,12 @@ class DiscreteMap(Claim):
             for i in range(len(kd)):
                 for j in range(len(kf)):
                     r = res[f"d{d}_{i}_{j}"]
-                    m, p, law = self.check_of(r)
-                    st, slow, fast, why = outcome(r, p.theta_f(0.0), _slowest(p, law))
-                    pole = float(R.poles(p, law, 0.0)[0].real)
-                    causes = self.causes_of(r)
+                    plan = plan_of(r.spec)
+                    m, p, law, ev = self.check_of(plan)
+                    st, slow, fast, why = outcome(r, p.theta_f(0.0), complex(ev[0]))
+                    pole = float(ev[0].real)
+                    # the slowest mode's rate with the delay, the motor or the filter taken out of the model
+                    causes = upright_lib.discrete_causes(*plan.loop(), robot=plan.controller.robot())
                     rows.append(
                         {
                             "delay_ms": d,
@@ -270,10 +265,10 @@ class DiscreteMap(Claim):
             unstable = fell = None
             for i, x in enumerate(SIDE_KD):
                 r = res[f"side_{case}_{i}"]
-                m, p, law = self.check_of(r)
+                m, p, _law, ev = self.check_of(plan_of(r.spec))
                 if first_check is None and not m.ok:
                     first_check = x
-                st, _s, _f, why = outcome(r, p.theta_f(0.0), _slowest(p, law))
+                st, _s, _f, why = outcome(r, p.theta_f(0.0), complex(ev[0]))
                 if not st and unstable is None:
                     unstable = (x, why)
                 if r.fell_at is not None and fell is None:
@@ -336,16 +331,6 @@ class DiscreteMap(Claim):
         fig.savefig(path)
         plt.close(fig)
         return path.name
-
-
-def _slowest(p: R.Plant, law: R.Law) -> complex:
-    return complex(R.poles(p, law, 0.0)[0])
-
-
-def _loop_args(plan: Any) -> tuple[Any, ...]:
-    """The discrete check's loop for a run: gains, period, filter, the rig's motor lag, the delay."""
-    c, rig = plan.controller, plan.rig
-    return (c.kp, c.kd, c.kf, rig.dt_s, c.rate_cutoff_hz, rig.robot.motor.lag_s, rig.delay_ticks)
 
 
 def _explain(x: dict[str, Any]) -> str:

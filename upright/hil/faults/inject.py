@@ -7,7 +7,7 @@ import dataclasses
 import math
 import random
 import time
-from typing import Callable
+from collections.abc import Callable, Sequence
 
 from upright.rig.rig import Rig
 from upright.rig.sample import Sample
@@ -23,7 +23,7 @@ class Injector:
     jitter, which bit) come from the scenario's seed: a run replays exactly."""
 
     def __init__(
-        self, faults: list[Fault], dt: float, seed: int, rig: Rig, on_reset: Callable[[], None] | None = None
+        self, faults: Sequence[Fault], dt: float, seed: int, rig: Rig, on_reset: Callable[[], None] | None = None
     ) -> None:
         self.faults, self.dt, self.rig, self.on_reset = faults, dt, rig, on_reset
         self.rng = random.Random(seed * 7919 + 17)

@@ -5,7 +5,7 @@ passed."""
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -268,7 +268,7 @@ CHECKERS: list[Callable[[Window], list[Row]]] = [
 
 
 def evaluate(
-    faults: list[Fault],
+    faults: Sequence[Fault],
     cols: dict[str, Any],
     dt: float,
     counters: dict[str, Any],

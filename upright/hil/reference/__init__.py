@@ -27,7 +27,7 @@ import math
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from ..scenario import Plan, Scenario
+    from ..scenario import Plan
 
 from .linear import _frozen, equilibrium, jacobian, open_loop_rate, poles, poles_eq26, theta0_pd
 from .model import Law, Plant, Result, _fill, _integrand, _rhs, accel_and_loads, simulate, torque
@@ -76,13 +76,6 @@ def from_plan(plan: Plan) -> tuple[Plant, Law]:
     return plant, law
 
 
-def from_scenario(sc: Scenario) -> tuple[Plant, Law]:
-    """from_plan of the scenario's plan (Scenario -> resolve -> Plan)."""
-    from ..scenario import resolve
-
-    return from_plan(resolve(sc))
-
-
 __all__ = [
     "Law",
     "Plant",
@@ -94,7 +87,6 @@ __all__ = [
     "accel_and_loads",
     "equilibrium",
     "from_plan",
-    "from_scenario",
     "jacobian",
     "open_loop_rate",
     "poles",

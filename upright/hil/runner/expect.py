@@ -102,17 +102,7 @@ def loop_verdict(plan: Plan) -> dict[str, Any] | None:
     d = plan.rig.delay_ticks
     out: dict[str, Any] = {"theorem1_stable": bool(plan.gain_check(c.kp, c.kd).ok), "delay_ticks": d}
     try:
-        m = upright_lib.discrete_check(
-            c.kp,
-            c.kd,
-            c.kf,
-            plan.rig.dt_s,
-            c.rate_cutoff_hz,
-            plan.rig.robot.motor.lag_s,
-            d,
-            env=c.env_magnitude,
-            robot=c.robot(),
-        )
+        m = upright_lib.discrete_check(*plan.loop(), env=c.env_magnitude, robot=c.robot())
     except ValueError as e:
         return {**out, "discrete_stable": None, "slow_mode_per_s": None, "why": str(e)}
     return {**out, "discrete_stable": m.ok, "slow_mode_per_s": m.slow_mode_per_s, "why": None}

@@ -63,7 +63,7 @@ def loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> N
     tau = 0.0
     delay = plan.rig.delay_ticks
     queue: collections.deque[Any] = collections.deque(maxlen=delay + 1)
-    inj = fl.Injector(list(plan.faults), dt, plan.run.seed, rig, on_reset=restart_hook(dut)) if plan.faults else None
+    inj = fl.Injector(plan.faults, dt, plan.run.seed, rig, on_reset=restart_hook(dut)) if plan.faults else None
     # a DUT that decodes its samples itself takes the faults on its inputs; any other on its frames
     on_frames = inj is not None and not dut.set_input_filter(inj.decoded) and link is not None
     if inj is not None and on_frames and link is not None:

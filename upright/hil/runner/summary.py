@@ -68,7 +68,7 @@ def report(st: RunState, cols: dict[str, Any], realtime_stats: bool) -> dict[str
         counters.update({f"rej_{k}": v for k, v in st.dut_status.get("rejects", {}).items()})
         fault_rows = (
             fl.evaluate(
-                list(plan.faults),
+                plan.faults,
                 cols,
                 dt,
                 counters,

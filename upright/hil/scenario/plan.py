@@ -50,7 +50,6 @@ class RunPlan:
 class RigPlan:
     config: RigConfig  # the rig's complete definition: robot, environment, plate, physics
     dt_s: float  # the control period (the firmware's too)
-    sensor_delay_s: float
     delay_ticks: int  # the samples reach the controller this many periods late
 
     @property
@@ -130,7 +129,6 @@ class LinkPlan:
     log: str | None  # "auto", "asc", "blf", "tlog"...; None: no bus log
     mav_key: bytes | None  # MAVLink 2 signing
     sim_clock: bool  # the node runs on the harness's clock (lockstep sim-clock mode)
-    external_sim_clock: bool  # transport.sim_clock: an external node was started in sim-clock mode
     spin_us: int
 
 
@@ -143,6 +141,13 @@ class Plan:
     link: LinkPlan
     faults: tuple[Any, ...]
     scenario: Scenario  # as loaded: for the record (scenario.json) and the fault parser alone
+
+    def loop(self) -> tuple[float, float, float, float, float, float, int]:
+        """The sampled loop this run runs, as upright.lib.discrete_check takes
+        it: the gains, the period, the rate filter, the rig's motor lag and
+        the samples' delay in periods."""
+        c, r = self.controller, self.rig
+        return (c.kp, c.kd, c.kf, r.dt_s, c.rate_cutoff_hz, r.robot.motor.lag_s, r.delay_ticks)
 
     def gain_check(self, kp: float, kd: float) -> Any:
         """Theorem 1's margins for these K_p and K_d with the plan's K_f
@@ -176,7 +181,6 @@ def resolve(sc: Scenario) -> Plan:
         rig=RigPlan(
             config=sc.rig_config(),
             dt_s=float(r.dt_s),
-            sensor_delay_s=float(r.sensor_delay_s),
             delay_ticks=int(round(r.sensor_delay_s / r.dt_s)),
         ),
         controller=ControllerPlan(
@@ -210,7 +214,6 @@ def resolve(sc: Scenario) -> Plan:
             log=None if t.log == "none" else t.log,
             mav_key=bytes.fromhex(t.mav_key) if t.mav_key else None,
             sim_clock=sc.keeps_sim_clock(),
-            external_sim_clock=bool(t.sim_clock),
             spin_us=int(t.spin_us),
         ),
         faults=tuple(sc.faults),
