@@ -9,6 +9,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from upright.hil import record, runner
@@ -23,7 +24,11 @@ def slope_run(tmp_path_factory):
     """paper_slope's first 14 s in-process over its MAVLink link: level, then
     the plate's lift, so that the body moves."""
     out = tmp_path_factory.mktemp("slope")
-    s = runner.run(scn.load("paper_slope", {"scenario.duration_s": 14.0}), out, progress=False, figure=False)
+    cols: dict = {}
+    s = runner.run(
+        scn.load("paper_slope", {"scenario.duration_s": 14.0}), out, progress=False, figure=False, arrays=cols
+    )
+    s["_arrays"] = cols
     return out, s, record.read_back(out / "run.mcap")
 
 
@@ -31,7 +36,7 @@ def test_every_channel_has_its_schema(slope_run):
     _, _, rb = slope_run
     assert rb.complete
     assert rb.channels == {
-        record.TRACE_TOPIC: "upright.Trace",
+        record.TRACE_TOPIC: "upright/Trace",  # a ROS 1 message (ros1msg), binary
         record.EVENTS_TOPIC: "upright.Event",
         record.LOG_TOPIC: "foxglove.Log",
         record.MAV_TOPIC: "upright.Frame",
@@ -55,6 +60,11 @@ def test_the_trace_is_one_message_a_tick_on_the_simulated_clock(slope_run):
     got = trace[-1][1]
     for c in cols:
         assert float(got[c]) == pytest.approx(float(last[c]), rel=1e-5, abs=1e-9), c
+    # and every message is its tick's row exactly, as the run held it (binary: no digits lost)
+    arrays = s["_arrays"]
+    for c in cols:
+        sent = np.array([float(m[c]) for _, m in trace])
+        assert np.array_equal(sent, arrays[c], equal_nan=True), c
 
 
 def test_the_frames_are_the_links_and_decode(slope_run):
@@ -105,6 +115,50 @@ def test_a_scene_that_does_not_move_fails_the_check(tmp_path, monkeypatch):
     monkeypatch.setattr(record.Recorder, "scene", first_only)
     runner.run(sc, tmp_path / "once", progress=False, figure=False)
     assert not record.robot_moves(record.read_back(tmp_path / "once" / "run.mcap"))
+
+
+def _indexed(path: Path) -> tuple[dict[str, int], int]:
+    """What Foxglove's indexed reader finds through the summary (its chunk
+    indexes and message indexes, not a pass over the file): messages by
+    topic, and the count the summary's statistics give."""
+    from mcap.reader import make_reader
+
+    with open(path, "rb") as f:
+        r = make_reader(f)
+        stats = r.get_summary().statistics
+        got: dict[str, int] = {}
+        last = -1
+        for _, ch, m in r.iter_messages(log_time_order=True):
+            assert m.log_time >= last, "the indexed reader's messages are not in time order"
+            last = m.log_time
+            got[ch.topic] = got.get(ch.topic, 0) + 1
+    return got, stats.message_count
+
+
+def test_the_summary_indexes_every_message(slope_run, tmp_path, monkeypatch):
+    """The writer (record/mcapfile.py) is held to Foxglove's indexed reader:
+    through the summary it finds every message the stream reader found, and
+    the statistics count them. Negative control: a file whose summary lost a
+    chunk's index is found short."""
+    out, _, rb = slope_run
+    streamed = {t: len(m) for t, m in rb.messages.items()}
+    got, count = _indexed(out / "run.mcap")
+    assert got == streamed and count == sum(streamed.values())
+    from upright.hil.record import mcapfile
+
+    real = mcapfile.McapFile._close_chunk
+    lossy = []
+
+    def lose_second(self):
+        real(self)
+        if len(self._chunk_indexes) == 2 and not lossy:
+            lossy.append(self._chunk_indexes.pop())
+
+    monkeypatch.setattr(mcapfile.McapFile, "_close_chunk", lose_second)
+    runner.run(scn.load("paper_slope", {"scenario.duration_s": 14.0}), tmp_path / "lossy", progress=False, figure=False)
+    assert lossy, "the run wrote fewer than two chunks: the control removed nothing"
+    got, count = _indexed(tmp_path / "lossy" / "run.mcap")
+    assert sum(got.values()) < count
 
 
 def test_a_cut_or_damaged_file_fails_the_read_back(slope_run, tmp_path):
@@ -217,20 +271,21 @@ def test_no_mcap_writes_none(tmp_path):
     assert json.loads((tmp_path / "summary.json").read_text())["ticks"] > 0
 
 
-def test_a_value_json_has_not_is_null(tmp_path):
-    """A held tick's parts are nan in the trace (no reply): null in run.mcap,
-    which stays JSON every reader parses."""
+def test_a_held_ticks_nan_is_kept_in_the_file_and_null_live(tmp_path):
+    """A held tick's parts are nan in the trace (no reply). run.mcap's trace
+    is binary and keeps them, and the values around them, exactly; the live
+    view's JSON has them as null, JSON every reader parses (no NaN token)."""
     cols = runner.Trace.cols
     rec = record.Recorder(tmp_path / "run.mcap", cols)
     row = [0.0, 0.01, 0.0, 0.1, float("nan"), float("inf"), 5.0, 5.0, 0.0, 0, -1, 1, 1, 0.1]
     rec.tick(row)
     rec.tick([0.001, *row[1:4], 0.2, 0.3, *row[6:]])
+    live = json.loads(rec._trace_json(tuple(row)), parse_constant=lambda c: pytest.fail(f"{c} in the JSON"))
     rec.finish(tmp_path, None)
-    raw = (tmp_path / "run.mcap").read_bytes()
-    assert b"NaN" not in raw and b"Infinity" not in raw
     (a, m0), (_, m1) = record.read_back(tmp_path / "run.mcap").messages[record.TRACE_TOPIC]
-    assert m0["tau_theta_nm"] is None and m0["tau_force_nm"] is None and m0["theta_rad"] == 0.01
+    assert np.isnan(m0["tau_theta_nm"]) and m0["tau_force_nm"] == float("inf") and m0["theta_rad"] == 0.01
     assert m1["tau_theta_nm"] == 0.2 and m1["state"] == -1
+    assert live["tau_theta_nm"] is None and live["tau_force_nm"] is None and live["theta_rad"] == 0.01
 
 
 def test_the_fast_frame_decoder_is_pymavlinks(slope_run):

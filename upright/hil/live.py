@@ -55,6 +55,11 @@ class LiveView:
         }
         self._next: dict[str, float] = {}
 
+    def due(self, topic: str) -> bool:
+        """A message on topic would be sent now (the recorder makes the
+        trace's JSON only for those)."""
+        return time.monotonic() >= self._next.get(topic, 0.0)
+
     def publish(self, topic: str, log_time_ns: int, data: bytes) -> None:
         now = time.monotonic()
         if now < self._next.get(topic, 0.0):

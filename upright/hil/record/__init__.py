@@ -1,10 +1,16 @@
 """run.mcap: one file a run, for Foxglove, PlotJuggler and any MCAP reader.
 
-Every message is JSON with a JSON Schema, on the simulator's clock (log and
-publish time are the tick's simulated time in nanoseconds):
+Every message is on the simulator's clock (log and publish time are the
+tick's simulated time in nanoseconds). The trace is a ROS 1 message (schema
+encoding ros1msg: its fields little-endian, in order), binary so that numpy
+packs a flush's rows at once and every value is kept exactly; every other
+channel is JSON with a JSON Schema. The file is written by mcapfile.py, from
+the format's specification, and read back by Foxglove's own reader.
 
   /upright/trace        one message a tick: every column of trace.csv by name
                         (t_s, theta_rad, theta_dot_radps, tau_nm, ...), typed
+                        (float64; flags uint32, state int32, contacts bool);
+                        served live as JSON (live.py)
   /upright/events       state changes, the run's outcome, each fault injected
                         with the response it expected and what was seen
   /upright/log          foxglove.Log: the DUT's log lines and the harness's
@@ -28,7 +34,8 @@ log are added when the run ends, from the records the run leaves anyway
 """
 
 # The package's parts: schemas.py (topics, schemas, JSON helpers), scene.py (the
-# 3-D scene), writer.py (the Recorder, the records added at the end, export),
+# 3-D scene), mcapfile.py (the MCAP writer), writer.py (the Recorder, the
+# records added at the end, export),
 # frames.py (a bus log's frames, decoded), reader.py (read_back, robot_moves).
 
 from .frames import bus_frames

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import json
 import math
+import struct
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -30,7 +32,9 @@ def read_back(path: Path, allow_truncated: bool = False) -> ReadBack:
     from mcap.stream_reader import CRCValidationError, StreamReader, breakup_chunk
 
     schemas: dict[int, str] = {}
+    schema_of: dict[int, Schema] = {}
     chans: dict[int, Channel] = {}
+    decoders: dict[int, Callable[[bytes], dict[str, Any]]] = {}
     msgs: dict[str, list[tuple[int, dict[str, Any]]]] = {}
     complete = False
 
@@ -38,11 +42,13 @@ def read_back(path: Path, allow_truncated: bool = False) -> ReadBack:
         nonlocal complete
         if isinstance(r, Schema):
             schemas[r.id] = r.name
+            schema_of[r.id] = r
         elif isinstance(r, Channel):
             chans[r.id] = r
+            decoders[r.id] = decoder(r.message_encoding, schema_of.get(r.schema_id))
         elif isinstance(r, Message):
             ch = chans[r.channel_id]
-            msgs.setdefault(ch.topic, []).append((r.log_time, json.loads(r.data)))
+            msgs.setdefault(ch.topic, []).append((r.log_time, decoders[r.channel_id](r.data)))
         elif isinstance(r, Footer):
             complete = True
 
@@ -70,6 +76,48 @@ def read_back(path: Path, allow_truncated: bool = False) -> ReadBack:
     if not complete and not allow_truncated:
         raise ValueError(f"{path}: no footer: the file was cut off")
     return ReadBack(schemas, {c.topic: schemas.get(c.schema_id, "") for c in chans.values()}, msgs, complete)
+
+
+# ROS 1's primitive types as struct's (little-endian, unpadded)
+_ROS1 = {
+    "bool": "?",
+    "int8": "b",
+    "uint8": "B",
+    "int16": "h",
+    "uint16": "H",
+    "int32": "i",
+    "uint32": "I",
+    "int64": "q",
+    "uint64": "Q",
+    "float32": "f",
+    "float64": "d",
+}
+
+
+def decoder(message_encoding: str, schema: Any) -> Callable[[bytes], dict[str, Any]]:
+    """A channel's messages as dicts: JSON parsed, or a ROS 1 message of
+    primitive fields unpacked by the definition its schema carries (read
+    from the file, not from the writer's layout, as a viewer reads it)."""
+    if message_encoding == "json":
+        return json.loads
+    if message_encoding == "ros1" and schema is not None and schema.encoding == "ros1msg":
+        names, fmt = [], "<"
+        for line in schema.data.decode().splitlines():
+            line = line.split("#", 1)[0].strip()
+            if not line:
+                continue
+            kind, name = line.split()
+            if kind not in _ROS1:
+                raise ValueError(f"schema {schema.name}: field {name}: {kind} is not a primitive type")
+            names.append(name)
+            fmt += _ROS1[kind]
+        unpack = struct.Struct(fmt).unpack
+
+        def ros1(data: bytes) -> dict[str, Any]:
+            return dict(zip(names, unpack(data), strict=True))
+
+        return ros1
+    raise ValueError(f"message encoding {message_encoding!r}: no decoder here")
 
 
 def robot_moves(rb: ReadBack, min_rad: float = 0.01) -> bool:

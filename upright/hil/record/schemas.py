@@ -121,13 +121,33 @@ LEVELS = {"debug": 1, "info": 2, "warning": 3, "error": 4, "fatal": 5}
 MAV_LEVEL = {0: 5, 1: 5, 2: 5, 3: 4, 4: 3, 5: 2, 6: 2, 7: 1}
 
 
+# the trace's integer columns, by their ROS 1 type and numpy's; every other column is a float64
+TRACE_INTS = {
+    "flags": ("uint32", "<u4"),
+    "state": ("int32", "<i4"),
+    "toe_contact": ("bool", "u1"),
+    "heel_contact": ("bool", "u1"),
+}
+TRACE_ROS1_NAME = "upright/Trace"
+
+
 def trace_schema(cols: Sequence[str]) -> dict[str, Any]:
-    ints = {"flags", "state", "toe_contact", "heel_contact"}
+    """The trace's JSON Schema: what the live view's trace messages follow."""
     return {
         "title": "upright.Trace",
         "type": "object",
-        "properties": {c: {"type": "integer" if c in ints else "number"} for c in cols},
+        "properties": {c: {"type": "integer" if c in TRACE_INTS else "number"} for c in cols},
     }
+
+
+def trace_ros1(cols: Sequence[str]) -> tuple[str, list[tuple[str, str]]]:
+    """The trace's message in run.mcap: a ROS 1 message definition (schema
+    encoding ros1msg, message encoding ros1: the fields little-endian, in
+    order, unpadded), which Foxglove and PlotJuggler decode without ROS,
+    and the same layout as numpy fields. Binary, so that a batch of rows is
+    packed by numpy at once rather than formatted as JSON one by one."""
+    text = "".join(f"{TRACE_INTS.get(c, ('float64',))[0]} {c}\n" for c in cols)
+    return text, [(c, TRACE_INTS.get(c, ("", "<f8"))[1]) for c in cols]
 
 
 def _trace_format(cols: Sequence[str], vals: Sequence[Any]) -> str:

@@ -10,7 +10,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, Any
 
+import numpy as np
+
 from .frames import bus_frames
+from .mcapfile import OP_MESSAGE, McapFile, message_dtype
 from .scene import Geometry, _templates
 from .schemas import (
     CAN_TOPIC,
@@ -25,20 +28,23 @@ from .schemas import (
     SCENE_TOPIC,
     SCHEMAS,
     TF_TOPIC,
+    TRACE_INTS,
+    TRACE_ROS1_NAME,
     TRACE_TOPIC,
     _finite,
     _ns,
     _stamp,
     _trace_format,
+    trace_ros1,
     trace_schema,
 )
 
 
 @dataclass
 class Recorder:
-    """Writes run.mcap as the run goes. tick() takes a trace row (the
-    columns of cols); finish() adds what the run's other records hold and
-    closes the file, on every exit path."""
+    """Writes run.mcap as the run goes. ticks() takes trace rows (the
+    columns of cols), a flush's worth at a time; finish() adds what the run's
+    other records hold and closes the file, on every exit path."""
 
     path: Path
     cols: Sequence[str]
@@ -46,30 +52,33 @@ class Recorder:
     dt_s: float = 0.001  # the control period: a frame's tick times it is its time
     chunk_size: int = 256 * 1024
     _f: IO[bytes] | None = None
-    _w: Any = None
+    _w: McapFile | None = None
     _ch: dict[str, int] = field(default_factory=dict)
     _seq: int = 0
     _ticks: int = 0
     _scene_every: int = 1
     _ix: dict[str, int] = field(default_factory=dict)
     _tpl: tuple[str, str] | tuple[()] = ()
-    _trace_fmt: str = ""
+    _dtype: Any = None  # a trace message's whole record, as numpy fields (mcapfile.message_dtype)
     live: Any = None  # a LiveView (upright/hil/live.py): each message served as it is written
     _topic_schema: dict[str, tuple[str, bytes]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        from mcap.writer import CompressionType, Writer
-
         self._f = open(self.path, "wb")
-        # the data section's CRC too (DataEnd): a byte damaged between the chunks, in their
-        # message indexes, fails the read-back as one inside a chunk fails its chunk's CRC
-        self._w = Writer(self._f, chunk_size=self.chunk_size, compression=CompressionType.ZSTD, enable_data_crcs=True)
-        self._w.start(profile="", library="upright")
+        # every CRC the format has: each chunk's, and the data section's (DataEnd), so a
+        # byte damaged between the chunks, in their message indexes, fails the read-back
+        # as one inside a chunk fails its chunk's CRC
+        self._w = McapFile(self._f, profile="", library="upright", chunk_size=self.chunk_size)
         data = {name: json.dumps(s).encode() for name, s in SCHEMAS.items()}
-        data["upright.Trace"] = json.dumps(trace_schema(self.cols)).encode()
-        ids = {name: self._w.register_schema(name, "jsonschema", d) for name, d in data.items()}
+        ids = {name: self._w.schema(name, "jsonschema", d) for name, d in data.items()}
+        # the trace in the file: a ROS 1 message, packed by numpy (ticks()); live, JSON
+        ros1, fields = trace_ros1(self.cols)
+        self._dtype = message_dtype(fields)
+        self._ch[TRACE_TOPIC] = self._w.channel(
+            TRACE_TOPIC, "ros1", self._w.schema(TRACE_ROS1_NAME, "ros1msg", ros1.encode())
+        )
+        self._topic_schema[TRACE_TOPIC] = ("upright.Trace", json.dumps(trace_schema(self.cols)).encode())
         for topic, schema in (
-            (TRACE_TOPIC, "upright.Trace"),
             (EVENTS_TOPIC, "upright.Event"),
             (LOG_TOPIC, "foxglove.Log"),
             (MAV_TOPIC, "upright.Frame"),
@@ -77,19 +86,23 @@ class Recorder:
             (TF_TOPIC, "foxglove.FrameTransforms"),
             (SCENE_TOPIC, "foxglove.SceneUpdate"),
         ):
-            self._ch[topic] = self._w.register_channel(topic, "json", ids[schema])
+            self._ch[topic] = self._w.channel(topic, "json", ids[schema])
             self._topic_schema[topic] = (schema, data[schema])
         self._ix = {c: i for i, c in enumerate(self.cols)}
         self._scene_every = max(1, int(round(1.0 / (SCENE_HZ * self.dt_s))))  # ticks between scene updates
 
     def _put(self, topic: str, t_s: float, msg: dict[str, Any]) -> None:
-        self._put_raw(topic, _ns(t_s), json.dumps(_finite(msg), separators=(",", ":")).encode())
+        self._put_many(topic, [(_ns(t_s), json.dumps(_finite(msg), separators=(",", ":")).encode())])
 
-    def _put_raw(self, topic: str, ns: int, data: bytes) -> None:
-        self._seq += 1
-        self._w.add_message(self._ch[topic], log_time=ns, data=data, publish_time=ns, sequence=self._seq)
+    def _put_many(self, topic: str, msgs: list[tuple[int, bytes]]) -> None:
+        """Messages (log time ns, JSON bytes) on one topic, in time order."""
+        assert self._w is not None
+        s0 = self._seq
+        self._seq += len(msgs)
+        self._w.add_many(self._ch[topic], [(ns, data, s0 + i + 1) for i, (ns, data) in enumerate(msgs)])
         if self.live is not None:
-            self.live.publish(topic, ns, data)
+            for ns, data in msgs:
+                self.live.publish(topic, ns, data)
 
     def serve(self, host: str, port: int) -> int:
         """Serve the channels live (Foxglove's WebSocket protocol) until
@@ -100,32 +113,62 @@ class Recorder:
         return int(self.live.port)
 
     def tick(self, vals: Sequence[float]) -> None:
-        ix = self._ix
-        t_s = float(vals[0])
-        try:
-            data = self._trace_fmt % tuple(vals)
-        except TypeError:  # the format is made from the first row's types
-            self._trace_fmt = _trace_format(self.cols, vals)
-            data = self._trace_fmt % tuple(vals)
+        """One trace row (ticks() for many)."""
+        self.ticks([tuple(vals)])
+
+    def ticks(self, rows: Sequence[tuple[Any, ...]], block: np.ndarray | None = None) -> None:
+        """Trace rows, each a message of /upright/trace, and the scene at
+        SCENE_HZ among them: a flush's worth in one call. The trace's
+        messages are packed by numpy a column at a time (block: the rows as
+        a float array already), whole Message records and all, so a row
+        costs a fraction of a microsecond, not a JSON format and a call."""
+        if not rows:
+            return
+        assert self._w is not None
+        a = np.asarray(rows, dtype=float) if block is None else block
+        k = len(a)
+        rec = np.empty(k, dtype=self._dtype)
+        rec["op"] = OP_MESSAGE
+        rec["len"] = self._dtype.itemsize - 9  # the record's content: all of it after opcode and length
+        rec["channel"] = self._ch[TRACE_TOPIC]
+        rec["seq"] = np.arange(self._seq + 1, self._seq + 1 + k)
+        self._seq += k
+        ns = np.rint(a[:, 0] * 1e9)  # as _ns: the tick's time in ns, never before 0
+        ns = np.maximum(ns, 0.0).astype("<u8")
+        rec["log"] = ns
+        rec["pub"] = ns
+        for i, c in enumerate(self.cols):
+            rec[c] = a[:, i] if c not in TRACE_INTS else np.nan_to_num(a[:, i])
+        self._w.add_records(self._ch[TRACE_TOPIC], rec.tobytes(), ns, self._dtype.itemsize)
+        if self.live is not None and self.live.due(TRACE_TOPIC):  # JSON only for what is sent
+            self.live.publish(TRACE_TOPIC, int(ns[-1]), self._trace_json(rows[-1]))
+        ix, every = self._ix, self._scene_every
+        p, th, ft, fh = ix["plate_rad"], ix["theta_rad"], ix["f_toe_n"], ix["f_heel_n"]
+        first = (-self._ticks) % every  # the rows of this batch that fall on a scene update
+        self._ticks += k
+        for vals in rows[first::every]:
+            self.scene(float(vals[0]), float(vals[p]), float(vals[th]), vals[ft], vals[fh])
+
+    def _trace_json(self, vals: Sequence[Any]) -> bytes:
+        """A trace row as the live view's JSON message (trace_schema)."""
+        data = _trace_format(self.cols, vals) % tuple(vals)
         if ":nan" in data or "inf" in data:  # a value JSON has not (no column's name holds "inf"): as null
-            self._put(TRACE_TOPIC, t_s, dict(zip(self.cols, vals, strict=True)))
-        else:
-            self._put_raw(TRACE_TOPIC, _ns(t_s), data.encode())
-        self._ticks += 1
-        if (self._ticks - 1) % self._scene_every == 0:
-            self.scene(
-                t_s,
-                float(vals[ix["plate_rad"]]),
-                float(vals[ix["theta_rad"]]),
-                vals[ix["f_toe_n"]],
-                vals[ix["f_heel_n"]],
-            )
+            data = json.dumps(_finite(dict(zip(self.cols, vals, strict=True))), separators=(",", ":"))
+        return data.encode()
 
     def scene(self, t_s: float, plate_rad: float, theta_rad: float, f_toe_n: float, f_heel_n: float) -> None:
-        """The rig's frames at t_s, and what is drawn in them. The foot lies
-        flat on the plate; the body turns at the ankle by theta. Both
-        messages are templates made once (_scene_dicts with placeholders),
-        filled here: a tick's share of the scene is a few microseconds."""
+        """The rig's frames at t_s, and what is drawn in them."""
+        ns, a, b = self._scene_messages(t_s, plate_rad, theta_rad, f_toe_n, f_heel_n)
+        self._put_many(TF_TOPIC, [(ns, a)])
+        self._put_many(SCENE_TOPIC, [(ns, b)])
+
+    def _scene_messages(
+        self, t_s: float, plate_rad: float, theta_rad: float, f_toe_n: float, f_heel_n: float
+    ) -> tuple[int, bytes, bytes]:
+        """The transforms and the scene at t_s. The foot lies flat on the
+        plate; the body turns at the ankle by theta. Both messages are
+        templates made once (_scene_dicts with placeholders), filled here: a
+        scene update is a few microseconds."""
         if not self._tpl:
             self._tpl = _templates(self.geometry)
         ns = _ns(t_s)
@@ -140,12 +183,11 @@ class Recorder:
             "toe_len": max(0.0, float(f_toe_n)) * FORCE_M_PER_N if math.isfinite(f_toe_n) else 0.0,
             "heel_len": max(0.0, float(f_heel_n)) * FORCE_M_PER_N if math.isfinite(f_heel_n) else 0.0,
         }
-        self._put_raw(TF_TOPIC, ns, (self._tpl[0] % v).encode())
-        self._put_raw(SCENE_TOPIC, ns, (self._tpl[1] % v).encode())
+        return ns, (self._tpl[0] % v).encode(), (self._tpl[1] % v).encode()
 
     def flush(self) -> None:
-        if self._f is not None and not self._f.closed:
-            self._f.flush()
+        if self._f is not None and not self._f.closed and self._w is not None:
+            self._w.flush()
 
     def event(self, t_s: float, kind: str, text: str, detail: dict[str, Any] | None = None) -> None:
         self._put(EVENTS_TOPIC, t_s, {"t_s": t_s, "kind": kind, "text": text, "detail": detail or {}})
@@ -163,7 +205,7 @@ class Recorder:
 
     def finish(self, out_dir: Path, summary: dict[str, Any] | None, states: Sequence[tuple[float, int]] = ()) -> None:
         """The records the run leaves, added, and the file closed (idempotent)."""
-        if self._f is None or self._f.closed:
+        if self._f is None or self._f.closed or self._w is None:
             return
         try:
             add_records(self, out_dir, summary, states)
@@ -271,12 +313,19 @@ def export(run_dir: Path) -> Path:
         cols = next(rows)
         rec = Recorder(run_dir / "run.mcap", cols, geo, float(g.get("dt_s", 0.001)))
         t_col, s_col = [], []
+        batch: list[tuple[Any, ...]] = []
         try:
             for row in rows:
-                vals = [int(float(v)) if c in ints else float(v) for c, v in zip(cols, row, strict=True)]
-                rec.tick(vals)
+                vals = tuple(int(float(v)) if c in ints else float(v) for c, v in zip(cols, row, strict=True))
+                batch.append(vals)
+                if len(batch) == 1000:
+                    rec.ticks(batch)
+                    batch = []
                 t_col.append(vals[0])
                 s_col.append(vals[cols.index("state")])
         finally:
-            rec.finish(run_dir, summary, state_changes(t_col, s_col))
+            try:
+                rec.ticks(batch)  # the rows read before an unreadable one are kept
+            finally:
+                rec.finish(run_dir, summary, state_changes(t_col, s_col))
     return run_dir / "run.mcap"

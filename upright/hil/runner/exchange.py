@@ -13,6 +13,7 @@ from upright.rig.rig import Rig
 from .. import proto
 from ..dut import Dut
 from ..transports import DutExited, LinkError, MavlinkTransport, Reply, Transport
+from ..transports.base import REPLY_INDEX_SPAN
 from .state import RunState
 
 STATE_ACTIVE, STATE_FAULT = proto.STATE_ACTIVE, proto.STATE_FAULT
@@ -110,9 +111,6 @@ def command_code(cmd: str | int) -> int:
     if isinstance(cmd, int):
         return cmd
     raise ValueError(f"not a command: {cmd!r}")
-
-
-REPLY_INDEX_SPAN = 16  # what every link's reply carries of its sample's index (CAN's TORQUE: 4 bits)
 
 
 def same_index(a: int, b: int) -> bool:

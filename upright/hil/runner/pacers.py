@@ -66,7 +66,12 @@ class _Linked(Pacer):
 
 class Lockstep(_Linked):
     def _exchange(self, k: int, idx: int, s: Sample, age_us: int, cmds: list[Any]) -> Reply | None:
-        link, dut, timeout = self.link, self.dut, self.timeout
+        link = self.link
+        if not cmds and link.one_pass():  # the in-process firmware: the tick in one pass
+            r = link.tick(idx, s.encoder_count, s.loadcell_counts, age_us)
+            if r is not None:
+                return r
+            return self._await(k, idx)
         self.send(idx, s, age_us, cmds)
         if not link.reply_expected:
             # a frame fault kept the sample from the node: no reply will come, and
@@ -74,6 +79,10 @@ class Lockstep(_Linked):
             # (a late reply is skipped by its index)
             link.reply_expected = True
             return self.last
+        return self._await(k, idx)
+
+    def _await(self, k: int, idx: int) -> Reply | None:
+        dut, timeout = self.dut, self.timeout
         if self.inj is not None and self.inj.frames_unsettled(k):
             # the node may reject an intact frame just after a fault (over CAN the
             # first one after a gap beyond MaxDeltaCounter): wait briefly, then hold
@@ -91,6 +100,11 @@ class Lockstep(_Linked):
 
 class SimClock(_Linked):
     def _exchange(self, k: int, idx: int, s: Sample, age_us: int, cmds: list[Any]) -> Reply | None:
+        if not cmds and self.link.one_pass():  # the in-process firmware: the tick in one pass
+            r = self.link.tick(idx, s.encoder_count, s.loadcell_counts, age_us)
+            if r is not None:
+                return r
+            return recv_tick(self.dut, self.timeout)
         self.send(idx, s, age_us, cmds)
         return recv_tick(self.dut, self.timeout)  # one reply per tick, whatever reached the node
 

@@ -12,7 +12,7 @@ import numpy as np
 from .. import faults as fl
 from .. import proto
 from ..dut import param_in_force
-from .exchange import REPLY_INDEX_SPAN
+from ..transports.base import REPLY_INDEX_SPAN
 from .expect import FALL_TOL, eq30_integrand, loop_verdict, phases, predicted_fall_s, theta_expected
 from .loop import STATE_ACTIVE, STATE_FAULT
 from .state import RunState

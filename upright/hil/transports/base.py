@@ -12,6 +12,9 @@ from typing import Any
 
 from .. import proto
 
+# what every link's reply carries of its sample's index (CAN's TORQUE: 4 bits)
+REPLY_INDEX_SPAN = 16
+
 
 class LinkError(RuntimeError):
     """A link that cannot be opened or used; the message says why."""
@@ -101,6 +104,31 @@ class Transport(ABC):
     def command(self, cmd: int) -> None: ...
 
     sim_ticks = 0  # a sim-clock link: the ticks sent
+
+    def one_pass(self) -> bool:
+        """True when tick() may carry this tick: a synchronous link whose
+        samples no fault filter touches (the in-process firmware's)."""
+        return False
+
+    def tick(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int) -> Reply | None:
+        """One lockstep tick in one pass, on a link where one_pass(): the
+        sample (and on the simulated clock the tick) sent as send_sample and
+        send_tick send them, the node's answer taken at once, and the reply
+        to this tick or this sample returned, older ones dropped, as the
+        waiting path drops them. None: no reply yet, and the caller waits
+        for one as on any link (runner/exchange.py)."""
+        raise LinkError(f"{self.name}: no one-pass tick on this link")
+
+    def _this_ticks(self, idx: int) -> Reply | None:
+        """The reply to this tick (on the simulated clock) or to sample idx,
+        from the replies taken; those before it are dropped."""
+        replies = self.replies
+        want = self.sim_ticks
+        while replies:
+            r = replies.pop(0)
+            if (r.tick == want) if self.sim_clock else (r.sample_idx % REPLY_INDEX_SPAN == idx % REPLY_INDEX_SPAN):
+                return r
+        return None
 
     def send_tick(self, again: bool = False) -> None:
         """Advance a sim-clock node by one period; it answers with one reply

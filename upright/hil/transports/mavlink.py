@@ -159,6 +159,32 @@ class MavlinkTransport(Transport):
             self.mod.MAVLink_upr_sensor_sample_message(idx & 0xFFFFFFFF, int(enc), list(lc), int(age_us)), sample=True
         )
 
+    def one_pass(self) -> bool:
+        return self.synchronous and self.hot is not None and self.tx_filter is None
+
+    def tick(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int) -> Reply | None:
+        """Transport.tick: the frames send_sample and send_tick write, packed
+        alike (the same sequence numbers, the same tlog), in one write."""
+        hot, mav = self.hot, self.mav
+        assert hot is not None
+        raw = hot.sample(idx & 0xFFFFFFFF, int(enc), lc, int(age_us))
+        mav.seq = (mav.seq + 1) % 256
+        frames: tuple[bytes, ...] = (raw,)
+        if self.sim_clock:
+            self.sim_us += self.sim_period_us
+            self.sim_ticks += 1
+            tick = hot.sim_tick(self.sim_us, self.sim_ticks)
+            mav.seq = (mav.seq + 1) % 256
+            frames = (raw, tick)
+            raw = raw + tick
+        if self.tlog:
+            stamp = _TLOG_TIME.pack(int(time.time() * 1e6))  # written together: one time for both
+            self.tlog.write(stamp + stamp.join(frames))
+        self.counters.sent += len(frames)
+        self.stream.write(raw)
+        self._pump(0.0)
+        return self._this_ticks(idx)
+
     def command(self, cmd: int) -> None:
         self._send(self.mod.MAVLink_upr_command_message(1, 1, cmd))
 
