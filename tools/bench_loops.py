@@ -105,6 +105,7 @@ def section_loops(quick: bool) -> dict[str, object]:
             runs[mc].append(
                 float(_run({**PLACEMENTS["inproc"], "scenario.duration_s": dur}, mcap=mc)["loop_real_time_factor"])
             )
+    out["tick_parts"] = {name: tick_parts(PLACEMENTS[name], dur) for name in ("inproc", "inproc-can", "inproc-direct")}
     with_mcap, without = statistics.median(runs[True]), statistics.median(runs[False])
     out["mcap"] = {
         "inproc_with_mcap": with_mcap,
@@ -113,6 +114,48 @@ def section_loops(quick: bool) -> dict[str, object]:
         "what": "in-process real-time factor without run.mcap over with it (upright run --no-mcap), side by side",
     }
     return out
+
+
+TICK_PARTS = (  # (what, the object, its method): each timed around every call of a tick
+    ("rig.sample", "upright.rig.rig", "Rig", "sample"),
+    ("link exchange", "upright.hil.runner.pacers", "Pacer", "exchange"),
+    ("trace (csv, run.mcap)", "upright.hil.runner.trace", "Trace", "add"),
+    ("rig.step", "upright.rig.rig", "Rig", "step"),
+)
+
+
+def tick_parts(placement: dict, dur: float) -> dict[str, object]:
+    """Where an in-process tick goes: the loop run once with a timer around
+    each part (TICK_PARTS), each part's microseconds a tick, and the rest
+    (the loop's own work). The timers add about 0.1 us a part; the loop's
+    figure with them in place is beside, and the parts' shares hold."""
+    import importlib
+
+    saved = []
+    acc: dict[str, int] = {}
+    pc = time.perf_counter_ns
+    for what, mod, cls, meth in TICK_PARTS:
+        klass = getattr(importlib.import_module(mod), cls)
+        f = klass.__dict__[meth]
+        saved.append((klass, meth, f))
+
+        def timed(*a: object, _f: object = f, _k: str = what, **kw: object) -> object:
+            t = pc()
+            try:
+                return _f(*a, **kw)  # type: ignore[operator]
+            finally:
+                acc[_k] = acc.get(_k, 0) + pc() - t
+
+        setattr(klass, meth, timed)
+    try:
+        s = _run({**placement, "scenario.duration_s": dur})
+    finally:
+        for klass, meth, f in saved:
+            setattr(klass, meth, f)
+    ticks = int(s["ticks"])
+    loop_us = 1e6 / float(s["loop_real_time_factor"]) / 1000.0
+    parts = {k: v / ticks / 1000.0 for k, v in acc.items()}
+    return {"loop_us_per_tick": loop_us, "parts_us_per_tick": parts, "rest_us_per_tick": loop_us - sum(parts.values())}
 
 
 def _rt_policy(fifo: bool) -> str:

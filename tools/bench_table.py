@@ -105,6 +105,23 @@ def table(res: dict[str, object]) -> str:
             + ", ".join(f"{k} {v:.1f}x" for k, v in nm.items())
             + " real time"
         )
+    if isinstance(loops, dict) and isinstance(loops.get("tick_parts"), dict):
+        tp = loops["tick_parts"]
+        names = list(next(iter(tp.values()))["parts_us_per_tick"])
+        lines.append("")
+        lines.append(
+            "| in-process tick (us, timed in place) | " + " | ".join(names) + " | the loop's rest | whole tick |"
+        )
+        lines.append("|---|" + "---|" * (len(names) + 2))
+        for name, p in tp.items():
+            parts = p["parts_us_per_tick"]
+            lines.append(
+                f"| {name} | "
+                + " | ".join(f"{parts.get(n, 0.0):.1f}" for n in names)
+                + f" | {p['rest_us_per_tick']:.1f} | {p['loop_us_per_tick']:.1f} |"
+            )
+        lines.append("")
+        lines.append("50x real time is 20 us a tick.")
     vc = res.get("vcan")
     if isinstance(vc, dict) and isinstance(vc.get("lockstep"), dict):
         lines.append("")

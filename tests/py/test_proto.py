@@ -158,6 +158,16 @@ def test_bus_load_with_worst_case_stuffing():
         assert pct in doc, f"docs/protocol.md must state the bus load {pct} at {rate} bit/s"
 
 
+def _random_signals(m, rnd) -> dict:
+    """A value for each of a DBC message's signals, on its grid, within its range."""
+    vals = {}
+    for sg in m.signals:
+        lo, hi = sg.minimum, sg.maximum
+        raw = rnd.randint(round((lo - sg.offset) / sg.scale), round((hi - sg.offset) / sg.scale))
+        vals[sg.name] = raw * sg.scale + sg.offset if (sg.scale != 1 or sg.offset) else raw
+    return vals
+
+
 def test_fast_layout_matches_cantools():
     """The harness's compiled bit layouts give cantools' bytes, both ways."""
     import random
@@ -167,11 +177,7 @@ def test_fast_layout_matches_cantools():
     for m in proto.dbc().messages:
         lay = codec.by_name[m.name]
         for _ in range(300):
-            vals = {}
-            for sg in m.signals:
-                lo, hi = sg.minimum, sg.maximum
-                raw = rnd.randint(round((lo - sg.offset) / sg.scale), round((hi - sg.offset) / sg.scale))
-                vals[sg.name] = raw * sg.scale + sg.offset if (sg.scale != 1 or sg.offset) else raw
+            vals = _random_signals(m, rnd)
             a = bytes(lay.encode(vals))
             b = m.encode(vals, scaling=True, strict=True)
             assert a == b, m.name
@@ -181,6 +187,34 @@ def test_fast_layout_matches_cantools():
                 assert back[k] == pytest.approx(ref[k], abs=1e-9)
         with pytest.raises(ValueError):
             lay.encode({m.signals[-1].name: m.signals[-1].maximum + 1e3})
+
+
+def test_pack_by_position_is_encode():
+    """CanCodec.pack (the tick's frames, by position) gives encode()'s frame:
+    the same bytes, counters and E2E CRC; the CRC with its kept data-ID state
+    is the CRC over the ID and the bytes together (Crc8SaeJ1850)."""
+    import random
+
+    rnd = random.Random(7)
+    by_kw, by_pos = proto.CanCodec(), proto.CanCodec()
+    for m in proto.dbc().messages:
+        lay = by_kw.by_name[m.name]
+        for _ in range(50):
+            vals = _random_signals(m, rnd)
+            data = {g[0]: vals[g[0]] for g in lay.data_sigs}
+            a = by_kw.encode(m.name, **data)
+            b = by_pos.pack(m.name, tuple(data.values()))
+            assert a == b, m.name
+            did = by_kw.data_ids[m.name]
+            if did:
+                frame = a[1]
+                want = Crc8SaeJ1850.calc(bytes([did & 0xFF, did >> 8]) + frame[1:8])
+                assert frame[0] == want == proto.e2e_crc(did, frame), m.name
+        with pytest.raises(ValueError):
+            by_pos.pack(m.name, tuple(g[7] + 1e3 if g[7] is not None else 0 for g in lay.data_sigs))
+    # negative control: two values swapped are another frame
+    sensor = (3, 1234, 40000, 50000)
+    assert proto.CanCodec().pack("SENSOR", sensor) != proto.CanCodec().pack("SENSOR", (3, 1234, 50000, 40000))
 
 
 def test_serial_load_and_baud_rate():

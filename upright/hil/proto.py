@@ -53,9 +53,20 @@ def crc8_j1850(data: bytes, crc: int = 0xFF) -> int:
     return crc
 
 
+_E2E_START: dict[int, int] = {}  # data ID -> the CRC's state after its two bytes
+
+
 def e2e_crc(data_id: int, frame: bytes | bytearray) -> int:
-    """Over the data ID and bytes 1..len-1 of the frame (its DBC length)."""
-    return crc8_j1850(bytes([data_id & 0xFF, data_id >> 8]) + bytes(frame[1:8])) ^ 0xFF
+    """Over the data ID and bytes 1..len-1 of the frame (its DBC length). The
+    state after the data ID's two bytes is kept per ID (the same CRC as over
+    the ID and the bytes together)."""
+    crc = _E2E_START.get(data_id)
+    if crc is None:
+        crc = _E2E_START[data_id] = crc8_j1850(bytes([data_id & 0xFF, data_id >> 8]))
+    table = _CRC8
+    for b in frame[1:8]:
+        crc = table[crc ^ b]
+    return crc ^ 0xFF
 
 
 def e2e_protect(data_id: int, counter: int, frame: bytearray) -> bytearray:
@@ -114,11 +125,23 @@ class FastLayout:
             self.sigs.append(
                 (s.name, s.start, s.length, s.is_signed, s.scale, s.offset, s.minimum, s.maximum, (1 << s.length) - 1)
             )
+        self.data_sigs = [g for g in self.sigs if g[0] not in ("CRC", "COUNTER")]
 
     def encode(self, fields: dict[str, Any]) -> bytearray:
         word = 0
         for name, start, _length, _signed, scale, offset, lo, hi, mask in self.sigs:
             v = fields.get(name, 0)
+            if lo is not None and hi is not None and (v < lo - 1e-9 or v > hi + 1e-9):
+                raise ValueError(f"{self.name}.{name}: {v} outside [{lo}, {hi}]")
+            raw = int(round((v - offset) / scale)) if (scale != 1 or offset) else int(v)
+            word |= (raw & mask) << start
+        return bytearray(word.to_bytes(8, "little")[: self.length])
+
+    def pack(self, values: tuple[float, ...]) -> bytearray:
+        """encode() of the signals after the E2E header (CRC, COUNTER, which
+        e2e_protect sets), by position in the DBC's order, without a dict."""
+        word = 0
+        for (name, start, _length, _signed, scale, offset, lo, hi, mask), v in zip(self.data_sigs, values, strict=True):
             if lo is not None and hi is not None and (v < lo - 1e-9 or v > hi + 1e-9):
                 raise ValueError(f"{self.name}.{name}: {v} outside [{lo}, {hi}]")
             raw = int(round((v - offset) / scale)) if (scale != 1 or offset) else int(v)
@@ -150,13 +173,21 @@ class CanCodec:
 
     def encode(self, name: str, **fields: float) -> tuple[int, bytes]:
         lay = self.by_name[name]
+        return lay.frame_id, self._protected(name, lay.encode(fields))
+
+    def pack(self, name: str, values: tuple[float, ...]) -> tuple[int, bytes]:
+        """encode() by position (FastLayout.pack): the tick's frames."""
+        lay = self.by_name[name]
+        return lay.frame_id, self._protected(name, lay.pack(values))
+
+    def _protected(self, name: str, data: bytearray) -> bytes:
+        """The frame with its E2E counter and CRC, when its message has a data ID."""
         did = self.data_ids[name]
-        data = lay.encode(fields)
         if did:
             c = self.tx_counter.get(name, 0)
             e2e_protect(did, c, data)
             self.tx_counter[name] = (c + 1) % COUNTER_MOD
-        return lay.frame_id, bytes(data)
+        return bytes(data)
 
     def decode(self, frame_id: int, data: bytes) -> tuple[str, dict[str, Any], str]:
         """(name, fields, e2e status: 'ok', 'crc', 'repeated', 'skipped', 'none');

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 
-@dataclass
+@dataclass(slots=True)
 class Sample:
     """What the sensors report, plus the ground truth beside it."""
 

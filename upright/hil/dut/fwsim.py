@@ -94,7 +94,9 @@ def load(variant: str) -> C.CDLL:
     lib.upr_sim_poll.restype = None
     lib.upr_sim_serial_exchange.argtypes = [P, C.c_char_p, C.c_size_t, C.c_char_p, C.c_size_t]
     lib.upr_sim_serial_exchange.restype = C.c_size_t
-    lib.upr_sim_can_exchange.argtypes = [P, C.POINTER(Frame), C.c_size_t, C.POINTER(Frame), C.c_size_t]
+    # the frame arrays by address (the node's own buffers, made once): a ctypes array
+    # converted to a POINTER argument each call cost more than the call
+    lib.upr_sim_can_exchange.argtypes = [P, C.c_void_p, C.c_size_t, C.c_void_p, C.c_size_t]
     lib.upr_sim_can_exchange.restype = C.c_size_t
     lib.upr_sim_can_bus_state.argtypes = [P, C.c_int]
     lib.upr_sim_can_bus_state.restype = None
@@ -130,6 +132,10 @@ class SimNode:
         self._frames_out = (Frame * CAN_MAX)()
         self._in_raw = bytearray(FRAME.size * CAN_MAX)
         self._frames_in = (Frame * CAN_MAX).from_buffer(self._in_raw)
+        self._in_at = C.addressof(self._frames_in)
+        self._out_at = C.addressof(self._frames_out)
+        self._out_view = memoryview(self._frames_out).cast("B")  # what the node queued, read in place
+        self._can_x = self.lib.upr_sim_can_exchange
         if key is not None:
             self.lib.upr_sim_set_signing_key(self.h, key)
         self.push(params)
@@ -160,20 +166,20 @@ class SimNode:
         poll, and the frames it queued. The frames cross as upr_sim_frame_t
         packed by struct (FRAME), not field by field through ctypes."""
         out: list[tuple[int, bytes]] = []
+        pack, raw, size, x, h = FRAME.pack_into, self._in_raw, FRAME.size, self._can_x, self.h
         for k in range(0, max(1, len(frames)), CAN_MAX):
-            part = frames[k : k + CAN_MAX]
+            part = frames[k : k + CAN_MAX] if len(frames) > CAN_MAX else frames
             for i, (fid, data) in enumerate(part):
-                FRAME.pack_into(self._in_raw, i * FRAME.size, fid if fid <= 0x7FF else 0xFFFF, len(data), data)
-            n = self.lib.upr_sim_can_exchange(self.h, self._frames_in, len(part), self._frames_out, CAN_MAX)
+                pack(raw, i * size, fid if fid <= 0x7FF else 0xFFFF, len(data), data)
+            n = x(h, self._in_at, len(part), self._out_at, CAN_MAX)
             out += self._taken(n)
             while n == CAN_MAX:  # more was queued than one call returns
-                n = self.lib.upr_sim_can_exchange(self.h, self._frames_in, 0, self._frames_out, CAN_MAX)
+                n = x(h, self._in_at, 0, self._out_at, CAN_MAX)
                 out += self._taken(n)
         return out
 
     def _taken(self, n: int) -> list[tuple[int, bytes]]:
-        raw = C.string_at(self._frames_out, n * FRAME.size)
-        return [(fid, data[:dlc]) for fid, dlc, data in FRAME.iter_unpack(raw)]
+        return [(fid, data[:dlc]) for fid, dlc, data in FRAME.iter_unpack(self._out_view[: n * FRAME.size])]
 
     def info(self) -> str:
         buf = C.create_string_buffer(256)
@@ -208,6 +214,16 @@ def _sim_can_bus(owner: FirmwareInprocDut) -> Any:
         def send(self, msg: can.Message, timeout: float | None = None) -> None:
             del timeout
             self.tx.append((msg.arbitration_id, bytes(msg.data)))
+
+        def exchange(self, frames: list[tuple[int, bytes]]) -> list[tuple[int, bytes]]:
+            """These frames (id, data) into the node after any sent through
+            send(), in one call, and every frame it has queued, before any
+            not yet received: the frames of CanTransport.tick, as raw pairs."""
+            tx, self.tx = self.tx + frames, []
+            out = owner.node.can(tx)
+            if self.rx:
+                out, self.rx = self.rx + out, []
+            return out
 
         def _recv_internal(self, timeout: float | None) -> tuple[can.Message | None, bool]:
             del timeout

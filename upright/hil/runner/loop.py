@@ -70,25 +70,30 @@ def loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> N
         link.tx_filter = inj.frames
         inj.layout = link.frame_layout
     pacer = pacer_for(st, dut, inj)
+    exchange, add, sample, step = pacer.exchange, st.trace.add, rig.sample, rig.step
+    limit = plan.controller.theta_limit_rad
+    no_faults = inj is None
+    held = (float("nan"), float("nan"), 0, -1)  # a tick without a reply: its parts as the trace has them
+    # a sample's age, as the sensor stamps it (its latency before the frame goes out): the
+    # node rejects a sample stale by its age (MAX_AGE), the library zeroes its torque
+    ages = [int(round(j * dt * 1e6)) for j in range(delay + 1)]
     try:
         for k in range(n):
             cmds = inj.begin_tick(k) if inj is not None else []
-            s = rig.sample()
+            s = sample()
             queue.append(s)
             s_tx = queue[0]  # what reaches the controller: the sample of `delay` periods ago
-            # its age, as the sensor stamps it (its latency before the frame goes out): the
-            # node rejects a sample stale by its age (MAX_AGE), the library zeroes its torque
-            age_us = int(round((len(queue) - 1) * dt * 1e6))
+            age_us = ages[len(queue) - 1]
             if inj is not None:
                 s_tx = inj.sample(s_tx)
-            r = pacer.exchange(k, idx, s_tx, age_us, cmds)
+            r = exchange(k, idx, s_tx, age_us, cmds)
             idx += 1
             if r is not None:
                 tau = r.tau_nm
                 parts = (r.tau_theta_nm, r.tau_force_nm, r.flags, r.state)
             else:
-                parts = (float("nan"), float("nan"), 0, -1)
-            st.trace.add(
+                parts = held
+            add(
                 s.t_s,
                 s.theta_rad,
                 s.theta_dot_radps,
@@ -104,10 +109,16 @@ def loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> N
                 s.heel_contact,
                 s.tau_applied_nm,
             )
-            rig.step(tau)
-            if _ends_here(st, s, r, inj is None):
-                break
-            prog.update(k)
+            step(tau)
+            # the common tick, checked inline: within the limit, no fall latched, no FAULT
+            if (
+                (-limit <= s.theta_rad <= limit)
+                and (r is None or (not (no_faults and r.flags & FALL_FLAG) and r.state != STATE_FAULT))
+            ) or not _ends_here(st, s, r, no_faults):
+                if not k & 63:
+                    prog.update(k)
+                continue
+            break
     finally:
         prog.update(len(st.trace), force=True)
         if inj is not None:

@@ -20,7 +20,7 @@ class LinkError(RuntimeError):
     """A link that cannot be opened or used; the message says why."""
 
 
-@dataclass
+@dataclass(slots=True)
 class Reply:
     sample_idx: int
     tau_nm: float

@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from .. import proto
+from .asclog import AscLog
 from .base import Counters, LinkError, Reply, Transport
 
 if TYPE_CHECKING:
@@ -130,9 +131,13 @@ class CanTransport(Transport):
             socket.setdefaulttimeout(old)
         self.codec = proto.CanCodec()
         self.interface = interface
-        self.writer: can.Listener | None = None
+        self.writer: Any = None  # a python-can listener: AscLog for .asc, python-can's for .blf
+        self.asc: AscLog | None = None  # the same writer, when it takes raw frames (tick())
         if log_path is not None:
-            self.writer = can.Logger(str(log_path))
+            if Path(log_path).suffix == ".asc":
+                self.writer = self.asc = AscLog(log_path)
+            else:
+                self.writer = can.Logger(str(log_path))
         self.param_replies: dict[int, tuple[bool, float]] = {}
         self.cells_every = proto.cycle_ratio("SENSOR_CELLS_A", "SENSOR")
         self.sample_of_ctr: dict[int, int] = {}  # SENSOR's E2E counter -> the harness's sample index
@@ -157,7 +162,7 @@ class CanTransport(Transport):
             out = self.tx_filter(data)  # dropped, repeated, held back, or corrupted (a short one: a wrong DLC)
             self.reply_expected = data in out
         for b in out:
-            msg = self.can.Message(arbitration_id=fid, data=b, dlc=len(b), is_extended_id=False)
+            msg = self.can.Message(arbitration_id=fid, data=b, dlc=len(b), is_extended_id=False, is_rx=False)
             self.bus.send(msg)
             if self.writer:
                 msg.timestamp = time.time()
@@ -182,14 +187,54 @@ class CanTransport(Transport):
             FH_SUM=proto.sensor_sum(lc[1], lc[3]),
         )
 
+    def one_pass(self) -> bool:
+        return (
+            self.synchronous
+            and self.tx_filter is None
+            and hasattr(self.bus, "exchange")
+            and (self.writer is None or self.asc is not None)
+        )
+
+    def tick(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int) -> Reply | None:
+        """Transport.tick: the frames send_sample and send_tick send, encoded
+        alike (the same counters, the same log), handed to the in-memory bus
+        in one call (SimCanBus.exchange) and its frames taken without
+        python-can's Message objects."""
+        pack = self.codec.pack
+        frames: list[tuple[int, bytes]] = []
+        if idx % self.cells_every == 0:
+            frames.append(pack("SENSOR_CELLS_A", (lc[0], lc[1])))
+            frames.append(pack("SENSOR_CELLS_B", (lc[2], lc[3])))
+        self.sample_of_ctr[self.codec.tx_counter.get("SENSOR", 0)] = idx
+        self.last_sample_idx = idx
+        age = min(15, max(0, int(age_us)) // 1000)
+        frames.append(pack("SENSOR", (age, int(enc), proto.sensor_sum(lc[0], lc[2]), proto.sensor_sum(lc[1], lc[3]))))
+        if self.sim_clock:
+            self.sim_us += self.sim_period_us
+            self.sim_ticks += 1
+            self.tick_of_ctr[self.codec.tx_counter.get("SIM_TICK", 0)] = self.sim_ticks
+            frames.append(pack("SIM_TICK", (self.sim_us & 0xFFFFFFFF,)))
+        t_tx = time.time()
+        self.counters.sent += len(frames)
+        got: list[tuple[int, bytes]] = self.bus.exchange(frames)  # type: ignore[attr-defined]  # SimCanBus
+        if self.asc is not None:
+            self.asc.exchange(t_tx, frames, time.time(), got)
+        for fid, data in got:
+            self._frame(fid, data)
+        return self._this_ticks(idx)
+
     def _handle(self, msg: can.Message) -> None:
         if self.writer:
             self.writer.on_message_received(msg)
         if msg.is_extended_id or msg.is_error_frame:
             self.counters.rejected += 1
             return
+        self._frame(msg.arbitration_id, bytes(msg.data))
+
+    def _frame(self, fid: int, data: bytes) -> None:
+        """A standard frame received (logged already), by the DBC."""
         try:
-            name, f, e2e = self.codec.decode(msg.arbitration_id, bytes(msg.data))
+            name, f, e2e = self.codec.decode(fid, data)
         except KeyError:
             return  # another node's frame (or our own echo): not for us
         except Exception:

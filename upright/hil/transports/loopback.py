@@ -42,5 +42,11 @@ class LoopbackStream(_Stream):
             raise LinkError("loopback: the link is closed")
         self._tx.append(bytes(data))
 
+    def exchange(self, data: bytes) -> bytes:
+        """write(data) then read(): what the peer answers to everything
+        written since the last read, in one call."""
+        self.write(data)
+        return self.read(0.0)
+
     def close(self) -> None:
         self.closed = True

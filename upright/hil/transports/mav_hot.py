@@ -34,10 +34,7 @@ _CRC = struct.Struct("<H")
 
 def _truncated(payload: bytes) -> bytes:
     """MAVLink 2 drops a payload's trailing zero bytes, keeping at least one."""
-    n = len(payload)
-    while n > 1 and payload[n - 1] == 0:
-        n -= 1
-    return payload[:n]
+    return payload.rstrip(b"\x00") or payload[:1]
 
 
 class HotFrames:

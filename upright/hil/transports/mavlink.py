@@ -96,7 +96,10 @@ class MavlinkTransport(Transport):
         return data[at:] if at else data
 
     def _pump(self, timeout_s: float) -> None:
-        data = self.stream.read(timeout_s)
+        self._take(self.stream.read(timeout_s))
+
+    def _take(self, data: bytes) -> None:
+        """What was read: the tick's replies by the fast path, the rest by pymavlink."""
         if not data:
             return
         now = time.monotonic()
@@ -160,7 +163,7 @@ class MavlinkTransport(Transport):
         )
 
     def one_pass(self) -> bool:
-        return self.synchronous and self.hot is not None and self.tx_filter is None
+        return self.synchronous and self.hot is not None and self.tx_filter is None and hasattr(self.stream, "exchange")
 
     def tick(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int) -> Reply | None:
         """Transport.tick: the frames send_sample and send_tick write, packed
@@ -181,8 +184,7 @@ class MavlinkTransport(Transport):
             stamp = _TLOG_TIME.pack(int(time.time() * 1e6))  # written together: one time for both
             self.tlog.write(stamp + stamp.join(frames))
         self.counters.sent += len(frames)
-        self.stream.write(raw)
-        self._pump(0.0)
+        self._take(self.stream.exchange(raw))  # type: ignore[attr-defined]  # synchronous: a LoopbackStream
         return self._this_ticks(idx)
 
     def command(self, cmd: int) -> None:
