@@ -50,6 +50,19 @@ def test_verified_on_the_rig(paper_tuned, tmp_path):
         assert a["within_10mrad_after_s"] < b["within_10mrad_after_s"]
 
 
+def test_verify_keeps_the_scenarios_overrides(paper_tuned, tmp_path):
+    """verify() runs the scenario it is given, overrides and all, not its
+    file again: a run made 4 s long is verified over 4 s, and a plate held
+    level in it stays level (negative control: the verify() that reloaded
+    the file ran all 42 s of the paper's slope and fails this)."""
+    sc, best, _ = paper_tuned
+    short = scn.load(sc.source, {"scenario.duration_s": 4.0, "scenario.plate": [[0.0, 0.0]]})
+    v = tune.verify(short, best, tmp_path / "v")
+    rows = (tmp_path / "v" / "trace.csv").read_text().splitlines()
+    assert len(rows) - 1 == 4000
+    assert [p["plate_rad"] for p in v["phases"]] == [0.0]
+
+
 def test_impossible_limits_are_an_error():
     sc = scn.load("paper_slope", {"controller.torque_limit_nm": 0.05, "scenario.duration_s": 6.0})  # below any step
     with pytest.raises(ValueError, match="no gains"):

@@ -40,6 +40,7 @@ import numpy as np
 
 from . import reference as R
 from . import scenario as scn
+from .scenario.check import validate
 
 MAX_SIMULATED = 200  # candidates simulated per search, fastest first: the bound on a tune's time
 
@@ -251,17 +252,15 @@ def verify(sc: scn.Scenario, ch: Choice, out_dir: str | Path) -> dict[str, Any]:
 
     from . import runner
 
-    sc2 = scn.load(
-        sc.source if sc.source != "<defaults>" else "paper_slope",
-        # the control law on the rig: the library called, no frames (the codec is the link tiers' subject)
-        {
-            "controller.kp": ch.kp,
-            "controller.kd": ch.kd,
-            "controller.kf": ch.kf,
-            "dut.kind": "inproc",
-            "dut.link": "direct",
-            "controller.gain_check": False,  # the rig's word on any gains, the given ones too
-        },
+    # this scenario as it was given (its file and every override on top of it), with these
+    # gains, and the control law on the rig: the library called, no frames (the codec is
+    # the link tiers' subject); gain_check off: the rig's word on any gains, the given ones too
+    sc2 = validate(
+        replace(
+            sc,
+            controller=replace(sc.controller, kp=ch.kp, kd=ch.kd, kf=ch.kf, gain_check=False),
+            dut=replace(sc.dut, kind="inproc", link="direct"),
+        )
     )
     arrays: dict[str, Any] = {}
     s = runner.run(sc2, Path(out_dir), progress=False, figure=False, arrays=arrays, mcap=False)
