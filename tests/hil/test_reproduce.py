@@ -65,3 +65,27 @@ def test_the_claims_run_on_the_firmware(tmp_path):
         reproduce.run_claims(
             tmp_path / "x", quick=True, only=["1"], progress=False, firmware=True, defect="zero_torque"
         )
+
+
+def test_a_node_fault_is_judged_not_holding():
+    """Claim 11 on the firmware: a loop gone wild has its samples rejected by
+    the node's guard until its watchdog trips, and the run ends at once. Such
+    a run is judged unstable, "fault (watchdog)", not handed to the mode fit
+    with no samples after the release (which raised, and stopped `upright
+    reproduce --firmware`). Negative control: the same motion without the
+    fault, run on for 4 s and decaying, is judged on its modes, stable."""
+    import numpy as np
+
+    from upright.hil.claims.base import RunOut
+    from upright.hil.claims.modes import outcome
+
+    pole = complex(-1.0, 5.0)
+    t = np.arange(4000) * 0.001
+    theta = 0.05 * np.exp(pole.real * t) * np.cos(pole.imag * t)
+    arrays = {"t_s": t, "theta_rad": theta, "tau_nm": -0.5 * theta}
+    base = {"fell": False, "fell_at_s": None}
+    short = {k: v[:65] for k, v in arrays.items()}
+    faulted = RunOut("k", None, {**base, "dut_fault": "watchdog"}, short)  # type: ignore[arg-type]
+    assert outcome(faulted, 0.0, pole) == (False, None, None, "fault (watchdog)")
+    held = RunOut("k", None, {**base, "dut_fault": None}, arrays)  # type: ignore[arg-type]
+    assert outcome(held, 0.0, pole)[0] is True

@@ -232,12 +232,18 @@ class DiscreteMap(Claim):
             )
         )
         refused = [x for x in rows if not x["check_stable"] and not x["stable"]]
-        bounded = [x for x in refused if x["fell_at_s"] is None]
+        faulted = [x for x in refused if x["fell_at_s"] is None and str(x["how"]).startswith("fault")]
+        bounded = [x for x in refused if x["fell_at_s"] is None and x not in faulted]
         at_limit = sum(x["max_tau"] >= 0.99 * TORQUE_LIMIT_NM for x in bounded)
         lifts = sum(x["min_load_n"] < LIFT_N for x in bounded)
+        if faulted:  # the firmware's node (upright reproduce --firmware): its own latch ended these runs
+            cr.notes.append(
+                f"The node faulted at {len(faulted)} of the refused points before the body fell (its receive "
+                "guard rejected the samples of the loop gone wild until its watchdog tripped): counted as not holding."
+            )
         cr.notes.append(
             f"Saturation: of the {len(refused)} points that the check refuses and the rig does not hold, the body "
-            f"falls at {len(refused) - len(bounded)}; at the other {len(bounded)} the growing mode settles into a "
+            f"falls at {len(refused) - len(bounded) - len(faulted)}; at the other {len(bounded)} the growing mode settles into a "
             f"bounded oscillation, {at_limit} of them at the {TORQUE_LIMIT_NM:g} N m torque limit and {lifts} with "
             f"a foot load under {LIFT_N:g} N (the foot lifts). Those bound the motion but do not move the boundary: "
             "the maps count a bounded oscillation as not holding, as the linear check does."

@@ -61,10 +61,14 @@ def outcome(r: RunOut, rest: float, slow_pole: complex) -> tuple[bool, float | N
       envelope in 0.25 s windows: a fast mode that does not decay (log-slope
       above -GROWTH_MIN) and stands above FAST_FLOOR_NM is unstable, whether
       it grows or has saturated into a limit cycle.
-    A fall is unstable."""
+    A fall is unstable, and so is a run that a FAULT of the node's own
+    ended: on the firmware, a loop gone wild has its samples rejected by the
+    receive guard until the watchdog trips (the bare library has no latch)."""
     if r.fell_at is not None:
         return False, None, None, "fell" if r.summary["fell"] else "fault"
     t = r.t
+    if r.summary.get("dut_fault"):
+        return False, None, None, f"fault ({r.summary['dut_fault']})"
     after = t >= SETTLE_S
     dev = r.theta[after] - rest
     slow = fit_mode(t[after], dev, slow_pole)
