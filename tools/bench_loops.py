@@ -127,8 +127,8 @@ TICK_PARTS = (  # (what, the object, its method): each timed around every call o
 def tick_parts(placement: dict, dur: float) -> dict[str, object]:
     """Where an in-process tick goes: the loop run once with a timer around
     each part (TICK_PARTS), each part's microseconds a tick, and the rest
-    (the loop's own work). The timers add about 0.1 us a part; the loop's
-    figure with them in place is beside, and the parts' shares hold."""
+    (the loop's own work). The timers add a call and two clock reads to each
+    part; the loop's figure with them in place is beside."""
     import importlib
 
     saved = []

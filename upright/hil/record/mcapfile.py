@@ -52,8 +52,8 @@ def _record(op: int, content: bytes) -> bytes:
 
 class McapFile:
     """Writes one MCAP file to f. schema() and channel() before the first
-    message; add() and add_many() buffer messages into the open chunk, which
-    is written once it holds chunk_size bytes (or at flush(True), finish())."""
+    message; add_many() and add_packed() buffer messages into the open chunk,
+    which is written once it holds chunk_size bytes, and at finish()."""
 
     def __init__(
         self,
@@ -108,10 +108,6 @@ class McapFile:
         self._write(rec)
         return cid
 
-    def add(self, channel_id: int, log_time_ns: int, data: bytes, sequence: int) -> None:
-        """One message (publish time = log time)."""
-        self.add_many(channel_id, ((log_time_ns, data, sequence),))
-
     def add_many(self, channel_id: int, messages: Iterable[tuple[int, bytes, int]]) -> None:
         """Messages (log time ns, data, sequence) on one channel, in time order."""
         pack, index, parts = _MESSAGE.pack, _INDEX_ENTRY.pack, self._parts
@@ -132,20 +128,28 @@ class McapFile:
         if first is not None and last is not None:
             self._added(channel_id, n, off - self._len, first, last)
 
-    def add_records(self, channel_id: int, records: bytes, times_ns: np.ndarray, record_size: int) -> None:
-        """Messages packed already as whole Message records of one size
-        (message_dtype()), their log times beside them, in time order: a
-        batch's index entries are computed, not packed one by one."""
-        n = len(times_ns)
+    def add_packed(self, channel_id: int, rec: np.ndarray, times_ns: np.ndarray, first_seq: int) -> None:
+        """Messages as a numpy array of whole Message records (message_dtype()),
+        their data fields filled, in time order: the records' headers (opcode,
+        length, channel, sequences from first_seq, log and publish time) are
+        filled here, and the batch's index entries computed, not packed one
+        by one."""
+        n = len(rec)
         if n == 0:
             return
-        assert len(records) == n * record_size, "records and times disagree"
+        size = rec.dtype.itemsize
+        rec["op"] = OP_MESSAGE
+        rec["len"] = size - _RECORD.size  # the record's content: all of it after opcode and length
+        rec["channel"] = channel_id
+        rec["seq"] = np.arange(first_seq, first_seq + n)
+        rec["log"] = times_ns
+        rec["pub"] = times_ns
         entries = np.empty((n, 2), dtype="<u8")
         entries[:, 0] = times_ns
-        entries[:, 1] = self._len + record_size * np.arange(n, dtype="<u8")
-        self._parts.append(records)
+        entries[:, 1] = self._len + size * np.arange(n, dtype="<u8")
+        self._parts.append(rec.tobytes())
         self._index.setdefault(channel_id, []).append(entries.tobytes())
-        self._added(channel_id, n, len(records), int(times_ns[0]), int(times_ns[-1]))
+        self._added(channel_id, n, n * size, int(times_ns[0]), int(times_ns[-1]))
 
     def _added(self, channel_id: int, n: int, nbytes: int, first: int, last: int) -> None:
         self._len += nbytes
@@ -189,11 +193,8 @@ class McapFile:
         self._t1 = max(self._t1, self._c1)
         self._parts, self._len, self._index, self._c0, self._c1 = [], 0, {}, None, 0
 
-    def flush(self, close_chunk: bool = False) -> None:
-        """The file's buffers to the OS; close_chunk: the open chunk first, so
-        that a reader of the file as it stands sees every message so far."""
-        if close_chunk:
-            self._close_chunk()
+    def flush(self) -> None:
+        """The file's buffers to the OS (the open chunk stays open)."""
         self.f.flush()
 
     def finish(self) -> None:

@@ -13,7 +13,7 @@ from typing import IO, Any
 import numpy as np
 
 from .frames import bus_frames
-from .mcapfile import OP_MESSAGE, McapFile, message_dtype
+from .mcapfile import McapFile, message_dtype
 from .scene import Geometry, _templates
 from .schemas import (
     CAN_TOPIC,
@@ -128,18 +128,11 @@ class Recorder:
         a = np.asarray(rows, dtype=float) if block is None else block
         k = len(a)
         rec = np.empty(k, dtype=self._dtype)
-        rec["op"] = OP_MESSAGE
-        rec["len"] = self._dtype.itemsize - 9  # the record's content: all of it after opcode and length
-        rec["channel"] = self._ch[TRACE_TOPIC]
-        rec["seq"] = np.arange(self._seq + 1, self._seq + 1 + k)
-        self._seq += k
-        ns = np.rint(a[:, 0] * 1e9)  # as _ns: the tick's time in ns, never before 0
-        ns = np.maximum(ns, 0.0).astype("<u8")
-        rec["log"] = ns
-        rec["pub"] = ns
         for i, c in enumerate(self.cols):
             rec[c] = a[:, i] if c not in TRACE_INTS else np.nan_to_num(a[:, i])
-        self._w.add_records(self._ch[TRACE_TOPIC], rec.tobytes(), ns, self._dtype.itemsize)
+        ns = np.maximum(np.rint(a[:, 0] * 1e9), 0.0).astype("<u8")  # as _ns: the tick's time in ns, never before 0
+        self._w.add_packed(self._ch[TRACE_TOPIC], rec, ns, self._seq + 1)
+        self._seq += k
         if self.live is not None and self.live.due(TRACE_TOPIC):  # JSON only for what is sent
             self.live.publish(TRACE_TOPIC, int(ns[-1]), self._trace_json(rows[-1]))
         ix, every = self._ix, self._scene_every
@@ -157,18 +150,10 @@ class Recorder:
         return data.encode()
 
     def scene(self, t_s: float, plate_rad: float, theta_rad: float, f_toe_n: float, f_heel_n: float) -> None:
-        """The rig's frames at t_s, and what is drawn in them."""
-        ns, a, b = self._scene_messages(t_s, plate_rad, theta_rad, f_toe_n, f_heel_n)
-        self._put_many(TF_TOPIC, [(ns, a)])
-        self._put_many(SCENE_TOPIC, [(ns, b)])
-
-    def _scene_messages(
-        self, t_s: float, plate_rad: float, theta_rad: float, f_toe_n: float, f_heel_n: float
-    ) -> tuple[int, bytes, bytes]:
-        """The transforms and the scene at t_s. The foot lies flat on the
-        plate; the body turns at the ankle by theta. Both messages are
-        templates made once (_scene_dicts with placeholders), filled here: a
-        scene update is a few microseconds."""
+        """The rig's frames at t_s, and what is drawn in them. The foot lies
+        flat on the plate; the body turns at the ankle by theta. Both
+        messages are templates made once (_scene_dicts with placeholders),
+        filled here: a scene update is a few microseconds."""
         if not self._tpl:
             self._tpl = _templates(self.geometry)
         ns = _ns(t_s)
@@ -183,7 +168,8 @@ class Recorder:
             "toe_len": max(0.0, float(f_toe_n)) * FORCE_M_PER_N if math.isfinite(f_toe_n) else 0.0,
             "heel_len": max(0.0, float(f_heel_n)) * FORCE_M_PER_N if math.isfinite(f_heel_n) else 0.0,
         }
-        return ns, (self._tpl[0] % v).encode(), (self._tpl[1] % v).encode()
+        self._put_many(TF_TOPIC, [(ns, (self._tpl[0] % v).encode())])
+        self._put_many(SCENE_TOPIC, [(ns, (self._tpl[1] % v).encode())])
 
     def flush(self) -> None:
         if self._f is not None and not self._f.closed and self._w is not None:
@@ -307,7 +293,7 @@ def export(run_dir: Path) -> Path:
     )
     summary_p = run_dir / "summary.json"
     summary = json.loads(summary_p.read_text()) if summary_p.exists() else None
-    ints = {"flags", "state", "toe_contact", "heel_contact"}
+    ints = TRACE_INTS
     with open(trace, newline="") as f:
         rows = csv.reader(f)
         cols = next(rows)

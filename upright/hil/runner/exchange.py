@@ -13,7 +13,7 @@ from upright.rig.rig import Rig
 from .. import proto
 from ..dut import Dut
 from ..transports import DutExited, LinkError, MavlinkTransport, Reply, Transport
-from ..transports.base import REPLY_INDEX_SPAN
+from ..transports.base import same_index
 from .state import RunState
 
 STATE_ACTIVE, STATE_FAULT = proto.STATE_ACTIVE, proto.STATE_FAULT
@@ -111,11 +111,6 @@ def command_code(cmd: str | int) -> int:
     if isinstance(cmd, int):
         return cmd
     raise ValueError(f"not a command: {cmd!r}")
-
-
-def same_index(a: int, b: int) -> bool:
-    """Two sample indices alike in the bits a reply carries of them."""
-    return a % REPLY_INDEX_SPAN == b % REPLY_INDEX_SPAN
 
 
 def match_reply(pending: collections.deque[Any], got: Reply, st: RunState) -> None:

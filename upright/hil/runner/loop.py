@@ -71,7 +71,6 @@ def loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> N
         inj.layout = link.frame_layout
     pacer = pacer_for(st, dut, inj)
     exchange, add, sample, step = pacer.exchange, st.trace.add, rig.sample, rig.step
-    limit = plan.controller.theta_limit_rad
     no_faults = inj is None
     held = (float("nan"), float("nan"), 0, -1)  # a tick without a reply: its parts as the trace has them
     # a sample's age, as the sensor stamps it (its latency before the frame goes out): the
@@ -110,15 +109,10 @@ def loop(st: RunState, dut: Dut, rig: Rig, idx: int, progress: bool | None) -> N
                 s.tau_applied_nm,
             )
             step(tau)
-            # the common tick, checked inline: within the limit, no fall latched, no FAULT
-            if (
-                (-limit <= s.theta_rad <= limit)
-                and (r is None or (not (no_faults and r.flags & FALL_FLAG) and r.state != STATE_FAULT))
-            ) or not _ends_here(st, s, r, no_faults):
-                if not k & 63:
-                    prog.update(k)
-                continue
-            break
+            if _ends_here(st, s, r, no_faults):
+                break
+            if not k & 63:
+                prog.update(k)
     finally:
         prog.update(len(st.trace), force=True)
         if inj is not None:

@@ -21,7 +21,8 @@ from typing import TYPE_CHECKING, Any
 from .. import faults as fl
 from ..dut import Dut
 from ..transports import DutExited, Reply, Transport
-from .exchange import DutSilent, command_code, match_reply, recv, recv_tick, same_index
+from ..transports.base import same_index
+from .exchange import DutSilent, command_code, match_reply, recv, recv_tick
 from .state import RunState
 
 if TYPE_CHECKING:

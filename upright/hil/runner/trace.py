@@ -11,6 +11,8 @@ from typing import Any
 
 import numpy as np
 
+from ..record.schemas import TRACE_INTS
+
 
 class Trace:
     """The run's columns, kept in numpy blocks of CHUNK rows (14 doubles a
@@ -95,8 +97,8 @@ class TraceWriter(Trace):
         self._int_cols = [i for i, c in enumerate(self.cols) if c in self.INTS]
         self._row_format = ",".join("%d" if c in self.INTS else "%.6g" for c in self.cols) + "\r\n"
 
-    # the columns written as integers (%d); every other one as a float (%.6g)
-    INTS = frozenset(("flags", "state", "toe_contact", "heel_contact"))
+    # the columns written as integers (%d): the trace's integer columns; every other one as a float (%.6g)
+    INTS = frozenset(TRACE_INTS)
 
     def _format(self, kinds: tuple[type, ...]) -> str:
         """The row format for values of these types: a float as %.6g, anything

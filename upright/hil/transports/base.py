@@ -16,6 +16,11 @@ from .. import proto
 REPLY_INDEX_SPAN = 16
 
 
+def same_index(a: int, b: int) -> bool:
+    """Two sample indices alike in the bits a reply carries of them."""
+    return a % REPLY_INDEX_SPAN == b % REPLY_INDEX_SPAN
+
+
 class LinkError(RuntimeError):
     """A link that cannot be opened or used; the message says why."""
 
@@ -104,6 +109,13 @@ class Transport(ABC):
     def command(self, cmd: int) -> None: ...
 
     sim_ticks = 0  # a sim-clock link: the ticks sent
+    sim_us = 0  # its clock, advanced by sim_period_us a tick
+    sim_period_us = 0
+
+    def _advance_clock(self) -> None:
+        """A sim-clock link's clock, one period on (a tick about to be sent)."""
+        self.sim_us += self.sim_period_us
+        self.sim_ticks += 1
 
     def one_pass(self) -> bool:
         """True when tick() may carry this tick: a synchronous link whose
@@ -126,7 +138,7 @@ class Transport(ABC):
         want = self.sim_ticks
         while replies:
             r = replies.pop(0)
-            if (r.tick == want) if self.sim_clock else (r.sample_idx % REPLY_INDEX_SPAN == idx % REPLY_INDEX_SPAN):
+            if (r.tick == want) if self.sim_clock else same_index(r.sample_idx, idx):
                 return r
         return None
 

@@ -156,7 +156,9 @@ class CanTransport(Transport):
         self.last_sample_idx = -1
 
     def _send(self, name: str, sample: bool = False, **fields: int) -> None:
-        fid, data = self.codec.encode(name, **fields)
+        self._send_frame(*self.codec.encode(name, **fields), sample=sample)
+
+    def _send_frame(self, fid: int, data: bytes, sample: bool = False) -> None:
         out = [data]
         if sample and self.tx_filter is not None:
             out = self.tx_filter(data)  # dropped, repeated, held back, or corrupted (a short one: a wrong DLC)
@@ -169,23 +171,32 @@ class CanTransport(Transport):
                 self.writer.on_message_received(msg)
             self.counters.sent += 1
 
-    def send_sample(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int = 0) -> None:
-        """One SENSOR frame of summed forces; with every 20th sample (the DBC's
-        cycle times) first the raw cells, for the node's per-cell stuck check.
-        The node's TORQUE names its sample by SENSOR's E2E counter."""
+    def _sample_frames(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int) -> list[tuple[int, bytes]]:
+        """A sample's frames, SENSOR last: one SENSOR frame of summed forces;
+        with every 20th sample (the DBC's cycle times) first the raw cells,
+        for the node's per-cell stuck check. The node's TORQUE names its
+        sample by SENSOR's E2E counter."""
+        pack = self.codec.pack
+        frames = []
         if idx % self.cells_every == 0:
-            self._send("SENSOR_CELLS_A", LC1_COUNT=lc[0], LC2_COUNT=lc[1])
-            self._send("SENSOR_CELLS_B", LC3_COUNT=lc[2], LC4_COUNT=lc[3])
+            frames.append(pack("SENSOR_CELLS_A", (lc[0], lc[1])))
+            frames.append(pack("SENSOR_CELLS_B", (lc[2], lc[3])))
         self.sample_of_ctr[self.codec.tx_counter.get("SENSOR", 0)] = idx
         self.last_sample_idx = idx
-        self._send(
-            "SENSOR",
-            sample=True,
-            AGE_MS=min(15, max(0, int(age_us)) // 1000),
-            ENC_COUNT=int(enc),
-            FT_SUM=proto.sensor_sum(lc[0], lc[2]),
-            FH_SUM=proto.sensor_sum(lc[1], lc[3]),
-        )
+        age = min(15, max(0, int(age_us)) // 1000)
+        frames.append(pack("SENSOR", (age, int(enc), proto.sensor_sum(lc[0], lc[2]), proto.sensor_sum(lc[1], lc[3]))))
+        return frames
+
+    def _tick_frame(self) -> tuple[int, bytes]:
+        """SIM_TICK at the clock as it stands, its counter naming the tick."""
+        self.tick_of_ctr[self.codec.tx_counter.get("SIM_TICK", 0)] = self.sim_ticks
+        return self.codec.pack("SIM_TICK", (self.sim_us & 0xFFFFFFFF,))
+
+    def send_sample(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int = 0) -> None:
+        *cells, sensor = self._sample_frames(idx, enc, lc, age_us)
+        for fid, data in cells:
+            self._send_frame(fid, data)
+        self._send_frame(*sensor, sample=True)
 
     def one_pass(self) -> bool:
         return (
@@ -200,20 +211,10 @@ class CanTransport(Transport):
         alike (the same counters, the same log), handed to the in-memory bus
         in one call (SimCanBus.exchange) and its frames taken without
         python-can's Message objects."""
-        pack = self.codec.pack
-        frames: list[tuple[int, bytes]] = []
-        if idx % self.cells_every == 0:
-            frames.append(pack("SENSOR_CELLS_A", (lc[0], lc[1])))
-            frames.append(pack("SENSOR_CELLS_B", (lc[2], lc[3])))
-        self.sample_of_ctr[self.codec.tx_counter.get("SENSOR", 0)] = idx
-        self.last_sample_idx = idx
-        age = min(15, max(0, int(age_us)) // 1000)
-        frames.append(pack("SENSOR", (age, int(enc), proto.sensor_sum(lc[0], lc[2]), proto.sensor_sum(lc[1], lc[3]))))
+        frames = self._sample_frames(idx, enc, lc, age_us)
         if self.sim_clock:
-            self.sim_us += self.sim_period_us
-            self.sim_ticks += 1
-            self.tick_of_ctr[self.codec.tx_counter.get("SIM_TICK", 0)] = self.sim_ticks
-            frames.append(pack("SIM_TICK", (self.sim_us & 0xFFFFFFFF,)))
+            self._advance_clock()
+            frames.append(self._tick_frame())
         t_tx = time.time()
         self.counters.sent += len(frames)
         got: list[tuple[int, bytes]] = self.bus.exchange(frames)  # type: ignore[attr-defined]  # SimCanBus
@@ -311,10 +312,8 @@ class CanTransport(Transport):
         same tick, and the node's periodic work at an unchanged time does
         nothing twice)."""
         if not again:
-            self.sim_us += self.sim_period_us
-            self.sim_ticks += 1
-        self.tick_of_ctr[self.codec.tx_counter.get("SIM_TICK", 0)] = self.sim_ticks
-        self._send("SIM_TICK", TIME_US=self.sim_us & 0xFFFFFFFF)
+            self._advance_clock()
+        self._send_frame(*self._tick_frame())
 
     def sync(self) -> None:
         """Start of a session: a node keeps its E2E receive counters from the

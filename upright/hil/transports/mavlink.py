@@ -174,8 +174,7 @@ class MavlinkTransport(Transport):
         mav.seq = (mav.seq + 1) % 256
         frames: tuple[bytes, ...] = (raw,)
         if self.sim_clock:
-            self.sim_us += self.sim_period_us
-            self.sim_ticks += 1
+            self._advance_clock()
             tick = hot.sim_tick(self.sim_us, self.sim_ticks)
             mav.seq = (mav.seq + 1) % 256
             frames = (raw, tick)
@@ -205,8 +204,7 @@ class MavlinkTransport(Transport):
         """Advance the node's clock by one period (again: repeat the last tick,
         whose frame was lost; the node answers it once more, idempotently)."""
         if not again:
-            self.sim_us += self.sim_period_us
-            self.sim_ticks += 1
+            self._advance_clock()
         if self.hot is not None:
             self._send_raw(self.hot.sim_tick(self.sim_us, self.sim_ticks))
             return
