@@ -7,7 +7,9 @@
   compiled into the package as upright/hil/_fwsim*.so (fixed point) and
   _fwsim_f32*.so (float): the default in-process placement
   (upright/hil/dut/fwsim.py), from the same sources as every other port, with
-  the protocol codecs generated for it (tools/gen_proto.py);
+  the protocol codecs generated for it (tools/gen_proto.py); and the
+  harness's side of its one-pass tick, upright/hil/_fastlink (a CPython
+  extension, upright/hil/native/fastlink.c);
 - the wire schemas and the parameter table copied into upright/hil/_schema, and the
   dialect's pymavlink module generated there (tools/gen_proto.py), so that an
   installed package runs outside the checkout.
@@ -84,7 +86,21 @@ def fw_sim(name: str, defines: list[tuple[str, str | None]]) -> Extension:
     )
 
 
+# The harness's side of the in-process firmware's one-pass tick, in C (a CPython extension).
+fastlink = Extension(
+    "upright.hil._fastlink",
+    sources=["upright/hil/native/fastlink.c"],
+    define_macros=[("_POSIX_C_SOURCE", "200809L")],
+    extra_compile_args=["-std=c99", "-O2"],
+)
+
+
 setup(
-    ext_modules=[lib, fw_sim("upright.hil._fwsim", []), fw_sim("upright.hil._fwsim_f32", [("UPR_APP_F32", None)])],
+    ext_modules=[
+        lib,
+        fw_sim("upright.hil._fwsim", []),
+        fw_sim("upright.hil._fwsim_f32", [("UPR_APP_F32", None)]),
+        fastlink,
+    ],
     cmdclass={"build_py": BuildPyWithSchema},
 )

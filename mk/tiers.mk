@@ -5,10 +5,11 @@ PY_SRC := upright tools tests
 C_FORMAT_SRC := $(wildcard lib/src/*.c lib/include/upright/*.h lib/python/*.c lib/examples/*.c firmware/app/*.c \
   firmware/app/*.h firmware/hal/*.h firmware/ports/*/*.c firmware/ports/*/*.h firmware/tests/*.c firmware/tests/*.h \
   firmware/fuzz/*.c firmware/fuzz/*.h bench/mcu/*.c bench/mcu/*.h tests/lib/*.c tests/lib/*.h tests/support/*.h tests/cross/*.c \
-  tests/consumer/*.c tools/*.c upright/hil/bridge/*.c bench/host/*.c)
+  tests/consumer/*.c tools/*.c upright/hil/bridge/*.c upright/hil/native/*.c bench/host/*.c)
 TIDY_HOST_SRC := $(wildcard lib/src/*.c firmware/app/*.c firmware/ports/host/*.c firmware/ports/sim/*.c upright/hil/bridge/*.c)
 TIDY_MCU_SRC := $(wildcard firmware/ports/cortex-m/*.c firmware/ports/mps2-an386/*.c firmware/ports/stm32f4/*.c \
   firmware/ports/microbit/*.c)
+TIDY_PYEXT_SRC := $(wildcard upright/hil/native/*.c)
 TIDY_INC := $(FW_INC)
 TIDY_MCU := --target=arm-none-eabi -mcpu=cortex-m4 -mthumb -isystem /usr/lib/arm-none-eabi/include \
   -Ifirmware/ports/cortex-m -Ifirmware/ports/stm32f4
@@ -21,7 +22,9 @@ test-lint: $(DEPS_lint)
 	clang-format --dry-run --Werror $(C_FORMAT_SRC)
 	@for f in $(TIDY_HOST_SRC); do clang-tidy --quiet $$f -- -std=c99 $(TIDY_INC) 2>/dev/null || exit 1; done
 	@for f in $(TIDY_MCU_SRC); do clang-tidy --quiet $$f -- -std=c99 $(TIDY_MCU) $(TIDY_INC) 2>/dev/null || exit 1; done
-	@echo "lint: clang-tidy clean on $(words $(TIDY_HOST_SRC) $(TIDY_MCU_SRC)) files (.clang-tidy)"
+	@for f in $(TIDY_PYEXT_SRC); do clang-tidy --quiet $$f -- -std=c99 -D_POSIX_C_SOURCE=200809L -isystem $(PY_INCLUDE) \
+	  2>/dev/null || exit 1; done
+	@echo "lint: clang-tidy clean on $(words $(TIDY_HOST_SRC) $(TIDY_MCU_SRC) $(TIDY_PYEXT_SRC)) files (.clang-tidy)"
 	@echo "lint: negative controls: a misformatted file with a missing brace must fail clang-format and clang-tidy,"
 	@echo "lint: an unused import ruff, an untyped function mypy"
 	@if clang-format --dry-run --Werror tests/lint/negative.c 2>/dev/null; then echo "clang-format accepted it"; exit 1; fi
@@ -45,7 +48,7 @@ format: $(VENV)/.requirements.stamp
 	clang-format -i $(C_FORMAT_SRC)
 
 # ---------------------------------------------------------------- python
-DEPS_py := $(VENV)/.requirements.stamp lib $(GEN)/stamp $(BUILD)/host/proto_vectors
+DEPS_py := $(VENV)/.requirements.stamp lib $(GEN)/stamp $(BUILD)/host/proto_vectors $(BUILD)/sim/_fastlink.stamp
 test-py: $(DEPS_py)
 	@echo "== tier py: pytest (binding, rig simulator, protocol golden vectors C <-> Python)"
 	$(PY) -m pytest -q -p no:cacheprovider tests/py

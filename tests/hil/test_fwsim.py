@@ -65,6 +65,31 @@ def test_a_node_told_otherwise_is_not_identical(tmp_path):
     assert "tau_nm" in _differs(ref, got)
 
 
+def test_the_tick_in_c_follows_a_restarted_node(tmp_path):
+    """The one-pass tick in C (MavTick) goes to the node in force: after a
+    reset fault's restart the new node answers (IDLE, its samples counted
+    from 0), and a closed DUT's link lets go of it (no tick reaches a freed node)."""
+    from upright.hil.runner.exchange import arm
+    from upright.hil.scenario import resolve
+    from upright.rig.rig import Rig
+
+    plan = resolve(scn.load("push_recovery", {"dut.kind": "inproc"}))
+    rig = Rig(plan.rig.config, theta0_rad=plan.run.theta0_rad)
+    with fwsim.FirmwareInprocDut(plan, rig, tmp_path) as dut:
+        link = dut.link
+        assert link.fast is not None and link.one_pass()
+        idx = arm(dut, rig, 1.0)
+        s = rig.sample()
+        for k in range(5):
+            r = link.tick(idx + k, s.encoder_count, s.loadcell_counts, 0)
+            assert r is not None and r.state == proto.STATE_ACTIVE
+        dut.restart()
+        r = link.tick(idx + 5, s.encoder_count, s.loadcell_counts, 0)
+        assert r is not None and r.state == proto.STATE_IDLE
+        assert dut.node.info().startswith("state IDLE, 1 samples"), dut.node.info()
+    assert link.fast is None  # closed with its DUT: nothing holds the freed node
+
+
 def test_over_can_in_memory_the_frames_are_the_dbcs(tmp_path):
     """The firmware in-process over CAN: the harness's CanTransport through
     the DBC's codec and E2E, every frame logged (bus.asc), none rejected, a

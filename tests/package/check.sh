@@ -5,8 +5,9 @@
 #   2. the wheel `pip wheel` builds, installed in its place;
 # and after each, from an empty directory outside the checkout: only `upright`
 # at the top level, the binding loads the library inside the package (not the
-# checkout's), the shipped scenarios are listed, `python -m upright` answers and
-# `upright run --config paper_slope` runs in-process, on the firmware the package carries.
+# checkout's), so do the in-process firmware and its tick, the shipped
+# scenarios are listed, `python -m upright` answers and `upright run --config
+# paper_slope` runs in-process, on the firmware the package carries.
 # usage: tests/package/check.sh BUILD_DIR
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -46,6 +47,11 @@ PY
         *) echo "package ($1): the in-process firmware loads $f, not the installed one"; exit 1 ;;
       esac
     done
+    fl=$("$py" -c "from upright.hil.dut import fwsim; print(fwsim.fastlink().__file__)")
+    case "$fl" in
+      "$out"/venv/*) ;;
+      *) echo "package ($1): the in-process tick loads $fl, not the installed one"; exit 1 ;;
+    esac
     shipped=$("$out/venv/bin/upright" scenarios)
     grep -q "^paper_slope" <<<"$shipped" || { echo "package ($1): paper_slope is not shipped"; exit 1; }
     "$py" -m upright --help >/dev/null || { echo "package ($1): python -m upright fails"; exit 1; }

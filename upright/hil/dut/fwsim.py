@@ -110,6 +110,38 @@ def load(variant: str) -> C.CDLL:
     return lib
 
 
+def fastlink() -> Any:
+    """The harness's side of the one-pass tick in C (upright/hil/native/fastlink.c,
+    the module upright.hil._fastlink): the checkout's build (make fw-sim), or the
+    one an installed package carries."""
+    global _FASTLINK
+    if _FASTLINK is None:
+        import importlib.util
+        import sysconfig
+
+        built = in_checkout("build", "sim", "_fastlink" + str(sysconfig.get_config_var("EXT_SUFFIX")))
+        if built is not None and built.exists():
+            spec = importlib.util.spec_from_file_location("upright.hil._fastlink", built)
+            assert spec is not None and spec.loader is not None
+            mod = importlib.util.module_from_spec(spec)
+            spec.loader.exec_module(mod)
+        else:
+            try:
+                import upright.hil._fastlink as mod  # type: ignore[import-not-found,no-redef]
+            except ImportError:
+                raise LinkError(
+                    "the in-process firmware's tick (upright.hil._fastlink) is not built: `make fw-sim`"
+                ) from None
+        if mod.ABI != FASTLINK_ABI:
+            raise LinkError(f"upright.hil._fastlink: ABI {mod.ABI}, the harness speaks {FASTLINK_ABI}: `make fw-sim`")
+        _FASTLINK = mod
+    return _FASTLINK
+
+
+FASTLINK_ABI = 1
+_FASTLINK: Any = None
+
+
 class SimNode:
     """One firmware node in this process (upr_sim_t): a context manager."""
 
@@ -268,9 +300,17 @@ class FirmwareInprocDut(Dut):
         t = plan.link
         if self.link_kind == LINK_MAV:
             log = out_dir / "bus.tlog" if out_dir is not None and t.log is not None else None
-            self.link = MavlinkTransport(
-                LoopbackStream(self._serial), log, sim_clock_period_us=sim_period, key=self.key
-            )
+            mav = MavlinkTransport(LoopbackStream(self._serial), log, sim_clock_period_us=sim_period, key=self.key)
+            if mav.hot is not None:  # an unsigned link: its one-pass tick in C, straight into the node
+                lib = self.node.lib
+                mav.fast = fastlink().MavTick(
+                    C.cast(lib.upr_sim_serial_exchange, C.c_void_p).value,
+                    mav.mav.srcSystem,
+                    mav.mav.srcComponent,
+                    *mav.hot.layouts(),
+                )
+                mav.fast.bind(self.node.h)
+            self.link = mav
         else:
             ext = "blf" if t.log == "blf" else "asc"
             log = out_dir / f"bus.{ext}" if out_dir is not None and t.log is not None else None
@@ -315,9 +355,15 @@ class FirmwareInprocDut(Dut):
         again). It comes back IDLE."""
         del hard
         self._log(f"upright_fw_sim: exit: {self.node.info()}")
+        fast = getattr(self.link, "fast", None)
+        if fast is not None:
+            fast.bind(0)
         self.node.close()
         self._log("--- restarted by the harness (a reset fault) ---")
         self.node = self._make()
+        fast = getattr(self.link, "fast", None)
+        if fast is not None:
+            fast.bind(self.node.h)
 
     def close(self) -> None:
         try:

@@ -42,6 +42,10 @@ class LoopbackStream(_Stream):
             raise LinkError("loopback: the link is closed")
         self._tx.append(bytes(data))
 
+    def idle(self) -> bool:
+        """Nothing written and not yet sent, nothing answered and not yet read."""
+        return not self._tx and not self._rx
+
     def exchange(self, data: bytes) -> bytes:
         """write(data) then read(): what the peer answers to everything
         written since the last read, in one call."""

@@ -57,6 +57,15 @@ class HotFrames:
         self._torque_extra = bytes([torque.crc_extra])
         self._torque_max = torque.unpacker.size
 
+    def layouts(self) -> tuple[tuple[str, int, int], ...]:
+        """(struct format, message id, CRC_EXTRA) of UPR_SENSOR_SAMPLE,
+        UPR_SIM_TICK and UPR_TORQUE: what the C side of the tick packs and
+        takes by (upright/hil/native/fastlink.c)."""
+        return tuple(
+            (layout[0].format, layout[1], layout[2][0])
+            for layout in (self._sample, self._tick, (self._torque, self.torque_id, self._torque_extra))
+        )
+
     def _frame(self, layout: tuple[struct.Struct, int, bytes], *fields: int) -> bytes:
         packer, msgid, extra = layout
         payload = _truncated(packer.pack(*fields))

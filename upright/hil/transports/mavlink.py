@@ -46,6 +46,9 @@ class MavlinkTransport(Transport):
         # the tick's frames packed and taken without pymavlink's objects (mav_hot.py);
         # signed links go through pymavlink whole
         self.hot = HotFrames(mod, self.mav) if hot and key is None else None
+        # the in-process firmware's tick in C (upright/hil/native/fastlink.c), set by its DUT
+        # (dut/fwsim.py): a MavTick bound to the node, or None for the tick in Python
+        self.fast: Any = None
         self.tlog = open(log_path, "wb") if log_path else None
         self.params: dict[str, float] = {}
         self.telemetry: dict[str, Any] = {}
@@ -170,6 +173,8 @@ class MavlinkTransport(Transport):
         alike (the same sequence numbers, the same tlog), in one write."""
         hot, mav = self.hot, self.mav
         assert hot is not None
+        if self.fast is not None and self.stream.idle() and mav.buf_len() == 0:  # type: ignore[attr-defined]
+            return self._fast_tick(idx, enc, lc, age_us)
         raw = hot.sample(idx & 0xFFFFFFFF, int(enc), lc, int(age_us))
         mav.seq = (mav.seq + 1) % 256
         frames: tuple[bytes, ...] = (raw,)
@@ -184,6 +189,31 @@ class MavlinkTransport(Transport):
             self.tlog.write(stamp + stamp.join(frames))
         self.counters.sent += len(frames)
         self._take(self.stream.exchange(raw))  # type: ignore[attr-defined]  # synchronous: a LoopbackStream
+        return self._this_ticks(idx)
+
+    def _fast_tick(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int) -> Reply | None:
+        """tick() by the C side (MavTick): the same frames, sequence numbers,
+        tlog records and replies, the node's other frames to pymavlink."""
+        mav = self.mav
+        tick_fields = None
+        if self.sim_clock:
+            self._advance_clock()
+            tick_fields = (self.sim_us, self.sim_ticks)
+        replies, rest, log = self.fast.tick(
+            mav.seq, (idx & 0xFFFFFFFF, int(enc), lc[0], lc[1], lc[2], lc[3], int(age_us)), tick_fields, self.tlog
+        )
+        sent = 1 if tick_fields is None else 2
+        mav.seq = (mav.seq + sent) % 256
+        self.counters.sent += sent
+        if log:
+            self.tlog.write(log)  # type: ignore[union-attr]  # log_bytes come only with a tlog
+        if replies:
+            now = time.monotonic()
+            for r_idx, tau, tau_theta, tau_force, flags, state, tick, seq in replies:
+                self._received(seq)
+                self.replies.append(Reply(r_idx, tau, tau_theta, tau_force, flags, state, now, tick))
+        if rest:
+            self._take(rest)
         return self._this_ticks(idx)
 
     def command(self, cmd: int) -> None:
@@ -242,6 +272,9 @@ class MavlinkTransport(Transport):
         return dict(self.params)
 
     def close(self) -> None:
+        if self.fast is not None:  # no tick reaches a node after its link is closed
+            self.fast.bind(0)
+            self.fast = None
         try:
             self.stream.close()
         finally:
