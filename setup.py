@@ -89,9 +89,11 @@ def fw_sim(name: str, defines: list[tuple[str, str | None]]) -> Extension:
 # The harness's side of the in-process firmware's one-pass tick, in C (a CPython extension).
 fastlink = Extension(
     "upright.hil._fastlink",
-    sources=["upright/hil/native/fastlink.c"],
+    sources=sorted(str(p.relative_to(ROOT)) for p in (ROOT / "upright" / "hil" / "native").glob("*.c")),
+    include_dirs=["firmware/ports/sim"],
     define_macros=[("_POSIX_C_SOURCE", "200809L")],
     extra_compile_args=["-std=c99", "-O2"],
+    libraries=["m"],
 )
 
 

@@ -42,10 +42,10 @@ $(eval $(call fw_sim,libupright_fw_sim_f32.so,-DUPR_APP_F32))
 # The harness's side of its one-pass tick, in C (a CPython extension: upright/hil/native/fastlink.c).
 PY_EXT_SUFFIX = $(shell $(PY) -c "import sysconfig; print(sysconfig.get_config_var('EXT_SUFFIX'))")
 PY_INCLUDE = $(shell $(PY) -c "import sysconfig; print(sysconfig.get_paths()['include'])")
-$(BUILD)/sim/_fastlink.stamp: upright/hil/native/fastlink.c $(VENV)/.requirements.stamp
+$(BUILD)/sim/_fastlink.stamp: $(wildcard upright/hil/native/*.[ch]) firmware/ports/sim/upr_sim.h $(VENV)/.requirements.stamp
 	@mkdir -p $(@D)
 	$(CC) -std=c99 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Werror -Wconversion -Wshadow -O2 -g -fPIC -shared \
-	  -isystem $(PY_INCLUDE) -o $(@D)/_fastlink$(PY_EXT_SUFFIX) $<
+	  -isystem $(PY_INCLUDE) -Ifirmware/ports/sim -o $(@D)/_fastlink$(PY_EXT_SUFFIX) $(wildcard upright/hil/native/*.c) -lm
 	@touch $@
 fw-sim: $(BUILD)/sim/libupright_fw_sim.so $(BUILD)/sim/libupright_fw_sim_f32.so $(BUILD)/sim/_fastlink.stamp
 

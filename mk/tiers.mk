@@ -22,7 +22,7 @@ test-lint: $(DEPS_lint)
 	clang-format --dry-run --Werror $(C_FORMAT_SRC)
 	@for f in $(TIDY_HOST_SRC); do clang-tidy --quiet $$f -- -std=c99 $(TIDY_INC) 2>/dev/null || exit 1; done
 	@for f in $(TIDY_MCU_SRC); do clang-tidy --quiet $$f -- -std=c99 $(TIDY_MCU) $(TIDY_INC) 2>/dev/null || exit 1; done
-	@for f in $(TIDY_PYEXT_SRC); do clang-tidy --quiet $$f -- -std=c99 -D_POSIX_C_SOURCE=200809L -isystem $(PY_INCLUDE) \
+	@for f in $(TIDY_PYEXT_SRC); do clang-tidy --quiet $$f -- -std=c99 -D_POSIX_C_SOURCE=200809L -isystem $(PY_INCLUDE) -Ifirmware/ports/sim \
 	  2>/dev/null || exit 1; done
 	@echo "lint: clang-tidy clean on $(words $(TIDY_HOST_SRC) $(TIDY_MCU_SRC) $(TIDY_PYEXT_SRC)) files (.clang-tidy)"
 	@echo "lint: negative controls: a misformatted file with a missing brace must fail clang-format and clang-tidy,"

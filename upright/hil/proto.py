@@ -75,25 +75,36 @@ def e2e_protect(data_id: int, counter: int, frame: bytearray) -> bytearray:
     return frame
 
 
-class E2ERx:
-    """Receiver side of E2E: 'ok', 'crc', 'repeated' or 'skipped'; resyncs on errors."""
+RX_NONE = 0xFF  # CanCodec.rx_last: no frame of this message received yet
 
-    def __init__(self, data_id: int, length: int = 8):
-        self.data_id = data_id
-        self.length = length
-        self.last: int | None = None
 
-    def check(self, frame: bytes) -> str:
-        if len(frame) != self.length or frame[0] != e2e_crc(self.data_id, frame):
-            return "crc"
-        cnt = frame[1] & 0x0F
-        if cnt >= COUNTER_MOD:
-            return "skipped"
-        last, self.last = self.last, cnt
-        if last is None:
-            return "ok"
-        d = (cnt - last) % COUNTER_MOD
-        return "ok" if d == 1 else "repeated" if d == 0 else "skipped"
+def e2e_check(data_id: int, length: int, frame: bytes, last: bytearray, i: int) -> str:
+    """The receive side of E2E for message i, whose last counter is last[i]:
+    'ok', 'crc', 'repeated' or 'skipped'; it resynchronises on the frame."""
+    if len(frame) != length or frame[0] != e2e_crc(data_id, frame):
+        return "crc"
+    cnt = frame[1] & 0x0F
+    if cnt >= COUNTER_MOD:
+        return "skipped"
+    prev, last[i] = last[i], cnt
+    if prev == RX_NONE:
+        return "ok"
+    d = (cnt - prev) % COUNTER_MOD
+    return "ok" if d == 1 else "repeated" if d == 0 else "skipped"
+
+
+class _Counters:
+    """CanCodec.tx_counter: the transmit counters by message name, read-only."""
+
+    def __init__(self, codec: CanCodec) -> None:
+        self.codec = codec
+
+    def get(self, name: str, default: int = 0) -> int:
+        i = self.codec.index.get(name)
+        return default if i is None else self.codec.tx_ctr[i]
+
+    def __getitem__(self, name: str) -> int:
+        return self.codec.tx_ctr[self.codec.index[name]]
 
 
 @lru_cache(maxsize=1)
@@ -164,12 +175,33 @@ class CanCodec:
 
     def __init__(self) -> None:
         self.db = dbc()
-        self.tx_counter: dict[str, int] = {}
-        self.rx: dict[int, E2ERx] = {}
+        self.names = [m.name for m in self.db.messages]
+        self.index = {n: i for i, n in enumerate(self.names)}
+        # the E2E state by message index, as bytes: the in-process tick's C side
+        # (upright/hil/native/fl_can.c) moves the same two arrays on in place
+        self.tx_ctr = bytearray(len(self.names))  # the next counter each message is sent with
+        self.rx_last = bytearray([RX_NONE] * len(self.names))  # the last counter each was received with
+        self.tx_counter = _Counters(self)
         self.by_name = {m.name: FastLayout(m) for m in self.db.messages}
         self.by_id = {m.frame_id: self.by_name[m.name] for m in self.db.messages}
         self.data_ids = {m.name: data_id(m.name) for m in self.db.messages}
         self.host_to_node = {m.name for m in self.db.messages if "RIG" in (m.senders or [])}
+
+    def tables(self) -> tuple[tuple[str, int, int, int, tuple[tuple[Any, ...], ...]], ...]:
+        """Every message as the C side of the tick takes it, by index: (name,
+        id, length, data ID, its signals as FastLayout compiled them). A
+        signal's scale and offset keep their types: decoded with both ints,
+        its value is an int, as FastLayout's arithmetic gives it."""
+        return tuple(
+            (
+                n,
+                self.by_name[n].frame_id,
+                self.by_name[n].length,
+                self.data_ids[n],
+                tuple(g[:8] for g in self.by_name[n].sigs),
+            )
+            for n in self.names
+        )
 
     def encode(self, name: str, **fields: float) -> tuple[int, bytes]:
         lay = self.by_name[name]
@@ -184,9 +216,10 @@ class CanCodec:
         """The frame with its E2E counter and CRC, when its message has a data ID."""
         did = self.data_ids[name]
         if did:
-            c = self.tx_counter.get(name, 0)
+            i = self.index[name]
+            c = self.tx_ctr[i]
             e2e_protect(did, c, data)
-            self.tx_counter[name] = (c + 1) % COUNTER_MOD
+            self.tx_ctr[i] = (c + 1) % COUNTER_MOD
         return bytes(data)
 
     def decode(self, frame_id: int, data: bytes) -> tuple[str, dict[str, Any], str]:
@@ -196,10 +229,7 @@ class CanCodec:
         did = self.data_ids[lay.name]
         status = "none"
         if did:
-            rx = self.rx.get(frame_id)
-            if rx is None:
-                rx = self.rx[frame_id] = E2ERx(did, lay.length)
-            status = rx.check(data)
+            status = e2e_check(did, lay.length, data, self.rx_last, self.index[lay.name])
         return lay.name, lay.decode(data), status
 
 

@@ -33,6 +33,7 @@ from typing import Any
 from upright._paths import PACKAGE, in_checkout
 from upright.rig.rig import Rig
 
+from .. import proto
 from ..scenario import Plan
 from ..transports import CanTransport, LinkError, LoopbackStream, MavlinkTransport
 from .base import Dut
@@ -247,6 +248,10 @@ def _sim_can_bus(owner: FirmwareInprocDut) -> Any:
             del timeout
             self.tx.append((msg.arbitration_id, bytes(msg.data)))
 
+        def idle(self) -> bool:
+            """Nothing sent and not yet handed to the node, nothing of its own not yet received."""
+            return not self.tx and not self.rx
+
         def exchange(self, frames: list[tuple[int, bytes]]) -> list[tuple[int, bytes]]:
             """These frames (id, data) into the node after any sent through
             send(), in one call, and every frame it has queued, before any
@@ -317,6 +322,15 @@ class FirmwareInprocDut(Dut):
             link = CanTransport("fwsim", "fwsim", None, log, sim_clock_period_us=sim_period, bus=_sim_can_bus(self))
             link.synchronous = True
             link.sync()
+            codec = link.codec  # its one-pass tick in C, on the codec's own E2E state
+            link.fast = fastlink().CanTick(
+                C.cast(self.node.lib.upr_sim_can_exchange, C.c_void_p).value,
+                codec.tables(),
+                codec.tx_ctr,
+                codec.rx_last,
+                proto.COUNTER_MOD,
+            )
+            link.fast.bind(self.node.h)
             self.link = link
 
     def _make(self) -> SimNode:

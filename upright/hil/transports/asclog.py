@@ -36,9 +36,14 @@ class AscLog:
         self.f.write(f"date {_asc_date(datetime.now())}\nbase hex  timestamps absolute\ninternal events logged\n")
         self.started: float | None = None
 
-    def _begin(self, t: float) -> None:
+    def begin(self, t: float) -> None:
+        """The trigger block, started at t (time.time()): the first frame's time."""
         self.started = t
         self.f.write(f"Begin Triggerblock {_asc_date(datetime.fromtimestamp(t))}\n{0.0: 9.6f} Start of measurement\n")
+
+    def write(self, lines: str) -> None:
+        """Frame lines formatted elsewhere (the in-process tick's C side), after begin()."""
+        self.f.write(lines)
 
     def frames(self, t: float, frames: Iterable[tuple[int, bytes]], rx: bool) -> None:
         """Frames (id, data) of one moment t (time.time()), received or sent."""
@@ -52,7 +57,7 @@ class AscLog:
 
     def _lines(self, t: float, frames: Iterable[tuple[int, bytes]], d: str) -> str:
         if self.started is None:
-            self._begin(t)
+            self.begin(t)
         assert self.started is not None
         ts = max(0.0, t - self.started)
         ch = self.CHANNEL
@@ -64,7 +69,7 @@ class AscLog:
     def on_message_received(self, msg: Any) -> None:
         t = msg.timestamp or 0.0
         if self.started is None:
-            self._begin(t)
+            self.begin(t)
         if msg.is_error_frame:
             assert self.started is not None
             self.f.write("% 9.6f %d  ErrorFrame\n" % (max(0.0, t - self.started), self.CHANNEL))

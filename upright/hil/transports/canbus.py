@@ -154,6 +154,9 @@ class CanTransport(Transport):
         self.sim_ticks = 0
         self.tick_of_ctr: dict[int, int] = {}
         self.last_sample_idx = -1
+        # the in-process firmware's tick in C (upright/hil/native/fl_can.c), set by its DUT
+        # (dut/fwsim.py): a CanTick on this codec's E2E state, bound to the node; None: in Python
+        self.fast: Any = None
 
     def _send(self, name: str, sample: bool = False, **fields: int) -> None:
         self._send_frame(*self.codec.encode(name, **fields), sample=sample)
@@ -171,26 +174,35 @@ class CanTransport(Transport):
                 self.writer.on_message_received(msg)
             self.counters.sent += 1
 
-    def _sample_frames(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int) -> list[tuple[int, bytes]]:
-        """A sample's frames, SENSOR last: one SENSOR frame of summed forces;
-        with every 20th sample (the DBC's cycle times) first the raw cells,
-        for the node's per-cell stuck check. The node's TORQUE names its
-        sample by SENSOR's E2E counter."""
-        pack = self.codec.pack
-        frames = []
+    def _sample_values(
+        self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int
+    ) -> list[tuple[str, tuple[int, ...]]]:
+        """A sample's frames as (message, its values by position), SENSOR
+        last: one SENSOR frame of summed forces; with every 20th sample (the
+        DBC's cycle times) first the raw cells, for the node's per-cell stuck
+        check. The node's TORQUE names its sample by SENSOR's E2E counter."""
+        frames: list[tuple[str, tuple[int, ...]]] = []
         if idx % self.cells_every == 0:
-            frames.append(pack("SENSOR_CELLS_A", (lc[0], lc[1])))
-            frames.append(pack("SENSOR_CELLS_B", (lc[2], lc[3])))
+            frames.append(("SENSOR_CELLS_A", (lc[0], lc[1])))
+            frames.append(("SENSOR_CELLS_B", (lc[2], lc[3])))
         self.sample_of_ctr[self.codec.tx_counter.get("SENSOR", 0)] = idx
         self.last_sample_idx = idx
         age = min(15, max(0, int(age_us)) // 1000)
-        frames.append(pack("SENSOR", (age, int(enc), proto.sensor_sum(lc[0], lc[2]), proto.sensor_sum(lc[1], lc[3]))))
+        frames.append(("SENSOR", (age, int(enc), proto.sensor_sum(lc[0], lc[2]), proto.sensor_sum(lc[1], lc[3]))))
         return frames
 
-    def _tick_frame(self) -> tuple[int, bytes]:
+    def _sample_frames(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int) -> list[tuple[int, bytes]]:
+        """The sample's frames (_sample_values) encoded."""
+        pack = self.codec.pack
+        return [pack(name, values) for name, values in self._sample_values(idx, enc, lc, age_us)]
+
+    def _tick_values(self) -> tuple[str, tuple[int, ...]]:
         """SIM_TICK at the clock as it stands, its counter naming the tick."""
         self.tick_of_ctr[self.codec.tx_counter.get("SIM_TICK", 0)] = self.sim_ticks
-        return self.codec.pack("SIM_TICK", (self.sim_us & 0xFFFFFFFF,))
+        return ("SIM_TICK", (self.sim_us & 0xFFFFFFFF,))
+
+    def _tick_frame(self) -> tuple[int, bytes]:
+        return self.codec.pack(*self._tick_values())
 
     def send_sample(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int = 0) -> None:
         *cells, sensor = self._sample_frames(idx, enc, lc, age_us)
@@ -211,6 +223,8 @@ class CanTransport(Transport):
         alike (the same counters, the same log), handed to the in-memory bus
         in one call (SimCanBus.exchange) and its frames taken without
         python-can's Message objects."""
+        if self.fast is not None and self.bus.idle():  # type: ignore[attr-defined]  # SimCanBus
+            return self._fast_tick(idx, enc, lc, age_us)
         frames = self._sample_frames(idx, enc, lc, age_us)
         if self.sim_clock:
             self._advance_clock()
@@ -222,6 +236,26 @@ class CanTransport(Transport):
             self.asc.exchange(t_tx, frames, time.time(), got)
         for fid, data in got:
             self._frame(fid, data)
+        return self._this_ticks(idx)
+
+    def _fast_tick(self, idx: int, enc: int, lc: tuple[int, int, int, int], age_us: int) -> Reply | None:
+        """tick() by the C side (CanTick): the same frames, counters, log
+        lines and decoding, on the codec's own E2E state."""
+        frames = self._sample_values(idx, enc, lc, age_us)
+        if self.sim_clock:
+            self._advance_clock()
+            frames.append(self._tick_values())
+        asc = self.asc
+        if asc is not None and asc.started is None:
+            asc.begin(time.time())
+        taken, text = self.fast.tick(tuple(frames), asc.started if asc is not None else None)
+        self.counters.sent += len(frames)
+        if text:
+            asc.write(text)  # type: ignore[union-attr]  # lines come only with a log
+        decoded = self._decoded
+        for got in taken:
+            if got is not None:  # None: an id the DBC does not have (not for us)
+                decoded(*got)
         return self._this_ticks(idx)
 
     def _handle(self, msg: can.Message) -> None:
@@ -241,6 +275,10 @@ class CanTransport(Transport):
         except Exception:
             self.counters.rejected += 1
             return
+        self._decoded(name, f, e2e)
+
+    def _decoded(self, name: str, f: dict[str, Any], e2e: str) -> None:
+        """A frame the DBC has, decoded (CanCodec.decode's triple)."""
         if name in self.codec.host_to_node:
             return  # host-to-node frames seen on the bus
         if name == "HEARTBEAT":  # no E2E; its fault cause (sent at once on a FAULT, and each second)
@@ -381,6 +419,9 @@ class CanTransport(Transport):
         return {names[i]: v for i, (_acc, v) in self.param_replies.items() if i in names}
 
     def close(self) -> None:
+        if self.fast is not None:  # no tick reaches a node after its link is closed
+            self.fast.bind(0)
+            self.fast = None
         try:
             self.bus.shutdown()
         finally:
