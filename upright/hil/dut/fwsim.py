@@ -14,6 +14,13 @@ replaced: an in-memory HAL takes what the node writes.
            (SimCanBus): each frame into the node's CAN link, the node's
            frames back
 
+A lockstep tick whose frames no fault touches is carried by the transport's
+side in C (upright.hil._fastlink, upright/hil/native/: MavTick, CanTick),
+one call that packs the tick's frames, hands them to the node's own exchange
+entry point, takes its answer and returns the bus log's records; the
+transport then reports it as its Python path would. Everything else (arming,
+commands, parameters, every faulted frame) goes the Python way.
+
 The clock is the SIL node's: the simulator's ticks when the scenario keeps
 it (Plan.link.sim_clock: always over MAVLink, with faults over CAN),
 else the host's monotonic clock. Parameters are pushed at start as one set,
