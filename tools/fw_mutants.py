@@ -20,6 +20,13 @@ ROOT = mutants.ROOT
 # (file, text to replace, replacement, the test that must fail, what the mutant breaks)
 MUTANTS = [
     (
+        "firmware/app/upr_num.h",
+        "    r = (prod >> frac) + ((prod >> (frac - 1u)) & 1u); /* the half counts away from zero */",
+        "    r = (prod >> frac); /* the half counts away from zero */",
+        "test_q_scaled_is_the_float_paths_rounding",
+        "the CAN torque from Q truncated, not rounded",
+    ),
+    (
         "firmware/app/upr_link_can.c",
         "    can->tx_counter[tx] = (uint8_t)((can->tx_counter[tx] + 1u) % UPR_E2E_COUNTER_MOD);",
         "    can->tx_counter[tx] = (uint8_t)((can->tx_counter[tx] + 0u) % UPR_E2E_COUNTER_MOD);",
@@ -231,8 +238,8 @@ MUTANTS = [
     ),
     (
         "firmware/app/upr_e2e.c",
-        "    crc = upr_crc8_j1850_update(crc, &frame[1], (size_t)n - 1u);",
-        "    crc = upr_crc8_j1850_update(crc, &frame[1], 7u);",
+        "    switch (n) {",
+        "    switch (8u) {",
         "test_can_codec_round_trip",
         "the E2E CRC blind to the frame's length",
     ),

@@ -130,6 +130,7 @@ typedef struct {
     uint32_t flags;
     float tau_theta_nm, tau_force_nm, tau_f_ns, theta_dot_radps; /* the float variant */
     int32_t tau_theta_q, tau_force_q, tau_f_sum, theta_dot_q; /* the fixed-point variant: Q16.16, Q16.16, raw, Q8.23 */
+    int32_t tau_q;                                            /* the fixed-point variant: tau_nm in Q16.16 */
 } upr_app_out_t;
 
 /* The CAN controller's error state, as the port reads it (bxCAN ESR, SocketCAN error frames). */

@@ -89,6 +89,11 @@ void upr_variant_reset(upr_variant_t *v);
 float upr_variant_tau_f_ns(const upr_app_out_t *o, uint32_t period_us);
 /** The step's PD part and K_f tau_f, N m. */
 void upr_variant_parts(const upr_app_out_t *o, float *tau_theta_nm, float *tau_force_nm);
+/* The step's torque in units of 1/k N m, rounded half away from zero and
+ * saturated to 16 bits: a CAN frame's counts. The fixed-point variant takes
+ * it from the library's Q16.16 by 32-bit operations, the same counts as its
+ * float through upr_num_round_scaled (test_fw_num.c holds it). */
+int16_t upr_variant_tau_i16(const upr_app_out_t *o, uint32_t k);
 /** The rate filter's theta-dot, rad/s. */
 float upr_variant_theta_dot(const upr_app_out_t *o);
 void upr_variant_skip(upr_variant_t *v, uint32_t n);

@@ -41,17 +41,36 @@ uint8_t upr_crc8_j1850(const uint8_t *data, size_t len)
 
 uint8_t upr_e2e_crc(uint16_t data_id, const uint8_t *frame, uint8_t len)
 {
-    const uint8_t id[2] = { (uint8_t)(data_id & 0xFFu), (uint8_t)(data_id >> 8) };
     const uint8_t n = len < UPR_E2E_MIN_LEN ? UPR_E2E_MIN_LEN : len > UPR_E2E_MAX_LEN ? UPR_E2E_MAX_LEN : len;
-    uint8_t crc = upr_crc8_j1850_update(0xFFu, id, 2u);
-    crc = upr_crc8_j1850_update(crc, &frame[1], (size_t)n - 1u);
+    /* the data ID's two bytes, then bytes 1..n-1 in order, one lookup each,
+     * unrolled (n is 2..8) and without a call: upr_crc8_j1850_update over
+     * the same bytes, in about half the instructions */
+    const uint8_t *p = &frame[1];
+    uint8_t crc = crc8_j1850_table[0xFFu ^ (data_id & 0xFFu)];
+    crc = crc8_j1850_table[crc ^ (data_id >> 8)];
+    switch (n) {
+    /* NOLINTNEXTLINE(bugprone-branch-clone): an unrolled loop, one byte a case, on purpose */
+    case 8u:
+        crc = crc8_j1850_table[crc ^ *p++];
+        /* fall through */
+    case 7u:
+        crc = crc8_j1850_table[crc ^ *p++];
+        /* fall through */
+    case 6u:
+        crc = crc8_j1850_table[crc ^ *p++];
+        /* fall through */
+    case 5u:
+        crc = crc8_j1850_table[crc ^ *p++];
+        /* fall through */
+    case 4u:
+        crc = crc8_j1850_table[crc ^ *p++];
+        /* fall through */
+    case 3u:
+        crc = crc8_j1850_table[crc ^ *p++];
+        /* fall through */
+    default: /* 2: the counter's byte alone */ crc = crc8_j1850_table[crc ^ *p]; break;
+    }
     return (uint8_t)(crc ^ 0xFFu);
-}
-
-void upr_e2e_protect(uint16_t data_id, uint8_t counter, uint8_t *frame, uint8_t len)
-{
-    frame[1] = (uint8_t)((frame[1] & 0xF0u) | (counter % UPR_E2E_COUNTER_MOD));
-    frame[0] = upr_e2e_crc(data_id, frame, len);
 }
 
 void upr_e2e_rx_init(upr_e2e_rx_t *rx, uint8_t max_delta)
@@ -110,9 +129,4 @@ upr_e2e_status_t upr_e2e_check(upr_e2e_rx_t *rx, uint16_t data_id, const uint8_t
         }
     }
     return st;
-}
-
-bool upr_e2e_usable(const upr_e2e_rx_t *rx, upr_e2e_status_t status)
-{
-    return !rx->invalid && (status == UPR_E2E_OK || status == UPR_E2E_OK_SOME_LOST);
 }

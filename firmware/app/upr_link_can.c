@@ -56,23 +56,23 @@ UPR_ALWAYS_INLINE void send_protected(upr_link_can_t *can, unsigned tx, uint8_t 
 /* TORQUE every tick (4 bytes: the command alone), and its parts with every
  * PARTS_EVERY-th: the frame set that keeps the 1 kHz loop under 30 % of a
  * 1 Mbit/s bus. Both echo the counter of the SENSOR frame they answer. */
-static void send_torque(upr_link_can_t *can, uint8_t ctr, float tau_nm)
+UPR_ALWAYS_INLINE void send_torque(upr_link_can_t *can, uint8_t ctr, int16_t tau)
 {
     struct upright_torque_t m;
     uint8_t f[8];
     m.crc = 0u; /* every field set, as upright_torque_init would (its memset is a byte loop) */
     m.counter = 0u;
     m.sample_ctr = ctr;
-    m.tau = torque_raw(tau_nm);
+    m.tau = tau;
     (void)upright_torque_pack(f, &m, sizeof f);
     send_protected(can, TX_TORQUE, f);
 }
 
-/* TORQUE (tau_nm) echoing ctr, with TORQUE_PARTS every PARTS_EVERY-th reply. */
-static void torque_reply(upr_link_can_t *can, uint8_t ctr, float tau_nm)
+/* TORQUE (tau, the DBC's counts) echoing ctr, with TORQUE_PARTS every PARTS_EVERY-th reply. */
+UPR_ALWAYS_INLINE void torque_reply(upr_link_can_t *can, uint8_t ctr, int16_t tau)
 {
     const upr_app_out_t *o = &can->app->out;
-    send_torque(can, ctr, tau_nm);
+    send_torque(can, ctr, tau);
     if (can->app->replies % PARTS_EVERY == 0u) {
         struct upright_torque_parts_t m;
         uint8_t f[8];
@@ -90,7 +90,9 @@ static void torque_reply(upr_link_can_t *can, uint8_t ctr, float tau_nm)
 static void can_torque(void *self)
 {
     upr_link_can_t *can = (upr_link_can_t *)self;
-    torque_reply(can, (uint8_t)(can->app->sample.idx % UPR_E2E_COUNTER_MOD), can->app->out.tau_nm);
+    /* the step's torque from the variant's own format: no float on the fixed-point hot path */
+    torque_reply(can, (uint8_t)(can->app->sample.idx % UPR_E2E_COUNTER_MOD),
+                 upr_variant_tau_i16(&can->app->out, (uint32_t)UPR_CAN_TORQUE_TAU_PER_UNIT));
 }
 
 static void can_status(void *self, uint32_t now)
@@ -195,7 +197,7 @@ static void can_sensor(upr_link_can_t *can, const uint8_t *data)
             /* lockstep: every SENSOR that passed E2E is answered; one the checks
              * rejected (range, glitch, age, a stuck channel) with the motor
              * command in force, which such a sample does not change */
-            send_torque(can, (uint8_t)s.idx, app->motor_nm);
+            send_torque(can, (uint8_t)s.idx, torque_raw(app->motor_nm));
             app->replies++;
         }
     }
@@ -238,7 +240,7 @@ static void can_sim_tick(upr_link_can_t *can, const uint8_t *data)
     }
     (void)upright_sim_tick_unpack(&m, data, UPR_CAN_SIM_TICK_DLC);
     upr_app_sim_tick(app, m.time_us, app->sim_tick + 1u);
-    torque_reply(can, m.counter, app->motor_nm);
+    torque_reply(can, m.counter, torque_raw(app->motor_nm));
     app->replies++;
 }
 

@@ -26,6 +26,27 @@ float upr_num_f32_from_q(int32_t q, unsigned frac);
  *  the float's bits. */
 int32_t upr_num_round_scaled(float x, uint32_t k, int32_t lo, int32_t hi);
 
+/** q / 2^frac * k rounded half away from zero, saturated to [lo, hi] (lo <=
+ *  0 <= hi, both within 2^(32 - frac) in size; 1 <= frac <= 31, k >= 1),
+ *  by 32-bit operations: what upr_num_round_scaled gives for the float of
+ *  q / 2^frac whenever that float is exact (|q| < 2^24), and for any q when
+ *  the rails are the CAN torque's. */
+static inline int32_t upr_num_q_scaled(int32_t q, unsigned frac, uint32_t k, int32_t lo, int32_t hi)
+{
+    /* inline: the CAN torque's every tick, where a call cost a third of it */
+    const uint32_t mag = q < 0 ? 0u - (uint32_t)q : (uint32_t)q;
+    uint32_t prod, r;
+    if (mag > UINT32_MAX / k) {
+        return q < 0 ? lo : hi; /* |q k| / 2^frac >= 2^(32 - frac): beyond either rail */
+    }
+    prod = mag * k;
+    r = (prod >> frac) + ((prod >> (frac - 1u)) & 1u); /* the half counts away from zero */
+    if (q < 0) {
+        return r > 0u - (uint32_t)lo ? lo : r == 0x80000000u ? INT32_MIN : -(int32_t)r;
+    }
+    return r > (uint32_t)hi ? hi : (int32_t)r;
+}
+
 #ifdef __cplusplus
 }
 #endif

@@ -14,9 +14,15 @@ const char *upr_state_name(upr_state_t s)
     }
 }
 
-uint32_t upr_app_now_us(const upr_app_t *app)
+/* The app's clock, inline where the tick reads it (a call cost a fifth of the work). */
+UPR_ALWAYS_INLINE uint32_t now_us(const upr_app_t *app)
 {
     return app->cfg.sim_clock ? app->sim_us : upr_hal_time_us();
+}
+
+uint32_t upr_app_now_us(const upr_app_t *app)
+{
+    return now_us(app);
 }
 
 /* The motor command: every change goes through here, so that the command in
@@ -240,6 +246,7 @@ static void control_step(upr_app_t *app, uint32_t now)
     o->tau_f_ns = 0.0f;
     o->theta_dot_radps = 0.0f;
     o->flags = 0u;
+    o->tau_q = 0;
     o->tau_theta_q = 0;
     o->tau_force_q = 0;
     o->tau_f_sum = 0;
@@ -252,11 +259,13 @@ static void control_step(upr_app_t *app, uint32_t now)
         if (o->flags & UPR_FLAG_FALL) {
             upr_app_set_state(app, UPR_STATE_FAULT, (o->flags & UPR_FLAG_TILT) ? UPR_FAULT_TILT : UPR_FAULT_CONTACT);
             o->tau_nm = 0.0f;
+            o->tau_q = 0;
         }
     }
     upr_app_motor(app, app->state == UPR_STATE_ACTIVE ? o->tau_nm : 0.0f);
     if (app->state != UPR_STATE_ACTIVE) {
         o->tau_nm = 0.0f;
+        o->tau_q = 0;
     }
 }
 
@@ -287,7 +296,7 @@ static void note_gap(upr_app_t *app, const upr_sample_t *s)
 
 void upr_app_on_sample(upr_app_t *app, const upr_sample_t *s)
 {
-    const uint32_t now = upr_app_now_us(app);
+    const uint32_t now = now_us(app);
     const uint32_t periods =
         app->sample.valid ? upr_div_small(upr_elapsed(now, app->last_sample_us), app->cfg.period_us) : 1u;
     const uint8_t was_stuck = app->guard.stuck.mask | app->cells.mask;

@@ -52,6 +52,11 @@ void upr_variant_parts(const upr_app_out_t *o, float *tau_theta_nm, float *tau_f
     *tau_force_nm = o->tau_force_nm;
 }
 
+int16_t upr_variant_tau_i16(const upr_app_out_t *o, uint32_t k)
+{
+    return (int16_t)upr_num_round_scaled(o->tau_nm, k, INT16_MIN, INT16_MAX);
+}
+
 float upr_variant_theta_dot(const upr_app_out_t *o)
 {
     return o->theta_dot_radps;
@@ -119,6 +124,7 @@ void upr_variant_step(upr_variant_t *v, const upr_sample_t *s, const upr_variant
 #else
     o->tau_nm = upr_num_f32_from_q(r.tau_nm, 16u); /* the library's Q16.16 N m */
 #endif
+    o->tau_q = r.tau_nm;
     o->tau_theta_q = r.tau_theta_nm; /* kept in Q: floats only when a frame carries them */
     o->tau_force_q = r.tau_force_nm;
     o->tau_f_sum = r.tau_f_sum;
@@ -130,6 +136,11 @@ void upr_variant_parts(const upr_app_out_t *o, float *tau_theta_nm, float *tau_f
 {
     *tau_theta_nm = upr_num_f32_from_q(o->tau_theta_q, 16u); /* the library's Q16.16 N m */
     *tau_force_nm = upr_num_f32_from_q(o->tau_force_q, 16u);
+}
+
+int16_t upr_variant_tau_i16(const upr_app_out_t *o, uint32_t k)
+{
+    return (int16_t)upr_num_q_scaled(o->tau_q, 16u, k, INT16_MIN, INT16_MAX); /* the library's Q16.16 N m */
 }
 
 float upr_variant_theta_dot(const upr_app_out_t *o)

@@ -109,3 +109,39 @@ void test_round_scaled_is_the_exact_rounding(void **s)
     assert_int_equal(upr_num_round_scaled(-4.0f, 10000u, INT16_MIN, INT16_MAX), INT16_MIN);
     assert_int_equal(upr_num_round_scaled(1e30f, 10000u, INT16_MIN, INT16_MAX), INT16_MAX);
 }
+
+/* The torque from the controller's Q16.16 straight to the CAN frame's
+ * counts is the float path's (Q to float, then the exact rounding) for every
+ * Q the fixed-point step gives: all of |q| < 2^20, a million random q, and
+ * the rails. */
+void test_q_scaled_is_the_float_paths_rounding(void **s)
+{
+    static const uint32_t ks[] = { 10000u, 1u, 1000u, 65536u };
+    unsigned i;
+    int32_t q;
+    uint32_t k;
+    (void)s;
+    for (i = 0u; i < sizeof ks / sizeof ks[0]; i++) {
+        for (q = -(1 << 20); q <= (1 << 20); q++) {
+            const int32_t want = upr_num_round_scaled(upr_num_f32_from_q(q, 16u), ks[i], INT16_MIN, INT16_MAX);
+            const int32_t got = upr_num_q_scaled(q, 16u, ks[i], INT16_MIN, INT16_MAX);
+            if (got != want) {
+                fail_msg("q %ld * %lu: got %ld, want %ld", (long)q, (unsigned long)ks[i], (long)got, (long)want);
+            }
+        }
+    }
+    for (k = 0u; k < 1000000u; k++) {
+        q = (int32_t)rng();
+        assert_int_equal(upr_num_q_scaled(q, 16u, 10000u, INT16_MIN, INT16_MAX),
+                         upr_num_round_scaled(upr_num_f32_from_q(q, 16u), 10000u, INT16_MIN, INT16_MAX));
+    }
+    assert_int_equal(upr_num_q_scaled(INT32_MIN, 16u, 10000u, INT16_MIN, INT16_MAX), INT16_MIN);
+    assert_int_equal(upr_num_q_scaled(INT32_MAX, 16u, 10000u, INT16_MIN, INT16_MAX), INT16_MAX);
+    assert_int_equal(upr_num_q_scaled(32768, 16u, 1u, -10, 10), 1); /* a half, away from zero */
+    assert_int_equal(upr_num_q_scaled(-32768, 16u, 1u, -10, 10), -1);
+    assert_int_equal(upr_num_q_scaled(32767, 16u, 1u, -10, 10), 0);
+    assert_int_equal(upr_num_q_scaled(-(5 << 15), 16u, 1u, -10, 10), -3);                 /* -2.5 */
+    assert_int_equal(upr_num_q_scaled(214745, 16u, 10000u, INT16_MIN, INT16_MAX), 32767); /* 3.27675.. N m */
+    assert_int_equal(upr_num_q_scaled(-214750, 16u, 10000u, INT16_MIN, INT16_MAX), INT16_MIN);
+    assert_int_equal(upr_num_q_scaled(-(1 << 30), 16u, 1u, INT32_MIN, INT32_MAX), -(1 << 14));
+}
