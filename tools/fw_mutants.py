@@ -20,6 +20,13 @@ ROOT = mutants.ROOT
 # (file, text to replace, replacement, the test that must fail, what the mutant breaks)
 MUTANTS = [
     (
+        "firmware/app/upr_num.c",
+        "    8u, 7u, 6u, 6u, 5u, 5u, 5u, 5u,",
+        "    8u, 7u, 6u, 5u, 5u, 5u, 5u, 5u,",
+        "test_f32_from_q_without_clz_is_the_same",
+        "the Cortex-M0's leading-zero table with one wrong entry",
+    ),
+    (
         "firmware/app/upr_num.h",
         "    r = (prod >> frac) + ((prod >> (frac - 1u)) & 1u); /* the half counts away from zero */",
         "    r = (prod >> frac); /* the half counts away from zero */",

@@ -124,8 +124,14 @@ static size_t frame_total(const uint8_t *p, size_t n, bool *bad)
 __attribute__((optimize("no-tree-loop-distribute-patterns"))) static void copy_bytes(uint8_t *dst, const uint8_t *src,
                                                                                      size_t n)
 {
-    size_t i;
-    for (i = 0u; i < n; i++) {
+    size_t i = 0u;
+    for (; i + 4u <= n; i += 4u) { /* four a pass: the loop's count and branch once for four bytes */
+        dst[i] = src[i];
+        dst[i + 1u] = src[i + 1u];
+        dst[i + 2u] = src[i + 2u];
+        dst[i + 3u] = src[i + 3u];
+    }
+    for (; i < n; i++) {
         dst[i] = src[i];
     }
 }
@@ -150,6 +156,31 @@ static void copy_bytes(uint8_t *dst, const uint8_t *src, size_t n)
 }
 #endif
 
+#if defined(__ARM_ARCH_6M__) && defined(__GNUC__) && !defined(__clang__)
+/* as copy_bytes: on ARMv6-M a byte loop of its own, not newlib's memset */
+__attribute__((optimize("no-tree-loop-distribute-patterns"))) static void zero_bytes(uint8_t *dst, size_t n)
+{
+    size_t i;
+    for (i = 0u; i < n; i++) {
+        dst[i] = 0u;
+    }
+}
+
+/* the wire's ten header bytes, byte by byte (a memcpy is a call of newlib's byte loop here) */
+static void copy_header(uint8_t *dst, const uint8_t *src)
+{
+    dst[0] = src[0];
+    dst[1] = src[1];
+    dst[2] = src[2];
+    dst[3] = src[3];
+    dst[4] = src[4];
+    dst[5] = src[5];
+    dst[6] = src[6];
+    dst[7] = src[7];
+    dst[8] = src[8];
+    dst[9] = src[9];
+}
+#else
 static void zero_bytes(uint8_t *dst, size_t n)
 {
     static const uint8_t zeros[8] = { 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u };
@@ -169,6 +200,12 @@ static void zero_bytes(uint8_t *dst, size_t n)
         dst[i] = 0u;
     }
 }
+
+static void copy_header(uint8_t *dst, const uint8_t *src)
+{
+    memcpy(dst, src, V2_HEADER); /* constant size: loads and stores */
+}
+#endif
 
 /* One complete frame at p: msg and status as mavgen's parser leaves them
  * after the frame's last byte. */
@@ -196,7 +233,7 @@ static uint8_t frame_done(upr_mav_rx_t *rx, const uint8_t *p, mavlink_status_t *
         status->flags &= (uint8_t)~MAVLINK_STATUS_FLAG_IN_MAVLINK1;
         /* mavlink_message_t holds the wire's ten header bytes from magic on
          * (mavgen's signature check hashes them there) */
-        memcpy(&msg->magic, p, V2_HEADER);
+        copy_header(&msg->magic, p);
     }
     copy_bytes((uint8_t *)_MAV_PAYLOAD_NON_CONST(msg), &p[hl], len);
     msg->ck[0] = ck[0];
@@ -321,20 +358,17 @@ uint16_t upr_mav_tx_frame(uint8_t *frame, mavlink_status_t *status, uint8_t sysi
     while (n > 1u && out[V2_HEADER + n - 1u] == 0u) {
         n--; /* MAVLink 2 trims trailing zeros; the receiver fills them back */
     }
-    {
-        /* incompatibility flags 0 (unsigned), compatibility flags 0 */
-        const uint8_t h[V2_HEADER] = { MAVLINK_STX,
-                                       n,
-                                       0u,
-                                       0u,
-                                       status->current_tx_seq,
-                                       sysid,
-                                       compid,
-                                       (uint8_t)(msgid & 0xFFu),
-                                       (uint8_t)((msgid >> 8) & 0xFFu),
-                                       (uint8_t)((msgid >> 16) & 0xFFu) };
-        memcpy(out, h, sizeof h);
-    }
+    /* the header in place: incompatibility flags 0 (unsigned), compatibility flags 0 */
+    out[0] = MAVLINK_STX;
+    out[1] = n;
+    out[2] = 0u;
+    out[3] = 0u;
+    out[4] = status->current_tx_seq;
+    out[5] = sysid;
+    out[6] = compid;
+    out[7] = (uint8_t)(msgid & 0xFFu);
+    out[8] = (uint8_t)((msgid >> 8) & 0xFFu);
+    out[9] = (uint8_t)((msgid >> 16) & 0xFFu);
     status->current_tx_seq = (uint8_t)(status->current_tx_seq + 1u);
     crc = upr_crc16_mcrf4xx(X25_INIT_CRC, &out[1], V2_HEADER - 1u + n);
     crc = upr_crc16_mcrf4xx_byte(crc, crc_extra);

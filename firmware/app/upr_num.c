@@ -4,6 +4,21 @@
 
 #include <string.h>
 
+#if !(defined(__ARM_FEATURE_CLZ) || defined(__x86_64__) || defined(__aarch64__)) || defined(UPR_NUM_NO_CLZ)
+/* leading zeros of a byte that is not zero: entry i is 7 - floor(log2 i) */
+static const uint8_t clz8[256] = {
+    8u, 7u, 6u, 6u, 5u, 5u, 5u, 5u, 4u, 4u, 4u, 4u, 4u, 4u, 4u, 4u, 3u, 3u, 3u, 3u, 3u, 3u, 3u, 3u, 3u, 3u, 3u, 3u, 3u,
+    3u, 3u, 3u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u,
+    2u, 2u, 2u, 2u, 2u, 2u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u,
+    1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u,
+    1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 1u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u,
+    0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u,
+    0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u,
+    0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u,
+    0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u
+};
+#endif
+
 float upr_num_f32_from_q(int32_t q, unsigned frac)
 {
     uint32_t mag, m, low, bits;
@@ -13,33 +28,28 @@ float upr_num_f32_from_q(int32_t q, unsigned frac)
         return 0.0f;
     }
     mag = q < 0 ? 0u - (uint32_t)q : (uint32_t)q;
-#if defined(__ARM_FEATURE_CLZ) || defined(__x86_64__) || defined(__aarch64__)
+#if (defined(__ARM_FEATURE_CLZ) || defined(__x86_64__) || defined(__aarch64__)) && !defined(UPR_NUM_NO_CLZ)
     {
         const unsigned z = (unsigned)__builtin_clz(mag); /* one instruction where the core has it */
         mag <<= z;
         e -= z;
     }
 #else
-    /* by halving the range: ARMv6-M has no CLZ, and libgcc's __clzsi2 is a call */
-    if ((mag >> 16) == 0u) {
-        mag <<= 16;
-        e -= 16u;
-    }
-    if ((mag >> 24) == 0u) {
-        mag <<= 8;
-        e -= 8u;
-    }
-    if ((mag >> 28) == 0u) {
-        mag <<= 4;
-        e -= 4u;
-    }
-    if ((mag >> 30) == 0u) {
-        mag <<= 2;
-        e -= 2u;
-    }
-    if ((mag >> 31) == 0u) {
-        mag <<= 1;
-        e -= 1u;
+    /* ARMv6-M has no CLZ, and libgcc's __clzsi2 is a call: two halvings of
+     * the range, then the top byte's leading zeros from a table */
+    {
+        unsigned z;
+        if ((mag >> 16) == 0u) {
+            mag <<= 16;
+            e -= 16u;
+        }
+        if ((mag >> 24) == 0u) {
+            mag <<= 8;
+            e -= 8u;
+        }
+        z = clz8[mag >> 24];
+        mag <<= z;
+        e -= z;
     }
 #endif
     /* 24 bits stay, 8 go: to nearest, ties to even (below 2^24 the 8 are zero) */

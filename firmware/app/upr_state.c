@@ -59,7 +59,8 @@ void upr_app_can_bus_state(upr_app_t *app, upr_can_bus_t state)
     }
 }
 
-uint32_t upr_app_total_rejects(const upr_app_t *app)
+/* Inline in the torque reply's flags (every tick), where a call cost a sixth of it. */
+UPR_ALWAYS_INLINE uint32_t total_rejects(const upr_app_t *app)
 {
     uint32_t total = 0u;
     unsigned l, c;
@@ -71,13 +72,18 @@ uint32_t upr_app_total_rejects(const upr_app_t *app)
     return total;
 }
 
+uint32_t upr_app_total_rejects(const upr_app_t *app)
+{
+    return total_rejects(app);
+}
+
 uint16_t upr_app_telemetry_flags(const upr_app_t *app)
 {
     uint32_t f = app->out.flags & 0x03FFu;
     if (app->fault == UPR_FAULT_WATCHDOG) {
         f |= UPR_APP_FLAG_WATCHDOG;
     }
-    if (upr_app_total_rejects(app) != app->rejects_at_status) {
+    if (total_rejects(app) != app->rejects_at_status) {
         f |= UPR_APP_FLAG_REJECTS;
     }
     if ((app->guard.stuck.mask | app->cells.mask) != 0u) {

@@ -94,6 +94,7 @@ void test_param_push_is_checked_whole(void **s);
 void test_f32_from_q_equals_the_float_conversion(void **s);
 void test_round_scaled_is_the_exact_rounding(void **s);
 void test_q_scaled_is_the_float_paths_rounding(void **s);
+void test_f32_from_q_without_clz_is_the_same(void **s);
 /* mav */
 void test_mav_sample_gets_one_torque_reply(void **s);
 void test_mav_rejects(void **s);

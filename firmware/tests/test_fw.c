@@ -16,6 +16,7 @@ int main(void)
         cmocka_unit_test(test_f32_from_q_equals_the_float_conversion),
         cmocka_unit_test(test_round_scaled_is_the_exact_rounding),
         cmocka_unit_test(test_q_scaled_is_the_float_paths_rounding),
+        cmocka_unit_test(test_f32_from_q_without_clz_is_the_same),
         cmocka_unit_test(test_param_defaults_equal_library_defaults),
         cmocka_unit_test(test_never_hearing_a_sample_stays_idle),
         cmocka_unit_test(test_lockstep_one_reply_per_sample),
