@@ -10,6 +10,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
@@ -56,12 +57,17 @@ def pty_round_trip(n: int) -> dict[str, float]:
     }
 
 
+ROUNDS = 3  # runs of each in-process placement, alternated; its figure is their median
+INPROC = ("inproc", "inproc-can", "inproc-direct")
+
+
 def section_loops(quick: bool) -> dict[str, object]:
     """Lockstep real-time factor of the whole loop in each placement (rig,
     codec, link, firmware and back), timed over the tick loop alone, and what
     one more scenario second costs in wall time; the whole run's factor (with
     the DUT's start and the parameter push) beside it. The baseline is real
-    time (factor 1)."""
+    time (factor 1). The in-process placements' figures are the median of
+    ROUNDS runs each, alternated with one another."""
     dur = 1.0 if quick else 10.0
     out: dict[str, object] = {
         "scenario": LOOP_SCENARIO,
@@ -77,26 +83,41 @@ def section_loops(quick: bool) -> dict[str, object]:
         },
     }
     out["pty_round_trip"] = pty_round_trip(500 if quick else 5000)
-    for name, o in PLACEMENTS.items():
-        s = _run({**o, "scenario.duration_s": dur})
-        rtf = float(s["loop_real_time_factor"])
-        out[name] = {
+    # an in-process run of the loop scenario is a fraction of a second of wall time, where a
+    # stall of the shared host weighs heavily: those placements run ROUNDS times, alternated,
+    # each figure the median of its runs (every run's factor kept beside it)
+    loop_runs: dict[str, list[dict[str, Any]]] = {name: [] for name in PLACEMENTS}
+    for k in range(ROUNDS):
+        for name, o in PLACEMENTS.items():
+            if k == 0 or name in INPROC:
+                loop_runs[name].append(_run({**o, "scenario.duration_s": dur}))
+    for name, done in loop_runs.items():
+        rtfs = [float(s["loop_real_time_factor"]) for s in done]
+        rtf = statistics.median(rtfs)
+        s = done[0]
+        entry: dict[str, object] = {
             "realtime_factor": rtf,
             "wall_s_per_scenario_s": 1.0 / rtf,
             "ticks": s["ticks"],
             "whole_run_realtime_factor": float(s["real_time_factor"]),
             "outcome": s["outcome"],
         }
+        if len(rtfs) > 1:
+            entry["runs"] = rtfs
+        out[name] = entry
     # what the firmware and its link cost in-process over the bare library, side by side
     inproc, direct = out["inproc"], out["inproc-direct"]
     assert isinstance(inproc, dict) and isinstance(direct, dict)
     out["firmware_cost_ratio"] = direct["realtime_factor"] / inproc["realtime_factor"]
     # the in-process placements without run.mcap, side by side: what the harness's own loop
     # (rig, trace, link codecs) reaches when the recording is left out (upright run --no-mcap)
-    out["no_mcap"] = {
-        name: float(_run({**PLACEMENTS[name], "scenario.duration_s": dur}, mcap=False)["loop_real_time_factor"])
-        for name in ("inproc", "inproc-can", "inproc-direct")
-    }
+    no_mcap: dict[str, list[float]] = {name: [] for name in INPROC}
+    for _ in range(ROUNDS):
+        for name in INPROC:
+            no_mcap[name].append(
+                float(_run({**PLACEMENTS[name], "scenario.duration_s": dur}, mcap=False)["loop_real_time_factor"])
+            )
+    out["no_mcap"] = {name: statistics.median(v) for name, v in no_mcap.items()}
     # what run.mcap costs in-process (every placement above writes it, as `upright run` does):
     # with and without it, alternated, the median of each
     runs: dict[bool, list[float]] = {True: [], False: []}
