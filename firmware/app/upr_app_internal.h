@@ -53,7 +53,6 @@ void upr_app_send_all_params(upr_app_t *app, upr_link_t link, bool accepted);
 /** A text on every link that carries text (upr_link_ops_t.text). */
 void upr_app_say(upr_app_t *app, upr_level_t level, const char *text);
 uint16_t upr_app_telemetry_flags(const upr_app_t *app);
-uint32_t upr_app_total_rejects(const upr_app_t *app);
 
 /* ---- the parameter table (upr_params.c) */
 /** Validate a full set; on success (re)initialise the controller and the checks from it. */

@@ -25,6 +25,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "upright/upr_q.h" /* UPR_ALWAYS_INLINE */
+
 #define UPR_E2E_COUNTER_MOD       15u
 #define UPR_E2E_ERROR_LIMIT       5u /* net errors that make a channel invalid */
 #define UPR_E2E_MAX_DELTA_DEFAULT 2u
@@ -41,15 +43,9 @@ uint8_t upr_crc8_j1850(const uint8_t *data, size_t len);
  *  clamped to UPR_E2E_MIN_LEN..UPR_E2E_MAX_LEN. */
 uint8_t upr_e2e_crc(uint16_t data_id, const uint8_t *frame, uint8_t len);
 
-#if defined(__GNUC__)
-#define UPR_E2E_INLINE static inline __attribute__((always_inline))
-#else
-#define UPR_E2E_INLINE static inline
-#endif
-
 /** Fill in counter (low nibble of byte 1, keeping the high nibble) and CRC.
  *  Inline: a call to it cost a frame more than its work. */
-UPR_E2E_INLINE void upr_e2e_protect(uint16_t data_id, uint8_t counter, uint8_t *frame, uint8_t len)
+UPR_ALWAYS_INLINE void upr_e2e_protect(uint16_t data_id, uint8_t counter, uint8_t *frame, uint8_t len)
 {
     frame[1] = (uint8_t)((frame[1] & 0xF0u) | (counter % UPR_E2E_COUNTER_MOD));
     frame[0] = upr_e2e_crc(data_id, frame, len);
@@ -81,7 +77,7 @@ upr_e2e_status_t upr_e2e_check(upr_e2e_rx_t *rx, uint16_t data_id, const uint8_t
 
 /** Whether a frame of this status may be used: OK or OK_SOME_LOST, on a
  *  channel that is not invalid. Inline, as upr_e2e_protect. */
-UPR_E2E_INLINE bool upr_e2e_usable(const upr_e2e_rx_t *rx, upr_e2e_status_t status)
+UPR_ALWAYS_INLINE bool upr_e2e_usable(const upr_e2e_rx_t *rx, upr_e2e_status_t status)
 {
     return !rx->invalid && (status == UPR_E2E_OK || status == UPR_E2E_OK_SOME_LOST);
 }

@@ -1,4 +1,8 @@
-/* Upright firmware: the state machine and the control task; see upr_app.h. */
+/* Upright firmware: the state machine and the control task; see upr_app.h.
+ * Over 400 lines as one unit on purpose: the tick's path (a sample in, the
+ * step, the reply's flags, the clock) stays in one translation unit so that
+ * its helpers inline; across units each would be a call, which the
+ * Cortex-M0 tick's instruction budget (bench/results.json) has no room for. */
 #include "upr_app_internal.h"
 
 #include <string.h>
@@ -59,7 +63,8 @@ void upr_app_can_bus_state(upr_app_t *app, upr_can_bus_t state)
     }
 }
 
-/* Inline in the torque reply's flags (every tick), where a call cost a sixth of it. */
+/* Every reject counted on every link; inline in the torque reply's flags
+ * (every tick), where a call cost a sixth of it. */
 UPR_ALWAYS_INLINE uint32_t total_rejects(const upr_app_t *app)
 {
     uint32_t total = 0u;
@@ -70,11 +75,6 @@ UPR_ALWAYS_INLINE uint32_t total_rejects(const upr_app_t *app)
         }
     }
     return total;
-}
-
-uint32_t upr_app_total_rejects(const upr_app_t *app)
-{
-    return total_rejects(app);
 }
 
 uint16_t upr_app_telemetry_flags(const upr_app_t *app)
@@ -163,7 +163,7 @@ static void send_status(upr_app_t *app, uint32_t now)
             ops_of(app, l)->status(app->link[l].self, now);
         }
     }
-    app->rejects_at_status = upr_app_total_rejects(app);
+    app->rejects_at_status = total_rejects(app);
 }
 
 /* HEARTBEAT on every link from boot, heard or not (as MAVLink vehicles and

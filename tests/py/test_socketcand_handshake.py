@@ -15,7 +15,7 @@ import can
 import pytest
 from can.interfaces.socketcand import SocketCanDaemonBus
 
-from upright.hil.transports.canbus import CanTransport
+from upright.hil.transports.socketcand import open_socketcand
 
 STALE = "< frame 181 1797329804.402177 0615000000000015 >< frame 180 1797329804.403001 01020304 >"
 AFTER = "< frame 123 1797329805.000000 AABB >"
@@ -102,7 +102,7 @@ def _first_frame(bus: can.BusABC) -> can.Message | None:
 
 def test_stale_frames_ahead_of_the_greeting_are_dropped() -> None:
     with fake_daemon(lambda n: [STALE, "< hi >"]) as (port, seen):
-        bus = CanTransport._open_socketcand("vcan0", _kwargs(port), greet_s=2.0)
+        bus = open_socketcand("vcan0", _kwargs(port), greet_s=2.0)
         try:
             m = _first_frame(bus)
         finally:
@@ -128,7 +128,7 @@ def test_python_cans_own_handshake_fails_on_the_same_bridge() -> None:
 
 def test_a_greeting_split_across_reads() -> None:
     with fake_daemon(lambda n: ["< frame 181 1.0 00 >< h", "i >"]) as (port, seen):
-        bus = CanTransport._open_socketcand("vcan0", _kwargs(port), greet_s=2.0)
+        bus = open_socketcand("vcan0", _kwargs(port), greet_s=2.0)
         bus.shutdown()
     assert seen == [0]
 
@@ -137,7 +137,7 @@ def test_a_bridge_that_never_greets_is_reconnected() -> None:
     """The bridge missed the hang-up: no greeting; the client hangs up and
     comes back, and the second connection is greeted."""
     with fake_daemon(lambda n: None if n == 0 else ["< hi >"]) as (port, seen):
-        bus = CanTransport._open_socketcand("vcan0", _kwargs(port), greet_s=0.5)
+        bus = open_socketcand("vcan0", _kwargs(port), greet_s=0.5)
         bus.shutdown()
     assert seen == [0, 1]
 
@@ -145,12 +145,12 @@ def test_a_bridge_that_never_greets_is_reconnected() -> None:
 def test_a_wrong_greeting_is_an_error_not_a_frame() -> None:
     with fake_daemon(lambda n: ["< error unknown >"]) as (port, seen):
         with pytest.raises(can.CanError, match="Expected '< hi >' got: '< error unknown >'"):
-            CanTransport._open_socketcand("vcan0", _kwargs(port), tries=2, greet_s=0.5)
+            open_socketcand("vcan0", _kwargs(port), tries=2, greet_s=0.5)
     assert seen == [0, 1], "each try a connection of its own"
 
 
 def test_silence_ends_in_an_error_within_the_bound() -> None:
     with fake_daemon(lambda n: None) as (port, seen):
         with pytest.raises(can.CanError, match="no '< hi >' within 0.3 s"):
-            CanTransport._open_socketcand("vcan0", _kwargs(port), tries=2, greet_s=0.3)
+            open_socketcand("vcan0", _kwargs(port), tries=2, greet_s=0.3)
     assert len(seen) == 2

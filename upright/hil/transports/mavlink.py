@@ -200,7 +200,10 @@ class MavlinkTransport(Transport):
             self._advance_clock()
             tick_fields = (self.sim_us, self.sim_ticks)
         replies, rest, log = self.fast.tick(
-            mav.seq, (idx & 0xFFFFFFFF, int(enc), lc[0], lc[1], lc[2], lc[3], int(age_us)), tick_fields, self.tlog
+            mav.seq,
+            (idx & 0xFFFFFFFF, int(enc), lc[0], lc[1], lc[2], lc[3], int(age_us)),
+            tick_fields,
+            self.tlog is not None,
         )
         sent = 1 if tick_fields is None else 2
         mav.seq = (mav.seq + sent) % 256
